@@ -1,0 +1,2 @@
+//! The finger-mouse command line.
+fn main() {}

@@ -1,0 +1,262 @@
+//! Borrowed RGBA8 frames and pixel boxes.
+//!
+//! Box convention, used everywhere in the crate: a [`Rect`] is
+//! `{x, y, width, height}` with `(x, y)` the top-left pixel; it covers columns
+//! `x..=x + width - 1` and rows `y..=y + height - 1`; its centre is
+//! `(x + (width - 1) / 2, y + (height - 1) / 2)`. Pixel centres sit at integer
+//! coordinates, so a 3×3 box at `(10, 20)` has its centre at `(11, 21)`.
+
+use crate::error::Error;
+use std::fmt;
+
+/// Largest width or height accepted (8192 pixels).
+pub const MAX_DIMENSION: u32 = 8192;
+
+/// Smallest window side accepted (3 pixels).
+pub const MIN_WINDOW: u32 = 3;
+
+/// A borrowed RGBA8 image: `height` rows of `stride` bytes, each row starting
+/// with `width` pixels of 4 bytes (R, G, B, A). Alpha is ignored.
+#[derive(Debug, Clone, Copy)]
+pub struct Frame<'a> {
+    data: &'a [u8],
+    width: u32,
+    height: u32,
+    stride: usize,
+}
+
+impl<'a> Frame<'a> {
+    /// A tightly packed frame (`stride = width * 4`).
+    ///
+    /// ```
+    /// use finger_mouse::Frame;
+    /// let pixels = vec![0u8; 4 * 3 * 2];
+    /// let frame = Frame::new(&pixels, 3, 2).unwrap();
+    /// assert_eq!(frame.pixel(2, 1), [0, 0, 0, 0]);
+    /// assert!(Frame::new(&pixels, 4, 2).is_err());
+    /// ```
+    pub fn new(data: &'a [u8], width: u32, height: u32) -> Result<Self, Error> {
+        Self::with_stride(data, width, height, width as usize * 4)
+    }
+
+    /// A frame whose rows are `stride` bytes apart (`stride ≥ width * 4`).
+    /// The last row needs only `width * 4` bytes.
+    pub fn with_stride(
+        data: &'a [u8],
+        width: u32,
+        height: u32,
+        stride: usize,
+    ) -> Result<Self, Error> {
+        check_dimensions(width, height)?;
+        let row = width as usize * 4;
+        if stride < row {
+            return Err(Error::Stride { stride, width });
+        }
+        let expected = stride * (height as usize - 1) + row;
+        let expected_packed = stride * height as usize;
+        if data.len() != expected && data.len() != expected_packed {
+            return Err(Error::BufferLength {
+                expected: expected_packed,
+                actual: data.len(),
+            });
+        }
+        Ok(Frame {
+            data,
+            width,
+            height,
+            stride,
+        })
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// Bytes from one row to the next.
+    pub fn stride(&self) -> usize {
+        self.stride
+    }
+
+    /// The raw bytes.
+    pub fn data(&self) -> &'a [u8] {
+        self.data
+    }
+
+    /// The `width * 4` bytes of row `y`.
+    ///
+    /// # Panics
+    /// If `y >= height`.
+    #[inline]
+    pub fn row(&self, y: u32) -> &'a [u8] {
+        let start = y as usize * self.stride;
+        &self.data[start..start + self.width as usize * 4]
+    }
+
+    /// The RGBA bytes of pixel `(x, y)`.
+    ///
+    /// # Panics
+    /// If the pixel is outside the frame.
+    #[inline]
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
+        let i = y as usize * self.stride + x as usize * 4;
+        [
+            self.data[i],
+            self.data[i + 1],
+            self.data[i + 2],
+            self.data[i + 3],
+        ]
+    }
+
+    /// Whether `rect` lies wholly inside the frame.
+    pub fn contains(&self, rect: &Rect) -> bool {
+        rect.x >= 0
+            && rect.y >= 0
+            && rect.x as i64 + rect.width as i64 <= self.width as i64
+            && rect.y as i64 + rect.height as i64 <= self.height as i64
+    }
+}
+
+/// Checks a frame size: both sides from 1 to [`MAX_DIMENSION`].
+pub fn check_dimensions(width: u32, height: u32) -> Result<(), Error> {
+    if width == 0 || height == 0 || width > MAX_DIMENSION || height > MAX_DIMENSION {
+        Err(Error::Dimensions { width, height })
+    } else {
+        Ok(())
+    }
+}
+
+/// A box of whole pixels: `(x, y)` is the top-left pixel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Rect {
+    /// Column of the left-most pixel.
+    pub x: i32,
+    /// Row of the top-most pixel.
+    pub y: i32,
+    /// Number of columns.
+    pub width: u32,
+    /// Number of rows.
+    pub height: u32,
+}
+
+impl Rect {
+    /// A box from its top-left pixel and size.
+    pub const fn new(x: i32, y: i32, width: u32, height: u32) -> Self {
+        Rect {
+            x,
+            y,
+            width,
+            height,
+        }
+    }
+
+    /// The box of the given size whose centre is nearest to `(cx, cy)`.
+    ///
+    /// ```
+    /// use finger_mouse::Rect;
+    /// let r = Rect::centered(11.0, 21.0, 3, 3);
+    /// assert_eq!(r, Rect::new(10, 20, 3, 3));
+    /// assert_eq!(r.center(), (11.0, 21.0));
+    /// ```
+    pub fn centered(cx: f32, cy: f32, width: u32, height: u32) -> Self {
+        let x = (cx - (width as f32 - 1.0) * 0.5).round() as i32;
+        let y = (cy - (height as f32 - 1.0) * 0.5).round() as i32;
+        Rect::new(x, y, width, height)
+    }
+
+    /// The centre, `(x + (width - 1) / 2, y + (height - 1) / 2)`.
+    pub fn center(&self) -> (f32, f32) {
+        (
+            self.x as f32 + (self.width as f32 - 1.0) * 0.5,
+            self.y as f32 + (self.height as f32 - 1.0) * 0.5,
+        )
+    }
+
+    /// Checks that the box is at least [`MIN_WINDOW`] on a side and inside a
+    /// `width`×`height` frame.
+    pub fn check_inside(&self, width: u32, height: u32) -> Result<(), Error> {
+        if self.width < MIN_WINDOW || self.height < MIN_WINDOW {
+            return Err(Error::WindowTooSmall { window: *self });
+        }
+        let inside = self.x >= 0
+            && self.y >= 0
+            && self.x as i64 + self.width as i64 <= width as i64
+            && self.y as i64 + self.height as i64 <= height as i64;
+        if !inside {
+            return Err(Error::WindowOutsideFrame {
+                window: *self,
+                width,
+                height,
+            });
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for Rect {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{{x: {}, y: {}, width: {}, height: {}}}",
+            self.x, self.y, self.width, self.height
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejects_wrong_buffer_length() {
+        let data = vec![0u8; 10];
+        assert!(matches!(
+            Frame::new(&data, 2, 2),
+            Err(Error::BufferLength {
+                expected: 16,
+                actual: 10
+            })
+        ));
+    }
+
+    #[test]
+    fn rejects_zero_and_huge_dimensions() {
+        assert!(matches!(
+            Frame::new(&[], 0, 5),
+            Err(Error::Dimensions { .. })
+        ));
+        assert!(matches!(
+            Frame::new(&[], 9000, 1),
+            Err(Error::Dimensions { .. })
+        ));
+    }
+
+    #[test]
+    fn stride_addresses_rows() {
+        let mut data = vec![0u8; 3 * 12];
+        data[12 + 4] = 7; // row 1, pixel 1, red
+        let f = Frame::with_stride(&data, 2, 3, 12).unwrap();
+        assert_eq!(f.pixel(1, 1)[0], 7);
+        assert!(Frame::with_stride(&data, 4, 3, 12).is_err());
+    }
+
+    #[test]
+    fn box_centre_convention() {
+        let r = Rect::new(10, 20, 16, 8);
+        assert_eq!(r.center(), (17.5, 23.5));
+        assert_eq!(Rect::centered(17.5, 23.5, 16, 8), r);
+    }
+
+    #[test]
+    fn box_checks() {
+        assert!(Rect::new(0, 0, 2, 5).check_inside(10, 10).is_err());
+        assert!(Rect::new(8, 0, 3, 3).check_inside(10, 10).is_err());
+        assert!(Rect::new(-1, 0, 3, 3).check_inside(10, 10).is_err());
+        assert!(Rect::new(7, 7, 3, 3).check_inside(10, 10).is_ok());
+    }
+}

@@ -1,0 +1,19 @@
+//! # finger-mouse
+//!
+//! A fingertip tracker that turns a red-taped fingertip seen by a webcam into
+//! a pointer. It implements Ting Zhu's 2011 MSc thesis *Color-Based Fingertip
+//! Tracking Using Modified Dynamic Model Particle Filtering Method*: a colour
+//! histogram particle filter (Bhattacharyya likelihood, λ = 20, after Pérez et
+//! al. 2002) whose motion prior is an adaptive high-order autoregressive model
+//! with a velocity-mean Gaussian, compared with a first-order PF and with mean
+//! shift.
+//!
+//! The core is plain Rust and knows nothing of JavaScript; `wasm.rs` is the
+//! only file that does.
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod frame;
+
+pub use error::Error;
+pub use frame::{Frame, Rect};
