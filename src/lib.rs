@@ -12,8 +12,15 @@
 //! only file that does.
 #![deny(missing_docs)]
 
+pub mod color;
 pub mod error;
 pub mod frame;
+pub mod mean_shift;
+pub mod motion;
+pub mod particle_filter;
+pub mod tracker;
 
 pub use error::Error;
 pub use frame::{Frame, Rect};
+pub use particle_filter::{History, Particle};
+pub use tracker::{Estimate, Method, Tracker, TrackerConfig};

@@ -1,0 +1,495 @@
+//! The colour model of Pérez, Hue, Vermaak and Gangnet (ECCV 2002), as the
+//! thesis uses it (eqs. 3.11–3.13).
+//!
+//! * A pixel falls into one of `hue_bins × saturation_bins` hue–saturation
+//!   bins when it is coloured enough (saturation ≥ `min_saturation` and value
+//!   ≥ `min_value`), and into one of `value_bins` brightness bins otherwise
+//!   (dark, grey and white pixels, whose hue means nothing).
+//! * The mapping RGB → bin goes through a 32 768-entry table indexed by the top
+//!   five bits of each channel ([`BinMap`]), so that the per-particle loop is a
+//!   gather and an add.
+//! * A window's histogram is weighted by the Epanechnikov kernel
+//!   `k(r²) = 1 − r²` over the ellipse inscribed in the window ([`Kernel`]), so
+//!   that pixels near the border, most often background, count least.
+//! * Two histograms are compared by the Bhattacharyya coefficient
+//!   `ρ = Σ √(h₀(l) h(l))`, and a window's likelihood is
+//!   `exp(−λ (1 − ρ))` with λ = 20 ([`likelihood`]).
+
+use crate::error::{Error, check_range};
+use crate::frame::Frame;
+
+/// Default λ of the likelihood `exp(−λ D²)` (thesis eq. 3.11).
+pub const DEFAULT_LAMBDA: f32 = 20.0;
+
+/// Bits kept per channel by the lookup table.
+const LUT_BITS: u32 = 5;
+const LUT_SIZE: usize = 1 << (3 * LUT_BITS);
+
+/// How pixels are binned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColorConfig {
+    /// Hue bins for coloured pixels (default 10).
+    pub hue_bins: u8,
+    /// Saturation bins for coloured pixels (default 10).
+    pub saturation_bins: u8,
+    /// Brightness bins for uncoloured pixels (default 10).
+    pub value_bins: u8,
+    /// Saturation (0–1) below which a pixel counts as uncoloured (default 0.1).
+    pub min_saturation: f32,
+    /// Value (0–1) below which a pixel counts as uncoloured (default 0.2).
+    pub min_value: f32,
+}
+
+impl Default for ColorConfig {
+    fn default() -> Self {
+        ColorConfig {
+            hue_bins: 10,
+            saturation_bins: 10,
+            value_bins: 10,
+            min_saturation: 0.1,
+            min_value: 0.2,
+        }
+    }
+}
+
+impl ColorConfig {
+    /// Checks the bin counts (each 1–16, total ≤ 255) and thresholds (0–1).
+    pub fn validate(&self) -> Result<(), Error> {
+        for (name, n) in [
+            ("hueBins", self.hue_bins),
+            ("saturationBins", self.saturation_bins),
+            ("valueBins", self.value_bins),
+        ] {
+            if !(1..=16).contains(&n) {
+                return Err(Error::InvalidParameter {
+                    name,
+                    expected: "a whole number from 1 to 16",
+                    value: n.to_string(),
+                });
+            }
+        }
+        check_range(
+            "minSaturation",
+            self.min_saturation,
+            0.0,
+            1.0,
+            "a number from 0 to 1",
+        )?;
+        check_range("minValue", self.min_value, 0.0, 1.0, "a number from 0 to 1")?;
+        Ok(())
+    }
+
+    /// Total number of bins.
+    pub fn bin_count(&self) -> usize {
+        self.hue_bins as usize * self.saturation_bins as usize + self.value_bins as usize
+    }
+}
+
+/// RGB → HSV with h in [0, 1), s and v in [0, 1].
+pub fn rgb_to_hsv(r: u8, g: u8, b: u8) -> (f32, f32, f32) {
+    let (r, g, b) = (r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0);
+    let max = r.max(g).max(b);
+    let min = r.min(g).min(b);
+    let delta = max - min;
+    let v = max;
+    let s = if max > 0.0 { delta / max } else { 0.0 };
+    let h = if delta <= 0.0 {
+        0.0
+    } else if max == r {
+        ((g - b) / delta).rem_euclid(6.0) / 6.0
+    } else if max == g {
+        ((b - r) / delta + 2.0) / 6.0
+    } else {
+        ((r - g) / delta + 4.0) / 6.0
+    };
+    (h.min(0.999_999), s, v)
+}
+
+/// The pixel → bin table.
+#[derive(Debug, Clone)]
+pub struct BinMap {
+    lut: Vec<u8>,
+    config: ColorConfig,
+}
+
+impl BinMap {
+    /// Builds the table for `config` (32 768 HSV conversions, once).
+    pub fn new(config: ColorConfig) -> Result<Self, Error> {
+        config.validate()?;
+        let mut lut = vec![0u8; LUT_SIZE];
+        let half = 1u8 << (7 - LUT_BITS);
+        for (i, slot) in lut.iter_mut().enumerate() {
+            let q = |shift: u32| (((i >> shift) & 31) as u8) << (8 - LUT_BITS) | half;
+            let (r, g, b) = (q(2 * LUT_BITS), q(LUT_BITS), q(0));
+            *slot = Self::bin_of(&config, r, g, b);
+        }
+        Ok(BinMap { lut, config })
+    }
+
+    fn bin_of(c: &ColorConfig, r: u8, g: u8, b: u8) -> u8 {
+        let (h, s, v) = rgb_to_hsv(r, g, b);
+        let hs = c.hue_bins as usize * c.saturation_bins as usize;
+        if s >= c.min_saturation && v >= c.min_value {
+            let hb = ((h * c.hue_bins as f32) as usize).min(c.hue_bins as usize - 1);
+            let sb = ((s * c.saturation_bins as f32) as usize).min(c.saturation_bins as usize - 1);
+            (hb * c.saturation_bins as usize + sb) as u8
+        } else {
+            let vb = ((v * c.value_bins as f32) as usize).min(c.value_bins as usize - 1);
+            (hs + vb) as u8
+        }
+    }
+
+    /// The bin of an RGB colour.
+    #[inline(always)]
+    pub fn bin(&self, r: u8, g: u8, b: u8) -> usize {
+        let i = ((r as usize >> 3) << 10) | ((g as usize >> 3) << 5) | (b as usize >> 3);
+        // The table has 2^15 entries and i < 2^15.
+        self.lut[i & (LUT_SIZE - 1)] as usize
+    }
+
+    /// Number of bins.
+    pub fn bin_count(&self) -> usize {
+        self.config.bin_count()
+    }
+
+    /// The configuration the table was built for.
+    pub fn config(&self) -> &ColorConfig {
+        &self.config
+    }
+}
+
+/// Epanechnikov kernel weights over a fixed `width × height` window:
+/// `k = 1 − r²`, with `r` the distance from the window centre normalised so
+/// that the ellipse touching the outside of the border pixels has `r = 1`.
+#[derive(Debug, Clone)]
+pub struct Kernel {
+    width: u32,
+    height: u32,
+    weights: Vec<f32>,
+    offsets: Vec<(f32, f32)>,
+    sum: f32,
+}
+
+impl Kernel {
+    /// The kernel for a window of the given size (each side ≥ 1).
+    pub fn new(width: u32, height: u32) -> Self {
+        let (w, h) = (width.max(1), height.max(1));
+        let (hx, hy) = (w as f32 * 0.5 + 0.5, h as f32 * 0.5 + 0.5);
+        let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+        let mut weights = Vec::with_capacity((w * h) as usize);
+        let mut offsets = Vec::with_capacity((w * h) as usize);
+        for y in 0..h {
+            for x in 0..w {
+                let dx = (x as f32 - cx) / hx;
+                let dy = (y as f32 - cy) / hy;
+                weights.push((1.0 - dx * dx - dy * dy).max(0.0));
+                offsets.push((x as f32 - cx, y as f32 - cy));
+            }
+        }
+        let sum = weights.iter().sum();
+        Kernel {
+            width: w,
+            height: h,
+            weights,
+            offsets,
+            sum,
+        }
+    }
+
+    /// Window width.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Window height.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// The weight of window pixel `(x, y)`, row-major.
+    pub fn weights(&self) -> &[f32] {
+        &self.weights
+    }
+
+    /// Offset of each window pixel from the window centre, row-major.
+    pub fn offsets(&self) -> &[(f32, f32)] {
+        &self.offsets
+    }
+
+    /// Sum of all weights.
+    pub fn sum(&self) -> f32 {
+        self.sum
+    }
+}
+
+/// Accumulates the kernel-weighted histogram of the window whose top-left
+/// pixel is `(x0, y0)` into `out` (cleared first, normalised to sum 1).
+/// Pixels outside the frame are skipped and the rest renormalised. Returns the
+/// fraction of the kernel's weight that fell inside the frame (0 when the
+/// window is wholly outside, in which case `out` is all zeros).
+pub fn window_histogram_mut(
+    frame: &Frame,
+    x0: i32,
+    y0: i32,
+    kernel: &Kernel,
+    bins: &BinMap,
+    out: &mut [f32],
+) -> f32 {
+    out.fill(0.0);
+    let (kw, kh) = (kernel.width as i32, kernel.height as i32);
+    let xa = x0.max(0);
+    let xb = (x0 + kw).min(frame.width() as i32);
+    let ya = y0.max(0);
+    let yb = (y0 + kh).min(frame.height() as i32);
+    if xa >= xb || ya >= yb {
+        return 0.0;
+    }
+    let nbins = out.len();
+    let mut total = 0.0f32;
+    for y in ya..yb {
+        let row = frame.row(y as u32);
+        let krow = &kernel.weights[((y - y0) * kw) as usize..((y - y0 + 1) * kw) as usize];
+        let px = &row[(xa * 4) as usize..(xb * 4) as usize];
+        let kk = &krow[(xa - x0) as usize..(xb - x0) as usize];
+        for (p, &k) in px.chunks_exact(4).zip(kk) {
+            let b = bins.bin(p[0], p[1], p[2]);
+            if b < nbins {
+                out[b] += k;
+            }
+            total += k;
+        }
+    }
+    if total > 0.0 {
+        let inv = 1.0 / total;
+        for v in out.iter_mut() {
+            *v *= inv;
+        }
+    }
+    total / kernel.sum
+}
+
+/// A normalised colour histogram.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Histogram {
+    bins: Vec<f32>,
+}
+
+impl Histogram {
+    /// The kernel-weighted histogram of `window` (top-left `(x0, y0)`).
+    ///
+    /// ```
+    /// use finger_mouse::color::{BinMap, ColorConfig, Histogram, Kernel};
+    /// use finger_mouse::Frame;
+    /// let pixels: Vec<u8> = (0..8 * 8).flat_map(|_| [200, 30, 30, 255]).collect();
+    /// let frame = Frame::new(&pixels, 8, 8).unwrap();
+    /// let bins = BinMap::new(ColorConfig::default()).unwrap();
+    /// let h = Histogram::of_window(&frame, 2, 2, &Kernel::new(4, 4), &bins);
+    /// assert!((h.bins().iter().sum::<f32>() - 1.0).abs() < 1e-5);
+    /// assert!((h.bhattacharyya(&h) - 1.0).abs() < 1e-5);
+    /// ```
+    pub fn of_window(frame: &Frame, x0: i32, y0: i32, kernel: &Kernel, bins: &BinMap) -> Self {
+        let mut h = vec![0.0; bins.bin_count()];
+        window_histogram_mut(frame, x0, y0, kernel, bins, &mut h);
+        Histogram { bins: h }
+    }
+
+    /// A histogram from raw bin values, normalised to sum 1 (all zeros stay
+    /// zeros).
+    pub fn from_bins(mut bins: Vec<f32>) -> Self {
+        let s: f32 = bins.iter().filter(|v| v.is_finite() && **v > 0.0).sum();
+        for v in bins.iter_mut() {
+            *v = if v.is_finite() && *v > 0.0 && s > 0.0 {
+                *v / s
+            } else {
+                0.0
+            };
+        }
+        Histogram { bins }
+    }
+
+    /// The bin values (sum 1, or all 0).
+    pub fn bins(&self) -> &[f32] {
+        &self.bins
+    }
+
+    /// The Bhattacharyya coefficient `Σ √(p q)` (0–1).
+    pub fn bhattacharyya(&self, other: &Histogram) -> f32 {
+        bhattacharyya(&self.bins, &other.bins)
+    }
+}
+
+/// The Bhattacharyya coefficient `Σ √(p(l) q(l))` of two normalised
+/// histograms (eq. 3.13).
+pub fn bhattacharyya(p: &[f32], q: &[f32]) -> f32 {
+    p.iter()
+        .zip(q)
+        .map(|(a, b)| (a * b).max(0.0).sqrt())
+        .sum::<f32>()
+        .min(1.0)
+}
+
+/// The likelihood `exp(−λ (1 − ρ))` of a window whose Bhattacharyya
+/// coefficient with the reference is `rho` (eqs. 3.11–3.12).
+pub fn likelihood(rho: f32, lambda: f32) -> f32 {
+    (-lambda * (1.0 - rho)).exp()
+}
+
+/// The reference model h₀ kept in the form the per-particle loop wants: the
+/// indices of its non-empty bins and their square roots, so that
+/// `ρ = Σ √h₀(l) · √h(l)` runs over those bins only.
+#[derive(Debug, Clone)]
+pub struct Reference {
+    histogram: Vec<f32>,
+    support: Vec<(usize, f32)>,
+}
+
+impl Reference {
+    /// From a normalised histogram. Fails if it is all zeros.
+    pub fn new(histogram: Vec<f32>) -> Result<Self, Error> {
+        let mut r = Reference {
+            support: Vec::with_capacity(histogram.len()),
+            histogram,
+        };
+        r.refresh();
+        if r.support.is_empty() {
+            return Err(Error::EmptyReference);
+        }
+        Ok(r)
+    }
+
+    fn refresh(&mut self) {
+        self.support.clear();
+        for (i, &v) in self.histogram.iter().enumerate() {
+            if v > 0.0 {
+                self.support.push((i, v.sqrt()));
+            }
+        }
+    }
+
+    /// The histogram h₀.
+    pub fn histogram(&self) -> &[f32] {
+        &self.histogram
+    }
+
+    /// ρ between h₀ and `h`.
+    #[inline]
+    pub fn rho(&self, h: &[f32]) -> f32 {
+        let mut s = 0.0f32;
+        for &(i, sq) in &self.support {
+            // `h` has the reference's length: both come from the same BinMap.
+            if let Some(&v) = h.get(i) {
+                s += sq * v.sqrt();
+            }
+        }
+        s.min(1.0)
+    }
+
+    /// Blends `h` into the reference: `h₀ ← (1 − rate) h₀ + rate h`
+    /// (Nummiaro, Koller-Meier and Van Gool 2003). No allocation.
+    pub fn blend(&mut self, h: &[f32], rate: f32) {
+        let rate = rate.clamp(0.0, 1.0);
+        for (a, &b) in self.histogram.iter_mut().zip(h) {
+            *a = (1.0 - rate) * *a + rate * b;
+        }
+        self.refresh();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn solid(w: u32, h: u32, rgb: [u8; 3]) -> Vec<u8> {
+        (0..w * h)
+            .flat_map(|_| [rgb[0], rgb[1], rgb[2], 255])
+            .collect()
+    }
+
+    #[test]
+    fn hsv_of_primaries() {
+        assert_eq!(rgb_to_hsv(255, 0, 0), (0.0, 1.0, 1.0));
+        let (h, s, v) = rgb_to_hsv(0, 255, 0);
+        assert!((h - 1.0 / 3.0).abs() < 1e-6 && s == 1.0 && v == 1.0);
+        assert_eq!(rgb_to_hsv(128, 128, 128).1, 0.0);
+    }
+
+    #[test]
+    fn grey_goes_to_value_bins_and_red_to_hue_bins() {
+        let c = ColorConfig::default();
+        let m = BinMap::new(c).unwrap();
+        assert!(m.bin(128, 128, 128) >= 100);
+        assert!(m.bin(20, 20, 20) >= 100);
+        assert!(m.bin(220, 20, 30) < 100);
+        assert_ne!(m.bin(220, 20, 30), m.bin(20, 220, 30));
+    }
+
+    #[test]
+    fn histogram_sums_to_one_and_rho_of_itself_is_one() {
+        let mut px = solid(20, 20, [230, 220, 200]);
+        for y in 5..15 {
+            for x in 5..15 {
+                let i = (y * 20 + x) * 4;
+                px[i..i + 3].copy_from_slice(&[200, 20, 30]);
+            }
+        }
+        let f = Frame::new(&px, 20, 20).unwrap();
+        let m = BinMap::new(ColorConfig::default()).unwrap();
+        let k = Kernel::new(12, 12);
+        let h = Histogram::of_window(&f, 4, 4, &k, &m);
+        assert!((h.bins().iter().sum::<f32>() - 1.0).abs() < 1e-5);
+        assert!((h.bhattacharyya(&h) - 1.0).abs() < 1e-5);
+        let r = Reference::new(h.bins().to_vec()).unwrap();
+        assert!((r.rho(h.bins()) - 1.0).abs() < 1e-5);
+        // A window on the desk alone is far from it.
+        let g = Histogram::of_window(&f, 0, 0, &Kernel::new(4, 4), &m);
+        assert!(r.rho(g.bins()) < 0.5);
+    }
+
+    #[test]
+    fn clipped_window_is_renormalised() {
+        let px = solid(10, 10, [200, 20, 30]);
+        let f = Frame::new(&px, 10, 10).unwrap();
+        let m = BinMap::new(ColorConfig::default()).unwrap();
+        let k = Kernel::new(6, 6);
+        let mut h = vec![0.0; m.bin_count()];
+        let inside = window_histogram_mut(&f, -3, -3, &k, &m, &mut h);
+        assert!(inside > 0.0 && inside < 0.5);
+        assert!((h.iter().sum::<f32>() - 1.0).abs() < 1e-5);
+        assert_eq!(window_histogram_mut(&f, 50, 50, &k, &m, &mut h), 0.0);
+        assert!(h.iter().all(|&v| v == 0.0));
+    }
+
+    #[test]
+    fn kernel_is_epanechnikov() {
+        let k = Kernel::new(5, 5);
+        let w = k.weights();
+        assert!(w[12] == 1.0);
+        assert!(w[0] < w[1] && w[1] < w[2]);
+        assert!(w.iter().all(|&v| v >= 0.0));
+    }
+
+    #[test]
+    fn likelihood_is_one_at_rho_one_and_falls_with_lambda() {
+        assert_eq!(likelihood(1.0, 20.0), 1.0);
+        assert!((likelihood(0.9, 20.0) - (-2.0f32).exp()).abs() < 1e-6);
+        assert!(likelihood(0.5, 20.0) < likelihood(0.5, 10.0));
+    }
+
+    #[test]
+    fn bad_config_is_an_error() {
+        let c = ColorConfig {
+            hue_bins: 0,
+            ..ColorConfig::default()
+        };
+        assert!(BinMap::new(c).is_err());
+        let c = ColorConfig {
+            min_value: f32::NAN,
+            ..ColorConfig::default()
+        };
+        assert!(BinMap::new(c).is_err());
+        assert!(matches!(
+            Reference::new(vec![0.0; 4]),
+            Err(Error::EmptyReference)
+        ));
+    }
+}

@@ -1,0 +1,475 @@
+//! The sequential importance resampling (SIR) particle filter of the thesis
+//! (ch. 2.2.3): predict with the prior, weigh by the likelihood, estimate by
+//! the weighted mean (eq. 3.14), resample when the effective sample size
+//! `N_eff = 1 / Σ wᵢ²` (eq. 2.26) falls below a fraction of N.
+//!
+//! The importance density is the prior, so a particle's weight is its old
+//! weight times its likelihood (eq. 2.25). Weights are combined in the log
+//! domain and normalised after subtracting the largest, so that λ = 20 and
+//! ρ near 0 (likelihoods near e⁻²⁰) never underflow to a division by zero.
+//! All buffers are sized at construction: nothing is allocated per frame.
+
+use crate::error::{Error, check_range};
+use crate::motion::{MAX_ORDER, MotionModel};
+use rand::rngs::Xoshiro256PlusPlus;
+use rand::{RngExt, SeedableRng};
+use rand_distr::{Distribution, StandardNormal};
+
+/// Most particles a filter may have.
+pub const MAX_PARTICLES: usize = 100_000;
+
+/// One hypothesis of the fingertip's position: the centre of its window.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
+pub struct Particle {
+    /// Column of the window centre (px).
+    pub x: f32,
+    /// Row of the window centre (px).
+    pub y: f32,
+    /// Normalised weight (the weights sum to 1).
+    pub weight: f32,
+}
+
+/// Whose past positions feed the prior.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum History {
+    /// Every particle is moved by the displacement the prior predicts for
+    /// the estimated trajectory (eq. 3.9–3.10 read with the estimates `Ŝ`):
+    /// `xᵢ,t = xᵢ,t−1 + (Σ Aⱼ x̂_{t−j} − x̂_{t−1}) + N(0, σ²)`.
+    Estimate,
+    /// Every particle carries its own past positions, copied when it is
+    /// resampled: `xᵢ,t = Σ Aⱼ xᵢ,t−j + N(0, σ²)` (the usual second-order
+    /// dynamics of CONDENSATION).
+    Particle,
+}
+
+/// The filter's parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FilterConfig {
+    /// Number of particles N (default 50).
+    pub particles: usize,
+    /// Standard deviation σ of the prior's Gaussian, px per frame.
+    pub sigma: f32,
+    /// Resample when `N_eff / N` falls below this (default 0.5).
+    pub resample_below: f32,
+    /// Whose history feeds the prior.
+    pub history: History,
+}
+
+impl Default for FilterConfig {
+    fn default() -> Self {
+        FilterConfig {
+            particles: 50,
+            sigma: 4.0,
+            resample_below: 0.5,
+            history: History::Estimate,
+        }
+    }
+}
+
+impl FilterConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), Error> {
+        if self.particles == 0 || self.particles > MAX_PARTICLES {
+            return Err(Error::InvalidParameter {
+                name: "particles",
+                expected: "a whole number from 1 to 100000",
+                value: self.particles.to_string(),
+            });
+        }
+        check_range(
+            "sigma",
+            self.sigma,
+            0.0,
+            1000.0,
+            "a number from 0 to 1000 (px)",
+        )?;
+        check_range(
+            "resampleBelow",
+            self.resample_below,
+            0.0,
+            1.0,
+            "a number from 0 to 1",
+        )?;
+        Ok(())
+    }
+}
+
+/// Systematic resampling (Kitagawa 1996): with one uniform `u0 ∈ [0, 1)`,
+/// picks the particles at the points `(k + u0) / N` of the cumulative weight.
+/// Particle `i` is copied `⌊N wᵢ⌋` or `⌈N wᵢ⌉` times. `weights` must sum to
+/// 1 (within rounding) and `out` has one slot per new particle.
+pub fn systematic_resample(weights: &[f32], u0: f32, out: &mut [usize]) {
+    let n = out.len();
+    if weights.is_empty() || n == 0 {
+        return;
+    }
+    let step = 1.0 / n as f64;
+    let mut target = u0.clamp(0.0, 0.999_999) as f64 * step;
+    let mut cumulative = weights[0] as f64;
+    let mut i = 0usize;
+    for slot in out.iter_mut() {
+        while target >= cumulative && i + 1 < weights.len() {
+            i += 1;
+            cumulative += weights[i] as f64;
+        }
+        *slot = i;
+        target += step;
+    }
+}
+
+/// A SIR particle filter over window centres.
+#[derive(Debug, Clone)]
+pub struct ParticleFilter {
+    config: FilterConfig,
+    particles: Vec<Particle>,
+    log_weights: Vec<f32>,
+    histories: Vec<[[f32; 2]; MAX_ORDER]>,
+    history_len: usize,
+    spare_particles: Vec<Particle>,
+    spare_histories: Vec<[[f32; 2]; MAX_ORDER]>,
+    indices: Vec<usize>,
+    rng: Xoshiro256PlusPlus,
+    n_eff: f32,
+}
+
+impl ParticleFilter {
+    /// A filter whose particles all start at `(x, y)` with equal weights.
+    pub fn new(config: FilterConfig, seed: u64, x: f32, y: f32) -> Result<Self, Error> {
+        config.validate()?;
+        let n = config.particles;
+        let mut f = ParticleFilter {
+            config,
+            particles: vec![
+                Particle {
+                    x,
+                    y,
+                    weight: 1.0 / n as f32
+                };
+                n
+            ],
+            log_weights: vec![0.0; n],
+            histories: vec![[[x, y]; MAX_ORDER]; n],
+            history_len: 1,
+            spare_particles: vec![Particle { x, y, weight: 0.0 }; n],
+            spare_histories: vec![[[x, y]; MAX_ORDER]; n],
+            indices: vec![0; n],
+            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+            n_eff: n as f32,
+        };
+        f.reset(x, y, 0.0);
+        Ok(f)
+    }
+
+    /// The parameters.
+    pub fn config(&self) -> &FilterConfig {
+        &self.config
+    }
+
+    /// Changes σ (px per frame).
+    pub fn set_sigma(&mut self, sigma: f32) -> Result<(), Error> {
+        self.config.sigma = check_range("sigma", sigma, 0.0, 1000.0, "a number from 0 to 1000")?;
+        Ok(())
+    }
+
+    /// Puts every particle at `(x, y) + N(0, spread²)` with equal weights
+    /// and forgets their histories.
+    pub fn reset(&mut self, x: f32, y: f32, spread: f32) {
+        let n = self.particles.len();
+        for (p, h) in self.particles.iter_mut().zip(self.histories.iter_mut()) {
+            let dx: f32 = StandardNormal.sample(&mut self.rng);
+            let dy: f32 = StandardNormal.sample(&mut self.rng);
+            p.x = x + spread * dx;
+            p.y = y + spread * dy;
+            p.weight = 1.0 / n as f32;
+            *h = [[p.x, p.y]; MAX_ORDER];
+        }
+        self.history_len = 1;
+        self.n_eff = n as f32;
+    }
+
+    /// The particles (position and normalised weight).
+    pub fn particles(&self) -> &[Particle] {
+        &self.particles
+    }
+
+    /// Effective sample size `1 / Σ wᵢ²` after the last weighing.
+    pub fn n_eff(&self) -> f32 {
+        self.n_eff
+    }
+
+    /// Moves every particle by the prior: see [`History`] for the two ways.
+    /// `estimates` is the estimated trajectory, most recent first.
+    pub fn predict(&mut self, model: &MotionModel, estimates: &[[f32; 2]]) {
+        let sigma = self.config.sigma;
+        match self.config.history {
+            History::Estimate => {
+                let (dx, dy) = match estimates.first() {
+                    Some(last) => {
+                        let m = model.predict(estimates);
+                        (m[0] - last[0], m[1] - last[1])
+                    }
+                    None => (0.0, 0.0),
+                };
+                for p in self.particles.iter_mut() {
+                    let nx: f32 = StandardNormal.sample(&mut self.rng);
+                    let ny: f32 = StandardNormal.sample(&mut self.rng);
+                    p.x += dx + sigma * nx;
+                    p.y += dy + sigma * ny;
+                }
+            }
+            History::Particle => {
+                let len = self.history_len;
+                for (p, h) in self.particles.iter_mut().zip(self.histories.iter_mut()) {
+                    let m = model.predict(&h[..len]);
+                    let nx: f32 = StandardNormal.sample(&mut self.rng);
+                    let ny: f32 = StandardNormal.sample(&mut self.rng);
+                    p.x = m[0] + sigma * nx;
+                    p.y = m[1] + sigma * ny;
+                    h.copy_within(0..MAX_ORDER - 1, 1);
+                    h[0] = [p.x, p.y];
+                }
+                self.history_len = (len + 1).min(MAX_ORDER);
+            }
+        }
+    }
+
+    /// Multiplies every weight by `exp(log_likelihood(x, y))` and normalises
+    /// (eq. 2.25), then updates `N_eff`. A non-finite log-likelihood counts
+    /// as impossible; if every particle is impossible the weights become
+    /// equal again.
+    pub fn weigh(&mut self, mut log_likelihood: impl FnMut(f32, f32) -> f32) {
+        let mut max = f32::NEG_INFINITY;
+        for (p, lw) in self.particles.iter().zip(self.log_weights.iter_mut()) {
+            let ll = log_likelihood(p.x, p.y);
+            let prior = if p.weight > 0.0 {
+                p.weight.ln()
+            } else {
+                f32::NEG_INFINITY
+            };
+            *lw = if ll.is_finite() {
+                prior + ll
+            } else {
+                f32::NEG_INFINITY
+            };
+            if *lw > max {
+                max = *lw;
+            }
+        }
+        let n = self.particles.len();
+        if !max.is_finite() {
+            for p in self.particles.iter_mut() {
+                p.weight = 1.0 / n as f32;
+            }
+            self.n_eff = n as f32;
+            return;
+        }
+        let mut sum = 0.0f32;
+        for (p, lw) in self.particles.iter_mut().zip(&self.log_weights) {
+            p.weight = (lw - max).exp();
+            sum += p.weight;
+        }
+        let inv = 1.0 / sum;
+        let mut sq = 0.0f32;
+        for p in self.particles.iter_mut() {
+            p.weight *= inv;
+            sq += p.weight * p.weight;
+        }
+        self.n_eff = 1.0 / sq;
+    }
+
+    /// The weighted mean of the particles (eq. 3.14).
+    pub fn estimate(&self) -> (f32, f32) {
+        let (mut x, mut y) = (0.0f32, 0.0f32);
+        for p in &self.particles {
+            x += p.weight * p.x;
+            y += p.weight * p.y;
+        }
+        (x, y)
+    }
+
+    /// The particle with the largest weight.
+    pub fn best(&self) -> Particle {
+        self.particles
+            .iter()
+            .copied()
+            .max_by(|a, b| a.weight.total_cmp(&b.weight))
+            .unwrap_or(Particle {
+                x: 0.0,
+                y: 0.0,
+                weight: 0.0,
+            })
+    }
+
+    /// Resamples (systematically) when `N_eff / N < resample_below`.
+    /// Returns whether it did.
+    pub fn resample_if_needed(&mut self) -> bool {
+        if self.n_eff < self.config.resample_below * self.particles.len() as f32 {
+            self.resample();
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Systematic resampling: N new equally weighted particles drawn in
+    /// proportion to the weights, with their histories.
+    pub fn resample(&mut self) {
+        let n = self.particles.len();
+        let u0: f32 = self.rng.random();
+        // The log-weight buffer is free until the next weighing.
+        for (w, p) in self.log_weights.iter_mut().zip(&self.particles) {
+            *w = p.weight;
+        }
+        systematic_resample(&self.log_weights, u0, &mut self.indices);
+        for (k, &i) in self.indices.iter().enumerate() {
+            self.spare_particles[k] = Particle {
+                weight: 1.0 / n as f32,
+                ..self.particles[i]
+            };
+            self.spare_histories[k] = self.histories[i];
+        }
+        std::mem::swap(&mut self.particles, &mut self.spare_particles);
+        std::mem::swap(&mut self.histories, &mut self.spare_histories);
+        self.n_eff = n as f32;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::motion::Prior;
+
+    #[test]
+    fn systematic_resampling_keeps_expected_counts() {
+        let w = [0.5f32, 0.25, 0.125, 0.125, 0.0];
+        for k in 0..20 {
+            let u0 = k as f32 / 20.0;
+            let mut out = [0usize; 8];
+            systematic_resample(&w, u0, &mut out);
+            let mut counts = [0usize; 5];
+            for &i in &out {
+                counts[i] += 1;
+            }
+            assert_eq!(counts, [4, 2, 1, 1, 0], "u0 = {u0}");
+        }
+        // Non-integer expectations: floor or ceil of N w (3.3, 2.2, 4.5).
+        let w = [0.33f32, 0.22, 0.45];
+        let mut total = [0usize; 3];
+        for k in 0..50 {
+            let mut out = [0usize; 10];
+            systematic_resample(&w, k as f32 / 50.0, &mut out);
+            let c = |j| out.iter().filter(|&&i| i == j).count();
+            assert!((3..=4).contains(&c(0)) && (2..=3).contains(&c(1)) && (4..=5).contains(&c(2)));
+            for (j, t) in total.iter_mut().enumerate() {
+                *t += c(j);
+            }
+        }
+        // Averaged over u0 the counts are N w.
+        for (got, want) in total.iter().zip([165usize, 110, 225]) {
+            assert!(got.abs_diff(want) <= 1, "{total:?}");
+        }
+    }
+
+    #[test]
+    fn weights_normalise_without_underflow() {
+        let cfg = FilterConfig {
+            particles: 10,
+            ..FilterConfig::default()
+        };
+        let mut f = ParticleFilter::new(cfg, 1, 0.0, 0.0).unwrap();
+        f.reset(0.0, 0.0, 5.0);
+        // Log-likelihoods far below f32's exp range.
+        f.weigh(|x, _| -1000.0 - x.abs());
+        let s: f32 = f.particles().iter().map(|p| p.weight).sum();
+        assert!((s - 1.0).abs() < 1e-5);
+        assert!(f.n_eff() >= 1.0 && f.n_eff() <= 10.0);
+        // All impossible: back to equal weights.
+        f.weigh(|_, _| f32::NAN);
+        assert!(f.particles().iter().all(|p| (p.weight - 0.1).abs() < 1e-6));
+    }
+
+    #[test]
+    fn estimate_is_the_weighted_mean_and_resampling_follows_weights() {
+        let cfg = FilterConfig {
+            particles: 200,
+            ..FilterConfig::default()
+        };
+        let mut f = ParticleFilter::new(cfg, 7, 0.0, 0.0).unwrap();
+        f.reset(0.0, 0.0, 10.0);
+        f.weigh(|x, y| -((x - 5.0).powi(2) + y * y) / 8.0);
+        let (ex, ey) = f.estimate();
+        assert!((ex - 5.0).abs() < 1.5 && ey.abs() < 1.5, "{ex} {ey}");
+        assert!(f.resample_if_needed());
+        let (mx, _) = f
+            .particles()
+            .iter()
+            .fold((0.0, 0.0), |a, p| (a.0 + p.x / 200.0, a.1 + p.y / 200.0));
+        assert!((mx - ex).abs() < 1.0);
+        assert_eq!(f.n_eff(), 200.0);
+    }
+
+    #[test]
+    fn prediction_moves_by_the_prior() {
+        let cfg = FilterConfig {
+            particles: 400,
+            sigma: 1.0,
+            ..FilterConfig::default()
+        };
+        let model = MotionModel::new(Prior::VelocityMean);
+        let mut f = ParticleFilter::new(cfg, 3, 10.0, 10.0).unwrap();
+        f.predict(&model, &[[10.0, 10.0], [7.0, 10.0]]);
+        let n = f.particles().len() as f32;
+        let mx = f.particles().iter().map(|p| p.x).sum::<f32>() / n;
+        let my = f.particles().iter().map(|p| p.y).sum::<f32>() / n;
+        assert!((mx - 13.0).abs() < 0.2 && (my - 10.0).abs() < 0.2);
+        let var = f
+            .particles()
+            .iter()
+            .map(|p| (p.x - mx).powi(2))
+            .sum::<f32>()
+            / n;
+        assert!((var - 1.0).abs() < 0.25, "{var}");
+        // Per-particle histories: a particle starting at rest stays put on average.
+        let cfg = FilterConfig {
+            history: History::Particle,
+            ..cfg
+        };
+        let mut f = ParticleFilter::new(cfg, 3, 10.0, 10.0).unwrap();
+        f.predict(&model, &[]);
+        let mx = f.particles().iter().map(|p| p.x).sum::<f32>() / n;
+        assert!((mx - 10.0).abs() < 0.2);
+    }
+
+    #[test]
+    fn bad_config_is_an_error() {
+        for cfg in [
+            FilterConfig {
+                particles: 0,
+                ..FilterConfig::default()
+            },
+            FilterConfig {
+                sigma: f32::INFINITY,
+                ..FilterConfig::default()
+            },
+            FilterConfig {
+                resample_below: -0.1,
+                ..FilterConfig::default()
+            },
+        ] {
+            assert!(ParticleFilter::new(cfg, 0, 0.0, 0.0).is_err());
+        }
+    }
+
+    #[test]
+    fn same_seed_same_particles() {
+        let model = MotionModel::new(Prior::RandomWalk);
+        let run = |seed| {
+            let mut f = ParticleFilter::new(FilterConfig::default(), seed, 0.0, 0.0).unwrap();
+            f.predict(&model, &[[0.0, 0.0]]);
+            f.particles().to_vec()
+        };
+        assert_eq!(run(5), run(5));
+        assert_ne!(run(5), run(6));
+    }
+}

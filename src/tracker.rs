@@ -1,0 +1,623 @@
+//! [`Tracker`]: the one front door over the four methods of the thesis's
+//! chapter 4, with the reference colour model, loss detection and
+//! re-acquisition.
+//!
+//! ```
+//! use finger_mouse::{Frame, Rect, Tracker, TrackerConfig};
+//! // A red square on a light desk, moving right by 2 px a frame.
+//! let (w, h) = (64u32, 48u32);
+//! let draw = |x0: u32| -> Vec<u8> {
+//!     let mut px: Vec<u8> = (0..w * h).flat_map(|_| [225, 215, 195, 255]).collect();
+//!     for y in 18..30 {
+//!         for x in x0..x0 + 12 {
+//!             let i = ((y * w + x) * 4) as usize;
+//!             px[i..i + 3].copy_from_slice(&[200, 25, 35]);
+//!         }
+//!     }
+//!     px
+//! };
+//! let first = draw(10);
+//! let mut tracker = Tracker::new(
+//!     &Frame::new(&first, w, h).unwrap(),
+//!     Rect::new(9, 17, 14, 14),
+//!     TrackerConfig::default(),
+//! ).unwrap();
+//! let mut e = None;
+//! for k in 1..10 {
+//!     let px = draw(10 + 2 * k);
+//!     e = Some(tracker.track(&Frame::new(&px, w, h).unwrap()).unwrap());
+//! }
+//! let e = e.unwrap();
+//! assert!((e.x - 33.5).abs() < 2.0 && (e.y - 23.5).abs() < 2.0 && !e.lost);
+//! ```
+
+use crate::color::{BinMap, ColorConfig, DEFAULT_LAMBDA, Kernel, Reference, window_histogram_mut};
+use crate::error::{Error, check_range};
+use crate::frame::{Frame, Rect};
+use crate::mean_shift::{MeanShiftConfig, mean_shift};
+use crate::motion::{AdaptiveAr, MAX_ORDER, MotionModel, Prior, Segment};
+use crate::particle_filter::{FilterConfig, History, Particle, ParticleFilter};
+
+/// The names of the methods, as the CLI and JavaScript spell them.
+pub const METHOD_NAMES: &[&str] = &["adaptive", "velocity", "general", "mean-shift"];
+
+/// Which tracker runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Method {
+    /// Particle filter with the thesis's adaptive high-order AR prior (a).
+    Adaptive,
+    /// Particle filter with the first-order velocity prior (b).
+    Velocity,
+    /// Particle filter with the random-walk prior, the thesis's "general" PF (c).
+    General,
+    /// Mean shift (Comaniciu et al.), the thesis's deterministic baseline.
+    MeanShift,
+}
+
+impl Method {
+    /// All methods, in the order of [`METHOD_NAMES`].
+    pub const ALL: [Method; 4] = [
+        Method::Adaptive,
+        Method::Velocity,
+        Method::General,
+        Method::MeanShift,
+    ];
+
+    /// Parses `adaptive`, `velocity`, `general` or `mean-shift`.
+    pub fn parse(name: &str) -> Result<Method, Error> {
+        METHOD_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| Method::ALL[i])
+            .ok_or_else(|| Error::UnknownName {
+                kind: "method",
+                name: name.to_string(),
+                known: METHOD_NAMES,
+            })
+    }
+
+    /// The method's name.
+    pub fn name(&self) -> &'static str {
+        METHOD_NAMES[Method::ALL.iter().position(|m| m == self).unwrap_or(0)]
+    }
+
+    /// Whether the method is a particle filter.
+    pub fn is_particle_filter(&self) -> bool {
+        !matches!(self, Method::MeanShift)
+    }
+
+    /// The default σ (px per frame) of the method's prior.
+    pub fn default_sigma(&self) -> f32 {
+        match self {
+            Method::Adaptive => 3.0,
+            Method::Velocity => 3.0,
+            Method::General => 6.0,
+            Method::MeanShift => 0.0,
+        }
+    }
+}
+
+/// Everything a [`Tracker`] can be told. `TrackerConfig::default()` is the
+/// recommended tracker: the adaptive prior, 50 particles, λ = 20, with
+/// re-acquisition on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackerConfig {
+    /// The method (default [`Method::Adaptive`]).
+    pub method: Method,
+    /// Particles N (default 50; ignored by mean shift).
+    pub particles: usize,
+    /// σ of the prior's Gaussian in px per frame; `None` takes the method's
+    /// [`Method::default_sigma`].
+    pub sigma: Option<f32>,
+    /// λ of the likelihood `exp(−λ(1 − ρ))` (default 20).
+    pub lambda: f32,
+    /// Resample when `N_eff / N` falls below this (default 0.5).
+    pub resample_below: f32,
+    /// Seed of the particle filter's random numbers.
+    pub seed: u64,
+    /// Colour binning.
+    pub color: ColorConfig,
+    /// Whose history feeds the prior (default [`History::Estimate`]).
+    pub history: History,
+    /// Coefficient sets of the adaptive prior.
+    pub adaptive: AdaptiveAr,
+    /// Mean-shift parameters (the baseline, and the refinement of
+    /// re-acquisition candidates).
+    pub mean_shift: MeanShiftConfig,
+    /// Search the whole frame for the marker when no particle matches the
+    /// reference well (ρ of the best particle below `search_below`). Off
+    /// reproduces the thesis's filters as published.
+    pub redetect: bool,
+    /// ρ of the best particle below which re-acquisition searches (0–1).
+    pub search_below: f32,
+    /// ρ a re-acquisition candidate needs to be taken (0–1).
+    pub accept_above: f32,
+    /// ρ at the estimate below which a frame counts as a miss (0–1).
+    pub lost_below: f32,
+    /// Consecutive misses after which the tip is reported lost.
+    pub lost_after: u32,
+}
+
+impl Default for TrackerConfig {
+    fn default() -> Self {
+        TrackerConfig {
+            method: Method::Adaptive,
+            particles: 50,
+            sigma: None,
+            lambda: DEFAULT_LAMBDA,
+            resample_below: 0.5,
+            seed: 0x5eed,
+            color: ColorConfig::default(),
+            history: History::Estimate,
+            adaptive: AdaptiveAr::parabolic(),
+            mean_shift: MeanShiftConfig::default(),
+            redetect: true,
+            search_below: 0.6,
+            accept_above: 0.7,
+            lost_below: 0.5,
+            lost_after: 3,
+        }
+    }
+}
+
+impl TrackerConfig {
+    /// The defaults with another method and particle count.
+    pub fn with_method(method: Method, particles: usize) -> Self {
+        TrackerConfig {
+            method,
+            particles,
+            ..TrackerConfig::default()
+        }
+    }
+
+    /// The σ in force.
+    pub fn sigma(&self) -> f32 {
+        self.sigma.unwrap_or(self.method.default_sigma())
+    }
+
+    /// Checks every field, naming the first that is wrong.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.color.validate()?;
+        self.filter_config().validate()?;
+        check_range(
+            "lambda",
+            self.lambda,
+            0.0,
+            1000.0,
+            "a number from 0 to 1000",
+        )?;
+        for (name, v) in [
+            ("searchBelow", self.search_below),
+            ("acceptAbove", self.accept_above),
+            ("lostBelow", self.lost_below),
+        ] {
+            check_range(name, v, 0.0, 1.0, "a number from 0 to 1")?;
+        }
+        if self.lost_after == 0 || self.lost_after > 10_000 {
+            return Err(Error::InvalidParameter {
+                name: "lostAfter",
+                expected: "a whole number from 1 to 10000",
+                value: self.lost_after.to_string(),
+            });
+        }
+        check_range(
+            "meanShift.epsilon",
+            self.mean_shift.epsilon,
+            0.0,
+            100.0,
+            "a number from 0 to 100",
+        )?;
+        if self.mean_shift.max_iterations == 0 || self.mean_shift.max_iterations > 1000 {
+            return Err(Error::InvalidParameter {
+                name: "meanShift.maxIterations",
+                expected: "a whole number from 1 to 1000",
+                value: self.mean_shift.max_iterations.to_string(),
+            });
+        }
+        Ok(())
+    }
+
+    fn filter_config(&self) -> FilterConfig {
+        FilterConfig {
+            particles: self.particles,
+            sigma: self.sigma(),
+            resample_below: self.resample_below,
+            history: self.history,
+        }
+    }
+
+    fn prior(&self) -> Prior {
+        match self.method {
+            Method::Adaptive => Prior::AdaptiveAr(self.adaptive),
+            Method::Velocity => Prior::VelocityMean,
+            Method::General | Method::MeanShift => Prior::RandomWalk,
+        }
+    }
+}
+
+/// The tracker's answer for one frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate {
+    /// Column of the fingertip window's centre (px).
+    pub x: f32,
+    /// Row of the fingertip window's centre (px).
+    pub y: f32,
+    /// Horizontal velocity, px per frame.
+    pub vx: f32,
+    /// Vertical velocity, px per frame.
+    pub vy: f32,
+    /// Bhattacharyya coefficient ρ between the reference and the window at
+    /// the estimate (0–1).
+    pub confidence: f32,
+    /// Effective sample size of the particle filter (mean shift: 1).
+    pub n_eff: f32,
+    /// The tip is not seen: `confidence` stayed below `lost_below` for
+    /// `lost_after` frames. `x, y` then hold the last good position.
+    pub lost: bool,
+    /// This frame's position came from a re-acquisition search.
+    pub reacquired: bool,
+}
+
+/// Re-acquisition: a back-projection of the reference model over a coarse
+/// grid of the whole frame, box-filtered to the window size, whose best few
+/// peaks are refined by mean shift and scored by ρ.
+#[derive(Debug, Clone)]
+struct Search {
+    /// `h₀ / (h₀ + h_background)` per bin: how much more the colour belongs
+    /// to the marker than to the first frame's background.
+    ratio: Vec<f32>,
+    step: u32,
+    cols: usize,
+    rows: usize,
+    integral: Vec<f32>,
+    candidates: Vec<(f32, usize, usize)>,
+}
+
+const CANDIDATES: usize = 4;
+
+impl Search {
+    fn new(frame: &Frame, window: Rect, reference: &Reference, bins: &BinMap) -> Search {
+        let mut background = vec![0.0f32; bins.bin_count()];
+        let mut count = 0.0f32;
+        for y in (0..frame.height()).step_by(2) {
+            for x in (0..frame.width()).step_by(2) {
+                let inside = x as i32 >= window.x
+                    && (x as i32) < window.x + window.width as i32
+                    && y as i32 >= window.y
+                    && (y as i32) < window.y + window.height as i32;
+                if !inside {
+                    let p = frame.pixel(x, y);
+                    background[bins.bin(p[0], p[1], p[2])] += 1.0;
+                    count += 1.0;
+                }
+            }
+        }
+        let mut ratio = vec![0.0f32; bins.bin_count()];
+        for ((r, &h0), &hb) in ratio.iter_mut().zip(reference.histogram()).zip(&background) {
+            let hb = if count > 0.0 { hb / count } else { 0.0 };
+            *r = if h0 > 0.0 { h0 / (h0 + hb) } else { 0.0 };
+        }
+        let step = (window.width.min(window.height) / 4).max(1);
+        let cols = frame.width().div_ceil(step) as usize;
+        let rows = frame.height().div_ceil(step) as usize;
+        Search {
+            ratio,
+            step,
+            cols,
+            rows,
+            integral: vec![0.0; (cols + 1) * (rows + 1)],
+            candidates: Vec::with_capacity(CANDIDATES),
+        }
+    }
+
+    /// Fills `candidates` with up to [`CANDIDATES`] window centres (grid
+    /// cells) of the largest back-projection mass, far enough apart.
+    fn find(&mut self, frame: &Frame, bins: &BinMap, kw: u32, kh: u32) {
+        let (cols, rows, step) = (self.cols, self.rows, self.step);
+        let stride = cols + 1;
+        for gy in 0..rows {
+            let mut run = 0.0f32;
+            let y = (gy as u32 * step + step / 2).min(frame.height() - 1);
+            let row = frame.row(y);
+            for gx in 0..cols {
+                let x = (gx as u32 * step + step / 2).min(frame.width() - 1) as usize;
+                let p = &row[x * 4..x * 4 + 3];
+                let r = self.ratio[bins.bin(p[0], p[1], p[2])];
+                // Colours at least as likely on the marker as elsewhere.
+                run += if r > 0.5 { r } else { 0.0 };
+                self.integral[(gy + 1) * stride + gx + 1] =
+                    self.integral[gy * stride + gx + 1] + run;
+            }
+        }
+        let bw = ((kw / step) as usize).clamp(1, cols);
+        let bh = ((kh / step) as usize).clamp(1, rows);
+        self.candidates.clear();
+        for _ in 0..CANDIDATES {
+            let mut best = (0.0f32, 0usize, 0usize);
+            for gy in 0..=rows - bh {
+                for gx in 0..=cols - bw {
+                    let s = self.integral[(gy + bh) * stride + gx + bw]
+                        - self.integral[gy * stride + gx + bw]
+                        - self.integral[(gy + bh) * stride + gx]
+                        + self.integral[gy * stride + gx];
+                    if s > best.0 && !self.near_taken(gx, gy, bw, bh) {
+                        best = (s, gx, gy);
+                    }
+                }
+            }
+            if best.0 <= 0.0 {
+                break;
+            }
+            self.candidates.push(best);
+        }
+    }
+
+    fn near_taken(&self, gx: usize, gy: usize, bw: usize, bh: usize) -> bool {
+        self.candidates
+            .iter()
+            .any(|&(_, cx, cy)| cx.abs_diff(gx) < bw && cy.abs_diff(gy) < bh)
+    }
+}
+
+/// A fingertip tracker over a sequence of frames of one size.
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    config: TrackerConfig,
+    width: u32,
+    height: u32,
+    window: (u32, u32),
+    bins: BinMap,
+    kernel: Kernel,
+    reference: Reference,
+    hist: Vec<f32>,
+    filter: Option<ParticleFilter>,
+    model: MotionModel,
+    estimates: [[f32; 2]; MAX_ORDER],
+    estimates_len: usize,
+    search: Search,
+    misses: u32,
+    last: Estimate,
+    frames: u64,
+}
+
+impl Tracker {
+    /// Starts tracking the marker inside `window` of `first`: its
+    /// kernel-weighted histogram becomes the reference model, and the window
+    /// size stays fixed from then on (thesis ch. 4.1).
+    pub fn new(first: &Frame, window: Rect, config: TrackerConfig) -> Result<Self, Error> {
+        config.validate()?;
+        window.check_inside(first.width(), first.height())?;
+        let bins = BinMap::new(config.color)?;
+        let kernel = Kernel::new(window.width, window.height);
+        let mut hist = vec![0.0; bins.bin_count()];
+        window_histogram_mut(first, window.x, window.y, &kernel, &bins, &mut hist);
+        let reference = Reference::new(hist.clone())?;
+        let search = Search::new(first, window, &reference, &bins);
+        let (cx, cy) = window.center();
+        let filter = if config.method.is_particle_filter() {
+            Some(ParticleFilter::new(
+                config.filter_config(),
+                config.seed,
+                cx,
+                cy,
+            )?)
+        } else {
+            None
+        };
+        let model = MotionModel::new(config.prior());
+        Ok(Tracker {
+            config,
+            width: first.width(),
+            height: first.height(),
+            window: (window.width, window.height),
+            bins,
+            kernel,
+            reference,
+            hist,
+            filter,
+            model,
+            estimates: [[cx, cy]; MAX_ORDER],
+            estimates_len: 1,
+            search,
+            misses: 0,
+            last: Estimate {
+                x: cx,
+                y: cy,
+                vx: 0.0,
+                vy: 0.0,
+                confidence: 1.0,
+                n_eff: config.particles as f32,
+                lost: false,
+                reacquired: false,
+            },
+            frames: 0,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &TrackerConfig {
+        &self.config
+    }
+
+    /// The fixed window size (width, height).
+    pub fn window_size(&self) -> (u32, u32) {
+        self.window
+    }
+
+    /// The frame size the tracker works on.
+    pub fn frame_size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// The last estimate.
+    pub fn last(&self) -> &Estimate {
+        &self.last
+    }
+
+    /// The particles (empty for mean shift).
+    pub fn particles(&self) -> &[Particle] {
+        self.filter.as_ref().map_or(&[], |f| f.particles())
+    }
+
+    /// The adaptive prior's current segment.
+    pub fn segment(&self) -> Segment {
+        self.model.segment()
+    }
+
+    /// The reference histogram h₀.
+    pub fn reference(&self) -> &[f32] {
+        self.reference.histogram()
+    }
+
+    /// ρ between the reference and the window centred at `(x, y)` of `frame`.
+    pub fn rho_at(&mut self, frame: &Frame, x: f32, y: f32) -> f32 {
+        rho_at(
+            frame,
+            x,
+            y,
+            &self.kernel,
+            &self.bins,
+            &self.reference,
+            &mut self.hist,
+        )
+    }
+
+    /// Tracks the tip into `frame`, which must have the first frame's size.
+    pub fn track(&mut self, frame: &Frame) -> Result<Estimate, Error> {
+        if (frame.width(), frame.height()) != (self.width, self.height) {
+            return Err(Error::FrameSizeChanged {
+                expected: (self.width, self.height),
+                actual: (frame.width(), frame.height()),
+            });
+        }
+        self.frames += 1;
+        let (x, y, confidence, n_eff, reacquired) = if self.filter.is_some() {
+            self.step_particle_filter(frame)
+        } else {
+            let r = mean_shift(
+                frame,
+                self.last.x,
+                self.last.y,
+                &self.kernel,
+                &self.bins,
+                &self.reference,
+                &mut self.hist,
+                &self.config.mean_shift,
+            );
+            (r.x, r.y, r.rho, 1.0, false)
+        };
+        if confidence < self.config.lost_below {
+            self.misses = self.misses.saturating_add(1);
+        } else {
+            self.misses = 0;
+        }
+        let lost = self.misses >= self.config.lost_after;
+        let prev = self.estimates[0];
+        let (vx, vy) = if reacquired {
+            (0.0, 0.0)
+        } else {
+            (x - prev[0], y - prev[1])
+        };
+        if reacquired {
+            self.estimates = [[x, y]; MAX_ORDER];
+            self.estimates_len = 1;
+            self.model.reset();
+        } else {
+            self.estimates.copy_within(0..MAX_ORDER - 1, 1);
+            self.estimates[0] = [x, y];
+            self.estimates_len = (self.estimates_len + 1).min(MAX_ORDER);
+        }
+        self.model.observe(&self.estimates[..self.estimates_len]);
+        self.last = Estimate {
+            x,
+            y,
+            vx,
+            vy,
+            confidence,
+            n_eff,
+            lost,
+            reacquired,
+        };
+        Ok(self.last)
+    }
+
+    fn step_particle_filter(&mut self, frame: &Frame) -> (f32, f32, f32, f32, bool) {
+        let lambda = self.config.lambda;
+        let Some(mut filter) = self.filter.take() else {
+            return (self.last.x, self.last.y, 0.0, 1.0, false);
+        };
+        filter.predict(&self.model, &self.estimates[..self.estimates_len]);
+        let mut best_rho = 0.0f32;
+        filter.weigh(|x, y| {
+            let rho = self.rho_at(frame, x, y);
+            best_rho = best_rho.max(rho);
+            -lambda * (1.0 - rho)
+        });
+        let mut reacquired = false;
+        if self.config.redetect
+            && best_rho < self.config.search_below
+            && let Some((cx, cy, rho)) = self.reacquire(frame)
+            && rho > best_rho
+            && rho >= self.config.accept_above
+        {
+            filter.reset(cx, cy, 0.5 * self.config.sigma());
+            filter.weigh(|x, y| -lambda * (1.0 - self.rho_at(frame, x, y)));
+            reacquired = true;
+        }
+        let (x, y) = filter.estimate();
+        let n_eff = filter.n_eff();
+        filter.resample_if_needed();
+        self.filter = Some(filter);
+        let confidence = self.rho_at(frame, x, y);
+        (x, y, confidence, n_eff, reacquired)
+    }
+
+    /// Searches the whole frame; returns the best candidate `(x, y, ρ)`.
+    fn reacquire(&mut self, frame: &Frame) -> Option<(f32, f32, f32)> {
+        let (kw, kh) = self.window;
+        self.search.find(frame, &self.bins, kw, kh);
+        let step = self.search.step as f32;
+        let mut best: Option<(f32, f32, f32)> = None;
+        for i in 0..self.search.candidates.len() {
+            let (_, gx, gy) = self.search.candidates[i];
+            let bw = (kw / self.search.step).max(1) as f32;
+            let bh = (kh / self.search.step).max(1) as f32;
+            let cx = (gx as f32 + 0.5 * bw) * step;
+            let cy = (gy as f32 + 0.5 * bh) * step;
+            let r = mean_shift(
+                frame,
+                cx,
+                cy,
+                &self.kernel,
+                &self.bins,
+                &self.reference,
+                &mut self.hist,
+                &self.config.mean_shift,
+            );
+            if best.is_none_or(|b| r.rho > b.2) {
+                best = Some((r.x, r.y, r.rho));
+            }
+        }
+        best
+    }
+}
+
+#[inline]
+fn rho_at(
+    frame: &Frame,
+    x: f32,
+    y: f32,
+    kernel: &Kernel,
+    bins: &BinMap,
+    reference: &Reference,
+    hist: &mut [f32],
+) -> f32 {
+    let r = Rect::centered(x, y, kernel.width(), kernel.height());
+    let inside = window_histogram_mut(frame, r.x, r.y, kernel, bins, hist);
+    // A window mostly off the frame tells too little to be trusted.
+    if inside < 0.5 {
+        0.0
+    } else {
+        reference.rho(hist)
+    }
+}
