@@ -12,8 +12,13 @@
 //! only file that does.
 #![deny(missing_docs)]
 
+pub mod cursor;
 pub mod error;
 pub mod frame;
 
+pub use cursor::{
+    AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
+    PointerState, PointerStatus, Region,
+};
 pub use error::Error;
 pub use frame::{Frame, Rect};
