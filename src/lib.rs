@@ -13,6 +13,7 @@
 #![deny(missing_docs)]
 
 pub mod color;
+pub mod cursor;
 pub mod error;
 pub mod frame;
 pub mod mean_shift;
@@ -20,6 +21,10 @@ pub mod motion;
 pub mod particle_filter;
 pub mod tracker;
 
+pub use cursor::{
+    AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
+    PointerState, PointerStatus, Region,
+};
 pub use error::Error;
 pub use frame::{Frame, Rect};
 pub use particle_filter::{History, Particle};
