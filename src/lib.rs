@@ -14,6 +14,8 @@
 
 pub mod error;
 pub mod frame;
+pub mod synth;
+pub mod y4m;
 
 pub use error::Error;
 pub use frame::{Frame, Rect};
