@@ -122,7 +122,11 @@ impl fmt::Display for Error {
                 value,
             } => write!(f, "{name} = {value} is not allowed: it must be {expected}"),
             Error::UnknownName { kind, name, known } => {
-                write!(f, "unknown {kind} '{name}': use one of {}", known.join(", "))
+                write!(
+                    f,
+                    "unknown {kind} '{name}': use one of {}",
+                    known.join(", ")
+                )
             }
             Error::EmptyReference => write!(
                 f,
