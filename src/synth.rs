@@ -521,25 +521,25 @@ fn named_path(name: &str, seed: u64) -> Result<Path, Error> {
     };
     let deg = PI / 180.0;
     let p = match name {
-        // Slow handwriting of the digits 5, 1, 8 (peak ≈ 5 px/frame).
+        // Slow handwriting of the digits 5, 1, 8 (peak ≈ 5–6 px/frame).
         "518" => {
             let s0 = j.p(108.0, 62.0);
-            let mut p = Path::new(s0).pause(6.0);
+            let mut p = Path::new(s0).pause(4.0);
             // 5: top bar, down stroke, bowl.
             p = p.line_to(j.p(58.0, 62.0), j.f(25.0));
             p = p.line_to(j.p(56.0, 108.0), j.f(25.0));
             let c = j.p(82.0, 136.0);
-            p = p.arc(c, 250.0 * deg, j.f(70.0)).pause(5.0);
+            p = p.arc(c, 250.0 * deg, j.f(66.0)).pause(4.0);
             // 1: lead-in flick and down stroke.
-            p = p.line_to(j.p(160.0, 75.0), j.f(35.0));
+            p = p.line_to(j.p(160.0, 75.0), j.f(44.0));
             p = p.line_to(j.p(172.0, 60.0), j.f(12.0));
             p = p.line_to(j.p(172.0, 172.0), j.f(45.0));
             // 8: loop above the waist, then loop below.
-            p = p.line_to(j.p(255.0, 114.0), j.f(35.0));
+            p = p.line_to(j.p(255.0, 114.0), j.f(42.0));
             let c = j.p(255.0, 88.0);
             p = p.arc(c, -TAU, j.f(60.0));
             let c = j.p(255.0, 142.0);
-            p.arc(c, TAU, j.f(65.0)).pause(5.0)
+            p.arc(c, TAU, j.f(65.0)).pause(3.0)
         }
         // The letters O, S, U at moderate speed (peak ≈ 10–14 px/frame).
         "osu" => {
@@ -605,10 +605,10 @@ fn named_path(name: &str, seed: u64) -> Result<Path, Error> {
         "exit-reenter" => {
             let mut p = Path::new(j.p(180.0, 130.0)).pause(5.0);
             p = p.line_to(j.p(120.0, 110.0), j.f(30.0));
-            p = p.line_to(j.p(-45.0, 100.0), j.f(22.0));
+            p = p.line_to(j.p(-45.0, 100.0), j.f(18.0));
             p = p.line_to(j.p(-45.0, -45.0), j.f(9.0));
             p = p.line_to(j.p(230.0, -45.0), j.f(12.0));
-            p = p.line_to(j.p(230.0, 95.0), j.f(24.0));
+            p = p.line_to(j.p(230.0, 95.0), j.f(20.0));
             p = p.line_to(j.p(290.0, 150.0), j.f(30.0));
             p.line_to(j.p(200.0, 170.0), j.f(30.0)).pause(5.0)
         }
@@ -847,12 +847,29 @@ const JPEG_CHROMA: [u8; 64] = [
     99, 99, 99, 99, 99, 99, 99, 99, 99, 99, 99, 99, 99, 99, 99, 99,
 ];
 
+/// The 8×8 matrix product `a · m` (row-major), with the inner loop over
+/// contiguous columns so that it vectorises.
+#[inline]
+fn mul8(a: &[f32; 64], m: &[f32; 64]) -> [f32; 64] {
+    let mut out = [0.0f32; 64];
+    for (orow, arow) in out.chunks_exact_mut(8).zip(a.chunks_exact(8)) {
+        for (&aik, mrow) in arow.iter().zip(m.chunks_exact(8)) {
+            for (o, &mkj) in orow.iter_mut().zip(mrow) {
+                *o += aik * mkj;
+            }
+        }
+    }
+    out
+}
+
 /// 8×8 DCT quantisation of Y (full resolution) and Cb, Cr (2×2 averaged),
 /// with the IJG quality scaling of the Annex K tables.
 #[derive(Debug, Clone)]
 struct Jpeg {
     /// Orthonormal DCT-II matrix, `c[u * 8 + x]`.
     c: [f32; 64],
+    /// Its transpose.
+    ct: [f32; 64],
     qy: [f32; 64],
     qc: [f32; 64],
 }
@@ -875,8 +892,15 @@ impl Jpeg {
                 c[u * 8 + x] = a * (((2 * x + 1) * u) as f32 * PI / 16.0).cos();
             }
         }
+        let mut ct = [0.0; 64];
+        for u in 0..8 {
+            for x in 0..8 {
+                ct[x * 8 + u] = c[u * 8 + x];
+            }
+        }
         Jpeg {
             c,
+            ct,
             qy: table(&JPEG_LUMA),
             qc: table(&JPEG_CHROMA),
         }
@@ -884,51 +908,13 @@ impl Jpeg {
 
     /// Forward DCT, quantise, inverse DCT, in place.
     fn block(&self, b: &mut [f32; 64], q: &[f32; 64]) {
-        let c = &self.c;
-        let mut tmp = [0.0f32; 64];
-        // tmp = C · B
-        for u in 0..8 {
-            for x in 0..8 {
-                let mut s = 0.0;
-                for k in 0..8 {
-                    s += c[u * 8 + k] * b[k * 8 + x];
-                }
-                tmp[u * 8 + x] = s;
-            }
+        // F = C · B · Cᵀ, quantised; B = Cᵀ · F · C.
+        let mut f = mul8(&mul8(&self.c, b), &self.ct);
+        for (v, &qq) in f.iter_mut().zip(q) {
+            let x = *v / qq;
+            *v = (x + 0.5f32.copysign(x)) as i32 as f32 * qq;
         }
-        // F = tmp · Cᵀ, quantised
-        let mut f = [0.0f32; 64];
-        for u in 0..8 {
-            for v in 0..8 {
-                let mut s = 0.0;
-                for k in 0..8 {
-                    s += tmp[u * 8 + k] * c[v * 8 + k];
-                }
-                let qq = q[u * 8 + v];
-                let x = s / qq;
-                f[u * 8 + v] = (x + 0.5f32.copysign(x)) as i32 as f32 * qq;
-            }
-        }
-        // tmp = Cᵀ · F
-        for x in 0..8 {
-            for v in 0..8 {
-                let mut s = 0.0;
-                for k in 0..8 {
-                    s += c[k * 8 + x] * f[k * 8 + v];
-                }
-                tmp[x * 8 + v] = s;
-            }
-        }
-        // B = tmp · C
-        for x in 0..8 {
-            for y in 0..8 {
-                let mut s = 0.0;
-                for k in 0..8 {
-                    s += tmp[x * 8 + k] * c[k * 8 + y];
-                }
-                b[x * 8 + y] = s;
-            }
-        }
+        *b = mul8(&mul8(&self.ct, &f), &self.c);
     }
 
     /// Applies the blocking to a tightly packed RGBA frame, in place, one
