@@ -1,1 +1,67 @@
-fn main() {}
+//! Per-frame cost of `Tracker::track` at three camera resolutions and three
+//! particle counts, on frames of the synthetic "518" scene scaled to the
+//! resolution. The frames are rendered before timing and played forwards
+//! then backwards, so that the motion stays continuous.
+//!
+//! `cargo bench --bench track` prints criterion's figures; the README's table
+//! comes from it.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use finger_mouse::synth::Scene;
+use finger_mouse::{Frame, Method, Tracker, TrackerConfig};
+use std::hint::black_box;
+
+const FRAMES: usize = 60;
+
+fn bench_track(c: &mut Criterion) {
+    let mut group = c.benchmark_group("track");
+    for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720)] {
+        let scene = Scene::named_with_size("518", 1, w, h).expect("scene");
+        let frames: Vec<Vec<u8>> = (0..FRAMES)
+            .map(|i| {
+                let mut px = vec![0u8; (w * h * 4) as usize];
+                scene.render_mut(40 + i, &mut px).expect("render");
+                px
+            })
+            .collect();
+        let order: Vec<usize> = (0..FRAMES).chain((0..FRAMES).rev()).collect();
+        for (method, n) in [
+            (Method::Adaptive, 50),
+            (Method::Adaptive, 200),
+            (Method::Adaptive, 1000),
+            (Method::MeanShift, 1),
+        ] {
+            let first = Frame::new(&frames[0], w, h).expect("frame");
+            let window = scene.initial_box();
+            // Start from the truth of the first timed frame.
+            let (tx, ty) = scene.truth(40).expect("tip in view");
+            let window = finger_mouse::Rect::centered(tx, ty, window.width, window.height);
+            let config = TrackerConfig::with_method(method, n);
+            let mut tracker = Tracker::new(&first, window, config).expect("tracker");
+            let label = if method == Method::MeanShift {
+                "mean-shift".to_string()
+            } else {
+                format!("{}-{n}", method.name())
+            };
+            let mut k = 0usize;
+            group.bench_with_input(BenchmarkId::new(label, format!("{w}x{h}")), &(), |b, _| {
+                b.iter(|| {
+                    k = (k + 1) % order.len();
+                    let f = Frame::new(&frames[order[k]], w, h).expect("frame");
+                    black_box(tracker.track(&f).expect("track"))
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .sample_size(30)
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(2));
+    targets = bench_track
+}
+criterion_main!(benches);

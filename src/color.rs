@@ -2,7 +2,8 @@
 //! thesis uses it (eqs. 3.11–3.13).
 //!
 //! * A pixel falls into one of `hue_bins × saturation_bins` hue–saturation
-//!   bins when it is coloured enough (saturation ≥ `min_saturation` and value
+//!   bins (hue bins centred on their hues, bin 0 on pure red) when it is
+//!   coloured enough (saturation ≥ `min_saturation` and value
 //!   ≥ `min_value`), and into one of `value_bins` brightness bins otherwise
 //!   (dark, grey and white pixels, whose hue means nothing).
 //! * The mapping RGB → bin goes through a 32 768-entry table indexed by the top
@@ -130,7 +131,12 @@ impl BinMap {
         let (h, s, v) = rgb_to_hsv(r, g, b);
         let hs = c.hue_bins as usize * c.saturation_bins as usize;
         if s >= c.min_saturation && v >= c.min_value {
-            let hb = ((h * c.hue_bins as f32) as usize).min(c.hue_bins as usize - 1);
+            // Bins are centred on their hues, so that bin 0 is centred on
+            // pure red: the marker's colour does not straddle the wrap-around
+            // of hue at 0, where a slight shift of white balance would move
+            // it from the last bin to the first.
+            let centred = (h + 0.5 / c.hue_bins as f32).fract();
+            let hb = ((centred * c.hue_bins as f32) as usize).min(c.hue_bins as usize - 1);
             let sb = ((s * c.saturation_bins as f32) as usize).min(c.saturation_bins as usize - 1);
             (hb * c.saturation_bins as usize + sb) as u8
         } else {
@@ -384,6 +390,86 @@ impl Reference {
         s.min(1.0)
     }
 
+    /// ρ between h₀ and the kernel-weighted histogram of the window whose
+    /// top-left pixel is `(x0, y0)`, without normalising or even forming the
+    /// whole histogram: the window is accumulated into four interleaved
+    /// partial histograms (so that runs of pixels of one colour do not wait
+    /// on each other's adds), and only h₀'s non-empty bins are summed. Pixels
+    /// outside the frame are skipped and the rest renormalised. `scratch`
+    /// needs `4 × bin count` slots. Returns `(ρ, fraction of the kernel's
+    /// weight inside the frame)`; ρ is 0 when nothing is inside.
+    pub fn rho_of_window(
+        &self,
+        frame: &Frame,
+        x0: i32,
+        y0: i32,
+        kernel: &Kernel,
+        bins: &BinMap,
+        scratch: &mut [f32],
+    ) -> (f32, f32) {
+        let nb = self.histogram.len();
+        if scratch.len() < 4 * nb {
+            return (0.0, 0.0);
+        }
+        let scratch = &mut scratch[..4 * nb];
+        scratch.fill(0.0);
+        let (kw, kh) = (kernel.width as i32, kernel.height as i32);
+        let xa = x0.max(0);
+        let xb = (x0 + kw).min(frame.width() as i32);
+        let ya = y0.max(0);
+        let yb = (y0 + kh).min(frame.height() as i32);
+        if xa >= xb || ya >= yb {
+            return (0.0, 0.0);
+        }
+        let (h0, rest) = scratch.split_at_mut(nb);
+        let (h1, rest) = rest.split_at_mut(nb);
+        let (h2, h3) = rest.split_at_mut(nb);
+        let mut total = 0.0f32;
+        for y in ya..yb {
+            let row = frame.row(y as u32);
+            let k0 = ((y - y0) * kw + (xa - x0)) as usize;
+            let kk = &kernel.weights[k0..k0 + (xb - xa) as usize];
+            let px = &row[(xa * 4) as usize..(xb * 4) as usize];
+            let mut quads = px.chunks_exact(16);
+            let mut kq = kk.chunks_exact(4);
+            for (p, k) in (&mut quads).zip(&mut kq) {
+                let b0 = bins.bin(p[0], p[1], p[2]);
+                let b1 = bins.bin(p[4], p[5], p[6]);
+                let b2 = bins.bin(p[8], p[9], p[10]);
+                let b3 = bins.bin(p[12], p[13], p[14]);
+                if let Some(v) = h0.get_mut(b0) {
+                    *v += k[0];
+                }
+                if let Some(v) = h1.get_mut(b1) {
+                    *v += k[1];
+                }
+                if let Some(v) = h2.get_mut(b2) {
+                    *v += k[2];
+                }
+                if let Some(v) = h3.get_mut(b3) {
+                    *v += k[3];
+                }
+                total += (k[0] + k[1]) + (k[2] + k[3]);
+            }
+            for (p, &k) in quads.remainder().chunks_exact(4).zip(kq.remainder()) {
+                if let Some(v) = h0.get_mut(bins.bin(p[0], p[1], p[2])) {
+                    *v += k;
+                }
+                total += k;
+            }
+        }
+        if total <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let mut s = 0.0f32;
+        for &(i, sq) in &self.support {
+            if i < nb {
+                s += sq * (h0[i] + h1[i] + h2[i] + h3[i]).sqrt();
+            }
+        }
+        ((s / total.sqrt()).min(1.0), total / kernel.sum)
+    }
+
     /// Blends `h` into the reference: `h₀ ← (1 − rate) h₀ + rate h`
     /// (Nummiaro, Koller-Meier and Van Gool 2003). No allocation.
     pub fn blend(&mut self, h: &[f32], rate: f32) {
@@ -443,6 +529,37 @@ mod tests {
         // A window on the desk alone is far from it.
         let g = Histogram::of_window(&f, 0, 0, &Kernel::new(4, 4), &m);
         assert!(r.rho(g.bins()) < 0.5);
+    }
+
+    #[test]
+    fn rho_of_window_matches_the_histogram_route() {
+        // A textured frame: every pixel a different colour.
+        let (w, h) = (40u32, 30u32);
+        let px: Vec<u8> = (0..w * h)
+            .flat_map(|i| {
+                let (x, y) = (i % w, i / w);
+                [(x * 6) as u8, (y * 8) as u8, ((x * y) % 256) as u8, 255]
+            })
+            .collect();
+        let f = Frame::new(&px, w, h).unwrap();
+        let m = BinMap::new(ColorConfig::default()).unwrap();
+        for (kw, kh) in [(7u32, 5u32), (18, 18), (3, 3)] {
+            let k = Kernel::new(kw, kh);
+            let r =
+                Reference::new(Histogram::of_window(&f, 10, 8, &k, &m).bins().to_vec()).unwrap();
+            let mut scratch = vec![0.0; 4 * m.bin_count()];
+            let mut hist = vec![0.0; m.bin_count()];
+            for (x0, y0) in [(10, 8), (12, 9), (-3, -2), (35, 26), (0, 0)] {
+                let inside = window_histogram_mut(&f, x0, y0, &k, &m, &mut hist);
+                let (rho, frac) = r.rho_of_window(&f, x0, y0, &k, &m, &mut scratch);
+                assert!((rho - r.rho(&hist)).abs() < 1e-4, "{kw}x{kh} at {x0},{y0}");
+                assert!((frac - inside).abs() < 1e-5);
+            }
+            assert_eq!(
+                r.rho_of_window(&f, 100, 100, &k, &m, &mut scratch),
+                (0.0, 0.0)
+            );
+        }
     }
 
     #[test]

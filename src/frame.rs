@@ -131,6 +131,16 @@ pub fn check_dimensions(width: u32, height: u32) -> Result<(), Error> {
     }
 }
 
+/// `⌊v + ½⌋` as an integer, saturating; NaN gives 0. (`f32::round` is a
+/// library call on baseline x86-64 and on wasm32; this is a cast and a
+/// compare, and it sits in the per-particle loop.)
+#[inline]
+pub(crate) fn round_half_up(v: f32) -> i32 {
+    let t = v + 0.5;
+    let i = t as i32;
+    if (i as f32) > t { i - 1 } else { i }
+}
+
 /// A box of whole pixels: `(x, y)` is the top-left pixel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Rect {
@@ -164,8 +174,8 @@ impl Rect {
     /// assert_eq!(r.center(), (11.0, 21.0));
     /// ```
     pub fn centered(cx: f32, cy: f32, width: u32, height: u32) -> Self {
-        let x = (cx - (width as f32 - 1.0) * 0.5).round() as i32;
-        let y = (cy - (height as f32 - 1.0) * 0.5).round() as i32;
+        let x = round_half_up(cx - (width as f32 - 1.0) * 0.5);
+        let y = round_half_up(cy - (height as f32 - 1.0) * 0.5);
         Rect::new(x, y, width, height)
     }
 
@@ -250,6 +260,22 @@ mod tests {
         let r = Rect::new(10, 20, 16, 8);
         assert_eq!(r.center(), (17.5, 23.5));
         assert_eq!(Rect::centered(17.5, 23.5, 16, 8), r);
+    }
+
+    #[test]
+    fn rounding_is_half_up() {
+        for (v, r) in [
+            (0.5, 1),
+            (0.49, 0),
+            (-0.5, 0),
+            (-0.51, -1),
+            (-2.5, -2),
+            (3.7, 4),
+        ] {
+            assert_eq!(round_half_up(v), r, "{v}");
+        }
+        assert_eq!(round_half_up(f32::NAN), 0);
+        assert_eq!(round_half_up(1e20), i32::MAX);
     }
 
     #[test]

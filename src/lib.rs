@@ -15,6 +15,8 @@
 pub mod color;
 pub mod cursor;
 pub mod error;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod eval;
 pub mod frame;
 pub mod mean_shift;
 pub mod motion;

@@ -198,10 +198,21 @@ impl ParticleFilter {
         self.n_eff
     }
 
-    /// Moves every particle by the prior: see [`History`] for the two ways.
-    /// `estimates` is the estimated trajectory, most recent first.
+    /// Moves every particle by the prior with the configured σ: see
+    /// [`History`] for the two ways. `estimates` is the estimated trajectory,
+    /// most recent first.
     pub fn predict(&mut self, model: &MotionModel, estimates: &[[f32; 2]]) {
-        let sigma = self.config.sigma;
+        self.predict_with_sigma(model, estimates, self.config.sigma);
+    }
+
+    /// [`predict`](Self::predict) with this frame's σ instead of the
+    /// configured one.
+    pub fn predict_with_sigma(&mut self, model: &MotionModel, estimates: &[[f32; 2]], sigma: f32) {
+        let sigma = if sigma.is_finite() {
+            sigma.max(0.0)
+        } else {
+            0.0
+        };
         match self.config.history {
             History::Estimate => {
                 let (dx, dy) = match estimates.first() {
@@ -231,6 +242,23 @@ impl ParticleFilter {
                 }
                 self.history_len = (len + 1).min(MAX_ORDER);
             }
+        }
+    }
+
+    /// Keeps every particle inside `0..=max_x` × `0..=max_y`: the state is a
+    /// window in the image.
+    pub fn clamp(&mut self, max_x: f32, max_y: f32) {
+        for p in self.particles.iter_mut() {
+            p.x = if p.x.is_finite() {
+                p.x.clamp(0.0, max_x)
+            } else {
+                0.0
+            };
+            p.y = if p.y.is_finite() {
+                p.y.clamp(0.0, max_y)
+            } else {
+                0.0
+            };
         }
     }
 

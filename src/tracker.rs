@@ -86,12 +86,14 @@ impl Method {
         !matches!(self, Method::MeanShift)
     }
 
-    /// The default σ (px per frame) of the method's prior.
+    /// The default σ (px per frame) of the method's prior: each method's
+    /// best on the slow "518" and the fast circle together (the README's σ
+    /// table, `cargo run --release --example sigma`).
     pub fn default_sigma(&self) -> f32 {
         match self {
             Method::Adaptive => 3.0,
-            Method::Velocity => 3.0,
-            Method::General => 6.0,
+            Method::Velocity => 6.0,
+            Method::General => 8.0,
             Method::MeanShift => 0.0,
         }
     }
@@ -113,6 +115,11 @@ pub struct TrackerConfig {
     pub lambda: f32,
     /// Resample when `N_eff / N` falls below this (default 0.5).
     pub resample_below: f32,
+    /// Growth of σ with the fingertip's speed: this frame's σ is
+    /// `sigma + speed_sigma · |v̂|`, with |v̂| the last estimated speed in px
+    /// per frame (default 0.15; the same rule for every prior, so that the
+    /// priors differ only in their mean).
+    pub speed_sigma: f32,
     /// Seed of the particle filter's random numbers.
     pub seed: u64,
     /// Colour binning.
@@ -146,6 +153,7 @@ impl Default for TrackerConfig {
             sigma: None,
             lambda: DEFAULT_LAMBDA,
             resample_below: 0.5,
+            speed_sigma: 0.15,
             seed: 0x5eed,
             color: ColorConfig::default(),
             history: History::Estimate,
@@ -185,6 +193,13 @@ impl TrackerConfig {
             0.0,
             1000.0,
             "a number from 0 to 1000",
+        )?;
+        check_range(
+            "speedSigma",
+            self.speed_sigma,
+            0.0,
+            10.0,
+            "a number from 0 to 10",
         )?;
         for (name, v) in [
             ("searchBelow", self.search_below),
@@ -370,6 +385,7 @@ pub struct Tracker {
     kernel: Kernel,
     reference: Reference,
     hist: Vec<f32>,
+    scratch: Vec<f32>,
     filter: Option<ParticleFilter>,
     model: MotionModel,
     estimates: [[f32; 2]; MAX_ORDER],
@@ -413,6 +429,7 @@ impl Tracker {
             bins,
             kernel,
             reference,
+            scratch: vec![0.0; 4 * hist.len()],
             hist,
             filter,
             model,
@@ -469,17 +486,20 @@ impl Tracker {
         self.reference.histogram()
     }
 
-    /// ρ between the reference and the window centred at `(x, y)` of `frame`.
+    /// ρ between the reference and the window centred at `(x, y)` of `frame`;
+    /// 0 when less than half of the window is inside the frame.
     pub fn rho_at(&mut self, frame: &Frame, x: f32, y: f32) -> f32 {
-        rho_at(
+        let r = Rect::centered(x, y, self.window.0, self.window.1);
+        let (rho, inside) = self.reference.rho_of_window(
             frame,
-            x,
-            y,
+            r.x,
+            r.y,
             &self.kernel,
             &self.bins,
-            &self.reference,
-            &mut self.hist,
-        )
+            &mut self.scratch,
+        );
+        // A window mostly off the frame tells too little to be trusted.
+        if inside < 0.5 { 0.0 } else { rho }
     }
 
     /// Tracks the tip into `frame`, which must have the first frame's size.
@@ -518,7 +538,11 @@ impl Tracker {
         } else {
             (x - prev[0], y - prev[1])
         };
-        if reacquired {
+        // After a re-acquisition, or (with re-acquisition on) a frame whose
+        // estimate does not match the reference, the estimated velocity is
+        // not to be trusted: the prior starts again from rest.
+        let restart = reacquired || (self.config.redetect && confidence < self.config.lost_below);
+        if restart {
             self.estimates = [[x, y]; MAX_ORDER];
             self.estimates_len = 1;
             self.model.reset();
@@ -546,7 +570,10 @@ impl Tracker {
         let Some(mut filter) = self.filter.take() else {
             return (self.last.x, self.last.y, 0.0, 1.0, false);
         };
-        filter.predict(&self.model, &self.estimates[..self.estimates_len]);
+        let speed = self.last.vx.hypot(self.last.vy);
+        let sigma = self.config.sigma() + self.config.speed_sigma * speed;
+        filter.predict_with_sigma(&self.model, &self.estimates[..self.estimates_len], sigma);
+        filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
         let mut best_rho = 0.0f32;
         filter.weigh(|x, y| {
             let rho = self.rho_at(frame, x, y);
@@ -599,25 +626,5 @@ impl Tracker {
             }
         }
         best
-    }
-}
-
-#[inline]
-fn rho_at(
-    frame: &Frame,
-    x: f32,
-    y: f32,
-    kernel: &Kernel,
-    bins: &BinMap,
-    reference: &Reference,
-    hist: &mut [f32],
-) -> f32 {
-    let r = Rect::centered(x, y, kernel.width(), kernel.height());
-    let inside = window_histogram_mut(frame, r.x, r.y, kernel, bins, hist);
-    // A window mostly off the frame tells too little to be trusted.
-    if inside < 0.5 {
-        0.0
-    } else {
-        reference.rho(hist)
     }
 }
