@@ -1,0 +1,127 @@
+// Builds the wasm package into pkg/ and the static site into dist/.
+//
+//   1. cargo build --release --lib --target wasm32-unknown-unknown
+//   2. wasm-bindgen --target web --out-dir pkg …/finger_mouse.wasm
+//   3. wasm-opt -Oz (binaryen from node_modules) on pkg/finger_mouse_bg.wasm
+//   4. dist/ = www/* + pkg/ + js/ (when present), so the page imports
+//      ./pkg/… and ./js/… with relative URLs and works from any static host.
+//
+// Steps 2–3 are skipped when the compiled module, the tool versions and the
+// flags are the same as last time (recorded in pkg/.build-stamp.json).
+//
+//   node scripts/build.mjs          setup (no browser), then build
+//   node scripts/build.mjs --pack   the same, then check that every file
+//                                   package.json points to exists (prepack)
+
+import { createHash } from 'node:crypto';
+import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, renameSync, rmSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { setup, WASM_TARGET } from './setup.mjs';
+import { ROOT, UserError, capture, elapsed, isEntryPoint, main, run, say } from './util.mjs';
+
+const CRATE = 'finger_mouse';
+const RAW_WASM = path.join(ROOT, 'target', WASM_TARGET, 'release', `${CRATE}.wasm`);
+export const PKG = path.join(ROOT, 'pkg');
+export const DIST = path.join(ROOT, 'dist');
+const WWW = path.join(ROOT, 'www');
+const JS = path.join(ROOT, 'js');
+const STAMP = path.join(PKG, '.build-stamp.json');
+const WASM_OPT = path.join(ROOT, 'node_modules', 'binaryen', 'bin', 'wasm-opt');
+
+/**
+ * The wasm features rustc's wasm32-unknown-unknown target turns on by default
+ * (`rustc --print cfg --target wasm32-unknown-unknown`) and wasm-bindgen's
+ * output uses: memory.copy/fill, trunc_sat, reference-typed tables,
+ * multivalue returns. Passed explicitly so wasm-opt does not depend on the
+ * module's target_features section (which it strips from the output).
+ */
+export const WASM_OPT_FEATURES = [
+  '--enable-bulk-memory',
+  '--enable-bulk-memory-opt',
+  '--enable-nontrapping-float-to-int',
+  '--enable-sign-ext',
+  '--enable-mutable-globals',
+  '--enable-reference-types',
+  '--enable-multivalue',
+];
+const WASM_OPT_ARGS = ['-Oz', ...WASM_OPT_FEATURES, '--strip-debug', '--strip-producers', '--strip-target-features'];
+
+const kib = (n) => (n < 10 * 1024 ? `${n} bytes` : `${(n / 1024).toFixed(1)} KiB`);
+const sha256 = (buf) => createHash('sha256').update(buf).digest('hex');
+
+async function buildPkg() {
+  await run('cargo', ['build', '--release', '--lib', '--target', WASM_TARGET]);
+  const raw = readFileSync(RAW_WASM);
+  const stamp = {
+    wasm: sha256(raw),
+    wasmBindgen: capture('wasm-bindgen', ['--version'])?.trim(),
+    wasmOpt: capture(process.execPath, [WASM_OPT, '--version'])?.trim(),
+    wasmOptArgs: WASM_OPT_ARGS,
+  };
+  const outputs = [`${CRATE}_bg.wasm`, `${CRATE}.js`, `${CRATE}.d.ts`].map((f) => path.join(PKG, f));
+  const previous = existsSync(STAMP) ? readFileSync(STAMP, 'utf8') : null;
+  if (previous === JSON.stringify(stamp) && outputs.every(existsSync)) {
+    say('pkg/ is up to date with the compiled module: skipping wasm-bindgen and wasm-opt');
+  } else {
+    rmSync(PKG, { recursive: true, force: true });
+    await run('wasm-bindgen', ['--target', 'web', '--out-dir', 'pkg', path.relative(ROOT, RAW_WASM)]);
+    const bg = path.join(PKG, `${CRATE}_bg.wasm`);
+    const tmp = `${bg}.opt`;
+    await run(process.execPath, [path.relative(ROOT, WASM_OPT), path.relative(ROOT, bg), ...WASM_OPT_ARGS, '-o', path.relative(ROOT, tmp)]);
+    renameSync(tmp, bg);
+    writeFileSync(STAMP, JSON.stringify(stamp));
+  }
+  const opt = readFileSync(path.join(PKG, `${CRATE}_bg.wasm`));
+  if (!WebAssembly.validate(opt)) throw new UserError('pkg/finger_mouse_bg.wasm does not validate after wasm-opt');
+  say(
+    `pkg/${CRATE}_bg.wasm: ${kib(opt.length)} (gzip -9: ${kib(gzipSync(opt, { level: 9 }).length)}); ` +
+      `before wasm-bindgen and wasm-opt: ${kib(raw.length)}`,
+  );
+}
+
+function buildDist() {
+  if (!existsSync(WWW)) throw new UserError('www/ is missing: it holds the web page that dist/ is made from');
+  rmSync(DIST, { recursive: true, force: true });
+  mkdirSync(DIST, { recursive: true });
+  cpSync(WWW, DIST, { recursive: true });
+  const skip = new Set([path.basename(STAMP)]);
+  cpSync(PKG, path.join(DIST, 'pkg'), { recursive: true, filter: (src) => !skip.has(path.basename(src)) });
+  if (existsSync(JS)) cpSync(JS, path.join(DIST, 'js'), { recursive: true });
+  const count = readdirSync(DIST, { recursive: true }).length;
+  say(`dist/: the static site (${count} files and folders) from www/, pkg/${existsSync(JS) ? ', js/' : ''}`);
+}
+
+/** Every file that package.json's exports, types and files name must exist. */
+export function checkPackageFiles() {
+  const pkg = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
+  const targets = new Set([pkg.types]);
+  const walk = (v) => (typeof v === 'string' ? targets.add(v) : v && Object.values(v).forEach(walk));
+  walk(pkg.exports);
+  for (const f of pkg.files) if (!f.endsWith('/')) targets.add(f);
+  const missing = [...targets].filter((f) => f && !existsSync(path.join(ROOT, f)));
+  if (missing.length) {
+    throw new UserError(`package.json points to files that do not exist: ${missing.join(', ')}; the package would be broken`);
+  }
+}
+
+/** Builds pkg/ and dist/. Assumes setup() has run. */
+export async function build() {
+  const start = performance.now();
+  await buildPkg();
+  buildDist();
+  say(`build: done (${elapsed(start)})`);
+}
+
+if (isEntryPoint(import.meta.url)) {
+  const args = process.argv.slice(2);
+  if (args.some((a) => a !== '--pack')) {
+    console.error('usage: node scripts/build.mjs [--pack]');
+    process.exit(2);
+  }
+  main(async () => {
+    await setup();
+    await build();
+    if (args.includes('--pack')) checkPackageFiles();
+  });
+}

@@ -1,0 +1,188 @@
+// A small static file server for dist/, with no dependencies.
+//
+// Bound to 127.0.0.1 only. Port: PORT, else 8080; when that port is busy it
+// takes a free one. Sends the page's Content-Security-Policy and
+// Cross-Origin-Opener-Policy, never caches, never lists folders, and never
+// serves a file outside its root (no `..`, no symlinks pointing out).
+//
+//   node scripts/serve.mjs [ROOT]      (ROOT defaults to dist/)
+//
+// Tests use `serve({ port: 0, root })`, which resolves to `{ url, port, close }`.
+
+import { createReadStream } from 'node:fs';
+import { realpath, stat } from 'node:fs/promises';
+import http from 'node:http';
+import path from 'node:path';
+import { ROOT, UserError, isEntryPoint, main, say } from './util.mjs';
+
+export const HOST = '127.0.0.1';
+export const DEFAULT_PORT = 8080;
+
+export const CSP = [
+  "default-src 'self'",
+  "script-src 'self' 'wasm-unsafe-eval'",
+  "connect-src 'self'",
+  "img-src 'self' data: blob:",
+  "media-src 'self' blob: mediastream:",
+  "style-src 'self'",
+  "object-src 'none'",
+  "base-uri 'none'",
+  "frame-ancestors 'self'",
+].join('; ');
+
+/** Headers sent with every response. */
+export const SECURITY_HEADERS = {
+  'Content-Security-Policy': CSP,
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cache-Control': 'no-store',
+  'X-Content-Type-Options': 'nosniff',
+  'Referrer-Policy': 'no-referrer',
+};
+
+export const MIME_TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.json': 'application/json; charset=utf-8',
+  '.map': 'application/json; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.txt': 'text/plain; charset=utf-8',
+  '.md': 'text/markdown; charset=utf-8',
+  '.ts': 'text/plain; charset=utf-8',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.jpg': 'image/jpeg',
+  '.jpeg': 'image/jpeg',
+  '.gif': 'image/gif',
+  '.webp': 'image/webp',
+  '.ico': 'image/x-icon',
+  '.webm': 'video/webm',
+  '.mp4': 'video/mp4',
+  '.y4m': 'video/x-yuv4mpeg',
+  '.woff2': 'font/woff2',
+  '.webmanifest': 'application/manifest+json',
+};
+
+function send(res, status, text, extra = {}) {
+  res.writeHead(status, { ...SECURITY_HEADERS, 'Content-Type': 'text/plain; charset=utf-8', ...extra });
+  res.end(res.req.method === 'HEAD' ? undefined : `${text}\n`);
+}
+
+async function handle(rootReal, req, res) {
+  if (req.method !== 'GET' && req.method !== 'HEAD') {
+    return send(res, 405, 'method not allowed', { Allow: 'GET, HEAD' });
+  }
+  let pathname;
+  try {
+    pathname = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+  } catch {
+    return send(res, 400, 'bad request');
+  }
+  if (pathname.includes('\0') || pathname.includes('\\')) return send(res, 400, 'bad request');
+  // Resolve against the root; anything that climbs out is not found.
+  const wanted = path.join(rootReal, path.normalize(pathname));
+  let file;
+  try {
+    file = await realpath(wanted);
+  } catch {
+    return send(res, 404, 'not found');
+  }
+  if (file !== rootReal && !file.startsWith(rootReal + path.sep)) return send(res, 404, 'not found');
+  let info = await stat(file);
+  if (info.isDirectory()) {
+    if (!pathname.endsWith('/')) {
+      // So that relative URLs in dir/index.html resolve inside dir/.
+      return send(res, 301, 'moved', { Location: `${pathname}/` });
+    }
+    file = path.join(file, 'index.html');
+    try {
+      file = await realpath(file);
+      info = await stat(file);
+    } catch {
+      return send(res, 404, 'not found'); // no directory listings
+    }
+    if (!file.startsWith(rootReal + path.sep) || !info.isFile()) return send(res, 404, 'not found');
+  } else if (!info.isFile()) {
+    return send(res, 404, 'not found');
+  }
+  const type = MIME_TYPES[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
+  res.writeHead(200, { ...SECURITY_HEADERS, 'Content-Type': type, 'Content-Length': info.size });
+  if (req.method === 'HEAD') return res.end();
+  createReadStream(file)
+    .on('error', () => res.destroy())
+    .pipe(res);
+}
+
+function listen(server, port) {
+  return new Promise((resolve, reject) => {
+    const onError = (e) => {
+      server.off('listening', onListening);
+      reject(e);
+    };
+    const onListening = () => {
+      server.off('error', onError);
+      resolve(server.address().port);
+    };
+    server.once('error', onError);
+    server.once('listening', onListening);
+    server.listen(port, HOST);
+  });
+}
+
+/**
+ * Serves `root` on 127.0.0.1. `port` 0 takes a free port; a busy port falls
+ * back to a free one. Resolves to `{ url, port, close }`.
+ */
+export async function serve({ port = DEFAULT_PORT, root = path.join(ROOT, 'dist'), quiet = false } = {}) {
+  let rootReal;
+  try {
+    rootReal = await realpath(root);
+  } catch {
+    throw new UserError(`cannot serve ${root}: it does not exist (run \`npm run build\` first)`);
+  }
+  const server = http.createServer((req, res) => {
+    handle(rootReal, req, res).catch(() => {
+      if (!res.headersSent) send(res, 500, 'internal error');
+      else res.destroy();
+    });
+  });
+  let actual;
+  try {
+    actual = await listen(server, port);
+  } catch (e) {
+    if (e.code !== 'EADDRINUSE' || port === 0) throw e;
+    actual = await listen(server, 0);
+    if (!quiet) say(`port ${port} is busy; using ${actual} instead`);
+  }
+  const url = `http://${HOST}:${actual}/`;
+  const close = () =>
+    new Promise((resolve) => {
+      server.close(() => resolve());
+      server.closeAllConnections();
+    });
+  return { url, port: actual, close };
+}
+
+/** Port from the PORT environment variable, else the default. */
+export function portFromEnv() {
+  const raw = process.env.PORT;
+  if (raw === undefined || raw === '') return DEFAULT_PORT;
+  const n = Number(raw);
+  if (!Number.isInteger(n) || n < 0 || n > 65535) throw new UserError(`PORT=${raw} is not a port number (0–65535)`);
+  return n;
+}
+
+/** Serves until SIGINT/SIGTERM, printing the URL. */
+export async function serveForever(root = path.join(ROOT, 'dist')) {
+  const { url, close } = await serve({ port: portFromEnv(), root });
+  const shown = path.relative(ROOT, root) || '.';
+  say(`serving ${shown}/ at ${url}`);
+  const stop = () => close().then(() => process.exit(0));
+  process.once('SIGINT', stop);
+  process.once('SIGTERM', stop);
+}
+
+if (isEntryPoint(import.meta.url)) {
+  main(() => serveForever(process.argv[2] ? path.resolve(process.argv[2]) : undefined));
+}

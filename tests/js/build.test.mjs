@@ -1,0 +1,56 @@
+// What scripts/build.mjs made (pkg/, dist/) and what `npm pack` would ship.
+// Runs after the build step of `npm test`.
+
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import path from 'node:path';
+import { test } from 'node:test';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const pkgJson = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
+
+test('the wasm-opt output instantiates in Node', async () => {
+  const bytes = readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm'));
+  const glue = await import(pathToFileURL(path.join(ROOT, 'pkg/finger_mouse.js')).href);
+  const exports = glue.initSync({ module: bytes });
+  assert.ok(exports.memory instanceof WebAssembly.Memory);
+});
+
+test('dist/ holds the page and the package files it imports', () => {
+  for (const f of ['index.html', 'pkg/finger_mouse.js', 'pkg/finger_mouse_bg.wasm']) {
+    assert.ok(existsSync(path.join(ROOT, 'dist', f)), `dist/${f} is missing`);
+  }
+  assert.deepEqual(
+    readFileSync(path.join(ROOT, 'dist/pkg/finger_mouse_bg.wasm')),
+    readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm')),
+  );
+  if (existsSync(path.join(ROOT, 'js'))) assert.ok(existsSync(path.join(ROOT, 'dist/js')));
+});
+
+test('the npm package has no runtime dependencies', () => {
+  assert.equal(pkgJson.dependencies, undefined);
+  assert.equal(pkgJson.peerDependencies, undefined);
+  assert.equal(pkgJson.optionalDependencies, undefined);
+});
+
+test('npm pack would ship only the consumer package', () => {
+  // --ignore-scripts: prepack would run the build again.
+  const out = execFileSync('npm', ['pack', '--dry-run', '--json', '--ignore-scripts'], {
+    cwd: ROOT,
+    encoding: 'utf8',
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  const files = JSON.parse(out)[0].files.map((f) => f.path);
+  const allowed = (f) =>
+    f === 'package.json' ||
+    f === 'README.md' ||
+    /^LICEN[CS]E/.test(f) ||
+    f.startsWith('js/') ||
+    ['pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts'].includes(f);
+  assert.deepEqual(files.filter((f) => !allowed(f)), []);
+  for (const f of ['package.json', 'pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts']) {
+    assert.ok(files.includes(f), `${f} is not packed`);
+  }
+});
