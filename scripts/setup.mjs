@@ -135,11 +135,11 @@ async function ensureChromium() {
       : run('apt-get', args, { env: { DEBIAN_FRONTEND: 'noninteractive' } });
   say(`installing ${packages.join(' ')} with apt-get (about a minute, once)`);
   try {
-    await apt(['install', '-y', '--no-install-recommends', ...packages]);
+    await apt(['install', '-y', ...packages]);
   } catch {
     say('apt-get install failed; updating the package lists and trying again');
     await apt(['update']);
-    await apt(['install', '-y', '--no-install-recommends', ...packages]);
+    await apt(['install', '-y', ...packages]);
   }
   if (!existsSync(CHROMIUM)) throw new UserError(`apt-get installed ${packages.join(' ')} but ${CHROMIUM} is still missing`);
 }
