@@ -175,10 +175,11 @@ export function portFromEnv() {
 
 /** Serves until SIGINT/SIGTERM, printing the URL. */
 export async function serveForever(root = path.join(ROOT, 'dist')) {
-  const { url, close } = await serve({ port: portFromEnv(), root });
+  const { url } = await serve({ port: portFromEnv(), root });
   const shown = path.relative(ROOT, root) || '.';
   say(`serving ${shown}/ at ${url}`);
-  const stop = () => close().then(() => process.exit(0));
+  // Exit at once: the OS closes the sockets, and nothing is left to flush.
+  const stop = () => process.exit(0);
   process.once('SIGINT', stop);
   process.once('SIGTERM', stop);
 }
