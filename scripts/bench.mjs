@@ -11,8 +11,8 @@ import { ROOT, UserError, bold, elapsed, ensureCargoBinOnPath, isEntryPoint, mai
 export const SUITES = [
   {
     name: 'native',
-    title: 'per-frame cost, native (cargo bench --benches: benches/*.rs)',
-    run: (args) => run('cargo', ['bench', '--benches', ...(args.length ? ['--', ...args] : [])], { cwd: ROOT }),
+    title: 'per-frame cost, native (cargo bench --bench '*': benches/*.rs)',
+    run: (args) => run('cargo', ['bench', '--bench', '*', ...(args.length ? ['--', ...args] : [])], { cwd: ROOT }),
   },
 ];
 
