@@ -11,7 +11,7 @@ import { ROOT, UserError, bold, elapsed, ensureCargoBinOnPath, isEntryPoint, mai
 export const SUITES = [
   {
     name: 'native',
-    title: 'per-frame cost, native (cargo bench --bench '*': benches/*.rs)',
+    title: "per-frame cost, native (cargo bench --bench '*': benches/*.rs)",
     run: (args) => run('cargo', ['bench', '--bench', '*', ...(args.length ? ['--', ...args] : [])], { cwd: ROOT }),
   },
 ];
