@@ -14,6 +14,7 @@
 
 pub mod color;
 pub mod cursor;
+pub mod detect;
 pub mod error;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod eval;

@@ -295,6 +295,11 @@ impl Default for TurningPointDetector {
     }
 }
 
+/// Straight-stretch coefficients of [`AdaptiveAr::pre_learned`].
+pub const PRE_LEARNED_LINEAR: [f32; 3] = [2.774_147_5, -2.603_029, 0.828_881_56];
+/// Curved-stretch coefficients of [`AdaptiveAr::pre_learned`].
+pub const PRE_LEARNED_CURVED: [f32; 3] = [2.463_431, -2.141_682_6, 0.678_251_74];
+
 /// The thesis's adaptive high-order autoregressive prior (eq. 3.8): one
 /// coefficient set for straight stretches, one for curved stretches, switched
 /// at turning points.
@@ -328,6 +333,19 @@ impl AdaptiveAr {
         AdaptiveAr {
             linear: ArCoefficients::new(&[2.0, -1.0]).expect("constant"),
             curved: ArCoefficients::new(&[3.0, -3.0, 1.0]).expect("constant"),
+            detector: TurningPointDetector::default(),
+        }
+    }
+
+    /// The coefficient sets pre-learned by [`AdaptiveAr::learned`] at order 3
+    /// from [`crate::synth::training_strokes`]`(7, 200)` (minimum-jerk
+    /// strokes), stored so that a tracker does not refit them: the default
+    /// prior, since it measured best (README, "Which reading of eq. 3.8").
+    /// A test refits them and checks these numbers.
+    pub fn pre_learned() -> Self {
+        AdaptiveAr {
+            linear: ArCoefficients::new(&PRE_LEARNED_LINEAR).expect("constant"),
+            curved: ArCoefficients::new(&PRE_LEARNED_CURVED).expect("constant"),
             detector: TurningPointDetector::default(),
         }
     }
@@ -498,6 +516,23 @@ mod tests {
         let cv = ArCoefficients::new(&[2.0, -1.0]).unwrap().predict(&hist);
         let err = |p: [f32; 2]| (p[0] - truth[0]).hypot(p[1] - truth[1]);
         assert!(err(pred) < err(cv), "{} vs {}", err(pred), err(cv));
+    }
+
+    #[test]
+    fn pre_learned_coefficients_are_the_fit_of_the_training_strokes() {
+        let strokes = crate::synth::training_strokes(7, 200);
+        let fitted = AdaptiveAr::learned(&strokes, 3).unwrap();
+        let stored = AdaptiveAr::pre_learned();
+        for (f, s) in [
+            (fitted.linear, stored.linear),
+            (fitted.curved, stored.curved),
+        ] {
+            for (a, b) in f.coefficients().iter().zip(s.coefficients()) {
+                assert!((a - b).abs() < 1e-3, "{:?} vs {:?}", f, s);
+            }
+            // Translation invariant, as the fit guarantees.
+            assert!((s.coefficients().iter().sum::<f32>() - 1.0).abs() < 1e-4);
+        }
     }
 
     #[test]

@@ -157,7 +157,7 @@ impl Default for TrackerConfig {
             seed: 0x5eed,
             color: ColorConfig::default(),
             history: History::Estimate,
-            adaptive: AdaptiveAr::parabolic(),
+            adaptive: AdaptiveAr::pre_learned(),
             mean_shift: MeanShiftConfig::default(),
             redetect: true,
             search_below: 0.6,

@@ -4,6 +4,8 @@
 //! allocator (this file is its own test binary with a single test, so that
 //! no other thread allocates meanwhile).
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use finger_mouse::synth::Scene;
 use finger_mouse::{Frame, Method, Pointer, PointerConfig, Tracker, TrackerConfig};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -61,7 +63,11 @@ fn tracking_a_clip_allocates_nothing_per_frame() {
             pointer.update(tip, i as f64 * 33.3);
         }
         let after = ALLOCATIONS.load(Ordering::Relaxed);
-        assert_eq!(after - before, 0, "{scene} / {method:?}: allocations while tracking");
+        assert_eq!(
+            after - before,
+            0,
+            "{scene} / {method:?}: allocations while tracking"
+        );
         if method == Method::Adaptive {
             assert!(reacquired > 0, "{scene}: the search path was exercised");
         }
