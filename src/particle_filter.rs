@@ -292,28 +292,35 @@ impl ParticleFilter {
             self.n_eff = n as f32;
             return;
         }
-        let mut sum = 0.0f32;
+        // Sums in f64: with many particles an f32 sum drifts from 1.
+        let mut sum = 0.0f64;
         for (p, lw) in self.particles.iter_mut().zip(&self.log_weights) {
             p.weight = (lw - max).exp();
-            sum += p.weight;
+            sum += p.weight as f64;
         }
         let inv = 1.0 / sum;
-        let mut sq = 0.0f32;
+        let mut sq = 0.0f64;
         for p in self.particles.iter_mut() {
-            p.weight *= inv;
-            sq += p.weight * p.weight;
+            let w = p.weight as f64 * inv;
+            p.weight = w as f32;
+            sq += w * w;
         }
-        self.n_eff = 1.0 / sq;
+        self.n_eff = (1.0 / sq) as f32;
     }
 
     /// The weighted mean of the particles (eq. 3.14).
     pub fn estimate(&self) -> (f32, f32) {
-        let (mut x, mut y) = (0.0f32, 0.0f32);
+        let (mut x, mut y, mut w) = (0.0f64, 0.0f64, 0.0f64);
         for p in &self.particles {
-            x += p.weight * p.x;
-            y += p.weight * p.y;
+            x += p.weight as f64 * p.x as f64;
+            y += p.weight as f64 * p.y as f64;
+            w += p.weight as f64;
         }
-        (x, y)
+        if w > 0.0 {
+            ((x / w) as f32, (y / w) as f32)
+        } else {
+            (0.0, 0.0)
+        }
     }
 
     /// The particle with the largest weight.

@@ -538,10 +538,10 @@ impl Tracker {
         } else {
             (x - prev[0], y - prev[1])
         };
-        // After a re-acquisition, or (with re-acquisition on) a frame whose
-        // estimate does not match the reference, the estimated velocity is
-        // not to be trusted: the prior starts again from rest.
-        let restart = reacquired || (self.config.redetect && confidence < self.config.lost_below);
+        // After a re-acquisition, or once the tip is reported lost (with
+        // re-acquisition on), the estimated velocity means nothing: the
+        // prior starts again from rest.
+        let restart = reacquired || (self.config.redetect && lost);
         if restart {
             self.estimates = [[x, y]; MAX_ORDER];
             self.estimates_len = 1;
@@ -588,6 +588,7 @@ impl Tracker {
             && rho >= self.config.accept_above
         {
             filter.reset(cx, cy, 0.5 * self.config.sigma());
+            filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
             filter.weigh(|x, y| -lambda * (1.0 - self.rho_at(frame, x, y)));
             reacquired = true;
         }
