@@ -19,7 +19,9 @@ pub mod frame;
 pub mod mean_shift;
 pub mod motion;
 pub mod particle_filter;
+pub mod synth;
 pub mod tracker;
+pub mod y4m;
 
 pub use cursor::{
     AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
