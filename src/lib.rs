@@ -21,6 +21,8 @@ pub mod motion;
 pub mod particle_filter;
 pub mod synth;
 pub mod tracker;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 pub mod y4m;
 
 pub use cursor::{

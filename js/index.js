@@ -1,0 +1,39 @@
+// finger-mouse for browsers and bundlers (the package's default export
+// condition). Start with:
+//
+//   import init, { Tracker, Pointer, Scene } from 'finger-mouse';
+//   await init();
+//
+// init() fetches ../pkg/finger_mouse_bg.wasm next to this module (bundlers
+// such as Vite see the `new URL(…, import.meta.url)` and ship the file).
+
+import glueInit, { initSync as glueInitSync } from '../pkg/finger_mouse.js';
+
+export * from './core.js';
+
+let ready;
+
+/**
+ * Loads and instantiates the wasm module; idempotent (every call returns the
+ * same promise, and a failed load can be retried). `source` overrides where
+ * the module comes from: a URL, a Response, bytes, or a WebAssembly.Module.
+ */
+export default function init(source) {
+  if (!ready) {
+    const module_or_path = source ?? new URL('../pkg/finger_mouse_bg.wasm', import.meta.url);
+    ready = glueInit({ module_or_path }).then(
+      () => undefined,
+      (e) => {
+        ready = undefined;
+        throw e;
+      },
+    );
+  }
+  return ready;
+}
+
+/** Instantiates the module synchronously from its bytes or a WebAssembly.Module. */
+export function initSync(bytesOrModule) {
+  glueInitSync({ module: bytesOrModule });
+  ready ??= Promise.resolve();
+}

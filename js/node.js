@@ -1,0 +1,38 @@
+// finger-mouse for Node (the package's "node" export condition): the same
+// API as index.js, but init() reads the wasm bytes from disk instead of
+// fetching them.
+//
+//   import init, { Tracker } from 'finger-mouse';
+//   await init();
+
+import { readFileSync } from 'node:fs';
+import { initSync as glueInitSync } from '../pkg/finger_mouse.js';
+
+export * from './core.js';
+
+let ready;
+
+/**
+ * Instantiates the wasm module from ../pkg/finger_mouse_bg.wasm (or from
+ * `source`: bytes or a WebAssembly.Module); idempotent.
+ */
+export default function init(source) {
+  if (!ready) {
+    try {
+      const module = source ?? readFileSync(new URL('../pkg/finger_mouse_bg.wasm', import.meta.url));
+      glueInitSync({ module });
+      ready = Promise.resolve();
+    } catch (e) {
+      return Promise.reject(e);
+    }
+  }
+  return ready;
+}
+
+/** Instantiates the module synchronously (Node: from disk by default). */
+export function initSync(bytesOrModule) {
+  if (!ready) {
+    glueInitSync({ module: bytesOrModule ?? readFileSync(new URL('../pkg/finger_mouse_bg.wasm', import.meta.url)) });
+    ready = Promise.resolve();
+  }
+}
