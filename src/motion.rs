@@ -262,8 +262,8 @@ impl TurningPointDetector {
         }
         let v1 = [history[0][0] - history[1][0], history[0][1] - history[1][1]];
         let v2 = [history[1][0] - history[2][0], history[1][1] - history[2][1]];
-        let s1 = v1[0].hypot(v1[1]);
-        let s2 = v2[0].hypot(v2[1]);
+        let s1 = libm::hypotf(v1[0], v1[1]);
+        let s2 = libm::hypotf(v2[0], v2[1]);
         let speed = 0.5 * (s1 + s2);
         if speed.is_nan() || speed < self.min_speed || !speed.is_finite() {
             self.kappa = 0.0;
@@ -272,7 +272,7 @@ impl TurningPointDetector {
         }
         let cross = v2[0] * v1[1] - v2[1] * v1[0];
         let dot = v2[0] * v1[0] + v2[1] * v1[1];
-        let k = cross.atan2(dot) / speed;
+        let k = libm::atan2f(cross, dot) / speed;
         let previous = self.kappa;
         self.kappa = previous + self.smoothing.clamp(0.0, 1.0) * (k - previous);
         let reversed = previous * self.kappa < 0.0 && previous.abs() > self.straight_below;

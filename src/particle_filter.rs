@@ -243,7 +243,7 @@ impl ParticleFilter {
         for (p, lw) in self.particles.iter().zip(self.log_weights.iter_mut()) {
             let ll = log_likelihood(p.x, p.y);
             let prior = if p.weight > 0.0 {
-                p.weight.ln()
+                libm::logf(p.weight)
             } else {
                 f32::NEG_INFINITY
             };
@@ -266,7 +266,7 @@ impl ParticleFilter {
         }
         let mut sum = 0.0f32;
         for (p, lw) in self.particles.iter_mut().zip(&self.log_weights) {
-            p.weight = (lw - max).exp();
+            p.weight = libm::expf(lw - max);
             sum += p.weight;
         }
         let inv = 1.0 / sum;

@@ -1,0 +1,422 @@
+//! The JavaScript binding, tested in wasm32 under Node
+//! (`cargo test --target wasm32-unknown-unknown --test wasm`, run by
+//! wasm-bindgen-test-runner): the golden run through the binding agrees with
+//! the native one, and every bad argument throws a readable Error after which
+//! the object still works.
+#![cfg(target_arch = "wasm32")]
+
+#[path = "support/golden.rs"]
+mod golden;
+
+use finger_mouse::wasm::{JsPointer, JsScene, JsTracker};
+use golden::Row;
+use js_sys::{JSON, Reflect, Uint8Array, Uint8ClampedArray};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen_test::*;
+
+fn json(s: &str) -> JsValue {
+    JSON::parse(s).expect("test JSON")
+}
+
+fn num(v: f64) -> JsValue {
+    JsValue::from_f64(v)
+}
+
+fn get(o: &JsValue, k: &str) -> JsValue {
+    Reflect::get(o, &k.into()).unwrap()
+}
+
+fn message(e: JsError) -> String {
+    let v: JsValue = e.into();
+    v.dyn_into::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .unwrap_or_else(|v| format!("not an Error: {v:?}"))
+}
+
+#[track_caller]
+fn err<T>(r: Result<T, JsError>) -> String {
+    match r {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => message(e),
+    }
+}
+
+#[track_caller]
+fn assert_msg<T>(r: Result<T, JsError>, parts: &[&str]) {
+    let m = err(r);
+    for p in parts {
+        assert!(m.contains(p), "message {m:?} does not contain {p:?}");
+    }
+}
+
+fn scene() -> JsScene {
+    JsScene::new(
+        &golden::SCENE.into(),
+        &num(golden::SEED as f64),
+        &JsValue::UNDEFINED,
+        &JsValue::UNDEFINED,
+    )
+    .map_err(message)
+    .unwrap()
+}
+
+fn first_frame(s: &mut JsScene) -> Uint8ClampedArray {
+    s.render(&num(0.0)).map_err(message).unwrap()
+}
+
+fn tracker(s: &mut JsScene, options: &str) -> JsTracker {
+    let f = first_frame(s);
+    JsTracker::new(
+        &f.into(),
+        &num(s.width() as f64),
+        &num(s.height() as f64),
+        &s.initial_box().into(),
+        &json(options),
+    )
+    .map_err(message)
+    .unwrap()
+}
+
+fn row(frame: usize, t: &JsTracker) -> Row {
+    Row {
+        frame,
+        x: t.x(),
+        y: t.y(),
+        vx: t.vx(),
+        vy: t.vy(),
+        confidence: t.confidence(),
+        n_eff: t.n_eff(),
+        lost: t.lost(),
+        reacquired: t.reacquired(),
+    }
+}
+
+#[wasm_bindgen_test]
+fn golden_run_through_the_copying_path_matches_native() {
+    let mut s = scene();
+    let mut t = tracker(&mut s, r#"{"seed": 1}"#);
+    let buf = Uint8Array::new_with_length(s.width() * s.height() * 4);
+    let got: Vec<Row> = (1..=golden::FRAMES)
+        .map(|i| {
+            s.render_into(&num(i as f64), &buf)
+                .map_err(message)
+                .unwrap();
+            let e = t.track(&buf).map_err(message).unwrap();
+            assert_eq!(get(&e, "x").as_f64(), Some(t.x() as f64));
+            row(i, &t)
+        })
+        .collect();
+    let worst = golden::compare(&got, &golden::rows(golden::CSV));
+    console_log!("largest position difference from the native golden run: {worst} px");
+}
+
+#[wasm_bindgen_test]
+fn golden_run_through_the_zero_copy_path_matches_native() {
+    let mut s = scene();
+    let mut t = tracker(&mut s, r#"{"seed": 1}"#);
+    let got: Vec<Row> = (1..=golden::FRAMES)
+        .map(|i| {
+            s.render_to_tracker(&num(i as f64), &mut t)
+                .map_err(message)
+                .unwrap();
+            t.track_buffer().map_err(message).unwrap();
+            row(i, &t)
+        })
+        .collect();
+    let worst = golden::compare(&got, &golden::rows(golden::CSV));
+    console_log!("largest position difference from the native golden run: {worst} px");
+}
+
+#[wasm_bindgen_test]
+fn bad_tracker_arguments_throw_readable_errors() {
+    let mut s = scene();
+    let f: JsValue = first_frame(&mut s).into();
+    let (w, h) = (num(s.width() as f64), num(s.height() as f64));
+    let b: JsValue = s.initial_box().into();
+    let new = |rgba: &JsValue, w: &JsValue, h: &JsValue, b: &JsValue, o: &str| {
+        JsTracker::new(rgba, w, h, b, &json(o))
+    };
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"partciles": 50}"#),
+        &[
+            "unknown option 'partciles'",
+            "did you mean 'particles'",
+            "method, particles",
+        ],
+    );
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"particles": "fifty"}"#),
+        &["particles = \"fifty\"", "whole number"],
+    );
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"particles": 0}"#),
+        &["particles = 0", "from 1 to 100000"],
+    );
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"particles": 1e9}"#),
+        &["particles = 1000000000", "from 1 to 100000"],
+    );
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"particles": 2.5}"#),
+        &["particles = 2.5"],
+    );
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"method": "kalman"}"#),
+        &[
+            "unknown method 'kalman'",
+            "adaptive, velocity, general, mean-shift",
+        ],
+    );
+    assert_msg(new(&f, &w, &h, &b, r#"{"method": 3}"#), &["method = 3"]);
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"lambda": -1}"#),
+        &["lambda = -1", "from 0 to 1000"],
+    );
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"redetect": "yes"}"#),
+        &["redetect = \"yes\"", "true or false"],
+    );
+    assert_msg(new(&f, &w, &h, &b, r#"{"seed": -1}"#), &["seed = -1"]);
+    assert_msg(
+        new(&f, &w, &h, &b, r#"{"meanShift": {"eps": 1}}"#),
+        &["unknown option 'meanShift.eps'", "maxIterations, epsilon"],
+    );
+    assert_msg(
+        new(&f, &w, &h, &b, r#""adaptive""#),
+        &["options must be an object"],
+    );
+    assert_msg(
+        new(
+            &f,
+            &w,
+            &h,
+            &json(r#"{"x": 400, "y": 0, "width": 18, "height": 18}"#),
+            "{}",
+        ),
+        &["is not inside the 352×240 frame"],
+    );
+    assert_msg(
+        new(
+            &f,
+            &w,
+            &h,
+            &json(r#"{"x": 10, "y": 10, "width": 2, "height": 18}"#),
+            "{}",
+        ),
+        &["too small"],
+    );
+    assert_msg(
+        new(
+            &f,
+            &w,
+            &h,
+            &json(r#"{"x": 10, "y": 10, "width": 18}"#),
+            "{}",
+        ),
+        &["box.height is missing"],
+    );
+    assert_msg(
+        new(
+            &f,
+            &w,
+            &h,
+            &json(r#"{"x": "10", "y": 10, "width": 18, "height": 18}"#),
+            "{}",
+        ),
+        &["box.x = \"10\""],
+    );
+    assert_msg(
+        new(&f, &w, &h, &JsValue::NULL, "{}"),
+        &["box must be an object"],
+    );
+    assert_msg(new(&f, &num(-1.0), &h, &b, "{}"), &["width = -1"]);
+    assert_msg(
+        new(&f, &num(10000.0), &h, &b, "{}"),
+        &["width = 10000", "from 1 to 8192"],
+    );
+    assert_msg(
+        new(&f, &w, &json("\"240\""), &b, "{}"),
+        &["height = \"240\""],
+    );
+    assert_msg(
+        new(&Uint8Array::new_with_length(10).into(), &w, &h, &b, "{}"),
+        &["rgba has 10 bytes", "needs 337920"],
+    );
+    assert_msg(
+        new(&json("[1, 2, 3]"), &w, &h, &b, "{}"),
+        &[
+            "rgba must be a Uint8Array or Uint8ClampedArray",
+            "not an array",
+        ],
+    );
+
+    // After all that, a tracker made and used normally works, and keeps
+    // working after its own calls fail.
+    let mut t = tracker(&mut s, r#"{"seed": 1, "particles": 100}"#);
+    assert_eq!(t.particle_count(), 100);
+    assert_eq!(t.particles().length(), 300);
+    assert_msg(
+        t.track(&Uint8Array::new_with_length(3).into()),
+        &["rgba has 3 bytes"],
+    );
+    assert_msg(
+        t.track(&JsValue::from_str("frame")),
+        &["rgba must be a Uint8Array"],
+    );
+    assert_msg(
+        t.reset(
+            &f,
+            &json(r#"{"x": -5, "y": 0, "width": 18, "height": 18}"#),
+            &JsValue::UNDEFINED,
+            &JsValue::UNDEFINED,
+        ),
+        &["not inside"],
+    );
+    for i in 1..=10 {
+        s.render_to_tracker(&num(i as f64), &mut t)
+            .map_err(message)
+            .unwrap();
+        t.track_buffer().map_err(message).unwrap();
+    }
+    let truth = s.truth(&num(10.0)).map_err(message).unwrap();
+    let (tx, ty) = (
+        get(&truth, "x").as_f64().unwrap(),
+        get(&truth, "y").as_f64().unwrap(),
+    );
+    assert!(
+        (t.x() as f64 - tx).hypot(t.y() as f64 - ty) < 3.0,
+        "tracking after errors"
+    );
+    assert!(!t.lost());
+}
+
+#[wasm_bindgen_test]
+fn seeds_reproduce_and_default_seeds_differ() {
+    let mut s = scene();
+    let a = tracker(&mut s, "{}");
+    let b = tracker(&mut s, "{}");
+    assert_ne!(a.seed(), b.seed(), "seeds drawn from getrandom");
+    assert!(a.seed() < 2f64.powi(53) && a.seed().fract() == 0.0);
+    let c = tracker(&mut s, r#"{"seed": 42}"#);
+    assert_eq!(c.seed(), 42.0);
+}
+
+#[wasm_bindgen_test]
+fn scene_checks_its_arguments() {
+    let u = JsValue::UNDEFINED;
+    assert_msg(
+        JsScene::new(&"nope".into(), &num(1.0), &u, &u),
+        &["unknown scene 'nope'", "518"],
+    );
+    assert_msg(
+        JsScene::new(&num(518.0), &num(1.0), &u, &u),
+        &["name = 518"],
+    );
+    let s = scene();
+    assert_msg(
+        s.truth(&num(s.len() as f64)),
+        &["frame = 391", "from 0 to 390"],
+    );
+    assert_msg(s.truth(&num(-1.0)), &["frame = -1"]);
+    let mut big = JsScene::new(&"518".into(), &num(1.0), &num(640.0), &num(480.0))
+        .map_err(message)
+        .unwrap();
+    assert_eq!((big.width(), big.height()), (640, 480));
+    let mut small = scene();
+    let mut t = tracker(&mut small, "{}");
+    assert_msg(
+        big.render_to_tracker(&num(0.0), &mut t),
+        &["reset the tracker"],
+    );
+    assert_msg(
+        big.render_into(&num(0.0), &Uint8Array::new_with_length(4)),
+        &["rgba has 4 bytes"],
+    );
+}
+
+#[wasm_bindgen_test]
+fn pointer_checks_options_and_keeps_working() {
+    let bad = [
+        (r#"{"gain": "2"}"#, &["gain = \"2\""][..]),
+        (r#"{"gain": 0}"#, &["gain = 0", "greater than 0"]),
+        (r#"{"averageFrames": 0}"#, &["averageFrames = 0"]),
+        (
+            r#"{"mapping": "warp"}"#,
+            &["mapping = \"warp\"", "\"relative\" or \"absolute\""],
+        ),
+        (
+            r#"{"dwell": {"timeMS": 5}}"#,
+            &["unknown option 'dwell.timeMS'", "did you mean 'timeMs'"],
+        ),
+        (r#"{"dwell": {"timeMs": -5}}"#, &["dwell.timeMs = -5"]),
+        (r#"{"dwell": 5}"#, &["dwell = 5", "an object, true"]),
+        (r#"{"oneEuro": {"beta": "x"}}"#, &["oneEuro.beta = \"x\""]),
+        (
+            r#"{"acceleration": {"fastFactor": 0.1}}"#,
+            &["acceleration.fastFactor"],
+        ),
+        (
+            r#"{"validRegion": {"x": 1, "y": 2, "width": 3}}"#,
+            &["validRegion.height is missing"],
+        ),
+        (
+            r#"{"validRegion": {"x": 0, "y": 0, "width": 9999, "height": 10}}"#,
+            &["validRegion.width = 9999"],
+        ),
+        (r#"{"cameraWidth": 1}"#, &["cameraWidth = 1"]),
+        (
+            r#"{"pageWidht": 100}"#,
+            &["unknown option 'pageWidht'", "did you mean 'pageWidth'"],
+        ),
+    ];
+    for (o, parts) in bad {
+        assert_msg(JsPointer::new(&json(o)), parts);
+    }
+    let mut p = JsPointer::new(&json(
+        r#"{"cameraWidth": 352, "cameraHeight": 240, "dwell": true, "oneEuro": {"beta": 0.02}}"#,
+    ))
+    .map_err(message)
+    .unwrap();
+    let opts: JsValue = p.options().into();
+    assert_eq!(get(&get(&opts, "oneEuro"), "beta").as_f64(), Some(0.02));
+    assert_eq!(get(&get(&opts, "dwell"), "timeMs").as_f64(), Some(1000.0));
+    assert!(get(&opts, "acceleration").is_null());
+    // A failed setOptions changes nothing.
+    assert_msg(
+        p.set_options(&json(r#"{"gain": 2, "deadZone": -1}"#)),
+        &["deadZone = -1"],
+    );
+    assert_eq!(get(&p.options(), "gain").as_f64(), Some(1.0));
+    p.set_options(&json(r#"{"dwell": {"timeMs": 800}, "oneEuro": false}"#))
+        .map_err(message)
+        .unwrap();
+    let opts: JsValue = p.options().into();
+    assert_eq!(get(&get(&opts, "dwell"), "timeMs").as_f64(), Some(800.0));
+    assert_eq!(get(&get(&opts, "dwell"), "radius").as_f64(), Some(25.0));
+    assert!(get(&opts, "oneEuro").is_null());
+    assert_msg(p.set_page_size(&num(0.0), &num(10.0)), &["pageWidth = 0"]);
+    assert_msg(p.recenter(&num(f64::NAN), &num(1.0)), &["x = NaN"]);
+    p.set_page_size(&num(1000.0), &num(500.0))
+        .map_err(message)
+        .unwrap();
+    p.recenter(&JsValue::UNDEFINED, &JsValue::UNDEFINED)
+        .map_err(message)
+        .unwrap();
+    assert_eq!((p.x(), p.y()), (499.5, 249.5));
+    let s = p.update(100.0, 100.0, 0.0);
+    assert_eq!(get(&s, "status").as_string().as_deref(), Some("still"));
+    let mut moved = false;
+    for i in 1..10 {
+        let s = p.update(100.0 + 5.0 * i as f64, 100.0, 33.0 * i as f64);
+        moved |= get(&s, "moved").as_bool().unwrap();
+    }
+    assert!(moved && p.x() > 499.5);
+    let s = p.update(f64::NAN, f64::NAN, 400.0);
+    assert_eq!(get(&s, "status").as_string().as_deref(), Some("lost"));
+    p.pause();
+    assert!(p.paused());
+    let s = p.update(1.0, 1.0, 433.0);
+    assert_eq!(get(&s, "status").as_string().as_deref(), Some("paused"));
+    p.resume();
+    assert!(!p.paused());
+}
