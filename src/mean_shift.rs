@@ -107,7 +107,7 @@ pub fn mean_shift(
             rho1 = rho_at(y1x, y1y, hist);
             halvings += 1;
         }
-        let moved = (y1x - y0x).hypot(y1y - y0y);
+        let moved = libm::hypotf(y1x - y0x, y1y - y0y);
         y0x = y1x;
         y0y = y1y;
         rho0 = rho1;
