@@ -7,6 +7,12 @@
 //! finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]
 //! ```
 
+// The command line is native only (files, `std::time::Instant`): for wasm32
+// (which `cargo test --target wasm32-unknown-unknown --test NAME` builds it
+// for) it is an empty crate.
+#![cfg_attr(target_arch = "wasm32", no_main)]
+#![cfg(not(target_arch = "wasm32"))]
+
 use finger_mouse::eval::{Summary, evaluate};
 use finger_mouse::synth::{SCENE_NAMES, Scene};
 use finger_mouse::tracker::METHOD_NAMES;
