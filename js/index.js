@@ -34,6 +34,9 @@ export default function init(source) {
 
 /** Instantiates the module synchronously from its bytes or a WebAssembly.Module. */
 export function initSync(bytesOrModule) {
+  if (bytesOrModule === undefined) {
+    throw new Error('initSync() needs the bytes of finger_mouse_bg.wasm (or a WebAssembly.Module) here; or use `await init()`');
+  }
   glueInitSync({ module: bytesOrModule });
   ready ??= Promise.resolve();
 }

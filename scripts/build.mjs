@@ -1,6 +1,9 @@
 // Builds the wasm package into pkg/ and the static site into dist/.
 //
-//   1. cargo build --release --lib --target wasm32-unknown-unknown
+//   1. cargo build --profile wasm --lib --target wasm32-unknown-unknown
+//      (Cargo.toml's [profile.wasm]: release with opt-level "z" and
+//      panic = "abort"; FINGER_MOUSE_WASM_PROFILE=release builds with the
+//      release profile instead, for comparing size and speed)
 //   2. wasm-bindgen --target web --out-dir pkg …/finger_mouse.wasm
 //   3. wasm-opt -Oz (binaryen from node_modules) on pkg/finger_mouse_bg.wasm
 //   4. dist/ = www/* + pkg/ + js/ (when present), so the page imports
@@ -21,7 +24,9 @@ import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, capture, elapsed, isEntryPoint, main, run, say } from './util.mjs';
 
 const CRATE = 'finger_mouse';
-const RAW_WASM = path.join(ROOT, 'target', WASM_TARGET, 'release', `${CRATE}.wasm`);
+/** The Cargo profile of the wasm build. */
+export const WASM_PROFILE = process.env.FINGER_MOUSE_WASM_PROFILE || 'wasm';
+const RAW_WASM = path.join(ROOT, 'target', WASM_TARGET, WASM_PROFILE, `${CRATE}.wasm`);
 export const PKG = path.join(ROOT, 'pkg');
 export const DIST = path.join(ROOT, 'dist');
 const WWW = path.join(ROOT, 'www');
@@ -44,6 +49,8 @@ export const WASM_OPT_FEATURES = [
   '--enable-mutable-globals',
   '--enable-reference-types',
   '--enable-multivalue',
+  // .cargo/config.toml turns on simd128 for wasm32.
+  '--enable-simd',
 ];
 const WASM_OPT_ARGS = ['-Oz', ...WASM_OPT_FEATURES, '--strip-debug', '--strip-producers', '--strip-target-features'];
 
@@ -51,9 +58,10 @@ const kib = (n) => (n < 10 * 1024 ? `${n} bytes` : `${(n / 1024).toFixed(1)} KiB
 const sha256 = (buf) => createHash('sha256').update(buf).digest('hex');
 
 async function buildPkg() {
-  await run('cargo', ['build', '--release', '--lib', '--target', WASM_TARGET]);
+  await run('cargo', ['build', '--profile', WASM_PROFILE, '--lib', '--target', WASM_TARGET]);
   const raw = readFileSync(RAW_WASM);
   const stamp = {
+    profile: WASM_PROFILE,
     wasm: sha256(raw),
     wasmBindgen: capture('wasm-bindgen', ['--version'])?.trim(),
     wasmOpt: capture(process.execPath, [WASM_OPT, '--version'])?.trim(),
@@ -75,7 +83,8 @@ async function buildPkg() {
   const opt = readFileSync(path.join(PKG, `${CRATE}_bg.wasm`));
   if (!WebAssembly.validate(opt)) throw new UserError('pkg/finger_mouse_bg.wasm does not validate after wasm-opt');
   say(
-    `pkg/${CRATE}_bg.wasm: ${kib(opt.length)} (gzip -9: ${kib(gzipSync(opt, { level: 9 }).length)}); ` +
+    `pkg/${CRATE}_bg.wasm: ${kib(opt.length)} = ${opt.length} bytes raw, ` +
+      `${gzipSync(opt, { level: 9 }).length} bytes gzip -9 (profile ${WASM_PROFILE}); ` +
       `before wasm-bindgen and wasm-opt: ${kib(raw.length)}`,
   );
 }

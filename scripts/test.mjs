@@ -3,12 +3,13 @@
 //
 //   fmt          cargo fmt --all -- --check
 //   clippy       cargo clippy --all-targets -- -D warnings
-//   clippy-wasm  cargo clippy --target wasm32-unknown-unknown --lib [--test '*'] -- -D warnings
+//   clippy-wasm  cargo clippy --target wasm32-unknown-unknown --lib --test wasm -- -D warnings
 //   rust         cargo test                  (native: unit, integration, doc tests)
 //   doc          RUSTDOCFLAGS='-D warnings' cargo doc --no-deps
 //   build        scripts/build.mjs           (pkg/ and dist/)
-//   wasm         cargo test --target wasm32-unknown-unknown --lib [--test '*']
-//                (#[wasm_bindgen_test]s, in Node via wasm-bindgen-test-runner)
+//   wasm         cargo test --target wasm32-unknown-unknown --test wasm
+//                (tests/wasm.rs: #[wasm_bindgen_test]s, in Node via
+//                wasm-bindgen-test-runner)
 //   js           node --test tests/js/**/*.test.mjs
 //   e2e          node --test tests/e2e/**/*.test.mjs   (headless Chromium)
 //
@@ -22,24 +23,13 @@ import { build } from './build.mjs';
 import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, bold, elapsed, green, isEntryPoint, main, red, run } from './util.mjs';
 
-/** Integration-test targets under tests/ (tests/NAME.rs or tests/NAME/main.rs). */
-function hasRustIntegrationTests() {
-  const dir = path.join(ROOT, 'tests');
-  if (!existsSync(dir)) return false;
-  return readdirSync(dir, { withFileTypes: true }).some(
-    (e) => (e.isFile() && e.name.endsWith('.rs')) || (e.isDirectory() && existsSync(path.join(dir, e.name, 'main.rs'))),
-  );
-}
-
 /**
- * For the wasm32 target: the library's unit tests and the integration tests,
- * not the CLI binary (nothing to run there in the browser's world) and not the
- * doc tests (wasm-bindgen-test-runner runs only #[wasm_bindgen_test]s, so
- * cross-compiled doc tests would be compiled and then not run).
+ * The wasm32 test target: tests/wasm.rs, the #[wasm_bindgen_test]s of the
+ * JavaScript binding. The other integration tests are native (criterion,
+ * std::time::Instant, the CLI's eval module) and the library's #[test]s run
+ * natively; wasm-bindgen-test-runner runs only #[wasm_bindgen_test]s.
  */
-function wasmTargets() {
-  return ['--lib', ...(hasRustIntegrationTests() ? ['--test', '*'] : [])];
-}
+const WASM_TESTS = ['--test', 'wasm'];
 
 /** `*.test.mjs` files under tests/DIR, sorted; empty when there are none. */
 export function testFiles(dir) {
@@ -65,7 +55,7 @@ const STEPS = [
   {
     name: 'clippy-wasm',
     title: 'Clippy (wasm32: the code behind cfg(target_arch = "wasm32"))',
-    run: () => run('cargo', ['clippy', '--target', WASM_TARGET, ...wasmTargets(), '--', '-D', 'warnings']),
+    run: () => run('cargo', ['clippy', '--target', WASM_TARGET, '--lib', ...WASM_TESTS, '--', '-D', 'warnings']),
   },
   { name: 'rust', title: 'Rust tests (native: unit, integration, doc)', run: () => run('cargo', ['test']) },
   {
@@ -77,7 +67,7 @@ const STEPS = [
   {
     name: 'wasm',
     title: 'Rust tests in wasm32 (Node, wasm-bindgen-test-runner)',
-    run: () => run('cargo', ['test', '--target', WASM_TARGET, ...wasmTargets()]),
+    run: () => run('cargo', ['test', '--target', WASM_TARGET, ...WASM_TESTS]),
   },
   { name: 'js', title: 'JS tests (Node)', needsBuild: true, run: () => nodeTest(testFiles('js')) },
   {

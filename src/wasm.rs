@@ -772,6 +772,7 @@ impl JsScene {
 
     /// Number of frames.
     #[wasm_bindgen(getter)]
+    #[allow(clippy::len_without_is_empty)]
     pub fn len(&self) -> usize {
         self.scene.len()
     }

@@ -22,7 +22,13 @@ fn window() -> Rect {
 fn buffer_length_must_match() {
     let px = vec![0u8; 100];
     let e = Frame::new(&px, 10, 10).unwrap_err();
-    assert!(matches!(e, Error::BufferLength { expected: 400, actual: 100 }));
+    assert!(matches!(
+        e,
+        Error::BufferLength {
+            expected: 400,
+            actual: 100
+        }
+    ));
     assert!(e.to_string().contains("400"), "{e}");
 }
 
@@ -39,7 +45,11 @@ fn zero_or_huge_dimensions() {
 fn box_outside_or_too_small() {
     let px = desk(40, 30);
     let f = Frame::new(&px, 40, 30).unwrap();
-    for r in [Rect::new(30, 5, 14, 14), Rect::new(-1, 5, 5, 5), Rect::new(5, 20, 5, 11)] {
+    for r in [
+        Rect::new(30, 5, 14, 14),
+        Rect::new(-1, 5, 5, 5),
+        Rect::new(5, 20, 5, 11),
+    ] {
         let e = Tracker::new(&f, r, TrackerConfig::default()).unwrap_err();
         assert!(matches!(e, Error::WindowOutsideFrame { .. }), "{r}: {e}");
         assert!(e.to_string().contains("40×30"), "{e}");
@@ -54,15 +64,42 @@ fn particle_counts_and_parameters() {
     let px = desk(40, 30);
     let f = Frame::new(&px, 40, 30).unwrap();
     let bad = [
-        TrackerConfig { particles: 0, ..TrackerConfig::default() },
-        TrackerConfig { particles: 10_000_000, ..TrackerConfig::default() },
-        TrackerConfig { sigma: Some(f32::NAN), ..TrackerConfig::default() },
-        TrackerConfig { sigma: Some(-1.0), ..TrackerConfig::default() },
-        TrackerConfig { lambda: f32::INFINITY, ..TrackerConfig::default() },
-        TrackerConfig { resample_below: 1.5, ..TrackerConfig::default() },
-        TrackerConfig { speed_sigma: f32::NAN, ..TrackerConfig::default() },
-        TrackerConfig { lost_after: 0, ..TrackerConfig::default() },
-        TrackerConfig { lost_below: f32::NEG_INFINITY, ..TrackerConfig::default() },
+        TrackerConfig {
+            particles: 0,
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            particles: 10_000_000,
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            sigma: Some(f32::NAN),
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            sigma: Some(-1.0),
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            lambda: f32::INFINITY,
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            resample_below: 1.5,
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            speed_sigma: f32::NAN,
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            lost_after: 0,
+            ..TrackerConfig::default()
+        },
+        TrackerConfig {
+            lost_below: f32::NEG_INFINITY,
+            ..TrackerConfig::default()
+        },
     ];
     for c in bad {
         let e = Tracker::new(&f, window(), c).unwrap_err();
@@ -70,7 +107,11 @@ fn particle_counts_and_parameters() {
         assert!(e.to_string().contains("must be"), "{e}");
     }
     let e = Method::parse("kalman").unwrap_err();
-    assert!(e.to_string().contains("adaptive, velocity, general, mean-shift"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("adaptive, velocity, general, mean-shift"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -84,7 +125,10 @@ fn a_wrong_sized_frame_is_refused_and_the_tracker_goes_on() {
         assert!(matches!(e, Error::FrameSizeChanged { .. }), "{e}");
         assert!(e.to_string().contains("reset"), "{e}");
         let est = t.track(&f).unwrap();
-        assert!((est.x - 15.5).abs() < 2.0 && (est.y - 15.5).abs() < 2.0, "{method:?} {est:?}");
+        assert!(
+            (est.x - 15.5).abs() < 2.0 && (est.y - 15.5).abs() < 2.0,
+            "{method:?} {est:?}"
+        );
     }
 }
 

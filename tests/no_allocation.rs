@@ -61,7 +61,11 @@ fn tracking_a_clip_allocates_nothing_per_frame() {
             pointer.update(tip, i as f64 * 33.3);
         }
         let after = ALLOCATIONS.load(Ordering::Relaxed);
-        assert_eq!(after - before, 0, "{scene} / {method:?}: allocations while tracking");
+        assert_eq!(
+            after - before,
+            0,
+            "{scene} / {method:?}: allocations while tracking"
+        );
         if method == Method::Adaptive {
             assert!(reacquired > 0, "{scene}: the search path was exercised");
         }

@@ -25,8 +25,10 @@ fn run(scene: &str, configs: &[TrackerConfig]) -> Vec<Summary> {
 
 #[test]
 fn slow_518_adaptive_50_is_accurate_and_never_off() {
-    let [default, pure] = run("518", &[TrackerConfig::default(), thesis(Method::Adaptive, 50)])[..]
-    else {
+    let [default, pure] = run(
+        "518",
+        &[TrackerConfig::default(), thesis(Method::Adaptive, 50)],
+    )[..] else {
         unreachable!()
     };
     for s in [default, pure] {
@@ -47,7 +49,10 @@ fn fast_circle_default_adaptive_50_stays_on_the_tip() {
 fn sudden_jump_default_is_back_within_3_frames_and_mean_shift_never() {
     let r = run(
         "jump",
-        &[TrackerConfig::default(), TrackerConfig::with_method(Method::MeanShift, 1)],
+        &[
+            TrackerConfig::default(),
+            TrackerConfig::with_method(Method::MeanShift, 1),
+        ],
     );
     let (default, ms) = (r[0], r[1]);
     assert_eq!(default.events, SEEDS.count(), "one jump per seed");
@@ -74,9 +79,17 @@ fn adaptive_50_matches_velocity_200_where_velocity_50_fails() {
     let circle = run("circle-fast", &configs);
     let (a50, v50, v200, g50) = (circle[0], circle[1], circle[2], circle[3]);
     assert!(a50.off_percent <= 1.0, "adaptive-50 {a50:?}");
-    assert!(v50.off_percent > 5.0 * a50.off_percent.max(0.2), "velocity-50 {v50:?}");
+    assert!(
+        v50.off_percent > 5.0 * a50.off_percent.max(0.2),
+        "velocity-50 {v50:?}"
+    );
     assert!(g50.off_percent > 10.0, "general-50 {g50:?}");
     assert!(a50.mean <= v200.mean + 0.3, "{a50:?} vs {v200:?}");
     let slow = run("518", &configs[..3]);
-    assert!(slow[0].mean <= slow[2].mean + 0.3, "{:?} vs {:?}", slow[0], slow[2]);
+    assert!(
+        slow[0].mean <= slow[2].mean + 0.3,
+        "{:?} vs {:?}",
+        slow[0],
+        slow[2]
+    );
 }

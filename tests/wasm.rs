@@ -313,10 +313,11 @@ fn scene_checks_its_arguments() {
         &["name = 518"],
     );
     let s = scene();
-    assert_msg(
-        s.truth(&num(s.len() as f64)),
-        &["frame = 391", "from 0 to 390"],
+    let (n, last) = (
+        format!("frame = {}", s.len()),
+        format!("from 0 to {}", s.len() - 1),
     );
+    assert_msg(s.truth(&num(s.len() as f64)), &[&n, &last]);
     assert_msg(s.truth(&num(-1.0)), &["frame = -1"]);
     let mut big = JsScene::new(&"518".into(), &num(1.0), &num(640.0), &num(480.0))
         .map_err(message)

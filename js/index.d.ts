@@ -1,0 +1,352 @@
+// Types of the finger-mouse package (both entry points: js/index.js for
+// browsers and bundlers, js/node.js for Node).
+//
+//   import init, { Tracker, Pointer, Scene } from 'finger-mouse';
+//   await init();
+//
+// Every function that takes arguments checks them and throws an `Error` whose
+// message says what was wrong and what would be right (unknown option keys
+// included: `{ partciles: 50 }` throws, naming the known keys). After an error
+// the object is unchanged and keeps working. Objects hold wasm memory: call
+// `free()` when done (where `Symbol.dispose` exists, `using` works too); a
+// freed object throws on every use.
+
+/** RGBA8 pixels, 4 bytes a pixel, rows top to bottom (e.g. `ImageData.data`). */
+export type Rgba = Uint8Array | Uint8ClampedArray;
+
+/** A box of whole pixels: `(x, y)` is the top-left pixel. Values are rounded. */
+export interface Box {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/** Tracking methods: the thesis's adaptive AR prior (default), its first-order
+ * velocity prior, the random-walk ("general") particle filter, and mean shift. */
+export type Method = 'adaptive' | 'velocity' | 'general' | 'mean-shift';
+
+/** Options of `new Tracker`. Every key is optional. */
+export interface TrackerOptions {
+  /** Default `'adaptive'`. */
+  method?: Method;
+  /** Particles N, a whole number from 1 to 100000 (default 50; mean shift ignores it). */
+  particles?: number;
+  /** σ of the prior's Gaussian, px per frame (default: the method's, 3 for
+   * adaptive/velocity, 6 for general). */
+  sigma?: number;
+  /** λ of the likelihood exp(−λ(1 − ρ)), 0 to 1000 (default 20). */
+  lambda?: number;
+  /** Resample when N_eff / N falls below this, 0 to 1 (default 0.5). */
+  resampleBelow?: number;
+  /** Seed of the particle filter's random numbers: a whole number from 0 to
+   * 2^53 − 1, or a bigint up to 2^64 − 1. Default: drawn from
+   * `crypto.getRandomValues` (read it back from `tracker.seed`); pass one
+   * for reproducible runs (tests do). */
+  seed?: number | bigint;
+  /** Search the whole frame when the marker is lost (default true). */
+  redetect?: boolean;
+  /** ρ of the best particle below which re-detection searches, 0 to 1 (default 0.6). */
+  searchBelow?: number;
+  /** ρ a re-detection candidate needs to be taken, 0 to 1 (default 0.7). */
+  acceptAbove?: number;
+  /** ρ at the estimate below which a frame counts as a miss, 0 to 1 (default 0.5). */
+  lostBelow?: number;
+  /** Consecutive misses after which the tip is reported lost, 1 to 10000 (default 3). */
+  lostAfter?: number;
+  /** Whose past positions feed the prior (default `'estimate'`). */
+  history?: 'estimate' | 'particle';
+  /** Hue bins of coloured pixels, 1 to 16 (default 10). */
+  hueBins?: number;
+  /** Saturation bins of coloured pixels, 1 to 16 (default 10). */
+  saturationBins?: number;
+  /** Brightness bins of uncoloured pixels, 1 to 16 (default 10). */
+  valueBins?: number;
+  /** Saturation below which a pixel is uncoloured, 0 to 1 (default 0.1). */
+  minSaturation?: number;
+  /** Value below which a pixel is uncoloured, 0 to 1 (default 0.2). */
+  minValue?: number;
+  /** Mean-shift parameters (the baseline, and the refinement of re-detection). */
+  meanShift?: { maxIterations?: number; epsilon?: number };
+}
+
+/** The tracker's answer for one frame. */
+export interface Estimate {
+  /** Column of the fingertip window's centre, px. */
+  x: number;
+  /** Row of the fingertip window's centre, px. */
+  y: number;
+  /** Velocity, px per frame. */
+  vx: number;
+  vy: number;
+  /** Bhattacharyya coefficient ρ at the estimate, 0 to 1. */
+  confidence: number;
+  /** Effective sample size of the particle filter (mean shift: 1). */
+  nEff: number;
+  /** The tip is not seen (x, y hold the last good position). */
+  lost: boolean;
+  /** This frame's position came from a re-detection search. */
+  reacquired: boolean;
+}
+
+/**
+ * A fingertip tracker over frames of one size.
+ *
+ * Two ways to feed it frames:
+ *
+ * * **Copying**: `tracker.track(imageData.data)` copies the frame into wasm
+ *   memory and returns an `Estimate` object.
+ * * **Zero-copy**: write the frame straight into `tracker.frameBuffer()` (a
+ *   view of the tracker's own buffer in wasm memory: `view.set(pixels)`,
+ *   `videoFrame.copyTo(view)`, `gl.readPixels(…, view)`,
+ *   `scene.renderToTracker(i, tracker)`), then call `tracker.trackBuffer()`,
+ *   which returns nothing and allocates nothing; read the estimate from the
+ *   getters (`tracker.x`, `tracker.y`, `tracker.confidence`, `tracker.lost`, …).
+ *
+ * The view goes stale whenever wasm memory grows (any allocation may grow it,
+ * e.g. a new Tracker or Scene): its `byteLength` becomes 0 and
+ * `view.buffer !== wasmMemory().buffer`. Check before each use and make a
+ * new view then:
+ *
+ * ```js
+ * if (view.byteLength === 0) view = tracker.frameBuffer();
+ * ```
+ */
+export class Tracker {
+  /**
+   * Starts tracking the marker inside `box` of the first frame `rgba`
+   * (`width × height × 4` bytes).
+   */
+  constructor(rgba: Rgba, width: number, height: number, box: Box, options?: TrackerOptions);
+  /** Tracks into `rgba` (same size as the first frame). */
+  track(rgba: Rgba): Estimate;
+  /** Tracks into the frame written into `frameBuffer()`. Read the getters after. */
+  trackBuffer(): void;
+  /**
+   * Starts again on `rgba` with the marker inside `box`, with the same options
+   * (and seed). Pass `width` and `height` to change the frame size (views of
+   * the old frame buffer are then useless). On error the tracker is unchanged.
+   */
+  reset(rgba: Rgba, box: Box, width?: number, height?: number): void;
+  /** A view of the tracker's frame buffer in wasm memory (see the class docs). */
+  frameBuffer(): Uint8Array;
+  /** Byte offset of the frame buffer in `wasmMemory().buffer`. */
+  frameBufferPtr(): number;
+  /** `width × height × 4`. */
+  readonly frameBufferLength: number;
+  /** The particles as a new array of (x, y, weight) triples (empty for mean shift). */
+  particles(): Float32Array;
+  /** Frame size, px. */
+  readonly width: number;
+  readonly height: number;
+  /** The tracking window (fixed size) centred on the last estimate. */
+  readonly window: Box;
+  /** The method's name. */
+  readonly method: Method;
+  /** Number of particles (0 for mean shift). */
+  readonly particleCount: number;
+  /** The seed in use (given, or drawn at construction). */
+  readonly seed: number;
+  /** The last estimate, field by field (no allocation). */
+  readonly x: number;
+  readonly y: number;
+  readonly vx: number;
+  readonly vy: number;
+  readonly confidence: number;
+  readonly nEff: number;
+  readonly lost: boolean;
+  readonly reacquired: boolean;
+  /** The last estimate as a new object. */
+  readonly estimate: Estimate;
+  /** Releases the wasm memory; any later use throws. Calling it twice is harmless. */
+  free(): void;
+}
+
+/** One-euro filter parameters (Casiez et al. 2012), on the tip in camera px. */
+export interface OneEuroOptions {
+  /** Hz, > 0 (default 1). */
+  minCutoff?: number;
+  /** Per camera px/s, ≥ 0 (default 0.01). */
+  beta?: number;
+  /** Hz, > 0 (default 1). */
+  dCutoff?: number;
+}
+
+/** Dwell clicking: a click when the cursor stays within `radius` for `timeMs`. */
+export interface DwellOptions {
+  /** ms, > 0 (default 1000). */
+  timeMs?: number;
+  /** Page px, > 0 (default 25). */
+  radius?: number;
+  /** Least time between clicks, ms (default 500). */
+  cooldownMs?: number;
+  /** Continuous tracking needed before dwell time counts, ms (default 500). */
+  stableMs?: number;
+}
+
+/** Pointer acceleration (relative mapping): a logistic gain factor over speed. */
+export interface AccelerationOptions {
+  /** Default 0.6. */
+  slowFactor?: number;
+  /** ≥ slowFactor (default 2). */
+  fastFactor?: number;
+  /** Camera px/s (default 200). */
+  midSpeed?: number;
+  /** Camera px/s (default 60). */
+  speedWidth?: number;
+}
+
+/** A rectangle of the camera image, `[x, x + width] × [y, y + height]`, camera px. */
+export interface Region {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/**
+ * Options of `new Pointer` and `setOptions`. Every key is optional. The
+ * nested ones take an object (its keys over the defaults, or over the
+ * settings in use for `setOptions`), `true` (defaults) or `false`/`null` (off).
+ */
+export interface PointerOptions {
+  /** `'relative'` (the thesis rule, like a mouse; default) or `'absolute'`. */
+  mapping?: 'relative' | 'absolute';
+  /** Frames averaged, 1 to 64 (default 4). */
+  averageFrames?: number;
+  /** Dead zone, camera px, 0 to 1000 (default 1.5). */
+  deadZone?: number;
+  /** Gain, > 0 to 100 (default 1: the valid region's width maps onto the page's). */
+  gain?: number;
+  /** Pointer acceleration (default off). */
+  acceleration?: AccelerationOptions | boolean | null;
+  /** Where the tip must be for the cursor to move (default: the whole frame). */
+  validRegion?: Region | false | null;
+  /** Camera frame size, px, 2 to 8192 (default 640 × 480). */
+  cameraWidth?: number;
+  cameraHeight?: number;
+  /** Page size, CSS px, 1 to 1000000 (default 1280 × 720). */
+  pageWidth?: number;
+  pageHeight?: number;
+  /** Mirror x (for a user-facing camera; default false). */
+  mirror?: boolean;
+  /** One-euro smoothing of the tip (default off). */
+  oneEuro?: OneEuroOptions | boolean | null;
+  /** Dwell clicking (default off). */
+  dwell?: DwellOptions | boolean | null;
+}
+
+/** Every pointer option as in use (sub-configs that are off are `null`). */
+export interface PointerSettings {
+  mapping: 'relative' | 'absolute';
+  averageFrames: number;
+  deadZone: number;
+  gain: number;
+  acceleration: Required<AccelerationOptions> | null;
+  validRegion: Region | null;
+  cameraWidth: number;
+  cameraHeight: number;
+  pageWidth: number;
+  pageHeight: number;
+  mirror: boolean;
+  oneEuro: Required<OneEuroOptions> | null;
+  dwell: Required<DwellOptions> | null;
+}
+
+/** What the pointer is doing. */
+export type PointerStatus = 'tracking' | 'still' | 'lost' | 'paused' | 'outside-region';
+
+/** The result of one `Pointer.update`. */
+export interface PointerState {
+  /** Cursor, page CSS px, in [0, pageWidth − 1] × [0, pageHeight − 1]. */
+  x: number;
+  y: number;
+  /** Whether this update moved the cursor. */
+  moved: boolean;
+  /** Dwell progress 0 to 1 (for drawing a ring). */
+  dwellProgress: number;
+  /** Whether this update is a dwell click (at x, y). */
+  click: boolean;
+  status: PointerStatus;
+}
+
+/** The pointer: fingertip positions (camera px) in, a page cursor and dwell clicks out. */
+export class Pointer {
+  /** A pointer with `options` over the defaults, its cursor at the page centre. */
+  constructor(options?: PointerOptions);
+  /** One camera frame: the tip at (tipX, tipY) camera px, NaN for no tip, at `tMs` ms. */
+  update(tipX: number, tipY: number, tMs: number): PointerState;
+  /** The last update's state. */
+  readonly state: PointerState;
+  /** Cursor, page CSS px. */
+  readonly x: number;
+  readonly y: number;
+  readonly paused: boolean;
+  /** Stops the pointer: nothing moves or clicks until `resume()`. */
+  pause(): void;
+  resume(): void;
+  /** Puts the cursor at the page centre, or at (x, y) page px. */
+  recenter(x?: number, y?: number): void;
+  /** The page's new size, CSS px (the cursor keeps its relative position). */
+  setPageSize(width: number, height: number): void;
+  /** Changes the options given and keeps the others; on error nothing changes. */
+  setOptions(options: PointerOptions): void;
+  /** The options in use. */
+  readonly options: PointerSettings;
+  free(): void;
+}
+
+/** Names of the synthetic scenes. */
+export type SceneName =
+  | '518'
+  | 'osu'
+  | 'circle-fast'
+  | 'jump'
+  | 'exit-reenter'
+  | 'distractor'
+  | 'blur-noise-jpeg'
+  | 'white-balance'
+  | (string & {});
+
+/** A synthetic webcam scene with exact ground truth (the Rust tests' scenes). */
+export class Scene {
+  /** Scene `name` with noise seed `seed` (default 1), at its own size (352 × 240) or `width × height`. */
+  constructor(name: SceneName, seed?: number | bigint, width?: number, height?: number);
+  /** The names of the scenes. */
+  static names(): string[];
+  /** Number of frames. */
+  readonly len: number;
+  readonly width: number;
+  readonly height: number;
+  /** Frames per second. */
+  readonly fps: number;
+  /** The true fingertip position in frame `i`, or null when it is not in view. */
+  truth(i: number): { x: number; y: number } | null;
+  /** The box to start a tracker with. */
+  initialBox(): Box;
+  /** Renders frame `i` into `rgba` (`width × height × 4` bytes). */
+  renderInto(i: number, rgba: Rgba): void;
+  /** Renders frame `i` into a new array (for `new ImageData(…)`). */
+  render(i: number): Uint8ClampedArray;
+  /** Renders frame `i` straight into the tracker's frame buffer; then call `tracker.trackBuffer()`. */
+  renderToTracker(i: number, tracker: Tracker): void;
+  free(): void;
+}
+
+/** The module's `WebAssembly.Memory` (`frameBuffer()` views are views of its buffer). */
+export function wasmMemory(): WebAssembly.Memory;
+
+/** Where `init` may load the module from (browser entry); Node reads it from disk by default. */
+export type InitSource = string | URL | Request | Response | BufferSource | WebAssembly.Module;
+
+/**
+ * Loads and instantiates the wasm module. Idempotent: call it as often as
+ * you like; every class needs it to have resolved first. In browsers it
+ * fetches `pkg/finger_mouse_bg.wasm` next to the package's module; in Node
+ * it reads the file.
+ */
+export default function init(source?: InitSource): Promise<void>;
+
+/** Instantiates the module synchronously from its bytes or a compiled module
+ * (in Node the bytes are optional: they are read from disk). */
+export function initSync(bytesOrModule?: BufferSource | WebAssembly.Module): void;
