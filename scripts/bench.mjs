@@ -7,12 +7,36 @@
 // A suite is { name, title, run(args) }; add one to SUITES to add a runner.
 
 import { ROOT, UserError, bold, elapsed, ensureCargoBinOnPath, isEntryPoint, main, run } from './util.mjs';
+import { benchWasm, nativeNs, table } from './bench-wasm.mjs';
+import { build } from './build.mjs';
+import { setup } from './setup.mjs';
+
+let nativeRan = false;
 
 export const SUITES = [
   {
     name: 'native',
     title: "per-frame cost, native (cargo bench --bench '*': benches/*.rs)",
-    run: (args) => run('cargo', ['bench', '--bench', '*', ...(args.length ? ['--', ...args] : [])], { cwd: ROOT }),
+    run: async (args) => {
+      await run('cargo', ['bench', '--bench', '*', ...(args.length ? ['--', ...args] : [])], { cwd: ROOT });
+      nativeRan = args.length === 0;
+    },
+  },
+  {
+    name: 'wasm',
+    title: 'per-frame cost of the JS API in Node (scripts/bench-wasm.mjs), next to native',
+    run: async (args) => {
+      await setup();
+      await build();
+      // The native column: criterion's figures of benches/track.rs, made now
+      // unless the native suite just made them.
+      if (!nativeRan || nativeNs(50, 352, 240) === null) {
+        await run('cargo', ['bench', '--bench', 'track', '--', 'adaptive'], { cwd: ROOT });
+      }
+      const rows = await benchWasm({ quick: args.includes('--quick') });
+      console.log(`\nµs per frame (Node ${process.version}; wasm with simd128, profile wasm):\n`);
+      console.log(table(rows));
+    },
   },
 ];
 

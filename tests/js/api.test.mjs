@@ -1,0 +1,263 @@
+// The JavaScript API straight from the repository's js/ (after the build
+// step): errors and their messages, both array types, the zero-copy path
+// across a memory growth, particles(), Pointer, Scene, freed objects, and the
+// shipped types against what the module really exports.
+
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+import init, { Pointer, Scene, Tracker, wasmMemory } from '../../js/node.js';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+
+test('classes refuse to work before init(), then init() is idempotent', async () => {
+  assert.throws(() => new Scene('518', 1), /not initialised: call `await init\(\)`/);
+  await init();
+  await init();
+  assert.ok(wasmMemory() instanceof WebAssembly.Memory);
+});
+
+function start(options = { seed: 1 }, Arr = Uint8ClampedArray) {
+  const scene = new Scene('518', 1);
+  const first = new Arr(scene.render(0).buffer);
+  const tracker = new Tracker(first, scene.width, scene.height, scene.initialBox(), options);
+  return { scene, tracker, first };
+}
+
+const meanError = (scene, estimates) => {
+  let sum = 0;
+  let n = 0;
+  estimates.forEach((e, i) => {
+    const t = scene.truth(i + 1);
+    if (t) {
+      sum += Math.hypot(e.x - t.x, e.y - t.y);
+      n++;
+    }
+  });
+  return sum / n;
+};
+
+test('tracks a scene within 2 px; Uint8Array and Uint8ClampedArray give the same run', async () => {
+  await init();
+  const runs = [Uint8ClampedArray, Uint8Array].map((Arr) => {
+    const { scene, tracker } = start({ seed: 7 }, Arr);
+    const frame = new Arr(scene.width * scene.height * 4);
+    const out = [];
+    for (let i = 1; i < 120; i++) {
+      scene.renderInto(i, frame);
+      out.push(tracker.track(frame));
+    }
+    assert.ok(meanError(scene, out) < 2, `mean error ${meanError(scene, out)}`);
+    return out;
+  });
+  assert.deepEqual(runs[0], runs[1]);
+  const e = runs[0].at(-1);
+  assert.deepEqual(Object.keys(e).sort(), ['confidence', 'lost', 'nEff', 'reacquired', 'vx', 'vy', 'x', 'y']);
+});
+
+test('bad arguments throw Errors that say what to do, and the tracker keeps working', async () => {
+  await init();
+  const { scene, tracker, first } = start();
+  const { width: w, height: h } = scene;
+  const box = scene.initialBox();
+  const cases = [
+    [() => new Tracker(first, w, h, box, { partciles: 50 }), /unknown option 'partciles': did you mean 'particles'\? the known options are method, particles/],
+    [() => new Tracker(first, w, h, box, { particles: 'fifty' }), /particles = "fifty" is not allowed: it must be a whole number from 1 to 100000/],
+    [() => new Tracker(first, w, h, box, { particles: 0 }), /particles = 0 is not allowed/],
+    [() => new Tracker(first, w, h, box, { particles: 1e7 }), /particles = 10000000 is not allowed/],
+    [() => new Tracker(first, w, h, box, { method: 'kalman' }), /unknown method 'kalman': use one of adaptive, velocity, general, mean-shift/],
+    [() => new Tracker(first, w, h, box, { sigma: Infinity }), /sigma = inf is not allowed/],
+    [() => new Tracker(first, w, h, box, 'fast'), /options must be an object/],
+    [() => new Tracker(first, w, h, { x: 340, y: 0, width: 18, height: 18 }), /box \{x: 340, y: 0, width: 18, height: 18\} is not inside the 352×240 frame/],
+    [() => new Tracker(first, w, h, { x: 0, y: 0, w: 18, h: 18 }), /box.width is missing/],
+    [() => new Tracker(first, w, h), /box must be an object \{x, y, width, height\}/],
+    [() => new Tracker(first, w + 1, h, box), /rgba has 337920 bytes but a 353×240 frame needs 338880/],
+    [() => new Tracker(first, '352', h, box), /width = "352" is not allowed/],
+    [() => new Tracker(Array.from(first), w, h, box), /rgba must be a Uint8Array or Uint8ClampedArray/],
+    [() => new Tracker(new Float32Array(w * h), w, h, box), /rgba must be a Uint8Array or Uint8ClampedArray .* not an object/],
+    [() => tracker.track(new Uint8Array(16)), /rgba has 16 bytes/],
+    [() => tracker.reset(first, { x: -1, y: 0, width: 18, height: 18 }), /is not inside/],
+    [() => tracker.reset(first, box, 10, 10), /rgba has 337920 bytes but a 10×10 frame needs 400/],
+  ];
+  for (const [fn, re] of cases) assert.throws(fn, (e) => e instanceof Error && re.test(e.message), String(re));
+  const frame = new Uint8ClampedArray(w * h * 4);
+  const out = [];
+  for (let i = 1; i < 60; i++) {
+    scene.renderInto(i, frame);
+    out.push(tracker.track(frame));
+  }
+  assert.ok(meanError(scene, out) < 2);
+  // reset to another size works and keeps the options.
+  const big = new Scene('518', 1, 640, 480);
+  tracker.reset(big.render(0), big.initialBox(), 640, 480);
+  assert.equal(tracker.width, 640);
+  assert.equal(tracker.seed, 1);
+  tracker.track(big.render(1));
+  assert.ok(!tracker.lost);
+});
+
+test('seed: given seeds reproduce, absent seeds are drawn and reported', async () => {
+  await init();
+  const run = (options) => {
+    const { scene, tracker } = start(options);
+    for (let i = 1; i < 20; i++) scene.renderToTracker(i, tracker), tracker.trackBuffer();
+    return [tracker.x, tracker.y, tracker.seed];
+  };
+  assert.deepEqual(run({ seed: 5 }), run({ seed: 5 }));
+  assert.deepEqual(run({ seed: 5n }), run({ seed: 5 }));
+  const a = run({});
+  const b = run({});
+  assert.notEqual(a[2], b[2]);
+  assert.deepEqual(run({ seed: a[2] }), a);
+});
+
+test('zero-copy: frameBuffer() view, trackBuffer(), getters; the view is made again after memory grows', async () => {
+  await init();
+  const { scene, tracker } = start();
+  const copy = start().tracker;
+  let view = tracker.frameBuffer();
+  assert.equal(view.length, tracker.frameBufferLength);
+  assert.equal(view.byteOffset, tracker.frameBufferPtr());
+  assert.equal(view.buffer, wasmMemory().buffer);
+  const frames = Array.from({ length: 40 }, (_, i) => scene.render(i + 1));
+  const grown = [];
+  for (let i = 0; i < frames.length; i++) {
+    if (i === 20) {
+      // Grow wasm memory on purpose: the old view is detached.
+      const before = wasmMemory().buffer.byteLength;
+      grown.push(new Scene('518', 2, 2000, 2000), new Uint8Array(0));
+      assert.ok(wasmMemory().buffer.byteLength > before, 'memory grew');
+      assert.equal(view.byteLength, 0);
+      assert.notEqual(view.buffer, wasmMemory().buffer);
+    }
+    if (view.byteLength === 0) view = tracker.frameBuffer();
+    view.set(frames[i]);
+    assert.equal(tracker.trackBuffer(), undefined);
+    const e = copy.track(frames[i]);
+    assert.deepEqual(tracker.estimate, e);
+    assert.equal(tracker.x, e.x);
+    assert.equal(tracker.lost, e.lost);
+  }
+  // renderToTracker writes the same bytes as render().
+  scene.renderToTracker(5, tracker);
+  assert.deepEqual(new Uint8ClampedArray(tracker.frameBuffer()), scene.render(5));
+  grown[0].free();
+});
+
+test('particles(): x, y, weight triples whose weights sum to 1', async () => {
+  await init();
+  const { scene, tracker } = start({ seed: 3, particles: 120 });
+  scene.renderToTracker(1, tracker);
+  tracker.trackBuffer();
+  const p = tracker.particles();
+  assert.ok(p instanceof Float32Array);
+  assert.equal(p.length, 3 * 120);
+  assert.equal(tracker.particleCount, 120);
+  let sum = 0;
+  for (let i = 0; i < p.length; i += 3) sum += p[i + 2];
+  assert.ok(Math.abs(sum - 1) < 1e-4, `weights sum to ${sum}`);
+  assert.ok(Math.abs(p[0] - tracker.x) < 40 && Math.abs(p[1] - tracker.y) < 40);
+  const ms = start({ method: 'mean-shift' }).tracker;
+  assert.equal(ms.particles().length, 0);
+  assert.equal(ms.method, 'mean-shift');
+});
+
+test('Pointer: options, update with NaN for no tip, setOptions keeps the rest, errors change nothing', async () => {
+  await init();
+  assert.throws(() => new Pointer({ dwell: { timeMS: 10 } }), /unknown option 'dwell.timeMS': did you mean 'timeMs'\?/);
+  assert.throws(() => new Pointer({ gain: 'high' }), /gain = "high" is not allowed/);
+  assert.throws(() => new Pointer({ oneEuro: 3 }), /oneEuro = 3 is not allowed: it must be an object, true \(the defaults\), or false \/ null \(off\)/);
+  const p = new Pointer({ cameraWidth: 352, cameraHeight: 240, pageWidth: 800, pageHeight: 600, dwell: { timeMs: 300, stableMs: 0 } });
+  assert.deepEqual(p.options.dwell, { timeMs: 300, radius: 25, cooldownMs: 500, stableMs: 0 });
+  assert.equal(p.options.oneEuro, null);
+  assert.deepEqual([p.x, p.y], [399.5, 299.5]);
+  let s = p.update(100, 100, 0);
+  assert.equal(s.status, 'still');
+  for (let i = 1; i <= 8; i++) s = p.update(100 + 4 * i, 100, 33 * i);
+  assert.equal(s.status, 'tracking');
+  assert.ok(p.x > 399.5);
+  assert.deepEqual(p.state, s);
+  s = p.update(NaN, NaN, 300);
+  assert.equal(s.status, 'lost');
+  let clicked = false;
+  for (let i = 0; i < 30; i++) clicked ||= p.update(150, 100, 333 + 33 * i).click;
+  assert.ok(clicked, 'dwell click');
+  assert.throws(() => p.setOptions({ gain: 2, deadZone: -1 }), /deadZone = -1 is not allowed/);
+  assert.equal(p.options.gain, 1);
+  p.setOptions({ gain: 2, dwell: false, oneEuro: true, validRegion: { x: 10, y: 10, width: 300, height: 200 } });
+  assert.equal(p.options.gain, 2);
+  assert.equal(p.options.dwell, null);
+  assert.deepEqual(p.options.oneEuro, { minCutoff: 1, beta: 0.01, dCutoff: 1 });
+  assert.equal(p.options.pageWidth, 800);
+  assert.equal(p.update(1, 1, 2000).status, 'outside-region');
+  p.pause();
+  assert.ok(p.paused);
+  assert.equal(p.update(100, 100, 2033).status, 'paused');
+  p.resume();
+  assert.throws(() => p.setPageSize(0, 100), /pageWidth = 0 is not allowed/);
+  p.setPageSize(400, 300);
+  p.recenter();
+  assert.deepEqual([p.x, p.y], [199.5, 149.5]);
+  p.recenter(10, 20);
+  assert.deepEqual([p.x, p.y], [10, 20]);
+  assert.throws(() => p.recenter(NaN, 1), /x = NaN is not allowed/);
+});
+
+test('Scene: names, sizes, truth, boxes, rendering, bad arguments', async () => {
+  await init();
+  assert.ok(Scene.names().includes('518') && Scene.names().length >= 8);
+  for (const name of Scene.names()) {
+    const s = new Scene(name, 1);
+    assert.equal(s.width, 352);
+    assert.ok(s.len > 10 && s.fps > 0);
+    const b = s.initialBox();
+    assert.ok(b.x >= 0 && b.y >= 0 && b.x + b.width <= s.width && b.y + b.height <= s.height, name);
+    const t = s.truth(0);
+    assert.ok(t && Math.abs(t.x - (b.x + (b.width - 1) / 2)) <= 0.5, name);
+    s.free();
+  }
+  const s = new Scene('518', 1, 640, 480);
+  assert.equal(s.height, 480);
+  const a = new Uint8Array(640 * 480 * 4);
+  s.renderInto(3, a);
+  assert.deepEqual(new Uint8ClampedArray(a.buffer), s.render(3));
+  assert.throws(() => new Scene('nope'), /unknown scene 'nope': use one of 518, osu/);
+  assert.throws(() => s.truth(s.len), new RegExp(`frame = ${s.len} is not allowed: it must be a frame index from 0 to ${s.len - 1}`));
+  assert.throws(() => s.renderInto(0, new Uint8Array(4)), /rgba has 4 bytes but a 640×480 frame needs 1228800/);
+  const small = start().tracker;
+  assert.throws(() => s.renderToTracker(0, small), /reset the tracker/);
+});
+
+test('freed objects throw a readable Error; free() twice is harmless', async () => {
+  await init();
+  const { scene, tracker } = start();
+  tracker.free();
+  tracker.free();
+  assert.throws(() => tracker.trackBuffer(), /Tracker.trackBuffer: this Tracker has been freed \(free\(\) was called\)/);
+  assert.throws(() => tracker.x, /Tracker.x: this Tracker has been freed/);
+  assert.throws(() => scene.renderToTracker(1, tracker), /Scene.renderToTracker: an object passed to it has been freed/);
+  const p = new Pointer();
+  p.free();
+  assert.throws(() => p.update(1, 1, 0), /Pointer.update: this Pointer has been freed/);
+  scene.free();
+  assert.throws(() => scene.len, /Scene.len: this Scene has been freed/);
+});
+
+test('js/index.d.ts declares exactly what the classes have', async () => {
+  await init();
+  const dts = readFileSync(path.join(ROOT, 'js/index.d.ts'), 'utf8');
+  for (const [name, cls] of [['Tracker', Tracker], ['Pointer', Pointer], ['Scene', Scene]]) {
+    const body = dts.match(new RegExp(`export class ${name} \\{([\\s\\S]*?)\\n\\}`))[1].replace(/\/\*\*[\s\S]*?\*\//g, '');
+    const declared = new Set([...body.matchAll(/^\s+(?:static |readonly )?(\w+)[(?:<]/gm)].map((m) => m[1]));
+    declared.delete('constructor');
+    const proto = Object.getPrototypeOf(cls.prototype);
+    const actual = new Set(
+      [...Object.getOwnPropertyNames(proto), ...Object.getOwnPropertyNames(cls.prototype), ...Object.getOwnPropertyNames(Object.getPrototypeOf(cls))]
+        .filter((k) => !['constructor', 'length', 'name', 'prototype'].includes(k) && !k.startsWith('__')),
+    );
+    if (Object.hasOwn(cls, 'names')) actual.add('names');
+    assert.deepEqual([...declared].sort(), [...actual].sort(), name);
+  }
+});
