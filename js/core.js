@@ -6,6 +6,9 @@
 //   * using an object after `free()` (the glue would throw
 //     "null pointer passed to rust").
 //
+// The guards are installed in each class's static block, so that a bundler
+// keeps them with the class (the package declares sideEffects: false).
+//
 // Everything else (argument checks, messages, the work itself) is Rust:
 // src/wasm.rs over the crate's core. Environment-specific start-up lives in
 // index.js (browsers, bundlers) and node.js (Node); a later controller
@@ -62,12 +65,12 @@ function guard(cls, name) {
   if (Symbol.dispose) proto[Symbol.dispose] = proto.free;
 }
 
-guard(glue.Tracker, 'Tracker');
-guard(glue.Pointer, 'Pointer');
-guard(glue.Scene, 'Scene');
-
 /** A fingertip tracker; see index.d.ts. */
 export class Tracker extends glue.Tracker {
+  static {
+    guard(glue.Tracker, 'Tracker');
+  }
+
   constructor(rgba, width, height, box, options) {
     requireInit('new Tracker()');
     super(rgba, width, height, box, options);
@@ -76,6 +79,10 @@ export class Tracker extends glue.Tracker {
 
 /** The pointer (fingertip in, cursor and dwell clicks out); see index.d.ts. */
 export class Pointer extends glue.Pointer {
+  static {
+    guard(glue.Pointer, 'Pointer');
+  }
+
   constructor(options) {
     requireInit('new Pointer()');
     super(options);
@@ -84,6 +91,10 @@ export class Pointer extends glue.Pointer {
 
 /** A synthetic webcam scene with exact ground truth; see index.d.ts. */
 export class Scene extends glue.Scene {
+  static {
+    guard(glue.Scene, 'Scene');
+  }
+
   constructor(name, seed, width, height) {
     requireInit('new Scene()');
     super(name, seed, width, height);
