@@ -271,7 +271,7 @@ impl ParticleFilter {
         for (p, lw) in self.particles.iter().zip(self.log_weights.iter_mut()) {
             let ll = log_likelihood(p.x, p.y);
             let prior = if p.weight > 0.0 {
-                libm::logf(p.weight)
+                p.weight.ln()
             } else {
                 f32::NEG_INFINITY
             };
