@@ -4,6 +4,8 @@
 //! allocator (this file is its own test binary with a single test, so that
 //! no other thread allocates meanwhile).
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use finger_mouse::synth::Scene;
 use finger_mouse::{Frame, Method, Pointer, PointerConfig, Tracker, TrackerConfig};
 use std::alloc::{GlobalAlloc, Layout, System};

@@ -3,6 +3,8 @@
 //! chapter 4.2 as this implementation measures them. See the README's tables
 //! for the full figures (`finger-mouse eval --all`).
 
+#![cfg(not(target_arch = "wasm32"))]
+
 use finger_mouse::eval::{Summary, evaluate};
 use finger_mouse::{Method, TrackerConfig};
 
