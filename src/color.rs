@@ -337,7 +337,7 @@ pub fn bhattacharyya(p: &[f32], q: &[f32]) -> f32 {
 /// The likelihood `exp(−λ (1 − ρ))` of a window whose Bhattacharyya
 /// coefficient with the reference is `rho` (eqs. 3.11–3.12).
 pub fn likelihood(rho: f32, lambda: f32) -> f32 {
-    (-lambda * (1.0 - rho)).exp()
+    libm::expf(-lambda * (1.0 - rho))
 }
 
 /// The reference model h₀ kept in the form the per-particle loop wants: the

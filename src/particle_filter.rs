@@ -271,7 +271,7 @@ impl ParticleFilter {
         for (p, lw) in self.particles.iter().zip(self.log_weights.iter_mut()) {
             let ll = log_likelihood(p.x, p.y);
             let prior = if p.weight > 0.0 {
-                p.weight.ln()
+                libm::logf(p.weight)
             } else {
                 f32::NEG_INFINITY
             };
@@ -295,7 +295,7 @@ impl ParticleFilter {
         // Sums in f64: with many particles an f32 sum drifts from 1.
         let mut sum = 0.0f64;
         for (p, lw) in self.particles.iter_mut().zip(&self.log_weights) {
-            p.weight = (lw - max).exp();
+            p.weight = libm::expf(lw - max);
             sum += p.weight as f64;
         }
         let inv = 1.0 / sum;

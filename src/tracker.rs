@@ -570,7 +570,7 @@ impl Tracker {
         let Some(mut filter) = self.filter.take() else {
             return (self.last.x, self.last.y, 0.0, 1.0, false);
         };
-        let speed = self.last.vx.hypot(self.last.vy);
+        let speed = libm::hypotf(self.last.vx, self.last.vy);
         let sigma = self.config.sigma() + self.config.speed_sigma * speed;
         filter.predict_with_sigma(&self.model, &self.estimates[..self.estimates_len], sigma);
         filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
