@@ -22,6 +22,8 @@ pub mod frame;
 pub mod mean_shift;
 pub mod motion;
 pub mod particle_filter;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod pointer_eval;
 pub mod synth;
 pub mod tracker;
 pub mod y4m;

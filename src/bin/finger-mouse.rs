@@ -5,6 +5,7 @@
 //! finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
 //! finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
 //! finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]
+//! finger-mouse eval-pointer [--seeds K]
 //! ```
 
 use finger_mouse::eval::{Summary, evaluate};
@@ -29,6 +30,11 @@ USAGE:
       Error table (px) of every method at 50 and 200 particles, averaged over
       K seeds (default 10). --redetect turns re-acquisition on for every
       particle filter (off reproduces the thesis's filters).
+  finger-mouse eval-pointer [--seeds K]
+      Pointer table: the default tracker's tips on the hold, strokes and osu
+      scenes through raw / thesis rule / one-euro / both, relative and
+      absolute: jitter at rest, lag, path error, dwell clicks; K seeds
+      (default 5).
 
   methods: adaptive (default), velocity, general, mean-shift
   scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
@@ -49,6 +55,7 @@ fn main() -> ExitCode {
         "synth" => synth(&parsed),
         "track" => track(&parsed),
         "eval" => eval(&parsed),
+        "eval-pointer" => eval_pointer(&parsed),
         "-h" | "--help" | "help" => {
             print!("{USAGE}");
             return ExitCode::SUCCESS;
@@ -323,6 +330,102 @@ fn eval(flags: &Flags) -> Result<(), CliError> {
         }
         out.flush()?;
     }
+    Ok(())
+}
+
+fn eval_pointer(flags: &Flags) -> Result<(), CliError> {
+    use finger_mouse::pointer_eval::{
+        HOLD_FRAMES, MAX_LAG, POINTER_SCENES, REST_SPEED, SETTLE_FRAMES, Tally, evaluate,
+    };
+    check_known(flags, &["seeds"])?;
+    let seeds = number(flags, "seeds", 5u64)?;
+    if seeds == 0 || seeds > 1000 {
+        return Err(CliError::Usage("--seeds must be from 1 to 1000".into()));
+    }
+    let r = evaluate(&(1..=seeds).collect::<Vec<_>>())?;
+    let f = |v: f64, d: usize| {
+        if v.is_nan() {
+            "–".to_string()
+        } else {
+            format!("{v:.d$}")
+        }
+    };
+    let out = std::io::stdout();
+    let mut out = out.lock();
+    let e = r.tuning.chosen;
+    writeln!(
+        out,
+        "Pointer on the default tracker's tips (352×240 camera, 30 fps, 1280×720 page), pooled \
+         over {seeds} seeds. Jitter: cursor motion per frame, page px, truth at rest \
+         (< {REST_SPEED} px/frame) for more than {SETTLE_FRAMES} frames. Lag: peak of the \
+         velocity cross-correlation, 0–{MAX_LAG} frames. Path error: RMS page px (relative: \
+         best offset removed). False click: the mapped truth left the dwell radius in the \
+         dwell time before it. Holds: rest ≥ {HOLD_FRAMES} frames, clicked exactly once. \
+         One-euro: minCutoff {} Hz, beta {}, dCutoff {} Hz (the tuning procedure on these \
+         seeds picks {} / {} / {}).",
+        finger_mouse::pointer_eval::TUNED_ONE_EURO.min_cutoff,
+        finger_mouse::pointer_eval::TUNED_ONE_EURO.beta,
+        finger_mouse::pointer_eval::TUNED_ONE_EURO.d_cutoff,
+        e.min_cutoff,
+        e.beta,
+        e.d_cutoff
+    )?;
+    let tables = std::iter::once(("all scenes", &r.pooled))
+        .chain(POINTER_SCENES.iter().copied().zip(&r.scenes));
+    for (name, tallies) in tables {
+        writeln!(out, "\n### {name}\n")?;
+        writeln!(
+            out,
+            "| pointer | mapping | jitter at rest RMS / max | lag (frames) | path error | \
+             false clicks / min of motion (count) | holds clicked once |"
+        )?;
+        writeln!(out, "|---|---|---:|---:|---:|---:|---:|")?;
+        for (v, t) in r.variants.iter().zip(tallies.iter()) {
+            let t: &Tally = t;
+            writeln!(
+                out,
+                "| {} | {} | {} / {} | {} | {} | {} ({}) | {} of {} |",
+                v.name,
+                if v.config.mapping == finger_mouse::Mapping::Relative {
+                    "relative"
+                } else {
+                    "absolute"
+                },
+                f(t.jitter_rms(), 2),
+                if t.rest_frames == 0 {
+                    "–".into()
+                } else {
+                    f(t.jitter_max(), 2)
+                },
+                f(t.lag_frames(), 2),
+                f(t.path_rms(), 1),
+                f(t.false_clicks_per_minute(), 2),
+                t.false_clicks,
+                t.holds_clicked_once,
+                t.holds
+            )?;
+        }
+    }
+    writeln!(
+        out,
+        "\n### one-euro tuning (relative, N = 1, no dead zone)\n"
+    )?;
+    writeln!(
+        out,
+        "| minCutoff (Hz) | beta | jitter at rest RMS (first hold) | lag (frames) |"
+    )?;
+    writeln!(out, "|---:|---:|---:|---:|")?;
+    for s in &r.tuning.steps {
+        writeln!(
+            out,
+            "| {} | {} | {} | {} |",
+            s.config.min_cutoff,
+            s.config.beta,
+            f(s.jitter_rms, 4),
+            f(s.lag, 2)
+        )?;
+    }
+    out.flush()?;
     Ok(())
 }
 
