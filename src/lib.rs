@@ -18,6 +18,7 @@ pub mod detect;
 pub mod error;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod eval;
+pub mod fitts;
 pub mod frame;
 pub mod mean_shift;
 pub mod motion;

@@ -71,6 +71,7 @@ pub const SCENE_NAMES: &[&str] = &[
     "distractor",
     "blur-noise-jpeg",
     "white-balance",
+    "hold",
 ];
 
 /// Width of the default frame, the thesis's 352×240.
@@ -396,7 +397,7 @@ impl SceneConfig {
     pub fn named(name: &str) -> Result<SceneConfig, Error> {
         let mut c = SceneConfig::default();
         match name {
-            "518" | "osu" | "circle-fast" | "jump" | "exit-reenter" => {}
+            "518" | "osu" | "circle-fast" | "jump" | "exit-reenter" | "hold" => {}
             "distractor" => {
                 c.distractor = true;
                 c.lighting_drift = 0.3;
@@ -648,6 +649,13 @@ fn named_path(name: &str, seed: u64) -> Result<Path, Error> {
                 p = p.arc(c, TAU, j.f(55.0));
             }
             p.pause(5.0)
+        }
+        // A slow stroke to the right, then the tip held still for 4 s (a
+        // dwell click), and back: the page's dwell test.
+        "hold" => {
+            let mut p = Path::new(j.p(150.0, 120.0)).pause(10.0);
+            p = p.line_to(j.p(200.0, 120.0), j.f(30.0)).pause(120.0);
+            p.line_to(j.p(150.0, 120.0), j.f(30.0)).pause(10.0)
         }
         _ => return Err(unknown_scene(name)),
     };

@@ -1301,3 +1301,253 @@ impl JsPointer {
         pointer_options_object(self.pointer.config())
     }
 }
+
+// ---- page bindings ----
+//
+// Bindings the web page and the FingerMouse controller need beyond the
+// classes above: MarkerFinder (src/detect.rs: automatic and click
+// initialisation) and the Fitts' law practice statistics (src/fitts.rs).
+// Kept in one block at the end of the file so that merges stay trivial.
+
+use crate::detect::{MarkerColor, MarkerFinder};
+use crate::fitts;
+
+const MARKER_KEYS: &[&str] = &["hue", "hueTolerance", "minSaturation", "minValue"];
+
+/// Finds the marker in a frame (the core [`MarkerFinder`]), with its own
+/// frame buffer: write a frame into `frameBuffer()`, then call `find()`
+/// (automatic initialisation) or `findAt(x, y)` (click-to-initialise), and
+/// start a tracker on that same frame with `startTracker(box, options)`.
+///
+/// JavaScript: `new MarkerFinder(width, height, color?)`.
+#[wasm_bindgen(js_name = MarkerFinder)]
+pub struct JsMarkerFinder {
+    finder: MarkerFinder,
+    buffer: Vec<u8>,
+    width: u32,
+    height: u32,
+}
+
+#[wasm_bindgen(js_class = MarkerFinder)]
+impl JsMarkerFinder {
+    /// A finder for `width × height` frames; `color` (`{hue, hueTolerance,
+    /// minSaturation, minValue}`, all 0–1) over the defaults (red tape).
+    #[wasm_bindgen(constructor)]
+    pub fn new(width: &JsValue, height: &JsValue, color: &JsValue) -> JsResult<JsMarkerFinder> {
+        let (w, h) = frame_size(width, height)?;
+        let mut c = MarkerColor::default();
+        if let Some(obj) = options(color, "color", MARKER_KEYS)? {
+            each(&obj, MARKER_KEYS, |k, v| {
+                let n = number(k, &v, "a number from 0 to 1")? as f32;
+                match k {
+                    "hue" => c.hue = n,
+                    "hueTolerance" => c.hue_tolerance = n,
+                    "minSaturation" => c.min_saturation = n,
+                    _ => c.min_value = n,
+                }
+                Ok(())
+            })?;
+        }
+        let finder = MarkerFinder::new(w, h, c).map_err(core_err)?;
+        Ok(JsMarkerFinder {
+            finder,
+            buffer: vec![0u8; w as usize * h as usize * 4],
+            width: w,
+            height: h,
+        })
+    }
+
+    /// Frame width in pixels.
+    #[wasm_bindgen(getter)]
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Frame height in pixels.
+    #[wasm_bindgen(getter)]
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// A `Uint8Array` view of the finder's frame buffer (`width × height × 4`
+    /// bytes) in wasm memory; stale when memory grows (`byteLength` 0), like
+    /// `Tracker.frameBuffer()`.
+    #[wasm_bindgen(js_name = frameBuffer)]
+    pub fn frame_buffer(&mut self) -> Uint8Array {
+        // SAFETY: as for `JsTracker::frame_buffer`: the buffer lives as long
+        // as the finder and is never reallocated.
+        unsafe { Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len()) }
+    }
+
+    /// The marker in the frame buffer: the window `{x, y, width, height}` to
+    /// track, or `null` when there is none.
+    pub fn find(&mut self) -> JsResult<JsValue> {
+        let frame = Frame::new(&self.buffer, self.width, self.height).map_err(core_err)?;
+        let found = self.finder.find(&frame).map_err(core_err)?;
+        Ok(found.map_or(JsValue::NULL, |r| rect_object(r.window).into()))
+    }
+
+    /// The marker region at (or within 12 px of) the pixel `(x, y)`, or
+    /// `null`.
+    #[wasm_bindgen(js_name = findAt)]
+    pub fn find_at(&mut self, x: &JsValue, y: &JsValue) -> JsResult<JsValue> {
+        let x = number("x", x, "a number of px")? as f32;
+        let y = number("y", y, "a number of px")? as f32;
+        let frame = Frame::new(&self.buffer, self.width, self.height).map_err(core_err)?;
+        let found = self.finder.find_at(&frame, x, y).map_err(core_err)?;
+        Ok(found.map_or(JsValue::NULL, |r| rect_object(r.window).into()))
+    }
+
+    /// A new `Tracker` started on the frame in this finder's buffer with the
+    /// marker inside `box` (no copy through JavaScript).
+    #[wasm_bindgen(js_name = startTracker)]
+    pub fn start_tracker(
+        &self,
+        #[wasm_bindgen(js_name = box)] window: &JsValue,
+        options: &JsValue,
+    ) -> JsResult<JsTracker> {
+        let window = rect("box", window)?;
+        let (mut config, seeded) = tracker_config(options)?;
+        if !seeded {
+            config.seed = random_seed();
+        }
+        let buffer = self.buffer.clone();
+        let tracker = Tracker::new(&frame(&buffer, self.width, self.height)?, window, config)
+            .map_err(core_err)?;
+        Ok(JsTracker {
+            last: *tracker.last(),
+            tracker,
+            buffer,
+            keys: EstimateKeys::new(),
+        })
+    }
+}
+
+/// The Fitts' law statistics of one sequence of selections (the core
+/// [`fitts::summarize`]); the page adds a trial per selection.
+///
+/// JavaScript: `new FittsSession(targetWidth)`.
+#[wasm_bindgen(js_name = FittsSession)]
+pub struct JsFittsSession {
+    width: f64,
+    trials: Vec<fitts::Trial>,
+}
+
+#[wasm_bindgen(js_class = FittsSession)]
+impl JsFittsSession {
+    /// A session on targets of diameter `width` px.
+    #[wasm_bindgen(constructor)]
+    pub fn new(width: &JsValue) -> JsResult<JsFittsSession> {
+        let w = number("width", width, "a positive number of px")?;
+        if !(w.is_finite() && w > 0.0) {
+            return Err(not_allowed("width", width, "a positive number of px"));
+        }
+        Ok(JsFittsSession {
+            width: w,
+            trials: Vec::new(),
+        })
+    }
+
+    /// Adds a selection: the movement from `(fromX, fromY)` towards the
+    /// target centred at `(toX, toY)` ended at `(selectX, selectY)` after
+    /// `timeMs`. Returns whether it hit the target.
+    #[wasm_bindgen(js_name = addTrial)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn add_trial(
+        &mut self,
+        from_x: f64,
+        from_y: f64,
+        to_x: f64,
+        to_y: f64,
+        select_x: f64,
+        select_y: f64,
+        time_ms: f64,
+    ) -> JsResult<bool> {
+        let t = fitts::Trial {
+            from: (from_x, from_y),
+            to: (to_x, to_y),
+            select: (select_x, select_y),
+            time_ms,
+        };
+        let ok = [from_x, from_y, to_x, to_y, select_x, select_y]
+            .iter()
+            .all(|v| v.is_finite());
+        if !(ok && time_ms.is_finite() && time_ms > 0.0) {
+            return Err(JsError::new(
+                "addTrial needs finite coordinates (page px) and a positive time (ms)",
+            ));
+        }
+        self.trials.push(t);
+        Ok(t.hit(self.width))
+    }
+
+    /// Whether `(x, y)` is inside the target centred at `(toX, toY)`.
+    #[wasm_bindgen(js_name = isHit)]
+    pub fn is_hit(&self, to_x: f64, to_y: f64, x: f64, y: f64) -> bool {
+        fitts::Trial {
+            from: (to_x, to_y),
+            to: (to_x, to_y),
+            select: (x, y),
+            time_ms: 1.0,
+        }
+        .hit(self.width)
+    }
+
+    /// Number of trials so far.
+    #[wasm_bindgen(getter)]
+    pub fn length(&self) -> usize {
+        self.trials.len()
+    }
+
+    /// Target diameter, px.
+    #[wasm_bindgen(getter)]
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// Forgets the trials.
+    pub fn clear(&mut self) {
+        self.trials.clear();
+    }
+
+    /// `{trials, errors, errorRate, movementTimeMs, width, amplitude, id,
+    /// sdX, effectiveWidth, effectiveAmplitude, effectiveId, throughput}`, or
+    /// `null` before two trials.
+    pub fn summary(&self) -> JsValue {
+        let Ok(s) = fitts::summarize(&self.trials, self.width) else {
+            return JsValue::NULL;
+        };
+        let o = Object::new();
+        let put = |k: &str, v: f64| set(&o, &JsValue::from_str(k), v.into());
+        put("trials", s.trials as f64);
+        put("errors", s.errors as f64);
+        put("errorRate", s.error_rate);
+        put("movementTimeMs", s.movement_time_ms);
+        put("width", s.width);
+        put("amplitude", s.amplitude);
+        put("id", s.id);
+        put("sdX", s.sd_x);
+        put("effectiveWidth", s.effective_width);
+        put("effectiveAmplitude", s.effective_amplitude);
+        put("effectiveId", s.effective_id);
+        put("throughput", s.throughput);
+        o.into()
+    }
+
+    /// The ISO 9241-411 selection order of `n` targets (see `fittsLayout`).
+    pub fn sequence(n: u32) -> Vec<u32> {
+        fitts::sequence(n.min(1000) as usize)
+            .into_iter()
+            .map(|i| i as u32)
+            .collect()
+    }
+
+    /// Centres of `n` targets on a circle of `diameter` round `(cx, cy)`, as
+    /// `[x0, y0, x1, y1, …]`; target 0 at the top, clockwise.
+    pub fn layout(n: u32, cx: f64, cy: f64, diameter: f64) -> Vec<f64> {
+        fitts::layout(n.min(1000) as usize, cx, cy, diameter)
+            .into_iter()
+            .flat_map(|(x, y)| [x, y])
+            .collect()
+    }
+}

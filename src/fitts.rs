@@ -1,0 +1,334 @@
+//! Fitts' law practice: the ISO 9241-411 multidirectional tapping task and
+//! its statistics by the effective-width method (Soukoreff & MacKenzie 2004).
+//!
+//! Targets of diameter `W` sit evenly on a circle of diameter `D`; they are
+//! selected in an order that always goes (nearly) across the circle
+//! ([`sequence`]). Each selection is a [`Trial`]: where the movement started
+//! (the previous selection point), the target's centre, where the selection
+//! landed, and how long it took. [`summarize`] turns a sequence of trials
+//! into movement time, errors and throughput:
+//!
+//! * `dx`: the selection's distance from the target centre along the task
+//!   axis (from start to target), positive past the target;
+//! * `SDx`: the sample standard deviation of `dx`; `We = 4.133 · SDx`;
+//! * `De`: the mean effective amplitude, the start-to-selection distance
+//!   projected on the task axis;
+//! * `IDe = log2(De / We + 1)` bits, `TP = IDe / MT` bits/s with `MT` the mean
+//!   movement time in seconds.
+//!
+//! ```
+//! use finger_mouse::fitts::{Trial, summarize};
+//! let t = |sx: f64, ms| Trial { from: (0.0, 0.0), to: (100.0, 0.0), select: (sx, 0.0), time_ms: ms };
+//! let s = summarize(&[t(98.0, 500.0), t(102.0, 500.0)], 20.0).unwrap();
+//! assert_eq!(s.errors, 0);
+//! assert!((s.effective_width - 4.133 * 8f64.sqrt()).abs() < 1e-9);
+//! ```
+
+use crate::error::Error;
+
+/// `We = 4.133 · SDx`: the width holding 96 % of a normal distribution of hits.
+pub const EFFECTIVE_WIDTH_FACTOR: f64 = 4.133;
+
+/// One selection of the task.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trial {
+    /// Where the movement started: the previous selection point (or the
+    /// previous target's centre for the first trial).
+    pub from: (f64, f64),
+    /// The target's centre.
+    pub to: (f64, f64),
+    /// Where the selection landed.
+    pub select: (f64, f64),
+    /// Movement time, ms.
+    pub time_ms: f64,
+}
+
+impl Trial {
+    /// Whether the selection fell inside a target of diameter `width`.
+    pub fn hit(&self, width: f64) -> bool {
+        let (dx, dy) = (self.select.0 - self.to.0, self.select.1 - self.to.1);
+        dx.hypot(dy) <= width / 2.0
+    }
+
+    /// Distance from start to target centre.
+    pub fn amplitude(&self) -> f64 {
+        (self.to.0 - self.from.0).hypot(self.to.1 - self.from.1)
+    }
+
+    /// The start-to-selection vector projected on the task axis: the
+    /// effective amplitude of this trial (`amplitude() + dx()`).
+    pub fn effective_amplitude(&self) -> f64 {
+        let a = self.amplitude();
+        if a == 0.0 {
+            return 0.0;
+        }
+        let (ux, uy) = ((self.to.0 - self.from.0) / a, (self.to.1 - self.from.1) / a);
+        (self.select.0 - self.from.0) * ux + (self.select.1 - self.from.1) * uy
+    }
+
+    /// Overshoot along the task axis: positive past the target centre.
+    pub fn dx(&self) -> f64 {
+        self.effective_amplitude() - self.amplitude()
+    }
+}
+
+/// The statistics of a sequence of trials.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Summary {
+    /// Number of trials.
+    pub trials: usize,
+    /// Selections outside the target.
+    pub errors: usize,
+    /// `errors / trials`, 0 to 1.
+    pub error_rate: f64,
+    /// Mean movement time, ms.
+    pub movement_time_ms: f64,
+    /// Target diameter `W` (as given).
+    pub width: f64,
+    /// Mean nominal amplitude `D` (start to target centre).
+    pub amplitude: f64,
+    /// Nominal index of difficulty `log2(D / W + 1)`, bits.
+    pub id: f64,
+    /// Sample standard deviation of the selections along the task axis.
+    pub sd_x: f64,
+    /// `We = 4.133 · SDx`.
+    pub effective_width: f64,
+    /// `De`: mean effective amplitude.
+    pub effective_amplitude: f64,
+    /// `IDe = log2(De / We + 1)`, bits.
+    pub effective_id: f64,
+    /// `TP = IDe / MT`, bits/s (MT in seconds).
+    pub throughput: f64,
+}
+
+/// Statistics of `trials` on targets of diameter `width`. Needs at least two
+/// trials (a standard deviation needs two), a positive finite width, and
+/// finite coordinates and times; all times must be positive. When every
+/// selection lands at the same offset (`SDx = 0`) `We` would be 0: the
+/// effective values are then taken from the nominal `W` instead.
+pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
+    if !(width.is_finite() && width > 0.0) {
+        return Err(Error::InvalidParameter {
+            name: "width",
+            expected: "a positive number of px",
+            value: width.to_string(),
+        });
+    }
+    if trials.len() < 2 {
+        return Err(Error::InvalidParameter {
+            name: "trials",
+            expected: "at least 2 trials",
+            value: trials.len().to_string(),
+        });
+    }
+    for t in trials {
+        let finite = [t.from.0, t.from.1, t.to.0, t.to.1, t.select.0, t.select.1]
+            .iter()
+            .all(|v| v.is_finite());
+        if !finite {
+            return Err(Error::InvalidParameter {
+                name: "trial",
+                expected: "finite coordinates",
+                value: format!("{t:?}"),
+            });
+        }
+        if !(t.time_ms.is_finite() && t.time_ms > 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "timeMs",
+                expected: "a positive number of ms",
+                value: t.time_ms.to_string(),
+            });
+        }
+    }
+    let n = trials.len() as f64;
+    let errors = trials.iter().filter(|t| !t.hit(width)).count();
+    let mt = trials.iter().map(|t| t.time_ms).sum::<f64>() / n;
+    let amplitude = trials.iter().map(Trial::amplitude).sum::<f64>() / n;
+    let de = trials.iter().map(Trial::effective_amplitude).sum::<f64>() / n;
+    let mean_dx = trials.iter().map(Trial::dx).sum::<f64>() / n;
+    let var = trials
+        .iter()
+        .map(|t| (t.dx() - mean_dx).powi(2))
+        .sum::<f64>()
+        / (n - 1.0);
+    let sd_x = var.sqrt();
+    let we = if sd_x > 0.0 {
+        EFFECTIVE_WIDTH_FACTOR * sd_x
+    } else {
+        width
+    };
+    let ide = (de.max(0.0) / we + 1.0).log2();
+    Ok(Summary {
+        trials: trials.len(),
+        errors,
+        error_rate: errors as f64 / n,
+        movement_time_ms: mt,
+        width,
+        amplitude,
+        id: (amplitude / width + 1.0).log2(),
+        sd_x,
+        effective_width: we,
+        effective_amplitude: de,
+        effective_id: ide,
+        throughput: ide / (mt / 1000.0),
+    })
+}
+
+/// The ISO 9241-411 selection order of `n` targets numbered round the
+/// circle: each step goes (nearly) across. For odd `n` it visits every
+/// target once and returns to the first (`n + 1` entries); for even `n` it
+/// alternates `i` and `i + n/2`, stepping `i` by one (`n + 1` entries too).
+///
+/// ```
+/// assert_eq!(finger_mouse::fitts::sequence(5), vec![0, 3, 1, 4, 2, 0]);
+/// ```
+pub fn sequence(n: usize) -> Vec<usize> {
+    if n == 0 {
+        return Vec::new();
+    }
+    let mut out = Vec::with_capacity(n + 1);
+    if n % 2 == 1 {
+        let step = n.div_ceil(2);
+        let mut i = 0;
+        for _ in 0..=n {
+            out.push(i);
+            i = (i + step) % n;
+        }
+    } else {
+        let half = n / 2;
+        for k in 0..=n {
+            let i = k / 2;
+            out.push(if k % 2 == 0 { i % n } else { (i + half) % n });
+        }
+    }
+    out
+}
+
+/// Centres of `n` targets evenly on a circle of diameter `diameter` round
+/// `(cx, cy)`, target 0 at the top, numbered clockwise (page coordinates,
+/// y down).
+pub fn layout(n: usize, cx: f64, cy: f64, diameter: f64) -> Vec<(f64, f64)> {
+    let r = diameter / 2.0;
+    (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            (cx + r * a.sin(), cy - r * a.cos())
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn trial(from: (f64, f64), to: (f64, f64), select: (f64, f64), ms: f64) -> Trial {
+        Trial {
+            from,
+            to,
+            select,
+            time_ms: ms,
+        }
+    }
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() < 1e-9
+    }
+
+    #[test]
+    fn hand_computed_horizontal_sequence() {
+        // Four trials along the x axis, D = 200, W = 40.
+        // Selections at 195, 210, 190, 205 → dx = −5, 10, −10, 5 (mean 0),
+        // SDx = sqrt((25 + 100 + 100 + 25) / 3) = sqrt(83.333…) = 9.1287…
+        let ts = [
+            trial((0.0, 0.0), (200.0, 0.0), (195.0, 0.0), 800.0),
+            trial((0.0, 0.0), (200.0, 0.0), (210.0, 0.0), 600.0),
+            trial((0.0, 0.0), (200.0, 0.0), (190.0, 0.0), 700.0),
+            trial((0.0, 0.0), (200.0, 0.0), (205.0, 0.0), 900.0),
+        ];
+        let s = summarize(&ts, 40.0).unwrap();
+        assert_eq!(s.trials, 4);
+        assert_eq!(s.errors, 0);
+        assert!(close(s.movement_time_ms, 750.0));
+        assert!(close(s.amplitude, 200.0));
+        assert!(close(s.id, (6.0f64).log2()));
+        let sd = (250.0f64 / 3.0).sqrt();
+        assert!(close(s.sd_x, sd));
+        assert!(close(s.effective_width, 4.133 * sd));
+        assert!(close(s.effective_amplitude, 200.0));
+        // IDe = log2(200 / 37.729… + 1) = 2.6556…; TP = IDe / 0.75 s.
+        let ide = (200.0 / (4.133 * sd) + 1.0).log2();
+        assert!(close(s.effective_id, ide));
+        assert!((s.effective_id - 2.6556).abs() < 1e-3);
+        assert!(close(s.throughput, ide / 0.75));
+        assert!((s.throughput - 3.5408).abs() < 1e-3);
+    }
+
+    #[test]
+    fn errors_and_projection_on_the_task_axis() {
+        // Diagonal axis from (0,0) to (30,40) (D = 50), W = 10.
+        // Selection (33,44): 5 px past the centre along the axis → miss? |(3,4)| = 5 ≤ 5 → hit.
+        // Selection (24,48): offset (−6, 8) is perpendicular (dot with (0.6,0.8) = −3.6+6.4 = 2.8)
+        // → dx = 2.8, distance 10 > 5 → miss.
+        let ts = [
+            trial((0.0, 0.0), (30.0, 40.0), (33.0, 44.0), 400.0),
+            trial((0.0, 0.0), (30.0, 40.0), (24.0, 48.0), 600.0),
+        ];
+        let s = summarize(&ts, 10.0).unwrap();
+        assert_eq!(s.errors, 1);
+        assert!(close(s.error_rate, 0.5));
+        assert!(close(ts[0].dx(), 5.0));
+        assert!(close(ts[1].dx(), 2.8));
+        // De = 50 + mean(5, 2.8) = 53.9; SDx = |5 − 2.8| / sqrt(2).
+        assert!(close(s.effective_amplitude, 53.9));
+        assert!(close(s.sd_x, 2.2 / 2f64.sqrt()));
+    }
+
+    #[test]
+    fn identical_offsets_fall_back_to_the_nominal_width() {
+        let ts = [
+            trial((0.0, 0.0), (100.0, 0.0), (100.0, 0.0), 500.0),
+            trial((100.0, 0.0), (0.0, 0.0), (0.0, 0.0), 500.0),
+        ];
+        let s = summarize(&ts, 20.0).unwrap();
+        assert_eq!(s.sd_x, 0.0);
+        assert!(close(s.effective_width, 20.0));
+        assert!(close(s.effective_id, (6.0f64).log2()));
+        assert!(close(s.throughput, (6.0f64).log2() / 0.5));
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let t = trial((0.0, 0.0), (1.0, 0.0), (1.0, 0.0), 100.0);
+        assert!(summarize(&[t], 10.0).is_err());
+        assert!(summarize(&[t, t], 0.0).is_err());
+        assert!(summarize(&[t, t], f64::NAN).is_err());
+        let mut bad = t;
+        bad.time_ms = 0.0;
+        assert!(summarize(&[t, bad], 10.0).is_err());
+        bad = t;
+        bad.select.0 = f64::INFINITY;
+        assert!(summarize(&[t, bad], 10.0).is_err());
+    }
+
+    #[test]
+    fn sequences_go_across_and_visit_every_target() {
+        assert_eq!(sequence(0), Vec::<usize>::new());
+        assert_eq!(sequence(9), vec![0, 5, 1, 6, 2, 7, 3, 8, 4, 0]);
+        assert_eq!(sequence(4), vec![0, 2, 1, 3, 2]);
+        for n in [9usize, 11, 13] {
+            let s = sequence(n);
+            assert_eq!(s.len(), n + 1);
+            let mut seen = s[..n].to_vec();
+            seen.sort_unstable();
+            assert_eq!(seen, (0..n).collect::<Vec<_>>());
+        }
+    }
+
+    #[test]
+    fn layout_starts_at_the_top_and_goes_clockwise() {
+        let p = layout(4, 100.0, 100.0, 80.0);
+        assert!(close(p[0].0, 100.0) && close(p[0].1, 60.0));
+        assert!(close(p[1].0, 140.0) && close(p[1].1, 100.0));
+        assert!(close(p[2].0, 100.0) && close(p[2].1, 140.0));
+    }
+}
