@@ -10,6 +10,8 @@
 import glueInit, { initSync as glueInitSync } from '../pkg/finger_mouse.js';
 
 export * from './core.js';
+export * from './extras.js';
+export * from './controller.js';
 
 let ready;
 

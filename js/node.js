@@ -9,6 +9,7 @@ import { readFileSync } from 'node:fs';
 import { initSync as glueInitSync } from '../pkg/finger_mouse.js';
 
 export * from './core.js';
+export * from './extras.js';
 
 let ready;
 

@@ -1,0 +1,640 @@
+// FingerMouse: the embeddable controller (browsers only).
+//
+//   import init, { FingerMouse } from 'finger-mouse';
+//   const fm = await FingerMouse.start();            // camera, auto-init, cursor
+//   fm.addEventListener('click', (e) => …);
+//   fm.stop();
+//
+// One frame's way (DESIGN.md): camera → <video> → requestVideoFrameCallback
+// → canvas (drawn once at the camera resolution) → getImageData → the wasm
+// frame buffer → MarkerFinder.find (searching) or Tracker.trackBuffer
+// (tracking) → Pointer.update → the on-page cursor and DOM pointer events
+// (dwell click) → a `frame` event. Every decision (where the tip is, whether
+// it is lost, where the cursor goes, when a dwell clicks) is made in Rust;
+// this module moves pixels and events.
+//
+// The frame source is pluggable: a camera (getUserMedia), a given
+// MediaStream or <video>, or the demo: a synthetic Scene rendered into a
+// canvas whose captureStream() feeds the very same <video> pipeline.
+
+import init from './index.js';
+import { Pointer, Scene, Tracker } from './core.js';
+import { MarkerFinder } from './extras.js';
+
+/** Error codes of `error` events and of rejected `start()` promises. */
+export const ERROR_CODES = Object.freeze([
+  'permission-denied',
+  'no-camera',
+  'camera-busy',
+  'track-ended',
+  'resolution-changed',
+  'unsupported',
+  'tracker',
+]);
+
+const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
+const LATENCY_SAMPLES = 600;
+
+/** An Error with a `code` from ERROR_CODES. */
+export class FingerMouseError extends Error {
+  constructor(code, message, cause) {
+    super(message, cause ? { cause } : undefined);
+    this.name = 'FingerMouseError';
+    this.code = code;
+  }
+}
+
+/** Maps a getUserMedia rejection onto a code and a message a person can act on. */
+export function cameraError(e) {
+  const name = e?.name ?? '';
+  if (name === 'NotAllowedError' || name === 'SecurityError' || name === 'PermissionDeniedError') {
+    return new FingerMouseError(
+      'permission-denied',
+      'The browser was not allowed to use the camera. Allow camera access for this page (the camera icon in the address bar), then retry, or try the demo.',
+      e,
+    );
+  }
+  if (name === 'NotFoundError' || name === 'DevicesNotFoundError' || name === 'OverconstrainedError') {
+    return new FingerMouseError(
+      'no-camera',
+      name === 'OverconstrainedError'
+        ? 'The chosen camera cannot deliver that picture: pick another camera or resolution, or try the demo.'
+        : 'No camera was found. Plug one in and retry, or try the demo.',
+      e,
+    );
+  }
+  if (name === 'NotReadableError' || name === 'TrackStartError' || name === 'AbortError') {
+    return new FingerMouseError(
+      'camera-busy',
+      'The camera is busy: another program or tab may be using it. Close it and retry, pick another camera, or try the demo.',
+      e,
+    );
+  }
+  if (name === 'TypeError' && !navigator.mediaDevices) {
+    return new FingerMouseError('unsupported', 'This browser offers no camera here (a secure https:// or localhost page is needed). Try the demo.', e);
+  }
+  return new FingerMouseError('camera-busy', `The camera could not be started (${name || e}). Retry, pick another camera, or try the demo.`, e);
+}
+
+const quantile = (sorted, q) => (sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] : NaN);
+
+/** The synthetic demo: a Scene played into a canvas at its frame rate, as a MediaStream. */
+class DemoSource {
+  constructor(name, width, height, seed) {
+    this.scene = new Scene(name, seed, width, height);
+    this.canvas = document.createElement('canvas');
+    this.canvas.width = this.scene.width;
+    this.canvas.height = this.scene.height;
+    this.ctx = this.canvas.getContext('2d');
+    this.image = new ImageData(this.scene.width, this.scene.height);
+    this.index = 0;
+    this.stream = this.canvas.captureStream(this.scene.fps);
+    this.draw();
+    this.timer = setInterval(() => this.draw(), 1000 / this.scene.fps);
+  }
+
+  draw() {
+    this.scene.renderInto(this.index, this.image.data);
+    this.ctx.putImageData(this.image, 0, 0);
+    this.shown = this.index;
+    this.index = (this.index + 1) % this.scene.len;
+  }
+
+  /** The true tip of the frame last drawn (for tests and the overlay). */
+  truth() {
+    return this.scene.truth(this.shown);
+  }
+
+  stop() {
+    clearInterval(this.timer);
+    for (const t of this.stream.getTracks()) t.stop();
+    this.scene.free();
+  }
+}
+
+/**
+ * The controller: an EventTarget emitting `frame`, `click`, `lost`, `found`,
+ * `state` and `error` (CustomEvents; the payload is `event.detail`).
+ */
+export class FingerMouse extends EventTarget {
+  /** Opens the source and starts the loop; see index.d.ts for the options. */
+  static async start(options = {}) {
+    const fm = new FingerMouse(options);
+    await fm.#open();
+    return fm;
+  }
+
+  #o;
+  #video;
+  #ownVideo = false;
+  #stream = null;
+  #ownStream = false;
+  #demo = null;
+  #canvas;
+  #ctx;
+  #width = 0;
+  #height = 0;
+  #finder = null;
+  #tracker = null;
+  #view = null;
+  #pointer;
+  #cursor = null;
+  #ring = null;
+  #ownCursor = false;
+  #hover = null;
+  #state = 'starting';
+  #pending = null;
+  #trackerOptions;
+  #callback = 0;
+  #raf = 0;
+  #lastMediaTime = -1;
+  #frames = 0;
+  #fpsFrames = 0;
+  #fpsSince = 0;
+  #fps = 0;
+  #latency = new Float64Array(LATENCY_SAMPLES);
+  #latencyCount = 0;
+  #trackMs = new Float64Array(LATENCY_SAMPLES);
+  #stopped = false;
+  #onResize = () => this.#pointer?.setPageSize(Math.max(1, innerWidth), Math.max(1, innerHeight));
+  #onEnded = () => this.#fail(new FingerMouseError('track-ended', 'The camera stopped (unplugged or taken by another program). Retry, pick another camera, or try the demo.'));
+
+  constructor(options = {}) {
+    super();
+    this.#o = { init: 'auto', dispatch: true, ...options };
+    this.#trackerOptions = { ...DEFAULT_TRACKER, ...(options.tracker ?? {}) };
+  }
+
+  // ---- public surface ----
+
+  /** 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'stopped' | 'error'. */
+  get state() {
+    return this.#state;
+  }
+  /** Where the frames come from: 'camera' | 'demo' | 'stream' | 'video'. */
+  get source() {
+    return this.#demo ? 'demo' : this.#o.source ?? 'camera';
+  }
+  /** The <video> the frames come from. */
+  get video() {
+    return this.#video;
+  }
+  /** The MediaStream playing (camera or demo). */
+  get stream() {
+    return this.#stream;
+  }
+  /** Camera frame size, px. */
+  get width() {
+    return this.#width;
+  }
+  get height() {
+    return this.#height;
+  }
+  /** The wasm Tracker (null while searching): read particles(), window, nEff… */
+  get tracker() {
+    return this.#tracker;
+  }
+  /** The wasm Pointer. */
+  get pointer() {
+    return this.#pointer;
+  }
+  /** The on-page cursor element (null when `cursor: false`). */
+  get cursor() {
+    return this.#cursor;
+  }
+  /** Camera frames per second, measured over the last second. */
+  get fps() {
+    return this.#fps;
+  }
+  /** Whether the demo's truth is known: `{x, y}` of the frame last drawn, or null. */
+  demoTruth() {
+    return this.#demo ? this.#demo.truth() : null;
+  }
+  /** The tracker options in use. */
+  get trackerOptions() {
+    return { ...this.#trackerOptions };
+  }
+
+  /**
+   * Milliseconds from the frame callback to the pointer update (the cursor
+   * moved and the DOM events sent) over the last frames, and the tracker's
+   * share: `{count, median, p95, trackMedian, trackP95}`.
+   */
+  latency() {
+    const n = Math.min(this.#latencyCount, LATENCY_SAMPLES);
+    const a = Array.from(this.#latency.subarray(0, n)).sort((x, y) => x - y);
+    const t = Array.from(this.#trackMs.subarray(0, n)).sort((x, y) => x - y);
+    return { count: n, median: quantile(a, 0.5), p95: quantile(a, 0.95), trackMedian: quantile(t, 0.5), trackP95: quantile(t, 0.95) };
+  }
+
+  /** Starts searching for the marker again (automatic initialisation on the next frames). */
+  reacquire() {
+    this.#pending = { kind: 'auto' };
+    this.#drop();
+    this.#setState('searching');
+  }
+
+  /** Initialises on the marker at (or near) camera pixel (x, y), on the next frame. */
+  initAt(x, y) {
+    this.#pending = { kind: 'at', x, y };
+  }
+
+  /** Initialises on the box `{x, y, width, height}` (camera px), on the next frame. */
+  initBox(box) {
+    this.#pending = { kind: 'box', box: { ...box } };
+  }
+
+  /** Changes tracker options (method, particles, …): a new tracker starts where the tip is. */
+  setTrackerOptions(options) {
+    const next = { ...this.#trackerOptions, ...options };
+    // Checked now, so that a bad option throws here and not in the loop.
+    const probe = new MarkerFinder(16, 16);
+    try {
+      probe.startTracker({ x: 4, y: 4, width: 8, height: 8 }, next).free();
+    } finally {
+      probe.free();
+    }
+    this.#trackerOptions = next;
+    if (this.#tracker) this.#pending = { kind: 'box', box: this.#tracker.window };
+  }
+
+  /** Changes pointer options (see PointerOptions); camera size and page size are kept. */
+  setPointerOptions(options) {
+    this.#pointer.setOptions(options);
+  }
+
+  /** Pauses the pointer (the tracker goes on, so the overlay still follows). */
+  pause() {
+    if (this.#state === 'stopped' || this.#state === 'error') return;
+    this.#pointer.pause();
+    this.#setState('paused');
+  }
+
+  resume() {
+    if (this.#state !== 'paused') return;
+    this.#pointer.resume();
+    this.#setState(this.#tracker ? (this.#tracker.lost ? 'lost' : 'tracking') : 'searching');
+  }
+
+  /** Stops the loop and releases the camera (and the demo, cursor, wasm objects). */
+  stop() {
+    if (this.#stopped) return;
+    this.#stopped = true;
+    this.#cancelLoop();
+    removeEventListener('resize', this.#onResize);
+    this.#leave();
+    for (const t of this.#stream?.getVideoTracks() ?? []) t.removeEventListener('ended', this.#onEnded);
+    if (this.#ownStream) for (const t of this.#stream?.getTracks() ?? []) t.stop();
+    this.#demo?.stop();
+    this.#demo = null;
+    if (this.#ownVideo) this.#video?.remove();
+    else if (this.#video && this.#ownStream) this.#video.srcObject = null;
+    if (this.#ownCursor) this.#cursor?.remove();
+    this.#drop();
+    this.#finder?.free();
+    this.#finder = null;
+    this.#pointer?.free();
+    this.#setState('stopped');
+  }
+
+  // ---- opening ----
+
+  async #open() {
+    await init(this.#o.wasm);
+    const o = this.#o;
+    const w = o.width ?? 640;
+    const h = o.height ?? 480;
+    this.#video = o.video instanceof HTMLVideoElement ? o.video : null;
+    try {
+      if (o.demo || o.source === 'demo') {
+        const d = typeof o.demo === 'object' ? o.demo : {};
+        this.#demo = new DemoSource(d.scene ?? '518', d.width ?? w, d.height ?? h, d.seed ?? 1);
+        this.#stream = this.#demo.stream;
+        this.#ownStream = true;
+      } else if (o.video instanceof MediaStream || o.stream instanceof MediaStream) {
+        this.#stream = o.stream ?? o.video;
+      } else if (this.#video && !o.camera && (this.#video.srcObject || this.#video.src)) {
+        this.#stream = this.#video.srcObject instanceof MediaStream ? this.#video.srcObject : null;
+      } else {
+        if (!navigator.mediaDevices?.getUserMedia) throw cameraError(new TypeError('no mediaDevices'));
+        const cam = o.camera ?? {};
+        const video = { width: { ideal: cam.width ?? w }, height: { ideal: cam.height ?? h } };
+        if (cam.deviceId) video.deviceId = { exact: cam.deviceId };
+        else video.facingMode = cam.facingMode ?? 'user';
+        try {
+          this.#stream = await navigator.mediaDevices.getUserMedia({ video, audio: false });
+        } catch (e) {
+          throw cameraError(e);
+        }
+        this.#ownStream = true;
+      }
+      if (!this.#video) {
+        this.#video = document.createElement('video');
+        this.#ownVideo = true;
+      }
+      const v = this.#video;
+      v.muted = true;
+      v.playsInline = true;
+      v.setAttribute('playsinline', '');
+      if (this.#stream) v.srcObject = this.#stream;
+      for (const t of this.#stream?.getVideoTracks() ?? []) t.addEventListener('ended', this.#onEnded);
+      await v.play().catch(() => {});
+      if (!v.videoWidth) await new Promise((r) => v.addEventListener('loadedmetadata', r, { once: true }));
+    } catch (e) {
+      this.stop();
+      this.#state = 'error';
+      throw e instanceof FingerMouseError ? e : cameraError(e);
+    }
+    this.#canvas = o.canvas ?? document.createElement('canvas');
+    this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
+    this.#pointer = new Pointer({
+      mirror: o.mirror ?? this.#isUserFacing(),
+      ...(o.pointer ?? {}),
+      pageWidth: Math.max(1, innerWidth),
+      pageHeight: Math.max(1, innerHeight),
+    });
+    addEventListener('resize', this.#onResize);
+    this.#makeCursor();
+    this.#resize(this.#video.videoWidth, this.#video.videoHeight);
+    this.#pending = o.init === 'auto' ? { kind: 'auto' } : null;
+    this.#setState('searching');
+    this.#fpsSince = performance.now();
+    this.#loop();
+  }
+
+  /** Whether the camera faces the user (mirror by default then). */
+  #isUserFacing() {
+    if (this.#demo) return false;
+    const s = this.#stream?.getVideoTracks()[0]?.getSettings?.() ?? {};
+    return s.facingMode ? s.facingMode === 'user' : true;
+  }
+
+  #makeCursor() {
+    if (this.#o.cursor === false) return;
+    if (this.#o.cursor instanceof HTMLElement) {
+      this.#cursor = this.#o.cursor;
+    } else {
+      const c = document.createElement('div');
+      c.className = 'fm-cursor';
+      c.setAttribute('aria-hidden', 'true');
+      Object.assign(c.style, {
+        position: 'fixed', left: '0', top: '0', width: '28px', height: '28px', margin: '-14px 0 0 -14px',
+        borderRadius: '50%', border: '3px solid #fff', boxShadow: '0 0 0 3px #000', background: 'rgba(255,0,80,.35)',
+        pointerEvents: 'none', zIndex: '2147483647',
+      });
+      document.body.append(c);
+      this.#cursor = c;
+      this.#ownCursor = true;
+    }
+    this.#cursor.style.pointerEvents = 'none';
+    this.#ring = this.#cursor.querySelector('.fm-dwell');
+  }
+
+  #resize(w, h) {
+    this.#width = w;
+    this.#height = h;
+    this.#canvas.width = w;
+    this.#canvas.height = h;
+    this.#drop();
+    this.#finder?.free();
+    this.#finder = new MarkerFinder(w, h);
+    this.#view = null;
+    this.#pointer.setOptions({ cameraWidth: w, cameraHeight: h });
+  }
+
+  #drop() {
+    this.#tracker?.free();
+    this.#tracker = null;
+    this.#view = null;
+  }
+
+  // ---- the loop ----
+
+  #loop() {
+    if (this.#stopped) return;
+    const v = this.#video;
+    if (typeof v.requestVideoFrameCallback === 'function' && !this.#o.noVideoFrameCallback) {
+      this.#callback = v.requestVideoFrameCallback((_now, meta) => {
+        this.#frame(meta.presentedFrames, meta.mediaTime);
+        this.#loop();
+      });
+    } else {
+      this.#raf = requestAnimationFrame(() => {
+        // Only new frames: currentTime moves when the video presents one.
+        if (v.currentTime !== this.#lastMediaTime) {
+          this.#lastMediaTime = v.currentTime;
+          this.#frame(++this.#frames, v.currentTime);
+        }
+        this.#loop();
+      });
+    }
+  }
+
+  #cancelLoop() {
+    if (this.#callback) this.#video?.cancelVideoFrameCallback?.(this.#callback);
+    if (this.#raf) cancelAnimationFrame(this.#raf);
+    this.#callback = this.#raf = 0;
+  }
+
+  #frame(presentedFrames, mediaTime) {
+    const t0 = performance.now();
+    const v = this.#video;
+    if (!v.videoWidth || !v.videoHeight) return;
+    try {
+      if (v.videoWidth !== this.#width || v.videoHeight !== this.#height) {
+        const from = `${this.#width}×${this.#height}`;
+        this.#resize(v.videoWidth, v.videoHeight);
+        this.#pending = { kind: 'auto' };
+        this.#setState('searching');
+        this.#emit('error', {
+          code: 'resolution-changed',
+          fatal: false,
+          message: `The camera changed its resolution from ${from} to ${v.videoWidth}×${v.videoHeight}: tracking restarted and is looking for the marker.`,
+        });
+      }
+      const w = this.#width;
+      const h = this.#height;
+      this.#ctx.drawImage(v, 0, 0, w, h);
+      const pixels = this.#ctx.getImageData(0, 0, w, h).data;
+      let trackMs = 0;
+      const pending = this.#pending;
+      if (pending || !this.#tracker) {
+        // Searching or (re)starting: the frame goes to the finder's buffer.
+        const fb = this.#finder.frameBuffer();
+        fb.set(pixels);
+        const t = performance.now();
+        this.#start(pending);
+        trackMs = performance.now() - t;
+      } else {
+        if (!this.#view || this.#view.byteLength === 0) this.#view = this.#tracker.frameBuffer();
+        this.#view.set(pixels);
+        const t = performance.now();
+        const wasLost = this.#tracker.lost;
+        this.#tracker.trackBuffer();
+        trackMs = performance.now() - t;
+        const lost = this.#tracker.lost;
+        if (lost !== wasLost) {
+          this.#emit(lost ? 'lost' : 'found', { x: this.#tracker.x, y: this.#tracker.y, reacquired: this.#tracker.reacquired });
+          if (this.#state !== 'paused') this.#setState(lost ? 'lost' : 'tracking');
+        }
+      }
+      const tr = this.#tracker;
+      const tip = tr && !tr.lost ? { x: tr.x, y: tr.y } : null;
+      const s = this.#pointer.update(tip ? tip.x : NaN, tip ? tip.y : NaN, t0);
+      this.#drive(s);
+      const t1 = performance.now();
+      const i = this.#latencyCount++ % LATENCY_SAMPLES;
+      this.#latency[i] = t1 - t0;
+      this.#trackMs[i] = trackMs;
+      this.#fpsFrames++;
+      if (t1 - this.#fpsSince >= 1000) {
+        this.#fps = (this.#fpsFrames * 1000) / (t1 - this.#fpsSince);
+        this.#fpsFrames = 0;
+        this.#fpsSince = t1;
+      }
+      this.#emit('frame', {
+        tip,
+        pointer: { x: s.x, y: s.y, status: s.status, dwellProgress: s.dwellProgress, click: s.click },
+        state: this.#state,
+        confidence: tr ? tr.confidence : 0,
+        nEff: tr ? tr.nEff : 0,
+        presentedFrames,
+        mediaTime,
+        trackMs,
+        latencyMs: t1 - t0,
+        width: this.#width,
+        height: this.#height,
+        time: t0,
+      });
+    } catch (e) {
+      this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${e.message}. Press Re-acquire to start again.`, error: e });
+      this.#drop();
+      this.#pending = null;
+      this.#setState('searching');
+    }
+  }
+
+  /** Finds the marker (or takes the box) in the finder's buffer and starts a tracker. */
+  #start(pending) {
+    let box = null;
+    if (pending?.kind === 'box') box = pending.box;
+    else if (pending?.kind === 'at') box = this.#finder.findAt(pending.x, pending.y);
+    else if (pending?.kind === 'auto') box = this.#finder.find();
+    if (pending?.kind !== 'auto') this.#pending = null;
+    if (!box) {
+      if (pending?.kind === 'at') this.#emit('error', { code: 'tracker', fatal: false, message: 'No red marker there: click on the tape, or drag a box round it.' });
+      if (this.#tracker && pending?.kind === 'box') return;
+      return;
+    }
+    this.#pending = null;
+    this.#drop();
+    this.#tracker = this.#finder.startTracker(box, this.#trackerOptions);
+    this.#emit('found', { x: this.#tracker.x, y: this.#tracker.y, box, reacquired: false });
+    if (this.#state !== 'paused') this.#setState('tracking');
+  }
+
+  /** Moves the cursor, sends pointer events, clicks on a dwell. */
+  #drive(s) {
+    const c = this.#cursor;
+    if (c) {
+      c.style.transform = `translate(${s.x}px, ${s.y}px)`;
+      c.style.setProperty('--fm-dwell', String(s.dwellProgress));
+      c.dataset.status = s.status;
+    }
+    if (!this.#o.dispatch) {
+      if (s.click) this.#emit('click', { x: s.x, y: s.y, target: null });
+      return;
+    }
+    if (s.moved || s.click) {
+      const el = document.elementFromPoint(s.x, s.y);
+      if (el !== this.#hover) {
+        this.#leave(el);
+        if (el) {
+          this.#send(el, 'pointerover', s, true);
+          this.#send(el, 'pointerenter', s, false);
+          el.classList.add('fm-hover');
+        }
+        this.#hover = el;
+      }
+      if (el && s.moved) this.#send(el, 'pointermove', s, true);
+    }
+    if (s.click) {
+      const el = this.#hover ?? document.elementFromPoint(s.x, s.y);
+      if (el) {
+        this.#send(el, 'pointerdown', s, true);
+        this.#send(el, 'pointerup', s, true);
+        const click = new PointerEvent('click', this.#init(s, true));
+        click.fingerMouse = true;
+        el.dispatchEvent(click);
+      }
+      this.#emit('click', { x: s.x, y: s.y, target: el });
+    }
+  }
+
+  #leave(next = null) {
+    const el = this.#hover;
+    if (!el) return;
+    el.classList.remove('fm-hover');
+    const s = this.#pointer?.state ?? { x: 0, y: 0 };
+    if (el.isConnected && next !== el) {
+      this.#send(el, 'pointerout', s, true);
+      this.#send(el, 'pointerleave', s, false);
+    }
+    this.#hover = null;
+  }
+
+  #init(s, bubbles) {
+    return {
+      bubbles,
+      cancelable: bubbles,
+      composed: true,
+      clientX: s.x,
+      clientY: s.y,
+      screenX: s.x + screenX,
+      screenY: s.y + screenY,
+      pointerId: 1001,
+      pointerType: 'mouse',
+      isPrimary: false,
+      button: 0,
+      buttons: 0,
+      view: window,
+    };
+  }
+
+  #send(el, type, s, bubbles) {
+    const e = new PointerEvent(type, this.#init(s, bubbles));
+    e.fingerMouse = true;
+    el.dispatchEvent(e);
+  }
+
+  #setState(state) {
+    if (state === this.#state) return;
+    const from = this.#state;
+    this.#state = state;
+    this.#emit('state', { state, from });
+  }
+
+  #fail(err) {
+    if (this.#stopped) return;
+    this.#cancelLoop();
+    this.#setState('error');
+    this.#emit('error', { code: err.code, fatal: true, message: err.message, error: err });
+  }
+
+  #emit(type, detail) {
+    this.dispatchEvent(new CustomEvent(type, { detail }));
+  }
+}
+
+/** Whether an event was sent by a FingerMouse (its cursor) rather than the mouse. */
+export function isFingerMouseEvent(e) {
+  return e?.fingerMouse === true;
+}
+
+/** The cameras the browser knows (labels appear once permission is given). */
+export async function listCameras() {
+  if (!navigator.mediaDevices?.enumerateDevices) return [];
+  const all = await navigator.mediaDevices.enumerateDevices();
+  return all.filter((d) => d.kind === 'videoinput').map((d, i) => ({ deviceId: d.deviceId, label: d.label || `Camera ${i + 1}` }));
+}
+
