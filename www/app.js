@@ -1,0 +1,607 @@
+// The finger-mouse page: a thin UI over the package's FingerMouse controller.
+// It wires controls to settings, draws the overlay and runs the practice
+// task; where the tip is, where the cursor goes, when a dwell clicks and the
+// Fitts statistics are all decided in Rust (src/), through js/.
+
+import init, { FingerMouse, FittsSession, isFingerMouseEvent, listCameras } from './js/index.js';
+
+const $ = (id) => document.getElementById(id);
+const params = new URLSearchParams(location.search);
+const STORE = 'finger-mouse:settings';
+
+const DEFAULTS = Object.freeze({
+  camera: '',
+  resolution: '640x480',
+  mirror: null, // null: on for a camera facing the user, off for the demo
+  init: 'auto',
+  method: 'adaptive',
+  particles: 50,
+  overlay: { particles: true, window: true, trail: true, region: true },
+  mapping: 'relative',
+  averageFrames: 4,
+  deadZone: 1.5,
+  gain: 1,
+  oneEuro: false,
+  dwell: true,
+  dwellTime: 1000,
+  dwellRadius: 25,
+  region: 'whole',
+  customRegion: null,
+});
+
+function load() {
+  try {
+    const saved = JSON.parse(localStorage.getItem(STORE) ?? '{}');
+    return { ...structuredClone(DEFAULTS), ...saved, overlay: { ...DEFAULTS.overlay, ...(saved.overlay ?? {}) } };
+  } catch {
+    return structuredClone(DEFAULTS);
+  }
+}
+
+let settings = load();
+if (params.has('init')) settings.init = params.get('init') === 'manual' ? 'manual' : 'auto';
+
+function save() {
+  try {
+    localStorage.setItem(STORE, JSON.stringify(settings));
+  } catch {
+    // Private mode or storage off: settings then last for this visit.
+  }
+}
+
+let fm = null;
+let starting = false;
+let lastSource = 'camera';
+let mirrored = false;
+const trail = [];
+const TRAIL = 40;
+const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)');
+
+// ---- announcements and status ----
+
+const STATE_TEXT = {
+  idle: 'Idle: press Start camera or Try the demo.',
+  starting: 'Starting the camera…',
+  searching: 'Searching for the red marker: hold your taped finger in view, or click on it in the picture.',
+  tracking: 'Tracking the fingertip.',
+  lost: 'Lost the marker: bring your finger back into view, or press R to re-acquire.',
+  paused: 'Pointer paused: press Space to resume.',
+  stopped: 'Stopped.',
+  error: 'The camera stopped.',
+};
+
+function announce(text) {
+  const live = $('live');
+  live.textContent = '';
+  // A fresh text node so that screen readers announce a repeated message too.
+  requestAnimationFrame(() => (live.textContent = text));
+}
+
+function showState(state) {
+  const el = $('st-state');
+  el.textContent = state;
+  el.dataset.state = state;
+  document.body.dataset.state = state;
+  announce(STATE_TEXT[state] ?? state);
+}
+
+function showMessage(text, { retry = true, camera = true, demo = true, close = true } = {}) {
+  $('message-text').textContent = text;
+  $('msg-retry').hidden = !retry;
+  $('msg-camera').hidden = !camera;
+  $('msg-demo').hidden = !demo;
+  $('msg-close').hidden = !close;
+  $('message').hidden = false;
+}
+
+function hideMessage() {
+  $('message').hidden = true;
+}
+
+let statusAt = 0;
+function showStatus(d) {
+  if (d.time - statusAt < 250) return;
+  statusAt = d.time;
+  $('st-fps').textContent = `${fm.fps.toFixed(0)} fps, ${d.width}×${d.height}`;
+  $('st-track').textContent = `${d.trackMs.toFixed(2)} ms`;
+  $('st-conf').textContent = d.tip ? d.confidence.toFixed(2) : '–';
+  $('st-neff').textContent = d.tip && fm.tracker?.particleCount ? d.nEff.toFixed(1) : '–';
+}
+
+// ---- settings ↔ controls ----
+
+function pointerOptions() {
+  const s = settings;
+  return {
+    mapping: s.mapping,
+    averageFrames: s.averageFrames,
+    deadZone: s.deadZone,
+    gain: s.gain,
+    oneEuro: s.oneEuro,
+    dwell: s.dwell ? { timeMs: s.dwellTime, radius: s.dwellRadius } : false,
+    validRegion: regionBox(),
+    mirror: mirrored,
+  };
+}
+
+function regionBox() {
+  const w = fm?.width || 640;
+  const h = fm?.height || 480;
+  if (settings.region === 'custom' && settings.customRegion) {
+    const r = settings.customRegion; // fractions of the frame
+    return { x: r.x * w, y: r.y * h, width: r.width * w, height: r.height * h };
+  }
+  const pct = Number(settings.region);
+  if (!pct) return null;
+  const f = (1 - pct / 100) / 2;
+  return { x: w * f, y: h * f, width: (w * pct) / 100, height: (h * pct) / 100 };
+}
+
+function trackerOptions() {
+  return { method: settings.method, particles: settings.particles };
+}
+
+const fields = {
+  resolution: ['resolution', 'value'],
+  init: ['init', 'value'],
+  method: ['method', 'value'],
+  particles: ['particles', 'number'],
+  mapping: ['mapping', 'value'],
+  averageFrames: ['average', 'number'],
+  deadZone: ['deadzone', 'number'],
+  gain: ['gain', 'number'],
+  oneEuro: ['oneeuro', 'checked'],
+  dwell: ['dwell', 'checked'],
+  dwellTime: ['dwell-time', 'number'],
+  dwellRadius: ['dwell-radius', 'number'],
+  region: ['region', 'value'],
+};
+
+function toControls() {
+  for (const [key, [id, kind]] of Object.entries(fields)) {
+    const el = $(id);
+    if (kind === 'checked') el.checked = settings[key];
+    else el.value = String(settings[key]);
+  }
+  for (const k of Object.keys(settings.overlay)) $(`ov-${k}`).checked = settings.overlay[k];
+  $('mirror').checked = settings.mirror ?? true;
+  $('dwell-time').disabled = $('dwell-radius').disabled = !settings.dwell;
+  $('particles').disabled = settings.method === 'mean-shift';
+}
+
+function applyPointer() {
+  if (!fm) return;
+  try {
+    fm.setPointerOptions(pointerOptions());
+  } catch (e) {
+    showMessage(`That pointer setting is not allowed: ${e.message}`, { retry: false, camera: false, demo: false });
+  }
+}
+
+function onControl(key, id, kind) {
+  const el = $(id);
+  el.addEventListener('change', () => {
+    let v = kind === 'checked' ? el.checked : kind === 'number' ? Number(el.value) : el.value;
+    if (kind === 'number' && !Number.isFinite(v)) return toControls();
+    if (kind === 'number') v = Math.min(Number(el.max || Infinity), Math.max(Number(el.min || -Infinity), v));
+    const before = settings[key];
+    settings[key] = v;
+    try {
+      if (key === 'method' || key === 'particles') fm?.setTrackerOptions(trackerOptions());
+    } catch (e) {
+      settings[key] = before;
+      showMessage(`That tracking setting is not allowed: ${e.message}`, { retry: false, camera: false, demo: false });
+    }
+    if (key === 'region' && v === 'custom' && !settings.customRegion) settings.customRegion = { x: 0.15, y: 0.15, width: 0.7, height: 0.7 };
+    if (key === 'init' && v === 'auto' && fm && !fm.tracker) fm.reacquire();
+    if (key === 'resolution' && fm && fm.source === 'camera') restart();
+    save();
+    toControls();
+    applyPointer();
+  });
+}
+
+for (const [key, [id, kind]] of Object.entries(fields)) onControl(key, id, kind);
+for (const k of Object.keys(DEFAULTS.overlay)) {
+  $(`ov-${k}`).addEventListener('change', (e) => {
+    settings.overlay[k] = e.target.checked;
+    save();
+    if (!settings.overlay.trail) trail.length = 0;
+  });
+}
+$('mirror').addEventListener('change', (e) => {
+  settings.mirror = e.target.checked;
+  save();
+  setMirror(e.target.checked);
+});
+$('camera').addEventListener('change', (e) => {
+  settings.camera = e.target.value;
+  save();
+  if (fm && fm.source === 'camera') restart();
+});
+
+function setMirror(on) {
+  mirrored = on;
+  $('stage').classList.toggle('mirrored', on);
+  applyPointer();
+}
+
+// ---- starting and stopping ----
+
+async function start(demo = false) {
+  if (starting) return;
+  starting = true;
+  hideMessage();
+  stop();
+  lastSource = demo ? 'demo' : 'camera';
+  showState('starting');
+  const [w, h] = settings.resolution.split('x').map(Number);
+  mirrored = settings.mirror ?? !demo;
+  try {
+    fm = await FingerMouse.start({
+      video: $('video'),
+      cursor: $('cursor'),
+      demo: demo ? { scene: params.get('scene') ?? '518', width: w, height: h } : false,
+      camera: demo ? undefined : { deviceId: settings.camera || undefined, width: w, height: h },
+      width: w,
+      height: h,
+      init: settings.init,
+      tracker: trackerOptions(),
+      pointer: pointerOptions(),
+    });
+  } catch (e) {
+    fm = null;
+    starting = false;
+    showState('idle');
+    const code = e.code ?? 'camera-busy';
+    showMessage(e.message, { retry: true, camera: code !== 'unsupported', demo: true, close: true });
+    document.body.dataset.error = code;
+    $('msg-demo').focus();
+    return;
+  }
+  starting = false;
+  delete document.body.dataset.error;
+  setMirror(mirrored);
+  $('mirror').checked = mirrored;
+  document.body.classList.add('running');
+  $('btn-stop').disabled = false;
+  fm.addEventListener('state', (e) => showState(e.detail.state));
+  fm.addEventListener('frame', onFrame);
+  fm.addEventListener('error', (e) => {
+    const d = e.detail;
+    document.body.dataset.error = d.code;
+    if (d.fatal) {
+      showMessage(d.message);
+      $('msg-retry').focus();
+    } else {
+      showMessage(d.message, { retry: false, camera: d.code === 'resolution-changed', demo: false });
+    }
+  });
+  showState(fm.state);
+  applyPointer();
+  refreshCameras();
+}
+
+function stop() {
+  if (!fm) return;
+  fm.stop();
+  fm = null;
+  trail.length = 0;
+  document.body.classList.remove('running');
+  $('btn-stop').disabled = true;
+  clearOverlay();
+  showState('stopped');
+}
+
+function restart() {
+  start(lastSource === 'demo');
+}
+
+async function refreshCameras() {
+  const select = $('camera');
+  const cams = await listCameras().catch(() => []);
+  const keep = settings.camera;
+  select.replaceChildren(new Option('Default camera', ''));
+  for (const c of cams) select.append(new Option(c.label, c.deviceId));
+  select.value = cams.some((c) => c.deviceId === keep) ? keep : '';
+}
+
+// ---- per frame: page event, overlay, status ----
+
+const overlay = $('overlay');
+const octx = overlay.getContext('2d');
+
+function clearOverlay() {
+  octx.clearRect(0, 0, overlay.width, overlay.height);
+}
+
+function onFrame(e) {
+  const d = e.detail;
+  dispatchEvent(new CustomEvent('fingermouse:frame', { detail: d }));
+  showStatus(d);
+  if (d.tip && settings.overlay.trail && !reducedMotion.matches) {
+    trail.push(d.tip.x, d.tip.y);
+    if (trail.length > TRAIL * 2) trail.splice(0, 2);
+  }
+  draw(d);
+}
+
+function draw(d) {
+  if (overlay.width !== d.width || overlay.height !== d.height) {
+    overlay.width = d.width;
+    overlay.height = d.height;
+  }
+  clearOverlay();
+  const scale = Math.max(1, d.width / 640);
+  const ov = settings.overlay;
+  const region = regionBox();
+  if (ov.region && region) {
+    octx.setLineDash([10 * scale, 6 * scale]);
+    octx.lineWidth = 3 * scale;
+    octx.strokeStyle = editingRegion ? '#ffd400' : '#00e5ff';
+    octx.strokeRect(region.x, region.y, region.width, region.height);
+    octx.setLineDash([]);
+  }
+  const t = fm?.tracker;
+  if (t && ov.particles && t.particleCount) {
+    const p = t.particles();
+    octx.fillStyle = '#ffd400';
+    const r = 2 * scale;
+    for (let i = 0; i < p.length; i += 3) octx.fillRect(p[i] - r / 2, p[i + 1] - r / 2, r, r);
+  }
+  if (ov.trail && trail.length > 2) {
+    octx.strokeStyle = '#00ff66';
+    octx.lineWidth = 3 * scale;
+    octx.beginPath();
+    octx.moveTo(trail[0], trail[1]);
+    for (let i = 2; i < trail.length; i += 2) octx.lineTo(trail[i], trail[i + 1]);
+    octx.stroke();
+  }
+  if (t && ov.window) {
+    const w = t.window;
+    octx.lineWidth = 3 * scale;
+    octx.strokeStyle = d.tip ? '#ffffff' : '#ff3b3b';
+    octx.strokeRect(w.x, w.y, w.width, w.height);
+    octx.strokeStyle = '#000000';
+    octx.lineWidth = 1 * scale;
+    octx.strokeRect(w.x - 2 * scale, w.y - 2 * scale, w.width + 4 * scale, w.height + 4 * scale);
+  }
+  if (drag?.box) {
+    const b = drag.box;
+    octx.setLineDash([6 * scale, 4 * scale]);
+    octx.lineWidth = 2 * scale;
+    octx.strokeStyle = '#ffffff';
+    octx.strokeRect(b.x, b.y, b.width, b.height);
+    octx.setLineDash([]);
+  }
+}
+
+// ---- the stage: click on the tape, drag a box, edit the valid region ----
+
+let drag = null;
+let editingRegion = false;
+
+function cameraPoint(e) {
+  const r = overlay.getBoundingClientRect();
+  const w = fm?.width || overlay.width;
+  const h = fm?.height || overlay.height;
+  let x = ((e.clientX - r.left) / r.width) * w;
+  const y = ((e.clientY - r.top) / r.height) * h;
+  if (mirrored) x = w - x;
+  return { x, y };
+}
+
+const boxOf = (a, b) => ({ x: Math.min(a.x, b.x), y: Math.min(a.y, b.y), width: Math.abs(a.x - b.x), height: Math.abs(a.y - b.y) });
+
+const stage = $('stage');
+stage.addEventListener('pointerdown', (e) => {
+  if (!fm || isFingerMouseEvent(e) || e.button !== 0) return;
+  const p = cameraPoint(e);
+  const region = regionBox();
+  const inside = region && p.x >= region.x && p.x <= region.x + region.width && p.y >= region.y && p.y <= region.y + region.height;
+  drag = { start: p, box: null, move: editingRegion && inside ? region : null };
+  stage.setPointerCapture(e.pointerId);
+  e.preventDefault();
+});
+stage.addEventListener('pointermove', (e) => {
+  if (!drag || isFingerMouseEvent(e)) return;
+  const p = cameraPoint(e);
+  if (drag.move) {
+    const r = drag.move;
+    setCustomRegion({ x: r.x + p.x - drag.start.x, y: r.y + p.y - drag.start.y, width: r.width, height: r.height });
+  } else if (Math.hypot(p.x - drag.start.x, p.y - drag.start.y) > 4) {
+    drag.box = boxOf(drag.start, p);
+  }
+});
+stage.addEventListener('pointerup', (e) => {
+  if (!drag || isFingerMouseEvent(e)) return;
+  const d = drag;
+  drag = null;
+  if (!fm || d.move) return;
+  if (editingRegion) {
+    if (d.box && d.box.width > 20 && d.box.height > 20) setCustomRegion(d.box);
+    return;
+  }
+  if (d.box && d.box.width >= 4 && d.box.height >= 4) fm.initBox(d.box);
+  else fm.initAt(d.start.x, d.start.y);
+});
+stage.addEventListener('pointercancel', () => (drag = null));
+
+function setCustomRegion(r) {
+  const w = fm.width;
+  const h = fm.height;
+  const width = Math.min(r.width, w);
+  const height = Math.min(r.height, h);
+  const x = Math.max(0, Math.min(w - width, r.x));
+  const y = Math.max(0, Math.min(h - height, r.y));
+  settings.customRegion = { x: x / w, y: y / h, width: width / w, height: height / h };
+  settings.region = 'custom';
+  $('region').value = 'custom';
+  save();
+  applyPointer();
+}
+
+function toggleRegionEdit(on = !editingRegion) {
+  editingRegion = on;
+  $('btn-region').setAttribute('aria-pressed', String(on));
+  stage.classList.toggle('editing', on);
+  if (on) {
+    settings.overlay.region = true;
+    $('ov-region').checked = true;
+  }
+}
+
+// ---- buttons and keys ----
+
+function togglePause() {
+  if (!fm) return;
+  if (fm.state === 'paused') fm.resume();
+  else fm.pause();
+  $('btn-pause').textContent = fm.state === 'paused' ? 'Resume pointer (Space)' : 'Pause pointer (Space)';
+}
+
+$('btn-start').addEventListener('click', () => start(false));
+$('btn-demo').addEventListener('click', () => start(true));
+$('btn-stop').addEventListener('click', () => {
+  stop();
+  $('btn-start').focus();
+});
+$('btn-reacquire').addEventListener('click', () => fm?.reacquire());
+$('btn-pause').addEventListener('click', togglePause);
+$('btn-recenter').addEventListener('click', () => fm?.pointer.recenter());
+$('btn-region').addEventListener('click', () => toggleRegionEdit());
+$('btn-reset').addEventListener('click', () => {
+  settings = structuredClone(DEFAULTS);
+  save();
+  toControls();
+  toggleRegionEdit(false);
+  if (fm) {
+    setMirror(fm.source === 'demo' ? false : true);
+    fm.setTrackerOptions(trackerOptions());
+  }
+  announce('All settings are back to their defaults.');
+});
+$('msg-retry').addEventListener('click', () => start(lastSource === 'demo'));
+$('msg-demo').addEventListener('click', () => start(true));
+$('msg-close').addEventListener('click', hideMessage);
+$('msg-camera').addEventListener('click', async () => {
+  hideMessage();
+  await refreshCameras();
+  $('camera').focus();
+});
+
+addEventListener('keydown', (e) => {
+  if (e.ctrlKey || e.metaKey || e.altKey) return;
+  const t = e.target;
+  const typing = t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement;
+  const onButton = t instanceof HTMLButtonElement || t instanceof HTMLAnchorElement;
+  if (e.key === ' ' && !typing && !onButton) {
+    e.preventDefault();
+    togglePause();
+  } else if ((e.key === 'r' || e.key === 'R') && !typing) {
+    fm?.reacquire();
+  } else if ((e.key === 'd' || e.key === 'D') && !typing) {
+    start(true);
+  } else if (e.key === 'Escape' && editingRegion) {
+    toggleRegionEdit(false);
+  }
+});
+
+// ---- practice: the Fitts' law task ----
+
+const area = $('fitts-area');
+let task = null;
+
+function startPractice() {
+  const n = Number($('fitts-count').value);
+  const width = Number($('fitts-width').value);
+  for (const el of area.querySelectorAll('.target')) el.remove();
+  const r = area.getBoundingClientRect();
+  const diameter = Math.max(width * 2, Math.min(r.width, r.height) - width - 24);
+  const c = FittsSession.layout(n, r.width / 2, r.height / 2, diameter);
+  const targets = [];
+  for (let i = 0; i < n; i++) {
+    const el = document.createElement('div');
+    el.className = 'target';
+    el.style.width = el.style.height = `${width}px`;
+    el.style.left = `${c[2 * i] - width / 2}px`;
+    el.style.top = `${c[2 * i + 1] - width / 2}px`;
+    area.append(el);
+    targets.push({ el, x: c[2 * i], y: c[2 * i + 1] });
+  }
+  task?.session.free();
+  task = { n, width, targets, order: FittsSession.sequence(n), k: 0, session: new FittsSession(width), from: null, t: 0, finger: 0, mouse: 0 };
+  area.classList.add('running');
+  highlight();
+  progress(`Select the highlighted circle to begin (${n} selections follow).`);
+}
+
+function highlight() {
+  task.targets.forEach((t, i) => t.el.classList.toggle('current', i === task.order[task.k]));
+}
+
+function progress(text) {
+  $('fitts-progress').textContent = text;
+}
+
+area.addEventListener('click', (e) => {
+  if (!task || task.k > task.n) return;
+  const r = area.getBoundingClientRect();
+  const p = { x: e.clientX - r.left, y: e.clientY - r.top };
+  const target = task.targets[task.order[task.k]];
+  if (isFingerMouseEvent(e)) task.finger++;
+  else task.mouse++;
+  const now = performance.now();
+  if (task.k === 0) {
+    if (!task.session.isHit(target.x, target.y, p.x, p.y)) return;
+    task.from = p;
+    task.t = now;
+    task.k = 1;
+    highlight();
+    progress(`1 of ${task.n}: go across.`);
+    return;
+  }
+  const hit = task.session.addTrial(task.from.x, task.from.y, target.x, target.y, p.x, p.y, Math.max(1, now - task.t));
+  target.el.classList.add(hit ? 'hit' : 'miss');
+  setTimeout(() => target.el.classList.remove('hit', 'miss'), 250);
+  task.from = p;
+  task.t = now;
+  task.k++;
+  if (task.k > task.n) return finishPractice();
+  highlight();
+  progress(`${task.k} of ${task.n}${hit ? '' : ' (missed)'}.`);
+});
+
+function finishPractice() {
+  const s = task.session.summary();
+  area.classList.remove('running');
+  for (const t of task.targets) t.el.classList.remove('current');
+  if (!s) return progress('Not enough selections to measure.');
+  const input = task.finger >= task.mouse ? 'finger' : 'mouse';
+  const row = document.createElement('tr');
+  const cells = [input, s.trials, s.errors, s.movementTimeMs.toFixed(0), s.id.toFixed(2), s.effectiveWidth.toFixed(1), s.effectiveId.toFixed(2), s.throughput.toFixed(2)];
+  for (const c of cells) {
+    const td = document.createElement('td');
+    td.textContent = String(c);
+    row.append(td);
+  }
+  $('fitts-results').prepend(row);
+  const text = `Done: ${s.trials} selections, ${s.errors} errors, movement time ${s.movementTimeMs.toFixed(0)} ms, throughput ${s.throughput.toFixed(2)} bits per second.`;
+  progress(text);
+  announce(text);
+  dispatchEvent(new CustomEvent('fingermouse:fitts', { detail: { input, ...s } }));
+}
+
+$('fitts-start').addEventListener('click', startPractice);
+
+// ---- start-up ----
+
+toControls();
+showState('idle');
+addEventListener('pagehide', stop);
+await init();
+refreshCameras();
+if (params.has('demo')) start(true);
+else if (params.has('start')) start(false);
+// For scripts and tests: the running controller.
+Object.defineProperty(globalThis, 'fingerMouse', { get: () => fm, configurable: true });
