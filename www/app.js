@@ -532,6 +532,7 @@ function startPractice() {
   task?.session.free();
   task = { n, width, targets, order: FittsSession.sequence(n), k: 0, session: new FittsSession(width), from: null, t: 0, finger: 0, mouse: 0 };
   area.classList.add('running');
+  area.scrollIntoView({ block: 'nearest' });
   highlight();
   progress(`Select the highlighted circle to begin (${n} selections follow).`);
 }

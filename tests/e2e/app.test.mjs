@@ -1,0 +1,300 @@
+// The page end to end in headless Chromium: a fake camera playing .y4m clips
+// written by the CLI from synthetic scenes (with exact truth), the demo, the
+// pointer and its dwell click, permission denied, the network log, axe, and
+// the latency from the frame callback to the pointer update.
+
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+import { CSP, serve } from '../../scripts/serve.mjs';
+import { launchChromium, watchPage } from './browser.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const DOCS = path.join(ROOT, 'docs');
+const axeSource = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+const VIEWPORT = { width: 1280, height: 720 };
+
+let server;
+let tmp;
+const clips = {};
+const requests = [];
+const cspHeaders = [];
+
+/** Writes scene `name` at 640×480 as a .y4m clip with its truth, through the CLI. */
+function clip(name) {
+  const out = path.join(tmp, `${name}.y4m`);
+  const truth = path.join(tmp, `${name}.json`);
+  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', name, '--size', '640x480', '--out', out, '--truth', truth], {
+    cwd: ROOT,
+    stdio: ['ignore', 'ignore', 'inherit'],
+  });
+  const t = JSON.parse(readFileSync(truth, 'utf8'));
+  return { file: out, truth: t.truth };
+}
+
+before(async () => {
+  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-e2e-'));
+  clips['518'] = clip('518');
+  clips.hold = clip('hold');
+  server = await serve({ port: 0, root: path.join(ROOT, 'dist'), quiet: true });
+  mkdirSync(DOCS, { recursive: true });
+});
+
+after(async () => {
+  await server?.close();
+  if (tmp) rmSync(tmp, { recursive: true, force: true });
+});
+
+/** A browser (fake camera playing `video`, or none) and a page on `rel`. */
+async function open(rel, { video, extraArgs = [], initScript } = {}) {
+  const context = await launchChromium({ fakeVideo: video, extraArgs, viewport: VIEWPORT });
+  const page = await context.newPage();
+  const log = watchPage(page);
+  page.on('response', (r) => {
+    if (r.request().resourceType() === 'document') cspHeaders.push(r.headers()['content-security-policy']);
+  });
+  if (initScript) await page.addInitScript(initScript);
+  await page.addInitScript(() => {
+    window.__frames = [];
+    window.__clicks = [];
+    addEventListener('fingermouse:frame', (e) => {
+      const d = e.detail;
+      window.__frames.push({ tip: d.tip, pointer: { x: d.pointer.x, y: d.pointer.y, status: d.pointer.status }, state: d.state, pf: d.presentedFrames, t: d.time });
+    });
+  });
+  await page.goto(new URL(rel, server.url).href, { waitUntil: 'load' });
+  const done = async () => {
+    requests.push(...log.requests);
+    await context.close();
+  };
+  return { context, page, log, done };
+}
+
+const problems = (log) => [
+  ...log.errors.map((e) => `uncaught: ${e}`),
+  ...log.console.filter((m) => m.type === 'error').map((m) => `console.error: ${m.text}`),
+  ...log.failed.map((f) => `request failed: ${f}`),
+];
+
+/** Waits until the page has collected `n` frames with a tip. */
+async function framesWithTip(page, n, timeout = 20000) {
+  await page.waitForFunction((k) => window.__frames.filter((f) => f.tip).length >= k, n, { timeout, polling: 100 });
+  return page.evaluate(() => window.__frames);
+}
+
+/**
+ * Matches each tip to the truth of a looping clip: the first tip to the
+ * nearest truth point anywhere, each next one to the nearest within ±12
+ * frames of the previous match + 1 (the fake camera's frame index is not
+ * exposed, and frames may be dropped or repeated). Returns the errors, px.
+ */
+function matchToTruth(tips, truth) {
+  const n = truth.length;
+  const dist = (p, i) => {
+    const t = truth[((i % n) + n) % n];
+    return t ? Math.hypot(p.x - t[0], p.y - t[1]) : Infinity;
+  };
+  const errors = [];
+  let at = -1;
+  for (const p of tips) {
+    let best = Infinity;
+    let bi = at;
+    const [lo, hi] = at < 0 ? [0, n - 1] : [at - 11, at + 13];
+    for (let i = lo; i <= hi; i++) {
+      const d = dist(p, i);
+      if (d < best) [best, bi] = [d, i];
+    }
+    at = bi;
+    errors.push(best);
+  }
+  return errors;
+}
+
+const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
+const quantile = (a, q) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.floor(q * a.length))];
+
+async function axe(page, label) {
+  await page.evaluate(axeSource);
+  const v = await page.evaluate(async () => {
+    const r = await globalThis.axe.run(document, { resultTypes: ['violations'] });
+    return r.violations.map((x) => ({ id: x.id, impact: x.impact, help: x.help, nodes: x.nodes.map((n) => n.target.join(' ')) }));
+  });
+  const bad = v.filter((x) => x.impact === 'serious' || x.impact === 'critical');
+  assert.deepEqual(bad, [], `${label}: axe reports ${JSON.stringify(bad, null, 1)}`);
+}
+
+test('camera: ?start&init=auto finds the marker, tips follow the truth, the pointer follows the tip (mirrored)', async () => {
+  const { page, log, done } = await open('?start&init=auto', { video: clips['518'].file });
+  try {
+    const frames = await framesWithTip(page, 150);
+    const tips = frames.filter((f) => f.tip).map((f) => f.tip);
+    const errors = matchToTruth(tips, clips['518'].truth);
+    const med = median(errors);
+    console.log(`# 518 on the fake camera: ${tips.length} tips, median error ${med.toFixed(2)} px, p95 ${quantile(errors, 0.95).toFixed(2)} px`);
+    assert.ok(med <= 3, `median error ${med} px > 3 px`);
+
+    // The pointer moves the way the tip moves; x is mirrored for a camera facing the user.
+    const mirror = await page.evaluate(() => globalThis.fingerMouse.pointer.options.mirror);
+    assert.equal(mirror, true, 'the fake camera counts as facing the user');
+    const withTip = frames.filter((f) => f.tip && f.state === 'tracking');
+    let agreeX = 0;
+    let countX = 0;
+    let agreeY = 0;
+    let countY = 0;
+    const K = 8;
+    for (let i = K; i < withTip.length; i += K) {
+      const a = withTip[i - K];
+      const b = withTip[i];
+      const tdx = (b.tip.x - a.tip.x) * (mirror ? -1 : 1);
+      const tdy = b.tip.y - a.tip.y;
+      const pdx = b.pointer.x - a.pointer.x;
+      const pdy = b.pointer.y - a.pointer.y;
+      const edge = (p) => p.x <= 1 || p.y <= 1 || p.x >= 1278 || p.y >= 718;
+      if (edge(a.pointer) || edge(b.pointer)) continue;
+      if (Math.abs(tdx) > 12) {
+        countX++;
+        if (Math.sign(pdx) === Math.sign(tdx)) agreeX++;
+      }
+      if (Math.abs(tdy) > 12) {
+        countY++;
+        if (Math.sign(pdy) === Math.sign(tdy)) agreeY++;
+      }
+    }
+    console.log(`# pointer direction: x ${agreeX}/${countX}, y ${agreeY}/${countY} windows agree`);
+    assert.ok(countX >= 3 && agreeX / countX >= 0.8, `x: ${agreeX}/${countX}`);
+    assert.ok(countY >= 3 && agreeY / countY >= 0.8, `y: ${agreeY}/${countY}`);
+
+    // Latency from the frame callback to the pointer update, at 640×480.
+    const lat = await page.evaluate(() => ({ ...globalThis.fingerMouse.latency(), reader: globalThis.fingerMouse.reader }));
+    console.log(
+      `# latency frame callback → pointer update (640×480, ${lat.count} frames, reader ${lat.reader}): ` +
+        `median ${lat.median.toFixed(2)} ms, p95 ${lat.p95.toFixed(2)} ms; read ${lat.readMedian.toFixed(2)} ms, ` +
+        `track ${lat.trackMedian.toFixed(2)} ms (p95 ${lat.trackP95.toFixed(2)}), pointer+DOM ${lat.driveMedian.toFixed(2)} ms`,
+    );
+    assert.ok(lat.median <= 3, `median latency ${lat.median} ms (target 2 ms)`);
+
+    await axe(page, 'camera running');
+    await page.screenshot({ path: path.join(DOCS, 'screenshot-tracking.png') });
+    assert.deepEqual(problems(log), []);
+  } finally {
+    await done();
+  }
+});
+
+test('dwell: the finger holds still and a dwell click activates a button in the practice area', async () => {
+  // Dwell off until the finger is still (so no stray click lands elsewhere first).
+  const { page, log, done } = await open('?start&init=auto', {
+    video: clips.hold.file,
+    initScript: () => localStorage.setItem('finger-mouse:settings', JSON.stringify({ dwell: false })),
+  });
+  try {
+    await framesWithTip(page, 5);
+    // Wait for the long hold: the tip within 8 px for 20 frames in a row (the
+    // particle filter jitters by a few px on a still tip).
+    await page.waitForFunction(
+      () => {
+        const f = window.__frames.slice(-20);
+        if (f.length < 20 || f.some((x) => !x.tip)) return false;
+        const xs = f.map((x) => x.tip.x);
+        const ys = f.map((x) => x.tip.y);
+        return Math.max(...xs) - Math.min(...xs) < 8 && Math.max(...ys) - Math.min(...ys) < 8 && f[0].tip.x > 340;
+      },
+      null,
+      { timeout: 20000, polling: 50 },
+    );
+    const button = page.locator('#fitts-start');
+    await button.scrollIntoViewIfNeeded();
+    const box = await button.boundingBox();
+    const clicked = await page.evaluate(
+      ({ x, y }) =>
+        new Promise((resolve) => {
+          const fm = globalThis.fingerMouse;
+          fm.addEventListener('click', (e) => resolve({ x: e.detail.x, y: e.detail.y, id: e.detail.target?.id ?? null }), { once: true });
+          fm.pointer.recenter(x, y);
+          fm.setPointerOptions({ dwell: { timeMs: 800, radius: 25 } });
+          setTimeout(() => resolve(null), 3500);
+        }),
+      { x: box.x + box.width / 2, y: box.y + box.height / 2 },
+    );
+    assert.ok(clicked, 'a dwell click came within 3.5 s');
+    assert.equal(clicked.id, 'fitts-start');
+    assert.ok(await page.locator('#fitts-area.running').isVisible(), 'the practice started');
+    assert.match(await page.locator('#fitts-progress').textContent(), /highlighted circle/);
+    assert.deepEqual(problems(log), []);
+  } finally {
+    await done();
+  }
+});
+
+test('permission denied: a message offers the demo; the demo runs, tracks, and the practice works with the mouse', async () => {
+  // No fake-UI flag: the headless browser denies the camera.
+  const { page, log, done } = await open('', { extraArgs: ['--use-fake-device-for-media-stream'] });
+  try {
+    await axe(page, 'first screen');
+    await page.locator('#btn-start').click();
+    const message = page.locator('#message');
+    await message.waitFor({ state: 'visible', timeout: 10000 });
+    assert.match(await page.locator('#message-text').textContent(), /not allowed/);
+    assert.equal(await page.evaluate(() => document.body.dataset.error), 'permission-denied');
+    const demo = page.locator('#msg-demo');
+    assert.ok(await demo.isVisible());
+    await demo.click();
+    await message.waitFor({ state: 'hidden' });
+
+    const frames = await framesWithTip(page, 90);
+    // The demo's truth: the same Scene the page plays.
+    const truth = await page.evaluate(async () => {
+      const { Scene } = await import(new URL('js/index.js', location.href).href);
+      const s = new Scene('518', 1, 640, 480);
+      const t = Array.from({ length: s.len }, (_, i) => s.truth(i)).map((p) => (p ? [p.x, p.y] : null));
+      s.free();
+      return t;
+    });
+    const tips = frames.filter((f) => f.tip).map((f) => f.tip);
+    const errors = matchToTruth(tips, truth);
+    console.log(`# demo: ${tips.length} tips, median error ${median(errors).toFixed(2)} px`);
+    assert.ok(median(errors) <= 3);
+    assert.equal(await page.locator('#st-state').textContent(), 'tracking');
+
+    // Practice with the mouse: click every highlighted target.
+    await page.locator('#fitts-count').selectOption('9');
+    await page.locator('#fitts-start').click();
+    for (let k = 0; k <= 9; k++) {
+      const t = page.locator('.target.current');
+      const b = await t.boundingBox();
+      await page.mouse.click(b.x + b.width / 2 + ((k * 7) % 9) - 4, b.y + b.height / 2 + ((k * 5) % 7) - 3);
+      await page.waitForTimeout(60);
+    }
+    const row = page.locator('#fitts-results tr').first();
+    await row.waitFor();
+    const cells = await row.locator('td').allTextContents();
+    console.log(`# practice (mouse): ${cells.join(' | ')}`);
+    assert.equal(cells[0], 'mouse');
+    assert.equal(cells[1], '9');
+    assert.equal(cells[2], '0');
+    assert.ok(Number(cells[7]) > 0, 'a throughput in bits/s');
+    await page.locator('#fitts-start').click();
+    await page.locator('#practice').scrollIntoViewIfNeeded();
+    await axe(page, 'practice');
+    await page.screenshot({ path: path.join(DOCS, 'screenshot-practice.png') });
+    assert.deepEqual(problems(log), []);
+  } finally {
+    await done();
+  }
+});
+
+test('the whole run asked only its own origin, and every page came with the CSP', () => {
+  const origin = new URL(server.url).origin;
+  const foreign = requests.filter((u) => !/^(data|blob):/.test(u) && new URL(u).origin !== origin);
+  assert.deepEqual(foreign, []);
+  assert.ok(requests.length > 0);
+  assert.ok(cspHeaders.length >= 3);
+  for (const h of cspHeaders) assert.equal(h, CSP);
+  const html = readFileSync(path.join(ROOT, 'dist', 'index.html'), 'utf8');
+  assert.match(html, /<meta http-equiv="Content-Security-Policy" content="default-src 'self'; script-src 'self' 'wasm-unsafe-eval';/);
+});
