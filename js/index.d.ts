@@ -350,3 +350,6 @@ export default function init(source?: InitSource): Promise<void>;
 /** Instantiates the module synchronously from its bytes or a compiled module
  * (in Node the bytes are optional: they are read from disk). */
 export function initSync(bytesOrModule?: BufferSource | WebAssembly.Module): void;
+
+// The page bindings and the controller (js/extras.js, js/controller.js).
+export * from './controller.js';

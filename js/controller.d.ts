@@ -1,0 +1,171 @@
+// Types of js/extras.js (MarkerFinder, FittsSession: both entry points) and
+// js/controller.js (FingerMouse: browsers only).
+
+import type { Box, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
+
+/** Marker colour for `new MarkerFinder` (all 0 to 1; default: red tape). */
+export interface MarkerColor {
+  hue?: number;
+  hueTolerance?: number;
+  minSaturation?: number;
+  minValue?: number;
+}
+
+/** Finds the marker in a frame: automatic and click-to-initialise (src/detect.rs). */
+export class MarkerFinder {
+  constructor(width: number, height: number, color?: MarkerColor);
+  readonly width: number;
+  readonly height: number;
+  /** A view of the finder's frame buffer in wasm memory (stale when memory grows: byteLength 0). */
+  frameBuffer(): Uint8Array;
+  /** The largest compact marker region (preferring one that touches skin): the window to track, or null. */
+  find(): Box | null;
+  /** The marker region at (or within 12 px of) pixel (x, y), or null. */
+  findAt(x: number, y: number): Box | null;
+  /** A new Tracker on the frame in this finder's buffer. */
+  startTracker(box: Box, options?: TrackerOptions): Tracker;
+  free(): void;
+}
+
+/** Fitts' law statistics (effective-width method) of one sequence (src/fitts.rs). */
+export interface FittsSummary {
+  trials: number;
+  errors: number;
+  errorRate: number;
+  movementTimeMs: number;
+  width: number;
+  amplitude: number;
+  id: number;
+  sdX: number;
+  effectiveWidth: number;
+  effectiveAmplitude: number;
+  effectiveId: number;
+  throughput: number;
+}
+
+export class FittsSession {
+  /** A session on targets of diameter `width` px. */
+  constructor(width: number);
+  /** Adds a selection; returns whether it hit the target. */
+  addTrial(fromX: number, fromY: number, toX: number, toY: number, selectX: number, selectY: number, timeMs: number): boolean;
+  /** Whether (x, y) lies inside the target centred at (toX, toY). */
+  isHit(toX: number, toY: number, x: number, y: number): boolean;
+  readonly length: number;
+  readonly width: number;
+  clear(): void;
+  /** The statistics, or null before two trials. */
+  summary(): FittsSummary | null;
+  /** ISO 9241-411 selection order of n targets (n + 1 entries). */
+  static sequence(n: number): Uint32Array;
+  /** Target centres [x0, y0, x1, y1, …] on a circle; target 0 at the top, clockwise. */
+  static layout(n: number, cx: number, cy: number, diameter: number): Float64Array;
+  free(): void;
+}
+
+export type FingerMouseState = 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'stopped' | 'error';
+export type FingerMouseErrorCode =
+  | 'permission-denied'
+  | 'no-camera'
+  | 'camera-busy'
+  | 'track-ended'
+  | 'resolution-changed'
+  | 'unsupported'
+  | 'tracker';
+
+export interface FingerMouseOptions {
+  /** A <video> to play into (the page's own, to show the picture), or a MediaStream to use. */
+  video?: HTMLVideoElement | MediaStream;
+  /** A MediaStream to use instead of opening the camera. */
+  stream?: MediaStream;
+  /** The work canvas frames are drawn into when VideoFrame.copyTo is unavailable. */
+  canvas?: HTMLCanvasElement;
+  /** The synthetic demo instead of a camera ('518' by default), through the same pipeline. */
+  demo?: boolean | { scene?: string; width?: number; height?: number; seed?: number };
+  /** Camera constraints (default: the user-facing camera at width × height). */
+  camera?: { deviceId?: string; facingMode?: string; width?: number; height?: number };
+  /** Requested frame size (default 640 × 480). */
+  width?: number;
+  height?: number;
+  /** Mirror x (default: on for a user-facing camera, off for the demo). */
+  mirror?: boolean;
+  /** 'auto' (default): find the marker by itself; 'manual': wait for initAt/initBox. */
+  init?: 'auto' | 'manual';
+  tracker?: TrackerOptions;
+  pointer?: PointerOptions;
+  /** The cursor element (default: one is made), or false for none. */
+  cursor?: HTMLElement | false;
+  /** Send pointer events and dwell clicks to the element under the cursor (default true). */
+  dispatch?: boolean;
+  /** Force the canvas reader (default: VideoFrame.copyTo where available). */
+  reader?: 'canvas';
+  /** Where the wasm module comes from (see init). */
+  wasm?: string | URL | Response | BufferSource | WebAssembly.Module;
+}
+
+export interface FingerMouseFrame {
+  /** The fingertip, camera px (null while searching or lost). */
+  tip: { x: number; y: number } | null;
+  pointer: { x: number; y: number; status: PointerStatus; dwellProgress: number; click: boolean };
+  state: FingerMouseState;
+  confidence: number;
+  nEff: number;
+  presentedFrames: number;
+  mediaTime: number;
+  /** ms in the tracker (or the finder). */
+  trackMs: number;
+  /** ms from the frame callback to the pointer update. */
+  latencyMs: number;
+  width: number;
+  height: number;
+  time: number;
+}
+
+export interface FingerMouseEventMap {
+  frame: CustomEvent<FingerMouseFrame>;
+  click: CustomEvent<{ x: number; y: number; target: Element | null }>;
+  lost: CustomEvent<{ x: number; y: number; reacquired: boolean }>;
+  found: CustomEvent<{ x: number; y: number; reacquired: boolean; box?: Box }>;
+  state: CustomEvent<{ state: FingerMouseState; from: FingerMouseState }>;
+  error: CustomEvent<{ code: FingerMouseErrorCode; fatal: boolean; message: string; error?: unknown }>;
+}
+
+export class FingerMouseError extends Error {
+  readonly code: FingerMouseErrorCode;
+}
+
+/** The controller: camera (or demo) → tracker → pointer → cursor and DOM events. */
+export class FingerMouse extends EventTarget {
+  /** Opens the source and starts; rejects with a FingerMouseError (permission-denied, no-camera, camera-busy, unsupported). */
+  static start(options?: FingerMouseOptions): Promise<FingerMouse>;
+  readonly state: FingerMouseState;
+  readonly source: 'camera' | 'demo' | string;
+  readonly video: HTMLVideoElement;
+  readonly stream: MediaStream | null;
+  readonly width: number;
+  readonly height: number;
+  readonly tracker: Tracker | null;
+  readonly pointer: Pointer;
+  readonly cursor: HTMLElement | null;
+  readonly fps: number;
+  readonly reader: 'videoframe' | 'canvas';
+  readonly trackerOptions: TrackerOptions & { method: Method };
+  demoTruth(): { x: number; y: number } | null;
+  latency(): { count: number; median: number; p95: number; trackMedian: number; trackP95: number; readMedian: number; driveMedian: number };
+  reacquire(): void;
+  initAt(x: number, y: number): void;
+  initBox(box: Box): void;
+  setTrackerOptions(options: TrackerOptions): void;
+  setPointerOptions(options: PointerOptions): void;
+  pause(): void;
+  resume(): void;
+  stop(): void;
+  addEventListener<K extends keyof FingerMouseEventMap>(type: K, listener: (ev: FingerMouseEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
+}
+
+export const ERROR_CODES: readonly FingerMouseErrorCode[];
+export function cameraError(e: unknown): FingerMouseError;
+/** Whether an event was sent by a FingerMouse cursor (not the mouse). */
+export function isFingerMouseEvent(e: Event): boolean;
+/** The video inputs (labels appear once camera permission is given). */
+export function listCameras(): Promise<{ deviceId: string; label: string }[]>;
