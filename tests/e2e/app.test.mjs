@@ -91,7 +91,8 @@ async function framesWithTip(page, n, timeout = 20000) {
  * Matches each tip to the truth of a looping clip: the first tip to the
  * nearest truth point anywhere, each next one to the nearest within ±12
  * frames of the previous match + 1 (the fake camera's frame index is not
- * exposed, and frames may be dropped or repeated). Returns the errors, px.
+ * exposed, and frames may be dropped or repeated), anywhere again when that
+ * is more than 6 px off (sync lost). Returns the errors, px.
  */
 function matchToTruth(tips, truth) {
   const n = truth.length;
@@ -108,6 +109,14 @@ function matchToTruth(tips, truth) {
     for (let i = lo; i <= hi; i++) {
       const d = dist(p, i);
       if (d < best) [best, bi] = [d, i];
+    }
+    if (best > 6 && at >= 0) {
+      // Lost sync (dropped or repeated camera frames, the path crossing
+      // itself): match anywhere on the loop again.
+      for (let i = 0; i < n; i++) {
+        const d = dist(p, i);
+        if (d < best) [best, bi] = [d, i];
+      }
     }
     at = bi;
     errors.push(best);
@@ -135,7 +144,7 @@ test('camera: ?start&init=auto finds the marker, tips follow the truth, the poin
     const tips = frames.filter((f) => f.tip).map((f) => f.tip);
     const errors = matchToTruth(tips, clips['518'].truth);
     const med = median(errors);
-    console.log(`# 518 on the fake camera: ${tips.length} tips, median error ${med.toFixed(2)} px, p95 ${quantile(errors, 0.95).toFixed(2)} px`);
+    console.log(`# 518 on the fake camera: ${tips.length} tips, median error ${med.toFixed(2)} px, p95 ${quantile(errors, 0.95).toFixed(2)} px, ${errors.filter((e) => e > 10).length} tips > 10 px off`);
     assert.ok(med <= 3, `median error ${med} px > 3 px`);
 
     // The pointer moves the way the tip moves; x is mirrored for a camera facing the user.
