@@ -407,21 +407,29 @@ impl AccelerationConfig {
     }
 }
 
-/// Dwell clicking: a click when the cursor stays within `radius` for
-/// `time_ms`.
+/// Dwell clicking: a click when the fingertip holds still, within `radius`
+/// page px, for `time_ms`; the click lands where the cursor is.
+///
+/// Stillness is judged on where the fingertip points, not on the cursor: the
+/// mean tip of the averaging window mapped to page px with the mapping's
+/// page-px-per-camera-px, *before* the dead zone. The dead zone holds the
+/// cursor still while a finger crawls slowly across a target; judged on the
+/// cursor, such a crawl would fill the ring and click (measured by
+/// `finger-mouse eval-pointer`: 6 false clicks per minute of motion).
 ///
 /// Rules, exactly:
-/// * A dwell starts at the cursor position (its anchor). While the cursor
-///   stays within `radius` page px of the anchor, the elapsed time of each
-///   update is added to the dwell time; when the cursor goes further, a new
-///   dwell starts at the new position.
+/// * A dwell starts at the pointed-at position (its anchor). While it stays
+///   within `radius` page px of the anchor, the elapsed time of each update
+///   is added to the dwell time; when it goes further, a new dwell starts at
+///   the new position.
 /// * Dwell time only counts while tracking is stable: after `stable_ms` of
 ///   continuous tracking (tip seen on every update, not paused, no time jump;
 ///   time outside the valid region counts as tracking). So the earliest click
 ///   after the tip appears is `stable_ms + time_ms` later.
 /// * When the dwell time reaches `time_ms` the update reports `click: true`
 ///   (with `dwell_progress = 1`). **Exactly one click per dwell**: the next
-///   click needs the cursor to leave the radius (starting a new dwell) *and*
+///   click needs the *cursor* to leave the radius around where it clicked
+///   (arming a new dwell) *and*
 ///   `cooldown_ms` to have passed since the click (a full ring waits for the
 ///   cooldown). Staying put never clicks twice; to click the same spot again,
 ///   move out and back.
@@ -768,6 +776,8 @@ struct Dwell {
     elapsed: f64,
     armed: bool,
     since_click: f64,
+    /// Where the cursor was at the last click.
+    clicked_at: Option<(f64, f64)>,
 }
 
 impl Dwell {
@@ -777,6 +787,7 @@ impl Dwell {
             elapsed: 0.0,
             armed: true,
             since_click: f64::INFINITY,
+            clicked_at: None,
         }
     }
 }
@@ -915,7 +926,8 @@ impl Pointer {
             Mapping::Relative => self.relative_step(),
             Mapping::Absolute => self.absolute_step(),
         };
-        let (progress, click) = self.dwell_step(dt, was_stable);
+        let pointed = self.pointed_at();
+        let (progress, click) = self.dwell_step(dt, was_stable, pointed);
         self.state(before, status, progress, click)
     }
 
@@ -1133,23 +1145,54 @@ impl Pointer {
         PointerStatus::Tracking
     }
 
+    /// Where the fingertip points, in page px up to an offset: the mean tip
+    /// of the averaging window times the mapping's page px per camera px,
+    /// before the dead zone (see [`DwellConfig`]).
+    fn pointed_at(&self) -> (f64, f64) {
+        let (sum, len) = self.history.sums();
+        let len = len.max(1) as f64;
+        let (mx, my) = (sum.x / len, sum.y / len);
+        match self.config.mapping {
+            Mapping::Relative => {
+                let k = self.config.gain as f64 * self.scale;
+                (mx * k, my * k)
+            }
+            Mapping::Absolute => (
+                mx * (self.config.page_width as f64 - 1.0) / self.region.width as f64,
+                my * (self.config.page_height as f64 - 1.0) / self.region.height as f64,
+            ),
+        }
+    }
+
     /// Dwell after the cursor has moved; returns `(progress, click)`.
-    fn dwell_step(&mut self, dt: f64, was_stable: bool) -> (f32, bool) {
+    fn dwell_step(&mut self, dt: f64, was_stable: bool, p: (f64, f64)) -> (f32, bool) {
         let Some(cfg) = self.config.dwell else {
             return (0.0, false);
         };
+        let cursor = (self.x, self.y);
         let d = &mut self.dwell;
-        let p = (self.x, self.y);
+        let radius = cfg.radius as f64;
+        // After a click, only a cursor that has left the click's radius arms
+        // the next dwell: a finger holding still on the target (whose
+        // pointed-at position wanders with the tracker's noise while the
+        // dead zone holds the cursor) never clicks twice.
+        let cursor_left = d
+            .clicked_at
+            .is_none_or(|c| (cursor.0 - c.0).hypot(cursor.1 - c.1) > radius);
         match d.anchor {
-            Some(a) if (p.0 - a.0).hypot(p.1 - a.1) <= cfg.radius as f64 => {
-                if was_stable && d.armed {
+            Some(a) if (p.0 - a.0).hypot(p.1 - a.1) <= radius => {
+                if !d.armed && cursor_left && d.clicked_at.is_some() {
+                    d.armed = true;
+                    d.elapsed = 0.0;
+                    d.anchor = Some(p);
+                } else if was_stable && d.armed {
                     d.elapsed += dt;
                 }
             }
             Some(_) => {
                 d.anchor = Some(p);
                 d.elapsed = 0.0;
-                d.armed = true;
+                d.armed = d.armed || cursor_left;
             }
             None => {
                 d.anchor = Some(p);
@@ -1164,6 +1207,7 @@ impl Pointer {
             d.armed = false;
             d.elapsed = 0.0;
             d.since_click = 0.0;
+            d.clicked_at = Some(cursor);
             return (1.0, true);
         }
         (progress, false)

@@ -104,16 +104,11 @@ fn thesis_rule_makes_no_false_dwell_clicks_on_holds_and_osu() {
     }
 }
 
-/// The issue's target over every scene. Not met: the 1.5 px dead zone holds
-/// the cursor still while the finger crawls at ≤ 1.5 px per frame (the slow
-/// strokes, and the tails of the others), so dwell fills while the finger
-/// moves: on seeds 1..=5, 9 false clicks, all on the strokes scene (6.35 per
-/// minute of motion over all scenes, 12.1 on the strokes). No setting of
-/// `average_frames` (2–6) and `dead_zone` (0.5–1.5 px) gives both this and
-/// zero motion at rest on seeds 1..=10 (measured for issue 4). Kept, ignored, so that the number stays visible
-/// (`cargo test -- --ignored`).
+/// The issue's target over every scene: no false dwell clicks with the
+/// thesis rule. Met since dwell judges stillness on where the fingertip
+/// points, before the dead zone (see `DwellConfig`); judged on the
+/// dead-zoned cursor, slow strokes made about 6 false clicks per minute.
 #[test]
-#[ignore = "not met: about 6 false dwell clicks per minute of motion on slow strokes"]
 fn thesis_rule_makes_no_false_dwell_clicks() {
     let t = tally(None, "thesis", Mapping::Relative);
     assert_eq!(
