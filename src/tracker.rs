@@ -511,7 +511,7 @@ impl Tracker {
             });
         }
         self.frames += 1;
-        let (x, y, confidence, n_eff, reacquired) = if self.filter.is_some() {
+        let (x, y, confidence, n_eff, reacquired, jumped) = if self.filter.is_some() {
             self.step_particle_filter(frame)
         } else {
             let r = mean_shift(
@@ -524,7 +524,7 @@ impl Tracker {
                 &mut self.hist,
                 &self.config.mean_shift,
             );
-            (r.x, r.y, r.rho, 1.0, false)
+            (r.x, r.y, r.rho, 1.0, false, false)
         };
         if confidence < self.config.lost_below {
             self.misses = self.misses.saturating_add(1);
@@ -533,16 +533,17 @@ impl Tracker {
         }
         let lost = self.misses >= self.config.lost_after;
         let prev = self.estimates[0];
-        let (vx, vy) = if reacquired {
+        let (vx, vy) = if jumped {
             (0.0, 0.0)
         } else {
             (x - prev[0], y - prev[1])
         };
-        // After a re-acquisition, or once the tip is reported lost (with
-        // re-acquisition on), the estimated velocity means nothing: the
-        // prior starts again from rest.
-        let restart = reacquired || (self.config.redetect && lost);
-        if restart {
+        // After a re-acquisition far from the prediction, the estimated
+        // velocity means nothing: the prior starts again from rest. (Not
+        // when the tip is merely reported lost: under motion blur ρ stays
+        // low while the filter still follows, and dropping the velocity
+        // then loses the tip for good; measured on "blur-noise-jpeg".)
+        if jumped {
             self.estimates = [[x, y]; MAX_ORDER];
             self.estimates_len = 1;
             self.model.reset();
@@ -565,10 +566,11 @@ impl Tracker {
         Ok(self.last)
     }
 
-    fn step_particle_filter(&mut self, frame: &Frame) -> (f32, f32, f32, f32, bool) {
+    /// One filter step: `(x, y, ρ, N_eff, re-acquired, jumped)`.
+    fn step_particle_filter(&mut self, frame: &Frame) -> (f32, f32, f32, f32, bool, bool) {
         let lambda = self.config.lambda;
         let Some(mut filter) = self.filter.take() else {
-            return (self.last.x, self.last.y, 0.0, 1.0, false);
+            return (self.last.x, self.last.y, 0.0, 1.0, false, false);
         };
         let speed = libm::hypotf(self.last.vx, self.last.vy);
         let sigma = self.config.sigma() + self.config.speed_sigma * speed;
@@ -581,6 +583,7 @@ impl Tracker {
             -lambda * (1.0 - rho)
         });
         let mut reacquired = false;
+        let mut jumped = false;
         if self.config.redetect
             && best_rho < self.config.search_below
             && let Some((cx, cy, rho)) = self.reacquire(frame)
@@ -591,13 +594,19 @@ impl Tracker {
             filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
             filter.weigh(|x, y| -lambda * (1.0 - self.rho_at(frame, x, y)));
             reacquired = true;
+            // Found near where the prior expected it (fast or blurred motion
+            // that the particles missed): the motion goes on, and so does
+            // the estimated velocity. Found elsewhere: a jump or a re-entry.
+            let predicted = self.model.predict(&self.estimates[..self.estimates_len]);
+            let reach = self.window.0.max(self.window.1) as f32;
+            jumped = libm::hypotf(cx - predicted[0], cy - predicted[1]) > reach;
         }
         let (x, y) = filter.estimate();
         let n_eff = filter.n_eff();
         filter.resample_if_needed();
         self.filter = Some(filter);
         let confidence = self.rho_at(frame, x, y);
-        (x, y, confidence, n_eff, reacquired)
+        (x, y, confidence, n_eff, reacquired, jumped)
     }
 
     /// Searches the whole frame; returns the best candidate `(x, y, ρ)`.
