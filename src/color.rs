@@ -164,15 +164,35 @@ impl BinMap {
     }
 }
 
+/// Most pixels a window's histogram is built from. Larger windows (a
+/// camera of higher resolution sees the same tape larger) are sampled on a
+/// regular grid with a step of 2, 3, … pixels, so that the cost of a
+/// particle does not grow with the camera's resolution.
+pub const MAX_SAMPLES: u32 = 400;
+
 /// Epanechnikov kernel weights over a fixed `width × height` window:
 /// `k = 1 − r²`, with `r` the distance from the window centre normalised so
 /// that the ellipse touching the outside of the border pixels has `r = 1`.
+///
+/// The weights sit on a grid of sample pixels: every pixel when the window
+/// has at most [`MAX_SAMPLES`] of them, else every `step`-th pixel in both
+/// directions, the grid centred in the window.
+///
+/// ```
+/// use finger_mouse::color::Kernel;
+/// assert_eq!(Kernel::new(18, 18).step(), 1);
+/// let k = Kernel::new(36, 36);
+/// assert_eq!((k.step(), k.samples_x(), k.samples_y()), (2, 18, 18));
+/// ```
 #[derive(Debug, Clone)]
 pub struct Kernel {
     width: u32,
     height: u32,
+    step: u32,
+    samples_x: u32,
+    samples_y: u32,
+    origin: (u32, u32),
     weights: Vec<f32>,
-    offsets: Vec<(f32, f32)>,
     sum: f32,
 }
 
@@ -180,24 +200,35 @@ impl Kernel {
     /// The kernel for a window of the given size (each side ≥ 1).
     pub fn new(width: u32, height: u32) -> Self {
         let (w, h) = (width.max(1), height.max(1));
+        let mut step = 1u32;
+        while w.div_ceil(step) as u64 * h.div_ceil(step) as u64 > MAX_SAMPLES as u64 {
+            step += 1;
+        }
+        let (samples_x, samples_y) = (w.div_ceil(step), h.div_ceil(step));
+        // Centre the grid: the same margin left and right (within a pixel).
+        let origin = (
+            (w - 1 - (samples_x - 1) * step) / 2,
+            (h - 1 - (samples_y - 1) * step) / 2,
+        );
         let (hx, hy) = (w as f32 * 0.5 + 0.5, h as f32 * 0.5 + 0.5);
         let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
-        let mut weights = Vec::with_capacity((w * h) as usize);
-        let mut offsets = Vec::with_capacity((w * h) as usize);
-        for y in 0..h {
-            for x in 0..w {
-                let dx = (x as f32 - cx) / hx;
-                let dy = (y as f32 - cy) / hy;
+        let mut weights = Vec::with_capacity((samples_x * samples_y) as usize);
+        for j in 0..samples_y {
+            for i in 0..samples_x {
+                let dx = ((origin.0 + i * step) as f32 - cx) / hx;
+                let dy = ((origin.1 + j * step) as f32 - cy) / hy;
                 weights.push((1.0 - dx * dx - dy * dy).max(0.0));
-                offsets.push((x as f32 - cx, y as f32 - cy));
             }
         }
         let sum = weights.iter().sum();
         Kernel {
             width: w,
             height: h,
+            step,
+            samples_x,
+            samples_y,
+            origin,
             weights,
-            offsets,
             sum,
         }
     }
@@ -212,19 +243,57 @@ impl Kernel {
         self.height
     }
 
-    /// The weight of window pixel `(x, y)`, row-major.
+    /// Pixels between two samples (1: every pixel).
+    pub fn step(&self) -> u32 {
+        self.step
+    }
+
+    /// Sample columns.
+    pub fn samples_x(&self) -> u32 {
+        self.samples_x
+    }
+
+    /// Sample rows.
+    pub fn samples_y(&self) -> u32 {
+        self.samples_y
+    }
+
+    /// The weight of each sample, row-major over the sample grid.
     pub fn weights(&self) -> &[f32] {
         &self.weights
     }
 
-    /// Offset of each window pixel from the window centre, row-major.
-    pub fn offsets(&self) -> &[(f32, f32)] {
-        &self.offsets
+    /// The pixel of sample `(i, j)`, relative to the window's top-left pixel.
+    #[inline]
+    pub fn sample_pixel(&self, i: u32, j: u32) -> (u32, u32) {
+        (self.origin.0 + i * self.step, self.origin.1 + j * self.step)
     }
 
     /// Sum of all weights.
     pub fn sum(&self) -> f32 {
         self.sum
+    }
+
+    /// The samples of the window at `(x0, y0)` that fall inside a
+    /// `width × height` frame: sample columns `ia..ib`, rows `ja..jb`.
+    #[inline]
+    fn visible(&self, x0: i32, y0: i32, width: u32, height: u32) -> (u32, u32, u32, u32) {
+        let range = |start: i32, origin: u32, n: u32, limit: u32| {
+            let s = self.step as i64;
+            let first = start as i64 + origin as i64;
+            // Smallest i with first + i·s ≥ 0, and one past the largest with
+            // first + i·s ≤ limit − 1.
+            let lo = if first >= 0 { 0 } else { (-first + s - 1) / s };
+            let hi = if first > limit as i64 - 1 {
+                0
+            } else {
+                ((limit as i64 - 1 - first) / s + 1).min(n as i64)
+            };
+            (lo.clamp(0, n as i64) as u32, hi.max(0) as u32)
+        };
+        let (ia, ib) = range(x0, self.origin.0, self.samples_x, width);
+        let (ja, jb) = range(y0, self.origin.1, self.samples_y, height);
+        (ia, ib, ja, jb)
     }
 }
 
@@ -242,27 +311,25 @@ pub fn window_histogram_mut(
     out: &mut [f32],
 ) -> f32 {
     out.fill(0.0);
-    let (kw, kh) = (kernel.width as i32, kernel.height as i32);
-    let xa = x0.max(0);
-    let xb = (x0 + kw).min(frame.width() as i32);
-    let ya = y0.max(0);
-    let yb = (y0 + kh).min(frame.height() as i32);
-    if xa >= xb || ya >= yb {
+    let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame.width(), frame.height());
+    if ia >= ib || ja >= jb {
         return 0.0;
     }
     let nbins = out.len();
     let mut total = 0.0f32;
-    for y in ya..yb {
-        let row = frame.row(y as u32);
-        let krow = &kernel.weights[((y - y0) * kw) as usize..((y - y0 + 1) * kw) as usize];
-        let px = &row[(xa * 4) as usize..(xb * 4) as usize];
-        let kk = &krow[(xa - x0) as usize..(xb - x0) as usize];
-        for (p, &k) in px.chunks_exact(4).zip(kk) {
+    for j in ja..jb {
+        let (px0, py) = kernel.sample_pixel(ia, j);
+        let row = frame.row((y0 + py as i32) as u32);
+        let krow = &kernel.weights[(j * kernel.samples_x) as usize..][..kernel.samples_x as usize];
+        let mut x = (x0 + px0 as i32) as usize;
+        for &k in &krow[ia as usize..ib as usize] {
+            let p = &row[x * 4..x * 4 + 3];
             let b = bins.bin(p[0], p[1], p[2]);
             if b < nbins {
                 out[b] += k;
             }
             total += k;
+            x += kernel.step as usize;
         }
     }
     if total > 0.0 {
@@ -413,30 +480,31 @@ impl Reference {
         }
         let scratch = &mut scratch[..4 * nb];
         scratch.fill(0.0);
-        let (kw, kh) = (kernel.width as i32, kernel.height as i32);
-        let xa = x0.max(0);
-        let xb = (x0 + kw).min(frame.width() as i32);
-        let ya = y0.max(0);
-        let yb = (y0 + kh).min(frame.height() as i32);
-        if xa >= xb || ya >= yb {
+        let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame.width(), frame.height());
+        if ia >= ib || ja >= jb {
             return (0.0, 0.0);
         }
         let (h0, rest) = scratch.split_at_mut(nb);
         let (h1, rest) = rest.split_at_mut(nb);
         let (h2, h3) = rest.split_at_mut(nb);
+        let step = kernel.step as usize * 4;
         let mut total = 0.0f32;
-        for y in ya..yb {
-            let row = frame.row(y as u32);
-            let k0 = ((y - y0) * kw + (xa - x0)) as usize;
-            let kk = &kernel.weights[k0..k0 + (xb - xa) as usize];
-            let px = &row[(xa * 4) as usize..(xb * 4) as usize];
-            let mut quads = px.chunks_exact(16);
-            let mut kq = kk.chunks_exact(4);
-            for (p, k) in (&mut quads).zip(&mut kq) {
-                let b0 = bins.bin(p[0], p[1], p[2]);
-                let b1 = bins.bin(p[4], p[5], p[6]);
-                let b2 = bins.bin(p[8], p[9], p[10]);
-                let b3 = bins.bin(p[12], p[13], p[14]);
+        for j in ja..jb {
+            let (px0, py) = kernel.sample_pixel(ia, j);
+            let row = frame.row((y0 + py as i32) as u32);
+            let k0 = (j * kernel.samples_x + ia) as usize;
+            let kk = &kernel.weights[k0..k0 + (ib - ia) as usize];
+            let start = (x0 + px0 as i32) as usize * 4;
+            let px = &row[start..start + (kk.len() - 1) * step + 4];
+            let mut quads = kk.chunks_exact(4);
+            let mut at = 0usize;
+            for k in &mut quads {
+                let b0 = bins.bin(px[at], px[at + 1], px[at + 2]);
+                let b1 = bins.bin(px[at + step], px[at + step + 1], px[at + step + 2]);
+                let a2 = at + 2 * step;
+                let b2 = bins.bin(px[a2], px[a2 + 1], px[a2 + 2]);
+                let a3 = at + 3 * step;
+                let b3 = bins.bin(px[a3], px[a3 + 1], px[a3 + 2]);
                 if let Some(v) = h0.get_mut(b0) {
                     *v += k[0];
                 }
@@ -450,12 +518,14 @@ impl Reference {
                     *v += k[3];
                 }
                 total += (k[0] + k[1]) + (k[2] + k[3]);
+                at += 4 * step;
             }
-            for (p, &k) in quads.remainder().chunks_exact(4).zip(kq.remainder()) {
-                if let Some(v) = h0.get_mut(bins.bin(p[0], p[1], p[2])) {
+            for &k in quads.remainder() {
+                if let Some(v) = h0.get_mut(bins.bin(px[at], px[at + 1], px[at + 2])) {
                     *v += k;
                 }
                 total += k;
+                at += step;
             }
         }
         if total <= 0.0 {
@@ -543,7 +613,7 @@ mod tests {
             .collect();
         let f = Frame::new(&px, w, h).unwrap();
         let m = BinMap::new(ColorConfig::default()).unwrap();
-        for (kw, kh) in [(7u32, 5u32), (18, 18), (3, 3)] {
+        for (kw, kh) in [(7u32, 5u32), (18, 18), (3, 3), (25, 22)] {
             let k = Kernel::new(kw, kh);
             let r =
                 Reference::new(Histogram::of_window(&f, 10, 8, &k, &m).bins().to_vec()).unwrap();
@@ -583,6 +653,29 @@ mod tests {
         assert!(w[12] == 1.0);
         assert!(w[0] < w[1] && w[1] < w[2]);
         assert!(w.iter().all(|&v| v >= 0.0));
+    }
+
+    #[test]
+    fn large_windows_are_sampled_on_a_centred_grid() {
+        for (w, h) in [
+            (18u32, 18u32),
+            (20, 20),
+            (21, 20),
+            (36, 36),
+            (50, 50),
+            (50, 9),
+            (3, 200),
+        ] {
+            let k = Kernel::new(w, h);
+            assert!(k.samples_x() * k.samples_y() <= MAX_SAMPLES, "{w}x{h}");
+            let (x_last, y_last) = k.sample_pixel(k.samples_x() - 1, k.samples_y() - 1);
+            let (x0, y0) = k.sample_pixel(0, 0);
+            assert!(x_last < w && y_last < h, "{w}x{h}");
+            // Centred: the margins differ by at most one pixel.
+            assert!((x0 as i32 - (w - 1 - x_last) as i32).abs() <= 1, "{w}x{h}");
+            assert!((y0 as i32 - (h - 1 - y_last) as i32).abs() <= 1, "{w}x{h}");
+        }
+        assert_eq!(Kernel::new(50, 50).step(), 3);
     }
 
     #[test]

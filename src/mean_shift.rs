@@ -70,16 +70,17 @@ pub fn mean_shift(
     let mut iterations = 0;
     while iterations < config.max_iterations {
         iterations += 1;
-        // hist holds p(y0). Weighted centroid of the window's pixels.
+        // hist holds p(y0). Weighted centroid of the window's sample pixels.
         let r = Rect::centered(y0x, y0y, kw, kh);
         let (mut sx, mut sy, mut sw) = (0.0f32, 0.0f32, 0.0f32);
         let q = reference.histogram();
-        for (j, (&k, &(ox, oy))) in kernel.weights().iter().zip(kernel.offsets()).enumerate() {
+        let n = kernel.samples_x();
+        for (j, &k) in kernel.weights().iter().enumerate() {
             if k <= 0.0 {
                 continue;
             }
-            let px = r.x + (j as u32 % kw) as i32;
-            let py = r.y + (j as u32 / kw) as i32;
+            let (ox, oy) = kernel.sample_pixel(j as u32 % n, j as u32 / n);
+            let (px, py) = (r.x + ox as i32, r.y + oy as i32);
             if px < 0 || py < 0 || px >= frame.width() as i32 || py >= frame.height() as i32 {
                 continue;
             }
@@ -90,9 +91,8 @@ pub fn mean_shift(
                 continue;
             }
             let w = (qu / pu).sqrt();
-            let (cx, cy) = r.center();
-            sx += w * (cx + ox);
-            sy += w * (cy + oy);
+            sx += w * px as f32;
+            sy += w * py as f32;
             sw += w;
         }
         if sw <= 0.0 {
