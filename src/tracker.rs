@@ -86,13 +86,16 @@ impl Method {
         !matches!(self, Method::MeanShift)
     }
 
-    /// The default σ (px per frame) of the method's prior: each method's
-    /// best on the slow "518" and the fast circle together (the README's σ
-    /// table, `cargo run --release --example sigma`).
+    /// The default σ (px per frame) of the method's prior: for each method,
+    /// the σ whose worse mean error over the slow "518" and the fast circle
+    /// is least, at 50 particles (the README's σ table,
+    /// `cargo run --release --example sigma`). A prior that predicts well
+    /// can afford a narrow spread; one that does not needs a wide one to
+    /// follow fast motion, at a cost in accuracy on slow motion.
     pub fn default_sigma(&self) -> f32 {
         match self {
-            Method::Adaptive => 3.0,
-            Method::Velocity => 6.0,
+            Method::Adaptive => 4.0,
+            Method::Velocity => 8.0,
             Method::General => 8.0,
             Method::MeanShift => 0.0,
         }

@@ -65,33 +65,35 @@ fn sudden_jump_default_is_back_within_3_frames_and_mean_shift_never() {
     assert_eq!(ms.never_recovered, ms.events, "{ms:?}");
 }
 
-/// The thesis's central claim, at each method's default σ, re-acquisition
-/// off: the adaptive prior with 50 particles tracks the fast circle, which
-/// the first-order priors with 50 particles do not; with 200 particles the
-/// velocity prior catches up. On mean error the adaptive-50 filter is within
-/// 0.3 px of velocity-200 (it is not strictly more accurate: see README).
+/// The thesis's central claim, each method at its default σ (the σ that
+/// suits it best, README), re-acquisition off. What holds: with 50 particles
+/// the adaptive prior is more accurate than the velocity prior on both the
+/// slow and the fast sequence, and the random walk loses the fast circle.
+/// What does not: velocity with 200 particles is still a little more
+/// accurate than adaptive with 50 (the README gives the numbers); the test
+/// pins "within 0.3 px".
 #[test]
-fn adaptive_50_matches_velocity_200_where_velocity_50_fails() {
+fn adaptive_prior_earns_its_place() {
     let configs = [
         thesis(Method::Adaptive, 50),
         thesis(Method::Velocity, 50),
         thesis(Method::Velocity, 200),
         thesis(Method::General, 50),
     ];
-    let circle = run("circle-fast", &configs);
-    let (a50, v50, v200, g50) = (circle[0], circle[1], circle[2], circle[3]);
-    assert!(a50.off_percent <= 1.0, "adaptive-50 {a50:?}");
-    assert!(
-        v50.off_percent > 5.0 * a50.off_percent.max(0.2),
-        "velocity-50 {v50:?}"
-    );
-    assert!(g50.off_percent > 10.0, "general-50 {g50:?}");
-    assert!(a50.mean <= v200.mean + 0.3, "{a50:?} vs {v200:?}");
-    let slow = run("518", &configs[..3]);
-    assert!(
-        slow[0].mean <= slow[2].mean + 0.3,
-        "{:?} vs {:?}",
-        slow[0],
-        slow[2]
-    );
+    for scene in ["518", "circle-fast"] {
+        let r = run(scene, &configs);
+        let (a50, v50, v200) = (r[0], r[1], r[2]);
+        assert!(a50.off_percent <= 1.0, "{scene}: adaptive-50 {a50:?}");
+        assert!(
+            a50.mean < 0.9 * v50.mean,
+            "{scene}: {a50:?} vs velocity-50 {v50:?}"
+        );
+        assert!(
+            a50.mean <= v200.mean + 0.3,
+            "{scene}: {a50:?} vs velocity-200 {v200:?}"
+        );
+        if scene == "circle-fast" {
+            assert!(r[3].off_percent > 10.0, "general-50 {:?}", r[3]);
+        }
+    }
 }
