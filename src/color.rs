@@ -496,36 +496,49 @@ impl Reference {
             let kk = &kernel.weights[k0..k0 + (ib - ia) as usize];
             let start = (x0 + px0 as i32) as usize * 4;
             let px = &row[start..start + (kk.len() - 1) * step + 4];
-            let mut quads = kk.chunks_exact(4);
-            let mut at = 0usize;
-            for k in &mut quads {
-                let b0 = bins.bin(px[at], px[at + 1], px[at + 2]);
-                let b1 = bins.bin(px[at + step], px[at + step + 1], px[at + step + 2]);
-                let a2 = at + 2 * step;
-                let b2 = bins.bin(px[a2], px[a2 + 1], px[a2 + 2]);
-                let a3 = at + 3 * step;
-                let b3 = bins.bin(px[a3], px[a3 + 1], px[a3 + 2]);
-                if let Some(v) = h0.get_mut(b0) {
-                    *v += k[0];
+            if step == 4 {
+                // Every pixel: walk the row in blocks of four pixels.
+                let mut quads = px.chunks_exact(16);
+                let mut kq = kk.chunks_exact(4);
+                for (p, k) in (&mut quads).zip(&mut kq) {
+                    let b0 = bins.bin(p[0], p[1], p[2]);
+                    let b1 = bins.bin(p[4], p[5], p[6]);
+                    let b2 = bins.bin(p[8], p[9], p[10]);
+                    let b3 = bins.bin(p[12], p[13], p[14]);
+                    if let Some(v) = h0.get_mut(b0) {
+                        *v += k[0];
+                    }
+                    if let Some(v) = h1.get_mut(b1) {
+                        *v += k[1];
+                    }
+                    if let Some(v) = h2.get_mut(b2) {
+                        *v += k[2];
+                    }
+                    if let Some(v) = h3.get_mut(b3) {
+                        *v += k[3];
+                    }
+                    total += (k[0] + k[1]) + (k[2] + k[3]);
                 }
-                if let Some(v) = h1.get_mut(b1) {
-                    *v += k[1];
+                for (p, &k) in quads.remainder().chunks_exact(4).zip(kq.remainder()) {
+                    if let Some(v) = h0.get_mut(bins.bin(p[0], p[1], p[2])) {
+                        *v += k;
+                    }
+                    total += k;
                 }
-                if let Some(v) = h2.get_mut(b2) {
-                    *v += k[2];
+            } else {
+                // Every step-th pixel.
+                for (n, (p, &k)) in px.chunks(step).zip(kk).enumerate() {
+                    let h = match n & 3 {
+                        0 => &mut *h0,
+                        1 => &mut *h1,
+                        2 => &mut *h2,
+                        _ => &mut *h3,
+                    };
+                    if let Some(v) = h.get_mut(bins.bin(p[0], p[1], p[2])) {
+                        *v += k;
+                    }
+                    total += k;
                 }
-                if let Some(v) = h3.get_mut(b3) {
-                    *v += k[3];
-                }
-                total += (k[0] + k[1]) + (k[2] + k[3]);
-                at += 4 * step;
-            }
-            for &k in quads.remainder() {
-                if let Some(v) = h0.get_mut(bins.bin(px[at], px[at + 1], px[at + 2])) {
-                    *v += k;
-                }
-                total += k;
-                at += step;
             }
         }
         if total <= 0.0 {
