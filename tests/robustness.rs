@@ -1,0 +1,50 @@
+//! The weaknesses the thesis names as future work (ch. 5.2), measured on the
+//! synthetic scenes made for them: the tip leaving the view and coming back,
+//! a red object on the desk with the light drifting, a white-balance shift,
+//! fast motion with blur, noise and JPEG blocking. Default tracker, 50
+//! particles, 352×240, pooled over seeds 1..=10.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use finger_mouse::TrackerConfig;
+use finger_mouse::eval::{Summary, evaluate};
+
+fn default_on(scene: &str) -> Summary {
+    let seeds: Vec<u64> = (1..=10).collect();
+    evaluate(scene, &[TrackerConfig::default()], &seeds).expect("evaluation runs")[0]
+}
+
+#[test]
+fn exit_and_reentry_is_reported_lost_then_found_within_5_frames() {
+    let s = default_on("exit-reenter");
+    assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{s:?}");
+    assert_eq!(s.events, 10, "one re-entry per seed");
+    assert_eq!(s.never_recovered, 0, "{s:?}");
+    assert!(s.recovery_worst <= 5.0, "{s:?}");
+    // Out of view the tip is reported lost (after the three frames that a
+    // loss takes to declare).
+    assert!(s.lost_hidden_percent >= 85.0, "{s:?}");
+    assert_eq!(s.lost_visible_percent, 0.0, "{s:?}");
+}
+
+#[test]
+fn a_red_distractor_never_captures_the_tracker() {
+    let s = default_on("distractor");
+    assert_eq!(s.on_distractor, 0, "{s:?}");
+    assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{s:?}");
+}
+
+#[test]
+fn a_white_balance_shift_does_not_lose_the_tip() {
+    let s = default_on("white-balance");
+    assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{s:?}");
+}
+
+/// Issue 6 asks for ≤ 2 px mean and ≤ 1 % off here; measured: 2.31 px and
+/// 2.1 % (README). Not met. This pins what is measured, so that a change that
+/// makes it worse fails; it is not the target.
+#[test]
+fn blur_noise_and_jpeg_regression_guard() {
+    let s = default_on("blur-noise-jpeg");
+    assert!(s.mean <= 2.6 && s.off_percent <= 2.5, "{s:?}");
+}
