@@ -101,13 +101,14 @@ pub struct MarkerRegion {
     pub on_skin: bool,
 }
 
-/// Whether an RGB colour looks like skin: an orange hue, moderately
-/// saturated, not dark (a broad rule; it only has to tell a taped finger
-/// from a red object lying on a desk).
+/// Whether an RGB colour looks like skin: an orange hue (0.04–0.13, which
+/// leaves out the pinkish blend at the edge of a red object, hue < 0.035),
+/// moderately saturated (0.25–0.65: a beige desk is less), not dark. A broad
+/// rule: it only has to tell a taped finger from a red object on a desk.
 #[inline]
 pub fn is_skin(r: u8, g: u8, b: u8) -> bool {
     let (h, s, v) = rgb_to_hsv(r, g, b);
-    (0.01..=0.14).contains(&h) && (0.15..=0.6).contains(&s) && v >= 0.3
+    (0.04..=0.13).contains(&h) && (0.25..=0.65).contains(&s) && v >= 0.15
 }
 
 impl MarkerFinder {
@@ -307,7 +308,7 @@ impl MarkerFinder {
 
 /// Whether at least a tenth of the pixels on a ring 3 px outside `window`
 /// are skin.
-fn touches_skin(frame: &Frame, window: &Rect) -> bool {
+pub fn touches_skin(frame: &Frame, window: &Rect) -> bool {
     let (w, h) = (frame.width() as i32, frame.height() as i32);
     let (x0, y0) = (window.x - 3, window.y - 3);
     let (x1, y1) = (

@@ -109,15 +109,14 @@ pub const LAG_OK: f64 = 1.0;
 /// [`tune_one_euro`] runs it: `beta = 0`, lower `min_cutoff` over
 /// [`MIN_CUTOFF_GRID`] until the jitter at rest is at most [`JITTER_OK`],
 /// then raise `beta` over [`BETA_GRID`] until the lag in motion is at most
-/// [`LAG_OK`]; `d_cutoff` stays at the paper's 1 Hz.
+/// [`LAG_OK`] (and when that β makes it unsteady again, one cutoff lower
+/// and β again); `d_cutoff` stays at the paper's 1 Hz.
 ///
-/// On seeds 1..=5 that gives exactly these values (0.8 Hz misses by a hair:
-/// 0.5005 px). On seeds 1..=10 it stops at 0.8 Hz (0.48 px) and then needs
-/// the same `beta = 0.02`, which lifts the jitter at rest back to 0.54 px,
-/// over the criterion; 0.6 Hz meets both criteria on either seed set
-/// (jitter 0.45–0.46 px, lag 0.94–0.95 frames), so it is the one kept.
+/// On seeds 1..=5 the procedure picks exactly these values (a test checks
+/// it; with the tracker's noise as it is now: it picked 0.6 Hz when the
+/// tracker jittered more).
 pub const TUNED_ONE_EURO: OneEuroConfig = OneEuroConfig {
-    min_cutoff: 0.6,
+    min_cutoff: 0.8,
     beta: 0.02,
     d_cutoff: 1.0,
 };
@@ -790,21 +789,33 @@ pub fn tune_one_euro(
         beta: 0.0,
         d_cutoff: 1.0,
     };
-    let mut last = None;
+    // Lower the cutoff (β = 0) until the pointer is steady at rest, then
+    // raise β until it keeps up in motion; when that β makes it unsteady
+    // again, go one cutoff lower and raise β again.
     for &fc in MIN_CUTOFF_GRID {
-        chosen.min_cutoff = fc;
+        chosen = OneEuroConfig {
+            min_cutoff: fc,
+            beta: 0.0,
+            d_cutoff: 1.0,
+        };
         let step = try_config(chosen)?;
-        last = Some(step);
-        if step.jitter_rms <= JITTER_OK {
+        if step.jitter_rms > JITTER_OK {
+            continue;
+        }
+        if step.lag <= LAG_OK {
             break;
         }
-    }
-    if !last.is_some_and(|s| s.lag <= LAG_OK) {
+        let mut steady = false;
         for &b in BETA_GRID {
             chosen.beta = b;
-            if try_config(chosen)?.lag <= LAG_OK {
+            let s = try_config(chosen)?;
+            if s.lag <= LAG_OK {
+                steady = s.jitter_rms <= JITTER_OK;
                 break;
             }
+        }
+        if steady {
+            break;
         }
     }
     Ok(Tuning { steps, chosen })

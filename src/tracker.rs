@@ -138,6 +138,9 @@ pub struct TrackerConfig {
     /// reference well (ρ of the best particle below `search_below`). Off
     /// reproduces the thesis's filters as published.
     pub redetect: bool,
+    /// Re-acquisition takes only candidates that skin touches (default
+    /// true): the marker is on a finger, a red object on the desk is not.
+    pub require_skin: bool,
     /// ρ of the best particle below which re-acquisition searches (0–1).
     pub search_below: f32,
     /// ρ a re-acquisition candidate needs to be taken (0–1).
@@ -163,6 +166,7 @@ impl Default for TrackerConfig {
             adaptive: AdaptiveAr::pre_learned(),
             mean_shift: MeanShiftConfig::default(),
             redetect: true,
+            require_skin: true,
             search_below: 0.6,
             accept_above: 0.7,
             lost_below: 0.5,
@@ -395,6 +399,8 @@ pub struct Tracker {
     estimates_len: usize,
     search: Search,
     misses: u32,
+    /// The estimate of the last frame that matched the reference.
+    last_good: (f32, f32),
     last: Estimate,
     frames: u64,
 }
@@ -440,6 +446,7 @@ impl Tracker {
             estimates_len: 1,
             search,
             misses: 0,
+            last_good: (cx, cy),
             last: Estimate {
                 x: cx,
                 y: cy,
@@ -529,10 +536,33 @@ impl Tracker {
             );
             (r.x, r.y, r.rho, 1.0, false, false)
         };
-        if confidence < self.config.lost_below {
-            self.misses = self.misses.saturating_add(1);
-        } else {
+        // Coming out of a streak of misses, a match counts only where skin
+        // touches the window: while the tip is away the particles wander,
+        // and a red object on the desk would otherwise capture them for
+        // good. Captured while lost, they go back to the last good position.
+        let hit = confidence >= self.config.lost_below
+            && (self.misses == 0
+                || !self.config.require_skin
+                || !self.config.method.is_particle_filter()
+                || crate::detect::touches_skin(
+                    frame,
+                    &Rect::centered(x, y, self.window.0, self.window.1),
+                ));
+        let mut x = x;
+        let mut y = y;
+        if hit {
             self.misses = 0;
+            self.last_good = (x, y);
+        } else {
+            self.misses = self.misses.saturating_add(1);
+            if confidence >= self.config.lost_below
+                && self.misses > self.config.lost_after
+                && let Some(filter) = self.filter.as_mut()
+            {
+                (x, y) = self.last_good;
+                filter.reset(x, y, self.config.sigma());
+                filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
+            }
         }
         let lost = self.misses >= self.config.lost_after;
         let prev = self.estimates[0];
@@ -634,6 +664,12 @@ impl Tracker {
                 &mut self.hist,
                 &self.config.mean_shift,
             );
+            // The marker is on a finger: a candidate that no skin touches
+            // (a red object lying on the desk) is not taken.
+            let window = Rect::centered(r.x, r.y, kw, kh);
+            if self.config.require_skin && !crate::detect::touches_skin(frame, &window) {
+                continue;
+            }
             if best.is_none_or(|b| r.rho > b.2) {
                 best = Some((r.x, r.y, r.rho));
             }

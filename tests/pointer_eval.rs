@@ -74,12 +74,17 @@ fn the_tuning_procedure_picks_the_published_one_euro_parameters() {
     let first_ok = t.steps.iter().position(|s| s.jitter_rms <= JITTER_OK);
     let first_ok = first_ok.expect("some min cutoff is steady enough");
     assert!(t.steps[..=first_ok].iter().all(|s| s.config.beta == 0.0));
-    // …then beta up until the lag is.
-    assert!(t.steps.last().unwrap().lag <= LAG_OK);
+    // …then beta up until the lag is, the last step meeting both criteria
+    // and every step before it missing one.
+    let last = t.steps.last().unwrap();
     assert!(
-        t.steps[first_ok..t.steps.len() - 1]
+        last.lag <= LAG_OK && last.jitter_rms <= JITTER_OK,
+        "{last:?}"
+    );
+    assert!(
+        t.steps[..t.steps.len() - 1]
             .iter()
-            .all(|s| s.lag > LAG_OK)
+            .all(|s| s.lag > LAG_OK || s.jitter_rms > JITTER_OK)
     );
 }
 

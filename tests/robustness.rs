@@ -48,3 +48,27 @@ fn blur_noise_and_jpeg_regression_guard() {
     let s = default_on("blur-noise-jpeg");
     assert!(s.mean <= 2.6 && s.off_percent <= 2.5, "{s:?}");
 }
+
+/// The thesis's worst case (ch. 5.2): the tip leaves the view while a red
+/// object lies on the desk, then comes back. The search takes only
+/// candidates that skin touches, and a match after a loss counts only with
+/// skin around it, so the look-alike never captures the tracker.
+#[test]
+fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
+    use finger_mouse::eval::{run_scene, summarize};
+    use finger_mouse::synth::{Scene, SceneConfig};
+    let mut runs = Vec::new();
+    for seed in 1..=10u64 {
+        let config = SceneConfig {
+            distractor: true,
+            ..SceneConfig::named("exit-reenter").expect("scene")
+        };
+        let scene = Scene::with_config("exit-reenter", seed, config).expect("scene");
+        runs.extend(run_scene(&scene, &[TrackerConfig::default()], seed).expect("run"));
+    }
+    let s = summarize(&runs);
+    assert_eq!(s.on_distractor, 0, "{s:?}");
+    assert_eq!(s.never_recovered, 0, "{s:?}");
+    assert!(s.recovery_worst <= 5.0, "{s:?}");
+    assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{s:?}");
+}
