@@ -219,9 +219,19 @@ pub fn evaluate(
     configs: &[TrackerConfig],
     seeds: &[u64],
 ) -> Result<Vec<Summary>, Error> {
+    evaluate_with(|seed| Scene::named(scene, seed), configs, seeds)
+}
+
+/// [`evaluate`] on scenes made by `scene(seed)`, e.g. a named scene with
+/// another [`crate::synth::SceneConfig`].
+pub fn evaluate_with(
+    scene: impl Fn(u64) -> Result<Scene, Error>,
+    configs: &[TrackerConfig],
+    seeds: &[u64],
+) -> Result<Vec<Summary>, Error> {
     let mut per_config: Vec<Vec<Run>> = vec![Vec::new(); configs.len()];
     for &seed in seeds {
-        let s = Scene::named(scene, seed)?;
+        let s = scene(seed)?;
         for (acc, run) in per_config.iter_mut().zip(run_scene(&s, configs, seed)?) {
             acc.push(run);
         }

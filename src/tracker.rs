@@ -273,8 +273,10 @@ pub struct Estimate {
     pub confidence: f32,
     /// Effective sample size of the particle filter (mean shift: 1).
     pub n_eff: f32,
-    /// The tip is not seen: `confidence` stayed below `lost_below` for
-    /// `lost_after` frames. `x, y` then hold the last good position.
+    /// The tip is not seen: for `lost_after` frames the estimate's
+    /// `confidence` stayed below `lost_below` (or, after a miss, matched
+    /// with no skin around the window). `x, y` then hold the last good
+    /// position.
     pub lost: bool,
     /// This frame's position came from a re-acquisition search.
     pub reacquired: bool,
@@ -555,7 +557,9 @@ impl Tracker {
             self.last_good = (x, y);
         } else {
             self.misses = self.misses.saturating_add(1);
-            if confidence >= self.config.lost_below
+            // A confident match without skin, while lost, is a look-alike
+            // (a blurred fingertip matches less well, and keeps its skin).
+            if confidence >= self.config.accept_above
                 && self.misses > self.config.lost_after
                 && let Some(filter) = self.filter.as_mut()
             {

@@ -55,18 +55,17 @@ fn blur_noise_and_jpeg_regression_guard() {
 /// skin around it, so the look-alike never captures the tracker.
 #[test]
 fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
-    use finger_mouse::eval::{run_scene, summarize};
+    use finger_mouse::eval::evaluate_with;
     use finger_mouse::synth::{Scene, SceneConfig};
-    let mut runs = Vec::new();
-    for seed in 1..=10u64 {
+    let scene = |seed| {
         let config = SceneConfig {
             distractor: true,
-            ..SceneConfig::named("exit-reenter").expect("scene")
+            ..SceneConfig::named("exit-reenter")?
         };
-        let scene = Scene::with_config("exit-reenter", seed, config).expect("scene");
-        runs.extend(run_scene(&scene, &[TrackerConfig::default()], seed).expect("run"));
-    }
-    let s = summarize(&runs);
+        Scene::with_config("exit-reenter", seed, config)
+    };
+    let seeds: Vec<u64> = (1..=10).collect();
+    let s = evaluate_with(scene, &[TrackerConfig::default()], &seeds).expect("evaluation")[0];
     assert_eq!(s.on_distractor, 0, "{s:?}");
     assert_eq!(s.never_recovered, 0, "{s:?}");
     assert!(s.recovery_worst <= 5.0, "{s:?}");
