@@ -91,6 +91,7 @@
 //! never allocates and does `O(N)` arithmetic.
 
 use crate::error::{Error, check_range};
+use crate::num::clamp64;
 use std::f64::consts::PI;
 
 /// Largest [`PointerConfig::average_frames`] accepted (64).
@@ -1087,7 +1088,10 @@ impl Pointer {
             self.config.camera_width as f64,
             self.config.camera_height as f64,
         );
-        Some(((x as f64).clamp(-w, 2.0 * w), (y as f64).clamp(-h, 2.0 * h)))
+        Some((
+            clamp64(x as f64, -w, 2.0 * w),
+            clamp64(y as f64, -h, 2.0 * h),
+        ))
     }
 
     fn relative_step(&mut self) -> PointerStatus {
@@ -1234,7 +1238,7 @@ impl Pointer {
 /// `v` clamped to `[0, hi]` (`hi < 0` counts as 0; NaN becomes 0).
 fn clamp(v: f64, hi: f64) -> f64 {
     let hi = hi.max(0.0);
-    if v.is_nan() { 0.0 } else { v.clamp(0.0, hi) }
+    if v.is_nan() { 0.0 } else { clamp64(v, 0.0, hi) }
 }
 
 /// `(new − 1) / (old − 1)`, or 1 when the old page was one pixel wide.
@@ -1264,7 +1268,7 @@ fn check_f32(
     check_f64(name, value as f64, ok, expected).map_err(|_| Error::InvalidParameter {
         name,
         expected,
-        value: value.to_string(),
+        value: crate::error::f32_text(value),
     })
 }
 
@@ -1281,7 +1285,7 @@ fn check_f64(
         Err(Error::InvalidParameter {
             name,
             expected,
-            value: value.to_string(),
+            value: crate::error::f64_text(value),
         })
     }
 }

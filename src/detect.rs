@@ -195,7 +195,7 @@ impl MarkerFinder {
             return Err(Error::InvalidParameter {
                 name: "point",
                 expected: "finite pixel coordinates",
-                value: format!("({x}, {y})"),
+                value: crate::error::point_text(x, y),
             });
         }
         self.fill_mask(frame)?;

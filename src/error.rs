@@ -161,7 +161,268 @@ pub(crate) fn check_range(
         Err(Error::InvalidParameter {
             name,
             expected,
-            value: value.to_string(),
+            value: f32_text(value),
         })
+    }
+}
+
+/// `v` as a person would write it: the shortest decimal that reads back as
+/// the same `f32` (`0.1`, `-5`, `1000000`), `NaN`, `inf` or `-inf`; like
+/// `f32`'s `Display` except that magnitudes below 1e-5 or from 1e16 up are
+/// written with an exponent (`1e-7`, `3.4028235e38`).
+///
+/// The core formats the numbers in its messages with this and [`f64_text`]
+/// rather than with `Display`, whose exact shortest-digits algorithms are
+/// about 20 KB of the WebAssembly module.
+pub(crate) fn f32_text(v: f32) -> String {
+    decimal(v as f64, true)
+}
+
+/// `v` as a person would write it, like [`f32_text`] for `f64` (up to 17
+/// significant digits).
+pub(crate) fn f64_text(v: f64) -> String {
+    decimal(v, false)
+}
+
+/// `(x, y)` with [`f32_text`].
+pub(crate) fn point_text(x: f32, y: f32) -> String {
+    format!("({}, {})", f32_text(x), f32_text(y))
+}
+
+/// `x · 10^e`, in steps of at most `10^22` (the largest exact power), so
+/// that a whole-digit `x` and `|e| ≤ 22` give the correctly rounded value.
+fn scale(mut x: f64, mut e: i32) -> f64 {
+    while e > 22 {
+        x *= 1.0e22;
+        e -= 22;
+    }
+    while e < -22 {
+        x /= 1.0e22;
+        e += 22;
+    }
+    let mut p = 1.0f64;
+    for _ in 0..e.unsigned_abs() {
+        p *= 10.0;
+    }
+    if e < 0 { x / p } else { x * p }
+}
+
+/// The shortest decimal of at most 9 (`single`) or 17 significant digits
+/// that reads back as `v` (as an `f32` when `single`); whole numbers that
+/// the type holds exactly are written as integers. Not generic, and without
+/// `str` slicing, so that it stays small.
+#[inline(never)]
+fn decimal(v: f64, single: bool) -> String {
+    let mut out = String::new();
+    if v.is_nan() {
+        out.push_str("NaN");
+        return out;
+    }
+    if v.is_sign_negative() {
+        out.push('-');
+    }
+    let a = v.abs();
+    if a.is_infinite() {
+        out.push_str("inf");
+        return out;
+    }
+    let (max_digits, exact) = if single {
+        (9, 16_777_216.0)
+    } else {
+        (17, 9_007_199_254_740_992.0)
+    };
+    let same = |m: f64, q: i32| {
+        let x = scale(m, q);
+        if single { x as f32 == a as f32 } else { x == a }
+    };
+    // a = m · 10^q, m a whole number of at most `max_digits` digits.
+    let (mut m, mut q) = (a, 0);
+    if !(a.fract() == 0.0 && a <= exact) {
+        // 10^e ≤ a < 10^(e + 1), give or take one where rounding bites
+        // (which costs at most a digit that the trailing zeros drop).
+        let (mut e, mut x) = (0i32, a);
+        while x >= 10.0 {
+            x /= 10.0;
+            e += 1;
+        }
+        while x < 1.0 {
+            x *= 10.0;
+            e -= 1;
+        }
+        for p in 1..=max_digits {
+            q = e - p + 1;
+            m = (scale(a, -q) + 0.5).floor();
+            if same(m, q) {
+                break;
+            }
+        }
+    }
+    let mut digits = [0u8; 24];
+    let mut n = 0;
+    let mut k = m as u64;
+    loop {
+        digits[n] = b'0' + (k % 10) as u8;
+        n += 1;
+        k /= 10;
+        if k == 0 {
+            break;
+        }
+    }
+    // Least significant first; drop trailing zeros (m may round up to 10^p).
+    let mut low = 0;
+    while low + 1 < n && digits[low] == b'0' {
+        low += 1;
+        q += 1;
+    }
+    let digits = &digits[low..n];
+    let n = digits.len() as i32;
+    let digit = |i: i32| char::from(digits[(n - 1 - i) as usize]);
+    // The decimal exponent of the first digit.
+    let lead = q + n - 1;
+    if !(-5..16).contains(&lead) {
+        out.push(digit(0));
+        if n > 1 {
+            out.push('.');
+            (1..n).for_each(|i| out.push(digit(i)));
+        }
+        out.push('e');
+        if lead < 0 {
+            out.push('-');
+        }
+        let mut e = [0u8; 4];
+        let mut k = lead.unsigned_abs();
+        let mut len = 0;
+        loop {
+            e[len] = b'0' + (k % 10) as u8;
+            len += 1;
+            k /= 10;
+            if k == 0 {
+                break;
+            }
+        }
+        e[..len].iter().rev().for_each(|&c| out.push(char::from(c)));
+    } else if lead < 0 {
+        out.push_str("0.");
+        (0..-lead - 1).for_each(|_| out.push('0'));
+        (0..n).for_each(|i| out.push(digit(i)));
+    } else {
+        // Digits 0..=lead before the point, zeros where there are none.
+        for i in 0..=lead.max(n - 1) {
+            if i == lead + 1 {
+                out.push('.');
+            }
+            out.push(if i < n { digit(i) } else { '0' });
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_read_like_display() {
+        let f32s: &[f32] = &[
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1,
+            0.2,
+            0.3,
+            2.5,
+            -5.0,
+            10.0,
+            100.0,
+            1000.0,
+            600001.0,
+            1.0e7,
+            123456.79,
+            0.015,
+            3.0e-5,
+            1.5e-5,
+            9.999999e-6,
+            16777216.0,
+            1.0e15,
+            0.999,
+            9.99,
+            99.5,
+            1.0 / 3.0,
+            2.0 / 3.0,
+            1.7,
+            37.5,
+            0.05,
+            1000000.1,
+            8192.0,
+            f32::EPSILON,
+            f32::MIN_POSITIVE,
+            f32::MAX,
+            f32::MIN,
+            1.0e16,
+            1.0e-6,
+        ];
+        for &v in f32s {
+            let t = f32_text(v);
+            assert_eq!(t.parse::<f32>().unwrap().to_bits(), v.to_bits(), "{v}: {t}");
+            if (1.0e-5..1.0e16).contains(&v.abs()) || v == 0.0 {
+                assert_eq!(t, v.to_string(), "{v}");
+            }
+        }
+        let f64s: &[f64] = &[
+            0.0,
+            1.0,
+            -1.0,
+            0.1,
+            0.01,
+            0.3,
+            1.0 / 3.0,
+            600000.0,
+            1000.5,
+            -5.0,
+            1.0e7,
+            1.0e-3,
+            123.456,
+            0.1 + 0.2,
+            2.0f64.sqrt(),
+            9007199254740991.0,
+            1.0e-5,
+            4.35,
+            1.0e22,
+            1.0e-22,
+        ];
+        for &v in f64s {
+            let t = f64_text(v);
+            assert_eq!(t.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{v}: {t}");
+            // At 17 digits the last one may differ (the scaling is not exact).
+            let digits = v.to_string().bytes().filter(u8::is_ascii_digit).count();
+            if ((1.0e-5..1.0e16).contains(&v.abs()) || v == 0.0) && digits < 17 {
+                assert_eq!(t, v.to_string(), "{v}");
+            }
+        }
+        // Far out, the scaling is not exact: the last digit may be off.
+        for v in [1.0e100, 5.0e-324, f64::MIN_POSITIVE, -1.0e300] {
+            let t = f64_text(v);
+            let back: f64 = t.parse().unwrap();
+            assert!((back - v).abs() <= v.abs() * 1.0e-15, "{v}: {t}");
+        }
+        assert_eq!(f32_text(f32::NAN), "NaN");
+        assert_eq!(f32_text(f32::INFINITY), "inf");
+        assert_eq!(f64_text(f64::NEG_INFINITY), "-inf");
+        assert_eq!(f32_text(-0.0), "-0");
+        assert_eq!(f32_text(1.0e-7), "1e-7");
+        assert_eq!(f32_text(f32::MAX), "3.4028235e38");
+        assert_eq!(point_text(1.5, f32::NAN), "(1.5, NaN)");
+    }
+
+    #[test]
+    fn every_f32_of_a_sweep_reads_back() {
+        let mut bits = 0u32;
+        while bits < 0x7f80_0000 {
+            let v = f32::from_bits(bits);
+            let t = f32_text(v);
+            assert_eq!(t.parse::<f32>().unwrap(), v, "{bits:#x}: {t}");
+            bits += 0x0001_2345;
+        }
     }
 }

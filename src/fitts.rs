@@ -44,6 +44,19 @@ pub struct Trial {
 }
 
 impl Trial {
+    /// `{from: (x, y), to: (x, y), select: (x, y), timeMs: t}`, for messages.
+    fn text(&self) -> String {
+        let n = crate::error::f64_text;
+        let p = |(x, y): (f64, f64)| format!("({}, {})", n(x), n(y));
+        format!(
+            "{{from: {}, to: {}, select: {}, timeMs: {}}}",
+            p(self.from),
+            p(self.to),
+            p(self.select),
+            n(self.time_ms)
+        )
+    }
+
     /// Whether the selection fell inside a target of diameter `width`.
     pub fn hit(&self, width: f64) -> bool {
         let (dx, dy) = (self.select.0 - self.to.0, self.select.1 - self.to.1);
@@ -111,7 +124,7 @@ pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
         return Err(Error::InvalidParameter {
             name: "width",
             expected: "a positive number of px",
-            value: width.to_string(),
+            value: crate::error::f64_text(width),
         });
     }
     if trials.len() < 2 {
@@ -129,14 +142,14 @@ pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
             return Err(Error::InvalidParameter {
                 name: "trial",
                 expected: "finite coordinates",
-                value: format!("{t:?}"),
+                value: t.text(),
             });
         }
         if !(t.time_ms.is_finite() && t.time_ms > 0.0) {
             return Err(Error::InvalidParameter {
                 name: "timeMs",
                 expected: "a positive number of ms",
-                value: t.time_ms.to_string(),
+                value: crate::error::f64_text(t.time_ms),
             });
         }
     }

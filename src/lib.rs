@@ -22,6 +22,7 @@ pub mod fitts;
 pub mod frame;
 pub mod mean_shift;
 pub mod motion;
+mod num;
 pub mod particle_filter;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod pointer_eval;

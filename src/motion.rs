@@ -46,7 +46,13 @@ impl ArCoefficients {
             return Err(Error::InvalidParameter {
                 name: "coefficients",
                 expected: "1 to 4 finite numbers",
-                value: format!("{a:?}"),
+                value: format!(
+                    "[{}]",
+                    a.iter()
+                        .map(|&v| crate::error::f32_text(v))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
             });
         }
         let mut c = [0.0; MAX_ORDER];
@@ -55,6 +61,20 @@ impl ArCoefficients {
             a: c,
             order: a.len(),
         })
+    }
+
+    /// From constant coefficients that are known to be valid (`1 ≤ N ≤
+    /// MAX_ORDER`, checked at compile time; finite by inspection), without
+    /// an error path (so no message formatting for it in the binary).
+    const fn constant<const N: usize>(a: [f32; N]) -> Self {
+        const { assert!(N >= 1 && N <= MAX_ORDER) };
+        let mut c = [0.0; MAX_ORDER];
+        let mut i = 0;
+        while i < N {
+            c[i] = a[i];
+            i += 1;
+        }
+        ArCoefficients { a: c, order: N }
     }
 
     /// `A₁ … Aₙ`.
@@ -320,8 +340,8 @@ impl AdaptiveAr {
     /// straight `[1] + v = [2, −1]`, curved `[2, −1] + v = [3, −2]`.
     pub fn thesis_literal() -> Self {
         AdaptiveAr {
-            linear: ArCoefficients::new(&[2.0, -1.0]).expect("constant"),
-            curved: ArCoefficients::new(&[3.0, -2.0]).expect("constant"),
+            linear: ArCoefficients::constant([2.0, -1.0]),
+            curved: ArCoefficients::constant([3.0, -2.0]),
             detector: TurningPointDetector::default(),
         }
     }
@@ -331,8 +351,8 @@ impl AdaptiveAr {
     /// acceleration on curved ones `[3, −3, 1]`.
     pub fn parabolic() -> Self {
         AdaptiveAr {
-            linear: ArCoefficients::new(&[2.0, -1.0]).expect("constant"),
-            curved: ArCoefficients::new(&[3.0, -3.0, 1.0]).expect("constant"),
+            linear: ArCoefficients::constant([2.0, -1.0]),
+            curved: ArCoefficients::constant([3.0, -3.0, 1.0]),
             detector: TurningPointDetector::default(),
         }
     }
@@ -344,8 +364,8 @@ impl AdaptiveAr {
     /// A test refits them and checks these numbers.
     pub fn pre_learned() -> Self {
         AdaptiveAr {
-            linear: ArCoefficients::new(&PRE_LEARNED_LINEAR).expect("constant"),
-            curved: ArCoefficients::new(&PRE_LEARNED_CURVED).expect("constant"),
+            linear: ArCoefficients::constant(PRE_LEARNED_LINEAR),
+            curved: ArCoefficients::constant(PRE_LEARNED_CURVED),
             detector: TurningPointDetector::default(),
         }
     }
@@ -440,7 +460,7 @@ impl MotionModel {
         };
         MotionModel {
             prior,
-            velocity: ArCoefficients::new(&[2.0, -1.0]).expect("constant"),
+            velocity: ArCoefficients::constant([2.0, -1.0]),
             detector,
         }
     }

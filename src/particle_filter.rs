@@ -250,12 +250,12 @@ impl ParticleFilter {
     pub fn clamp(&mut self, max_x: f32, max_y: f32) {
         for p in self.particles.iter_mut() {
             p.x = if p.x.is_finite() {
-                p.x.clamp(0.0, max_x)
+                crate::num::clamp(p.x, 0.0, max_x)
             } else {
                 0.0
             };
             p.y = if p.y.is_finite() {
-                p.y.clamp(0.0, max_y)
+                crate::num::clamp(p.y, 0.0, max_y)
             } else {
                 0.0
             };

@@ -55,6 +55,7 @@
 
 use crate::error::Error;
 use crate::frame::{Rect, check_dimensions};
+use crate::num::clamp;
 use rand::rngs::Xoshiro256PlusPlus;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -181,6 +182,7 @@ impl Path {
         self.segments.last().map_or(0.0, |s| s.t0 + s.frames)
     }
 
+    #[inline(never)]
     fn push(mut self, frames: f32, end: (f32, f32), kind: Kind) -> Path {
         let t0 = self.duration();
         self.segments.push(Segment {
@@ -193,6 +195,7 @@ impl Path {
     }
 
     /// A straight minimum-jerk stroke to `to`, lasting `frames`.
+    #[inline(never)]
     pub fn line_to(self, to: (f32, f32), frames: f32) -> Path {
         let frames = clean_frames(frames);
         if frames == 0.0 {
@@ -206,6 +209,7 @@ impl Path {
     /// turning by `sweep` radians in `frames`, the angle following the
     /// minimum-jerk profile. Positive `sweep` turns clockwise on screen
     /// (x right, y down).
+    #[inline(never)]
     pub fn arc(self, centre: (f32, f32), sweep: f32, frames: f32) -> Path {
         let from = self.end();
         let (dx, dy) = (from.0 - centre.0, from.1 - centre.1);
@@ -231,6 +235,7 @@ impl Path {
     }
 
     /// Rest for `frames`.
+    #[inline(never)]
     pub fn pause(self, frames: f32) -> Path {
         let frames = clean_frames(frames);
         if frames == 0.0 {
@@ -243,6 +248,7 @@ impl Path {
     /// An instant displacement to `to` (as when the camera drops frames): at
     /// times before the jump the position is the old one, from the jump on
     /// the new one.
+    #[inline(never)]
     pub fn jump_to(self, to: (f32, f32)) -> Path {
         let from = self.end();
         self.push(0.0, to, Kind::Jump { from })
@@ -297,6 +303,7 @@ impl Path {
     }
 
     /// The path scaled by `k` about the origin, then shifted by `offset`.
+    #[inline(never)]
     fn transformed(&self, k: f32, offset: (f32, f32)) -> Path {
         let m = |p: (f32, f32)| (p.0 * k + offset.0, p.1 * k + offset.1);
         Path {
@@ -503,6 +510,7 @@ struct Jitter {
 }
 
 impl Jitter {
+    #[inline(never)]
     fn p(&mut self, x: f32, y: f32) -> (f32, f32) {
         let a = self.px;
         (
@@ -510,11 +518,13 @@ impl Jitter {
             y + self.rng.random_range(-a..=a),
         )
     }
+    #[inline(never)]
     fn f(&mut self, frames: f32) -> f32 {
         frames * self.rng.random_range(0.95..=1.05f32)
     }
 }
 
+#[inline(never)]
 fn named_path(name: &str, seed: u64) -> Result<Path, Error> {
     let mut j = Jitter {
         rng: rng(seed, 0x5041_5448),
@@ -770,14 +780,14 @@ impl PoseGeom {
         let q = (p.0 - self.a.0, p.1 - self.a.1);
         let s = dot(q, self.d);
         let t = dot(q, self.n);
-        let sc = s.clamp(0.0, b.finger_len);
+        let sc = clamp(s, 0.0, b.finger_len);
         let finger = ((s - sc) * (s - sc) + t * t).sqrt() - b.r;
         let h = (p.0 - self.hand.0, p.1 - self.hand.1);
         let hu = dot(h, self.d) / b.hand_along;
         let hv = dot(h, self.n) / b.hand_across;
         let k = (hu * hu + hv * hv).sqrt();
         let hand = (k - 1.0) * b.hand_across.min(b.hand_along);
-        let au = dot(h, self.d).clamp(0.0, b.arm_len);
+        let au = clamp(dot(h, self.d), 0.0, b.arm_len);
         let av = dot(h, self.n);
         let hd = dot(h, self.d);
         let arm = ((hd - au) * (hd - au) + av * av).sqrt() - b.arm_r;
@@ -1077,7 +1087,7 @@ impl Scene {
             return Err(Error::InvalidParameter {
                 name: "path",
                 expected: "at most 100000 frames long",
-                value: dur.to_string(),
+                value: crate::error::f32_text(dur),
             });
         }
         let (w, h) = (config.width, config.height);
@@ -1123,7 +1133,7 @@ impl Scene {
             return Err(Error::InvalidParameter {
                 name: "path",
                 expected: "a path whose start shows the tape (at least half of it in the frame)",
-                value: format!("{:?}", scene.tips[0]),
+                value: crate::error::point_text(scene.tips[0].0, scene.tips[0].1),
             });
         }
         if config.distractor {
@@ -1237,7 +1247,7 @@ impl Scene {
     fn pose_at(&self, t: f32) -> Pose {
         let a = self.path.position(t);
         let last = self.anchors.len() - 1;
-        let t = t.clamp(0.0, last as f32);
+        let t = clamp(t, 0.0, last as f32);
         let i0 = (t.floor() as usize).min(last);
         let i1 = (i0 + 1).min(last);
         let f = t - i0 as f32;
@@ -1254,6 +1264,7 @@ impl Scene {
     }
 
     /// Fraction of the tape's area inside the frame.
+    #[inline(never)]
     fn visible_fraction(&self, p: Pose) -> f32 {
         const K: usize = 12;
         let r = self.body.r;
@@ -1281,6 +1292,7 @@ impl Scene {
     /// Picks a box for the distractor ≥ 60 px (plus a margin) from every tip
     /// position, preferring the upper part of the frame and a distance near
     /// 72 px (close enough to matter).
+    #[inline(never)]
     fn place_distractor(&self) -> Result<Rect, Error> {
         let k = self.config.tape_size / 16.0;
         let (bw, bh) = ((26.0 * k).round() as i32, (18.0 * k).round() as i32);
@@ -1316,6 +1328,7 @@ impl Scene {
     }
 
     /// The static desk, with the distractor if any.
+    #[inline(never)]
     fn desk(&self) -> Vec<u8> {
         let (w, h) = (self.width() as usize, self.height() as usize);
         let k = self.config.tape_size / 16.0;
@@ -1586,8 +1599,8 @@ pub fn training_strokes(seed: u64, count: usize) -> Vec<Vec<(f32, f32)>> {
                 let radius: f32 = r.random_range(15.0..60.0);
                 let a: f32 = r.random_range(0.0..TAU);
                 let mut c = (e.0 + radius * a.cos(), e.1 + radius * a.sin());
-                c.0 = c.0.clamp(radius, w - radius);
-                c.1 = c.1.clamp(radius, h - radius);
+                c.0 = clamp(c.0, radius, w - radius);
+                c.1 = clamp(c.1, radius, h - radius);
                 let sweep =
                     r.random_range(0.5..1.5f32) * PI * if r.random_bool(0.5) { 1.0 } else { -1.0 };
                 let len = sweep.abs() * radius;

@@ -1,0 +1,63 @@
+//! Numeric helpers that cannot panic.
+//!
+//! `f32::clamp` and `f64::clamp` assert `min <= max` with a message that
+//! formats both bounds with `Debug`, which links the exact float-printing
+//! code of `core` (about 20 KB of the WebAssembly module) wherever a bound
+//! is not a constant. These do the same comparisons without the assertion.
+//! (With constant bounds the assertion is folded away, so `.clamp(0.0, 1.0)`
+//! is fine.)
+
+/// `v` limited to `lo..=hi` exactly as `f32::clamp` does (NaN stays NaN),
+/// for bounds that are known to be ordered.
+#[inline(always)]
+pub(crate) fn clamp(v: f32, lo: f32, hi: f32) -> f32 {
+    let mut x = v;
+    if x < lo {
+        x = lo;
+    }
+    if x > hi {
+        x = hi;
+    }
+    x
+}
+
+/// `v` limited to `lo..=hi` exactly as `f64::clamp` does (NaN stays NaN),
+/// for bounds that are known to be ordered.
+#[inline(always)]
+pub(crate) fn clamp64(v: f64, lo: f64, hi: f64) -> f64 {
+    let mut x = v;
+    if x < lo {
+        x = lo;
+    }
+    if x > hi {
+        x = hi;
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn same_as_std_clamp() {
+        let vs = [
+            -2.0f32,
+            -0.0,
+            0.0,
+            0.5,
+            1.0,
+            3.0,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ];
+        for &v in &vs {
+            for (lo, hi) in [(0.0f32, 1.0f32), (-1.0, -1.0), (-0.0, 0.0), (0.0, 1.0e9)] {
+                assert_eq!(clamp(v, lo, hi).to_bits(), v.clamp(lo, hi).to_bits());
+                let (v, lo, hi) = (v as f64, lo as f64, hi as f64);
+                assert_eq!(clamp64(v, lo, hi).to_bits(), v.clamp(lo, hi).to_bits());
+            }
+        }
+    }
+}
