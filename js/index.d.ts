@@ -306,6 +306,7 @@ export type SceneName =
   | 'distractor'
   | 'blur-noise-jpeg'
   | 'white-balance'
+  | 'hold'
   | (string & {});
 
 /** A synthetic webcam scene with exact ground truth (the Rust tests' scenes). */

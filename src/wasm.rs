@@ -32,7 +32,7 @@ use crate::cursor::{
     AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, Pointer, PointerConfig, PointerState,
     PointerStatus, Region,
 };
-use crate::error::Error;
+use crate::error::{Error, f64_text};
 use crate::frame::{Frame, MAX_DIMENSION, Rect, check_dimensions};
 use crate::particle_filter::History;
 use crate::synth::Scene;
@@ -243,6 +243,59 @@ fn rgba_array(
     Ok(array)
 }
 
+/// The buffer of the module's memory (replaced when the memory grows).
+fn memory_buffer() -> JsValue {
+    wasm_bindgen::memory()
+        .unchecked_into::<js_sys::WebAssembly::Memory>()
+        .buffer()
+}
+
+/// A checked RGBA argument that is still readable (and writable) after wasm
+/// memory grows, as any allocation may make it do: when the array is a view
+/// of wasm memory (such as another object's `frameBuffer()`), growing
+/// detaches it, so it is remembered by its offset and made again on use.
+struct Rgba {
+    array: Uint8Array,
+    /// The byte offset in wasm memory, when `array` is a view of it.
+    in_wasm: Option<u32>,
+}
+
+impl Rgba {
+    fn new(array: Uint8Array) -> Rgba {
+        let in_wasm =
+            (JsValue::from(array.buffer()) == memory_buffer()).then(|| array.byte_offset());
+        Rgba { array, in_wasm }
+    }
+
+    /// The array, made again over the current memory if it is a view of
+    /// wasm memory; checked to still have `len` bytes.
+    fn view(&self, len: usize) -> JsResult<Uint8Array> {
+        let view = match self.in_wasm {
+            Some(offset) => {
+                Uint8Array::new_with_byte_offset_and_length(&memory_buffer(), offset, len as u32)
+            }
+            None => self.array.clone(),
+        };
+        if view.length() as usize == len {
+            Ok(view)
+        } else {
+            // Only JavaScript can detach or shrink a buffer, and none runs
+            // here; checked anyway, since copying would panic.
+            Err(JsError::new(&format!(
+                "rgba now has {} bytes instead of {len}: its ArrayBuffer was detached or \
+                 resized while it was being read; pass the frame again",
+                view.length()
+            )))
+        }
+    }
+
+    /// Copies the bytes into `dst` (of the checked length).
+    fn copy_to(&self, dst: &mut [u8]) -> JsResult<()> {
+        self.view(dst.len())?.copy_to(dst);
+        Ok(())
+    }
+}
+
 fn frame_size(width: &JsValue, height: &JsValue) -> JsResult<(u32, u32)> {
     let expected = "a whole number of pixels from 1 to 8192";
     let max = MAX_DIMENSION as f64;
@@ -279,8 +332,10 @@ fn rect(name: &str, v: &JsValue) -> JsResult<Rect> {
     let [x, y, w, h] = out;
     if w < 0.0 || h < 0.0 {
         return Err(JsError::new(&format!(
-            "{name} has a negative width or height ({w}×{h}): width and height must be at \
-             least 3 pixels"
+            "{name} has a negative width or height ({}×{}): width and height must be at \
+             least 3 pixels",
+            f64_text(w),
+            f64_text(h)
         )));
     }
     Ok(Rect::new(
@@ -487,9 +542,11 @@ impl JsTracker {
             config.seed = random_seed();
         }
         let len = w as usize * h as usize * 4;
-        let array = rgba_array("rgba", rgba, len, w, h)?;
+        // Checked and remembered before allocating: the allocation may grow
+        // wasm memory and detach `rgba` if it is a view of it.
+        let rgba = Rgba::new(rgba_array("rgba", rgba, len, w, h)?);
         let mut buffer = vec![0u8; len];
-        array.copy_to(&mut buffer);
+        rgba.copy_to(&mut buffer)?;
         let tracker = Tracker::new(&frame(&buffer, w, h)?, window, config).map_err(core_err)?;
         Ok(JsTracker {
             last: *tracker.last(),
@@ -536,11 +593,13 @@ impl JsTracker {
         };
         let window = rect("box", window)?;
         let len = w as usize * h as usize * 4;
-        let array = rgba_array("rgba", rgba, len, w, h)?;
+        // As in `new`: `rgba` may be a view of wasm memory (even of this
+        // tracker's own frame buffer) that the allocation below detaches.
+        let rgba = Rgba::new(rgba_array("rgba", rgba, len, w, h)?);
         // Check everything on a scratch copy first, so that a failed reset
         // leaves the tracker as it was.
         let mut buffer = vec![0u8; len];
-        array.copy_to(&mut buffer);
+        rgba.copy_to(&mut buffer)?;
         let tracker = Tracker::new(&frame(&buffer, w, h)?, window, *self.tracker.config())
             .map_err(core_err)?;
         if len == self.buffer.len() {
@@ -823,12 +882,14 @@ impl JsScene {
         let i = self.index(i)?;
         let (w, h) = (self.scene.width(), self.scene.height());
         let len = w as usize * h as usize * 4;
-        let array = rgba_array("rgba", rgba, len, w, h)?;
+        // `rgba` may be a view of wasm memory, detached if the scratch
+        // buffer's allocation grows the memory: made again before writing.
+        let rgba = Rgba::new(rgba_array("rgba", rgba, len, w, h)?);
         self.scratch.resize(len, 0);
         self.scene
             .render_mut(i, &mut self.scratch)
             .map_err(core_err)?;
-        array.copy_from(&self.scratch);
+        rgba.view(len)?.copy_from(&self.scratch);
         Ok(())
     }
 
@@ -870,7 +931,8 @@ impl JsScene {
             Ok(i as usize)
         } else {
             Err(JsError::new(&format!(
-                "frame = {i} is not allowed: it must be {expected}"
+                "frame = {} is not allowed: it must be {expected}",
+                f64_text(i)
             )))
         }
     }

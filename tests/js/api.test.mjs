@@ -19,6 +19,59 @@ test('classes refuse to work before init(), then init() is idempotent', async ()
   assert.ok(wasmMemory() instanceof WebAssembly.Memory);
 });
 
+// Runs second, on a young heap, so that each allocation below needs more
+// memory than is free (checked: the test fails rather than passing without
+// a growth).
+test('new Tracker / reset / renderInto with a view of wasm memory that the call\'s own allocation detaches', async () => {
+  await init();
+  const scene = new Scene('518', 1, 640, 480);
+  const { width: w, height: h } = scene;
+  const box = scene.initialBox();
+  const bytes = () => wasmMemory().buffer.byteLength;
+  const grows = (what, fn) => {
+    const before = bytes();
+    const out = fn();
+    assert.ok(bytes() > before, `${what}: wasm memory did not grow, so the case was not exercised`);
+    return out;
+  };
+  const source = new Tracker(scene.render(0), w, h, box, { seed: 4 });
+  scene.renderToTracker(0, source);
+  const copy = scene.render(0);
+  // The view of source's frame buffer is detached by the new tracker's own
+  // allocation; the frame must still arrive whole.
+  let view = source.frameBuffer();
+  const fromView = grows('new Tracker', () => new Tracker(view, w, h, box, { seed: 4 }));
+  assert.equal(view.byteLength, 0, 'the view was detached by the growth');
+  const fromCopy = new Tracker(copy, w, h, box, { seed: 4 });
+  for (let i = 1; i < 15; i++) {
+    const f = scene.render(i);
+    assert.deepEqual(fromView.track(f), fromCopy.track(f), `frame ${i}`);
+  }
+  // reset: the same, from another tracker's buffer and from its own.
+  scene.renderToTracker(20, source);
+  const frame20 = new Uint8Array(source.frameBuffer());
+  // Use up the free memory, so that reset's scratch copy needs more.
+  const filler = new Scene('518', 3, 900, 700);
+  view = source.frameBuffer();
+  grows('reset', () => fromView.reset(view, box));
+  fromCopy.reset(frame20, box);
+  for (let i = 21; i < 30; i++) {
+    const f = scene.render(i);
+    assert.deepEqual(fromView.track(f), fromCopy.track(f), `frame ${i} after reset`);
+  }
+  fromView.reset(fromView.frameBuffer(), box);
+  // renderInto a view of a tracker's frame buffer, growing the scene's scratch buffer.
+  const other = new Scene('osu', 2, 640, 480);
+  view = fromCopy.frameBuffer();
+  grows('renderInto', () => other.renderInto(3, view));
+  assert.deepEqual(new Uint8ClampedArray(fromCopy.frameBuffer()), other.render(3));
+  // A detached array (JavaScript's own doing) is refused with a readable Error.
+  const gone = new Uint8Array(w * h * 4);
+  structuredClone(gone.buffer, { transfer: [gone.buffer] });
+  assert.throws(() => new Tracker(gone, w, h, box), /rgba has 0 bytes but a 640×480 frame needs 1228800/);
+  for (const o of [source, fromView, fromCopy, scene, other, filler]) o.free();
+});
+
 function start(options = { seed: 1 }, Arr = Uint8ClampedArray) {
   const scene = new Scene('518', 1);
   const first = new Arr(scene.render(0).buffer);
@@ -248,6 +301,8 @@ test('freed objects throw a readable Error; free() twice is harmless', async () 
 test('js/index.d.ts declares exactly what the classes have', async () => {
   await init();
   const dts = readFileSync(path.join(ROOT, 'js/index.d.ts'), 'utf8');
+  const sceneNames = [...dts.match(/export type SceneName =([\s\S]*?);/)[1].matchAll(/'([^']+)'/g)].map((m) => m[1]);
+  assert.deepEqual(sceneNames, Scene.names(), 'SceneName lists the scenes');
   for (const [name, cls] of [['Tracker', Tracker], ['Pointer', Pointer], ['Scene', Scene]]) {
     const body = dts.match(new RegExp(`export class ${name} \\{([\\s\\S]*?)\\n\\}`))[1].replace(/\/\*\*[\s\S]*?\*\//g, '');
     const declared = new Set([...body.matchAll(/^\s+(?:static |readonly )?(\w+)[(?:<]/gm)].map((m) => m[1]));
