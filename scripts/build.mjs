@@ -1,7 +1,7 @@
 // Builds the wasm package into pkg/ and the static site into dist/.
 //
 //   1. cargo build --profile wasm --lib --target wasm32-unknown-unknown
-//      (Cargo.toml's [profile.wasm]: release with opt-level "z" and
+//      (Cargo.toml's [profile.wasm]: release, opt-level 3 for speed, with
 //      panic = "abort"; FINGER_MOUSE_WASM_PROFILE=release builds with the
 //      release profile instead, for comparing size and speed)
 //   2. wasm-bindgen --target web --out-dir pkg …/finger_mouse.wasm
