@@ -1,5 +1,6 @@
-// The package's JavaScript face over the wasm classes: it re-exports them and
-// adds the two checks wasm-bindgen's glue cannot make with a readable message:
+// The package's JavaScript face over the wasm classes: it re-exports them with
+// the two checks wasm-bindgen's glue cannot make with a readable message
+// (guard.js, shared with extras.js):
 //
 //   * using the package before `await init()` (the glue would fail with
 //     "Cannot read properties of undefined");
@@ -12,58 +13,11 @@
 // Everything else (argument checks, messages, the work itself) is Rust:
 // src/wasm.rs over the crate's core. Environment-specific start-up lives in
 // index.js (browsers, bundlers) and node.js (Node); a later controller
-// (FingerMouse) is meant to live in its own module next to this one.
+// (FingerMouse) lives in controller.js.
 
 import * as glue from '../pkg/finger_mouse.js';
 
-/** Throws a readable error when the wasm module has not been initialised. */
-function requireInit(what) {
-  try {
-    glue.wasmMemory();
-  } catch {
-    throw new Error(
-      `finger-mouse is not initialised: call \`await init()\` (the package's default export) before ${what}`,
-    );
-  }
-}
-
-const FREED = /null pointer passed to rust/;
-
-/**
- * Wraps every method and accessor of a glue class so that a call on a freed
- * object (or with a freed object as argument) throws a readable Error.
- */
-function guard(cls, name) {
-  const proto = cls.prototype;
-  const freed = (key) =>
-    new Error(`${name}.${key}: this ${name} has been freed (free() was called); make a new ${name} to go on`);
-  const wrap = (key, fn) =>
-    function (...args) {
-      if (this.__wbg_ptr === 0) throw freed(key);
-      try {
-        return fn.apply(this, args);
-      } catch (e) {
-        if (e instanceof Error && FREED.test(e.message)) {
-          throw new Error(`${name}.${key}: an object passed to it has been freed (free() was called)`);
-        }
-        throw e;
-      }
-    };
-  for (const key of Object.getOwnPropertyNames(proto)) {
-    if (key === 'constructor' || key === 'free' || key.startsWith('__')) continue;
-    const d = Object.getOwnPropertyDescriptor(proto, key);
-    if (typeof d.value === 'function') d.value = wrap(key, d.value);
-    if (d.get) d.get = wrap(key, d.get);
-    if (d.set) d.set = wrap(key, d.set);
-    Object.defineProperty(proto, key, d);
-  }
-  // free() twice, or on a never-constructed object, does nothing.
-  const free = proto.free;
-  proto.free = function () {
-    if (this.__wbg_ptr !== 0) free.call(this);
-  };
-  if (Symbol.dispose) proto[Symbol.dispose] = proto.free;
-}
+import { guard, requireInit } from './guard.js';
 
 /** A fingertip tracker; see index.d.ts. */
 export class Tracker extends glue.Tracker {

@@ -4,19 +4,14 @@
 // js/node.js both re-export them.
 
 import * as glue from '../pkg/finger_mouse.js';
-
-function requireInit(what) {
-  try {
-    glue.wasmMemory();
-  } catch {
-    throw new Error(
-      `finger-mouse is not initialised: call \`await init()\` (the package's default export) before ${what}`,
-    );
-  }
-}
+import { guard, requireInit } from './guard.js';
 
 /** Finds the red marker in a frame; see index.d.ts. */
 export class MarkerFinder extends glue.MarkerFinder {
+  static {
+    guard(glue.MarkerFinder, 'MarkerFinder');
+  }
+
   constructor(width, height, color) {
     requireInit('new MarkerFinder()');
     super(width, height, color);
@@ -25,6 +20,10 @@ export class MarkerFinder extends glue.MarkerFinder {
 
 /** Fitts' law statistics of one sequence of selections; see index.d.ts. */
 export class FittsSession extends glue.FittsSession {
+  static {
+    guard(glue.FittsSession, 'FittsSession');
+  }
+
   constructor(width) {
     requireInit('new FittsSession()');
     super(width);

@@ -1,0 +1,54 @@
+// The two checks wasm-bindgen's glue cannot make with a readable message,
+// shared by every class the package exports (core.js, extras.js); private to
+// the package (index.js does not re-export this module).
+
+import * as glue from '../pkg/finger_mouse.js';
+
+/** Throws a readable error when the wasm module has not been initialised. */
+export function requireInit(what) {
+  try {
+    glue.wasmMemory();
+  } catch {
+    throw new Error(
+      `finger-mouse is not initialised: call \`await init()\` (the package's default export) before ${what}`,
+    );
+  }
+}
+
+const FREED = /null pointer passed to rust/;
+
+/**
+ * Wraps every method and accessor of a glue class so that a call on a freed
+ * object (or with a freed object as argument) throws a readable Error.
+ */
+export function guard(cls, name) {
+  const proto = cls.prototype;
+  const freed = (key) =>
+    new Error(`${name}.${key}: this ${name} has been freed (free() was called); make a new ${name} to go on`);
+  const wrap = (key, fn) =>
+    function (...args) {
+      if (this.__wbg_ptr === 0) throw freed(key);
+      try {
+        return fn.apply(this, args);
+      } catch (e) {
+        if (e instanceof Error && FREED.test(e.message)) {
+          throw new Error(`${name}.${key}: an object passed to it has been freed (free() was called)`);
+        }
+        throw e;
+      }
+    };
+  for (const key of Object.getOwnPropertyNames(proto)) {
+    if (key === 'constructor' || key === 'free' || key.startsWith('__')) continue;
+    const d = Object.getOwnPropertyDescriptor(proto, key);
+    if (typeof d.value === 'function') d.value = wrap(key, d.value);
+    if (d.get) d.get = wrap(key, d.get);
+    if (d.set) d.set = wrap(key, d.set);
+    Object.defineProperty(proto, key, d);
+  }
+  // free() twice, or on a never-constructed object, does nothing.
+  const free = proto.free;
+  proto.free = function () {
+    if (this.__wbg_ptr !== 0) free.call(this);
+  };
+  if (Symbol.dispose) proto[Symbol.dispose] = proto.free;
+}
