@@ -526,18 +526,42 @@ impl Reference {
                     total += k;
                 }
             } else {
-                // Every step-th pixel.
-                for (n, (p, &k)) in px.chunks(step).zip(kk).enumerate() {
-                    let h = match n & 3 {
-                        0 => &mut *h0,
-                        1 => &mut *h1,
-                        2 => &mut *h2,
-                        _ => &mut *h3,
+                // Every step-th pixel, four samples at a time.
+                let mut kq = kk.chunks_exact(4);
+                let mut at = 0usize;
+                for k in &mut kq {
+                    let Some(p) = px.get(at..at + 3 * step + 3) else {
+                        break;
                     };
-                    if let Some(v) = h.get_mut(bins.bin(p[0], p[1], p[2])) {
+                    let (a1, a2, a3) = (step, 2 * step, 3 * step);
+                    let b0 = bins.bin(p[0], p[1], p[2]);
+                    let b1 = bins.bin(p[a1], p[a1 + 1], p[a1 + 2]);
+                    let b2 = bins.bin(p[a2], p[a2 + 1], p[a2 + 2]);
+                    let b3 = bins.bin(p[a3], p[a3 + 1], p[a3 + 2]);
+                    if let Some(v) = h0.get_mut(b0) {
+                        *v += k[0];
+                    }
+                    if let Some(v) = h1.get_mut(b1) {
+                        *v += k[1];
+                    }
+                    if let Some(v) = h2.get_mut(b2) {
+                        *v += k[2];
+                    }
+                    if let Some(v) = h3.get_mut(b3) {
+                        *v += k[3];
+                    }
+                    total += (k[0] + k[1]) + (k[2] + k[3]);
+                    at += 4 * step;
+                }
+                for &k in kq.remainder() {
+                    let Some(p) = px.get(at..at + 3) else {
+                        break;
+                    };
+                    if let Some(v) = h0.get_mut(bins.bin(p[0], p[1], p[2])) {
                         *v += k;
                     }
                     total += k;
+                    at += step;
                 }
             }
         }
