@@ -138,8 +138,10 @@ pub struct TrackerConfig {
     /// reference well (ρ of the best particle below `search_below`). Off
     /// reproduces the thesis's filters as published.
     pub redetect: bool,
-    /// Re-acquisition takes only candidates that skin touches (default
-    /// true): the marker is on a finger, a red object on the desk is not.
+    /// With `redetect`, re-acquisition takes only candidates that skin
+    /// touches, and a match after a miss counts only with skin around it
+    /// (default true): the marker is on a finger, a red object on the desk
+    /// is not.
     pub require_skin: bool,
     /// ρ of the best particle below which re-acquisition searches (0–1).
     pub search_below: f32,
@@ -404,7 +406,6 @@ pub struct Tracker {
     /// The estimate of the last frame that matched the reference.
     last_good: (f32, f32),
     last: Estimate,
-    frames: u64,
 }
 
 impl Tracker {
@@ -459,7 +460,6 @@ impl Tracker {
                 lost: false,
                 reacquired: false,
             },
-            frames: 0,
         })
     }
 
@@ -522,7 +522,6 @@ impl Tracker {
                 actual: (frame.width(), frame.height()),
             });
         }
-        self.frames += 1;
         let (x, y, confidence, n_eff, reacquired, jumped) = if self.filter.is_some() {
             self.step_particle_filter(frame)
         } else {
@@ -538,14 +537,15 @@ impl Tracker {
             );
             (r.x, r.y, r.rho, 1.0, false, false)
         };
-        // Coming out of a streak of misses, a match counts only where skin
-        // touches the window: while the tip is away the particles wander,
-        // and a red object on the desk would otherwise capture them for
-        // good. Captured while lost, they go back to the last good position.
+        // With loss handling on (re-acquisition, particle filters), a match
+        // coming out of a streak of misses counts only where skin touches
+        // the window: while the tip is away the particles wander, and a red
+        // object on the desk would otherwise capture them for good. Captured
+        // while lost, they go back to the last good position.
+        let skin_rule = self.config.redetect && self.config.require_skin && self.filter.is_some();
         let hit = confidence >= self.config.lost_below
             && (self.misses == 0
-                || !self.config.require_skin
-                || !self.config.method.is_particle_filter()
+                || !skin_rule
                 || crate::detect::touches_skin(
                     frame,
                     &Rect::centered(x, y, self.window.0, self.window.1),
@@ -559,13 +559,15 @@ impl Tracker {
             self.misses = self.misses.saturating_add(1);
             // A confident match without skin, while lost, is a look-alike
             // (a blurred fingertip matches less well, and keeps its skin).
-            if confidence >= self.config.accept_above
+            if skin_rule
+                && confidence >= self.config.accept_above
                 && self.misses > self.config.lost_after
-                && let Some(filter) = self.filter.as_mut()
+                && let Some(mut filter) = self.filter.take()
             {
                 (x, y) = self.last_good;
                 filter.reset(x, y, self.config.sigma());
-                filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
+                self.keep_in_frame(&mut filter);
+                self.filter = Some(filter);
             }
         }
         let lost = self.misses >= self.config.lost_after;
@@ -603,6 +605,11 @@ impl Tracker {
         Ok(self.last)
     }
 
+    /// Clamps the particles to the frame: the state is a window in it.
+    fn keep_in_frame(&self, filter: &mut ParticleFilter) {
+        filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
+    }
+
     /// One filter step: `(x, y, ρ, N_eff, re-acquired, jumped)`.
     fn step_particle_filter(&mut self, frame: &Frame) -> (f32, f32, f32, f32, bool, bool) {
         let lambda = self.config.lambda;
@@ -612,7 +619,7 @@ impl Tracker {
         let speed = libm::hypotf(self.last.vx, self.last.vy);
         let sigma = self.config.sigma() + self.config.speed_sigma * speed;
         filter.predict_with_sigma(&self.model, &self.estimates[..self.estimates_len], sigma);
-        filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
+        self.keep_in_frame(&mut filter);
         let mut best_rho = 0.0f32;
         filter.weigh(|x, y| {
             let rho = self.rho_at(frame, x, y);
@@ -628,7 +635,7 @@ impl Tracker {
             && rho >= self.config.accept_above
         {
             filter.reset(cx, cy, 0.5 * self.config.sigma());
-            filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
+            self.keep_in_frame(&mut filter);
             filter.weigh(|x, y| -lambda * (1.0 - self.rho_at(frame, x, y)));
             reacquired = true;
             // Found near where the prior expected it (fast or blurred motion
