@@ -15,7 +15,11 @@ import { CSP, serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const DOCS = path.join(ROOT, 'docs');
+// Screenshots go to target/screenshots/; UPDATE_SCREENSHOTS=1 writes the
+// README's copies in docs/ instead (so that a test run leaves the tree clean).
+const DOCS = process.env.UPDATE_SCREENSHOTS === '1'
+  ? path.join(ROOT, 'docs')
+  : path.join(ROOT, 'target', 'screenshots');
 const axeSource = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const VIEWPORT = { width: 1280, height: 720 };
 
