@@ -54,6 +54,14 @@ export interface TrackerOptions {
   lostBelow?: number;
   /** Consecutive misses after which the tip is reported lost, 1 to 10000 (default 3). */
   lostAfter?: number;
+  /** Growth of σ with the tip's speed: σ + speedSigma·|v|, 0 to 10 (default 0.15). */
+  speedSigma?: number;
+  /** Re-detection takes only candidates that skin touches (default true). */
+  requireSkin?: boolean;
+  /** Rate of the reference model's update, 0 to 1 (default 0: off; it drifts, see README). */
+  modelUpdate?: number;
+  /** ρ at the estimate above which the model is updated, 0 to 1 (default 0.9). */
+  updateAbove?: number;
   /** Whose past positions feed the prior (default `'estimate'`). */
   history?: 'estimate' | 'particle';
   /** Hue bins of coloured pixels, 1 to 16 (default 10). */

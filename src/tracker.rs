@@ -151,6 +151,13 @@ pub struct TrackerConfig {
     pub lost_below: f32,
     /// Consecutive misses after which the tip is reported lost.
     pub lost_after: u32,
+    /// Rate α of the reference model's update (Nummiaro, Koller-Meier and
+    /// Van Gool 2003): on a frame whose estimate matches with
+    /// ρ ≥ `update_above`, `h₀ ← (1 − α) h₀ + α h(estimate)`. 0 (default)
+    /// keeps the first frame's model, as the thesis does.
+    pub model_update: f32,
+    /// ρ at the estimate above which the reference model is updated (0–1).
+    pub update_above: f32,
 }
 
 impl Default for TrackerConfig {
@@ -173,6 +180,8 @@ impl Default for TrackerConfig {
             accept_above: 0.7,
             lost_below: 0.5,
             lost_after: 3,
+            model_update: 0.0,
+            update_above: 0.9,
         }
     }
 }
@@ -211,6 +220,8 @@ impl TrackerConfig {
             "a number from 0 to 10",
         )?;
         for (name, v) in [
+            ("modelUpdate", self.model_update),
+            ("updateAbove", self.update_above),
             ("searchBelow", self.search_below),
             ("acceptAbove", self.accept_above),
             ("lostBelow", self.lost_below),
@@ -571,6 +582,14 @@ impl Tracker {
             }
         }
         let lost = self.misses >= self.config.lost_after;
+        if self.config.model_update > 0.0 && !lost && confidence >= self.config.update_above {
+            let r = Rect::centered(x, y, self.window.0, self.window.1);
+            let inside =
+                window_histogram_mut(frame, r.x, r.y, &self.kernel, &self.bins, &mut self.hist);
+            if inside >= 0.5 {
+                self.reference.blend(&self.hist, self.config.model_update);
+            }
+        }
         let prev = self.estimates[0];
         let (vx, vy) = if jumped {
             (0.0, 0.0)

@@ -371,6 +371,10 @@ const TRACKER_KEYS: &[&str] = &[
     "acceptAbove",
     "lostBelow",
     "lostAfter",
+    "speedSigma",
+    "requireSkin",
+    "modelUpdate",
+    "updateAbove",
     "history",
     "hueBins",
     "saturationBins",
@@ -448,6 +452,10 @@ fn tracker_config(v: &JsValue) -> JsResult<(TrackerConfig, bool)> {
                     "a whole number from 1 to 10000",
                 )? as u32;
             }
+            "speedSigma" => c.speed_sigma = f32_of(key, &v)?,
+            "requireSkin" => c.require_skin = boolean(key, &v)?,
+            "modelUpdate" => c.model_update = f32_of(key, &v)?,
+            "updateAbove" => c.update_above = f32_of(key, &v)?,
             "history" => {
                 c.history = match string(key, &v, "\"estimate\" or \"particle\"")?.as_str() {
                     "estimate" => History::Estimate,

@@ -71,3 +71,23 @@ fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
     assert!(s.recovery_worst <= 5.0, "{s:?}");
     assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{s:?}");
 }
+
+/// The reference model's update (Nummiaro et al.), off by default: with it
+/// on, the tip is still never lost on the stable "518", but the window
+/// drifts along the finger (the model takes in skin): the mean error grows
+/// (README, `cargo run --release --example update`). Off, the model is the
+/// first frame's, and lighting and white balance are handled by the
+/// hue-centred bins (the tests above).
+#[test]
+fn the_reference_update_keeps_the_tip_but_drifts() {
+    let seeds: Vec<u64> = (1..=10).collect();
+    let off = TrackerConfig::default();
+    assert_eq!(off.model_update, 0.0);
+    let on = TrackerConfig {
+        model_update: 0.05,
+        ..off
+    };
+    let r = evaluate("518", &[off, on], &seeds).expect("evaluation");
+    assert_eq!(r[1].off_percent, 0.0, "{:?}", r[1]);
+    assert!(r[1].mean > r[0].mean + 0.5, "{:?} vs {:?}", r[1], r[0]);
+}
