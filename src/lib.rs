@@ -10,6 +10,37 @@
 //!
 //! The core is plain Rust and knows nothing of JavaScript; `wasm.rs` is the
 //! only file that does.
+//!
+//! ```
+//! use finger_mouse::synth::Scene;
+//! use finger_mouse::{Frame, Pointer, PointerConfig, Tracker, TrackerConfig};
+//!
+//! // A synthetic webcam clip with exact truth: the digits "518" written slowly.
+//! let scene = Scene::named("518", 1).unwrap();
+//! let (w, h) = (scene.width(), scene.height());
+//! let mut rgba = vec![0u8; (w * h * 4) as usize];
+//! scene.render_mut(0, &mut rgba).unwrap();
+//!
+//! // Start from the hand-drawn box of frame 0, as the thesis does.
+//! let first = Frame::new(&rgba, w, h).unwrap();
+//! let mut tracker = Tracker::new(&first, scene.initial_box(), TrackerConfig::default()).unwrap();
+//! let mut pointer = Pointer::new(PointerConfig::new(w, h, 1280.0, 720.0)).unwrap();
+//!
+//! for i in 1..60 {
+//!     scene.render_mut(i, &mut rgba).unwrap();
+//!     let e = tracker.track(&Frame::new(&rgba, w, h).unwrap()).unwrap();
+//!     let (tx, ty) = scene.truth(i).unwrap();
+//!     assert!((e.x - tx).hypot(e.y - ty) < 5.0);
+//!     let cursor = pointer.update((!e.lost).then_some((e.x, e.y)), i as f64 * 1000.0 / 30.0);
+//!     assert!(cursor.x.is_finite() && cursor.y.is_finite());
+//! }
+//! ```
+//!
+//! The modules, in the order a frame meets them: [`frame`], [`color`],
+//! [`motion`], [`particle_filter`], [`mean_shift`], [`tracker`] (with
+//! [`detect`] to start without a box), then [`cursor`]. [`synth`] and
+//! [`y4m`] make and read clips; `eval` and `pointer_eval` (native only)
+//! measure; [`fitts`] scores the practice task.
 #![deny(missing_docs)]
 
 pub mod color;
