@@ -494,13 +494,21 @@ export class FingerMouse extends EventTarget {
     try {
       if (v.videoWidth !== this.#width || v.videoHeight !== this.#height) {
         const from = `${this.#width}×${this.#height}`;
+        // Tracking: carry the window over to the new size (Rust scales it);
+        // otherwise look for the marker afresh.
+        const carried =
+          this.#tracker && !this.#pending && !this.#tracker.lost
+            ? this.#tracker.windowIn(v.videoWidth, v.videoHeight)
+            : null;
         this.#resize(v.videoWidth, v.videoHeight);
-        this.#pending = { kind: 'auto' };
+        this.#pending = carried ? { kind: 'box', box: carried } : { kind: 'auto' };
         this.#setState('searching');
         this.#emit('error', {
           code: 'resolution-changed',
           fatal: false,
-          message: `The camera changed its resolution from ${from} to ${v.videoWidth}×${v.videoHeight}: tracking restarted and is looking for the marker.`,
+          message: carried
+            ? `The camera changed its resolution from ${from} to ${v.videoWidth}×${v.videoHeight}: tracking goes on from the same place.`
+            : `The camera changed its resolution from ${from} to ${v.videoWidth}×${v.videoHeight}: tracking restarted and is looking for the marker.`,
         });
       }
       let trackMs = 0;

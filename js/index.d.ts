@@ -149,6 +149,8 @@ export class Tracker {
   readonly height: number;
   /** The tracking window (fixed size) centred on the last estimate. */
   readonly window: Box;
+  /** The window at the last estimate carried over to a `width × height` frame (the camera changed its resolution); start a new Tracker from it. */
+  windowIn(width: number, height: number): Box;
   /** The method's name. */
   readonly method: Method;
   /** Number of particles (0 for mean shift). */

@@ -494,6 +494,39 @@ impl Tracker {
         &self.last
     }
 
+    /// The window at the last estimate, carried over to a frame of
+    /// `width × height` (a camera that changed its resolution mid-stream):
+    /// centre and size scaled by the ratio of the sizes, kept inside the new
+    /// frame and at least [`crate::frame::MIN_WINDOW`] on a side. Start a new
+    /// tracker from it on the first frame of the new size.
+    ///
+    /// ```
+    /// use finger_mouse::{Frame, Rect, Tracker, TrackerConfig};
+    /// let px: Vec<u8> = (0..64 * 48).flat_map(|_| [200, 25, 35, 255]).collect();
+    /// let t = Tracker::new(&Frame::new(&px, 64, 48).unwrap(), Rect::new(10, 10, 14, 14), TrackerConfig::default()).unwrap();
+    /// assert_eq!(t.window_in(128, 96).unwrap(), Rect::new(20, 20, 28, 28));
+    /// ```
+    pub fn window_in(&self, width: u32, height: u32) -> Result<Rect, Error> {
+        crate::frame::check_dimensions(width, height)?;
+        let (sx, sy) = (
+            width as f32 / self.width as f32,
+            height as f32 / self.height as f32,
+        );
+        let min = crate::frame::MIN_WINDOW;
+        let w = ((self.window.0 as f32 * sx) as u32).clamp(min.min(width), width);
+        let h = ((self.window.1 as f32 * sy) as u32).clamp(min.min(height), height);
+        // Pixel centres at integers: the point x maps to (x + ½)·s − ½.
+        let cx = (self.last.x + 0.5) * sx - 0.5;
+        let cy = (self.last.y + 0.5) * sy - 0.5;
+        let r = Rect::centered(cx, cy, w, h);
+        Ok(Rect::new(
+            r.x.clamp(0, (width - w) as i32),
+            r.y.clamp(0, (height - h) as i32),
+            w,
+            h,
+        ))
+    }
+
     /// The particles (empty for mean shift).
     pub fn particles(&self) -> &[Particle] {
         self.filter.as_ref().map_or(&[], |f| f.particles())

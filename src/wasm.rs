@@ -682,6 +682,22 @@ impl JsTracker {
         rect_object(Rect::centered(self.last.x, self.last.y, w, h))
     }
 
+    /// The window at the last estimate carried over to a `width × height`
+    /// frame (the camera changed its resolution): start a new tracker from
+    /// it on the first frame of the new size.
+    #[wasm_bindgen(js_name = windowIn)]
+    pub fn window_in(&self, width: &JsValue, height: &JsValue) -> JsResult<Object> {
+        let w = whole("width", width, 1.0, 8192.0, "a whole number from 1 to 8192")? as u32;
+        let h = whole(
+            "height",
+            height,
+            1.0,
+            8192.0,
+            "a whole number from 1 to 8192",
+        )? as u32;
+        Ok(rect_object(self.tracker.window_in(w, h).map_err(core_err)?))
+    }
+
     /// The method's name.
     #[wasm_bindgen(getter)]
     pub fn method(&self) -> String {

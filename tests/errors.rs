@@ -150,3 +150,23 @@ fn a_grey_box_has_a_reference_and_a_blank_frame_is_survived() {
     let e = last.unwrap();
     assert!(e.lost && e.x.is_finite() && e.y.is_finite(), "{e:?}");
 }
+
+#[test]
+fn the_window_carries_over_to_another_resolution_inside_the_frame() {
+    let px = desk(40, 30);
+    let f = Frame::new(&px, 40, 30).unwrap();
+    let t = Tracker::new(&f, Rect::new(26, 16, 14, 14), TrackerConfig::default()).unwrap();
+    // Halved: centre and size halve.
+    assert_eq!(t.window_in(20, 15).unwrap(), Rect::new(13, 8, 7, 7));
+    // To a tiny frame: kept inside and at least 3 px (or the frame) a side.
+    for (w, h) in [(4u32, 3u32), (1, 1), (3, 200)] {
+        let r = t.window_in(w, h).unwrap();
+        assert!(r.x >= 0 && r.y >= 0, "{w}x{h}: {r}");
+        assert!(
+            r.x as u32 + r.width <= w && r.y as u32 + r.height <= h,
+            "{w}x{h}: {r}"
+        );
+        assert!(r.width >= 3.min(w) && r.height >= 3.min(h), "{w}x{h}: {r}");
+    }
+    assert!(matches!(t.window_in(0, 10), Err(Error::Dimensions { .. })));
+}

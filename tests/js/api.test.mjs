@@ -316,3 +316,27 @@ test('js/index.d.ts declares exactly what the classes have', async () => {
     assert.deepEqual([...declared].sort(), [...actual].sort(), name);
   }
 });
+
+test('windowIn carries the window to another resolution, and tracking goes on from it', async () => {
+  await init();
+  const small = new Scene('518', 2);
+  const large = new Scene('518', 2, 704, 480); // twice the size, the same path
+  const t = new Tracker(small.render(0), small.width, small.height, small.initialBox(), { seed: 2 });
+  for (let i = 1; i <= 20; i++) t.track(small.render(i));
+  const box = t.windowIn(large.width, large.height);
+  assert.equal(box.width, 2 * t.window.width);
+  const [tx, ty] = [large.truth(20).x, large.truth(20).y];
+  const cx = box.x + (box.width - 1) / 2;
+  const cy = box.y + (box.height - 1) / 2;
+  assert.ok(Math.hypot(cx - tx, cy - ty) < 6, `carried window centre (${cx}, ${cy}) vs truth (${tx}, ${ty})`);
+  const u = new Tracker(large.render(20), large.width, large.height, box, { seed: 2 });
+  let worst = 0;
+  for (let i = 21; i <= 40; i++) {
+    const e = u.track(large.render(i));
+    const tr = large.truth(i);
+    worst = Math.max(worst, Math.hypot(e.x - tr.x, e.y - tr.y));
+  }
+  assert.ok(worst < 8, `after the switch, worst error ${worst} px`);
+  assert.throws(() => t.windowIn(0, 480), /width = 0 is not allowed/);
+  for (const o of [t, u, small, large]) o.free();
+});
