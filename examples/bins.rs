@@ -5,7 +5,7 @@
 //! `cargo run --release --example bins`
 
 use finger_mouse::TrackerConfig;
-use finger_mouse::eval::evaluate;
+use finger_mouse::eval::{Summary, across};
 
 fn main() {
     let scenes = [
@@ -30,12 +30,10 @@ fn main() {
         c.color.hue_bins = h;
         c.color.saturation_bins = s;
         c.color.value_bins = v;
-        let cells: Vec<String> = scenes
+        let cells: Vec<String> = across(&scenes, c, &seeds)
+            .expect("evaluate")
             .iter()
-            .map(|sc| {
-                let r = evaluate(sc, &[c], &seeds).expect("evaluate")[0];
-                format!("{:.2} / {:.1}", r.mean, r.off_percent)
-            })
+            .map(Summary::mean_and_off)
             .collect();
         println!("| {h} × {s} + {v} | {} |", cells.join(" | "));
     }

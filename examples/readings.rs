@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release --example readings`
 
-use finger_mouse::eval::evaluate;
+use finger_mouse::eval::{Summary, across};
 use finger_mouse::motion::AdaptiveAr;
 use finger_mouse::synth::training_strokes;
 use finger_mouse::{History, Method, TrackerConfig};
@@ -50,12 +50,10 @@ fn main() {
                 redetect: false,
                 ..TrackerConfig::with_method(Method::Adaptive, 50)
             };
-            let cells: Vec<String> = scenes
+            let cells: Vec<String> = across(&scenes, config, &seeds)
+                .expect("evaluate")
                 .iter()
-                .map(|s| {
-                    let r = evaluate(s, &[config], &seeds).expect("evaluate")[0];
-                    format!("{:.2} / {:.1}", r.mean, r.off_percent)
-                })
+                .map(Summary::mean_and_off)
                 .collect();
             println!("| {name} | {history:?} | {} |", cells.join(" | "));
         }

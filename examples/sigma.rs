@@ -4,7 +4,7 @@
 //!
 //! `cargo run --release --example sigma`
 
-use finger_mouse::eval::evaluate;
+use finger_mouse::eval::{Summary, evaluate};
 use finger_mouse::{Method, TrackerConfig};
 
 fn main() {
@@ -27,10 +27,7 @@ fn main() {
                     })
                     .collect();
                 let r = evaluate(scene, &configs, &seeds).expect("evaluate");
-                let cells: Vec<String> = r
-                    .iter()
-                    .map(|s| format!("{:.2} / {:.1}", s.mean, s.off_percent))
-                    .collect();
+                let cells: Vec<String> = r.iter().map(Summary::mean_and_off).collect();
                 println!(
                     "| {}-{n} | {scene} | {} |",
                     method.name(),

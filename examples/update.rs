@@ -5,7 +5,7 @@
 //! `cargo run --release --example update`
 
 use finger_mouse::TrackerConfig;
-use finger_mouse::eval::evaluate;
+use finger_mouse::eval::{Summary, across};
 
 fn main() {
     let scenes = [
@@ -24,12 +24,10 @@ fn main() {
             model_update: alpha,
             ..TrackerConfig::default()
         };
-        let cells: Vec<String> = scenes
+        let cells: Vec<String> = across(&scenes, c, &seeds)
+            .expect("evaluate")
             .iter()
-            .map(|sc| {
-                let r = evaluate(sc, &[c], &seeds).expect("evaluate")[0];
-                format!("{:.2} / {:.1}", r.mean, r.off_percent)
-            })
+            .map(Summary::mean_and_off)
             .collect();
         println!("| {alpha} | {} |", cells.join(" | "));
     }

@@ -160,6 +160,25 @@ pub struct Summary {
     pub runs: usize,
 }
 
+impl Summary {
+    /// `"mean / % off"`, the cell of the README's study tables.
+    pub fn mean_and_off(&self) -> String {
+        format!("{:.2} / {:.1}", self.mean, self.off_percent)
+    }
+}
+
+/// One configuration on each of several named scenes: a summary per scene.
+pub fn across(
+    scenes: &[&str],
+    config: TrackerConfig,
+    seeds: &[u64],
+) -> Result<Vec<Summary>, Error> {
+    scenes
+        .iter()
+        .map(|s| Ok(evaluate(s, &[config], seeds)?[0]))
+        .collect()
+}
+
 /// Pools runs into one summary.
 pub fn summarize(runs: &[Run]) -> Summary {
     let mut all: Vec<f32> = runs.iter().flat_map(|r| r.errors.iter().copied()).collect();
