@@ -315,6 +315,7 @@ export type SceneName =
   | 'exit-reenter'
   | 'distractor'
   | 'blur-noise-jpeg'
+  | 'blur-fast'
   | 'white-balance'
   | 'hold'
   | (string & {});

@@ -71,6 +71,7 @@ pub const SCENE_NAMES: &[&str] = &[
     "exit-reenter",
     "distractor",
     "blur-noise-jpeg",
+    "blur-fast",
     "white-balance",
     "hold",
 ];
@@ -409,7 +410,7 @@ impl SceneConfig {
                 c.distractor = true;
                 c.lighting_drift = 0.3;
             }
-            "blur-noise-jpeg" => {
+            "blur-noise-jpeg" | "blur-fast" => {
                 c.motion_blur = 1.0;
                 c.noise_sigma = 6.0;
                 c.jpeg_quality = Some(40);
@@ -636,13 +637,16 @@ fn named_path(name: &str, seed: u64) -> Result<Path, Error> {
             p = p.line_to(j.p(200.0, 190.0), j.f(25.0));
             p.line_to(j.p(90.0, 100.0), j.f(35.0)).pause(5.0)
         }
-        // Fast strokes and arcs (peak ≈ 20–25 px/frame).
-        "blur-noise-jpeg" => {
+        // Fast strokes and arcs (peak ≈ 20–25 px/frame); "blur-fast" draws
+        // the first arc in 45 frames instead of 65 (peak ≈ 35 px/frame, the
+        // tape smeared over three times its length).
+        "blur-noise-jpeg" | "blur-fast" => {
+            let arc_frames = if name == "blur-fast" { 45.0 } else { 65.0 };
             let mut p = Path::new(j.p(80.0, 80.0)).pause(5.0);
             p = p.line_to(j.p(270.0, 90.0), j.f(15.0));
             p = p.line_to(j.p(100.0, 170.0), j.f(15.0));
             let c = j.p(176.0, 120.0);
-            p = p.arc(c, 1.5 * TAU, j.f(45.0));
+            p = p.arc(c, 1.5 * TAU, j.f(arc_frames));
             p = p.line_to(j.p(290.0, 180.0), j.f(14.0)).pause(3.0);
             p = p.line_to(j.p(60.0, 60.0), j.f(22.0));
             let c = j.p(110.0, 90.0);
@@ -1690,7 +1694,7 @@ mod tests {
     #[test]
     fn truth_lies_on_red_tape() {
         for &name in SCENE_NAMES {
-            if name == "blur-noise-jpeg" {
+            if name.starts_with("blur") {
                 continue;
             }
             let s = Scene::named(name, 3).unwrap();

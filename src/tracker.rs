@@ -147,7 +147,12 @@ pub struct TrackerConfig {
     pub search_below: f32,
     /// ρ a re-acquisition candidate needs to be taken (0–1).
     pub accept_above: f32,
-    /// ρ at the estimate below which a frame counts as a miss (0–1).
+    /// ρ at the estimate below which a frame counts as a miss (0–1), for a
+    /// tip at rest. A moving tip is smeared by motion blur over its size plus
+    /// its speed, which dilutes its colours: at speed |v̂| (px/frame) the
+    /// threshold is `lost_below · s / (s + |v̂|)`, `s` the window's mean side
+    /// (measured on "blur-noise-jpeg": without it a fast, blurred tip that is
+    /// tracked within 2 px is reported lost on 5 % of its frames).
     pub lost_below: f32,
     /// Consecutive misses after which the tip is reported lost.
     pub lost_after: u32,
@@ -587,7 +592,9 @@ impl Tracker {
         // object on the desk would otherwise capture them for good. Captured
         // while lost, they go back to the last good position.
         let skin_rule = self.config.redetect && self.config.require_skin && self.filter.is_some();
-        let hit = confidence >= self.config.lost_below
+        let side = 0.5 * (self.window.0 + self.window.1) as f32;
+        let blur = side / (side + libm::hypotf(self.last.vx, self.last.vy));
+        let hit = confidence >= self.config.lost_below * blur
             && (self.misses == 0
                 || !skin_rule
                 || crate::detect::touches_skin(

@@ -44,7 +44,7 @@ USAGE:
 
   methods: adaptive (default), velocity, general, mean-shift
   scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
-           blur-noise-jpeg, white-balance
+           blur-noise-jpeg, blur-fast, white-balance, hold
 ";
 
 fn main() -> ExitCode {
