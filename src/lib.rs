@@ -40,7 +40,8 @@
 //! [`motion`], [`particle_filter`], [`mean_shift`], [`tracker`] (with
 //! [`detect`] to start without a box), then [`cursor`]. [`synth`] and
 //! [`y4m`] make and read clips; `eval` and `pointer_eval` (native only)
-//! measure; [`fitts`] scores the practice task.
+//! measure; [`fitts`] scores the practice task; [`reconnect`] decides when
+//! the page tries a camera that went away again.
 #![deny(missing_docs)]
 
 pub mod color;
@@ -57,6 +58,7 @@ mod num;
 pub mod particle_filter;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod pointer_eval;
+pub mod reconnect;
 pub mod synth;
 pub mod tracker;
 #[cfg(target_arch = "wasm32")]

@@ -1638,3 +1638,82 @@ impl JsFittsSession {
             .collect()
     }
 }
+
+use crate::reconnect::{Fault, Reconnect, ReconnectConfig};
+
+const RECONNECT_KEYS: &[&str] = &["firstDelayMs", "factor", "maxDelayMs", "attempts"];
+
+/// When to try a camera whose video track ended again (the core
+/// [`Reconnect`]): the controller calls `start()` when the track ends,
+/// `failed(code)` when a try fails (with the try's error code), and
+/// `succeeded()` when the camera is back; `start()` and `failed()` return the
+/// delay before the next try in ms, or `undefined` to give up.
+///
+/// JavaScript: `new Reconnect({firstDelayMs, factor, maxDelayMs, attempts}?)`.
+#[wasm_bindgen(js_name = Reconnect)]
+pub struct JsReconnect {
+    reconnect: Reconnect,
+}
+
+#[wasm_bindgen(js_class = Reconnect)]
+impl JsReconnect {
+    /// A schedule with `config` over the defaults (0.5 s doubling to 4 s,
+    /// four tries).
+    #[wasm_bindgen(constructor)]
+    pub fn new(config: &JsValue) -> JsResult<JsReconnect> {
+        let mut c = ReconnectConfig::default();
+        if let Some(obj) = options(config, "reconnect", RECONNECT_KEYS)? {
+            each(&obj, RECONNECT_KEYS, |k, v| {
+                match k {
+                    "firstDelayMs" => c.first_delay_ms = number(k, &v, "a number of ms")?,
+                    "factor" => c.factor = number(k, &v, "a number from 1 to 10")?,
+                    "maxDelayMs" => c.max_delay_ms = number(k, &v, "a number of ms")?,
+                    _ => {
+                        c.attempts =
+                            whole(k, &v, 0.0, 100.0, "a whole number from 0 to 100")? as u32
+                    }
+                }
+                Ok(())
+            })?;
+        }
+        Ok(JsReconnect {
+            reconnect: Reconnect::new(c).map_err(core_err)?,
+        })
+    }
+
+    /// The track ended: the delay before try 1 (ms), or `undefined` when
+    /// reconnection is off.
+    pub fn start(&mut self) -> Option<f64> {
+        self.reconnect.start()
+    }
+
+    /// The try under way failed with the controller's error `code`
+    /// (`'no-camera'`, `'camera-busy'`, …): the delay before the next try
+    /// (ms), or `undefined` to give up.
+    pub fn failed(&mut self, code: &JsValue) -> JsResult<Option<f64>> {
+        let code = string("code", code, "an error code such as 'no-camera'")?;
+        Ok(self.reconnect.failed(Fault::from_code(&code)))
+    }
+
+    /// The camera is back: idle again.
+    pub fn succeeded(&mut self) {
+        self.reconnect.succeeded();
+    }
+
+    /// The number of the try scheduled or under way (1-based), 0 when idle.
+    #[wasm_bindgen(getter)]
+    pub fn attempt(&self) -> u32 {
+        self.reconnect.attempt()
+    }
+
+    /// Tries in all.
+    #[wasm_bindgen(getter)]
+    pub fn attempts(&self) -> u32 {
+        self.reconnect.attempts()
+    }
+
+    /// Every delay of the schedule, in order, ms.
+    pub fn schedule(&self) -> Vec<f64> {
+        self.reconnect.schedule()
+    }
+}

@@ -8,7 +8,7 @@
 #[path = "support/golden.rs"]
 mod golden;
 
-use finger_mouse::wasm::{JsPointer, JsScene, JsTracker};
+use finger_mouse::wasm::{JsPointer, JsReconnect, JsScene, JsTracker};
 use golden::Row;
 use js_sys::{JSON, Reflect, Uint8Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
@@ -420,4 +420,36 @@ fn pointer_checks_options_and_keeps_working() {
     assert_eq!(get(&s, "status").as_string().as_deref(), Some("paused"));
     p.resume();
     assert!(!p.paused());
+}
+
+#[wasm_bindgen_test]
+fn reconnect_schedule_and_its_errors() {
+    let mut r = JsReconnect::new(&JsValue::UNDEFINED).unwrap();
+    assert_eq!(r.schedule(), vec![500.0, 1000.0, 2000.0, 4000.0]);
+    assert_eq!(r.start(), Some(500.0));
+    assert_eq!(r.failed(&"no-camera".into()).unwrap(), Some(1000.0));
+    assert_eq!(r.attempt(), 2);
+    assert!(err(r.failed(&num(3.0))).contains("code = 3 is not allowed"));
+    // Still working after the throw; a withdrawn permission ends it.
+    assert_eq!(r.failed(&"permission-denied".into()).unwrap(), None);
+    assert_eq!(r.attempt(), 0);
+
+    let r = JsReconnect::new(&json(r#"{"attempts": 2, "firstDelayMs": 100}"#)).unwrap();
+    assert_eq!(r.schedule(), vec![100.0, 200.0]);
+    assert_eq!(r.attempts(), 2);
+    let e = err(JsReconnect::new(&json(r#"{"attempt": 2}"#)));
+    assert!(
+        e.contains("unknown option 'reconnect.attempt': did you mean 'attempts'?"),
+        "{e}"
+    );
+    let e = err(JsReconnect::new(&json(r#"{"attempts": 2.5}"#)));
+    assert!(e.contains("attempts = 2.5 is not allowed"), "{e}");
+    let e = err(JsReconnect::new(&json(r#"{"factor": 0}"#)));
+    assert!(
+        e.contains("factor = 0 is not allowed: it must be a number from 1 to 10"),
+        "{e}"
+    );
+    let e = err(JsReconnect::new(&json(r#"{"maxDelayMs": "4 s"}"#)));
+    assert!(e.contains("maxDelayMs = \"4 s\" is not allowed"), "{e}");
+    assert!(err(JsReconnect::new(&num(1.0))).contains("reconnect must be an object"));
 }
