@@ -1,4 +1,4 @@
-// Types of js/extras.js (MarkerFinder, FittsSession: both entry points) and
+// Types of js/extras.js (MarkerFinder, FittsSession, Reconnect: both entry points) and
 // js/controller.js (FingerMouse: browsers only).
 
 import type { Box, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
@@ -62,7 +62,42 @@ export class FittsSession {
   free(): void;
 }
 
-export type FingerMouseState = 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'stopped' | 'error';
+/** `new Reconnect(config)`: the reconnection schedule's parameters (src/reconnect.rs). */
+export interface ReconnectOptions {
+  /** Delay before the first try, ms (0 to 600000; default 500). */
+  firstDelayMs?: number;
+  /** Each delay is this many times the one before (1 to 10; default 2). */
+  factor?: number;
+  /** No delay is longer, ms (firstDelayMs to 600000; default 4000). */
+  maxDelayMs?: number;
+  /** Tries in all (0 to 100; 0: no reconnection; default 4). */
+  attempts?: number;
+}
+
+/**
+ * When to try a camera whose video track ended again (src/reconnect.rs):
+ * 0.5 s, 1 s, 2 s, 4 s by default; a withdrawn permission or a browser
+ * without cameras ends it at once. The controller uses one; it is exported
+ * for embedders with their own camera code.
+ */
+export class Reconnect {
+  constructor(config?: ReconnectOptions);
+  /** The track ended: the delay before try 1 (ms), or undefined when reconnection is off. */
+  start(): number | undefined;
+  /** The try under way failed with this error code: the delay before the next try (ms), or undefined to give up. */
+  failed(code: FingerMouseErrorCode | string): number | undefined;
+  /** The camera is back: idle again. */
+  succeeded(): void;
+  /** The number of the try scheduled or under way (1-based), 0 when idle. */
+  readonly attempt: number;
+  /** Tries in all. */
+  readonly attempts: number;
+  /** Every delay of the schedule, in order, ms. */
+  schedule(): Float64Array;
+  free(): void;
+}
+
+export type FingerMouseState = 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'reconnecting' | 'stopped' | 'error';
 export type FingerMouseErrorCode =
   | 'permission-denied'
   | 'no-camera'
@@ -98,6 +133,13 @@ export interface FingerMouseOptions {
   dispatch?: boolean;
   /** Force the canvas reader (default: VideoFrame.copyTo where available). */
   reader?: 'canvas';
+  /**
+   * When the camera's track ends (unplugged, taken by another program): try
+   * getUserMedia again with the same constraints on this schedule (default
+   * 0.5 s, 1 s, 2 s, 4 s), or false to fail at once. Only for a camera the
+   * controller opened; a given stream or video fails at once.
+   */
+  reconnect?: ReconnectOptions | false;
   /** Where the wasm module comes from (see init). */
   wasm?: string | URL | Response | BufferSource | WebAssembly.Module;
 }
@@ -127,6 +169,12 @@ export interface FingerMouseEventMap {
   found: CustomEvent<{ x: number; y: number; reacquired: boolean; box?: Box }>;
   state: CustomEvent<{ state: FingerMouseState; from: FingerMouseState }>;
   error: CustomEvent<{ code: FingerMouseErrorCode; fatal: boolean; message: string; error?: unknown }>;
+  /** A try to reopen the camera is scheduled: try `attempt` of `attempts` in `delayMs` (at `at`, performance.now() time). */
+  reconnecting: CustomEvent<{ attempt: number; attempts: number; delayMs: number; at: number; code?: FingerMouseErrorCode }>;
+  /** The camera is back (try `attempt`); the loop goes on with the same tracker and pointer. */
+  reconnected: CustomEvent<{ attempt: number; attempts: number }>;
+  /** The page was hidden (the loop and the pointer pause) or shown again (they resume). */
+  visibility: CustomEvent<{ hidden: boolean }>;
 }
 
 export class FingerMouseError extends Error {
@@ -147,6 +195,10 @@ export class FingerMouse extends EventTarget {
   readonly pointer: Pointer;
   readonly cursor: HTMLElement | null;
   readonly fps: number;
+  /** Whether pause() paused the pointer (state may be 'reconnecting' meanwhile). */
+  readonly paused: boolean;
+  /** Whether the page is hidden: the loop and the pointer wait until it is shown. */
+  readonly hidden: boolean;
   readonly reader: 'videoframe' | 'canvas';
   readonly trackerOptions: TrackerOptions & { method: Method };
   demoTruth(): { x: number; y: number } | null;

@@ -1,6 +1,7 @@
 // The page bindings of src/wasm.rs ("---- page bindings ----"): MarkerFinder
-// (automatic and click initialisation, src/detect.rs) and FittsSession (the
-// Fitts' law statistics, src/fitts.rs). Environment-neutral: js/index.js and
+// (automatic and click initialisation, src/detect.rs), FittsSession (the
+// Fitts' law statistics, src/fitts.rs) and Reconnect (when to try a camera
+// that went away again, src/reconnect.rs). Environment-neutral: js/index.js and
 // js/node.js both re-export them.
 
 import * as glue from '../pkg/finger_mouse.js';
@@ -27,5 +28,17 @@ export class FittsSession extends glue.FittsSession {
   constructor(width) {
     requireInit('new FittsSession()');
     super(width);
+  }
+}
+
+/** When to try a camera whose track ended again; see controller.d.ts. */
+export class Reconnect extends glue.Reconnect {
+  static {
+    guard(glue.Reconnect, 'Reconnect');
+  }
+
+  constructor(config) {
+    requireInit('new Reconnect()');
+    super(config);
   }
 }
