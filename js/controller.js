@@ -19,7 +19,7 @@
 
 import init from './index.js';
 import { Pointer, Scene, Tracker } from './core.js';
-import { MarkerFinder } from './extras.js';
+import { MarkerFinder, Reconnect } from './extras.js';
 
 /** Error codes of `error` events and of rejected `start()` promises. */
 export const ERROR_CODES = Object.freeze([
@@ -33,6 +33,7 @@ export const ERROR_CODES = Object.freeze([
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
+const TRACK_ENDED = 'The camera stopped (unplugged or taken by another program). Retry, pick another camera, or try the demo.';
 const LATENCY_SAMPLES = 600;
 
 /** An Error with a `code` from ERROR_CODES. */
@@ -159,8 +160,18 @@ export class FingerMouse extends EventTarget {
   #readMs = new Float64Array(LATENCY_SAMPLES);
   #driveMs = new Float64Array(LATENCY_SAMPLES);
   #stopped = false;
+  #inFrame = false;
+  // Why the pointer is paused: by pause(), while the page is hidden, while
+  // the camera is being reopened. The pointer is paused while any holds.
+  #userPaused = false;
+  #hidden = false;
+  #retrying = false;
+  #reconnect = null;
+  #constraints = null;
+  #retryTimer = 0;
   #onResize = () => this.#pointer?.setPageSize(Math.max(1, innerWidth), Math.max(1, innerHeight));
-  #onEnded = () => this.#fail(new FingerMouseError('track-ended', 'The camera stopped (unplugged or taken by another program). Retry, pick another camera, or try the demo.'));
+  #onEnded = () => this.#trackEnded();
+  #onVisibility = () => this.#visibility();
 
   constructor(options = {}) {
     super();
@@ -171,7 +182,7 @@ export class FingerMouse extends EventTarget {
 
   // ---- public surface ----
 
-  /** 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'stopped' | 'error'. */
+  /** 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'reconnecting' | 'stopped' | 'error'. */
   get state() {
     return this.#state;
   }
@@ -205,6 +216,14 @@ export class FingerMouse extends EventTarget {
   /** The on-page cursor element (null when `cursor: false`). */
   get cursor() {
     return this.#cursor;
+  }
+  /** Whether pause() paused the pointer (the state may be 'reconnecting' meanwhile). */
+  get paused() {
+    return this.#userPaused;
+  }
+  /** Whether the page is hidden: the loop and the pointer wait until it is shown. */
+  get hidden() {
+    return this.#hidden;
   }
   /** Camera frames per second, measured over the last second. */
   get fps() {
@@ -280,15 +299,17 @@ export class FingerMouse extends EventTarget {
 
   /** Pauses the pointer (the tracker goes on, so the overlay still follows). */
   pause() {
-    if (this.#state === 'stopped' || this.#state === 'error') return;
-    this.#pointer.pause();
-    this.#setState('paused');
+    if (this.#stopped || this.#state === 'error') return;
+    this.#userPaused = true;
+    this.#syncPointer();
+    if (!this.#retrying) this.#setState('paused');
   }
 
   resume() {
-    if (this.#state !== 'paused') return;
-    this.#pointer.resume();
-    this.#setState(this.#tracker ? (this.#tracker.lost ? 'lost' : 'tracking') : 'searching');
+    if (!this.#userPaused || this.#stopped) return;
+    this.#userPaused = false;
+    this.#syncPointer();
+    if (!this.#retrying && this.#state !== 'error') this.#setState(this.#trackingState());
   }
 
   /** Stops the loop and releases the camera (and the demo, cursor, wasm objects). */
@@ -296,10 +317,13 @@ export class FingerMouse extends EventTarget {
     if (this.#stopped) return;
     this.#stopped = true;
     this.#cancelLoop();
+    this.#cancelRetry();
+    this.#reconnect?.free();
+    this.#reconnect = null;
     removeEventListener('resize', this.#onResize);
+    document.removeEventListener('visibilitychange', this.#onVisibility);
     this.#leave();
-    for (const t of this.#stream?.getVideoTracks() ?? []) t.removeEventListener('ended', this.#onEnded);
-    if (this.#ownStream) for (const t of this.#stream?.getTracks() ?? []) t.stop();
+    this.#release();
     this.#demo?.stop();
     this.#demo = null;
     if (this.#ownVideo) this.#video?.remove();
@@ -320,6 +344,8 @@ export class FingerMouse extends EventTarget {
     const w = o.width ?? 640;
     const h = o.height ?? 480;
     this.#video = o.video instanceof HTMLVideoElement ? o.video : null;
+    // Checked before the camera opens, so that a bad option rejects at once.
+    this.#reconnect = o.reconnect === false ? null : new Reconnect(o.reconnect);
     try {
       if (o.demo || o.source === 'demo') {
         const d = typeof o.demo === 'object' ? o.demo : {};
@@ -336,12 +362,15 @@ export class FingerMouse extends EventTarget {
         const video = { width: { ideal: cam.width ?? w }, height: { ideal: cam.height ?? h } };
         if (cam.deviceId) video.deviceId = { exact: cam.deviceId };
         else video.facingMode = cam.facingMode ?? 'user';
+        const constraints = { video, audio: false };
         try {
-          this.#stream = await navigator.mediaDevices.getUserMedia({ video, audio: false });
+          this.#stream = await navigator.mediaDevices.getUserMedia(constraints);
         } catch (e) {
           throw cameraError(e);
         }
         this.#ownStream = true;
+        // Kept for reopening the camera when its track ends.
+        this.#constraints = constraints;
       }
       if (!this.#video) {
         this.#video = document.createElement('video');
@@ -353,8 +382,7 @@ export class FingerMouse extends EventTarget {
       v.setAttribute('playsinline', '');
       if (this.#stream) v.srcObject = this.#stream;
       for (const t of this.#stream?.getVideoTracks() ?? []) t.addEventListener('ended', this.#onEnded);
-      await v.play().catch(() => {});
-      if (!v.videoWidth) await new Promise((r) => v.addEventListener('loadedmetadata', r, { once: true }));
+      await this.#playing();
     } catch (e) {
       this.stop();
       this.#state = 'error';
@@ -369,6 +397,9 @@ export class FingerMouse extends EventTarget {
       pageHeight: Math.max(1, innerHeight),
     });
     addEventListener('resize', this.#onResize);
+    document.addEventListener('visibilitychange', this.#onVisibility);
+    this.#hidden = document.visibilityState === 'hidden';
+    this.#syncPointer();
     this.#makeCursor();
     this.#resize(this.#video.videoWidth, this.#video.videoHeight);
     this.#pending = o.init === 'auto' ? { kind: 'auto' } : null;
@@ -425,19 +456,35 @@ export class FingerMouse extends EventTarget {
 
   // ---- the loop ----
 
+  /**
+   * Asks for the next frame, unless one is asked for or being handled, or
+   * the loop is halted (stopped, failed, page hidden, camera being
+   * reopened). requestVideoFrameCallback calls back once, for the newest
+   * frame: frames presented while the loop was halted are never handled.
+   */
   #loop() {
-    if (this.#stopped) return;
+    if (this.#stopped || this.#hidden || this.#retrying || this.#state === 'error') return;
+    if (this.#callback || this.#raf || this.#inFrame) return;
     const v = this.#video;
+    const handle = (presented, mediaTime) => {
+      this.#inFrame = true;
+      this.#frame(presented, mediaTime).finally(() => {
+        this.#inFrame = false;
+        this.#loop();
+      });
+    };
     if (typeof v.requestVideoFrameCallback === 'function' && !this.#o.noVideoFrameCallback) {
       this.#callback = v.requestVideoFrameCallback((_now, meta) => {
-        this.#frame(meta.presentedFrames, meta.mediaTime).finally(() => this.#loop());
+        this.#callback = 0;
+        handle(meta.presentedFrames, meta.mediaTime);
       });
     } else {
       this.#raf = requestAnimationFrame(() => {
+        this.#raf = 0;
         // Only new frames: currentTime moves when the video presents one.
         if (v.currentTime !== this.#lastMediaTime) {
           this.#lastMediaTime = v.currentTime;
-          this.#frame(++this.#frames, v.currentTime).finally(() => this.#loop());
+          handle(++this.#frames, v.currentTime);
         } else {
           this.#loop();
         }
@@ -533,10 +580,12 @@ export class FingerMouse extends EventTarget {
         const lost = tracker.lost;
         if (lost !== wasLost) {
           this.#emit(lost ? 'lost' : 'found', { x: tracker.x, y: tracker.y, reacquired: tracker.reacquired });
-          if (this.#state !== 'paused') this.#setState(lost ? 'lost' : 'tracking');
+          if (!this.#userPaused) this.#setState(lost ? 'lost' : 'tracking');
         }
       }
-      if (this.#stopped) return;
+      // Stopped, hidden or the camera gone while the frame was read: the
+      // pointer waits (it is paused) and no frame event is sent.
+      if (this.#stopped || this.#hidden || this.#retrying) return;
       const tr = this.#tracker;
       const tip = tr && !tr.lost ? { x: tr.x, y: tr.y } : null;
       const tPointer = performance.now();
@@ -592,7 +641,7 @@ export class FingerMouse extends EventTarget {
     this.#drop();
     this.#tracker = this.#finder.startTracker(box, this.#trackerOptions);
     this.#emit('found', { x: this.#tracker.x, y: this.#tracker.y, box, reacquired: false });
-    if (this.#state !== 'paused') this.#setState('tracking');
+    if (!this.#userPaused) this.#setState('tracking');
   }
 
   /** Moves the cursor, sends pointer events, clicks on a dwell. */
@@ -676,12 +725,151 @@ export class FingerMouse extends EventTarget {
   #fail(err) {
     if (this.#stopped) return;
     this.#cancelLoop();
+    this.#cancelRetry();
+    this.#retrying = false;
     this.#setState('error');
     this.#emit('error', { code: err.code, fatal: true, message: err.message, error: err });
   }
 
   #emit(type, detail) {
     this.dispatchEvent(new CustomEvent(type, { detail }));
+  }
+
+  /** The state the loop is in when nothing holds it: searching, tracking or lost. */
+  #trackingState() {
+    return this.#tracker && !this.#pending ? (this.#tracker.lost ? 'lost' : 'tracking') : 'searching';
+  }
+
+  /**
+   * Pauses the pointer while pause(), a hidden page or a reopening camera
+   * holds it, and resumes it when none does. Pointer.resume() starts the
+   * tracking stretch afresh (history, filters, dwell), so the first frame
+   * after a gap moves nothing: the cursor does not jump and no dwell click
+   * carries over.
+   */
+  #syncPointer() {
+    const p = this.#pointer;
+    if (!p) return;
+    const hold = this.#userPaused || this.#hidden || this.#retrying;
+    if (hold && !p.paused) p.pause();
+    else if (!hold && p.paused) p.resume();
+  }
+
+  /** Plays the video and waits for its size to be known. */
+  async #playing() {
+    const v = this.#video;
+    await v.play().catch(() => {});
+    if (!v.videoWidth) await new Promise((r) => v.addEventListener('loadedmetadata', r, { once: true }));
+  }
+
+  /** Lets go of the stream: listeners off, our own tracks stopped, the video emptied. */
+  #release() {
+    for (const t of this.#stream?.getVideoTracks() ?? []) t.removeEventListener('ended', this.#onEnded);
+    if (this.#ownStream) for (const t of this.#stream?.getTracks() ?? []) t.stop();
+  }
+
+  // ---- camera faults: the track ended, the page hidden ----
+
+  /**
+   * The camera's track ended (unplugged, taken by another program). A camera
+   * this controller opened is asked for again with the same constraints, on
+   * the schedule of the Rust Reconnect (`reconnect` option); the last failed
+   * try (or a stream that was given) ends in a fatal 'track-ended' error.
+   */
+  #trackEnded() {
+    if (this.#stopped || this.#retrying || this.#state === 'error') return;
+    const first = this.#constraints && this.#reconnect ? this.#reconnect.start() : undefined;
+    if (first === undefined) {
+      this.#fail(new FingerMouseError('track-ended', TRACK_ENDED));
+      return;
+    }
+    this.#retrying = true;
+    this.#cancelLoop();
+    this.#release();
+    this.#stream = null;
+    if (this.#video) this.#video.srcObject = null;
+    this.#syncPointer();
+    this.#setState('reconnecting');
+    this.#emit('error', {
+      code: 'track-ended',
+      fatal: false,
+      message: 'The camera stopped (unplugged or taken by another program): trying to reconnect.',
+    });
+    this.#schedule(first);
+  }
+
+  #schedule(delayMs, code) {
+    const r = this.#reconnect;
+    this.#emit('reconnecting', { attempt: r.attempt, attempts: r.attempts, delayMs, at: performance.now() + delayMs, ...(code ? { code } : {}) });
+    this.#retryTimer = setTimeout(() => {
+      this.#retryTimer = 0;
+      this.#reopen();
+    }, delayMs);
+  }
+
+  #cancelRetry() {
+    if (this.#retryTimer) clearTimeout(this.#retryTimer);
+    this.#retryTimer = 0;
+  }
+
+  /** One try: getUserMedia with the constraints of the first opening. */
+  async #reopen() {
+    if (this.#stopped || !this.#retrying) return;
+    let stream;
+    try {
+      stream = await navigator.mediaDevices.getUserMedia(this.#constraints);
+    } catch (e) {
+      if (this.#stopped || !this.#retrying) return;
+      const err = cameraError(e);
+      const next = this.#reconnect.failed(err.code);
+      if (next === undefined) this.#fail(new FingerMouseError('track-ended', TRACK_ENDED, e));
+      else this.#schedule(next, err.code);
+      return;
+    }
+    if (this.#stopped || !this.#retrying) {
+      for (const t of stream.getTracks()) t.stop();
+      return;
+    }
+    // The new stream is ours from here: stop() releases it.
+    this.#stream = stream;
+    this.#ownStream = true;
+    for (const t of stream.getVideoTracks()) t.addEventListener('ended', this.#onEnded);
+    this.#video.srcObject = stream;
+    await this.#playing();
+    if (this.#stopped || this.#stream !== stream) return;
+    const r = this.#reconnect;
+    const detail = { attempt: r.attempt, attempts: r.attempts };
+    r.succeeded();
+    this.#retrying = false;
+    this.#syncPointer();
+    this.#fpsFrames = 0;
+    this.#fpsSince = performance.now();
+    // The same tracker goes on (it searches the frame when the tip is not
+    // where it was); a new size carries its window over in #frame.
+    this.#setState(this.#userPaused ? 'paused' : this.#trackingState());
+    this.#emit('reconnected', detail);
+    this.#loop();
+  }
+
+  /**
+   * The page was hidden or shown. Hidden: the loop stops asking for frames
+   * and the pointer pauses (no dwell click can fire on return). Shown: the
+   * pointer resumes afresh and the loop asks for the newest frame; no frame
+   * of the gap is handled.
+   */
+  #visibility() {
+    const hidden = document.visibilityState === 'hidden';
+    if (this.#stopped || hidden === this.#hidden) return;
+    this.#hidden = hidden;
+    this.#syncPointer();
+    if (hidden) {
+      this.#cancelLoop();
+    } else {
+      this.#fpsFrames = 0;
+      this.#fpsSince = performance.now();
+    }
+    this.#emit('visibility', { hidden });
+    if (!hidden) this.#loop();
   }
 }
 
