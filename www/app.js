@@ -66,6 +66,7 @@ const STATE_TEXT = {
   tracking: 'Tracking the fingertip.',
   lost: 'Lost the marker: bring your finger back into view, or press R to re-acquire.',
   paused: 'Pointer paused: press Space to resume.',
+  reconnecting: 'The camera stopped: reconnecting…',
   stopped: 'Stopped.',
   error: 'The camera stopped.',
 };
@@ -86,6 +87,7 @@ function showState(state) {
 }
 
 function showMessage(text, { retry = true, camera = true, demo = true, close = true } = {}) {
+  stopCountdown();
   $('message-text').textContent = text;
   $('msg-retry').hidden = !retry;
   $('msg-camera').hidden = !camera;
@@ -95,7 +97,45 @@ function showMessage(text, { retry = true, camera = true, demo = true, close = t
 }
 
 function hideMessage() {
+  stopCountdown();
   $('message').hidden = true;
+}
+
+// The countdown to the next try to reopen the camera: shown in the message,
+// hidden from screen readers (the live region announces each try instead,
+// and a changing text in the alert would be read out again and again).
+let countdown = 0;
+function startCountdown(at) {
+  stopCountdown();
+  const el = $('message-countdown');
+  const tick = () => {
+    const s = Math.max(0, (at - performance.now()) / 1000);
+    el.textContent = s > 0 ? `Next try in ${s.toFixed(1)} s.` : 'Trying now…';
+  };
+  tick();
+  countdown = setInterval(tick, 100);
+}
+function stopCountdown() {
+  clearInterval(countdown);
+  countdown = 0;
+  $('message-countdown').textContent = '';
+}
+
+function onReconnecting(e) {
+  const { attempt, attempts, delayMs, at } = e.detail;
+  const secs = delayMs / 1000;
+  const text = `The camera stopped (unplugged or taken by another program). Reconnecting: try ${attempt} of ${attempts}.`;
+  showMessage(text, { retry: false, camera: false, demo: false, close: true });
+  startCountdown(at);
+  document.body.dataset.reconnect = `${attempt}/${attempts}`;
+  announce(`The camera stopped. Reconnecting: try ${attempt} of ${attempts} in ${secs} ${secs === 1 ? 'second' : 'seconds'}.`);
+}
+
+function onReconnected() {
+  hideMessage();
+  delete document.body.dataset.error;
+  document.body.dataset.reconnect = 'done';
+  announce('The camera is back: tracking goes on.');
 }
 
 let statusAt = 0;
@@ -267,10 +307,13 @@ async function start(demo = false) {
   $('btn-stop').disabled = false;
   fm.addEventListener('state', (e) => showState(e.detail.state));
   fm.addEventListener('frame', onFrame);
+  fm.addEventListener('reconnecting', onReconnecting);
+  fm.addEventListener('reconnected', onReconnected);
   fm.addEventListener('error', (e) => {
     const d = e.detail;
     document.body.dataset.error = d.code;
     if (d.fatal) {
+      delete document.body.dataset.reconnect;
       showMessage(d.message);
       $('msg-retry').focus();
     } else {
@@ -286,6 +329,8 @@ function stop() {
   if (!fm) return;
   fm.stop();
   fm = null;
+  stopCountdown();
+  delete document.body.dataset.reconnect;
   trail.length = 0;
   document.body.classList.remove('running');
   $('btn-stop').disabled = true;
@@ -455,9 +500,9 @@ function toggleRegionEdit(on = !editingRegion) {
 
 function togglePause() {
   if (!fm) return;
-  if (fm.state === 'paused') fm.resume();
+  if (fm.paused) fm.resume();
   else fm.pause();
-  $('btn-pause').textContent = fm.state === 'paused' ? 'Resume pointer (Space)' : 'Pause pointer (Space)';
+  $('btn-pause').textContent = fm.paused ? 'Resume pointer (Space)' : 'Pause pointer (Space)';
 }
 
 $('btn-start').addEventListener('click', () => start(false));
