@@ -4,17 +4,15 @@
 // the latency from the frame callback to the pointer update.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { fileURLToPath } from 'node:url';
 import { CSP, serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
+import { ROOT, clip as writeClip, framesWithTip, matchToTruth, median, problems, quantile, recordFrames } from './helpers.mjs';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 // Screenshots go to target/screenshots/; UPDATE_SCREENSHOTS=1 writes the
 // README's copies in docs/ instead (so that a test run leaves the tree clean).
 const DOCS = process.env.UPDATE_SCREENSHOTS === '1'
@@ -29,22 +27,10 @@ const clips = {};
 const requests = [];
 const cspHeaders = [];
 
-/** Writes scene `name` at 640×480 as a .y4m clip with its truth, through the CLI. */
-function clip(name) {
-  const out = path.join(tmp, `${name}.y4m`);
-  const truth = path.join(tmp, `${name}.json`);
-  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', name, '--size', '640x480', '--out', out, '--truth', truth], {
-    cwd: ROOT,
-    stdio: ['ignore', 'ignore', 'inherit'],
-  });
-  const t = JSON.parse(readFileSync(truth, 'utf8'));
-  return { file: out, truth: t.truth };
-}
-
 before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-e2e-'));
-  clips['518'] = clip('518');
-  clips.hold = clip('hold');
+  clips['518'] = writeClip(tmp, '518');
+  clips.hold = writeClip(tmp, 'hold');
   server = await serve({ port: 0, root: path.join(ROOT, 'dist'), quiet: true });
   mkdirSync(DOCS, { recursive: true });
 });
@@ -63,14 +49,7 @@ async function open(rel, { video, extraArgs = [], initScript } = {}) {
     if (r.request().resourceType() === 'document') cspHeaders.push(r.headers()['content-security-policy']);
   });
   if (initScript) await page.addInitScript(initScript);
-  await page.addInitScript(() => {
-    window.__frames = [];
-    window.__clicks = [];
-    addEventListener('fingermouse:frame', (e) => {
-      const d = e.detail;
-      window.__frames.push({ tip: d.tip, pointer: { x: d.pointer.x, y: d.pointer.y, status: d.pointer.status }, state: d.state, pf: d.presentedFrames, t: d.time });
-    });
-  });
+  await page.addInitScript(recordFrames);
   await page.goto(new URL(rel, server.url).href, { waitUntil: 'load' });
   const done = async () => {
     requests.push(...log.requests);
@@ -78,58 +57,6 @@ async function open(rel, { video, extraArgs = [], initScript } = {}) {
   };
   return { context, page, log, done };
 }
-
-const problems = (log) => [
-  ...log.errors.map((e) => `uncaught: ${e}`),
-  ...log.console.filter((m) => m.type === 'error').map((m) => `console.error: ${m.text}`),
-  ...log.failed.map((f) => `request failed: ${f}`),
-];
-
-/** Waits until the page has collected `n` frames with a tip. */
-async function framesWithTip(page, n, timeout = 20000) {
-  await page.waitForFunction((k) => window.__frames.filter((f) => f.tip).length >= k, n, { timeout, polling: 100 });
-  return page.evaluate(() => window.__frames);
-}
-
-/**
- * Matches each tip to the truth of a looping clip: the first tip to the
- * nearest truth point anywhere, each next one to the nearest within ±12
- * frames of the previous match + 1 (the fake camera's frame index is not
- * exposed, and frames may be dropped or repeated), anywhere again when that
- * is more than 6 px off (sync lost). Returns the errors, px.
- */
-function matchToTruth(tips, truth) {
-  const n = truth.length;
-  const dist = (p, i) => {
-    const t = truth[((i % n) + n) % n];
-    return t ? Math.hypot(p.x - t[0], p.y - t[1]) : Infinity;
-  };
-  const errors = [];
-  let at = -1;
-  for (const p of tips) {
-    let best = Infinity;
-    let bi = at;
-    const [lo, hi] = at < 0 ? [0, n - 1] : [at - 11, at + 13];
-    for (let i = lo; i <= hi; i++) {
-      const d = dist(p, i);
-      if (d < best) [best, bi] = [d, i];
-    }
-    if (best > 6 && at >= 0) {
-      // Lost sync (dropped or repeated camera frames, the path crossing
-      // itself): match anywhere on the loop again.
-      for (let i = 0; i < n; i++) {
-        const d = dist(p, i);
-        if (d < best) [best, bi] = [d, i];
-      }
-    }
-    at = bi;
-    errors.push(best);
-  }
-  return errors;
-}
-
-const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
-const quantile = (a, q) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.floor(q * a.length))];
 
 async function axe(page, label) {
   await page.evaluate(axeSource);
