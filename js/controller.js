@@ -265,7 +265,9 @@ export class FingerMouse extends EventTarget {
   reacquire() {
     this.#pending = { kind: 'auto' };
     this.#drop();
-    this.#setState('searching');
+    // While the camera is being reopened the state stays 'reconnecting'; the
+    // search starts with the first frame of the new stream.
+    if (!this.#retrying) this.#setState('searching');
   }
 
   /** Initialises on the marker at (or near) camera pixel (x, y), on the next frame. */
