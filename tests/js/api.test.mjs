@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
-import init, { Pointer, Scene, Tracker, wasmMemory } from '../../js/node.js';
+import init, { Pointer, Reconnect, Scene, Tracker, wasmMemory } from '../../js/node.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -339,4 +339,21 @@ test('windowIn carries the window to another resolution, and tracking goes on fr
   assert.ok(worst < 8, `after the switch, worst error ${worst} px`);
   assert.throws(() => t.windowIn(0, 480), /width = 0 is not allowed/);
   for (const o of [t, u, small, large]) o.free();
+});
+
+test('Reconnect: the camera reconnection schedule, its errors, and a freed one', async () => {
+  await init();
+  const r = new Reconnect();
+  assert.deepEqual([...r.schedule()], [500, 1000, 2000, 4000]);
+  assert.equal(r.start(), 500);
+  assert.equal(r.failed('no-camera'), 1000);
+  assert.equal(r.attempt, 2);
+  assert.throws(() => r.failed(7), /code = 7 is not allowed/);
+  assert.equal(r.failed('camera-busy'), 2000);
+  assert.equal(r.failed('permission-denied'), undefined, 'a withdrawn permission ends it');
+  assert.equal(r.attempt, 0);
+  assert.throws(() => new Reconnect({ attemps: 3 }), /unknown option 'reconnect.attemps': did you mean 'attempts'\?/);
+  assert.equal(new Reconnect({ attempts: 0 }).start(), undefined);
+  r.free();
+  assert.throws(() => r.start(), /Reconnect.start: this Reconnect has been freed/);
 });
