@@ -640,7 +640,7 @@ impl Tracker {
         // velocity means nothing: the prior starts again from rest. (Not
         // when the tip is merely reported lost: under motion blur ρ stays
         // low while the filter still follows, and dropping the velocity
-        // then loses the tip for good; measured on "blur-noise-jpeg".)
+        // then loses the tip for good; measured on "blur-fast".)
         if jumped {
             self.estimates = [[x, y]; MAX_ORDER];
             self.estimates_len = 1;
