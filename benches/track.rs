@@ -1,7 +1,10 @@
 //! Per-frame cost of `Tracker::track` at three camera resolutions and three
 //! particle counts, on frames of the synthetic "518" scene scaled to the
 //! resolution. The frames are rendered before timing and played forwards
-//! then backwards, so that the motion stays continuous.
+//! then backwards, so that the motion stays continuous. `lost-adaptive-50`
+//! is the default tracker (re-acquisition on) on frames of "exit-reenter"
+//! with the tip out of view, so that every frame searches the whole frame:
+//! the cost while lost.
 //!
 //! `cargo bench --bench track` prints criterion's figures; the README's table
 //! comes from it.
@@ -52,6 +55,42 @@ fn bench_track(c: &mut Criterion) {
                 })
             });
         }
+    }
+    for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720)] {
+        let scene = Scene::named_with_size("exit-reenter", 1, w, h).expect("scene");
+        let render = |i: usize| {
+            let mut px = vec![0u8; (w * h * 4) as usize];
+            scene.render_mut(i, &mut px).expect("render");
+            px
+        };
+        let hidden: Vec<Vec<u8>> = (0..scene.len())
+            .filter(|&i| scene.truth(i).is_none())
+            .take(FRAMES)
+            .map(render)
+            .collect();
+        assert!(!hidden.is_empty(), "exit-reenter hides the tip");
+        let first = render(0);
+        let first = Frame::new(&first, w, h).expect("frame");
+        let mut tracker =
+            Tracker::new(&first, scene.initial_box(), TrackerConfig::default()).expect("tracker");
+        let mut k = 0usize;
+        group.bench_with_input(
+            BenchmarkId::new("lost-adaptive-50", format!("{w}x{h}")),
+            &(),
+            |b, _| {
+                b.iter(|| {
+                    k = (k + 1) % hidden.len();
+                    let f = Frame::new(&hidden[k], w, h).expect("frame");
+                    black_box(tracker.track(&f).expect("track"))
+                })
+            },
+        );
+        assert!(
+            tracker
+                .track(&Frame::new(&hidden[0], w, h).expect("frame"))
+                .expect("track")
+                .lost
+        );
     }
     group.finish();
 }
