@@ -44,13 +44,19 @@ export interface TrackerOptions {
    * `crypto.getRandomValues` (read it back from `tracker.seed`); pass one
    * for reproducible runs (tests do). */
   seed?: number | bigint;
-  /** Search the whole frame when the marker is lost (default true). */
+  /** Default true: search the whole frame when no particle matches well,
+   * take a match after a loss only with skin around it, and centre the
+   * estimate on a motion-blur smear. False: the thesis's filters as
+   * published. */
   redetect?: boolean;
   /** ρ of the best particle below which re-detection searches, 0 to 1 (default 0.6). */
   searchBelow?: number;
   /** ρ a re-detection candidate needs to be taken, 0 to 1 (default 0.7). */
   acceptAbove?: number;
-  /** ρ at the estimate below which a frame counts as a miss, 0 to 1 (default 0.5). */
+  /** ρ at the estimate below which a frame counts as a miss, 0 to 1 (default
+   * 0.5), for a tip at rest; at speed |v| px/frame it is scaled by
+   * s / (s + |v|), s the window's mean side, because motion blur dilutes a
+   * fast tip's colours. */
   lostBelow?: number;
   /** Consecutive misses after which the tip is reported lost, 1 to 10000 (default 3). */
   lostAfter?: number;

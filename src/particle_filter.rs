@@ -188,6 +188,18 @@ impl ParticleFilter {
         self.n_eff = n as f32;
     }
 
+    /// Moves every particle (and its history) by `(dx, dy)`.
+    pub fn translate(&mut self, dx: f32, dy: f32) {
+        for (p, h) in self.particles.iter_mut().zip(self.histories.iter_mut()) {
+            p.x += dx;
+            p.y += dy;
+            for q in h.iter_mut() {
+                q[0] += dx;
+                q[1] += dy;
+            }
+        }
+    }
+
     /// The particles (position and normalised weight).
     pub fn particles(&self) -> &[Particle] {
         &self.particles

@@ -51,13 +51,15 @@ fn blur_noise_and_jpeg_do_not_lose_the_tip() {
 
 /// The same at 35 px/frame on the arc, where the tape is smeared over three
 /// times its length and a window anywhere along the smear matches about as
-/// well: 2.31 px and 2.1 % off (README), above the 2 px / 1 % of the scene
+/// well. Without the centring on the smear: 2.31 px and 2.1 % off; with it
+/// 2.05 px and 1.0 % (README), still just above the 2 px of the scene
 /// above. This pins what is measured, so that a change that makes it worse
 /// fails; it is a limit, not a target met.
 #[test]
 fn faster_blur_regression_guard() {
     let s = default_on("blur-fast");
-    assert!(s.mean <= 2.6 && s.off_percent <= 2.5, "{s:?}");
+    assert!(s.mean <= 2.15 && s.off_percent <= 1.2, "{s:?}");
+    assert_eq!(s.lost_visible_percent, 0.0, "{s:?}");
 }
 
 /// The thesis's worst case (ch. 5.2): the tip leaves the view while a red
