@@ -322,6 +322,8 @@ const CANDIDATES: usize = 4;
 /// The fraction of the estimate's ρ that a point along a motion-blur smear
 /// keeps while it still counts as on the smear (see `centre_on_smear`).
 const SMEAR_KEEP: f32 = 0.75;
+/// The most steps the walk along a smear takes each way.
+const SMEAR_STEPS: i32 = 16;
 
 impl Search {
     fn new(frame: &Frame, window: Rect, reference: &Reference, bins: &BinMap) -> Search {
@@ -578,7 +580,7 @@ impl Tracker {
     /// motion-blur smear (the tip smeared along its motion, about as good a
     /// match anywhere along it): it walks forwards and backwards along the
     /// last velocity in quarter-window steps while ρ keeps 75 % of its value
-    /// (at most the speed each way), and the estimate and the particles move
+    /// (at most the speed, and 16 steps, each way), and the estimate and the particles move
     /// to the middle of that stretch, by at most half the speed: the middle
     /// of the exposure, which is where the tip is ("blur-fast": 2.31 → 2.05
     /// px mean error, 2.1 → 1.0 % of frames off).
@@ -750,7 +752,7 @@ impl Tracker {
         }
         let (ux, uy) = (self.last.vx / speed, self.last.vy / speed);
         let step = 0.25 * side;
-        let reach = libm::ceilf(speed / step) as i32;
+        let reach = (libm::ceilf(speed / step) as i32).min(SMEAR_STEPS);
         let keep = SMEAR_KEEP * rho;
         let mut extent = [0i32; 2];
         for (e, sign) in extent.iter_mut().zip([1.0f32, -1.0]) {

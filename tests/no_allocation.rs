@@ -34,10 +34,12 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn tracking_a_clip_allocates_nothing_per_frame() {
-    // The jump and the exit/re-entry make the default tracker search.
+    // The jump and the exit/re-entry make the default tracker search; the
+    // fast blur makes it centre on smears.
     for (scene, method) in [
         ("jump", Method::Adaptive),
         ("exit-reenter", Method::Adaptive),
+        ("blur-fast", Method::Adaptive),
         ("518", Method::Velocity),
         ("518", Method::General),
         ("518", Method::MeanShift),
@@ -68,7 +70,7 @@ fn tracking_a_clip_allocates_nothing_per_frame() {
             0,
             "{scene} / {method:?}: allocations while tracking"
         );
-        if method == Method::Adaptive {
+        if scene == "jump" || scene == "exit-reenter" {
             assert!(reacquired > 0, "{scene}: the search path was exercised");
         }
     }
