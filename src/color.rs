@@ -16,7 +16,7 @@
 //!   `ρ = Σ √(h₀(l) h(l))`, and a window's likelihood is
 //!   `exp(−λ (1 − ρ))` with λ = 20 ([`likelihood`]).
 
-use crate::error::{Error, check_range};
+use crate::error::{Error, check_unit};
 use crate::frame::Frame;
 
 /// Default λ of the likelihood `exp(−λ D²)` (thesis eq. 3.11).
@@ -69,14 +69,8 @@ impl ColorConfig {
                 });
             }
         }
-        check_range(
-            "minSaturation",
-            self.min_saturation,
-            0.0,
-            1.0,
-            "a number from 0 to 1",
-        )?;
-        check_range("minValue", self.min_value, 0.0, 1.0, "a number from 0 to 1")?;
+        check_unit("minSaturation", self.min_saturation)?;
+        check_unit("minValue", self.min_value)?;
         Ok(())
     }
 

@@ -7,7 +7,7 @@
 //! page can start tracking from a frame alone or from one click.
 
 use crate::color::rgb_to_hsv;
-use crate::error::{Error, check_range};
+use crate::error::{Error, check_range, check_unit};
 use crate::frame::{Frame, Rect};
 
 /// What counts as the marker's colour.
@@ -38,7 +38,7 @@ impl Default for MarkerColor {
 impl MarkerColor {
     /// Checks every field.
     pub fn validate(&self) -> Result<(), Error> {
-        check_range("hue", self.hue, 0.0, 1.0, "a number from 0 to 1")?;
+        check_unit("hue", self.hue)?;
         check_range(
             "hueTolerance",
             self.hue_tolerance,
@@ -46,14 +46,8 @@ impl MarkerColor {
             0.5,
             "a number from 0 to 0.5",
         )?;
-        check_range(
-            "minSaturation",
-            self.min_saturation,
-            0.0,
-            1.0,
-            "a number from 0 to 1",
-        )?;
-        check_range("minValue", self.min_value, 0.0, 1.0, "a number from 0 to 1")?;
+        check_unit("minSaturation", self.min_saturation)?;
+        check_unit("minValue", self.min_value)?;
         Ok(())
     }
 

@@ -166,6 +166,11 @@ pub(crate) fn check_range(
     }
 }
 
+/// [`check_range`] over 0–1, the range of every fraction and threshold.
+pub(crate) fn check_unit(name: &'static str, value: f32) -> Result<f32, Error> {
+    check_range(name, value, 0.0, 1.0, "a number from 0 to 1")
+}
+
 /// `v` as a person would write it: the shortest decimal that reads back as
 /// the same `f32` (`0.1`, `-5`, `1000000`), `NaN`, `inf` or `-inf`; like
 /// `f32`'s `Display` except that magnitudes below 1e-5 or from 1e16 up are

@@ -9,7 +9,7 @@
 //! ρ near 0 (likelihoods near e⁻²⁰) never underflow to a division by zero.
 //! All buffers are sized at construction: nothing is allocated per frame.
 
-use crate::error::{Error, check_range};
+use crate::error::{Error, check_range, check_unit};
 use crate::motion::{MAX_ORDER, MotionModel};
 use rand::rngs::Xoshiro256PlusPlus;
 use rand::{RngExt, SeedableRng};
@@ -84,13 +84,7 @@ impl FilterConfig {
             1000.0,
             "a number from 0 to 1000 (px)",
         )?;
-        check_range(
-            "resampleBelow",
-            self.resample_below,
-            0.0,
-            1.0,
-            "a number from 0 to 1",
-        )?;
+        check_unit("resampleBelow", self.resample_below)?;
         Ok(())
     }
 }

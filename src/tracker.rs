@@ -32,7 +32,7 @@
 //! ```
 
 use crate::color::{BinMap, ColorConfig, DEFAULT_LAMBDA, Kernel, Reference, window_histogram_mut};
-use crate::error::{Error, check_range};
+use crate::error::{Error, check_range, check_unit};
 use crate::frame::{Frame, Rect};
 use crate::mean_shift::{MeanShiftConfig, mean_shift};
 use crate::motion::{AdaptiveAr, MAX_ORDER, MotionModel, Prior, Segment};
@@ -233,7 +233,7 @@ impl TrackerConfig {
             ("acceptAbove", self.accept_above),
             ("lostBelow", self.lost_below),
         ] {
-            check_range(name, v, 0.0, 1.0, "a number from 0 to 1")?;
+            check_unit(name, v)?;
         }
         if self.lost_after == 0 || self.lost_after > 10_000 {
             return Err(Error::InvalidParameter {
