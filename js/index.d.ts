@@ -64,7 +64,8 @@ export interface TrackerOptions {
   speedSigma?: number;
   /** Re-detection takes only candidates that skin touches (default true). */
   requireSkin?: boolean;
-  /** Rate of the reference model's update, 0 to 1 (default 0: off; it drifts, see README). */
+  /** Rate of the reference model's update on its marker colours, 0 to 1
+   * (default 0: off; it gains nothing on the scenes measured, see README). */
   modelUpdate?: number;
   /** ρ at the estimate above which the model is updated, 0 to 1 (default 0.9). */
   updateAbove?: number;

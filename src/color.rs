@@ -571,12 +571,38 @@ impl Reference {
         ((s / total.sqrt()).min(1.0), total / kernel.sum)
     }
 
-    /// Blends `h` into the reference: `h₀ ← (1 − rate) h₀ + rate h`
-    /// (Nummiaro, Koller-Meier and Van Gool 2003). No allocation.
-    pub fn blend(&mut self, h: &[f32], rate: f32) {
+    /// Blends `h` into the reference on the selected bins only, keeping
+    /// their total mass: `h₀(u) ← (1 − rate) h₀(u) + rate · m₀/m · h(u)` for
+    /// each selected `u`, where `m₀` and `m` are the selected bins' masses in
+    /// `h₀` and `h` (after Nummiaro, Koller-Meier and Van Gool 2003, who
+    /// blend every bin). The other bins keep their value. Nothing changes
+    /// when `h` has no mass on the selected bins. No allocation.
+    ///
+    /// ```
+    /// use finger_mouse::color::Reference;
+    /// let mut r = Reference::new(vec![0.5, 0.3, 0.2]).unwrap();
+    /// // The window shows bin 1 where the model had bin 0; bin 2 is not selected.
+    /// r.blend_where(&[0.0, 0.6, 0.4], 0.5, |u| u < 2);
+    /// let h = r.histogram();
+    /// assert!((h[0] - 0.25).abs() < 1e-6 && (h[1] - 0.55).abs() < 1e-6 && (h[2] - 0.2).abs() < 1e-6);
+    /// ```
+    pub fn blend_where(&mut self, h: &[f32], rate: f32, selected: impl Fn(usize) -> bool) {
         let rate = rate.clamp(0.0, 1.0);
-        for (a, &b) in self.histogram.iter_mut().zip(h) {
-            *a = (1.0 - rate) * *a + rate * b;
+        let (mut m0, mut m) = (0.0f32, 0.0f32);
+        for (u, (&a, &b)) in self.histogram.iter().zip(h).enumerate() {
+            if selected(u) {
+                m0 += a;
+                m += b;
+            }
+        }
+        if m.is_nan() || m <= 0.0 {
+            return;
+        }
+        let scale = m0 / m;
+        for (u, (a, &b)) in self.histogram.iter_mut().zip(h).enumerate() {
+            if selected(u) {
+                *a = (1.0 - rate) * *a + rate * scale * b;
+            }
         }
         self.refresh();
     }

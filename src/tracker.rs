@@ -158,10 +158,17 @@ pub struct TrackerConfig {
     pub lost_below: f32,
     /// Consecutive misses after which the tip is reported lost.
     pub lost_after: u32,
-    /// Rate α of the reference model's update (Nummiaro, Koller-Meier and
-    /// Van Gool 2003): on a frame whose estimate matches with
-    /// ρ ≥ `update_above`, `h₀ ← (1 − α) h₀ + α h(estimate)`. 0 (default)
-    /// keeps the first frame's model, as the thesis does.
+    /// Rate α of the reference model's update (after Nummiaro, Koller-Meier
+    /// and Van Gool 2003): on a frame whose estimate matches with
+    /// ρ ≥ `update_above`, the model's marker colours (the bins the first
+    /// frame shows more on the marker than in the background,
+    /// `h₀/(h₀ + h_background) > ½`) move towards the window's by α, keeping
+    /// their total mass ([`Reference::blend_where`]); the other bins (the
+    /// desk, the skin) keep the first frame's. Blending every bin, as
+    /// Nummiaro et al. do, drifts: the model takes in skin and the window
+    /// slides along the finger ("518" at α = 0.02: 0.86 → 1.71 px; this way
+    /// 0.87). 0 (default) keeps the first frame's model, as the thesis does:
+    /// on the scenes here the update gains nothing (README).
     pub model_update: f32,
     /// ρ at the estimate above which the reference model is updated (0–1).
     pub update_above: f32,
@@ -647,7 +654,9 @@ impl Tracker {
             let inside =
                 window_histogram_mut(frame, r.x, r.y, &self.kernel, &self.bins, &mut self.hist);
             if inside >= 0.5 {
-                self.reference.blend(&self.hist, self.config.model_update);
+                let marker = &self.search.ratio;
+                self.reference
+                    .blend_where(&self.hist, self.config.model_update, |u| marker[u] > 0.5);
             }
         }
         let prev = self.estimates[0];

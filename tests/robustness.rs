@@ -85,14 +85,18 @@ fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
     assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{s:?}");
 }
 
-/// The reference model's update (Nummiaro et al.), off by default: with it
-/// on, the tip is still never lost on the stable "518", but the window
-/// drifts along the finger (the model takes in skin): the mean error grows
-/// (README, `cargo run --release --example update`). Off, the model is the
-/// first frame's, and lighting and white balance are handled by the
-/// hue-centred bins (the tests above).
+/// The reference model's update (after Nummiaro et al., on the marker's
+/// colours only), off by default: on the stable scenes it does not drift
+/// (blending every bin, as Nummiaro et al. do, took "518" from 0.86 to
+/// 1.71 px at α = 0.02: the model took in skin and the window slid along the
+/// finger), and under a white-balance shift three times the "white-balance"
+/// scene's it helps (README, `cargo run --release --example update`). On
+/// the named scenes it gains nothing, so the default keeps the first
+/// frame's model, as the thesis does.
 #[test]
-fn the_reference_update_keeps_the_tip_but_drifts() {
+fn the_reference_update_does_not_drift_and_follows_a_harsh_white_balance() {
+    use finger_mouse::eval::evaluate_with;
+    use finger_mouse::synth::{Scene, SceneConfig};
     let seeds: Vec<u64> = (1..=10).collect();
     let off = TrackerConfig::default();
     assert_eq!(off.model_update, 0.0);
@@ -100,7 +104,28 @@ fn the_reference_update_keeps_the_tip_but_drifts() {
         model_update: 0.05,
         ..off
     };
-    let r = evaluate("518", &[off, on], &seeds).expect("evaluation");
-    assert_eq!(r[1].off_percent, 0.0, "{:?}", r[1]);
-    assert!(r[1].mean > r[0].mean + 0.5, "{:?} vs {:?}", r[1], r[0]);
+    for scene in ["518", "hold"] {
+        let r = evaluate(scene, &[off, on], &seeds).expect("evaluation");
+        assert_eq!(r[1].off_percent, 0.0, "{scene}: {:?}", r[1]);
+        assert!(
+            (r[1].mean - r[0].mean).abs() <= 0.1,
+            "{scene}: {:?} vs {:?}",
+            r[1],
+            r[0]
+        );
+    }
+    let harsh = |seed| {
+        let config = SceneConfig {
+            white_balance_shift: 0.45,
+            ..SceneConfig::named("white-balance")?
+        };
+        Scene::with_config("white-balance", seed, config)
+    };
+    let r = evaluate_with(harsh, &[off, on], &seeds).expect("evaluation");
+    assert!(
+        r[1].off_percent <= 1.0 && r[1].mean < r[0].mean,
+        "{:?} vs {:?}",
+        r[1],
+        r[0]
+    );
 }
