@@ -359,3 +359,127 @@ test('tab hidden and shown again: no frames while hidden, no burst after, the po
     await done();
   }
 });
+
+test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a note, tracking goes on from the same place, tips on the truth, the pointer not jumping', async () => {
+  // Chromium's fake camera cannot change its resolution, so getUserMedia
+  // hands out a canvas's stream instead: the fake camera (the 518 clip at
+  // 640×480) plays in a detached <video>, and each of its frames is drawn,
+  // scaled, into a canvas of the size __setCameraSize() asks for. The size
+  // changes just before a draw, so no blank canvas is ever captured.
+  const { page, log, done } = await open('?start&init=auto', {
+    initScript: () => {
+      const real = navigator.mediaDevices.getUserMedia.bind(navigator.mediaDevices);
+      navigator.mediaDevices.getUserMedia = async (c) => {
+        const cam = await real(c);
+        const video = document.createElement('video');
+        video.muted = true;
+        video.srcObject = cam;
+        await video.play();
+        const canvas = document.createElement('canvas');
+        canvas.width = 640;
+        canvas.height = 480;
+        const ctx = canvas.getContext('2d', { alpha: false });
+        let next = null;
+        const draw = () => {
+          if (next) {
+            [canvas.width, canvas.height] = next;
+            next = null;
+          }
+          ctx.drawImage(video, 0, 0, canvas.width, canvas.height);
+          video.requestVideoFrameCallback(draw);
+        };
+        video.requestVideoFrameCallback(draw);
+        window.__setCameraSize = (w, h) => {
+          next = [w, h];
+        };
+        const out = canvas.captureStream(30);
+        out.getVideoTracks()[0].addEventListener('ended', () => cam.getTracks().forEach((t) => t.stop()));
+        return out;
+      };
+    },
+  });
+  try {
+    await framesWithTip(page, 40);
+    await page.waitForFunction(() => globalThis.fingerMouse.state === 'tracking');
+    const [w0, h0] = [640, 480];
+    for (const [w, h] of [[1280, 960], [320, 240]]) {
+      const n = await page.evaluate(([w, h]) => {
+        window.__events.length = 0;
+        window.__setCameraSize(w, h);
+        return window.__frames.length;
+      }, [w, h]);
+      // 60 tips at the new size.
+      await page.waitForFunction(
+        ([n, w]) => window.__frames.slice(n).filter((f) => f.w === w && f.tip).length >= 90,
+        [n, w],
+        { timeout: 8000, polling: 100 },
+      );
+      const r = await page.evaluate(() => ({
+        frames: window.__frames,
+        events: window.__events,
+        state: globalThis.fingerMouse.state,
+        reader: globalThis.fingerMouse.reader,
+        message: {
+          text: document.getElementById('message-text').textContent,
+          shown: !document.getElementById('message').hidden,
+          buttons: [...document.querySelectorAll('#message button')].filter((b) => !b.hidden).map((b) => b.id),
+          error: document.body.dataset.error,
+        },
+      }));
+      const from = `${r.frames[n - 1].w}×${r.frames[n - 1].h}`;
+      // The first frame at the new size, and the one before it.
+      const at = r.frames.findIndex((f, i) => i >= n && f.w === w);
+      assert.ok(at >= n, 'a frame at the new size');
+      assert.ok(r.frames.slice(at).every((f) => f.w === w && f.h === h), 'every frame after it at the new size');
+      const pre = r.frames[at - 1];
+      const post = r.frames[at];
+      // The note, not a fatal message.
+      const errs = r.events.filter((e) => e.type === 'error');
+      assert.deepEqual(errs.map((e) => [e.code, e.fatal]), [['resolution-changed', false]]);
+      const note = `The camera changed its resolution from ${from} to ${w}×${h}: tracking goes on from the same place.`;
+      assert.equal(errs[0].message, note);
+      assert.ok(r.message.shown);
+      assert.equal(r.message.text, note);
+      assert.equal(r.message.error, 'resolution-changed');
+      assert.ok(!r.message.buttons.includes('msg-retry'), r.message.buttons.join());
+      assert.equal(r.state, 'tracking');
+      // No search from scratch: the tracker starts from the window carried over.
+      const states = r.events.filter((e) => e.type === 'state').map((e) => e.state);
+      assert.deepEqual(states, ['searching', 'tracking']);
+      const refound = r.frames.slice(at).findIndex((f) => f.tip && f.state === 'tracking');
+      assert.ok(refound >= 0 && refound <= 3, `tip found again ${refound} frames after the change`);
+      // The tips at the new size, back in the clip's 640×480 (pixel centres at integers).
+      const back = (p) => ({ x: ((p.x + 0.5) * w0) / w - 0.5, y: ((p.y + 0.5) * h0) / h - 0.5 });
+      const tips = r.frames.slice(at).filter((f) => f.tip).map((f) => back(f.tip));
+      const errors = matchToTruth(tips, clip518.truth);
+      const first = matchToTruth(tips.slice(0, 5), clip518.truth);
+      // The pointer (page px) across the change, and page px per clip px of
+      // tip motion before and after it (the relative mapping scales with the
+      // frame, so that should hold).
+      const jump = Math.hypot(post.pointer.x - pre.pointer.x, post.pointer.y - pre.pointer.y);
+      const gain = (fs) => {
+        let page = 0;
+        let tip = 0;
+        for (let i = 1; i < fs.length; i++) {
+          if (!fs[i].tip || !fs[i - 1].tip) continue;
+          page += Math.hypot(fs[i].pointer.x - fs[i - 1].pointer.x, fs[i].pointer.y - fs[i - 1].pointer.y);
+          tip += Math.hypot(fs[i].tip.x - fs[i - 1].tip.x, fs[i].tip.y - fs[i - 1].tip.y) * (w0 / fs[i].w);
+        }
+        return page / tip;
+      };
+      const gBefore = gain(r.frames.slice(Math.max(n - 90, 0), at));
+      const gAfter = gain(r.frames.slice(at));
+      console.log(
+        `# ${from} → ${w}×${h}: tip found again ${refound} frames after the change, ${tips.length} tips, median error ${median(errors).toFixed(2)} px at 640×480 ` +
+          `(first 5: ${median(first).toFixed(2)}), the pointer moved ${jump.toFixed(2)} px across the change, ` +
+          `${gBefore.toFixed(2)} → ${gAfter.toFixed(2)} page px per clip px, reader ${r.reader}`,
+      );
+      assert.ok(median(errors) <= 3, `median error ${median(errors)} px`);
+      assert.ok(gAfter >= 0.5 * gBefore && gAfter <= 2 * gBefore, `page px per clip px ${gBefore} → ${gAfter}`);
+      assert.ok(jump <= 1, `the pointer jumped ${jump} px: ${JSON.stringify(pre.pointer)} → ${JSON.stringify(post.pointer)}`);
+    }
+    assert.deepEqual(problems(log), []);
+  } finally {
+    await done();
+  }
+});

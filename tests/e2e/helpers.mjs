@@ -73,7 +73,7 @@ export function recordFrames() {
   window.__clicks = [];
   addEventListener('fingermouse:frame', (e) => {
     const d = e.detail;
-    window.__frames.push({ tip: d.tip, pointer: { x: d.pointer.x, y: d.pointer.y, status: d.pointer.status }, state: d.state, pf: d.presentedFrames, t: d.time });
+    window.__frames.push({ tip: d.tip, pointer: { x: d.pointer.x, y: d.pointer.y, status: d.pointer.status }, state: d.state, pf: d.presentedFrames, t: d.time, w: d.width, h: d.height });
   });
 }
 
