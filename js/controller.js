@@ -550,7 +550,7 @@ export class FingerMouse extends EventTarget {
             ? this.#tracker.windowIn(v.videoWidth, v.videoHeight)
             : null;
         this.#resize(v.videoWidth, v.videoHeight);
-        this.#pending = carried ? { kind: 'box', box: carried } : { kind: 'auto' };
+        this.#pending = carried ? { kind: 'carried', box: carried } : { kind: 'auto' };
         this.#setState('searching');
         this.#emit('error', {
           code: 'resolution-changed',
@@ -631,6 +631,10 @@ export class FingerMouse extends EventTarget {
   #start(pending) {
     let box = null;
     if (pending?.kind === 'box') box = pending.box;
+    // The window carried over to a new resolution: its reference model is
+    // taken from this frame, so snap it to the marker under its centre (the
+    // tip has moved since the last estimate); the window itself if none.
+    else if (pending?.kind === 'carried') box = this.#finder.findAt(pending.box.x + pending.box.width / 2, pending.box.y + pending.box.height / 2) ?? pending.box;
     else if (pending?.kind === 'at') box = this.#finder.findAt(pending.x, pending.y);
     else if (pending?.kind === 'auto') box = this.#finder.find();
     if (pending?.kind !== 'auto') this.#pending = null;
