@@ -1,7 +1,8 @@
 // Camera faults in the page, end to end in headless Chromium: no camera,
 // camera busy, the track ending (reconnected automatically, or every try
-// failing, or the page stopped during a try), and the tab hidden and shown
-// again. (Permission denied is tested in app.test.mjs.)
+// failing, or the page stopped during a try), the tab hidden and shown
+// again, and the resolution changing mid-stream (a canvas stream in place of
+// the camera). (Permission denied is tested in app.test.mjs.)
 //
 // One Chromium with the fake camera serves every test but "no camera", which
 // launches one without a fake device; each test has its own page.
