@@ -447,7 +447,7 @@ export class FingerMouse extends EventTarget {
     this.#finder?.free();
     this.#finder = new MarkerFinder(w, h);
     this.#view = null;
-    this.#pointer.setOptions({ cameraWidth: w, cameraHeight: h });
+    this.#pointer.setCameraSize(w, h);
   }
 
   #drop() {

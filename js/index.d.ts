@@ -306,6 +306,9 @@ export class Pointer {
   recenter(x?: number, y?: number): void;
   /** The page's new size, CSS px (the cursor keeps its relative position). */
   setPageSize(width: number, height: number): void;
+  /** The camera's new frame size, px (its resolution changed): the valid
+   * region is rescaled with it; on error nothing changes. */
+  setCameraSize(width: number, height: number): void;
   /** Changes the options given and keeps the others; on error nothing changes. */
   setOptions(options: PointerOptions): void;
   /** The options in use. */

@@ -983,6 +983,32 @@ impl Pointer {
         Ok(())
     }
 
+    /// Tells the pointer the camera's new frame size (the camera changed its
+    /// resolution): the valid region is rescaled with the frame, so that it
+    /// covers the same part of the view, and the averaging history, the
+    /// filter and the current dwell time restart (tip positions of the two
+    /// sizes do not mix). The cursor stays. On error nothing changes.
+    ///
+    /// ```
+    /// use finger_mouse::cursor::{Pointer, PointerConfig, Region};
+    /// let mut config = PointerConfig::new(640, 480, 1280.0, 720.0);
+    /// config.valid_region = Some(Region::new(64.0, 48.0, 512.0, 384.0));
+    /// let mut pointer = Pointer::new(config).unwrap();
+    /// pointer.set_camera_size(320, 240).unwrap();
+    /// assert_eq!(pointer.valid_region(), Region::new(32.0, 24.0, 256.0, 192.0));
+    /// ```
+    pub fn set_camera_size(&mut self, width: u32, height: u32) -> Result<(), Error> {
+        let mut config = self.config;
+        let sx = width as f32 / config.camera_width.max(1) as f32;
+        let sy = height as f32 / config.camera_height.max(1) as f32;
+        config.camera_width = width;
+        config.camera_height = height;
+        config.valid_region = config
+            .valid_region
+            .map(|r| Region::new(r.x * sx, r.y * sy, r.width * sx, r.height * sy));
+        self.set_config(config)
+    }
+
     /// Changes the settings live. The cursor stays (rescaled if the page size
     /// changed), the pause state and the tracking stability are kept; the
     /// averaging history, the filter and the current dwell time restart. On
@@ -1442,6 +1468,20 @@ mod tests {
             }
             assert!(y > y0, "y is never mirrored");
         }
+    }
+
+    #[test]
+    fn a_new_camera_size_rescales_the_valid_region_or_changes_nothing() {
+        let mut p = pointer(|c| c.valid_region = Some(Region::new(100.0, 100.0, 200.0, 200.0)));
+        let (w, h) = (p.config().camera_width, p.config().camera_height);
+        p.set_camera_size(2 * w, 2 * h).unwrap();
+        assert_eq!(p.valid_region(), Region::new(200.0, 200.0, 400.0, 400.0));
+        let before = *p.config();
+        assert!(p.set_camera_size(0, h).is_err());
+        assert_eq!(*p.config(), before);
+        // Shrinking the frame keeps a region that was inside it inside.
+        p.set_camera_size(w / 4, h / 4).unwrap();
+        assert_eq!(p.valid_region(), Region::new(25.0, 25.0, 50.0, 50.0));
     }
 
     #[test]

@@ -1374,6 +1374,16 @@ impl JsPointer {
         self.pointer.set_page_size(w, h).map_err(core_err)
     }
 
+    /// Tells the pointer the camera's new frame size (px): the valid region
+    /// is rescaled with it (the core's `Pointer::set_camera_size`).
+    #[wasm_bindgen(js_name = setCameraSize)]
+    pub fn set_camera_size(&mut self, width: &JsValue, height: &JsValue) -> JsResult<()> {
+        let expected = "a whole number of pixels from 2 to 8192";
+        let w = whole("cameraWidth", width, 0.0, u32::MAX as f64, expected)? as u32;
+        let h = whole("cameraHeight", height, 0.0, u32::MAX as f64, expected)? as u32;
+        self.pointer.set_camera_size(w, h).map_err(core_err)
+    }
+
     /// Changes the options given, keeping the others. On error nothing
     /// changes.
     #[wasm_bindgen(js_name = setOptions)]

@@ -402,6 +402,8 @@ test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a not
   try {
     await framesWithTip(page, 40);
     await page.waitForFunction(() => globalThis.fingerMouse.state === 'tracking');
+    // A valid region (the centre 80 %, in camera px) that must follow the frame.
+    await page.selectOption('#region', '80');
     const [w0, h0] = [640, 480];
     for (const [w, h] of [[1280, 960], [320, 240]]) {
       const n = await page.evaluate(([w, h]) => {
@@ -419,6 +421,7 @@ test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a not
         frames: window.__frames,
         events: window.__events,
         state: globalThis.fingerMouse.state,
+        region: globalThis.fingerMouse.pointer.options.validRegion,
         reader: globalThis.fingerMouse.reader,
         message: {
           text: document.getElementById('message-text').textContent,
@@ -444,6 +447,8 @@ test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a not
       assert.equal(r.message.error, 'resolution-changed');
       assert.ok(!r.message.buttons.includes('msg-retry'), r.message.buttons.join());
       assert.equal(r.state, 'tracking');
+      const region = { x: 0.1 * w, y: 0.1 * h, width: 0.8 * w, height: 0.8 * h };
+      for (const k of Object.keys(region)) assert.ok(Math.abs(r.region[k] - region[k]) < 0.01, `validRegion ${JSON.stringify(r.region)}`);
       // No search from scratch: the tracker starts from the window carried over.
       const states = r.events.filter((e) => e.type === 'state').map((e) => e.state);
       assert.deepEqual(states, ['searching', 'tracking']);

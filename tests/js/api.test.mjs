@@ -256,6 +256,13 @@ test('Pointer: options, update with NaN for no tip, setOptions keeps the rest, e
   p.recenter(10, 20);
   assert.deepEqual([p.x, p.y], [10, 20]);
   assert.throws(() => p.recenter(NaN, 1), /x = NaN is not allowed/);
+  // The camera changes its resolution: the valid region follows the frame.
+  const cam = [p.options.cameraWidth, p.options.cameraHeight];
+  p.setCameraSize(cam[0] / 2, cam[1] / 2);
+  assert.deepEqual(p.options.validRegion, { x: 5, y: 5, width: 150, height: 100 });
+  assert.deepEqual([p.options.cameraWidth, p.options.cameraHeight], [cam[0] / 2, cam[1] / 2]);
+  assert.throws(() => p.setCameraSize(0, 100), /cameraWidth = 0 is not allowed/);
+  assert.equal(p.options.validRegion.width, 150);
 });
 
 test('Scene: names, sizes, truth, boxes, rendering, bad arguments', async () => {
