@@ -582,15 +582,16 @@ impl Tracker {
     ///
     /// With `redetect` on, two steps follow the particle filter's. When no
     /// particle matches well (`search_below`), the whole frame is searched
-    /// for the marker. And when the tip moves by more than half a window a frame and
-    /// matches below `accept_above`, the estimate is taken to lie on a
-    /// motion-blur smear (the tip smeared along its motion, about as good a
-    /// match anywhere along it): it walks forwards and backwards along the
-    /// last velocity in quarter-window steps while ρ keeps 75 % of its value
-    /// (at most the speed, and 16 steps, each way), and the estimate and the particles move
-    /// to the middle of that stretch, by at most half the speed: the middle
-    /// of the exposure, which is where the tip is ("blur-fast": 2.31 → 2.05
-    /// px mean error, 2.1 → 1.0 % of frames off).
+    /// for the marker. And when the prior predicts a move of more than half
+    /// a window this frame and the estimate matches below `accept_above`,
+    /// the estimate is taken to lie on a motion-blur smear (the tip smeared
+    /// along its motion, about as good a match anywhere along it): it walks
+    /// forwards and backwards along the predicted motion in quarter-window
+    /// steps while ρ keeps 75 % of its value (at most the predicted move,
+    /// and 16 steps, each way), and the estimate and the particles move to
+    /// the middle of that stretch, by at most half the predicted move: the
+    /// middle of the exposure, which is where the tip is ("blur-fast":
+    /// 2.31 → 1.95 px mean error, 2.1 → 0.6 % of frames off).
     pub fn track(&mut self, frame: &Frame) -> Result<Estimate, Error> {
         if (frame.width(), frame.height()) != (self.width, self.height) {
             return Err(Error::FrameSizeChanged {
@@ -738,7 +739,7 @@ impl Tracker {
         filter.resample_if_needed();
         let mut confidence = self.rho_at(frame, x, y);
         if self.config.redetect && !reacquired {
-            (x, y, confidence) = self.centre_on_smear(frame, &mut filter, x, y, confidence, speed);
+            (x, y, confidence) = self.centre_on_smear(frame, &mut filter, x, y, confidence);
         }
         self.filter = Some(filter);
         (x, y, confidence, n_eff, reacquired, jumped)
@@ -753,13 +754,20 @@ impl Tracker {
         x: f32,
         y: f32,
         rho: f32,
-        speed: f32,
     ) -> (f32, f32, f32) {
         let side = 0.5 * (self.window.0 + self.window.1) as f32;
+        // This frame's motion, as the prior predicts it from the estimates.
+        let h = &self.estimates[..self.estimates_len];
+        let Some(&last) = h.first() else {
+            return (x, y, rho);
+        };
+        let p = self.model.predict(h);
+        let (dx, dy) = (p[0] - last[0], p[1] - last[1]);
+        let speed = libm::hypotf(dx, dy);
         if !(speed > 0.5 * side && rho > 0.0 && rho < self.config.accept_above) {
             return (x, y, rho);
         }
-        let (ux, uy) = (self.last.vx / speed, self.last.vy / speed);
+        let (ux, uy) = (dx / speed, dy / speed);
         let step = 0.25 * side;
         let reach = (libm::ceilf(speed / step) as i32).min(SMEAR_STEPS);
         let keep = SMEAR_KEEP * rho;

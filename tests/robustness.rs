@@ -41,25 +41,17 @@ fn a_white_balance_shift_does_not_lose_the_tip() {
 }
 
 /// Fast strokes and arcs (peak about 25 px/frame) under full-exposure motion
-/// blur, sensor noise σ = 6 and JPEG blocking at quality 40.
+/// blur, sensor noise σ = 6 and JPEG blocking at quality 40; and the same
+/// with the first arc at 36 px/frame ("blur-fast"), the tape smeared over
+/// three times its length. Without the centring on the smear "blur-fast"
+/// was at 2.31 px and 2.1 % off (README).
 #[test]
 fn blur_noise_and_jpeg_do_not_lose_the_tip() {
-    let s = default_on("blur-noise-jpeg");
-    assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{s:?}");
-    assert_eq!(s.lost_visible_percent, 0.0, "{s:?}");
-}
-
-/// The same at 35 px/frame on the arc, where the tape is smeared over three
-/// times its length and a window anywhere along the smear matches about as
-/// well. Without the centring on the smear: 2.31 px and 2.1 % off; with it
-/// 2.05 px and 1.0 % (README), still just above the 2 px of the scene
-/// above. This pins what is measured, so that a change that makes it worse
-/// fails; it is a limit, not a target met.
-#[test]
-fn faster_blur_regression_guard() {
-    let s = default_on("blur-fast");
-    assert!(s.mean <= 2.15 && s.off_percent <= 1.2, "{s:?}");
-    assert_eq!(s.lost_visible_percent, 0.0, "{s:?}");
+    for scene in ["blur-noise-jpeg", "blur-fast"] {
+        let s = default_on(scene);
+        assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{scene}: {s:?}");
+        assert_eq!(s.lost_visible_percent, 0.0, "{scene}: {s:?}");
+    }
 }
 
 /// The thesis's worst case (ch. 5.2): the tip leaves the view while a red
