@@ -167,7 +167,7 @@ pub struct TrackerConfig {
     /// desk, the skin) keep the first frame's. Blending every bin, as
     /// Nummiaro et al. do, drifts: the model takes in skin and the window
     /// slides along the finger ("518" at α = 0.02: 0.86 → 1.71 px; this way
-    /// 0.87). 0 (default) keeps the first frame's model, as the thesis does:
+    /// 0.88). 0 (default) keeps the first frame's model, as the thesis does:
     /// on the scenes here the update gains nothing (README).
     pub model_update: f32,
     /// ρ at the estimate above which the reference model is updated (0–1).
@@ -620,7 +620,7 @@ impl Tracker {
         // object on the desk would otherwise capture them for good. Captured
         // while lost, they go back to the last good position.
         let skin_rule = self.config.redetect && self.config.require_skin && self.filter.is_some();
-        let side = 0.5 * (self.window.0 + self.window.1) as f32;
+        let side = self.window_side();
         let blur = side / (side + libm::hypotf(self.last.vx, self.last.vy));
         let hit = confidence >= self.config.lost_below * blur
             && (self.misses == 0
@@ -694,6 +694,11 @@ impl Tracker {
         Ok(self.last)
     }
 
+    /// The window's mean side, px: the scale of the blur allowances.
+    fn window_side(&self) -> f32 {
+        0.5 * (self.window.0 + self.window.1) as f32
+    }
+
     /// Clamps the particles to the frame: the state is a window in it.
     fn keep_in_frame(&self, filter: &mut ParticleFilter) {
         filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
@@ -755,7 +760,7 @@ impl Tracker {
         y: f32,
         rho: f32,
     ) -> (f32, f32, f32) {
-        let side = 0.5 * (self.window.0 + self.window.1) as f32;
+        let side = self.window_side();
         // This frame's motion, as the prior predicts it from the estimates.
         let h = &self.estimates[..self.estimates_len];
         let Some(&last) = h.first() else {
