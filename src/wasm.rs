@@ -1023,6 +1023,19 @@ fn sub<T: Copy>(
     Ok(Some(c))
 }
 
+/// A camera frame side (px) as JavaScript gives it; its range is the core's
+/// to check (`PointerConfig::validate`), so that one message says it.
+fn camera_px(key: &str, v: &JsValue) -> JsResult<u32> {
+    whole(
+        key,
+        v,
+        0.0,
+        u32::MAX as f64,
+        "a whole number of pixels from 2 to 8192",
+    )
+    .map(|n| n as u32)
+}
+
 /// Applies an options object over `c` (for `new Pointer` over the defaults,
 /// for `setOptions` over the settings in use).
 fn pointer_config(v: &JsValue, mut c: PointerConfig) -> JsResult<PointerConfig> {
@@ -1030,16 +1043,6 @@ fn pointer_config(v: &JsValue, mut c: PointerConfig) -> JsResult<PointerConfig> 
         return Ok(c);
     };
     let f32_of = |k: &str, v: &JsValue| number(k, v, "a number").map(|n| n as f32);
-    let cam = |k: &str, v: &JsValue| {
-        whole(
-            k,
-            v,
-            0.0,
-            u32::MAX as f64,
-            "a whole number of pixels from 2 to 8192",
-        )
-        .map(|n| n as u32)
-    };
     each(&obj, POINTER_KEYS, |key, v| {
         match key {
             "mapping" => {
@@ -1056,8 +1059,8 @@ fn pointer_config(v: &JsValue, mut c: PointerConfig) -> JsResult<PointerConfig> 
             }
             "deadZone" => c.dead_zone = f32_of(key, &v)?,
             "gain" => c.gain = f32_of(key, &v)?,
-            "cameraWidth" => c.camera_width = cam(key, &v)?,
-            "cameraHeight" => c.camera_height = cam(key, &v)?,
+            "cameraWidth" => c.camera_width = camera_px(key, &v)?,
+            "cameraHeight" => c.camera_height = camera_px(key, &v)?,
             "pageWidth" => c.page_width = f32_of(key, &v)?,
             "pageHeight" => c.page_height = f32_of(key, &v)?,
             "mirror" => c.mirror = boolean(key, &v)?,
@@ -1378,9 +1381,8 @@ impl JsPointer {
     /// is rescaled with it (the core's `Pointer::set_camera_size`).
     #[wasm_bindgen(js_name = setCameraSize)]
     pub fn set_camera_size(&mut self, width: &JsValue, height: &JsValue) -> JsResult<()> {
-        let expected = "a whole number of pixels from 2 to 8192";
-        let w = whole("cameraWidth", width, 0.0, u32::MAX as f64, expected)? as u32;
-        let h = whole("cameraHeight", height, 0.0, u32::MAX as f64, expected)? as u32;
+        let w = camera_px("cameraWidth", width)?;
+        let h = camera_px("cameraHeight", height)?;
         self.pointer.set_camera_size(w, h).map_err(core_err)
     }
 
