@@ -27,18 +27,8 @@ fn run() -> Vec<Row> {
     (1..=golden::FRAMES)
         .map(|i| {
             scene.render_mut(i, &mut px).unwrap();
-            let e = tracker.track(&Frame::new(&px, w, h).unwrap()).unwrap();
-            Row {
-                frame: i,
-                x: e.x,
-                y: e.y,
-                vx: e.vx,
-                vy: e.vy,
-                confidence: e.confidence,
-                n_eff: e.n_eff,
-                lost: e.lost,
-                reacquired: e.reacquired,
-            }
+            let estimate = tracker.track(&Frame::new(&px, w, h).unwrap()).unwrap();
+            Row { frame: i, estimate }
         })
         .collect()
 }

@@ -8,6 +8,7 @@
 #[path = "support/golden.rs"]
 mod golden;
 
+use finger_mouse::Estimate;
 use finger_mouse::wasm::{JsPointer, JsReconnect, JsScene, JsTracker};
 use golden::Row;
 use js_sys::{JSON, Reflect, Uint8Array, Uint8ClampedArray};
@@ -78,8 +79,7 @@ fn tracker(s: &mut JsScene, options: &str) -> JsTracker {
 }
 
 fn row(frame: usize, t: &JsTracker) -> Row {
-    Row {
-        frame,
+    let estimate = Estimate {
         x: t.x(),
         y: t.y(),
         vx: t.vx(),
@@ -88,7 +88,8 @@ fn row(frame: usize, t: &JsTracker) -> Row {
         n_eff: t.n_eff(),
         lost: t.lost(),
         reacquired: t.reacquired(),
-    }
+    };
+    Row { frame, estimate }
 }
 
 #[wasm_bindgen_test]

@@ -2,6 +2,8 @@
 //! (wasm32): the "518" scene, noise seed 1, the default tracker with seed 1,
 //! `FRAMES` frames tracked after the first.
 
+use finger_mouse::Estimate;
+
 /// The scene.
 pub const SCENE: &str = "518";
 /// The scene's noise seed and the tracker's seed.
@@ -19,31 +21,25 @@ pub const HEADER: &str = "frame,x,y,vx,vy,confidence,n_eff,lost,reacquired";
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Row {
     pub frame: usize,
-    pub x: f32,
-    pub y: f32,
-    pub vx: f32,
-    pub vy: f32,
-    pub confidence: f32,
-    pub n_eff: f32,
-    pub lost: bool,
-    pub reacquired: bool,
+    pub estimate: Estimate,
 }
 
 impl Row {
     /// The row as a CSV line.
     #[allow(dead_code)]
     pub fn line(&self) -> String {
+        let e = &self.estimate;
         format!(
             "{},{:.5},{:.5},{:.5},{:.5},{:.6},{:.4},{},{}",
             self.frame,
-            self.x,
-            self.y,
-            self.vx,
-            self.vy,
-            self.confidence,
-            self.n_eff,
-            self.lost as u8,
-            self.reacquired as u8
+            e.x,
+            e.y,
+            e.vx,
+            e.vy,
+            e.confidence,
+            e.n_eff,
+            e.lost as u8,
+            e.reacquired as u8
         )
     }
 }
@@ -60,14 +56,16 @@ pub fn rows(csv: &str) -> Vec<Row> {
             let n = |i: usize| f[i].parse::<f32>().expect("number");
             Row {
                 frame: f[0].parse().expect("frame"),
-                x: n(1),
-                y: n(2),
-                vx: n(3),
-                vy: n(4),
-                confidence: n(5),
-                n_eff: n(6),
-                lost: f[7] == "1",
-                reacquired: f[8] == "1",
+                estimate: Estimate {
+                    x: n(1),
+                    y: n(2),
+                    vx: n(3),
+                    vy: n(4),
+                    confidence: n(5),
+                    n_eff: n(6),
+                    lost: f[7] == "1",
+                    reacquired: f[8] == "1",
+                },
             }
         })
         .collect()
@@ -77,8 +75,9 @@ pub fn rows(csv: &str) -> Vec<Row> {
 pub fn compare(got: &[Row], want: &[Row]) -> f32 {
     assert_eq!(got.len(), want.len(), "number of frames");
     let mut worst = 0.0f32;
-    for (g, w) in got.iter().zip(want) {
-        assert_eq!(g.frame, w.frame);
+    for (gr, wr) in got.iter().zip(want) {
+        assert_eq!(gr.frame, wr.frame);
+        let (g, w, frame) = (&gr.estimate, &wr.estimate, gr.frame);
         for (name, a, b) in [
             ("x", g.x, w.x),
             ("y", g.y, w.y),
@@ -89,15 +88,13 @@ pub fn compare(got: &[Row], want: &[Row]) -> f32 {
             // The file rounds to 5 decimals; allow for that on top.
             assert!(
                 (a - b).abs() <= TOLERANCE + 1e-5,
-                "frame {}: {name} = {a} but the golden file has {b}",
-                g.frame
+                "frame {frame}: {name} = {a} but the golden file has {b}"
             );
         }
         assert_eq!(
             (g.lost, g.reacquired),
             (w.lost, w.reacquired),
-            "frame {}",
-            g.frame
+            "frame {frame}"
         );
         worst = worst.max((g.x - w.x).abs()).max((g.y - w.y).abs());
     }
