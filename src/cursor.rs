@@ -91,7 +91,7 @@
 //! never allocates and does `O(N)` arithmetic.
 
 use crate::error::{Error, check_range};
-use crate::num::clamp64;
+use crate::num::clamp;
 use std::f64::consts::PI;
 
 /// Largest [`PointerConfig::average_frames`] accepted (64).
@@ -1066,13 +1066,13 @@ impl Pointer {
         self.x *= fx;
         self.y *= fy;
         let (w, h) = (width as f64 - 1.0, height as f64 - 1.0);
-        self.x = clamp(self.x, w);
-        self.y = clamp(self.y, h);
+        self.x = clamp_to(self.x, w);
+        self.y = clamp_to(self.y, h);
     }
 
     fn clamp_cursor(&mut self) {
-        self.x = clamp(self.x, self.config.page_width as f64 - 1.0);
-        self.y = clamp(self.y, self.config.page_height as f64 - 1.0);
+        self.x = clamp_to(self.x, self.config.page_width as f64 - 1.0);
+        self.y = clamp_to(self.y, self.config.page_height as f64 - 1.0);
     }
 
     /// Elapsed time since the previous update (ms, ≥ 0); interrupts tracking
@@ -1114,10 +1114,7 @@ impl Pointer {
             self.config.camera_width as f64,
             self.config.camera_height as f64,
         );
-        Some((
-            clamp64(x as f64, -w, 2.0 * w),
-            clamp64(y as f64, -h, 2.0 * h),
-        ))
+        Some((clamp(x as f64, -w, 2.0 * w), clamp(y as f64, -h, 2.0 * h)))
     }
 
     fn relative_step(&mut self) -> PointerStatus {
@@ -1262,9 +1259,9 @@ impl Pointer {
 }
 
 /// `v` clamped to `[0, hi]` (`hi < 0` counts as 0; NaN becomes 0).
-fn clamp(v: f64, hi: f64) -> f64 {
+fn clamp_to(v: f64, hi: f64) -> f64 {
     let hi = hi.max(0.0);
-    if v.is_nan() { 0.0 } else { clamp64(v, 0.0, hi) }
+    if v.is_nan() { 0.0 } else { clamp(v, 0.0, hi) }
 }
 
 /// `(new − 1) / (old − 1)`, or 1 when the old page was one pixel wide.

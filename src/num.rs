@@ -7,24 +7,10 @@
 //! (With constant bounds the assertion is folded away, so `.clamp(0.0, 1.0)`
 //! is fine.)
 
-/// `v` limited to `lo..=hi` exactly as `f32::clamp` does (NaN stays NaN),
-/// for bounds that are known to be ordered.
+/// `v` limited to `lo..=hi` exactly as `f32::clamp` and `f64::clamp` do
+/// (NaN stays NaN), for bounds that are known to be ordered.
 #[inline(always)]
-pub(crate) fn clamp(v: f32, lo: f32, hi: f32) -> f32 {
-    let mut x = v;
-    if x < lo {
-        x = lo;
-    }
-    if x > hi {
-        x = hi;
-    }
-    x
-}
-
-/// `v` limited to `lo..=hi` exactly as `f64::clamp` does (NaN stays NaN),
-/// for bounds that are known to be ordered.
-#[inline(always)]
-pub(crate) fn clamp64(v: f64, lo: f64, hi: f64) -> f64 {
+pub(crate) fn clamp<T: PartialOrd>(v: T, lo: T, hi: T) -> T {
     let mut x = v;
     if x < lo {
         x = lo;
@@ -56,7 +42,7 @@ mod tests {
             for (lo, hi) in [(0.0f32, 1.0f32), (-1.0, -1.0), (-0.0, 0.0), (0.0, 1.0e9)] {
                 assert_eq!(clamp(v, lo, hi).to_bits(), v.clamp(lo, hi).to_bits());
                 let (v, lo, hi) = (v as f64, lo as f64, hi as f64);
-                assert_eq!(clamp64(v, lo, hi).to_bits(), v.clamp(lo, hi).to_bits());
+                assert_eq!(clamp(v, lo, hi).to_bits(), v.clamp(lo, hi).to_bits());
             }
         }
     }
