@@ -294,18 +294,8 @@ fn decimal(v: f64, single: bool) -> String {
         if lead < 0 {
             out.push('-');
         }
-        let mut e = [0u8; 4];
-        let mut k = lead.unsigned_abs();
-        let mut len = 0;
-        loop {
-            e[len] = b'0' + (k % 10) as u8;
-            len += 1;
-            k /= 10;
-            if k == 0 {
-                break;
-            }
-        }
-        e[..len].iter().rev().for_each(|&c| out.push(char::from(c)));
+        // Integers format without the float-printing code.
+        out.push_str(&lead.unsigned_abs().to_string());
     } else if lead < 0 {
         out.push_str("0.");
         (0..-lead - 1).for_each(|_| out.push('0'));
