@@ -10,7 +10,7 @@
 //! comes from it.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use finger_mouse::synth::Scene;
+use finger_mouse::scenes::Scene;
 use finger_mouse::{Frame, Method, Tracker, TrackerConfig};
 use std::hint::black_box;
 

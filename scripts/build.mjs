@@ -1,6 +1,6 @@
 // Builds the wasm package into pkg/ and the static site into dist/.
 //
-//   1. cargo build --profile wasm --lib --target wasm32-unknown-unknown
+//   1. cargo build -p finger-mouse-wasm --profile wasm --target wasm32-unknown-unknown
 //      (Cargo.toml's [profile.wasm]: release, opt-level 3 for speed, with
 //      panic = "abort"; FINGER_MOUSE_WASM_PROFILE=release builds with the
 //      release profile instead, for comparing size and speed)
@@ -58,7 +58,7 @@ const kib = (n) => (n < 10 * 1024 ? `${n} bytes` : `${(n / 1024).toFixed(1)} KiB
 const sha256 = (buf) => createHash('sha256').update(buf).digest('hex');
 
 async function buildPkg() {
-  await run('cargo', ['build', '--profile', WASM_PROFILE, '--lib', '--target', WASM_TARGET]);
+  await run('cargo', ['build', '-p', 'finger-mouse-wasm', '--profile', WASM_PROFILE, '--target', WASM_TARGET]);
   const raw = readFileSync(RAW_WASM);
   const stamp = {
     profile: WASM_PROFILE,

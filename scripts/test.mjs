@@ -2,14 +2,16 @@
 // check in order, stopping at the first that fails (exit status 1):
 //
 //   fmt          cargo fmt --all -- --check
-//   clippy       cargo clippy --all-targets -- -D warnings
-//   clippy-wasm  cargo clippy --target wasm32-unknown-unknown --lib --test wasm -- -D warnings
-//   rust         cargo test                  (native: unit, integration, doc tests)
-//   doc          RUSTDOCFLAGS='-D warnings' cargo doc --no-deps
+//   clippy       cargo clippy --workspace --all-targets -- -D warnings
+//                (the lints themselves are [workspace.lints] in Cargo.toml
+//                and clippy.toml)
+//   clippy-wasm  cargo clippy -p finger-mouse-wasm --target wasm32-unknown-unknown --all-targets -- -D warnings
+//   rust         cargo test --workspace      (native: unit, integration, doc tests)
+//   doc          RUSTDOCFLAGS='-D warnings' cargo doc --workspace --no-deps
 //   build        scripts/build.mjs           (pkg/ and dist/)
-//   wasm         cargo test --target wasm32-unknown-unknown --test wasm
-//                (tests/wasm.rs: #[wasm_bindgen_test]s, in Node via
-//                wasm-bindgen-test-runner)
+//   wasm         cargo test -p finger-mouse-wasm --target wasm32-unknown-unknown
+//                (crates/wasm/src/tests.rs: #[wasm_bindgen_test]s, in Node
+//                via wasm-bindgen-test-runner)
 //   js           node --test tests/js/**/*.test.mjs
 //   e2e          node --test tests/e2e/**/*.test.mjs   (headless Chromium)
 //
@@ -24,12 +26,11 @@ import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, bold, elapsed, green, isEntryPoint, main, red, run } from './util.mjs';
 
 /**
- * The wasm32 test target: tests/wasm.rs, the #[wasm_bindgen_test]s of the
- * JavaScript binding. The other integration tests are native (criterion,
- * std::time::Instant, the CLI's eval module) and the library's #[test]s run
- * natively; wasm-bindgen-test-runner runs only #[wasm_bindgen_test]s.
+ * The binding crate, the only one built for wasm32: its #[wasm_bindgen_test]s
+ * (crates/wasm/src/tests.rs) run in Node through wasm-bindgen-test-runner.
+ * The core and the tools are tested natively.
  */
-const WASM_TESTS = ['--test', 'wasm'];
+const WASM_CRATE = ['-p', 'finger-mouse-wasm'];
 
 /** `*.test.mjs` files under tests/DIR, sorted; empty when there are none. */
 export function testFiles(dir) {
@@ -51,23 +52,23 @@ function nodeTest(files, extra = []) {
 
 const STEPS = [
   { name: 'fmt', title: 'Rust formatting', run: () => run('cargo', ['fmt', '--all', '--', '--check']) },
-  { name: 'clippy', title: 'Clippy (native, all targets)', run: () => run('cargo', ['clippy', '--all-targets', '--', '-D', 'warnings']) },
+  { name: 'clippy', title: 'Clippy (native, all targets)', run: () => run('cargo', ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings']) },
   {
     name: 'clippy-wasm',
-    title: 'Clippy (wasm32: the code behind cfg(target_arch = "wasm32"))',
-    run: () => run('cargo', ['clippy', '--target', WASM_TARGET, '--lib', ...WASM_TESTS, '--', '-D', 'warnings']),
+    title: 'Clippy (wasm32: the binding and its tests)',
+    run: () => run('cargo', ['clippy', ...WASM_CRATE, '--target', WASM_TARGET, '--all-targets', '--', '-D', 'warnings']),
   },
-  { name: 'rust', title: 'Rust tests (native: unit, integration, doc)', run: () => run('cargo', ['test']) },
+  { name: 'rust', title: 'Rust tests (native: unit, integration, doc)', run: () => run('cargo', ['test', '--workspace']) },
   {
     name: 'doc',
     title: 'Rust docs (warnings are errors)',
-    run: () => run('cargo', ['doc', '--no-deps'], { env: { RUSTDOCFLAGS: '-D warnings' } }),
+    run: () => run('cargo', ['doc', '--workspace', '--no-deps'], { env: { RUSTDOCFLAGS: '-D warnings' } }),
   },
   { name: 'build', title: 'Build pkg/ and dist/', run: () => build() },
   {
     name: 'wasm',
     title: 'Rust tests in wasm32 (Node, wasm-bindgen-test-runner)',
-    run: () => run('cargo', ['test', '--target', WASM_TARGET, ...WASM_TESTS]),
+    run: () => run('cargo', ['test', ...WASM_CRATE, '--target', WASM_TARGET]),
   },
   { name: 'js', title: 'JS tests (Node)', needsBuild: true, run: () => nodeTest(testFiles('js')) },
   {

@@ -179,13 +179,13 @@ pub(crate) fn check_unit(name: &'static str, value: f32) -> Result<f32, Error> {
 /// The core formats the numbers in its messages with this and [`f64_text`]
 /// rather than with `Display`, whose exact shortest-digits algorithms are
 /// about 20 KB of the WebAssembly module.
-pub(crate) fn f32_text(v: f32) -> String {
+pub fn f32_text(v: f32) -> String {
     decimal(v as f64, true)
 }
 
 /// `v` as a person would write it, like [`f32_text`] for `f64` (up to 17
 /// significant digits).
-pub(crate) fn f64_text(v: f64) -> String {
+pub fn f64_text(v: f64) -> String {
     decimal(v, false)
 }
 
@@ -313,6 +313,7 @@ fn decimal(v: f64, single: bool) -> String {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
 

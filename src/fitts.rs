@@ -60,12 +60,12 @@ impl Trial {
     /// Whether the selection fell inside a target of diameter `width`.
     pub fn hit(&self, width: f64) -> bool {
         let (dx, dy) = (self.select.0 - self.to.0, self.select.1 - self.to.1);
-        dx.hypot(dy) <= width / 2.0
+        libm::hypot(dx, dy) <= width / 2.0
     }
 
     /// Distance from start to target centre.
     pub fn amplitude(&self) -> f64 {
-        (self.to.0 - self.from.0).hypot(self.to.1 - self.from.1)
+        libm::hypot(self.to.0 - self.from.0, self.to.1 - self.from.1)
     }
 
     /// The start-to-selection vector projected on the task axis: the
@@ -161,7 +161,10 @@ pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
     let mean_dx = trials.iter().map(Trial::dx).sum::<f64>() / n;
     let var = trials
         .iter()
-        .map(|t| (t.dx() - mean_dx).powi(2))
+        .map(|t| {
+            let d = t.dx() - mean_dx;
+            d * d
+        })
         .sum::<f64>()
         / (n - 1.0);
     let sd_x = var.sqrt();
@@ -170,7 +173,7 @@ pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
     } else {
         width
     };
-    let ide = (de.max(0.0) / we + 1.0).log2();
+    let ide = libm::log2(de.max(0.0) / we + 1.0);
     Ok(Summary {
         trials: trials.len(),
         errors,
@@ -178,7 +181,7 @@ pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
         movement_time_ms: mt,
         width,
         amplitude,
-        id: (amplitude / width + 1.0).log2(),
+        id: libm::log2(amplitude / width + 1.0),
         sd_x,
         effective_width: we,
         effective_amplitude: de,
@@ -225,12 +228,13 @@ pub fn layout(n: usize, cx: f64, cy: f64, diameter: f64) -> Vec<(f64, f64)> {
     (0..n)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / n as f64;
-            (cx + r * a.sin(), cy - r * a.cos())
+            (cx + r * libm::sin(a), cy - r * libm::cos(a))
         })
         .collect()
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
 

@@ -219,6 +219,7 @@ impl fmt::Display for Rect {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
 

@@ -8,11 +8,11 @@
 //! with a velocity-mean Gaussian, compared with a first-order PF and with mean
 //! shift.
 //!
-//! The core is plain Rust and knows nothing of JavaScript; `wasm.rs` is the
-//! only file that does.
+//! The core is plain Rust and knows nothing of JavaScript; the binding crate
+//! (`crates/wasm`) is the only one that does.
 //!
 //! ```
-//! use finger_mouse::synth::Scene;
+//! use finger_mouse::scenes::Scene;
 //! use finger_mouse::{Frame, Pointer, PointerConfig, Tracker, TrackerConfig};
 //!
 //! // A synthetic webcam clip with exact truth: the digits "518" written slowly.
@@ -36,40 +36,35 @@
 //! }
 //! ```
 //!
-//! The modules, in the order a frame meets them: [`frame`], [`color`],
-//! [`motion`], [`particle_filter`], [`mean_shift`], [`tracker`] (with
-//! [`detect`] to start without a box), then [`cursor`]. [`synth`] and
-//! [`y4m`] make and read clips; `eval` and `pointer_eval` (native only)
-//! measure; [`fitts`] scores the practice task; [`reconnect`] decides when
-//! the page tries a camera that went away again.
-#![deny(missing_docs)]
+//! The crate is three layers and a few helpers:
+//!
+//! * [`tracking`]: the colour model, the priors, the particle filter, mean
+//!   shift, the [`Tracker`] over them, and the marker finder;
+//! * [`pointer`]: the fingertip's estimate to a cursor on the page;
+//! * [`scenes`]: synthetic clips with exact truth.
+//!
+//! Beside them: [`frame`] (the borrowed RGBA image and the window),
+//! [`error`], [`y4m`] (reading and writing clips), [`fitts`] (scoring the
+//! practice task) and [`reconnect`] (when the page tries a camera that went
+//! away again). The JavaScript binding and the native tools are crates of
+//! their own (`crates/wasm`, `crates/tools`); `ARCHITECTURE.md` follows one
+//! frame through all of them.
+#![forbid(unsafe_code)]
 
-pub mod color;
-pub mod cursor;
-pub mod detect;
 pub mod error;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod eval;
 pub mod fitts;
 pub mod frame;
-pub mod mean_shift;
-pub mod motion;
 mod num;
-pub mod particle_filter;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod pointer_eval;
+pub mod pointer;
 pub mod reconnect;
-pub mod synth;
-pub mod tracker;
-#[cfg(target_arch = "wasm32")]
-pub mod wasm;
+pub mod scenes;
+pub mod tracking;
 pub mod y4m;
 
-pub use cursor::{
+pub use error::Error;
+pub use frame::{Frame, Rect};
+pub use pointer::{
     AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
     PointerState, PointerStatus, Region,
 };
-pub use error::Error;
-pub use frame::{Frame, Rect};
-pub use particle_filter::{History, Particle};
-pub use tracker::{Estimate, Method, Tracker, TrackerConfig};
+pub use tracking::{Estimate, History, Method, Particle, Tracker, TrackerConfig};

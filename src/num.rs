@@ -22,6 +22,7 @@ pub(crate) fn clamp<T: PartialOrd>(v: T, lo: T, hi: T) -> T {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
 

@@ -19,7 +19,7 @@
 
 use crate::error::Error;
 use crate::frame::check_dimensions;
-use crate::synth::Scene;
+use crate::scenes::Scene;
 use std::io::{ErrorKind, Read, Write};
 
 const MAGIC: &str = "YUV4MPEG2";
@@ -405,6 +405,7 @@ pub fn write_scene<W: Write>(scene: &Scene, out: W) -> Result<(), Error> {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
     use rand::rngs::Xoshiro256PlusPlus;
@@ -649,7 +650,7 @@ mod tests {
 
     #[test]
     fn scene_round_trip() {
-        let scene = crate::synth::Scene::named("518", 1).unwrap();
+        let scene = crate::scenes::Scene::named("518", 1).unwrap();
         let mut out = Vec::new();
         write_scene(&scene, &mut out).unwrap();
         let (mut r, mut back) = decode(&out);

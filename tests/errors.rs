@@ -1,8 +1,6 @@
 //! Bad input gives a typed error whose message a person can act on, never a
 //! panic; and a tracker that refused a frame goes on working.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use finger_mouse::{Error, Frame, Method, Rect, Tracker, TrackerConfig};
 
 fn desk(w: u32, h: u32) -> Vec<u8> {

@@ -4,9 +4,7 @@
 //! `FUZZ_CASES` cases (default 2 000; `FUZZ_CASES=100000 cargo test --release
 //! --test fuzz` for a longer run). The README records the figures.
 
-#![cfg(not(target_arch = "wasm32"))]
-
-use finger_mouse::detect::{MarkerColor, MarkerFinder};
+use finger_mouse::tracking::marker_finder::{MarkerColor, MarkerFinder};
 use finger_mouse::y4m::Reader;
 use finger_mouse::{
     DwellConfig, Frame, Mapping, Method, OneEuroConfig, Pointer, PointerConfig, Rect, Region,

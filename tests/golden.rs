@@ -4,12 +4,11 @@
 //! made through the JavaScript binding in wasm32, with the same file.
 //!
 //! `UPDATE_GOLDEN=1 cargo test --test golden` rewrites the file.
-#![cfg(not(target_arch = "wasm32"))]
 
 #[path = "support/golden.rs"]
 mod golden;
 
-use finger_mouse::synth::Scene;
+use finger_mouse::scenes::Scene;
 use finger_mouse::{Frame, Tracker, TrackerConfig};
 use golden::Row;
 

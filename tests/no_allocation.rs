@@ -4,9 +4,11 @@
 //! allocator (this file is its own test binary with a single test, so that
 //! no other thread allocates meanwhile).
 
-#![cfg(not(target_arch = "wasm32"))]
+// A global allocator is an `unsafe impl`: this test binary, not the core
+// (which forbids unsafe code), is where it lives.
+#![allow(unsafe_code)]
 
-use finger_mouse::synth::Scene;
+use finger_mouse::scenes::Scene;
 use finger_mouse::{Frame, Method, Pointer, PointerConfig, Tracker, TrackerConfig};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};

@@ -6,9 +6,9 @@
 //! the tape (ch. 4.1). These functions return such a window, so that the
 //! page can start tracking from a frame alone or from one click.
 
-use crate::color::rgb_to_hsv;
 use crate::error::{Error, check_range, check_unit};
 use crate::frame::{Frame, Rect};
+use crate::tracking::color::rgb_to_hsv;
 
 /// What counts as the marker's colour.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -140,7 +140,7 @@ impl MarkerFinder {
     /// there is none.
     ///
     /// ```
-    /// use finger_mouse::detect::{MarkerColor, MarkerFinder};
+    /// use finger_mouse::tracking::marker_finder::{MarkerColor, MarkerFinder};
     /// use finger_mouse::{Frame, Rect};
     /// let (w, h) = (80u32, 60u32);
     /// let mut px: Vec<u8> = (0..w * h).flat_map(|_| [225, 215, 195, 255]).collect();
@@ -329,13 +329,14 @@ pub fn touches_skin(frame: &Frame, window: &Rect) -> bool {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
-    use crate::synth::Scene;
+    use crate::scenes::Scene;
 
     #[test]
     fn finds_the_tape_in_every_scene_start() {
-        for name in crate::synth::SCENE_NAMES {
+        for name in crate::scenes::SCENE_NAMES {
             for seed in 1..=3 {
                 let s = Scene::named(name, seed).unwrap();
                 let (w, h) = (s.width(), s.height());

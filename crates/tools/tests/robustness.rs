@@ -4,10 +4,8 @@
 //! fast motion with blur, noise and JPEG blocking. Default tracker, 50
 //! particles, 352×240, pooled over seeds 1..=10.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use finger_mouse::TrackerConfig;
-use finger_mouse::eval::{Summary, evaluate};
+use finger_mouse_tools::eval::{Summary, evaluate};
 
 fn default_on(scene: &str) -> Summary {
     let seeds: Vec<u64> = (1..=10).collect();
@@ -60,8 +58,8 @@ fn blur_noise_and_jpeg_do_not_lose_the_tip() {
 /// skin around it, so the look-alike never captures the tracker.
 #[test]
 fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
-    use finger_mouse::eval::evaluate_with;
-    use finger_mouse::synth::{Scene, SceneConfig};
+    use finger_mouse::scenes::{Scene, SceneConfig};
+    use finger_mouse_tools::eval::evaluate_with;
     let scene = |seed| {
         let config = SceneConfig {
             distractor: true,
@@ -87,8 +85,8 @@ fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
 /// frame's model, as the thesis does.
 #[test]
 fn the_reference_update_does_not_drift_and_follows_a_harsh_white_balance() {
-    use finger_mouse::eval::evaluate_with;
-    use finger_mouse::synth::{Scene, SceneConfig};
+    use finger_mouse::scenes::{Scene, SceneConfig};
+    use finger_mouse_tools::eval::evaluate_with;
     let seeds: Vec<u64> = (1..=10).collect();
     let off = TrackerConfig::default();
     assert_eq!(off.model_update, 0.0);

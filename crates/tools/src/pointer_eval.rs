@@ -63,13 +63,13 @@
 //! Sums are pooled over sequences (seeds and scenes) before the ratios are
 //! taken.
 
-use crate::cursor::{
+use finger_mouse::error::Error;
+use finger_mouse::frame::Frame;
+use finger_mouse::pointer::{
     DwellConfig, Mapping, OneEuroConfig, Pointer, PointerConfig, PointerStatus, Region,
 };
-use crate::error::Error;
-use crate::frame::Frame;
-use crate::synth::{Path, Scene, SceneConfig};
-use crate::tracker::{Tracker, TrackerConfig};
+use finger_mouse::scenes::{Path, Scene, SceneConfig};
+use finger_mouse::tracking::tracker::{Tracker, TrackerConfig};
 
 /// The scenes of the pointer evaluation, in table order.
 pub const POINTER_SCENES: &[&str] = &["hold", "strokes", "osu"];

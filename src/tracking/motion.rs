@@ -37,7 +37,7 @@ impl ArCoefficients {
     /// From `A₁ … Aₙ`, `1 ≤ n ≤ MAX_ORDER`, all finite.
     ///
     /// ```
-    /// use finger_mouse::motion::ArCoefficients;
+    /// use finger_mouse::tracking::motion::ArCoefficients;
     /// let cv = ArCoefficients::new(&[2.0, -1.0]).unwrap(); // constant velocity
     /// assert_eq!(cv.predict(&[[3.0, 1.0], [1.0, 1.0]]), [5.0, 1.0]);
     /// ```
@@ -115,7 +115,7 @@ impl ArCoefficients {
 /// the result back into `A`. Order 1 is the random walk `A = [1]`.
 ///
 /// ```
-/// use finger_mouse::motion::fit_ar;
+/// use finger_mouse::tracking::motion::fit_ar;
 /// // A path with constant acceleration is fitted exactly by [3, -3, 1].
 /// let path: Vec<(f32, f32)> = (0..30).map(|t| (0.1 * (t * t) as f32, t as f32)).collect();
 /// let a = fit_ar(&[path], 3).unwrap();
@@ -358,7 +358,7 @@ impl AdaptiveAr {
     }
 
     /// The coefficient sets pre-learned by [`AdaptiveAr::learned`] at order 3
-    /// from [`crate::synth::training_strokes`]`(7, 200)` (minimum-jerk
+    /// from [`crate::scenes::training_strokes`]`(7, 200)` (minimum-jerk
     /// strokes), stored so that a tracker does not refit them: the default
     /// prior, since it measured best (README, "Which reading of eq. 3.8").
     /// A test refits them and checks these numbers.
@@ -501,6 +501,7 @@ impl MotionModel {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
 
@@ -540,7 +541,7 @@ mod tests {
 
     #[test]
     fn pre_learned_coefficients_are_the_fit_of_the_training_strokes() {
-        let strokes = crate::synth::training_strokes(7, 200);
+        let strokes = crate::scenes::training_strokes(7, 200);
         let fitted = AdaptiveAr::learned(&strokes, 3).unwrap();
         let stored = AdaptiveAr::pre_learned();
         for (f, s) in [

@@ -3,10 +3,8 @@
 //! as `finger-mouse eval-pointer` prints them. See `src/pointer_eval.rs` for
 //! the metrics' definitions.
 
-#![cfg(not(target_arch = "wasm32"))]
-
 use finger_mouse::Mapping;
-use finger_mouse::pointer_eval::{
+use finger_mouse_tools::pointer_eval::{
     JITTER_OK, LAG_OK, POINTER_SCENES, Report, TUNED_ONE_EURO, Tally, evaluate,
 };
 use std::sync::OnceLock;

@@ -86,7 +86,7 @@ pub const DEFAULT_HEIGHT: u32 = 240;
 /// (a NaN `tau` counts as 0).
 ///
 /// ```
-/// use finger_mouse::synth::min_jerk;
+/// use finger_mouse::scenes::min_jerk;
 /// assert_eq!(min_jerk(2.0, 6.0, 0.0), 2.0);
 /// assert_eq!(min_jerk(2.0, 6.0, 0.5), 4.0);
 /// assert_eq!(min_jerk(2.0, 6.0, 1.0), 6.0);
@@ -135,7 +135,7 @@ struct Segment {
 /// pixels. Build one with [`Path::new`] and the chaining methods:
 ///
 /// ```
-/// use finger_mouse::synth::Path;
+/// use finger_mouse::scenes::Path;
 /// let p = Path::new((10.0, 10.0))
 ///     .line_to((50.0, 10.0), 20.0)
 ///     .pause(5.0)
@@ -994,7 +994,7 @@ const NOISE_LEN: usize = 1 << NOISE_BITS;
 /// [module documentation](self) for what it shows.
 ///
 /// ```
-/// use finger_mouse::synth::Scene;
+/// use finger_mouse::scenes::Scene;
 /// let scene = Scene::named("518", 7).unwrap();
 /// let mut rgba = vec![0u8; scene.width() as usize * scene.height() as usize * 4];
 /// scene.render_mut(0, &mut rgba).unwrap();

@@ -14,10 +14,10 @@
 //! Time is measured around [`Tracker::track`] only, with [`std::time::Instant`]:
 //! native only.
 
-use crate::error::Error;
-use crate::frame::Frame;
-use crate::synth::Scene;
-use crate::tracker::{Tracker, TrackerConfig};
+use finger_mouse::error::Error;
+use finger_mouse::frame::Frame;
+use finger_mouse::scenes::Scene;
+use finger_mouse::tracking::tracker::{Tracker, TrackerConfig};
 use std::time::Instant;
 
 /// Error above which a frame is off the tip, px.
@@ -242,7 +242,7 @@ pub fn evaluate(
 }
 
 /// [`evaluate`] on scenes made by `scene(seed)`, e.g. a named scene with
-/// another [`crate::synth::SceneConfig`].
+/// another [`finger_mouse::scenes::SceneConfig`].
 pub fn evaluate_with(
     scene: impl Fn(u64) -> Result<Scene, Error>,
     configs: &[TrackerConfig],

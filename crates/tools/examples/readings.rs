@@ -5,10 +5,10 @@
 //!
 //! `cargo run --release --example readings`
 
-use finger_mouse::eval::{Summary, across};
-use finger_mouse::motion::AdaptiveAr;
-use finger_mouse::synth::training_strokes;
+use finger_mouse::scenes::training_strokes;
+use finger_mouse::tracking::motion::AdaptiveAr;
 use finger_mouse::{History, Method, TrackerConfig};
+use finger_mouse_tools::eval::{Summary, across};
 
 fn main() {
     let strokes = training_strokes(7, 200);

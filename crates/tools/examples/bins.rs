@@ -5,7 +5,7 @@
 //! `cargo run --release --example bins`
 
 use finger_mouse::TrackerConfig;
-use finger_mouse::eval::{Summary, across};
+use finger_mouse_tools::eval::{Summary, across};
 
 fn main() {
     let scenes = [

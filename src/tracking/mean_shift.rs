@@ -1,5 +1,5 @@
 //! The mean-shift baseline of chapter 4.2.2 (Comaniciu, Ramesh and Meer
-//! 2000/2003), sharing the colour model of [`crate::color`].
+//! 2000/2003), sharing the colour model of [`crate::tracking::color`].
 //!
 //! With the Epanechnikov kernel the profile's derivative is constant, so one
 //! mean-shift step moves the window centre to the mean of its pixel
@@ -8,8 +8,8 @@
 //! y₀). Steps repeat until the move is below `epsilon` px; a step that lowers
 //! ρ is halved back towards y₀ (Comaniciu et al. 2003, step 5).
 
-use crate::color::{BinMap, Kernel, Reference, window_histogram_mut};
 use crate::frame::{Frame, Rect};
+use crate::tracking::color::{BinMap, Kernel, Reference, window_histogram_mut};
 
 /// Mean-shift parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,9 +124,10 @@ pub fn mean_shift(
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
-    use crate::color::{ColorConfig, Histogram};
+    use crate::tracking::color::{ColorConfig, Histogram};
 
     #[test]
     fn converges_on_a_static_blob() {

@@ -3,13 +3,12 @@
 //! wasm-bindgen-test-runner): the golden run through the binding agrees with
 //! the native one, and every bad argument throws a readable Error after which
 //! the object still works.
-#![cfg(target_arch = "wasm32")]
 
-#[path = "support/golden.rs"]
+#[path = "../../../tests/support/golden.rs"]
 mod golden;
 
+use crate::{JsPointer, JsReconnect, JsScene, JsTracker};
 use finger_mouse::Estimate;
-use finger_mouse::wasm::{JsPointer, JsReconnect, JsScene, JsTracker};
 use golden::Row;
 use js_sys::{JSON, Reflect, Uint8Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;

@@ -8,8 +8,8 @@
 //! `cargo run --release --example update`
 
 use finger_mouse::TrackerConfig;
-use finger_mouse::eval::{Summary, across, evaluate_with};
-use finger_mouse::synth::{Scene, SceneConfig};
+use finger_mouse::scenes::{Scene, SceneConfig};
+use finger_mouse_tools::eval::{Summary, across, evaluate_with};
 
 /// A harsher variant of a named scene: `(white-balance shift, light drift)`.
 const HARSH: [(&str, f32, f32); 2] = [("white-balance", 0.45, 0.0), ("518", 0.3, 0.5)];

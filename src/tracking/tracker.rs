@@ -31,13 +31,15 @@
 //! assert!((e.x - 33.5).abs() < 2.0 && (e.y - 23.5).abs() < 2.0 && !e.lost);
 //! ```
 
-use crate::color::{BinMap, ColorConfig, DEFAULT_LAMBDA, Kernel, Reference, window_histogram_mut};
 use crate::error::{Error, check_range, check_unit};
 use crate::frame::{Frame, Rect};
-use crate::mean_shift::{MeanShiftConfig, mean_shift};
-use crate::motion::{AdaptiveAr, MAX_ORDER, MotionModel, Prior, Segment};
 use crate::num::clamp;
-use crate::particle_filter::{FilterConfig, History, Particle, ParticleFilter};
+use crate::tracking::color::{
+    BinMap, ColorConfig, DEFAULT_LAMBDA, Kernel, Reference, window_histogram_mut,
+};
+use crate::tracking::mean_shift::{MeanShiftConfig, mean_shift};
+use crate::tracking::motion::{AdaptiveAr, MAX_ORDER, MotionModel, Prior, Segment};
+use crate::tracking::particle_filter::{FilterConfig, History, Particle, ParticleFilter};
 
 /// The names of the methods, as the CLI and JavaScript spell them.
 pub const METHOD_NAMES: &[&str] = &["adaptive", "velocity", "general", "mean-shift"];
@@ -625,7 +627,7 @@ impl Tracker {
         let hit = confidence >= self.config.lost_below * blur
             && (self.misses == 0
                 || !skin_rule
-                || crate::detect::touches_skin(
+                || crate::tracking::marker_finder::touches_skin(
                     frame,
                     &Rect::centered(x, y, self.window.0, self.window.1),
                 ));
@@ -822,7 +824,9 @@ impl Tracker {
             // The marker is on a finger: a candidate that no skin touches
             // (a red object lying on the desk) is not taken.
             let window = Rect::centered(r.x, r.y, kw, kh);
-            if self.config.require_skin && !crate::detect::touches_skin(frame, &window) {
+            if self.config.require_skin
+                && !crate::tracking::marker_finder::touches_skin(frame, &window)
+            {
                 continue;
             }
             if best.is_none_or(|b| r.rho > b.2) {

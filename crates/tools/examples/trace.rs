@@ -7,7 +7,7 @@
 //!
 //! e.g. `cargo run --release --example trace -- circle-fast velocity - 1`
 
-use finger_mouse::synth::Scene;
+use finger_mouse::scenes::Scene;
 use finger_mouse::{Frame, Method, Tracker, TrackerConfig};
 
 fn main() {

@@ -173,7 +173,7 @@ pub const MAX_SAMPLES: u32 = 400;
 /// directions, the grid centred in the window.
 ///
 /// ```
-/// use finger_mouse::color::Kernel;
+/// use finger_mouse::tracking::color::Kernel;
 /// assert_eq!(Kernel::new(18, 18).step(), 1);
 /// let k = Kernel::new(36, 36);
 /// assert_eq!((k.step(), k.samples_x(), k.samples_y()), (2, 18, 18));
@@ -345,7 +345,7 @@ impl Histogram {
     /// The kernel-weighted histogram of `window` (top-left `(x0, y0)`).
     ///
     /// ```
-    /// use finger_mouse::color::{BinMap, ColorConfig, Histogram, Kernel};
+    /// use finger_mouse::tracking::color::{BinMap, ColorConfig, Histogram, Kernel};
     /// use finger_mouse::Frame;
     /// let pixels: Vec<u8> = (0..8 * 8).flat_map(|_| [200, 30, 30, 255]).collect();
     /// let frame = Frame::new(&pixels, 8, 8).unwrap();
@@ -579,7 +579,7 @@ impl Reference {
     /// when `h` has no mass on the selected bins. No allocation.
     ///
     /// ```
-    /// use finger_mouse::color::Reference;
+    /// use finger_mouse::tracking::color::Reference;
     /// let mut r = Reference::new(vec![0.5, 0.3, 0.2]).unwrap();
     /// // The window shows bin 1 where the model had bin 0; bin 2 is not selected.
     /// r.blend_where(&[0.0, 0.6, 0.4], 0.5, |u| u < 2);
@@ -609,6 +609,7 @@ impl Reference {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
 

@@ -3,10 +3,8 @@
 //! chapter 4.2 as this implementation measures them. See the README's tables
 //! for the full figures (`finger-mouse eval --all`).
 
-#![cfg(not(target_arch = "wasm32"))]
-
-use finger_mouse::eval::{Summary, evaluate};
 use finger_mouse::{Method, TrackerConfig};
+use finger_mouse_tools::eval::{Summary, evaluate};
 
 const SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
 

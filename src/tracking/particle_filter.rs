@@ -10,7 +10,7 @@
 //! All buffers are sized at construction: nothing is allocated per frame.
 
 use crate::error::{Error, check_range, check_unit};
-use crate::motion::{MAX_ORDER, MotionModel};
+use crate::tracking::motion::{MAX_ORDER, MotionModel};
 use rand::rngs::Xoshiro256PlusPlus;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -377,9 +377,10 @@ impl ParticleFilter {
 }
 
 #[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
-    use crate::motion::Prior;
+    use crate::tracking::motion::Prior;
 
     #[test]
     fn systematic_resampling_keeps_expected_counts() {

@@ -990,7 +990,7 @@ impl Pointer {
     /// sizes do not mix). The cursor stays. On error nothing changes.
     ///
     /// ```
-    /// use finger_mouse::cursor::{Pointer, PointerConfig, Region};
+    /// use finger_mouse::pointer::{Pointer, PointerConfig, Region};
     /// let mut config = PointerConfig::new(640, 480, 1280.0, 720.0);
     /// config.valid_region = Some(Region::new(64.0, 48.0, 512.0, 384.0));
     /// let mut pointer = Pointer::new(config).unwrap();

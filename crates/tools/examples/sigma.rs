@@ -4,8 +4,8 @@
 //!
 //! `cargo run --release --example sigma`
 
-use finger_mouse::eval::{Summary, evaluate};
 use finger_mouse::{Method, TrackerConfig};
+use finger_mouse_tools::eval::{Summary, evaluate};
 
 fn main() {
     let sigmas = [1.5f32, 2.0, 3.0, 4.0, 6.0, 8.0];

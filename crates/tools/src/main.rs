@@ -11,13 +11,11 @@
 // The command line is native only (files, `std::time::Instant`): for wasm32
 // (which `cargo test --target wasm32-unknown-unknown --test NAME` builds it
 // for) it is an empty crate.
-#![cfg_attr(target_arch = "wasm32", no_main)]
-#![cfg(not(target_arch = "wasm32"))]
 
-use finger_mouse::eval::{Summary, evaluate};
-use finger_mouse::synth::{SCENE_NAMES, Scene};
-use finger_mouse::tracker::METHOD_NAMES;
+use finger_mouse::scenes::{SCENE_NAMES, Scene};
+use finger_mouse::tracking::tracker::METHOD_NAMES;
 use finger_mouse::{Error, Frame, Method, Rect, Tracker, TrackerConfig, y4m};
+use finger_mouse_tools::eval::{Summary, evaluate};
 use std::collections::HashMap;
 use std::io::{BufWriter, Write};
 use std::process::ExitCode;
@@ -340,7 +338,7 @@ fn eval(flags: &Flags) -> Result<(), CliError> {
 }
 
 fn eval_pointer(flags: &Flags) -> Result<(), CliError> {
-    use finger_mouse::pointer_eval::{
+    use finger_mouse_tools::pointer_eval::{
         HOLD_FRAMES, MAX_LAG, POINTER_SCENES, REST_SPEED, SETTLE_FRAMES, Tally, evaluate,
     };
     check_known(flags, &["seeds"])?;
@@ -369,9 +367,9 @@ fn eval_pointer(flags: &Flags) -> Result<(), CliError> {
          dwell time before it. Holds: rest ≥ {HOLD_FRAMES} frames, clicked exactly once. \
          One-euro: minCutoff {} Hz, beta {}, dCutoff {} Hz (the tuning procedure on these \
          seeds picks {} / {} / {}).",
-        finger_mouse::pointer_eval::TUNED_ONE_EURO.min_cutoff,
-        finger_mouse::pointer_eval::TUNED_ONE_EURO.beta,
-        finger_mouse::pointer_eval::TUNED_ONE_EURO.d_cutoff,
+        finger_mouse_tools::pointer_eval::TUNED_ONE_EURO.min_cutoff,
+        finger_mouse_tools::pointer_eval::TUNED_ONE_EURO.beta,
+        finger_mouse_tools::pointer_eval::TUNED_ONE_EURO.d_cutoff,
         e.min_cutoff,
         e.beta,
         e.d_cutoff

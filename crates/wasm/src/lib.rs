@@ -4,7 +4,7 @@
 //! validates; every decision is made by the core. The classes are newtypes
 //! over the core's types (in the style of rapier.js): [`JsTracker`] over
 //! [`Tracker`], [`JsPointer`] over [`Pointer`], [`JsScene`] over
-//! [`Scene`](crate::synth::Scene). They appear in JavaScript as `Tracker`,
+//! [`Scene`](finger_mouse::scenes::Scene). They appear in JavaScript as `Tracker`,
 //! `Pointer` and `Scene`; the package's `js/index.d.ts` documents them for
 //! JavaScript callers.
 //!
@@ -28,15 +28,15 @@
 //! on either side and returns nothing; the estimate is read through getters
 //! (`x`, `y`, `confidence`, `lost`, …).
 
-use crate::cursor::{
+use finger_mouse::error::{Error, f64_text};
+use finger_mouse::frame::{Frame, MAX_DIMENSION, Rect, check_dimensions};
+use finger_mouse::pointer::{
     AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, Pointer, PointerConfig, PointerState,
     PointerStatus, Region,
 };
-use crate::error::{Error, f64_text};
-use crate::frame::{Frame, MAX_DIMENSION, Rect, check_dimensions};
-use crate::particle_filter::History;
-use crate::synth::Scene;
-use crate::tracker::{Estimate, METHOD_NAMES, Method, Tracker, TrackerConfig};
+use finger_mouse::scenes::Scene;
+use finger_mouse::tracking::particle_filter::History;
+use finger_mouse::tracking::tracker::{Estimate, METHOD_NAMES, Method, Tracker, TrackerConfig};
 use js_sys::{Array, Float32Array, Object, Reflect, Uint8Array, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
 
@@ -632,7 +632,10 @@ impl JsTracker {
         // tracker and is never reallocated while its length stays the same.
         // JavaScript may write into it between calls; Rust reads it only
         // inside `track_buffer`, when no JavaScript runs.
-        unsafe { Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len()) }
+        #[allow(unsafe_code)]
+        unsafe {
+            Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len())
+        }
     }
 
     /// Address of the frame buffer in wasm memory (bytes), for making a view
@@ -805,7 +808,7 @@ fn frame(buffer: &[u8], w: u32, h: u32) -> JsResult<Frame<'_>> {
 // ---------------------------------------------------------------------------
 
 /// A synthetic webcam scene with exact ground truth (the core
-/// [`Scene`](crate::synth::Scene)): the same scenes the Rust tests use.
+/// [`Scene`](finger_mouse::scenes::Scene)): the same scenes the Rust tests use.
 ///
 /// JavaScript: `new Scene(name, seed, width?, height?)`.
 #[wasm_bindgen(js_name = Scene)]
@@ -825,7 +828,7 @@ impl JsScene {
         width: &JsValue,
         height: &JsValue,
     ) -> JsResult<JsScene> {
-        let names = crate::synth::SCENE_NAMES.join(", ");
+        let names = finger_mouse::scenes::SCENE_NAMES.join(", ");
         let name = string("name", name, &format!("one of {names}"))?;
         let seed = if seed.is_undefined() {
             1
@@ -847,7 +850,7 @@ impl JsScene {
 
     /// The names of the scenes.
     pub fn names() -> Vec<String> {
-        crate::synth::SCENE_NAMES
+        finger_mouse::scenes::SCENE_NAMES
             .iter()
             .map(|s| s.to_string())
             .collect()
@@ -1408,8 +1411,8 @@ impl JsPointer {
 // initialisation) and the Fitts' law practice statistics (src/fitts.rs).
 // Kept in one block at the end of the file so that merges stay trivial.
 
-use crate::detect::{MarkerColor, MarkerFinder};
-use crate::fitts;
+use finger_mouse::fitts;
+use finger_mouse::tracking::marker_finder::{MarkerColor, MarkerFinder};
 
 const MARKER_KEYS: &[&str] = &["hue", "hueTolerance", "minSaturation", "minValue"];
 
@@ -1475,7 +1478,10 @@ impl JsMarkerFinder {
     pub fn frame_buffer(&mut self) -> Uint8Array {
         // SAFETY: as for `JsTracker::frame_buffer`: the buffer lives as long
         // as the finder and is never reallocated.
-        unsafe { Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len()) }
+        #[allow(unsafe_code)]
+        unsafe {
+            Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len())
+        }
     }
 
     /// The marker in the frame buffer: the window `{x, y, width, height}` to
@@ -1651,7 +1657,7 @@ impl JsFittsSession {
     }
 }
 
-use crate::reconnect::{Fault, Reconnect, ReconnectConfig};
+use finger_mouse::reconnect::{Fault, Reconnect, ReconnectConfig};
 
 const RECONNECT_KEYS: &[&str] = &["firstDelayMs", "factor", "maxDelayMs", "attempts"];
 
@@ -1729,3 +1735,6 @@ impl JsReconnect {
         self.reconnect.schedule()
     }
 }
+
+#[cfg(all(test, target_arch = "wasm32"))]
+mod tests;

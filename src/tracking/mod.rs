@@ -1,0 +1,20 @@
+//! Tracking: from a frame's pixels to the fingertip's estimate.
+//!
+//! In the order a frame meets them: [`color`] (the HSV histogram, the
+//! Bhattacharyya coefficient and the likelihood), [`motion`] (the priors:
+//! general, velocity, adaptive AR), [`particle_filter`] (the SIR filter),
+//! [`mean_shift`] (the baseline, and the local search of re-acquisition),
+//! [`tracker`] (the one front door over all four methods, with loss and
+//! re-acquisition), and [`marker_finder`] (finding the taped tip with no
+//! box drawn).
+
+pub mod color;
+pub mod marker_finder;
+pub mod mean_shift;
+pub mod motion;
+pub mod particle_filter;
+pub mod tracker;
+
+pub use marker_finder::{MarkerColor, MarkerFinder, MarkerRegion};
+pub use particle_filter::{History, Particle};
+pub use tracker::{Estimate, Method, Tracker, TrackerConfig};
