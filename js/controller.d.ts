@@ -11,7 +11,7 @@ export interface MarkerColor {
   minValue?: number;
 }
 
-/** Finds the marker in a frame: automatic and click-to-initialise (src/detect.rs). */
+/** Finds the marker in a frame: automatic and click-to-initialise (src/tracking/marker_finder.rs). */
 export class MarkerFinder {
   constructor(width: number, height: number, color?: MarkerColor);
   readonly width: number;

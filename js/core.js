@@ -11,7 +11,7 @@
 // keeps them with the class (the package declares sideEffects: false).
 //
 // Everything else (argument checks, messages, the work itself) is Rust:
-// src/wasm.rs over the crate's core. Environment-specific start-up lives in
+// crates/wasm (the binding) over the core crate. Environment-specific start-up lives in
 // index.js (browsers, bundlers) and node.js (Node); a later controller
 // (FingerMouse) lives in controller.js.
 

@@ -1,5 +1,5 @@
-// The page bindings of src/wasm.rs ("---- page bindings ----"): MarkerFinder
-// (automatic and click initialisation, src/detect.rs), FittsSession (the
+// The page bindings of crates/wasm: MarkerFinder (automatic and click
+// initialisation, src/tracking/marker_finder.rs), FittsSession (the
 // Fitts' law statistics, src/fitts.rs) and Reconnect (when to try a camera
 // that went away again, src/reconnect.rs). Environment-neutral: js/index.js and
 // js/node.js both re-export them.

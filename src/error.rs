@@ -231,38 +231,54 @@ fn decimal(v: f64, single: bool) -> String {
         out.push_str("inf");
         return out;
     }
+    let (m, q) = shortest_digits(a, single);
+    let mut digits = [0u8; 24];
+    let (n, q) = digits_of(m, q, &mut digits);
+    write_digits(&mut out, &digits[..n], q);
+    out
+}
+
+/// `(m, q)` with `a = m · 10^q` read back exactly (as an `f32` when
+/// `single`), `m` a whole number of as few digits as that allows.
+fn shortest_digits(a: f64, single: bool) -> (f64, i32) {
     let (max_digits, exact) = if single {
         (9, 16_777_216.0)
     } else {
         (17, 9_007_199_254_740_992.0)
     };
+    if a.fract() == 0.0 && a <= exact {
+        return (a, 0);
+    }
     let same = |m: f64, q: i32| {
         let x = scale(m, q);
         if single { x as f32 == a as f32 } else { x == a }
     };
-    // a = m · 10^q, m a whole number of at most `max_digits` digits.
+    // 10^e ≤ a < 10^(e + 1), give or take one where rounding bites (which
+    // costs at most a digit that the trailing zeros drop).
+    let (mut e, mut x) = (0i32, a);
+    while x >= 10.0 {
+        x /= 10.0;
+        e += 1;
+    }
+    while x < 1.0 {
+        x *= 10.0;
+        e -= 1;
+    }
     let (mut m, mut q) = (a, 0);
-    if !(a.fract() == 0.0 && a <= exact) {
-        // 10^e ≤ a < 10^(e + 1), give or take one where rounding bites
-        // (which costs at most a digit that the trailing zeros drop).
-        let (mut e, mut x) = (0i32, a);
-        while x >= 10.0 {
-            x /= 10.0;
-            e += 1;
-        }
-        while x < 1.0 {
-            x *= 10.0;
-            e -= 1;
-        }
-        for p in 1..=max_digits {
-            q = e - p + 1;
-            m = (scale(a, -q) + 0.5).floor();
-            if same(m, q) {
-                break;
-            }
+    for p in 1..=max_digits {
+        q = e - p + 1;
+        m = (scale(a, -q) + 0.5).floor();
+        if same(m, q) {
+            break;
         }
     }
-    let mut digits = [0u8; 24];
+    (m, q)
+}
+
+/// The decimal digits of the whole number `m` into `digits`, most
+/// significant first, without trailing zeros (each one dropped adds one to
+/// the exponent `q`): their count and the new exponent.
+fn digits_of(m: f64, mut q: i32, digits: &mut [u8; 24]) -> (usize, i32) {
     let mut n = 0;
     let mut k = m as u64;
     loop {
@@ -279,9 +295,17 @@ fn decimal(v: f64, single: bool) -> String {
         low += 1;
         q += 1;
     }
-    let digits = &digits[low..n];
+    digits.copy_within(low..n, 0);
+    let n = n - low;
+    digits[..n].reverse();
+    (n, q)
+}
+
+/// Writes `digits · 10^q` (digits most significant first) in positional
+/// notation, or with an exponent below 1e-5 and from 1e16 up.
+fn write_digits(out: &mut String, digits: &[u8], q: i32) {
     let n = digits.len() as i32;
-    let digit = |i: i32| char::from(digits[(n - 1 - i) as usize]);
+    let digit = |i: i32| char::from(digits[i as usize]);
     // The decimal exponent of the first digit.
     let lead = q + n - 1;
     if !(-5..16).contains(&lead) {
@@ -309,7 +333,6 @@ fn decimal(v: f64, single: bool) -> String {
             out.push(if i < n { digit(i) } else { '0' });
         }
     }
-    out
 }
 
 #[cfg(test)]
@@ -318,7 +341,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn numbers_read_like_display() {
+    fn f32_numbers_read_like_display() {
         let f32s: &[f32] = &[
             0.0,
             -0.0,
@@ -365,6 +388,10 @@ mod tests {
                 assert_eq!(t, v.to_string(), "{v}");
             }
         }
+    }
+
+    #[test]
+    fn f64_numbers_read_like_display() {
         let f64s: &[f64] = &[
             0.0,
             1.0,
@@ -402,6 +429,10 @@ mod tests {
             let back: f64 = t.parse().unwrap();
             assert!((back - v).abs() <= v.abs() * 1.0e-15, "{v}: {t}");
         }
+    }
+
+    #[test]
+    fn special_values_have_names() {
         assert_eq!(f32_text(f32::NAN), "NaN");
         assert_eq!(f32_text(f32::INFINITY), "inf");
         assert_eq!(f64_text(f64::NEG_INFINITY), "-inf");

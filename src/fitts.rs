@@ -119,6 +119,12 @@ pub struct Summary {
 /// finite coordinates and times; all times must be positive. When every
 /// selection lands at the same offset (`SDx = 0`) `We` would be 0: the
 /// effective values are then taken from the nominal `W` instead.
+///
+/// # Errors
+///
+/// [`Error::InvalidParameter`] naming what is out of range: fewer than two
+/// trials, a width that is not positive and finite, or a trial with a
+/// coordinate that is not finite or a time that is not positive.
 pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
     if !(width.is_finite() && width > 0.0) {
         return Err(Error::InvalidParameter {

@@ -28,6 +28,8 @@ pub struct Frame<'a> {
 impl<'a> Frame<'a> {
     /// A tightly packed frame (`stride = width * 4`).
     ///
+    /// # Examples
+    ///
     /// ```
     /// use finger_mouse::Frame;
     /// let pixels = vec![0u8; 4 * 3 * 2];
@@ -35,12 +37,23 @@ impl<'a> Frame<'a> {
     /// assert_eq!(frame.pixel(2, 1), [0, 0, 0, 0]);
     /// assert!(Frame::new(&pixels, 4, 2).is_err());
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// As [`Frame::with_stride`].
     pub fn new(data: &'a [u8], width: u32, height: u32) -> Result<Self, Error> {
         Self::with_stride(data, width, height, width as usize * 4)
     }
 
     /// A frame whose rows are `stride` bytes apart (`stride ≥ width * 4`).
     /// The last row needs only `width * 4` bytes.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Dimensions`] when a side is 0 or over [`MAX_DIMENSION`],
+    /// [`Error::Stride`] when `stride < width * 4`, and [`Error::BufferLength`]
+    /// when `data` is neither `stride × (height − 1) + width × 4` nor
+    /// `stride × height` bytes long.
     pub fn with_stride(
         data: &'a [u8],
         width: u32,
@@ -123,6 +136,10 @@ impl<'a> Frame<'a> {
 }
 
 /// Checks a frame size: both sides from 1 to [`MAX_DIMENSION`].
+///
+/// # Errors
+///
+/// [`Error::Dimensions`] when either side is out of that range.
 pub fn check_dimensions(width: u32, height: u32) -> Result<(), Error> {
     if width == 0 || height == 0 || width > MAX_DIMENSION || height > MAX_DIMENSION {
         Err(Error::Dimensions { width, height })
@@ -189,6 +206,11 @@ impl Rect {
 
     /// Checks that the box is at least [`MIN_WINDOW`] on a side and inside a
     /// `width`×`height` frame.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::WindowTooSmall`] when a side is under [`MIN_WINDOW`], and
+    /// [`Error::WindowOutsideFrame`] when the box reaches outside the frame.
     pub fn check_inside(&self, width: u32, height: u32) -> Result<(), Error> {
         if self.width < MIN_WINDOW || self.height < MIN_WINDOW {
             return Err(Error::WindowTooSmall { window: *self });

@@ -61,6 +61,10 @@ impl Default for ReconnectConfig {
 
 impl ReconnectConfig {
     /// `Ok` when every parameter is in its range.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] naming the first parameter out of its range.
     pub fn validate(&self) -> Result<(), Error> {
         let bad = |name: &'static str, expected: &'static str, value: String| {
             Err(Error::InvalidParameter {
@@ -157,6 +161,10 @@ pub struct Reconnect {
 
 impl Reconnect {
     /// A schedule with `config` (checked), idle.
+    ///
+    /// # Errors
+    ///
+    /// As [`ReconnectConfig::validate`].
     pub fn new(config: ReconnectConfig) -> Result<Reconnect, Error> {
         config.validate()?;
         Ok(Reconnect { config, attempt: 0 })

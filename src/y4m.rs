@@ -65,6 +65,12 @@ impl<W: Write> Writer<W> {
     /// Writes the stream header for `width`×`height` frames at
     /// `fps_num / fps_den` frames per second. Width and height must be even
     /// (4:2:0 without odd edges) and within [`check_dimensions`].
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Dimensions`] for a size out of range, [`Error::Y4m`] for an
+    /// odd one, [`Error::InvalidParameter`] for a zero frame-rate term, and
+    /// [`Error::Io`] when the header cannot be written.
     pub fn new(
         mut inner: W,
         width: u32,
@@ -100,6 +106,11 @@ impl<W: Write> Writer<W> {
 
     /// Converts one tightly packed RGBA frame (`width × height × 4` bytes,
     /// alpha ignored) and writes it.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::BufferLength`] when `rgba` is not `width × height × 4` bytes,
+    /// [`Error::Io`] when the frame cannot be written.
     pub fn write_rgba(&mut self, rgba: &[u8]) -> Result<(), Error> {
         let (w, h) = (self.width as usize, self.height as usize);
         if rgba.len() != w * h * 4 {
@@ -142,12 +153,20 @@ impl<W: Write> Writer<W> {
     }
 
     /// Flushes the underlying writer.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Io`] when the underlying writer fails.
     pub fn flush(&mut self) -> Result<(), Error> {
         self.inner.flush()?;
         Ok(())
     }
 
     /// Flushes and returns the underlying writer.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Io`] when the underlying writer fails to flush.
     pub fn into_inner(mut self) -> Result<W, Error> {
         self.inner.flush()?;
         Ok(self.inner)
@@ -219,6 +238,12 @@ impl<R: Read> Reader<R> {
     /// `W` and `H` are required; `F` defaults to 30:1 and must not have a
     /// zero term; `I`, `A` and `X` are read and ignored; `C` must be a 4:2:0
     /// variant (`420`, `420jpeg`, `420mpeg2`, `420paldv`) or absent.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Io`] when the stream cannot be read, and [`Error::Y4m`] for a
+    /// header that is not a YUV4MPEG2 header as described above (naming the
+    /// field).
     pub fn new(mut inner: R) -> Result<Reader<R>, Error> {
         let mut line = Vec::new();
         if !read_line(&mut inner, &mut line, "header")? {
@@ -317,6 +342,12 @@ impl<R: Read> Reader<R> {
     /// bytes, alpha set to 255). Returns `Ok(false)` at a clean end of stream
     /// (no byte after the previous frame), an error on a malformed `FRAME`
     /// line or a partial frame.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::BufferLength`] when `rgba` is not `width × height × 4` bytes,
+    /// [`Error::Y4m`] for a malformed `FRAME` line or a frame cut short, and
+    /// [`Error::Io`] for a read error.
     pub fn read_rgba_mut(&mut self, rgba: &mut [u8]) -> Result<bool, Error> {
         let (w, h) = (self.width as usize, self.height as usize);
         if rgba.len() != w * h * 4 {
@@ -393,6 +424,11 @@ fn fps_ratio(fps: f32) -> (u32, u32) {
 
 /// Writes every frame of `scene` as a y4m stream to `out` (the scene's size
 /// must be even). Allocates one frame buffer for the whole clip.
+///
+/// # Errors
+///
+/// As [`Writer::new`] and [`Writer::write_rgba`], and any error of
+/// [`Scene::render_mut`].
 pub fn write_scene<W: Write>(scene: &Scene, out: W) -> Result<(), Error> {
     let (num, den) = fps_ratio(scene.fps());
     let mut w = Writer::new(out, scene.width(), scene.height(), num, den)?;

@@ -1,6 +1,6 @@
 //! The native half of the native/wasm agreement check: tracks the golden run
 //! (see `tests/support/golden.rs`) and compares it with
-//! `tests/fixtures/golden_518.csv`. `tests/wasm.rs` compares the same run,
+//! `tests/fixtures/golden_518.csv`. `crates/wasm/src/tests.rs` compares the same run,
 //! made through the JavaScript binding in wasm32, with the same file.
 //!
 //! `UPDATE_GOLDEN=1 cargo test --test golden` rewrites the file.

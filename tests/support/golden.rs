@@ -1,4 +1,4 @@
-//! The golden run shared by `tests/golden.rs` (native) and `tests/wasm.rs`
+//! The golden run shared by `tests/golden.rs` (native) and `crates/wasm/src/tests.rs`
 //! (wasm32): the "518" scene, noise seed 1, the default tracker with seed 1,
 //! `FRAMES` frames tracked after the first.
 
