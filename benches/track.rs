@@ -6,7 +6,7 @@
 //! with the tip out of view, so that every frame searches the whole frame:
 //! the cost while lost.
 //!
-//! `cargo bench --bench track` prints criterion's figures; the README's table
+//! `cargo bench --bench track` prints criterion's figures; the table in docs/results.md
 //! comes from it.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};

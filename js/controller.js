@@ -5,7 +5,7 @@
 //   fm.addEventListener('click', (e) => …);
 //   fm.stop();
 //
-// One frame's way (DESIGN.md): camera → <video> → requestVideoFrameCallback
+// One frame's way (ARCHITECTURE.md): camera → <video> → requestVideoFrameCallback
 // → canvas (drawn once at the camera resolution) → getImageData → the wasm
 // frame buffer → MarkerFinder.find (searching) or Tracker.trackBuffer
 // (tracking) → Pointer.update → the on-page cursor and DOM pointer events

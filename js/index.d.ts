@@ -32,8 +32,8 @@ export interface TrackerOptions {
   method?: Method;
   /** Particles N, a whole number from 1 to 100000 (default 50; mean shift ignores it). */
   particles?: number;
-  /** σ of the prior's Gaussian, px per frame (default: the method's, 3 for
-   * adaptive/velocity, 6 for general). */
+  /** σ of the prior's Gaussian, px per frame (default: the method's, 4 for
+   * adaptive, 8 for velocity and general). */
   sigma?: number;
   /** λ of the likelihood exp(−λ(1 − ρ)), 0 to 1000 (default 20). */
   lambda?: number;
@@ -65,7 +65,7 @@ export interface TrackerOptions {
   /** Re-detection takes only candidates that skin touches (default true). */
   requireSkin?: boolean;
   /** Rate of the reference model's update on its marker colours, 0 to 1
-   * (default 0: off; it gains nothing on the scenes measured, see README). */
+   * (default 0: off; it gains nothing on the scenes measured, see docs/method.md). */
   modelUpdate?: number;
   /** ρ at the estimate above which the model is updated, 0 to 1 (default 0.9). */
   updateAbove?: number;

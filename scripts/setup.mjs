@@ -1,6 +1,6 @@
 // Installs what building and testing need, and only what is missing:
 //   - the wasm32-unknown-unknown Rust target (and rustfmt, clippy),
-//   - wasm-bindgen-cli at exactly the version Cargo.toml pins,
+//   - wasm-bindgen-cli at exactly the version crates/wasm/Cargo.toml pins,
 //   - the npm devDependencies (`npm ci`) when node_modules is missing or stale,
 //   - with --browser: Chromium and chromedriver from Debian (apt-get) when
 //     /usr/bin/chromium is missing.
@@ -27,13 +27,16 @@ export const WASM_TARGET = 'wasm32-unknown-unknown';
 export const CHROMIUM = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
 const NPM_STAMP = path.join(ROOT, 'node_modules', '.finger-mouse-lock.sha256');
 
-/** The wasm-bindgen version pinned (`=x.y.z`) in Cargo.toml. */
+/** The binding crate's manifest, which pins wasm-bindgen. */
+export const BINDING_MANIFEST = path.join('crates', 'wasm', 'Cargo.toml');
+
+/** The wasm-bindgen version pinned (`=x.y.z`) in the binding's Cargo.toml. */
 export function pinnedWasmBindgenVersion() {
-  const toml = readFileSync(path.join(ROOT, 'Cargo.toml'), 'utf8');
+  const toml = readFileSync(path.join(ROOT, BINDING_MANIFEST), 'utf8');
   const m = toml.match(/^\s*wasm-bindgen\s*=\s*(?:\{[^}]*version\s*=\s*)?"=([0-9][^"]*)"/m);
   if (!m) {
     throw new UserError(
-      'Cargo.toml must pin wasm-bindgen exactly (wasm-bindgen = "=x.y.z"): the CLI has to match it',
+      `${BINDING_MANIFEST} must pin wasm-bindgen exactly (wasm-bindgen = "=x.y.z"): the CLI has to match it`,
     );
   }
   return m[1];
@@ -82,7 +85,7 @@ async function ensureWasmBindgen() {
   if (have === want && runner === want) return;
   say(
     have
-      ? `wasm-bindgen ${have} found but Cargo.toml pins ${want}: installing wasm-bindgen-cli ${want}`
+      ? `wasm-bindgen ${have} found but ${BINDING_MANIFEST} pins ${want}: installing wasm-bindgen-cli ${want}`
       : `installing wasm-bindgen-cli ${want} (takes a few minutes, once)`,
   );
   await run('cargo', ['install', 'wasm-bindgen-cli', '--version', want]);

@@ -2,7 +2,7 @@
 //! options, pointer updates and YUV4MPEG2 bytes. Every call either returns an
 //! error or a well-formed answer; none panics. Each property runs
 //! `FUZZ_CASES` cases (default 2 000; `FUZZ_CASES=100000 cargo test --release
-//! --test fuzz` for a longer run). The README records the figures.
+//! --test fuzz` for a longer run). docs/development.md records the figures.
 
 use finger_mouse::tracking::marker_finder::{MarkerColor, MarkerFinder};
 use finger_mouse::y4m::Reader;

@@ -50,7 +50,7 @@ test('npm pack would ship only the consumer package', () => {
     f.startsWith('js/') ||
     ['pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts'].includes(f);
   assert.deepEqual(files.filter((f) => !allowed(f)), []);
-  for (const f of ['package.json', 'pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts']) {
+  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', 'pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts']) {
     assert.ok(files.includes(f), `${f} is not packed`);
   }
 });
