@@ -40,7 +40,7 @@
 //!
 //! * [`tracking`]: the colour model, the priors, the particle filter, mean
 //!   shift, the [`Tracker`] over them, and the marker finder;
-//! * [`pointer`]: the fingertip's estimate to a cursor on the page;
+//! * [`pointer`](mod@pointer): the fingertip's estimate to a cursor on the page;
 //! * [`scenes`]: synthetic clips with exact truth.
 //!
 //! Beside them: [`frame`] (the borrowed RGBA image and the window),
