@@ -1,0 +1,87 @@
+//! The finger-mouse command line: synthetic clips, offline tracking, and the
+//! evaluation tables of the README.
+//!
+//! ```text
+//! finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
+//! finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
+//! finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]
+//! finger-mouse eval-pointer [--seeds K]
+//! ```
+//!
+//! One file per subcommand, each reading its own flags ([`flags`]) and
+//! running; a usage error exits with status 2 and the usage text, any other
+//! failure with status 1.
+
+mod cli_error;
+mod eval;
+mod eval_pointer;
+mod flags;
+mod synth;
+mod track;
+
+use cli_error::CliError;
+use std::process::ExitCode;
+
+/// What `finger-mouse --help` prints, and every usage error after its message.
+const USAGE: &str = "\
+finger-mouse: fingertip tracking after Zhu (2011), on synthetic or recorded clips
+
+USAGE:
+  finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
+      Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
+      exact truth as JSON.
+  finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
+      Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0.
+      Prints CSV frame,x,y,confidence,lost to stdout, frame 0 first.
+  finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]
+      Error table (px) of every method at 50 and 200 particles, averaged over
+      K seeds (default 10). --redetect turns re-acquisition on for every
+      particle filter (off reproduces the thesis's filters).
+  finger-mouse eval-pointer [--seeds K]
+      Pointer table: the default tracker's tips on the hold, strokes and osu
+      scenes through raw / thesis rule / one-euro / both, relative and
+      absolute: jitter at rest, lag, path error, dwell clicks; K seeds
+      (default 5).
+
+  methods: adaptive (default), velocity, general, mean-shift
+  scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
+           blur-noise-jpeg, blur-fast, white-balance, hold
+";
+
+fn main() -> ExitCode {
+    let mut parser = lexopt::Parser::from_env();
+    // The subcommand is the first word as typed, whatever it looks like
+    // (`-h` and `--help` included).
+    let Some(command) = parser.try_raw_args().and_then(|mut raw| raw.next()) else {
+        eprint!("{USAGE}");
+        return ExitCode::from(2);
+    };
+    let result = match command.to_str() {
+        Some("synth") => synth::run(&mut parser),
+        Some("track") => track::run(&mut parser),
+        Some("eval") => eval::run(&mut parser),
+        Some("eval-pointer") => eval_pointer::run(&mut parser),
+        Some("-h" | "--help" | "help") => {
+            print!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        _ => {
+            let message = format!("unknown command '{}'", command.to_string_lossy());
+            return usage_error(&message);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(CliError::Usage(message)) => usage_error(&message),
+        Err(CliError::Run(e)) => {
+            eprintln!("finger-mouse: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Prints `message` and the usage text to stderr; exit status 2.
+fn usage_error(message: &str) -> ExitCode {
+    eprintln!("finger-mouse: {message}\n\n{USAGE}");
+    ExitCode::from(2)
+}

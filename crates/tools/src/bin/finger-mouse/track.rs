@@ -1,0 +1,112 @@
+//! `finger-mouse track --input clip.y4m --init X,Y,W,H [--method M]
+//! [--particles N] [--seed S]`: tracks a clip and prints CSV
+//! `frame,x,y,confidence,lost` to stdout, frame 0 (the centre of the initial
+//! box) first.
+
+use crate::CliError;
+use crate::flags;
+use finger_mouse::{Error, Frame, Method, Rect, Tracker, TrackerConfig, y4m};
+use lexopt::Parser;
+use std::io::{BufWriter, Write};
+
+/// The flags of `track`.
+struct Options {
+    /// `--input`: the clip.
+    input: String,
+    /// `--init`: the window in frame 0.
+    window: Rect,
+    /// `--method` (default `adaptive`).
+    method: Option<String>,
+    /// `--particles` (default 50).
+    particles: usize,
+    /// `--seed` (default 1).
+    seed: u64,
+}
+
+/// Reads the flags of `track`, tracks the clip and prints the CSV.
+///
+/// # Errors
+///
+/// A usage error, an unknown method, or a clip that cannot be read or whose
+/// first frame does not hold the window.
+pub fn run(parser: &mut Parser) -> Result<(), CliError> {
+    let options = parse(parser)?;
+    let config = TrackerConfig {
+        method: Method::parse(options.method.as_deref().unwrap_or("adaptive"))?,
+        particles: options.particles,
+        seed: options.seed,
+        ..TrackerConfig::default()
+    };
+    let input = &options.input;
+    let file =
+        std::fs::File::open(input).map_err(|e| Error::Io(format!("cannot open {input}: {e}")))?;
+    let mut reader = y4m::Reader::new(std::io::BufReader::new(file))?;
+    let (w, h) = (reader.width(), reader.height());
+    let mut rgba = vec![0u8; (w * h * 4) as usize];
+    if !reader.read_rgba_mut(&mut rgba)? {
+        return Err(Error::Y4m(format!("{input} holds no frame")).into());
+    }
+    let mut tracker = Tracker::new(&Frame::new(&rgba, w, h)?, options.window, config)?;
+    let out = std::io::stdout();
+    let mut out = BufWriter::new(out.lock());
+    writeln!(out, "frame,x,y,confidence,lost")?;
+    let (cx, cy) = options.window.center();
+    writeln!(out, "0,{cx:.3},{cy:.3},1.0000,false")?;
+    let mut i = 1;
+    while reader.read_rgba_mut(&mut rgba)? {
+        let e = tracker.track(&Frame::new(&rgba, w, h)?)?;
+        writeln!(
+            out,
+            "{i},{:.3},{:.3},{:.4},{}",
+            e.x, e.y, e.confidence, e.lost
+        )?;
+        i += 1;
+    }
+    out.flush()?;
+    Ok(())
+}
+
+/// Reads the flags of `track`.
+fn parse(parser: &mut Parser) -> Result<Options, CliError> {
+    let (mut input, mut window, mut method, mut particles, mut seed) =
+        (None, None, None, None, None);
+    while let Some(flag) = flags::next(parser)? {
+        match flag.as_str() {
+            "input" => flags::value(parser, "input", &mut input)?,
+            "init" => flags::parsed(parser, "init", &mut window, parse_box)?,
+            "method" => flags::value(parser, "method", &mut method)?,
+            "particles" => flags::number(parser, "particles", &mut particles)?,
+            "seed" => flags::number(parser, "seed", &mut seed)?,
+            _ => return Err(flags::unknown(&flag)),
+        }
+    }
+    Ok(Options {
+        input: flags::required(input, "input")?,
+        window: flags::required(window, "init")?,
+        method,
+        particles: particles.unwrap_or(50),
+        seed: seed.unwrap_or(1),
+    })
+}
+
+/// `X,Y,W,H` in whole pixels: the top-left pixel and the size.
+fn parse_box(s: &str) -> Result<Rect, CliError> {
+    let v: Vec<i64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<i64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| CliError::usage(format!("--init {s}: expected X,Y,W,H in whole pixels")))?;
+    match v[..] {
+        [x, y, w, h]
+            if (i32::MIN as i64..=i32::MAX as i64).contains(&x)
+                && (i32::MIN as i64..=i32::MAX as i64).contains(&y)
+                && (0..=u32::MAX as i64).contains(&w)
+                && (0..=u32::MAX as i64).contains(&h) =>
+        {
+            Ok(Rect::new(x as i32, y as i32, w as u32, h as u32))
+        }
+        _ => Err(CliError::usage(format!(
+            "--init {s}: expected four numbers X,Y,W,H"
+        ))),
+    }
+}
