@@ -1,0 +1,267 @@
+//! The `finger-mouse` command line as scripts use it: usage errors exit with
+//! status 2 and the usage text, failures with status 1; the truth file of
+//! `synth --truth` is JSON that reads back with its keys and one centre (or
+//! `null`) per frame; `track` prints the CSV header and one row per frame.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// Runs the command line with `args`.
+fn finger_mouse(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_finger-mouse"))
+        .args(args)
+        .output()
+        .expect("finger-mouse runs")
+}
+
+/// A file path in this test's scratch folder.
+fn scratch(name: &str) -> String {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli");
+    std::fs::create_dir_all(&dir).expect("scratch folder");
+    dir.join(name).to_string_lossy().into_owned()
+}
+
+/// Asserts that `args` is a usage error: status 2, nothing on stdout, and
+/// on stderr `finger-mouse: {message}` then the usage text.
+#[track_caller]
+fn assert_usage_error(args: &[&str], message: &str) {
+    let out = finger_mouse(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
+    assert!(
+        stderr.starts_with(&format!(
+            "finger-mouse: {message}\n\nfinger-mouse: fingertip"
+        )),
+        "{args:?}: {stderr}"
+    );
+    assert!(stderr.contains("\nUSAGE:\n"), "{args:?}: {stderr}");
+}
+
+/// Renders scene `name` at 176×120 with its truth file: (clip, the truth
+/// file's text, its JSON).
+fn synth_small(name: &str) -> (String, String, Value) {
+    let (clip, truth) = (
+        scratch(&format!("{name}.y4m")),
+        scratch(&format!("{name}.json")),
+    );
+    let out = finger_mouse(&[
+        "synth", "--scene", name, "--size", "176x120", "--out", &clip, "--truth", &truth,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&truth).expect("truth file written");
+    assert!(text.ends_with("}\n"), "one object and a newline");
+    let json = serde_json::from_str(&text).expect("truth file is JSON");
+    (clip, text, json)
+}
+
+#[test]
+fn no_command_prints_the_usage_and_exits_2() {
+    let out = finger_mouse(&[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).starts_with("finger-mouse: fingertip tracking"));
+}
+
+#[test]
+fn help_prints_the_usage_to_stdout() {
+    for flag in ["help", "-h", "--help"] {
+        let out = finger_mouse(&[flag]);
+        assert!(out.status.success(), "{flag}");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(stdout.contains("\nUSAGE:\n"), "{flag}: {stdout}");
+        for command in ["synth", "track", "eval", "eval-pointer"] {
+            assert!(
+                stdout.contains(&format!("  finger-mouse {command} ")),
+                "{command}"
+            );
+        }
+    }
+}
+
+#[test]
+fn an_unknown_command_is_a_usage_error() {
+    assert_usage_error(&["frobnicate"], "unknown command 'frobnicate'");
+}
+
+#[test]
+fn unknown_flags_are_usage_errors() {
+    assert_usage_error(&["synth", "--bogus", "1"], "unknown option --bogus");
+    assert_usage_error(&["track", "--frames", "3"], "unknown option --frames");
+    assert_usage_error(&["eval", "--scenes", "518"], "unknown option --scenes");
+    assert_usage_error(&["eval-pointer", "--all"], "unknown option --all");
+    assert_usage_error(&["eval", "-s", "518"], "unexpected argument '-s'");
+    assert_usage_error(&["synth", "stray"], "unexpected argument 'stray'");
+}
+
+#[test]
+fn missing_and_malformed_values_are_usage_errors() {
+    assert_usage_error(&["synth", "--scene", "518"], "--out is required");
+    assert_usage_error(&["track", "--input", "clip.y4m"], "--init is required");
+    assert_usage_error(&["track", "--input"], "--input needs a value");
+    // A word starting with `--` is the next flag, never a value.
+    assert_usage_error(
+        &["synth", "--scene", "518", "--out", "--truth", "t.json"],
+        "--out needs a value",
+    );
+    assert_usage_error(
+        &["synth", "--scene", "518", "--scene", "osu"],
+        "--scene given twice",
+    );
+    assert_usage_error(&["eval", "--all", "--all"], "--all given twice");
+    assert_usage_error(&["eval", "--seeds", "x"], "--seeds x: not a valid number");
+    assert_usage_error(&["eval", "--seeds", "-1"], "--seeds -1: not a valid number");
+    assert_usage_error(&["eval", "--seeds", "0"], "--seeds must be from 1 to 1000");
+    assert_usage_error(
+        &["eval-pointer", "--seeds=1001"],
+        "--seeds must be from 1 to 1000",
+    );
+    assert_usage_error(
+        &["eval", "--scene", "518", "--all"],
+        "give --scene NAME or --all, not both",
+    );
+    assert_usage_error(&["eval", "--all=1"], "--all takes no value ('1')");
+    assert_usage_error(
+        &["synth", "--scene", "518", "--out", "x.y4m", "--size", "640"],
+        "--size 640: expected WxH, e.g. 640x480",
+    );
+    assert_usage_error(
+        &["track", "--input", "clip.y4m", "--init", "1,2,3"],
+        "--init 1,2,3: expected four numbers X,Y,W,H",
+    );
+    assert_usage_error(
+        &["track", "--input", "clip.y4m", "--init", "a,b,c,d"],
+        "--init a,b,c,d: expected X,Y,W,H in whole pixels",
+    );
+}
+
+#[test]
+fn failures_that_are_not_usage_errors_exit_1() {
+    let out = finger_mouse(&["synth", "--scene", "nope", "--out", &scratch("nope.y4m")]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.starts_with("finger-mouse: unknown scene 'nope'"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("USAGE:"), "{stderr}");
+
+    let missing = scratch("missing.y4m");
+    let out = finger_mouse(&["track", "--input", &missing, "--init", "1,2,3,4"]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(&format!("cannot open {missing}")),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn the_truth_file_reads_back_with_serde_json() {
+    let (_, text, truth) = synth_small("exit-reenter");
+    // The text as it has always been written: keys in this order, integers
+    // without `.0`, centres to 3 decimals.
+    assert!(
+        text.starts_with(
+            "{\"scene\":\"exit-reenter\",\"seed\":1,\"width\":176,\"height\":120,\"fps\":30,\"tapeSize\":8,\"initialBox\":{\"x\":"
+        ),
+        "{text}"
+    );
+    let (_, centres) = text.split_once(r#""truth":["#).expect("truth last");
+    for number in centres
+        .trim_end_matches("]}\n")
+        .split(',')
+        .map(|t| t.trim_matches(['[', ']']))
+        .filter(|t| *t != "null")
+    {
+        let decimals = number.split_once('.').map(|(_, d)| d.len());
+        assert_eq!(decimals, Some(3), "{number}");
+    }
+    let mut keys: Vec<&str> = truth
+        .as_object()
+        .expect("an object")
+        .keys()
+        .map(String::as_str)
+        .collect();
+    keys.sort_unstable();
+    let mut expected = [
+        "scene",
+        "seed",
+        "width",
+        "height",
+        "fps",
+        "tapeSize",
+        "initialBox",
+        "truth",
+    ];
+    expected.sort_unstable();
+    assert_eq!(keys, expected);
+    assert_eq!(truth["scene"], "exit-reenter");
+    assert_eq!(truth["seed"], 1);
+    assert_eq!(
+        (truth["width"].as_u64(), truth["height"].as_u64()),
+        (Some(176), Some(120))
+    );
+    assert_eq!(truth["fps"].as_f64(), Some(30.0));
+    assert!(truth["tapeSize"].as_f64().is_some_and(|s| s > 0.0));
+    let b = &truth["initialBox"];
+    let (x, y) = (b["x"].as_i64().unwrap(), b["y"].as_i64().unwrap());
+    let (w, h) = (b["width"].as_i64().unwrap(), b["height"].as_i64().unwrap());
+    assert!(x >= 0 && y >= 0 && x + w <= 176 && y + h <= 120, "{b}");
+
+    let centres = truth["truth"].as_array().expect("truth is an array");
+    assert_eq!(centres.len(), 158, "one entry per frame of the clip");
+    let hidden = centres.iter().filter(|c| c.is_null()).count();
+    assert!(hidden > 0, "the tape leaves the view");
+    for c in centres.iter().filter(|c| !c.is_null()) {
+        let [x, y] = &c.as_array().expect("[x, y]")[..] else {
+            panic!("{c}")
+        };
+        let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+        assert!(
+            (0.0..176.0).contains(&x) && (0.0..120.0).contains(&y),
+            "{c}"
+        );
+    }
+}
+
+#[test]
+fn track_prints_the_csv_header_and_a_row_per_frame() {
+    let (clip, _, truth) = synth_small("518");
+    let b = &truth["initialBox"];
+    let init = format!("{},{},{},{}", b["x"], b["y"], b["width"], b["height"]);
+    let out = finger_mouse(&["track", "--input", &clip, "--init", &init]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8(out.stdout).expect("UTF-8");
+    let mut lines = stdout.lines();
+    assert_eq!(lines.next(), Some("frame,x,y,confidence,lost"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), truth["truth"].as_array().unwrap().len());
+    // Frame 0 is the centre of the initial box.
+    let centre =
+        |p: &str, side: &str| b[p].as_f64().unwrap() + (b[side].as_f64().unwrap() - 1.0) / 2.0;
+    let first = format!(
+        "0,{:.3},{:.3},1.0000,false",
+        centre("x", "width"),
+        centre("y", "height")
+    );
+    assert_eq!(rows[0].join(","), first);
+    for (i, row) in rows.iter().enumerate() {
+        let [frame, x, y, confidence, lost] = row[..] else {
+            panic!("row {i}: {row:?}")
+        };
+        assert_eq!(frame, i.to_string());
+        for v in [x, y, confidence] {
+            assert!(v.parse::<f32>().is_ok(), "row {i}: {row:?}");
+        }
+        assert!(lost == "true" || lost == "false", "row {i}: {row:?}");
+    }
+}
