@@ -15,9 +15,9 @@
 //! native only.
 
 use finger_mouse::error::Error;
-use finger_mouse::frame::Frame;
+use finger_mouse::frame::{Frame, Rect};
 use finger_mouse::scenes::Scene;
-use finger_mouse::tracking::tracker::{Tracker, TrackerConfig};
+use finger_mouse::tracking::tracker::{Estimate, Tracker, TrackerConfig};
 use std::time::Instant;
 
 /// Error above which a frame is off the tip, px.
@@ -51,6 +51,11 @@ pub struct Run {
 /// Runs of several configurations over one scene, rendering each frame once
 /// and giving it to every tracker. Each configuration's seed is replaced by
 /// `seed` (so one scene seed, one filter seed).
+///
+/// # Errors
+///
+/// A configuration the tracker rejects, or a scene whose initial box does
+/// not lie inside its frames.
 pub fn run_scene(scene: &Scene, configs: &[TrackerConfig], seed: u64) -> Result<Vec<Run>, Error> {
     let (w, h) = (scene.width(), scene.height());
     let mut rgba = vec![0u8; (w * h * 4) as usize];
@@ -62,63 +67,17 @@ pub fn run_scene(scene: &Scene, configs: &[TrackerConfig], seed: u64) -> Result<
         .collect::<Result<Vec<_>, _>>()?;
     let mut runs = vec![Run::default(); configs.len()];
     let mut pending: Vec<Option<u32>> = vec![None; configs.len()];
-    let mut prev_truth = scene.truth(0);
-    let mut prev_step = 0.0f32;
+    let mut events = RecoveryEvents::new(scene.truth(0));
     for i in 1..scene.len() {
         scene.render_mut(i, &mut rgba)?;
         let frame = Frame::new(&rgba, w, h)?;
         let truth = scene.truth(i);
-        let step = match (prev_truth, truth) {
-            (Some(a), Some(b)) => (a.0 - b.0).hypot(a.1 - b.1),
-            _ => 0.0,
-        };
-        let event = match (prev_truth, truth) {
-            (None, Some(_)) => true,
-            (Some(_), Some(_)) => step > JUMP_PX && prev_step < JUMP_PX / 4.0,
-            _ => false,
-        };
-        prev_step = step;
-        prev_truth = truth;
+        let event = events.next(truth);
         for ((tracker, run), pend) in trackers.iter_mut().zip(&mut runs).zip(&mut pending) {
             let t0 = Instant::now();
             let e = tracker.track(&frame)?;
             run.seconds += t0.elapsed().as_secs_f64();
-            run.frames += 1;
-            if let Some(d) = scene.distractor_box() {
-                let (dx, dy) = (e.x - d.x as f32, e.y - d.y as f32);
-                if dx >= 0.0 && dy >= 0.0 && dx < d.width as f32 && dy < d.height as f32 {
-                    run.on_distractor += 1;
-                }
-            }
-            if event {
-                if pend.is_some() {
-                    run.recoveries.push(None);
-                }
-                *pend = Some(0);
-            }
-            match truth {
-                Some((tx, ty)) => {
-                    let err = (e.x - tx).hypot(e.y - ty);
-                    run.errors.push(err);
-                    if e.lost {
-                        run.lost_while_visible += 1;
-                    }
-                    if let Some(k) = *pend {
-                        if err <= RECOVERED_PX && !e.lost {
-                            run.recoveries.push(Some(k));
-                            *pend = None;
-                        } else {
-                            *pend = Some(k + 1);
-                        }
-                    }
-                }
-                None => {
-                    run.hidden += 1;
-                    if e.lost {
-                        run.lost_while_hidden += 1;
-                    }
-                }
-            }
+            run.record(&e, truth, scene.distractor_box(), event, pend);
         }
     }
     for (run, pend) in runs.iter_mut().zip(pending) {
@@ -127,6 +86,88 @@ pub fn run_scene(scene: &Scene, configs: &[TrackerConfig], seed: u64) -> Result<
         }
     }
     Ok(runs)
+}
+
+/// Finds the recovery events of a scene from its truth, frame by frame: a
+/// re-entry of the tape, or a jump of more than [`JUMP_PX`] after a step of
+/// less than a quarter of that (so that one fast stretch is one event).
+struct RecoveryEvents {
+    /// The previous frame's truth.
+    truth: Option<(f32, f32)>,
+    /// The truth's step into the previous frame, px (0 when out of view).
+    step: f32,
+}
+
+impl RecoveryEvents {
+    /// Starts at frame 0's truth.
+    fn new(truth: Option<(f32, f32)>) -> Self {
+        RecoveryEvents { truth, step: 0.0 }
+    }
+
+    /// Whether the next frame, with `truth`, starts a recovery event.
+    fn next(&mut self, truth: Option<(f32, f32)>) -> bool {
+        let step = match (self.truth, truth) {
+            (Some(a), Some(b)) => (a.0 - b.0).hypot(a.1 - b.1),
+            _ => 0.0,
+        };
+        let event = match (self.truth, truth) {
+            (None, Some(_)) => true,
+            (Some(_), Some(_)) => step > JUMP_PX && self.step < JUMP_PX / 4.0,
+            _ => false,
+        };
+        self.step = step;
+        self.truth = truth;
+        event
+    }
+}
+
+impl Run {
+    /// Scores one frame's estimate `e` against the frame's `truth`: the
+    /// error, lost reports, the distractor, and the recovery pending since
+    /// the last event (`pending`: frames so far, `None` when recovered),
+    /// which an `event` in this frame restarts.
+    fn record(
+        &mut self,
+        e: &Estimate,
+        truth: Option<(f32, f32)>,
+        distractor: Option<Rect>,
+        event: bool,
+        pending: &mut Option<u32>,
+    ) {
+        self.frames += 1;
+        if let Some(d) = distractor {
+            let (dx, dy) = (e.x - d.x as f32, e.y - d.y as f32);
+            if dx >= 0.0 && dy >= 0.0 && dx < d.width as f32 && dy < d.height as f32 {
+                self.on_distractor += 1;
+            }
+        }
+        if event {
+            if pending.is_some() {
+                self.recoveries.push(None);
+            }
+            *pending = Some(0);
+        }
+        let Some((tx, ty)) = truth else {
+            self.hidden += 1;
+            if e.lost {
+                self.lost_while_hidden += 1;
+            }
+            return;
+        };
+        let err = (e.x - tx).hypot(e.y - ty);
+        self.errors.push(err);
+        if e.lost {
+            self.lost_while_visible += 1;
+        }
+        if let Some(k) = *pending {
+            if err <= RECOVERED_PX && !e.lost {
+                self.recoveries.push(Some(k));
+                *pending = None;
+            } else {
+                *pending = Some(k + 1);
+            }
+        }
+    }
 }
 
 /// Statistics over several runs of one configuration.
@@ -168,6 +209,10 @@ impl Summary {
 }
 
 /// One configuration on each of several named scenes: a summary per scene.
+///
+/// # Errors
+///
+/// As [`evaluate`].
 pub fn across(
     scenes: &[&str],
     config: TrackerConfig,
@@ -233,6 +278,10 @@ pub fn summarize(runs: &[Run]) -> Summary {
 
 /// Runs every configuration on the named scene for each seed and summarises
 /// each configuration over the seeds.
+///
+/// # Errors
+///
+/// An unknown scene name, or as [`run_scene`].
 pub fn evaluate(
     scene: &str,
     configs: &[TrackerConfig],
@@ -243,6 +292,10 @@ pub fn evaluate(
 
 /// [`evaluate`] on scenes made by `scene(seed)`, e.g. a named scene with
 /// another [`finger_mouse::scenes::SceneConfig`].
+///
+/// # Errors
+///
+/// The first error of `scene`, or as [`run_scene`].
 pub fn evaluate_with(
     scene: impl Fn(u64) -> Result<Scene, Error>,
     configs: &[TrackerConfig],

@@ -1,6 +1,6 @@
 //! The pointer targets of issue 4, measured on the default tracker's real
 //! output over the pointer scenes (`hold`, `strokes`, `osu`), seeds 1..=5,
-//! as `finger-mouse eval-pointer` prints them. See `src/pointer_eval.rs` for
+//! as `finger-mouse eval-pointer` prints them. See `src/pointer_eval/mod.rs` for
 //! the metrics' definitions.
 
 use finger_mouse::Mapping;
