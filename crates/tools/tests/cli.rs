@@ -39,25 +39,42 @@ fn assert_usage_error(args: &[&str], message: &str) {
     assert!(stderr.contains("\nUSAGE:\n"), "{args:?}: {stderr}");
 }
 
-/// Renders scene `name` at 176×120 with its truth file: (clip, the truth
-/// file's text, its JSON).
-fn synth_small(name: &str) -> (String, String, Value) {
-    let (clip, truth) = (
+/// A scene rendered by `synth` at 176×120 with its truth file.
+struct Clip {
+    /// The clip's file.
+    file: String,
+    /// Frames written, as `synth` reports them.
+    frames: usize,
+    /// The truth file's text.
+    text: String,
+    /// The truth file read back.
+    truth: Value,
+}
+
+/// Renders scene `name` at 176×120 with its truth file.
+fn synth_small(name: &str) -> Clip {
+    let (file, truth) = (
         scratch(&format!("{name}.y4m")),
         scratch(&format!("{name}.json")),
     );
     let out = finger_mouse(&[
-        "synth", "--scene", name, "--size", "176x120", "--out", &clip, "--truth", &truth,
+        "synth", "--scene", name, "--size", "176x120", "--out", &file, "--truth", &truth,
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let frames = stderr
+        .strip_prefix("finger-mouse: wrote ")
+        .and_then(|s| s.split_once(' '))
+        .and_then(|(n, _)| n.parse().ok())
+        .expect("synth reports the frames written");
     let text = std::fs::read_to_string(&truth).expect("truth file written");
-    assert!(text.ends_with("}\n"), "one object and a newline");
-    let json = serde_json::from_str(&text).expect("truth file is JSON");
-    (clip, text, json)
+    let truth = serde_json::from_str(&text).expect("truth file is JSON");
+    Clip {
+        file,
+        frames,
+        text,
+        truth,
+    }
 }
 
 #[test]
@@ -161,14 +178,18 @@ fn failures_that_are_not_usage_errors_exit_1() {
 }
 
 #[test]
-fn the_truth_file_reads_back_with_serde_json() {
-    let (_, text, truth) = synth_small("exit-reenter");
-    // The text as it has always been written: keys in this order, integers
+fn the_truth_file_keeps_its_text() {
+    // As it has always been written: one line, keys in this order, integers
     // without `.0`, centres to 3 decimals.
+    let Clip { text, .. } = synth_small("osu");
     assert!(
         text.starts_with(
-            "{\"scene\":\"exit-reenter\",\"seed\":1,\"width\":176,\"height\":120,\"fps\":30,\"tapeSize\":8,\"initialBox\":{\"x\":"
+            "{\"scene\":\"osu\",\"seed\":1,\"width\":176,\"height\":120,\"fps\":30,\"tapeSize\":8,\"initialBox\":{\"x\":"
         ),
+        "{text}"
+    );
+    assert!(
+        text.ends_with("]}\n") && text.lines().count() == 1,
         "{text}"
     );
     let (_, centres) = text.split_once(r#""truth":["#).expect("truth last");
@@ -181,6 +202,11 @@ fn the_truth_file_reads_back_with_serde_json() {
         let decimals = number.split_once('.').map(|(_, d)| d.len());
         assert_eq!(decimals, Some(3), "{number}");
     }
+}
+
+#[test]
+fn the_truth_file_reads_back_with_serde_json() {
+    let Clip { frames, truth, .. } = synth_small("exit-reenter");
     let mut keys: Vec<&str> = truth
         .as_object()
         .expect("an object")
@@ -214,7 +240,7 @@ fn the_truth_file_reads_back_with_serde_json() {
     assert!(x >= 0 && y >= 0 && x + w <= 176 && y + h <= 120, "{b}");
 
     let centres = truth["truth"].as_array().expect("truth is an array");
-    assert_eq!(centres.len(), 158, "one entry per frame of the clip");
+    assert_eq!(centres.len(), frames, "one entry per frame of the clip");
     let hidden = centres.iter().filter(|c| c.is_null()).count();
     assert!(hidden > 0, "the tape leaves the view");
     for c in centres.iter().filter(|c| !c.is_null()) {
@@ -231,7 +257,12 @@ fn the_truth_file_reads_back_with_serde_json() {
 
 #[test]
 fn track_prints_the_csv_header_and_a_row_per_frame() {
-    let (clip, _, truth) = synth_small("518");
+    let Clip {
+        file: clip,
+        frames,
+        truth,
+        ..
+    } = synth_small("518");
     let b = &truth["initialBox"];
     let init = format!("{},{},{},{}", b["x"], b["y"], b["width"], b["height"]);
     let out = finger_mouse(&["track", "--input", &clip, "--init", &init]);
@@ -244,7 +275,7 @@ fn track_prints_the_csv_header_and_a_row_per_frame() {
     let mut lines = stdout.lines();
     assert_eq!(lines.next(), Some("frame,x,y,confidence,lost"));
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    assert_eq!(rows.len(), truth["truth"].as_array().unwrap().len());
+    assert_eq!(rows.len(), frames);
     // Frame 0 is the centre of the initial box.
     let centre =
         |p: &str, side: &str| b[p].as_f64().unwrap() + (b[side].as_f64().unwrap() - 1.0) / 2.0;
