@@ -1,7 +1,88 @@
 //! Synthetic webcam scenes with exact ground truth: the tests, the
 //! benchmarks, the evaluations and the page's no-camera demo all run on
 //! them.
+//!
+//! A [`Scene`] is a short clip of a light desk seen from above, a skin-coloured
+//! finger coming from a hand at the bottom of the view, and the fingertip
+//! wrapped in red electrical tape, moving along a [`Path`] made of
+//! minimum-jerk segments ([`min_jerk`]). Every frame comes with the exact
+//! position of the tape ([`Scene::truth`]), so trackers can be scored without
+//! hand labelling.
+//!
+//! The named scenes ([`SCENE_NAMES`]) reproduce the situations of the thesis
+//! (slow handwriting "518", a fast circle with reversals, a sudden jump) and of
+//! its future work (the tip leaving the view, a red distractor, lighting and
+//! white-balance drift, blur, noise and JPEG blocking).
+//!
+//! # What is rendered
+//!
+//! * The desk: off-white/beige, a smooth low-frequency texture (summed
+//!   sinusoids and value noise), static fine grain and a slight vignette. It
+//!   is computed once per scene.
+//! * A shadow of finger, hand and forearm, offset down-right and soft.
+//! * The hand (an ellipse) and forearm (a wide capsule leaving the view), and
+//!   the finger: a capsule `tape_size` wide with cylindrical shading. The
+//!   hand follows the tip with a lag, so the finger's direction changes
+//!   naturally with the motion.
+//! * The tape: the last `tape_size` pixels of the finger (its rounded cap and
+//!   the cylinder behind it), red with cylindrical shading and a specular
+//!   stripe.
+//! * Optional: motion blur (the moving parts are averaged over sub-frame
+//!   positions within the exposure), lighting drift, white-balance drift, a
+//!   static red distractor, JPEG-like blocking (a real 8×8 DCT quantisation
+//!   of Y and 4:2:0 Cb/Cr with the JPEG Annex K tables).
+//! * Sensor noise: Gaussian per channel, from a generator seeded by
+//!   `(scene seed, frame index)`, so frame `i` does not depend on render order.
+//!
+//! # Ground truth
+//!
+//! The truth of a frame is the centre of the tape band: the point on the
+//! finger's axis half way along the tape, which is also the centre of the
+//! tape's rounded cap. A window of `tape_size + 2` pixels centred there
+//! covers the tape. It is `None` when less than half of the tape's area lies
+//! inside the frame (the area is measured on the tape's shape at the frame
+//! time, with pixel `(x, y)` covering `[x − ½, x + ½) × [y − ½, y + ½)`); so the
+//! truth point itself may lie up to a few pixels outside the frame while the
+//! truth is still `Some`. With motion blur the truth is the position at the
+//! middle of the exposure.
+//!
+//! # Determinism
+//!
+//! A scene is a pure function of `(name, seed, config)`. The seed changes the
+//! noise, the desk grain and small jitter of the path (a few pixels, a few
+//! percent of each segment's duration), never the overall shape. Random
+//! numbers come from `Xoshiro256PlusPlus`, which gives the same stream on
+//! 32- and 64-bit targets (`SmallRng` does not), and the transcendental
+//! functions from the pure-Rust `libm` crate on every target, so native and
+//! wasm renders do the same arithmetic.
+//!
+//! # Where each part lives
+//!
+//! * [`Path`] and [`min_jerk`] (`path.rs`): the trajectory.
+//! * [`SCENE_NAMES`], [`Scene::named`] and [`SceneConfig::named`]
+//!   (`named.rs`): the named scenes' paths and looks.
+//! * [`SceneConfig`] (`scene_config.rs`): the look, checked.
+//! * [`Scene`] (`scene.rs`): per-frame poses and truth, rendering a frame.
+//! * `render.rs`: the geometry and shading of finger, hand and forearm;
+//!   `desk.rs`: the static desk and the distractor; `degrade.rs`: motion
+//!   blur, lighting and white-balance drift, sensor noise; `jpeg.rs`: the
+//!   JPEG simulator; `random.rs`: the seeded random streams.
+//! * [`training_strokes`] (`training.rs`): strokes for pre-learning a
+//!   motion model.
 
+mod degrade;
+mod desk;
+mod jpeg;
+mod named;
+mod path;
+mod random;
+mod render;
 mod scene;
+mod scene_config;
+mod training;
 
-pub use scene::*;
+pub use named::SCENE_NAMES;
+pub use path::{Path, min_jerk};
+pub use scene::Scene;
+pub use scene_config::{DEFAULT_HEIGHT, DEFAULT_WIDTH, SceneConfig};
+pub use training::training_strokes;

@@ -1,0 +1,110 @@
+//! What the camera does to a frame: motion blur over the exposure,
+//! brightness and white-balance drift, and sensor noise. (JPEG blocking is
+//! in [`super::jpeg`].)
+
+use super::path::Path;
+use super::random::rng;
+use super::render::{MAX_SUBSTEPS, to_u8};
+use super::scene_config::SceneConfig;
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+use std::f32::consts::TAU;
+
+/// Motion blur: the instants of one frame's exposure at which the moving
+/// parts are drawn and averaged, about one per 1.5 px of the tip's travel.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Exposure {
+    /// The frame's time (the middle of the exposure).
+    t: f32,
+    /// The exposure time, in frames.
+    e: f32,
+    /// Number of instants, 1 to [`MAX_SUBSTEPS`].
+    n: usize,
+}
+
+impl Exposure {
+    /// The exposure of `exposure` frames centred on time `t` of `path`.
+    pub(super) fn new(path: &Path, t: f32, exposure: f32) -> Exposure {
+        let n = if exposure > 0.0 {
+            let p0 = path.at(t - 0.5 * exposure);
+            let pm = path.at(t);
+            let p1 = path.at(t + 0.5 * exposure);
+            let dist = (pm - p0).length() + (p1 - pm).length();
+            ((dist / 1.5).ceil() as usize).clamp(1, MAX_SUBSTEPS)
+        } else {
+            1
+        };
+        Exposure { t, e: exposure, n }
+    }
+
+    /// The number of instants.
+    pub(super) fn len(&self) -> usize {
+        self.n
+    }
+
+    /// Instant `j`: the middles of `n` equal parts of the exposure.
+    pub(super) fn time(&self, j: usize) -> f32 {
+        if self.n == 1 {
+            self.t
+        } else {
+            self.t + self.e * ((j as f32 + 0.5) / self.n as f32 - 0.5)
+        }
+    }
+}
+
+/// Brightness and white-balance gains of frame `i` of `n`, per channel.
+pub(super) fn gains(config: &SceneConfig, i: usize, n: usize) -> [f32; 3] {
+    let u = if n > 1 {
+        i as f32 / (n - 1) as f32
+    } else {
+        0.0
+    };
+    let b = 1.0 + config.lighting_drift * libm::sinf(TAU * u);
+    let w = u * u * (3.0 - 2.0 * u);
+    let s = config.white_balance_shift * (1.0 - 2.0 * w);
+    [b * (1.0 + s), b, b * (1.0 - s)]
+}
+
+const NOISE_BITS: u32 = 13;
+const NOISE_LEN: usize = 1 << NOISE_BITS;
+
+/// Gaussian sensor noise: a table of standard normal samples, indexed per
+/// pixel and channel by a generator seeded by `(scene seed, frame index)`,
+/// so frame `i` does not depend on render order.
+#[derive(Debug, Clone)]
+pub(super) struct SensorNoise {
+    seed: u64,
+    table: Vec<f32>,
+}
+
+impl SensorNoise {
+    /// The noise of the scene seeded with `seed`.
+    pub(super) fn new(seed: u64) -> SensorNoise {
+        let mut r = rng(seed, 0x4E4F_4953);
+        SensorNoise {
+            seed,
+            table: (0..NOISE_LEN)
+                .map(|_| StandardNormal.sample(&mut r))
+                .collect(),
+        }
+    }
+
+    /// Applies the `gains` and noise of standard deviation `sigma` to frame
+    /// `i`, in place.
+    pub(super) fn apply(&self, i: usize, gains: [f32; 3], sigma: f32, rgba: &mut [u8]) {
+        if sigma == 0.0 && gains == [1.0; 3] {
+            return;
+        }
+        let mut r = rng(self.seed, 0x1000_0000_0000 + i as u64);
+        let mask = (NOISE_LEN - 1) as u64;
+        let table = &self.table[..NOISE_LEN];
+        for px in rgba.chunks_exact_mut(4) {
+            let bits = r.next_u64();
+            for c in 0..3 {
+                let n = table[((bits >> (NOISE_BITS as usize * c)) & mask) as usize];
+                let v = px[c] as f32 * gains[c] + sigma * n;
+                px[c] = to_u8(v);
+            }
+        }
+    }
+}

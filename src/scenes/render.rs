@@ -1,0 +1,341 @@
+//! The moving parts of a frame: the geometry of finger, hand and forearm at
+//! one instant, their shading, and drawing the poses of one exposure over
+//! the desk.
+
+use super::path::Path;
+use crate::num::clamp;
+use glam::Vec2;
+
+/// The finger's and hand's skin.
+const SKIN: [f32; 3] = [214.0, 158.0, 126.0];
+/// The red tape on the fingertip.
+const TAPE: [f32; 3] = [200.0, 28.0, 34.0];
+/// Most sub-frame poses averaged for motion blur.
+pub(super) const MAX_SUBSTEPS: usize = 12;
+
+/// Rounds to the nearest level, saturating at 0 and 255 (NaN → 0). Cheaper
+/// than `f32::round`, which is a library call on baseline x86-64 and wasm.
+#[inline]
+pub(super) fn to_u8(v: f32) -> u8 {
+    (v + 0.5) as u8
+}
+
+/// Moves `col` towards `target` by the coverage `cov` (0 to 1).
+#[inline]
+pub(super) fn blend(col: &mut [f32; 3], target: [f32; 3], cov: f32) {
+    for (c, t) in col.iter_mut().zip(target) {
+        *c += (t - *c) * cov;
+    }
+}
+
+/// Finger, hand and forearm of one instant, in pixels.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Pose {
+    /// Tape centre (= centre of the finger's rounded cap).
+    pub(super) a: Vec2,
+    /// Unit vector from the tip towards the hand.
+    pub(super) d: Vec2,
+}
+
+impl Pose {
+    /// The pose at time `t` with the tip on `path` and the finger pointing
+    /// at `anchor`, the lagging hand (straight down if they coincide).
+    pub(super) fn towards(path: &Path, t: f32, anchor: Vec2) -> Pose {
+        let a = path.at(t);
+        let towards = anchor - a;
+        let len = towards.length();
+        let d = if len > 1e-3 {
+            towards / len
+        } else {
+            Vec2::new(0.0, 1.0)
+        };
+        Pose { a, d }
+    }
+
+    /// The unit normal of the finger's axis.
+    pub(super) fn normal(&self) -> Vec2 {
+        Vec2::new(-self.d.y, self.d.x)
+    }
+}
+
+/// Sizes derived from the tape size.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Body {
+    /// Finger radius, half the tape size.
+    pub(super) r: f32,
+    finger_len: f32,
+    hand_offset: f32,
+    hand_along: f32,
+    hand_across: f32,
+    arm_r: f32,
+    arm_len: f32,
+    shadow: Vec2,
+    shadow_soft: f32,
+    /// Where the hand anchor sits relative to the lagging tip.
+    pub(super) hand_lag_offset: Vec2,
+}
+
+impl Body {
+    /// The body for tape of side `tape` in a `width`×`height` frame (the
+    /// forearm leaves the view).
+    pub(super) fn new(tape: f32, width: u32, height: u32) -> Body {
+        let k = tape / 16.0;
+        Body {
+            r: tape * 0.5,
+            finger_len: 50.0 * k,
+            hand_offset: 28.0 * k,
+            hand_along: 34.0 * k,
+            hand_across: 30.0 * k,
+            arm_r: 25.0 * k,
+            arm_len: 2.0 * (width + height) as f32,
+            shadow: Vec2::new(4.0 * k, 5.0 * k),
+            shadow_soft: 3.0 * k,
+            hand_lag_offset: Vec2::new(30.0 * k, 150.0 * k),
+        }
+    }
+}
+
+/// Signed distances from a point to the shapes of one pose, and the point's
+/// local coordinates.
+#[derive(Debug, Clone, Copy)]
+struct Distances {
+    finger: f32,
+    hand: f32,
+    arm: f32,
+    /// Along the finger from the tape centre towards the hand.
+    along: f32,
+    /// Across the finger.
+    across: f32,
+    /// The hand ellipse's normalised radius (1 on its outline).
+    hand_radius: f32,
+    /// Across the forearm, in forearm radii.
+    arm_across: f32,
+}
+
+impl Distances {
+    /// The distance to the nearest shape.
+    #[inline]
+    fn nearest(&self) -> f32 {
+        self.finger.min(self.hand).min(self.arm)
+    }
+}
+
+/// Local geometry of one pose, precomputed for the pixel loop.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct PoseGeom {
+    a: Vec2,
+    d: Vec2,
+    n: Vec2,
+    hand: Vec2,
+}
+
+impl PoseGeom {
+    pub(super) fn new(p: Pose, b: &Body) -> PoseGeom {
+        PoseGeom {
+            a: p.a,
+            d: p.d,
+            n: p.normal(),
+            hand: p.a + p.d * (b.finger_len + b.hand_offset),
+        }
+    }
+
+    /// Bounding box (top-left, bottom-right) of everything this pose draws,
+    /// shadow included.
+    fn bounds(&self, b: &Body) -> (Vec2, Vec2) {
+        let far = self.hand + self.d * b.arm_len;
+        let hr = b.hand_along.max(b.hand_across);
+        let lo = (self.a - b.r).min(self.hand - hr).min(far - b.arm_r);
+        let hi = (self.a + b.r).max(self.hand + hr).max(far + b.arm_r);
+        let m = b.shadow_soft + 2.0;
+        (lo.min(lo + b.shadow) - m, hi.max(hi + b.shadow) + m)
+    }
+
+    /// Signed distances at `p` to finger, hand ellipse and forearm.
+    #[inline]
+    fn sdf(&self, p: Vec2, b: &Body) -> Distances {
+        let q = p - self.a;
+        let s = q.dot(self.d);
+        let t = q.dot(self.n);
+        let sc = clamp(s, 0.0, b.finger_len);
+        let finger = ((s - sc) * (s - sc) + t * t).sqrt() - b.r;
+        let h = p - self.hand;
+        let hd = h.dot(self.d);
+        let hn = h.dot(self.n);
+        let hu = hd / b.hand_along;
+        let hv = hn / b.hand_across;
+        let k = (hu * hu + hv * hv).sqrt();
+        let hand = (k - 1.0) * b.hand_across.min(b.hand_along);
+        let au = clamp(hd, 0.0, b.arm_len);
+        let arm = ((hd - au) * (hd - au) + hn * hn).sqrt() - b.arm_r;
+        Distances {
+            finger,
+            hand,
+            arm,
+            along: s,
+            across: t,
+            hand_radius: k,
+            arm_across: hn / b.arm_r,
+        }
+    }
+
+    /// The colour at `p` over the desk colour `bg`.
+    #[inline]
+    fn shade(&self, p: Vec2, bg: [f32; 3], b: &Body) -> [f32; 3] {
+        let mut col = self.shadowed(p, bg, b);
+        let sd = self.sdf(p, b);
+        let hand_cov = (0.5 - sd.hand.min(sd.arm)).clamp(0.0, 1.0);
+        if hand_cov > 0.0 {
+            blend(&mut col, hand_colour(&sd), hand_cov);
+        }
+        let cov = (0.5 - sd.finger).clamp(0.0, 1.0);
+        if cov > 0.0 {
+            blend(&mut col, finger_colour(&sd, b), cov);
+        }
+        col
+    }
+
+    /// `bg` darkened by the soft shadow cast down-right of the pose.
+    #[inline]
+    fn shadowed(&self, p: Vec2, bg: [f32; 3], b: &Body) -> [f32; 3] {
+        let dmin = self.sdf(p - b.shadow, b).nearest();
+        let mut col = bg;
+        if dmin < b.shadow_soft {
+            let x = ((b.shadow_soft - dmin) / (2.0 * b.shadow_soft)).clamp(0.0, 1.0);
+            let a = 0.32 * x * x * (3.0 - 2.0 * x);
+            for c in &mut col {
+                *c *= 1.0 - a;
+            }
+        }
+        col
+    }
+
+    /// Whether this pose or its shadow may touch the 8×8 tile centred at `c`.
+    #[inline]
+    fn reaches(&self, c: Vec2, b: &Body) -> bool {
+        // The distances are 1-Lipschitz: a tile whose centre is farther from
+        // all shapes (and their shadow) than the tile's half-diagonal plus
+        // the antialiasing and shadow margins is untouched.
+        let reach = TILE as f32 * std::f32::consts::FRAC_1_SQRT_2 + 1.0;
+        let dmin = self.sdf(c, b).nearest();
+        let smin = self.sdf(c - b.shadow, b).nearest();
+        dmin < reach || smin < reach + b.shadow_soft
+    }
+}
+
+/// The hand (an ellipse) or forearm (a capsule) with cylindrical shading.
+#[inline]
+fn hand_colour(sd: &Distances) -> [f32; 3] {
+    let f = if sd.hand <= sd.arm {
+        let k = sd.hand_radius;
+        0.80 + 0.20 * (1.0 - k * k).max(0.0).sqrt()
+    } else {
+        let hd = sd.arm_across;
+        0.78 + 0.22 * (1.0 - hd * hd).max(0.0).sqrt()
+    };
+    SKIN.map(|s| s * f * 0.97)
+}
+
+/// The finger, and the tape over its last `tape_size` pixels, with
+/// cylindrical shading (a sphere on the cap) and the tape's specular stripe
+/// on the side towards the light.
+#[inline]
+fn finger_colour(sd: &Distances, b: &Body) -> [f32; 3] {
+    let (s, t) = (sd.along, sd.across);
+    // Surface normal across the finger (sphere on the cap).
+    let u = if s < 0.0 {
+        ((s * s + t * t).sqrt() / b.r).min(1.0)
+    } else {
+        (t / b.r).abs().min(1.0)
+    };
+    let cosn = (1.0 - u * u).max(0.0).sqrt();
+    let tape_cov = (b.r - s + 0.5).clamp(0.0, 1.0);
+    let skin_f = 0.68 + 0.32 * cosn;
+    let tape_f = 0.50 + 0.50 * cosn;
+    let st = (t / b.r + 0.4) / 0.14;
+    let spec = 105.0 * libm::expf(-st * st) * cosn;
+    let mut fc = [0.0; 3];
+    for c in 0..3 {
+        let skin = SKIN[c] * skin_f;
+        let tape = TAPE[c] * tape_f + spec;
+        fc[c] = skin + (tape - skin) * tape_cov;
+    }
+    fc
+}
+
+/// Side of the tiles on which poses are culled.
+const TILE: usize = 8;
+
+/// Draws the `poses` of one exposure (shadow, hand, finger and tape) over
+/// the tightly packed `w`×`h` RGBA frame, averaging them (motion blur).
+pub(super) fn draw_poses(poses: &[PoseGeom], b: &Body, rgba: &mut [u8], w: usize, h: usize) {
+    let (mut lo, mut hi) = (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN));
+    for pg in poses {
+        let (l, u) = pg.bounds(b);
+        lo = lo.min(l);
+        hi = hi.max(u);
+    }
+    let xa = lo.x.floor().max(0.0) as usize;
+    let ya = lo.y.floor().max(0.0) as usize;
+    let xb = (hi.x.ceil().max(0.0) as usize).min(w);
+    let yb = (hi.y.ceil().max(0.0) as usize).min(h);
+    // 8×8 tiles; a pose is skipped on a tile it does not reach.
+    for ty in (ya..yb).step_by(TILE) {
+        let ty1 = (ty + TILE).min(yb);
+        for tx in (xa..xb).step_by(TILE) {
+            let tx1 = (tx + TILE).min(xb);
+            let c = Vec2::new((tx + tx1 - 1) as f32 * 0.5, (ty + ty1 - 1) as f32 * 0.5);
+            let mut active = 0u32;
+            for (j, pg) in poses.iter().enumerate() {
+                if pg.reaches(c, b) {
+                    active |= 1 << j;
+                }
+            }
+            if active != 0 {
+                let tile = Tile {
+                    xs: (tx, tx1),
+                    ys: (ty, ty1),
+                    active,
+                };
+                tile.shade(poses, b, rgba, w);
+            }
+        }
+    }
+}
+
+/// A tile of the frame and the poses that reach it.
+struct Tile {
+    xs: (usize, usize),
+    ys: (usize, usize),
+    /// Bit `j` set if pose `j` reaches the tile.
+    active: u32,
+}
+
+impl Tile {
+    /// Shades the tile's pixels: the average over all poses, the desk
+    /// standing in for the poses that do not reach it.
+    fn shade(&self, poses: &[PoseGeom], b: &Body, rgba: &mut [u8], w: usize) {
+        let inv = 1.0 / poses.len() as f32;
+        let idle = (poses.len() - self.active.count_ones() as usize) as f32;
+        for y in self.ys.0..self.ys.1 {
+            let row = &mut rgba[y * w * 4..(y + 1) * w * 4];
+            for x in self.xs.0..self.xs.1 {
+                let px = &mut row[x * 4..x * 4 + 3];
+                let bg = [px[0] as f32, px[1] as f32, px[2] as f32];
+                let p = Vec2::new(x as f32, y as f32);
+                let mut acc = bg.map(|v| v * idle);
+                for (j, pg) in poses.iter().enumerate() {
+                    if self.active & (1 << j) == 0 {
+                        continue;
+                    }
+                    let c = pg.shade(p, bg, b);
+                    acc[0] += c[0];
+                    acc[1] += c[1];
+                    acc[2] += c[2];
+                }
+                for c in 0..3 {
+                    px[c] = to_u8(acc[c] * inv);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,122 @@
+//! How a scene looks, apart from its path.
+
+use crate::error::{Error, check_range};
+use crate::frame::check_dimensions;
+
+/// Width of the default frame, the thesis's 352×240.
+pub const DEFAULT_WIDTH: u32 = 352;
+/// Height of the default frame.
+pub const DEFAULT_HEIGHT: u32 = 240;
+
+/// How a scene looks, apart from its path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SceneConfig {
+    /// Frame width in pixels (32 to [`crate::frame::MAX_DIMENSION`]).
+    pub width: u32,
+    /// Frame height in pixels (32 to [`crate::frame::MAX_DIMENSION`]).
+    pub height: u32,
+    /// Frames per second (1 to 240); only reported, e.g. to the y4m header.
+    pub fps: f32,
+    /// Side of the red tape band, in pixels (4 to 128); the finger is as wide,
+    /// and hand, forearm and shadow scale with it.
+    pub tape_size: f32,
+    /// Standard deviation of the per-channel Gaussian sensor noise, in 8-bit
+    /// levels (0 to 64).
+    pub noise_sigma: f32,
+    /// Exposure time as a fraction of the frame interval (0 to 1); 0 means no
+    /// motion blur.
+    pub motion_blur: f32,
+    /// Amplitude of the global brightness drift over the clip (0 to 0.5):
+    /// brightness is `1 + a·sin(2π·i/(n−1))`.
+    pub lighting_drift: f32,
+    /// Amplitude of the white-balance drift (0 to 0.5): red gain goes from
+    /// `1 + s` to `1 − s` and blue gain from `1 − s` to `1 + s` (warm → cool).
+    pub white_balance_shift: f32,
+    /// Whether to place a static red object ≥ 60 px from every point of the
+    /// path.
+    pub distractor: bool,
+    /// JPEG-like blocking at this quality (1 to 100), or none.
+    pub jpeg_quality: Option<u8>,
+}
+
+impl Default for SceneConfig {
+    /// 352×240 at 30 fps, 16 px tape, noise σ = 2.5, no effects.
+    fn default() -> Self {
+        SceneConfig {
+            width: DEFAULT_WIDTH,
+            height: DEFAULT_HEIGHT,
+            fps: 30.0,
+            tape_size: 16.0,
+            noise_sigma: 2.5,
+            motion_blur: 0.0,
+            lighting_drift: 0.0,
+            white_balance_shift: 0.0,
+            distractor: false,
+            jpeg_quality: None,
+        }
+    }
+}
+
+impl SceneConfig {
+    /// Checks every field against its documented range.
+    pub(super) fn check(&self) -> Result<(), Error> {
+        check_dimensions(self.width, self.height)?;
+        if self.width < 32 || self.height < 32 {
+            return Err(Error::Dimensions {
+                width: self.width,
+                height: self.height,
+            });
+        }
+        let ranges = [
+            ("fps", self.fps, 1.0, 240.0, "a number from 1 to 240"),
+            (
+                "tape_size",
+                self.tape_size,
+                4.0,
+                128.0,
+                "a number of pixels from 4 to 128",
+            ),
+            (
+                "noise_sigma",
+                self.noise_sigma,
+                0.0,
+                64.0,
+                "a number from 0 to 64",
+            ),
+            (
+                "motion_blur",
+                self.motion_blur,
+                0.0,
+                1.0,
+                "a fraction of the frame interval from 0 to 1",
+            ),
+            (
+                "lighting_drift",
+                self.lighting_drift,
+                0.0,
+                0.5,
+                "a number from 0 to 0.5",
+            ),
+            (
+                "white_balance_shift",
+                self.white_balance_shift,
+                0.0,
+                0.5,
+                "a number from 0 to 0.5",
+            ),
+        ];
+        for (name, v, lo, hi, expected) in ranges {
+            check_range(name, v, lo, hi, expected)?;
+        }
+        if let Some(q) = self.jpeg_quality
+            && !(1..=100).contains(&q)
+        {
+            return Err(Error::InvalidParameter {
+                name: "jpeg_quality",
+                expected: "a whole number from 1 to 100",
+                value: q.to_string(),
+            });
+        }
+        Ok(())
+    }
+}
