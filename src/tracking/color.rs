@@ -55,6 +55,10 @@ impl Default for ColorConfig {
 
 impl ColorConfig {
     /// Checks the bin counts (each 1–16, total ≤ 255) and thresholds (0–1).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] naming the first field out of range.
     pub fn validate(&self) -> Result<(), Error> {
         for (name, n) in [
             ("hueBins", self.hue_bins),
@@ -109,6 +113,10 @@ pub struct BinMap {
 
 impl BinMap {
     /// Builds the table for `config` (32 768 HSV conversions, once).
+    ///
+    /// # Errors
+    ///
+    /// [`ColorConfig::validate`]'s.
     pub fn new(config: ColorConfig) -> Result<Self, Error> {
         config.validate()?;
         let mut lut = vec![0u8; LUT_SIZE];
@@ -401,6 +409,86 @@ pub fn likelihood(rho: f32, lambda: f32) -> f32 {
     libm::expf(-lambda * (1.0 - rho))
 }
 
+/// The four interleaved partial histograms of [`Reference::rho_of_window`]
+/// (so that runs of pixels of one colour do not wait on each other's adds)
+/// and the kernel weight added so far.
+struct Partials<'a> {
+    h: [&'a mut [f32]; 4],
+    total: f32,
+}
+
+impl Partials<'_> {
+    /// Adds four samples, of bins `b` and weights `k`, one to each partial
+    /// histogram.
+    #[inline(always)]
+    fn add4(&mut self, b: [usize; 4], k: &[f32]) {
+        for ((h, b), &k) in self.h.iter_mut().zip(b).zip(k) {
+            if let Some(v) = h.get_mut(b) {
+                *v += k;
+            }
+        }
+        self.total += (k[0] + k[1]) + (k[2] + k[3]);
+    }
+
+    /// Adds one sample of bin `b` and weight `k` to the first histogram.
+    #[inline(always)]
+    fn add1(&mut self, b: usize, k: f32) {
+        if let Some(v) = self.h[0].get_mut(b) {
+            *v += k;
+        }
+        self.total += k;
+    }
+
+    /// Adds a row of samples one pixel apart: `px` the row's RGBA bytes from
+    /// the first sample, `kk` the samples' weights. Four pixels at a time.
+    #[inline(always)]
+    fn add_every_pixel(&mut self, px: &[u8], kk: &[f32], bins: &BinMap) {
+        let mut quads = px.chunks_exact(16);
+        let mut kq = kk.chunks_exact(4);
+        for (p, k) in (&mut quads).zip(&mut kq) {
+            let b = [
+                bins.bin(p[0], p[1], p[2]),
+                bins.bin(p[4], p[5], p[6]),
+                bins.bin(p[8], p[9], p[10]),
+                bins.bin(p[12], p[13], p[14]),
+            ];
+            self.add4(b, k);
+        }
+        for (p, &k) in quads.remainder().chunks_exact(4).zip(kq.remainder()) {
+            self.add1(bins.bin(p[0], p[1], p[2]), k);
+        }
+    }
+
+    /// Adds a row of samples `step` bytes apart (a sampled large window),
+    /// four samples at a time.
+    #[inline(always)]
+    fn add_every_step(&mut self, px: &[u8], kk: &[f32], step: usize, bins: &BinMap) {
+        let mut kq = kk.chunks_exact(4);
+        let mut at = 0usize;
+        for k in &mut kq {
+            let Some(p) = px.get(at..at + 3 * step + 3) else {
+                break;
+            };
+            let (a1, a2, a3) = (step, 2 * step, 3 * step);
+            let b = [
+                bins.bin(p[0], p[1], p[2]),
+                bins.bin(p[a1], p[a1 + 1], p[a1 + 2]),
+                bins.bin(p[a2], p[a2 + 1], p[a2 + 2]),
+                bins.bin(p[a3], p[a3 + 1], p[a3 + 2]),
+            ];
+            self.add4(b, k);
+            at += 4 * step;
+        }
+        for &k in kq.remainder() {
+            let Some(p) = px.get(at..at + 3) else {
+                break;
+            };
+            self.add1(bins.bin(p[0], p[1], p[2]), k);
+            at += step;
+        }
+    }
+}
+
 /// The reference model h₀ kept in the form the per-particle loop wants: the
 /// indices of its non-empty bins and their square roots, so that
 /// `ρ = Σ √h₀(l) · √h(l)` runs over those bins only.
@@ -411,7 +499,12 @@ pub struct Reference {
 }
 
 impl Reference {
-    /// From a normalised histogram. Fails if it is all zeros.
+    /// From a normalised histogram.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::EmptyReference`] when no bin is above zero (the window
+    /// showed nothing to track).
     pub fn new(histogram: Vec<f32>) -> Result<Self, Error> {
         let mut r = Reference {
             support: Vec::with_capacity(histogram.len()),
@@ -481,8 +574,11 @@ impl Reference {
         let (h0, rest) = scratch.split_at_mut(nb);
         let (h1, rest) = rest.split_at_mut(nb);
         let (h2, h3) = rest.split_at_mut(nb);
+        let mut partial = Partials {
+            h: [h0, h1, h2, h3],
+            total: 0.0,
+        };
         let step = kernel.step as usize * 4;
-        let mut total = 0.0f32;
         for j in ja..jb {
             let (px0, py) = kernel.sample_pixel(ia, j);
             let row = frame.row((y0 + py as i32) as u32);
@@ -491,74 +587,15 @@ impl Reference {
             let start = (x0 + px0 as i32) as usize * 4;
             let px = &row[start..start + (kk.len() - 1) * step + 4];
             if step == 4 {
-                // Every pixel: walk the row in blocks of four pixels.
-                let mut quads = px.chunks_exact(16);
-                let mut kq = kk.chunks_exact(4);
-                for (p, k) in (&mut quads).zip(&mut kq) {
-                    let b0 = bins.bin(p[0], p[1], p[2]);
-                    let b1 = bins.bin(p[4], p[5], p[6]);
-                    let b2 = bins.bin(p[8], p[9], p[10]);
-                    let b3 = bins.bin(p[12], p[13], p[14]);
-                    if let Some(v) = h0.get_mut(b0) {
-                        *v += k[0];
-                    }
-                    if let Some(v) = h1.get_mut(b1) {
-                        *v += k[1];
-                    }
-                    if let Some(v) = h2.get_mut(b2) {
-                        *v += k[2];
-                    }
-                    if let Some(v) = h3.get_mut(b3) {
-                        *v += k[3];
-                    }
-                    total += (k[0] + k[1]) + (k[2] + k[3]);
-                }
-                for (p, &k) in quads.remainder().chunks_exact(4).zip(kq.remainder()) {
-                    if let Some(v) = h0.get_mut(bins.bin(p[0], p[1], p[2])) {
-                        *v += k;
-                    }
-                    total += k;
-                }
+                partial.add_every_pixel(px, kk, bins);
             } else {
-                // Every step-th pixel, four samples at a time.
-                let mut kq = kk.chunks_exact(4);
-                let mut at = 0usize;
-                for k in &mut kq {
-                    let Some(p) = px.get(at..at + 3 * step + 3) else {
-                        break;
-                    };
-                    let (a1, a2, a3) = (step, 2 * step, 3 * step);
-                    let b0 = bins.bin(p[0], p[1], p[2]);
-                    let b1 = bins.bin(p[a1], p[a1 + 1], p[a1 + 2]);
-                    let b2 = bins.bin(p[a2], p[a2 + 1], p[a2 + 2]);
-                    let b3 = bins.bin(p[a3], p[a3 + 1], p[a3 + 2]);
-                    if let Some(v) = h0.get_mut(b0) {
-                        *v += k[0];
-                    }
-                    if let Some(v) = h1.get_mut(b1) {
-                        *v += k[1];
-                    }
-                    if let Some(v) = h2.get_mut(b2) {
-                        *v += k[2];
-                    }
-                    if let Some(v) = h3.get_mut(b3) {
-                        *v += k[3];
-                    }
-                    total += (k[0] + k[1]) + (k[2] + k[3]);
-                    at += 4 * step;
-                }
-                for &k in kq.remainder() {
-                    let Some(p) = px.get(at..at + 3) else {
-                        break;
-                    };
-                    if let Some(v) = h0.get_mut(bins.bin(p[0], p[1], p[2])) {
-                        *v += k;
-                    }
-                    total += k;
-                    at += step;
-                }
+                partial.add_every_step(px, kk, step, bins);
             }
         }
+        let Partials {
+            h: [h0, h1, h2, h3],
+            total,
+        } = partial;
         if total <= 0.0 {
             return (0.0, 0.0);
         }

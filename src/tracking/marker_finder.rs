@@ -37,6 +37,12 @@ impl Default for MarkerColor {
 
 impl MarkerColor {
     /// Checks every field.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] naming the first field out of range:
+    /// `hue`, `minSaturation` or `minValue` outside 0–1, or
+    /// `hueTolerance` outside 0–0.5.
     pub fn validate(&self) -> Result<(), Error> {
         check_unit("hue", self.hue)?;
         check_range(
@@ -108,6 +114,11 @@ pub fn is_skin(r: u8, g: u8, b: u8) -> bool {
 impl MarkerFinder {
     /// A finder for `width × height` frames. Frames larger than 400 px on a
     /// side are sampled every second pixel (every fourth above 1000).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Dimensions`] for a frame size out of range, and
+    /// [`MarkerColor::validate`]'s.
     pub fn new(width: u32, height: u32, color: MarkerColor) -> Result<Self, Error> {
         crate::frame::check_dimensions(width, height)?;
         color.validate()?;
@@ -154,6 +165,11 @@ impl MarkerFinder {
     /// let found = finder.find(&Frame::new(&px, w, h).unwrap()).unwrap().unwrap();
     /// assert_eq!(found.window, Rect::new(29, 19, 18, 18));
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`Error::FrameSizeChanged`] when `frame` is not of the size the
+    /// finder was made for.
     pub fn find(&mut self, frame: &Frame) -> Result<Option<MarkerRegion>, Error> {
         self.fill_mask(frame)?;
         self.labels.fill(0);
@@ -180,6 +196,12 @@ impl MarkerFinder {
 
     /// The marker region that holds the pixel `(x, y)`, or the nearest such
     /// region within 12 px of it (a click that falls just off the tape).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] when `x` or `y` is not finite, and
+    /// [`Error::FrameSizeChanged`] when `frame` is not of the size the
+    /// finder was made for.
     pub fn find_at(
         &mut self,
         frame: &Frame,

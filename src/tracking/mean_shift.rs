@@ -10,6 +10,8 @@
 
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Kernel, Reference, window_histogram_mut};
+use crate::tracking::length;
+use glam::Vec2;
 
 /// Mean-shift parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,13 +44,18 @@ pub struct MeanShiftResult {
     pub iterations: u32,
 }
 
-/// Runs mean shift from the window centre `(x, y)`. `hist` is scratch space
+impl MeanShiftResult {
+    /// The window centre `(x, y)`.
+    pub fn position(&self) -> Vec2 {
+        Vec2::new(self.x, self.y)
+    }
+}
+
+/// Runs mean shift from the window centre `start`. `hist` is scratch space
 /// with one slot per bin. No allocation.
-#[allow(clippy::too_many_arguments)]
 pub fn mean_shift(
     frame: &Frame,
-    x: f32,
-    y: f32,
+    start: Vec2,
     kernel: &Kernel,
     bins: &BinMap,
     reference: &Reference,
@@ -56,8 +63,8 @@ pub fn mean_shift(
     config: &MeanShiftConfig,
 ) -> MeanShiftResult {
     let (kw, kh) = (kernel.width(), kernel.height());
-    let rho_at = |cx: f32, cy: f32, hist: &mut [f32]| {
-        let r = Rect::centered(cx, cy, kw, kh);
+    let rho_at = |c: Vec2, hist: &mut [f32]| {
+        let r = Rect::centered(c.x, c.y, kw, kh);
         let inside = window_histogram_mut(frame, r.x, r.y, kernel, bins, hist);
         if inside > 0.0 {
             reference.rho(hist)
@@ -65,14 +72,14 @@ pub fn mean_shift(
             0.0
         }
     };
-    let (mut y0x, mut y0y) = (x, y);
-    let mut rho0 = rho_at(y0x, y0y, hist);
+    let mut y0 = start;
+    let mut rho0 = rho_at(y0, hist);
     let mut iterations = 0;
     while iterations < config.max_iterations {
         iterations += 1;
         // hist holds p(y0). Weighted centroid of the window's sample pixels.
-        let r = Rect::centered(y0x, y0y, kw, kh);
-        let (mut sx, mut sy, mut sw) = (0.0f32, 0.0f32, 0.0f32);
+        let r = Rect::centered(y0.x, y0.y, kw, kh);
+        let (mut sum, mut sw) = (Vec2::ZERO, 0.0f32);
         let q = reference.histogram();
         let n = kernel.samples_x();
         for (j, &k) in kernel.weights().iter().enumerate() {
@@ -91,33 +98,30 @@ pub fn mean_shift(
                 continue;
             }
             let w = (qu / pu).sqrt();
-            sx += w * px as f32;
-            sy += w * py as f32;
+            sum += w * Vec2::new(px as f32, py as f32);
             sw += w;
         }
         if sw <= 0.0 {
             break;
         }
-        let (mut y1x, mut y1y) = (sx / sw, sy / sw);
-        let mut rho1 = rho_at(y1x, y1y, hist);
+        let mut y1 = sum / sw;
+        let mut rho1 = rho_at(y1, hist);
         let mut halvings = 0;
         while rho1 < rho0 && halvings < 4 {
-            y1x = 0.5 * (y0x + y1x);
-            y1y = 0.5 * (y0y + y1y);
-            rho1 = rho_at(y1x, y1y, hist);
+            y1 = 0.5 * (y0 + y1);
+            rho1 = rho_at(y1, hist);
             halvings += 1;
         }
-        let moved = libm::hypotf(y1x - y0x, y1y - y0y);
-        y0x = y1x;
-        y0y = y1y;
+        let moved = length(y1 - y0);
+        y0 = y1;
         rho0 = rho1;
         if moved < config.epsilon {
             break;
         }
     }
     MeanShiftResult {
-        x: y0x,
-        y: y0y,
+        x: y0.x,
+        y: y0.y,
         rho: rho0,
         iterations,
     }
@@ -155,8 +159,7 @@ mod tests {
         for (sx, sy) in [(-5.0, 0.0), (4.0, 4.0), (0.0, -6.0), (6.0, -3.0)] {
             let r = mean_shift(
                 &f,
-                truth.0 + sx,
-                truth.1 + sy,
+                Vec2::new(truth.0 + sx, truth.1 + sy),
                 &kernel,
                 &bins,
                 &reference,

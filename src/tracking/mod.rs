@@ -18,3 +18,14 @@ pub mod tracker;
 pub use marker_finder::{MarkerColor, MarkerFinder, MarkerRegion};
 pub use particle_filter::{History, Particle};
 pub use tracker::{Estimate, Method, Tracker, TrackerConfig};
+
+use glam::Vec2;
+
+/// `|v|`, by `libm::hypotf`: every length in the tracking layer is taken
+/// so, as it was before positions were [`Vec2`]s (glam's `length` squares
+/// and takes the root, which rounds differently), so that native and wasm
+/// agree.
+#[inline]
+pub(crate) fn length(v: Vec2) -> f32 {
+    libm::hypotf(v.x, v.y)
+}

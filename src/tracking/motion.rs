@@ -18,10 +18,16 @@
 //!   a [`TurningPointDetector`] picks between them from the curvature of the
 //!   estimated trajectory, compared frame to frame with its previous value.
 //!
+//! Positions and displacements are [`Vec2`]s, so that a prediction reads as
+//! the thesis writes it: `Σ Aᵢ x_{t−i}` is a sum of coefficients times
+//! positions.
+//!
 //! See the crate README for which reading of the thesis's coefficients was
 //! kept and the measurements behind the choice.
 
 use crate::error::Error;
+use crate::tracking::length;
+use glam::Vec2;
 
 /// Longest history a prior may use.
 pub const MAX_ORDER: usize = 4;
@@ -38,9 +44,15 @@ impl ArCoefficients {
     ///
     /// ```
     /// use finger_mouse::tracking::motion::ArCoefficients;
+    /// use glam::vec2;
     /// let cv = ArCoefficients::new(&[2.0, -1.0]).unwrap(); // constant velocity
-    /// assert_eq!(cv.predict(&[[3.0, 1.0], [1.0, 1.0]]), [5.0, 1.0]);
+    /// assert_eq!(cv.predict(&[vec2(3.0, 1.0), vec2(1.0, 1.0)]), vec2(5.0, 1.0));
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] when `a` is empty, longer than
+    /// [`MAX_ORDER`], or holds a number that is not finite.
     pub fn new(a: &[f32]) -> Result<Self, Error> {
         if a.is_empty() || a.len() > MAX_ORDER || a.iter().any(|v| !v.is_finite()) {
             return Err(Error::InvalidParameter {
@@ -92,17 +104,16 @@ impl ArCoefficients {
     /// started is taken to have been at rest). An empty history predicts the
     /// origin.
     #[inline]
-    pub fn predict(&self, history: &[[f32; 2]]) -> [f32; 2] {
+    pub fn predict(&self, history: &[Vec2]) -> Vec2 {
         let Some(&oldest) = history.last() else {
-            return [0.0, 0.0];
+            return Vec2::ZERO;
         };
-        let mut p = [0.0f32; 2];
-        for (i, &a) in self.coefficients().iter().enumerate() {
-            let h = history.get(i).copied().unwrap_or(oldest);
-            p[0] += a * h[0];
-            p[1] += a * h[1];
+        let mut x_t = Vec2::ZERO;
+        for (i, &a_i) in self.coefficients().iter().enumerate() {
+            let x_t_minus_i = history.get(i).copied().unwrap_or(oldest);
+            x_t += a_i * x_t_minus_i;
         }
-        p
+        x_t
     }
 }
 
@@ -122,6 +133,12 @@ impl ArCoefficients {
 /// let c = a.coefficients();
 /// assert!((c[0] - 3.0).abs() < 1e-2 && (c[1] + 3.0).abs() < 1e-2 && (c[2] - 1.0).abs() < 1e-2);
 /// ```
+///
+/// # Errors
+///
+/// [`Error::InvalidParameter`] when `order` is not 1 to [`MAX_ORDER`], or
+/// when the trajectories hold too few moving samples for the fit (its
+/// normal equations are singular).
 pub fn fit_ar(trajectories: &[Vec<(f32, f32)>], order: usize) -> Result<ArCoefficients, Error> {
     if order == 0 || order > MAX_ORDER {
         return Err(Error::InvalidParameter {
@@ -276,23 +293,21 @@ impl TurningPointDetector {
     }
 
     /// Takes the newest history (most recent first) and returns the segment.
-    pub fn update(&mut self, history: &[[f32; 2]]) -> Segment {
-        if history.len() < 3 {
+    pub fn update(&mut self, history: &[Vec2]) -> Segment {
+        let &[x1, x2, x3, ..] = history else {
             return self.segment;
-        }
-        let v1 = [history[0][0] - history[1][0], history[0][1] - history[1][1]];
-        let v2 = [history[1][0] - history[2][0], history[1][1] - history[2][1]];
-        let s1 = libm::hypotf(v1[0], v1[1]);
-        let s2 = libm::hypotf(v2[0], v2[1]);
-        let speed = 0.5 * (s1 + s2);
+        };
+        // The last two steps, newest first.
+        let v1 = x1 - x2;
+        let v2 = x2 - x3;
+        let speed = 0.5 * (length(v1) + length(v2));
         if speed.is_nan() || speed < self.min_speed || !speed.is_finite() {
             self.kappa = 0.0;
             self.segment = Segment::Linear;
             return self.segment;
         }
-        let cross = v2[0] * v1[1] - v2[1] * v1[0];
-        let dot = v2[0] * v1[0] + v2[1] * v1[1];
-        let k = libm::atan2f(cross, dot) / speed;
+        // The turning angle θ from v2 to v1.
+        let k = libm::atan2f(v2.perp_dot(v1), v2.dot(v1)) / speed;
         let previous = self.kappa;
         self.kappa = previous + self.smoothing.clamp(0.0, 1.0) * (k - previous);
         let reversed = previous * self.kappa < 0.0 && previous.abs() > self.straight_below;
@@ -373,6 +388,11 @@ impl AdaptiveAr {
     /// Pre-learned from trajectories: each sample is assigned to a segment by
     /// running the detector along its trajectory, then each set is fitted
     /// with [`fit_ar`] at the given order.
+    ///
+    /// # Errors
+    ///
+    /// [`fit_ar`]'s, for either segment: a bad `order`, or too few moving
+    /// samples on straight or on curved stretches.
     pub fn learned(trajectories: &[Vec<(f32, f32)>], order: usize) -> Result<Self, Error> {
         let detector = TurningPointDetector::default();
         let mut straight: Vec<Vec<(f32, f32)>> = Vec::new();
@@ -381,7 +401,7 @@ impl AdaptiveAr {
             let mut det = detector;
             let mut run: Vec<(f32, f32)> = Vec::new();
             let mut run_segment = Segment::Linear;
-            let mut hist: Vec<[f32; 2]> = Vec::with_capacity(MAX_ORDER);
+            let mut hist: Vec<Vec2> = Vec::with_capacity(MAX_ORDER);
             for &(x, y) in traj {
                 // The segment the detector reports *before* seeing this
                 // sample is the one the prior would have used to predict it.
@@ -396,7 +416,7 @@ impl AdaptiveAr {
                     run_segment = seg;
                 }
                 run.push((x, y));
-                hist.insert(0, [x, y]);
+                hist.insert(0, Vec2::new(x, y));
                 hist.truncate(MAX_ORDER);
                 det.update(&hist);
             }
@@ -477,7 +497,7 @@ impl MotionModel {
 
     /// Feeds the newest estimated trajectory (most recent first) to the
     /// turning-point detector; call once a frame before predicting.
-    pub fn observe(&mut self, estimates: &[[f32; 2]]) -> Segment {
+    pub fn observe(&mut self, estimates: &[Vec2]) -> Segment {
         match self.prior {
             Prior::AdaptiveAr(_) => self.detector.update(estimates),
             _ => Segment::Linear,
@@ -491,9 +511,9 @@ impl MotionModel {
 
     /// The predicted mean position from a history (most recent first).
     #[inline]
-    pub fn predict(&self, history: &[[f32; 2]]) -> [f32; 2] {
+    pub fn predict(&self, history: &[Vec2]) -> Vec2 {
         match &self.prior {
-            Prior::RandomWalk => history.first().copied().unwrap_or([0.0, 0.0]),
+            Prior::RandomWalk => history.first().copied().unwrap_or(Vec2::ZERO),
             Prior::VelocityMean => self.velocity.predict(history),
             Prior::AdaptiveAr(a) => a.coefficients(self.detector.segment()).predict(history),
         }
@@ -504,27 +524,31 @@ impl MotionModel {
 #[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
+    use glam::vec2;
 
     #[test]
     fn each_prior_has_its_mean_motion() {
-        let h = [[10.0, 5.0], [7.0, 5.0], [5.0, 5.0]];
-        assert_eq!(MotionModel::new(Prior::RandomWalk).predict(&h), [10.0, 5.0]);
+        let h = [vec2(10.0, 5.0), vec2(7.0, 5.0), vec2(5.0, 5.0)];
+        assert_eq!(
+            MotionModel::new(Prior::RandomWalk).predict(&h),
+            vec2(10.0, 5.0)
+        );
         assert_eq!(
             MotionModel::new(Prior::VelocityMean).predict(&h),
-            [13.0, 5.0]
+            vec2(13.0, 5.0)
         );
         let mut m = MotionModel::new(Prior::AdaptiveAr(AdaptiveAr::parabolic()));
         assert_eq!(m.segment(), Segment::Linear);
-        assert_eq!(m.predict(&h), [13.0, 5.0]);
+        assert_eq!(m.predict(&h), vec2(13.0, 5.0));
         // On a tight circle the detector switches to the curved set.
         let r = 30.0f32;
-        let pts: Vec<[f32; 2]> = (0..10)
+        let pts: Vec<Vec2> = (0..10)
             .map(|i| {
                 let a = i as f32 * 0.2;
-                [r * a.cos(), r * a.sin()]
+                r * vec2(a.cos(), a.sin())
             })
             .collect();
-        let mut hist: Vec<[f32; 2]> = Vec::new();
+        let mut hist: Vec<Vec2> = Vec::new();
         for p in &pts {
             hist.insert(0, *p);
             hist.truncate(4);
@@ -533,9 +557,9 @@ mod tests {
         assert_eq!(m.segment(), Segment::Curved);
         let pred = m.predict(&hist);
         let a = 10.0f32 * 0.2;
-        let truth = [r * a.cos(), r * a.sin()];
+        let truth = r * vec2(a.cos(), a.sin());
         let cv = ArCoefficients::new(&[2.0, -1.0]).unwrap().predict(&hist);
-        let err = |p: [f32; 2]| (p[0] - truth[0]).hypot(p[1] - truth[1]);
+        let err = |p: Vec2| (p - truth).length();
         assert!(err(pred) < err(cv), "{} vs {}", err(pred), err(cv));
     }
 
@@ -559,8 +583,8 @@ mod tests {
     #[test]
     fn short_history_is_taken_as_rest() {
         let c = ArCoefficients::new(&[3.0, -3.0, 1.0]).unwrap();
-        assert_eq!(c.predict(&[[4.0, 2.0]]), [4.0, 2.0]);
-        assert_eq!(c.predict(&[]), [0.0, 0.0]);
+        assert_eq!(c.predict(&[vec2(4.0, 2.0)]), vec2(4.0, 2.0));
+        assert_eq!(c.predict(&[]), Vec2::ZERO);
     }
 
     #[test]
@@ -606,9 +630,9 @@ mod tests {
     #[test]
     fn reversal_is_a_turning_point() {
         let mut d = TurningPointDetector::default();
-        let mut hist: Vec<[f32; 2]> = Vec::new();
+        let mut hist: Vec<Vec2> = Vec::new();
         let mut feed = |d: &mut TurningPointDetector, a: f32, r: f32| {
-            hist.insert(0, [r * a.cos(), r * a.sin()]);
+            hist.insert(0, r * vec2(a.cos(), a.sin()));
             hist.truncate(4);
             d.update(&hist)
         };
@@ -621,10 +645,10 @@ mod tests {
         assert!(d.curvature() > 0.0);
         // Now turn the other way: an S-bend.
         let mut saw_linear = false;
-        let (cx, cy) = (80.0 * a.cos(), 80.0 * a.sin());
+        let c = 80.0 * vec2(a.cos(), a.sin());
         for i in 1..10 {
             let b = a + std::f32::consts::PI - 0.15 * i as f32;
-            hist.insert(0, [cx + 40.0 * b.cos(), cy + 40.0 * b.sin()]);
+            hist.insert(0, c + 40.0 * vec2(b.cos(), b.sin()));
             hist.truncate(4);
             if d.update(&hist) == Segment::Linear {
                 saw_linear = true;

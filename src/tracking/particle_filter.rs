@@ -8,9 +8,13 @@
 //! domain and normalised after subtracting the largest, so that λ = 20 and
 //! ρ near 0 (likelihoods near e⁻²⁰) never underflow to a division by zero.
 //! All buffers are sized at construction: nothing is allocated per frame.
+//!
+//! A particle's state is its window centre, a [`Vec2`]: the prediction
+//! reads `xᵢ,t = xᵢ,t−1 + ẋΔt + σ·n` with `n` a standard normal pair.
 
 use crate::error::{Error, check_range, check_unit};
 use crate::tracking::motion::{MAX_ORDER, MotionModel};
+use glam::Vec2;
 use rand::rngs::Xoshiro256PlusPlus;
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -28,6 +32,20 @@ pub struct Particle {
     pub y: f32,
     /// Normalised weight (the weights sum to 1).
     pub weight: f32,
+}
+
+impl Particle {
+    /// The window centre `(x, y)`.
+    #[inline]
+    pub fn position(&self) -> Vec2 {
+        Vec2::new(self.x, self.y)
+    }
+
+    #[inline]
+    fn set_position(&mut self, position: Vec2) {
+        self.x = position.x;
+        self.y = position.y;
+    }
 }
 
 /// Whose past positions feed the prior.
@@ -69,6 +87,12 @@ impl Default for FilterConfig {
 
 impl FilterConfig {
     /// Checks every field.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] naming the first field out of range:
+    /// `particles` (1 to [`MAX_PARTICLES`]), `sigma` (0 to 1000) or
+    /// `resampleBelow` (0 to 1).
     pub fn validate(&self) -> Result<(), Error> {
         if self.particles == 0 || self.particles > MAX_PARTICLES {
             return Err(Error::InvalidParameter {
@@ -118,20 +142,25 @@ pub struct ParticleFilter {
     config: FilterConfig,
     particles: Vec<Particle>,
     log_weights: Vec<f32>,
-    histories: Vec<[[f32; 2]; MAX_ORDER]>,
+    histories: Vec<[Vec2; MAX_ORDER]>,
     history_len: usize,
     spare_particles: Vec<Particle>,
-    spare_histories: Vec<[[f32; 2]; MAX_ORDER]>,
+    spare_histories: Vec<[Vec2; MAX_ORDER]>,
     indices: Vec<usize>,
     rng: Xoshiro256PlusPlus,
     n_eff: f32,
 }
 
 impl ParticleFilter {
-    /// A filter whose particles all start at `(x, y)` with equal weights.
-    pub fn new(config: FilterConfig, seed: u64, x: f32, y: f32) -> Result<Self, Error> {
+    /// A filter whose particles all start at `start` with equal weights.
+    ///
+    /// # Errors
+    ///
+    /// [`FilterConfig::validate`]'s.
+    pub fn new(config: FilterConfig, seed: u64, start: Vec2) -> Result<Self, Error> {
         config.validate()?;
         let n = config.particles;
+        let (x, y) = (start.x, start.y);
         let mut f = ParticleFilter {
             config,
             particles: vec![
@@ -143,15 +172,15 @@ impl ParticleFilter {
                 n
             ],
             log_weights: vec![0.0; n],
-            histories: vec![[[x, y]; MAX_ORDER]; n],
+            histories: vec![[start; MAX_ORDER]; n],
             history_len: 1,
             spare_particles: vec![Particle { x, y, weight: 0.0 }; n],
-            spare_histories: vec![[[x, y]; MAX_ORDER]; n],
+            spare_histories: vec![[start; MAX_ORDER]; n],
             indices: vec![0; n],
             rng: Xoshiro256PlusPlus::seed_from_u64(seed),
             n_eff: n as f32,
         };
-        f.reset(x, y, 0.0);
+        f.reset(start, 0.0);
         Ok(f)
     }
 
@@ -161,35 +190,36 @@ impl ParticleFilter {
     }
 
     /// Changes σ (px per frame).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] when `sigma` is not a number from 0 to
+    /// 1000; σ is then unchanged.
     pub fn set_sigma(&mut self, sigma: f32) -> Result<(), Error> {
         self.config.sigma = check_range("sigma", sigma, 0.0, 1000.0, "a number from 0 to 1000")?;
         Ok(())
     }
 
-    /// Puts every particle at `(x, y) + N(0, spread²)` with equal weights
+    /// Puts every particle at `centre + N(0, spread²)` with equal weights
     /// and forgets their histories.
-    pub fn reset(&mut self, x: f32, y: f32, spread: f32) {
+    pub fn reset(&mut self, centre: Vec2, spread: f32) {
         let n = self.particles.len();
         for (p, h) in self.particles.iter_mut().zip(self.histories.iter_mut()) {
-            let dx: f32 = StandardNormal.sample(&mut self.rng);
-            let dy: f32 = StandardNormal.sample(&mut self.rng);
-            p.x = x + spread * dx;
-            p.y = y + spread * dy;
+            let x = centre + spread * standard_normal(&mut self.rng);
+            p.set_position(x);
             p.weight = 1.0 / n as f32;
-            *h = [[p.x, p.y]; MAX_ORDER];
+            *h = [x; MAX_ORDER];
         }
         self.history_len = 1;
         self.n_eff = n as f32;
     }
 
-    /// Moves every particle (and its history) by `(dx, dy)`.
-    pub fn translate(&mut self, dx: f32, dy: f32) {
+    /// Moves every particle (and its history) by `d`.
+    pub fn translate(&mut self, d: Vec2) {
         for (p, h) in self.particles.iter_mut().zip(self.histories.iter_mut()) {
-            p.x += dx;
-            p.y += dy;
-            for q in h.iter_mut() {
-                q[0] += dx;
-                q[1] += dy;
+            p.set_position(p.position() + d);
+            for x in h.iter_mut() {
+                *x += d;
             }
         }
     }
@@ -207,13 +237,13 @@ impl ParticleFilter {
     /// Moves every particle by the prior with the configured σ: see
     /// [`History`] for the two ways. `estimates` is the estimated trajectory,
     /// most recent first.
-    pub fn predict(&mut self, model: &MotionModel, estimates: &[[f32; 2]]) {
+    pub fn predict(&mut self, model: &MotionModel, estimates: &[Vec2]) {
         self.predict_with_sigma(model, estimates, self.config.sigma);
     }
 
     /// [`predict`](Self::predict) with this frame's σ instead of the
     /// configured one.
-    pub fn predict_with_sigma(&mut self, model: &MotionModel, estimates: &[[f32; 2]], sigma: f32) {
+    pub fn predict_with_sigma(&mut self, model: &MotionModel, estimates: &[Vec2], sigma: f32) {
         let sigma = if sigma.is_finite() {
             sigma.max(0.0)
         } else {
@@ -221,30 +251,25 @@ impl ParticleFilter {
         };
         match self.config.history {
             History::Estimate => {
-                let (dx, dy) = match estimates.first() {
-                    Some(last) => {
-                        let m = model.predict(estimates);
-                        (m[0] - last[0], m[1] - last[1])
-                    }
-                    None => (0.0, 0.0),
+                // The displacement the prior predicts for the estimates.
+                let drift = match estimates.first() {
+                    Some(&last) => model.predict(estimates) - last,
+                    None => Vec2::ZERO,
                 };
                 for p in self.particles.iter_mut() {
-                    let nx: f32 = StandardNormal.sample(&mut self.rng);
-                    let ny: f32 = StandardNormal.sample(&mut self.rng);
-                    p.x += dx + sigma * nx;
-                    p.y += dy + sigma * ny;
+                    let n = standard_normal(&mut self.rng);
+                    // xᵢ,t = xᵢ,t−1 + (drift + σ n), added in that order.
+                    p.set_position(p.position() + (drift + sigma * n));
                 }
             }
             History::Particle => {
                 let len = self.history_len;
                 for (p, h) in self.particles.iter_mut().zip(self.histories.iter_mut()) {
-                    let m = model.predict(&h[..len]);
-                    let nx: f32 = StandardNormal.sample(&mut self.rng);
-                    let ny: f32 = StandardNormal.sample(&mut self.rng);
-                    p.x = m[0] + sigma * nx;
-                    p.y = m[1] + sigma * ny;
+                    let mean = model.predict(&h[..len]);
+                    let x = mean + sigma * standard_normal(&mut self.rng);
+                    p.set_position(x);
                     h.copy_within(0..MAX_ORDER - 1, 1);
-                    h[0] = [p.x, p.y];
+                    h[0] = x;
                 }
                 self.history_len = (len + 1).min(MAX_ORDER);
             }
@@ -272,10 +297,10 @@ impl ParticleFilter {
     /// (eq. 2.25), then updates `N_eff`. A non-finite log-likelihood counts
     /// as impossible; if every particle is impossible the weights become
     /// equal again.
-    pub fn weigh(&mut self, mut log_likelihood: impl FnMut(f32, f32) -> f32) {
+    pub fn weigh(&mut self, mut log_likelihood: impl FnMut(Vec2) -> f32) {
         let mut max = f32::NEG_INFINITY;
         for (p, lw) in self.particles.iter().zip(self.log_weights.iter_mut()) {
-            let ll = log_likelihood(p.x, p.y);
+            let ll = log_likelihood(p.position());
             let prior = if p.weight > 0.0 {
                 libm::logf(p.weight)
             } else {
@@ -314,8 +339,9 @@ impl ParticleFilter {
         self.n_eff = (1.0 / sq) as f32;
     }
 
-    /// The weighted mean of the particles (eq. 3.14).
-    pub fn estimate(&self) -> (f32, f32) {
+    /// The weighted mean of the particles `Σ wᵢ xᵢ / Σ wᵢ` (eq. 3.14),
+    /// summed in f64.
+    pub fn estimate(&self) -> Vec2 {
         let (mut x, mut y, mut w) = (0.0f64, 0.0f64, 0.0f64);
         for p in &self.particles {
             x += p.weight as f64 * p.x as f64;
@@ -323,9 +349,9 @@ impl ParticleFilter {
             w += p.weight as f64;
         }
         if w > 0.0 {
-            ((x / w) as f32, (y / w) as f32)
+            Vec2::new((x / w) as f32, (y / w) as f32)
         } else {
-            (0.0, 0.0)
+            Vec2::ZERO
         }
     }
 
@@ -376,11 +402,20 @@ impl ParticleFilter {
     }
 }
 
+/// A pair of independent standard normal numbers, x drawn first.
+#[inline]
+fn standard_normal(rng: &mut Xoshiro256PlusPlus) -> Vec2 {
+    let x: f32 = StandardNormal.sample(rng);
+    let y: f32 = StandardNormal.sample(rng);
+    Vec2::new(x, y)
+}
+
 #[cfg(test)]
 #[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
     use crate::tracking::motion::Prior;
+    use glam::vec2;
 
     #[test]
     fn systematic_resampling_keeps_expected_counts() {
@@ -419,15 +454,15 @@ mod tests {
             particles: 10,
             ..FilterConfig::default()
         };
-        let mut f = ParticleFilter::new(cfg, 1, 0.0, 0.0).unwrap();
-        f.reset(0.0, 0.0, 5.0);
+        let mut f = ParticleFilter::new(cfg, 1, Vec2::ZERO).unwrap();
+        f.reset(Vec2::ZERO, 5.0);
         // Log-likelihoods far below f32's exp range.
-        f.weigh(|x, _| -1000.0 - x.abs());
+        f.weigh(|p| -1000.0 - p.x.abs());
         let s: f32 = f.particles().iter().map(|p| p.weight).sum();
         assert!((s - 1.0).abs() < 1e-5);
         assert!(f.n_eff() >= 1.0 && f.n_eff() <= 10.0);
         // All impossible: back to equal weights.
-        f.weigh(|_, _| f32::NAN);
+        f.weigh(|_| f32::NAN);
         assert!(f.particles().iter().all(|p| (p.weight - 0.1).abs() < 1e-6));
     }
 
@@ -437,10 +472,10 @@ mod tests {
             particles: 200,
             ..FilterConfig::default()
         };
-        let mut f = ParticleFilter::new(cfg, 7, 0.0, 0.0).unwrap();
-        f.reset(0.0, 0.0, 10.0);
-        f.weigh(|x, y| -((x - 5.0).powi(2) + y * y) / 8.0);
-        let (ex, ey) = f.estimate();
+        let mut f = ParticleFilter::new(cfg, 7, Vec2::ZERO).unwrap();
+        f.reset(Vec2::ZERO, 10.0);
+        f.weigh(|p| -(p - vec2(5.0, 0.0)).length_squared() / 8.0);
+        let Vec2 { x: ex, y: ey } = f.estimate();
         assert!((ex - 5.0).abs() < 1.5 && ey.abs() < 1.5, "{ex} {ey}");
         assert!(f.resample_if_needed());
         let (mx, _) = f
@@ -459,8 +494,8 @@ mod tests {
             ..FilterConfig::default()
         };
         let model = MotionModel::new(Prior::VelocityMean);
-        let mut f = ParticleFilter::new(cfg, 3, 10.0, 10.0).unwrap();
-        f.predict(&model, &[[10.0, 10.0], [7.0, 10.0]]);
+        let mut f = ParticleFilter::new(cfg, 3, vec2(10.0, 10.0)).unwrap();
+        f.predict(&model, &[vec2(10.0, 10.0), vec2(7.0, 10.0)]);
         let n = f.particles().len() as f32;
         let mx = f.particles().iter().map(|p| p.x).sum::<f32>() / n;
         let my = f.particles().iter().map(|p| p.y).sum::<f32>() / n;
@@ -477,7 +512,7 @@ mod tests {
             history: History::Particle,
             ..cfg
         };
-        let mut f = ParticleFilter::new(cfg, 3, 10.0, 10.0).unwrap();
+        let mut f = ParticleFilter::new(cfg, 3, vec2(10.0, 10.0)).unwrap();
         f.predict(&model, &[]);
         let mx = f.particles().iter().map(|p| p.x).sum::<f32>() / n;
         assert!((mx - 10.0).abs() < 0.2);
@@ -499,7 +534,7 @@ mod tests {
                 ..FilterConfig::default()
             },
         ] {
-            assert!(ParticleFilter::new(cfg, 0, 0.0, 0.0).is_err());
+            assert!(ParticleFilter::new(cfg, 0, Vec2::ZERO).is_err());
         }
     }
 
@@ -507,8 +542,8 @@ mod tests {
     fn same_seed_same_particles() {
         let model = MotionModel::new(Prior::RandomWalk);
         let run = |seed| {
-            let mut f = ParticleFilter::new(FilterConfig::default(), seed, 0.0, 0.0).unwrap();
-            f.predict(&model, &[[0.0, 0.0]]);
+            let mut f = ParticleFilter::new(FilterConfig::default(), seed, Vec2::ZERO).unwrap();
+            f.predict(&model, &[Vec2::ZERO]);
             f.particles().to_vec()
         };
         assert_eq!(run(5), run(5));

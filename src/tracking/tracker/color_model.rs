@@ -1,0 +1,222 @@
+//! [`ColorModel`]: the reference colour model as the tracker compares
+//! windows with it.
+
+use crate::error::Error;
+use crate::frame::{Frame, Rect};
+use crate::tracking::color::{BinMap, ColorConfig, Kernel, Reference, window_histogram_mut};
+use crate::tracking::marker_finder::touches_skin;
+use crate::tracking::mean_shift::{MeanShiftConfig, MeanShiftResult, mean_shift};
+use glam::Vec2;
+
+/// The reference histogram h₀ of the first frame's window, with what
+/// comparing a window of that fixed size with it takes: the bin map, the
+/// window's kernel, and scratch space (sized once: comparing allocates
+/// nothing).
+#[derive(Debug, Clone)]
+pub(super) struct ColorModel {
+    window: (u32, u32),
+    bins: BinMap,
+    kernel: Kernel,
+    reference: Reference,
+    /// One window's histogram (mean shift, the model update).
+    hist: Vec<f32>,
+    /// The four partial histograms of [`Reference::rho_of_window`].
+    scratch: Vec<f32>,
+}
+
+impl ColorModel {
+    /// The model of the marker inside `window` of `first` (thesis ch. 4.1):
+    /// the window's kernel-weighted histogram.
+    ///
+    /// # Errors
+    ///
+    /// [`BinMap::new`]'s for a bad `color`, and [`Error::EmptyReference`]
+    /// when the window shows no colour to track.
+    pub(super) fn new(first: &Frame, window: Rect, color: ColorConfig) -> Result<Self, Error> {
+        let bins = BinMap::new(color)?;
+        let kernel = Kernel::new(window.width, window.height);
+        let mut hist = vec![0.0; bins.bin_count()];
+        window_histogram_mut(first, window.x, window.y, &kernel, &bins, &mut hist);
+        let reference = Reference::new(hist.clone())?;
+        Ok(ColorModel {
+            window: (window.width, window.height),
+            bins,
+            kernel,
+            reference,
+            scratch: vec![0.0; 4 * hist.len()],
+            hist,
+        })
+    }
+
+    /// The fixed window size (width, height).
+    pub(super) fn window(&self) -> (u32, u32) {
+        self.window
+    }
+
+    /// The window's mean side, px: the scale of the blur allowances.
+    pub(super) fn window_side(&self) -> f32 {
+        0.5 * (self.window.0 + self.window.1) as f32
+    }
+
+    /// The window's longer side, px: how far from the prediction a
+    /// re-acquisition counts as a jump.
+    pub(super) fn window_reach(&self) -> f32 {
+        self.window.0.max(self.window.1) as f32
+    }
+
+    /// The window centred at `centre`.
+    #[inline]
+    pub(super) fn window_at(&self, centre: Vec2) -> Rect {
+        Rect::centered(centre.x, centre.y, self.window.0, self.window.1)
+    }
+
+    /// h₀.
+    pub(super) fn reference(&self) -> &Reference {
+        &self.reference
+    }
+
+    /// The pixel → bin table.
+    pub(super) fn bins(&self) -> &BinMap {
+        &self.bins
+    }
+
+    /// ρ between h₀ and the window centred at `centre` of `frame`; 0 when
+    /// less than half of the window is inside the frame.
+    #[inline]
+    pub(super) fn rho_at(&mut self, frame: &Frame, centre: Vec2) -> f32 {
+        let r = self.window_at(centre);
+        let (rho, inside) = self.reference.rho_of_window(
+            frame,
+            r.x,
+            r.y,
+            &self.kernel,
+            &self.bins,
+            &mut self.scratch,
+        );
+        // A window mostly off the frame tells too little to be trusted.
+        if inside < 0.5 { 0.0 } else { rho }
+    }
+
+    /// Mean shift from `start` towards the best match nearby.
+    pub(super) fn mean_shift(
+        &mut self,
+        frame: &Frame,
+        start: Vec2,
+        config: &MeanShiftConfig,
+    ) -> MeanShiftResult {
+        mean_shift(
+            frame,
+            start,
+            &self.kernel,
+            &self.bins,
+            &self.reference,
+            &mut self.hist,
+            config,
+        )
+    }
+
+    /// Whether skin touches the window centred at `centre` (see
+    /// [`touches_skin`]).
+    pub(super) fn touches_skin(&self, frame: &Frame, centre: Vec2) -> bool {
+        touches_skin(frame, &self.window_at(centre))
+    }
+
+    /// Moves h₀'s marker colours (the bins whose `marker_ratio` is above ½)
+    /// towards the window centred at `centre` by `rate`, keeping their
+    /// total mass ([`Reference::blend_where`]); nothing changes when less
+    /// than half of the window is inside the frame.
+    pub(super) fn blend_towards(
+        &mut self,
+        frame: &Frame,
+        centre: Vec2,
+        rate: f32,
+        marker_ratio: &[f32],
+    ) {
+        let r = self.window_at(centre);
+        let inside =
+            window_histogram_mut(frame, r.x, r.y, &self.kernel, &self.bins, &mut self.hist);
+        if inside >= 0.5 {
+            self.reference
+                .blend_where(&self.hist, rate, |u| marker_ratio[u] > 0.5);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tracking::tracker::tests::desk;
+
+    fn model_of(px: &[u8], size: (u32, u32), window: Rect) -> ColorModel {
+        let frame = Frame::new(px, size.0, size.1).unwrap();
+        ColorModel::new(&frame, window, ColorConfig::default()).unwrap()
+    }
+
+    #[test]
+    fn rho_is_one_on_the_reference_window_and_zero_off_the_frame() {
+        let size = (64, 48);
+        let px = desk(size, (20, 16), 12, false);
+        let frame = Frame::new(&px, size.0, size.1).unwrap();
+        let window = Rect::new(19, 15, 14, 14);
+        let mut m = model_of(&px, size, window);
+        assert_eq!(m.window(), (14, 14));
+        assert_eq!((m.window_side(), m.window_reach()), (14.0, 14.0));
+        let (cx, cy) = window.center();
+        let centre = Vec2::new(cx, cy);
+        assert_eq!(m.window_at(centre), window);
+        assert!((m.rho_at(&frame, centre) - 1.0).abs() < 1e-5);
+        assert!(m.rho_at(&frame, Vec2::new(50.0, 8.0)) < 0.5);
+        // Centred on the corner: three quarters of the window are outside.
+        assert_eq!(m.rho_at(&frame, Vec2::ZERO), 0.0);
+        // Mean shift from a few px off comes back onto the square.
+        let r = m.mean_shift(
+            &frame,
+            centre + Vec2::new(4.0, -3.0),
+            &MeanShiftConfig::default(),
+        );
+        assert!((r.position() - centre).length() < 2.0, "{r:?}");
+    }
+
+    #[test]
+    fn skin_is_looked_for_around_the_window() {
+        let size = (64, 48);
+        let window = Rect::new(19, 15, 14, 14);
+        let (cx, cy) = window.center();
+        for skin in [false, true] {
+            let px = desk(size, (20, 16), 12, skin);
+            let frame = Frame::new(&px, size.0, size.1).unwrap();
+            let m = model_of(&px, size, window);
+            assert_eq!(m.touches_skin(&frame, Vec2::new(cx, cy)), skin);
+        }
+    }
+
+    #[test]
+    fn blending_moves_only_the_selected_bins() {
+        let size = (64, 48);
+        let px = desk(size, (20, 16), 12, false);
+        let window = Rect::new(19, 15, 14, 14);
+        let mut m = model_of(&px, size, window);
+        let before = m.reference().histogram().to_vec();
+        // The same square in orange: its bin is not selected, so nothing moves.
+        let mut orange = px.clone();
+        for p in orange
+            .chunks_exact_mut(4)
+            .filter(|p| p[..3] == [200, 25, 35])
+        {
+            p[..3].copy_from_slice(&[220, 120, 20]);
+        }
+        let frame = Frame::new(&orange, size.0, size.1).unwrap();
+        let (cx, cy) = window.center();
+        let none = vec![0.0; before.len()];
+        m.blend_towards(&frame, Vec2::new(cx, cy), 0.5, &none);
+        assert_eq!(m.reference().histogram(), &before[..]);
+        // Every bin selected: half-way to the orange window.
+        let all = vec![1.0; before.len()];
+        m.blend_towards(&frame, Vec2::new(cx, cy), 0.5, &all);
+        assert_ne!(m.reference().histogram(), &before[..]);
+        // Off the frame: nothing moves.
+        let after = m.reference().histogram().to_vec();
+        m.blend_towards(&frame, Vec2::new(-20.0, -20.0), 0.5, &all);
+        assert_eq!(m.reference().histogram(), &after[..]);
+    }
+}

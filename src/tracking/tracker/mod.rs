@@ -1,0 +1,498 @@
+//! [`Tracker`]: the one front door over the four methods of the thesis's
+//! chapter 4, with the reference colour model, loss detection and
+//! re-acquisition.
+//!
+//! One frame's way through [`Tracker::track`], each stage a function here:
+//!
+//! 1. **predict**: the particles move by the motion prior
+//!    ([`crate::tracking::motion`]) with this frame's σ;
+//! 2. **weigh**: each particle by the likelihood of its window
+//!    ([`crate::tracking::color`]);
+//! 3. **recover by re-acquisition**: when no particle matches, the whole
+//!    frame is searched (`search.rs`) and a good find takes the particles
+//!    over;
+//! 4. **estimate**: the weighted mean, resampling, and the centring on a
+//!    motion-blur smear (`smear.rs`);
+//! 5. **judge the match**: hit, miss, or a look-alike while lost
+//!    (`loss_detector.rs`);
+//! 6. **recover from a look-alike**: the particles go back to the last good
+//!    position;
+//! 7. **update the models**: the reference colour model (`color_model.rs`)
+//!    on a confident hit, and the estimated trajectory that feeds the prior
+//!    (`trajectory.rs`).
+//!
+//! Mean shift takes the place of stages 1–4. The search (3) comes before
+//! the estimate (4) because a find replaces the particles the estimate is
+//! made from; and the order of the stages is the order of the filter's
+//! random draws (predicting, a find's spread, resampling, going back),
+//! which the golden test pins.
+
+mod color_model;
+mod config;
+mod estimate;
+mod loss_detector;
+mod search;
+mod smear;
+mod trajectory;
+
+pub use config::{METHOD_NAMES, Method, TrackerConfig};
+pub use estimate::Estimate;
+
+use crate::error::Error;
+use crate::frame::{Frame, Rect};
+use crate::tracking::length;
+use crate::tracking::motion::{MotionModel, Segment};
+use crate::tracking::particle_filter::{Particle, ParticleFilter};
+use color_model::ColorModel;
+use glam::Vec2;
+use loss_detector::{LossDetector, Verdict};
+use search::Search;
+use trajectory::Trajectory;
+
+/// A window centre and how well the window there matches the reference:
+/// its Bhattacharyya coefficient ρ (0–1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Match {
+    position: Vec2,
+    rho: f32,
+}
+
+/// What re-acquisition did this frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Reacquisition {
+    /// No search, or nothing found that beats the particles.
+    None,
+    /// Found near where the prior expected the tip (fast or blurred motion
+    /// that the particles missed): the motion goes on, and so does the
+    /// estimated velocity.
+    OnCourse,
+    /// Found elsewhere: a jump or a re-entry. The estimated velocity means
+    /// nothing; the prior starts again from rest.
+    Jump,
+}
+
+/// What stages 1–4 (or mean shift) made of a frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Seen {
+    at: Match,
+    n_eff: f32,
+    reacquisition: Reacquisition,
+}
+
+/// A fingertip tracker over a sequence of frames of one size.
+///
+/// # Examples
+///
+/// ```
+/// use finger_mouse::{Frame, Rect, Tracker, TrackerConfig};
+/// // A red square on a light desk, moving right by 2 px a frame.
+/// let (w, h) = (64u32, 48u32);
+/// let draw = |x0: u32| -> Vec<u8> {
+///     let mut px: Vec<u8> = (0..w * h).flat_map(|_| [225, 215, 195, 255]).collect();
+///     for y in 18..30 {
+///         for x in x0..x0 + 12 {
+///             let i = ((y * w + x) * 4) as usize;
+///             px[i..i + 3].copy_from_slice(&[200, 25, 35]);
+///         }
+///     }
+///     px
+/// };
+/// let first = draw(10);
+/// let mut tracker = Tracker::new(
+///     &Frame::new(&first, w, h).unwrap(),
+///     Rect::new(9, 17, 14, 14),
+///     TrackerConfig::default(),
+/// ).unwrap();
+/// let mut e = None;
+/// for k in 1..10 {
+///     let px = draw(10 + 2 * k);
+///     e = Some(tracker.track(&Frame::new(&px, w, h).unwrap()).unwrap());
+/// }
+/// let e = e.unwrap();
+/// assert!((e.x - 33.5).abs() < 2.0 && (e.y - 23.5).abs() < 2.0 && !e.lost);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    config: TrackerConfig,
+    width: u32,
+    height: u32,
+    color: ColorModel,
+    /// `None` for mean shift.
+    filter: Option<ParticleFilter>,
+    motion: MotionModel,
+    trajectory: Trajectory,
+    search: Search,
+    loss: LossDetector,
+    last: Estimate,
+}
+
+impl Tracker {
+    /// Starts tracking the marker inside `window` of `first`: its
+    /// kernel-weighted histogram becomes the reference model, and the window
+    /// size stays fixed from then on (thesis ch. 4.1).
+    ///
+    /// # Errors
+    ///
+    /// [`TrackerConfig::validate`]'s; [`Error::WindowTooSmall`] or
+    /// [`Error::WindowOutsideFrame`] for a bad `window`; and
+    /// [`Error::EmptyReference`] when the window shows no colour to track.
+    pub fn new(first: &Frame, window: Rect, config: TrackerConfig) -> Result<Self, Error> {
+        config.validate()?;
+        window.check_inside(first.width(), first.height())?;
+        let color = ColorModel::new(first, window, config.color)?;
+        let search = Search::new(first, window, color.reference(), color.bins());
+        let (cx, cy) = window.center();
+        let start = Vec2::new(cx, cy);
+        let filter = if config.method.is_particle_filter() {
+            Some(ParticleFilter::new(
+                config.filter_config(),
+                config.seed,
+                start,
+            )?)
+        } else {
+            None
+        };
+        Ok(Tracker {
+            width: first.width(),
+            height: first.height(),
+            color,
+            filter,
+            motion: MotionModel::new(config.prior()),
+            trajectory: Trajectory::starting_at(start),
+            search,
+            loss: LossDetector::new(&config, start),
+            last: Estimate {
+                x: cx,
+                y: cy,
+                vx: 0.0,
+                vy: 0.0,
+                confidence: 1.0,
+                n_eff: config.particles as f32,
+                lost: false,
+                reacquired: false,
+            },
+            config,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &TrackerConfig {
+        &self.config
+    }
+
+    /// The fixed window size (width, height).
+    pub fn window_size(&self) -> (u32, u32) {
+        self.color.window()
+    }
+
+    /// The frame size the tracker works on.
+    pub fn frame_size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// The last estimate.
+    pub fn last(&self) -> &Estimate {
+        &self.last
+    }
+
+    /// The window at the last estimate, carried over to a frame of
+    /// `width × height` (a camera that changed its resolution mid-stream):
+    /// centre and size scaled by the ratio of the sizes, kept inside the new
+    /// frame and at least [`crate::frame::MIN_WINDOW`] on a side. Start a new
+    /// tracker from it on the first frame of the new size.
+    ///
+    /// ```
+    /// use finger_mouse::{Frame, Rect, Tracker, TrackerConfig};
+    /// let px: Vec<u8> = (0..64 * 48).flat_map(|_| [200, 25, 35, 255]).collect();
+    /// let t = Tracker::new(&Frame::new(&px, 64, 48).unwrap(), Rect::new(10, 10, 14, 14), TrackerConfig::default()).unwrap();
+    /// assert_eq!(t.window_in(128, 96).unwrap(), Rect::new(20, 20, 28, 28));
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`Error::Dimensions`] when `width × height` is not a frame size.
+    pub fn window_in(&self, width: u32, height: u32) -> Result<Rect, Error> {
+        crate::frame::check_dimensions(width, height)?;
+        let scale = Vec2::new(
+            width as f32 / self.width as f32,
+            height as f32 / self.height as f32,
+        );
+        let min = crate::frame::MIN_WINDOW;
+        let (ww, wh) = self.color.window();
+        let w = ((ww as f32 * scale.x) as u32).clamp(min.min(width), width);
+        let h = ((wh as f32 * scale.y) as u32).clamp(min.min(height), height);
+        // Pixel centres at integers: the point x maps to (x + ½)·s − ½.
+        let c = (self.last.position() + 0.5) * scale - 0.5;
+        let r = Rect::centered(c.x, c.y, w, h);
+        Ok(Rect::new(
+            r.x.clamp(0, (width - w) as i32),
+            r.y.clamp(0, (height - h) as i32),
+            w,
+            h,
+        ))
+    }
+
+    /// The particles (empty for mean shift).
+    pub fn particles(&self) -> &[Particle] {
+        self.filter.as_ref().map_or(&[], |f| f.particles())
+    }
+
+    /// The adaptive prior's current segment.
+    pub fn segment(&self) -> Segment {
+        self.motion.segment()
+    }
+
+    /// The reference histogram h₀.
+    pub fn reference(&self) -> &[f32] {
+        self.color.reference().histogram()
+    }
+
+    /// ρ between the reference and the window centred at `(x, y)` of `frame`;
+    /// 0 when less than half of the window is inside the frame.
+    pub fn rho_at(&mut self, frame: &Frame, x: f32, y: f32) -> f32 {
+        self.color.rho_at(frame, Vec2::new(x, y))
+    }
+
+    /// Tracks the tip into `frame`, which must have the first frame's size:
+    /// the stages of the [module](crate::tracking::tracker) in turn.
+    ///
+    /// With `redetect` on, two steps follow the particle filter's. When no
+    /// particle matches well (`search_below`), the whole frame is searched
+    /// for the marker. And when the prior predicts a move of more than half
+    /// a window this frame and the estimate matches below `accept_above`,
+    /// the estimate is taken to lie on a motion-blur smear (the tip smeared
+    /// along its motion, about as good a match anywhere along it): it walks
+    /// forwards and backwards along the predicted motion in quarter-window
+    /// steps while ρ keeps 75 % of its value (at most the predicted move,
+    /// and 16 steps, each way), and the estimate and the particles move to
+    /// the middle of that stretch, by at most half the predicted move: the
+    /// middle of the exposure, which is where the tip is ("blur-fast":
+    /// 2.31 → 1.95 px mean error, 2.1 → 0.6 % of frames off).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::FrameSizeChanged`] when `frame` is not of the first frame's
+    /// size; the tracker is then unchanged.
+    pub fn track(&mut self, frame: &Frame) -> Result<Estimate, Error> {
+        if (frame.width(), frame.height()) != (self.width, self.height) {
+            return Err(Error::FrameSizeChanged {
+                expected: (self.width, self.height),
+                actual: (frame.width(), frame.height()),
+            });
+        }
+        let mut filter = self.filter.take();
+        let seen = match filter.as_mut() {
+            Some(filter) => {
+                self.predict(filter);
+                let best_rho = self.weigh(frame, filter);
+                let reacquisition = self.reacquire(frame, filter, best_rho);
+                self.estimate(frame, filter, reacquisition)
+            }
+            None => self.mean_shift(frame),
+        };
+        let verdict = self.judge(frame, seen.at);
+        let at = match (verdict, filter.as_mut()) {
+            (Verdict::LookAlike, Some(filter)) => self.return_to_last_good(filter, seen.at),
+            _ => seen.at,
+        };
+        self.filter = filter;
+        self.update_reference(frame, at);
+        Ok(self.update_motion(seen, at))
+    }
+
+    /// Stage 1, predict: every particle moves by the prior from the
+    /// estimated trajectory, with this frame's σ, `sigma + speed_sigma ·
+    /// |v̂|`, and stays in the frame.
+    fn predict(&self, filter: &mut ParticleFilter) {
+        let speed = length(self.last.velocity());
+        let sigma = self.config.sigma() + self.config.speed_sigma * speed;
+        filter.predict_with_sigma(&self.motion, self.trajectory.as_slice(), sigma);
+        self.keep_in_frame(filter);
+    }
+
+    /// Stage 2, weigh: every particle by the likelihood `exp(−λ(1 − ρ))` of
+    /// its window (eqs. 3.11–3.12). Returns the best particle's ρ.
+    fn weigh(&mut self, frame: &Frame, filter: &mut ParticleFilter) -> f32 {
+        let lambda = self.config.lambda;
+        let color = &mut self.color;
+        let mut best_rho = 0.0f32;
+        filter.weigh(|p| {
+            let rho = color.rho_at(frame, p);
+            best_rho = best_rho.max(rho);
+            -lambda * (1.0 - rho)
+        });
+        best_rho
+    }
+
+    /// Stage 3, recover by re-acquisition: with `redetect` on, when no
+    /// particle matches well (`best_rho` below `search_below`), the whole
+    /// frame is searched, and a find that matches better than the particles
+    /// and at least `accept_above` takes them over (spread by σ/2, weighed
+    /// again).
+    fn reacquire(
+        &mut self,
+        frame: &Frame,
+        filter: &mut ParticleFilter,
+        best_rho: f32,
+    ) -> Reacquisition {
+        if !(self.config.redetect && best_rho < self.config.search_below) {
+            return Reacquisition::None;
+        }
+        let Some(found) = self.search.reacquire(
+            frame,
+            &mut self.color,
+            &self.config.mean_shift,
+            self.config.require_skin,
+        ) else {
+            return Reacquisition::None;
+        };
+        if !(found.rho > best_rho && found.rho >= self.config.accept_above) {
+            return Reacquisition::None;
+        }
+        filter.reset(found.position, 0.5 * self.config.sigma());
+        self.keep_in_frame(filter);
+        self.weigh(frame, filter);
+        let predicted = self.motion.predict(self.trajectory.as_slice());
+        if length(found.position - predicted) > self.color.window_reach() {
+            Reacquisition::Jump
+        } else {
+            Reacquisition::OnCourse
+        }
+    }
+
+    /// Stage 4, estimate: the particles' weighted mean (eq. 3.14) and ρ
+    /// there, `N_eff`, resampling when `N_eff` is low; then, with
+    /// `redetect` on and nothing re-acquired, the centring on a motion-blur
+    /// smear.
+    fn estimate(
+        &mut self,
+        frame: &Frame,
+        filter: &mut ParticleFilter,
+        reacquisition: Reacquisition,
+    ) -> Seen {
+        let mean = filter.estimate();
+        let n_eff = filter.n_eff();
+        filter.resample_if_needed();
+        let mut at = Match {
+            position: mean,
+            rho: self.color.rho_at(frame, mean),
+        };
+        if self.config.redetect && reacquisition == Reacquisition::None {
+            at = self.centre_on_smear(frame, filter, at);
+        }
+        Seen {
+            at,
+            n_eff,
+            reacquisition,
+        }
+    }
+
+    /// The centring on a motion-blur smear ([`smear::smear_shift`]) along
+    /// this frame's motion as the prior predicts it: the estimate and the
+    /// particles move by the same shift.
+    fn centre_on_smear(&mut self, frame: &Frame, filter: &mut ParticleFilter, at: Match) -> Match {
+        let motion = self.motion.predict(self.trajectory.as_slice()) - self.trajectory.latest();
+        let side = self.color.window_side();
+        let color = &mut self.color;
+        let rho_at = |p| color.rho_at(frame, p);
+        let Some(shift) = smear::smear_shift(at, motion, side, self.config.accept_above, rho_at)
+        else {
+            return at;
+        };
+        filter.translate(shift);
+        self.keep_in_frame(filter);
+        let position = at.position + shift;
+        Match {
+            position,
+            rho: self.color.rho_at(frame, position),
+        }
+    }
+
+    /// Stages 1–4 for mean shift: mean shift from the last estimate.
+    fn mean_shift(&mut self, frame: &Frame) -> Seen {
+        let r = self
+            .color
+            .mean_shift(frame, self.last.position(), &self.config.mean_shift);
+        Seen {
+            at: Match {
+                position: r.position(),
+                rho: r.rho,
+            },
+            n_eff: 1.0,
+            reacquisition: Reacquisition::None,
+        }
+    }
+
+    /// Stage 5, judge the match ([`LossDetector::judge`]), at the speed of
+    /// the last estimate.
+    fn judge(&mut self, frame: &Frame, at: Match) -> Verdict {
+        let speed = length(self.last.velocity());
+        let side = self.color.window_side();
+        let color = &self.color;
+        self.loss
+            .judge(at, speed, side, || color.touches_skin(frame, at.position))
+    }
+
+    /// Stage 6, recover from a look-alike: the particles go back to the last
+    /// good position (spread by σ), and so does the estimate; its ρ stays
+    /// that of the look-alike.
+    fn return_to_last_good(&self, filter: &mut ParticleFilter, at: Match) -> Match {
+        let position = self.loss.last_good();
+        filter.reset(position, self.config.sigma());
+        self.keep_in_frame(filter);
+        Match { position, ..at }
+    }
+
+    /// Stage 7a, update the reference model: with `model_update` above 0,
+    /// on a frame that is not lost and matches at least `update_above`, the
+    /// model's marker colours move towards the window's
+    /// ([`TrackerConfig::model_update`]).
+    fn update_reference(&mut self, frame: &Frame, at: Match) {
+        let rate = self.config.model_update;
+        if rate > 0.0 && !self.loss.is_lost() && at.rho >= self.config.update_above {
+            self.color
+                .blend_towards(frame, at.position, rate, self.search.marker_ratio());
+        }
+    }
+
+    /// Stage 7b, update the motion model: the estimate joins the estimated
+    /// trajectory, the turning-point detector sees it, and it becomes the
+    /// last estimate. After a jump the trajectory starts again and the
+    /// prior from rest; not when the tip is merely reported lost: under
+    /// motion blur ρ stays low while the filter still follows, and
+    /// dropping the velocity then loses the tip for good ("blur-fast").
+    fn update_motion(&mut self, seen: Seen, at: Match) -> Estimate {
+        let jumped = seen.reacquisition == Reacquisition::Jump;
+        let velocity = if jumped {
+            Vec2::ZERO
+        } else {
+            at.position - self.trajectory.latest()
+        };
+        if jumped {
+            self.trajectory = Trajectory::starting_at(at.position);
+            self.motion.reset();
+        } else {
+            self.trajectory.push(at.position);
+        }
+        self.motion.observe(self.trajectory.as_slice());
+        self.last = Estimate {
+            x: at.position.x,
+            y: at.position.y,
+            vx: velocity.x,
+            vy: velocity.y,
+            confidence: at.rho,
+            n_eff: seen.n_eff,
+            lost: self.loss.is_lost(),
+            reacquired: seen.reacquisition != Reacquisition::None,
+        };
+        self.last
+    }
+
+    /// Clamps the particles to the frame: the state is a window in it.
+    fn keep_in_frame(&self, filter: &mut ParticleFilter) {
+        filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
+    }
+}
+
+#[cfg(test)]
+mod tests;

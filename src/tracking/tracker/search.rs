@@ -1,0 +1,237 @@
+//! [`Search`]: re-acquisition, the search of the whole frame for the
+//! marker when no particle matches it.
+
+use crate::frame::{Frame, Rect};
+use crate::tracking::color::{BinMap, Reference};
+use crate::tracking::mean_shift::MeanShiftConfig;
+use crate::tracking::tracker::Match;
+use crate::tracking::tracker::color_model::ColorModel;
+use glam::Vec2;
+
+/// How many peaks of the back-projection are refined and scored.
+const CANDIDATES: usize = 4;
+
+/// Re-acquisition: a back-projection of the reference model over a coarse
+/// grid of the whole frame, box-filtered to the window size, whose best few
+/// peaks are refined by mean shift and scored by ρ. All buffers are sized
+/// at construction.
+#[derive(Debug, Clone)]
+pub(super) struct Search {
+    /// `h₀ / (h₀ + h_background)` per bin: how much more the colour belongs
+    /// to the marker than to the first frame's background.
+    ratio: Vec<f32>,
+    /// The window size.
+    window: (u32, u32),
+    /// Pixels between grid points.
+    step: u32,
+    cols: usize,
+    rows: usize,
+    /// The summed-area table of the back-projection, `(cols + 1) × (rows + 1)`.
+    integral: Vec<f32>,
+    /// `(mass, grid column, grid row)` of the best windows, best first.
+    candidates: Vec<(f32, usize, usize)>,
+}
+
+impl Search {
+    /// The search for the marker in `window` of the first frame, whose
+    /// other pixels (every second one) are the background.
+    pub(super) fn new(frame: &Frame, window: Rect, reference: &Reference, bins: &BinMap) -> Search {
+        let mut background = vec![0.0f32; bins.bin_count()];
+        let mut count = 0.0f32;
+        for y in (0..frame.height()).step_by(2) {
+            for x in (0..frame.width()).step_by(2) {
+                let inside = x as i32 >= window.x
+                    && (x as i32) < window.x + window.width as i32
+                    && y as i32 >= window.y
+                    && (y as i32) < window.y + window.height as i32;
+                if !inside {
+                    let p = frame.pixel(x, y);
+                    background[bins.bin(p[0], p[1], p[2])] += 1.0;
+                    count += 1.0;
+                }
+            }
+        }
+        let mut ratio = vec![0.0f32; bins.bin_count()];
+        for ((r, &h0), &hb) in ratio.iter_mut().zip(reference.histogram()).zip(&background) {
+            let hb = if count > 0.0 { hb / count } else { 0.0 };
+            *r = if h0 > 0.0 { h0 / (h0 + hb) } else { 0.0 };
+        }
+        let step = (window.width.min(window.height) / 4).max(1);
+        let cols = frame.width().div_ceil(step) as usize;
+        let rows = frame.height().div_ceil(step) as usize;
+        Search {
+            ratio,
+            window: (window.width, window.height),
+            step,
+            cols,
+            rows,
+            integral: vec![0.0; (cols + 1) * (rows + 1)],
+            candidates: Vec::with_capacity(CANDIDATES),
+        }
+    }
+
+    /// `h₀ / (h₀ + h_background)` per bin: above ½ for the marker's
+    /// colours.
+    pub(super) fn marker_ratio(&self) -> &[f32] {
+        &self.ratio
+    }
+
+    /// Searches the whole frame: the best candidate by ρ after mean shift,
+    /// among those that skin touches when `require_skin` (the marker is on
+    /// a finger: a red object lying on the desk is not taken).
+    pub(super) fn reacquire(
+        &mut self,
+        frame: &Frame,
+        color: &mut ColorModel,
+        mean_shift: &MeanShiftConfig,
+        require_skin: bool,
+    ) -> Option<Match> {
+        self.find(frame, color.bins());
+        let (kw, kh) = self.window;
+        let step = self.step as f32;
+        let box_size = Vec2::new(
+            (kw / self.step).max(1) as f32,
+            (kh / self.step).max(1) as f32,
+        );
+        let mut best: Option<Match> = None;
+        for &(_, gx, gy) in &self.candidates {
+            let centre = (Vec2::new(gx as f32, gy as f32) + 0.5 * box_size) * step;
+            let r = color.mean_shift(frame, centre, mean_shift);
+            if require_skin && !color.touches_skin(frame, r.position()) {
+                continue;
+            }
+            if best.is_none_or(|b| r.rho > b.rho) {
+                best = Some(Match {
+                    position: r.position(),
+                    rho: r.rho,
+                });
+            }
+        }
+        best
+    }
+
+    /// Fills `candidates` with up to [`CANDIDATES`] window centres (grid
+    /// cells) of the largest back-projection mass, far enough apart.
+    fn find(&mut self, frame: &Frame, bins: &BinMap) {
+        let (cols, rows, step) = (self.cols, self.rows, self.step);
+        let stride = cols + 1;
+        for gy in 0..rows {
+            let mut run = 0.0f32;
+            let y = (gy as u32 * step + step / 2).min(frame.height() - 1);
+            let row = frame.row(y);
+            for gx in 0..cols {
+                let x = (gx as u32 * step + step / 2).min(frame.width() - 1) as usize;
+                let p = &row[x * 4..x * 4 + 3];
+                let r = self.ratio[bins.bin(p[0], p[1], p[2])];
+                // Colours at least as likely on the marker as elsewhere.
+                run += if r > 0.5 { r } else { 0.0 };
+                self.integral[(gy + 1) * stride + gx + 1] =
+                    self.integral[gy * stride + gx + 1] + run;
+            }
+        }
+        let (kw, kh) = self.window;
+        let bw = ((kw / step) as usize).clamp(1, cols);
+        let bh = ((kh / step) as usize).clamp(1, rows);
+        self.candidates.clear();
+        for _ in 0..CANDIDATES {
+            let mut best = (0.0f32, 0usize, 0usize);
+            for gy in 0..=rows - bh {
+                for gx in 0..=cols - bw {
+                    let s = self.integral[(gy + bh) * stride + gx + bw]
+                        - self.integral[gy * stride + gx + bw]
+                        - self.integral[(gy + bh) * stride + gx]
+                        + self.integral[gy * stride + gx];
+                    if s > best.0 && !self.near_taken(gx, gy, bw, bh) {
+                        best = (s, gx, gy);
+                    }
+                }
+            }
+            if best.0 <= 0.0 {
+                break;
+            }
+            self.candidates.push(best);
+        }
+    }
+
+    /// Whether the window at grid cell `(gx, gy)` overlaps a candidate's.
+    fn near_taken(&self, gx: usize, gy: usize, bw: usize, bh: usize) -> bool {
+        self.candidates
+            .iter()
+            .any(|&(_, cx, cy)| cx.abs_diff(gx) < bw && cy.abs_diff(gy) < bh)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tracking::color::ColorConfig;
+    use crate::tracking::tracker::tests::desk;
+
+    const SIZE: (u32, u32) = (96, 72);
+
+    /// A search made on a first frame with the square at (10, 10), and
+    /// the colour model of that frame.
+    fn start() -> (Search, ColorModel) {
+        let px = desk(SIZE, (10, 10), 12, true);
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        let window = Rect::new(9, 9, 14, 14);
+        let color = ColorModel::new(&frame, window, ColorConfig::default()).unwrap();
+        (
+            Search::new(&frame, window, color.reference(), color.bins()),
+            color,
+        )
+    }
+
+    #[test]
+    fn the_marker_colours_are_those_the_background_lacks() {
+        let (search, color) = start();
+        let red = color.bins().bin(200, 25, 35);
+        let desk = color.bins().bin(225, 215, 195);
+        assert!(search.marker_ratio()[red] > 0.9);
+        assert!(search.marker_ratio()[desk] < 0.5);
+        assert_eq!(search.step, 3);
+    }
+
+    #[test]
+    fn finds_the_marker_anywhere_in_the_frame() {
+        let (mut search, mut color) = start();
+        let px = desk(SIZE, (70, 50), 12, true);
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        let config = MeanShiftConfig::default();
+        let found = search.reacquire(&frame, &mut color, &config, true).unwrap();
+        assert!(
+            (found.position - Vec2::new(75.5, 55.5)).length() < 2.0,
+            "{found:?}"
+        );
+        assert!(found.rho > 0.9);
+        // The candidates do not overlap, the best first.
+        let c = &search.candidates;
+        assert!(!c.is_empty() && c.len() <= CANDIDATES);
+        assert!(c.windows(2).all(|w| w[0].0 >= w[1].0));
+    }
+
+    #[test]
+    fn a_red_object_without_skin_is_not_taken_when_skin_is_required() {
+        let (mut search, mut color) = start();
+        let px = desk(SIZE, (70, 50), 12, false);
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        let config = MeanShiftConfig::default();
+        assert_eq!(search.reacquire(&frame, &mut color, &config, true), None);
+        let found = search
+            .reacquire(&frame, &mut color, &config, false)
+            .unwrap();
+        assert!(found.rho > 0.9);
+    }
+
+    #[test]
+    fn nothing_of_the_marker_colours_gives_no_candidate() {
+        let (mut search, mut color) = start();
+        let px: Vec<u8> = (0..SIZE.0 * SIZE.1)
+            .flat_map(|_| [225, 215, 195, 255])
+            .collect();
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        let config = MeanShiftConfig::default();
+        assert_eq!(search.reacquire(&frame, &mut color, &config, false), None);
+        assert!(search.candidates.is_empty());
+    }
+}
