@@ -5,8 +5,13 @@
 //! general, velocity, adaptive AR), [`particle_filter`] (the SIR filter),
 //! [`mean_shift`] (the baseline, and the local search of re-acquisition),
 //! [`tracker`] (the one front door over all four methods, with loss and
-//! re-acquisition), and [`marker_finder`] (finding the taped tip with no
-//! box drawn).
+//! re-acquisition: its `track` is a pipeline of named stages, predict,
+//! weigh, re-acquire, estimate, judge, recover and update), and
+//! [`marker_finder`] (finding the taped tip with no box drawn).
+//!
+//! Positions, velocities and displacements are [`glam::Vec2`]s inside; the
+//! public structs ([`Estimate`], [`Particle`]) keep their `x`/`y` fields and
+//! give them as `position()`.
 
 pub mod color;
 pub mod marker_finder;

@@ -519,6 +519,28 @@ mod tests {
     }
 
     #[test]
+    fn translation_moves_the_particles_with_their_histories() {
+        let cfg = FilterConfig {
+            particles: 20,
+            sigma: 0.0,
+            history: History::Particle,
+            ..FilterConfig::default()
+        };
+        let mut f = ParticleFilter::new(cfg, 9, vec2(10.0, 10.0)).unwrap();
+        f.reset(vec2(10.0, 10.0), 3.0);
+        let d = vec2(5.0, -2.0);
+        let moved: Vec<Vec2> = f.particles().iter().map(|p| p.position() + d).collect();
+        f.translate(d);
+        let now: Vec<Vec2> = f.particles().iter().map(|p| p.position()).collect();
+        assert_eq!(now, moved);
+        // At rest in their own (moved) histories, with σ = 0, the velocity
+        // prior keeps them where they are.
+        f.predict(&MotionModel::new(Prior::VelocityMean), &[]);
+        let now: Vec<Vec2> = f.particles().iter().map(|p| p.position()).collect();
+        assert_eq!(now, moved);
+    }
+
+    #[test]
     fn bad_config_is_an_error() {
         for cfg in [
             FilterConfig {

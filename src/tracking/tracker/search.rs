@@ -192,13 +192,19 @@ mod tests {
         assert_eq!(search.step, 3);
     }
 
+    /// Re-acquisition in `px` by the search of [`start`].
+    fn reacquire_in(px: &[u8], require_skin: bool) -> (Option<Match>, Search) {
+        let (mut search, mut color) = start();
+        let frame = Frame::new(px, SIZE.0, SIZE.1).unwrap();
+        let config = MeanShiftConfig::default();
+        let found = search.reacquire(&frame, &mut color, &config, require_skin);
+        (found, search)
+    }
+
     #[test]
     fn finds_the_marker_anywhere_in_the_frame() {
-        let (mut search, mut color) = start();
-        let px = desk(SIZE, (70, 50), 12, true);
-        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
-        let config = MeanShiftConfig::default();
-        let found = search.reacquire(&frame, &mut color, &config, true).unwrap();
+        let (found, search) = reacquire_in(&desk(SIZE, (70, 50), 12, true), true);
+        let found = found.unwrap();
         assert!(
             (found.position - Vec2::new(75.5, 55.5)).length() < 2.0,
             "{found:?}"
@@ -212,26 +218,16 @@ mod tests {
 
     #[test]
     fn a_red_object_without_skin_is_not_taken_when_skin_is_required() {
-        let (mut search, mut color) = start();
         let px = desk(SIZE, (70, 50), 12, false);
-        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
-        let config = MeanShiftConfig::default();
-        assert_eq!(search.reacquire(&frame, &mut color, &config, true), None);
-        let found = search
-            .reacquire(&frame, &mut color, &config, false)
-            .unwrap();
-        assert!(found.rho > 0.9);
+        assert_eq!(reacquire_in(&px, true).0, None);
+        assert!(reacquire_in(&px, false).0.unwrap().rho > 0.9);
     }
 
     #[test]
     fn nothing_of_the_marker_colours_gives_no_candidate() {
-        let (mut search, mut color) = start();
-        let px: Vec<u8> = (0..SIZE.0 * SIZE.1)
-            .flat_map(|_| [225, 215, 195, 255])
-            .collect();
-        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
-        let config = MeanShiftConfig::default();
-        assert_eq!(search.reacquire(&frame, &mut color, &config, false), None);
+        let px = desk(SIZE, (0, 0), 0, false);
+        let (found, search) = reacquire_in(&px, false);
+        assert_eq!(found, None);
         assert!(search.candidates.is_empty());
     }
 }
