@@ -63,12 +63,20 @@ fn bench_track(c: &mut Criterion) {
             scene.render_mut(i, &mut px).expect("render");
             px
         };
+        // Frames whose tip is a whole tape size outside the frame, so that no
+        // part of the marker shows at the edge and every frame searches.
+        let margin = scene.tape_size();
+        let far_out = |i: usize| {
+            scene.tip(i).is_some_and(|(x, y)| {
+                x < -margin || y < -margin || x > w as f32 + margin || y > h as f32 + margin
+            })
+        };
         let hidden: Vec<Vec<u8>> = (0..scene.len())
-            .filter(|&i| scene.truth(i).is_none())
+            .filter(|&i| far_out(i))
             .take(FRAMES)
             .map(render)
             .collect();
-        assert!(!hidden.is_empty(), "exit-reenter hides the tip");
+        assert!(!hidden.is_empty(), "exit-reenter takes the tip out of view");
         let first = render(0);
         let first = Frame::new(&first, w, h).expect("frame");
         let mut tracker =

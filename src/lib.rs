@@ -63,6 +63,9 @@ pub mod y4m;
 
 pub use error::Error;
 pub use frame::{Frame, Rect};
+/// The vector types of the public signatures (positions, velocities,
+/// displacements), so that callers need not depend on glam themselves.
+pub use glam::{DVec2, Vec2};
 pub use pointer::{
     AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
     PointerState, PointerStatus, Region,
