@@ -1,8 +1,11 @@
 //! The JavaScript binding, tested in wasm32 under Node
-//! (`cargo test --target wasm32-unknown-unknown --test wasm`, run by
+//! (`cargo test -p finger-mouse-wasm --target wasm32-unknown-unknown`, run by
 //! wasm-bindgen-test-runner): the golden run through the binding agrees with
 //! the native one, and every bad argument throws a readable Error after which
 //! the object still works.
+
+// The tests' own checks (a distance, 2^53), compared with nothing native.
+#![allow(clippy::disallowed_methods)]
 
 #[path = "../../../tests/support/golden.rs"]
 mod golden;
