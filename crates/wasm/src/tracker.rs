@@ -1,0 +1,439 @@
+//! `Tracker`: the core [`Tracker`] with its own frame buffer, and the
+//! options of `new Tracker(…, options)`.
+
+use crate::convert::{
+    JsResult, core_err, frame, frame_size, not_allowed, number, rect, rect_object, seed, set,
+    string, whole,
+};
+use crate::options::{Key, Options, Takes};
+use crate::rgba::{Rgba, rgba_array};
+use finger_mouse::frame::Rect;
+use finger_mouse::tracking::mean_shift::MeanShiftConfig;
+use finger_mouse::tracking::tracker::METHOD_NAMES;
+use finger_mouse::tracking::{Estimate, History, Method, Tracker, TrackerConfig};
+use js_sys::{Float32Array, Object, Uint8Array};
+use wasm_bindgen::prelude::*;
+
+/// What the tracker's number options take (their ranges are the core's to
+/// check and name).
+const NUMBER: Takes = Takes::number("a number");
+
+/// The options of `new Tracker` and `MarkerFinder.startTracker`.
+const TRACKER_OPTIONS: Options<TrackerConfig> = Options(&[
+    Key::read("method", |c, k, v| {
+        let name = string(k, v, &format!("one of {}", METHOD_NAMES.join(", ")))?;
+        c.method = Method::parse(&name).map_err(core_err)?;
+        Ok(())
+    }),
+    Key::read("particles", |c, k, v| {
+        let expected = "a whole number from 1 to 100000";
+        c.particles = whole(k, v, 0.0, u32::MAX as f64, expected)? as usize;
+        Ok(())
+    }),
+    Key::read("sigma", |c, k, v| {
+        c.sigma = Some(number(k, v, NUMBER.text())? as f32);
+        Ok(())
+    }),
+    Key::f32("lambda", &NUMBER, |c| &mut c.lambda),
+    Key::f32("resampleBelow", &NUMBER, |c| &mut c.resample_below),
+    Key::read("seed", |c, _, v| {
+        c.seed = seed(v)?;
+        Ok(())
+    }),
+    Key::bool("redetect", |c| &mut c.redetect),
+    Key::f32("searchBelow", &NUMBER, |c| &mut c.search_below),
+    Key::f32("acceptAbove", &NUMBER, |c| &mut c.accept_above),
+    Key::f32("lostBelow", &NUMBER, |c| &mut c.lost_below),
+    Key::u32("lostAfter", &LOST_AFTER, |c| &mut c.lost_after),
+    Key::f32("speedSigma", &NUMBER, |c| &mut c.speed_sigma),
+    Key::bool("requireSkin", |c| &mut c.require_skin),
+    Key::f32("modelUpdate", &NUMBER, |c| &mut c.model_update),
+    Key::f32("updateAbove", &NUMBER, |c| &mut c.update_above),
+    Key::read("history", |c, k, v| {
+        const EXPECTED: &str = "\"estimate\" or \"particle\"";
+        c.history = match string(k, v, EXPECTED)?.as_str() {
+            "estimate" => History::Estimate,
+            "particle" => History::Particle,
+            _ => return Err(not_allowed(k, v, EXPECTED)),
+        };
+        Ok(())
+    }),
+    Key::read("hueBins", |c, k, v| {
+        c.color.hue_bins = bins(k, v)?;
+        Ok(())
+    }),
+    Key::read("saturationBins", |c, k, v| {
+        c.color.saturation_bins = bins(k, v)?;
+        Ok(())
+    }),
+    Key::read("valueBins", |c, k, v| {
+        c.color.value_bins = bins(k, v)?;
+        Ok(())
+    }),
+    Key::f32("minSaturation", &NUMBER, |c| &mut c.color.min_saturation),
+    Key::f32("minValue", &NUMBER, |c| &mut c.color.min_value),
+    Key::read("meanShift", |c, k, v| {
+        MEAN_SHIFT_OPTIONS.read_nested(v, k, &mut c.mean_shift)
+    }),
+]);
+
+/// The options of `meanShift`.
+const MEAN_SHIFT_OPTIONS: Options<MeanShiftConfig> = Options(&[
+    Key::u32("maxIterations", &MAX_ITERATIONS, |c| &mut c.max_iterations),
+    Key::f32("epsilon", &NUMBER, |c| &mut c.epsilon),
+]);
+
+/// What `lostAfter` takes.
+const LOST_AFTER: Takes = Takes::whole(u32::MAX, "a whole number from 1 to 10000");
+
+/// What `meanShift.maxIterations` takes.
+const MAX_ITERATIONS: Takes = Takes::whole(u32::MAX, "a whole number from 1 to 1000");
+
+/// A number of histogram bins.
+fn bins(name: &str, v: &JsValue) -> JsResult<u8> {
+    whole(name, v, 0.0, 255.0, "a whole number from 1 to 16").map(|n| n as u8)
+}
+
+/// `TrackerConfig` from an options object, checked by the core. Without a
+/// `seed` the seed is drawn from the platform's random source.
+pub(crate) fn tracker_config(options: &JsValue) -> JsResult<TrackerConfig> {
+    let mut c = TrackerConfig {
+        seed: random_seed(),
+        ..TrackerConfig::default()
+    };
+    TRACKER_OPTIONS.read(options, "options", &mut c)?;
+    c.validate().map_err(core_err)?;
+    Ok(c)
+}
+
+/// A seed from the platform's random source (`crypto.getRandomValues`),
+/// limited to 53 bits so that `tracker.seed` reports it exactly.
+fn random_seed() -> u64 {
+    getrandom::u64().unwrap_or(0x5eed) & ((1u64 << 53) - 1)
+}
+
+/// A fingertip tracker over frames of one size (the core [`Tracker`]), with
+/// its own frame buffer for the zero-copy path.
+///
+/// JavaScript: `new Tracker(rgba, width, height, box, options?)`.
+#[wasm_bindgen(js_name = Tracker)]
+pub struct JsTracker {
+    tracker: Tracker,
+    /// `width × height × 4` bytes; never reallocated except by a `reset` to
+    /// another frame size.
+    buffer: Vec<u8>,
+    last: Estimate,
+    keys: EstimateKeys,
+}
+
+/// The property names of an estimate object, made once per tracker.
+struct EstimateKeys([JsValue; 8]);
+
+impl EstimateKeys {
+    fn new() -> Self {
+        EstimateKeys(
+            [
+                "x",
+                "y",
+                "vx",
+                "vy",
+                "confidence",
+                "nEff",
+                "lost",
+                "reacquired",
+            ]
+            .map(JsValue::from_str),
+        )
+    }
+}
+
+#[wasm_bindgen(js_class = Tracker)]
+impl JsTracker {
+    /// Starts tracking the marker inside `box` of the first frame `rgba`
+    /// (`Uint8Array` or `Uint8ClampedArray` of `width × height × 4` bytes).
+    ///
+    /// # Errors
+    ///
+    /// Throws when `width` or `height` is not a frame side, `box` is not a
+    /// box inside the frame, an option is unknown or out of range, or `rgba`
+    /// is not a frame of that size.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        rgba: &JsValue,
+        width: &JsValue,
+        height: &JsValue,
+        #[wasm_bindgen(js_name = box)] window: &JsValue,
+        options: &JsValue,
+    ) -> JsResult<JsTracker> {
+        let (w, h) = frame_size(width, height)?;
+        let window = rect("box", window)?;
+        let config = tracker_config(options)?;
+        // Checked and remembered before allocating: the allocation may grow
+        // wasm memory and detach `rgba` if it is a view of it.
+        let buffer = Rgba::new(rgba, w, h)?.to_vec()?;
+        JsTracker::start(buffer, w, h, window, config)
+    }
+
+    /// Tracks into the frame `rgba` (copied into the tracker's buffer) and
+    /// returns `{x, y, vx, vy, confidence, nEff, lost, reacquired}`.
+    ///
+    /// # Errors
+    ///
+    /// Throws when `rgba` is not a frame of the tracker's size.
+    pub fn track(&mut self, rgba: &JsValue) -> JsResult<Object> {
+        let (w, h) = self.tracker.frame_size();
+        let array = rgba_array("rgba", rgba, self.buffer.len(), w, h)?;
+        array.copy_to(&mut self.buffer);
+        self.step()?;
+        Ok(self.estimate())
+    }
+
+    /// Tracks into the frame already written into [`Self::frame_buffer`]. The
+    /// estimate is then read through the getters (`x`, `y`, …). Allocates
+    /// nothing.
+    ///
+    /// # Errors
+    ///
+    /// Throws only if the core refuses the frame, which a frame buffer of
+    /// the tracker's own size never makes it do.
+    #[wasm_bindgen(js_name = trackBuffer)]
+    pub fn track_buffer(&mut self) -> JsResult<()> {
+        self.step()
+    }
+
+    /// Starts again on the frame `rgba` with the marker inside `box`: a new
+    /// reference model, the same options (and seed). `width` and `height`
+    /// change the frame size (making views of the old frame buffer useless);
+    /// left out, the size stays.
+    ///
+    /// # Errors
+    ///
+    /// Throws, changing nothing, as `new Tracker` does for a bad size, box or
+    /// frame.
+    pub fn reset(
+        &mut self,
+        rgba: &JsValue,
+        #[wasm_bindgen(js_name = box)] window: &JsValue,
+        width: &JsValue,
+        height: &JsValue,
+    ) -> JsResult<()> {
+        let (w, h) = if width.is_undefined() && height.is_undefined() {
+            self.tracker.frame_size()
+        } else {
+            frame_size(width, height)?
+        };
+        let window = rect("box", window)?;
+        // As in `new`: `rgba` may be a view of wasm memory (even of this
+        // tracker's own frame buffer) that the allocation detaches. Checked
+        // on a scratch copy first, so that a failed reset leaves the tracker
+        // as it was.
+        let buffer = Rgba::new(rgba, w, h)?.to_vec()?;
+        let tracker = Tracker::new(&frame(&buffer, w, h)?, window, *self.tracker.config())
+            .map_err(core_err)?;
+        if buffer.len() == self.buffer.len() {
+            // Keep the allocation so that views stay valid.
+            self.buffer.copy_from_slice(&buffer);
+        } else {
+            self.buffer = buffer;
+        }
+        self.last = *tracker.last();
+        self.tracker = tracker;
+        Ok(())
+    }
+
+    /// A `Uint8Array` view of the tracker's frame buffer (`width × height × 4`
+    /// bytes) in wasm memory: write a frame into it, then call
+    /// `trackBuffer()`. The view goes stale when wasm memory grows (its
+    /// `byteLength` becomes 0 and `view.buffer !== wasmMemory().buffer`):
+    /// make a new one then. A `reset` to another size also needs a new view.
+    #[wasm_bindgen(js_name = frameBuffer)]
+    pub fn frame_buffer(&mut self) -> Uint8Array {
+        // SAFETY: the view aliases `self.buffer`, which lives as long as the
+        // tracker and is never reallocated while its length stays the same.
+        // JavaScript may write into it between calls; Rust reads it only
+        // inside `track_buffer`, when no JavaScript runs.
+        #[allow(unsafe_code)]
+        unsafe {
+            Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len())
+        }
+    }
+
+    /// Address of the frame buffer in wasm memory (bytes), for making a view
+    /// by hand: `new Uint8Array(wasmMemory().buffer, ptr, len)`.
+    #[wasm_bindgen(js_name = frameBufferPtr)]
+    pub fn frame_buffer_ptr(&mut self) -> usize {
+        self.buffer.as_mut_ptr() as usize
+    }
+
+    /// Length of the frame buffer: `width × height × 4` bytes.
+    #[wasm_bindgen(getter, js_name = frameBufferLength)]
+    pub fn frame_buffer_length(&self) -> usize {
+        self.buffer.len()
+    }
+
+    /// The particles as a new `Float32Array` of `(x, y, weight)` triples
+    /// (empty for mean shift).
+    pub fn particles(&self) -> Float32Array {
+        let p = self.tracker.particles();
+        let out = Float32Array::new_with_length((p.len() * 3) as u32);
+        for (i, q) in p.iter().enumerate() {
+            let i = (i * 3) as u32;
+            out.set_index(i, q.x);
+            out.set_index(i + 1, q.y);
+            out.set_index(i + 2, q.weight);
+        }
+        out
+    }
+
+    /// Frame width in pixels.
+    #[wasm_bindgen(getter)]
+    pub fn width(&self) -> u32 {
+        self.tracker.frame_size().0
+    }
+
+    /// Frame height in pixels.
+    #[wasm_bindgen(getter)]
+    pub fn height(&self) -> u32 {
+        self.tracker.frame_size().1
+    }
+
+    /// The tracking window's size, `{x, y, width, height}` centred on the
+    /// last estimate.
+    #[wasm_bindgen(getter)]
+    pub fn window(&self) -> Object {
+        let (w, h) = self.tracker.window_size();
+        rect_object(Rect::centered(self.last.x, self.last.y, w, h))
+    }
+
+    /// The window at the last estimate carried over to a `width × height`
+    /// frame (the camera changed its resolution): start a new tracker from
+    /// it on the first frame of the new size.
+    ///
+    /// # Errors
+    ///
+    /// Throws when `width` or `height` is not a whole number from 1 to 8192.
+    #[wasm_bindgen(js_name = windowIn)]
+    pub fn window_in(&self, width: &JsValue, height: &JsValue) -> JsResult<Object> {
+        let expected = "a whole number from 1 to 8192";
+        let w = whole("width", width, 1.0, 8192.0, expected)? as u32;
+        let h = whole("height", height, 1.0, 8192.0, expected)? as u32;
+        Ok(rect_object(self.tracker.window_in(w, h).map_err(core_err)?))
+    }
+
+    /// The method's name.
+    #[wasm_bindgen(getter)]
+    pub fn method(&self) -> String {
+        self.tracker.config().method.name().into()
+    }
+
+    /// Number of particles (0 for mean shift).
+    #[wasm_bindgen(getter, js_name = particleCount)]
+    pub fn particle_count(&self) -> usize {
+        self.tracker.particles().len()
+    }
+
+    /// The seed in use (given, or drawn at construction).
+    #[wasm_bindgen(getter)]
+    pub fn seed(&self) -> f64 {
+        self.tracker.config().seed as f64
+    }
+
+    /// Last estimate: column of the window centre (px).
+    #[wasm_bindgen(getter)]
+    pub fn x(&self) -> f32 {
+        self.last.x
+    }
+
+    /// Last estimate: row of the window centre (px).
+    #[wasm_bindgen(getter)]
+    pub fn y(&self) -> f32 {
+        self.last.y
+    }
+
+    /// Last estimate: horizontal velocity (px per frame).
+    #[wasm_bindgen(getter)]
+    pub fn vx(&self) -> f32 {
+        self.last.vx
+    }
+
+    /// Last estimate: vertical velocity (px per frame).
+    #[wasm_bindgen(getter)]
+    pub fn vy(&self) -> f32 {
+        self.last.vy
+    }
+
+    /// Last estimate: Bhattacharyya coefficient at the estimate (0–1).
+    #[wasm_bindgen(getter)]
+    pub fn confidence(&self) -> f32 {
+        self.last.confidence
+    }
+
+    /// Last estimate: effective sample size.
+    #[wasm_bindgen(getter, js_name = nEff)]
+    pub fn n_eff(&self) -> f32 {
+        self.last.n_eff
+    }
+
+    /// Last estimate: whether the tip is lost.
+    #[wasm_bindgen(getter)]
+    pub fn lost(&self) -> bool {
+        self.last.lost
+    }
+
+    /// Last estimate: whether it came from a re-acquisition search.
+    #[wasm_bindgen(getter)]
+    pub fn reacquired(&self) -> bool {
+        self.last.reacquired
+    }
+
+    /// The last estimate as an object, like `track` returns.
+    #[wasm_bindgen(getter)]
+    pub fn estimate(&self) -> Object {
+        let e = &self.last;
+        let o = Object::new();
+        let k = &self.keys.0;
+        set(&o, &k[0], e.x.into());
+        set(&o, &k[1], e.y.into());
+        set(&o, &k[2], e.vx.into());
+        set(&o, &k[3], e.vy.into());
+        set(&o, &k[4], e.confidence.into());
+        set(&o, &k[5], e.n_eff.into());
+        set(&o, &k[6], e.lost.into());
+        set(&o, &k[7], e.reacquired.into());
+        o
+    }
+}
+
+impl JsTracker {
+    /// A tracker started on the frame in `buffer` (`width × height × 4`
+    /// bytes, which become its frame buffer) with the marker inside
+    /// `window`.
+    pub(crate) fn start(
+        buffer: Vec<u8>,
+        width: u32,
+        height: u32,
+        window: Rect,
+        config: TrackerConfig,
+    ) -> JsResult<JsTracker> {
+        let tracker =
+            Tracker::new(&frame(&buffer, width, height)?, window, config).map_err(core_err)?;
+        Ok(JsTracker {
+            last: *tracker.last(),
+            tracker,
+            buffer,
+            keys: EstimateKeys::new(),
+        })
+    }
+
+    /// The frame buffer, for rendering scenes into it.
+    pub(crate) fn buffer_mut(&mut self) -> &mut [u8] {
+        &mut self.buffer
+    }
+
+    fn step(&mut self) -> JsResult<()> {
+        let (w, h) = self.tracker.frame_size();
+        let frame = frame(&self.buffer, w, h)?;
+        self.last = self.tracker.track(&frame).map_err(core_err)?;
+        Ok(())
+    }
+}
