@@ -178,7 +178,10 @@ pub(crate) fn check_unit(name: &'static str, value: f32) -> Result<f32, Error> {
 ///
 /// The core formats the numbers in its messages with this and [`f64_text`]
 /// rather than with `Display`, whose exact shortest-digits algorithms are
-/// about 20 KB of the WebAssembly module.
+/// about 20 KB of the WebAssembly module. Measured on the final module
+/// (after wasm-bindgen and `wasm-opt -Oz`): 231,369 bytes raw, 92,996 gzip
+/// with these; 252,945 raw, 102,071 gzip with both written as
+/// `format!("{v}")`, which is 21,576 bytes raw (9,075 gzip) more.
 pub fn f32_text(v: f32) -> String {
     decimal(v as f64, true)
 }
