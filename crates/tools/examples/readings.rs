@@ -47,8 +47,7 @@ fn main() {
             let config = TrackerConfig {
                 adaptive: *a,
                 history,
-                redetect: false,
-                ..TrackerConfig::with_method(Method::Adaptive, 50)
+                ..TrackerConfig::published(Method::Adaptive, 50)
             };
             let cells: Vec<String> = across(&scenes, config, &seeds)
                 .expect("evaluate")

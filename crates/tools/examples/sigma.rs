@@ -22,8 +22,7 @@ fn main() {
                     .iter()
                     .map(|&s| TrackerConfig {
                         sigma: Some(s),
-                        redetect: false,
-                        ..TrackerConfig::with_method(method, n)
+                        ..TrackerConfig::published(method, n)
                     })
                     .collect();
                 let r = evaluate(scene, &configs, &seeds).expect("evaluate");

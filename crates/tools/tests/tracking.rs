@@ -13,10 +13,7 @@ fn seeds() -> Vec<u64> {
 }
 
 fn thesis(method: Method, particles: usize) -> TrackerConfig {
-    TrackerConfig {
-        redetect: false,
-        ..TrackerConfig::with_method(method, particles)
-    }
+    TrackerConfig::published(method, particles)
 }
 
 fn run(scene: &str, configs: &[TrackerConfig]) -> Vec<Summary> {

@@ -45,6 +45,7 @@ const TRACKER_OPTIONS: Options<TrackerConfig> = Options(&[
     Key::f32("acceptAbove", &NUMBER, |c| &mut c.accept_above),
     Key::f32("lostBelow", &NUMBER, |c| &mut c.lost_below),
     Key::u32("lostAfter", &LOST_AFTER, |c| &mut c.lost_after),
+    Key::u32("refine", &REFINE, |c| &mut c.refine),
     Key::f32("speedSigma", &NUMBER, |c| &mut c.speed_sigma),
     Key::bool("requireSkin", |c| &mut c.require_skin),
     Key::f32("modelUpdate", &NUMBER, |c| &mut c.model_update),
@@ -85,6 +86,9 @@ const MEAN_SHIFT_OPTIONS: Options<MeanShiftConfig> = Options(&[
 
 /// What `lostAfter` takes.
 const LOST_AFTER: Takes = Takes::whole(u32::MAX, "a whole number from 1 to 10000");
+
+/// What `refine` takes.
+const REFINE: Takes = Takes::whole(u32::MAX, "a whole number from 0 to 10");
 
 /// What `meanShift.maxIterations` takes.
 const MAX_ITERATIONS: Takes = Takes::whole(u32::MAX, "a whole number from 1 to 1000");

@@ -156,6 +156,15 @@ pub struct TrackerConfig {
     pub model_update: f32,
     /// ρ at the estimate above which the reference model is updated (0–1).
     pub update_above: f32,
+    /// Iterations of the local colour centroid that refines a matched
+    /// estimate, at full resolution (0 turns it off; at most 10; default 3):
+    /// in a window 1.5 times the tracker's, each pixel weighs by how much
+    /// more its colour belongs to the marker than to the marker's
+    /// surroundings in the first frame, and the estimate, and the particles
+    /// with it, move to the weighted centroid (see [`Tracker::track`]).
+    ///
+    /// [`Tracker::track`]: super::Tracker::track
+    pub refine: u32,
 }
 
 impl Default for TrackerConfig {
@@ -180,6 +189,7 @@ impl Default for TrackerConfig {
             lost_after: 3,
             model_update: 0.0,
             update_above: 0.9,
+            refine: 3,
         }
     }
 }
@@ -191,6 +201,24 @@ impl TrackerConfig {
             method,
             particles,
             ..TrackerConfig::default()
+        }
+    }
+
+    /// The thesis's filter as published: `method` with `particles`, and
+    /// none of this project's additions (no re-acquisition, no smear
+    /// centring, no refinement), so that the comparison of chapter 4.2 can
+    /// be watched and measured.
+    ///
+    /// ```
+    /// use finger_mouse::{Method, TrackerConfig};
+    /// let c = TrackerConfig::published(Method::Velocity, 200);
+    /// assert!(!c.redetect && c.refine == 0 && c.particles == 200);
+    /// ```
+    pub fn published(method: Method, particles: usize) -> Self {
+        TrackerConfig {
+            redetect: false,
+            refine: 0,
+            ..TrackerConfig::with_method(method, particles)
         }
     }
 
@@ -231,6 +259,13 @@ impl TrackerConfig {
             ("lostBelow", self.lost_below),
         ] {
             check_unit(name, v)?;
+        }
+        if self.refine > 10 {
+            return Err(Error::InvalidParameter {
+                name: "refine",
+                expected: "a whole number from 0 to 10",
+                value: self.refine.to_string(),
+            });
         }
         if self.lost_after == 0 || self.lost_after > 10_000 {
             return Err(Error::InvalidParameter {

@@ -30,6 +30,7 @@
 mod color_model;
 mod config;
 mod estimate;
+mod local_centroid;
 mod loss_detector;
 mod search;
 mod smear;
@@ -45,6 +46,7 @@ use crate::tracking::motion::{MotionModel, Segment};
 use crate::tracking::particle_filter::{Particle, ParticleFilter};
 use color_model::ColorModel;
 use glam::Vec2;
+use local_centroid::LocalCentroid;
 use loss_detector::{LossDetector, Verdict};
 use search::Search;
 use trajectory::Trajectory;
@@ -122,6 +124,7 @@ pub struct Tracker {
     motion: MotionModel,
     trajectory: Trajectory,
     search: Search,
+    centroid: LocalCentroid,
     loss: LossDetector,
     last: Estimate,
 }
@@ -141,6 +144,7 @@ impl Tracker {
         window.check_inside(first.width(), first.height())?;
         let color = ColorModel::new(first, window, config.color)?;
         let search = Search::new(first, window, color.reference(), color.bins());
+        let centroid = LocalCentroid::new(first, window, color.reference(), color.bins());
         let (cx, cy) = window.center();
         let start = Vec2::new(cx, cy);
         let filter = if config.method.is_particle_filter() {
@@ -160,6 +164,7 @@ impl Tracker {
             motion: MotionModel::new(config.prior()),
             trajectory: Trajectory::starting_at(start),
             search,
+            centroid,
             loss: LossDetector::new(&config, start),
             last: Estimate {
                 x: cx,
@@ -293,6 +298,7 @@ impl Tracker {
         let verdict = self.judge(frame, seen.at);
         let at = match (verdict, filter.as_mut()) {
             (Verdict::LookAlike, Some(filter)) => self.return_to_last_good(filter, seen.at),
+            (Verdict::Hit, filter) => self.refine(frame, filter, seen.at),
             _ => seen.at,
         };
         self.filter = filter;
@@ -443,7 +449,29 @@ impl Tracker {
         Match { position, ..at }
     }
 
-    /// Stage 7a, update the reference model: with `model_update` above 0,
+    /// Stage 7, refine: with `refine` above 0, a matched estimate moves to
+    /// the marker's colour centroid in a window around it
+    /// ([`TrackerConfig::refine`] iterations), and the particles move with
+    /// it, so that the prior and the next frame start from the refined
+    /// position. A window with no marker colour keeps the estimate.
+    fn refine(&mut self, frame: &Frame, filter: Option<&mut ParticleFilter>, at: Match) -> Match {
+        if self.config.refine == 0 {
+            return at;
+        }
+        let Some(position) = self.centroid.refine(frame, at.position, self.config.refine) else {
+            return at;
+        };
+        if let Some(filter) = filter {
+            filter.translate(position - at.position);
+            self.keep_in_frame(filter);
+        }
+        Match {
+            position,
+            rho: self.color.rho_at(frame, position),
+        }
+    }
+
+    /// Stage 8a, update the reference model: with `model_update` above 0,
     /// on a frame that is not lost and matches at least `update_above`, the
     /// model's marker colours move towards the window's
     /// ([`TrackerConfig::model_update`]).
@@ -455,7 +483,7 @@ impl Tracker {
         }
     }
 
-    /// Stage 7b, update the motion model: the estimate joins the estimated
+    /// Stage 8b, update the motion model: the estimate joins the estimated
     /// trajectory, the turning-point detector sees it, and it becomes the
     /// last estimate. After a jump the trajectory starts again and the
     /// prior from rest; not when the tip is merely reported lost: under

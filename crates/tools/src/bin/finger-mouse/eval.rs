@@ -17,7 +17,9 @@ struct Options {
     scenes: Vec<String>,
     /// `--seeds` (default 10): seeds `1..=seeds`.
     seeds: u64,
-    /// `--redetect`: re-acquisition on for every particle filter.
+    /// `--redetect`: the project's additions (re-acquisition, smear
+    /// centring, refinement) on for every particle filter; off, they run as
+    /// published ([`TrackerConfig::published`]).
     redetect: bool,
 }
 
@@ -90,21 +92,17 @@ fn rows(redetect: bool) -> Vec<(String, TrackerConfig)> {
     let mut rows: Vec<(String, TrackerConfig)> = Vec::new();
     for m in [Method::Adaptive, Method::Velocity, Method::General] {
         for n in [50, 200] {
-            rows.push((
-                format!("{}-{n}", m.name()),
-                TrackerConfig {
-                    redetect,
-                    ..TrackerConfig::with_method(m, n)
-                },
-            ));
+            let config = if redetect {
+                TrackerConfig::with_method(m, n)
+            } else {
+                TrackerConfig::published(m, n)
+            };
+            rows.push((format!("{}-{n}", m.name()), config));
         }
     }
     rows.push((
         "mean-shift".into(),
-        TrackerConfig {
-            redetect: false,
-            ..TrackerConfig::with_method(Method::MeanShift, 1)
-        },
+        TrackerConfig::published(Method::MeanShift, 1),
     ));
     rows.push((
         "default (adaptive-50 + re-acquisition)".into(),

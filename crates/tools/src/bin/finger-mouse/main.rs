@@ -35,8 +35,9 @@ USAGE:
       Prints CSV frame,x,y,confidence,lost to stdout, frame 0 first.
   finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]
       Error table (px) of every method at 50 and 200 particles, averaged over
-      K seeds (default 10). --redetect turns re-acquisition on for every
-      particle filter (off reproduces the thesis's filters).
+      K seeds (default 10). --redetect turns the project's additions
+      (re-acquisition, smear centring, refinement) on for every particle
+      filter (off reproduces the thesis's filters).
   finger-mouse eval-pointer [--seeds K]
       Pointer table: the default tracker's tips on the hold, strokes and osu
       scenes through raw / thesis rule / one-euro / both, relative and

@@ -1,0 +1,263 @@
+//! [`LocalCentroid`]: the refinement of the estimate to the centroid of the
+//! marker's colour in a window around it, at full resolution.
+//!
+//! The particles' weighted mean (eq. 3.14) is a noisy estimator: fifty
+//! particles on a grid of likelihoods wobble by about a pixel from frame to
+//! frame. The centroid of the marker's pixels is not: every pixel of the
+//! tape votes. Refining the filter's estimate with it keeps what the filter
+//! is good at (locality, a motion prior that follows fast moves and ignores
+//! look-alikes elsewhere) and adds the precision of a colour centroid; this
+//! is the mean-shift-embedded particle filter of Shan, Tan and Wei (2007) in
+//! its simplest form, a centroid of marker likelihood on the final window
+//! rather than mean shift per particle.
+
+use crate::frame::{Frame, Rect};
+use crate::tracking::color::{BinMap, Reference};
+use glam::Vec2;
+
+/// Colours are looked up by their top five bits a channel, as [`BinMap`]
+/// does: `2^15` entries.
+const COLOURS: usize = 1 << 15;
+
+/// The centroid window is this many times the tracker's window on a side:
+/// it holds the whole tape when the estimate is up to a quarter of a window
+/// off.
+pub(super) const SCALE: f32 = 1.5;
+
+/// Iterations stop once a step moves the centre by less than this, px.
+const SETTLED: f32 = 0.01;
+
+/// A 15-bit colour index of RGB bytes.
+#[inline(always)]
+fn colour_index(r: u8, g: u8, b: u8) -> usize {
+    ((r as usize >> 3) << 10) | ((g as usize >> 3) << 5) | (b as usize >> 3)
+}
+
+/// The marker's colour centroid near a point: each pixel of a window around
+/// it weighs by how much more its colour belongs to the marker than to the
+/// marker's surroundings in the first frame. All tables are sized at
+/// construction: refining allocates nothing.
+#[derive(Debug, Clone)]
+pub(super) struct LocalCentroid {
+    /// Per 15-bit colour, the weight 0–255 of a pixel of that colour:
+    /// `max(0, 2r − 1)` with `r = h₀/(h₀ + h_ring)` of its bin, h₀ the
+    /// reference and `h_ring` the histogram of the ring of the first frame
+    /// around the window (one window wide). Colours that the surroundings
+    /// show as often as the window (skin, desk) weigh 0, the marker's 255.
+    weight: Vec<u8>,
+    /// Half the centroid window's size, px.
+    half: Vec2,
+}
+
+impl LocalCentroid {
+    /// The weights of `first`'s marker inside `window`, whose histogram is
+    /// `reference`.
+    pub(super) fn new(first: &Frame, window: Rect, reference: &Reference, bins: &BinMap) -> Self {
+        let ring = ring_histogram(first, window, bins);
+        let h0 = reference.histogram();
+        let mut weight = vec![0u8; COLOURS];
+        for (i, w) in weight.iter_mut().enumerate() {
+            let (r, g, b) = ((i >> 10) as u8, ((i >> 5) & 31) as u8, (i & 31) as u8);
+            // The colour at the middle of its cell, as BinMap's table has it.
+            let u = bins.bin((r << 3) | 4, (g << 3) | 4, (b << 3) | 4);
+            let (m, s) = (h0[u], ring[u]);
+            let ratio = if m > 0.0 { m / (m + s) } else { 0.0 };
+            *w = (255.0 * (2.0 * ratio - 1.0)).clamp(0.0, 255.0) as u8;
+        }
+        LocalCentroid {
+            weight,
+            half: 0.5 * SCALE * Vec2::new(window.width as f32, window.height as f32),
+        }
+    }
+
+    /// The weight (0–255) of a pixel of colour `(r, g, b)`.
+    #[inline(always)]
+    pub(super) fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
+        self.weight[colour_index(r, g, b) & (COLOURS - 1)]
+    }
+
+    /// `start` moved to the marker's colour centroid in the window around
+    /// it, then again around the new centre, `iterations` times at most
+    /// (fewer once a step moves less than 0.01 px). `None` when a window
+    /// holds no marker colour at all, or lies wholly outside the frame.
+    pub(super) fn refine(&self, frame: &Frame, start: Vec2, iterations: u32) -> Option<Vec2> {
+        let mut c = start;
+        for _ in 0..iterations {
+            let next = self.centroid(frame, c)?;
+            let step = next - c;
+            c = next;
+            if step.x.abs() < SETTLED && step.y.abs() < SETTLED {
+                break;
+            }
+        }
+        Some(c)
+    }
+
+    /// The weighted centroid of the pixels whose centres lie in the window
+    /// around `centre` (clipped to the frame), in integer sums so that
+    /// every platform gets the same bits.
+    fn centroid(&self, frame: &Frame, centre: Vec2) -> Option<Vec2> {
+        let lo = centre - self.half;
+        let hi = centre + self.half;
+        let x0 = lo.x.ceil().max(0.0) as u32;
+        let y0 = lo.y.ceil().max(0.0) as u32;
+        let x1 = hi.x.floor().min(frame.width() as f32 - 1.0);
+        let y1 = hi.y.floor().min(frame.height() as f32 - 1.0);
+        if !(x1 >= x0 as f32 && y1 >= y0 as f32) {
+            return None;
+        }
+        let (x1, y1) = (x1 as u32, y1 as u32);
+        let (mut sw, mut sx, mut sy) = (0u64, 0u64, 0u64);
+        for y in y0..=y1 {
+            let row = &frame.row(y)[x0 as usize * 4..(x1 as usize + 1) * 4];
+            let (mut rw, mut rx) = (0u64, 0u64);
+            for (dx, p) in row.chunks_exact(4).enumerate() {
+                let w = self.weight(p[0], p[1], p[2]) as u64;
+                rw += w;
+                rx += w * dx as u64;
+            }
+            sw += rw;
+            sx += rx;
+            sy += rw * (y - y0) as u64;
+        }
+        if sw == 0 {
+            return None;
+        }
+        let n = sw as f64;
+        Some(Vec2::new(
+            (x0 as f64 + sx as f64 / n) as f32,
+            (y0 as f64 + sy as f64 / n) as f32,
+        ))
+    }
+}
+
+/// The normalised histogram of the ring of `frame` around `window`: the
+/// window grown by its own size on every side (clipped to the frame), less
+/// the window. All zeros when the ring is empty.
+fn ring_histogram(frame: &Frame, window: Rect, bins: &BinMap) -> Vec<f32> {
+    let mut h = vec![0.0f32; bins.bin_count()];
+    let (w, hh) = (window.width as i64, window.height as i64);
+    let (x, y) = (window.x as i64, window.y as i64);
+    let x0 = (x - w).max(0) as u32;
+    let y0 = (y - hh).max(0) as u32;
+    let x1 = (x + 2 * w).min(frame.width() as i64) as u32;
+    let y1 = (y + 2 * hh).min(frame.height() as i64) as u32;
+    let mut count = 0.0f32;
+    for py in y0..y1 {
+        for px in x0..x1 {
+            let inside = (px as i64) >= x
+                && (px as i64) < x + w
+                && (py as i64) >= y
+                && (py as i64) < y + hh;
+            if !inside {
+                let p = frame.pixel(px, py);
+                h[bins.bin(p[0], p[1], p[2])] += 1.0;
+                count += 1.0;
+            }
+        }
+    }
+    if count > 0.0 {
+        h.iter_mut().for_each(|v| *v /= count);
+    }
+    h
+}
+
+#[cfg(test)]
+#[allow(clippy::disallowed_methods)] // tests run natively only
+mod tests {
+    use super::*;
+    use crate::tracking::color::{ColorConfig, Histogram, Kernel};
+
+    const DESK: [u8; 3] = [225, 215, 195];
+    const SKIN: [u8; 3] = [205, 150, 125];
+    const RED: [u8; 3] = [200, 25, 35];
+
+    /// A 96×64 frame: desk, a skin bar (the finger) from below up to the
+    /// disc, and a red disc of radius `r` centred at `(cx, cy)`, drawn with
+    /// 4×4 supersampling so that its edge is anti-aliased.
+    fn frame(cx: f32, cy: f32, r: f32) -> Vec<u8> {
+        let (w, h) = (96u32, 64u32);
+        let mut px = Vec::with_capacity((w * h * 4) as usize);
+        for y in 0..h {
+            for x in 0..w {
+                let mut red = 0.0f32;
+                for sy in 0..4 {
+                    for sx in 0..4 {
+                        let (u, v) = (
+                            x as f32 - 0.375 + 0.25 * sx as f32,
+                            y as f32 - 0.375 + 0.25 * sy as f32,
+                        );
+                        if (u - cx).hypot(v - cy) <= r {
+                            red += 1.0 / 16.0;
+                        }
+                    }
+                }
+                let under = if (x as f32 - cx).abs() <= r && y as f32 >= cy {
+                    SKIN
+                } else {
+                    DESK
+                };
+                for c in 0..3 {
+                    let v = under[c] as f32 + (RED[c] as f32 - under[c] as f32) * red;
+                    px.push(v.round() as u8);
+                }
+                px.push(255);
+            }
+        }
+        px
+    }
+
+    fn centroid_for(cx: f32, cy: f32) -> (LocalCentroid, BinMap) {
+        let px = frame(cx, cy, 8.0);
+        let f = Frame::new(&px, 96, 64).unwrap();
+        let bins = BinMap::new(ColorConfig::default()).unwrap();
+        let window = Rect::centered(cx, cy, 18, 18);
+        let kernel = Kernel::new(18, 18);
+        let h0 = Histogram::of_window(&f, window.x, window.y, &kernel, &bins);
+        let reference = Reference::new(h0.bins().to_vec()).unwrap();
+        (LocalCentroid::new(&f, window, &reference, &bins), bins)
+    }
+
+    #[test]
+    fn the_marker_weighs_and_its_surroundings_do_not() {
+        let (c, _) = centroid_for(40.0, 30.0);
+        assert_eq!(c.weight(RED[0], RED[1], RED[2]), 255);
+        assert_eq!(c.weight(SKIN[0], SKIN[1], SKIN[2]), 0);
+        assert_eq!(c.weight(DESK[0], DESK[1], DESK[2]), 0);
+    }
+
+    #[test]
+    fn refines_to_the_disc_centre_from_a_few_pixels_off() {
+        let (c, _) = centroid_for(40.0, 30.0);
+        for (tx, ty) in [(40.0f32, 30.0f32), (41.3, 29.6), (52.25, 33.7)] {
+            let px = frame(tx, ty, 8.0);
+            let f = Frame::new(&px, 96, 64).unwrap();
+            for (dx, dy) in [(0.0f32, 0.0f32), (3.0, -2.0), (-4.0, 3.5)] {
+                let got = c.refine(&f, Vec2::new(tx + dx, ty + dy), 3).unwrap();
+                let err = (got - Vec2::new(tx, ty)).length();
+                assert!(err < 0.1, "disc at ({tx}, {ty}) from +({dx}, {dy}): {got}, {err} px off");
+            }
+        }
+    }
+
+    #[test]
+    fn nothing_of_the_marker_gives_none() {
+        let (c, _) = centroid_for(40.0, 30.0);
+        let px: Vec<u8> = (0..96 * 64).flat_map(|_| [DESK[0], DESK[1], DESK[2], 255]).collect();
+        let f = Frame::new(&px, 96, 64).unwrap();
+        assert_eq!(c.refine(&f, Vec2::new(40.0, 30.0), 3), None);
+        // A window wholly outside the frame.
+        assert_eq!(c.refine(&f, Vec2::new(-100.0, 30.0), 3), None);
+    }
+
+    #[test]
+    fn at_the_edge_it_takes_the_visible_part() {
+        let (c, _) = centroid_for(40.0, 30.0);
+        // The disc half out of the frame on the left: the centroid of what
+        // is visible lies inside the frame, right of the true centre.
+        let px = frame(0.0, 30.0, 8.0);
+        let f = Frame::new(&px, 96, 64).unwrap();
+        let got = c.refine(&f, Vec2::new(2.0, 30.0), 3).unwrap();
+        assert!(got.x > 0.0 && got.x < 5.0 && (got.y - 30.0).abs() < 0.2, "{got}");
+    }
+}
