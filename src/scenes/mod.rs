@@ -36,15 +36,25 @@
 //!
 //! # Ground truth
 //!
-//! The truth of a frame is the centre of the tape band: the point on the
-//! finger's axis half way along the tape, which is also the centre of the
-//! tape's rounded cap. A window of `tape_size + 2` pixels centred there
-//! covers the tape. It is `None` when less than half of the tape's area lies
-//! inside the frame (the area is measured on the tape's shape at the frame
-//! time, with pixel `(x, y)` covering `[x − ½, x + ½) × [y − ½, y + ½)`); so the
+//! The truth of a frame is the centroid of the tape's area: what a colour
+//! tracker sees is the marker, not the finger's end. The tape is the
+//! finger's rounded cap (a half disc of radius `r = tape_size / 2` about the
+//! point on the [`Path`]) and the band `tape_size` wide and `r` long behind
+//! it, so its centroid lies on the finger's axis `r / (3π/2 + 6)` ≈ 0.093 r
+//! behind the cap's centre, towards the hand (0.75 px for 16 px tape, 2.2 px
+//! for 48 px). The shading and the specular stripe are left out on purpose:
+//! the truth is the marker's shape, whatever a tracker's colour model makes
+//! of its brighter and darker parts (the centroid of the rendered red pixels
+//! lies within a few hundredths of a tape width of it; see the tests). A
+//! window of `tape_size + 2` pixels centred there covers the tape.
+//!
+//! The truth is `None` when less than half of the tape's area lies inside
+//! the frame (the area is measured on the tape's shape at the frame time,
+//! with pixel `(x, y)` covering `[x − ½, x + ½) × [y − ½, y + ½)`); so the
 //! truth point itself may lie up to a few pixels outside the frame while the
-//! truth is still `Some`. With motion blur the truth is the position at the
-//! middle of the exposure.
+//! truth is still `Some`. With motion blur the truth is the centroid at the
+//! middle of the exposure. [`Scene::tip`] is the same point in every frame,
+//! in view or not.
 //!
 //! # Determinism
 //!

@@ -5,11 +5,19 @@
 use super::path::Path;
 use crate::num::clamp;
 use glam::Vec2;
+use std::f32::consts::PI;
 
 /// The finger's and hand's skin.
 const SKIN: [f32; 3] = [214.0, 158.0, 126.0];
 /// The red tape on the fingertip.
 const TAPE: [f32; 3] = [200.0, 28.0, 34.0];
+/// How far the centroid of the tape's area lies behind the centre of the
+/// finger's rounded cap, along the finger, in finger radii `r`. The tape is
+/// the cap's half disc (area `πr²/2`, centroid `4r/3π` ahead of the cap
+/// centre) and the `2r × r` band behind it (area `2r²`, centroid `r/2`
+/// behind), so the centroid is `(r³ − 2r³/3) / (r²(π/2 + 2)) = r / (3π/2 + 6)`
+/// ≈ 0.0933 r behind the cap centre.
+pub(super) const TAPE_CENTROID_BEHIND: f32 = 1.0 / (1.5 * PI + 6.0);
 /// Most sub-frame poses averaged for motion blur.
 pub(super) const MAX_SUBSTEPS: usize = 12;
 
@@ -50,6 +58,12 @@ impl Pose {
             Vec2::new(0.0, 1.0)
         };
         Pose { a, d }
+    }
+
+    /// The centroid of the tape's area, for a finger of radius `r`: the
+    /// scene's truth.
+    pub(super) fn tape_centroid(&self, r: f32) -> Vec2 {
+        self.a + self.d * (TAPE_CENTROID_BEHIND * r)
     }
 
     /// The unit normal of the finger's axis.

@@ -38,7 +38,12 @@ use std::fmt;
 /// let path = Path::new((100.0, 120.0)).line_to((250.0, 120.0), 30.0);
 /// let scene = Scene::from_path(path, SceneConfig::default(), 1).unwrap();
 /// assert_eq!(scene.len(), 31);
-/// assert_eq!(scene.truth(30), Some((250.0, 120.0)));
+/// assert_eq!(scene.path().end(), (250.0, 120.0));
+/// // The truth is the tape's centroid, 0.093 finger radii (0.75 px) behind
+/// // the path's point, along the finger towards the hand.
+/// let (x, y) = scene.truth(30).unwrap();
+/// let behind = ((x - 250.0).powi(2) + (y - 120.0).powi(2)).sqrt();
+/// assert!((behind - 0.0933 * 8.0).abs() < 1e-3);
 /// ```
 #[derive(Clone)]
 pub struct Scene {
@@ -47,7 +52,10 @@ pub struct Scene {
     config: SceneConfig,
     path: Path,
     body: Body,
-    /// Tape centre per frame, in or out of view.
+    /// Centre of the finger's rounded cap per frame (the path's point), in
+    /// or out of view.
+    caps: Vec<Vec2>,
+    /// Centroid of the tape per frame, in or out of view.
     tips: Vec<Vec2>,
     /// Lagging hand anchor per frame (the finger points at it).
     anchors: Vec<Vec2>,
@@ -91,10 +99,10 @@ fn check_path(path: &Path) -> Result<(), Error> {
     Ok(())
 }
 
-/// The tip on `path` at each of its `n` frames, and the hand anchor that
-/// follows it with a lag (and takes its jumps at once).
-fn tips_and_anchors(path: &Path, body: &Body, n: usize) -> (Vec<Vec2>, Vec<Vec2>) {
-    let mut tips = Vec::with_capacity(n);
+/// The cap centre on `path` at each of its `n` frames, and the hand anchor
+/// that follows it with a lag (and takes its jumps at once).
+fn caps_and_anchors(path: &Path, body: &Body, n: usize) -> (Vec<Vec2>, Vec<Vec2>) {
+    let mut caps = Vec::with_capacity(n);
     let mut anchors = Vec::with_capacity(n);
     let mut lag = path.at(0.0);
     for i in 0..n {
@@ -103,10 +111,10 @@ fn tips_and_anchors(path: &Path, body: &Body, n: usize) -> (Vec<Vec2>, Vec<Vec2>
             let jmp = path.jumps_between(i as f32 - 1.0, i as f32);
             lag += jmp + 0.15 * (a - lag - jmp);
         }
-        tips.push(a);
+        caps.push(a);
         anchors.push(lag + body.hand_lag_offset);
     }
-    (tips, anchors)
+    (caps, anchors)
 }
 
 impl Scene {
@@ -134,14 +142,15 @@ impl Scene {
         check_path(&path)?;
         let body = Body::new(config.tape_size, config.width, config.height);
         let n = path.duration().floor() as usize + 1;
-        let (tips, anchors) = tips_and_anchors(&path, &body, n);
+        let (caps, anchors) = caps_and_anchors(&path, &body, n);
         let mut scene = Scene {
             name,
             seed,
             config,
             path,
             body,
-            tips,
+            caps,
+            tips: Vec::new(),
             anchors,
             truth: Vec::new(),
             distractor: None,
@@ -149,21 +158,22 @@ impl Scene {
             noise: SensorNoise::new(seed),
             jpeg: config.jpeg_quality.map(Jpeg::new),
         };
-        scene.truth = (0..n)
-            .map(|i| {
-                let p = scene.pose_at(i as f32);
-                (scene.visible_fraction(p) >= 0.5).then_some(p.a)
-            })
+        let poses: Vec<Pose> = (0..n).map(|i| scene.pose_at(i as f32)).collect();
+        scene.tips = poses.iter().map(|p| p.tape_centroid(body.r)).collect();
+        scene.truth = poses
+            .iter()
+            .zip(&scene.tips)
+            .map(|(&p, &tip)| (scene.visible_fraction(p) >= 0.5).then_some(tip))
             .collect();
         if scene.truth[0].is_none() {
             return Err(Error::InvalidParameter {
                 name: "path",
                 expected: "a path whose start shows the tape (at least half of it in the frame)",
-                value: crate::error::point_text(scene.tips[0].x, scene.tips[0].y),
+                value: crate::error::point_text(scene.caps[0].x, scene.caps[0].y),
             });
         }
         if config.distractor {
-            let d = place_distractor(&scene.tips, config.width, config.height, config.tape_size);
+            let d = place_distractor(&scene.caps, config.width, config.height, config.tape_size);
             scene.distractor = Some(d?);
         }
         let (w, h) = (config.width as usize, config.height as usize);
@@ -186,7 +196,8 @@ impl Scene {
         &self.config
     }
 
-    /// The fingertip's path, in pixels.
+    /// The fingertip's path, in pixels: the centre of the finger's rounded
+    /// cap (the truth is the tape's centroid, just behind it).
     pub fn path(&self) -> &Path {
         &self.path
     }
@@ -221,14 +232,14 @@ impl Scene {
         self.config.tape_size
     }
 
-    /// The centre of the tape in frame `i`, or `None` when less than half of
-    /// the tape is in view or `i` is past the end (see the module docs).
+    /// The centroid of the tape in frame `i`, or `None` when less than half
+    /// of the tape is in view or `i` is past the end (see the module docs).
     pub fn truth(&self, i: usize) -> Option<(f32, f32)> {
         self.truth.get(i).copied().flatten().map(Into::into)
     }
 
-    /// The tape centre in frame `i` whether in view or not (`None` only past
-    /// the end).
+    /// The centroid of the tape in frame `i` whether in view or not (`None`
+    /// only past the end).
     pub fn tip(&self, i: usize) -> Option<(f32, f32)> {
         self.tips.get(i).copied().map(Into::into)
     }
@@ -368,6 +379,63 @@ mod tests {
                 checked += 1;
             }
             assert!(checked > s.len() / 4, "{name}: {checked}");
+        }
+    }
+
+    /// The centroid of the clearly red pixels around the truth, minus the
+    /// truth, along and across the finger, in tape widths, averaged over the
+    /// frames with the whole tape in view.
+    fn red_centroid_offset(s: &Scene) -> (f32, f32) {
+        let mut rgba = s.blank_frame();
+        let (w, h) = (s.width() as usize, s.height() as usize);
+        let (mut along, mut across, mut frames) = (0.0, 0.0, 0.0);
+        for i in (0..s.len()).step_by(5) {
+            let p = s.pose_at(i as f32);
+            let Some(truth) = s.truth(i) else { continue };
+            if s.visible_fraction(p) < 1.0 {
+                continue;
+            }
+            s.render_mut(i, &mut rgba).unwrap();
+            let truth = Vec2::from(truth);
+            let reach = 2.0 * s.tape_size();
+            let (lo, hi) = (truth - reach, truth + reach);
+            let (mut n, mut sum) = (0.0, Vec2::ZERO);
+            for y in lo.y.max(0.0) as usize..(hi.y as usize).min(h) {
+                for x in lo.x.max(0.0) as usize..(hi.x as usize).min(w) {
+                    let k = (y * w + x) * 4;
+                    let (r, g, b) = (rgba[k] as f32, rgba[k + 1] as f32, rgba[k + 2] as f32);
+                    if r > 100.0 && r > 2.5 * g && r > 2.5 * b {
+                        n += 1.0;
+                        sum += Vec2::new(x as f32, y as f32);
+                    }
+                }
+            }
+            let off = sum / n - truth;
+            along += off.dot(p.d);
+            across += off.dot(p.normal());
+            frames += 1.0;
+        }
+        assert!(frames > 20.0, "{frames}");
+        let t = s.tape_size() * frames;
+        (along / t, across / t)
+    }
+
+    #[test]
+    fn truth_is_the_centroid_of_the_red_tape() {
+        for (name, w, h) in [("518", 352, 240), ("osu", 640, 480), ("518", 1280, 720)] {
+            let k = (w as f32 / 352.0).min(h as f32 / 240.0);
+            let c = SceneConfig {
+                width: w,
+                height: h,
+                tape_size: 16.0 * k,
+                noise_sigma: 0.0,
+                ..SceneConfig::default()
+            };
+            let s = Scene::with_config(name, 1, c).unwrap();
+            let (along, across) = red_centroid_offset(&s);
+            // The cap's centre would be 0.047 tape widths off along.
+            assert!(along.abs() < 0.01, "{name} {w}×{h}: {along} along");
+            assert!(across.abs() < 0.03, "{name} {w}×{h}: {across} across");
         }
     }
 
