@@ -60,6 +60,9 @@ export interface TrackerOptions {
   lostBelow?: number;
   /** Consecutive misses after which the tip is reported lost, 1 to 10000 (default 3). */
   lostAfter?: number;
+  /** Iterations of the local colour centroid that refines each matched
+   * estimate at full resolution, 0 (off) to 10 (default 3). */
+  refine?: number;
   /** Growth of σ with the tip's speed: σ + speedSigma·|v|, 0 to 10 (default 0.15). */
   speedSigma?: number;
   /** Re-detection takes only candidates that skin touches (default true). */

@@ -157,8 +157,9 @@ pub struct TrackerConfig {
     /// ρ at the estimate above which the reference model is updated (0–1).
     pub update_above: f32,
     /// Iterations of the local colour centroid that refines a matched
-    /// estimate, at full resolution (0 turns it off; at most 10; default 3):
-    /// in a window 1.5 times the tracker's, each pixel weighs by how much
+    /// estimate, at full resolution (0 turns it off; at most 10; default 3;
+    /// 2 and 5 measure the same): in a window of the tracker's size, each
+    /// pixel weighs by how much
     /// more its colour belongs to the marker than to the marker's
     /// surroundings in the first frame, and the estimate, and the particles
     /// with it, move to the weighted centroid (see [`Tracker::track`]).

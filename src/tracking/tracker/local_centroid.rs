@@ -19,10 +19,16 @@ use glam::Vec2;
 /// does: `2^15` entries.
 const COLOURS: usize = 1 << 15;
 
-/// The centroid window is this many times the tracker's window on a side:
-/// it holds the whole tape when the estimate is up to a quarter of a window
-/// off.
-pub(super) const SCALE: f32 = 1.5;
+/// The centroid window is this many times the tracker's window on a side.
+/// The tracker's own size (the tape and a pixel or two around it) is best:
+/// a larger window takes in the rim of mixed and shadowed colours around
+/// the tape, a smaller one cuts the tape; the iterations bring a window
+/// that starts off the tape's centre onto it. Mean error of the default
+/// tracker, seeds 1–3 ("518" / "circle-fast" / "distractor" /
+/// "blur-noise-jpeg", px): 0.8 → 0.48 / 0.50 / 0.50 / 1.10; 1.0 → 0.16 /
+/// 0.16 / 0.19 / 1.15; 1.25 → 0.22 / 0.23 / 0.29 / 1.22; 1.5 → 0.27 / 0.29
+/// / 0.40 / 1.25; 2.0 → 0.42 / 0.44 / 0.71 / 1.39.
+pub(super) const SCALE: f32 = 1.0;
 
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
