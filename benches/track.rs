@@ -56,6 +56,13 @@ fn bench_track(c: &mut Criterion) {
             });
         }
     }
+    bench_lost(&mut group);
+    group.finish();
+}
+
+/// `lost-adaptive-50`: the default tracker on frames with the tip out of
+/// view, so that every frame searches the whole frame.
+fn bench_lost(group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>) {
     for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720)] {
         let scene = Scene::named_with_size("exit-reenter", 1, w, h).expect("scene");
         let render = |i: usize| {
@@ -100,7 +107,6 @@ fn bench_track(c: &mut Criterion) {
                 .lost
         );
     }
-    group.finish();
 }
 
 criterion_group! {

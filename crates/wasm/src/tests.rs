@@ -131,7 +131,7 @@ fn golden_run_through_the_zero_copy_path_matches_native() {
 }
 
 #[wasm_bindgen_test]
-fn bad_tracker_arguments_throw_readable_errors() {
+fn bad_tracker_options_throw_readable_errors() {
     let mut s = scene();
     let f: JsValue = first_frame(&mut s).into();
     let (w, h) = (num(s.width() as f64), num(s.height() as f64));
@@ -188,6 +188,17 @@ fn bad_tracker_arguments_throw_readable_errors() {
         new(&f, &w, &h, &b, r#""adaptive""#),
         &["options must be an object"],
     );
+}
+
+#[wasm_bindgen_test]
+fn bad_boxes_sizes_and_frames_throw_readable_errors() {
+    let mut s = scene();
+    let f: JsValue = first_frame(&mut s).into();
+    let (w, h) = (num(s.width() as f64), num(s.height() as f64));
+    let b: JsValue = s.initial_box().into();
+    let new = |rgba: &JsValue, w: &JsValue, h: &JsValue, b: &JsValue, o: &str| {
+        JsTracker::new(rgba, w, h, b, &json(o))
+    };
     assert_msg(
         new(
             &f,
@@ -252,9 +263,14 @@ fn bad_tracker_arguments_throw_readable_errors() {
             "not an array",
         ],
     );
+}
 
-    // After all that, a tracker made and used normally works, and keeps
-    // working after its own calls fail.
+/// A tracker made and used normally works, and keeps working after its own
+/// calls fail.
+#[wasm_bindgen_test]
+fn a_tracker_keeps_working_after_its_calls_fail() {
+    let mut s = scene();
+    let f: JsValue = first_frame(&mut s).into();
     let mut t = tracker(&mut s, r#"{"seed": 1, "particles": 100}"#);
     assert_eq!(t.particle_count(), 100);
     assert_eq!(t.particles().length(), 300);
@@ -339,7 +355,7 @@ fn scene_checks_its_arguments() {
 }
 
 #[wasm_bindgen_test]
-fn pointer_checks_options_and_keeps_working() {
+fn pointer_checks_its_options() {
     let bad = [
         (r#"{"gain": "2"}"#, &["gain = \"2\""][..]),
         (r#"{"gain": 0}"#, &["gain = 0", "greater than 0"]),
@@ -376,6 +392,10 @@ fn pointer_checks_options_and_keeps_working() {
     for (o, parts) in bad {
         assert_msg(JsPointer::new(&json(o)), parts);
     }
+}
+
+#[wasm_bindgen_test]
+fn pointer_options_read_back_and_a_failed_call_changes_nothing() {
     let mut p = JsPointer::new(&json(
         r#"{"cameraWidth": 352, "cameraHeight": 240, "dwell": true, "oneEuro": {"beta": 0.02}}"#,
     ))
@@ -398,6 +418,13 @@ fn pointer_checks_options_and_keeps_working() {
     assert_eq!(get(&get(&opts, "dwell"), "timeMs").as_f64(), Some(800.0));
     assert_eq!(get(&get(&opts, "dwell"), "radius").as_f64(), Some(25.0));
     assert!(get(&opts, "oneEuro").is_null());
+}
+
+#[wasm_bindgen_test]
+fn pointer_moves_loses_and_pauses_after_bad_calls() {
+    let mut p = JsPointer::new(&json(r#"{"cameraWidth": 352, "cameraHeight": 240}"#))
+        .map_err(message)
+        .unwrap();
     assert_msg(p.set_page_size(&num(0.0), &num(10.0)), &["pageWidth = 0"]);
     assert_msg(p.recenter(&num(f64::NAN), &num(1.0)), &["x = NaN"]);
     p.set_page_size(&num(1000.0), &num(500.0))
