@@ -181,6 +181,11 @@ fn bad_tracker_options_throw_readable_errors() {
     );
     assert_msg(new(&f, &w, &h, &b, r#"{"seed": -1}"#), &["seed = -1"]);
     assert_msg(
+        new(&f, &w, &h, &b, r#"{"refine": 11}"#),
+        &["refine = 11", "from 0 to 10"],
+    );
+    assert_msg(new(&f, &w, &h, &b, r#"{"refine": 1.5}"#), &["refine = 1.5"]);
+    assert_msg(
         new(&f, &w, &h, &b, r#"{"meanShift": {"eps": 1}}"#),
         &["unknown option 'meanShift.eps'", "maxIterations, epsilon"],
     );

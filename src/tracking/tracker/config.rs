@@ -367,6 +367,7 @@ mod tests {
             "lostBelow"
         );
         assert_eq!(name_of(TrackerConfig { lost_after: 0, ..d }), "lostAfter");
+        assert_eq!(name_of(TrackerConfig { refine: 11, ..d }), "refine");
         let mean_shift = MeanShiftConfig {
             max_iterations: 0,
             ..MeanShiftConfig::default()
