@@ -425,3 +425,67 @@ fn a_jump_in_a_scene_is_reacquired_and_the_prior_restarts() {
     }
     assert!(jumps > 0);
 }
+
+#[test]
+fn refine_moves_a_matched_estimate_and_the_particles_to_the_marker_centroid() {
+    // The square moved to (30, 20): its centre is (35.5, 25.5).
+    let px = desk(SIZE, (30, 20), 12, true);
+    let truth = Vec2::new(35.5, 25.5);
+    let mut t = tracker(TrackerConfig::default());
+    let mut f = t.filter.take().unwrap();
+    let off = Match {
+        position: truth + Vec2::new(2.5, -1.5),
+        rho: 0.9,
+    };
+    f.reset(off.position, 1.0);
+    let before = mean_position(f.particles());
+    let refined = t.refine(&frame(&px), Some(&mut f), off);
+    assert!(
+        (refined.position - truth).length() < 0.05,
+        "{}",
+        refined.position
+    );
+    assert!(
+        refined.rho > off.rho,
+        "ρ at the refined estimate: {}",
+        refined.rho
+    );
+    // The particles moved by the same shift.
+    let shift = refined.position - off.position;
+    assert!((mean_position(f.particles()) - (before + shift)).length() < 1e-3);
+}
+
+#[test]
+fn refine_off_or_nothing_of_the_marker_keeps_the_estimate() {
+    let px = desk(SIZE, (30, 20), 12, true);
+    let at = Match {
+        position: Vec2::new(37.0, 24.0),
+        rho: 0.9,
+    };
+    let mut off = tracker(TrackerConfig {
+        refine: 0,
+        ..TrackerConfig::default()
+    });
+    assert_eq!(off.refine(&frame(&px), None, at), at);
+    // Far from the marker, the window holds none of its colour.
+    let mut t = tracker(TrackerConfig::default());
+    let far = Match {
+        position: Vec2::new(80.0, 60.0),
+        rho: 0.9,
+    };
+    assert_eq!(t.refine(&frame(&px), None, far), far);
+}
+
+#[test]
+fn track_refines_with_the_defaults_and_not_as_published() {
+    // The thesis's filter as published does not refine; the default does,
+    // and lands within a few hundredths of a pixel of the square's centre.
+    let px = desk(SIZE, (11, 10), 12, true);
+    let truth = Vec2::new(16.5, 15.5);
+    let mut published = tracker(TrackerConfig::published(Method::Adaptive, 50));
+    let mut refined = tracker(TrackerConfig::default());
+    let p = published.track(&frame(&px)).unwrap();
+    let r = refined.track(&frame(&px)).unwrap();
+    assert!(!r.lost && (r.position() - truth).length() < 0.05, "{r:?}");
+    assert!((p.position() - truth).length() > (r.position() - truth).length());
+}
