@@ -430,11 +430,27 @@ fn fps_ratio(fps: f32) -> (u32, u32) {
 /// As [`Writer::new`] and [`Writer::write_rgba`], and any error of
 /// [`Scene::render_mut`].
 pub fn write_scene<W: Write>(scene: &Scene, out: W) -> Result<(), Error> {
+    write_scene_with(scene, out, |_, _| {})
+}
+
+/// [`write_scene`], with each frame passed to `each` (its index and its
+/// RGBA bytes) after it is rendered and before it is written: to mark the
+/// frames of a clip, for instance.
+///
+/// # Errors
+///
+/// As [`write_scene`].
+pub fn write_scene_with<W: Write>(
+    scene: &Scene,
+    out: W,
+    mut each: impl FnMut(usize, &mut [u8]),
+) -> Result<(), Error> {
     let (num, den) = fps_ratio(scene.fps());
     let mut w = Writer::new(out, scene.width(), scene.height(), num, den)?;
     let mut rgba = vec![0u8; scene.width() as usize * scene.height() as usize * 4];
     for i in 0..scene.len() {
         scene.render_mut(i, &mut rgba)?;
+        each(i, &mut rgba);
         w.write_rgba(&rgba)?;
     }
     w.flush()

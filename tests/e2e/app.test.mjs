@@ -11,7 +11,7 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { CSP, serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, clip as writeClip, framesWithTip, matchToTruth, median, problems, quantile, recordFrames } from './helpers.mjs';
+import { ROOT, clip as writeClip, errorsByFrame, framesWithTip, matchToTruth, median, problems, quantile, recordFrames } from './helpers.mjs';
 
 // Screenshots go to target/screenshots/; UPDATE_SCREENSHOTS=1 writes the
 // README's copies in docs/ instead (so that a test run leaves the tree clean).
@@ -73,10 +73,14 @@ test('camera: ?start&init=auto finds the marker, tips follow the truth, the poin
   try {
     const frames = await framesWithTip(page, 150);
     const tips = frames.filter((f) => f.tip).map((f) => f.tip);
-    const errors = matchToTruth(tips, clips['518'].truth);
+    // Each tip against the truth of the clip frame it came from (the frame's
+    // stamped index), not the nearest point of the whole path.
+    const { errors, unknown } = errorsByFrame(frames, clips['518'].truth);
     const med = median(errors);
-    console.log(`# 518 on the fake camera: ${tips.length} tips, median error ${med.toFixed(2)} px, p95 ${quantile(errors, 0.95).toFixed(2)} px, ${errors.filter((e) => e > 10).length} tips > 10 px off`);
-    assert.ok(med <= 3, `median error ${med} px > 3 px`);
+    console.log(`# 518 on the fake camera: ${tips.length} tips, median error ${med.toFixed(2)} px, p95 ${quantile(errors, 0.95).toFixed(2)} px, ${errors.filter((e) => e > 10).length} tips > 10 px off (each against its own frame's truth)`);
+    assert.equal(unknown, 0, 'every tracked frame carries its stamp');
+    assert.ok(errors.length >= 100, `${errors.length} tips scored`);
+    assert.ok(med <= 1, `median error ${med} px > 1 px`);
 
     // The pointer moves the way the tip moves; x is mirrored for a camera facing the user.
     const mirror = await page.evaluate(() => globalThis.fingerMouse.pointer.options.mirror);

@@ -14,7 +14,7 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, clip, framesWithTip, matchToTruth, median, problems, recordFrames } from './helpers.mjs';
+import { ROOT, clip, errorsByFrame, framesWithTip, median, problems, recordFrames } from './helpers.mjs';
 
 const VIEWPORT = { width: 1280, height: 720 };
 
@@ -200,10 +200,10 @@ test('track ended: the page says so, reconnects after 0.5 s and goes on tracking
     const post = frames[gapEnd];
     // The pointer treats the gap as an interruption: the first frame after it moves nothing.
     assert.ok(Math.hypot(post.pointer.x - pre.pointer.x, post.pointer.y - pre.pointer.y) < 0.5, `jumped from ${JSON.stringify(pre.pointer)} to ${JSON.stringify(post.pointer)}`);
-    const tips = frames.slice(gapEnd).filter((f) => f.tip).map((f) => f.tip);
-    const errors = matchToTruth(tips, clip518.truth);
-    console.log(`# after reconnecting: ${tips.length} tips, median error ${median(errors).toFixed(2)} px`);
-    assert.ok(median(errors) <= 3, `median error ${median(errors)} px`);
+    const { errors, unknown } = errorsByFrame(frames.slice(gapEnd), clip518.truth);
+    console.log(`# after reconnecting: ${errors.length} tips, median error ${median(errors).toFixed(2)} px (each against its own frame's truth)`);
+    assert.equal(unknown, 0, 'every tracked frame carries its stamp');
+    assert.ok(median(errors) <= 1, `median error ${median(errors)} px`);
     assert.equal(await page.locator('#st-state').textContent(), 'tracking');
     assert.equal((await messageState(page)).shown, false);
     assert.deepEqual(problems(log), []);
@@ -456,9 +456,10 @@ test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a not
       assert.ok(refound >= 0 && refound <= 3, `tip found again ${refound} frames after the change`);
       // The tips at the new size, back in the clip's 640×480 (pixel centres at integers).
       const back = (p) => ({ x: ((p.x + 0.5) * w0) / w - 0.5, y: ((p.y + 0.5) * h0) / h - 0.5 });
-      const tips = r.frames.slice(at).filter((f) => f.tip).map((f) => back(f.tip));
-      const errors = matchToTruth(tips, clip518.truth);
-      const first = matchToTruth(tips.slice(0, 5), clip518.truth);
+      const tips = r.frames.slice(at).filter((f) => f.tip);
+      const { errors, unknown } = errorsByFrame(tips, clip518.truth, back);
+      const first = errorsByFrame(tips.slice(0, 5), clip518.truth, back).errors;
+      assert.equal(unknown, 0, 'every tracked frame carries its stamp');
       // The pointer (page px) across the change, and page px per clip px of
       // tip motion before and after it (the relative mapping scales with the
       // frame, so that should hold).
@@ -480,7 +481,7 @@ test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a not
           `(first 5: ${median(first).toFixed(2)}), the pointer moved ${jump.toFixed(2)} px across the change, ` +
           `${gBefore.toFixed(2)} → ${gAfter.toFixed(2)} page px per clip px, reader ${r.reader}`,
       );
-      assert.ok(median(errors) <= 3, `median error ${median(errors)} px`);
+      assert.ok(median(errors) <= 1.5, `median error ${median(errors)} px`);
       assert.ok(gAfter >= 0.5 * gBefore && gAfter <= 2 * gBefore, `page px per clip px ${gBefore} → ${gAfter}`);
       assert.ok(jump <= 1, `the pointer jumped ${jump} px: ${JSON.stringify(pre.pointer)} → ${JSON.stringify(post.pointer)}`);
     }

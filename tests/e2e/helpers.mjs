@@ -8,11 +8,16 @@ import { fileURLToPath } from 'node:url';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
-/** Writes scene `name` at 640×480 into `dir` as a .y4m clip with its truth, through the CLI. */
+/**
+ * Writes scene `name` at 640×480 into `dir` as a .y4m clip with its truth,
+ * through the CLI, each frame's index stamped into its top-left corner
+ * (`finger-mouse synth --stamp`), so that recordFrames() can tell which
+ * clip frame every tip came from.
+ */
 export function clip(dir, name) {
   const out = path.join(dir, `${name}.y4m`);
   const truth = path.join(dir, `${name}.json`);
-  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', name, '--size', '640x480', '--out', out, '--truth', truth], {
+  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', name, '--size', '640x480', '--stamp', '--out', out, '--truth', truth], {
     cwd: ROOT,
     stdio: ['ignore', 'ignore', 'inherit'],
   });
@@ -67,14 +72,75 @@ export function matchToTruth(tips, truth) {
 export const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
 export const quantile = (a, q) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.floor(q * a.length))];
 
-/** An init script: every 'fingermouse:frame' of the page, summarised, in window.__frames. */
+/**
+ * An init script: every 'fingermouse:frame' of the page, summarised, in
+ * window.__frames. Each record has `stamp`, the index of the clip frame the
+ * page's <video> showed when the frame was tracked (read from the blocks
+ * `finger-mouse synth --stamp` writes, as crates/tools/src/frame_stamp.rs
+ * lays them out; null for an unstamped source).
+ */
 export function recordFrames() {
   window.__frames = [];
   window.__clicks = [];
+  const BLOCKS = 12;
+  let ctx = null;
+  // The frame event is dispatched inside the video frame callback, so the
+  // <video> still shows the frame that was tracked.
+  const stamp = () => {
+    const v = document.querySelector('video');
+    if (!v || !v.videoWidth) return null;
+    const side = Math.max(2, Math.floor(v.videoWidth / 80));
+    const w = side * BLOCKS;
+    ctx ??= new OffscreenCanvas(1, 1).getContext('2d', { willReadFrequently: true });
+    if (ctx.canvas.width !== w || ctx.canvas.height !== side) [ctx.canvas.width, ctx.canvas.height] = [w, side];
+    ctx.drawImage(v, 0, 0, w, side, 0, 0, w, side);
+    const d = ctx.getImageData(0, 0, w, side).data;
+    const bright = (b) => {
+      const i = (Math.floor(side / 2) * w + b * side + Math.floor(side / 2)) * 4;
+      return (d[i] + d[i + 1] + d[i + 2]) / 3 > 128;
+    };
+    if (!bright(0) || bright(1)) return null;
+    let n = 0;
+    for (let b = 2; b < BLOCKS; b++) if (bright(b)) n |= 1 << (b - 2);
+    return n;
+  };
   addEventListener('fingermouse:frame', (e) => {
     const d = e.detail;
-    window.__frames.push({ tip: d.tip, pointer: { x: d.pointer.x, y: d.pointer.y, status: d.pointer.status }, state: d.state, pf: d.presentedFrames, t: d.time, w: d.width, h: d.height });
+    window.__frames.push({
+      tip: d.tip,
+      pointer: { x: d.pointer.x, y: d.pointer.y, status: d.pointer.status },
+      state: d.state,
+      pf: d.presentedFrames,
+      t: d.time,
+      w: d.width,
+      h: d.height,
+      stamp: stamp(),
+    });
   });
+}
+
+/**
+ * The error (px) of each tip against the exact truth of the frame it came
+ * from, `truth[f.stamp]` of a stamped clip (`scale` maps the tip back to
+ * the clip's pixels when the page ran at another resolution). Frames
+ * without a tip, or whose truth is out of view, are skipped; `unknown`
+ * counts tips whose frame could not be told (no stamp read).
+ */
+export function errorsByFrame(frames, truth, scale = (p) => p) {
+  const errors = [];
+  let unknown = 0;
+  for (const f of frames) {
+    if (!f.tip) continue;
+    const t = f.stamp === null ? undefined : truth[f.stamp % truth.length];
+    if (t === undefined) {
+      unknown++;
+      continue;
+    }
+    if (t === null) continue;
+    const p = scale(f.tip);
+    errors.push(Math.hypot(p.x - t[0], p.y - t[1]));
+  }
+  return { errors, unknown };
 }
 
 /** Waits until the page has collected `n` frames with a tip. */

@@ -8,6 +8,9 @@
 //! * [`eval`]: the trackers' accuracy and cost on the synthetic scenes.
 //! * [`pointer_eval`]: the pointer's jitter, lag, path error and dwell clicks
 //!   on the default tracker's output.
+//! * [`frame_stamp`]: a frame's index written into its pixels, for the
+//!   browser tests (`finger-mouse synth --stamp`).
 
 pub mod eval;
+pub mod frame_stamp;
 pub mod pointer_eval;

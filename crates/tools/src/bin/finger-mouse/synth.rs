@@ -1,11 +1,14 @@
 //! `finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json]
-//! [--seed S] [--size WxH]`: a synthetic scene as a YUV4MPEG2 clip, and its
-//! exact truth as JSON ([`TruthFile`]).
+//! [--seed S] [--size WxH] [--stamp]`: a synthetic scene as a YUV4MPEG2
+//! clip, and its exact truth as JSON ([`TruthFile`]); `--stamp` writes each
+//! frame's index into its top-left corner
+//! ([`finger_mouse_tools::frame_stamp`]).
 
 use crate::CliError;
 use crate::flags;
 use finger_mouse::scenes::Scene;
 use finger_mouse::{Error, Rect, y4m};
+use finger_mouse_tools::frame_stamp;
 use lexopt::Parser;
 use serde::Serialize;
 use serde_json::value::RawValue;
@@ -23,6 +26,8 @@ struct Options {
     seed: u64,
     /// `--size WxH` (default: the scene's own size).
     size: Option<(u32, u32)>,
+    /// `--stamp`: each frame's index in its top-left corner.
+    stamp: bool,
 }
 
 /// Reads the flags of `synth` and writes the clip and the truth file.
@@ -39,7 +44,12 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let out = &options.out;
     let file =
         std::fs::File::create(out).map_err(|e| Error::Io(format!("cannot create {out}: {e}")))?;
-    y4m::write_scene(&scene, BufWriter::new(file))?;
+    let (w, h) = (scene.width(), scene.height());
+    y4m::write_scene_with(&scene, BufWriter::new(file), |i, rgba| {
+        if options.stamp {
+            frame_stamp::stamp_mut(rgba, w, h, i as u32);
+        }
+    })?;
     if let Some(path) = &options.truth {
         let json = TruthFile::new(&scene, &options.scene, options.seed).to_json()?;
         std::fs::write(path, json).map_err(|e| Error::Io(format!("cannot write {path}: {e}")))?;
@@ -57,6 +67,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
 /// Reads the flags of `synth`.
 fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut out, mut truth, mut seed, mut size) = (None, None, None, None, None);
+    let mut stamp = false;
     while let Some(flag) = flags::next(parser)? {
         match flag.as_str() {
             "scene" => flags::value(parser, "scene", &mut scene)?,
@@ -64,6 +75,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
             "truth" => flags::value(parser, "truth", &mut truth)?,
             "seed" => flags::number(parser, "seed", &mut seed)?,
             "size" => flags::parsed(parser, "size", &mut size, parse_size)?,
+            "stamp" => flags::switch("stamp", &mut stamp)?,
             _ => return Err(flags::unknown(&flag)),
         }
     }
@@ -73,6 +85,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
         truth,
         seed: seed.unwrap_or(1),
         size,
+        stamp,
     })
 }
 
@@ -91,8 +104,8 @@ fn parse_size(s: &str) -> Result<(u32, u32), CliError> {
 ///  "truth":[[107.720,64.070],…,null,…]}
 /// ```
 ///
-/// `truth[i]` is the exact tape centre of frame `i` in pixels, `null` while
-/// the tape is out of view. The numbers are written as the file has always
+/// `truth[i]` is the exact tape centre (the centroid of its area) of frame
+/// `i` in pixels, `null` while the tape is out of view. The numbers are written as the file has always
 /// had them (and scripts may compare as text): `fps` and `tapeSize` as Rust
 /// displays an `f32` (`30`, `29.09091`), the centres to 3 decimals; serde's
 /// own float output would write `30.0` and `107.72`, hence [`RawValue`].
