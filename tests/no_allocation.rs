@@ -1,14 +1,21 @@
 //! After construction, `Tracker::track` allocates nothing, whatever the
 //! method, including frames that trigger re-acquisition; and neither does
-//! `Pointer::update` nor `Scene::render_mut`. Counted with a global
-//! allocator (this file is its own test binary with a single test, so that
-//! no other thread allocates meanwhile).
+//! `Pointer::update` nor `Scene::render_mut` (held-out scenes, shot noise
+//! and the simulated JPEG included). Counted with a global allocator (this
+//! file is its own test binary with a single test, so that no other thread
+//! allocates meanwhile).
+//!
+//! Exempt: scenes with the real JPEG codec (`JpegCodec::Real`, the held-out
+//! `…/jpeg` scenes). `jpeg-encoder` and `jpeg-decoder` allocate their
+//! working buffers and the decoded image on every call, which the scene
+//! cannot hand them; that path is native tooling only (feature `real-jpeg`),
+//! never in the wasm module or the tracker.
 
 // A global allocator is an `unsafe impl`: this test binary, not the core
 // (which forbids unsafe code), is where it lives.
 #![allow(unsafe_code)]
 
-use finger_mouse::scenes::Scene;
+use finger_mouse::scenes::{Scene, SceneConfig};
 use finger_mouse::{Frame, Method, Pointer, PointerConfig, Tracker, TrackerConfig};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -75,5 +82,28 @@ fn tracking_a_clip_allocates_nothing_per_frame() {
         if scene == "jump" || scene == "exit-reenter" {
             assert!(reacquired > 0, "{scene}: the search path was exercised");
         }
+    }
+    // Rendering a held-out scene with every effect but the real JPEG codec.
+    let look = SceneConfig {
+        width: 640,
+        height: 480,
+        tape_size: 32.0,
+        shot_noise: 0.2,
+        motion_blur: 1.0,
+        lighting_drift: 0.3,
+        distractor: true,
+        jpeg_quality: Some(45),
+        ..SceneConfig::default()
+    };
+    for name in ["edge/distractor", "orbits/distractor"] {
+        let s = Scene::with_config(name, 3, look).unwrap();
+        let mut px = vec![0u8; (s.width() * s.height() * 4) as usize];
+        s.render_mut(0, &mut px).unwrap();
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        for i in 1..s.len() {
+            s.render_mut(i, &mut px).unwrap();
+        }
+        let after = ALLOCATIONS.load(Ordering::Relaxed);
+        assert_eq!(after - before, 0, "{name}: allocations while rendering");
     }
 }

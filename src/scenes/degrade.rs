@@ -89,12 +89,29 @@ impl SensorNoise {
         }
     }
 
-    /// Applies the `gains` and noise of standard deviation `sigma` to frame
-    /// `i`, in place.
-    pub(super) fn apply(&self, i: usize, gains: [f32; 3], sigma: f32, rgba: &mut [u8]) {
-        if sigma == 0.0 && gains == [1.0; 3] {
-            return;
+    /// Applies the `gains` and the noise to frame `i`, in place: read noise
+    /// of standard deviation `sigma` and, if `shot` is not 0, shot noise of
+    /// variance `shot` per level of the signal (see
+    /// [`SceneConfig::shot_noise`]).
+    pub(super) fn apply(&self, i: usize, gains: [f32; 3], sigma: f32, shot: f32, rgba: &mut [u8]) {
+        if shot == 0.0 {
+            if sigma == 0.0 && gains == [1.0; 3] {
+                return;
+            }
+            self.each_sample(i, rgba, |v, c, n| v as f32 * gains[c] + sigma * n);
+        } else {
+            let read = sigma * sigma;
+            self.each_sample(i, rgba, |v, c, n| {
+                let signal = v as f32 * gains[c];
+                signal + (shot * signal.max(0.0) + read).sqrt() * n
+            });
         }
+    }
+
+    /// Replaces each colour sample `v` of channel `c` of frame `i` by
+    /// `noisy(v, c, n)`, `n` a standard normal sample.
+    #[inline]
+    fn each_sample(&self, i: usize, rgba: &mut [u8], noisy: impl Fn(u8, usize, f32) -> f32) {
         let mut r = rng(self.seed, 0x1000_0000_0000 + i as u64);
         let mask = (NOISE_LEN - 1) as u64;
         let table = &self.table[..NOISE_LEN];
@@ -102,9 +119,49 @@ impl SensorNoise {
             let bits = r.next_u64();
             for c in 0..3 {
                 let n = table[((bits >> (NOISE_BITS as usize * c)) & mask) as usize];
-                let v = px[c] as f32 * gains[c] + sigma * n;
-                px[c] = to_u8(v);
+                px[c] = to_u8(noisy(px[c], c, n));
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The sample variance of the noise added to a flat frame of `level`.
+    fn noise_variance(noise: &SensorNoise, level: u8, sigma: f32, shot: f32) -> f32 {
+        let mut rgba = vec![level; 4 * 20_000];
+        noise.apply(3, [1.0; 3], sigma, shot, &mut rgba);
+        let d: Vec<f32> = rgba
+            .chunks_exact(4)
+            .flat_map(|p| p[..3].iter().map(|&v| v as f32 - level as f32))
+            .collect();
+        let mean = d.iter().sum::<f32>() / d.len() as f32;
+        d.iter().map(|x| (x - mean) * (x - mean)).sum::<f32>() / d.len() as f32
+    }
+
+    #[test]
+    fn shot_noise_grows_with_the_signal() {
+        let noise = SensorNoise::new(4);
+        // Read noise only: the same at every level.
+        let (dark, bright) = (
+            noise_variance(&noise, 40, 3.0, 0.0),
+            noise_variance(&noise, 200, 3.0, 0.0),
+        );
+        assert!(
+            (dark - 9.0).abs() < 1.0 && (bright - 9.0).abs() < 1.0,
+            "{dark} {bright}"
+        );
+        // σ² = a·I + b.
+        for level in [20u8, 100, 200] {
+            let v = noise_variance(&noise, level, 2.0, 0.2);
+            let want = 0.2 * level as f32 + 4.0;
+            assert!((v / want - 1.0).abs() < 0.08, "{level}: {v} vs {want}");
+        }
+        // Without noise and gains a frame is left alone.
+        let mut rgba = vec![77u8; 4 * 100];
+        noise.apply(0, [1.0; 3], 0.0, 0.0, &mut rgba);
+        assert!(rgba.iter().all(|&v| v == 77));
     }
 }

@@ -114,15 +114,16 @@ pub(super) fn rect_distance(r: &Rect, p: Vec2) -> f32 {
     (dx * dx + dy * dy).sqrt()
 }
 
-/// Picks a box for the distractor in a `w`×`h` frame ≥ 60 px (plus a
-/// margin) from every tip position in `tips`, preferring the upper part of
-/// the frame and a distance near 72 px (close enough to matter).
+/// Picks a box for the distractor in a `w`×`h` frame at least `gap` px
+/// from every tip position in `tips`, preferring the upper part of the
+/// frame and a distance near `gap + 10` px (close enough to matter).
 #[inline(never)]
 pub(super) fn place_distractor(
     tips: &[Vec2],
     w: u32,
     h: u32,
     tape_size: f32,
+    gap: f32,
 ) -> Result<Rect, Error> {
     let k = tape_size / 16.0;
     let (bw, bh) = ((26.0 * k).round() as i32, (18.0 * k).round() as i32);
@@ -139,8 +140,8 @@ pub(super) fn place_distractor(
                 .iter()
                 .map(|&p| rect_distance(&r, p))
                 .fold(f32::INFINITY, f32::min);
-            if dmin >= 62.0 {
-                let score = (dmin - 72.0).abs() + 0.1 * y as f32;
+            if dmin >= gap {
+                let score = (dmin - (gap + 10.0)).abs() + 0.1 * y as f32;
                 if best.is_none_or(|(s, _)| score < s) {
                     best = Some((score, r));
                 }

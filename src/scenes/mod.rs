@@ -12,7 +12,25 @@
 //! The named scenes ([`SCENE_NAMES`]) reproduce the situations of the thesis
 //! (slow handwriting "518", a fast circle with reversals, a sudden jump) and of
 //! its future work (the tip leaving the view, a red distractor, lighting and
-//! white-balance drift, blur, noise and JPEG blocking).
+//! white-balance drift, blur, noise and JPEG blocking). They are the
+//! regression cases: each is one designed path, and the tests guard them.
+//!
+//! # Held-out scenes
+//!
+//! The held-out scenes ([`FAMILY_SCENE_NAMES`], `family/degradation`, e.g.
+//! `Scene::named("targets/jpeg", 101)`) are drawn from their seed: a
+//! *family* of paths (`scribble`: handwriting; `targets`: point-to-point
+//! moves with rests; `orbits`: circles and ellipses with reversals; `edge`:
+//! to and past the frame's borders, out, a fast sweep across, and back),
+//! with strokes up to 25–28 px/frame at 352×240 (the `edge` sweeps 45–55),
+//! seen with a *degradation* (`clean`; `jpeg`: a real JPEG round trip at
+//! quality 45 with signal-dependent noise and full motion blur; `drift`:
+//! lighting and white-balance drift; `distractor`: a red object on the desk
+//! and lighting drift). [`Scene::named_with_size`] draws them for any frame
+//! size, with the tape `16 · height / 240` px wide; speeds and sizes scale
+//! with it. [`Split`] says which of them may be tuned on and which are
+//! reported: the tuning never sees the report's families, seeds or
+//! distractor.
 //!
 //! # What is rendered
 //!
@@ -29,10 +47,15 @@
 //!   stripe.
 //! * Optional: motion blur (the moving parts are averaged over sub-frame
 //!   positions within the exposure), lighting drift, white-balance drift, a
-//!   static red distractor, JPEG-like blocking (a real 8×8 DCT quantisation
-//!   of Y and 4:2:0 Cb/Cr with the JPEG Annex K tables).
+//!   static red distractor, JPEG compression ([`JpegCodec`]): either
+//!   JPEG-like blocking (a real 8×8 DCT quantisation of Y and 4:2:0 Cb/Cr
+//!   with the JPEG Annex K tables, what the named scenes use), or, with the
+//!   crate feature `real-jpeg` (native only, not in the wasm module), a real
+//!   baseline JPEG encode and decode of each frame.
 //! * Sensor noise: Gaussian per channel, from a generator seeded by
-//!   `(scene seed, frame index)`, so frame `i` does not depend on render order.
+//!   `(scene seed, frame index)`, so frame `i` does not depend on render
+//!   order: read noise of a fixed σ, and optionally shot noise that grows
+//!   with the signal (`σ² = a·I + b`, [`SceneConfig::shot_noise`]).
 //!
 //! # Ground truth
 //!
@@ -44,8 +67,11 @@
 //! behind the cap's centre, towards the hand (0.75 px for 16 px tape, 2.2 px
 //! for 48 px). The shading and the specular stripe are left out on purpose:
 //! the truth is the marker's shape, whatever a tracker's colour model makes
-//! of its brighter and darker parts (the centroid of the rendered red pixels
-//! lies within a few hundredths of a tape width of it; see the tests). A
+//! of its brighter and darker parts. On noiseless frames the centroid of the
+//! clearly red pixels lies within 0.003 tape widths of it along the finger
+//! (the cap's centre is 0.047 away) and 0.015 across, where the specular
+//! stripe on one side is too pale to count; other red classifiers put
+//! their centroid 0.044 to 0.063 tape widths behind the cap's centre. A
 //! window of `tape_size + 2` pixels centred there covers the tape.
 //!
 //! The truth is `None` when less than half of the tape's area lies inside
@@ -58,9 +84,10 @@
 //!
 //! # Determinism
 //!
-//! A scene is a pure function of `(name, seed, config)`. The seed changes the
-//! noise, the desk grain and small jitter of the path (a few pixels, a few
-//! percent of each segment's duration), never the overall shape. Random
+//! A scene is a pure function of `(name, seed, config)`. For a named scene
+//! the seed changes the noise, the desk grain and small jitter of the path (a
+//! few pixels, a few percent of each segment's duration), never the overall
+//! shape; a held-out scene's seed draws its whole path as well. Random
 //! numbers come from `Xoshiro256PlusPlus`, which gives the same stream on
 //! 32- and 64-bit targets (`SmallRng` does not), and the transcendental
 //! functions from the pure-Rust `libm` crate on every target, so native and
@@ -69,30 +96,43 @@
 //! # Where each part lives
 //!
 //! * [`Path`] and [`min_jerk`] (`path.rs`): the trajectory.
-//! * [`SCENE_NAMES`], [`Scene::named`] and [`SceneConfig::named`]
-//!   (`named.rs`): the named scenes' paths and looks.
+//! * [`SCENE_NAMES`], [`FAMILY_SCENE_NAMES`], [`Scene::named`] and
+//!   [`SceneConfig::named`] (`named.rs`): the named scenes' paths and looks,
+//!   and the held-out scenes' names.
+//! * `family.rs` ([`FAMILY_NAMES`]): the held-out scenes' paths;
+//!   `degradation.rs` ([`DEGRADATION_NAMES`]): their looks; [`Split`]
+//!   (`split.rs`): the tune and report sides.
 //! * [`SceneConfig`] (`scene_config.rs`): the look, checked.
 //! * [`Scene`] (`scene.rs`): per-frame poses and truth, rendering a frame.
 //! * `render.rs`: the geometry and shading of finger, hand and forearm;
 //!   `desk.rs`: the static desk and the distractor; `degrade.rs`: motion
 //!   blur, lighting and white-balance drift, sensor noise; `jpeg.rs`: the
-//!   JPEG simulator; `random.rs`: the seeded random streams.
+//!   JPEG simulator; `jpeg_round_trip.rs`: the real JPEG codec (feature
+//!   `real-jpeg`); `random.rs`: the seeded random streams.
 //! * [`training_strokes`] (`training.rs`): strokes for pre-learning a
 //!   motion model.
 
+mod degradation;
 mod degrade;
 mod desk;
+mod family;
 mod jpeg;
+#[cfg(feature = "real-jpeg")]
+mod jpeg_round_trip;
 mod named;
 mod path;
 mod random;
 mod render;
 mod scene;
 mod scene_config;
+mod split;
 mod training;
 
-pub use named::SCENE_NAMES;
+pub use degradation::DEGRADATION_NAMES;
+pub use family::FAMILY_NAMES;
+pub use named::{FAMILY_SCENE_NAMES, SCENE_NAMES};
 pub use path::{Path, min_jerk};
 pub use scene::Scene;
-pub use scene_config::{DEFAULT_HEIGHT, DEFAULT_WIDTH, SceneConfig};
+pub use scene_config::{DEFAULT_HEIGHT, DEFAULT_WIDTH, JpegCodec, SceneConfig};
+pub use split::{SPLIT_NAMES, SPLIT_SIZES, Split, SplitCase};
 pub use training::training_strokes;

@@ -1,6 +1,10 @@
 //! The named scenes: the situations of the thesis and of its future work,
-//! each a path designed at 352×240 and a default look.
+//! each a path designed at 352×240 and a default look; and the held-out
+//! scenes, `family/degradation`, a path drawn from the seed for the frame
+//! size and a look.
 
+use super::degradation::{DEGRADATION_NAMES, Degradation};
+use super::family::{FAMILY_NAMES, Family, Stage};
 use super::path::on_circle;
 use super::random::rng;
 use super::{DEFAULT_HEIGHT, DEFAULT_WIDTH, Path, Scene, SceneConfig};
@@ -11,7 +15,8 @@ use rand::RngExt;
 use rand::rngs::Xoshiro256PlusPlus;
 use std::f32::consts::{PI, TAU};
 
-/// The names accepted by [`Scene::named`], in a stable order.
+/// The named scenes, the regression cases, in a stable order. [`Scene::named`]
+/// also takes the held-out scenes' names, [`FAMILY_SCENE_NAMES`].
 pub const SCENE_NAMES: &[&str] = &[
     "518",
     "osu",
@@ -25,6 +30,32 @@ pub const SCENE_NAMES: &[&str] = &[
     "hold",
 ];
 
+/// The held-out scenes' names, `family/degradation`: each of the families
+/// (`scribble`, `targets`, `orbits`, `edge`) with each degradation
+/// (`clean`, `jpeg`, `drift`, `distractor`). See the
+/// [module documentation](super) and [`Split`](super::Split).
+pub const FAMILY_SCENE_NAMES: &[&str] = &[
+    "scribble/clean",
+    "scribble/jpeg",
+    "scribble/drift",
+    "scribble/distractor",
+    "targets/clean",
+    "targets/jpeg",
+    "targets/drift",
+    "targets/distractor",
+    "orbits/clean",
+    "orbits/jpeg",
+    "orbits/drift",
+    "orbits/distractor",
+    "edge/clean",
+    "edge/jpeg",
+    "edge/drift",
+    "edge/distractor",
+];
+
+/// Smallest frame of a held-out scene, in design px (the tape 16 px wide).
+const MIN_DESIGN_FRAME: Vec2 = Vec2::new(160.0, 120.0);
+
 /// One degree in radians.
 const DEG: f32 = PI / 180.0;
 
@@ -36,13 +67,37 @@ fn unknown_scene(name: &str) -> Error {
     }
 }
 
+/// The family and degradation of a held-out scene's name, or `None` for a
+/// name without a `/`.
+fn family_scene(name: &str) -> Result<Option<(Family, Degradation)>, Error> {
+    let Some((f, d)) = name.split_once('/') else {
+        return Ok(None);
+    };
+    let family = Family::from_name(f).ok_or_else(|| Error::UnknownName {
+        kind: "scene family",
+        name: f.to_string(),
+        known: FAMILY_NAMES,
+    })?;
+    let degradation = Degradation::from_name(d).ok_or_else(|| Error::UnknownName {
+        kind: "degradation",
+        name: d.to_string(),
+        known: DEGRADATION_NAMES,
+    })?;
+    Ok(Some((family, degradation)))
+}
+
 impl SceneConfig {
-    /// The default look of a named scene (at 352×240).
+    /// The default look of a named scene or of a held-out scene (at
+    /// 352×240).
     ///
     /// # Errors
     ///
-    /// [`Error::UnknownName`] if `name` is not one of [`SCENE_NAMES`].
+    /// [`Error::UnknownName`] if `name` is not one of [`SCENE_NAMES`] or
+    /// [`FAMILY_SCENE_NAMES`].
     pub fn named(name: &str) -> Result<SceneConfig, Error> {
+        if let Some((_, degradation)) = family_scene(name)? {
+            return Ok(degradation.config());
+        }
         let mut c = SceneConfig::default();
         match name {
             "518" | "osu" | "circle-fast" | "jump" | "exit-reenter" | "hold" => {}
@@ -63,28 +118,51 @@ impl SceneConfig {
 }
 
 impl Scene {
-    /// The named scene (one of [`SCENE_NAMES`]) at 352×240 with its default
-    /// look ([`SceneConfig::named`]).
+    /// The named scene (one of [`SCENE_NAMES`]) or held-out scene (one of
+    /// [`FAMILY_SCENE_NAMES`]) at 352×240 with its default look
+    /// ([`SceneConfig::named`]).
+    ///
+    /// ```
+    /// use finger_mouse::scenes::Scene;
+    /// let a = Scene::named("targets/clean", 101).unwrap();
+    /// assert_eq!((a.width(), a.height(), a.tape_size()), (352, 240, 16.0));
+    /// // Another seed, another path.
+    /// let b = Scene::named("targets/clean", 102).unwrap();
+    /// assert_ne!(a.path(), b.path());
+    /// ```
     ///
     /// # Errors
     ///
-    /// [`Error::UnknownName`] if `name` is not one of [`SCENE_NAMES`].
+    /// [`Error::UnknownName`] if `name` is not one of [`SCENE_NAMES`] or
+    /// [`FAMILY_SCENE_NAMES`]; [`Error::InvalidParameter`] for a `…/jpeg`
+    /// scene without the `real-jpeg` feature.
     pub fn named(name: &str, seed: u64) -> Result<Scene, Error> {
         Scene::with_config(name, seed, SceneConfig::named(name)?)
     }
 
-    /// The named scene at another frame size: the path is scaled uniformly by
-    /// `min(width / 352, height / 240)` and centred, and so is the tape.
+    /// The scene at another frame size. A named scene's path is scaled
+    /// uniformly by `k = min(width / 352, height / 240)` and centred, and so
+    /// is the tape (`16·k` px). A held-out scene's path is drawn for the
+    /// frame, with the tape `16 · height / 240` px wide (16, 32 and 48 px at
+    /// 352×240, 640×480 and 1280×720).
     ///
     /// # Errors
     ///
     /// [`Error::Dimensions`] if the size is outside 32 to
-    /// [`crate::frame::MAX_DIMENSION`] on either side, or
-    /// [`Error::UnknownName`] if `name` is not one of [`SCENE_NAMES`].
+    /// [`crate::frame::MAX_DIMENSION`] on either side, and as
+    /// [`Scene::with_config`].
     pub fn named_with_size(name: &str, seed: u64, width: u32, height: u32) -> Result<Scene, Error> {
         check_dimensions(width, height)?;
         let mut c = SceneConfig::named(name)?;
-        let k = (width as f32 / DEFAULT_WIDTH as f32).min(height as f32 / DEFAULT_HEIGHT as f32);
+        let (kw, kh) = (
+            width as f32 / DEFAULT_WIDTH as f32,
+            height as f32 / DEFAULT_HEIGHT as f32,
+        );
+        let k = if family_scene(name)?.is_some() {
+            kh
+        } else {
+            kw.min(kh)
+        };
         c.width = width;
         c.height = height;
         c.tape_size = (c.tape_size * k).clamp(4.0, 128.0);
@@ -92,17 +170,27 @@ impl Scene {
     }
 
     /// The named scene's path (scaled and centred as in
-    /// [`Scene::named_with_size`]) with any look. The tape size is taken from
-    /// `config` as given.
+    /// [`Scene::named_with_size`]) with any look; or the held-out scene's
+    /// path drawn for `config`'s frame and tape size (the tape's scale
+    /// `tape_size / 16` scales the path's sizes and speeds too), keeping to
+    /// the left 62 % of the frame if `config` asks for a distractor. The tape
+    /// size is taken from `config` as given.
     ///
     /// # Errors
     ///
     /// [`Error::Dimensions`] or [`Error::InvalidParameter`] if `config` is out
     /// of its documented ranges, [`Error::UnknownName`] if `name` is not one of
-    /// [`SCENE_NAMES`], and [`Error::InvalidParameter`] if a distractor is
-    /// asked for and the frame leaves no room for it ≥ 60 px from the path.
+    /// [`SCENE_NAMES`] or [`FAMILY_SCENE_NAMES`], [`Error::InvalidParameter`]
+    /// if a distractor is asked for and the frame leaves no room for it
+    /// ≥ 60 px (for a held-out scene: 60 px times the tape's scale) from the
+    /// path, if a held-out scene's tape is wider than a tenth of the frame
+    /// or 2/15 of its height, or if [`JpegCodec::Real`](super::JpegCodec) is
+    /// asked for without the `real-jpeg` feature.
     pub fn with_config(name: &str, seed: u64, config: SceneConfig) -> Result<Scene, Error> {
         config.check()?;
+        if let Some((family, _)) = family_scene(name)? {
+            return Scene::of_family(name, family, seed, config);
+        }
         let base = named_path(name, seed)?;
         let k = (config.width as f32 / DEFAULT_WIDTH as f32)
             .min(config.height as f32 / DEFAULT_HEIGHT as f32);
@@ -110,7 +198,35 @@ impl Scene {
             (config.width as f32 - DEFAULT_WIDTH as f32 * k) * 0.5,
             (config.height as f32 - DEFAULT_HEIGHT as f32 * k) * 0.5,
         );
-        Scene::build(name.to_string(), base.transformed(k, off), config, seed)
+        Scene::build(
+            name.to_string(),
+            base.transformed(k, off),
+            config,
+            seed,
+            1.0,
+        )
+    }
+
+    /// The held-out scene `name` of `family` with a checked `config`.
+    fn of_family(
+        name: &str,
+        family: Family,
+        seed: u64,
+        config: SceneConfig,
+    ) -> Result<Scene, Error> {
+        let k = config.tape_size / 16.0;
+        let frame = Vec2::new(config.width as f32, config.height as f32) / k;
+        if frame.cmplt(MIN_DESIGN_FRAME).any() {
+            return Err(Error::InvalidParameter {
+                name: "tape_size",
+                expected: "for a scene family, at most a tenth of the frame's width and \
+                           2/15 of its height",
+                value: crate::error::f32_text(config.tape_size),
+            });
+        }
+        let stage = Stage::new(frame, config.distractor);
+        let path = family.path(seed, &stage).transformed(k, Vec2::ZERO);
+        Scene::build(name.to_string(), path, config, seed, k)
     }
 }
 
@@ -444,6 +560,82 @@ mod tests {
         assert!((300..=420).contains(&s.len()), "{}", s.len());
         let peak = speeds(&s).into_iter().fold(0.0, f32::max);
         assert!(peak < 7.0 && peak > 2.0, "{peak}");
+    }
+
+    #[test]
+    fn family_scene_names_are_every_family_with_every_degradation() {
+        let mut want = Vec::new();
+        for f in FAMILY_NAMES {
+            for d in DEGRADATION_NAMES {
+                want.push(format!("{f}/{d}"));
+            }
+        }
+        assert_eq!(FAMILY_SCENE_NAMES, want);
+        for name in SCENE_NAMES {
+            assert!(!FAMILY_SCENE_NAMES.contains(name));
+        }
+    }
+
+    #[test]
+    fn family_scenes_are_deterministic_per_seed_and_differ_across_seeds() {
+        for &name in FAMILY_SCENE_NAMES {
+            let a = Scene::named(name, 7).unwrap();
+            let b = Scene::named(name, 7).unwrap();
+            let c = Scene::named(name, 8).unwrap();
+            assert_eq!(a.name(), name);
+            assert_eq!(a.path(), b.path(), "{name}");
+            assert_ne!(a.path(), c.path(), "{name}");
+            assert_eq!(a.config(), &SceneConfig::named(name).unwrap());
+            let (mut x, mut y, mut z) = (a.blank_frame(), a.blank_frame(), a.blank_frame());
+            let i = a.len().min(c.len()) / 2;
+            a.render_mut(i, &mut x).unwrap();
+            b.render_mut(i, &mut y).unwrap();
+            c.render_mut(i, &mut z).unwrap();
+            assert_eq!(x, y, "{name}");
+            assert_ne!(x, z, "{name}");
+            assert_eq!(a.distractor_box().is_some(), name.ends_with("/distractor"));
+        }
+    }
+
+    #[test]
+    fn family_scenes_scale_with_the_frame_height() {
+        for (w, h, tape) in [(352, 240, 16.0), (640, 480, 32.0), (1280, 720, 48.0)] {
+            let s = Scene::named_with_size("orbits/clean", 3, w, h).unwrap();
+            assert_eq!((s.width(), s.height(), s.tape_size()), (w, h, tape));
+            // Speeds scale with the tape: at most 28 px/frame at 16 px.
+            let peak = speeds(&s).into_iter().fold(0.0, f32::max);
+            let k = tape / 16.0;
+            assert!(peak > 15.0 * k && peak <= 28.5 * k, "{w}×{h}: {peak}");
+            let d = Scene::named_with_size("edge/distractor", 3, w, h).unwrap();
+            let b = d.distractor_box().unwrap();
+            for i in 0..d.len() {
+                let p = d.tip(i).unwrap();
+                let gap = super::super::desk::rect_distance(&b, p.into());
+                assert!(gap >= 60.0 * k, "{w}×{h} frame {i}: {gap}");
+            }
+        }
+    }
+
+    #[test]
+    fn family_names_are_checked() {
+        let unknown = |name: &str| match Scene::named(name, 1) {
+            Err(Error::UnknownName { kind, .. }) => kind,
+            other => panic!("{name}: {other:?}"),
+        };
+        assert_eq!(unknown("spiral/clean"), "scene family");
+        assert_eq!(unknown("orbits/fog"), "degradation");
+        assert_eq!(unknown("orbits"), "scene");
+        let big = SceneConfig {
+            tape_size: 40.0,
+            ..SceneConfig::default()
+        };
+        assert!(matches!(
+            Scene::with_config("targets/clean", 1, big),
+            Err(Error::InvalidParameter {
+                name: "tape_size",
+                ..
+            })
+        ));
     }
 
     #[test]

@@ -30,6 +30,27 @@ pub(super) fn on_circle(centre: Vec2, radius: f32, a: f32) -> Vec2 {
     centre + radius * Vec2::new(libm::cosf(a), libm::sinf(a))
 }
 
+/// An elliptical arc about `centre` with semi-axes `radii` turned by the
+/// angle whose cosine and sine are `tilt`, parameter angle `a0 .. a0 +
+/// sweep`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct EllipseArc {
+    centre: Vec2,
+    radii: Vec2,
+    tilt: Vec2,
+    a0: f32,
+    sweep: f32,
+}
+
+impl EllipseArc {
+    /// The point at parameter angle `a`.
+    #[inline]
+    fn at(&self, a: f32) -> Vec2 {
+        let local = self.radii * Vec2::new(libm::cosf(a), libm::sinf(a));
+        self.centre + self.tilt.rotate(local)
+    }
+}
+
 /// How a segment moves the tip.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Kind {
@@ -42,6 +63,8 @@ enum Kind {
         a0: f32,
         sweep: f32,
     },
+    /// Elliptical arc.
+    Ellipse(EllipseArc),
     /// Rest at the segment's end.
     Pause,
     /// Instant displacement (`frames == 0`).
@@ -67,6 +90,11 @@ impl Kind {
                 a0,
                 sweep,
             },
+            Kind::Ellipse(e) => Kind::Ellipse(EllipseArc {
+                centre: m(e.centre),
+                radii: e.radii * k,
+                ..e
+            }),
         }
     }
 
@@ -74,6 +102,7 @@ impl Kind {
         match *self {
             Kind::Line { from } | Kind::Jump { from } => from.is_finite(),
             Kind::Arc { centre, radius, .. } => centre.is_finite() && radius.is_finite(),
+            Kind::Ellipse(e) => e.centre.is_finite() && e.radii.is_finite(),
             Kind::Pause => true,
         }
     }
@@ -102,6 +131,7 @@ impl Segment {
                 a0,
                 sweep,
             } => on_circle(centre, radius, min_jerk(a0, a0 + sweep, tau)),
+            Kind::Ellipse(e) => e.at(min_jerk(e.a0, e.a0 + e.sweep, tau)),
             Kind::Pause => self.end,
             Kind::Jump { from } => from,
         }
@@ -221,6 +251,40 @@ impl Path {
         )
     }
 
+    /// An elliptical arc about `centre` through the current position: its
+    /// axes are turned by `tilt` radians, its second semi-axis is `aspect`
+    /// times its first, and the parameter angle turns by `sweep` radians in
+    /// `frames` along the minimum-jerk profile (positive: clockwise on
+    /// screen). With `aspect` 1 it is [`Path::arc`]'s circle.
+    #[inline(never)]
+    pub(super) fn ellipse(
+        self,
+        centre: Vec2,
+        aspect: f32,
+        tilt: f32,
+        sweep: f32,
+        frames: f32,
+    ) -> Path {
+        let tilt = Vec2::new(libm::cosf(tilt), libm::sinf(tilt));
+        // The current position in the ellipse's axes (turned back by −tilt).
+        let local = Vec2::new(tilt.x, -tilt.y).rotate(self.end_point() - centre);
+        let rx = libm::hypotf(local.x, local.y / aspect);
+        let a0 = libm::atan2f(local.y / aspect, local.x);
+        let arc = EllipseArc {
+            centre,
+            radii: Vec2::new(rx, rx * aspect),
+            tilt,
+            a0,
+            sweep: if sweep.is_finite() { sweep } else { 0.0 },
+        };
+        let end = arc.at(a0 + arc.sweep);
+        let frames = clean_frames(frames);
+        if frames == 0.0 {
+            return self.jump_to(end.into());
+        }
+        self.push(frames, end, Kind::Ellipse(arc))
+    }
+
     /// Rest for `frames`.
     #[inline(never)]
     pub fn pause(self, frames: f32) -> Path {
@@ -326,6 +390,31 @@ mod tests {
         // Peak speed 1.875 (x1 − x0) / T at the middle.
         let d = (min_jerk(0.0, 1.0, 0.5005) - min_jerk(0.0, 1.0, 0.4995)) / 0.001;
         assert!((d - 1.875).abs() < 1e-2, "{d}");
+    }
+
+    #[test]
+    fn ellipse_starts_here_and_keeps_its_shape() {
+        let (c, aspect, tilt) = (Vec2::new(100.0, 80.0), 0.5, 0.7f32);
+        let p =
+            Path::new((160.0, 95.0)).ellipse(c, aspect, tilt, -1.25 * std::f32::consts::TAU, 40.0);
+        assert_eq!(p.duration(), 40.0);
+        let start = p.at(0.0);
+        assert!((start - Vec2::new(160.0, 95.0)).length() < 1e-3, "{start}");
+        // Every point lies on the same ellipse: (u/rx)² + (v/ry)² = 1 in its axes.
+        let (cs, sn) = (tilt.cos(), tilt.sin());
+        let on = |q: Vec2| {
+            let d = q - c;
+            let (u, v) = (cs * d.x + sn * d.y, -sn * d.x + cs * d.y);
+            u * u + (v / aspect) * (v / aspect)
+        };
+        let r2 = on(start);
+        for k in 0..=40 {
+            let q = p.at(k as f32);
+            assert!((on(q) / r2 - 1.0).abs() < 1e-4, "{k}: {q}");
+        }
+        // Scaled with the path.
+        let t = p.transformed(2.0, Vec2::new(5.0, 0.0));
+        assert!((t.at(13.0) - (p.at(13.0) * 2.0 + Vec2::new(5.0, 0.0))).length() < 1e-3);
     }
 
     #[test]

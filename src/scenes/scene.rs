@@ -4,9 +4,11 @@
 use super::degrade::{Exposure, SensorNoise, gains};
 use super::desk::{desk, place_distractor};
 use super::jpeg::Jpeg;
+#[cfg(feature = "real-jpeg")]
+use super::jpeg_round_trip::JpegRoundTrip;
 use super::path::Path;
 use super::render::{Body, MAX_SUBSTEPS, Pose, PoseGeom, draw_poses};
-use super::scene_config::SceneConfig;
+use super::scene_config::{JpegCodec, SceneConfig};
 use crate::error::Error;
 use crate::frame::Rect;
 use crate::num::clamp;
@@ -64,7 +66,57 @@ pub struct Scene {
     /// RGBA desk (with the distractor), alpha 255.
     background: Vec<u8>,
     noise: SensorNoise,
-    jpeg: Option<Jpeg>,
+    compression: Compression,
+}
+
+/// How each frame is compressed ([`SceneConfig::jpeg_quality`]).
+#[derive(Debug, Clone)]
+enum Compression {
+    None,
+    Simulated(Box<Jpeg>),
+    #[cfg(feature = "real-jpeg")]
+    Real(JpegRoundTrip),
+}
+
+impl Compression {
+    /// The compression `config` asks for.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] for [`JpegCodec::Real`] without the
+    /// `real-jpeg` feature.
+    fn new(config: &SceneConfig) -> Result<Compression, Error> {
+        let Some(q) = config.jpeg_quality else {
+            return Ok(Compression::None);
+        };
+        match config.jpeg_codec {
+            JpegCodec::Simulated => Ok(Compression::Simulated(Box::new(Jpeg::new(q)))),
+            #[cfg(feature = "real-jpeg")]
+            JpegCodec::Real => Ok(Compression::Real(JpegRoundTrip::new(q))),
+            #[cfg(not(feature = "real-jpeg"))]
+            JpegCodec::Real => Err(Error::InvalidParameter {
+                name: "jpeg_codec",
+                expected: "the simulated codec: the real JPEG codec needs finger-mouse's \
+                           `real-jpeg` feature (native tools and tests only)",
+                value: "Real".to_string(),
+            }),
+        }
+    }
+
+    /// Compresses the `w`×`h` RGBA frame in place.
+    ///
+    /// # Errors
+    ///
+    /// As [`JpegRoundTrip::apply`]; the simulated codec never fails.
+    fn apply(&self, rgba: &mut [u8], w: usize, h: usize) -> Result<(), Error> {
+        match self {
+            Compression::None => {}
+            Compression::Simulated(j) => j.apply(rgba, w, h),
+            #[cfg(feature = "real-jpeg")]
+            Compression::Real(j) => j.apply(rgba, w, h)?,
+        }
+        Ok(())
+    }
 }
 
 impl fmt::Debug for Scene {
@@ -78,6 +130,9 @@ impl fmt::Debug for Scene {
             .finish_non_exhaustive()
     }
 }
+
+/// Least distance of the distractor from the path, px (60 px and a margin).
+const DISTRACTOR_GAP: f32 = 62.0;
 
 /// Rejects paths that are not finite or last more than 100 000 frames.
 fn check_path(path: &Path) -> Result<(), Error> {
@@ -129,15 +184,17 @@ impl Scene {
     /// asked for and there is no place for it ≥ 60 px from the path.
     pub fn from_path(path: Path, config: SceneConfig, seed: u64) -> Result<Scene, Error> {
         config.check()?;
-        Scene::build("custom".to_string(), path, config, seed)
+        Scene::build("custom".to_string(), path, config, seed, 1.0)
     }
 
-    /// The scene of `path` with a checked `config`.
+    /// The scene of `path` with a checked `config`; a distractor, if any,
+    /// lies at least `62 · distractor_scale` px from the path.
     pub(super) fn build(
         name: String,
         path: Path,
         config: SceneConfig,
         seed: u64,
+        distractor_scale: f32,
     ) -> Result<Scene, Error> {
         check_path(&path)?;
         let body = Body::new(config.tape_size, config.width, config.height);
@@ -156,7 +213,7 @@ impl Scene {
             distractor: None,
             background: Vec::new(),
             noise: SensorNoise::new(seed),
-            jpeg: config.jpeg_quality.map(Jpeg::new),
+            compression: Compression::new(&config)?,
         };
         let poses: Vec<Pose> = (0..n).map(|i| scene.pose_at(i as f32)).collect();
         scene.tips = poses.iter().map(|p| p.tape_centroid(body.r)).collect();
@@ -173,8 +230,9 @@ impl Scene {
             });
         }
         if config.distractor {
-            let d = place_distractor(&scene.caps, config.width, config.height, config.tape_size);
-            scene.distractor = Some(d?);
+            let (w, h, tape) = (config.width, config.height, config.tape_size);
+            let gap = DISTRACTOR_GAP * distractor_scale;
+            scene.distractor = Some(place_distractor(&scene.caps, w, h, tape, gap)?);
         }
         let (w, h) = (config.width as usize, config.height as usize);
         scene.background = desk(w, h, config.tape_size, seed, scene.distractor);
@@ -301,12 +359,16 @@ impl Scene {
     }
 
     /// Renders frame `i` into `rgba` (tightly packed, `width × height × 4`
-    /// bytes, alpha 255). Allocates nothing.
+    /// bytes, alpha 255). Allocates nothing, unless the scene uses the real
+    /// JPEG codec ([`JpegCodec::Real`]), whose encoder and decoder allocate
+    /// their working memory on every frame.
     ///
     /// # Errors
     ///
     /// [`Error::BufferLength`] if `rgba` is not `width × height × 4` bytes
-    /// long, [`Error::InvalidParameter`] if `i` is not below [`Scene::len`].
+    /// long, [`Error::InvalidParameter`] if `i` is not below [`Scene::len`],
+    /// [`Error::Io`] if the real JPEG codec fails (it does not on frames of
+    /// a valid scene).
     pub fn render_mut(&self, i: usize, rgba: &mut [u8]) -> Result<(), Error> {
         let (w, h) = (self.width() as usize, self.height() as usize);
         if rgba.len() != w * h * 4 {
@@ -325,11 +387,9 @@ impl Scene {
         rgba.copy_from_slice(&self.background);
         self.compose(i, rgba);
         let g = gains(&self.config, i, self.len());
-        self.noise.apply(i, g, self.config.noise_sigma, rgba);
-        if let Some(j) = &self.jpeg {
-            j.apply(rgba, w, h);
-        }
-        Ok(())
+        let c = &self.config;
+        self.noise.apply(i, g, c.noise_sigma, c.shot_noise, rgba);
+        self.compression.apply(rgba, w, h)
     }
 
     /// Draws shadow, hand, finger and tape, averaged over the exposure.
@@ -455,6 +515,39 @@ mod tests {
             }
         }
         assert!(red * 10 > total * 8, "{red} of {total}");
+    }
+
+    #[test]
+    fn real_jpeg_round_trip_changes_pixels_but_not_the_scene() {
+        let plain = SceneConfig {
+            noise_sigma: 0.0,
+            ..SceneConfig::default()
+        };
+        let real = SceneConfig {
+            jpeg_quality: Some(45),
+            jpeg_codec: JpegCodec::Real,
+            ..plain
+        };
+        let simulated = SceneConfig {
+            jpeg_codec: JpegCodec::Simulated,
+            ..real
+        };
+        let [a, b, c] = [plain, real, simulated].map(|c| Scene::with_config("518", 2, c).unwrap());
+        let mut frames = [a.blank_frame(), a.blank_frame(), a.blank_frame()];
+        for (s, f) in [&a, &b, &c].into_iter().zip(&mut frames) {
+            s.render_mut(40, f).unwrap();
+        }
+        let [x, y, z] = &frames;
+        assert_eq!(b.truth(40), a.truth(40));
+        assert_eq!(x.len(), y.len());
+        let changed = x.iter().zip(y).filter(|(p, q)| p != q).count();
+        assert!(changed > x.len() / 4, "{changed}");
+        assert_ne!(y, z, "the real codec is not the simulated one");
+        assert!(y.chunks_exact(4).all(|p| p[3] == 255));
+        // Rendering a frame again gives the same bytes.
+        let mut again = a.blank_frame();
+        b.clone().render_mut(40, &mut again).unwrap();
+        assert_eq!(&again, y);
     }
 
     #[test]

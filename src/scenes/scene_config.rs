@@ -21,8 +21,13 @@ pub struct SceneConfig {
     /// and hand, forearm and shadow scale with it.
     pub tape_size: f32,
     /// Standard deviation of the per-channel Gaussian sensor noise, in 8-bit
-    /// levels (0 to 64).
+    /// levels (0 to 64): the read noise, the same at every level.
     pub noise_sigma: f32,
+    /// Shot noise, the part of the sensor noise that grows with the signal
+    /// (0 to 4): the noise's variance in a channel of level `I` (after the
+    /// lighting gains) is `shot_noise · I + noise_sigma²`. 0.2 gives σ ≈ 6.7
+    /// on the desk (`I` ≈ 220) and ≈ 2.5 in the tape's green.
+    pub shot_noise: f32,
     /// Exposure time as a fraction of the frame interval (0 to 1); 0 means no
     /// motion blur.
     pub motion_blur: f32,
@@ -33,14 +38,34 @@ pub struct SceneConfig {
     /// `1 + s` to `1 − s` and blue gain from `1 − s` to `1 + s` (warm → cool).
     pub white_balance_shift: f32,
     /// Whether to place a static red object ≥ 60 px from every point of the
-    /// path.
+    /// path (for a held-out scene, 60 px times `tape_size / 16`).
     pub distractor: bool,
-    /// JPEG-like blocking at this quality (1 to 100), or none.
+    /// JPEG compression at this quality (1 to 100), or none;
+    /// [`SceneConfig::jpeg_codec`] says which codec.
     pub jpeg_quality: Option<u8>,
+    /// The codec of [`SceneConfig::jpeg_quality`].
+    pub jpeg_codec: JpegCodec,
+}
+
+/// The codec that compresses a scene's frames.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum JpegCodec {
+    /// JPEG-like blocking: the 8×8 DCT quantisation of Y and 4:2:0 Cb/Cr
+    /// with the JPEG Annex K tables, without the entropy coding. Allocates
+    /// nothing per frame; the named scenes use it.
+    #[default]
+    Simulated,
+    /// A real baseline JPEG encode and decode of every frame (4:2:0 chroma,
+    /// box-averaged, the Annex K tables at the IJG quality scaling), by the
+    /// pure-Rust `jpeg-encoder` and `jpeg-decoder`. Needs the crate feature
+    /// `real-jpeg` (native tools and tests; not in the wasm module); without
+    /// it a scene asking for it is an error. The codecs allocate on every
+    /// frame.
+    Real,
 }
 
 impl Default for SceneConfig {
-    /// 352×240 at 30 fps, 16 px tape, noise σ = 2.5, no effects.
+    /// 352×240 at 30 fps, 16 px tape, read noise σ = 2.5, no effects.
     fn default() -> Self {
         SceneConfig {
             width: DEFAULT_WIDTH,
@@ -48,11 +73,13 @@ impl Default for SceneConfig {
             fps: 30.0,
             tape_size: 16.0,
             noise_sigma: 2.5,
+            shot_noise: 0.0,
             motion_blur: 0.0,
             lighting_drift: 0.0,
             white_balance_shift: 0.0,
             distractor: false,
             jpeg_quality: None,
+            jpeg_codec: JpegCodec::Simulated,
         }
     }
 }
@@ -82,6 +109,13 @@ impl SceneConfig {
                 0.0,
                 64.0,
                 "a number from 0 to 64",
+            ),
+            (
+                "shot_noise",
+                self.shot_noise,
+                0.0,
+                4.0,
+                "a number from 0 to 4",
             ),
             (
                 "motion_blur",

@@ -1,0 +1,207 @@
+//! The held-out evaluation: which scenes a tracker may be tuned on, and
+//! which its reported numbers come from ([`Split`]).
+
+use super::Scene;
+use crate::error::Error;
+use std::ops::RangeInclusive;
+
+/// The frame sizes of the held-out evaluation (the tape 16, 32 and 48 px
+/// wide).
+pub const SPLIT_SIZES: &[(u32, u32)] = &[(352, 240), (640, 480), (1280, 720)];
+
+/// The names of the sides, as [`Split::from_name`] takes them.
+pub const SPLIT_NAMES: &[&str] = &["tune", "report"];
+
+/// The tune side's scenes.
+const TUNE_SCENES: &[&str] = &["scribble/clean", "scribble/jpeg", "scribble/drift"];
+
+/// The report side's scenes.
+const REPORT_SCENES: &[&str] = &[
+    "targets/clean",
+    "targets/jpeg",
+    "targets/distractor",
+    "orbits/clean",
+    "orbits/jpeg",
+    "orbits/distractor",
+    "edge/clean",
+    "edge/jpeg",
+    "edge/distractor",
+];
+
+/// A side of the held-out evaluation: which scenes a tracker may be tuned
+/// on, and which its reported numbers come from.
+///
+/// | side | families | degradations | seeds | sizes |
+/// |---|---|---|---|---|
+/// | [`Split::Tune`] | `scribble` | `clean`, `jpeg`, `drift` | 1–5 | 352×240, 640×480, 1280×720 |
+/// | [`Split::Report`] | `targets`, `orbits`, `edge` | `clean`, `jpeg`, `distractor` | 101–110 | 352×240, 640×480, 1280×720 |
+///
+/// Whatever is fitted or tuned (the motion model's coefficient sets, the
+/// noise σ per method, the thresholds, a refinement's window and
+/// iterations) is chosen on the tune side only; every accuracy table in the
+/// docs comes from the report side. The two sides share no scene: the
+/// report's path shapes (point-to-point moves, orbits with reversals, the
+/// frame's borders) are never seen while tuning, nor its seeds, nor the red
+/// distractor; the lighting drift of the tune side's `drift` comes back on
+/// the report side only together with the distractor. `clean` and `jpeg` are
+/// on both sides because the goals are stated for them (clean footage, and
+/// blur + noise + real JPEG); their desks, noise and paths come from
+/// different seeds. The named scenes ([`SCENE_NAMES`](super::SCENE_NAMES))
+/// are neither: they are the regression cases, and the tests guard them.
+///
+/// ```
+/// use finger_mouse::scenes::Split;
+/// let tune = Split::Tune.cases();
+/// let report = Split::Report.cases();
+/// assert_eq!((tune.len(), report.len()), (9, 27));
+/// assert!(tune.iter().all(|c| !report.contains(c)));
+/// assert_eq!(Split::Report.seeds(), 101..=110);
+/// let scene = report[0].scene(101).unwrap();
+/// assert_eq!(scene.name(), "targets/clean");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Split {
+    /// What may be fitted and tuned on.
+    Tune,
+    /// What the docs' tables report, never tuned on.
+    Report,
+}
+
+/// One scene of a side at one frame size.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SplitCase {
+    /// The held-out scene's name, `family/degradation`.
+    pub scene: &'static str,
+    /// Frame width, px.
+    pub width: u32,
+    /// Frame height, px.
+    pub height: u32,
+}
+
+impl SplitCase {
+    /// The case's scene with `seed`.
+    ///
+    /// # Errors
+    ///
+    /// As [`Scene::named_with_size`] (a `…/jpeg` scene needs the
+    /// `real-jpeg` feature).
+    pub fn scene(&self, seed: u64) -> Result<Scene, Error> {
+        Scene::named_with_size(self.scene, seed, self.width, self.height)
+    }
+
+    /// `"name width×height"`, e.g. `"edge/jpeg 640×480"`.
+    pub fn label(&self) -> String {
+        format!("{} {}×{}", self.scene, self.width, self.height)
+    }
+}
+
+impl Split {
+    /// The side called `name`, `"tune"` or `"report"`.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::UnknownName`] for any other name.
+    pub fn from_name(name: &str) -> Result<Split, Error> {
+        match name {
+            "tune" => Ok(Split::Tune),
+            "report" => Ok(Split::Report),
+            _ => Err(Error::UnknownName {
+                kind: "split",
+                name: name.to_string(),
+                known: SPLIT_NAMES,
+            }),
+        }
+    }
+
+    /// Its name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Split::Tune => "tune",
+            Split::Report => "report",
+        }
+    }
+
+    /// Its scenes' names.
+    pub fn scene_names(self) -> &'static [&'static str] {
+        match self {
+            Split::Tune => TUNE_SCENES,
+            Split::Report => REPORT_SCENES,
+        }
+    }
+
+    /// Its seeds: 1–5 to tune on, 101–110 to report.
+    pub fn seeds(self) -> RangeInclusive<u64> {
+        match self {
+            Split::Tune => 1..=5,
+            Split::Report => 101..=110,
+        }
+    }
+
+    /// Every scene at every size of [`SPLIT_SIZES`], scene by scene.
+    pub fn cases(self) -> Vec<SplitCase> {
+        self.scene_names()
+            .iter()
+            .flat_map(|&scene| {
+                SPLIT_SIZES.iter().map(move |&(width, height)| SplitCase {
+                    scene,
+                    width,
+                    height,
+                })
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::FAMILY_SCENE_NAMES;
+    use super::*;
+
+    fn family(name: &str) -> &str {
+        name.split_once('/').unwrap().0
+    }
+
+    #[test]
+    fn sides_are_disjoint_in_scenes_families_and_seeds() {
+        let (tune, report) = (Split::Tune, Split::Report);
+        for t in tune.scene_names() {
+            assert!(FAMILY_SCENE_NAMES.contains(t), "{t}");
+            for r in report.scene_names() {
+                assert!(FAMILY_SCENE_NAMES.contains(r), "{r}");
+                assert_ne!(family(t), family(r), "{t} / {r}");
+            }
+        }
+        let (a, b) = (tune.seeds(), report.seeds());
+        assert!(a.end() < b.start());
+        let cases = report.cases();
+        assert_eq!(cases.len(), report.scene_names().len() * SPLIT_SIZES.len());
+        assert!(tune.cases().iter().all(|c| !cases.contains(c)));
+        for name in SPLIT_NAMES {
+            assert_eq!(Split::from_name(name).unwrap().name(), *name);
+        }
+        assert!(matches!(
+            Split::from_name("test"),
+            Err(Error::UnknownName { kind: "split", .. })
+        ));
+    }
+
+    #[test]
+    fn every_case_builds_for_every_seed_with_its_tape_size() {
+        for split in [Split::Tune, Split::Report] {
+            for case in split.cases() {
+                for seed in split.seeds() {
+                    let s = case
+                        .scene(seed)
+                        .unwrap_or_else(|e| panic!("{}: {e}", case.label()));
+                    assert_eq!((s.width(), s.height()), (case.width, case.height));
+                    assert_eq!(s.tape_size(), 16.0 * case.height as f32 / 240.0);
+                    assert!(s.truth(0).is_some(), "{}/{seed}", case.label());
+                    assert_eq!(
+                        s.distractor_box().is_some(),
+                        case.scene.ends_with("distractor")
+                    );
+                }
+            }
+        }
+    }
+}
