@@ -3,9 +3,11 @@
 //! and what the README's tables come from.
 //!
 //! Error is the pixel distance between the estimated window centre and the
-//! true tape centre, over the frames in which the tape is in view
+//! true centroid of the tape, over the frames in which the tape is in view
 //! ([`Scene::truth`] is `Some`), frame 0 (the hand-drawn first window)
-//! excluded. A frame counts as *off* when its error exceeds 10 px, the
+//! excluded. The held-out scenes of [`finger_mouse::scenes::Split`] go
+//! through [`evaluate_with`], one [`finger_mouse::scenes::SplitCase`] at a
+//! time (`finger-mouse eval --split`). A frame counts as *off* when its error exceeds 10 px, the
 //! tape's own half-width plus a margin: the window no longer holds the tip.
 //! A *recovery event* is a re-entry after the tape was out of view, or a jump
 //! of the truth by more than 20 px between two frames; recovery takes the

@@ -1,24 +1,36 @@
-//! `finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]`: the
-//! trackers' error table (px) per scene, as Markdown, from
-//! [`finger_mouse_tools::eval`].
+//! `finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K]
+//! [--redetect]`: the trackers' error table (px) per scene, as Markdown, from
+//! [`finger_mouse_tools::eval`]; with `--split`, one table over a side of the
+//! held-out evaluation ([`Split`]): a row per scene and frame size, a column
+//! per tracker.
 
 use crate::CliError;
 use crate::flags;
-use finger_mouse::scenes::SCENE_NAMES;
+use finger_mouse::scenes::{SCENE_NAMES, Split};
 use finger_mouse::tracking::tracker::METHOD_NAMES;
 use finger_mouse::{Method, TrackerConfig};
-use finger_mouse_tools::eval::{Summary, evaluate};
+use finger_mouse_tools::eval::{Summary, evaluate, evaluate_with};
 use lexopt::Parser;
 use std::io::Write;
+use std::time::Instant;
 
 /// The flags of `eval`.
 struct Options {
-    /// The scenes: `--scene NAME`, or every scene (`--all`, the default).
-    scenes: Vec<String>,
-    /// `--seeds` (default 10): seeds `1..=seeds`.
+    /// What to evaluate: named scenes, or a side of the held-out split.
+    what: What,
+    /// `--seeds`: seeds `1..=seeds` (default 10), or a split's first
+    /// `seeds` seeds (default all).
     seeds: u64,
     /// `--redetect`: re-acquisition on for every particle filter.
     redetect: bool,
+}
+
+/// The scenes of an evaluation.
+enum What {
+    /// `--scene NAME`, or every named scene (`--all`, the default).
+    Scenes(Vec<String>),
+    /// `--split tune|report`.
+    Split(Split),
 }
 
 /// Reads the flags of `eval` and prints a table per scene.
@@ -29,10 +41,14 @@ struct Options {
 pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let options = parse(parser)?;
     let rows = rows(options.redetect);
-    let configs: Vec<TrackerConfig> = rows.iter().map(|r| r.1).collect();
-    let seed_list: Vec<u64> = (1..=options.seeds).collect();
     let out = std::io::stdout();
     let mut out = out.lock();
+    let scenes = match options.what {
+        What::Split(split) => return run_split(&mut out, split, &options, &rows),
+        What::Scenes(scenes) => scenes,
+    };
+    let configs: Vec<TrackerConfig> = rows.iter().map(|r| r.1).collect();
+    let seed_list: Vec<u64> = (1..=options.seeds).collect();
     writeln!(
         out,
         "Error in px against exact truth, pooled over {} seeds; re-acquisition {} for the \
@@ -41,7 +57,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
         if options.redetect { "on" } else { "off" },
         METHOD_NAMES.join(", ")
     )?;
-    for scene in &options.scenes {
+    for scene in &scenes {
         let summaries = evaluate(scene, &configs, &seed_list)?;
         writeln!(out, "\n### {scene}\n")?;
         writeln!(
@@ -60,28 +76,103 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
 /// Reads the flags of `eval`.
 fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut all, mut seeds, mut redetect) = (None, false, None, false);
+    let mut split = None;
     while let Some(flag) = flags::next(parser)? {
         match flag.as_str() {
             "scene" => flags::value(parser, "scene", &mut scene)?,
             "all" => flags::switch("all", &mut all)?,
+            "split" => flags::parsed(parser, "split", &mut split, |name| {
+                Split::from_name(name).map_err(|e| CliError::usage(format!("--split {e}")))
+            })?,
             "seeds" => flags::number(parser, "seeds", &mut seeds)?,
             "redetect" => flags::switch("redetect", &mut redetect)?,
             _ => return Err(flags::unknown(&flag)),
         }
     }
-    let seeds = flags::seed_count(seeds, 10)?;
-    let scenes = match (scene, all) {
-        (Some(_), true) => {
+    let (what, seeds) = match (scene, all, split) {
+        (Some(_), true, _) => {
             return Err(CliError::usage("give --scene NAME or --all, not both"));
         }
-        (Some(s), false) => vec![s],
-        (None, _) => SCENE_NAMES.iter().map(|s| s.to_string()).collect(),
+        (Some(_), _, Some(_)) | (_, true, Some(_)) => {
+            return Err(CliError::usage(
+                "give --split alone, without --scene or --all",
+            ));
+        }
+        (_, _, Some(split)) => {
+            let most = split.seeds().count() as u64;
+            match seeds.unwrap_or(most) {
+                k @ 1.. if k <= most => (What::Split(split), k),
+                _ => {
+                    return Err(CliError::usage(format!(
+                        "--seeds must be from 1 to {most} for the {} split",
+                        split.name()
+                    )));
+                }
+            }
+        }
+        (Some(s), false, None) => (What::Scenes(vec![s]), flags::seed_count(seeds, 10)?),
+        (None, _, None) => (
+            What::Scenes(SCENE_NAMES.iter().map(|s| s.to_string()).collect()),
+            flags::seed_count(seeds, 10)?,
+        ),
     };
     Ok(Options {
-        scenes,
+        what,
         seeds,
         redetect,
     })
+}
+
+/// Prints the table of a side of the held-out split: a row per scene and
+/// frame size, a column per tracker, each cell the mean error in px and the
+/// percentage of frames more than 10 px off, pooled over the side's first
+/// `options.seeds` seeds; and the mean over the rows.
+fn run_split(
+    out: &mut impl Write,
+    split: Split,
+    options: &Options,
+    rows: &[(String, TrackerConfig)],
+) -> Result<(), CliError> {
+    let configs: Vec<TrackerConfig> = rows.iter().map(|r| r.1).collect();
+    let seeds: Vec<u64> = split.seeds().take(options.seeds as usize).collect();
+    let (first, last) = (seeds[0], seeds[seeds.len() - 1]);
+    writeln!(
+        out,
+        "Held-out evaluation, {} side: mean error in px / % of frames > 10 px off, pooled \
+         over seeds {first}–{last}; re-acquisition {} for the method rows.\n",
+        split.name(),
+        if options.redetect { "on" } else { "off" },
+    )?;
+    let names: Vec<&str> = rows.iter().map(|r| short_name(&r.0)).collect();
+    writeln!(out, "| scene | size | {} |", names.join(" | "))?;
+    writeln!(out, "|---|---|{}", "---:|".repeat(names.len()))?;
+    let mut sums = vec![(0.0f32, 0.0f32); rows.len()];
+    let cases = split.cases();
+    let start = Instant::now();
+    for case in &cases {
+        let summaries = evaluate_with(|seed| case.scene(seed), &configs, &seeds)?;
+        let cells: Vec<String> = summaries.iter().map(Summary::mean_and_off).collect();
+        for (sum, s) in sums.iter_mut().zip(&summaries) {
+            sum.0 += s.mean;
+            sum.1 += s.off_percent;
+        }
+        let size = format!("{}×{}", case.width, case.height);
+        writeln!(out, "| {} | {size} | {} |", case.scene, cells.join(" | "))?;
+        out.flush()?;
+    }
+    let n = cases.len() as f32;
+    let means: Vec<String> = sums
+        .iter()
+        .map(|&(m, o)| format!("{:.2} / {:.1}", m / n, o / n))
+        .collect();
+    writeln!(out, "| mean of the rows | | {} |", means.join(" | "))?;
+    writeln!(out, "\n({:.0} s)", start.elapsed().as_secs_f64())?;
+    Ok(())
+}
+
+/// A row's name without its parenthesised note.
+fn short_name(name: &str) -> &str {
+    name.split(" (").next().unwrap_or(name)
 }
 
 /// The table's rows: every particle filter at 50 and 200 particles
@@ -129,4 +220,37 @@ fn row(name: &str, s: &Summary) -> String {
         "| {name} | {:.2} | {:.2} | {:.2} | {:.1} | {recovery} | {:.1} |",
         s.mean, s.median, s.p90, s.off_percent, s.us_per_frame
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn options(args: &[&str]) -> Result<Options, CliError> {
+        parse(&mut Parser::from_args(args.iter().copied()))
+    }
+
+    fn usage(args: &[&str]) -> String {
+        match options(args) {
+            Err(CliError::Usage(m)) => m,
+            other => panic!("{args:?}: {:?}", other.map(|o| o.seeds)),
+        }
+    }
+
+    #[test]
+    fn split_takes_a_side_and_its_seeds() {
+        let o = options(&["--split", "report"]).unwrap();
+        assert!(matches!(o.what, What::Split(Split::Report)));
+        assert_eq!(o.seeds, 10);
+        let o = options(&["--split=tune", "--seeds", "2"]).unwrap();
+        assert!(matches!(o.what, What::Split(Split::Tune)));
+        assert_eq!(o.seeds, 2);
+        assert!(usage(&["--split", "tune", "--seeds", "6"]).contains("from 1 to 5"));
+        assert!(usage(&["--split", "both"]).contains("--split"));
+        assert!(usage(&["--split", "tune", "--all"]).contains("alone"));
+        assert!(usage(&["--scene", "518", "--split", "tune"]).contains("alone"));
+        let o = options(&[]).unwrap();
+        assert!(matches!(o.what, What::Scenes(ref s) if s.len() == SCENE_NAMES.len()));
+        assert_eq!(o.seeds, 10);
+    }
 }
