@@ -4,7 +4,7 @@
 //! ```text
 //! finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
 //! finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
-//! finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]
+//! finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
 //! finger-mouse eval-pointer [--seeds K]
 //! ```
 //!
@@ -34,11 +34,13 @@ USAGE:
   finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
       Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0.
       Prints CSV frame,x,y,confidence,lost to stdout, frame 0 first.
-  finger-mouse eval [--scene NAME | --all] [--seeds K] [--redetect]
+  finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
       Error table (px) of every method at 50 and 200 particles, averaged over
       K seeds (default 10). --redetect turns the project's additions
       (re-acquisition, smear centring, refinement) on for every particle
-      filter (off reproduces the thesis's filters).
+      filter (off reproduces the thesis's filters). --split evaluates one
+      side of the held-out split (scenes::Split) at 352×240, 640×480 and
+      1280×720: tune (what may be tuned on) or report (what the docs show).
   finger-mouse eval-pointer [--seeds K]
       Pointer table: the default tracker's tips on the hold, strokes and osu
       scenes through raw / thesis rule / one-euro / both, relative and
