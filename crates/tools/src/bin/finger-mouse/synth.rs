@@ -16,7 +16,8 @@ use std::io::BufWriter;
 
 /// The flags of `synth`.
 struct Options {
-    /// `--scene`: a name of [`finger_mouse::scenes::SCENE_NAMES`].
+    /// `--scene`: a name of [`finger_mouse::scenes::SCENE_NAMES`] or of
+    /// [`finger_mouse::scenes::FAMILY_SCENE_NAMES`] (the held-out scenes).
     scene: String,
     /// `--out`: the clip's file.
     out: String,
