@@ -11,11 +11,16 @@ use glam::DVec2;
 /// page px, for `time_ms`; the click lands where the cursor is.
 ///
 /// Stillness is judged on where the fingertip points, not on the cursor: the
-/// mean tip of the averaging window mapped to page px with the mapping's
-/// page-px-per-camera-px, *before* the dead zone. The dead zone holds the
-/// cursor still while a finger crawls slowly across a target; judged on the
-/// cursor, such a crawl would fill the ring and click (measured by
-/// `finger-mouse eval-pointer`: 6 false clicks per minute of motion).
+/// mean tip of the averaging window *as observed* (before the one-euro
+/// filter) mapped to page px with the mapping's page-px-per-camera-px,
+/// *before* the dead zone. The dead zone holds the cursor still while a
+/// finger crawls slowly across a target; judged on the cursor, such a crawl
+/// would fill the ring and click (measured by `finger-mouse eval-pointer`:
+/// 6 false clicks per minute of motion with the thesis rule). The one-euro
+/// filter trails a finger that starts to move off slowly; judged on its
+/// output, the dwell begun where the finger stopped went on while the finger
+/// left (1 to 3 false clicks on the evaluation's tune side, 0 judged on the
+/// observed tip).
 ///
 /// Rules, exactly:
 /// * A dwell starts at the pointed-at position (its anchor). While it stays
@@ -374,6 +379,37 @@ mod tests {
         assert_eq!(clicks.len(), 2);
         assert!(clicks[1] >= c1 + 3000.0, "{clicks:?}");
         assert!(clicks[1] < c1 + 3000.0 + DT);
+    }
+
+    #[test]
+    fn dwell_judges_the_observed_tip_not_the_smoothed_one() {
+        // A one-euro filter so slow (0.05 Hz, β = 0) that its output stays
+        // within the 20 page px radius of A long after the tip has moved
+        // 40 camera px (≈ 80 page px) to B: judged on the smoothed tip the
+        // dwell begun at A would click while the finger is at B. Judged on
+        // the observed tip it starts again at B: the click comes 400 ms
+        // after the tip arrived there.
+        let slow = crate::pointer::OneEuroConfig {
+            min_cutoff: 0.05,
+            beta: 0.0,
+            d_cutoff: 1.0,
+        };
+        let mut p = pointer(|c| {
+            c.dwell = Some(dwell(400.0, 0.0, 0.0));
+            c.one_euro = Some(slow);
+            c.average_frames = 1;
+            c.dead_zone = 0.0;
+        });
+        let mut clicks = vec![];
+        for i in 0..30 {
+            // At A for 5 updates (200 ms), then at B from update 5 on.
+            let x = if i < 5 { 320.0 } else { 360.0 };
+            let t = i as f64 * DT;
+            if p.update(Some((x, 240.0)), t).click {
+                clicks.push(t);
+            }
+        }
+        assert_eq!(clicks, vec![5.0 * DT + 400.0]);
     }
 
     #[test]

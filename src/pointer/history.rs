@@ -1,7 +1,7 @@
 //! `History`: the last `N` tips of the thesis's smoothing rule and their
 //! displacements, whose sums give the averaged displacement (relative
-//! mapping), the mean tip (absolute mapping, dwell) and the tip's speed
-//! (acceleration).
+//! mapping), the mean tip (absolute mapping), the mean observed tip (dwell)
+//! and the tip's speed (acceleration).
 
 use super::length;
 use glam::DVec2;
@@ -10,8 +10,10 @@ use glam::DVec2;
 /// displacement and elapsed time since the previous remembered update.
 #[derive(Debug, Clone, Copy, Default)]
 struct Sample {
-    /// The tip, camera px.
+    /// The tip, camera px (after the one-euro filter, if any).
     tip: DVec2,
+    /// The tip as observed, before the one-euro filter, camera px.
+    observed: DVec2,
     /// `tip` minus the previous sample's tip (zero for the first sample
     /// after a restart).
     displacement: DVec2,
@@ -32,6 +34,7 @@ pub(super) struct History {
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Window {
     tip: DVec2,
+    observed: DVec2,
     displacement: DVec2,
     dt: f64,
     len: usize,
@@ -69,18 +72,21 @@ impl History {
         self.buf.get((self.head + cap - 1) % cap).copied()
     }
 
-    /// Remembers `tip`, seen `dt` ms after the previous update, with its
+    /// Remembers `tip` (observed as `observed`, before the one-euro
+    /// filter), seen `dt` ms after the previous update, with its
     /// displacement from the previous remembered tip (zero after a restart),
     /// dropping the oldest sample when full.
-    pub(super) fn push_tip(&mut self, tip: DVec2, dt: f64) {
+    pub(super) fn push_tip(&mut self, tip: DVec2, observed: DVec2, dt: f64) {
         let sample = match self.last() {
             Some(prev) => Sample {
                 tip,
+                observed,
                 displacement: tip - prev.tip,
                 dt,
             },
             None => Sample {
                 tip,
+                observed,
                 ..Sample::default()
             },
         };
@@ -98,6 +104,7 @@ impl History {
         let cap = self.buf.len();
         let mut w = Window {
             tip: DVec2::ZERO,
+            observed: DVec2::ZERO,
             displacement: DVec2::ZERO,
             dt: 0.0,
             len: self.len,
@@ -105,6 +112,7 @@ impl History {
         for i in 0..self.len {
             if let Some(e) = self.buf.get((self.head + cap - 1 - i) % cap) {
                 w.tip += e.tip;
+                w.observed += e.observed;
                 w.displacement += e.displacement;
                 w.dt += e.dt;
             }
@@ -125,6 +133,12 @@ impl Window {
         self.tip / self.len.max(1) as f64
     }
 
+    /// The mean of the stored tips as observed, before the one-euro filter
+    /// (the origin when there are none).
+    pub(super) fn mean_observed_tip(&self) -> DVec2 {
+        self.observed / self.len.max(1) as f64
+    }
+
     /// The tip's speed over the window, camera px per second: the length of
     /// the summed displacements over the summed elapsed times; `None` when
     /// no time has passed.
@@ -142,13 +156,14 @@ mod tests {
         let mut h = History::new(3);
         let w = h.window();
         assert_eq!((w.len, w.mean_tip(), w.speed()), (0, DVec2::ZERO, None));
-        h.push_tip(DVec2::new(10.0, 20.0), 40.0);
+        h.push_tip(DVec2::new(10.0, 20.0), DVec2::new(11.0, 20.0), 40.0);
         // The first tip of a stretch has no displacement and no time.
         let w = h.window();
         assert_eq!(w.averaged_displacement(3), DVec2::ZERO);
         assert_eq!((w.mean_tip(), w.speed()), (DVec2::new(10.0, 20.0), None));
         for (i, x) in [13.0, 16.0, 22.0].into_iter().enumerate() {
-            h.push_tip(DVec2::new(x, 20.0 + i as f64), 50.0);
+            let tip = DVec2::new(x, 20.0 + i as f64);
+            h.push_tip(tip, tip + DVec2::new(1.0, -3.0), 50.0);
         }
         // Full: the first tip is gone; displacements (3, 0), (3, 1) and
         // (6, 1) over 150 ms remain.
@@ -156,10 +171,11 @@ mod tests {
         assert_eq!(w.len, 3);
         assert_eq!(w.averaged_displacement(3), DVec2::new(4.0, 2.0 / 3.0));
         assert_eq!(w.mean_tip(), DVec2::new(17.0, 21.0));
+        assert_eq!(w.mean_observed_tip(), DVec2::new(18.0, 18.0));
         assert_eq!(w.speed(), Some(length(DVec2::new(12.0, 2.0)) / 0.15));
         // After a restart the next tip is a new first tip.
         h.clear();
-        h.push_tip(DVec2::new(100.0, 0.0), 40.0);
+        h.push_tip(DVec2::new(100.0, 0.0), DVec2::new(100.0, 0.0), 40.0);
         assert_eq!(h.window().averaged_displacement(1), DVec2::ZERO);
         h.clear_with_capacity(5);
         assert_eq!((h.buf.len(), h.window().len), (5, 0));

@@ -36,15 +36,23 @@
 //!    the stability timer and the dwell timer restart. A finite tip far off
 //!    the frame is clamped to within one frame size of it (so a wild value
 //!    cannot overflow anything; it is outside the region anyway).
-//! 4. **Smoothing.** If [`PointerConfig::one_euro`] is set, the tip goes
-//!    through a [`OneEuroFilter`] per axis, in camera pixels, with the real
-//!    elapsed time. Everything below sees the filtered tip.
+//! 4. **Smoothing.** If [`PointerConfig::one_euro`] is set (the default),
+//!    the tip goes through a [`OneEuroFilter`] per axis, in camera pixels,
+//!    with the real elapsed time. Everything below sees the filtered tip,
+//!    except dwell, which judges stillness on the tip as observed.
 //! 5. **Valid region.** A tip outside the region gives
 //!    [`PointerStatus::OutsideRegion`]: the cursor does not move and the
 //!    history restarts, so the jump of coming back in never moves the cursor.
 //! 6. **Mapping** (below), then **dwell** (see [`DwellConfig`]).
 //!
-//! # The thesis rule (`Mapping::Relative`, the default; Zhu 2011, ch. 4.2.3)
+//! # Relative mapping (`Mapping::Relative`, the default; the thesis rule, Zhu 2011, ch. 4.2.3)
+//!
+//! The defaults ([`PointerConfig::new`]) are the rule below with `N = 1` and
+//! no dead zone on the one-euro-filtered tip: the cursor moves by the tip's
+//! smoothed displacement times the gain. The thesis rule as published is
+//! [`PointerConfig::thesis`]: `N = 4`, a 1.5 px dead zone, no filter. Which
+//! is better, and by how much, is measured by `finger-mouse eval-pointer`
+//! (docs/results.md, "Pointer").
 //!
 //! The pointer keeps the last `N = average_frames` inter-frame displacements
 //! `d_i = p_i − p_{i−1}` of the tip, counted only between consecutive updates
@@ -97,7 +105,7 @@
 //! | `pointer.rs` | [`Pointer`]: one update as the steps above (time, tip, smoothing, valid region, mapping, dwell) |
 //! | `pointer_config.rs` | [`PointerConfig`] and its checks |
 //! | `pointer_state.rs` | [`PointerState`], [`PointerStatus`]: what an update reports |
-//! | `history.rs` | the last `N` tips and displacements: averaged displacement, mean tip, speed |
+//! | `history.rs` | the last `N` tips (smoothed and as observed) and displacements: averaged displacement, mean tip, mean observed tip (dwell), speed |
 //! | `one_euro_filter.rs` | [`OneEuroFilter`], [`OneEuroConfig`] |
 //! | `acceleration.rs` | [`AccelerationConfig`]: the gain factor at a speed |
 //! | `dwell.rs` | [`DwellConfig`] and the dwell bookkeeping (anchor, dwell time, arming, cooldown) |

@@ -7,10 +7,13 @@ use std::f64::consts::PI;
 
 /// Parameters of the one-euro filter (Casiez, Roussel & Vogel, CHI 2012).
 ///
-/// Defaults: `min_cutoff = 1.0` Hz, `beta = 0.01`, `d_cutoff = 1.0` Hz. In the
-/// pointer the filter runs on the tip in camera pixels, so `beta` is per
-/// camera pixel per second: at 300 px/s the cut-off rises to 1 + 0.01 · 300 =
-/// 4 Hz.
+/// Defaults: `min_cutoff = 1.0` Hz, `beta = 0.05`, `d_cutoff = 1.0` Hz, the
+/// pointer's ([`PointerConfig::default`](crate::PointerConfig::default)):
+/// what the procedure of Casiez et al. picks on the pointer evaluation's
+/// tune side (`finger-mouse eval-pointer`, docs/results.md, "Pointer"). In
+/// the pointer the filter runs on the tip in camera pixels, so `beta` is per
+/// camera pixel per second: at 300 px/s the cut-off rises to 1 + 0.05 · 300
+/// = 16 Hz, and the filter all but lets the tip through.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OneEuroConfig {
     /// Cut-off frequency at rest, in Hz (`minCutoff`, > 0). Lower: less
@@ -27,7 +30,7 @@ impl Default for OneEuroConfig {
     fn default() -> Self {
         OneEuroConfig {
             min_cutoff: 1.0,
-            beta: 0.01,
+            beta: 0.05,
             d_cutoff: 1.0,
         }
     }

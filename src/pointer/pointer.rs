@@ -21,7 +21,9 @@ pub const MAX_FRAME_GAP_MS: f64 = 500.0;
 /// ```
 /// use finger_mouse::{Pointer, PointerConfig, PointerStatus, DwellConfig};
 ///
-/// let mut config = PointerConfig::new(640, 480, 1280.0, 720.0);
+/// // The thesis rule as published (the defaults smooth with a one-euro
+/// // filter instead, see `PointerConfig`).
+/// let mut config = PointerConfig::thesis(640, 480, 1280.0, 720.0);
 /// config.dwell = Some(DwellConfig::default());
 /// let mut pointer = Pointer::new(config).unwrap();
 /// assert_eq!(pointer.position(), (639.5, 359.5)); // starts at the page centre
@@ -122,7 +124,7 @@ impl Pointer {
             self.leave_valid_region();
             return self.state(before, PointerStatus::OutsideRegion, 0.0, false);
         }
-        self.history.push_tip(tip, dt);
+        self.history.push_tip(tip, raw, dt);
         let window = self.history.window();
         let status = match self.config.mapping {
             Mapping::Relative => self.relative_step(&window),
@@ -377,10 +379,11 @@ impl Pointer {
     }
 
     /// Where the fingertip points, in page px up to an offset: the mean tip
-    /// of the averaging window times the mapping's page px per camera px,
-    /// before the dead zone (see [`DwellConfig`](super::DwellConfig)).
+    /// of the averaging window as observed (before the one-euro filter)
+    /// times the mapping's page px per camera px, before the dead zone (see
+    /// [`DwellConfig`](super::DwellConfig)).
     fn pointed_at(&self, window: &Window) -> DVec2 {
-        let mean = window.mean_tip();
+        let mean = window.mean_observed_tip();
         match self.config.mapping {
             Mapping::Relative => mean * (self.config.gain as f64 * self.scale),
             Mapping::Absolute => mean * self.config.page_corner() / self.region.size(),

@@ -15,19 +15,27 @@ pub const MAX_PAGE_SIZE: f32 = 1.0e6;
 /// for the exact rules.
 ///
 /// `PointerConfig::default()` is for a 640×480 camera and a 1280×720 page:
-/// relative mapping (the thesis rule), `average_frames = 4`, `dead_zone = 1.5`
-/// camera px, `gain = 1` (a sweep across the valid region's width crosses the
-/// page), no acceleration, the whole frame as valid region, no mirroring, no
-/// one-euro filter, no dwell clicks.
+/// relative mapping, `average_frames = 1` and `dead_zone = 0` (no averaging,
+/// no dead zone), the one-euro filter with [`OneEuroConfig::default`]
+/// (`min_cutoff = 1` Hz, `beta = 0.05`, `d_cutoff = 1` Hz), `gain = 1` (a
+/// sweep across the valid region's width crosses the page), no
+/// acceleration, the whole frame as valid region, no mirroring, no dwell
+/// clicks. On the pointer evaluation's held-out scenes (`finger-mouse
+/// eval-pointer`, docs/results.md, "Pointer") these settings keep the jitter
+/// at rest at 0.02 page px RMS with 0.5 frames of lag; the thesis rule as
+/// published ([`Self::thesis`]: 4 frames averaged, 1.5 px dead zone, no
+/// filter) holds the cursor still at rest but lags 1.5 frames and swallows
+/// slow motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointerConfig {
-    /// Relative (thesis, default) or absolute.
+    /// Relative (default, as in the thesis) or absolute.
     pub mapping: Mapping,
     /// `N`, the number of frames averaged (`averageFrames`, 1 to
-    /// [`MAX_AVERAGE_FRAMES`]; default 4).
+    /// [`MAX_AVERAGE_FRAMES`]; default 1, the thesis 4).
     pub average_frames: usize,
-    /// Dead zone in camera px (`deadZone`, 0 to 1000; default 1.5). With the
-    /// default 4 frames, ±1 px tracker noise averages to at most 0.71 px.
+    /// Dead zone in camera px (`deadZone`, 0 to 1000; default 0, the thesis
+    /// 1.5). With the thesis's 4 frames, ±1 px tracker noise averages to at
+    /// most 0.71 px.
     pub dead_zone: f32,
     /// Gain, dimensionless (`gain`, > 0, ≤ 100; default 1): 1 means the valid
     /// region's width maps onto the page's width. Relative mapping only.
@@ -49,7 +57,8 @@ pub struct PointerConfig {
     /// Mirror horizontally: x on the page runs against x in the camera image
     /// (for a user-facing camera). Default `false`.
     pub mirror: bool,
-    /// Optional one-euro smoothing of the tip (either mapping).
+    /// One-euro smoothing of the tip (either mapping); default
+    /// [`OneEuroConfig::default`], `None`: off (the thesis).
     pub one_euro: Option<OneEuroConfig>,
     /// Optional dwell clicking; `None` (default): never clicks.
     pub dwell: Option<DwellConfig>,
@@ -62,15 +71,16 @@ impl Default for PointerConfig {
 }
 
 impl PointerConfig {
-    /// The default settings for a given camera frame size (px) and page size
-    /// (CSS px). Not checked until [`Pointer::new`] (or [`Self::validate`]).
+    /// The default settings (see [`PointerConfig`]) for a given camera frame
+    /// size (px) and page size (CSS px). Not checked until [`Pointer::new`]
+    /// (or [`Self::validate`]).
     ///
     /// [`Pointer::new`]: crate::pointer::Pointer::new
     pub fn new(camera_width: u32, camera_height: u32, page_width: f32, page_height: f32) -> Self {
         PointerConfig {
             mapping: Mapping::Relative,
-            average_frames: 4,
-            dead_zone: 1.5,
+            average_frames: 1,
+            dead_zone: 0.0,
             gain: 1.0,
             acceleration: None,
             valid_region: None,
@@ -79,8 +89,35 @@ impl PointerConfig {
             page_width,
             page_height,
             mirror: false,
-            one_euro: None,
+            one_euro: Some(OneEuroConfig::default()),
             dwell: None,
+        }
+    }
+
+    /// The thesis rule as published (Zhu 2011, ch. 4.2.3) for a given camera
+    /// frame size (px) and page size (CSS px): relative mapping, `N = 4`
+    /// frames averaged, a 1.5 camera px dead zone, no one-euro filter; the
+    /// rest as [`Self::new`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use finger_mouse::PointerConfig;
+    /// let c = PointerConfig::thesis(640, 480, 1280.0, 720.0);
+    /// assert_eq!((c.average_frames, c.dead_zone, c.one_euro), (4, 1.5, None));
+    /// ```
+    pub fn thesis(
+        camera_width: u32,
+        camera_height: u32,
+        page_width: f32,
+        page_height: f32,
+    ) -> Self {
+        PointerConfig {
+            mapping: Mapping::Relative,
+            average_frames: 4,
+            dead_zone: 1.5,
+            one_euro: None,
+            ..PointerConfig::new(camera_width, camera_height, page_width, page_height)
         }
     }
 
@@ -228,15 +265,28 @@ mod tests {
         let c = PointerConfig::default();
         assert_eq!(c, PointerConfig::new(640, 480, 1280.0, 720.0));
         assert_eq!(c.mapping, Mapping::Relative);
-        assert_eq!(c.average_frames, 4);
-        assert_eq!(c.dead_zone, 1.5);
+        assert_eq!(c.average_frames, 1);
+        assert_eq!(c.dead_zone, 0.0);
         assert_eq!(c.gain, 1.0);
-        assert!(c.acceleration.is_none() && c.one_euro.is_none() && c.dwell.is_none());
+        assert_eq!(c.one_euro, Some(OneEuroConfig::default()));
+        assert!(c.acceleration.is_none() && c.dwell.is_none());
         assert!(!c.mirror);
         assert_eq!(c.region(), Region::new(0.0, 0.0, 639.0, 479.0));
         let p = Pointer::new(c).unwrap();
         assert_eq!(p.position(), (639.5, 359.5));
         assert!(close(p.pixel_gain(), SCALE, 1e-6));
+        // The thesis rule as published: the defaults but for the smoothing.
+        let t = PointerConfig::thesis(640, 480, 1280.0, 720.0);
+        assert_eq!((t.average_frames, t.dead_zone, t.one_euro), (4, 1.5, None));
+        assert_eq!(
+            PointerConfig {
+                average_frames: 1,
+                dead_zone: 0.0,
+                one_euro: c.one_euro,
+                ..t
+            },
+            c
+        );
     }
 
     type Edit = Box<dyn Fn(&mut PointerConfig)>;

@@ -1,12 +1,13 @@
 //! What the pointer's unit tests share: the frame interval, a seeded noise
-//! generator and a pointer built from the defaults.
+//! generator and a pointer built from the thesis rule's settings.
 
 use super::{DwellConfig, Pointer, PointerConfig};
 
 /// Frame interval used by most tests: 40 ms (25 fps), exact in binary.
 pub(super) const DT: f64 = 40.0;
 
-/// Page px per camera px with the defaults: (1280 − 1) / (640 − 1).
+/// Page px per camera px for a 640×480 camera and a 1280×720 page:
+/// (1280 − 1) / (640 − 1).
 pub(super) const SCALE: f32 = 1279.0 / 639.0;
 
 /// A small seeded generator (xorshift64*), uniform in `[-1, 1]`.
@@ -22,9 +23,11 @@ impl Rng {
     }
 }
 
-/// A pointer with the default settings as edited by `f`.
+/// A pointer with the thesis rule's settings
+/// ([`PointerConfig::thesis`] for a 640×480 camera and a 1280×720 page,
+/// which most tests check) as edited by `f`.
 pub(super) fn pointer(f: impl FnOnce(&mut PointerConfig)) -> Pointer {
-    let mut c = PointerConfig::default();
+    let mut c = PointerConfig::thesis(640, 480, 1280.0, 720.0);
     f(&mut c);
     Pointer::new(c).unwrap()
 }
