@@ -27,14 +27,18 @@ fn mapped(p: &Pointer, (x, y): (f32, f32)) -> (f64, f64) {
     }
 }
 
-/// Runs one sequence through a pointer with `config` (dwell switched on with
-/// [`DwellConfig::default`] unless set) and tallies the metrics.
+/// Runs one sequence through a pointer with `config`, its camera size
+/// replaced by the sequence's (so that one configuration serves every
+/// resolution) and dwell switched on with [`DwellConfig::default`] unless
+/// set, and tallies the metrics.
 ///
 /// # Errors
 ///
 /// A configuration the pointer rejects ([`Pointer::new`]).
 pub fn measure(seq: &TipSequence, config: &PointerConfig) -> Result<Tally, Error> {
     let config = PointerConfig {
+        camera_width: seq.width,
+        camera_height: seq.height,
         dwell: config.dwell.or(Some(DwellConfig::default())),
         ..*config
     };

@@ -3,22 +3,35 @@
 //! output. What `finger-mouse eval-pointer` prints and what
 //! `tests/pointer_eval.rs` asserts.
 //!
-//! # Inputs
+//! # Inputs: two sides
 //!
-//! Each [`TipSequence`] is the default [`Tracker`](finger_mouse::Tracker) (with its real noise) run
-//! over a synthetic scene (352×240, 30 fps) whose truth is exact. Three
-//! scenes ([`POINTER_SCENES`]):
+//! Each [`TipSequence`] is the default [`Tracker`](finger_mouse::Tracker)
+//! (with its real noise) run over a synthetic scene (30 fps) whose truth is
+//! exact. The scenes come in two sides, so that what the defaults are tuned
+//! on is not what they are reported on:
 //!
-//! * `hold`: the finger rests for 3 s at each of four spots, with 20-frame
-//!   minimum-jerk moves between them ([`hold_path`]);
-//! * `strokes`: twelve minimum-jerk strokes of 30–120 px at peak speeds from
-//!   2 to 15 px per frame, with pauses of 2–10 frames ([`strokes_path`]);
-//! * `osu`: the named scene, the letters O, S, U.
+//! * the **tune** side ([`TUNE_SCENES`], seeds [`tune_seeds`], 1–5 by default, 352×240):
+//!   * `hold`: the finger rests for 3 s at each of four spots, with 20-frame
+//!     minimum-jerk moves between them ([`hold_path`]);
+//!   * `strokes`: twelve minimum-jerk strokes of 30–120 px at peak speeds
+//!     from 2 to 15 px per frame, with pauses of 2–10 frames
+//!     ([`strokes_path`]);
+//! * the held-out **report** side ([`REPORT_SCENES`], seeds
+//!   [`report_seeds`], 101–105 by default), which nothing is tuned on:
+//!   * `targets`: a pointing clip like issue 11's, at 640×480: five 2-s
+//!     rests at random targets joined by minimum-jerk moves of random peak
+//!     speed, another generator than the tune side's ([`targets_path`]);
+//!   * `osu`: the named scene, the letters O, S, U (352×240).
 //!
-//! Each sequence goes through every pointer [`Variant`] with a 1280×720 page,
-//! time `t = frame · 1000 / fps` ms and dwell on ([`DwellConfig::default`](finger_mouse::DwellConfig::default);
-//! dwell never moves the cursor, so it does not change the other metrics).
-//! A relative pointer starts with its cursor on the mapped true start, so
+//! [`tune_one_euro`] runs on the tune side only; the defaults' goals
+//! ([`JITTER_OK`], [`LAG_OK`], no false clicks, every hold clicked once)
+//! are checked on the report side.
+//!
+//! Each sequence goes through every pointer [`Variant`] with its own camera
+//! size, a 1280×720 page, time `t = frame · 1000 / fps` ms and dwell on
+//! ([`DwellConfig::default`](finger_mouse::DwellConfig::default); dwell
+//! never moves the cursor, so it does not change the other metrics). A
+//! relative pointer starts with its cursor on the mapped true start, so
 //! that it does not hit the page edge.
 //!
 //! # Metrics
@@ -55,8 +68,8 @@
 //!   time", is kept as [`Tally::clicks_before_rest`] but is not the metric:
 //!   it calls most correct clicks at holds false, since the dwell radius
 //!   lets the dwell start during the last, slow few pixels of the move in
-//!   (on the `hold` scene, 11–15 of the 20 hold clicks of seeds 1..=5,
-//!   depending on the variant).
+//!   (15 of the 20 hold clicks on the tune side's `hold` scene, 19–20 of
+//!   the 25 on the report side's `targets`, whatever the variant).
 //! * **Holds**: stretches of truth at rest of at least [`HOLD_FRAMES`]
 //!   frames. Dwell should click each exactly once.
 //!
@@ -64,24 +77,53 @@
 //! taken.
 
 mod measure;
+mod report;
 mod scenes;
+mod side;
 mod tally;
 mod tip_sequence;
 mod tuning;
 mod variant;
 
 pub use measure::{measure, measure_all};
-pub use scenes::{hold_path, scene, strokes_path};
+pub use report::{Report, TuningCheck, evaluate, evaluate_sequences};
+pub use scenes::{
+    TARGETS_HEIGHT, TARGETS_WIDTH, hold_path, scene, strokes_path, targets_config, targets_path,
+};
+pub use side::Side;
 pub use tally::Tally;
 pub use tip_sequence::{TipSequence, track_all, track_scene};
 pub use tuning::{Tuning, TuningStep, tune_one_euro};
-pub use variant::{Variant, variants};
+pub use variant::{Variant, defaults, raw, variants};
 
-use finger_mouse::error::Error;
-use finger_mouse::pointer::OneEuroConfig;
+/// The scenes the pointer defaults are tuned on, in table order: `hold`
+/// and `strokes`, 352×240 (the tune side).
+pub const TUNE_SCENES: &[&str] = &["hold", "strokes"];
 
-/// The scenes of the pointer evaluation, in table order.
-pub const POINTER_SCENES: &[&str] = &["hold", "strokes", "osu"];
+/// The held-out scenes the pointer is reported on, in table order:
+/// `targets`, 640×480, and `osu`, 352×240 (the report side).
+pub const REPORT_SCENES: &[&str] = &["targets", "osu"];
+
+/// Every scene of the pointer evaluation: [`TUNE_SCENES`], then
+/// [`REPORT_SCENES`].
+pub const POINTER_SCENES: &[&str] = &["hold", "strokes", "targets", "osu"];
+
+/// The report side's seeds are this plus 1, 2, … (so 101, 102, …); the
+/// tune side's are 1, 2, ….
+pub const REPORT_SEED_BASE: u64 = 100;
+
+/// Most seeds per side (100), so that the sides' seeds never meet.
+pub const MAX_SEEDS: u64 = REPORT_SEED_BASE;
+
+/// The first `k` seeds of the tune side: 1 to `k`.
+pub fn tune_seeds(k: u64) -> Vec<u64> {
+    (1..=k).collect()
+}
+
+/// The first `k` seeds of the report side: 101 to `100 + k`.
+pub fn report_seeds(k: u64) -> Vec<u64> {
+    (1..=k).map(|i| REPORT_SEED_BASE + i).collect()
+}
 
 /// Page width of the evaluation, CSS px.
 pub const PAGE_WIDTH: f32 = 1280.0;
@@ -93,7 +135,7 @@ pub const REST_SPEED: f32 = 0.05;
 
 /// Frames after a stop left out of the jitter at rest (15, half a second at
 /// 30 fps): the thesis rule needs `N − 1 = 3` frames to finish a move, the
-/// tuned one-euro filter at its 0.6 Hz rest cut-off closes about 83 % of any
+/// default one-euro filter at its 1 Hz rest cut-off closes about 94 % of any
 /// remaining gap in 15 frames, and the synthetic hand keeps turning the
 /// finger (hence the tape's look) for about as long after the tip stops.
 /// Whatever still moves after that counts as jitter, creep included.
@@ -106,34 +148,27 @@ pub const MAX_LAG: usize = 10;
 /// default dwell time).
 pub const HOLD_FRAMES: usize = 60;
 
-/// Jitter at rest taken as acceptable by the one-euro tuning: RMS 0.5 page px
-/// per frame (sub-pixel shimmer).
+/// The goal for the jitter at rest (issue 11), on the report side: RMS at
+/// most 0.5 page px per frame (sub-pixel shimmer).
 pub const JITTER_OK: f64 = 0.5;
 
-/// Lag taken as acceptable by the one-euro tuning: 1 frame.
+/// The goal for the lag in motion (issue 11), on the report side: at most
+/// 1 frame.
 pub const LAG_OK: f64 = 1.0;
 
-/// The one-euro parameters of the evaluation's `one-euro` and `both` rows
-/// (camera px, Hz), from the procedure of Casiez et al. (2012) as
-/// [`tune_one_euro`] runs it: `beta = 0`, lower `min_cutoff` over
-/// [`MIN_CUTOFF_GRID`] until the jitter at rest is at most [`JITTER_OK`],
-/// then raise `beta` over [`BETA_GRID`] until the lag in motion is at most
-/// [`LAG_OK`] (and when that β makes it unsteady again, one cutoff lower
-/// and β again); `d_cutoff` stays at the paper's 1 Hz.
-///
-/// On seeds 1..=5 the procedure picks exactly these values (a test checks
-/// it; with the tracker's noise as it is now: it picked 0.6 Hz when the
-/// tracker jittered more).
-pub const TUNED_ONE_EURO: OneEuroConfig = OneEuroConfig {
-    min_cutoff: 0.8,
-    beta: 0.02,
-    d_cutoff: 1.0,
-};
+/// The jitter at rest [`tune_one_euro`] aims at on the tune side: half of
+/// [`JITTER_OK`], so that the held-out side has room.
+pub const JITTER_TARGET: f64 = JITTER_OK / 2.0;
 
-/// `min_cutoff` values tried by [`tune_one_euro`], Hz, from high to low.
-pub const MIN_CUTOFF_GRID: &[f64] = &[
-    4.0, 3.0, 2.0, 1.5, 1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2, 0.15, 0.1,
-];
+/// The lag [`tune_one_euro`] aims at on the tune side: half of [`LAG_OK`].
+/// Aimed at the goal itself, the procedure stops at a filter that meets it
+/// on the tune side with nothing to spare (the evaluation prints that run
+/// too, [`Report::tunings`]).
+pub const LAG_TARGET: f64 = LAG_OK / 2.0;
+
+/// `min_cutoff` values tried by [`tune_one_euro`], Hz, from the paper's
+/// suggested start, 1 Hz, down.
+pub const MIN_CUTOFF_GRID: &[f64] = &[1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2, 0.15, 0.1];
 
 /// `beta` values tried by [`tune_one_euro`] after `beta = 0`, from low to
 /// high.
@@ -141,71 +176,3 @@ pub const BETA_GRID: &[f64] = &[
     0.001, 0.002, 0.003, 0.005, 0.007, 0.01, 0.015, 0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3,
     0.5, 0.7, 1.0,
 ];
-
-/// The whole evaluation: per scene and pooled, a [`Tally`] per variant.
-#[derive(Debug, Clone)]
-pub struct Report {
-    /// The variants, in row order.
-    pub variants: Vec<Variant>,
-    /// Per scene of [`POINTER_SCENES`] (same order), one tally per variant.
-    pub scenes: Vec<Vec<Tally>>,
-    /// All scenes pooled, one tally per variant.
-    pub pooled: Vec<Tally>,
-    /// The one-euro tuning procedure run on these sequences (the rows use
-    /// [`TUNED_ONE_EURO`] whatever it picks).
-    pub tuning: Tuning,
-    /// Seeds used.
-    pub seeds: Vec<u64>,
-}
-
-/// Evaluates every variant on already tracked sequences
-/// (`sequences[scene][seed]`, as from [`track_all`]).
-///
-/// # Errors
-///
-/// As [`measure_all`] and [`tune_one_euro`].
-pub fn evaluate_sequences(sequences: &[Vec<TipSequence>], seeds: &[u64]) -> Result<Report, Error> {
-    let (w, h) = sequences
-        .iter()
-        .flatten()
-        .next()
-        .map_or((352, 240), |s| (s.width, s.height));
-    let variants = variants(w, h);
-    let mut scenes = Vec::new();
-    let mut pooled = vec![Tally::default(); variants.len()];
-    for seqs in sequences {
-        let mut row = Vec::new();
-        for (v, pool) in variants.iter().zip(&mut pooled) {
-            let t = measure_all(seqs, &v.config)?;
-            pool.merge(&t);
-            row.push(t);
-        }
-        scenes.push(row);
-    }
-    let rest: Vec<TipSequence> = sequences
-        .iter()
-        .flatten()
-        .filter(|s| s.scene == "hold")
-        .map(TipSequence::leading_rest)
-        .collect();
-    let rest: Vec<&TipSequence> = rest.iter().collect();
-    let all: Vec<&TipSequence> = sequences.iter().flatten().collect();
-    let tuning = tune_one_euro(&rest, &all, w, h)?;
-    Ok(Report {
-        variants,
-        scenes,
-        pooled,
-        tuning,
-        seeds: seeds.to_vec(),
-    })
-}
-
-/// Tracks every scene for every seed ([`track_all`]) and evaluates
-/// ([`evaluate_sequences`]).
-///
-/// # Errors
-///
-/// As [`track_all`] and [`evaluate_sequences`].
-pub fn evaluate(seeds: &[u64]) -> Result<Report, Error> {
-    evaluate_sequences(&track_all(seeds)?, seeds)
-}

@@ -1,9 +1,10 @@
-//! The scenes of the pointer evaluation: the `hold` and `strokes` paths, and
-//! [`scene`] for every name of [`POINTER_SCENES`].
+//! The scenes of the pointer evaluation: the `hold` and `strokes` paths (the
+//! tune side), the `targets` path (the report side), and [`scene`] for every
+//! name of [`POINTER_SCENES`].
 
 use super::POINTER_SCENES;
 use finger_mouse::error::Error;
-use finger_mouse::scenes::{Path, Scene, SceneConfig};
+use finger_mouse::scenes::{DEFAULT_WIDTH, Path, Scene, SceneConfig};
 
 /// A small seeded generator (splitmix64), for the paths' perturbations.
 struct Mix(u64);
@@ -74,7 +75,58 @@ pub fn strokes_path(seed: u64) -> Path {
     p.pause(10.0)
 }
 
-/// The scene `name` of [`POINTER_SCENES`] with `seed`, at 352×240, 30 fps.
+/// Frame width of the `targets` scene, px (640).
+pub const TARGETS_WIDTH: u32 = 640;
+/// Frame height of the `targets` scene, px (480).
+pub const TARGETS_HEIGHT: u32 = 480;
+
+/// Rests of the `targets` path (5).
+const TARGET_RESTS: usize = 5;
+/// Frames of each rest of the `targets` path (60: 2 s at 30 fps).
+const TARGET_REST_FRAMES: f32 = 60.0;
+
+/// The `targets` path (640×480 px, frames at 30 fps), a different generator
+/// from [`hold_path`] and [`strokes_path`]: five rests of 60 frames (2 s)
+/// at random targets in `[70, 570] × [70, 340]`, each at least 120 px from
+/// the one before, joined by minimum-jerk moves whose peak speed is drawn
+/// from 4 to 16 px per frame (so they last `1.875 L / v` frames, at least
+/// 12), then 10 frames of rest more, so that the last rest is followed by a
+/// frame like the others.
+pub fn targets_path(seed: u64) -> Path {
+    let mut r = Mix(seed ^ 0x5447_5453);
+    let target = |r: &mut Mix| (r.range(70.0, 570.0), r.range(70.0, 340.0));
+    let mut at = target(&mut r);
+    let mut p = Path::new(at).pause(TARGET_REST_FRAMES);
+    for _ in 1..TARGET_RESTS {
+        let to = loop {
+            let t = target(&mut r);
+            if (t.0 - at.0).hypot(t.1 - at.1) >= 120.0 {
+                break t;
+            }
+        };
+        let l = (to.0 - at.0).hypot(to.1 - at.1);
+        let frames = (1.875 * l / r.range(4.0, 16.0)).max(12.0).round();
+        p = p.line_to(to, frames).pause(TARGET_REST_FRAMES);
+        at = to;
+    }
+    p.pause(10.0)
+}
+
+/// The look of the `targets` scene: [`SceneConfig::default`] at
+/// [`TARGETS_WIDTH`] × [`TARGETS_HEIGHT`], the tape scaled with the width
+/// (16 px at 352 px: 29 px).
+pub fn targets_config() -> SceneConfig {
+    let c = SceneConfig::default();
+    SceneConfig {
+        width: TARGETS_WIDTH,
+        height: TARGETS_HEIGHT,
+        tape_size: c.tape_size * TARGETS_WIDTH as f32 / DEFAULT_WIDTH as f32,
+        ..c
+    }
+}
+
+/// The scene `name` of [`POINTER_SCENES`] with `seed`, at 30 fps: `hold`,
+/// `strokes` and `osu` at 352×240, `targets` at 640×480.
 ///
 /// # Errors
 ///
@@ -83,6 +135,7 @@ pub fn scene(name: &str, seed: u64) -> Result<Scene, Error> {
     match name {
         "hold" => Scene::from_path(hold_path(seed), SceneConfig::default(), seed),
         "strokes" => Scene::from_path(strokes_path(seed), SceneConfig::default(), seed),
+        "targets" => Scene::from_path(targets_path(seed), targets_config(), seed),
         "osu" => Scene::named("osu", seed),
         _ => Err(Error::UnknownName {
             kind: "pointer scene",

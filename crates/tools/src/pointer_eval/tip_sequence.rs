@@ -1,7 +1,7 @@
 //! [`TipSequence`]: the tracker's tips over a scene, and tracking the
 //! evaluation's scenes.
 
-use super::{POINTER_SCENES, REST_SPEED, scene};
+use super::{REST_SPEED, scene};
 use finger_mouse::error::Error;
 use finger_mouse::frame::Frame;
 use finger_mouse::scenes::Scene;
@@ -89,23 +89,24 @@ pub fn track_scene(scene: &Scene, config: TrackerConfig, seed: u64) -> Result<Ti
     })
 }
 
-/// The default tracker over every scene of [`POINTER_SCENES`] for every
-/// seed: `result[scene][seed]`. Runs on up to as many threads as the machine
-/// has cores.
+/// The default tracker over every scene of `scenes` (names of
+/// [`POINTER_SCENES`](super::POINTER_SCENES)) for every seed:
+/// `result[scene][seed]`. Runs on up to as many threads as the machine has
+/// cores.
 ///
 /// # Errors
 ///
 /// The first error of [`scene`] or [`track_scene`] in job order, or
 /// [`Error::Io`] if a tracking thread panicked.
-pub fn track_all(seeds: &[u64]) -> Result<Vec<Vec<TipSequence>>, Error> {
+pub fn track_all(scenes: &[&str], seeds: &[u64]) -> Result<Vec<Vec<TipSequence>>, Error> {
     let n = seeds.len();
-    let jobs = POINTER_SCENES.len() * n;
+    let jobs = scenes.len() * n;
     let threads = std::thread::available_parallelism()
         .map_or(1, |t| t.get())
         .clamp(1, jobs.max(1));
     // Job j is scene j / n, seed j % n.
     let run = |j: usize| -> Result<TipSequence, Error> {
-        let (name, seed) = (POINTER_SCENES[j / n], seeds[j % n]);
+        let (name, seed) = (scenes[j / n], seeds[j % n]);
         let mut seq = track_scene(&scene(name, seed)?, TrackerConfig::default(), seed)?;
         seq.scene = name.to_string();
         Ok(seq)
@@ -131,7 +132,7 @@ pub fn track_all(seeds: &[u64]) -> Result<Vec<Vec<TipSequence>>, Error> {
         return Err(Error::Io("a tracking thread panicked".into()));
     }
     done.sort_by_key(|d| d.0);
-    let mut out: Vec<Vec<TipSequence>> = Vec::with_capacity(POINTER_SCENES.len());
+    let mut out: Vec<Vec<TipSequence>> = Vec::with_capacity(scenes.len());
     for (j, r) in done {
         if j % n == 0 {
             out.push(Vec::with_capacity(n));

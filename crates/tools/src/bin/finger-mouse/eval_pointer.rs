@@ -1,14 +1,15 @@
 //! `finger-mouse eval-pointer [--seeds K]`: the pointer's tables (jitter at
-//! rest, lag, path error, dwell clicks; all scenes pooled, then per scene)
-//! and the one-euro tuning's trace, as Markdown, from
+//! rest, lag, path error, dwell clicks), first for the tune side, then for
+//! the held-out report side (all scenes pooled, then per scene), and the
+//! one-euro tuning's trace, as Markdown, from
 //! [`finger_mouse_tools::pointer_eval`].
 
 use crate::CliError;
 use crate::flags;
-use finger_mouse::Mapping;
+use finger_mouse::{Mapping, OneEuroConfig, PointerConfig};
 use finger_mouse_tools::pointer_eval::{
-    HOLD_FRAMES, MAX_LAG, POINTER_SCENES, REST_SPEED, Report, SETTLE_FRAMES, TUNED_ONE_EURO, Tally,
-    Tuning, Variant, evaluate,
+    HOLD_FRAMES, MAX_LAG, REST_SPEED, SETTLE_FRAMES, Side, TARGETS_HEIGHT, TARGETS_WIDTH, Tally,
+    TuningCheck, Variant, evaluate,
 };
 use lexopt::Parser;
 use std::io::Write;
@@ -27,12 +28,20 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
         }
     }
     let seeds = flags::seed_count(seeds, 5)?;
-    let report = evaluate(&(1..=seeds).collect::<Vec<_>>())?;
+    let report = evaluate(seeds)?;
     let out = std::io::stdout();
     let mut out = out.lock();
-    write_preamble(&mut out, seeds, &report.tuning)?;
-    write_tables(&mut out, &report)?;
-    write_tuning(&mut out, &report.tuning)?;
+    write_preamble(&mut out)?;
+    for side in [&report.tune, &report.report] {
+        write_side(&mut out, &report.variants, side)?;
+    }
+    writeln!(
+        out,
+        "\n### one-euro tuning (tune side; relative, N = 1, no dead zone)"
+    )?;
+    for check in &report.tunings {
+        write_tuning(&mut out, check)?;
+    }
     out.flush()?;
     Ok(())
 }
@@ -46,57 +55,91 @@ fn cell(v: f64, decimals: usize) -> String {
     }
 }
 
-/// The paragraph before the tables: what each metric means.
-fn write_preamble(out: &mut impl Write, seeds: u64, tuning: &Tuning) -> std::io::Result<()> {
-    let e = tuning.chosen;
-    writeln!(
-        out,
-        "Pointer on the default tracker's tips (352×240 camera, 30 fps, 1280×720 page), pooled \
-         over {seeds} seeds. Jitter: cursor motion per frame, page px, truth at rest \
-         (< {REST_SPEED} px/frame) for more than {SETTLE_FRAMES} frames. Lag: peak of the \
-         velocity cross-correlation, 0–{MAX_LAG} frames. Path error: RMS page px (relative: \
-         best offset removed). False click: the mapped truth left the dwell radius in the \
-         dwell time before it. Holds: rest ≥ {HOLD_FRAMES} frames, clicked exactly once. \
-         One-euro: minCutoff {} Hz, beta {}, dCutoff {} Hz (the tuning procedure on these \
-         seeds picks {} / {} / {}).",
-        TUNED_ONE_EURO.min_cutoff,
-        TUNED_ONE_EURO.beta,
-        TUNED_ONE_EURO.d_cutoff,
-        e.min_cutoff,
-        e.beta,
-        e.d_cutoff
+/// A one-euro filter's parameters, `minCutoff / beta / dCutoff`.
+fn one_euro(e: &OneEuroConfig) -> String {
+    format!(
+        "minCutoff {} Hz, beta {}, dCutoff {} Hz",
+        e.min_cutoff, e.beta, e.d_cutoff
     )
 }
 
-/// The pointer table for all scenes pooled, then one per scene.
-fn write_tables(out: &mut impl Write, report: &Report) -> std::io::Result<()> {
-    let tables = std::iter::once(("all scenes", &report.pooled))
-        .chain(POINTER_SCENES.iter().copied().zip(&report.scenes));
-    for (name, tallies) in tables {
-        writeln!(out, "\n### {name}\n")?;
-        writeln!(
-            out,
-            "| pointer | mapping | jitter at rest RMS / max | lag (frames) | path error | \
-             false clicks / min of motion (count) | holds clicked once |"
-        )?;
-        writeln!(out, "|---|---|---:|---:|---:|---:|---:|")?;
-        for (v, t) in report.variants.iter().zip(tallies.iter()) {
-            writeln!(out, "{}", row(v, t))?;
-        }
+/// The paragraph before the tables: the sides, what each metric means and
+/// the variants.
+fn write_preamble(out: &mut impl Write) -> std::io::Result<()> {
+    let d = PointerConfig::default();
+    let filter = d
+        .one_euro
+        .as_ref()
+        .map_or("no one-euro filter".into(), one_euro);
+    writeln!(
+        out,
+        "Pointer on the default tracker's tips (30 fps, 1280×720 page). **Tune** side: \
+         \"hold\" and \"strokes\", 352×240 (the one-euro tuning runs here). **Report** side, \
+         held out (nothing is tuned on it): \"targets\", {TARGETS_WIDTH}×{TARGETS_HEIGHT}, five \
+         2-s rests at random targets, and \"osu\", 352×240, other seeds. Jitter: cursor motion \
+         per frame, page px, truth at rest (< {REST_SPEED} px/frame) for more than \
+         {SETTLE_FRAMES} frames. Lag: peak of the velocity cross-correlation, 0–{MAX_LAG} \
+         frames. Path error: RMS page px (relative: best offset removed). False click: the \
+         mapped truth left the dwell radius in the dwell time before it. Holds: rest ≥ \
+         {HOLD_FRAMES} frames, clicked exactly once. Rows: raw (N = 1, no dead zone, no \
+         filter), thesis (N = 4, dead zone 1.5 camera px, no filter, as published), default \
+         (`PointerConfig::new`: N = {}, dead zone {} camera px, {filter}).",
+        d.average_frames, d.dead_zone
+    )
+}
+
+/// One side: its pooled table, then one per scene.
+fn write_side(out: &mut impl Write, variants: &[Variant], side: &Side) -> std::io::Result<()> {
+    let held_out = if side.name == "report" {
+        ", held out"
+    } else {
+        ""
+    };
+    let seeds = match (side.seeds.first(), side.seeds.last()) {
+        (Some(a), Some(b)) => format!("{a}–{b}"),
+        _ => "none".into(),
+    };
+    writeln!(
+        out,
+        "\n### {} side{held_out}: {}, seeds {seeds}",
+        side.name,
+        side.scenes.join(", ")
+    )?;
+    write_table(out, variants, &side.pooled)?;
+    for (scene, tallies) in side.scenes.iter().zip(&side.per_scene) {
+        writeln!(out, "\n#### {}: {scene}", side.name)?;
+        write_table(out, variants, tallies)?;
     }
     Ok(())
 }
 
-/// One variant's row of a pointer table.
-fn row(v: &Variant, t: &Tally) -> String {
-    format!(
-        "| {} | {} | {} / {} | {} | {} | {} ({}) | {} of {} |",
-        v.name,
-        if v.config.mapping == Mapping::Relative {
+/// A pointer table: one row per variant.
+fn write_table(
+    out: &mut impl Write,
+    variants: &[Variant],
+    tallies: &[Tally],
+) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "\n| pointer | mapping | jitter at rest RMS / max | lag (frames) | path error | \
+         false clicks / min of motion (count) | holds clicked once |"
+    )?;
+    writeln!(out, "|---|---|---:|---:|---:|---:|---:|")?;
+    for (v, t) in variants.iter().zip(tallies) {
+        let mapping = if v.config.mapping == Mapping::Relative {
             "relative"
         } else {
             "absolute"
-        },
+        };
+        writeln!(out, "| {} | {mapping} | {} |", v.name, cells(t))?;
+    }
+    Ok(())
+}
+
+/// A tally's metric cells, `|`-separated.
+fn cells(t: &Tally) -> String {
+    format!(
+        "{} / {} | {} | {} | {} ({}) | {} of {}",
         cell(t.jitter_rms(), 2),
         if t.rest_frames == 0 {
             "–".into()
@@ -112,18 +155,25 @@ fn row(v: &Variant, t: &Tally) -> String {
     )
 }
 
-/// The one-euro tuning's trace: every configuration tried, in order.
-fn write_tuning(out: &mut impl Write, tuning: &Tuning) -> std::io::Result<()> {
+/// One run of the one-euro tuning: its targets, its trace, its pick and
+/// the pick on the report side.
+fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()> {
+    let t = &check.tuning;
+    let is_default = PointerConfig::default().one_euro == Some(t.chosen);
     writeln!(
         out,
-        "\n### one-euro tuning (relative, N = 1, no dead zone)\n"
+        "\n#### aimed at jitter ≤ {} and lag ≤ {}: picks {}{}\n",
+        t.jitter_target,
+        t.lag_target,
+        one_euro(&t.chosen),
+        if is_default { " (the default)" } else { "" }
     )?;
     writeln!(
         out,
-        "| minCutoff (Hz) | beta | jitter at rest RMS (first hold) | lag (frames) |"
+        "| minCutoff (Hz) | beta | jitter at rest RMS (first holds) | lag (frames) |"
     )?;
     writeln!(out, "|---:|---:|---:|---:|")?;
-    for s in &tuning.steps {
+    for s in &t.steps {
         writeln!(
             out,
             "| {} | {} | {} | {} |",
@@ -133,5 +183,10 @@ fn write_tuning(out: &mut impl Write, tuning: &Tuning) -> std::io::Result<()> {
             cell(s.lag, 2)
         )?;
     }
-    Ok(())
+    writeln!(
+        out,
+        "\nThe pick on the report side (relative, N = 1, no dead zone): jitter at rest RMS / max, \
+         lag, path error, false clicks / min (count), holds clicked once: {}.",
+        cells(&check.report).replace(" | ", "; ")
+    )
 }
