@@ -86,7 +86,7 @@ mod tuning;
 mod variant;
 
 pub use measure::{measure, measure_all};
-pub use report::{Report, TuningCheck, evaluate, evaluate_sequences};
+pub use report::{DeadZoneCheck, Report, TuningCheck, evaluate, evaluate_sequences};
 pub use scenes::{
     TARGETS_HEIGHT, TARGETS_WIDTH, hold_path, scene, strokes_path, targets_config, targets_path,
 };
@@ -176,3 +176,7 @@ pub const BETA_GRID: &[f64] = &[
     0.001, 0.002, 0.003, 0.005, 0.007, 0.01, 0.015, 0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3,
     0.5, 0.7, 1.0,
 ];
+
+/// Dead zones tried on top of the defaults, camera px per frame
+/// ([`Report::dead_zones`]).
+pub const DEAD_ZONE_GRID: &[f32] = &[0.0, 0.1, 0.2, 0.5, 1.0];

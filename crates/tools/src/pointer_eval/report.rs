@@ -2,9 +2,9 @@
 //! and measures it.
 
 use super::{
-    JITTER_OK, JITTER_TARGET, LAG_OK, LAG_TARGET, MAX_SEEDS, REPORT_SCENES, Side, TUNE_SCENES,
-    Tally, TipSequence, Tuning, Variant, measure_all, raw, report_seeds, track_all, tune_one_euro,
-    tune_seeds, variants,
+    DEAD_ZONE_GRID, JITTER_OK, JITTER_TARGET, LAG_OK, LAG_TARGET, MAX_SEEDS, REPORT_SCENES, Side,
+    TUNE_SCENES, Tally, TipSequence, Tuning, Variant, defaults, measure_all, raw, report_seeds,
+    track_all, tune_one_euro, tune_seeds, variants,
 };
 use finger_mouse::error::Error;
 use finger_mouse::pointer::{Mapping, PointerConfig};
@@ -17,6 +17,17 @@ pub struct TuningCheck {
     pub tuning: Tuning,
     /// The pick (relative, `N = 1`, no dead zone) over the report side,
     /// pooled.
+    pub report: Tally,
+}
+
+/// A dead zone on top of the defaults (relative mapping), on both sides.
+#[derive(Debug, Clone)]
+pub struct DeadZoneCheck {
+    /// The dead zone, camera px.
+    pub dead_zone: f32,
+    /// Over the tune side, pooled.
+    pub tune: Tally,
+    /// Over the report side, pooled.
     pub report: Tally,
 }
 
@@ -36,6 +47,8 @@ pub struct Report {
     /// [`JITTER_OK`] and [`LAG_OK`] (for comparison). The rows use the
     /// defaults whatever it picks.
     pub tunings: Vec<TuningCheck>,
+    /// The defaults with each dead zone of [`DEAD_ZONE_GRID`] (relative).
+    pub dead_zones: Vec<DeadZoneCheck>,
 }
 
 impl Report {
@@ -81,10 +94,23 @@ pub fn evaluate_sequences(
         let report = measure_all(report.iter().flatten(), &pick)?;
         tunings.push(TuningCheck { tuning, report });
     }
+    let mut dead_zones = Vec::new();
+    for &dead_zone in DEAD_ZONE_GRID {
+        let c = PointerConfig {
+            dead_zone,
+            ..defaults(Mapping::Relative)
+        };
+        dead_zones.push(DeadZoneCheck {
+            dead_zone,
+            tune: measure_all(tune.iter().flatten(), &c)?,
+            report: measure_all(report.iter().flatten(), &c)?,
+        });
+    }
     Ok(Report {
         tune: Side::measure("tune", TUNE_SCENES, tune_seeds, tune, &variants)?,
         report: Side::measure("report", REPORT_SCENES, report_seeds, report, &variants)?,
         tunings,
+        dead_zones,
         variants,
     })
 }

@@ -8,8 +8,8 @@ use crate::CliError;
 use crate::flags;
 use finger_mouse::{Mapping, OneEuroConfig, PointerConfig};
 use finger_mouse_tools::pointer_eval::{
-    HOLD_FRAMES, MAX_LAG, REST_SPEED, SETTLE_FRAMES, Side, TARGETS_HEIGHT, TARGETS_WIDTH, Tally,
-    TuningCheck, Variant, evaluate,
+    DeadZoneCheck, HOLD_FRAMES, MAX_LAG, REST_SPEED, SETTLE_FRAMES, Side, TARGETS_HEIGHT,
+    TARGETS_WIDTH, Tally, TuningCheck, Variant, evaluate,
 };
 use lexopt::Parser;
 use std::io::Write;
@@ -42,6 +42,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     for check in &report.tunings {
         write_tuning(&mut out, check)?;
     }
+    write_dead_zones(&mut out, &report.dead_zones)?;
     out.flush()?;
     Ok(())
 }
@@ -189,4 +190,21 @@ fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()
          lag, path error, false clicks / min (count), holds clicked once: {}.",
         cells(&check.report).replace(" | ", "; ")
     )
+}
+
+/// The defaults with a dead zone on top, both sides (relative).
+fn write_dead_zones(out: &mut impl Write, checks: &[DeadZoneCheck]) -> std::io::Result<()> {
+    writeln!(out, "\n### a dead zone on top of the defaults (relative)\n")?;
+    writeln!(
+        out,
+        "| dead zone (camera px) | side | jitter at rest RMS / max | lag (frames) | path error | \
+         false clicks / min of motion (count) | holds clicked once |"
+    )?;
+    writeln!(out, "|---:|---|---:|---:|---:|---:|---:|")?;
+    for c in checks {
+        for (side, t) in [("tune", &c.tune), ("report", &c.report)] {
+            writeln!(out, "| {} | {side} | {} |", c.dead_zone, cells(t))?;
+        }
+    }
+    Ok(())
 }
