@@ -126,6 +126,11 @@ export interface FingerMouseOptions {
   /** 'auto' (default): find the marker by itself; 'manual': wait for initAt/initBox. */
   init?: 'auto' | 'manual';
   tracker?: TrackerOptions;
+  /**
+   * Pointer options over the package's defaults (`new Pointer()`'s: no
+   * averaging, no dead zone, one-euro smoothing); `mirror` defaults as
+   * above, the page size is the window's and the camera size the stream's.
+   */
   pointer?: PointerOptions;
   /** The cursor element (default: one is made), or false for none. */
   cursor?: HTMLElement | false;

@@ -392,6 +392,9 @@ export class FingerMouse extends EventTarget {
     }
     this.#canvas = o.canvas ?? document.createElement('canvas');
     this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
+    // Every pointer setting not given here or in `pointer` is the core's
+    // default (PointerConfig::new: no averaging, no dead zone, the tuned
+    // one-euro filter), so the numbers live in one place.
     this.#pointer = new Pointer({
       mirror: o.mirror ?? this.#isUserFacing(),
       ...(o.pointer ?? {}),

@@ -179,11 +179,15 @@ export class Tracker {
   free(): void;
 }
 
-/** One-euro filter parameters (Casiez et al. 2012), on the tip in camera px. */
+/**
+ * One-euro filter parameters (Casiez et al. 2012), on the tip in camera px.
+ * The defaults are the pointer's (tuned by the paper's procedure on the
+ * pointer evaluation's tune side; docs/results.md, "Pointer").
+ */
 export interface OneEuroOptions {
   /** Hz, > 0 (default 1). */
   minCutoff?: number;
-  /** Per camera px/s, ≥ 0 (default 0.01). */
+  /** Per camera px/s, ≥ 0 (default 0.05). */
   beta?: number;
   /** Hz, > 0 (default 1). */
   dCutoff?: number;
@@ -227,11 +231,11 @@ export interface Region {
  * settings in use for `setOptions`), `true` (defaults) or `false`/`null` (off).
  */
 export interface PointerOptions {
-  /** `'relative'` (the thesis rule, like a mouse; default) or `'absolute'`. */
+  /** `'relative'` (like a mouse, as in the thesis; default) or `'absolute'`. */
   mapping?: 'relative' | 'absolute';
-  /** Frames averaged, 1 to 64 (default 4). */
+  /** Frames averaged, 1 to 64 (default 1: none; the thesis rule as published: 4). */
   averageFrames?: number;
-  /** Dead zone, camera px, 0 to 1000 (default 1.5). */
+  /** Dead zone, camera px, 0 to 1000 (default 0: none; the thesis rule as published: 1.5). */
   deadZone?: number;
   /** Gain, > 0 to 100 (default 1: the valid region's width maps onto the page's). */
   gain?: number;
@@ -247,7 +251,12 @@ export interface PointerOptions {
   pageHeight?: number;
   /** Mirror x (for a user-facing camera; default false). */
   mirror?: boolean;
-  /** One-euro smoothing of the tip (default off). */
+  /**
+   * One-euro smoothing of the tip (default on, with the OneEuroOptions
+   * defaults: jitter at rest 0.02 page px RMS with 0.5 frames of lag on the
+   * pointer evaluation's held-out scenes). `false`/`null`, with
+   * `averageFrames: 4, deadZone: 1.5`: the thesis rule as published.
+   */
   oneEuro?: OneEuroOptions | boolean | null;
   /** Dwell clicking (default off). */
   dwell?: DwellOptions | boolean | null;

@@ -3,7 +3,7 @@
 // task; where the tip is, where the cursor goes, when a dwell clicks and the
 // Fitts statistics are all decided in Rust (src/), through js/.
 
-import init, { FingerMouse, FittsSession, isFingerMouseEvent, listCameras } from './js/index.js';
+import init, { FingerMouse, FittsSession, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -18,10 +18,11 @@ const DEFAULTS = Object.freeze({
   particles: 50,
   overlay: { particles: true, window: true, trail: true, region: true },
   mapping: 'relative',
-  averageFrames: 4,
-  deadZone: 1.5,
+  // null: the package's default (POINTER_DEFAULTED below).
+  averageFrames: null,
+  deadZone: null,
   gain: 1,
-  oneEuro: false,
+  oneEuro: null,
   dwell: true,
   dwellTime: 1000,
   dwellRadius: 25,
@@ -29,9 +30,31 @@ const DEFAULTS = Object.freeze({
   customRegion: null,
 });
 
+// The pointer settings the page leaves to the package: null in DEFAULTS,
+// read from the core's own defaults (`new Pointer().options`) once it is
+// loaded, so that the page restates no number (docs/results.md, "Pointer").
+const POINTER_DEFAULTED = ['averageFrames', 'deadZone', 'oneEuro'];
+// What the page saved before it left them to the package: the thesis rule.
+// Saved as they were, they are dropped (the package's defaults then apply).
+const OLD_POINTER_DEFAULTS = { averageFrames: 4, deadZone: 1.5, oneEuro: false };
+let corePointer = {};
+
+function readCorePointer() {
+  const p = new Pointer({});
+  try {
+    const o = p.options;
+    return { averageFrames: o.averageFrames, deadZone: o.deadZone, oneEuro: o.oneEuro };
+  } finally {
+    p.free();
+  }
+}
+
 function load() {
   try {
     const saved = JSON.parse(localStorage.getItem(STORE) ?? '{}');
+    if (POINTER_DEFAULTED.every((k) => saved[k] === OLD_POINTER_DEFAULTS[k])) {
+      for (const k of POINTER_DEFAULTED) delete saved[k];
+    }
     return { ...structuredClone(DEFAULTS), ...saved, overlay: { ...DEFAULTS.overlay, ...(saved.overlay ?? {}) } };
   } catch {
     return structuredClone(DEFAULTS);
@@ -152,12 +175,15 @@ function showStatus(d) {
 
 function pointerOptions() {
   const s = settings;
+  // The package's default where the page has none of its own (a boolean
+  // oneEuro switches the filter; the default is its parameters or null).
+  const own = (k) => s[k] ?? corePointer[k];
   return {
     mapping: s.mapping,
-    averageFrames: s.averageFrames,
-    deadZone: s.deadZone,
+    averageFrames: own('averageFrames'),
+    deadZone: own('deadZone'),
     gain: s.gain,
-    oneEuro: s.oneEuro,
+    oneEuro: own('oneEuro'),
     dwell: s.dwell ? { timeMs: s.dwellTime, radius: s.dwellRadius } : false,
     validRegion: regionBox(),
     mirror: mirrored,
@@ -200,8 +226,9 @@ const fields = {
 function toControls() {
   for (const [key, [id, kind]] of Object.entries(fields)) {
     const el = $(id);
-    if (kind === 'checked') el.checked = settings[key];
-    else el.value = String(settings[key]);
+    const v = settings[key] ?? corePointer[key];
+    if (kind === 'checked') el.checked = Boolean(v);
+    else el.value = v === undefined ? '' : String(v);
   }
   for (const k of Object.keys(settings.overlay)) $(`ov-${k}`).checked = settings.overlay[k];
   $('mirror').checked = settings.mirror ?? true;
@@ -646,6 +673,8 @@ toControls();
 showState('idle');
 addEventListener('pagehide', stop);
 await init();
+corePointer = readCorePointer();
+toControls();
 refreshCameras();
 if (params.has('demo')) start(true);
 else if (params.has('start')) start(false);
