@@ -19,8 +19,8 @@ use glam::DVec2;
 /// 6 false clicks per minute of motion with the thesis rule). The one-euro
 /// filter trails a finger that starts to move off slowly; judged on its
 /// output, the dwell begun where the finger stopped went on while the finger
-/// left (1 to 3 false clicks on the evaluation's tune side, 0 judged on the
-/// observed tip).
+/// left (up to 3 false clicks on the evaluation's tune side, 1 with the
+/// default filter; 0 judged on the observed tip).
 ///
 /// Rules, exactly:
 /// * A dwell starts at the pointed-at position (its anchor). While it stays
