@@ -224,7 +224,10 @@ test('Pointer: options, update with NaN for no tip, setOptions keeps the rest, e
   assert.throws(() => new Pointer({ oneEuro: 3 }), /oneEuro = 3 is not allowed: it must be an object, true \(the defaults\), or false \/ null \(off\)/);
   const p = new Pointer({ cameraWidth: 352, cameraHeight: 240, pageWidth: 800, pageHeight: 600, dwell: { timeMs: 300, stableMs: 0 } });
   assert.deepEqual(p.options.dwell, { timeMs: 300, radius: 25, cooldownMs: 500, stableMs: 0 });
-  assert.equal(p.options.oneEuro, null);
+  // The default pointer: the one-euro filter, no averaging, no dead zone.
+  assert.deepEqual(p.options.oneEuro, { minCutoff: 1, beta: 0.05, dCutoff: 1 });
+  assert.equal(p.options.averageFrames, 1);
+  assert.equal(p.options.deadZone, 0);
   assert.deepEqual([p.x, p.y], [399.5, 299.5]);
   let s = p.update(100, 100, 0);
   assert.equal(s.status, 'still');
@@ -242,7 +245,7 @@ test('Pointer: options, update with NaN for no tip, setOptions keeps the rest, e
   p.setOptions({ gain: 2, dwell: false, oneEuro: true, validRegion: { x: 10, y: 10, width: 300, height: 200 } });
   assert.equal(p.options.gain, 2);
   assert.equal(p.options.dwell, null);
-  assert.deepEqual(p.options.oneEuro, { minCutoff: 1, beta: 0.01, dCutoff: 1 });
+  assert.deepEqual(p.options.oneEuro, { minCutoff: 1, beta: 0.05, dCutoff: 1 });
   assert.equal(p.options.pageWidth, 800);
   assert.equal(p.update(1, 1, 2000).status, 'outside-region');
   p.pause();

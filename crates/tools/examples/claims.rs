@@ -26,10 +26,7 @@ fn main() {
         curved: set,
         ..learned
     };
-    let with = |config: TrackerConfig, adaptive: AdaptiveAr| TrackerConfig {
-        adaptive,
-        ..config
-    };
+    let with = |config: TrackerConfig, adaptive: AdaptiveAr| TrackerConfig { adaptive, ..config };
     let published = TrackerConfig::published(Method::Adaptive, 50);
     let rows: Vec<(&str, TrackerConfig)> = vec![
         ("adaptive-50, switching (published)", published),
@@ -59,7 +56,10 @@ fn main() {
         Split::Report.scene_names().join(", ")
     );
     println!();
-    let sizes: Vec<String> = SPLIT_SIZES.iter().map(|(w, h)| format!("{w}×{h}")).collect();
+    let sizes: Vec<String> = SPLIT_SIZES
+        .iter()
+        .map(|(w, h)| format!("{w}×{h}"))
+        .collect();
     println!("| tracker | {} |", sizes.join(" | "));
     println!("|---|{}", "---:|".repeat(sizes.len()));
     let mut cells: Vec<Vec<String>> = vec![Vec::new(); rows.len()];
