@@ -130,15 +130,29 @@ fn golden_run_through_the_zero_copy_path_matches_native() {
     console_log!("largest position difference from the native golden run: {worst} px");
 }
 
-#[wasm_bindgen_test]
-fn bad_tracker_options_throw_readable_errors() {
+/// The arguments of a good `new Tracker(rgba, width, height, box)`: the
+/// golden scene's first frame, its size and its starting box.
+fn good_tracker_arguments() -> (JsValue, JsValue, JsValue, JsValue) {
     let mut s = scene();
     let f: JsValue = first_frame(&mut s).into();
     let (w, h) = (num(s.width() as f64), num(s.height() as f64));
-    let b: JsValue = s.initial_box().into();
-    let new = |rgba: &JsValue, w: &JsValue, h: &JsValue, b: &JsValue, o: &str| {
-        JsTracker::new(rgba, w, h, b, &json(o))
-    };
+    (f, w, h, s.initial_box().into())
+}
+
+/// `new Tracker(rgba, width, height, box, options)` with the options as JSON.
+fn new(
+    rgba: &JsValue,
+    w: &JsValue,
+    h: &JsValue,
+    b: &JsValue,
+    o: &str,
+) -> Result<JsTracker, JsError> {
+    JsTracker::new(rgba, w, h, b, &json(o))
+}
+
+#[wasm_bindgen_test]
+fn bad_tracker_options_throw_readable_errors() {
+    let (f, w, h, b) = good_tracker_arguments();
     assert_msg(
         new(&f, &w, &h, &b, r#"{"partciles": 50}"#),
         &[
@@ -197,13 +211,7 @@ fn bad_tracker_options_throw_readable_errors() {
 
 #[wasm_bindgen_test]
 fn bad_boxes_sizes_and_frames_throw_readable_errors() {
-    let mut s = scene();
-    let f: JsValue = first_frame(&mut s).into();
-    let (w, h) = (num(s.width() as f64), num(s.height() as f64));
-    let b: JsValue = s.initial_box().into();
-    let new = |rgba: &JsValue, w: &JsValue, h: &JsValue, b: &JsValue, o: &str| {
-        JsTracker::new(rgba, w, h, b, &json(o))
-    };
+    let (f, w, h, b) = good_tracker_arguments();
     assert_msg(
         new(
             &f,
