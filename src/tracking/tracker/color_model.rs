@@ -142,6 +142,48 @@ impl ColorModel {
     }
 }
 
+/// `h₀ / (h₀ + h_background)` per bin: how much more each colour belongs to
+/// the marker than to its background in `frame`, the background being the
+/// pixels of `area` (every `step`-th one a row and a column, from its
+/// top-left corner; clipped to the frame) outside `window`, normalised to a
+/// histogram. 0 for the colours the reference lacks. The whole-frame search
+/// (the frame, every second pixel) and the refinement (the ring one window
+/// wide around the window, every pixel) both weigh colours by it.
+pub(super) fn marker_ratio(
+    frame: &Frame,
+    window: Rect,
+    area: Rect,
+    step: u32,
+    reference: &Reference,
+    bins: &BinMap,
+) -> Vec<f32> {
+    let x0 = area.x.max(0) as u32;
+    let y0 = area.y.max(0) as u32;
+    let x1 = (area.x as i64 + area.width as i64).clamp(0, frame.width() as i64) as u32;
+    let y1 = (area.y as i64 + area.height as i64).clamp(0, frame.height() as i64) as u32;
+    let mut background = vec![0.0f32; bins.bin_count()];
+    let mut count = 0.0f32;
+    for y in (y0..y1).step_by(step.max(1) as usize) {
+        for x in (x0..x1).step_by(step.max(1) as usize) {
+            let inside = x as i32 >= window.x
+                && (x as i32) < window.x + window.width as i32
+                && y as i32 >= window.y
+                && (y as i32) < window.y + window.height as i32;
+            if !inside {
+                let p = frame.pixel(x, y);
+                background[bins.bin(p[0], p[1], p[2])] += 1.0;
+                count += 1.0;
+            }
+        }
+    }
+    let mut ratio = vec![0.0f32; bins.bin_count()];
+    for ((r, &h0), &hb) in ratio.iter_mut().zip(reference.histogram()).zip(&background) {
+        let hb = if count > 0.0 { hb / count } else { 0.0 };
+        *r = if h0 > 0.0 { h0 / (h0 + hb) } else { 0.0 };
+    }
+    ratio
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -13,6 +13,7 @@
 
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference};
+use crate::tracking::tracker::color_model::marker_ratio;
 use glam::Vec2;
 
 /// Colours are looked up by their top five bits a channel, as [`BinMap`]
@@ -59,16 +60,16 @@ impl LocalCentroid {
     /// The weights of `first`'s marker inside `window`, whose histogram is
     /// `reference`.
     pub(super) fn new(first: &Frame, window: Rect, reference: &Reference, bins: &BinMap) -> Self {
-        let ring = ring_histogram(first, window, bins);
-        let h0 = reference.histogram();
+        // The ring one window wide around the window, every pixel.
+        let (w, h) = (window.width, window.height);
+        let ring = Rect::new(window.x - w as i32, window.y - h as i32, 3 * w, 3 * h);
+        let ratio_of = marker_ratio(first, window, ring, 1, reference, bins);
         let mut weight = vec![0u8; COLOURS];
         for (i, w) in weight.iter_mut().enumerate() {
             let (r, g, b) = ((i >> 10) as u8, ((i >> 5) & 31) as u8, (i & 31) as u8);
             // The colour at the middle of its cell, as BinMap's table has it.
             let u = bins.bin((r << 3) | 4, (g << 3) | 4, (b << 3) | 4);
-            let (m, s) = (h0[u], ring[u]);
-            let ratio = if m > 0.0 { m / (m + s) } else { 0.0 };
-            *w = (255.0 * (2.0 * ratio - 1.0)).clamp(0.0, 255.0) as u8;
+            *w = (255.0 * (2.0 * ratio_of[u] - 1.0)).clamp(0.0, 255.0) as u8;
         }
         LocalCentroid {
             weight,
@@ -135,35 +136,6 @@ impl LocalCentroid {
             (y0 as f64 + sy as f64 / n) as f32,
         ))
     }
-}
-
-/// The normalised histogram of the ring of `frame` around `window`: the
-/// window grown by its own size on every side (clipped to the frame), less
-/// the window. All zeros when the ring is empty.
-fn ring_histogram(frame: &Frame, window: Rect, bins: &BinMap) -> Vec<f32> {
-    let mut h = vec![0.0f32; bins.bin_count()];
-    let (w, hh) = (window.width as i64, window.height as i64);
-    let (x, y) = (window.x as i64, window.y as i64);
-    let x0 = (x - w).max(0) as u32;
-    let y0 = (y - hh).max(0) as u32;
-    let x1 = (x + 2 * w).min(frame.width() as i64) as u32;
-    let y1 = (y + 2 * hh).min(frame.height() as i64) as u32;
-    let mut count = 0.0f32;
-    for py in y0..y1 {
-        for px in x0..x1 {
-            let inside =
-                (px as i64) >= x && (px as i64) < x + w && (py as i64) >= y && (py as i64) < y + hh;
-            if !inside {
-                let p = frame.pixel(px, py);
-                h[bins.bin(p[0], p[1], p[2])] += 1.0;
-                count += 1.0;
-            }
-        }
-    }
-    if count > 0.0 {
-        h.iter_mut().for_each(|v| *v /= count);
-    }
-    h
 }
 
 #[cfg(test)]

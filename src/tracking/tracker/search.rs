@@ -5,7 +5,7 @@ use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference};
 use crate::tracking::mean_shift::MeanShiftConfig;
 use crate::tracking::tracker::Match;
-use crate::tracking::tracker::color_model::ColorModel;
+use crate::tracking::tracker::color_model::{ColorModel, marker_ratio};
 use glam::Vec2;
 
 /// How many peaks of the back-projection are refined and scored.
@@ -36,26 +36,8 @@ impl Search {
     /// The search for the marker in `window` of the first frame, whose
     /// other pixels (every second one) are the background.
     pub(super) fn new(frame: &Frame, window: Rect, reference: &Reference, bins: &BinMap) -> Search {
-        let mut background = vec![0.0f32; bins.bin_count()];
-        let mut count = 0.0f32;
-        for y in (0..frame.height()).step_by(2) {
-            for x in (0..frame.width()).step_by(2) {
-                let inside = x as i32 >= window.x
-                    && (x as i32) < window.x + window.width as i32
-                    && y as i32 >= window.y
-                    && (y as i32) < window.y + window.height as i32;
-                if !inside {
-                    let p = frame.pixel(x, y);
-                    background[bins.bin(p[0], p[1], p[2])] += 1.0;
-                    count += 1.0;
-                }
-            }
-        }
-        let mut ratio = vec![0.0f32; bins.bin_count()];
-        for ((r, &h0), &hb) in ratio.iter_mut().zip(reference.histogram()).zip(&background) {
-            let hb = if count > 0.0 { hb / count } else { 0.0 };
-            *r = if h0 > 0.0 { h0 / (h0 + hb) } else { 0.0 };
-        }
+        let whole = Rect::new(0, 0, frame.width(), frame.height());
+        let ratio = marker_ratio(frame, window, whole, 2, reference, bins);
         let step = (window.width.min(window.height) / 4).max(1);
         let cols = frame.width().div_ceil(step) as usize;
         let rows = frame.height().div_ceil(step) as usize;
