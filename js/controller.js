@@ -18,7 +18,7 @@
 // canvas whose captureStream() feeds the very same <video> pipeline.
 
 import init from './index.js';
-import { Pointer, Scene, Tracker } from './core.js';
+import { Pointer, Tracker } from './core.js';
 import { MarkerFinder, Reconnect } from './extras.js';
 
 /** Error codes of `error` events and of rejected `start()` promises. */
@@ -81,8 +81,15 @@ const quantile = (sorted, q) => (sorted.length ? sorted[Math.min(sorted.length -
 
 /** The synthetic demo: a Scene played into a canvas at its frame rate, as a MediaStream. */
 class DemoSource {
-  constructor(name, width, height, seed) {
-    this.scene = new Scene(name, seed, width, height);
+  /** Loads the scenes module (finger-mouse/scenes; only the demo needs it) and starts the demo. */
+  static async open(name, width, height, seed) {
+    const scenes = await import('./scenes.js');
+    await scenes.default();
+    return new DemoSource(new scenes.Scene(name, seed, width, height));
+  }
+
+  constructor(scene) {
+    this.scene = scene;
     this.canvas = document.createElement('canvas');
     this.canvas.width = this.scene.width;
     this.canvas.height = this.scene.height;
@@ -351,7 +358,7 @@ export class FingerMouse extends EventTarget {
     try {
       if (o.demo || o.source === 'demo') {
         const d = typeof o.demo === 'object' ? o.demo : {};
-        this.#demo = new DemoSource(d.scene ?? '518', d.width ?? w, d.height ?? h, d.seed ?? 1);
+        this.#demo = await DemoSource.open(d.scene ?? '518', d.width ?? w, d.height ?? h, d.seed ?? 1);
         this.#stream = this.#demo.stream;
         this.#ownStream = true;
       } else if (o.video instanceof MediaStream || o.stream instanceof MediaStream) {

@@ -1,8 +1,10 @@
 // Types of the finger-mouse package (both entry points: js/index.js for
 // browsers and bundlers, js/node.js for Node).
 //
-//   import init, { Tracker, Pointer, Scene } from 'finger-mouse';
+//   import init, { Tracker, Pointer } from 'finger-mouse';
 //   await init();
+//
+// The synthetic scenes are a second module: finger-mouse/scenes (scenes.d.ts).
 //
 // Every function that takes arguments checks them and throws an `Error` whose
 // message says what was wrong and what would be right (unknown option keys
@@ -117,17 +119,23 @@ export interface Estimate {
  * * **Zero-copy**: write the frame straight into `tracker.frameBuffer()` (a
  *   view of the tracker's own buffer in wasm memory: `view.set(pixels)`,
  *   `videoFrame.copyTo(view)`, `gl.readPixels(…, view)`,
- *   `scene.renderToTracker(i, tracker)`), then call `tracker.trackBuffer()`,
+ *   `scene.renderInto(i, view)` of finger-mouse/scenes), then call `tracker.trackBuffer()`,
  *   which returns nothing and allocates nothing; read the estimate from the
  *   getters (`tracker.x`, `tracker.y`, `tracker.confidence`, `tracker.lost`, …).
  *
- * The view goes stale whenever wasm memory grows (any allocation may grow it,
- * e.g. a new Tracker or Scene): its `byteLength` becomes 0 and
- * `view.buffer !== wasmMemory().buffer`. Check before each use and make a
- * new view then:
+ * A view goes stale when wasm memory grows (any allocation may grow it, e.g.
+ * a new Tracker): its `byteLength` becomes 0 and
+ * `view.buffer !== wasmMemory().buffer`; and when `reset()` changes the frame
+ * size. Call `tracker.frameBuffer()` before each write: it returns the same
+ * view until that one goes stale, so it costs nothing. A stale view is never
+ * silently used: `trackBuffer()` throws, saying why, while the view
+ * `frameBuffer()` last returned is stale; and its bytes stay frame-buffer
+ * memory (after `reset()` or `free()` as well), so writing through it never
+ * overwrites another object.
  *
  * ```js
- * if (view.byteLength === 0) view = tracker.frameBuffer();
+ * tracker.frameBuffer().set(pixels);
+ * tracker.trackBuffer();
  * ```
  */
 export class Tracker {
@@ -138,17 +146,21 @@ export class Tracker {
   constructor(rgba: Rgba, width: number, height: number, box: Box, options?: TrackerOptions);
   /** Tracks into `rgba` (same size as the first frame). */
   track(rgba: Rgba): Estimate;
-  /** Tracks into the frame written into `frameBuffer()`. Read the getters after. */
+  /**
+   * Tracks into the frame written into `frameBuffer()`. Read the getters after.
+   * Throws when the view `frameBuffer()` last returned is stale (see the class docs).
+   */
   trackBuffer(): void;
   /**
    * Starts again on `rgba` with the marker inside `box`, with the same options
-   * (and seed). Pass `width` and `height` to change the frame size (views of
-   * the old frame buffer are then useless). On error the tracker is unchanged.
+   * (and seed). Pass `width` and `height` to change the frame size (a view of
+   * the old frame buffer is then stale: call `frameBuffer()` again). On error
+   * the tracker is unchanged.
    */
   reset(rgba: Rgba, box: Box, width?: number, height?: number): void;
-  /** A view of the tracker's frame buffer in wasm memory (see the class docs). */
+  /** A view of the tracker's frame buffer in wasm memory, the same one until it goes stale (see the class docs). */
   frameBuffer(): Uint8Array;
-  /** Byte offset of the frame buffer in `wasmMemory().buffer`. */
+  /** Byte offset of the frame buffer in `wasmMemory().buffer` (a view made from it by hand is the caller's to check). */
   frameBufferPtr(): number;
   /** `width × height × 4`. */
   readonly frameBufferLength: number;
@@ -325,45 +337,6 @@ export class Pointer {
   setOptions(options: PointerOptions): void;
   /** The options in use. */
   readonly options: PointerSettings;
-  free(): void;
-}
-
-/** Names of the synthetic scenes. */
-export type SceneName =
-  | '518'
-  | 'osu'
-  | 'circle-fast'
-  | 'jump'
-  | 'exit-reenter'
-  | 'distractor'
-  | 'blur-noise-jpeg'
-  | 'blur-fast'
-  | 'white-balance'
-  | 'hold'
-  | (string & {});
-
-/** A synthetic webcam scene with exact ground truth (the Rust tests' scenes). */
-export class Scene {
-  /** Scene `name` with noise seed `seed` (default 1), at its own size (352 × 240) or `width × height`. */
-  constructor(name: SceneName, seed?: number | bigint, width?: number, height?: number);
-  /** The names of the scenes. */
-  static names(): string[];
-  /** Number of frames. */
-  readonly len: number;
-  readonly width: number;
-  readonly height: number;
-  /** Frames per second. */
-  readonly fps: number;
-  /** The true fingertip position in frame `i`, or null when it is not in view. */
-  truth(i: number): { x: number; y: number } | null;
-  /** The box to start a tracker with. */
-  initialBox(): Box;
-  /** Renders frame `i` into `rgba` (`width × height × 4` bytes). */
-  renderInto(i: number, rgba: Rgba): void;
-  /** Renders frame `i` into a new array (for `new ImageData(…)`). */
-  render(i: number): Uint8ClampedArray;
-  /** Renders frame `i` straight into the tracker's frame buffer; then call `tracker.trackBuffer()`. */
-  renderToTracker(i: number, tracker: Tracker): void;
   free(): void;
 }
 

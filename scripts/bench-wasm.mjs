@@ -59,8 +59,11 @@ function time(step, { minMs, minIter, timedInside = false }) {
 
 export async function benchWasm({ quick = false } = {}) {
   const mod = await import(pathToFileURL(path.join(ROOT, 'js/node.js')).href);
+  const scenes = await import(pathToFileURL(path.join(ROOT, 'js/scenes-node.js')).href);
   await mod.default();
-  const { Scene, Tracker } = mod;
+  await scenes.default();
+  const { Tracker } = mod;
+  const { Scene } = scenes;
   const budget = quick ? { minMs: 150, minIter: 60 } : { minMs: 700, minIter: 240 };
   const rows = [];
   for (const [w, h] of SIZES) {

@@ -1,16 +1,20 @@
-// Builds the wasm package into pkg/ and the static site into dist/.
+// Builds the two wasm modules into pkg/ and the static site into dist/.
 //
-//   1. cargo build -p finger-mouse-wasm --profile wasm --target wasm32-unknown-unknown
-//      (Cargo.toml's [profile.wasm]: release, opt-level 3 for speed, with
-//      panic = "abort"; FINGER_MOUSE_WASM_PROFILE=release builds with the
+//   1. cargo build -p finger-mouse-wasm -p finger-mouse-scenes-wasm --profile wasm
+//      --target wasm32-unknown-unknown (Cargo.toml's [profile.wasm]:
+//      release with panic = "abort", the core at opt-level 3 for speed and
+//      the rest for size; FINGER_MOUSE_WASM_PROFILE=release builds with the
 //      release profile instead, for comparing size and speed)
-//   2. wasm-bindgen --target web --out-dir pkg …/finger_mouse.wasm
-//   3. wasm-opt -Oz (binaryen from node_modules) on pkg/finger_mouse_bg.wasm
+//   2. wasm-bindgen --target web, for each module: the main one
+//      (crates/wasm: tracker, pointer, marker finder, Fitts, reconnect) to
+//      pkg/finger_mouse*, the scenes (crates/wasm-scenes, loaded only by the
+//      demo and the tests: `finger-mouse/scenes`) to pkg/scenes/finger_mouse_scenes*
+//   3. wasm-opt -Oz (binaryen from node_modules) on each *_bg.wasm
 //   4. dist/ = www/* + pkg/ + js/ (when present), so the page imports
 //      ./pkg/… and ./js/… with relative URLs and works from any static host.
 //
-// Steps 2–3 are skipped when the compiled module, the tool versions and the
-// flags are the same as last time (recorded in pkg/.build-stamp.json).
+// Steps 2–3 are skipped for a module whose compiled wasm, the tool versions
+// and the flags are the same as last time (recorded in its .build-stamp.json).
 //
 //   node scripts/build.mjs          setup (no browser), then build
 //   node scripts/build.mjs --pack   the same, then check that every file
@@ -23,15 +27,24 @@ import { gzipSync } from 'node:zlib';
 import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, capture, elapsed, isEntryPoint, main, run, say } from './util.mjs';
 
-const CRATE = 'finger_mouse';
 /** The Cargo profile of the wasm build. */
 export const WASM_PROFILE = process.env.FINGER_MOUSE_WASM_PROFILE || 'wasm';
-const RAW_WASM = path.join(ROOT, 'target', WASM_TARGET, WASM_PROFILE, `${CRATE}.wasm`);
 export const PKG = path.join(ROOT, 'pkg');
 export const DIST = path.join(ROOT, 'dist');
 const WWW = path.join(ROOT, 'www');
 const JS = path.join(ROOT, 'js');
-const STAMP = path.join(PKG, '.build-stamp.json');
+const STAMP_NAME = '.build-stamp.json';
+
+/**
+ * The two modules: Cargo package, library (file) name, and the folder of pkg/
+ * their wasm-bindgen output goes to. The main module must stay within
+ * MAIN_BUDGET bytes raw (issue 12's goal); the build says how far off it is.
+ */
+export const MODULES = [
+  { pkg: 'finger-mouse-wasm', lib: 'finger_mouse', out: PKG },
+  { pkg: 'finger-mouse-scenes-wasm', lib: 'finger_mouse_scenes', out: path.join(PKG, 'scenes') },
+];
+const MAIN_BUDGET = 100 * 1024;
 const WASM_OPT = path.join(ROOT, 'node_modules', 'binaryen', 'bin', 'wasm-opt');
 
 /**
@@ -57,9 +70,10 @@ const WASM_OPT_ARGS = ['-Oz', ...WASM_OPT_FEATURES, '--strip-debug', '--strip-pr
 const kib = (n) => (n < 10 * 1024 ? `${n} bytes` : `${(n / 1024).toFixed(1)} KiB`);
 const sha256 = (buf) => createHash('sha256').update(buf).digest('hex');
 
-async function buildPkg() {
-  await run('cargo', ['build', '-p', 'finger-mouse-wasm', '--profile', WASM_PROFILE, '--target', WASM_TARGET]);
-  const raw = readFileSync(RAW_WASM);
+/** wasm-bindgen and wasm-opt for one compiled module, unless it is unchanged; returns the optimised bytes. */
+async function bindAndOptimise({ lib, out }) {
+  const raw = readFileSync(path.join(ROOT, 'target', WASM_TARGET, WASM_PROFILE, `${lib}.wasm`));
+  const stampFile = path.join(out, STAMP_NAME);
   const stamp = {
     profile: WASM_PROFILE,
     wasm: sha256(raw),
@@ -67,26 +81,42 @@ async function buildPkg() {
     wasmOpt: capture(process.execPath, [WASM_OPT, '--version'])?.trim(),
     wasmOptArgs: WASM_OPT_ARGS,
   };
-  const outputs = [`${CRATE}_bg.wasm`, `${CRATE}.js`, `${CRATE}.d.ts`].map((f) => path.join(PKG, f));
-  const previous = existsSync(STAMP) ? readFileSync(STAMP, 'utf8') : null;
+  const bg = path.join(out, `${lib}_bg.wasm`);
+  const outputs = [bg, `${lib}.js`, `${lib}.d.ts`].map((f) => path.resolve(out, f));
+  const previous = existsSync(stampFile) ? readFileSync(stampFile, 'utf8') : null;
+  const name = path.relative(ROOT, bg);
   if (previous === JSON.stringify(stamp) && outputs.every(existsSync)) {
-    say('pkg/ is up to date with the compiled module: skipping wasm-bindgen and wasm-opt');
+    say(`${name} is up to date with the compiled module: skipping wasm-bindgen and wasm-opt`);
   } else {
-    rmSync(PKG, { recursive: true, force: true });
-    await run('wasm-bindgen', ['--target', 'web', '--out-dir', 'pkg', path.relative(ROOT, RAW_WASM)]);
-    const bg = path.join(PKG, `${CRATE}_bg.wasm`);
+    for (const f of [...outputs, path.join(out, `${lib}_bg.wasm.d.ts`), stampFile]) rmSync(f, { force: true });
+    const rawFile = path.relative(ROOT, path.join(ROOT, 'target', WASM_TARGET, WASM_PROFILE, `${lib}.wasm`));
+    await run('wasm-bindgen', ['--target', 'web', '--out-dir', path.relative(ROOT, out), rawFile]);
     const tmp = `${bg}.opt`;
-    await run(process.execPath, [path.relative(ROOT, WASM_OPT), path.relative(ROOT, bg), ...WASM_OPT_ARGS, '-o', path.relative(ROOT, tmp)]);
+    await run(process.execPath, [path.relative(ROOT, WASM_OPT), name, ...WASM_OPT_ARGS, '-o', path.relative(ROOT, tmp)]);
     renameSync(tmp, bg);
-    writeFileSync(STAMP, JSON.stringify(stamp));
+    writeFileSync(stampFile, JSON.stringify(stamp));
   }
-  const opt = readFileSync(path.join(PKG, `${CRATE}_bg.wasm`));
-  if (!WebAssembly.validate(opt)) throw new UserError('pkg/finger_mouse_bg.wasm does not validate after wasm-opt');
+  const opt = readFileSync(bg);
+  if (!WebAssembly.validate(opt)) throw new UserError(`${name} does not validate after wasm-opt`);
   say(
-    `pkg/${CRATE}_bg.wasm: ${kib(opt.length)} = ${opt.length} bytes raw, ` +
+    `${name}: ${kib(opt.length)} = ${opt.length} bytes raw, ` +
       `${gzipSync(opt, { level: 9 }).length} bytes gzip -9 (profile ${WASM_PROFILE}); ` +
       `before wasm-bindgen and wasm-opt: ${kib(raw.length)}`,
   );
+  return opt;
+}
+
+async function buildPkg() {
+  await run('cargo', ['build', ...MODULES.flatMap((m) => ['-p', m.pkg]), '--profile', WASM_PROFILE, '--target', WASM_TARGET]);
+  mkdirSync(path.join(PKG, 'scenes'), { recursive: true });
+  const main = await bindAndOptimise(MODULES[0]);
+  await bindAndOptimise(MODULES[1]);
+  if (main.length > MAIN_BUDGET) {
+    say(
+      `pkg/finger_mouse_bg.wasm is ${main.length - MAIN_BUDGET} bytes over the ${MAIN_BUDGET}-byte goal ` +
+        '(issue 12; docs/package.md says where the bytes go)',
+    );
+  }
 }
 
 function buildDist() {
@@ -94,7 +124,7 @@ function buildDist() {
   rmSync(DIST, { recursive: true, force: true });
   mkdirSync(DIST, { recursive: true });
   cpSync(WWW, DIST, { recursive: true });
-  const skip = new Set([path.basename(STAMP)]);
+  const skip = new Set([STAMP_NAME]);
   cpSync(PKG, path.join(DIST, 'pkg'), { recursive: true, filter: (src) => !skip.has(path.basename(src)) });
   if (existsSync(JS)) cpSync(JS, path.join(DIST, 'js'), { recursive: true });
   const count = readdirSync(DIST, { recursive: true }).length;

@@ -193,7 +193,8 @@ test('permission denied: a message offers the demo; the demo runs, tracks, and t
     const frames = await framesWithTip(page, 90);
     // The demo's truth: the same Scene the page plays.
     const truth = await page.evaluate(async () => {
-      const { Scene } = await import(new URL('js/index.js', location.href).href);
+      const { Scene, default: initScenes } = await import(new URL('js/scenes.js', location.href).href);
+      await initScenes();
       const s = new Scene('518', 1, 640, 480);
       const t = Array.from({ length: s.len }, (_, i) => s.truth(i)).map((p) => (p ? [p.x, p.y] : null));
       s.free();

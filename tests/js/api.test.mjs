@@ -1,29 +1,35 @@
 // The JavaScript API straight from the repository's js/ (after the build
 // step): errors and their messages, both array types, the zero-copy path
-// across a memory growth, particles(), Pointer, Scene, freed objects, and the
-// shipped types against what the module really exports.
+// across a memory growth, particles(), Pointer, Scene (finger-mouse/scenes,
+// a module of its own), freed objects, and the shipped types against what the
+// modules really export. Stale frameBuffer() views: frame-buffer.test.mjs.
 
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
-import init, { Pointer, Reconnect, Scene, Tracker, wasmMemory } from '../../js/node.js';
+import init, { MarkerFinder, Pointer, Reconnect, Tracker, wasmMemory } from '../../js/node.js';
+import initScenes, { Scene } from '../../js/scenes-node.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
 test('classes refuse to work before init(), then init() is idempotent', async () => {
-  assert.throws(() => new Scene('518', 1), /not initialised: call `await init\(\)`/);
+  assert.throws(() => new Tracker(new Uint8Array(64), 4, 4, { x: 0, y: 0, width: 4, height: 4 }), /finger-mouse is not initialised: call `await init\(\)`/);
+  assert.throws(() => new Scene('518', 1), /finger-mouse\/scenes is not initialised: call `await init\(\)`/);
   await init();
   await init();
+  await initScenes();
+  await initScenes();
   assert.ok(wasmMemory() instanceof WebAssembly.Memory);
 });
 
 // Runs second, on a young heap, so that each allocation below needs more
 // memory than is free (checked: the test fails rather than passing without
 // a growth).
-test('new Tracker / reset / renderInto with a view of wasm memory that the call\'s own allocation detaches', async () => {
+test('new Tracker / reset with a view of wasm memory that the call\'s own allocation detaches', async () => {
   await init();
+  await initScenes();
   const scene = new Scene('518', 1, 640, 480);
   const { width: w, height: h } = scene;
   const box = scene.initialBox();
@@ -35,7 +41,7 @@ test('new Tracker / reset / renderInto with a view of wasm memory that the call\
     return out;
   };
   const source = new Tracker(scene.render(0), w, h, box, { seed: 4 });
-  scene.renderToTracker(0, source);
+  scene.renderInto(0, source.frameBuffer());
   const copy = scene.render(0);
   // The view of source's frame buffer is detached by the new tracker's own
   // allocation; the frame must still arrive whole.
@@ -48,10 +54,10 @@ test('new Tracker / reset / renderInto with a view of wasm memory that the call\
     assert.deepEqual(fromView.track(f), fromCopy.track(f), `frame ${i}`);
   }
   // reset: the same, from another tracker's buffer and from its own.
-  scene.renderToTracker(20, source);
+  scene.renderInto(20, source.frameBuffer());
   const frame20 = new Uint8Array(source.frameBuffer());
   // Use up the free memory, so that reset's scratch copy needs more.
-  const filler = new Scene('518', 3, 900, 700);
+  const filler = new MarkerFinder(900, 700);
   view = source.frameBuffer();
   grows('reset', () => fromView.reset(view, box));
   fromCopy.reset(frame20, box);
@@ -60,10 +66,10 @@ test('new Tracker / reset / renderInto with a view of wasm memory that the call\
     assert.deepEqual(fromView.track(f), fromCopy.track(f), `frame ${i} after reset`);
   }
   fromView.reset(fromView.frameBuffer(), box);
-  // renderInto a view of a tracker's frame buffer, growing the scene's scratch buffer.
+  // renderInto a view of a tracker's frame buffer: from the scenes module's
+  // memory into the main module's.
   const other = new Scene('osu', 2, 640, 480);
-  view = fromCopy.frameBuffer();
-  grows('renderInto', () => other.renderInto(3, view));
+  other.renderInto(3, fromCopy.frameBuffer());
   assert.deepEqual(new Uint8ClampedArray(fromCopy.frameBuffer()), other.render(3));
   // A detached array (JavaScript's own doing) is refused with a readable Error.
   const gone = new Uint8Array(w * h * 4);
@@ -155,7 +161,7 @@ test('seed: given seeds reproduce, absent seeds are drawn and reported', async (
   await init();
   const run = (options) => {
     const { scene, tracker } = start(options);
-    for (let i = 1; i < 20; i++) scene.renderToTracker(i, tracker), tracker.trackBuffer();
+    for (let i = 1; i < 20; i++) scene.renderInto(i, tracker.frameBuffer()), tracker.trackBuffer();
     return [tracker.x, tracker.y, tracker.seed];
   };
   assert.deepEqual(run({ seed: 5 }), run({ seed: 5 }));
@@ -180,7 +186,7 @@ test('zero-copy: frameBuffer() view, trackBuffer(), getters; the view is made ag
     if (i === 20) {
       // Grow wasm memory on purpose: the old view is detached.
       const before = wasmMemory().buffer.byteLength;
-      grown.push(new Scene('518', 2, 2000, 2000), new Uint8Array(0));
+      grown.push(new MarkerFinder(2000, 2000));
       assert.ok(wasmMemory().buffer.byteLength > before, 'memory grew');
       assert.equal(view.byteLength, 0);
       assert.notEqual(view.buffer, wasmMemory().buffer);
@@ -193,8 +199,8 @@ test('zero-copy: frameBuffer() view, trackBuffer(), getters; the view is made ag
     assert.equal(tracker.x, e.x);
     assert.equal(tracker.lost, e.lost);
   }
-  // renderToTracker writes the same bytes as render().
-  scene.renderToTracker(5, tracker);
+  // renderInto a frame buffer writes the same bytes as render().
+  scene.renderInto(5, tracker.frameBuffer());
   assert.deepEqual(new Uint8ClampedArray(tracker.frameBuffer()), scene.render(5));
   grown[0].free();
 });
@@ -202,7 +208,7 @@ test('zero-copy: frameBuffer() view, trackBuffer(), getters; the view is made ag
 test('particles(): x, y, weight triples whose weights sum to 1', async () => {
   await init();
   const { scene, tracker } = start({ seed: 3, particles: 120 });
-  scene.renderToTracker(1, tracker);
+  scene.renderInto(1, tracker.frameBuffer());
   tracker.trackBuffer();
   const p = tracker.particles();
   assert.ok(p instanceof Float32Array);
@@ -290,7 +296,7 @@ test('Scene: names, sizes, truth, boxes, rendering, bad arguments', async () => 
   assert.throws(() => s.truth(s.len), new RegExp(`frame = ${s.len} is not allowed: it must be a frame index from 0 to ${s.len - 1}`));
   assert.throws(() => s.renderInto(0, new Uint8Array(4)), /rgba has 4 bytes but a 640×480 frame needs 1228800/);
   const small = start().tracker;
-  assert.throws(() => s.renderToTracker(0, small), /reset the tracker/);
+  assert.throws(() => s.renderInto(0, small.frameBuffer()), /rgba has 337920 bytes but a 640×480 frame needs 1228800/);
 });
 
 test('freed objects throw a readable Error; free() twice is harmless', async () => {
@@ -300,7 +306,6 @@ test('freed objects throw a readable Error; free() twice is harmless', async () 
   tracker.free();
   assert.throws(() => tracker.trackBuffer(), /Tracker.trackBuffer: this Tracker has been freed \(free\(\) was called\)/);
   assert.throws(() => tracker.x, /Tracker.x: this Tracker has been freed/);
-  assert.throws(() => scene.renderToTracker(1, tracker), /Scene.renderToTracker: an object passed to it has been freed/);
   const p = new Pointer();
   p.free();
   assert.throws(() => p.update(1, 1, 0), /Pointer.update: this Pointer has been freed/);
@@ -308,12 +313,14 @@ test('freed objects throw a readable Error; free() twice is harmless', async () 
   assert.throws(() => scene.len, /Scene.len: this Scene has been freed/);
 });
 
-test('js/index.d.ts declares exactly what the classes have', async () => {
+test('js/index.d.ts and js/scenes.d.ts declare exactly what the classes have', async () => {
   await init();
-  const dts = readFileSync(path.join(ROOT, 'js/index.d.ts'), 'utf8');
-  const sceneNames = [...dts.match(/export type SceneName =([\s\S]*?);/)[1].matchAll(/'([^']+)'/g)].map((m) => m[1]);
+  await initScenes();
+  const types = readFileSync(path.join(ROOT, 'js/index.d.ts'), 'utf8');
+  const sceneTypes = readFileSync(path.join(ROOT, 'js/scenes.d.ts'), 'utf8');
+  const sceneNames = [...sceneTypes.match(/export type SceneName =([\s\S]*?);/)[1].matchAll(/'([^']+)'/g)].map((m) => m[1]);
   assert.deepEqual(sceneNames, Scene.names(), 'SceneName lists the scenes');
-  for (const [name, cls] of [['Tracker', Tracker], ['Pointer', Pointer], ['Scene', Scene]]) {
+  for (const [name, cls, dts] of [['Tracker', Tracker, types], ['Pointer', Pointer, types], ['Scene', Scene, sceneTypes]]) {
     const body = dts.match(new RegExp(`export class ${name} \\{([\\s\\S]*?)\\n\\}`))[1].replace(/\/\*\*[\s\S]*?\*\//g, '');
     const declared = new Set([...body.matchAll(/^\s+(?:static |readonly )?(\w+)[(?:<]/gm)].map((m) => m[1]));
     declared.delete('constructor');

@@ -11,15 +11,32 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const pkgJson = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
 
-test('the wasm-opt output instantiates in Node', async () => {
-  const bytes = readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm'));
-  const glue = await import(pathToFileURL(path.join(ROOT, 'pkg/finger_mouse.js')).href);
-  const exports = glue.initSync({ module: bytes });
-  assert.ok(exports.memory instanceof WebAssembly.Memory);
+const SHIPPED = [
+  'pkg/finger_mouse_bg.wasm',
+  'pkg/finger_mouse.js',
+  'pkg/finger_mouse.d.ts',
+  'pkg/scenes/finger_mouse_scenes_bg.wasm',
+  'pkg/scenes/finger_mouse_scenes.js',
+  'pkg/scenes/finger_mouse_scenes.d.ts',
+];
+
+test('the wasm-opt output of both modules instantiates in Node', async () => {
+  for (const base of ['pkg/finger_mouse', 'pkg/scenes/finger_mouse_scenes']) {
+    const bytes = readFileSync(path.join(ROOT, `${base}_bg.wasm`));
+    const glue = await import(pathToFileURL(path.join(ROOT, `${base}.js`)).href);
+    const exports = glue.initSync({ module: bytes });
+    assert.ok(exports.memory instanceof WebAssembly.Memory, base);
+  }
+});
+
+test('the main module does not carry the scene renderer', async () => {
+  const exports = WebAssembly.Module.exports(new WebAssembly.Module(readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm'))));
+  assert.ok(exports.some((e) => e.name.startsWith('tracker_')));
+  assert.deepEqual(exports.filter((e) => e.name.startsWith('scene_')), []);
 });
 
 test('dist/ holds the page and the package files it imports', () => {
-  for (const f of ['index.html', 'pkg/finger_mouse.js', 'pkg/finger_mouse_bg.wasm']) {
+  for (const f of ['index.html', ...SHIPPED]) {
     assert.ok(existsSync(path.join(ROOT, 'dist', f)), `dist/${f} is missing`);
   }
   assert.deepEqual(
@@ -48,9 +65,9 @@ test('npm pack would ship only the consumer package', () => {
     f === 'README.md' ||
     /^LICEN[CS]E/.test(f) ||
     f.startsWith('js/') ||
-    ['pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts'].includes(f);
+    SHIPPED.includes(f);
   assert.deepEqual(files.filter((f) => !allowed(f)), []);
-  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', 'pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts']) {
+  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', ...SHIPPED]) {
     assert.ok(files.includes(f), `${f} is not packed`);
   }
 });

@@ -1,8 +1,8 @@
 // The package as a consumer gets it: `npm pack` (after the build step), the
 // tarball installed offline into a fresh project in a temporary folder, then
 //
-//   1. a plain Node ESM script imports 'finger-mouse' and tracks a synthetic
-//      scene within 2 px mean error;
+//   1. a plain Node ESM script imports 'finger-mouse' and 'finger-mouse/scenes'
+//      and tracks a synthetic scene within 2 px mean error;
 //   2. tsc --noEmit type-checks a consumer .ts file against the shipped types
 //      (the repository's typescript, run on the temporary project);
 //   3. a Vite production build of a one-file page that imports the package
@@ -38,8 +38,10 @@ after(() => rmSync(dir, { recursive: true, force: true }));
 test('a plain Node ESM script imports the package and tracks a scene within 2 px', () => {
   writeFileSync(
     path.join(dir, 'track.mjs'),
-    `import init, { Tracker, Scene } from 'finger-mouse';
+    `import init, { Tracker } from 'finger-mouse';
+import initScenes, { Scene } from 'finger-mouse/scenes';
 await init();
+await initScenes();
 const scene = new Scene('circle-fast', 3);
 const frame = scene.render(0);
 const tracker = new Tracker(frame, scene.width, scene.height, scene.initialBox(), { seed: 1 });
@@ -76,7 +78,8 @@ test('tsc --noEmit type-checks a consumer against the shipped types', () => {
   );
   writeFileSync(
     path.join(dir, 'consumer.ts'),
-    `import init, { Tracker, Pointer, Scene, wasmMemory, type Estimate, type PointerState } from 'finger-mouse';
+    `import init, { Tracker, Pointer, wasmMemory, type Estimate, type PointerState } from 'finger-mouse';
+import initScenes, { Scene, type SceneName } from 'finger-mouse/scenes';
 
 export async function main(image: ImageData): Promise<number> {
   await init();
@@ -94,8 +97,10 @@ export async function main(image: ImageData): Promise<number> {
   const p = new Pointer({ cameraWidth: image.width, dwell: { timeMs: 800 }, oneEuro: true, validRegion: null });
   const s: PointerState = p.update(tracker.lost ? NaN : tracker.x, tracker.y, performance.now());
   p.setOptions({ mirror: true });
-  const scene = new Scene('518', 1);
-  scene.renderToTracker(0, tracker);
+  await initScenes();
+  const name: SceneName = '518';
+  const scene = new Scene(name, 1);
+  scene.renderInto(0, tracker.frameBuffer());
   const triples: Float32Array = tracker.particles();
   // @ts-expect-error: a misspelled option is a type error too
   new Tracker(image.data, 1, 1, { x: 0, y: 0, width: 3, height: 3 }, { partciles: 5 });
@@ -123,8 +128,10 @@ test('a Vite production build of a consumer page succeeds and ships the wasm', (
   );
   writeFileSync(
     path.join(dir, 'main.js'),
-    `import init, { Tracker, Scene } from 'finger-mouse';
+    `import init, { Tracker } from 'finger-mouse';
+import initScenes, { Scene } from 'finger-mouse/scenes';
 await init();
+await initScenes();
 const scene = new Scene('518', 1);
 const t = new Tracker(scene.render(0), scene.width, scene.height, scene.initialBox());
 document.title = String(t.track(scene.render(1)).x);
@@ -136,7 +143,8 @@ document.title = String(t.track(scene.render(1)).x);
     assert.fail(`vite build failed:\n${e.stdout}${e.stderr}`);
   }
   const assets = readdirSync(path.join(dir, 'dist', 'assets'));
-  assert.ok(assets.some((f) => f.endsWith('.wasm')), `no .wasm in dist/assets: ${assets}`);
+  const wasm = assets.filter((f) => f.endsWith('.wasm'));
+  assert.equal(wasm.length, 2, `the main and the scenes module in dist/assets: ${assets}`);
   const js = assets.filter((f) => f.endsWith('.js')).map((f) => readFileSync(path.join(dir, 'dist', 'assets', f), 'utf8'));
   assert.ok(js.some((s) => s.includes('.wasm')), 'the bundle refers to the wasm asset');
   assert.ok(!js.some((s) => s.includes('node:fs')), 'the browser bundle does not import node:fs');

@@ -14,7 +14,8 @@
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import init, { Pointer, Scene, Tracker, wasmMemory } from '../../js/node.js';
+import init, { Pointer, Tracker, wasmMemory } from '../../js/node.js';
+import initScenes, { Scene } from '../../js/scenes-node.js';
 
 const FRAMES = 100_000;
 const WARM_UP = 1_000;
@@ -22,6 +23,7 @@ const CLIP = 60;
 
 test(`soak: ${FRAMES} frames through frameBuffer()/trackBuffer() and Pointer.update; wasm memory flat after ${WARM_UP}`, async (t) => {
   await init();
+  await initScenes();
   const scene = new Scene('518', 1);
   const { width: w, height: h } = scene;
   const first = 40;

@@ -10,16 +10,21 @@
 //! |----------------|--------------------|--------------------------------------|
 //! | `Tracker`      | [`JsTracker`]      | `tracking::Tracker`                  |
 //! | `Pointer`      | [`JsPointer`]      | `pointer::Pointer`                   |
-//! | `Scene`        | [`JsScene`]        | `scenes::Scene`                      |
 //! | `MarkerFinder` | [`JsMarkerFinder`] | `tracking::MarkerFinder`             |
 //! | `FittsSession` | [`JsFittsSession`] | `fitts`                              |
 //! | `Reconnect`    | [`JsReconnect`]    | `reconnect::Reconnect`               |
 //!
-//! and three shared modules: `convert` (JavaScript values to numbers, sizes
-//! and boxes, and the messages that name a bad one), `options` (options
-//! objects read into the core's configs and back, one table per config) and
-//! `rgba` (frame arguments). The package's `js/index.d.ts` documents the
-//! classes for JavaScript callers.
+//! and `options` (options objects read into the core's configs and back,
+//! one table per config), over the two modules it shares with the scenes
+//! module (crates/wasm-scenes, `finger-mouse/scenes`) in
+//! crates/wasm-convert: `convert` (JavaScript values to numbers, sizes and
+//! boxes, and the messages that name a bad one) and `rgba` (frame
+//! arguments). The package's `js/index.d.ts` documents the classes for
+//! JavaScript callers.
+//!
+//! The synthetic scenes are not here: only the demo and the tests need
+//! them, and the renderer was a quarter of this module, so they are a second
+//! module that those load.
 //!
 //! Rules of the boundary:
 //!
@@ -49,21 +54,20 @@
 //! the module (wasm-opt -Oz), and its `data()` copies the frame into wasm
 //! memory on every call; callers pass `imageData.data` instead.
 
-mod convert;
+use finger_mouse_wasm_convert::{convert, rgba};
+
 mod fitts_session;
+mod frame_buffer;
 mod marker_finder;
 mod options;
 mod pointer;
 mod reconnect;
-mod rgba;
-mod scene;
 mod tracker;
 
 pub use fitts_session::JsFittsSession;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
 pub use reconnect::JsReconnect;
-pub use scene::JsScene;
 pub use tracker::JsTracker;
 
 use wasm_bindgen::prelude::*;

@@ -125,7 +125,7 @@ impl JsMarkerFinder {
     ) -> JsResult<JsTracker> {
         let window = rect("box", window)?;
         let config = tracker_config(options)?;
-        JsTracker::start(self.buffer.clone(), self.width, self.height, window, config)
+        JsTracker::start(&self.buffer, self.width, self.height, window, config)
     }
 }
 

@@ -5,6 +5,7 @@ use crate::convert::{
     JsResult, core_err, frame, frame_size, not_allowed, number, rect, rect_object, seed, set,
     string, whole,
 };
+use crate::frame_buffer::FrameBuffer;
 use crate::options::{Key, Options, Takes};
 use crate::rgba::{Rgba, rgba_array};
 use finger_mouse::frame::Rect;
@@ -123,9 +124,9 @@ fn random_seed() -> u64 {
 #[wasm_bindgen(js_name = Tracker)]
 pub struct JsTracker {
     tracker: Tracker,
-    /// `width × height × 4` bytes; never reallocated except by a `reset` to
-    /// another frame size.
-    buffer: Vec<u8>,
+    /// `width × height × 4` bytes, in an allocation only ever used for
+    /// frames; moved only by a `reset` to a larger frame size.
+    buffer: FrameBuffer,
     last: Estimate,
     keys: EstimateKeys,
 }
@@ -174,8 +175,8 @@ impl JsTracker {
         let config = tracker_config(options)?;
         // Checked and remembered before allocating: the allocation may grow
         // wasm memory and detach `rgba` if it is a view of it.
-        let buffer = Rgba::new(rgba, w, h)?.to_vec()?;
-        JsTracker::start(buffer, w, h, window, config)
+        let frame = Rgba::new(rgba, w, h)?.to_vec()?;
+        JsTracker::start(&frame, w, h, window, config)
     }
 
     /// Tracks into the frame `rgba` (copied into the tracker's buffer) and
@@ -187,7 +188,7 @@ impl JsTracker {
     pub fn track(&mut self, rgba: &JsValue) -> JsResult<Object> {
         let (w, h) = self.tracker.frame_size();
         let array = rgba_array("rgba", rgba, self.buffer.len(), w, h)?;
-        array.copy_to(&mut self.buffer);
+        array.copy_to(self.buffer.as_mut_slice());
         self.step()?;
         Ok(self.estimate())
     }
@@ -207,8 +208,11 @@ impl JsTracker {
 
     /// Starts again on the frame `rgba` with the marker inside `box`: a new
     /// reference model, the same options (and seed). `width` and `height`
-    /// change the frame size (making views of the old frame buffer useless);
-    /// left out, the size stays.
+    /// change the frame size; left out, the size stays. A view made by
+    /// `frameBuffer()` before a reset to another size is stale: make a new
+    /// one (the old one still points at frame-buffer memory, never at
+    /// anything else's, and js/core.js's `trackBuffer()` refuses to run
+    /// until it is replaced).
     ///
     /// # Errors
     ///
@@ -234,12 +238,7 @@ impl JsTracker {
         let buffer = Rgba::new(rgba, w, h)?.to_vec()?;
         let tracker = Tracker::new(&frame(&buffer, w, h)?, window, *self.tracker.config())
             .map_err(core_err)?;
-        if buffer.len() == self.buffer.len() {
-            // Keep the allocation so that views stay valid.
-            self.buffer.copy_from_slice(&buffer);
-        } else {
-            self.buffer = buffer;
-        }
+        self.buffer.replace(&buffer);
         self.last = *tracker.last();
         self.tracker = tracker;
         Ok(())
@@ -248,17 +247,22 @@ impl JsTracker {
     /// A `Uint8Array` view of the tracker's frame buffer (`width × height × 4`
     /// bytes) in wasm memory: write a frame into it, then call
     /// `trackBuffer()`. The view goes stale when wasm memory grows (its
-    /// `byteLength` becomes 0 and `view.buffer !== wasmMemory().buffer`):
-    /// make a new one then. A `reset` to another size also needs a new view.
+    /// `byteLength` becomes 0 and `view.buffer !== wasmMemory().buffer`) or
+    /// a `reset` changes the frame size: make a new one then (js/core.js
+    /// makes it on the next `frameBuffer()` call and throws from
+    /// `trackBuffer()` while the stale one is the last handed out).
     #[wasm_bindgen(js_name = frameBuffer)]
     pub fn frame_buffer(&mut self) -> Uint8Array {
-        // SAFETY: the view aliases `self.buffer`, which lives as long as the
-        // tracker and is never reallocated while its length stays the same.
-        // JavaScript may write into it between calls; Rust reads it only
-        // inside `track_buffer`, when no JavaScript runs.
+        let len = self.buffer.len();
+        // SAFETY: the view aliases the frame buffer's allocation, which is
+        // only ever used for frames (frame_buffer.rs): while the tracker
+        // lives it is this tracker's, and afterwards a pooled frame
+        // buffer's, never another object's memory. JavaScript may write into
+        // it between calls; Rust reads it only inside `track_buffer`, when
+        // no JavaScript runs.
         #[allow(unsafe_code)]
         unsafe {
-            Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len())
+            Uint8Array::view_mut_raw(self.buffer.ptr(), len)
         }
     }
 
@@ -266,7 +270,7 @@ impl JsTracker {
     /// by hand: `new Uint8Array(wasmMemory().buffer, ptr, len)`.
     #[wasm_bindgen(js_name = frameBufferPtr)]
     pub fn frame_buffer_ptr(&mut self) -> usize {
-        self.buffer.as_mut_ptr() as usize
+        self.buffer.ptr() as usize
     }
 
     /// Length of the frame buffer: `width × height × 4` bytes.
@@ -409,34 +413,28 @@ impl JsTracker {
 }
 
 impl JsTracker {
-    /// A tracker started on the frame in `buffer` (`width × height × 4`
-    /// bytes, which become its frame buffer) with the marker inside
-    /// `window`.
+    /// A tracker started on the frame `rgba` (`width × height × 4` bytes,
+    /// copied into its frame buffer) with the marker inside `window`.
     pub(crate) fn start(
-        buffer: Vec<u8>,
+        rgba: &[u8],
         width: u32,
         height: u32,
         window: Rect,
         config: TrackerConfig,
     ) -> JsResult<JsTracker> {
         let tracker =
-            Tracker::new(&frame(&buffer, width, height)?, window, config).map_err(core_err)?;
+            Tracker::new(&frame(rgba, width, height)?, window, config).map_err(core_err)?;
         Ok(JsTracker {
             last: *tracker.last(),
             tracker,
-            buffer,
+            buffer: FrameBuffer::new(rgba),
             keys: EstimateKeys::new(),
         })
     }
 
-    /// The frame buffer, for rendering scenes into it.
-    pub(crate) fn buffer_mut(&mut self) -> &mut [u8] {
-        &mut self.buffer
-    }
-
     fn step(&mut self) -> JsResult<()> {
         let (w, h) = self.tracker.frame_size();
-        let frame = frame(&self.buffer, w, h)?;
+        let frame = frame(self.buffer.as_slice(), w, h)?;
         self.last = self.tracker.track(&frame).map_err(core_err)?;
         Ok(())
     }

@@ -17,18 +17,18 @@ use wasm_bindgen::prelude::*;
 
 /// What every fallible call of the binding returns: a `JsError` becomes a
 /// thrown JavaScript `Error`.
-pub(crate) type JsResult<T> = Result<T, JsError>;
+pub type JsResult<T> = Result<T, JsError>;
 
 /// The largest integer a JavaScript number holds exactly, `2^53 − 1`.
-pub(crate) const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
+pub const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
 
 /// The core's error as a JavaScript `Error` with its `Display` text.
-pub(crate) fn core_err(e: Error) -> JsError {
+pub fn core_err(e: Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
 /// A short, person-readable rendering of a JavaScript value for messages.
-pub(crate) fn describe(v: &JsValue) -> String {
+pub fn describe(v: &JsValue) -> String {
     if v.is_undefined() {
         "undefined".into()
     } else if v.is_null() {
@@ -56,7 +56,7 @@ pub(crate) fn describe(v: &JsValue) -> String {
 }
 
 /// `name = v is not allowed: it must be {expected}`.
-pub(crate) fn not_allowed(name: &str, v: &JsValue, expected: &str) -> JsError {
+pub fn not_allowed(name: &str, v: &JsValue, expected: &str) -> JsError {
     JsError::new(&format!(
         "{name} = {} is not allowed: it must be {expected}",
         describe(v)
@@ -65,15 +65,23 @@ pub(crate) fn not_allowed(name: &str, v: &JsValue, expected: &str) -> JsError {
 
 /// A number (any `typeof v === "number"`, NaN included: ranges are the core's
 /// business, and it names NaN as not allowed).
+///
+/// # Errors
+///
+/// Throws (a `JsError` naming `name`) when `v` is not a number.
 #[inline(never)]
-pub(crate) fn number(name: &str, v: &JsValue, expected: &str) -> JsResult<f64> {
+pub fn number(name: &str, v: &JsValue, expected: &str) -> JsResult<f64> {
     v.as_f64().ok_or_else(|| not_allowed(name, v, expected))
 }
 
 /// A whole number in `lo..=hi` (the range check here only guards the
 /// conversion to an integer type; the core checks its own ranges).
+///
+/// # Errors
+///
+/// Throws when `v` is not a whole number in `lo..=hi`.
 #[inline(never)]
-pub(crate) fn whole(name: &str, v: &JsValue, lo: f64, hi: f64, expected: &str) -> JsResult<f64> {
+pub fn whole(name: &str, v: &JsValue, lo: f64, hi: f64, expected: &str) -> JsResult<f64> {
     let n = number(name, v, expected)?;
     if n.is_finite() && n.fract() == 0.0 && n >= lo && n <= hi {
         Ok(n)
@@ -83,21 +91,33 @@ pub(crate) fn whole(name: &str, v: &JsValue, lo: f64, hi: f64, expected: &str) -
 }
 
 /// `true` or `false`.
+///
+/// # Errors
+///
+/// Throws when `v` is not `true` or `false`.
 #[inline(never)]
-pub(crate) fn boolean(name: &str, v: &JsValue) -> JsResult<bool> {
+pub fn boolean(name: &str, v: &JsValue) -> JsResult<bool> {
     v.as_bool()
         .ok_or_else(|| not_allowed(name, v, "true or false"))
 }
 
 /// A string.
+///
+/// # Errors
+///
+/// Throws when `v` is not a string.
 #[inline(never)]
-pub(crate) fn string(name: &str, v: &JsValue, expected: &str) -> JsResult<String> {
+pub fn string(name: &str, v: &JsValue, expected: &str) -> JsResult<String> {
     v.as_string().ok_or_else(|| not_allowed(name, v, expected))
 }
 
 /// Reads `seed`: a whole number from 0 to 2^53 − 1 or a bigint from 0 to
 /// 2^64 − 1.
-pub(crate) fn seed(v: &JsValue) -> JsResult<u64> {
+///
+/// # Errors
+///
+/// Throws when `v` is neither such a number nor such a bigint.
+pub fn seed(v: &JsValue) -> JsResult<u64> {
     const EXPECTED: &str = "a whole number from 0 to 2^53 − 1 (or a bigint from 0 to 2^64 − 1)";
     if v.is_bigint() {
         return u64::try_from(v.clone()).map_err(|_| not_allowed("seed", v, EXPECTED));
@@ -107,24 +127,28 @@ pub(crate) fn seed(v: &JsValue) -> JsResult<u64> {
 
 /// The property `key` of `obj` (`undefined` when it has none).
 #[inline(never)]
-pub(crate) fn get(obj: &JsValue, key: &str) -> JsValue {
+pub fn get(obj: &JsValue, key: &str) -> JsValue {
     Reflect::get(obj, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
 }
 
 /// Sets the property `key` of `obj`.
-pub(crate) fn set(obj: &Object, key: &JsValue, value: JsValue) {
+pub fn set(obj: &Object, key: &JsValue, value: JsValue) {
     // Setting a property of a fresh plain object cannot fail.
     let _ = Reflect::set(obj, key, &value);
 }
 
 /// Whether `v` is an object other than an array (a function counts, as in
 /// JavaScript).
-pub(crate) fn is_object(v: &JsValue) -> bool {
+pub fn is_object(v: &JsValue) -> bool {
     v.is_object() && !Array::is_array(v)
 }
 
 /// A frame's `width × height` in pixels, checked by the core.
-pub(crate) fn frame_size(width: &JsValue, height: &JsValue) -> JsResult<(u32, u32)> {
+///
+/// # Errors
+///
+/// Throws when either side is not a whole number of pixels from 1 to 8192, or the core refuses the size.
+pub fn frame_size(width: &JsValue, height: &JsValue) -> JsResult<(u32, u32)> {
     let expected = "a whole number of pixels from 1 to 8192";
     let max = MAX_DIMENSION as f64;
     let w = whole("width", width, 1.0, max, expected)? as u32;
@@ -134,13 +158,21 @@ pub(crate) fn frame_size(width: &JsValue, height: &JsValue) -> JsResult<(u32, u3
 }
 
 /// The core's frame over `buffer` (`w × h × 4` bytes of RGBA).
-pub(crate) fn frame(buffer: &[u8], w: u32, h: u32) -> JsResult<Frame<'_>> {
+///
+/// # Errors
+///
+/// Throws when the core refuses the frame (a buffer of another length).
+pub fn frame(buffer: &[u8], w: u32, h: u32) -> JsResult<Frame<'_>> {
     Frame::new(buffer, w, h).map_err(core_err)
 }
 
 /// A box `{x, y, width, height}` (any object with those properties, a
 /// `DOMRect` included). Values are rounded to whole pixels.
-pub(crate) fn rect(name: &str, v: &JsValue) -> JsResult<Rect> {
+///
+/// # Errors
+///
+/// Throws when `v` is not such an object, a side is missing or not a finite number, or the width or height is negative.
+pub fn rect(name: &str, v: &JsValue) -> JsResult<Rect> {
     if !is_object(v) {
         return Err(JsError::new(&format!(
             "{name} must be an object {{x, y, width, height}} in pixels, not {}",
@@ -180,7 +212,7 @@ pub(crate) fn rect(name: &str, v: &JsValue) -> JsResult<Rect> {
 }
 
 /// `{x, y, width, height}` of a box.
-pub(crate) fn rect_object(r: Rect) -> Object {
+pub fn rect_object(r: Rect) -> Object {
     let o = Object::new();
     set(&o, &"x".into(), r.x.into());
     set(&o, &"y".into(), r.y.into());

@@ -1,13 +1,12 @@
 //! `Scene`: the core's synthetic webcam [`Scene`], rendered into JavaScript
-//! arrays or straight into a tracker's frame buffer.
+//! arrays (a tracker's `frameBuffer()` view among them).
 
-use crate::convert::{
+use finger_mouse::error::f64_text;
+use finger_mouse::scenes::{SCENE_NAMES, Scene};
+use finger_mouse_wasm_convert::convert::{
     JsResult, MAX_SAFE_INTEGER, core_err, frame_size, rect_object, seed, set, string, whole,
 };
-use crate::rgba::Rgba;
-use crate::tracker::JsTracker;
-use finger_mouse::error::{Error, f64_text};
-use finger_mouse::scenes::{SCENE_NAMES, Scene};
+use finger_mouse_wasm_convert::rgba::Rgba;
 use js_sys::{Object, Uint8ClampedArray};
 use wasm_bindgen::prelude::*;
 
@@ -113,7 +112,9 @@ impl JsScene {
     }
 
     /// Renders frame `i` into `rgba` (`Uint8Array` or `Uint8ClampedArray` of
-    /// `width × height × 4` bytes).
+    /// `width × height × 4` bytes), such as a tracker's `frameBuffer()`
+    /// (a view of the main module's memory: one copy, as this module has its
+    /// own memory).
     ///
     /// # Errors
     ///
@@ -139,29 +140,6 @@ impl JsScene {
         let i = self.index(i)?;
         self.render_scratch(i)?;
         Ok(Uint8ClampedArray::from(&self.scratch[..]))
-    }
-
-    /// Renders frame `i` straight into `tracker`'s frame buffer (no copy);
-    /// follow with `tracker.trackBuffer()`.
-    ///
-    /// # Errors
-    ///
-    /// Throws when `i` is not a frame index or the tracker's frames are of
-    /// another size.
-    #[wasm_bindgen(js_name = renderToTracker)]
-    pub fn render_to_tracker(&mut self, i: &JsValue, tracker: &mut JsTracker) -> JsResult<()> {
-        let i = self.index(i)?;
-        let size = (self.scene.width(), self.scene.height());
-        let expected = (tracker.width(), tracker.height());
-        if expected != size {
-            return Err(core_err(Error::FrameSizeChanged {
-                expected,
-                actual: size,
-            }));
-        }
-        self.scene
-            .render_mut(i, tracker.buffer_mut())
-            .map_err(core_err)
     }
 }
 

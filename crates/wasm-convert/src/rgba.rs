@@ -9,7 +9,11 @@ use wasm_bindgen::prelude::*;
 /// An RGBA buffer argument: a `Uint8Array` or `Uint8ClampedArray` of exactly
 /// `expected` bytes. Returns the bytes as a `Uint8Array` (a view over the same
 /// memory for a `Uint8ClampedArray`, which costs one small JS object).
-pub(crate) fn rgba_array(
+///
+/// # Errors
+///
+/// Throws when `v` is not such an array, or has another length.
+pub fn rgba_array(
     name: &str,
     v: &JsValue,
     expected: usize,
@@ -48,7 +52,7 @@ fn memory_buffer() -> JsValue {
 /// memory grows, as any allocation may make it do: when the array is a view
 /// of wasm memory (such as another object's `frameBuffer()`), growing
 /// detaches it, so it is remembered by its offset and made again on use.
-pub(crate) struct Rgba {
+pub struct Rgba {
     array: Uint8Array,
     /// The byte offset in wasm memory, when `array` is a view of it.
     in_wasm: Option<u32>,
@@ -59,7 +63,11 @@ pub(crate) struct Rgba {
 impl Rgba {
     /// The frame argument `v` (named `rgba` in messages), checked to hold a
     /// `width × height` frame.
-    pub(crate) fn new(v: &JsValue, width: u32, height: u32) -> JsResult<Rgba> {
+    ///
+    /// # Errors
+    ///
+    /// Throws as [`rgba_array`] does.
+    pub fn new(v: &JsValue, width: u32, height: u32) -> JsResult<Rgba> {
         let len = width as usize * height as usize * 4;
         let array = rgba_array("rgba", v, len, width, height)?;
         let in_wasm =
@@ -73,7 +81,11 @@ impl Rgba {
 
     /// The array, made again over the current memory if it is a view of
     /// wasm memory; checked to still have the checked length.
-    pub(crate) fn view(&self) -> JsResult<Uint8Array> {
+    ///
+    /// # Errors
+    ///
+    /// Throws when the array's buffer was detached or resized since it was checked.
+    pub fn view(&self) -> JsResult<Uint8Array> {
         let len = self.len;
         let view = match self.in_wasm {
             Some(offset) => {
@@ -96,7 +108,11 @@ impl Rgba {
 
     /// The bytes, copied into a new buffer. The allocation may grow wasm
     /// memory, which is why the view is made after it.
-    pub(crate) fn to_vec(&self) -> JsResult<Vec<u8>> {
+    ///
+    /// # Errors
+    ///
+    /// Throws as [`Rgba::view`] does.
+    pub fn to_vec(&self) -> JsResult<Vec<u8>> {
         let mut buffer = vec![0u8; self.len];
         self.view()?.copy_to(&mut buffer);
         Ok(buffer)

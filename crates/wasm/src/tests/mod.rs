@@ -7,73 +7,78 @@
 // The tests' own checks (a distance, 2^53), compared with nothing native.
 #![allow(clippy::disallowed_methods)]
 
-#[path = "../../../tests/support/golden.rs"]
+#[path = "../../../../tests/support/golden.rs"]
 mod golden;
+mod support;
 
-use crate::{JsPointer, JsReconnect, JsScene, JsTracker};
+use crate::{JsPointer, JsReconnect, JsTracker};
 use finger_mouse::Estimate;
+use finger_mouse::scenes::Scene;
 use golden::Row;
-use js_sys::{JSON, Reflect, Uint8Array, Uint8ClampedArray};
+use js_sys::{Uint8Array, Uint8ClampedArray};
+use support::{assert_msg, err, get, json, message, num};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
 
-fn json(s: &str) -> JsValue {
-    JSON::parse(s).expect("test JSON")
-}
+/// The core's scene, rendered into JavaScript arrays as the scenes module's
+/// `Scene` does (that module is tested in crates/wasm-scenes; this one only
+/// needs frames).
+struct TestScene(Scene);
 
-fn num(v: f64) -> JsValue {
-    JsValue::from_f64(v)
-}
+impl TestScene {
+    fn width(&self) -> u32 {
+        self.0.width()
+    }
 
-fn get(o: &JsValue, k: &str) -> JsValue {
-    Reflect::get(o, &k.into()).unwrap()
-}
+    fn height(&self) -> u32 {
+        self.0.height()
+    }
 
-fn message(e: JsError) -> String {
-    let v: JsValue = e.into();
-    v.dyn_into::<js_sys::Error>()
-        .map(|e| String::from(e.message()))
-        .unwrap_or_else(|v| format!("not an Error: {v:?}"))
-}
+    fn initial_box(&self) -> JsValue {
+        crate::convert::rect_object(self.0.initial_box()).into()
+    }
 
-#[track_caller]
-fn err<T>(r: Result<T, JsError>) -> String {
-    match r {
-        Ok(_) => panic!("expected an error"),
-        Err(e) => message(e),
+    fn bytes(&self, i: usize) -> Vec<u8> {
+        let mut out = vec![0u8; self.width() as usize * self.height() as usize * 4];
+        self.0.render_mut(i, &mut out).unwrap();
+        out
+    }
+
+    fn render(&self, i: usize) -> Uint8ClampedArray {
+        Uint8ClampedArray::from(&self.bytes(i)[..])
+    }
+
+    fn render_into(&self, i: usize, rgba: &Uint8Array) {
+        rgba.copy_from(&self.bytes(i));
+    }
+
+    /// Frame `i` written into `t`'s frame buffer through a `frameBuffer()`
+    /// view, as a JavaScript producer does.
+    fn render_to_tracker(&self, i: usize, t: &mut JsTracker) {
+        self.render_into(i, &t.frame_buffer());
+    }
+
+    fn truth(&self, i: usize) -> (f64, f64) {
+        let (x, y) = self.0.truth(i).unwrap();
+        (x as f64, y as f64)
     }
 }
 
-#[track_caller]
-fn assert_msg<T>(r: Result<T, JsError>, parts: &[&str]) {
-    let m = err(r);
-    for p in parts {
-        assert!(m.contains(p), "message {m:?} does not contain {p:?}");
-    }
+fn scene() -> TestScene {
+    TestScene(Scene::named(golden::SCENE, golden::SEED).unwrap())
 }
 
-fn scene() -> JsScene {
-    JsScene::new(
-        &golden::SCENE.into(),
-        &num(golden::SEED as f64),
-        &JsValue::UNDEFINED,
-        &JsValue::UNDEFINED,
-    )
-    .map_err(message)
-    .unwrap()
+fn first_frame(s: &mut TestScene) -> Uint8ClampedArray {
+    s.render(0)
 }
 
-fn first_frame(s: &mut JsScene) -> Uint8ClampedArray {
-    s.render(&num(0.0)).map_err(message).unwrap()
-}
-
-fn tracker(s: &mut JsScene, options: &str) -> JsTracker {
+fn tracker(s: &mut TestScene, options: &str) -> JsTracker {
     let f = first_frame(s);
     JsTracker::new(
         &f.into(),
         &num(s.width() as f64),
         &num(s.height() as f64),
-        &s.initial_box().into(),
+        &s.initial_box(),
         &json(options),
     )
     .map_err(message)
@@ -101,9 +106,7 @@ fn golden_run_through_the_copying_path_matches_native() {
     let buf = Uint8Array::new_with_length(s.width() * s.height() * 4);
     let got: Vec<Row> = (1..=golden::FRAMES)
         .map(|i| {
-            s.render_into(&num(i as f64), &buf)
-                .map_err(message)
-                .unwrap();
+            s.render_into(i, &buf);
             let e = t.track(&buf).map_err(message).unwrap();
             assert_eq!(get(&e, "x").as_f64(), Some(t.x() as f64));
             row(i, &t)
@@ -119,9 +122,7 @@ fn golden_run_through_the_zero_copy_path_matches_native() {
     let mut t = tracker(&mut s, r#"{"seed": 1}"#);
     let got: Vec<Row> = (1..=golden::FRAMES)
         .map(|i| {
-            s.render_to_tracker(&num(i as f64), &mut t)
-                .map_err(message)
-                .unwrap();
+            s.render_to_tracker(i, &mut t);
             t.track_buffer().map_err(message).unwrap();
             row(i, &t)
         })
@@ -136,7 +137,7 @@ fn good_tracker_arguments() -> (JsValue, JsValue, JsValue, JsValue) {
     let mut s = scene();
     let f: JsValue = first_frame(&mut s).into();
     let (w, h) = (num(s.width() as f64), num(s.height() as f64));
-    (f, w, h, s.initial_box().into())
+    (f, w, h, s.initial_box())
 }
 
 /// `new Tracker(rgba, width, height, box, options)` with the options as JSON.
@@ -305,16 +306,10 @@ fn a_tracker_keeps_working_after_its_calls_fail() {
         &["not inside"],
     );
     for i in 1..=10 {
-        s.render_to_tracker(&num(i as f64), &mut t)
-            .map_err(message)
-            .unwrap();
+        s.render_to_tracker(i, &mut t);
         t.track_buffer().map_err(message).unwrap();
     }
-    let truth = s.truth(&num(10.0)).map_err(message).unwrap();
-    let (tx, ty) = (
-        get(&truth, "x").as_f64().unwrap(),
-        get(&truth, "y").as_f64().unwrap(),
-    );
+    let (tx, ty) = s.truth(10);
     assert!(
         (t.x() as f64 - tx).hypot(t.y() as f64 - ty) < 3.0,
         "tracking after errors"
@@ -331,40 +326,6 @@ fn seeds_reproduce_and_default_seeds_differ() {
     assert!(a.seed() < 2f64.powi(53) && a.seed().fract() == 0.0);
     let c = tracker(&mut s, r#"{"seed": 42}"#);
     assert_eq!(c.seed(), 42.0);
-}
-
-#[wasm_bindgen_test]
-fn scene_checks_its_arguments() {
-    let u = JsValue::UNDEFINED;
-    assert_msg(
-        JsScene::new(&"nope".into(), &num(1.0), &u, &u),
-        &["unknown scene 'nope'", "518"],
-    );
-    assert_msg(
-        JsScene::new(&num(518.0), &num(1.0), &u, &u),
-        &["name = 518"],
-    );
-    let s = scene();
-    let (n, last) = (
-        format!("frame = {}", s.len()),
-        format!("from 0 to {}", s.len() - 1),
-    );
-    assert_msg(s.truth(&num(s.len() as f64)), &[&n, &last]);
-    assert_msg(s.truth(&num(-1.0)), &["frame = -1"]);
-    let mut big = JsScene::new(&"518".into(), &num(1.0), &num(640.0), &num(480.0))
-        .map_err(message)
-        .unwrap();
-    assert_eq!((big.width(), big.height()), (640, 480));
-    let mut small = scene();
-    let mut t = tracker(&mut small, "{}");
-    assert_msg(
-        big.render_to_tracker(&num(0.0), &mut t),
-        &["reset the tracker"],
-    );
-    assert_msg(
-        big.render_into(&num(0.0), &Uint8Array::new_with_length(4)),
-        &["rgba has 4 bytes"],
-    );
 }
 
 #[wasm_bindgen_test]

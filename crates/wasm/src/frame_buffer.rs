@@ -1,0 +1,148 @@
+//! [`FrameBuffer`]: a tracker's frame in wasm memory, whose allocation only
+//! ever holds frames, so that a `frameBuffer()` view JavaScript still holds
+//! can never write into memory that belongs to anything else.
+//!
+//! A `Uint8Array` view of wasm memory cannot be revoked: after `reset` to
+//! another size or `free()`, a view made before still points at the same
+//! bytes. So the bytes behind a view are never given back to the allocator:
+//!
+//! * the allocation is kept for the tracker's life and sized for the largest
+//!   frame seen (a `reset` to a smaller size keeps it);
+//! * an allocation that is given up (a `reset` to a larger size, or the
+//!   tracker's `free()`) goes to a pool that only frame buffers are taken
+//!   from, so that a stale view writes at worst into another frame buffer's
+//!   pixels, which its owner writes before every frame.
+//!
+//! That a view went stale is made visible in JavaScript (js/core.js):
+//! `trackBuffer()` throws when the view last handed out no longer is the
+//! frame buffer (memory grew, or a `reset` changed the size).
+
+use std::cell::RefCell;
+
+thread_local! {
+    /// Allocations given up by frame buffers, to be reused only by frame
+    /// buffers. wasm32 has one thread; the pool holds at most the frame
+    /// buffers that were alive at once.
+    static POOL: RefCell<Vec<Vec<u8>>> = const { RefCell::new(Vec::new()) };
+}
+
+/// A frame of `len` bytes (`width × height × 4` of RGBA) at the start of an
+/// allocation that is only ever used for frames.
+pub(crate) struct FrameBuffer {
+    /// The allocation, all of it initialised (`bytes.len()` is its size).
+    bytes: Vec<u8>,
+    /// The frame's length, at most `bytes.len()`.
+    len: usize,
+}
+
+impl FrameBuffer {
+    /// A frame buffer of `len` bytes holding `frame` (`len` bytes): from the
+    /// pool when an allocation there is large enough (the smallest such),
+    /// else newly allocated, which may grow wasm memory.
+    pub(crate) fn new(frame: &[u8]) -> FrameBuffer {
+        let mut buffer = FrameBuffer {
+            bytes: take(frame.len()),
+            len: frame.len(),
+        };
+        buffer.as_mut_slice().copy_from_slice(frame);
+        buffer
+    }
+
+    /// Makes this the frame buffer of `frame` (`frame.len()` bytes), keeping
+    /// the allocation when it is large enough and otherwise swapping it for
+    /// a larger one (the old one goes to the pool).
+    pub(crate) fn replace(&mut self, frame: &[u8]) {
+        if frame.len() > self.bytes.len() {
+            let old = std::mem::replace(&mut self.bytes, take(frame.len()));
+            give(old);
+        }
+        self.len = frame.len();
+        self.as_mut_slice().copy_from_slice(frame);
+    }
+
+    /// The frame's bytes.
+    pub(crate) fn as_slice(&self) -> &[u8] {
+        &self.bytes[..self.len]
+    }
+
+    /// The frame's bytes, to write into.
+    pub(crate) fn as_mut_slice(&mut self) -> &mut [u8] {
+        &mut self.bytes[..self.len]
+    }
+
+    /// Address of the frame in wasm memory.
+    pub(crate) fn ptr(&mut self) -> *mut u8 {
+        self.bytes.as_mut_ptr()
+    }
+
+    /// The frame's length in bytes.
+    pub(crate) fn len(&self) -> usize {
+        self.len
+    }
+}
+
+impl Drop for FrameBuffer {
+    fn drop(&mut self) {
+        give(std::mem::take(&mut self.bytes));
+    }
+}
+
+/// The smallest pooled allocation of at least `len` bytes (of those, the
+/// one given up last), or a new one of exactly `len` bytes.
+fn take(len: usize) -> Vec<u8> {
+    POOL.with_borrow_mut(|pool| {
+        // The last given up first among equals: its pages are the warmest.
+        let best = pool
+            .iter()
+            .enumerate()
+            .rev()
+            .filter(|(_, b)| b.len() >= len)
+            .min_by_key(|(_, b)| b.len())
+            .map(|(i, _)| i);
+        match best {
+            Some(i) => pool.swap_remove(i),
+            None => vec![0u8; len],
+        }
+    })
+}
+
+/// Gives an allocation to the pool (empty ones are dropped: they own no
+/// bytes a view could point at).
+fn give(bytes: Vec<u8>) {
+    if !bytes.is_empty() {
+        POOL.with_borrow_mut(|pool| pool.push(bytes));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn allocations_are_kept_and_reused_only_by_frame_buffers() {
+        let mut a = FrameBuffer::new(&[1; 16]);
+        let first = a.ptr();
+        a.replace(&[2; 8]);
+        assert_eq!(
+            (a.ptr(), a.as_slice()),
+            (first, &[2u8; 8][..]),
+            "smaller: kept"
+        );
+        a.replace(&[3; 32]);
+        assert_ne!(a.ptr(), first, "larger: a new allocation");
+        let b = FrameBuffer::new(&[4; 12]);
+        assert_eq!(
+            b.bytes.as_ptr(),
+            first as *const u8,
+            "the given-up one, from the pool"
+        );
+        let big = a.ptr();
+        drop(a);
+        let mut c = FrameBuffer::new(&[5; 20]);
+        assert_eq!(
+            (c.ptr(), c.len()),
+            (big, 20),
+            "a freed frame buffer's, from the pool"
+        );
+    }
+}
