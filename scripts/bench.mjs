@@ -7,6 +7,7 @@
 // A suite is { name, title, run(args) }; add one to SUITES to add a runner.
 
 import { ROOT, UserError, bold, elapsed, ensureCargoBinOnPath, isEntryPoint, main, run } from './util.mjs';
+import { benchOpenCv, openCvTable } from './bench-opencv.mjs';
 import { benchWasm, nativeNs, table } from './bench-wasm.mjs';
 import { build } from './build.mjs';
 import { setup } from './setup.mjs';
@@ -36,6 +37,17 @@ export const SUITES = [
       const rows = await benchWasm({ quick: args.includes('--quick') });
       console.log(`\nµs per frame (Node ${process.version}; wasm with simd128, profile wasm):\n`);
       console.log(table(rows));
+    },
+  },
+  {
+    name: 'opencv',
+    title: 'track(rgba) and the zero-copy path against OpenCV.js meanShift, same frames, same run (scripts/bench-opencv.mjs)',
+    run: async (args) => {
+      await setup();
+      await build();
+      const rows = await benchOpenCv({ quick: args.includes('--quick') });
+      console.log(`\nµs per frame (Node ${process.version}; 50 particles; @techstark/opencv-js):\n`);
+      console.log(openCvTable(rows));
     },
   },
 ];

@@ -63,6 +63,24 @@ function load() {
 
 let settings = load();
 if (params.has('init')) settings.init = params.get('init') === 'manual' ? 'manual' : 'auto';
+// ?resolution=WxH: the camera (and demo) size asked for, so that a setup can
+// be linked and tested; a size the menu lacks is added to it. A bad value is
+// said once the page is up (start-up, below) and the saved size is kept.
+const resolutionParam = params.has('resolution') ? readResolution(params.get('resolution')) : null;
+if (resolutionParam?.value) settings.resolution = resolutionParam.value;
+
+/** `{value: 'WxH'}` for a size of 1–8192 px a side (the tracker's limit), else `{error}`. */
+function readResolution(text) {
+  const m = /^(\d{1,4})x(\d{1,4})$/.exec(text ?? '');
+  const [w, h] = m ? [Number(m[1]), Number(m[2])] : [0, 0];
+  if (w < 1 || h < 1 || w > 8192 || h > 8192) {
+    return { error: `?resolution=${text} is not allowed: it must be WIDTHxHEIGHT in pixels, each from 1 to 8192 (such as 1280x720)` };
+  }
+  const value = `${w}x${h}`;
+  const menu = $('resolution');
+  if (![...menu.options].some((o) => o.value === value)) menu.add(new Option(`${w} × ${h}`, value));
+  return { value };
+}
 
 function save() {
   try {
@@ -671,6 +689,7 @@ $('fitts-start').addEventListener('click', startPractice);
 
 toControls();
 showState('idle');
+if (resolutionParam?.error) showMessage(resolutionParam.error, { retry: false, camera: false, demo: false });
 addEventListener('pagehide', stop);
 await init();
 corePointer = readCorePointer();
