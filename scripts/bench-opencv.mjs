@@ -46,9 +46,11 @@ const PARTICLES = 50;
 export const GOAL_US = 25;
 
 /**
- * The OpenCV.js module, ready. The module object is a thenable that resolves
- * to itself, so awaiting it never ends: it is required (an `await import()`
- * would await its `then` too) and polled for `cv.Mat`.
+ * `{ cv }`: the OpenCV.js module, ready. The module object is a thenable
+ * that resolves to itself, so awaiting it never ends: it is required (an
+ * `await import()` would adopt its `then`), polled for `cv.Mat`, and
+ * returned inside an object (an async function returning it would adopt
+ * its `then` as well).
  */
 async function openCv() {
   let cv;
@@ -62,7 +64,7 @@ async function openCv() {
     if (performance.now() - t0 > 60_000) throw new UserError('OpenCV.js did not finish loading in 60 s');
     await new Promise((r) => setTimeout(r, 5));
   }
-  return cv;
+  return { cv };
 }
 
 /** OpenCV.js meanShift on a hue back-projection, started on `box` of `first`. */
@@ -112,7 +114,7 @@ const quantile = (xs, q) => {
 
 /** Times every frame of `rounds` passes of three peers, interleaved; returns the rows. */
 export async function benchOpenCv({ quick = false } = {}) {
-  const [mod, scenes, cv] = await Promise.all([
+  const [mod, scenes, { cv }] = await Promise.all([
     import(pathToFileURL(path.join(ROOT, 'js/node.js')).href),
     import(pathToFileURL(path.join(ROOT, 'js/scenes-node.js')).href),
     openCv(),
