@@ -20,6 +20,7 @@ import { createHash } from 'node:crypto';
 import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { gzipSync } from 'node:zlib';
+import { headersFile } from './headers.mjs';
 import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, capture, elapsed, isEntryPoint, main, run, say } from './util.mjs';
 
@@ -97,6 +98,7 @@ function buildDist() {
   const skip = new Set([path.basename(STAMP)]);
   cpSync(PKG, path.join(DIST, 'pkg'), { recursive: true, filter: (src) => !skip.has(path.basename(src)) });
   if (existsSync(JS)) cpSync(JS, path.join(DIST, 'js'), { recursive: true });
+  writeFileSync(path.join(DIST, '_headers'), headersFile());
   const count = readdirSync(DIST, { recursive: true }).length;
   say(`dist/: the static site (${count} files and folders) from www/, pkg/${existsSync(JS) ? ', js/' : ''}`);
 }

@@ -1,9 +1,14 @@
 // A small static file server for dist/, with no dependencies.
 //
 // Bound to 127.0.0.1 only. Port: PORT, else 8080; when that port is busy it
-// takes a free one. Sends the page's Content-Security-Policy and
-// Cross-Origin-Opener-Policy, never caches, never lists folders, and never
+// takes a free one. Sends the page's headers (headers.mjs: CSP,
+// Permissions-Policy, COOP, …), never caches, never lists folders, and never
 // serves a file outside its root (no `..`, no symlinks pointing out).
+// Hostile requests are refused before any file is looked at: a path that is
+// not a plain absolute path (`//host`, an encoded `/` or `\`, a NUL, an empty
+// segment), and a Host header other than this server's own (DNS rebinding).
+// A folder's redirect to its trailing slash is built from the path as it was
+// sent, so it can only ever point back into this server.
 //
 //   node scripts/serve.mjs [ROOT]      (ROOT defaults to dist/)
 //
@@ -13,31 +18,13 @@ import { createReadStream } from 'node:fs';
 import { realpath, stat } from 'node:fs/promises';
 import http from 'node:http';
 import path from 'node:path';
+import { SECURITY_HEADERS } from './headers.mjs';
 import { ROOT, UserError, isEntryPoint, main, say } from './util.mjs';
 
 export const HOST = '127.0.0.1';
 export const DEFAULT_PORT = 8080;
 
-export const CSP = [
-  "default-src 'self'",
-  "script-src 'self' 'wasm-unsafe-eval'",
-  "connect-src 'self'",
-  "img-src 'self' data: blob:",
-  "media-src 'self' blob: mediastream:",
-  "style-src 'self'",
-  "object-src 'none'",
-  "base-uri 'none'",
-  "frame-ancestors 'self'",
-].join('; ');
-
-/** Headers sent with every response. */
-export const SECURITY_HEADERS = {
-  'Content-Security-Policy': CSP,
-  'Cross-Origin-Opener-Policy': 'same-origin',
-  'Cache-Control': 'no-store',
-  'X-Content-Type-Options': 'nosniff',
-  'Referrer-Policy': 'no-referrer',
-};
+export { CSP, PERMISSIONS_POLICY, SECURITY_HEADERS } from './headers.mjs';
 
 export const MIME_TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -69,17 +56,42 @@ function send(res, status, text, extra = {}) {
   res.end(res.req.method === 'HEAD' ? undefined : `${text}\n`);
 }
 
-async function handle(rootReal, req, res) {
+/**
+ * The path of a request target, checked: `{ raw, query, decoded }`, or null
+ * when it is not a plain absolute path. `raw` keeps the percent-encoding it
+ * was sent with; `decoded` is what names the file.
+ */
+export function parseTarget(target) {
+  const q = target.search(/[?#]/);
+  const raw = q < 0 ? target : target.slice(0, q);
+  const query = q < 0 || target[q] === '#' ? '' : target.slice(q).split('#')[0];
+  // Not "//host…" (a scheme-relative URL), no backslash, no encoded '/', '\'
+  // or NUL (which would change how the path splits once decoded).
+  if (!raw.startsWith('/') || raw.includes('//') || raw.includes('\\')) return null;
+  if (/%(2f|5c|00)/i.test(raw)) return null;
+  let decoded;
+  try {
+    decoded = decodeURIComponent(raw);
+  } catch {
+    return null;
+  }
+  if (decoded.includes('\0') || decoded.includes('\\') || decoded.includes('//')) return null;
+  return { raw, query, decoded };
+}
+
+/** Whether the Host header names this server (127.0.0.1 or localhost, its port). */
+function hostIsOurs(host, port) {
+  return host === `${HOST}:${port}` || host === `localhost:${port}` || host === `[::1]:${port}`;
+}
+
+async function handle(rootReal, port, req, res) {
   if (req.method !== 'GET' && req.method !== 'HEAD') {
     return send(res, 405, 'method not allowed', { Allow: 'GET, HEAD' });
   }
-  let pathname;
-  try {
-    pathname = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-  } catch {
-    return send(res, 400, 'bad request');
-  }
-  if (pathname.includes('\0') || pathname.includes('\\')) return send(res, 400, 'bad request');
+  if (!hostIsOurs(req.headers.host, port)) return send(res, 421, 'misdirected request: unknown Host');
+  const target = parseTarget(req.url);
+  if (!target) return send(res, 400, 'bad request');
+  const pathname = target.decoded;
   // Resolve against the root; anything that climbs out is not found.
   const wanted = path.join(rootReal, path.normalize(pathname));
   let file;
@@ -93,7 +105,8 @@ async function handle(rootReal, req, res) {
   if (info.isDirectory()) {
     if (!pathname.endsWith('/')) {
       // So that relative URLs in dir/index.html resolve inside dir/.
-      return send(res, 301, 'moved', { Location: `${pathname}/` });
+      // From the path as sent, which parseTarget checked starts with one '/'.
+      return send(res, 301, 'moved', { Location: `${target.raw}/${target.query}` });
     }
     file = path.join(file, 'index.html');
     try {
@@ -141,13 +154,13 @@ export async function serve({ port = DEFAULT_PORT, root = path.join(ROOT, 'dist'
   } catch {
     throw new UserError(`cannot serve ${root}: it does not exist (run \`npm run build\` first)`);
   }
+  let actual;
   const server = http.createServer((req, res) => {
-    handle(rootReal, req, res).catch(() => {
+    handle(rootReal, actual, req, res).catch(() => {
       if (!res.headersSent) send(res, 500, 'internal error');
       else res.destroy();
     });
   });
-  let actual;
   try {
     actual = await listen(server, port);
   } catch (e) {
