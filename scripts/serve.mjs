@@ -12,7 +12,9 @@
 //
 //   node scripts/serve.mjs [ROOT]      (ROOT defaults to dist/)
 //
-// Tests use `serve({ port: 0, root })`, which resolves to `{ url, port, close }`.
+// Tests use `serve({ port: 0, root })`, which resolves to `{ url, port, close }`;
+// bin/finger-mouse.mjs (`npx finger-mouse`) serves the package's own www/,
+// pkg/ and js/ as one site with `serve({ mounts })`.
 
 import { createReadStream } from 'node:fs';
 import { realpath, stat } from 'node:fs/promises';
@@ -84,16 +86,38 @@ function hostIsOurs(host, port) {
   return host === `${HOST}:${port}` || host === `localhost:${port}` || host === `[::1]:${port}`;
 }
 
-async function handle(rootReal, port, req, res) {
+/**
+ * The mount that serves `pathname` and the path inside it: the longest
+ * prefix wins. `{ redirect: true }` when the path names a mount without
+ * its trailing slash.
+ */
+function mountFor(mounts, pathname) {
+  for (const m of mounts) {
+    if (pathname.startsWith(m.prefix)) return { mount: m, inner: pathname.slice(m.prefix.length - 1) };
+    if (`${pathname}/` === m.prefix) return { redirect: true };
+  }
+  return null;
+}
+
+async function handle(mounts, port, req, res) {
   if (req.method !== 'GET' && req.method !== 'HEAD') {
     return send(res, 405, 'method not allowed', { Allow: 'GET, HEAD' });
   }
   if (!hostIsOurs(req.headers.host, port)) return send(res, 421, 'misdirected request: unknown Host');
   const target = parseTarget(req.url);
   if (!target) return send(res, 400, 'bad request');
-  const pathname = target.decoded;
-  // Resolve against the root; anything that climbs out is not found.
-  const wanted = path.join(rootReal, path.normalize(pathname));
+  // `..` and `.` resolved first, as a browser would, so that a mount is
+  // chosen for the path the request really names.
+  const pathname = path.posix.normalize(target.decoded);
+  // So that relative URLs in dir/index.html resolve inside dir/; built from
+  // the path as sent, which parseTarget checked starts with one '/'.
+  const moved = () => send(res, 301, 'moved', { Location: `${target.raw}/${target.query}` });
+  const found = mountFor(mounts, pathname);
+  if (!found) return send(res, 404, 'not found');
+  if (found.redirect) return moved();
+  const rootReal = found.mount.dir;
+  // Resolve against the mount's folder; anything that climbs out is not found.
+  const wanted = path.join(rootReal, found.inner);
   let file;
   try {
     file = await realpath(wanted);
@@ -103,11 +127,7 @@ async function handle(rootReal, port, req, res) {
   if (file !== rootReal && !file.startsWith(rootReal + path.sep)) return send(res, 404, 'not found');
   let info = await stat(file);
   if (info.isDirectory()) {
-    if (!pathname.endsWith('/')) {
-      // So that relative URLs in dir/index.html resolve inside dir/.
-      // From the path as sent, which parseTarget checked starts with one '/'.
-      return send(res, 301, 'moved', { Location: `${target.raw}/${target.query}` });
-    }
+    if (!pathname.endsWith('/')) return moved();
     file = path.join(file, 'index.html');
     try {
       file = await realpath(file);
@@ -144,19 +164,27 @@ function listen(server, port) {
 }
 
 /**
- * Serves `root` on 127.0.0.1. `port` 0 takes a free port; a busy port falls
- * back to a free one. Resolves to `{ url, port, close }`.
+ * Serves `root` on 127.0.0.1, or a site put together from `mounts`: an
+ * object from URL prefix (ending in `/`) to folder, such as
+ * `{ '/': 'www', '/pkg/': 'pkg' }` (what `npx finger-mouse` serves from the
+ * installed package). `port` 0 takes a free port; a busy port falls back to
+ * a free one. Resolves to `{ url, port, close }`.
  */
-export async function serve({ port = DEFAULT_PORT, root = path.join(ROOT, 'dist'), quiet = false } = {}) {
-  let rootReal;
-  try {
-    rootReal = await realpath(root);
-  } catch {
-    throw new UserError(`cannot serve ${root}: it does not exist (run \`npm run build\` first)`);
+export async function serve({ port = DEFAULT_PORT, root = path.join(ROOT, 'dist'), mounts, quiet = false } = {}) {
+  const list = [];
+  for (const [prefix, dir] of Object.entries(mounts ?? { '/': root })) {
+    if (!prefix.startsWith('/') || !prefix.endsWith('/')) throw new Error(`mount prefix ${prefix} must start and end with /`);
+    try {
+      list.push({ prefix, dir: await realpath(dir) });
+    } catch {
+      const hint = mounts ? 'the package is incomplete: reinstall it' : 'run `npm run build` first';
+      throw new UserError(`cannot serve ${dir}: it does not exist (${hint})`);
+    }
   }
+  list.sort((a, b) => b.prefix.length - a.prefix.length);
   let actual;
   const server = http.createServer((req, res) => {
-    handle(rootReal, actual, req, res).catch(() => {
+    handle(list, actual, req, res).catch(() => {
       if (!res.headersSent) send(res, 500, 'internal error');
       else res.destroy();
     });

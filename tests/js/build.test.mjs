@@ -19,7 +19,7 @@ test('the wasm-opt output instantiates in Node', async () => {
 });
 
 test('dist/ holds the page and the package files it imports', () => {
-  for (const f of ['index.html', 'pkg/finger_mouse.js', 'pkg/finger_mouse_bg.wasm']) {
+  for (const f of ['index.html', '_headers', 'pkg/finger_mouse.js', 'pkg/finger_mouse_bg.wasm']) {
     assert.ok(existsSync(path.join(ROOT, 'dist', f)), `dist/${f} is missing`);
   }
   assert.deepEqual(
@@ -48,9 +48,12 @@ test('npm pack would ship only the consumer package', () => {
     f === 'README.md' ||
     /^LICEN[CS]E/.test(f) ||
     f.startsWith('js/') ||
+    f.startsWith('bin/') ||
+    f.startsWith('www/') ||
+    ['scripts/serve.mjs', 'scripts/headers.mjs', 'scripts/util.mjs'].includes(f) ||
     ['pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts'].includes(f);
   assert.deepEqual(files.filter((f) => !allowed(f)), []);
-  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', 'pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts']) {
+  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', 'bin/finger-mouse.mjs', 'www/index.html', 'pkg/finger_mouse_bg.wasm', 'pkg/finger_mouse.js', 'pkg/finger_mouse.d.ts']) {
     assert.ok(files.includes(f), `${f} is not packed`);
   }
 });
