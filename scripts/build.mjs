@@ -7,7 +7,10 @@
 //   2. wasm-bindgen --target web --out-dir pkg …/finger_mouse.wasm
 //   3. wasm-opt -Oz (binaryen from node_modules) on pkg/finger_mouse_bg.wasm
 //   4. dist/ = www/* + pkg/ + js/ (when present), so the page imports
-//      ./pkg/… and ./js/… with relative URLs and works from any static host.
+//      ./pkg/… and ./js/… with relative URLs and works from any static host;
+//      dist/_headers carries the server's headers for static hosts
+//      (headers.mjs)
+//   5. dist/finger-mouse.html: the page in one file (single.mjs)
 //
 // Steps 2–3 are skipped when the compiled module, the tool versions and the
 // flags are the same as last time (recorded in pkg/.build-stamp.json).
@@ -21,6 +24,7 @@ import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, renameSync, r
 import path from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { headersFile } from './headers.mjs';
+import { buildSingleFile } from './single.mjs';
 import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, capture, elapsed, isEntryPoint, main, run, say } from './util.mjs';
 
@@ -121,6 +125,7 @@ export async function build() {
   const start = performance.now();
   await buildPkg();
   buildDist();
+  await buildSingleFile(DIST);
   say(`build: done (${elapsed(start)})`);
 }
 

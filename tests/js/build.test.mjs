@@ -19,7 +19,7 @@ test('the wasm-opt output instantiates in Node', async () => {
 });
 
 test('dist/ holds the page and the package files it imports', () => {
-  for (const f of ['index.html', '_headers', 'pkg/finger_mouse.js', 'pkg/finger_mouse_bg.wasm']) {
+  for (const f of ['index.html', '_headers', 'finger-mouse.html', 'pkg/finger_mouse.js', 'pkg/finger_mouse_bg.wasm']) {
     assert.ok(existsSync(path.join(ROOT, 'dist', f)), `dist/${f} is missing`);
   }
   assert.deepEqual(
