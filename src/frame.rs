@@ -17,12 +17,21 @@ pub const MIN_WINDOW: u32 = 3;
 
 /// A borrowed RGBA8 image: `height` rows of `stride` bytes, each row starting
 /// with `width` pixels of 4 bytes (R, G, B, A). Alpha is ignored.
+///
+/// A frame also knows its readable bounds ([`Frame::bounds`]): the box of
+/// pixels a reader may look at, the whole frame unless narrowed by
+/// [`Frame::with_bounds`]. Every reader in the crate clips to the bounds,
+/// and treats pixels outside them exactly like pixels outside the frame:
+/// what lies there is never read, so a caller that fills only the bounds
+/// (the region a [`crate::Tracker`] asks for next) may leave the rest of the
+/// buffer as it is.
 #[derive(Debug, Clone, Copy)]
 pub struct Frame<'a> {
     data: &'a [u8],
     width: u32,
     height: u32,
     stride: usize,
+    bounds: Rect,
 }
 
 impl<'a> Frame<'a> {
@@ -78,7 +87,60 @@ impl<'a> Frame<'a> {
             width,
             height,
             stride,
+            bounds: Rect::new(0, 0, width, height),
         })
+    }
+
+    /// The same frame with its readable bounds narrowed to `region` (its
+    /// intersection with the present bounds; an empty box when they do not
+    /// meet, and then nothing is readable).
+    ///
+    /// ```
+    /// use finger_mouse::{Frame, Rect};
+    /// let pixels = vec![0u8; 4 * 8 * 6];
+    /// let frame = Frame::new(&pixels, 8, 6).unwrap();
+    /// assert_eq!(frame.bounds(), Rect::new(0, 0, 8, 6));
+    /// let part = frame.with_bounds(Rect::new(-2, 3, 5, 10));
+    /// assert_eq!(part.bounds(), Rect::new(0, 3, 3, 3));
+    /// assert!(part.readable(2, 3) && !part.readable(3, 3) && !part.readable(0, 2));
+    /// assert!(!part.is_whole() && frame.is_whole());
+    /// ```
+    pub fn with_bounds(self, region: Rect) -> Self {
+        Frame {
+            bounds: self.bounds.intersection(&region),
+            ..self
+        }
+    }
+
+    /// The readable bounds: the box of pixels readers may look at (the
+    /// whole frame unless narrowed by [`Frame::with_bounds`]).
+    #[inline]
+    pub fn bounds(&self) -> Rect {
+        self.bounds
+    }
+
+    /// Whether the readable bounds are the whole frame.
+    pub fn is_whole(&self) -> bool {
+        self.bounds == Rect::new(0, 0, self.width, self.height)
+    }
+
+    /// Whether pixel `(x, y)` lies inside the readable bounds.
+    #[inline]
+    pub fn readable(&self, x: i32, y: i32) -> bool {
+        let b = &self.bounds;
+        x >= b.x
+            && y >= b.y
+            && (x as i64) < b.x as i64 + b.width as i64
+            && (y as i64) < b.y as i64 + b.height as i64
+    }
+
+    /// The readable columns `x0..x1` and rows `y0..y1` (the bounds as
+    /// half-open ranges).
+    #[inline]
+    pub fn readable_span(&self) -> (u32, u32, u32, u32) {
+        let b = &self.bounds;
+        let (x0, y0) = (b.x as u32, b.y as u32);
+        (x0, x0 + b.width, y0, y0 + b.height)
     }
 
     /// Width in pixels.
@@ -101,12 +163,19 @@ impl<'a> Frame<'a> {
         self.data
     }
 
-    /// The `width * 4` bytes of row `y`.
+    /// The `width * 4` bytes of row `y`. Readers take from it only the
+    /// columns inside the bounds.
     ///
     /// # Panics
-    /// If `y >= height`.
+    /// If `y >= height`; in debug builds also if row `y` is outside the
+    /// readable bounds (a reader that forgot to clip).
     #[inline]
     pub fn row(&self, y: u32) -> &'a [u8] {
+        debug_assert!(
+            self.bounds.width > 0 && self.readable(self.bounds.x, y as i32),
+            "row {y} outside the readable bounds {}",
+            self.bounds
+        );
         let start = y as usize * self.stride;
         &self.data[start..start + self.width as usize * 4]
     }
@@ -114,9 +183,15 @@ impl<'a> Frame<'a> {
     /// The RGBA bytes of pixel `(x, y)`.
     ///
     /// # Panics
-    /// If the pixel is outside the frame.
+    /// If the pixel is outside the frame; in debug builds also if it is
+    /// outside the readable bounds.
     #[inline]
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
+        debug_assert!(
+            self.readable(x as i32, y as i32),
+            "pixel ({x}, {y}) outside the readable bounds {}",
+            self.bounds
+        );
         let i = y as usize * self.stride + x as usize * 4;
         [
             self.data[i],
@@ -201,6 +276,29 @@ impl Rect {
         (
             self.x as f32 + (self.width as f32 - 1.0) * 0.5,
             self.y as f32 + (self.height as f32 - 1.0) * 0.5,
+        )
+    }
+
+    /// The pixels both boxes cover; a box of width or height 0 (at the
+    /// larger of the two corners) when they do not meet.
+    ///
+    /// ```
+    /// use finger_mouse::Rect;
+    /// let a = Rect::new(0, 0, 10, 10);
+    /// assert_eq!(a.intersection(&Rect::new(5, -3, 10, 6)), Rect::new(5, 0, 5, 3));
+    /// assert_eq!(a.intersection(&Rect::new(20, 2, 3, 3)).width, 0);
+    /// ```
+    pub fn intersection(&self, other: &Rect) -> Rect {
+        let x0 = (self.x as i64).max(other.x as i64);
+        let y0 = (self.y as i64).max(other.y as i64);
+        let x1 = (self.x as i64 + self.width as i64).min(other.x as i64 + other.width as i64);
+        let y1 = (self.y as i64 + self.height as i64).min(other.y as i64 + other.height as i64);
+        let side = |a: i64, b: i64| (b - a).clamp(0, u32::MAX as i64) as u32;
+        Rect::new(
+            x0.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+            y0.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+            side(x0, x1),
+            side(y0, y1),
         )
     }
 

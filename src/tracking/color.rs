@@ -276,34 +276,38 @@ impl Kernel {
         self.sum
     }
 
-    /// The samples of the window at `(x0, y0)` that fall inside a
-    /// `width × height` frame: sample columns `ia..ib`, rows `ja..jb`.
+    /// The samples of the window at `(x0, y0)` that fall inside the
+    /// readable bounds of `frame`: sample columns `ia..ib`, rows `ja..jb`.
     #[inline]
-    fn visible(&self, x0: i32, y0: i32, width: u32, height: u32) -> (u32, u32, u32, u32) {
-        let range = |start: i32, origin: u32, n: u32, limit: u32| {
+    fn visible(&self, x0: i32, y0: i32, frame: &Frame) -> (u32, u32, u32, u32) {
+        let range = |start: i32, origin: u32, n: u32, lo_px: u32, hi_px: u32| {
             let s = self.step as i64;
-            let first = start as i64 + origin as i64;
+            // Relative to the first readable pixel.
+            let first = start as i64 + origin as i64 - lo_px as i64;
+            let limit = hi_px as i64 - lo_px as i64;
             // Smallest i with first + i·s ≥ 0, and one past the largest with
             // first + i·s ≤ limit − 1.
             let lo = if first >= 0 { 0 } else { (-first + s - 1) / s };
-            let hi = if first > limit as i64 - 1 {
+            let hi = if first > limit - 1 {
                 0
             } else {
-                ((limit as i64 - 1 - first) / s + 1).min(n as i64)
+                ((limit - 1 - first) / s + 1).min(n as i64)
             };
             (lo.clamp(0, n as i64) as u32, hi.max(0) as u32)
         };
-        let (ia, ib) = range(x0, self.origin.0, self.samples_x, width);
-        let (ja, jb) = range(y0, self.origin.1, self.samples_y, height);
+        let (bx0, bx1, by0, by1) = frame.readable_span();
+        let (ia, ib) = range(x0, self.origin.0, self.samples_x, bx0, bx1);
+        let (ja, jb) = range(y0, self.origin.1, self.samples_y, by0, by1);
         (ia, ib, ja, jb)
     }
 }
 
 /// Accumulates the kernel-weighted histogram of the window whose top-left
 /// pixel is `(x0, y0)` into `out` (cleared first, normalised to sum 1).
-/// Pixels outside the frame are skipped and the rest renormalised. Returns the
-/// fraction of the kernel's weight that fell inside the frame (0 when the
-/// window is wholly outside, in which case `out` is all zeros).
+/// Pixels outside the frame's readable bounds are skipped and the rest
+/// renormalised. Returns the fraction of the kernel's weight that fell inside
+/// them (0 when the window is wholly outside, in which case `out` is all
+/// zeros).
 pub fn window_histogram_mut(
     frame: &Frame,
     x0: i32,
@@ -313,7 +317,7 @@ pub fn window_histogram_mut(
     out: &mut [f32],
 ) -> f32 {
     out.fill(0.0);
-    let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame.width(), frame.height());
+    let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame);
     if ia >= ib || ja >= jb {
         return 0.0;
     }
@@ -549,7 +553,8 @@ impl Reference {
     /// whole histogram: the window is accumulated into four interleaved
     /// partial histograms (so that runs of pixels of one colour do not wait
     /// on each other's adds), and only h₀'s non-empty bins are summed. Pixels
-    /// outside the frame are skipped and the rest renormalised. `scratch`
+    /// outside the frame's readable bounds are skipped and the rest
+    /// renormalised. `scratch`
     /// needs `4 × bin count` slots. Returns `(ρ, fraction of the kernel's
     /// weight inside the frame)`; ρ is 0 when nothing is inside.
     pub fn rho_of_window(
@@ -567,7 +572,7 @@ impl Reference {
         }
         let scratch = &mut scratch[..4 * nb];
         scratch.fill(0.0);
-        let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame.width(), frame.height());
+        let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame);
         if ia >= ib || ja >= jb {
             return (0.0, 0.0);
         }

@@ -323,9 +323,8 @@ impl MarkerFinder {
 }
 
 /// Whether at least a tenth of the pixels on a ring 3 px outside `window`
-/// are skin.
+/// are skin (of those inside the frame's readable bounds).
 pub fn touches_skin(frame: &Frame, window: &Rect) -> bool {
-    let (w, h) = (frame.width() as i32, frame.height() as i32);
     let (x0, y0) = (window.x - 3, window.y - 3);
     let (x1, y1) = (
         window.x + window.width as i32 + 2,
@@ -333,7 +332,7 @@ pub fn touches_skin(frame: &Frame, window: &Rect) -> bool {
     );
     let (mut skin, mut all) = (0u32, 0u32);
     let mut look = |x: i32, y: i32| {
-        if x >= 0 && y >= 0 && x < w && y < h {
+        if frame.readable(x, y) {
             let p = frame.pixel(x as u32, y as u32);
             all += 1;
             skin += is_skin(p[0], p[1], p[2]) as u32;

@@ -88,7 +88,7 @@ pub fn mean_shift(
             }
             let (ox, oy) = kernel.sample_pixel(j as u32 % n, j as u32 / n);
             let (px, py) = (r.x + ox as i32, r.y + oy as i32);
-            if px < 0 || py < 0 || px >= frame.width() as i32 || py >= frame.height() as i32 {
+            if !frame.readable(px, py) {
                 continue;
             }
             let p = frame.pixel(px as u32, py as u32);

@@ -276,21 +276,55 @@ impl ParticleFilter {
         }
     }
 
-    /// Keeps every particle inside `0..=max_x` × `0..=max_y`: the state is a
-    /// window in the image.
-    pub fn clamp(&mut self, max_x: f32, max_y: f32) {
+    /// Keeps every particle inside the box `min..=max` (a particle at a
+    /// non-finite position goes to `min`): the state is a window in the
+    /// image.
+    pub fn clamp(&mut self, min: Vec2, max: Vec2) {
+        let max = max.max(min);
         for p in self.particles.iter_mut() {
             p.x = if p.x.is_finite() {
-                crate::num::clamp(p.x, 0.0, max_x)
+                crate::num::clamp(p.x, min.x, max.x)
             } else {
-                0.0
+                min.x
             };
             p.y = if p.y.is_finite() {
-                crate::num::clamp(p.y, 0.0, max_y)
+                crate::num::clamp(p.y, min.y, max.y)
             } else {
-                0.0
+                min.y
             };
         }
+    }
+
+    /// The box `(min, max)` of where [`predict_with_sigma`] would move the
+    /// particles before the Gaussian is added: each particle's predicted
+    /// mean under `model`. The particles land within the box widened by a
+    /// few σ.
+    ///
+    /// [`predict_with_sigma`]: Self::predict_with_sigma
+    pub fn predicted_box(&self, model: &MotionModel, estimates: &[Vec2]) -> (Vec2, Vec2) {
+        let (mut lo, mut hi) = (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY));
+        let mut take = |x: Vec2| {
+            lo = lo.min(x);
+            hi = hi.max(x);
+        };
+        match self.config.history {
+            History::Estimate => {
+                let drift = match estimates.first() {
+                    Some(&last) => model.predict(estimates) - last,
+                    None => Vec2::ZERO,
+                };
+                self.particles
+                    .iter()
+                    .for_each(|p| take(p.position() + drift));
+            }
+            History::Particle => {
+                let len = self.history_len;
+                self.histories
+                    .iter()
+                    .for_each(|h| take(model.predict(&h[..len])));
+            }
+        }
+        (lo, hi)
     }
 
     /// Multiplies every weight by `exp(log_likelihood(x, y))` and normalises

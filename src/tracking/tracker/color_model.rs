@@ -145,7 +145,7 @@ impl ColorModel {
 /// `h₀ / (h₀ + h_background)` per bin: how much more each colour belongs to
 /// the marker than to its background in `frame`, the background being the
 /// pixels of `area` (every `step`-th one a row and a column, from its
-/// top-left corner; clipped to the frame) outside `window`, normalised to a
+/// top-left corner; clipped to the frame's readable bounds) outside `window`, normalised to a
 /// histogram. 0 for the colours the reference lacks. The whole-frame search
 /// (the frame, every second pixel) and the refinement (the ring one window
 /// wide around the window, every pixel) both weigh colours by it.
@@ -157,10 +157,9 @@ pub(super) fn marker_ratio(
     reference: &Reference,
     bins: &BinMap,
 ) -> Vec<f32> {
-    let x0 = area.x.max(0) as u32;
-    let y0 = area.y.max(0) as u32;
-    let x1 = (area.x as i64 + area.width as i64).clamp(0, frame.width() as i64) as u32;
-    let y1 = (area.y as i64 + area.height as i64).clamp(0, frame.height() as i64) as u32;
+    let area = area.intersection(&frame.bounds());
+    let (x0, y0) = (area.x as u32, area.y as u32);
+    let (x1, y1) = (x0 + area.width, y0 + area.height);
     let mut background = vec![0.0f32; bins.bin_count()];
     let mut count = 0.0f32;
     for y in (y0..y1).step_by(step.max(1) as usize) {

@@ -101,15 +101,17 @@ impl LocalCentroid {
     }
 
     /// The weighted centroid of the pixels whose centres lie in the window
-    /// around `centre` (clipped to the frame), in integer sums so that
+    /// around `centre` (clipped to the frame's readable bounds), in integer
+    /// sums so that
     /// every platform gets the same bits.
     fn centroid(&self, frame: &Frame, centre: Vec2) -> Option<Vec2> {
         let lo = centre - self.half;
         let hi = centre + self.half;
-        let x0 = lo.x.ceil().max(0.0) as u32;
-        let y0 = lo.y.ceil().max(0.0) as u32;
-        let x1 = hi.x.floor().min(frame.width() as f32 - 1.0);
-        let y1 = hi.y.floor().min(frame.height() as f32 - 1.0);
+        let (bx0, bx1, by0, by1) = frame.readable_span();
+        let x0 = lo.x.ceil().max(bx0 as f32) as u32;
+        let y0 = lo.y.ceil().max(by0 as f32) as u32;
+        let x1 = hi.x.floor().min(bx1 as f32 - 1.0);
+        let y1 = hi.y.floor().min(by1 as f32 - 1.0);
         if !(x1 >= x0 as f32 && y1 >= y0 as f32) {
             return None;
         }
