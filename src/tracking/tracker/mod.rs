@@ -32,6 +32,7 @@ mod config;
 mod estimate;
 mod local_centroid;
 mod loss_detector;
+mod region;
 mod search;
 mod smear;
 mod trajectory;
@@ -127,6 +128,12 @@ pub struct Tracker {
     centroid: LocalCentroid,
     loss: LossDetector,
     last: Estimate,
+    /// The readable bounds of the frame being tracked (`region.rs`).
+    bounds: Rect,
+    /// Whether this frame's best particle matched below `search_below`, so
+    /// that the next frame reads the whole frame (`region.rs`); true before
+    /// the first frame.
+    search_needed: bool,
 }
 
 impl Tracker {
@@ -176,6 +183,8 @@ impl Tracker {
                 lost: false,
                 reacquired: false,
             },
+            bounds: Rect::new(0, 0, first.width(), first.height()),
+            search_needed: true,
             config,
         })
     }
@@ -259,7 +268,9 @@ impl Tracker {
     }
 
     /// Tracks the tip into `frame`, which must have the first frame's size:
-    /// the stages of the [module](crate::tracking::tracker) in turn.
+    /// the stages of the [module](crate::tracking::tracker) in turn. It
+    /// reads only the pixels of [`next_region`](Self::next_region) (as it
+    /// was before the call) that lie in the frame's readable bounds.
     ///
     /// With `redetect` on, two steps follow the particle filter's. When no
     /// particle matches well (`search_below`), the whole frame is searched
@@ -285,11 +296,13 @@ impl Tracker {
                 actual: (frame.width(), frame.height()),
             });
         }
+        let frame = &self.confine(frame);
         let mut filter = self.filter.take();
         let seen = match filter.as_mut() {
             Some(filter) => {
                 self.predict(filter);
                 let best_rho = self.weigh(frame, filter);
+                self.search_needed = self.config.redetect && best_rho < self.config.search_below;
                 let reacquisition = self.reacquire(frame, filter, best_rho);
                 self.estimate(frame, filter, reacquisition)
             }
@@ -310,8 +323,7 @@ impl Tracker {
     /// estimated trajectory, with this frame's σ, `sigma + speed_sigma ·
     /// |v̂|`, and stays in the frame.
     fn predict(&self, filter: &mut ParticleFilter) {
-        let speed = length(self.last.velocity());
-        let sigma = self.config.sigma() + self.config.speed_sigma * speed;
+        let sigma = self.predicted_sigma();
         filter.predict_with_sigma(&self.motion, self.trajectory.as_slice(), sigma);
         self.keep_in_frame(filter);
     }
@@ -516,9 +528,11 @@ impl Tracker {
         self.last
     }
 
-    /// Clamps the particles to the frame: the state is a window in it.
+    /// Clamps the particles to the frame (the state is a window in it), and
+    /// inside a region to where their windows stay in it (`region.rs`).
     fn keep_in_frame(&self, filter: &mut ParticleFilter) {
-        filter.clamp((self.width - 1) as f32, (self.height - 1) as f32);
+        let (min, max) = self.centre_limits();
+        filter.clamp(min, max);
     }
 }
 

@@ -58,7 +58,8 @@ impl Search {
         &self.ratio
     }
 
-    /// Searches the whole frame: the best candidate by ρ after mean shift,
+    /// Searches the whole frame (its readable bounds): the best candidate by
+    /// ρ after mean shift,
     /// among those that skin touches when `require_skin` (the marker is on
     /// a finger: a red object lying on the desk is not taken).
     pub(super) fn reacquire(
@@ -100,11 +101,20 @@ impl Search {
         for gy in 0..rows {
             let mut run = 0.0f32;
             let y = (gy as u32 * step + step / 2).min(frame.height() - 1);
-            let row = frame.row(y);
+            // Grid points outside the frame's readable bounds count as no
+            // marker: a search on a region scans only the region.
+            let row = frame
+                .readable(frame.bounds().x, y as i32)
+                .then(|| frame.row(y));
             for gx in 0..cols {
                 let x = (gx as u32 * step + step / 2).min(frame.width() - 1) as usize;
-                let p = &row[x * 4..x * 4 + 3];
-                let r = self.ratio[bins.bin(p[0], p[1], p[2])];
+                let r = match row {
+                    Some(row) if frame.readable(x as i32, y as i32) => {
+                        let p = &row[x * 4..x * 4 + 3];
+                        self.ratio[bins.bin(p[0], p[1], p[2])]
+                    }
+                    _ => 0.0,
+                };
                 // Colours at least as likely on the marker as elsewhere.
                 run += if r > 0.5 { r } else { 0.0 };
                 self.integral[(gy + 1) * stride + gx + 1] =
