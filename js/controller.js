@@ -10,8 +10,9 @@
 // frame buffer → MarkerFinder.find (searching) or Tracker.trackBuffer
 // (tracking) → Pointer.update → the on-page cursor and DOM pointer events
 // (dwell click) → a `frame` event. Every decision (where the tip is, whether
-// it is lost, where the cursor goes, when a dwell clicks) is made in Rust;
-// this module moves pixels and events.
+// it is lost, where the cursor goes, when a dwell clicks, which gesture it
+// makes) is made in Rust; this module moves pixels, and js/click_model.js
+// sends the DOM events.
 //
 // The frame source is pluggable: a camera (getUserMedia), a given
 // MediaStream or <video>, or the demo: a synthetic Scene rendered into a
@@ -19,7 +20,11 @@
 
 import init from './index.js';
 import { Pointer, Scene, Tracker } from './core.js';
-import { MarkerFinder, Reconnect } from './extras.js';
+import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
+import { ClickModel, closestComposed, elementAt, isFingerMouseEvent, targetTest } from './click_model.js';
+import { ClickWindowView } from './click_window_view.js';
+
+export { DEFAULT_TARGETS, elementAt, isFingerMouseEvent } from './click_model.js';
 
 /** Error codes of `error` events and of rejected `start()` promises. */
 export const ERROR_CODES = Object.freeze([
@@ -30,10 +35,18 @@ export const ERROR_CODES = Object.freeze([
   'resolution-changed',
   'unsupported',
   'tracker',
+  'invalid-option',
+]);
+
+/** The keys of FingerMouse.start()'s options (anything else is a typo). */
+const OPTION_KEYS = new Set([
+  'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
+  'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback',
+  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
-const TRACK_ENDED = 'The camera stopped (unplugged or taken by another program). Retry, pick another camera, or try the demo.';
+const TRACK_ENDED = 'The camera stopped (unplugged or taken by another program).';
 const LATENCY_SAMPLES = 600;
 
 /** An Error with a `code` from ERROR_CODES. */
@@ -51,7 +64,7 @@ export function cameraError(e) {
   if (name === 'NotAllowedError' || name === 'SecurityError' || name === 'PermissionDeniedError') {
     return new FingerMouseError(
       'permission-denied',
-      'The browser was not allowed to use the camera. Allow camera access for this page (the camera icon in the address bar), then retry, or try the demo.',
+      'The browser was not allowed to use the camera.',
       e,
     );
   }
@@ -59,22 +72,22 @@ export function cameraError(e) {
     return new FingerMouseError(
       'no-camera',
       name === 'OverconstrainedError'
-        ? 'The chosen camera cannot deliver that picture: pick another camera or resolution, or try the demo.'
-        : 'No camera was found. Plug one in and retry, or try the demo.',
+        ? 'The chosen camera cannot deliver the requested picture.'
+        : 'No camera was found.',
       e,
     );
   }
   if (name === 'NotReadableError' || name === 'TrackStartError' || name === 'AbortError') {
     return new FingerMouseError(
       'camera-busy',
-      'The camera is busy: another program or tab may be using it. Close it and retry, pick another camera, or try the demo.',
+      'The camera is busy: another program or tab may be using it.',
       e,
     );
   }
   if (name === 'TypeError' && !navigator.mediaDevices) {
-    return new FingerMouseError('unsupported', 'This browser offers no camera here (a secure https:// or localhost page is needed). Try the demo.', e);
+    return new FingerMouseError('unsupported', 'This browser offers no camera here (a secure https:// or localhost page is needed).', e);
   }
-  return new FingerMouseError('camera-busy', `The camera could not be started (${name || e}). Retry, pick another camera, or try the demo.`, e);
+  return new FingerMouseError('camera-busy', `The camera could not be started (${name || e}).`, e);
 }
 
 const quantile = (sorted, q) => (sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] : NaN);
@@ -118,10 +131,33 @@ class DemoSource {
  * `state` and `error` (CustomEvents; the payload is `event.detail`).
  */
 export class FingerMouse extends EventTarget {
-  /** Opens the source and starts the loop; see index.d.ts for the options. */
+  /**
+   * Checks every option, then opens the source and starts the loop; see
+   * controller.d.ts for the options. Rejects before the camera opens on a
+   * bad option; a failure after it opened (or an abort of `signal`) stops
+   * what was opened.
+   */
   static async start(options = {}) {
+    if (typeof document === 'undefined') {
+      throw new FingerMouseError('unsupported', 'FingerMouse needs a browser (a document, a camera or a stream, and the DOM to send pointer events to); in Node, use Tracker and Pointer directly.');
+    }
     const fm = new FingerMouse(options);
-    await fm.#open();
+    const signal = options?.signal;
+    if (signal?.aborted) throw signal.reason;
+    const abort = () => fm.stop();
+    signal?.addEventListener('abort', abort, { once: true });
+    try {
+      await fm.#open();
+    } catch (e) {
+      signal?.removeEventListener('abort', abort);
+      fm.stop();
+      fm.#state = 'error';
+      throw fm.#localise(e);
+    }
+    if (signal?.aborted) {
+      fm.stop();
+      throw signal.reason;
+    }
     return fm;
   }
 
@@ -142,7 +178,11 @@ export class FingerMouse extends EventTarget {
   #cursor = null;
   #ring = null;
   #ownCursor = false;
-  #hover = null;
+  #model = new ClickModel();
+  #actions = null;
+  #window = null;
+  #targets;
+  #resumeTest = null;
   #state = 'starting';
   #pending = null;
   #trackerOptions;
@@ -175,9 +215,29 @@ export class FingerMouse extends EventTarget {
 
   constructor(options = {}) {
     super();
+    if (options === null || typeof options !== 'object') throw invalid('options', 'must be an object');
+    for (const k of Object.keys(options)) {
+      if (OPTION_KEYS.has(k)) continue;
+      const hint = k === 'dwell' ? ': dwell is a pointer option, e.g. pointer: { dwell: false }' : `; the options are ${[...OPTION_KEYS].filter((o) => o !== 'noVideoFrameCallback').join(', ')}`;
+      throw invalid(k, `is not an option of FingerMouse.start()${hint}`);
+    }
     this.#o = { init: 'auto', dispatch: true, ...options };
     this.#trackerOptions = { ...DEFAULT_TRACKER, ...(options.tracker ?? {}) };
     if (options.reader === 'canvas') this.#reader = 'canvas';
+    const o = this.#o;
+    if (o.init !== 'auto' && o.init !== 'manual') throw invalid('init', "must be 'auto' or 'manual'");
+    this.#targets = targetTest(o.targets);
+    if (o.click !== undefined && typeof o.click !== 'function') throw invalid('click', 'must be a function (detail) => void');
+    if (o.dwellWhilePaused !== undefined) {
+      if (typeof o.dwellWhilePaused !== 'string') throw invalid('dwellWhilePaused', 'must be a CSS selector string');
+      this.#resumeTest = targetTest(o.dwellWhilePaused, 'dwellWhilePaused');
+    }
+    if (o.messages !== undefined && (o.messages === null || typeof o.messages !== 'object')) throw invalid('messages', 'must be an object of error code → text or (error) => text');
+    for (const [code, m] of Object.entries(o.messages ?? {})) {
+      if (!ERROR_CODES.includes(code)) throw invalid(`messages.${code}`, `is not an error code; the codes are ${ERROR_CODES.join(', ')}`);
+      if (typeof m !== 'string' && typeof m !== 'function') throw invalid(`messages.${code}`, 'must be a string or a function (error) => string');
+    }
+    if (o.signal !== undefined && !(o.signal instanceof AbortSignal)) throw invalid('signal', 'must be an AbortSignal');
   }
 
   // ---- public surface ----
@@ -212,6 +272,14 @@ export class FingerMouse extends EventTarget {
   /** The wasm Pointer. */
   get pointer() {
     return this.#pointer;
+  }
+  /** The dwell action state (Rust ClickWindow): `action`, `pressed`, `choose(name)`. */
+  get actions() {
+    return this.#actions;
+  }
+  /** The on-screen click window's element (null without `clickWindow`). */
+  get clickWindow() {
+    return this.#window?.element ?? null;
   }
   /** The on-page cursor element (null when `cursor: false`). */
   get cursor() {
@@ -284,12 +352,7 @@ export class FingerMouse extends EventTarget {
   setTrackerOptions(options) {
     const next = { ...this.#trackerOptions, ...options };
     // Checked now, so that a bad option throws here and not in the loop.
-    const probe = new MarkerFinder(16, 16);
-    try {
-      probe.startTracker({ x: 4, y: 4, width: 8, height: 8 }, next).free();
-    } finally {
-      probe.free();
-    }
+    checkTracker(next);
     this.#trackerOptions = next;
     if (this.#tracker) this.#pending = { kind: 'box', box: this.#tracker.window };
   }
@@ -299,10 +362,15 @@ export class FingerMouse extends EventTarget {
     this.#pointer.setOptions(options);
   }
 
-  /** Pauses the pointer (the tracker goes on, so the overlay still follows). */
+  /**
+   * Pauses the pointer (the tracker goes on, so the overlay still follows).
+   * With `dwellWhilePaused`, the cursor still moves and dwells, but a dwell
+   * clicks only on that control, so that it can resume by dwell alone.
+   */
   pause() {
     if (this.#stopped || this.#state === 'error') return;
     this.#userPaused = true;
+    this.#leave();
     this.#syncPointer();
     if (!this.#retrying) this.#setState('paused');
   }
@@ -325,6 +393,10 @@ export class FingerMouse extends EventTarget {
     removeEventListener('resize', this.#onResize);
     document.removeEventListener('visibilitychange', this.#onVisibility);
     this.#leave();
+    this.#window?.remove();
+    this.#window = null;
+    this.#actions?.free();
+    this.#actions = null;
     this.#release();
     this.#demo?.stop();
     this.#demo = null;
@@ -338,6 +410,16 @@ export class FingerMouse extends EventTarget {
     this.#setState('stopped');
   }
 
+  /** `using fm = await FingerMouse.start()`: stop() at the end of the block. */
+  [Symbol.dispose ?? Symbol.for('Symbol.dispose')]() {
+    this.stop();
+  }
+
+  /** `await using fm = …`: stop() at the end of the block. */
+  async [Symbol.asyncDispose ?? Symbol.for('Symbol.asyncDispose')]() {
+    this.stop();
+  }
+
   // ---- opening ----
 
   async #open() {
@@ -345,9 +427,10 @@ export class FingerMouse extends EventTarget {
     const o = this.#o;
     const w = o.width ?? 640;
     const h = o.height ?? 480;
+    // Everything is checked before the camera opens, so that a bad option
+    // rejects at once and leaves nothing open.
+    this.#check(w, h);
     this.#video = o.video instanceof HTMLVideoElement ? o.video : null;
-    // Checked before the camera opens, so that a bad option rejects at once.
-    this.#reconnect = o.reconnect === false ? null : new Reconnect(o.reconnect);
     try {
       if (o.demo || o.source === 'demo') {
         const d = typeof o.demo === 'object' ? o.demo : {};
@@ -373,7 +456,11 @@ export class FingerMouse extends EventTarget {
         this.#ownStream = true;
         // Kept for reopening the camera when its track ends.
         this.#constraints = constraints;
+        // Aborted while the permission prompt was up: stop() ran before
+        // the stream existed, so release it here.
+        if (this.#stopped) this.#release();
       }
+      if (this.#stopped) throw o.signal?.reason ?? new FingerMouseError('camera-busy', 'Stopped while starting.');
       if (!this.#video) {
         this.#video = document.createElement('video');
         this.#ownVideo = true;
@@ -385,32 +472,79 @@ export class FingerMouse extends EventTarget {
       if (this.#stream) v.srcObject = this.#stream;
       for (const t of this.#stream?.getVideoTracks() ?? []) t.addEventListener('ended', this.#onEnded);
       await this.#playing();
+      if (this.#stopped) throw o.signal?.reason ?? new FingerMouseError('camera-busy', 'Stopped while starting.');
+      this.#begin();
     } catch (e) {
+      // Whatever opened is closed again: tracks, demo, video, cursor.
       this.stop();
       this.#state = 'error';
-      throw e instanceof FingerMouseError ? e : cameraError(e);
+      if (e === o.signal?.reason || e instanceof FingerMouseError) throw e;
+      throw cameraError(e);
     }
-    this.#canvas = o.canvas ?? document.createElement('canvas');
-    this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
+  }
+
+  /** Checks every option (throws a FingerMouseError 'invalid-option' naming it), and makes the pointer and the click window. */
+  #check(w, h) {
+    const o = this.#o;
+    for (const [k, v] of [['width', w], ['height', h]]) {
+      if (!Number.isInteger(v) || v < 2 || v > 8192) throw invalid(k, 'must be a whole number of pixels from 2 to 8192');
+    }
+    if (o.video !== undefined && !(o.video instanceof HTMLVideoElement || o.video instanceof MediaStream)) throw invalid('video', 'must be an HTMLVideoElement or a MediaStream');
+    if (o.stream !== undefined && !(o.stream instanceof MediaStream)) throw invalid('stream', 'must be a MediaStream');
+    if (o.cursor !== undefined && o.cursor !== false && !(o.cursor instanceof HTMLElement)) throw invalid('cursor', 'must be an HTMLElement or false');
+    if (o.canvas !== undefined && !(o.canvas instanceof HTMLCanvasElement)) throw invalid('canvas', 'must be an HTMLCanvasElement');
+    const wrap = (name, make) => {
+      try {
+        return make();
+      } catch (e) {
+        throw new FingerMouseError('invalid-option', `${name}: ${e.message}`, e);
+      }
+    };
+    wrap('tracker', () => checkTracker(this.#trackerOptions));
+    this.#reconnect = o.reconnect === false ? null : wrap('reconnect', () => new Reconnect(o.reconnect));
+    const cw = o.clickWindow;
+    this.#actions = wrap('clickWindow', () => new ClickWindow(typeof cw === 'object' && cw !== null ? { sticky: cw.sticky ?? false } : undefined));
+    if (cw !== undefined && typeof cw !== 'boolean' && (cw === null || typeof cw !== 'object')) throw invalid('clickWindow', 'must be true, false or { sticky, container }');
+    if (cw?.container !== undefined && !(cw.container instanceof HTMLElement)) throw invalid('clickWindow.container', 'must be an HTMLElement');
     // Every pointer setting not given here or in `pointer` is the core's
     // default (PointerConfig::new: no averaging, no dead zone, the tuned
-    // one-euro filter), so the numbers live in one place.
-    this.#pointer = new Pointer({
-      mirror: o.mirror ?? this.#isUserFacing(),
+    // one-euro filter), dwell clicking aside: on, with its defaults, unless
+    // `pointer: { dwell: false }`. Mirroring is settled once the source is
+    // known (#begin).
+    this.#pointer = wrap('pointer', () => new Pointer({
+      dwell: true,
       ...(o.pointer ?? {}),
       pageWidth: Math.max(1, innerWidth),
       pageHeight: Math.max(1, innerHeight),
-    });
+    }));
+  }
+
+  /** The source plays: the pointer, the cursor, the click window and the loop. */
+  #begin() {
+    const o = this.#o;
+    this.#canvas = o.canvas ?? document.createElement('canvas');
+    this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
+    if (o.pointer?.mirror === undefined) this.#pointer.setOptions({ mirror: o.mirror ?? this.#isUserFacing() });
     addEventListener('resize', this.#onResize);
     document.addEventListener('visibilitychange', this.#onVisibility);
     this.#hidden = document.visibilityState === 'hidden';
     this.#syncPointer();
     this.#makeCursor();
+    if (o.clickWindow) this.#window = new ClickWindowView(this.#actions, o.clickWindow.container);
     this.#resize(this.#video.videoWidth, this.#video.videoHeight);
     this.#pending = o.init === 'auto' ? { kind: 'auto' } : null;
     this.#setState('searching');
     this.#fpsSince = performance.now();
     this.#loop();
+  }
+
+  /** An error with the host's own text for its code (the `messages` option), if it gave one. */
+  #localise(e) {
+    const m = this.#o?.messages?.[e?.code];
+    if (m === undefined || !(e instanceof Error)) return e;
+    const text = typeof m === 'function' ? m(e) : m;
+    if (typeof text === 'string') e.message = text;
+    return e;
   }
 
   /** Whether the camera faces the user (mirror by default then). */
@@ -623,7 +757,7 @@ export class FingerMouse extends EventTarget {
         time: t0,
       });
     } catch (e) {
-      this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${e.message}. Press Re-acquire to start again.`, error: e });
+      this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${e.message}.`, error: e });
       this.#drop();
       this.#pending = null;
       this.#setState('searching');
@@ -642,7 +776,7 @@ export class FingerMouse extends EventTarget {
     else if (pending?.kind === 'auto') box = this.#finder.find();
     if (pending?.kind !== 'auto') this.#pending = null;
     if (!box) {
-      if (pending?.kind === 'at') this.#emit('error', { code: 'tracker', fatal: false, message: 'No red marker there: click on the tape, or drag a box round it.' });
+      if (pending?.kind === 'at') this.#emit('error', { code: 'tracker', fatal: false, message: 'No marker was found at that point.' });
       if (this.#tracker && pending?.kind === 'box') return;
       return;
     }
@@ -653,75 +787,66 @@ export class FingerMouse extends EventTarget {
     if (!this.#userPaused) this.#setState('tracking');
   }
 
-  /** Moves the cursor, sends pointer events, clicks on a dwell. */
+  /** Moves the cursor; sends hover, move and dwell gesture events through the click model. */
   #drive(s) {
-    if (this.#o.dispatch && (s.moved || s.click)) {
-      // Hit-test before moving the cursor, so the test needs no new style.
-      const el = document.elementFromPoint(s.x, s.y);
-      if (el !== this.#hover) {
-        this.#leave(el);
-        if (el) {
-          this.#send(el, 'pointerover', s, true);
-          this.#send(el, 'pointerenter', s, false);
-          el.classList.add('fm-hover');
-        }
-        this.#hover = el;
-      }
-      if (el && s.moved) this.#send(el, 'pointermove', s, true);
-    }
     const c = this.#cursor;
     if (c) {
       c.style.transform = `translate(${s.x}px, ${s.y}px)`;
       c.style.setProperty('--fm-dwell', String(s.dwellProgress));
-      if (c.dataset.status !== s.status) c.dataset.status = s.status;
+      const status = this.#userPaused ? 'paused' : s.status;
+      if (c.dataset.status !== status) c.dataset.status = status;
+      const action = this.#actions.pressed ? 'release' : this.#actions.action;
+      if (c.dataset.action !== action) c.dataset.action = action;
     }
-    if (s.click) {
-      const el = this.#o.dispatch ? (this.#hover ?? document.elementFromPoint(s.x, s.y)) : null;
-      if (el) {
-        this.#send(el, 'pointerdown', s, true);
-        this.#send(el, 'pointerup', s, true);
-        const click = new PointerEvent('click', this.#init(s, true));
-        click.fingerMouse = true;
-        el.dispatchEvent(click);
-      }
-      this.#emit('click', { x: s.x, y: s.y, target: el });
+    if (!this.#o.dispatch) {
+      if (s.click) this.#emit('click', { x: s.x, y: s.y, target: null, element: null, action: 'click' });
+      return;
     }
+    // Paused with `dwellWhilePaused`: the cursor moves and dwells, but only
+    // a dwell on the resume control (or within it) clicks, and nothing else
+    // hears of the cursor.
+    if (this.#userPaused) {
+      if (!s.click) return;
+      const el = elementAt(s.x, s.y);
+      const target = el && closestComposed(el, this.#resumeTest);
+      if (!target) return;
+      this.#model.perform('click', el, s.x, s.y);
+      this.#emit('click', { x: s.x, y: s.y, target, element: el, action: 'click' });
+      return;
+    }
+    // Hit-tested on every frame the tip is seen, so that a page that
+    // changed under a still cursor gets its boundary events (a real mouse
+    // does too) and a dwell acts on what is under the cursor now.
+    const seen = s.status === 'tracking' || s.status === 'still';
+    const el = seen ? this.#model.move(s.x, s.y) : this.#model.hover;
+    if (s.click) this.#dwelt(el, s.x, s.y);
+    this.#window?.update();
   }
 
-  #leave(next = null) {
-    const el = this.#hover;
-    if (!el) return;
-    el.classList.remove('fm-hover');
-    const s = this.#pointer?.state ?? { x: 0, y: 0 };
-    if (el.isConnected && next !== el) {
-      this.#send(el, 'pointerout', s, true);
-      this.#send(el, 'pointerleave', s, false);
+  /**
+   * A dwell completed over `el`: the gesture the click window's state
+   * (Rust) makes, on a target. Off the targets nothing happens (and a
+   * chosen action is kept), except a release, which lands anywhere.
+   */
+  #dwelt(el, x, y) {
+    const onWindow = Boolean(el && this.#window?.element.contains(el));
+    const pressed = this.#actions.pressed;
+    const target = el && (onWindow || pressed ? el : closestComposed(el, this.#targets));
+    if (!target && !pressed) return;
+    const action = this.#actions.dwell(onWindow);
+    const detail = { x, y, target, element: el, action };
+    if (this.#o.click && !onWindow) this.#o.click(detail);
+    else if (el) this.#model.perform(action, el, x, y);
+    this.#emit('click', detail);
+  }
+
+  /** Lets go of a held drag and leaves the element under the cursor. */
+  #leave() {
+    if (this.#actions?.cancel() && this.#model.hover && this.#o.dispatch) {
+      const s = this.#pointer.state;
+      this.#model.perform('release', this.#model.hover, s.x, s.y);
     }
-    this.#hover = null;
-  }
-
-  #init(s, bubbles) {
-    return {
-      bubbles,
-      cancelable: bubbles,
-      composed: true,
-      clientX: s.x,
-      clientY: s.y,
-      screenX: s.x + screenX,
-      screenY: s.y + screenY,
-      pointerId: 1001,
-      pointerType: 'mouse',
-      isPrimary: false,
-      button: 0,
-      buttons: 0,
-      view: window,
-    };
-  }
-
-  #send(el, type, s, bubbles) {
-    const e = new PointerEvent(type, this.#init(s, bubbles));
-    e.fingerMouse = true;
-    el.dispatchEvent(e);
+    this.#model.leave();
   }
 
   #setState(state) {
@@ -733,6 +858,7 @@ export class FingerMouse extends EventTarget {
 
   #fail(err) {
     if (this.#stopped) return;
+    this.#localise(err);
     this.#cancelLoop();
     this.#cancelRetry();
     this.#retrying = false;
@@ -741,6 +867,11 @@ export class FingerMouse extends EventTarget {
   }
 
   #emit(type, detail) {
+    if (type === 'error') {
+      const m = this.#o.messages?.[detail.code];
+      const text = typeof m === 'function' ? m(detail) : m;
+      if (typeof text === 'string') detail = { ...detail, message: text };
+    }
     this.dispatchEvent(new CustomEvent(type, { detail }));
   }
 
@@ -759,7 +890,7 @@ export class FingerMouse extends EventTarget {
   #syncPointer() {
     const p = this.#pointer;
     if (!p) return;
-    const hold = this.#userPaused || this.#hidden || this.#retrying;
+    const hold = (this.#userPaused && !this.#resumeTest) || this.#hidden || this.#retrying;
     if (hold && !p.paused) p.pause();
     else if (!hold && p.paused) p.resume();
   }
@@ -882,9 +1013,19 @@ export class FingerMouse extends EventTarget {
   }
 }
 
-/** Whether an event was sent by a FingerMouse (its cursor) rather than the mouse. */
-export function isFingerMouseEvent(e) {
-  return e?.fingerMouse === true;
+/** A FingerMouseError 'invalid-option' that names the option. */
+function invalid(name, text) {
+  return new FingerMouseError('invalid-option', `${name} ${text}`);
+}
+
+/** Throws the Tracker's own message when `options` would not make a tracker. */
+function checkTracker(options) {
+  const probe = new MarkerFinder(16, 16);
+  try {
+    probe.startTracker({ x: 4, y: 4, width: 8, height: 8 }, options).free();
+  } finally {
+    probe.free();
+  }
 }
 
 /** The cameras the browser knows (labels appear once permission is given). */

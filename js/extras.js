@@ -42,3 +42,15 @@ export class Reconnect extends glue.Reconnect {
     super(config);
   }
 }
+
+/** Which gesture each dwell makes, as chosen in the click window; see controller.d.ts. */
+export class ClickWindow extends glue.ClickWindow {
+  static {
+    guard(glue.ClickWindow, 'ClickWindow');
+  }
+
+  constructor(options) {
+    requireInit('new ClickWindow()');
+    super(options);
+  }
+}

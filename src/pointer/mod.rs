@@ -108,12 +108,16 @@
 //! | `history.rs` | the last `N` tips (smoothed and as observed) and displacements: averaged displacement, mean tip, mean observed tip (dwell), speed |
 //! | `one_euro_filter.rs` | [`OneEuroFilter`], [`OneEuroConfig`] |
 //! | `acceleration.rs` | [`AccelerationConfig`]: the gain factor at a speed |
+//! | `click_window.rs`, `click_action.rs`, `click_gesture.rs` | [`ClickWindow`]: which gesture a dwell makes (click, double click, right click, drag), as chosen in an on-screen click window |
 //! | `dwell.rs` | [`DwellConfig`] and the dwell bookkeeping (anchor, dwell time, arming, cooldown) |
 //! | `mapping.rs`, `region.rs` | [`Mapping`], [`Region`] |
 //! | `check.rs` | the checks that name a bad setting as JavaScript spells it |
 
 mod acceleration;
 mod check;
+mod click_action;
+mod click_gesture;
+mod click_window;
 mod dwell;
 mod history;
 mod mapping;
@@ -128,6 +132,9 @@ mod region;
 mod test_support;
 
 pub use acceleration::AccelerationConfig;
+pub use click_action::ClickAction;
+pub use click_gesture::ClickGesture;
+pub use click_window::ClickWindow;
 pub use dwell::DwellConfig;
 pub use mapping::Mapping;
 pub use one_euro_filter::{OneEuroConfig, OneEuroFilter};

@@ -14,6 +14,7 @@
 //! | `MarkerFinder` | [`JsMarkerFinder`] | `tracking::MarkerFinder`             |
 //! | `FittsSession` | [`JsFittsSession`] | `fitts`                              |
 //! | `Reconnect`    | [`JsReconnect`]    | `reconnect::Reconnect`               |
+//! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
 //!
 //! and three shared modules: `convert` (JavaScript values to numbers, sizes
 //! and boxes, and the messages that name a bad one), `options` (options
@@ -49,6 +50,7 @@
 //! the module (wasm-opt -Oz), and its `data()` copies the frame into wasm
 //! memory on every call; callers pass `imageData.data` instead.
 
+mod click_window;
 mod convert;
 mod fitts_session;
 mod marker_finder;
@@ -59,6 +61,7 @@ mod rgba;
 mod scene;
 mod tracker;
 
+pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
