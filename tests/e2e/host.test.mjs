@@ -180,3 +180,200 @@ test('defaults: dwell is on, and a dwell on a button sends the whole mouse seque
     await done();
   }
 });
+
+/** Moves the cursor to (x, y) and waits for the controller's `n`-th click. */
+async function dwellAt(page, x, y, n) {
+  await page.evaluate(([px, py]) => fm.pointer.recenter(px, py), [x, y]);
+  return (await clicks(page, n))[n - 1];
+}
+
+test('focus as a real click moves it: a text field, a focusable ancestor, a label to its control; a link follows', async () => {
+  const { page, done } = await host(`
+    <input id="text" ${at(150, 100)}>
+    <div id="card" tabindex="0" ${at(450, 100)}><span id="inner" class="fill">card text</span></div>
+    <label id="lab" for="check" ${at(750, 100)}><span id="labtext" class="fill">Agree</span></label>
+    <input id="check" type="checkbox" ${at(750, 600, 20, 20)}>
+    <a id="link" href="#followed" ${at(150, 400)}>Follow</a>
+    <p id="plain" ${at(450, 400)}>plain text</p>`);
+  try {
+    await start(page, JSON.stringify({ pointer: QUICK }));
+    assert.equal((await dwellAt(page, 150, 100, 1)).target, 'text');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'text', 'the text field is focused');
+    // A dwell on a span inside a focusable card: the card takes focus.
+    const card = await dwellAt(page, 450, 100, 2);
+    assert.deepEqual([card.element, card.target], ['inner', 'card']);
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'card');
+    // The label's text: the browser's label activation toggles and focuses the checkbox.
+    const from = await page.evaluate(() => mark());
+    const lab = await dwellAt(page, 750, 100, 3);
+    assert.equal(lab.target, 'lab');
+    await page.waitForFunction(() => document.getElementById('check').checked);
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'check');
+    const seq = noMoves(await page.evaluate((m) => events(m), from)).filter((e) => /down|up|click|focus|blur|change|input/.test(e.type)).map((e) => `${e.type}:${e.target}`);
+    assert.deepEqual(seq, [
+      'pointerdown:labtext', 'mousedown:labtext', 'blur:card', 'pointerup:labtext', 'mouseup:labtext', 'click:labtext',
+      // The label's activation behaviour (the browser's): the control is
+      // focused and clicked, which toggles it.
+      'focus:check', 'click:check', 'input:check', 'change:check',
+    ]);
+    // A link: its default action follows it.
+    assert.equal((await dwellAt(page, 150, 400, 4)).target, 'link');
+    await page.waitForFunction(() => location.hash === '#followed');
+    // Plain text is no target: a dwell there does nothing, and focus stays.
+    const before = await page.evaluate(() => mark());
+    await page.evaluate(() => fm.pointer.recenter(450, 400));
+    await page.waitForFunction(() => fm.pointer.state.dwellProgress === 0 && window.fmClicks.length === 4);
+    await page.waitForTimeout(1200);
+    assert.equal(await page.evaluate(() => fmClicks.length), 4, 'no click on plain text');
+    const after = (await page.evaluate((m) => events(m), before)).map((e) => e.type);
+    assert.ok(after.includes('pointerover') && !after.includes('pointerdown') && !after.includes('click'), after.join(' '));
+  } finally {
+    await done();
+  }
+});
+
+test('shadow DOM: hit testing pierces open shadow roots; the button inside gets the events and focus', async () => {
+  const { page, done } = await host(`<div id="widget" ${centred(200, 120)}></div>`);
+  try {
+    await page.evaluate(() => {
+      const root = document.getElementById('widget').attachShadow({ mode: 'open' });
+      root.innerHTML = '<div id="wrap"><button id="inside">Inside</button></div>';
+      // Through the CSSOM: the host's CSP allows no inline styles.
+      Object.assign(root.getElementById('inside').style, { width: '200px', height: '120px' });
+      watch(root);
+    });
+    await start(page, JSON.stringify({ pointer: QUICK }));
+    const c = (await clicks(page, 1))[0];
+    assert.deepEqual([c.element, c.target], ['inside', 'inside']);
+    const seq = noMoves(await page.evaluate(() => events())).filter((e) => e.target === 'inside').map((e) => e.type);
+    assert.deepEqual(seq, ['pointerover', 'pointerenter', 'mouseover', 'mouseenter', 'pointerdown', 'mousedown', 'focus', 'pointerup', 'mouseup', 'click']);
+    // Enter events on the whole composed chain, the host and its shadow tree included.
+    assert.deepEqual((await page.evaluate(() => events())).filter((e) => e.type === 'pointerenter').map((e) => e.target), ['html', 'body', 'stage', 'widget', 'wrap', 'inside']);
+    assert.equal(await page.evaluate(() => document.getElementById('widget').shadowRoot.activeElement?.id), 'inside');
+  } finally {
+    await done();
+  }
+});
+
+test('targets (a selector, a predicate) and click(detail) replacing the default action', async () => {
+  const { page, done } = await host(`
+    <div id="tile" class="clickable" ${at(200, 200)}>tile</div>
+    <button id="other" ${at(600, 200)}>not a target</button>
+    <div id="pred" ${at(200, 500)}>by predicate</div>`);
+  try {
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, targets: '.clickable' }`);
+    assert.equal((await dwellAt(page, 200, 200, 1)).target, 'tile');
+    // The button is not among the targets: nothing.
+    await page.evaluate(() => fm.pointer.recenter(600, 200));
+    await page.waitForTimeout(1500);
+    assert.equal(await page.evaluate(() => fmClicks.length), 1);
+    assert.ok(!(await page.evaluate(() => events())).some((e) => e.target === 'other' && e.type === 'click'));
+    await page.evaluate(() => fm.stop());
+    // A predicate, and click(detail) instead of the events.
+    const from = await page.evaluate(() => mark());
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, targets: (el) => el.id === 'pred', click: (d) => (window.custom = { x: d.x, y: d.y, target: d.target.id, action: d.action }) }`);
+    const c = await dwellAt(page, 200, 500, 1);
+    assert.equal(c.target, 'pred');
+    const custom = await page.evaluate(() => window.custom);
+    assert.deepEqual(pick(custom, ['target', 'action']), { target: 'pred', action: 'click' });
+    assert.ok(Math.abs(custom.x - 200) < 20 && Math.abs(custom.y - 500) < 20);
+    const sent = (await page.evaluate((m) => events(m), from)).filter((e) => e.target === 'pred').map((e) => e.type);
+    assert.ok(sent.includes('pointerover') && !sent.includes('pointerdown') && !sent.includes('click'), `click() replaced the press and click: ${sent.join(' ')}`);
+  } finally {
+    await done();
+  }
+});
+
+test('the click window: right click, double click and drag chosen by dwelling on it, each once, with their exact events', async () => {
+  const { page, done } = await host(`
+    <div id="zone" ${at(500, 450, 700, 300)}>
+      <button id="a" ${at(300, 450)}>A</button>
+      <button id="b" ${at(700, 450)}>B</button>
+    </div>`);
+  try {
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, clickWindow: true }`);
+    const centreOf = (sel) => page.evaluate((s) => {
+      const r = fm.clickWindow.querySelector(s).getBoundingClientRect();
+      return [r.left + r.width / 2, r.top + r.height / 2];
+    }, sel);
+    let n = 0;
+    const choose = async (action) => {
+      const [x, y] = await centreOf(`[data-action="${action}"]`);
+      const c = await dwellAt(page, x, y, ++n);
+      assert.equal(c.action, 'click', 'a dwell on the click window is a plain click');
+      assert.equal(await page.evaluate(() => fm.actions.action), action);
+      assert.equal(await page.evaluate((a) => fm.clickWindow.querySelector(`[data-action="${a}"]`).getAttribute('aria-pressed'), action), 'true');
+    };
+    const gesture = async (x, y) => {
+      const from = await page.evaluate(() => mark());
+      const c = await dwellAt(page, x, y, ++n);
+      const ev = noMoves(await page.evaluate((m) => events(m), from)).filter((e) => !/over|out|enter|leave|focus|blur/.test(e.type));
+      return { c, ev };
+    };
+    const fields = (e) => `${e.type}:${e.target}:${e.button}:${e.buttons}:${e.detail}`;
+
+    await choose('right-click');
+    const right = await gesture(300, 450);
+    assert.equal(right.c.action, 'right-click');
+    assert.deepEqual(right.ev.map(fields), ['pointerdown:a:2:2:0', 'mousedown:a:2:2:1', 'contextmenu:a:2:2:0', 'pointerup:a:2:0:0', 'mouseup:a:2:0:1', 'auxclick:a:2:0:1']);
+    assert.equal(await page.evaluate(() => fm.actions.action), 'click', 'back to a plain click after one use');
+
+    await choose('double-click');
+    const dbl = await gesture(700, 450);
+    assert.equal(dbl.c.action, 'double-click');
+    assert.deepEqual(dbl.ev.map(fields), [
+      'pointerdown:b:0:1:0', 'mousedown:b:0:1:1', 'pointerup:b:0:0:0', 'mouseup:b:0:0:1', 'click:b:0:0:1',
+      'pointerdown:b:0:1:0', 'mousedown:b:0:1:2', 'pointerup:b:0:0:0', 'mouseup:b:0:0:2', 'click:b:0:0:2',
+      'dblclick:b:0:0:2',
+    ]);
+
+    await choose('drag');
+    const press = await gesture(300, 450);
+    assert.equal(press.c.action, 'press');
+    assert.deepEqual(press.ev.map(fields), ['pointerdown:a:0:1:0', 'mousedown:a:0:1:1']);
+    assert.equal(await page.evaluate(() => fm.actions.pressed), true);
+    // Moving with the button held: buttons 1 on every move.
+    const from = await page.evaluate(() => mark());
+    const release = await gesture(700, 450);
+    assert.equal(release.c.action, 'release');
+    const moves = (await page.evaluate((m) => events(m), from)).filter((e) => /move$/.test(e.type));
+    assert.ok(moves.length >= 2 && moves.every((e) => e.buttons === 1), moves.map(fields).join(' '));
+    // Released on B: the click goes to the nearest common ancestor of A and B.
+    assert.deepEqual(release.ev.map(fields), ['pointerup:b:0:0:0', 'mouseup:b:0:0:1', 'click:zone:0:0:1']);
+    assert.deepEqual(await page.evaluate(() => [fm.actions.pressed, fm.actions.action]), [false, 'click']);
+  } finally {
+    await done();
+  }
+});
+
+test('pause and resume by dwell alone (dwellWhilePaused); a <select> steps through its options', async () => {
+  const { page, done } = await host(`
+    <button id="resume" ${at(200, 200)}>Resume</button>
+    <button id="other" ${at(600, 200)}>Other</button>
+    <select id="pick" ${at(400, 500)}><option>one</option><option disabled>two</option><option>three</option></select>`);
+  try {
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, dwellWhilePaused: '#resume' }`);
+    await page.evaluate(() => {
+      document.getElementById('resume').addEventListener('click', () => fm.resume());
+      fm.pause();
+    });
+    assert.equal(await page.evaluate(() => fm.state), 'paused');
+    // Paused: a dwell elsewhere does nothing, and nothing hears of the cursor.
+    const from = await page.evaluate(() => mark());
+    await page.evaluate(() => fm.pointer.recenter(600, 200));
+    await page.waitForTimeout(1200);
+    assert.equal(await page.evaluate(() => fmClicks.length), 0);
+    assert.deepEqual((await page.evaluate((m) => events(m), from)).filter((e) => e.target === 'other').map((e) => e.type), []);
+    // The resume control still takes a dwell.
+    const c = await dwellAt(page, 200, 200, 1);
+    assert.equal(c.target, 'resume');
+    await page.waitForFunction(() => !fm.paused && fm.state !== 'paused');
+    // A select: focused, and each dwell steps to the next enabled option.
+    const sel = await page.evaluate(() => mark());
+    await dwellAt(page, 400, 500, 2);
+    assert.deepEqual(await page.evaluate(() => [document.activeElement.id, document.getElementById('pick').value]), ['pick', 'three']);
+    assert.deepEqual((await page.evaluate((m) => events(m), sel)).filter((e) => e.type === 'input' || e.type === 'change').map((e) => `${e.type}:${e.target}:${e.fm}`), ['input:pick:true', 'change:pick:true']);
+  } finally {
+    await done();
+  }
+});
