@@ -377,3 +377,87 @@ test('pause and resume by dwell alone (dwellWhilePaused); a <select> steps throu
     await done();
   }
 });
+
+test('start(): every option checked before the camera opens, abort and failures stop what opened, dispose, messages', async () => {
+  const { page, done } = await host();
+  try {
+    const r = await page.evaluate(async () => {
+      // A camera that counts its openings and hands out a stream whose tracks we can see.
+      const opened = [];
+      navigator.mediaDevices.getUserMedia = async () => {
+        const s = restingStream();
+        opened.push(s);
+        return s;
+      };
+      const reject = async (options) => {
+        try {
+          const fm = await FingerMouse.start(options);
+          fm.stop();
+          return null;
+        } catch (e) {
+          return { code: e.name === 'FingerMouseError' ? e.code : e.name, message: e.message };
+        }
+      };
+      const out = {};
+      out.pointer = await reject({ pointer: { dwel: true } });
+      out.tracker = await reject({ tracker: { particles: 0 } });
+      out.top = await reject({ dwell: false });
+      out.targets = await reject({ targets: '##' });
+      out.window = await reject({ clickWindow: { sticky: 'yes' } });
+      out.openedAfterBad = opened.length;
+      // Aborted before: nothing opens.
+      const before = new AbortController();
+      before.abort();
+      out.abortedBefore = await reject({ signal: before.signal });
+      out.openedAfterAbort = opened.length;
+      // Aborted while the video starts: the camera opened, and its tracks are stopped.
+      const during = new AbortController();
+      navigator.mediaDevices.getUserMedia = async () => {
+        const s = restingStream();
+        opened.push(s);
+        queueMicrotask(() => during.abort());
+        return s;
+      };
+      out.abortedDuring = await reject({ signal: during.signal });
+      out.tracksAfterAbort = opened.at(-1).getTracks().map((t) => t.readyState);
+      // Aborted once running: stop().
+      const later = new AbortController();
+      const fm = await FingerMouse.start({ signal: later.signal });
+      out.running = fm.state;
+      later.abort();
+      out.afterAbort = [fm.state, opened.at(-1).getTracks().map((t) => t.readyState)];
+      // Symbol.dispose stops too.
+      const fm2 = await FingerMouse.start({});
+      fm2[Symbol.dispose]();
+      out.disposed = [fm2.state, opened.at(-1).getTracks().map((t) => t.readyState)];
+      // Library messages are neutral, and a host replaces them by code.
+      navigator.mediaDevices.getUserMedia = async () => {
+        throw new DOMException('no', 'NotAllowedError');
+      };
+      out.neutral = await reject({});
+      out.replaced = await reject({ messages: { 'permission-denied': 'Erlaube die Kamera.' } });
+      out.badMessages = await reject({ messages: { 'no-such-code': 'x' } });
+      return out;
+    });
+    assert.equal(r.pointer.code, 'invalid-option');
+    assert.match(r.pointer.message, /^pointer: unknown option 'dwel': did you mean 'dwell'\?/);
+    assert.equal(r.tracker.code, 'invalid-option');
+    assert.match(r.tracker.message, /^tracker: .*particles/);
+    assert.match(r.top.message, /^dwell is not an option of FingerMouse\.start\(\): dwell is a pointer option, e\.g\. pointer: \{ dwell: false \}/);
+    assert.match(r.targets.message, /^targets = "##" is not a valid CSS selector/);
+    assert.match(r.window.message, /^clickWindow: .*sticky/);
+    assert.equal(r.openedAfterBad, 0, 'no bad option opened the camera');
+    assert.equal(r.abortedBefore.code, 'AbortError');
+    assert.equal(r.openedAfterAbort, 0);
+    assert.equal(r.abortedDuring.code, 'AbortError');
+    assert.deepEqual(r.tracksAfterAbort, ['ended'], 'the camera opened before the abort is stopped');
+    assert.equal(r.running, 'searching');
+    assert.deepEqual(r.afterAbort, ['stopped', ['ended']]);
+    assert.deepEqual(r.disposed, ['stopped', ['ended']]);
+    assert.deepEqual(r.neutral, { code: 'permission-denied', message: 'The browser was not allowed to use the camera.' });
+    assert.deepEqual(r.replaced, { code: 'permission-denied', message: 'Erlaube die Kamera.' });
+    assert.match(r.badMessages.message, /^messages\.no-such-code is not an error code/);
+  } finally {
+    await done();
+  }
+});
