@@ -1,5 +1,5 @@
 // Types of js/extras.js (MarkerFinder, FittsSession, Reconnect: both entry points) and
-// js/controller.js (FingerMouse: browsers only).
+// js/controller.js (FingerMouse: both entry points; start() needs a browser).
 
 import type { Box, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
 
@@ -97,6 +97,45 @@ export class Reconnect {
   free(): void;
 }
 
+/** What a dwell does, as chosen in the click window. */
+export type ClickAction = 'click' | 'double-click' | 'right-click' | 'drag';
+/** What one dwell dispatches: an action's gesture, or a drag's press and release. */
+export type ClickGesture = 'click' | 'double-click' | 'right-click' | 'press' | 'release';
+
+/**
+ * Which gesture each dwell makes (src/pointer/click_window.rs): a plain click
+ * until another action is chosen; a dwell on the click window itself is a
+ * plain click and uses nothing up; a drag presses on one dwell and releases
+ * on the next, wherever it is; not sticky (default), a used action returns
+ * to 'click'. FingerMouse holds one (`fm.actions`).
+ */
+export class ClickWindow {
+  constructor(options?: { sticky?: boolean });
+  readonly action: ClickAction;
+  readonly sticky: boolean;
+  /** Whether a drag holds the button (the next dwell releases it). */
+  readonly pressed: boolean;
+  /** Chooses the next dwells' action; false (nothing changes) while a drag holds the button. */
+  choose(action: ClickAction): boolean;
+  /** A dwell completed, on the click window or elsewhere: its gesture. */
+  dwell(onWindow: boolean): ClickGesture;
+  /** Lets go of a held button without a dwell; whether one was held. */
+  cancel(): boolean;
+  free(): void;
+}
+
+/** What `click(detail)` and the `click` event get. */
+export interface FingerMouseClick {
+  /** The cursor, client px. */
+  x: number;
+  y: number;
+  /** The target acted on: the nearest of the hit element and its composed ancestors that `targets` accepts (null with `dispatch: false`). */
+  target: Element | null;
+  /** The deepest element under the cursor (through open shadow roots). */
+  element: Element | null;
+  action: ClickGesture;
+}
+
 export type FingerMouseState = 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'reconnecting' | 'stopped' | 'error';
 export type FingerMouseErrorCode =
   | 'permission-denied'
@@ -105,7 +144,8 @@ export type FingerMouseErrorCode =
   | 'track-ended'
   | 'resolution-changed'
   | 'unsupported'
-  | 'tracker';
+  | 'tracker'
+  | 'invalid-option';
 
 export interface FingerMouseOptions {
   /** A <video> to play into (the page's own, to show the picture), or a MediaStream to use. */
@@ -147,6 +187,26 @@ export interface FingerMouseOptions {
   reconnect?: ReconnectOptions | false;
   /** Where the wasm module comes from (see init). */
   wasm?: string | URL | Response | BufferSource | WebAssembly.Module;
+  /**
+   * What a dwell may act on: a CSS selector or a predicate, tested on the
+   * element under the cursor and its composed ancestors (the nearest that
+   * passes is the target). Default DEFAULT_TARGETS: buttons, links, form
+   * controls, labels, summary, ARIA widget roles, [tabindex],
+   * contenteditable, [onclick] and elements with an `onclick` handler
+   * (listeners added with addEventListener cannot be known). A dwell
+   * elsewhere does nothing.
+   */
+  targets?: string | ((element: Element) => boolean);
+  /** Called instead of sending the gesture's events (hover and move events still go). */
+  click?: (detail: FingerMouseClick) => void;
+  /** An on-screen click window (click, double click, right click, drag), fixed at the top right or in `container`. */
+  clickWindow?: boolean | { sticky?: boolean; container?: HTMLElement };
+  /** A selector of a resume control: while paused the cursor still dwells, but clicks only on it. */
+  dwellWhilePaused?: string;
+  /** The host's own text for error codes (start()'s rejections and `error` events). */
+  messages?: Partial<Record<FingerMouseErrorCode, string | ((error: { code: FingerMouseErrorCode; message: string }) => string)>>;
+  /** Aborting it rejects a pending start() (AbortError) and stops a running controller. */
+  signal?: AbortSignal;
 }
 
 export interface FingerMouseFrame {
@@ -169,7 +229,8 @@ export interface FingerMouseFrame {
 
 export interface FingerMouseEventMap {
   frame: CustomEvent<FingerMouseFrame>;
-  click: CustomEvent<{ x: number; y: number; target: Element | null }>;
+  /** A dwell made a gesture (not sent when the dwell was off every target). */
+  click: CustomEvent<FingerMouseClick>;
   lost: CustomEvent<{ x: number; y: number; reacquired: boolean }>;
   found: CustomEvent<{ x: number; y: number; reacquired: boolean; box?: Box }>;
   state: CustomEvent<{ state: FingerMouseState; from: FingerMouseState }>;
@@ -188,7 +249,12 @@ export class FingerMouseError extends Error {
 
 /** The controller: camera (or demo) → tracker → pointer → cursor and DOM events. */
 export class FingerMouse extends EventTarget {
-  /** Opens the source and starts; rejects with a FingerMouseError (permission-denied, no-camera, camera-busy, unsupported). */
+  /**
+   * Checks every option, then opens the source and starts; rejects with a
+   * FingerMouseError ('invalid-option' before anything opens;
+   * permission-denied, no-camera, camera-busy, unsupported — also in Node,
+   * where it needs a browser), or the signal's reason when aborted.
+   */
   static start(options?: FingerMouseOptions): Promise<FingerMouse>;
   readonly state: FingerMouseState;
   readonly source: 'camera' | 'demo' | string;
@@ -199,6 +265,10 @@ export class FingerMouse extends EventTarget {
   readonly tracker: Tracker | null;
   readonly pointer: Pointer;
   readonly cursor: HTMLElement | null;
+  /** The dwell action state (the click window's). */
+  readonly actions: ClickWindow | null;
+  /** The on-screen click window's element, or null. */
+  readonly clickWindow: HTMLElement | null;
   readonly fps: number;
   /** Whether pause() paused the pointer (state may be 'reconnecting' meanwhile). */
   readonly paused: boolean;
@@ -216,6 +286,10 @@ export class FingerMouse extends EventTarget {
   pause(): void;
   resume(): void;
   stop(): void;
+  /** stop(), for `using`. */
+  [Symbol.dispose](): void;
+  /** stop(), for `await using`. */
+  [Symbol.asyncDispose](): Promise<void>;
   addEventListener<K extends keyof FingerMouseEventMap>(type: K, listener: (ev: FingerMouseEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
   addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
 }
@@ -224,5 +298,17 @@ export const ERROR_CODES: readonly FingerMouseErrorCode[];
 export function cameraError(e: unknown): FingerMouseError;
 /** Whether an event was sent by a FingerMouse cursor (not the mouse). */
 export function isFingerMouseEvent(e: Event): boolean;
+/** The selector of what a dwell acts on by default (the `targets` option). */
+export const DEFAULT_TARGETS: string;
+/** The deepest element at client (x, y), through open shadow roots. */
+export function elementAt(x: number, y: number, root?: Document | ShadowRoot): Element | null;
+
+declare global {
+  // Declared for TypeScript libs older than esnext.disposable (as @types/node does).
+  interface SymbolConstructor {
+    readonly dispose: unique symbol;
+    readonly asyncDispose: unique symbol;
+  }
+}
 /** The video inputs (labels appear once camera permission is given). */
 export function listCameras(): Promise<{ deviceId: string; label: string }[]>;

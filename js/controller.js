@@ -858,7 +858,6 @@ export class FingerMouse extends EventTarget {
 
   #fail(err) {
     if (this.#stopped) return;
-    this.#localise(err);
     this.#cancelLoop();
     this.#cancelRetry();
     this.#retrying = false;

@@ -1,6 +1,7 @@
 // finger-mouse for Node (the package's "node" export condition): the same
-// API as index.js, but init() reads the wasm bytes from disk instead of
-// fetching them.
+// exports as index.js, but init() reads the wasm bytes from disk instead of
+// fetching them. FingerMouse is exported too (server-side rendering imports
+// it), and FingerMouse.start() rejects there: it needs a browser.
 //
 //   import init, { Tracker } from 'finger-mouse';
 //   await init();
@@ -10,6 +11,7 @@ import { initSync as glueInitSync } from '../pkg/finger_mouse.js';
 
 export * from './core.js';
 export * from './extras.js';
+export * from './controller.js';
 
 let ready;
 

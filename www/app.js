@@ -3,7 +3,7 @@
 // task; where the tip is, where the cursor goes, when a dwell clicks and the
 // Fitts statistics are all decided in Rust (src/), through js/.
 
-import init, { FingerMouse, FittsSession, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
+import init, { DEFAULT_TARGETS, FingerMouse, FittsSession, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -295,6 +295,22 @@ function setMirror(on) {
 
 // ---- starting and stopping ----
 
+// The page's own copy for the library's error codes: the library's texts are
+// neutral (they cannot know this page has a demo or a Re-acquire button).
+const AND_THE_DEMO = 'Retry, pick another camera, or try the demo.';
+const COPY = {
+  'permission-denied': 'The browser was not allowed to use the camera. Allow camera access for this page (the camera icon in the address bar), then retry, or try the demo.',
+  'no-camera': (e) =>
+    e.cause?.name === 'OverconstrainedError'
+      ? 'The chosen camera cannot deliver that picture: pick another camera or resolution, or try the demo.'
+      : 'No camera was found. Plug one in and retry, or try the demo.',
+  'camera-busy': (e) => `${e.message} ${/busy/.test(e.message) ? 'Close it and retry, pick another camera, or try the demo.' : AND_THE_DEMO}`,
+  unsupported: (e) => `${e.message} Try the demo.`,
+  // The fatal end of the track (the non-fatal notes say what happens next).
+  'track-ended': (e) => (e.fatal === false ? e.message : `${e.message} ${AND_THE_DEMO}`),
+  tracker: (e) => (e.message.startsWith('No marker') ? 'No red marker there: click on the tape, or drag a box round it.' : `${e.message} Press Re-acquire to start again.`),
+};
+
 async function start(demo = false) {
   if (starting) return;
   starting = true;
@@ -315,6 +331,9 @@ async function start(demo = false) {
       init: settings.init,
       tracker: trackerOptions(),
       pointer: pointerOptions(),
+      // What is interactive, and the practice area (its targets are plain circles).
+      targets: `${DEFAULT_TARGETS}, #fitts-area`,
+      messages: COPY,
     });
   } catch (e) {
     fm = null;
