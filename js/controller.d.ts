@@ -312,3 +312,25 @@ declare global {
 }
 /** The video inputs (labels appear once camera permission is given). */
 export function listCameras(): Promise<{ deviceId: string; label: string }[]>;
+
+/**
+ * `<finger-mouse>` (js/element.js): the camera preview (movable by drag or
+ * arrow keys), the status (a debounced polite live region), Start/Stop,
+ * Pause/Resume (a dwell presses it while paused) and the click window, in an
+ * open shadow root. Parts: panel, preview, status, controls, start, pause,
+ * click-window. Custom properties: --fm-preview-width, --fm-gap,
+ * --fm-control-size, --fm-background, --fm-color, --fm-accent. Attributes:
+ * `demo` (a scene name, or empty), `targets`, `autostart`. Events:
+ * `statechange` ({ state }), and the controller's `click` and `error`.
+ */
+export class FingerMouseElement extends HTMLElement {
+  /** Registers the element (default name 'finger-mouse'); throws in Node (needs a browser). */
+  static define(name?: string): typeof FingerMouseElement;
+  /** Extra FingerMouse.start() options (e.g. `{ stream }`), merged over the attributes'. */
+  options: FingerMouseOptions;
+  /** The running FingerMouse, or null. */
+  readonly controller: FingerMouse | null;
+  /** Starts the pointer; resolves to the controller, or null when it could not start (an `error` event says why). */
+  start(): Promise<FingerMouse | null>;
+  stop(): void;
+}

@@ -12,6 +12,7 @@ import { initSync as glueInitSync } from '../pkg/finger_mouse.js';
 export * from './core.js';
 export * from './extras.js';
 export * from './controller.js';
+export * from './element.js';
 
 let ready;
 

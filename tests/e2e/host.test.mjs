@@ -94,7 +94,10 @@ async function host(html = '') {
     }
   }, html);
   const done = async () => {
-    await page.evaluate(() => window.fm?.stop());
+    await page.evaluate(() => {
+      window.fm?.stop();
+      for (const t of document.querySelectorAll('finger-mouse')) t.stop();
+    });
     assert.deepEqual(problems(log), [], 'the host page logged no errors');
     await page.close();
   };
@@ -457,6 +460,67 @@ test('start(): every option checked before the camera opens, abort and failures 
     assert.deepEqual(r.neutral, { code: 'permission-denied', message: 'The browser was not allowed to use the camera.' });
     assert.deepEqual(r.replaced, { code: 'permission-denied', message: 'Erlaube die Kamera.' });
     assert.match(r.badMessages.message, /^messages\.no-such-code is not an error code/);
+  } finally {
+    await done();
+  }
+});
+
+test('<finger-mouse>: the tag alone renders the preview, status and controls, operable by keyboard; a dwell clicks, pause and resume by dwell', async () => {
+  const { page, done } = await host(`<finger-mouse id="tag" demo="hold" targets="button"></finger-mouse><button id="far" ${at(150, 150)}>far</button>`);
+  try {
+    const parts = await page.evaluate(() => [...document.getElementById('tag').shadowRoot.querySelectorAll('[part]')].map((e) => `${e.getAttribute('part')}:${e.tagName.toLowerCase()}:${e.getAttribute('role') ?? ''}`));
+    assert.deepEqual(parts, ['panel:div:group', 'preview:div:img', 'status:p:status', 'controls:div:', 'start:button:', 'pause:button:', 'click-window:div:']);
+    // Keyboard: Tab reaches the preview, then Start; Enter starts.
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.getElementById('tag').shadowRoot.activeElement?.getAttribute('part')), 'preview');
+    // Arrow keys move the element.
+    const before = await page.evaluate(() => document.getElementById('tag').getBoundingClientRect().left);
+    await page.keyboard.press('ArrowLeft');
+    assert.equal(await page.evaluate(() => document.getElementById('tag').getBoundingClientRect().left), before - 10);
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.getElementById('tag').shadowRoot.activeElement?.textContent), 'Start');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.getElementById('tag').controller?.state === 'tracking', null, { timeout: 15000 });
+    const s = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      const r = t.shadowRoot;
+      return { start: r.querySelector('[part=start]').textContent, pause: r.querySelector('[part=pause]').disabled, actions: [...r.querySelectorAll('[part=click-window] button')].map((b) => b.dataset.action), video: r.querySelector('video').videoWidth };
+    });
+    assert.deepEqual(s, { start: 'Stop', pause: false, actions: ['click', 'double-click', 'right-click', 'drag'], video: 640 });
+    await page.waitForFunction(() => document.getElementById('tag').shadowRoot.querySelector('[part=status]').textContent.startsWith('Tracking'));
+    // Stop with the mouse: the camera (here the demo) is released.
+    await page.evaluate(() => document.getElementById('tag').shadowRoot.querySelector('[part=start]').click());
+    assert.deepEqual(await page.evaluate(() => [document.getElementById('tag').controller, document.getElementById('tag').dataset.state]), [null, 'stopped']);
+    // Again on the resting tip (the demo's moves), through `options`, started with the keyboard.
+    await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      t.removeAttribute('demo');
+      t.options = { stream: restingStream() };
+    });
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.getElementById('tag').controller?.state === 'tracking', null, { timeout: 15000 });
+    // Pause by dwell: the cursor onto the pause button, a dwell there.
+    const centre = (part) => page.evaluate((p) => {
+      const r = document.getElementById('tag').shadowRoot.querySelector(`[part=${p}]`).getBoundingClientRect();
+      return [r.left + r.width / 2, r.top + r.height / 2];
+    }, part);
+    await page.evaluate(() => {
+      const fm = document.getElementById('tag').controller;
+      window.fmClicks = [];
+      fm.setPointerOptions({ dwell: { timeMs: 300, stableMs: 200, cooldownMs: 0 } });
+      fm.addEventListener('click', (e) => fmClicks.push({ target: e.detail.target?.getAttribute('part') ?? e.detail.target?.id }));
+    });
+    const movePointer = ([x, y]) => page.evaluate(([px, py]) => document.getElementById('tag').controller.pointer.recenter(px, py), [x, y]);
+    await movePointer(await centre('pause'));
+    await page.waitForFunction(() => document.getElementById('tag').controller.paused, null, { timeout: 15000 });
+    assert.equal(await page.evaluate(() => document.getElementById('tag').shadowRoot.querySelector('[part=pause]').getAttribute('aria-pressed')), 'true');
+    // Paused: a dwell on another button does nothing; on Resume it resumes.
+    await movePointer([150, 150]);
+    await page.waitForTimeout(1000);
+    assert.deepEqual(await page.evaluate(() => fmClicks), [{ target: 'pause' }]);
+    await movePointer(await centre('pause'));
+    await page.waitForFunction(() => !document.getElementById('tag').controller.paused, null, { timeout: 15000 });
+    assert.deepEqual(await page.evaluate(() => fmClicks), [{ target: 'pause' }, { target: 'pause' }]);
   } finally {
     await done();
   }
