@@ -28,6 +28,8 @@ const DEFAULTS = Object.freeze({
   dwellRadius: 25,
   region: 'whole',
   customRegion: null,
+  // Single-key shortcuts (WCAG 2.1.4: they can be turned off).
+  shortcuts: true,
 });
 
 // The pointer settings the page leaves to the package: null in DEFAULTS,
@@ -101,12 +103,26 @@ function announce(text) {
   requestAnimationFrame(() => (live.textContent = text));
 }
 
+// States that flicker (a marker at the edge of the picture comes and goes)
+// are announced only once they have held this long, ms; the others at once.
+const SETTLE_MS = 800;
+const FLICKERING = new Set(['searching', 'tracking', 'lost']);
+let settleTimer = 0;
+let announcedState = '';
+
 function showState(state) {
   const el = $('st-state');
   el.textContent = state;
   el.dataset.state = state;
   document.body.dataset.state = state;
-  announce(STATE_TEXT[state] ?? state);
+  clearTimeout(settleTimer);
+  const say = () => {
+    if (state === announcedState) return;
+    announcedState = state;
+    announce(STATE_TEXT[state] ?? state);
+  };
+  if (FLICKERING.has(state)) settleTimer = setTimeout(say, SETTLE_MS);
+  else say();
 }
 
 function showMessage(text, { retry = true, camera = true, demo = true, close = true } = {}) {
@@ -221,6 +237,7 @@ const fields = {
   dwellTime: ['dwell-time', 'number'],
   dwellRadius: ['dwell-radius', 'number'],
   region: ['region', 'value'],
+  shortcuts: ['shortcuts', 'checked'],
 };
 
 function toControls() {
@@ -561,7 +578,23 @@ $('btn-reacquire').addEventListener('click', () => fm?.reacquire());
 $('btn-pause').addEventListener('click', togglePause);
 $('btn-recenter').addEventListener('click', () => fm?.pointer.recenter());
 $('btn-region').addEventListener('click', () => toggleRegionEdit());
-$('btn-reset').addEventListener('click', () => {
+// A dwell never resets at once: the first dwell arms the button for a few
+// seconds, a second one confirms (the mouse and the keyboard reset at once).
+let resetArmed = 0;
+$('btn-reset').addEventListener('click', (e) => {
+  const button = $('btn-reset');
+  if (isFingerMouseEvent(e) && !resetArmed) {
+    button.textContent = 'Dwell again to reset all settings';
+    announce('Dwell on the button again within 5 seconds to reset all settings.');
+    resetArmed = setTimeout(() => {
+      resetArmed = 0;
+      button.textContent = 'Reset all settings to defaults';
+    }, 5000);
+    return;
+  }
+  clearTimeout(resetArmed);
+  resetArmed = 0;
+  button.textContent = 'Reset all settings to defaults';
   settings = structuredClone(DEFAULTS);
   save();
   toControls();
@@ -583,6 +616,7 @@ $('msg-camera').addEventListener('click', async () => {
 
 addEventListener('keydown', (e) => {
   if (e.ctrlKey || e.metaKey || e.altKey) return;
+  if (!settings.shortcuts && e.key !== 'Escape') return;
   const t = e.target;
   const typing = t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement;
   const onButton = t instanceof HTMLButtonElement || t instanceof HTMLAnchorElement;
