@@ -168,13 +168,14 @@ export interface FingerMouseOptions {
   tracker?: TrackerOptions;
   /**
    * Pointer options over the package's defaults (`new Pointer()`'s: no
-   * averaging, no dead zone, one-euro smoothing); `mirror` defaults as
+   * averaging, no dead zone, one-euro smoothing), with dwell clicking on
+   * (its defaults; `dwell: false` turns it off); `mirror` defaults as
    * above, the page size is the window's and the camera size the stream's.
    */
   pointer?: PointerOptions;
   /** The cursor element (default: one is made), or false for none. */
   cursor?: HTMLElement | false;
-  /** Send pointer events and dwell clicks to the element under the cursor (default true). */
+  /** Send pointer and mouse events and dwell gestures to the element under the cursor (default true; see docs/package.md, "Click model"). */
   dispatch?: boolean;
   /** Force the canvas reader (default: VideoFrame.copyTo where available). */
   reader?: 'canvas';
