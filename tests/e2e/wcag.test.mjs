@@ -26,16 +26,16 @@ after(async () => {
 async function open(rel = '') {
   const page = await context.newPage();
   const log = watchPage(page);
-  await page.goto(new URL(rel, server.url).href, { waitUntil: 'load' });
-  await page.waitForFunction(() => document.getElementById('st-state').textContent === 'idle');
-  // Every text the live region says, in order.
-  await page.evaluate(() => {
+  // Every text the live region says, in order, from the page's first script on.
+  await page.addInitScript(() => {
     window.said = [];
-    new MutationObserver(() => {
-      const t = document.getElementById('live').textContent;
-      if (t) said.push(t);
-    }).observe(document.getElementById('live'), { childList: true, characterData: true, subtree: true });
+    addEventListener('DOMContentLoaded', () => {
+      const live = document.getElementById('live');
+      new MutationObserver(() => live.textContent && said.push(live.textContent)).observe(live, { childList: true, characterData: true, subtree: true });
+    });
   });
+  await page.goto(new URL(rel, server.url).href, { waitUntil: 'load' });
+  if (!rel.includes('demo')) await page.waitForFunction(() => document.getElementById('st-state').textContent === 'idle');
   const done = async () => {
     assert.deepEqual(problems(log), []);
     await page.close();
