@@ -190,14 +190,15 @@ async function dwellAt(page, x, y, n) {
   return (await clicks(page, n))[n - 1];
 }
 
-test('focus as a real click moves it: a text field, a focusable ancestor, a label to its control; a link follows', async () => {
+test('focus as a real click moves it: a text field, a focusable ancestor, a label to its control; a link follows, a summary opens', async () => {
   const { page, done } = await host(`
     <input id="text" ${at(150, 100)}>
     <div id="card" tabindex="0" ${at(450, 100)}><span id="inner" class="fill">card text</span></div>
     <label id="lab" for="check" ${at(750, 100)}><span id="labtext" class="fill">Agree</span></label>
     <input id="check" type="checkbox" ${at(750, 600, 20, 20)}>
     <a id="link" href="#followed" ${at(150, 400)}>Follow</a>
-    <p id="plain" ${at(450, 400)}>plain text</p>`);
+    <p id="plain" ${at(450, 400)}>plain text</p>
+    <details id="more" ${at(750, 400)}><summary id="sum" class="fill">More</summary>inside</details>`);
   try {
     await start(page, JSON.stringify({ pointer: QUICK }));
     assert.equal((await dwellAt(page, 150, 100, 1)).target, 'text');
@@ -222,12 +223,16 @@ test('focus as a real click moves it: a text field, a focusable ancestor, a labe
     // A link: its default action follows it.
     assert.equal((await dwellAt(page, 150, 400, 4)).target, 'link');
     await page.waitForFunction(() => location.hash === '#followed');
+    // A summary: its default action opens the details.
+    assert.equal((await dwellAt(page, 750, 390, 5)).target, 'sum');
+    await page.waitForFunction(() => document.getElementById('more').open);
     // Plain text is no target: a dwell there does nothing, and focus stays.
     const before = await page.evaluate(() => mark());
     await page.evaluate(() => fm.pointer.recenter(450, 400));
-    await page.waitForFunction(() => fm.pointer.state.dwellProgress === 0 && window.fmClicks.length === 4);
+    await page.waitForFunction(() => fm.pointer.state.dwellProgress === 0 && window.fmClicks.length === 5);
     await page.waitForTimeout(1200);
-    assert.equal(await page.evaluate(() => fmClicks.length), 4, 'no click on plain text');
+    assert.equal(await page.evaluate(() => fmClicks.length), 5, 'no click on plain text');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'sum', 'focus stays where it was');
     const after = (await page.evaluate((m) => events(m), before)).map((e) => e.type);
     assert.ok(after.includes('pointerover') && !after.includes('pointerdown') && !after.includes('click'), after.join(' '));
   } finally {
