@@ -1,0 +1,532 @@
+// The package on a host page that is not ours (issue 13): tests/e2e/fixtures/
+// host.html imports 'finger-mouse' by name through an import map written
+// from package.json's exports, under a host's own CSP, and starts
+// FingerMouse on a canvas stream of a fingertip at rest (scene 'hold',
+// frame 0). The resting tip holds the cursor still, so a dwell clicks where
+// it is; `fm.pointer.recenter(x, y)` moves it. Each test checks the exact
+// events the page sees, their order and their fields.
+
+import assert from 'node:assert/strict';
+import { createHash } from 'node:crypto';
+import { readFileSync, statSync } from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { launchChromium, watchPage } from './browser.mjs';
+import { ROOT, problems } from './helpers.mjs';
+
+const FIXTURES = path.join(ROOT, 'tests/e2e/fixtures');
+const VIEWPORT = { width: 1000, height: 700 };
+// Where the cursor starts: the page centre, Pointer::recenter's.
+const CENTRE = { x: (VIEWPORT.width - 1) / 2, y: (VIEWPORT.height - 1) / 2 };
+// Quick dwells for the tests that are not about the defaults.
+const QUICK = { dwell: { timeMs: 300, stableMs: 200, cooldownMs: 0 } };
+
+let server;
+let base;
+let context;
+
+/**
+ * A host's server: the fixture at /, the package as installed at
+ * /node_modules/finger-mouse/ (only the files package.json ships), and a
+ * CSP a careful host would send: its own scripts, the import map by hash,
+ * and 'wasm-unsafe-eval' (docs/package.md, "Content Security Policy").
+ */
+function hostServer() {
+  const pkg = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
+  const entry = pkg.exports['.'].default.replace(/^\.\//, '');
+  const map = JSON.stringify({ imports: { 'finger-mouse': `/node_modules/finger-mouse/${entry}` } });
+  const hash = createHash('sha256').update(map).digest('base64');
+  const csp = `default-src 'self'; script-src 'self' 'wasm-unsafe-eval' 'sha256-${hash}'; style-src 'self'; media-src 'self' blob: mediastream:; object-src 'none'`;
+  const html = readFileSync(path.join(FIXTURES, 'host.html'), 'utf8').replace('<!--IMPORTMAP-->', `<script type="importmap">${map}</script>`);
+  const shipped = (rel) => pkg.files.some((f) => (f.endsWith('/') ? rel.startsWith(f) : rel === f));
+  const types = { '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.html': 'text/html' };
+  return http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://x').pathname;
+    let file = null;
+    if (url === '/favicon.ico') {
+      res.writeHead(204);
+      return res.end();
+    }
+    if (url === '/') {
+      res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Content-Security-Policy': csp });
+      return res.end(html);
+    }
+    const rel = url.startsWith('/node_modules/finger-mouse/') ? url.slice('/node_modules/finger-mouse/'.length) : null;
+    if (rel !== null && !rel.includes('..') && shipped(rel)) file = path.join(ROOT, rel);
+    else if (/^\/host\.(js|css)$/.test(url)) file = path.join(FIXTURES, url.slice(1));
+    if (!file || !statSync(file, { throwIfNoEntry: false })?.isFile()) {
+      res.writeHead(404);
+      return res.end();
+    }
+    res.writeHead(200, { 'Content-Type': types[path.extname(file)] ?? 'application/octet-stream', 'Content-Security-Policy': csp });
+    res.end(readFileSync(file));
+  });
+}
+
+before(async () => {
+  server = hostServer();
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  base = `http://127.0.0.1:${server.address().port}/`;
+  context = await launchChromium({ viewport: VIEWPORT });
+});
+
+after(async () => {
+  await context?.close();
+  await new Promise((r) => server?.close(r) ?? r());
+});
+
+/**
+ * A fresh host page, ready (the package initialised); `html` goes into
+ * #stage. Elements are placed by `data-box="x y width height"` (CSS px; the
+ * host's CSP allows no style attributes), applied through the CSSOM.
+ */
+async function host(html = '') {
+  const page = await context.newPage();
+  const log = watchPage(page);
+  await page.goto(base);
+  await page.waitForFunction(() => window.hostReady === true);
+  await page.evaluate((h) => {
+    document.getElementById('stage').innerHTML = h;
+    for (const el of document.querySelectorAll('[data-box]')) {
+      const [x, y, w, hh] = el.dataset.box.split(' ').map(Number);
+      Object.assign(el.style, { left: `${x}px`, top: `${y}px`, width: `${w}px`, height: `${hh}px` });
+    }
+  }, html);
+  const done = async () => {
+    await page.evaluate(() => {
+      window.fm?.stop();
+      for (const t of document.querySelectorAll('finger-mouse')) t.stop();
+    });
+    assert.deepEqual(problems(log), [], 'the host page logged no errors');
+    await page.close();
+  };
+  return { page, done };
+}
+
+/** Starts FingerMouse on the resting stream with `options` (a JS expression), recording its clicks. */
+async function start(page, options = '{}') {
+  await page.evaluate(`(async () => {
+    window.fmClicks = [];
+    window.fm = await FingerMouse.start({ stream: restingStream(), ...(${options}) });
+    fm.addEventListener('click', (e) => fmClicks.push({ ...e.detail, target: e.detail.target?.id ?? null, element: e.detail.element?.id ?? null }));
+  })()`);
+}
+
+/** Waits for the controller's `n`-th click (its `click` event), then returns the events the page saw since `from`. */
+async function clicks(page, n, timeout = 15000) {
+  await page.waitForFunction((k) => window.fmClicks.length >= k, n, { timeout, polling: 50 });
+  return page.evaluate(() => fmClicks);
+}
+
+/** A box of w × h centred on (x, y), as host() places it. */
+const at = (x, y, w = 160, h = 100) => `data-box="${x - w / 2} ${y - h / 2} ${w} ${h}"`;
+const centred = (w, h) => at(CENTRE.x, CENTRE.y, w, h);
+
+const pick = (e, keys) => Object.fromEntries(keys.map((k) => [k, e[k]]));
+const noMoves = (events) => events.filter((e) => !/move$/.test(e.type));
+
+test('defaults: dwell is on, and a dwell on a button sends the whole mouse sequence with the exact fields', async () => {
+  const { page, done } = await host(`<button id="b" class="box" ${centred(160, 100)}>Press</button>`);
+  try {
+    // No options but the stream: the README's first example.
+    await start(page);
+    const [c] = await clicks(page, 1);
+    assert.equal(c.target, 'b');
+    assert.equal(c.action, 'click');
+    const all = await page.evaluate(() => events());
+    const onButton = noMoves(all).filter((e) => e.target === 'b').map((e) => e.type);
+    assert.deepEqual(onButton, [
+      'pointerover', 'pointerenter', 'mouseover', 'mouseenter',
+      'pointerdown', 'mousedown', 'focus', 'pointerup', 'mouseup', 'click',
+    ]);
+    // Enter events go to every element newly under the cursor, outermost first.
+    assert.deepEqual(all.filter((e) => e.type === 'pointerenter').map((e) => e.target), ['html', 'body', 'stage', 'b']);
+    assert.deepEqual(all.filter((e) => e.type === 'mouseenter').map((e) => e.target), ['html', 'body', 'stage', 'b']);
+    const by = (type) => all.find((e) => e.type === type && e.target === 'b');
+    const common = { fm: true, trusted: false };
+    // At the cursor: the page centre, give or take the tracker's noise; the
+    // press and its click at the same point (Chromium keeps fractions on
+    // pointer events, and truncates them on mouse events and click).
+    for (const e of all.filter((e) => e.target === 'b' && e.type !== 'focus')) {
+      assert.ok(Math.abs(e.x - CENTRE.x) < 40 && Math.abs(e.y - CENTRE.y) < 40, `${e.type} at (${e.x}, ${e.y})`);
+    }
+    const down = by('pointerdown');
+    for (const t of ['mousedown', 'mouseup', 'click']) assert.deepEqual(pick(by(t), ['x', 'y']), { x: Math.floor(down.x), y: Math.floor(down.y) }, t);
+    const pointer = { ...common, cls: 'PointerEvent', pointerId: 1, pointerType: 'mouse', isPrimary: true };
+    const keys = Object.keys(pointer);
+    assert.deepEqual(pick(by('pointerover'), [...keys, 'button', 'buttons', 'bubbles', 'composed']), { ...pointer, button: -1, buttons: 0, bubbles: true, composed: true });
+    assert.deepEqual(pick(by('pointerenter'), [...keys, 'button', 'buttons', 'bubbles']), { ...pointer, button: -1, buttons: 0, bubbles: false });
+    assert.deepEqual(pick(by('pointerdown'), [...keys, 'button', 'buttons', 'bubbles', 'composed']), { ...pointer, button: 0, buttons: 1, bubbles: true, composed: true });
+    assert.deepEqual(pick(by('pointerup'), [...keys, 'button', 'buttons']), { ...pointer, button: 0, buttons: 0 });
+    assert.deepEqual(pick(by('click'), [...keys, 'button', 'buttons', 'detail']), { ...pointer, button: 0, buttons: 0, detail: 1 });
+    const mkeys = Object.keys(common);
+    assert.deepEqual(pick(by('mouseover'), [...mkeys, 'cls', 'button', 'buttons']), { ...common, cls: 'MouseEvent', button: 0, buttons: 0 });
+    assert.deepEqual(pick(by('mousedown'), [...mkeys, 'cls', 'button', 'buttons', 'detail']), { ...common, cls: 'MouseEvent', button: 0, buttons: 1, detail: 1 });
+    assert.deepEqual(pick(by('mouseup'), [...mkeys, 'cls', 'button', 'buttons', 'detail']), { ...common, cls: 'MouseEvent', button: 0, buttons: 0, detail: 1 });
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'b', 'the button has focus');
+    // Moving: pointermove (button −1) and mousemove (button 0), buttons 0.
+    const mark = await page.evaluate(() => mark());
+    await page.evaluate(({ x, y }) => fm.pointer.recenter(x + 30, y + 10), CENTRE);
+    await page.waitForFunction((m) => events(m).some((e) => e.type === 'mousemove'), mark);
+    const moves = (await page.evaluate((m) => events(m), mark)).filter((e) => /move$/.test(e.type));
+    assert.deepEqual(pick(moves[0], ['type', 'target', 'button', 'buttons', 'pointerType', 'isPrimary', 'fm']), { type: 'pointermove', target: 'b', button: -1, buttons: 0, pointerType: 'mouse', isPrimary: true, fm: true });
+    assert.deepEqual(pick(moves[1], ['type', 'target', 'button', 'buttons', 'fm']), { type: 'mousemove', target: 'b', button: 0, buttons: 0, fm: true });
+    assert.equal(moves[0].x, Math.fround(CENTRE.x + 30));
+    // Leaving: the cursor goes off the button onto the page.
+    const left = await page.evaluate(() => mark());
+    await page.evaluate(() => fm.pointer.recenter(20, 20));
+    await page.waitForFunction((m) => events(m).some((e) => e.type === 'mouseleave'), left);
+    const leave = noMoves(await page.evaluate((m) => events(m), left)).map((e) => `${e.type}:${e.target}:${e.related}`);
+    assert.deepEqual(leave.slice(0, 6), ['pointerout:b:stage', 'pointerleave:b:stage', 'mouseout:b:stage', 'mouseleave:b:stage', 'pointerover:stage:b', 'mouseover:stage:b']);
+  } finally {
+    await done();
+  }
+});
+
+/** Moves the cursor to (x, y) and waits for the controller's `n`-th click. */
+async function dwellAt(page, x, y, n) {
+  await page.evaluate(([px, py]) => fm.pointer.recenter(px, py), [x, y]);
+  return (await clicks(page, n))[n - 1];
+}
+
+test('focus as a real click moves it: a text field, a focusable ancestor, a label to its control; a link follows, a summary opens', async () => {
+  const { page, done } = await host(`
+    <input id="text" ${at(150, 100)}>
+    <div id="card" tabindex="0" ${at(450, 100)}><span id="inner" class="fill">card text</span></div>
+    <label id="lab" for="check" ${at(750, 100)}><span id="labtext" class="fill">Agree</span></label>
+    <input id="check" type="checkbox" ${at(750, 600, 20, 20)}>
+    <a id="link" href="#followed" ${at(150, 400)}>Follow</a>
+    <p id="plain" ${at(450, 400)}>plain text</p>
+    <details id="more" ${at(750, 400)}><summary id="sum" class="fill">More</summary>inside</details>`);
+  try {
+    await start(page, JSON.stringify({ pointer: QUICK }));
+    assert.equal((await dwellAt(page, 150, 100, 1)).target, 'text');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'text', 'the text field is focused');
+    // A dwell on a span inside a focusable card: the card takes focus.
+    const card = await dwellAt(page, 450, 100, 2);
+    assert.deepEqual([card.element, card.target], ['inner', 'card']);
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'card');
+    // The label's text: the browser's label activation toggles and focuses the checkbox.
+    const from = await page.evaluate(() => mark());
+    const lab = await dwellAt(page, 750, 100, 3);
+    assert.equal(lab.target, 'lab');
+    await page.waitForFunction(() => document.getElementById('check').checked);
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'check');
+    const seq = noMoves(await page.evaluate((m) => events(m), from)).filter((e) => /down|up|click|focus|blur|change|input/.test(e.type)).map((e) => `${e.type}:${e.target}`);
+    assert.deepEqual(seq, [
+      'pointerdown:labtext', 'mousedown:labtext', 'blur:card', 'pointerup:labtext', 'mouseup:labtext', 'click:labtext',
+      // The label's activation behaviour (the browser's): the control is
+      // focused and clicked, which toggles it.
+      'focus:check', 'click:check', 'input:check', 'change:check',
+    ]);
+    // A link: its default action follows it.
+    assert.equal((await dwellAt(page, 150, 400, 4)).target, 'link');
+    await page.waitForFunction(() => location.hash === '#followed');
+    // A summary: its default action opens the details.
+    assert.equal((await dwellAt(page, 750, 390, 5)).target, 'sum');
+    await page.waitForFunction(() => document.getElementById('more').open);
+    // Plain text is no target: a dwell there does nothing, and focus stays.
+    const before = await page.evaluate(() => mark());
+    await page.evaluate(() => fm.pointer.recenter(450, 400));
+    await page.waitForFunction(() => fm.pointer.state.dwellProgress === 0 && window.fmClicks.length === 5);
+    await page.waitForTimeout(1200);
+    assert.equal(await page.evaluate(() => fmClicks.length), 5, 'no click on plain text');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'sum', 'focus stays where it was');
+    const after = (await page.evaluate((m) => events(m), before)).map((e) => e.type);
+    assert.ok(after.includes('pointerover') && !after.includes('pointerdown') && !after.includes('click'), after.join(' '));
+  } finally {
+    await done();
+  }
+});
+
+test('shadow DOM: hit testing pierces open shadow roots; the button inside gets the events and focus', async () => {
+  const { page, done } = await host(`<div id="widget" ${centred(200, 120)}></div>`);
+  try {
+    await page.evaluate(() => {
+      const root = document.getElementById('widget').attachShadow({ mode: 'open' });
+      root.innerHTML = '<div id="wrap"><button id="inside">Inside</button></div>';
+      // Through the CSSOM: the host's CSP allows no inline styles.
+      Object.assign(root.getElementById('inside').style, { width: '200px', height: '120px' });
+      watch(root);
+    });
+    await start(page, JSON.stringify({ pointer: QUICK }));
+    const c = (await clicks(page, 1))[0];
+    assert.deepEqual([c.element, c.target], ['inside', 'inside']);
+    const seq = noMoves(await page.evaluate(() => events())).filter((e) => e.target === 'inside').map((e) => e.type);
+    assert.deepEqual(seq, ['pointerover', 'pointerenter', 'mouseover', 'mouseenter', 'pointerdown', 'mousedown', 'focus', 'pointerup', 'mouseup', 'click']);
+    // Enter events on the whole composed chain, the host and its shadow tree included.
+    assert.deepEqual((await page.evaluate(() => events())).filter((e) => e.type === 'pointerenter').map((e) => e.target), ['html', 'body', 'stage', 'widget', 'wrap', 'inside']);
+    assert.equal(await page.evaluate(() => document.getElementById('widget').shadowRoot.activeElement?.id), 'inside');
+  } finally {
+    await done();
+  }
+});
+
+test('targets (a selector, a predicate) and click(detail) replacing the default action', async () => {
+  const { page, done } = await host(`
+    <div id="tile" class="clickable" ${at(200, 200)}>tile</div>
+    <button id="other" ${at(600, 200)}>not a target</button>
+    <div id="pred" ${at(200, 500)}>by predicate</div>`);
+  try {
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, targets: '.clickable' }`);
+    assert.equal((await dwellAt(page, 200, 200, 1)).target, 'tile');
+    // The button is not among the targets: nothing.
+    await page.evaluate(() => fm.pointer.recenter(600, 200));
+    await page.waitForTimeout(1500);
+    assert.equal(await page.evaluate(() => fmClicks.length), 1);
+    assert.ok(!(await page.evaluate(() => events())).some((e) => e.target === 'other' && e.type === 'click'));
+    await page.evaluate(() => fm.stop());
+    // A predicate, and click(detail) instead of the events.
+    const from = await page.evaluate(() => mark());
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, targets: (el) => el.id === 'pred', click: (d) => (window.custom = { x: d.x, y: d.y, target: d.target.id, action: d.action }) }`);
+    const c = await dwellAt(page, 200, 500, 1);
+    assert.equal(c.target, 'pred');
+    const custom = await page.evaluate(() => window.custom);
+    assert.deepEqual(pick(custom, ['target', 'action']), { target: 'pred', action: 'click' });
+    assert.ok(Math.abs(custom.x - 200) < 20 && Math.abs(custom.y - 500) < 20);
+    const sent = (await page.evaluate((m) => events(m), from)).filter((e) => e.target === 'pred').map((e) => e.type);
+    assert.ok(sent.includes('pointerover') && !sent.includes('pointerdown') && !sent.includes('click'), `click() replaced the press and click: ${sent.join(' ')}`);
+  } finally {
+    await done();
+  }
+});
+
+test('the click window: right click, double click and drag chosen by dwelling on it, each once, with their exact events', async () => {
+  const { page, done } = await host(`
+    <div id="zone" ${at(500, 450, 700, 300)}>
+      <button id="a" ${at(300, 450)}>A</button>
+      <button id="b" ${at(700, 450)}>B</button>
+    </div>`);
+  try {
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, clickWindow: true }`);
+    const centreOf = (sel) => page.evaluate((s) => {
+      const r = fm.clickWindow.querySelector(s).getBoundingClientRect();
+      return [r.left + r.width / 2, r.top + r.height / 2];
+    }, sel);
+    let n = 0;
+    const choose = async (action) => {
+      const [x, y] = await centreOf(`[data-action="${action}"]`);
+      const c = await dwellAt(page, x, y, ++n);
+      assert.equal(c.action, 'click', 'a dwell on the click window is a plain click');
+      assert.equal(await page.evaluate(() => fm.actions.action), action);
+      assert.equal(await page.evaluate((a) => fm.clickWindow.querySelector(`[data-action="${a}"]`).getAttribute('aria-pressed'), action), 'true');
+    };
+    const gesture = async (x, y) => {
+      const from = await page.evaluate(() => mark());
+      const c = await dwellAt(page, x, y, ++n);
+      const ev = noMoves(await page.evaluate((m) => events(m), from)).filter((e) => !/over|out|enter|leave|focus|blur/.test(e.type));
+      return { c, ev };
+    };
+    const fields = (e) => `${e.type}:${e.target}:${e.button}:${e.buttons}:${e.detail}`;
+
+    await choose('right-click');
+    const right = await gesture(300, 450);
+    assert.equal(right.c.action, 'right-click');
+    assert.deepEqual(right.ev.map(fields), ['pointerdown:a:2:2:0', 'mousedown:a:2:2:1', 'contextmenu:a:2:2:0', 'pointerup:a:2:0:0', 'mouseup:a:2:0:1', 'auxclick:a:2:0:1']);
+    assert.equal(await page.evaluate(() => fm.actions.action), 'click', 'back to a plain click after one use');
+
+    await choose('double-click');
+    const dbl = await gesture(700, 450);
+    assert.equal(dbl.c.action, 'double-click');
+    assert.deepEqual(dbl.ev.map(fields), [
+      'pointerdown:b:0:1:0', 'mousedown:b:0:1:1', 'pointerup:b:0:0:0', 'mouseup:b:0:0:1', 'click:b:0:0:1',
+      'pointerdown:b:0:1:0', 'mousedown:b:0:1:2', 'pointerup:b:0:0:0', 'mouseup:b:0:0:2', 'click:b:0:0:2',
+      'dblclick:b:0:0:2',
+    ]);
+
+    await choose('drag');
+    const press = await gesture(300, 450);
+    assert.equal(press.c.action, 'press');
+    assert.deepEqual(press.ev.map(fields), ['pointerdown:a:0:1:0', 'mousedown:a:0:1:1']);
+    assert.equal(await page.evaluate(() => fm.actions.pressed), true);
+    // Moving with the button held: buttons 1 on every move.
+    const from = await page.evaluate(() => mark());
+    const release = await gesture(700, 450);
+    assert.equal(release.c.action, 'release');
+    const moves = (await page.evaluate((m) => events(m), from)).filter((e) => /move$/.test(e.type));
+    assert.ok(moves.length >= 2 && moves.every((e) => e.buttons === 1), moves.map(fields).join(' '));
+    // Released on B: the click goes to the nearest common ancestor of A and B.
+    assert.deepEqual(release.ev.map(fields), ['pointerup:b:0:0:0', 'mouseup:b:0:0:1', 'click:zone:0:0:1']);
+    assert.deepEqual(await page.evaluate(() => [fm.actions.pressed, fm.actions.action]), [false, 'click']);
+  } finally {
+    await done();
+  }
+});
+
+test('pause and resume by dwell alone (dwellWhilePaused); a <select> steps through its options', async () => {
+  const { page, done } = await host(`
+    <button id="resume" ${at(200, 200)}>Resume</button>
+    <button id="other" ${at(600, 200)}>Other</button>
+    <select id="pick" ${at(400, 500)}><option>one</option><option disabled>two</option><option>three</option></select>`);
+  try {
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, dwellWhilePaused: '#resume' }`);
+    await page.evaluate(() => {
+      document.getElementById('resume').addEventListener('click', () => fm.resume());
+      fm.pause();
+    });
+    assert.equal(await page.evaluate(() => fm.state), 'paused');
+    // Paused: a dwell elsewhere does nothing, and nothing hears of the cursor.
+    const from = await page.evaluate(() => mark());
+    await page.evaluate(() => fm.pointer.recenter(600, 200));
+    await page.waitForTimeout(1200);
+    assert.equal(await page.evaluate(() => fmClicks.length), 0);
+    assert.deepEqual((await page.evaluate((m) => events(m), from)).filter((e) => e.target === 'other').map((e) => e.type), []);
+    // The resume control still takes a dwell.
+    const c = await dwellAt(page, 200, 200, 1);
+    assert.equal(c.target, 'resume');
+    await page.waitForFunction(() => !fm.paused && fm.state !== 'paused');
+    // A select: focused, and each dwell steps to the next enabled option.
+    const sel = await page.evaluate(() => mark());
+    await dwellAt(page, 400, 500, 2);
+    assert.deepEqual(await page.evaluate(() => [document.activeElement.id, document.getElementById('pick').value]), ['pick', 'three']);
+    assert.deepEqual((await page.evaluate((m) => events(m), sel)).filter((e) => e.type === 'input' || e.type === 'change').map((e) => `${e.type}:${e.target}:${e.fm}`), ['input:pick:true', 'change:pick:true']);
+  } finally {
+    await done();
+  }
+});
+
+test('start(): every option checked before the camera opens, abort and failures stop what opened, dispose, messages', async () => {
+  const { page, done } = await host();
+  try {
+    const r = await page.evaluate(async () => {
+      // A camera that counts its openings and hands out a stream whose tracks we can see.
+      const opened = [];
+      navigator.mediaDevices.getUserMedia = async () => {
+        const s = restingStream();
+        opened.push(s);
+        return s;
+      };
+      const reject = async (options) => {
+        try {
+          const fm = await FingerMouse.start(options);
+          fm.stop();
+          return null;
+        } catch (e) {
+          return { code: e.name === 'FingerMouseError' ? e.code : e.name, message: e.message };
+        }
+      };
+      const out = {};
+      out.pointer = await reject({ pointer: { dwel: true } });
+      out.tracker = await reject({ tracker: { particles: 0 } });
+      out.top = await reject({ dwell: false });
+      out.targets = await reject({ targets: '##' });
+      out.window = await reject({ clickWindow: { sticky: 'yes' } });
+      out.openedAfterBad = opened.length;
+      // Aborted before: nothing opens.
+      const before = new AbortController();
+      before.abort();
+      out.abortedBefore = await reject({ signal: before.signal });
+      out.openedAfterAbort = opened.length;
+      // Aborted while the video starts: the camera opened, and its tracks are stopped.
+      const during = new AbortController();
+      navigator.mediaDevices.getUserMedia = async () => {
+        const s = restingStream();
+        opened.push(s);
+        queueMicrotask(() => during.abort());
+        return s;
+      };
+      out.abortedDuring = await reject({ signal: during.signal });
+      out.tracksAfterAbort = opened.at(-1).getTracks().map((t) => t.readyState);
+      // Aborted once running: stop().
+      const later = new AbortController();
+      const fm = await FingerMouse.start({ signal: later.signal });
+      out.running = fm.state;
+      later.abort();
+      out.afterAbort = [fm.state, opened.at(-1).getTracks().map((t) => t.readyState)];
+      // Symbol.dispose stops too.
+      const fm2 = await FingerMouse.start({});
+      fm2[Symbol.dispose]();
+      out.disposed = [fm2.state, opened.at(-1).getTracks().map((t) => t.readyState)];
+      // Library messages are neutral, and a host replaces them by code.
+      navigator.mediaDevices.getUserMedia = async () => {
+        throw new DOMException('no', 'NotAllowedError');
+      };
+      out.neutral = await reject({});
+      out.replaced = await reject({ messages: { 'permission-denied': 'Erlaube die Kamera.' } });
+      out.badMessages = await reject({ messages: { 'no-such-code': 'x' } });
+      return out;
+    });
+    assert.equal(r.pointer.code, 'invalid-option');
+    assert.match(r.pointer.message, /^pointer: unknown option 'dwel': did you mean 'dwell'\?/);
+    assert.equal(r.tracker.code, 'invalid-option');
+    assert.match(r.tracker.message, /^tracker: .*particles/);
+    assert.match(r.top.message, /^dwell is not an option of FingerMouse\.start\(\): dwell is a pointer option, e\.g\. pointer: \{ dwell: false \}/);
+    assert.match(r.targets.message, /^targets = "##" is not a valid CSS selector/);
+    assert.match(r.window.message, /^clickWindow: .*sticky/);
+    assert.equal(r.openedAfterBad, 0, 'no bad option opened the camera');
+    assert.equal(r.abortedBefore.code, 'AbortError');
+    assert.equal(r.openedAfterAbort, 0);
+    assert.equal(r.abortedDuring.code, 'AbortError');
+    assert.deepEqual(r.tracksAfterAbort, ['ended'], 'the camera opened before the abort is stopped');
+    assert.equal(r.running, 'searching');
+    assert.deepEqual(r.afterAbort, ['stopped', ['ended']]);
+    assert.deepEqual(r.disposed, ['stopped', ['ended']]);
+    assert.deepEqual(r.neutral, { code: 'permission-denied', message: 'The browser was not allowed to use the camera.' });
+    assert.deepEqual(r.replaced, { code: 'permission-denied', message: 'Erlaube die Kamera.' });
+    assert.match(r.badMessages.message, /^messages\.no-such-code is not an error code/);
+  } finally {
+    await done();
+  }
+});
+
+test('<finger-mouse>: the tag alone renders the preview, status and controls, operable by keyboard; a dwell clicks, pause and resume by dwell', async () => {
+  const { page, done } = await host(`<finger-mouse id="tag" demo="hold" targets="button"></finger-mouse><button id="far" ${at(150, 150)}>far</button>`);
+  try {
+    const parts = await page.evaluate(() => [...document.getElementById('tag').shadowRoot.querySelectorAll('[part]')].map((e) => `${e.getAttribute('part')}:${e.tagName.toLowerCase()}:${e.getAttribute('role') ?? ''}`));
+    assert.deepEqual(parts, ['panel:div:group', 'preview:div:img', 'status:p:status', 'controls:div:', 'start:button:', 'pause:button:', 'click-window:div:']);
+    // Keyboard: Tab reaches the preview, then Start; Enter starts.
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.getElementById('tag').shadowRoot.activeElement?.getAttribute('part')), 'preview');
+    // Arrow keys move the element.
+    const before = await page.evaluate(() => document.getElementById('tag').getBoundingClientRect().left);
+    await page.keyboard.press('ArrowLeft');
+    assert.equal(await page.evaluate(() => document.getElementById('tag').getBoundingClientRect().left), before - 10);
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.getElementById('tag').shadowRoot.activeElement?.textContent), 'Start');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.getElementById('tag').controller?.state === 'tracking', null, { timeout: 15000 });
+    const s = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      const r = t.shadowRoot;
+      return { start: r.querySelector('[part=start]').textContent, pause: r.querySelector('[part=pause]').disabled, actions: [...r.querySelectorAll('[part=click-window] button')].map((b) => b.dataset.action), video: r.querySelector('video').videoWidth };
+    });
+    assert.deepEqual(s, { start: 'Stop', pause: false, actions: ['click', 'double-click', 'right-click', 'drag'], video: 640 });
+    await page.waitForFunction(() => document.getElementById('tag').shadowRoot.querySelector('[part=status]').textContent.startsWith('Tracking'));
+    // Stop with the mouse: the camera (here the demo) is released.
+    await page.evaluate(() => document.getElementById('tag').shadowRoot.querySelector('[part=start]').click());
+    assert.deepEqual(await page.evaluate(() => [document.getElementById('tag').controller, document.getElementById('tag').dataset.state]), [null, 'stopped']);
+    // Again on the resting tip (the demo's moves), through `options`, started with the keyboard.
+    await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      t.removeAttribute('demo');
+      t.options = { stream: restingStream() };
+    });
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.getElementById('tag').controller?.state === 'tracking', null, { timeout: 15000 });
+    // Pause by dwell: the cursor onto the pause button, a dwell there.
+    const centre = (part) => page.evaluate((p) => {
+      const r = document.getElementById('tag').shadowRoot.querySelector(`[part=${p}]`).getBoundingClientRect();
+      return [r.left + r.width / 2, r.top + r.height / 2];
+    }, part);
+    await page.evaluate(() => {
+      const fm = document.getElementById('tag').controller;
+      window.fmClicks = [];
+      fm.setPointerOptions({ dwell: { timeMs: 300, stableMs: 200, cooldownMs: 0 } });
+      fm.addEventListener('click', (e) => fmClicks.push({ target: e.detail.target?.getAttribute('part') ?? e.detail.target?.id }));
+    });
+    const movePointer = ([x, y]) => page.evaluate(([px, py]) => document.getElementById('tag').controller.pointer.recenter(px, py), [x, y]);
+    await movePointer(await centre('pause'));
+    await page.waitForFunction(() => document.getElementById('tag').controller.paused, null, { timeout: 15000 });
+    assert.equal(await page.evaluate(() => document.getElementById('tag').shadowRoot.querySelector('[part=pause]').getAttribute('aria-pressed')), 'true');
+    // Paused: a dwell on another button does nothing; on Resume it resumes.
+    await movePointer([150, 150]);
+    await page.waitForTimeout(1000);
+    assert.deepEqual(await page.evaluate(() => fmClicks), [{ target: 'pause' }]);
+    await movePointer(await centre('pause'));
+    await page.waitForFunction(() => !document.getElementById('tag').controller.paused, null, { timeout: 15000 });
+    assert.deepEqual(await page.evaluate(() => fmClicks), [{ target: 'pause' }, { target: 'pause' }]);
+  } finally {
+    await done();
+  }
+});
