@@ -1,7 +1,8 @@
 // finger-mouse for browsers and bundlers (the package's default export
 // condition). Start with:
 //
-//   import init, { Tracker, Pointer, Scene } from 'finger-mouse';
+//   import init, { Tracker, Pointer } from 'finger-mouse';
+//   import initScenes, { Scene } from 'finger-mouse/scenes';   // a module of its own
 //   await init();
 //
 // init() fetches ../pkg/finger_mouse_bg.wasm next to this module (bundlers
@@ -12,6 +13,7 @@ import glueInit, { initSync as glueInitSync } from '../pkg/finger_mouse.js';
 export * from './core.js';
 export * from './extras.js';
 export * from './controller.js';
+export * from './element.js';
 
 let ready;
 

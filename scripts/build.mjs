@@ -11,7 +11,10 @@
 //      demo and the tests: `finger-mouse/scenes`) to pkg/scenes/finger_mouse_scenes*
 //   3. wasm-opt -Oz (binaryen from node_modules) on each *_bg.wasm
 //   4. dist/ = www/* + pkg/ + js/ (when present), so the page imports
-//      ./pkg/… and ./js/… with relative URLs and works from any static host.
+//      ./pkg/… and ./js/… with relative URLs and works from any static host;
+//      dist/_headers carries the server's headers for static hosts
+//      (headers.mjs)
+//   5. dist/finger-mouse.html: the page in one file (single.mjs)
 //
 // Steps 2–3 are skipped for a module whose compiled wasm, the tool versions
 // and the flags are the same as last time (recorded in its .build-stamp.json).
@@ -24,6 +27,8 @@ import { createHash } from 'node:crypto';
 import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { gzipSync } from 'node:zlib';
+import { headersFile } from './headers.mjs';
+import { buildSingleFile } from './single.mjs';
 import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, capture, elapsed, isEntryPoint, main, run, say } from './util.mjs';
 
@@ -127,6 +132,7 @@ function buildDist() {
   const skip = new Set([STAMP_NAME]);
   cpSync(PKG, path.join(DIST, 'pkg'), { recursive: true, filter: (src) => !skip.has(path.basename(src)) });
   if (existsSync(JS)) cpSync(JS, path.join(DIST, 'js'), { recursive: true });
+  writeFileSync(path.join(DIST, '_headers'), headersFile());
   const count = readdirSync(DIST, { recursive: true }).length;
   say(`dist/: the static site (${count} files and folders) from www/, pkg/${existsSync(JS) ? ', js/' : ''}`);
 }
@@ -149,6 +155,7 @@ export async function build() {
   const start = performance.now();
   await buildPkg();
   buildDist();
+  await buildSingleFile(DIST);
   say(`build: done (${elapsed(start)})`);
 }
 

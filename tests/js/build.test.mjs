@@ -36,7 +36,7 @@ test('the main module does not carry the scene renderer', async () => {
 });
 
 test('dist/ holds the page and the package files it imports', () => {
-  for (const f of ['index.html', ...SHIPPED]) {
+  for (const f of ['index.html', '_headers', 'finger-mouse.html', ...SHIPPED]) {
     assert.ok(existsSync(path.join(ROOT, 'dist', f)), `dist/${f} is missing`);
   }
   assert.deepEqual(
@@ -65,9 +65,12 @@ test('npm pack would ship only the consumer package', () => {
     f === 'README.md' ||
     /^LICEN[CS]E/.test(f) ||
     f.startsWith('js/') ||
+    f.startsWith('bin/') ||
+    f.startsWith('www/') ||
+    ['scripts/serve.mjs', 'scripts/headers.mjs', 'scripts/util.mjs'].includes(f) ||
     SHIPPED.includes(f);
   assert.deepEqual(files.filter((f) => !allowed(f)), []);
-  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', ...SHIPPED]) {
+  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', 'bin/finger-mouse.mjs', 'www/index.html', ...SHIPPED]) {
     assert.ok(files.includes(f), `${f} is not packed`);
   }
 });

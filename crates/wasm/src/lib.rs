@@ -13,6 +13,7 @@
 //! | `MarkerFinder` | [`JsMarkerFinder`] | `tracking::MarkerFinder`             |
 //! | `FittsSession` | [`JsFittsSession`] | `fitts`                              |
 //! | `Reconnect`    | [`JsReconnect`]    | `reconnect::Reconnect`               |
+//! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
 //!
 //! and `options` (options objects read into the core's configs and back,
 //! one table per config), over the two modules it shares with the scenes
@@ -56,6 +57,7 @@
 
 use finger_mouse_wasm_convert::{convert, rgba};
 
+mod click_window;
 mod fitts_session;
 mod frame_buffer;
 mod marker_finder;
@@ -64,6 +66,7 @@ mod pointer;
 mod reconnect;
 mod tracker;
 
+pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
