@@ -21,6 +21,7 @@
 import init from './index.js';
 import { Pointer, Tracker } from './core.js';
 import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
+import { FrameReader } from './capture.js';
 import { ClickModel, closestComposed, elementAt, isFingerMouseEvent, targetTest } from './click_model.js';
 import { ClickWindowView } from './click_window_view.js';
 
@@ -176,6 +177,7 @@ export class FingerMouse extends EventTarget {
   #demo = null;
   #canvas;
   #ctx;
+  #capture = null;
   #width = 0;
   #height = 0;
   #finder = null;
@@ -531,6 +533,7 @@ export class FingerMouse extends EventTarget {
     const o = this.#o;
     this.#canvas = o.canvas ?? document.createElement('canvas');
     this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
+    this.#capture = new FrameReader(this.#ctx, this.#reader);
     if (o.pointer?.mirror === undefined) this.#pointer.setOptions({ mirror: o.mirror ?? this.#isUserFacing() });
     addEventListener('resize', this.#onResize);
     document.addEventListener('visibilitychange', this.#onVisibility);
@@ -640,38 +643,15 @@ export class FingerMouse extends EventTarget {
 
   /**
    * Writes the video's current frame into `dest` (w × h × 4 bytes of wasm
-   * memory). Preferred: VideoFrame.copyTo with RGBA conversion, straight into
-   * the wasm buffer (one copy, measured ~0.6 ms at 640×480 in headless
-   * Chromium against ~2 ms for the canvas). Fallback: draw into the canvas at
-   * the camera resolution and getImageData (willReadFrequently), then one set().
+   * memory), only `region` of it when given (js/capture.js).
    */
-  async #read(dest) {
-    const v = this.#video;
-    const w = this.#width;
-    const h = this.#height;
-    if (this.#reader === 'videoframe') {
-      let f = null;
-      try {
-        f = new VideoFrame(v);
-        if (f.visibleRect && (f.visibleRect.width !== w || f.visibleRect.height !== h)) throw new Error('size');
-        await f.copyTo(dest, { format: 'RGBA' });
-        return true;
-      } catch {
-        this.#reader = 'canvas';
-      } finally {
-        f?.close();
-      }
-    }
-    this.#ctx.drawImage(v, 0, 0, w, h);
-    const pixels = this.#ctx.getImageData(0, 0, w, h).data;
-    if (dest.byteLength === 0) return false;
-    dest.set(pixels);
-    return true;
+  #read(dest, region = null) {
+    return this.#capture.read(this.#video, dest, this.#width, this.#height, region);
   }
 
   /** How frames are read: 'videoframe' (VideoFrame.copyTo) or 'canvas'. */
   get reader() {
-    return this.#reader;
+    return this.#capture?.kind ?? this.#reader;
   }
 
   #cancelLoop() {

@@ -1,0 +1,104 @@
+// Reading a camera frame into a tracker's frame buffer (browsers only): the
+// whole frame while searching, and only the region the tracker reads next
+// (`tracker.nextRegion()`) while tracking, so that the cost of a frame does
+// not grow with the camera's resolution (issue 12).
+//
+// Two ways, tried in this order:
+//
+//   'videoframe'  new VideoFrame(video).copyTo(dest, { rect, layout, format: 'RGBA' }):
+//                 the browser converts (I420/NV12 → RGBA) and writes only the
+//                 region's rows, each at its place in the full-size buffer
+//                 (layout: offset of the region's first pixel, the frame's
+//                 stride). One copy, straight into wasm memory.
+//   'canvas'      drawImage of the region alone into a canvas of the frame's
+//                 size, getImageData of the region, and one set() a row.
+//
+// The bytes outside the region are left as they were: the tracker reads none
+// of them (crates/wasm: `track(rgba)` copies the same rows from a JS array).
+
+/** A region `{x, y, width, height}` clipped to a `width × height` frame, in whole pixels; null for the whole frame. */
+export function clipRegion(rect, width, height) {
+  if (!rect) return null;
+  const x = Math.max(0, Math.floor(rect.x));
+  const y = Math.max(0, Math.floor(rect.y));
+  const right = Math.min(width, Math.ceil(rect.x + rect.width));
+  const bottom = Math.min(height, Math.ceil(rect.y + rect.height));
+  if (right <= x || bottom <= y) return { x: 0, y: 0, width: 0, height: 0 };
+  if (x === 0 && y === 0 && right === width && bottom === height) return null;
+  return { x, y, width: right - x, height: bottom - y };
+}
+
+/** Copies the rows of `rect` from `src` (a `rect.width × rect.height` RGBA block) into `dest` (a `width`-wide frame). */
+export function copyRows(dest, src, rect, width) {
+  const stride = width * 4;
+  const row = rect.width * 4;
+  for (let r = 0; r < rect.height; r++) {
+    dest.set(src.subarray(r * row, r * row + row), (rect.y + r) * stride + rect.x * 4);
+  }
+}
+
+/** Reads the current frame of a `<video>` into RGBA frame buffers, whole or by region. */
+export class FrameReader {
+  #kind;
+  #ctx;
+
+  /**
+   * `ctx`: a 2D context (willReadFrequently) whose canvas is the frame's size,
+   * for the canvas way; `kind`: 'videoframe' to try VideoFrame.copyTo first
+   * (where the browser has it), 'canvas' to use the canvas only.
+   */
+  constructor(ctx, kind = typeof VideoFrame === 'function' ? 'videoframe' : 'canvas') {
+    this.#ctx = ctx;
+    this.#kind = kind === 'videoframe' && typeof VideoFrame === 'function' ? 'videoframe' : 'canvas';
+  }
+
+  /** 'videoframe' or 'canvas' (after a VideoFrame failure the reader stays on the canvas). */
+  get kind() {
+    return this.#kind;
+  }
+
+  /**
+   * Writes the video's current frame (`width × height`) into `dest` (`width ×
+   * height × 4` bytes, such as `tracker.frameBuffer()`), only `rect` of it
+   * when given (clipped to the frame). Resolves to false when nothing could be
+   * written (`dest` was detached meanwhile: wasm memory grew).
+   */
+  async read(video, dest, width, height, rect = null) {
+    const region = clipRegion(rect, width, height);
+    if (region && (region.width === 0 || region.height === 0)) return dest.byteLength !== 0;
+    if (this.#kind === 'videoframe') {
+      let f = null;
+      try {
+        f = new VideoFrame(video);
+        const v = f.visibleRect;
+        if (v && (v.width !== width || v.height !== height)) throw new Error('size');
+        if (dest.byteLength === 0) return false;
+        const r = region ?? { x: 0, y: 0, width, height };
+        // Relative to the visible rectangle, which is where copyTo's rect is measured from.
+        const rectInFrame = { x: (v?.x ?? 0) + r.x, y: (v?.y ?? 0) + r.y, width: r.width, height: r.height };
+        await f.copyTo(dest, { rect: rectInFrame, layout: [{ offset: (r.y * width + r.x) * 4, stride: width * 4 }], format: 'RGBA' });
+        return true;
+      } catch {
+        // A buffer detached while copying says nothing against VideoFrame.
+        if (dest.byteLength === 0) return false;
+        this.#kind = 'canvas';
+      } finally {
+        f?.close();
+      }
+    }
+    const ctx = this.#ctx;
+    if (!region) {
+      ctx.drawImage(video, 0, 0, width, height);
+      const pixels = ctx.getImageData(0, 0, width, height).data;
+      if (dest.byteLength === 0) return false;
+      dest.set(pixels);
+      return true;
+    }
+    const { x, y, width: w, height: h } = region;
+    ctx.drawImage(video, x, y, w, h, x, y, w, h);
+    const pixels = ctx.getImageData(x, y, w, h).data;
+    if (dest.byteLength === 0) return false;
+    copyRows(dest, pixels, region, width);
+    return true;
+  }
+}
