@@ -144,7 +144,7 @@ export class Tracker {
    * (`width × height × 4` bytes).
    */
   constructor(rgba: Rgba, width: number, height: number, box: Box, options?: TrackerOptions);
-  /** Tracks into `rgba` (same size as the first frame). */
+  /** Tracks into `rgba` (same size as the first frame), copying only `nextRegion()` of it. */
   track(rgba: Rgba): Estimate;
   /**
    * Tracks into the frame written into `frameBuffer()`. Read the getters after.
@@ -158,6 +158,21 @@ export class Tracker {
    * the tracker is unchanged.
    */
   reset(rgba: Rgba, box: Box, width?: number, height?: number): void;
+  /**
+   * The pixels the next `track`/`trackBuffer` reads, `{x, y, width, height}`
+   * inside the frame: the whole frame while searching (the first frame,
+   * while lost, after a frame whose particles failed), otherwise the box the
+   * next frame's particles can reach with their windows. Nothing outside it
+   * is read, so a producer may write only this box into `frameBuffer()`
+   * (`videoFrame.copyTo(view, { rect, layout })`). Written into `out` when
+   * given (no allocation per frame). `track(rgba)` copies only this box.
+   */
+  nextRegion(out?: Box): Box;
+  /** `nextRegion()` field by field (no allocation). */
+  readonly regionX: number;
+  readonly regionY: number;
+  readonly regionWidth: number;
+  readonly regionHeight: number;
   /** A view of the tracker's frame buffer in wasm memory, the same one until it goes stale (see the class docs). */
   frameBuffer(): Uint8Array;
   /** Byte offset of the frame buffer in `wasmMemory().buffer` (a view made from it by hand is the caller's to check). */

@@ -127,6 +127,9 @@ pub struct JsTracker {
     /// `width × height × 4` bytes, in an allocation only ever used for
     /// frames; moved only by a `reset` to a larger frame size.
     buffer: FrameBuffer,
+    /// `tracker.next_region()`, kept after every call that moves the
+    /// tracker, for the getters.
+    region: Rect,
     last: Estimate,
     keys: EstimateKeys,
 }
@@ -188,7 +191,16 @@ impl JsTracker {
     pub fn track(&mut self, rgba: &JsValue) -> JsResult<Object> {
         let (w, h) = self.tracker.frame_size();
         let array = rgba_array("rgba", rgba, self.buffer.len(), w, h)?;
-        array.copy_to(self.buffer.as_mut_slice());
+        let r = self.region;
+        let stride = w as usize * 4;
+        let (x, row) = (r.x as usize * 4, r.width as usize * 4);
+        let buffer = self.buffer.as_mut_slice();
+        for y in r.y as usize..(r.y as usize + r.height as usize) {
+            let at = y * stride + x;
+            array
+                .subarray((at) as u32, (at + row) as u32)
+                .copy_to(&mut buffer[at..at + row]);
+        }
         self.step()?;
         Ok(self.estimate())
     }
@@ -240,6 +252,7 @@ impl JsTracker {
             .map_err(core_err)?;
         self.buffer.replace(&buffer);
         self.last = *tracker.last();
+        self.region = tracker.next_region();
         self.tracker = tracker;
         Ok(())
     }
@@ -346,6 +359,31 @@ impl JsTracker {
         self.tracker.config().seed as f64
     }
 
+    /// The next frame's region (the pixels the next `track` reads, the
+    /// whole frame while searching): column of its left-most pixel.
+    #[wasm_bindgen(getter, js_name = regionX)]
+    pub fn region_x(&self) -> u32 {
+        self.region.x as u32
+    }
+
+    /// The next frame's region: row of its top-most pixel.
+    #[wasm_bindgen(getter, js_name = regionY)]
+    pub fn region_y(&self) -> u32 {
+        self.region.y as u32
+    }
+
+    /// The next frame's region: number of columns.
+    #[wasm_bindgen(getter, js_name = regionWidth)]
+    pub fn region_width(&self) -> u32 {
+        self.region.width
+    }
+
+    /// The next frame's region: number of rows.
+    #[wasm_bindgen(getter, js_name = regionHeight)]
+    pub fn region_height(&self) -> u32 {
+        self.region.height
+    }
+
     /// Last estimate: column of the window centre (px).
     #[wasm_bindgen(getter)]
     pub fn x(&self) -> f32 {
@@ -426,6 +464,7 @@ impl JsTracker {
             Tracker::new(&frame(rgba, width, height)?, window, config).map_err(core_err)?;
         Ok(JsTracker {
             last: *tracker.last(),
+            region: tracker.next_region(),
             tracker,
             buffer: FrameBuffer::new(rgba),
             keys: EstimateKeys::new(),
@@ -436,6 +475,7 @@ impl JsTracker {
         let (w, h) = self.tracker.frame_size();
         let frame = frame(self.buffer.as_slice(), w, h)?;
         self.last = self.tracker.track(&frame).map_err(core_err)?;
+        self.region = self.tracker.next_region();
         Ok(())
     }
 }
