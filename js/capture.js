@@ -16,11 +16,17 @@
 // The bytes outside the region are left as they were: the tracker reads none
 // of them (crates/wasm: `track(rgba)` copies the same rows from a JS array).
 
-/** A region `{x, y, width, height}` clipped to a `width × height` frame, in whole pixels; null for the whole frame. */
+/**
+ * A region `{x, y, width, height}` clipped to a `width × height` frame, in
+ * whole pixels, its top-left corner moved to even coordinates (reading more
+ * is harmless; VideoFrame.copyTo of an I420 frame from an odd corner gave
+ * other colours than the whole frame's conversion, measured in headless
+ * Chromium 148: chroma is sampled per 2×2 block); null for the whole frame.
+ */
 export function clipRegion(rect, width, height) {
   if (!rect) return null;
-  const x = Math.max(0, Math.floor(rect.x));
-  const y = Math.max(0, Math.floor(rect.y));
+  const x = Math.max(0, Math.floor(rect.x)) & ~1;
+  const y = Math.max(0, Math.floor(rect.y)) & ~1;
   const right = Math.min(width, Math.ceil(rect.x + rect.width));
   const bottom = Math.min(height, Math.ceil(rect.y + rect.height));
   if (right <= x || bottom <= y) return { x: 0, y: 0, width: 0, height: 0 };

@@ -178,6 +178,7 @@ export class FingerMouse extends EventTarget {
   #canvas;
   #ctx;
   #capture = null;
+  #region = {};
   #width = 0;
   #height = 0;
   #finder = null;
@@ -696,7 +697,8 @@ export class FingerMouse extends EventTarget {
         trackMs = performance.now() - tRead;
       } else {
         if (!this.#view || this.#view.byteLength === 0) this.#view = tracker.frameBuffer();
-        const ok = await this.#read(this.#view);
+        // Only the pixels the tracker reads next (the whole frame while it searches).
+        const ok = await this.#read(this.#view, tracker.nextRegion(this.#region));
         // Re-acquired, re-initialised or stopped while the frame was copied.
         if (!ok || tracker !== this.#tracker || this.#pending) return;
         tRead = performance.now();

@@ -45,10 +45,10 @@ function clip(size) {
   return { file: out, truth: JSON.parse(readFileSync(truth, 'utf8')).truth };
 }
 
-/** Records each frame event's latencyMs and read/track split in window.__latency. */
+/** Records each frame event's latencyMs and trackMs in window.__latency. */
 function recordLatency() {
   window.__latency = [];
-  addEventListener('fingermouse:frame', (e) => window.__latency.push(e.detail.latencyMs));
+  addEventListener('fingermouse:frame', (e) => window.__latency.push([e.detail.latencyMs, e.detail.trackMs]));
 }
 
 for (const [size, maxMedianError] of [
@@ -69,10 +69,12 @@ for (const [size, maxMedianError] of [
       assert.ok(frames.every((f) => f.w === w && f.h === h), `the page ran at ${size}`);
       assert.equal(await page.locator('#resolution').inputValue(), size, 'the menu shows the size asked for');
       const { latency, reader } = await page.evaluate(() => ({ latency: window.__latency, reader: globalThis.fingerMouse.reader }));
-      const ms = latency.slice(WARM_UP);
+      const ms = latency.slice(WARM_UP).map(([l]) => l);
+      const track = latency.slice(WARM_UP).map(([, t]) => t);
       const { errors } = errorsByFrame(frames, truth);
       console.log(
-        `# ${size} (${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames; ` +
+        `# ${size} (${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames ` +
+          `(of which tracking: median ${median(track).toFixed(2)} ms); ` +
           `tip error median ${median(errors).toFixed(2)} px over ${errors.length} tips`,
       );
       assert.ok(errors.length >= TIPS / 2, `${errors.length} tips scored`);
@@ -83,6 +85,89 @@ for (const [size, maxMedianError] of [
     }
   });
 }
+
+/**
+ * In the page: the "518" scene at 640×480 as I420 VideoFrames (what cameras
+ * deliver), read by js/capture.js's FrameReader either whole or only
+ * `tracker.nextRegion()` of each, into two trackers with the same seed.
+ * Returns, per reader kind, the largest tip difference and how many frames
+ * read a region only.
+ */
+async function regionAgainstWhole(page) {
+  return page.evaluate(async () => {
+    const base = new URL('js/', location.href).href;
+    const { default: init, Tracker } = await import(`${base}index.js`);
+    const { default: initScenes, Scene } = await import(`${base}scenes.js`);
+    const { FrameReader } = await import(`${base}capture.js`);
+    await init();
+    await initScenes();
+    const [w, h] = [640, 480];
+    const scene = new Scene('518', 1, w, h);
+    const i420 = (rgba, i) => {
+      const data = new Uint8Array((w * h * 3) / 2);
+      const u = w * h;
+      const v = u + u / 4;
+      for (let y = 0; y < h; y++) {
+        for (let x = 0; x < w; x++) {
+          const p = (y * w + x) * 4;
+          const [r, g, b] = [rgba[p], rgba[p + 1], rgba[p + 2]];
+          data[y * w + x] = 16 + (65.738 * r + 129.057 * g + 25.064 * b) / 256;
+          if (x % 2 === 0 && y % 2 === 0) {
+            const c = (y / 2) * (w / 2) + x / 2;
+            data[u + c] = 128 + (-37.945 * r - 74.494 * g + 112.439 * b) / 256;
+            data[v + c] = 128 + (112.439 * r - 94.154 * g - 18.285 * b) / 256;
+          }
+        }
+      }
+      return new VideoFrame(data, { format: 'I420', codedWidth: w, codedHeight: h, timestamp: i * 33333 });
+    };
+    const frames = Array.from({ length: 80 }, (_, i) => i420(scene.render(i), i));
+    const out = {};
+    for (const kind of ['videoframe', 'canvas']) {
+      const canvas = new OffscreenCanvas(w, h);
+      const reader = new FrameReader(canvas.getContext('2d', { willReadFrequently: true }), kind);
+      const first = new Uint8Array(w * h * 4);
+      await reader.read(frames[0], first, w, h);
+      const whole = new Tracker(first, w, h, scene.initialBox(), { seed: 3 });
+      const part = new Tracker(first, w, h, scene.initialBox(), { seed: 3 });
+      const box = {};
+      let worst = 0;
+      let regions = 0;
+      for (let i = 1; i < frames.length; i++) {
+        await reader.read(frames[i], whole.frameBuffer(), w, h);
+        const r = part.nextRegion(box);
+        if (r.width * r.height < w * h) regions++;
+        await reader.read(frames[i], part.frameBuffer(), w, h, r);
+        whole.trackBuffer();
+        part.trackBuffer();
+        worst = Math.max(worst, Math.hypot(whole.x - part.x, whole.y - part.y));
+      }
+      out[kind] = { worst, regions, frames: frames.length - 1, kept: reader.kind };
+      whole.free();
+      part.free();
+    }
+    for (const f of frames) f.close();
+    scene.free();
+    return out;
+  });
+}
+
+test('region reads track as full-frame reads do: the same tips within 0.1 px, VideoFrame.copyTo and the canvas', async () => {
+  const context = await launchChromium({ viewport: { width: 1280, height: 720 } });
+  try {
+    const page = await context.newPage();
+    await page.goto(server.url, { waitUntil: 'load' });
+    const result = await regionAgainstWhole(page);
+    for (const [kind, r] of Object.entries(result)) {
+      console.log(`# ${kind}: region reads against whole-frame reads, largest tip difference ${r.worst.toFixed(4)} px; ${r.regions} of ${r.frames} frames read a region only`);
+      assert.equal(r.kept, kind, `the ${kind} reader kept to its way`);
+      assert.ok(r.worst <= 0.1, `${kind}: tips ${r.worst} px apart`);
+      assert.ok(r.regions > r.frames / 2, `${kind}: only ${r.regions} frames read a region`);
+    }
+  } finally {
+    await context.close();
+  }
+});
 
 test('?resolution= with a bad value says so and keeps the saved size', async () => {
   const context = await launchChromium({ viewport: { width: 1280, height: 720 } });
