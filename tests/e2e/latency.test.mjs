@@ -68,13 +68,17 @@ for (const [size, maxMedianError] of [
       const [w, h] = size.split('x').map(Number);
       assert.ok(frames.every((f) => f.w === w && f.h === h), `the page ran at ${size}`);
       assert.equal(await page.locator('#resolution').inputValue(), size, 'the menu shows the size asked for');
-      const { latency, reader } = await page.evaluate(() => ({ latency: window.__latency, reader: globalThis.fingerMouse.reader }));
+      const { latency, reader, split } = await page.evaluate(() => ({
+        latency: window.__latency,
+        reader: globalThis.fingerMouse.reader,
+        split: globalThis.fingerMouse.latency(),
+      }));
       const ms = latency.slice(WARM_UP).map(([l]) => l);
       const track = latency.slice(WARM_UP).map(([, t]) => t);
       const { errors } = errorsByFrame(frames, truth);
       console.log(
         `# ${size} (${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames ` +
-          `(of which tracking: median ${median(track).toFixed(2)} ms); ` +
+          `(medians of the parts: reading ${split.readMedian.toFixed(2)}, tracking ${median(track).toFixed(2)}, the pointer ${split.driveMedian.toFixed(2)} ms); ` +
           `tip error median ${median(errors).toFixed(2)} px over ${errors.length} tips`,
       );
       assert.ok(errors.length >= TIPS / 2, `${errors.length} tips scored`);
