@@ -9,13 +9,14 @@
 // such as Vite see the `new URL(…, import.meta.url)` and ship the file).
 
 import glueInit, { initSync as glueInitSync } from '../pkg/finger_mouse.js';
+import { loader } from './load.js';
 
 export * from './core.js';
 export * from './extras.js';
 export * from './controller.js';
 export * from './element.js';
 
-let ready;
+const wasm = loader((source) => glueInit({ module_or_path: source ?? new URL('../pkg/finger_mouse_bg.wasm', import.meta.url) }));
 
 /**
  * Loads and instantiates the wasm module; idempotent (every call returns the
@@ -23,17 +24,7 @@ let ready;
  * the module comes from: a URL, a Response, bytes, or a WebAssembly.Module.
  */
 export default function init(source) {
-  if (!ready) {
-    const module_or_path = source ?? new URL('../pkg/finger_mouse_bg.wasm', import.meta.url);
-    ready = glueInit({ module_or_path }).then(
-      () => undefined,
-      (e) => {
-        ready = undefined;
-        throw e;
-      },
-    );
-  }
-  return ready;
+  return wasm.init(source);
 }
 
 /** Instantiates the module synchronously from its bytes or a WebAssembly.Module. */
@@ -41,6 +32,5 @@ export function initSync(bytesOrModule) {
   if (bytesOrModule === undefined) {
     throw new Error('initSync() needs the bytes of finger_mouse_bg.wasm (or a WebAssembly.Module) here; or use `await init()`');
   }
-  glueInitSync({ module: bytesOrModule });
-  ready ??= Promise.resolve();
+  wasm.initSync(() => glueInitSync({ module: bytesOrModule }));
 }

@@ -8,35 +8,25 @@
 
 import { readFileSync } from 'node:fs';
 import { initSync as glueInitSync } from '../pkg/finger_mouse.js';
+import { loader } from './load.js';
 
 export * from './core.js';
 export * from './extras.js';
 export * from './controller.js';
 export * from './element.js';
 
-let ready;
+const file = () => readFileSync(new URL('../pkg/finger_mouse_bg.wasm', import.meta.url));
+const wasm = loader((source) => glueInitSync({ module: source ?? file() }));
 
 /**
  * Instantiates the wasm module from ../pkg/finger_mouse_bg.wasm (or from
  * `source`: bytes or a WebAssembly.Module); idempotent.
  */
 export default function init(source) {
-  if (!ready) {
-    try {
-      const module = source ?? readFileSync(new URL('../pkg/finger_mouse_bg.wasm', import.meta.url));
-      glueInitSync({ module });
-      ready = Promise.resolve();
-    } catch (e) {
-      return Promise.reject(e);
-    }
-  }
-  return ready;
+  return wasm.init(source);
 }
 
 /** Instantiates the module synchronously (Node: from disk by default). */
 export function initSync(bytesOrModule) {
-  if (!ready) {
-    glueInitSync({ module: bytesOrModule ?? readFileSync(new URL('../pkg/finger_mouse_bg.wasm', import.meta.url)) });
-    ready = Promise.resolve();
-  }
+  wasm.initSync(() => glueInitSync({ module: bytesOrModule ?? file() }));
 }

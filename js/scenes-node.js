@@ -6,24 +6,18 @@
 
 import { readFileSync } from 'node:fs';
 import { initSync as glueInitSync } from '../pkg/scenes/finger_mouse_scenes.js';
+import { loader } from './load.js';
 
 export { Scene } from './scenes.js';
 
-let ready;
+const wasm = loader((source) =>
+  glueInitSync({ module: source ?? readFileSync(new URL('../pkg/scenes/finger_mouse_scenes_bg.wasm', import.meta.url)) }),
+);
 
 /**
  * Instantiates the scenes module from ../pkg/scenes/finger_mouse_scenes_bg.wasm
  * (or from `source`: bytes or a WebAssembly.Module); idempotent.
  */
 export default function init(source) {
-  if (!ready) {
-    try {
-      const module = source ?? readFileSync(new URL('../pkg/scenes/finger_mouse_scenes_bg.wasm', import.meta.url));
-      glueInitSync({ module });
-      ready = Promise.resolve();
-    } catch (e) {
-      return Promise.reject(e);
-    }
-  }
-  return ready;
+  return wasm.init(source);
 }

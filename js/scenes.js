@@ -14,8 +14,7 @@
 
 import glueInit, * as glue from '../pkg/scenes/finger_mouse_scenes.js';
 import { guard } from './guard.js';
-
-let ready;
+import { loader } from './load.js';
 
 /** Throws a readable error when the scenes module has not been initialised. */
 function requireScenes(what) {
@@ -46,21 +45,13 @@ export class Scene extends glue.Scene {
   }
 }
 
+const wasm = loader((source) => glueInit({ module_or_path: source ?? new URL('../pkg/scenes/finger_mouse_scenes_bg.wasm', import.meta.url) }));
+
 /**
  * Loads and instantiates the scenes module; idempotent (every call returns the
  * same promise, and a failed load can be retried). `source` overrides where the
  * module comes from: a URL, a Response, bytes, or a WebAssembly.Module.
  */
 export default function init(source) {
-  if (!ready) {
-    const module_or_path = source ?? new URL('../pkg/scenes/finger_mouse_scenes_bg.wasm', import.meta.url);
-    ready = glueInit({ module_or_path }).then(
-      () => undefined,
-      (e) => {
-        ready = undefined;
-        throw e;
-      },
-    );
-  }
-  return ready;
+  return wasm.init(source);
 }
