@@ -35,7 +35,8 @@ let context;
 function hostServer() {
   const pkg = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8'));
   const entry = pkg.exports['.'].default.replace(/^\.\//, '');
-  const map = JSON.stringify({ imports: { 'finger-mouse': `/node_modules/finger-mouse/${entry}` } });
+  const scenes = pkg.exports['./scenes'].default.replace(/^\.\//, '');
+  const map = JSON.stringify({ imports: { 'finger-mouse': `/node_modules/finger-mouse/${entry}`, 'finger-mouse/scenes': `/node_modules/finger-mouse/${scenes}` } });
   const hash = createHash('sha256').update(map).digest('base64');
   const csp = `default-src 'self'; script-src 'self' 'wasm-unsafe-eval' 'sha256-${hash}'; style-src 'self'; media-src 'self' blob: mediastream:; object-src 'none'`;
   const html = readFileSync(path.join(FIXTURES, 'host.html'), 'utf8').replace('<!--IMPORTMAP-->', `<script type="importmap">${map}</script>`);
