@@ -35,14 +35,15 @@ export function singleFileCsp(scriptHash, styleHash) {
 
 /**
  * wasm-bindgen's glue falls back to `new URL('…_bg.wasm', import.meta.url)`
- * when init() is given no module; js/index.js always gives it one, so the
- * fallback is dropped here instead of being inlined a second time.
+ * when init() is given no module; js/index.js (and js/scenes.js, for the
+ * demo's scenes module in pkg/scenes/) always gives it one, so the fallback
+ * is dropped here instead of being inlined a second time.
  */
 function dropGlueFallback() {
   return {
     name: 'finger-mouse-drop-glue-fallback',
     transform(code, id) {
-      if (!/[\\/]pkg[\\/][^\\/]+\.js$/.test(id)) return null;
+      if (!/[\\/]pkg[\\/](scenes[\\/])?[^\\/]+\.js$/.test(id)) return null;
       const fallback = /module_or_path = new URL\('[\w.]+_bg\.wasm', import\.meta\.url\);/;
       if (!fallback.test(code)) return null;
       return code.replace(fallback, "throw new Error('finger-mouse: init() is given the module');");

@@ -37,7 +37,8 @@ test('the one file inlines everything, and its CSP allows exactly its inline blo
   assert.match(csp, new RegExp(`style-src ${sha256(styles[0]).replace(/[+/=]/g, '\\$&')}(;|$)`));
   // Nothing left to fetch from beside the file.
   assert.doesNotMatch(html, /<script[^>]* src=|<link[^>]* rel="stylesheet"/);
-  assert.equal((html.match(/data:application\/wasm;base64,/g) ?? []).length, 1, 'the main wasm module is inlined once');
+  // The main module, and the scenes module the demo loads (finger-mouse/scenes).
+  assert.equal((html.match(/data:application\/wasm;base64,/g) ?? []).length, 2, 'each wasm module is inlined once');
 });
 
 test('opened from file:// with a camera, it tracks the tip, and fetches nothing but data: and blob: URLs', async () => {
