@@ -11,6 +11,8 @@
 //      dist/_headers carries the server's headers for static hosts
 //      (headers.mjs)
 //   5. dist/finger-mouse.html: the page in one file (single.mjs)
+//   6. dist/extension/ and dist/finger-mouse-extension.zip: the browser
+//      extension (extension.mjs)
 //
 // Steps 2–3 are skipped when the compiled module, the tool versions and the
 // flags are the same as last time (recorded in pkg/.build-stamp.json).
@@ -23,6 +25,7 @@ import { createHash } from 'node:crypto';
 import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { gzipSync } from 'node:zlib';
+import { buildExtension } from './extension.mjs';
 import { headersFile } from './headers.mjs';
 import { buildSingleFile } from './single.mjs';
 import { setup, WASM_TARGET } from './setup.mjs';
@@ -126,6 +129,7 @@ export async function build() {
   await buildPkg();
   buildDist();
   await buildSingleFile(DIST);
+  buildExtension();
   say(`build: done (${elapsed(start)})`);
 }
 

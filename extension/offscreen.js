@@ -1,0 +1,122 @@
+// The offscreen document (reason USER_MEDIA): the camera and the package's
+// FingerMouse (MarkerFinder, Tracker, Pointer; no cursor, no DOM events of
+// its own) turn each camera frame into a pointer state in the active tab's
+// viewport, CSS px, which goes to the service worker. Nothing of the picture
+// leaves this document: only the states below.
+//
+// The pointer is paused while the person paused it or while the active tab
+// cannot be reached (no content script there); a new tab resumes it afresh,
+// so no dwell carries over from one page to another.
+
+import { FingerMouse } from './js/index.js';
+import { pointerOptions } from './settings.js';
+
+// An offscreen document is never rendered, so neither requestAnimationFrame
+// nor requestVideoFrameCallback ever calls back in it. Here the <video>'s
+// requestVideoFrameCallback is a timer that calls back once the video has
+// presented a new frame (its currentTime moved), with the metadata FingerMouse reads.
+const POLL_MS = 8;
+const callbacks = new Map();
+let nextCallback = 1;
+HTMLVideoElement.prototype.requestVideoFrameCallback = function requestVideoFrameCallback(cb) {
+  const id = nextCallback++;
+  const from = this.currentTime;
+  const poll = () => {
+    if (!callbacks.has(id)) return;
+    if (this.currentTime === from || this.readyState < 2) {
+      callbacks.set(id, setTimeout(poll, POLL_MS));
+      return;
+    }
+    callbacks.delete(id);
+    this.presented = (this.presented ?? 0) + 1;
+    cb(performance.now(), { presentedFrames: this.presented, mediaTime: this.currentTime });
+  };
+  callbacks.set(id, setTimeout(poll, POLL_MS));
+  return id;
+};
+HTMLVideoElement.prototype.cancelVideoFrameCallback = function cancelVideoFrameCallback(id) {
+  clearTimeout(callbacks.get(id));
+  callbacks.delete(id);
+};
+
+let fm = null;
+let userPaused = false;
+let reachable = false;
+let lastX = NaN;
+let lastY = NaN;
+
+const send = (msg) => chrome.runtime.sendMessage(msg).catch(() => {});
+
+function hold() {
+  if (!fm) return;
+  if (userPaused || !reachable) fm.pause();
+  else fm.resume();
+}
+
+function onFrame(e) {
+  const { pointer, state } = e.detail;
+  const moved = pointer.x !== lastX || pointer.y !== lastY;
+  lastX = pointer.x;
+  lastY = pointer.y;
+  send({
+    type: 'fm-frame',
+    tracker: state,
+    state: {
+      x: pointer.x,
+      y: pointer.y,
+      moved,
+      click: pointer.click,
+      status: userPaused ? 'paused' : pointer.status,
+      dwellProgress: pointer.dwellProgress,
+    },
+  });
+}
+
+/** The camera tracks' readyState, then everything released. */
+function stop() {
+  const tracks = fm?.stream?.getTracks() ?? [];
+  fm?.stop();
+  fm = null;
+  return { tracks: tracks.map((t) => t.readyState) };
+}
+
+chrome.runtime.onMessage.addListener((m, _sender, reply) => {
+  if (m.to !== 'offscreen') return false;
+  if (m.type === 'fm-stop') {
+    reply(stop());
+    return false;
+  }
+  if (m.type === 'fm-pause') {
+    userPaused = m.paused;
+  } else if (m.type === 'fm-target') {
+    reachable = m.reachable;
+    if (m.viewport) fm?.pointer.setPageSize(m.viewport.width, m.viewport.height);
+    // A new page: the pointer starts its stretch afresh (no dwell carried over).
+    if (reachable && fm && !userPaused) fm.pause();
+  } else if (m.type === 'fm-settings') {
+    fm?.setPointerOptions(pointerOptions(m.settings));
+  }
+  hold();
+  return false;
+});
+
+async function main() {
+  const config = await chrome.runtime.sendMessage({ type: 'fm-offscreen-ready' });
+  userPaused = config.paused;
+  reachable = config.reachable;
+  try {
+    fm = await FingerMouse.start({ cursor: false, dispatch: false, pointer: pointerOptions(config.settings) });
+  } catch (e) {
+    send({ type: 'fm-error', code: e.code ?? 'camera-busy', message: e.message });
+    return;
+  }
+  if (config.viewport) fm.pointer.setPageSize(config.viewport.width, config.viewport.height);
+  fm.addEventListener('frame', onFrame);
+  fm.addEventListener('error', (e) => {
+    if (e.detail.fatal) send({ type: 'fm-error', code: e.detail.code, message: e.detail.message });
+  });
+  hold();
+  send({ type: 'fm-started' });
+}
+
+main();

@@ -1,0 +1,111 @@
+// The popup: Start / Stop / Pause, the state, the camera's picture (a
+// preview stream of the popup's own, stopped when the popup closes: the
+// tracker's picture never leaves the offscreen document), and the settings.
+
+import { DEFAULT_SETTINGS, DWELL_TIME_MAX, DWELL_TIME_MIN, loadSettings, saveSettings } from './settings.js';
+
+const $ = (id) => document.getElementById(id);
+let preview = null;
+
+const TRACKER = {
+  searching: 'looking for the red marker: show it to the camera',
+  tracking: 'following the fingertip',
+  lost: 'the marker is lost: show it to the camera again',
+  reconnecting: 'the camera stopped: reconnecting',
+};
+
+function describe(s) {
+  if (s.phase === 'stopped') return s.message || 'Stopped.';
+  if (s.phase === 'starting') return 'Starting the camera…';
+  if (s.phase === 'permission') return 'finger-mouse needs the camera: allow it in the tab that opened, and the pointer starts.';
+  if (s.phase === 'error') return `Stopped: ${s.message}`;
+  if (!s.reachable) {
+    return 'Paused on this page: the browser lets no extension into it (browser pages, the Web Store, other extensions, the PDF viewer; a page open since before the install needs a reload). Switch to another tab.';
+  }
+  if (s.paused) return 'Paused: press Resume to move the pointer again.';
+  return `On: ${TRACKER[s.tracker] ?? 'starting'}.`;
+}
+
+function show(s) {
+  const on = s.phase === 'on' || s.phase === 'starting' || s.phase === 'permission';
+  const hadFocus = document.activeElement;
+  $('state').textContent = describe(s);
+  $('start').disabled = on;
+  $('stop').disabled = !on;
+  $('pause').disabled = s.phase !== 'on';
+  $('pause').textContent = s.paused ? 'Resume' : 'Pause';
+  $('pause').setAttribute('aria-pressed', String(Boolean(s.paused)));
+  // A button that just became disabled would drop the focus to the page.
+  if (hadFocus?.disabled) (on ? $('stop') : $('start')).focus();
+}
+
+async function send(type, extra = {}) {
+  const s = await chrome.runtime.sendMessage({ type, ...extra });
+  if (s && !s.error) show(s);
+}
+
+async function startPreview() {
+  const note = $('preview-note');
+  try {
+    const p = await navigator.permissions.query({ name: 'camera' });
+    if (p.state !== 'granted') {
+      note.textContent = 'The camera picture shows here once the camera is allowed.';
+      return;
+    }
+    preview = await navigator.mediaDevices.getUserMedia({ video: { width: 320, height: 240 }, audio: false });
+    const v = $('preview');
+    v.srcObject = preview;
+    v.hidden = false;
+    note.textContent = '';
+    await v.play().catch(() => {});
+  } catch (e) {
+    note.textContent = `No camera picture (${e.name ?? e}).`;
+  }
+}
+
+function stopPreview() {
+  for (const t of preview?.getTracks() ?? []) t.stop();
+  preview = null;
+}
+
+async function settingsForm() {
+  const s = await loadSettings();
+  $('dwell').checked = s.dwell;
+  $('dwell-time').value = s.dwellTime;
+  $('dwell-time').min = DWELL_TIME_MIN;
+  $('dwell-time').max = DWELL_TIME_MAX;
+  $('dwell-time').disabled = !s.dwell;
+  $('mapping').value = s.mapping;
+  $('mirror').checked = s.mirror;
+  const save = async () => {
+    const next = await saveSettings({
+      dwell: $('dwell').checked,
+      dwellTime: Number($('dwell-time').value || DEFAULT_SETTINGS.dwellTime),
+      mapping: $('mapping').value,
+      mirror: $('mirror').checked,
+    });
+    $('dwell-time').value = next.dwellTime;
+    $('dwell-time').disabled = !next.dwell;
+  };
+  for (const id of ['dwell', 'dwell-time', 'mapping', 'mirror']) $(id).addEventListener('change', save);
+}
+
+async function keys() {
+  const commands = await chrome.commands.getAll();
+  const key = (name) => commands.find((c) => c.name === name)?.shortcut || 'not set';
+  $('keys').textContent = `Keys: ${key('toggle')} starts or stops, ${key('pause')} pauses or resumes (chrome://extensions/shortcuts changes them).`;
+}
+
+$('start').addEventListener('click', () => send('fm-start'));
+$('stop').addEventListener('click', () => send('fm-stop'));
+$('pause').addEventListener('click', () => send('fm-pause'));
+chrome.runtime.onMessage.addListener((m) => {
+  if (m.type === 'fm-status') show(m.status);
+  return false;
+});
+addEventListener('pagehide', stopPreview);
+
+send('fm-status');
+settingsForm();
+keys();
+startPreview();

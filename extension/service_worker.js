@@ -1,0 +1,216 @@
+// The extension's service worker: starts and stops the pointer, owns the
+// offscreen document (camera + tracker), and relays each frame's pointer
+// state to the content script of the tab that is active now. It follows tab
+// switches, window focus and navigation; on a page where no content script
+// runs (browser pages, the Web Store, other extensions' pages, the PDF
+// viewer: docs/extension.md) the pointer pauses and the popup says why.
+//
+// Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
+// {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
+// fm-frame {state, tracker}, fm-error {code, message}; from content scripts
+// fm-ready / fm-viewport {width, height}; from the camera tab
+// fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
+// fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
+// (answered with its viewport), fm-frame {state}, fm-leave. Everything the
+// popup shows goes out as fm-status.
+
+import { loadSettings } from './settings.js';
+
+const OFFSCREEN = 'offscreen.html';
+
+/**
+ * phase: 'stopped' | 'starting' | 'permission' (waiting for the camera
+ * permission in the camera tab) | 'on' | 'error'.
+ */
+const status = {
+  phase: 'stopped',
+  paused: false,
+  tabId: null,
+  reachable: false,
+  viewport: null,
+  tracker: null,
+  message: '',
+  frames: 0,
+};
+/** The offscreen document's answer to fm-stop: its camera tracks' readyState. */
+let lastStop = null;
+let permissionTab = null;
+
+// For the tests and for debugging from the service worker's console.
+globalThis.fingerMouse = { status, get lastStop() { return lastStop; }, start, stop, setPaused };
+
+function broadcast() {
+  const { frames: _f, ...s } = status;
+  chrome.runtime.sendMessage({ type: 'fm-status', status: s }).catch(() => {});
+}
+
+function set(changes) {
+  Object.assign(status, changes);
+  chrome.storage.session.set({ running: status.phase === 'on' || status.phase === 'starting', paused: status.paused }).catch(() => {});
+  broadcast();
+}
+
+const toOffscreen = (msg) => chrome.runtime.sendMessage({ to: 'offscreen', ...msg }).catch(() => {});
+
+async function hasOffscreen() {
+  const contexts = await chrome.runtime.getContexts({ contextTypes: ['OFFSCREEN_DOCUMENT'] });
+  return contexts.length > 0;
+}
+
+/** Opens the camera in the offscreen document (it asks for its settings with fm-offscreen-ready). */
+async function start() {
+  if (status.phase === 'starting' || status.phase === 'on') return;
+  set({ phase: 'starting', message: '', tracker: null });
+  await followActiveTab();
+  if (!(await hasOffscreen())) {
+    await chrome.offscreen.createDocument({
+      url: OFFSCREEN,
+      reasons: ['USER_MEDIA'],
+      justification: 'The camera picture is tracked here to move the pointer; it never leaves this document.',
+    });
+  }
+}
+
+/** Stops the camera (its tracks end) and closes the offscreen document. */
+async function stop() {
+  if (await hasOffscreen()) {
+    lastStop = (await chrome.runtime.sendMessage({ to: 'offscreen', type: 'fm-stop' }).catch(() => null)) ?? { tracks: [] };
+    await chrome.offscreen.closeDocument().catch(() => {});
+  }
+  leaveTab(status.tabId);
+  set({ phase: 'stopped', tracker: null, message: '' });
+}
+
+function setPaused(paused) {
+  set({ paused });
+  toOffscreen({ type: 'fm-pause', paused });
+}
+
+function leaveTab(tabId) {
+  if (tabId !== null) chrome.tabs.sendMessage(tabId, { type: 'fm-leave' }).catch(() => {});
+}
+
+/** The pointer's page is now tab `tabId`'s (reachable when its content script answers). */
+async function target(tabId) {
+  if (tabId !== status.tabId) leaveTab(status.tabId);
+  set({ tabId, reachable: false, viewport: null });
+  toOffscreen({ type: 'fm-target', reachable: false });
+  if (tabId === null) return;
+  const viewport = await chrome.tabs.sendMessage(tabId, { type: 'fm-hello' }).catch(() => null);
+  if (viewport && status.tabId === tabId) reached(tabId, viewport);
+}
+
+function reached(tabId, { width, height }) {
+  const viewport = { width, height };
+  set({ reachable: true, viewport });
+  toOffscreen({ type: 'fm-target', reachable: true, viewport, tabId });
+}
+
+async function followActiveTab() {
+  const [tab] = await chrome.tabs.query({ active: true, lastFocusedWindow: true });
+  await target(tab?.id ?? null);
+}
+
+async function openPermissionTab() {
+  await chrome.offscreen.closeDocument().catch(() => {});
+  set({ phase: 'permission', message: '' });
+  const tab = await chrome.tabs.create({ url: 'camera.html' });
+  permissionTab = tab.id;
+}
+
+function onFrame({ state, tracker }) {
+  if (status.phase !== 'on') return;
+  status.frames++;
+  if (tracker !== status.tracker) set({ tracker });
+  const tabId = status.tabId;
+  if (!status.reachable || tabId === null) return;
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state }).catch(() => {
+    // The page went away (navigation, closed) or never had our script.
+    if (status.tabId === tabId && status.reachable) {
+      set({ reachable: false });
+      toOffscreen({ type: 'fm-target', reachable: false });
+    }
+  });
+}
+
+chrome.runtime.onMessage.addListener((m, sender, reply) => {
+  if (m.to === 'offscreen') return false;
+  switch (m.type) {
+    case 'fm-start':
+      start().then(() => reply(status), (e) => reply({ error: String(e) }));
+      return true;
+    case 'fm-stop':
+      stop().then(() => reply(status));
+      return true;
+    case 'fm-pause':
+      setPaused(m.paused ?? !status.paused);
+      reply(status);
+      return false;
+    case 'fm-status':
+      reply(status);
+      return false;
+    case 'fm-offscreen-ready':
+      loadSettings().then((settings) =>
+        reply({ settings, paused: status.paused, reachable: status.reachable, viewport: status.viewport }),
+      );
+      return true;
+    case 'fm-started':
+      set({ phase: 'on', message: '' });
+      return false;
+    case 'fm-frame':
+      onFrame(m);
+      return false;
+    case 'fm-error':
+      if (m.code === 'permission-denied' && status.phase === 'starting') openPermissionTab();
+      else chrome.offscreen.closeDocument().catch(() => {}).then(() => set({ phase: 'error', message: m.message }));
+      return false;
+    case 'fm-camera-granted':
+      if (status.phase === 'permission') {
+        set({ phase: 'stopped' });
+        start();
+      }
+      return false;
+    case 'fm-ready':
+    case 'fm-viewport':
+      if (sender.frameId === 0 && sender.tab?.id === status.tabId) reached(status.tabId, m);
+      return false;
+    default:
+      return false;
+  }
+});
+
+chrome.tabs.onActivated.addListener(({ tabId }) => target(tabId));
+chrome.windows.onFocusChanged.addListener((windowId) => {
+  if (windowId !== chrome.windows.WINDOW_ID_NONE) followActiveTab();
+});
+chrome.tabs.onUpdated.addListener((tabId, info) => {
+  // A navigation: the old page's script is gone; the new one says fm-ready.
+  if (tabId === status.tabId && info.status === 'loading' && status.reachable) {
+    set({ reachable: false });
+    toOffscreen({ type: 'fm-target', reachable: false });
+  }
+});
+chrome.tabs.onRemoved.addListener((tabId) => {
+  if (tabId === status.tabId) set({ tabId: null, reachable: false });
+  if (tabId === permissionTab) {
+    permissionTab = null;
+    if (status.phase === 'permission') set({ phase: 'stopped', message: 'The camera was not allowed: finger-mouse needs it to see the fingertip.' });
+  }
+});
+chrome.storage.onChanged.addListener((changes, area) => {
+  if (area === 'local' && changes.settings) toOffscreen({ type: 'fm-settings', settings: changes.settings.newValue });
+});
+chrome.commands.onCommand.addListener((command) => {
+  if (command === 'toggle') (status.phase === 'stopped' || status.phase === 'error' ? start() : stop());
+  if (command === 'pause' && status.phase === 'on') setPaused(!status.paused);
+});
+
+// A service worker that was stopped and started again while the offscreen
+// document ran: take the pointer up again where it was.
+(async () => {
+  const { running, paused } = await chrome.storage.session.get(['running', 'paused']);
+  if (running && (await hasOffscreen())) {
+    set({ phase: 'on', paused: Boolean(paused) });
+    await followActiveTab();
+  }
+})();

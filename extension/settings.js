@@ -1,0 +1,49 @@
+// The extension's settings: what they are by default, how they are checked,
+// kept (chrome.storage.local, key "settings") and turned into the package's
+// Pointer options. Used by the service worker and the popup; the offscreen
+// document (which has no chrome.storage) gets them from the service worker.
+
+/** The settings a person can change in the popup. */
+export const DEFAULT_SETTINGS = Object.freeze({
+  /** Click by holding the cursor still. */
+  dwell: true,
+  /** How long to hold still for a click, ms. */
+  dwellTime: 1000,
+  /** 'relative' (like a mouse) or 'absolute' (the camera's picture is the page). */
+  mapping: 'relative',
+  /** Mirror left and right (a camera that faces the user). */
+  mirror: true,
+});
+
+export const DWELL_TIME_MIN = 300;
+export const DWELL_TIME_MAX = 5000;
+
+/** `s` with every unknown key dropped and every bad value replaced by its default. */
+export function checkSettings(s = {}) {
+  const out = { ...DEFAULT_SETTINGS };
+  if (typeof s.dwell === 'boolean') out.dwell = s.dwell;
+  const t = Number(s.dwellTime);
+  if (Number.isFinite(t)) out.dwellTime = Math.min(DWELL_TIME_MAX, Math.max(DWELL_TIME_MIN, Math.round(t)));
+  if (s.mapping === 'relative' || s.mapping === 'absolute') out.mapping = s.mapping;
+  if (typeof s.mirror === 'boolean') out.mirror = s.mirror;
+  return out;
+}
+
+/** The package's Pointer options for `settings`. */
+export function pointerOptions(settings) {
+  const s = checkSettings(settings);
+  return { mapping: s.mapping, mirror: s.mirror, dwell: s.dwell ? { timeMs: s.dwellTime } : false };
+}
+
+/** The settings kept in chrome.storage.local. */
+export async function loadSettings() {
+  const { settings } = await chrome.storage.local.get('settings');
+  return checkSettings(settings);
+}
+
+/** Keeps `changes` (merged over the kept settings); returns the settings now in force. */
+export async function saveSettings(changes) {
+  const next = checkSettings({ ...(await loadSettings()), ...changes });
+  await chrome.storage.local.set({ settings: next });
+  return next;
+}

@@ -1,0 +1,159 @@
+// Builds the browser extension (Manifest V3, Chromium) from extension/, the
+// package's js/ and the built pkg/:
+//
+//   dist/extension/                 the unpacked extension (developer mode:
+//                                   "Load unpacked")
+//   dist/finger-mouse-extension.zip the same files, for "Load unpacked" after
+//                                   unzipping, or for a store upload
+//
+// The manifest's version is package.json's; js/click_model.js is listed as a
+// web-accessible resource only when js/ has it. The zip is written with
+// Node's zlib (deflateRawSync) and the small ZIP writer below: fixed
+// timestamps and a sorted file order, so the same sources give the same
+// bytes. readZip() reads it back (the build test checks both ways).
+//
+//   node scripts/extension.mjs      (after node scripts/build.mjs has built pkg/)
+
+import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { crc32, deflateRawSync, inflateRawSync } from 'node:zlib';
+import { ROOT, UserError, isEntryPoint, main, say } from './util.mjs';
+
+const SOURCE = path.join(ROOT, 'extension');
+export const EXTENSION_DIR = path.join(ROOT, 'dist', 'extension');
+export const EXTENSION_ZIP = path.join(ROOT, 'dist', 'finger-mouse-extension.zip');
+/** What of pkg/ the extension needs: the module's glue and the module. */
+const PKG_FILES = ['finger_mouse.js', 'finger_mouse_bg.wasm'];
+const CLICK_MODEL = 'js/click_model.js';
+
+// ---- ZIP (PKWARE APPNOTE 6.3: local headers, central directory, end record) ----
+
+// 1980-01-01 00:00:00 in MS-DOS time and date: the same bytes on every build.
+const DOS_TIME = 0;
+const DOS_DATE = (0 << 9) | (1 << 5) | 1;
+const UTF8 = 0x0800;
+
+/** A ZIP archive of `files` ([{name, data}], names with '/'): deflated where that is smaller. */
+export function writeZip(files) {
+  const locals = [];
+  const central = [];
+  let offset = 0;
+  for (const { name, data } of files) {
+    const nameBytes = Buffer.from(name, 'utf8');
+    const deflated = deflateRawSync(data, { level: 9 });
+    const method = deflated.length < data.length ? 8 : 0;
+    const body = method === 8 ? deflated : data;
+    const crc = crc32(data);
+    const local = Buffer.alloc(30);
+    local.writeUInt32LE(0x04034b50, 0);
+    local.writeUInt16LE(20, 4); // version needed: 2.0 (deflate)
+    local.writeUInt16LE(UTF8, 6);
+    local.writeUInt16LE(method, 8);
+    local.writeUInt16LE(DOS_TIME, 10);
+    local.writeUInt16LE(DOS_DATE, 12);
+    local.writeUInt32LE(crc, 14);
+    local.writeUInt32LE(body.length, 18);
+    local.writeUInt32LE(data.length, 22);
+    local.writeUInt16LE(nameBytes.length, 26);
+    local.writeUInt16LE(0, 28);
+    const entry = Buffer.alloc(46);
+    entry.writeUInt32LE(0x02014b50, 0);
+    entry.writeUInt16LE((3 << 8) | 20, 4); // made by: Unix, 2.0
+    entry.writeUInt16LE(20, 6);
+    entry.writeUInt16LE(UTF8, 8);
+    entry.writeUInt16LE(method, 10);
+    entry.writeUInt16LE(DOS_TIME, 12);
+    entry.writeUInt16LE(DOS_DATE, 14);
+    entry.writeUInt32LE(crc, 16);
+    entry.writeUInt32LE(body.length, 20);
+    entry.writeUInt32LE(data.length, 24);
+    entry.writeUInt16LE(nameBytes.length, 28);
+    // extra, comment, disk number, internal attributes: 0
+    entry.writeUInt32LE((0o100644 << 16) >>> 0, 38); // external: a regular file, rw-r--r--
+    entry.writeUInt32LE(offset, 42);
+    locals.push(local, nameBytes, body);
+    central.push(entry, nameBytes);
+    offset += local.length + nameBytes.length + body.length;
+  }
+  const dir = Buffer.concat(central);
+  const end = Buffer.alloc(22);
+  end.writeUInt32LE(0x06054b50, 0);
+  end.writeUInt16LE(files.length, 8);
+  end.writeUInt16LE(files.length, 10);
+  end.writeUInt32LE(dir.length, 12);
+  end.writeUInt32LE(offset, 16);
+  return Buffer.concat([...locals, dir, end]);
+}
+
+/**
+ * The files of a ZIP archive ([{name, data}], in central-directory order),
+ * read through the central directory and checked against each local header
+ * and CRC-32; throws on anything else (this reads what writeZip writes:
+ * stored or deflated, no ZIP64, no encryption).
+ */
+export function readZip(zip) {
+  const endAt = zip.lastIndexOf(Buffer.from([0x50, 0x4b, 0x05, 0x06]));
+  if (endAt < 0) throw new Error('no end of central directory record');
+  const count = zip.readUInt16LE(endAt + 10);
+  let p = zip.readUInt32LE(endAt + 16);
+  const files = [];
+  for (let i = 0; i < count; i++) {
+    if (zip.readUInt32LE(p) !== 0x02014b50) throw new Error(`central directory entry ${i}: bad signature`);
+    const method = zip.readUInt16LE(p + 10);
+    const crc = zip.readUInt32LE(p + 16);
+    const size = zip.readUInt32LE(p + 20);
+    const nameLen = zip.readUInt16LE(p + 28);
+    const skip = zip.readUInt16LE(p + 30) + zip.readUInt16LE(p + 32);
+    const at = zip.readUInt32LE(p + 42);
+    const name = zip.toString('utf8', p + 46, p + 46 + nameLen);
+    if (zip.readUInt32LE(at) !== 0x04034b50) throw new Error(`${name}: bad local header`);
+    if (zip.toString('utf8', at + 30, at + 30 + zip.readUInt16LE(at + 26)) !== name) throw new Error(`${name}: local name differs`);
+    const start = at + 30 + zip.readUInt16LE(at + 26) + zip.readUInt16LE(at + 28);
+    const body = zip.subarray(start, start + size);
+    const data = method === 8 ? inflateRawSync(body) : method === 0 ? Buffer.from(body) : null;
+    if (!data) throw new Error(`${name}: compression method ${method}`);
+    if (crc32(data) !== crc) throw new Error(`${name}: CRC-32 mismatch`);
+    files.push({ name, data });
+    p += 46 + nameLen + skip;
+  }
+  return files;
+}
+
+// ---- the extension ----
+
+/** Every file under `dir`, as paths relative to it with '/', sorted. */
+export function listFiles(dir) {
+  return readdirSync(dir, { recursive: true })
+    .map((f) => f.split(path.sep).join('/'))
+    .filter((f) => statSync(path.join(dir, f)).isFile())
+    .sort();
+}
+
+function manifest() {
+  const m = JSON.parse(readFileSync(path.join(SOURCE, 'manifest.json'), 'utf8'));
+  m.version = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8')).version;
+  if (!existsSync(path.join(ROOT, CLICK_MODEL))) {
+    for (const w of m.web_accessible_resources) w.resources = w.resources.filter((r) => r !== CLICK_MODEL);
+  }
+  return m;
+}
+
+/** Writes dist/extension/ and dist/finger-mouse-extension.zip from extension/, js/ and pkg/. */
+export function buildExtension() {
+  const pkg = path.join(ROOT, 'pkg');
+  const missing = PKG_FILES.filter((f) => !existsSync(path.join(pkg, f)));
+  if (missing.length) throw new UserError(`pkg/ lacks ${missing.join(', ')}: build the wasm package first (node scripts/build.mjs)`);
+  rmSync(EXTENSION_DIR, { recursive: true, force: true });
+  mkdirSync(EXTENSION_DIR, { recursive: true });
+  cpSync(SOURCE, EXTENSION_DIR, { recursive: true });
+  writeFileSync(path.join(EXTENSION_DIR, 'manifest.json'), `${JSON.stringify(manifest(), null, 2)}\n`);
+  cpSync(path.join(ROOT, 'js'), path.join(EXTENSION_DIR, 'js'), { recursive: true, filter: (f) => !f.endsWith('.d.ts') && path.basename(f) !== 'node.js' });
+  mkdirSync(path.join(EXTENSION_DIR, 'pkg'));
+  for (const f of PKG_FILES) cpSync(path.join(pkg, f), path.join(EXTENSION_DIR, 'pkg', f));
+  const names = listFiles(EXTENSION_DIR);
+  const zip = writeZip(names.map((name) => ({ name, data: readFileSync(path.join(EXTENSION_DIR, name)) })));
+  writeFileSync(EXTENSION_ZIP, zip);
+  say(`dist/extension/: the browser extension (${names.length} files); dist/finger-mouse-extension.zip: ${(zip.length / 1024).toFixed(1)} KiB`);
+}
+
+if (isEntryPoint(import.meta.url)) main(async () => buildExtension());
