@@ -38,7 +38,11 @@ function fallbackDriver() {
   };
 }
 
-const driver = await clickModelDriver().catch(() => fallbackDriver());
+// The build lists js/click_model.js as a web-accessible resource when js/ has it.
+const hasClickModel = chrome.runtime
+  .getManifest()
+  .web_accessible_resources.some((w) => w.resources.includes('js/click_model.js'));
+const driver = hasClickModel ? await clickModelDriver() : fallbackDriver();
 
 /** One frame's pointer state: move over, and on a dwell click, the page. */
 export function drive(state) {

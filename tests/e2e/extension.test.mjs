@@ -1,0 +1,187 @@
+// The browser extension (dist/extension/, built by scripts/extension.mjs)
+// loaded unpacked into headless Chromium, the fake camera playing the
+// "hold" scene (the tip moves, then rests for 4 s). Each step goes on from
+// the one before, in one browser, as a person would use it:
+//
+//   1. the popup (opened in a tab) starts the pointer; the popup's own tab
+//      is an extension page, where no content script runs: paused, and the
+//      popup says so
+//   2. a page of the test's own: the cursor is drawn and a dwell clicks its
+//      button
+//   3. a second tab, brought to the front, takes the pointer over: only it
+//      gets frames, the first tab's cursor is hidden; a navigation in it
+//      keeps the pointer
+//   4. Stop: the camera tracks end and the offscreen document closes
+//
+// Which tab gets frames is read from the cursor's data-frames (frames drawn
+// on that page); the service worker's state from globalThis.fingerMouse.
+
+import assert from 'node:assert/strict';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import http from 'node:http';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { launchChromium, watchPage } from './browser.mjs';
+import { ROOT, clip as writeClip, problems } from './helpers.mjs';
+
+const EXT = path.join(ROOT, 'dist', 'extension');
+const VIEWPORT = { width: 1024, height: 640 };
+
+// A button that fills the viewport: wherever the relative cursor rests, a
+// dwell lands on it. Every click it gets is recorded with its isTrusted.
+const PAGE = (title) => `<!doctype html><html lang="en"><meta charset="utf-8"><title>${title}</title>
+<style>html, body { margin: 0; height: 100%; } button { position: fixed; inset: 0; width: 100%; height: 100%; font-size: 2rem; }</style>
+<button id="big">${title}</button>
+<script>
+  window.__clicks = [];
+  document.getElementById('big').addEventListener('click', (e) => window.__clicks.push({ trusted: e.isTrusted, x: e.clientX, y: e.clientY }));
+</script></html>`;
+
+let tmp;
+let server;
+let base;
+let context;
+let sw;
+let id;
+let popup;
+const pages = {};
+const logs = [];
+
+before(async () => {
+  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
+  const clip = writeClip(tmp, 'hold');
+  server = http.createServer((req, res) => {
+    res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Cache-Control': 'no-store' });
+    res.end(PAGE(req.url.slice(1) || 'home'));
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  base = `http://127.0.0.1:${server.address().port}`;
+  context = await launchChromium({
+    fakeVideo: clip.file,
+    viewport: VIEWPORT,
+    extraArgs: ['--headless=new', `--disable-extensions-except=${EXT}`, `--load-extension=${EXT}`],
+  });
+  sw = context.serviceWorkers()[0] ?? (await context.waitForEvent('serviceworker'));
+  id = new URL(sw.url()).host;
+});
+
+after(async () => {
+  await context?.close();
+  await new Promise((r) => (server ? server.close(r) : r()));
+  if (tmp) rmSync(tmp, { recursive: true, force: true });
+});
+
+const status = () => sw.evaluate(() => ({ ...globalThis.fingerMouse.status }));
+const offscreenDocuments = () => sw.evaluate(() => chrome.runtime.getContexts({ contextTypes: ['OFFSCREEN_DOCUMENT'] }).then((c) => c.length));
+/** Frames drawn on `page` (its cursor's data-frames), and whether its cursor shows. */
+const cursor = (page) =>
+  page.evaluate(() => {
+    const c = document.querySelector('finger-mouse-cursor');
+    return { frames: Number(c?.dataset.frames ?? 0), shown: Boolean(c && !c.hidden), status: c?.dataset.status ?? null };
+  });
+async function until(what, fn, timeout = 15000) {
+  const end = Date.now() + timeout;
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+async function openPage(name) {
+  const page = await context.newPage();
+  logs.push(watchPage(page));
+  await page.goto(`${base}/${name}`, { waitUntil: 'load' });
+  pages[name] = page;
+  return page;
+}
+
+test('the manifest asks for no more than it needs, and its CSP allows nothing remote', () => {
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  assert.equal(m.manifest_version, 3);
+  assert.deepEqual(m.permissions, ['offscreen', 'storage']);
+  assert.equal(m.host_permissions, undefined);
+  assert.equal(m.content_security_policy.extension_pages, "script-src 'self' 'wasm-unsafe-eval'; object-src 'self'");
+  assert.deepEqual(Object.keys(m.commands).sort(), ['pause', 'toggle']);
+});
+
+test('the popup starts the pointer; on its own extension page the pointer pauses and the popup says why', async () => {
+  popup = await context.newPage();
+  const log = watchPage(popup);
+  logs.push(log);
+  await popup.goto(`chrome-extension://${id}/popup.html`);
+  const start = popup.getByRole('button', { name: /^Start/ });
+  const stop = popup.getByRole('button', { name: /^Stop/ });
+  assert.equal(await stop.isDisabled(), true);
+  await start.focus();
+  await popup.keyboard.press('Enter');
+  await until('the camera to start', async () => (await status()).phase === 'on');
+  assert.equal(await offscreenDocuments(), 1);
+  // The popup's tab is the active tab and no content script runs there.
+  const s = await status();
+  assert.equal(s.reachable, false);
+  await until('the popup to say the pointer is paused here', async () => /^Paused on this page/.test(await popup.locator('#state').textContent()));
+  // Start turned disabled, so the focus went to Stop, not to the page.
+  assert.equal(await popup.evaluate(() => document.activeElement?.id), 'stop');
+  assert.match(await popup.locator('#keys').textContent(), /Alt\+Shift\+M starts or stops, Alt\+Shift\+K pauses/);
+  // The popup's own preview of the camera.
+  await until('the preview to play', () => popup.evaluate(() => document.getElementById('preview').videoWidth > 0));
+  assert.deepEqual(problems(log), []);
+});
+
+test('on a page of its own, the cursor follows the frames and a dwell clicks the button under it', async () => {
+  const a = await openPage('first');
+  await a.bringToFront();
+  await until('the first page to get frames', async () => (await cursor(a)).frames >= 10);
+  const s = await status();
+  assert.equal(s.reachable, true);
+  assert.deepEqual(s.viewport, VIEWPORT);
+  await until('a dwell click on the button', () => a.evaluate(() => window.__clicks.length > 0), 20000);
+  const [click] = await a.evaluate(() => window.__clicks);
+  assert.equal(click.trusted, false, 'the click is the extension’s, not the browser’s');
+  assert.match(await popup.locator('#state').textContent(), /^On: (following the fingertip|looking|the marker)/);
+});
+
+test('a second tab takes the pointer over when it becomes active, and keeps it across a navigation', async () => {
+  const a = pages.first;
+  const b = await openPage('second');
+  await b.bringToFront();
+  await until('the second page to get frames', async () => (await cursor(b)).frames >= 10);
+  const before = await cursor(a);
+  assert.equal(before.shown, false, 'the first tab’s cursor is hidden');
+  await until('30 more frames on the second page', async () => (await cursor(b)).frames >= 40);
+  const later = await cursor(a);
+  assert.equal(later.frames, before.frames, 'the first tab gets no frames once the second is active');
+  // A navigation in the active tab: the new page's content script takes over.
+  await b.goto(`${base}/third`, { waitUntil: 'load' });
+  await until('the navigated page to get frames', async () => (await cursor(b)).frames >= 10);
+  assert.equal(await b.title(), 'third');
+  // And back to the first tab: it gets the frames again.
+  await a.bringToFront();
+  await until('the first page to get frames again', async () => (await cursor(a)).frames > later.frames + 10);
+  const back = await cursor(b);
+  await new Promise((r) => setTimeout(r, 500));
+  assert.equal((await cursor(b)).frames, back.frames, 'the second tab gets no frames once the first is active again');
+  assert.equal((await cursor(b)).shown, false);
+});
+
+test('Stop ends the camera tracks and closes the offscreen document', async () => {
+  const a = pages.first;
+  // Pressed in the popup's tab without bringing it to the front: the first
+  // page stays the active one, with its cursor shown until Stop.
+  assert.equal((await cursor(a)).shown, true);
+  await popup.getByRole('button', { name: /^Stop/ }).click();
+  await until('the pointer to stop', async () => (await status()).phase === 'stopped');
+  const stopped = await sw.evaluate(() => globalThis.fingerMouse.lastStop);
+  assert.ok(stopped.tracks.length >= 1, 'the offscreen document had a camera track');
+  assert.deepEqual(stopped.tracks, stopped.tracks.map(() => 'ended'));
+  assert.equal(await offscreenDocuments(), 0);
+  const gone = await cursor(a);
+  assert.equal(gone.shown, false, 'the cursor is gone from the page');
+  await new Promise((r) => setTimeout(r, 500));
+  assert.equal((await cursor(a)).frames, gone.frames, 'no frames after Stop');
+  assert.equal(await popup.locator('#state').textContent(), 'Stopped.');
+  assert.equal(await popup.evaluate(() => document.activeElement?.id), 'start');
+  for (const log of logs) assert.deepEqual(problems(log), []);
+});
