@@ -42,6 +42,7 @@ HTMLVideoElement.prototype.cancelVideoFrameCallback = function cancelVideoFrameC
 let fm = null;
 let userPaused = false;
 let reachable = false;
+let placed = false;
 let lastX = NaN;
 let lastY = NaN;
 
@@ -72,6 +73,18 @@ function onFrame(e) {
   });
 }
 
+/**
+ * The pointer's page is the tab's viewport. FingerMouse made it for this
+ * document's own viewport, which is 0 × 0: on the first tab's size the
+ * cursor goes to the middle (afterwards a new size keeps its place).
+ */
+function resize({ width, height }) {
+  if (!fm) return;
+  fm.pointer.setPageSize(width, height);
+  if (!placed) fm.pointer.recenter();
+  placed = true;
+}
+
 /** The camera tracks' readyState, then everything released. */
 function stop() {
   const tracks = fm?.stream?.getTracks() ?? [];
@@ -90,7 +103,7 @@ chrome.runtime.onMessage.addListener((m, _sender, reply) => {
     userPaused = m.paused;
   } else if (m.type === 'fm-target') {
     reachable = m.reachable;
-    if (m.viewport) fm?.pointer.setPageSize(m.viewport.width, m.viewport.height);
+    if (m.viewport) resize(m.viewport);
     // A new page: the pointer starts its stretch afresh (no dwell carried over).
     if (reachable && fm && !userPaused) fm.pause();
   } else if (m.type === 'fm-settings') {
@@ -110,7 +123,7 @@ async function main() {
     send({ type: 'fm-error', code: e.code ?? 'camera-busy', message: e.message });
     return;
   }
-  if (config.viewport) fm.pointer.setPageSize(config.viewport.width, config.viewport.height);
+  if (config.viewport) resize(config.viewport);
   fm.addEventListener('frame', onFrame);
   fm.addEventListener('error', (e) => {
     if (e.detail.fatal) send({ type: 'fm-error', code: e.detail.code, message: e.detail.message });

@@ -35,6 +35,10 @@ const PAGE = (title) => `<!doctype html><html lang="en"><meta charset="utf-8"><t
 <button id="big">${title}</button>
 <script>
   window.__clicks = [];
+  window.__events = [];
+  for (const type of ['pointerover', 'pointerenter', 'pointermove', 'pointerdown', 'pointerup', 'mouseover', 'mousemove', 'mousedown', 'mouseup', 'click']) {
+    document.addEventListener(type, (e) => window.__events.push(type), true);
+  }
   document.getElementById('big').addEventListener('click', (e) => window.__clicks.push({ trusted: e.isTrusted, x: e.clientX, y: e.clientY }));
 </script></html>`;
 
@@ -140,6 +144,19 @@ test('on a page of its own, the cursor follows the frames and a dwell clicks the
   await until('a dwell click on the button', () => a.evaluate(() => window.__clicks.length > 0), 20000);
   const [click] = await a.evaluate(() => window.__clicks);
   assert.equal(click.trusted, false, 'the click is the extension’s, not the browser’s');
+  const events = await a.evaluate(() => window.__events);
+  const upTo = events.slice(0, events.indexOf('click') + 1);
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  if (m.web_accessible_resources[0].resources.includes('js/click_model.js')) {
+    // The package's click model: hover first, then a press and release as a mouse makes them.
+    assert.ok(upTo.includes('pointerover') && upTo.includes('mouseover'), upTo.join(' '));
+    assert.deepEqual(upTo.filter((t) => /down|up|click/.test(t)), ['pointerdown', 'mousedown', 'pointerup', 'mouseup', 'click']);
+    assert.ok(click.x >= 0 && click.x < s.viewport.width && click.y >= 0 && click.y < s.viewport.height, `click at ${click.x}, ${click.y}`);
+    assert.notDeepEqual([click.x, click.y], [0, 0], 'clientX/Y at the cursor, not the 0, 0 of element.click()');
+  } else {
+    // Without it (js/click_model.js not built in), the dwell only activates the element.
+    assert.deepEqual(upTo, ['click']);
+  }
   assert.match(await popup.locator('#state').textContent(), /^On: (following the fingertip|looking|the marker)/);
 });
 
