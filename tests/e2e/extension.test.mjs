@@ -19,6 +19,7 @@
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import http from 'node:http';
+import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
@@ -26,6 +27,7 @@ import { launchChromium, watchPage } from './browser.mjs';
 import { ROOT, clip as writeClip, problems } from './helpers.mjs';
 
 const EXT = path.join(ROOT, 'dist', 'extension');
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const VIEWPORT = { width: 1024, height: 640 };
 
 // A button that fills the viewport: wherever the relative cursor rests, a
@@ -131,6 +133,16 @@ test('the popup starts the pointer; on its own extension page the pointer pauses
   assert.match(await popup.locator('#keys').textContent(), /Alt\+Shift\+M starts or stops, Alt\+Shift\+K pauses/);
   // The popup's own preview of the camera.
   await until('the preview to play', () => popup.evaluate(() => document.getElementById('preview').videoWidth > 0));
+  // Every enabled control is reached with Tab, in order, and axe finds nothing at any impact.
+  const order = [];
+  for (let i = 0; i < 5; i++) {
+    await popup.keyboard.press('Tab');
+    order.push(await popup.evaluate(() => document.activeElement?.id));
+  }
+  assert.deepEqual(order, ['pause', 'dwell', 'dwell-time', 'mapping', 'mirror'], 'Tab from Stop (Start is disabled)');
+  await popup.evaluate(AXE);
+  const violations = await popup.evaluate(async () => (await globalThis.axe.run(document)).violations.map((v) => `${v.id}: ${v.help}`));
+  assert.deepEqual(violations, []);
   assert.deepEqual(problems(log), []);
 });
 
@@ -183,6 +195,41 @@ test('a second tab takes the pointer over when it becomes active, and keeps it a
   assert.equal((await cursor(b)).shown, false);
 });
 
+test('Pause in the popup holds the pointer on the page until Resume; the settings are kept in chrome.storage', async () => {
+  const a = pages.first;
+  const pause = popup.getByRole('button', { name: 'Pause' });
+  await pause.click();
+  assert.equal(await popup.getByRole('button', { name: 'Resume' }).getAttribute('aria-pressed'), 'true');
+  await until('the cursor to show paused', async () => (await cursor(a)).status === 'paused');
+  const held = await cursor(a);
+  await until('10 more frames, all paused', async () => {
+    const c = await cursor(a);
+    assert.equal(c.status, 'paused');
+    return c.frames >= held.frames + 10;
+  });
+  assert.match(await popup.locator('#state').textContent(), /^Paused: press Resume/);
+  await popup.getByRole('button', { name: 'Resume' }).click();
+  await until('the cursor to move again', async () => (await cursor(a)).status !== 'paused');
+  // Settings: what the popup changes is kept, checked, and reaches the form again.
+  await popup.locator('#dwell-time').fill('2000');
+  await popup.locator('#dwell-time').dispatchEvent('change');
+  await popup.getByLabel('Mapping').selectOption('absolute');
+  await until('the settings to be kept', () =>
+    sw.evaluate(async () => {
+      const { settings } = await chrome.storage.local.get('settings');
+      return settings?.dwellTime === 2000 && settings.mapping === 'absolute';
+    }),
+  );
+  await popup.getByLabel('Click by holding still').uncheck();
+  await until('the dwell time to be disabled with dwell off', () => popup.locator('#dwell-time').isDisabled());
+  await popup.reload();
+  assert.equal(await popup.locator('#dwell-time').inputValue(), '2000');
+  assert.equal(await popup.getByLabel('Click by holding still').isChecked(), false);
+  assert.equal(await popup.getByLabel('Mapping').inputValue(), 'absolute');
+  await popup.getByLabel('Click by holding still').check();
+  await popup.getByLabel('Mapping').selectOption('relative');
+});
+
 test('Stop ends the camera tracks and closes the offscreen document', async () => {
   const a = pages.first;
   // Pressed in the popup's tab without bringing it to the front: the first
@@ -201,4 +248,40 @@ test('Stop ends the camera tracks and closes the offscreen document', async () =
   assert.equal(await popup.locator('#state').textContent(), 'Stopped.');
   assert.equal(await popup.evaluate(() => document.activeElement?.id), 'start');
   for (const log of logs) assert.deepEqual(problems(log), []);
+});
+
+test('without the camera permission, Start opens a tab that asks for it, and the pointer starts once it is given', async () => {
+  // A second browser whose fake camera is behind the permission prompt
+  // (no --use-fake-ui-for-media-stream): the offscreen document cannot ask.
+  const ctx = await launchChromium({
+    viewport: VIEWPORT,
+    extraArgs: [
+      '--headless=new',
+      '--use-fake-device-for-media-stream',
+      `--disable-extensions-except=${EXT}`,
+      `--load-extension=${EXT}`,
+    ],
+  });
+  try {
+    const worker = ctx.serviceWorkers()[0] ?? (await ctx.waitForEvent('serviceworker'));
+    const origin = `chrome-extension://${new URL(worker.url()).host}`;
+    const phase = () => worker.evaluate(() => globalThis.fingerMouse.status.phase);
+    const p = await ctx.newPage();
+    await p.goto(`${origin}/popup.html`);
+    const asked = ctx.waitForEvent('page', (pg) => pg.url() === `${origin}/camera.html`);
+    await p.getByRole('button', { name: /^Start/ }).click();
+    const camera = await asked;
+    await until('the permission phase', async () => (await phase()) === 'permission');
+    assert.match(await p.locator('#state').textContent(), /needs the camera: allow it in the tab that opened/);
+    // (Playwright cannot name an extension's origin: the grant is for every origin.)
+    const closed = camera.waitForEvent('close');
+    await ctx.grantPermissions(['camera']);
+    // The tab's first request may still be waiting on the prompt, which the
+    // grant answers; else the button asks again. Either way the tab closes.
+    if (!camera.isClosed()) await camera.getByRole('button', { name: 'Allow the camera' }).click().catch(() => {});
+    await closed;
+    await until('the pointer to start', async () => (await phase()) === 'on');
+  } finally {
+    await ctx.close();
+  }
 });
