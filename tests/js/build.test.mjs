@@ -57,3 +57,94 @@ test('npm pack would ship only the consumer package', () => {
     assert.ok(files.includes(f), `${f} is not packed`);
   }
 });
+
+// ---- the browser extension (scripts/extension.mjs) ----
+
+const EXT = path.join(ROOT, 'dist', 'extension');
+const ZIP = path.join(ROOT, 'dist', 'finger-mouse-extension.zip');
+const hasUnzip = (() => {
+  try {
+    execFileSync('unzip', ['-v'], { stdio: 'ignore' });
+    return true;
+  } catch {
+    return false;
+  }
+})();
+
+test('dist/finger-mouse-extension.zip holds exactly dist/extension/, byte for byte, and is what writeZip makes of it', async () => {
+  const { listFiles, readZip, writeZip } = await import('../../scripts/extension.mjs');
+  const names = listFiles(EXT);
+  const zip = readFileSync(ZIP);
+  const entries = readZip(zip);
+  assert.deepEqual(entries.map((e) => e.name), names);
+  for (const e of entries) assert.deepEqual(e.data, readFileSync(path.join(EXT, e.name)), e.name);
+  // The same files give the same bytes (fixed timestamps, sorted names).
+  assert.deepEqual(writeZip(names.map((name) => ({ name, data: readFileSync(path.join(EXT, name)) }))), zip);
+});
+
+test('unzip lists the extension zip as readZip does and finds no error in it', { skip: !hasUnzip && 'unzip is not installed' }, async () => {
+  const { readZip } = await import('../../scripts/extension.mjs');
+  const listed = execFileSync('unzip', ['-Z1', ZIP], { encoding: 'utf8' }).trim().split('\n');
+  assert.deepEqual(listed, readZip(readFileSync(ZIP)).map((e) => e.name));
+  execFileSync('unzip', ['-tq', ZIP], { stdio: 'ignore' });
+});
+
+test('writeZip: stored and deflated entries, an empty file, a UTF-8 name; readZip and unzip read them back', async () => {
+  const { readZip, writeZip } = await import('../../scripts/extension.mjs');
+  const { randomBytes } = await import('node:crypto');
+  const files = [
+    { name: 'empty.txt', data: Buffer.alloc(0) },
+    { name: 'a/b/repeat.txt', data: Buffer.from('finger '.repeat(1000)) },
+    { name: 'noise.bin', data: randomBytes(4096) }, // incompressible: stored
+    { name: 'dossier/é—ü.txt', data: Buffer.from('ünïcödé') },
+  ];
+  const zip = writeZip(files);
+  assert.deepEqual(readZip(zip), files);
+  // Method field of each local header: deflated where that is smaller (the repeats), else stored.
+  const methods = [];
+  for (let p = 0; zip.readUInt32LE(p) === 0x04034b50; p += 30 + zip.readUInt16LE(p + 26) + zip.readUInt32LE(p + 18)) methods.push(zip.readUInt16LE(p + 8));
+  assert.deepEqual(methods, [0, 8, 0, 0]);
+  const bad = Buffer.from(zip);
+  bad[30 + 'empty.txt'.length + 30 + 'a/b/repeat.txt'.length + 5] ^= 0xff; // inside the deflated repeats
+  assert.throws(() => readZip(bad), /CRC-32|invalid|incorrect/i);
+  if (hasUnzip) {
+    const { mkdtempSync, rmSync, writeFileSync } = await import('node:fs');
+    const { tmpdir } = await import('node:os');
+    const dir = mkdtempSync(path.join(tmpdir(), 'finger-mouse-zip-'));
+    try {
+      writeFileSync(path.join(dir, 't.zip'), zip);
+      for (const f of files) assert.deepEqual(execFileSync('unzip', ['-p', path.join(dir, 't.zip'), f.name]), f.data, f.name);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  }
+});
+
+test('the extension: Manifest V3, the fewest permissions, nothing remote, every file it names present', () => {
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  assert.equal(m.manifest_version, 3);
+  assert.equal(m.version, pkgJson.version);
+  assert.deepEqual(m.permissions, ['offscreen', 'storage']);
+  assert.equal(m.host_permissions, undefined);
+  assert.equal(m.optional_permissions, undefined);
+  assert.equal(m.content_security_policy.extension_pages, "script-src 'self' 'wasm-unsafe-eval'; object-src 'self'");
+  const named = [
+    m.background.service_worker,
+    m.action.default_popup,
+    ...m.content_scripts.flatMap((c) => c.js),
+    ...m.web_accessible_resources.flatMap((w) => w.resources),
+    'offscreen.html',
+    'camera.html',
+    'js/index.js',
+    'pkg/finger_mouse.js',
+    'pkg/finger_mouse_bg.wasm',
+  ];
+  for (const f of named) assert.ok(existsSync(path.join(EXT, f)), `dist/extension/${f} is missing`);
+  assert.equal(m.web_accessible_resources.some((w) => w.resources.includes('js/click_model.js')), existsSync(path.join(ROOT, 'js/click_model.js')));
+  // No page or script of the extension loads anything from outside it.
+  for (const f of named.filter((n) => /\.(html|js)$/.test(n))) {
+    const text = readFileSync(path.join(EXT, f), 'utf8');
+    assert.doesNotMatch(text, /<script[^>]+src="(https?:)?\/\/|import\s*\(?\s*['"]https?:|from\s+['"]https?:/, f);
+  }
+  assert.deepEqual(readFileSync(path.join(EXT, 'pkg/finger_mouse_bg.wasm')), readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm')));
+});
