@@ -20,7 +20,7 @@ function describe(s) {
   if (s.phase === 'permission') return 'finger-mouse needs the camera: allow it in the tab that opened, and the pointer starts.';
   if (s.phase === 'error') return `Stopped: ${s.message}`;
   if (!s.reachable) {
-    return 'Paused on this page: the browser lets no extension into it (browser pages, the Web Store, other extensions, the PDF viewer; a page open since before the install needs a reload). Switch to another tab.';
+    return 'Paused on this page: the browser lets no extension into it (browser pages, the Web Store, other extensions’ pages; a page open since before the install needs a reload). Switch to another tab.';
   }
   if (s.paused) return 'Paused: press Resume to move the pointer again.';
   return `On: ${TRACKER[s.tracker] ?? 'starting'}.`;

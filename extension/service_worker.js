@@ -2,8 +2,8 @@
 // offscreen document (camera + tracker), and relays each frame's pointer
 // state to the content script of the tab that is active now. It follows tab
 // switches, window focus and navigation; on a page where no content script
-// runs (browser pages, the Web Store, other extensions' pages, the PDF
-// viewer: docs/extension.md) the pointer pauses and the popup says why.
+// runs (browser pages, the Web Store, other extensions' pages:
+// docs/extension.md) the pointer pauses and the popup says why.
 //
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,

@@ -10,8 +10,12 @@
 //      button
 //   3. a second tab, brought to the front, takes the pointer over: only it
 //      gets frames, the first tab's cursor is hidden; a navigation in it
-//      keeps the pointer
-//   4. Stop: the camera tracks end and the offscreen document closes
+//      keeps the pointer; a browser page (chrome://version) pauses it
+//   4. Pause / Resume, and the settings kept in chrome.storage
+//   5. Stop: the camera tracks end and the offscreen document closes
+//
+// and, in a second browser whose camera is behind the permission prompt,
+// the tab that asks for the camera.
 //
 // Which tab gets frames is read from the cursor's data-frames (frames drawn
 // on that page); the service worker's state from globalThis.fingerMouse.
@@ -193,6 +197,21 @@ test('a second tab takes the pointer over when it becomes active, and keeps it a
   await new Promise((r) => setTimeout(r, 500));
   assert.equal((await cursor(b)).frames, back.frames, 'the second tab gets no frames once the first is active again');
   assert.equal((await cursor(b)).shown, false);
+});
+
+test('on a browser page (chrome://version) the pointer pauses and the popup says so; the next page resumes it', async () => {
+  const a = pages.first;
+  const browserPage = await context.newPage();
+  await browserPage.goto('chrome://version');
+  await browserPage.bringToFront();
+  await until('the pointer to pause on the browser page', async () => !(await status()).reachable);
+  await until('the popup to say so', async () => /^Paused on this page/.test(await popup.locator('#state').textContent()));
+  assert.equal((await cursor(a)).shown, false);
+  await browserPage.close();
+  await a.bringToFront();
+  const from = (await cursor(a)).frames;
+  await until('the first page to get frames again', async () => (await cursor(a)).frames >= from + 10);
+  assert.equal((await status()).reachable, true);
 });
 
 test('Pause in the popup holds the pointer on the page until Resume; the settings are kept in chrome.storage', async () => {
