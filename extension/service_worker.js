@@ -34,10 +34,24 @@ const status = {
 };
 /** The offscreen document's answer to fm-stop: its camera tracks' readyState. */
 let lastStop = null;
+/** The last frame's pointer state. */
+let lastState = null;
 let permissionTab = null;
 
 // For the tests and for debugging from the service worker's console.
-globalThis.fingerMouse = { status, get lastStop() { return lastStop; }, start, stop, setPaused };
+globalThis.fingerMouse = {
+  status,
+  get lastStop() {
+    return lastStop;
+  },
+  get lastState() {
+    return lastState;
+  },
+  start,
+  stop,
+  setPaused,
+  command,
+};
 
 function broadcast() {
   const { frames: _f, ...s } = status;
@@ -62,13 +76,14 @@ async function start() {
   if (status.phase === 'starting' || status.phase === 'on') return;
   set({ phase: 'starting', message: '', tracker: null });
   await followActiveTab();
-  if (!(await hasOffscreen())) {
-    await chrome.offscreen.createDocument({
-      url: OFFSCREEN,
-      reasons: ['USER_MEDIA'],
-      justification: 'The camera picture is tracked here to move the pointer; it never leaves this document.',
-    });
-  }
+  // One left over (a service worker restarted mid-start) would never ask
+  // for its settings again: start afresh.
+  if (await hasOffscreen()) await chrome.offscreen.closeDocument().catch(() => {});
+  await chrome.offscreen.createDocument({
+    url: OFFSCREEN,
+    reasons: ['USER_MEDIA'],
+    justification: 'The camera picture is tracked here to move the pointer; it never leaves this document.',
+  });
 }
 
 /** Stops the camera (its tracks end) and closes the offscreen document. */
@@ -121,6 +136,7 @@ async function openPermissionTab() {
 function onFrame({ state, tracker }) {
   if (status.phase !== 'on') return;
   status.frames++;
+  lastState = state;
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
@@ -200,10 +216,13 @@ chrome.tabs.onRemoved.addListener((tabId) => {
 chrome.storage.onChanged.addListener((changes, area) => {
   if (area === 'local' && changes.settings) toOffscreen({ type: 'fm-settings', settings: changes.settings.newValue });
 });
-chrome.commands.onCommand.addListener((command) => {
-  if (command === 'toggle') (status.phase === 'stopped' || status.phase === 'error' ? start() : stop());
-  if (command === 'pause' && status.phase === 'on') setPaused(!status.paused);
-});
+/** A keyboard command (manifest `commands`): 'toggle' starts or stops, 'pause' pauses or resumes. */
+function command(name) {
+  if (name === 'toggle') return status.phase === 'stopped' || status.phase === 'error' ? start() : stop();
+  if (name === 'pause' && status.phase === 'on') setPaused(!status.paused);
+  return undefined;
+}
+chrome.commands.onCommand.addListener(command);
 
 // A service worker that was stopped and started again while the offscreen
 // document ran: take the pointer up again where it was.

@@ -241,12 +241,41 @@ test('Pause in the popup holds the pointer on the page until Resume; the setting
   );
   await popup.getByLabel('Click by holding still').uncheck();
   await until('the dwell time to be disabled with dwell off', () => popup.locator('#dwell-time').isDisabled());
+  // The running pointer gets the change: with dwell off, no dwell ring
+  // fills over a whole loop of the clip (200 frames, the 120-frame rest
+  // included); with it on again, one does.
+  const lastState = () => sw.evaluate(() => globalThis.fingerMouse.lastState);
+  await new Promise((r) => setTimeout(r, 300));
+  const from = (await status()).frames;
+  while ((await status()).frames < from + 200) {
+    assert.equal((await lastState()).dwellProgress, 0, 'no dwell progress with dwell off');
+    await new Promise((r) => setTimeout(r, 30));
+  }
   await popup.reload();
   assert.equal(await popup.locator('#dwell-time').inputValue(), '2000');
   assert.equal(await popup.getByLabel('Click by holding still').isChecked(), false);
   assert.equal(await popup.getByLabel('Mapping').inputValue(), 'absolute');
   await popup.getByLabel('Click by holding still').check();
   await popup.getByLabel('Mapping').selectOption('relative');
+  await until('dwell progress again with dwell on', async () => (await lastState()).dwellProgress > 0, 20000);
+});
+
+test('the keyboard commands: toggle stops and starts, pause pauses and resumes', async () => {
+  // Headless Chromium cannot press an extension's shortcut; the commands'
+  // handler is called as chrome.commands.onCommand calls it (the keys bound
+  // are checked in the popup test).
+  const command = (name) => sw.evaluate((n) => globalThis.fingerMouse.command(n), name);
+  await command('pause');
+  assert.equal((await status()).paused, true);
+  await until('the cursor to show paused', async () => (await cursor(pages.first)).status === 'paused');
+  await command('pause');
+  assert.equal((await status()).paused, false);
+  await command('toggle');
+  assert.equal((await status()).phase, 'stopped');
+  assert.equal(await offscreenDocuments(), 0);
+  await command('toggle');
+  await until('the pointer to start again', async () => (await status()).phase === 'on');
+  await until('the first page to get frames again', async () => (await cursor(pages.first)).status !== null && (await status()).reachable);
 });
 
 test('Stop ends the camera tracks and closes the offscreen document', async () => {
