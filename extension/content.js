@@ -16,7 +16,9 @@
   let host = null;
   let dot = null;
   let frames = 0;
-  const driver = import(chrome.runtime.getURL('page_driver.js'));
+  // Loaded with the first frame: a page the pointer never visits loads nothing.
+  let driver = null;
+  const loadDriver = () => (driver ??= import(chrome.runtime.getURL('page_driver.js')));
 
   const viewport = () => ({ width: Math.max(1, innerWidth), height: Math.max(1, innerHeight) });
 
@@ -51,14 +53,14 @@
 
   async function leave() {
     if (host) host.hidden = true;
-    (await driver).leave();
+    if (driver) (await driver).leave();
   }
 
   chrome.runtime.onMessage.addListener((m, _sender, reply) => {
     if (m.type === 'fm-hello') reply(viewport());
     else if (m.type === 'fm-frame') {
       draw(m.state);
-      driver.then((d) => d.drive(m.state));
+      loadDriver().then((d) => d.drive(m.state));
     } else if (m.type === 'fm-leave') leave();
     return false;
   });
