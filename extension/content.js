@@ -6,8 +6,10 @@
 //
 // The cursor lives in a closed shadow root (the page's styles cannot reach
 // it) and lets every event through (pointer-events: none). Its host carries
-// data-status (the pointer's status) and data-frames (frames drawn on this
-// page), for people who style or test it.
+// data-status (the pointer's status), data-frames (frames drawn on this
+// page) and data-relay-ms (the median, over the last 64 frames, of the time
+// from the offscreen document sending a frame's state to this script
+// drawing it), for people who style or test it.
 
 (() => {
   if (globalThis.__fingerMouseContent) return;
@@ -16,6 +18,8 @@
   let host = null;
   let dot = null;
   let frames = 0;
+  const RELAY_SAMPLES = 64;
+  const relay = [];
   // Loaded with the first frame: a page the pointer never visits loads nothing.
   let driver = null;
   const loadDriver = () => (driver ??= import(chrome.runtime.getURL('page_driver.js')));
@@ -41,7 +45,7 @@
     document.documentElement.append(host);
   }
 
-  function draw(s) {
+  function draw(s, sentAt) {
     if (!host?.isConnected) makeCursor();
     host.hidden = false;
     dot.style.transform = `translate(${s.x}px, ${s.y}px)`;
@@ -49,6 +53,9 @@
     dot.dataset.status = s.status;
     host.dataset.status = s.status;
     host.dataset.frames = String(++frames);
+    relay[frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
+    const sorted = relay.filter(Number.isFinite).sort((p, q) => p - q);
+    host.dataset.relayMs = sorted.length ? sorted[sorted.length >> 1].toFixed(2) : '';
   }
 
   async function leave() {
@@ -59,7 +66,7 @@
   chrome.runtime.onMessage.addListener((m, _sender, reply) => {
     if (m.type === 'fm-hello') reply(viewport());
     else if (m.type === 'fm-frame') {
-      draw(m.state);
+      draw(m.state, m.sentAt);
       loadDriver().then((d) => d.drive(m.state));
     } else if (m.type === 'fm-leave') leave();
     return false;

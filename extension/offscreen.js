@@ -61,6 +61,8 @@ function onFrame(e) {
   lastY = pointer.y;
   send({
     type: 'fm-frame',
+    // When the frame's state was sent, ms since the epoch (for the relay's delay).
+    sentAt: performance.timeOrigin + performance.now(),
     tracker: state,
     state: {
       x: pointer.x,

@@ -11,7 +11,7 @@
 // fm-ready / fm-viewport {width, height}; from the camera tab
 // fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
 // fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
-// (answered with its viewport), fm-frame {state}, fm-leave. Everything the
+// (answered with its viewport), fm-frame {state, sentAt}, fm-leave. Everything the
 // popup shows goes out as fm-status.
 
 import { loadSettings } from './settings.js';
@@ -133,14 +133,14 @@ async function openPermissionTab() {
   permissionTab = tab.id;
 }
 
-function onFrame({ state, tracker }) {
+function onFrame({ state, tracker, sentAt }) {
   if (status.phase !== 'on') return;
   status.frames++;
   lastState = state;
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state }).catch(() => {
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
     if (status.tabId === tabId && status.reachable) {
       set({ reachable: false });

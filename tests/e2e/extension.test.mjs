@@ -183,7 +183,9 @@ test('a second tab takes the pointer over when it becomes active, and keeps it a
   await until('the second page to get frames', async () => (await cursor(b)).frames >= 10);
   const before = await cursor(a);
   assert.equal(before.shown, false, 'the first tab’s cursor is hidden');
-  await until('30 more frames on the second page', async () => (await cursor(b)).frames >= 40);
+  await until('70 more frames on the second page', async () => (await cursor(b)).frames >= 80);
+  const relayMs = await b.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.relayMs);
+  console.log(`# relay from the offscreen document to the active tab's content script: median ${relayMs} ms over the last 64 frames`);
   const later = await cursor(a);
   assert.equal(later.frames, before.frames, 'the first tab gets no frames once the second is active');
   // A navigation in the active tab: the new page's content script takes over.
