@@ -64,6 +64,9 @@ function set(changes) {
   broadcast();
 }
 
+/** Whether the pointer is running (or its camera opening): only then are tabs followed. */
+const running = () => status.phase === 'starting' || status.phase === 'on';
+
 const toOffscreen = (msg) => chrome.runtime.sendMessage({ to: 'offscreen', ...msg }).catch(() => {});
 
 async function hasOffscreen() {
@@ -73,7 +76,7 @@ async function hasOffscreen() {
 
 /** Opens the camera in the offscreen document (it asks for its settings with fm-offscreen-ready). */
 async function start() {
-  if (status.phase === 'starting' || status.phase === 'on') return;
+  if (running()) return;
   set({ phase: 'starting', message: '', tracker: null });
   await followActiveTab();
   // One left over (a service worker restarted mid-start) would never ask
@@ -93,7 +96,7 @@ async function stop() {
     await chrome.offscreen.closeDocument().catch(() => {});
   }
   leaveTab(status.tabId);
-  set({ phase: 'stopped', tracker: null, message: '' });
+  set({ phase: 'stopped', tracker: null, message: '', tabId: null, reachable: false, viewport: null });
 }
 
 function setPaused(paused) {
@@ -107,6 +110,8 @@ function leaveTab(tabId) {
 
 /** The pointer's page is now tab `tabId`'s (reachable when its content script answers). */
 async function target(tabId) {
+  // The same page, still reached (a window got the focus back): nothing changes.
+  if (tabId === status.tabId && status.reachable) return;
   if (tabId !== status.tabId) leaveTab(status.tabId);
   set({ tabId, reachable: false, viewport: null });
   toOffscreen({ type: 'fm-target', reachable: false });
@@ -188,16 +193,18 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
       return false;
     case 'fm-ready':
     case 'fm-viewport':
-      if (sender.frameId === 0 && sender.tab?.id === status.tabId) reached(status.tabId, m);
+      if (running() && sender.frameId === 0 && sender.tab?.id === status.tabId) reached(status.tabId, m);
       return false;
     default:
       return false;
   }
 });
 
-chrome.tabs.onActivated.addListener(({ tabId }) => target(tabId));
+chrome.tabs.onActivated.addListener(({ tabId }) => {
+  if (running()) target(tabId);
+});
 chrome.windows.onFocusChanged.addListener((windowId) => {
-  if (windowId !== chrome.windows.WINDOW_ID_NONE) followActiveTab();
+  if (running() && windowId !== chrome.windows.WINDOW_ID_NONE) followActiveTab();
 });
 chrome.tabs.onUpdated.addListener((tabId, info) => {
   // A navigation: the old page's script is gone; the new one says fm-ready.
