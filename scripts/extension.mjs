@@ -6,8 +6,9 @@
 //   dist/finger-mouse-extension.zip the same files, for "Load unpacked" after
 //                                   unzipping, or for a store upload
 //
-// The manifest's version is package.json's; js/click_model.js is listed as a
-// web-accessible resource only when js/ has it. The zip is written with
+// The manifest's version is package.json's, its icons are drawn here
+// (iconRgba, writePng); js/click_model.js is listed as a web-accessible
+// resource only when js/ has it. The zip is written with
 // Node's zlib (deflateRawSync) and the small ZIP writer below: fixed
 // timestamps and a sorted file order, so the same sources give the same
 // bytes. readZip() reads it back (the build test checks both ways).
@@ -16,7 +17,7 @@
 
 import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
-import { crc32, deflateRawSync, inflateRawSync } from 'node:zlib';
+import { crc32, deflateRawSync, deflateSync, inflateRawSync } from 'node:zlib';
 import { ROOT, UserError, isEntryPoint, main, say } from './util.mjs';
 
 const SOURCE = path.join(ROOT, 'extension');
@@ -119,6 +120,67 @@ export function readZip(zip) {
   return files;
 }
 
+// ---- the icons (PNG, drawn here: no image files in the repository) ----
+
+/** The icon sizes the manifest names (the store needs 128; the toolbar 16 and 32). */
+export const ICON_SIZES = [16, 32, 48, 128];
+
+/** A PNG (8-bit RGBA, no interlace) of `rgba`, width × height × 4 bytes. */
+export function writePng(width, height, rgba) {
+  const chunk = (type, data) => {
+    const head = Buffer.alloc(8);
+    head.writeUInt32BE(data.length, 0);
+    head.write(type, 4, 'latin1');
+    const crc = Buffer.alloc(4);
+    crc.writeUInt32BE(crc32(Buffer.concat([head.subarray(4), data])), 0);
+    return Buffer.concat([head, data, crc]);
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(width, 0);
+  ihdr.writeUInt32BE(height, 4);
+  ihdr.set([8, 6, 0, 0, 0], 8); // depth 8, RGBA, deflate, filter 0, no interlace
+  const rows = Buffer.alloc((width * 4 + 1) * height);
+  for (let y = 0; y < height; y++) rgba.copy(rows, y * (width * 4 + 1) + 1, y * width * 4, (y + 1) * width * 4);
+  return Buffer.concat([
+    Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]),
+    chunk('IHDR', ihdr),
+    chunk('IDAT', deflateSync(rows, { level: 9 })),
+    chunk('IEND', Buffer.alloc(0)),
+  ]);
+}
+
+/**
+ * The icon at `size` px: the on-page cursor (content.js) seen from above, a
+ * red dot in a white ring in a black ring, anti-aliased by 4 × 4 samples per
+ * pixel. Radii as the cursor's: red to 11/17, white to 14/17, black to 1.
+ */
+export function iconRgba(size) {
+  const rings = [
+    [11 / 17, [255, 0, 80]],
+    [14 / 17, [255, 255, 255]],
+    [1, [0, 0, 0]],
+  ];
+  const out = Buffer.alloc(size * size * 4);
+  const r = size / 2;
+  for (let y = 0; y < size; y++) {
+    for (let x = 0; x < size; x++) {
+      const sum = [0, 0, 0, 0];
+      for (let k = 0; k < 16; k++) {
+        const d = Math.hypot(x + ((k % 4) + 0.5) / 4 - r, y + (Math.floor(k / 4) + 0.5) / 4 - r) / r;
+        const ring = rings.find(([edge]) => d <= edge);
+        if (!ring) continue;
+        for (let c = 0; c < 3; c++) sum[c] += ring[1][c];
+        sum[3]++;
+      }
+      const i = (y * size + x) * 4;
+      if (sum[3] === 0) continue;
+      for (let c = 0; c < 3; c++) out[i + c] = Math.round(sum[c] / sum[3]);
+      out[i + 3] = Math.round((255 * sum[3]) / 16);
+    }
+  }
+  return out;
+}
+
 // ---- the extension ----
 
 /** Every file under `dir`, as paths relative to it with '/', sorted. */
@@ -132,6 +194,8 @@ export function listFiles(dir) {
 function manifest() {
   const m = JSON.parse(readFileSync(path.join(SOURCE, 'manifest.json'), 'utf8'));
   m.version = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8')).version;
+  m.icons = Object.fromEntries(ICON_SIZES.map((n) => [String(n), `icons/icon-${n}.png`]));
+  m.action.default_icon = m.icons;
   if (!existsSync(path.join(ROOT, CLICK_MODEL))) {
     for (const w of m.web_accessible_resources) w.resources = w.resources.filter((r) => r !== CLICK_MODEL);
   }
@@ -148,6 +212,8 @@ export function buildExtension() {
   cpSync(SOURCE, EXTENSION_DIR, { recursive: true });
   writeFileSync(path.join(EXTENSION_DIR, 'manifest.json'), `${JSON.stringify(manifest(), null, 2)}\n`);
   cpSync(path.join(ROOT, 'js'), path.join(EXTENSION_DIR, 'js'), { recursive: true, filter: (f) => !f.endsWith('.d.ts') && path.basename(f) !== 'node.js' });
+  mkdirSync(path.join(EXTENSION_DIR, 'icons'));
+  for (const n of ICON_SIZES) writeFileSync(path.join(EXTENSION_DIR, 'icons', `icon-${n}.png`), writePng(n, n, iconRgba(n)));
   mkdirSync(path.join(EXTENSION_DIR, 'pkg'));
   for (const f of PKG_FILES) cpSync(path.join(pkg, f), path.join(EXTENSION_DIR, 'pkg', f));
   const names = listFiles(EXTENSION_DIR);

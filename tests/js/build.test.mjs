@@ -133,6 +133,8 @@ test('the extension: Manifest V3, the fewest permissions, nothing remote, every 
     m.action.default_popup,
     ...m.content_scripts.flatMap((c) => c.js),
     ...m.web_accessible_resources.flatMap((w) => w.resources),
+    ...Object.values(m.icons),
+    ...Object.values(m.action.default_icon),
     'offscreen.html',
     'camera.html',
     'js/index.js',
@@ -147,4 +149,31 @@ test('the extension: Manifest V3, the fewest permissions, nothing remote, every 
     assert.doesNotMatch(text, /<script[^>]+src="(https?:)?\/\/|import\s*\(?\s*['"]https?:|from\s+['"]https?:/, f);
   }
   assert.deepEqual(readFileSync(path.join(EXT, 'pkg/finger_mouse_bg.wasm')), readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm')));
+});
+
+test('the extension icons: valid PNGs of their sizes, the red dot in the middle, the corners transparent', async () => {
+  const { ICON_SIZES } = await import('../../scripts/extension.mjs');
+  const { crc32, inflateSync } = await import('node:zlib');
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  assert.deepEqual(Object.keys(m.icons).map(Number), ICON_SIZES);
+  assert.ok(ICON_SIZES.includes(128), 'the store needs a 128 px icon');
+  for (const n of ICON_SIZES) {
+    const png = readFileSync(path.join(EXT, m.icons[n]));
+    assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+    const chunks = {};
+    for (let p = 8; p < png.length; ) {
+      const len = png.readUInt32BE(p);
+      const type = png.toString('latin1', p + 4, p + 8);
+      assert.equal(crc32(png.subarray(p + 4, p + 8 + len)), png.readUInt32BE(p + 8 + len), `${n}: ${type} CRC`);
+      chunks[type] = png.subarray(p + 8, p + 8 + len);
+      p += 12 + len;
+    }
+    assert.deepEqual(Object.keys(chunks), ['IHDR', 'IDAT', 'IEND']);
+    assert.deepEqual([chunks.IHDR.readUInt32BE(0), chunks.IHDR.readUInt32BE(4), chunks.IHDR[8], chunks.IHDR[9]], [n, n, 8, 6]);
+    const rows = inflateSync(chunks.IDAT);
+    assert.equal(rows.length, (n * 4 + 1) * n);
+    const px = (x, y) => [...rows.subarray(y * (n * 4 + 1) + 1 + x * 4, y * (n * 4 + 1) + 5 + x * 4)];
+    assert.deepEqual(px(n >> 1, n >> 1), [255, 0, 80, 255], `${n}: the middle`);
+    assert.equal(px(0, 0)[3], 0, `${n}: a corner`);
+  }
 });
