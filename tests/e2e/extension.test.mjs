@@ -30,7 +30,8 @@ import { after, before, test } from 'node:test';
 import { launchChromium, watchPage } from './browser.mjs';
 import { ROOT, clip as writeClip, problems } from './helpers.mjs';
 
-const EXT = path.join(ROOT, 'dist', 'extension');
+// FINGER_MOUSE_EXTENSION: another unpacked build to test (default: the build's).
+const EXT = process.env.FINGER_MOUSE_EXTENSION ? path.resolve(process.env.FINGER_MOUSE_EXTENSION) : path.join(ROOT, 'dist', 'extension');
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const VIEWPORT = { width: 1024, height: 640 };
 
