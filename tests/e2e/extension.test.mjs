@@ -11,7 +11,8 @@
 //   3. a second tab, brought to the front, takes the pointer over: only it
 //      gets frames, the first tab's cursor is hidden; a navigation in it
 //      keeps the pointer; a browser page (chrome://version) pauses it
-//   4. Pause / Resume, and the settings kept in chrome.storage
+//   4. Pause / Resume, the settings kept in chrome.storage, the keyboard
+//      commands, a service worker stopped and started again
 //   5. Stop: the camera tracks end and the offscreen document closes
 //
 // and, in a second browser whose camera is behind the permission prompt,
@@ -279,6 +280,28 @@ test('the keyboard commands: toggle stops and starts, pause pauses and resumes',
   await command('toggle');
   await until('the pointer to start again', async () => (await status()).phase === 'on');
   await until('the first page to get frames again', async () => (await cursor(pages.first)).status !== null && (await status()).reachable);
+});
+
+test('a service worker that Chromium stops and starts again takes the pointer up where it was', async () => {
+  const a = pages.first;
+  await sw.evaluate(() => {
+    globalThis.oldWorker = true;
+  });
+  const cdp = await context.newCDPSession(a);
+  await cdp.send('ServiceWorker.enable');
+  await cdp.send('ServiceWorker.stopAllWorkers');
+  await cdp.detach();
+  // The offscreen document's next frame wakes a new service worker, which
+  // reads chrome.storage.session and follows the active tab again.
+  sw = await until('a new service worker', async () => {
+    for (const w of context.serviceWorkers()) {
+      if (await w.evaluate(() => globalThis.oldWorker !== true && globalThis.fingerMouse.status.phase === 'on').catch(() => false)) return w;
+    }
+    return null;
+  });
+  const from = (await cursor(a)).frames;
+  await until('the page to get frames from the new worker', async () => (await cursor(a)).frames >= from + 10);
+  assert.equal((await status()).reachable, true);
 });
 
 test('Stop ends the camera tracks and closes the offscreen document', async () => {
