@@ -39,9 +39,10 @@ const VIEWPORT = { width: 1024, height: 640 };
 // A button that fills the viewport: wherever the relative cursor rests, a
 // dwell lands on it. Every click it gets is recorded with its isTrusted.
 const PAGE = (title) => `<!doctype html><html lang="en"><meta charset="utf-8"><title>${title}</title>
-<style>html, body { margin: 0; height: 100%; } button { position: fixed; inset: 0; width: 100%; height: 100%; font-size: 2rem; }</style>
 <button id="big">${title}</button>
 <script>
+  document.body.style.margin = '0';
+  document.getElementById('big').style.cssText = 'position: fixed; inset: 0; width: 100%; height: 100%; font-size: 2rem;';
   window.__clicks = [];
   window.__events = [];
   for (const type of ['pointerover', 'pointerenter', 'pointermove', 'pointerdown', 'pointerup', 'mouseover', 'mousemove', 'mousedown', 'mouseup', 'click']) {
@@ -64,7 +65,14 @@ before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
   const clip = writeClip(tmp, 'hold');
   server = http.createServer((req, res) => {
-    res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Cache-Control': 'no-store' });
+    // A strict CSP, as many sites send: nothing may load or apply but the
+    // page's own inline script (its styles are set through the CSSOM). The
+    // extension's modules and the cursor's style must not be refused.
+    res.writeHead(200, {
+      'Content-Type': 'text/html; charset=utf-8',
+      'Cache-Control': 'no-store',
+      'Content-Security-Policy': "default-src 'none'; script-src 'unsafe-inline'",
+    });
     res.end(PAGE(req.url.slice(1) || 'home'));
   });
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
