@@ -14,10 +14,12 @@ import { pointerOptions } from './settings.js';
 // An offscreen document is never rendered, so neither requestAnimationFrame
 // nor requestVideoFrameCallback ever calls back in it. Here the <video>'s
 // requestVideoFrameCallback is a timer that calls back once the video has
-// presented a new frame (its currentTime moved), with the metadata FingerMouse reads.
+// presented a new frame (its currentTime moved), with the metadata
+// FingerMouse reads. (The document has one <video>: FingerMouse's.)
 const POLL_MS = 8;
 const callbacks = new Map();
 let nextCallback = 1;
+let presented = 0;
 HTMLVideoElement.prototype.requestVideoFrameCallback = function requestVideoFrameCallback(cb) {
   const id = nextCallback++;
   const from = this.currentTime;
@@ -28,8 +30,7 @@ HTMLVideoElement.prototype.requestVideoFrameCallback = function requestVideoFram
       return;
     }
     callbacks.delete(id);
-    this.presented = (this.presented ?? 0) + 1;
-    cb(performance.now(), { presentedFrames: this.presented, mediaTime: this.currentTime });
+    cb(performance.now(), { presentedFrames: ++presented, mediaTime: this.currentTime });
   };
   callbacks.set(id, setTimeout(poll, POLL_MS));
   return id;
