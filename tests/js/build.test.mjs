@@ -74,3 +74,123 @@ test('npm pack would ship only the consumer package', () => {
     assert.ok(files.includes(f), `${f} is not packed`);
   }
 });
+
+// ---- the browser extension (scripts/extension.mjs) ----
+
+const EXT = path.join(ROOT, 'dist', 'extension');
+const ZIP = path.join(ROOT, 'dist', 'finger-mouse-extension.zip');
+const hasUnzip = (() => {
+  try {
+    execFileSync('unzip', ['-v'], { stdio: 'ignore' });
+    return true;
+  } catch {
+    return false;
+  }
+})();
+
+test('dist/finger-mouse-extension.zip holds exactly dist/extension/, byte for byte, and is what writeZip makes of it', async () => {
+  const { listFiles, readZip, writeZip } = await import('../../scripts/extension.mjs');
+  const names = listFiles(EXT);
+  const zip = readFileSync(ZIP);
+  const entries = readZip(zip);
+  assert.deepEqual(entries.map((e) => e.name), names);
+  for (const e of entries) assert.deepEqual(e.data, readFileSync(path.join(EXT, e.name)), e.name);
+  // The same files give the same bytes (fixed timestamps, sorted names).
+  assert.deepEqual(writeZip(names.map((name) => ({ name, data: readFileSync(path.join(EXT, name)) }))), zip);
+});
+
+test('unzip lists the extension zip as readZip does and finds no error in it', { skip: !hasUnzip && 'unzip is not installed' }, async () => {
+  const { readZip } = await import('../../scripts/extension.mjs');
+  const listed = execFileSync('unzip', ['-Z1', ZIP], { encoding: 'utf8' }).trim().split('\n');
+  assert.deepEqual(listed, readZip(readFileSync(ZIP)).map((e) => e.name));
+  execFileSync('unzip', ['-tq', ZIP], { stdio: 'ignore' });
+});
+
+test('writeZip: stored and deflated entries, an empty file, a UTF-8 name; readZip and unzip read them back', async () => {
+  const { readZip, writeZip } = await import('../../scripts/extension.mjs');
+  const { randomBytes } = await import('node:crypto');
+  const files = [
+    { name: 'empty.txt', data: Buffer.alloc(0) },
+    { name: 'a/b/repeat.txt', data: Buffer.from('finger '.repeat(1000)) },
+    { name: 'noise.bin', data: randomBytes(4096) }, // incompressible: stored
+    { name: 'dossier/é—ü.txt', data: Buffer.from('ünïcödé') },
+  ];
+  const zip = writeZip(files);
+  assert.deepEqual(readZip(zip), files);
+  // Method field of each local header: deflated where that is smaller (the repeats), else stored.
+  const methods = [];
+  for (let p = 0; zip.readUInt32LE(p) === 0x04034b50; p += 30 + zip.readUInt16LE(p + 26) + zip.readUInt32LE(p + 18)) methods.push(zip.readUInt16LE(p + 8));
+  assert.deepEqual(methods, [0, 8, 0, 0]);
+  const bad = Buffer.from(zip);
+  bad[30 + 'empty.txt'.length + 30 + 'a/b/repeat.txt'.length + 5] ^= 0xff; // inside the deflated repeats
+  assert.throws(() => readZip(bad), /CRC-32|invalid|incorrect/i);
+  if (hasUnzip) {
+    const { mkdtempSync, rmSync, writeFileSync } = await import('node:fs');
+    const { tmpdir } = await import('node:os');
+    const dir = mkdtempSync(path.join(tmpdir(), 'finger-mouse-zip-'));
+    try {
+      writeFileSync(path.join(dir, 't.zip'), zip);
+      for (const f of files) assert.deepEqual(execFileSync('unzip', ['-p', path.join(dir, 't.zip'), f.name]), f.data, f.name);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  }
+});
+
+test('the extension: Manifest V3, the fewest permissions, nothing remote, every file it names present', () => {
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  assert.equal(m.manifest_version, 3);
+  assert.equal(m.version, pkgJson.version);
+  assert.deepEqual(m.permissions, ['offscreen', 'storage']);
+  assert.equal(m.host_permissions, undefined);
+  assert.equal(m.optional_permissions, undefined);
+  assert.equal(m.content_security_policy.extension_pages, "script-src 'self' 'wasm-unsafe-eval'; object-src 'self'");
+  const named = [
+    m.background.service_worker,
+    m.action.default_popup,
+    ...m.content_scripts.flatMap((c) => c.js),
+    ...m.web_accessible_resources.flatMap((w) => w.resources),
+    ...Object.values(m.icons),
+    ...Object.values(m.action.default_icon),
+    'offscreen.html',
+    'camera.html',
+    'js/index.js',
+    'pkg/finger_mouse.js',
+    'pkg/finger_mouse_bg.wasm',
+  ];
+  for (const f of named) assert.ok(existsSync(path.join(EXT, f)), `dist/extension/${f} is missing`);
+  assert.equal(m.web_accessible_resources.some((w) => w.resources.includes('js/click_model.js')), existsSync(path.join(ROOT, 'js/click_model.js')));
+  // No page or script of the extension loads anything from outside it.
+  for (const f of named.filter((n) => /\.(html|js)$/.test(n))) {
+    const text = readFileSync(path.join(EXT, f), 'utf8');
+    assert.doesNotMatch(text, /<script[^>]+src="(https?:)?\/\/|import\s*\(?\s*['"]https?:|from\s+['"]https?:/, f);
+  }
+  assert.deepEqual(readFileSync(path.join(EXT, 'pkg/finger_mouse_bg.wasm')), readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm')));
+});
+
+test('the extension icons: valid PNGs of their sizes, the red dot in the middle, the corners transparent', async () => {
+  const { ICON_SIZES } = await import('../../scripts/extension.mjs');
+  const { crc32, inflateSync } = await import('node:zlib');
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  assert.deepEqual(Object.keys(m.icons).map(Number), ICON_SIZES);
+  assert.ok(ICON_SIZES.includes(128), 'the store needs a 128 px icon');
+  for (const n of ICON_SIZES) {
+    const png = readFileSync(path.join(EXT, m.icons[n]));
+    assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+    const chunks = {};
+    for (let p = 8; p < png.length; ) {
+      const len = png.readUInt32BE(p);
+      const type = png.toString('latin1', p + 4, p + 8);
+      assert.equal(crc32(png.subarray(p + 4, p + 8 + len)), png.readUInt32BE(p + 8 + len), `${n}: ${type} CRC`);
+      chunks[type] = png.subarray(p + 8, p + 8 + len);
+      p += 12 + len;
+    }
+    assert.deepEqual(Object.keys(chunks), ['IHDR', 'IDAT', 'IEND']);
+    assert.deepEqual([chunks.IHDR.readUInt32BE(0), chunks.IHDR.readUInt32BE(4), chunks.IHDR[8], chunks.IHDR[9]], [n, n, 8, 6]);
+    const rows = inflateSync(chunks.IDAT);
+    assert.equal(rows.length, (n * 4 + 1) * n);
+    const px = (x, y) => [...rows.subarray(y * (n * 4 + 1) + 1 + x * 4, y * (n * 4 + 1) + 5 + x * 4)];
+    assert.deepEqual(px(n >> 1, n >> 1), [255, 0, 80, 255], `${n}: the middle`);
+    assert.equal(px(0, 0)[3], 0, `${n}: a corner`);
+  }
+});

@@ -1,0 +1,369 @@
+// The browser extension (dist/extension/, built by scripts/extension.mjs)
+// loaded unpacked into headless Chromium, the fake camera playing the
+// "hold" scene (the tip moves, then rests for 4 s). Each step goes on from
+// the one before, in one browser, as a person would use it:
+//
+//   1. the popup (opened in a tab) starts the pointer; the popup's own tab
+//      is an extension page, where no content script runs: paused, and the
+//      popup says so
+//   2. a page of the test's own: the cursor is drawn and a dwell clicks its
+//      button
+//   3. a second tab, brought to the front, takes the pointer over: only it
+//      gets frames, the first tab's cursor is hidden; a navigation in it
+//      keeps the pointer; a browser page (chrome://version) pauses it
+//   4. Pause / Resume, the settings kept in chrome.storage, the keyboard
+//      commands, a service worker stopped and started again
+//   5. Stop: the camera tracks end and the offscreen document closes
+//
+// and, in a second browser whose camera is behind the permission prompt,
+// the tab that asks for the camera.
+//
+// Which tab gets frames is read from the cursor's data-frames (frames drawn
+// on that page); the service worker's state from globalThis.fingerMouse.
+
+import assert from 'node:assert/strict';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import http from 'node:http';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { launchChromium, watchPage } from './browser.mjs';
+import { ROOT, clip as writeClip, problems } from './helpers.mjs';
+
+// FINGER_MOUSE_EXTENSION: another unpacked build to test (default: the build's).
+const EXT = process.env.FINGER_MOUSE_EXTENSION ? path.resolve(process.env.FINGER_MOUSE_EXTENSION) : path.join(ROOT, 'dist', 'extension');
+const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+const VIEWPORT = { width: 1024, height: 640 };
+
+// A button that fills the viewport: wherever the relative cursor rests, a
+// dwell lands on it. Every click it gets is recorded with its isTrusted.
+const PAGE = (title) => `<!doctype html><html lang="en"><meta charset="utf-8"><title>${title}</title>
+<button id="big">${title}</button>
+<script>
+  document.body.style.margin = '0';
+  document.getElementById('big').style.cssText = 'position: fixed; inset: 0; width: 100%; height: 100%; font-size: 2rem;';
+  window.__clicks = [];
+  window.__events = [];
+  for (const type of ['pointerover', 'pointerenter', 'pointermove', 'pointerdown', 'pointerup', 'mouseover', 'mousemove', 'mousedown', 'mouseup', 'click']) {
+    document.addEventListener(type, (e) => window.__events.push(type), true);
+  }
+  document.getElementById('big').addEventListener('click', (e) => window.__clicks.push({ trusted: e.isTrusted, x: e.clientX, y: e.clientY }));
+</script></html>`;
+
+let tmp;
+let server;
+let base;
+let context;
+let sw;
+let id;
+let popup;
+const pages = {};
+const logs = [];
+
+before(async () => {
+  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
+  const clip = writeClip(tmp, 'hold');
+  server = http.createServer((req, res) => {
+    // A strict CSP, as many sites send: nothing may load or apply but the
+    // page's own inline script (its styles are set through the CSSOM). The
+    // extension's modules and the cursor's style must not be refused.
+    res.writeHead(200, {
+      'Content-Type': 'text/html; charset=utf-8',
+      'Cache-Control': 'no-store',
+      'Content-Security-Policy': "default-src 'none'; script-src 'unsafe-inline'",
+    });
+    res.end(PAGE(req.url.slice(1) || 'home'));
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  base = `http://127.0.0.1:${server.address().port}`;
+  context = await launchChromium({
+    fakeVideo: clip.file,
+    viewport: VIEWPORT,
+    extraArgs: ['--headless=new', `--disable-extensions-except=${EXT}`, `--load-extension=${EXT}`],
+  });
+  sw = context.serviceWorkers()[0] ?? (await context.waitForEvent('serviceworker'));
+  id = new URL(sw.url()).host;
+});
+
+after(async () => {
+  await context?.close();
+  await new Promise((r) => (server ? server.close(r) : r()));
+  if (tmp) rmSync(tmp, { recursive: true, force: true });
+});
+
+const status = () => sw.evaluate(() => ({ ...globalThis.fingerMouse.status }));
+const offscreenDocuments = () => sw.evaluate(() => chrome.runtime.getContexts({ contextTypes: ['OFFSCREEN_DOCUMENT'] }).then((c) => c.length));
+/** Frames drawn on `page` (its cursor's data-frames), and whether its cursor shows. */
+const cursor = (page) =>
+  page.evaluate(() => {
+    const c = document.querySelector('finger-mouse-cursor');
+    return { frames: Number(c?.dataset.frames ?? 0), shown: Boolean(c && !c.hidden), status: c?.dataset.status ?? null };
+  });
+async function until(what, fn, timeout = 15000) {
+  const end = Date.now() + timeout;
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+async function openPage(name) {
+  const page = await context.newPage();
+  logs.push(watchPage(page));
+  await page.goto(`${base}/${name}`, { waitUntil: 'load' });
+  pages[name] = page;
+  return page;
+}
+
+test('the manifest asks for no more than it needs, and its CSP allows nothing remote', () => {
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  assert.equal(m.manifest_version, 3);
+  assert.deepEqual(m.permissions, ['offscreen', 'storage']);
+  assert.equal(m.host_permissions, undefined);
+  assert.equal(m.content_security_policy.extension_pages, "script-src 'self' 'wasm-unsafe-eval'; object-src 'self'");
+  assert.deepEqual(Object.keys(m.commands).sort(), ['pause', 'toggle']);
+});
+
+test('the popup starts the pointer; on its own extension page the pointer pauses and the popup says why', async () => {
+  popup = await context.newPage();
+  const log = watchPage(popup);
+  logs.push(log);
+  await popup.goto(`chrome-extension://${id}/popup.html`);
+  const start = popup.getByRole('button', { name: /^Start/ });
+  const stop = popup.getByRole('button', { name: /^Stop/ });
+  assert.equal(await stop.isDisabled(), true);
+  await start.focus();
+  await popup.keyboard.press('Enter');
+  await until('the camera to start', async () => (await status()).phase === 'on');
+  assert.equal(await offscreenDocuments(), 1);
+  // The popup's tab is the active tab and no content script runs there.
+  const s = await status();
+  assert.equal(s.reachable, false);
+  await until('the popup to say the pointer is paused here', async () => /^Paused on this page/.test(await popup.locator('#state').textContent()));
+  // Start turned disabled, so the focus went to Stop, not to the page.
+  assert.equal(await popup.evaluate(() => document.activeElement?.id), 'stop');
+  assert.match(await popup.locator('#keys').textContent(), /Alt\+Shift\+M starts or stops, Alt\+Shift\+K pauses/);
+  // The popup's own preview of the camera.
+  await until('the preview to play', () => popup.evaluate(() => document.getElementById('preview').videoWidth > 0));
+  // Every enabled control is reached with Tab, in order, and axe finds nothing at any impact.
+  const order = [];
+  for (let i = 0; i < 5; i++) {
+    await popup.keyboard.press('Tab');
+    order.push(await popup.evaluate(() => document.activeElement?.id));
+  }
+  assert.deepEqual(order, ['pause', 'dwell', 'dwell-time', 'mapping', 'mirror'], 'Tab from Stop (Start is disabled)');
+  await popup.evaluate(AXE);
+  const violations = await popup.evaluate(async () => (await globalThis.axe.run(document)).violations.map((v) => `${v.id}: ${v.help}`));
+  assert.deepEqual(violations, []);
+  assert.deepEqual(problems(log), []);
+});
+
+test('on a page of its own, the cursor follows the frames and a dwell clicks the button under it', async () => {
+  const a = await openPage('first');
+  await a.bringToFront();
+  await until('the first page to get frames', async () => (await cursor(a)).frames >= 10);
+  const s = await status();
+  assert.equal(s.reachable, true);
+  assert.deepEqual(s.viewport, VIEWPORT);
+  await until('a dwell click on the button', () => a.evaluate(() => window.__clicks.length > 0), 20000);
+  const [click] = await a.evaluate(() => window.__clicks);
+  assert.equal(click.trusted, false, 'the click is the extension’s, not the browser’s');
+  const events = await a.evaluate(() => window.__events);
+  const upTo = events.slice(0, events.indexOf('click') + 1);
+  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
+  if (m.web_accessible_resources[0].resources.includes('js/click_model.js')) {
+    // The package's click model: hover first, then a press and release as a mouse makes them.
+    assert.ok(upTo.includes('pointerover') && upTo.includes('mouseover'), upTo.join(' '));
+    assert.deepEqual(upTo.filter((t) => /down|up|click/.test(t)), ['pointerdown', 'mousedown', 'pointerup', 'mouseup', 'click']);
+    assert.ok(click.x >= 0 && click.x < s.viewport.width && click.y >= 0 && click.y < s.viewport.height, `click at ${click.x}, ${click.y}`);
+    assert.notDeepEqual([click.x, click.y], [0, 0], 'clientX/Y at the cursor, not the 0, 0 of element.click()');
+  } else {
+    // Without it (js/click_model.js not built in), the dwell only activates the element.
+    assert.deepEqual(upTo, ['click']);
+  }
+  assert.match(await popup.locator('#state').textContent(), /^On: (following the fingertip|looking|the marker)/);
+});
+
+test('a second tab takes the pointer over when it becomes active, and keeps it across a navigation', async () => {
+  const a = pages.first;
+  const b = await openPage('second');
+  await b.bringToFront();
+  await until('the second page to get frames', async () => (await cursor(b)).frames >= 10);
+  const before = await cursor(a);
+  assert.equal(before.shown, false, 'the first tab’s cursor is hidden');
+  await until('70 more frames on the second page', async () => (await cursor(b)).frames >= 80);
+  const relayMs = await b.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.relayMs);
+  console.log(`# relay from the offscreen document to the active tab's content script: median ${relayMs} ms over the last 64 frames`);
+  const later = await cursor(a);
+  assert.equal(later.frames, before.frames, 'the first tab gets no frames once the second is active');
+  // A navigation in the active tab: the new page's content script takes over.
+  await b.goto(`${base}/third`, { waitUntil: 'load' });
+  await until('the navigated page to get frames', async () => (await cursor(b)).frames >= 10);
+  assert.equal(await b.title(), 'third');
+  // And back to the first tab: it gets the frames again.
+  await a.bringToFront();
+  await until('the first page to get frames again', async () => (await cursor(a)).frames > later.frames + 10);
+  const back = await cursor(b);
+  await new Promise((r) => setTimeout(r, 500));
+  assert.equal((await cursor(b)).frames, back.frames, 'the second tab gets no frames once the first is active again');
+  assert.equal((await cursor(b)).shown, false);
+});
+
+test('on a browser page (chrome://version) the pointer pauses and the popup says so; the next page resumes it', async () => {
+  const a = pages.first;
+  const browserPage = await context.newPage();
+  await browserPage.goto('chrome://version');
+  await browserPage.bringToFront();
+  await until('the pointer to pause on the browser page', async () => !(await status()).reachable);
+  await until('the popup to say so', async () => /^Paused on this page/.test(await popup.locator('#state').textContent()));
+  assert.equal((await cursor(a)).shown, false);
+  await browserPage.close();
+  await a.bringToFront();
+  const from = (await cursor(a)).frames;
+  await until('the first page to get frames again', async () => (await cursor(a)).frames >= from + 10);
+  assert.equal((await status()).reachable, true);
+});
+
+test('Pause in the popup holds the pointer on the page until Resume; the settings are kept in chrome.storage', async () => {
+  const a = pages.first;
+  const pause = popup.getByRole('button', { name: 'Pause' });
+  await pause.click();
+  assert.equal(await popup.getByRole('button', { name: 'Resume' }).getAttribute('aria-pressed'), 'true');
+  await until('the cursor to show paused', async () => (await cursor(a)).status === 'paused');
+  const held = await cursor(a);
+  await until('10 more frames, all paused', async () => {
+    const c = await cursor(a);
+    assert.equal(c.status, 'paused');
+    return c.frames >= held.frames + 10;
+  });
+  assert.match(await popup.locator('#state').textContent(), /^Paused: press Resume/);
+  await popup.getByRole('button', { name: 'Resume' }).click();
+  await until('the cursor to move again', async () => (await cursor(a)).status !== 'paused');
+  // Settings: what the popup changes is kept, checked, and reaches the form again.
+  await popup.locator('#dwell-time').fill('2000');
+  await popup.locator('#dwell-time').dispatchEvent('change');
+  await popup.getByLabel('Mapping').selectOption('absolute');
+  await until('the settings to be kept', () =>
+    sw.evaluate(async () => {
+      const { settings } = await chrome.storage.local.get('settings');
+      return settings?.dwellTime === 2000 && settings.mapping === 'absolute';
+    }),
+  );
+  await popup.getByLabel('Click by holding still').uncheck();
+  await until('the dwell time to be disabled with dwell off', () => popup.locator('#dwell-time').isDisabled());
+  // The running pointer gets the change: with dwell off, no dwell ring
+  // fills over a whole loop of the clip (200 frames, the 120-frame rest
+  // included); with it on again, one does.
+  const lastState = () => sw.evaluate(() => globalThis.fingerMouse.lastState);
+  await new Promise((r) => setTimeout(r, 300));
+  const from = (await status()).frames;
+  while ((await status()).frames < from + 200) {
+    assert.equal((await lastState()).dwellProgress, 0, 'no dwell progress with dwell off');
+    await new Promise((r) => setTimeout(r, 30));
+  }
+  await popup.reload();
+  assert.equal(await popup.locator('#dwell-time').inputValue(), '2000');
+  assert.equal(await popup.getByLabel('Click by holding still').isChecked(), false);
+  assert.equal(await popup.getByLabel('Mapping').inputValue(), 'absolute');
+  await popup.getByLabel('Click by holding still').check();
+  await popup.getByLabel('Mapping').selectOption('relative');
+  await until('dwell progress again with dwell on', async () => (await lastState()).dwellProgress > 0, 20000);
+});
+
+test('the keyboard commands: toggle stops and starts, pause pauses and resumes', async () => {
+  // Headless Chromium cannot press an extension's shortcut; the commands'
+  // handler is called as chrome.commands.onCommand calls it (the keys bound
+  // are checked in the popup test).
+  const command = (name) => sw.evaluate((n) => globalThis.fingerMouse.command(n), name);
+  await command('pause');
+  assert.equal((await status()).paused, true);
+  await until('the cursor to show paused', async () => (await cursor(pages.first)).status === 'paused');
+  await command('pause');
+  assert.equal((await status()).paused, false);
+  await command('toggle');
+  assert.equal((await status()).phase, 'stopped');
+  assert.equal(await offscreenDocuments(), 0);
+  await command('toggle');
+  await until('the pointer to start again', async () => (await status()).phase === 'on');
+  await until('the first page to get frames again', async () => (await cursor(pages.first)).status !== null && (await status()).reachable);
+});
+
+test('a service worker that Chromium stops and starts again takes the pointer up where it was', async () => {
+  const a = pages.first;
+  await sw.evaluate(() => {
+    globalThis.oldWorker = true;
+  });
+  const cdp = await context.newCDPSession(a);
+  await cdp.send('ServiceWorker.enable');
+  await cdp.send('ServiceWorker.stopAllWorkers');
+  await cdp.detach();
+  // The offscreen document's next frame wakes a new service worker, which
+  // reads chrome.storage.session and follows the active tab again.
+  sw = await until('a new service worker', async () => {
+    for (const w of context.serviceWorkers()) {
+      if (await w.evaluate(() => globalThis.oldWorker !== true && globalThis.fingerMouse.status.phase === 'on').catch(() => false)) return w;
+    }
+    return null;
+  });
+  const from = (await cursor(a)).frames;
+  await until('the page to get frames from the new worker', async () => (await cursor(a)).frames >= from + 10);
+  assert.equal((await status()).reachable, true);
+});
+
+test('Stop ends the camera tracks and closes the offscreen document', async () => {
+  const a = pages.first;
+  // Pressed in the popup's tab without bringing it to the front: the first
+  // page stays the active one, with its cursor shown until Stop.
+  assert.equal((await cursor(a)).shown, true);
+  await popup.getByRole('button', { name: /^Stop/ }).click();
+  await until('the pointer to stop', async () => (await status()).phase === 'stopped');
+  const stopped = await sw.evaluate(() => globalThis.fingerMouse.lastStop);
+  assert.ok(stopped.tracks.length >= 1, 'the offscreen document had a camera track');
+  assert.deepEqual(stopped.tracks, stopped.tracks.map(() => 'ended'));
+  assert.equal(await offscreenDocuments(), 0);
+  const gone = await cursor(a);
+  assert.equal(gone.shown, false, 'the cursor is gone from the page');
+  await new Promise((r) => setTimeout(r, 500));
+  assert.equal((await cursor(a)).frames, gone.frames, 'no frames after Stop');
+  assert.equal(await popup.locator('#state').textContent(), 'Stopped.');
+  assert.equal(await popup.evaluate(() => document.activeElement?.id), 'start');
+  for (const log of logs) assert.deepEqual(problems(log), []);
+});
+
+test('without the camera permission, Start opens a tab that asks for it, and the pointer starts once it is given', async () => {
+  // A second browser whose fake camera is behind the permission prompt
+  // (no --use-fake-ui-for-media-stream): the offscreen document cannot ask.
+  const ctx = await launchChromium({
+    viewport: VIEWPORT,
+    extraArgs: [
+      '--headless=new',
+      '--use-fake-device-for-media-stream',
+      `--disable-extensions-except=${EXT}`,
+      `--load-extension=${EXT}`,
+    ],
+  });
+  try {
+    const worker = ctx.serviceWorkers()[0] ?? (await ctx.waitForEvent('serviceworker'));
+    const origin = `chrome-extension://${new URL(worker.url()).host}`;
+    const phase = () => worker.evaluate(() => globalThis.fingerMouse.status.phase);
+    const p = await ctx.newPage();
+    await p.goto(`${origin}/popup.html`);
+    const asked = ctx.waitForEvent('page', (pg) => pg.url() === `${origin}/camera.html`);
+    await p.getByRole('button', { name: /^Start/ }).click();
+    const camera = await asked;
+    await until('the permission phase', async () => (await phase()) === 'permission');
+    assert.match(await p.locator('#state').textContent(), /needs the camera: allow it in the tab that opened/);
+    // (Playwright cannot name an extension's origin: the grant is for every origin.)
+    const closed = camera.waitForEvent('close');
+    await ctx.grantPermissions(['camera']);
+    // The tab's first request may still be waiting on the prompt, which the
+    // grant answers; else the button asks again. Either way the tab closes.
+    if (!camera.isClosed()) await camera.getByRole('button', { name: 'Allow the camera' }).click().catch(() => {});
+    await closed;
+    await until('the pointer to start', async () => (await phase()) === 'on');
+  } finally {
+    await ctx.close();
+  }
+});
