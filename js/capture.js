@@ -9,7 +9,13 @@
 //                 the browser converts (I420/NV12 → RGBA) and writes only the
 //                 region's rows, each at its place in the full-size buffer
 //                 (layout: offset of the region's first pixel, the frame's
-//                 stride). One copy, straight into wasm memory.
+//                 stride). One copy, straight into wasm memory. For an I420
+//                 frame (BT.601 limited range, what Chromium assumes without a
+//                 colour space) and a region of at most a quarter of the
+//                 frame, the region is copied as I420 into the tracker's
+//                 i420Buffer() and converted in Rust (tracker.writeI420): at
+//                 1280×720 the browser's RGBA conversion of a 164×168 region
+//                 took 0.265 ms, the I420 copy 0.004 ms.
 //   'canvas'      drawImage of the region alone into a canvas of the frame's
 //                 size, getImageData of the region, and one set() a row.
 //
@@ -43,6 +49,33 @@ export function copyRows(dest, src, rect, width) {
   }
 }
 
+/**
+ * The region widened to even sides, when `frame` is I420 in BT.601 limited
+ * range and the region is at most a quarter of the frame (the whole frame
+ * converts faster in the browser); otherwise null.
+ */
+function i420Box(frame, region, width, height) {
+  const cs = frame.colorSpace;
+  const bt601 = (cs?.matrix ?? 'smpte170m') === 'smpte170m' || cs?.matrix === 'bt470bg';
+  if (frame.format !== 'I420' || !bt601 || cs?.fullRange === true || frame.visibleRect?.x || frame.visibleRect?.y) return null;
+  const w = Math.min(width - region.x, region.width + (region.width % 2));
+  const h = Math.min(height - region.y, region.height + (region.height % 2));
+  if (w % 2 || h % 2 || w * h * 4 > width * height) return null;
+  return { x: region.x, y: region.y, width: w, height: h };
+}
+
+/** The I420 way: the region's planes into `tracker.i420Buffer()`, converted by `tracker.writeI420`. */
+async function readI420(frame, tracker, box) {
+  const buffer = tracker.i420Buffer();
+  const [y, u, v] = await frame.copyTo(buffer, { rect: box });
+  if (buffer.byteLength === 0) return false;
+  tracker.writeI420(box.x, box.y, box.width, box.height, y.offset, y.stride, u.offset, u.stride, v.offset, v.stride);
+  // i420Buffer()'s first allocation may have grown wasm memory: the view
+  // trackBuffer() checks is made again (the same one when nothing moved).
+  tracker.frameBuffer();
+  return true;
+}
+
 /** Reads the current frame of a `<video>` into RGBA frame buffers, whole or by region. */
 export class FrameReader {
   #kind;
@@ -66,10 +99,11 @@ export class FrameReader {
   /**
    * Writes the video's current frame (`width × height`) into `dest` (`width ×
    * height × 4` bytes, such as `tracker.frameBuffer()`), only `rect` of it
-   * when given (clipped to the frame). Resolves to false when nothing could be
-   * written (`dest` was detached meanwhile: wasm memory grew).
+   * when given (clipped to the frame); `tracker`, when `dest` is its frame
+   * buffer, allows the I420 way. Resolves to false when nothing could be
+   * written (a buffer was detached meanwhile: wasm memory grew).
    */
-  async read(video, dest, width, height, rect = null) {
+  async read(video, dest, width, height, rect = null, tracker = null) {
     const region = clipRegion(rect, width, height);
     if (region && (region.width === 0 || region.height === 0)) return dest.byteLength !== 0;
     if (this.#kind === 'videoframe') {
@@ -79,6 +113,8 @@ export class FrameReader {
         const v = f.visibleRect;
         if (v && (v.width !== width || v.height !== height)) throw new Error('size');
         if (dest.byteLength === 0) return false;
+        const i420 = tracker && region && i420Box(f, region, width, height);
+        if (i420) return await readI420(f, tracker, i420);
         const r = region ?? { x: 0, y: 0, width, height };
         // Relative to the visible rectangle, which is where copyTo's rect is measured from.
         const rectInFrame = { x: (v?.x ?? 0) + r.x, y: (v?.y ?? 0) + r.y, width: r.width, height: r.height };

@@ -644,10 +644,11 @@ export class FingerMouse extends EventTarget {
 
   /**
    * Writes the video's current frame into `dest` (w × h × 4 bytes of wasm
-   * memory), only `region` of it when given (js/capture.js).
+   * memory), only `region` of it when given; `tracker`'s own buffers when
+   * it is the tracker's (js/capture.js).
    */
-  #read(dest, region = null) {
-    return this.#capture.read(this.#video, dest, this.#width, this.#height, region);
+  #read(dest, region = null, tracker = null) {
+    return this.#capture.read(this.#video, dest, this.#width, this.#height, region, tracker);
   }
 
   /** How frames are read: 'videoframe' (VideoFrame.copyTo) or 'canvas'. */
@@ -698,7 +699,7 @@ export class FingerMouse extends EventTarget {
       } else {
         if (!this.#view || this.#view.byteLength === 0) this.#view = tracker.frameBuffer();
         // Only the pixels the tracker reads next (the whole frame while it searches).
-        const ok = await this.#read(this.#view, tracker.nextRegion(this.#region));
+        const ok = await this.#read(this.#view, tracker.nextRegion(this.#region), tracker);
         // Re-acquired, re-initialised or stopped while the frame was copied.
         if (!ok || tracker !== this.#tracker || this.#pending) return;
         tRead = performance.now();

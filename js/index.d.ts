@@ -168,6 +168,22 @@ export class Tracker {
    * given (no allocation per frame). `track(rgba)` copies only this box.
    */
   nextRegion(out?: Box): Box;
+  /**
+   * A view of the tracker's I420 buffer in wasm memory (room for a whole
+   * frame: `width × height × 3 / 2` bytes and a little; allocated on the
+   * first call, which may grow wasm memory): `videoFrame.copyTo(view, { rect })`
+   * of an I420 frame's region, then `writeI420`. Make it before each copy.
+   */
+  i420Buffer(): Uint8Array;
+  /**
+   * Converts the I420 block in `i420Buffer()` (`width × height` px, even
+   * `x` and `y`; the Y, U and V planes' offsets and strides as
+   * `copyTo` returned them) into the frame buffer at (`x`, `y`), BT.601
+   * limited range, with libyuv's arithmetic (Chromium's own RGBA conversion,
+   * to the level). Throws, writing nothing, for a block outside the frame
+   * or planes past the buffer.
+   */
+  writeI420(x: number, y: number, width: number, height: number, yOffset: number, yStride: number, uOffset: number, uStride: number, vOffset: number, vStride: number): void;
   /** `nextRegion()` field by field (no allocation). */
   readonly regionX: number;
   readonly regionY: number;

@@ -123,11 +123,16 @@ async function regionAgainstWhole(page) {
           }
         }
       }
-      return new VideoFrame(data, { format: 'I420', codedWidth: w, codedHeight: h, timestamp: i * 33333 });
+      // BT.601 limited range, as the conversion above (and as a camera frame without a colour space is taken).
+      const colorSpace = { matrix: 'smpte170m', primaries: 'smpte170m', transfer: 'smpte170m', fullRange: false };
+      return new VideoFrame(data, { format: 'I420', codedWidth: w, codedHeight: h, timestamp: i * 33333, colorSpace });
     };
     const frames = Array.from({ length: 80 }, (_, i) => i420(scene.render(i), i));
     const out = {};
-    for (const kind of ['videoframe', 'canvas']) {
+    // 'i420': the region read as I420 and converted in Rust (the tracker is
+    // passed), against the browser's RGBA conversion of the whole frame.
+    for (const way of ['videoframe', 'canvas', 'i420']) {
+      const kind = way === 'canvas' ? 'canvas' : 'videoframe';
       const canvas = new OffscreenCanvas(w, h);
       const reader = new FrameReader(canvas.getContext('2d', { willReadFrequently: true }), kind);
       const first = new Uint8Array(w * h * 4);
@@ -137,16 +142,20 @@ async function regionAgainstWhole(page) {
       const box = {};
       let worst = 0;
       let regions = 0;
+      // How many frames went the I420 way (writeI420 called).
+      let converted = 0;
+      const writeI420 = part.writeI420;
+      part.writeI420 = (...args) => (converted++, writeI420.apply(part, args));
       for (let i = 1; i < frames.length; i++) {
         await reader.read(frames[i], whole.frameBuffer(), w, h);
         const r = part.nextRegion(box);
         if (r.width * r.height < w * h) regions++;
-        await reader.read(frames[i], part.frameBuffer(), w, h, r);
+        await reader.read(frames[i], part.frameBuffer(), w, h, r, way === 'i420' ? part : null);
         whole.trackBuffer();
         part.trackBuffer();
         worst = Math.max(worst, Math.hypot(whole.x - part.x, whole.y - part.y));
       }
-      out[kind] = { worst, regions, frames: frames.length - 1, kept: reader.kind };
+      out[way] = { worst, regions, converted, frames: frames.length - 1, kept: reader.kind === kind };
       whole.free();
       part.free();
     }
@@ -156,15 +165,19 @@ async function regionAgainstWhole(page) {
   });
 }
 
-test('region reads track as full-frame reads do: the same tips within 0.1 px, VideoFrame.copyTo and the canvas', async () => {
+test('region reads track as full-frame reads do: the same tips within 0.1 px, VideoFrame.copyTo (RGBA, and I420 converted in Rust) and the canvas', async () => {
   const context = await launchChromium({ viewport: { width: 1280, height: 720 } });
   try {
     const page = await context.newPage();
     await page.goto(server.url, { waitUntil: 'load' });
     const result = await regionAgainstWhole(page);
     for (const [kind, r] of Object.entries(result)) {
-      console.log(`# ${kind}: region reads against whole-frame reads, largest tip difference ${r.worst.toFixed(4)} px; ${r.regions} of ${r.frames} frames read a region only`);
-      assert.equal(r.kept, kind, `the ${kind} reader kept to its way`);
+      console.log(
+        `# ${kind}: region reads against whole-frame reads, largest tip difference ${r.worst.toFixed(4)} px; ` +
+          `${r.regions} of ${r.frames} frames read a region only, ${r.converted} converted from I420 in Rust`,
+      );
+      assert.ok(r.kept, `the ${kind} reader kept to its way`);
+      assert.equal(r.converted > r.frames / 2, kind === 'i420', `${kind}: ${r.converted} frames converted from I420 in Rust`);
       assert.ok(r.worst <= 0.1, `${kind}: tips ${r.worst} px apart`);
       assert.ok(r.regions > r.frames / 2, `${kind}: only ${r.regions} frames read a region`);
     }

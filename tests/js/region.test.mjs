@@ -85,3 +85,24 @@ test('nextRegion(): the whole frame on the first frame, inside the frame, writte
   t.free();
   scene.free();
 });
+
+test('writeI420: an I420 block converted into the frame buffer at its place; bad blocks throw and write nothing', () => {
+  const scene = new Scene('518', 1);
+  const t = new Tracker(scene.render(0), scene.width, scene.height, scene.initialBox(), { seed: 1 });
+  const buf = t.i420Buffer();
+  assert.ok(buf.length >= (scene.width * scene.height * 3) / 2);
+  // A 4×2 block: grey Y 126 (128 in RGB), then red (Y 82, U 90, V 240), U and V at half resolution.
+  buf.set([126, 126, 82, 82, 126, 126, 82, 82, 128, 90, 128, 240]);
+  t.writeI420(10, 20, 4, 2, 0, 4, 8, 2, 10, 2);
+  const view = t.frameBuffer();
+  const px = (x, y) => Array.from(view.subarray(((20 + y) * scene.width + 10 + x) * 4, ((20 + y) * scene.width + 11 + x) * 4));
+  assert.deepEqual(px(0, 1), [128, 128, 128, 255]);
+  assert.deepEqual(px(3, 0), [255, 1, 1, 255], "red, to libyuv's rounding");
+  const before = Array.from(view.subarray(0, 64));
+  assert.throws(() => t.writeI420(11, 20, 4, 2, 0, 4, 8, 2, 10, 2), /writeI420\(11, 20, 4, 2\) is not allowed: the block must lie inside the 352×240 frame and start on even coordinates/);
+  assert.throws(() => t.writeI420(350, 0, 4, 2, 0, 4, 8, 2, 10, 2), /is not allowed/);
+  assert.throws(() => t.writeI420(0, 0, 4, 2, 0, 4, 8, 2, buf.length, 2), /a plane reaches past i420Buffer\(\)/);
+  assert.deepEqual(Array.from(t.frameBuffer().subarray(0, 64)), before);
+  t.free();
+  scene.free();
+});

@@ -60,6 +60,7 @@ use finger_mouse_wasm_convert::{convert, rgba};
 mod click_window;
 mod fitts_session;
 mod frame_buffer;
+mod i420;
 mod marker_finder;
 mod options;
 mod pointer;

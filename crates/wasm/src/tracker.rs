@@ -6,6 +6,7 @@ use crate::convert::{
     string, whole,
 };
 use crate::frame_buffer::FrameBuffer;
+use crate::i420::{Plane, i420_to_rgba};
 use crate::options::{Key, Options, Takes};
 use crate::rgba::{Rgba, rgba_array};
 use finger_mouse::frame::Rect;
@@ -130,6 +131,9 @@ pub struct JsTracker {
     /// `tracker.next_region()`, kept after every call that moves the
     /// tracker, for the getters.
     region: Rect,
+    /// A frame's worth of I420 (`width × height × 3 / 2` bytes, allocated on
+    /// the first `i420Buffer()`), for `writeI420`.
+    i420: Vec<u8>,
     last: Estimate,
     keys: EstimateKeys,
 }
@@ -276,6 +280,84 @@ impl JsTracker {
         #[allow(unsafe_code)]
         unsafe {
             Uint8Array::view_mut_raw(self.buffer.ptr(), len)
+        }
+    }
+
+    /// A `Uint8Array` view of the tracker's I420 buffer in wasm memory, room
+    /// for a whole frame (`width × height × 3 / 2` bytes, allocated on the
+    /// first call: that may grow wasm memory): `videoFrame.copyTo(view, {
+    /// rect })` of an I420 frame, then `writeI420`. Stale, like
+    /// `frameBuffer()`'s, when wasm memory grows: make it before each copy.
+    #[wasm_bindgen(js_name = i420Buffer)]
+    pub fn i420_buffer(&mut self) -> Uint8Array {
+        let (w, h) = self.tracker.frame_size();
+        let len = w as usize * h as usize * 3 / 2 + w as usize + h as usize + 2;
+        if self.i420.len() < len {
+            self.i420.resize(len, 0);
+        }
+        // SAFETY: as for `frame_buffer`: the view aliases `self.i420`, which
+        // is never reallocated once it has its length, and Rust reads it only
+        // inside `write_i420`, when no JavaScript runs.
+        #[allow(unsafe_code)]
+        unsafe {
+            Uint8Array::view_mut_raw(self.i420.as_mut_ptr(), self.i420.len())
+        }
+    }
+
+    /// Converts the I420 block in `i420Buffer()` (`width × height` pixels,
+    /// its Y, U and V planes at the offsets and strides `VideoFrame.copyTo`
+    /// returned, as six numbers so that nothing is allocated) to RGBA into
+    /// the frame buffer at (`x`, `y`), with BT.601 limited range (what
+    /// Chromium assumes for a frame without a colour space).
+    ///
+    /// # Errors
+    ///
+    /// Throws, writing nothing, when the block is not inside the frame, does
+    /// not start on even coordinates, or a plane reaches past the buffer.
+    #[wasm_bindgen(js_name = writeI420)]
+    #[allow(clippy::too_many_arguments)] // a box and three planes, as scalars: no allocation
+    pub fn write_i420(
+        &mut self,
+        x: u32,
+        y: u32,
+        width: u32,
+        height: u32,
+        y_offset: u32,
+        y_stride: u32,
+        u_offset: u32,
+        u_stride: u32,
+        v_offset: u32,
+        v_stride: u32,
+    ) -> JsResult<()> {
+        let (fw, fh) = self.tracker.frame_size();
+        let inside = x.checked_add(width).is_some_and(|r| r <= fw)
+            && y.checked_add(height).is_some_and(|b| b <= fh);
+        if !inside || !x.is_multiple_of(2) || !y.is_multiple_of(2) {
+            return Err(JsError::new(&format!(
+                "writeI420({x}, {y}, {width}, {height}) is not allowed: the block must lie \
+                 inside the {fw}×{fh} frame and start on even coordinates"
+            )));
+        }
+        let plane = |offset: u32, stride: u32| Plane {
+            offset: offset as usize,
+            stride: stride as usize,
+        };
+        let planes = [
+            plane(y_offset, y_stride),
+            plane(u_offset, u_stride),
+            plane(v_offset, v_stride),
+        ];
+        let stride = fw as usize * 4;
+        let at = y as usize * stride + x as usize * 4;
+        let size = (width as usize, height as usize);
+        let out = self.buffer.as_mut_slice();
+        if i420_to_rgba(&self.i420, planes, size, out, (at, stride)) {
+            Ok(())
+        } else {
+            Err(JsError::new(
+                "writeI420: a plane reaches past i420Buffer(): copy the frame into i420Buffer() \
+                 and pass the layout copyTo returned",
+            ))
         }
     }
 
@@ -465,6 +547,7 @@ impl JsTracker {
         Ok(JsTracker {
             last: *tracker.last(),
             region: tracker.next_region(),
+            i420: Vec::new(),
             tracker,
             buffer: FrameBuffer::new(rgba),
             keys: EstimateKeys::new(),
