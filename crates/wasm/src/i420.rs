@@ -97,6 +97,22 @@ pub(crate) fn i420_to_rgba(
 mod tests {
     use super::*;
 
+    /// The planes of a 2×2 block packed in 6 bytes: 4 of Y, then U, then V.
+    const BLOCK: [Plane; 3] = [
+        Plane {
+            offset: 0,
+            stride: 2,
+        },
+        Plane {
+            offset: 4,
+            stride: 1,
+        },
+        Plane {
+            offset: 5,
+            stride: 1,
+        },
+    ];
+
     #[test]
     fn grey_and_the_primaries_convert_as_bt601_limited_range() {
         // A 2×2 block per colour: Y, then U, then V.
@@ -104,26 +120,13 @@ mod tests {
             ((16, 128, 128), [0, 0, 0]),
             ((235, 128, 128), [255, 255, 255]),
             ((126, 128, 128), [128, 128, 128]),
+            // libyuv's rounding: (255, 1, 1).
             ((82, 90, 240), [255, 0, 0]),
         ];
         for ((yy, uu, vv), want) in cases {
             let src = [yy, yy, yy, yy, uu, vv];
-            let planes = [
-                Plane {
-                    offset: 0,
-                    stride: 2,
-                },
-                Plane {
-                    offset: 4,
-                    stride: 1,
-                },
-                Plane {
-                    offset: 5,
-                    stride: 1,
-                },
-            ];
             let mut out = [0u8; 16];
-            assert!(i420_to_rgba(&src, planes, (2, 2), &mut out, (0, 8)));
+            assert!(i420_to_rgba(&src, BLOCK, (2, 2), &mut out, (0, 8)));
             for px in out.chunks_exact(4) {
                 for (c, w) in px[..3].iter().zip(want) {
                     assert!((*c as i32 - w).abs() <= 1, "{px:?} for {want:?}");
@@ -136,20 +139,7 @@ mod tests {
     #[test]
     fn planes_or_an_output_past_their_buffers_write_nothing() {
         let src = [0u8; 6];
-        let ok = [
-            Plane {
-                offset: 0,
-                stride: 2,
-            },
-            Plane {
-                offset: 4,
-                stride: 1,
-            },
-            Plane {
-                offset: 5,
-                stride: 1,
-            },
-        ];
+        let ok = BLOCK;
         let mut out = [7u8; 16];
         let mut far = ok;
         far[2].offset = 6;
