@@ -211,7 +211,10 @@ export function buildExtension() {
   mkdirSync(EXTENSION_DIR, { recursive: true });
   cpSync(SOURCE, EXTENSION_DIR, { recursive: true });
   writeFileSync(path.join(EXTENSION_DIR, 'manifest.json'), `${JSON.stringify(manifest(), null, 2)}\n`);
-  cpSync(path.join(ROOT, 'js'), path.join(EXTENSION_DIR, 'js'), { recursive: true, filter: (f) => !f.endsWith('.d.ts') && path.basename(f) !== 'node.js' });
+  // Not the types, nor Node's entry points, nor the scenes module's (the
+  // extension has no demo).
+  const unused = (f) => f.endsWith('.d.ts') || ['node.js', 'scenes.js', 'scenes-node.js'].includes(path.basename(f));
+  cpSync(path.join(ROOT, 'js'), path.join(EXTENSION_DIR, 'js'), { recursive: true, filter: (f) => !unused(f) });
   mkdirSync(path.join(EXTENSION_DIR, 'icons'));
   for (const n of ICON_SIZES) writeFileSync(path.join(EXTENSION_DIR, 'icons', `icon-${n}.png`), writePng(n, n, iconRgba(n)));
   mkdirSync(path.join(EXTENSION_DIR, 'pkg'));

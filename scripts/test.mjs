@@ -26,11 +26,13 @@ import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, bold, elapsed, green, isEntryPoint, main, red, run } from './util.mjs';
 
 /**
- * The binding crate, the only one built for wasm32: its #[wasm_bindgen_test]s
- * (crates/wasm/src/tests.rs) run in Node through wasm-bindgen-test-runner.
- * The core and the tools are tested natively.
+ * The crates built for wasm32: the two bindings (the main module's,
+ * crates/wasm, and the scenes module's, crates/wasm-scenes) and the argument
+ * checks they share (crates/wasm-convert). Their #[wasm_bindgen_test]s run in
+ * Node through wasm-bindgen-test-runner; the core and the tools are tested
+ * natively.
  */
-const WASM_CRATE = ['-p', 'finger-mouse-wasm'];
+const WASM_CRATE = ['-p', 'finger-mouse-wasm', '-p', 'finger-mouse-scenes-wasm', '-p', 'finger-mouse-wasm-convert'];
 
 /** `*.test.mjs` files under tests/DIR, sorted; empty when there are none. */
 export function testFiles(dir) {
