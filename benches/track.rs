@@ -1,4 +1,4 @@
-//! Per-frame cost of `Tracker::track` at three camera resolutions and three
+//! Per-frame cost of `Tracker::track` at four camera resolutions and three
 //! particle counts, on frames of the synthetic "518" scene scaled to the
 //! resolution. The frames are rendered before timing and played forwards
 //! then backwards, so that the motion stays continuous. `lost-adaptive-50`
@@ -18,7 +18,7 @@ const FRAMES: usize = 60;
 
 fn bench_track(c: &mut Criterion) {
     let mut group = c.benchmark_group("track");
-    for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720)] {
+    for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720), (1920, 1080)] {
         let scene = Scene::named_with_size("518", 1, w, h).expect("scene");
         let frames: Vec<Vec<u8>> = (0..FRAMES)
             .map(|i| {
@@ -63,7 +63,7 @@ fn bench_track(c: &mut Criterion) {
 /// `lost-adaptive-50`: the default tracker on frames with the tip out of
 /// view, so that every frame searches the whole frame.
 fn bench_lost(group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>) {
-    for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720)] {
+    for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720), (1920, 1080)] {
         let scene = Scene::named_with_size("exit-reenter", 1, w, h).expect("scene");
         let render = |i: usize| {
             let mut px = vec![0u8; (w * h * 4) as usize];

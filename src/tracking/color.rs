@@ -104,10 +104,19 @@ pub fn rgb_to_hsv(r: u8, g: u8, b: u8) -> (f32, f32, f32) {
     (h.min(0.999_999), s, v)
 }
 
+/// The 15-bit colour (the top five bits of R, G and B, R highest) of a pixel
+/// read as the little-endian word `R | G << 8 | B << 16 | A << 24`: the
+/// index of [`BinMap`]'s table.
+#[inline(always)]
+pub fn colour_of_word(v: u32) -> usize {
+    (((v & 0xf8) << 7) | ((v >> 6) & 0x3e0) | ((v >> 19) & 0x1f)) as usize
+}
+
 /// The pixel → bin table.
 #[derive(Debug, Clone)]
 pub struct BinMap {
-    lut: Vec<u8>,
+    /// A fixed-size table, so that indexing it needs no bounds check.
+    lut: Box<[u8; LUT_SIZE]>,
     config: ColorConfig,
 }
 
@@ -119,7 +128,7 @@ impl BinMap {
     /// [`ColorConfig::validate`]'s.
     pub fn new(config: ColorConfig) -> Result<Self, Error> {
         config.validate()?;
-        let mut lut = vec![0u8; LUT_SIZE];
+        let mut lut = Box::new([0u8; LUT_SIZE]);
         let half = 1u8 << (7 - LUT_BITS);
         for (i, slot) in lut.iter_mut().enumerate() {
             let q = |shift: u32| (((i >> shift) & 31) as u8) << (8 - LUT_BITS) | half;
@@ -155,6 +164,13 @@ impl BinMap {
         self.lut[i & (LUT_SIZE - 1)] as usize
     }
 
+    /// The bin of a pixel read as a little-endian word `R | G << 8 | B << 16
+    /// | A << 24` (one load instead of three).
+    #[inline(always)]
+    pub fn bin_of_word(&self, v: u32) -> u8 {
+        self.lut[colour_of_word(v)]
+    }
+
     /// Number of bins.
     pub fn bin_count(&self) -> usize {
         self.config.bin_count()
@@ -171,6 +187,16 @@ impl BinMap {
 /// regular grid with a step of 2, 3, … pixels, so that the cost of a
 /// particle does not grow with the camera's resolution.
 pub const MAX_SAMPLES: u32 = 400;
+
+/// Most pixels a particle's window is sampled at (see
+/// [`Kernel::with_max_samples`]): the particles only need to find the
+/// marker's basin, which the refinement and the ρ at the estimate (with
+/// [`MAX_SAMPLES`]) then judge at full precision. The particles' windows
+/// are most of a frame's cost. Tune split, seeds 1–5, default tracker,
+/// mean of the rows (px / % off): 400 → 0.671 / 0.14; 200 → 0.680 / 0.17;
+/// 100 → 0.694 / 0.19 (the difference is "scribble/jpeg" at 1280×720:
+/// 1.95 / 0.6, 2.01 / 0.9, 2.14 / 1.0).
+pub const PARTICLE_SAMPLES: u32 = 200;
 
 /// Epanechnikov kernel weights over a fixed `width × height` window:
 /// `k = 1 − r²`, with `r` the distance from the window centre normalised so
@@ -195,15 +221,34 @@ pub struct Kernel {
     samples_y: u32,
     origin: (u32, u32),
     weights: Vec<f32>,
+    /// Per sample row, the columns `a..b` whose weight is above 0 (the
+    /// ellipse's chord): the samples outside it add nothing.
+    spans: Vec<(u32, u32)>,
+    /// Per sample row, the running sums of its weights (`samples_x + 1`
+    /// each): the weight of any run of a row's samples in one subtraction.
+    prefix: Vec<f32>,
     sum: f32,
 }
 
 impl Kernel {
-    /// The kernel for a window of the given size (each side ≥ 1).
+    /// The kernel for a window of the given size (each side ≥ 1), sampled
+    /// at most [`MAX_SAMPLES`] times.
     pub fn new(width: u32, height: u32) -> Self {
+        Self::with_max_samples(width, height, MAX_SAMPLES)
+    }
+
+    /// The kernel for a window of the given size (each side ≥ 1), on the
+    /// finest grid of at most `max_samples` samples (at least one).
+    ///
+    /// ```
+    /// use finger_mouse::tracking::color::Kernel;
+    /// let k = Kernel::with_max_samples(18, 18, 100);
+    /// assert_eq!((k.step(), k.samples_x(), k.samples_y()), (2, 9, 9));
+    /// ```
+    pub fn with_max_samples(width: u32, height: u32, max_samples: u32) -> Self {
         let (w, h) = (width.max(1), height.max(1));
         let mut step = 1u32;
-        while w.div_ceil(step) as u64 * h.div_ceil(step) as u64 > MAX_SAMPLES as u64 {
+        while w.div_ceil(step) as u64 * h.div_ceil(step) as u64 > max_samples.max(1) as u64 {
             step += 1;
         }
         let (samples_x, samples_y) = (w.div_ceil(step), h.div_ceil(step));
@@ -223,6 +268,24 @@ impl Kernel {
             }
         }
         let sum = weights.iter().sum();
+        let rows = weights.chunks_exact(samples_x as usize);
+        let spans = rows
+            .clone()
+            .map(|row| {
+                let a = row.iter().position(|&k| k > 0.0).unwrap_or(0);
+                let b = row.iter().rposition(|&k| k > 0.0).map_or(0, |b| b + 1);
+                (a as u32, b.max(a) as u32)
+            })
+            .collect();
+        let mut prefix = Vec::with_capacity(weights.len() + samples_y as usize);
+        for row in rows {
+            let mut run = 0.0f32;
+            prefix.push(run);
+            for &k in row {
+                run += k;
+                prefix.push(run);
+            }
+        }
         Kernel {
             width: w,
             height: h,
@@ -231,6 +294,8 @@ impl Kernel {
             samples_y,
             origin,
             weights,
+            spans,
+            prefix,
             sum,
         }
     }
@@ -299,6 +364,19 @@ impl Kernel {
         let (ia, ib) = range(x0, self.origin.0, self.samples_x, bx0, bx1);
         let (ja, jb) = range(y0, self.origin.1, self.samples_y, by0, by1);
         (ia, ib, ja, jb)
+    }
+
+    /// Of sample row `j`'s visible columns `ia..ib`, those of weight above
+    /// 0, and their total weight.
+    #[inline]
+    fn row_span(&self, j: u32, ia: u32, ib: u32) -> (u32, u32, f32) {
+        let (a, b) = self.spans[j as usize];
+        let (a, b) = (a.max(ia), b.min(ib));
+        if a >= b {
+            return (a, a, 0.0);
+        }
+        let p = &self.prefix[(j * (self.samples_x + 1)) as usize..];
+        (a, b, p[b as usize] - p[a as usize])
     }
 }
 
@@ -413,81 +491,86 @@ pub fn likelihood(rho: f32, lambda: f32) -> f32 {
     libm::expf(-lambda * (1.0 - rho))
 }
 
+/// Slots of scratch space [`Reference::rho_of_window`] needs: four partial
+/// histograms of 256 bins (a bin is a byte).
+pub const RHO_SCRATCH: usize = 4 * 256;
+
 /// The four interleaved partial histograms of [`Reference::rho_of_window`]
-/// (so that runs of pixels of one colour do not wait on each other's adds)
-/// and the kernel weight added so far.
+/// (so that runs of pixels of one colour do not wait on each other's adds),
+/// indexed by the bin's byte.
 struct Partials<'a> {
-    h: [&'a mut [f32]; 4],
-    total: f32,
+    h: [&'a mut [f32; 256]; 4],
 }
 
-impl Partials<'_> {
+/// The little-endian word of the 4 bytes at `p[at..]`.
+#[inline(always)]
+fn word(p: &[u8], at: usize) -> u32 {
+    let b: [u8; 4] = p[at..at + 4].try_into().unwrap_or([0; 4]);
+    u32::from_le_bytes(b)
+}
+
+impl<'a> Partials<'a> {
+    /// The four partial histograms in `scratch` ([`RHO_SCRATCH`] slots),
+    /// cleared; `None` when it is too short.
+    fn cleared(scratch: &'a mut [f32]) -> Option<[&'a mut [f32; 256]; 4]> {
+        let (h0, rest) = scratch.split_first_chunk_mut::<256>()?;
+        let (h1, rest) = rest.split_first_chunk_mut::<256>()?;
+        let (h2, rest) = rest.split_first_chunk_mut::<256>()?;
+        let (h3, _) = rest.split_first_chunk_mut::<256>()?;
+        let mut h = [h0, h1, h2, h3];
+        for h in h.iter_mut() {
+            h.fill(0.0);
+        }
+        Some(h)
+    }
+
+    /// ρ between `reference` and the sum of the partial histograms, whose
+    /// weights total `total`.
+    fn rho(&self, reference: &Reference, total: f32) -> f32 {
+        let [h0, h1, h2, h3] = &self.h;
+        let mut s = 0.0f32;
+        for &(i, sq) in &reference.support {
+            let i = i & 255;
+            s += sq * ((h0[i] + h1[i]) + (h2[i] + h3[i])).sqrt();
+        }
+        (s / total.sqrt()).min(1.0)
+    }
+
     /// Adds four samples, of bins `b` and weights `k`, one to each partial
     /// histogram.
     #[inline(always)]
-    fn add4(&mut self, b: [usize; 4], k: &[f32]) {
+    fn add4(&mut self, b: [u8; 4], k: &[f32]) {
         for ((h, b), &k) in self.h.iter_mut().zip(b).zip(k) {
-            if let Some(v) = h.get_mut(b) {
-                *v += k;
-            }
-        }
-        self.total += (k[0] + k[1]) + (k[2] + k[3]);
-    }
-
-    /// Adds one sample of bin `b` and weight `k` to the first histogram.
-    #[inline(always)]
-    fn add1(&mut self, b: usize, k: f32) {
-        if let Some(v) = self.h[0].get_mut(b) {
-            *v += k;
-        }
-        self.total += k;
-    }
-
-    /// Adds a row of samples one pixel apart: `px` the row's RGBA bytes from
-    /// the first sample, `kk` the samples' weights. Four pixels at a time.
-    #[inline(always)]
-    fn add_every_pixel(&mut self, px: &[u8], kk: &[f32], bins: &BinMap) {
-        let mut quads = px.chunks_exact(16);
-        let mut kq = kk.chunks_exact(4);
-        for (p, k) in (&mut quads).zip(&mut kq) {
-            let b = [
-                bins.bin(p[0], p[1], p[2]),
-                bins.bin(p[4], p[5], p[6]),
-                bins.bin(p[8], p[9], p[10]),
-                bins.bin(p[12], p[13], p[14]),
-            ];
-            self.add4(b, k);
-        }
-        for (p, &k) in quads.remainder().chunks_exact(4).zip(kq.remainder()) {
-            self.add1(bins.bin(p[0], p[1], p[2]), k);
+            h[b as usize] += k;
         }
     }
 
-    /// Adds a row of samples `step` bytes apart (a sampled large window),
-    /// four samples at a time.
+    /// Adds a row of samples `step` bytes apart (4: every pixel): `px` the
+    /// row's RGBA bytes from the first sample, `kk` the samples' weights.
+    /// Four samples at a time.
     #[inline(always)]
-    fn add_every_step(&mut self, px: &[u8], kk: &[f32], step: usize, bins: &BinMap) {
+    fn add_row(&mut self, px: &[u8], kk: &[f32], step: usize, bins: &BinMap) {
         let mut kq = kk.chunks_exact(4);
         let mut at = 0usize;
+        let (a1, a2, a3) = (step, 2 * step, 3 * step);
         for k in &mut kq {
-            let Some(p) = px.get(at..at + 3 * step + 3) else {
+            if px.len() < at + a3 + 4 {
                 break;
-            };
-            let (a1, a2, a3) = (step, 2 * step, 3 * step);
+            }
             let b = [
-                bins.bin(p[0], p[1], p[2]),
-                bins.bin(p[a1], p[a1 + 1], p[a1 + 2]),
-                bins.bin(p[a2], p[a2 + 1], p[a2 + 2]),
-                bins.bin(p[a3], p[a3 + 1], p[a3 + 2]),
+                bins.bin_of_word(word(px, at)),
+                bins.bin_of_word(word(px, at + a1)),
+                bins.bin_of_word(word(px, at + a2)),
+                bins.bin_of_word(word(px, at + a3)),
             ];
             self.add4(b, k);
             at += 4 * step;
         }
         for &k in kq.remainder() {
-            let Some(p) = px.get(at..at + 3) else {
+            if px.len() < at + 4 {
                 break;
-            };
-            self.add1(bins.bin(p[0], p[1], p[2]), k);
+            }
+            self.h[0][bins.bin_of_word(word(px, at)) as usize] += k;
             at += step;
         }
     }
@@ -555,7 +638,7 @@ impl Reference {
     /// on each other's adds), and only h₀'s non-empty bins are summed. Pixels
     /// outside the frame's readable bounds are skipped and the rest
     /// renormalised. `scratch`
-    /// needs `4 × bin count` slots. Returns `(ρ, fraction of the kernel's
+    /// needs [`RHO_SCRATCH`] slots. Returns `(ρ, fraction of the kernel's
     /// weight inside the frame)`; ρ is 0 when nothing is inside.
     pub fn rho_of_window(
         &self,
@@ -566,51 +649,31 @@ impl Reference {
         bins: &BinMap,
         scratch: &mut [f32],
     ) -> (f32, f32) {
-        let nb = self.histogram.len();
-        if scratch.len() < 4 * nb {
+        let Some(h) = Partials::cleared(scratch) else {
             return (0.0, 0.0);
-        }
-        let scratch = &mut scratch[..4 * nb];
-        scratch.fill(0.0);
-        let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame);
-        if ia >= ib || ja >= jb {
-            return (0.0, 0.0);
-        }
-        let (h0, rest) = scratch.split_at_mut(nb);
-        let (h1, rest) = rest.split_at_mut(nb);
-        let (h2, h3) = rest.split_at_mut(nb);
-        let mut partial = Partials {
-            h: [h0, h1, h2, h3],
-            total: 0.0,
         };
+        let mut partial = Partials { h };
+        let (ia, ib, ja, jb) = kernel.visible(x0, y0, frame);
         let step = kernel.step as usize * 4;
+        let mut total = 0.0f32;
         for j in ja..jb {
-            let (px0, py) = kernel.sample_pixel(ia, j);
+            let (a, b, weight) = kernel.row_span(j, ia, ib);
+            if a >= b {
+                continue;
+            }
+            total += weight;
+            let (px0, py) = kernel.sample_pixel(a, j);
             let row = frame.row((y0 + py as i32) as u32);
-            let k0 = (j * kernel.samples_x + ia) as usize;
-            let kk = &kernel.weights[k0..k0 + (ib - ia) as usize];
+            let k0 = (j * kernel.samples_x + a) as usize;
+            let kk = &kernel.weights[k0..k0 + (b - a) as usize];
             let start = (x0 + px0 as i32) as usize * 4;
             let px = &row[start..start + (kk.len() - 1) * step + 4];
-            if step == 4 {
-                partial.add_every_pixel(px, kk, bins);
-            } else {
-                partial.add_every_step(px, kk, step, bins);
-            }
+            partial.add_row(px, kk, step, bins);
         }
-        let Partials {
-            h: [h0, h1, h2, h3],
-            total,
-        } = partial;
         if total <= 0.0 {
             return (0.0, 0.0);
         }
-        let mut s = 0.0f32;
-        for &(i, sq) in &self.support {
-            if i < nb {
-                s += sq * (h0[i] + h1[i] + h2[i] + h3[i]).sqrt();
-            }
-        }
-        ((s / total.sqrt()).min(1.0), total / kernel.sum)
+        (partial.rho(self, total), total / kernel.sum)
     }
 
     /// Blends `h` into the reference on the selected bins only, keeping
@@ -717,7 +780,7 @@ mod tests {
             let k = Kernel::new(kw, kh);
             let r =
                 Reference::new(Histogram::of_window(&f, 10, 8, &k, &m).bins().to_vec()).unwrap();
-            let mut scratch = vec![0.0; 4 * m.bin_count()];
+            let mut scratch = vec![0.0; RHO_SCRATCH];
             let mut hist = vec![0.0; m.bin_count()];
             for (x0, y0) in [(10, 8), (12, 9), (-3, -2), (35, 26), (0, 0)] {
                 let inside = window_histogram_mut(&f, x0, y0, &k, &m, &mut hist);

@@ -3,7 +3,9 @@
 
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
-use crate::tracking::color::{BinMap, ColorConfig, Kernel, Reference, window_histogram_mut};
+use crate::tracking::color::{
+    BinMap, ColorConfig, Kernel, PARTICLE_SAMPLES, RHO_SCRATCH, Reference, window_histogram_mut,
+};
 use crate::tracking::marker_finder::touches_skin;
 use crate::tracking::mean_shift::{MeanShiftConfig, MeanShiftResult, mean_shift};
 use glam::Vec2;
@@ -17,6 +19,8 @@ pub(super) struct ColorModel {
     window: (u32, u32),
     bins: BinMap,
     kernel: Kernel,
+    /// The coarser kernel of the particles' windows ([`PARTICLE_SAMPLES`]).
+    particle_kernel: Kernel,
     reference: Reference,
     /// One window's histogram (mean shift, the model update).
     hist: Vec<f32>,
@@ -41,9 +45,14 @@ impl ColorModel {
         Ok(ColorModel {
             window: (window.width, window.height),
             bins,
+            particle_kernel: Kernel::with_max_samples(
+                window.width,
+                window.height,
+                PARTICLE_SAMPLES,
+            ),
             kernel,
             reference,
-            scratch: vec![0.0; 4 * hist.len()],
+            scratch: vec![0.0; RHO_SCRATCH],
             hist,
         })
     }
@@ -85,16 +94,30 @@ impl ColorModel {
     #[inline]
     pub(super) fn rho_at(&mut self, frame: &Frame, centre: Vec2) -> f32 {
         let r = self.window_at(centre);
-        let (rho, inside) = self.reference.rho_of_window(
+        rho_inside(
+            &self.reference,
             frame,
-            r.x,
-            r.y,
+            r,
             &self.kernel,
             &self.bins,
             &mut self.scratch,
-        );
-        // A window mostly off the frame tells too little to be trusted.
-        if inside < 0.5 { 0.0 } else { rho }
+        )
+    }
+
+    /// [`rho_at`](Self::rho_at) on the particles' coarser grid of samples
+    /// ([`PARTICLE_SAMPLES`]): the likelihood of a particle.
+    #[inline]
+    pub(super) fn particle_rho_at(&mut self, frame: &Frame, centre: Vec2) -> f32 {
+        let r = self.window_at(centre);
+        let kernel = &self.particle_kernel;
+        rho_inside(
+            &self.reference,
+            frame,
+            r,
+            kernel,
+            &self.bins,
+            &mut self.scratch,
+        )
     }
 
     /// Mean shift from `start` towards the best match nearby.
@@ -140,6 +163,22 @@ impl ColorModel {
                 .blend_where(&self.hist, rate, |u| marker_ratio[u] > 0.5);
         }
     }
+}
+
+/// ρ between `reference` and the window `r` of `frame` under `kernel`; 0
+/// when less than half of the window is inside the frame.
+#[inline]
+fn rho_inside(
+    reference: &Reference,
+    frame: &Frame,
+    r: Rect,
+    kernel: &Kernel,
+    bins: &BinMap,
+    scratch: &mut [f32],
+) -> f32 {
+    let (rho, inside) = reference.rho_of_window(frame, r.x, r.y, kernel, bins, scratch);
+    // A window mostly off the frame tells too little to be trusted.
+    if inside < 0.5 { 0.0 } else { rho }
 }
 
 /// `h₀ / (h₀ + h_background)` per bin: how much more each colour belongs to
@@ -206,6 +245,9 @@ mod tests {
         let centre = Vec2::new(cx, cy);
         assert_eq!(m.window_at(centre), window);
         assert!((m.rho_at(&frame, centre) - 1.0).abs() < 1e-5);
+        // The particles' coarser grid sees the same window nearly as well.
+        assert!((m.particle_rho_at(&frame, centre) - 1.0).abs() < 0.02);
+        assert_eq!(m.particle_rho_at(&frame, Vec2::ZERO), 0.0);
         assert!(m.rho_at(&frame, Vec2::new(50.0, 8.0)) < 0.5);
         // Centred on the corner: three quarters of the window are outside.
         assert_eq!(m.rho_at(&frame, Vec2::ZERO), 0.0);

@@ -12,7 +12,7 @@
 //! rather than mean shift per particle.
 
 use crate::frame::{Frame, Rect};
-use crate::tracking::color::{BinMap, Reference};
+use crate::tracking::color::{BinMap, Reference, colour_of_word};
 use crate::tracking::tracker::color_model::marker_ratio;
 use glam::Vec2;
 
@@ -34,11 +34,33 @@ pub(super) const SCALE: f32 = 1.0;
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
 
-/// A 15-bit colour index of RGB bytes.
-#[inline(always)]
-fn colour_index(r: u8, g: u8, b: u8) -> usize {
-    ((r as usize >> 3) << 10) | ((g as usize >> 3) << 5) | (b as usize >> 3)
+/// The weights of a frame's pixels are looked up once per refinement, for
+/// the first window and this many pixels round it (plus one per 16 of the
+/// window's side): the iterations' later windows, a pixel or two away,
+/// sum them from there. A window that reaches beyond looks its box up
+/// again.
+const CACHE_MARGIN: u32 = 2;
+
+/// `(Σ w, Σ w · i)` over a row of weights, exactly: in runs of
+/// [`RUN`] pixels summed in `u32` (which they cannot overflow), which the
+/// compiler can vectorise.
+#[inline]
+fn row_sums(row: &[u8]) -> (u64, u64) {
+    let (mut sw, mut sx) = (0u64, 0u64);
+    for (k, run) in row.chunks(RUN).enumerate() {
+        let (mut rw, mut rx) = (0u32, 0u32);
+        for (i, &w) in run.iter().enumerate() {
+            rw += w as u32;
+            rx += w as u32 * i as u32;
+        }
+        sw += rw as u64;
+        sx += rx as u64 + (k * RUN) as u64 * rw as u64;
+    }
+    (sw, sx)
 }
+
+/// Pixels per run of [`row_sums`]: 255 · Σ i < 2³² for i < 4096.
+const RUN: usize = 4096;
 
 /// The marker's colour centroid near a point: each pixel of a window around
 /// it weighs by how much more its colour belongs to the marker than to the
@@ -51,9 +73,30 @@ pub(super) struct LocalCentroid {
     /// reference and `h_ring` the histogram of the ring of the first frame
     /// around the window (one window wide). Colours that the surroundings
     /// show as often as the window (skin, desk) weigh 0, the marker's 255.
-    weight: Vec<u8>,
+    weight: Box<[u8; COLOURS]>,
     /// Half the centroid window's size, px.
     half: Vec2,
+    /// The weights of the pixels of one box of the frame being refined.
+    cache: WeightCache,
+}
+
+/// The weights of the pixels of the box `x0..x1 × y0..y1` of a frame, row
+/// by row (empty when `x0 == x1`).
+#[derive(Debug, Clone)]
+struct WeightCache {
+    weights: Vec<u8>,
+    margin: u32,
+    x0: u32,
+    y0: u32,
+    x1: u32,
+    y1: u32,
+}
+
+impl WeightCache {
+    /// Whether the box `x0..=x1 × y0..=y1` lies inside the cached one.
+    fn holds(&self, x0: u32, y0: u32, x1: u32, y1: u32) -> bool {
+        x0 >= self.x0 && y0 >= self.y0 && x1 < self.x1 && y1 < self.y1
+    }
 }
 
 impl LocalCentroid {
@@ -64,30 +107,45 @@ impl LocalCentroid {
         let (w, h) = (window.width, window.height);
         let ring = Rect::new(window.x - w as i32, window.y - h as i32, 3 * w, 3 * h);
         let ratio_of = marker_ratio(first, window, ring, 1, reference, bins);
-        let mut weight = vec![0u8; COLOURS];
+        let mut weight = Box::new([0u8; COLOURS]);
         for (i, w) in weight.iter_mut().enumerate() {
             let (r, g, b) = ((i >> 10) as u8, ((i >> 5) & 31) as u8, (i & 31) as u8);
             // The colour at the middle of its cell, as BinMap's table has it.
             let u = bins.bin((r << 3) | 4, (g << 3) | 4, (b << 3) | 4);
             *w = (255.0 * (2.0 * ratio_of[u] - 1.0)).clamp(0.0, 255.0) as u8;
         }
+        let half = 0.5 * SCALE * Vec2::new(window.width as f32, window.height as f32);
+        // The most pixels a window holds on a side, and the margin round it.
+        let (cw, ch) = (2.0 * half.x + 1.0, 2.0 * half.y + 1.0);
+        let margin = CACHE_MARGIN + window.width.max(window.height) / 16;
+        let side = |n: f32| n as usize + 2 * margin as usize;
         LocalCentroid {
             weight,
-            half: 0.5 * SCALE * Vec2::new(window.width as f32, window.height as f32),
+            half,
+            cache: WeightCache {
+                weights: vec![0; side(cw) * side(ch)],
+                margin,
+                x0: 0,
+                y0: 0,
+                x1: 0,
+                y1: 0,
+            },
         }
     }
 
     /// The weight (0–255) of a pixel of colour `(r, g, b)`.
-    #[inline(always)]
-    pub(super) fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
-        self.weight[colour_index(r, g, b) & (COLOURS - 1)]
+    #[cfg(test)]
+    fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
+        self.weight[colour_of_word(u32::from_le_bytes([r, g, b, 0]))]
     }
 
     /// `start` moved to the marker's colour centroid in the window around
     /// it, then again around the new centre, `iterations` times at most
     /// (fewer once a step moves less than 0.01 px). `None` when a window
     /// holds no marker colour at all, or lies wholly outside the frame.
-    pub(super) fn refine(&self, frame: &Frame, start: Vec2, iterations: u32) -> Option<Vec2> {
+    pub(super) fn refine(&mut self, frame: &Frame, start: Vec2, iterations: u32) -> Option<Vec2> {
+        // A new frame: nothing cached.
+        self.cache.x1 = self.cache.x0;
         let mut c = start;
         for _ in 0..iterations {
             let next = self.centroid(frame, c)?;
@@ -102,9 +160,8 @@ impl LocalCentroid {
 
     /// The weighted centroid of the pixels whose centres lie in the window
     /// around `centre` (clipped to the frame's readable bounds), in integer
-    /// sums so that
-    /// every platform gets the same bits.
-    fn centroid(&self, frame: &Frame, centre: Vec2) -> Option<Vec2> {
+    /// sums so that every platform gets the same bits.
+    fn centroid(&mut self, frame: &Frame, centre: Vec2) -> Option<Vec2> {
         let lo = centre - self.half;
         let hi = centre + self.half;
         let (bx0, bx1, by0, by1) = frame.readable_span();
@@ -116,15 +173,16 @@ impl LocalCentroid {
             return None;
         }
         let (x1, y1) = (x1 as u32, y1 as u32);
+        if !self.cache.holds(x0, y0, x1, y1) {
+            self.look_up(frame, x0, y0, x1, y1);
+        }
+        let c = &self.cache;
+        let stride = (c.x1 - c.x0) as usize;
         let (mut sw, mut sx, mut sy) = (0u64, 0u64, 0u64);
         for y in y0..=y1 {
-            let row = &frame.row(y)[x0 as usize * 4..(x1 as usize + 1) * 4];
-            let (mut rw, mut rx) = (0u64, 0u64);
-            for (dx, p) in row.chunks_exact(4).enumerate() {
-                let w = self.weight(p[0], p[1], p[2]) as u64;
-                rw += w;
-                rx += w * dx as u64;
-            }
+            let start = (y - c.y0) as usize * stride + (x0 - c.x0) as usize;
+            let row = &c.weights[start..start + (x1 - x0 + 1) as usize];
+            let (rw, rx) = row_sums(row);
             sw += rw;
             sx += rx;
             sy += rw * (y - y0) as u64;
@@ -137,6 +195,33 @@ impl LocalCentroid {
             (x0 as f64 + sx as f64 / n) as f32,
             (y0 as f64 + sy as f64 / n) as f32,
         ))
+    }
+
+    /// Looks up the weights of the box `x0..=x1 × y0..=y1` of `frame` and
+    /// the cache's margin round it (clipped to the readable bounds).
+    fn look_up(&mut self, frame: &Frame, x0: u32, y0: u32, x1: u32, y1: u32) {
+        let (bx0, bx1, by0, by1) = frame.readable_span();
+        let LocalCentroid {
+            weight, cache: c, ..
+        } = self;
+        let m = c.margin;
+        c.x0 = x0.saturating_sub(m).max(bx0);
+        c.y0 = y0.saturating_sub(m).max(by0);
+        c.x1 = (x1 + 1 + m).min(bx1);
+        c.y1 = (y1 + 1 + m).min(by1);
+        let stride = (c.x1 - c.x0) as usize;
+        let need = stride * (c.y1 - c.y0) as usize;
+        if c.weights.len() < need {
+            // Only a window larger than the one the cache was sized for.
+            c.weights.resize(need, 0);
+        }
+        for (y, out) in (c.y0..c.y1).zip(c.weights.chunks_exact_mut(stride)) {
+            let row = &frame.row(y)[c.x0 as usize * 4..c.x1 as usize * 4];
+            for (w, p) in out.iter_mut().zip(row.chunks_exact(4)) {
+                let v = u32::from_le_bytes([p[0], p[1], p[2], p[3]]);
+                *w = weight[colour_of_word(v)];
+            }
+        }
     }
 }
 
@@ -206,7 +291,7 @@ mod tests {
 
     #[test]
     fn refines_to_the_disc_centre_from_a_few_pixels_off() {
-        let (c, _) = centroid_for(40.0, 30.0);
+        let (mut c, _) = centroid_for(40.0, 30.0);
         for (tx, ty) in [(40.0f32, 30.0f32), (41.3, 29.6), (52.25, 33.7)] {
             let px = frame(tx, ty, 8.0);
             let f = Frame::new(&px, 96, 64).unwrap();
@@ -223,9 +308,62 @@ mod tests {
         }
     }
 
+    /// The centroid of the window around `centre`, every pixel looked up
+    /// afresh: what [`LocalCentroid::centroid`] computes from its cache.
+    fn centroid_looking_up(c: &LocalCentroid, f: &Frame, centre: Vec2) -> Option<Vec2> {
+        let (lo, hi) = (centre - c.half, centre + c.half);
+        let (x0, y0) = (lo.x.ceil().max(0.0) as u32, lo.y.ceil().max(0.0) as u32);
+        let x1 = hi.x.floor().min(f.width() as f32 - 1.0) as u32;
+        let y1 = hi.y.floor().min(f.height() as f32 - 1.0) as u32;
+        let (mut sw, mut sx, mut sy) = (0u64, 0u64, 0u64);
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let p = f.pixel(x, y);
+                let w = c.weight(p[0], p[1], p[2]) as u64;
+                sw += w;
+                sx += w * (x - x0) as u64;
+                sy += w * (y - y0) as u64;
+            }
+        }
+        (sw > 0).then(|| {
+            let n = sw as f64;
+            Vec2::new(
+                (x0 as f64 + sx as f64 / n) as f32,
+                (y0 as f64 + sy as f64 / n) as f32,
+            )
+        })
+    }
+
+    #[test]
+    fn cached_weights_give_the_centroid_of_every_pixel_looked_up() {
+        let (mut c, _) = centroid_for(40.0, 30.0);
+        let px = frame(47.3, 33.9, 8.0);
+        let f = Frame::new(&px, 96, 64).unwrap();
+        // From far off (the windows leave the cached box and look up again)
+        // and from near, iteration by iteration.
+        for start in [
+            Vec2::new(30.0, 25.0),
+            Vec2::new(47.0, 34.0),
+            Vec2::new(3.0, 60.0),
+        ] {
+            let mut want = start;
+            for k in 1..=4 {
+                let got = c.refine(&f, start, k);
+                let next = centroid_looking_up(&c, &f, want);
+                assert_eq!(got, next, "from {start}, {k} iterations");
+                let Some(next) = next else { break };
+                let step = next - want;
+                want = next;
+                if step.x.abs() < SETTLED && step.y.abs() < SETTLED {
+                    break;
+                }
+            }
+        }
+    }
+
     #[test]
     fn nothing_of_the_marker_gives_none() {
-        let (c, _) = centroid_for(40.0, 30.0);
+        let (mut c, _) = centroid_for(40.0, 30.0);
         let px: Vec<u8> = (0..96 * 64)
             .flat_map(|_| [DESK[0], DESK[1], DESK[2], 255])
             .collect();
@@ -237,7 +375,7 @@ mod tests {
 
     #[test]
     fn at_the_edge_it_takes_the_visible_part() {
-        let (c, _) = centroid_for(40.0, 30.0);
+        let (mut c, _) = centroid_for(40.0, 30.0);
         // The disc half out of the frame on the left: the centroid of what
         // is visible lies inside the frame, right of the true centre.
         let px = frame(0.0, 30.0, 8.0);
