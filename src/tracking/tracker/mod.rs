@@ -335,7 +335,7 @@ impl Tracker {
         let color = &mut self.color;
         let mut best_rho = 0.0f32;
         filter.weigh(|p| {
-            let rho = color.rho_at(frame, p);
+            let rho = color.particle_rho_at(frame, p);
             best_rho = best_rho.max(rho);
             -lambda * (1.0 - rho)
         });

@@ -124,7 +124,9 @@ fn weigh_gives_the_most_weight_to_the_best_match() {
     let best_rho = t.weigh(&frame(&px), &mut f);
     assert!(best_rho > 0.9, "{best_rho}");
     let best = f.best();
-    assert_eq!(t.rho_at(&frame(&px), best.x, best.y), best_rho);
+    // The particles' likelihood, on their grid of samples.
+    let on_grid = t.color.particle_rho_at(&frame(&px), best.position());
+    assert_eq!(on_grid, best_rho);
     let sum: f32 = f.particles().iter().map(|p| p.weight).sum();
     assert!((sum - 1.0).abs() < 1e-5);
     assert!(f.n_eff() < 50.0);
