@@ -511,15 +511,16 @@ fn word(p: &[u8], at: usize) -> u32 {
 
 impl<'a> Partials<'a> {
     /// The four partial histograms in `scratch` ([`RHO_SCRATCH`] slots),
-    /// cleared; `None` when it is too short.
-    fn cleared(scratch: &'a mut [f32]) -> Option<[&'a mut [f32; 256]; 4]> {
+    /// their first `bins` slots cleared (a bin map of `bins` bins writes no
+    /// other); `None` when it is too short.
+    fn cleared(scratch: &'a mut [f32], bins: usize) -> Option<[&'a mut [f32; 256]; 4]> {
         let (h0, rest) = scratch.split_first_chunk_mut::<256>()?;
         let (h1, rest) = rest.split_first_chunk_mut::<256>()?;
         let (h2, rest) = rest.split_first_chunk_mut::<256>()?;
         let (h3, _) = rest.split_first_chunk_mut::<256>()?;
         let mut h = [h0, h1, h2, h3];
         for h in h.iter_mut() {
-            h.fill(0.0);
+            h[..bins.min(256)].fill(0.0);
         }
         Some(h)
     }
@@ -531,7 +532,11 @@ impl<'a> Partials<'a> {
         let mut s = 0.0f32;
         for &(i, sq) in &reference.support {
             let i = i & 255;
-            s += sq * ((h0[i] + h1[i]) + (h2[i] + h3[i])).sqrt();
+            let v = (h0[i] + h1[i]) + (h2[i] + h3[i]);
+            // An empty bin adds nothing: no square root for it.
+            if v > 0.0 {
+                s += sq * v.sqrt();
+            }
         }
         (s / total.sqrt()).min(1.0)
     }
@@ -649,7 +654,7 @@ impl Reference {
         bins: &BinMap,
         scratch: &mut [f32],
     ) -> (f32, f32) {
-        let Some(h) = Partials::cleared(scratch) else {
+        let Some(h) = Partials::cleared(scratch, bins.bin_count()) else {
             return (0.0, 0.0);
         };
         let mut partial = Partials { h };
