@@ -1,4 +1,4 @@
-//! The held-out scenes' paths: four families drawn at random from a seed
+//! The held-out scenes' paths: five families drawn at random from a seed
 //! ([`FAMILY_NAMES`] says what they are).
 
 use super::path::{Path, on_circle};
@@ -9,7 +9,7 @@ use rand::rngs::Xoshiro256PlusPlus;
 use std::f32::consts::{PI, TAU};
 
 /// The names of the held-out scenes' path families, in a stable order:
-/// paths drawn at random from a seed, of four kinds of motion, so that a
+/// paths drawn at random from a seed, of five kinds of motion, so that a
 /// tracker tuned on one kind can be scored on the others (see
 /// [`Split`](super::Split)).
 ///
@@ -20,7 +20,7 @@ use std::f32::consts::{PI, TAU};
 /// of 25 design px/frame crosses 75 px per frame at 1280×720. Each path is a
 /// chain of minimum-jerk segments ([`min_jerk`](super::min_jerk)) of
 /// 245 to 730 frames (on average 270 for `targets`, 300 for `scribble`,
-/// 380 for `orbits`, 450 for `edge`).
+/// 380 for `orbits`, 450 for `edge`, 400 for `margins`).
 ///
 /// * `scribble`: handwriting across the frame: letters of 2 to 4 strokes
 ///   and loops, words, fast strokes between words and flourishes, lines.
@@ -33,7 +33,12 @@ use std::f32::consts::{PI, TAU};
 ///   frame and back; then it leaves, sweeps back across the frame at 45 to
 ///   55 px/frame (a blurred streak, in view for a few frames), leaves on the
 ///   other side and re-enters; twice each.
-pub const FAMILY_NAMES: &[&str] = &["scribble", "targets", "orbits", "edge"];
+/// * `margins`: the tune side's counterpart of `edge`, by other shapes:
+///   loops whose far side bulges past a border (part of the tape out of
+///   view); then it leaves, sweeps diagonally past a corner of the frame at
+///   40 to 60 px/frame to the next border round, and re-enters there;
+///   twice.
+pub const FAMILY_NAMES: &[&str] = &["scribble", "targets", "orbits", "edge", "margins"];
 
 /// Frames a path of a family lasts at least (then it ends with a rest).
 const MIN_FRAMES: f32 = 240.0;
@@ -47,6 +52,7 @@ pub(super) enum Family {
     Targets,
     Orbits,
     Edge,
+    Margins,
 }
 
 /// Where a family's path may go, in design px.
@@ -108,6 +114,7 @@ impl Family {
             "targets" => Some(Family::Targets),
             "orbits" => Some(Family::Orbits),
             "edge" => Some(Family::Edge),
+            "margins" => Some(Family::Margins),
             _ => None,
         }
     }
@@ -120,6 +127,7 @@ impl Family {
             Family::Targets => targets(&mut r, stage),
             Family::Orbits => orbits(&mut r, stage),
             Family::Edge => edge(&mut r, stage),
+            Family::Margins => margins(&mut r, stage),
         };
         p.pause(r.random_range(5.0..10.0))
     }
@@ -373,6 +381,39 @@ impl Side {
             Side::Top | Side::Bottom => r.random_range(st.lo.x..=st.hi.x),
         }
     }
+
+    /// A random place along the border in the half of the stage away from
+    /// the border `other`, which meets this one at a corner.
+    fn random_along_away_from(self, r: &mut Xoshiro256PlusPlus, st: &Stage, other: Side) -> f32 {
+        let mid = 0.5 * (st.lo + st.hi);
+        let (lo, hi) = match (self, other) {
+            (Side::Left | Side::Right, Side::Top) => (mid.y, st.hi.y),
+            (Side::Left | Side::Right, _) => (st.lo.y, mid.y),
+            (_, Side::Left) => (mid.x, st.hi.x),
+            _ => (st.lo.x, mid.x),
+        };
+        r.random_range(lo..=hi)
+    }
+
+    /// The unit vector out of the frame through this border.
+    fn outward(self) -> Vec2 {
+        match self {
+            Side::Left => Vec2::NEG_X,
+            Side::Right => Vec2::X,
+            Side::Top => Vec2::NEG_Y,
+            Side::Bottom => Vec2::Y,
+        }
+    }
+
+    /// The next border round the frame, clockwise.
+    fn next(self) -> Side {
+        match self {
+            Side::Left => Side::Top,
+            Side::Top => Side::Right,
+            Side::Right => Side::Bottom,
+            Side::Bottom => Side::Left,
+        }
+    }
 }
 
 /// The borders the stage reaches (all four, or without the right one when
@@ -457,6 +498,71 @@ fn exit_sweep_reenter(r: &mut Xoshiro256PlusPlus, p: Path, st: &Stage, side: Sid
     p.pause(r.random_range(3.0..8.0))
 }
 
+/// Loops over the borders, and two exits with a diagonal sweep past a
+/// corner and a re-entry.
+fn margins(r: &mut Xoshiro256PlusPlus, st: &Stage) -> Path {
+    let sides = open_sides(st);
+    let mut p = Path::new(st.random_point(r).into()).pause(r.random_range(4.0..9.0));
+    for _ in 0..2 {
+        let side = sides[r.random_range(0..sides.len())];
+        p = loops_over_border(r, p, st, side);
+        // The sweep goes round a corner to the next open border.
+        let corners: Vec<Side> = sides
+            .iter()
+            .copied()
+            .filter(|s| sides.contains(&s.next()))
+            .collect();
+        let side = corners[r.random_range(0..corners.len())];
+        p = exit_diagonal_sweep(r, p, st, side);
+    }
+    p
+}
+
+/// To 14 to 24 px inside the `side`, then 2 or 3 loops (6 to 16 px/frame)
+/// about a centre between the tip and the border whose far side reaches 0
+/// to 6 px past it (the tape partly out of view), each from a new place
+/// along the border, and back inside.
+fn loops_over_border(r: &mut Xoshiro256PlusPlus, p: Path, st: &Stage, side: Side) -> Path {
+    let mut p = p;
+    for _ in 0..r.random_range(2..=3) {
+        let depth = r.random_range(14.0..24.0);
+        let radius = 0.5 * (depth + r.random_range(0.0..6.0));
+        // Along the border, the loop stays on the stage.
+        let along = side.random_along(r, st);
+        let along = match side {
+            Side::Left | Side::Right => along.clamp(st.lo.y + radius, st.hi.y - radius),
+            Side::Top | Side::Bottom => along.clamp(st.lo.x + radius, st.hi.x - radius),
+        };
+        let start = side.point(st, along, -depth);
+        p = line(p, start, r.random_range(8.0..20.0));
+        let sweep = r.random_range(0.6..1.4f32) * TAU * sign(r);
+        let centre = start + radius * side.outward();
+        let peak = r.random_range(6.0..16.0);
+        p = p.arc(centre.into(), sweep, frames_for(sweep.abs() * radius, peak));
+        if r.random_bool(0.3) {
+            p = p.pause(r.random_range(2.0..8.0));
+        }
+    }
+    line(p, st.random_point(r), r.random_range(6.0..20.0))
+}
+
+/// Out through `side`, a wait out of view, a diagonal sweep at 40 to 60
+/// px/frame past the corner to beyond the next border round (from and to
+/// the halves of the borders away from that corner, so that it crosses the
+/// frame), a wait, and a re-entry from there at 12 to 30 px/frame.
+fn exit_diagonal_sweep(r: &mut Xoshiro256PlusPlus, p: Path, st: &Stage, side: Side) -> Path {
+    const OUT: f32 = 36.0;
+    let next = side.next();
+    let from = side.point(st, side.random_along_away_from(r, st, next), OUT);
+    let mut p = line(p, from, r.random_range(12.0..24.0));
+    p = p.pause(r.random_range(2.0..7.0));
+    let to = next.point(st, next.random_along_away_from(r, st, side), OUT);
+    p = line(p, to, r.random_range(40.0..=60.0));
+    p = p.pause(r.random_range(4.0..12.0));
+    p = line(p, st.random_point(r), r.random_range(12.0..30.0));
+    p.pause(r.random_range(3.0..8.0))
+}
+
 #[cfg(test)]
 #[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
@@ -522,7 +628,7 @@ mod tests {
             let slowest = peaks.iter().copied().fold(f32::MAX, f32::min);
             assert!(fastest >= 22.0, "{name}: {peaks:?}");
             assert!(slowest >= 10.0, "{name}: {peaks:?}");
-            if *name != "edge" {
+            if !["edge", "margins"].contains(name) {
                 assert!(fastest <= 30.0, "{name}: {peaks:?}");
             }
         }
@@ -545,11 +651,14 @@ mod tests {
     }
 
     #[test]
-    fn edge_leaves_sweeps_across_and_comes_back() {
-        for room in [false, true] {
+    fn edge_and_margins_leave_sweep_across_and_come_back() {
+        for (family, room) in [Family::Edge, Family::Margins]
+            .into_iter()
+            .flat_map(|f| [(f, false), (f, true)])
+        {
             let st = Stage::new(Vec2::new(352.0, 240.0), room);
             for seed in 0..10 {
-                let q = samples(&Family::Edge.path(seed, &st));
+                let q = samples(&family.path(seed, &st));
                 let outside = |p: Vec2| {
                     p.x < -20.0 || p.y < -20.0 || p.x > st.frame.x + 20.0 || p.y > st.frame.y + 20.0
                 };

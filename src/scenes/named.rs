@@ -31,7 +31,7 @@ pub const SCENE_NAMES: &[&str] = &[
 ];
 
 /// The held-out scenes' names, `family/degradation`: each of the families
-/// (`scribble`, `targets`, `orbits`, `edge`) with each degradation
+/// (`scribble`, `targets`, `orbits`, `edge`, `margins`) with each degradation
 /// (`clean`, `jpeg`, `drift`, `distractor`). See the
 /// [module documentation](super) and [`Split`](super::Split).
 pub const FAMILY_SCENE_NAMES: &[&str] = &[
@@ -51,6 +51,10 @@ pub const FAMILY_SCENE_NAMES: &[&str] = &[
     "edge/jpeg",
     "edge/drift",
     "edge/distractor",
+    "margins/clean",
+    "margins/jpeg",
+    "margins/drift",
+    "margins/distractor",
 ];
 
 /// Smallest frame of a held-out scene, in design px (the tape 16 px wide).

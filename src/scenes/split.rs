@@ -13,7 +13,13 @@ pub const SPLIT_SIZES: &[(u32, u32)] = &[(352, 240), (640, 480), (1280, 720)];
 pub const SPLIT_NAMES: &[&str] = &["tune", "report"];
 
 /// The tune side's scenes.
-const TUNE_SCENES: &[&str] = &["scribble/clean", "scribble/jpeg", "scribble/drift"];
+const TUNE_SCENES: &[&str] = &[
+    "scribble/clean",
+    "scribble/jpeg",
+    "scribble/drift",
+    "margins/clean",
+    "margins/jpeg",
+];
 
 /// The report side's scenes.
 const REPORT_SCENES: &[&str] = &[
@@ -33,7 +39,7 @@ const REPORT_SCENES: &[&str] = &[
 ///
 /// | side | families | degradations | seeds | sizes |
 /// |---|---|---|---|---|
-/// | [`Split::Tune`] | `scribble` | `clean`, `jpeg`, `drift` | 1–5 | 352×240, 640×480, 1280×720 |
+/// | [`Split::Tune`] | `scribble`; `margins` | `clean`, `jpeg`, `drift`; `clean`, `jpeg` | 1–5 | 352×240, 640×480, 1280×720 |
 /// | [`Split::Report`] | `targets`, `orbits`, `edge` | `clean`, `jpeg`, `distractor` | 101–110 | 352×240, 640×480, 1280×720 |
 ///
 /// Whatever is fitted or tuned (the motion model's coefficient sets, the
@@ -41,8 +47,11 @@ const REPORT_SCENES: &[&str] = &[
 /// iterations) is chosen on the tune side only; every accuracy table in the
 /// docs comes from the report side. The two sides share no scene: the
 /// report's path shapes (point-to-point moves, orbits with reversals, the
-/// frame's borders) are never seen while tuning, nor its seeds, nor the red
-/// distractor; the lighting drift of the tune side's `drift` comes back on
+/// `edge` family's slides along a border and sweeps from a side to the
+/// opposite one) are never seen while tuning, nor its seeds, nor the red
+/// distractor. The tune side meets the frame's borders in the `margins`
+/// family instead (loops bulging past a border, diagonal sweeps past a
+/// corner): the same situations, other shapes; the lighting drift of the tune side's `drift` comes back on
 /// the report side only together with the distractor. `clean` and `jpeg` are
 /// on both sides because the goals are stated for them (clean footage, and
 /// blur + noise + real JPEG); their desks, noise and paths come from
@@ -53,7 +62,7 @@ const REPORT_SCENES: &[&str] = &[
 /// use finger_mouse::scenes::Split;
 /// let tune = Split::Tune.cases();
 /// let report = Split::Report.cases();
-/// assert_eq!((tune.len(), report.len()), (9, 27));
+/// assert_eq!((tune.len(), report.len()), (15, 27));
 /// assert!(tune.iter().all(|c| !report.contains(c)));
 /// assert_eq!(Split::Report.seeds(), 101..=110);
 /// let scene = report[0].scene(101).unwrap();
