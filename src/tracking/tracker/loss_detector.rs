@@ -67,9 +67,7 @@ impl LossDetector {
         let hit = at.rho >= self.lost_below * blur
             && (self.misses == 0 || !self.skin_rule || touches_skin());
         if hit {
-            self.misses = 0;
-            self.last_good = at.position;
-            return Verdict::Hit;
+            return self.found(at.position);
         }
         self.misses = self.misses.saturating_add(1);
         // A confident match without skin, while lost, is a look-alike (a
@@ -79,6 +77,14 @@ impl LossDetector {
         } else {
             Verdict::Miss
         }
+    }
+
+    /// A hit found by re-acquisition, whose match the search has judged
+    /// already: the misses end, and `position` is the last good one.
+    pub(super) fn found(&mut self, position: Vec2) -> Verdict {
+        self.misses = 0;
+        self.last_good = position;
+        Verdict::Hit
     }
 
     /// Whether the tip is lost: `lost_after` misses in a row.
@@ -183,5 +189,17 @@ mod tests {
             assert_eq!(d.judge(seen(2.0, 0.9), 0.0, SIDE, || false), Verdict::Hit);
             assert_eq!(d.last_good(), Vec2::new(2.0, 5.0));
         }
+    }
+
+    #[test]
+    fn a_find_of_the_search_is_a_hit_even_while_lost() {
+        let mut d = detector();
+        for _ in 0..5 {
+            d.judge(seen(0.0, 0.05), 0.0, SIDE, || true);
+        }
+        assert!(d.is_lost());
+        assert_eq!(d.found(Vec2::new(7.0, 8.0)), Verdict::Hit);
+        assert!(!d.is_lost());
+        assert_eq!(d.last_good(), Vec2::new(7.0, 8.0));
     }
 }

@@ -27,6 +27,7 @@
 //! random draws (predicting, a find's spread, resampling, going back),
 //! which the golden test pins.
 
+mod border;
 mod color_model;
 mod config;
 mod estimate;
@@ -44,6 +45,7 @@ use crate::frame::{Frame, Rect};
 use crate::tracking::length;
 use crate::tracking::motion::{MotionModel, Segment};
 use crate::tracking::particle_filter::{Particle, ParticleFilter};
+use border::HiddenPart;
 use color_model::ColorModel;
 use glam::Vec2;
 use local_centroid::LocalCentroid;
@@ -125,6 +127,7 @@ pub struct Tracker {
     trajectory: Trajectory,
     search: Search,
     centroid: LocalCentroid,
+    hidden: HiddenPart,
     loss: LossDetector,
     last: Estimate,
 }
@@ -145,6 +148,7 @@ impl Tracker {
         let color = ColorModel::new(first, window, config.color)?;
         let search = Search::new(first, window, color.reference(), color.bins());
         let centroid = LocalCentroid::new(first, window, color.reference(), color.bins());
+        let hidden = HiddenPart::new(first, window, &centroid);
         let (cx, cy) = window.center();
         let start = Vec2::new(cx, cy);
         let filter = if config.method.is_particle_filter() {
@@ -165,6 +169,7 @@ impl Tracker {
             trajectory: Trajectory::starting_at(start),
             search,
             centroid,
+            hidden,
             loss: LossDetector::new(&config, start),
             last: Estimate {
                 x: cx,
@@ -295,7 +300,7 @@ impl Tracker {
             }
             None => self.mean_shift(frame),
         };
-        let verdict = self.judge(frame, seen.at);
+        let verdict = self.judge(frame, seen.at, seen.reacquisition);
         let at = match (verdict, filter.as_mut()) {
             (Verdict::LookAlike, Some(filter)) => self.return_to_last_good(filter, seen.at),
             (Verdict::Hit, filter) => self.refine(frame, filter, seen.at),
@@ -333,8 +338,9 @@ impl Tracker {
     /// Stage 3, recover by re-acquisition: with `redetect` on, when no
     /// particle matches well (`best_rho` below `search_below`), the whole
     /// frame is searched, and a find that matches better than the particles
-    /// and at least `accept_above` takes them over (spread by σ/2, weighed
-    /// again).
+    /// and is the marker ([`search::Find::is_marker`]: at least
+    /// `accept_above`, or a motion-blurred streak of its colour) takes them
+    /// over (spread by σ/2, weighed again).
     fn reacquire(
         &mut self,
         frame: &Frame,
@@ -352,8 +358,15 @@ impl Tracker {
         ) else {
             return Reacquisition::None;
         };
-        if !(found.rho > best_rho && found.rho >= self.config.accept_above) {
+        if !(found.at.rho > best_rho && found.is_marker(self.config.accept_above)) {
             return Reacquisition::None;
+        }
+        let streak = found.is_streak(self.config.accept_above);
+        let mut found = found.at;
+        if streak {
+            found.position = self
+                .search
+                .streak_centre(frame, self.color.bins(), found.position);
         }
         filter.reset(found.position, 0.5 * self.config.sigma());
         self.keep_in_frame(filter);
@@ -430,8 +443,16 @@ impl Tracker {
     }
 
     /// Stage 5, judge the match ([`LossDetector::judge`]), at the speed of
-    /// the last estimate.
-    fn judge(&mut self, frame: &Frame, at: Match) -> Verdict {
+    /// the last estimate. A re-acquisition is a hit
+    /// ([`LossDetector::found`]): the search has judged it already, by its
+    /// match or by its streak of marker colour, and with skin around it
+    /// when that is required; a streak matches too little for the judge,
+    /// and the tip would stay reported lost while it sweeps across the
+    /// frame in view.
+    fn judge(&mut self, frame: &Frame, at: Match, reacquisition: Reacquisition) -> Verdict {
+        if reacquisition != Reacquisition::None {
+            return self.loss.found(at.position);
+        }
         let speed = length(self.last.velocity());
         let side = self.color.window_side();
         let color = &self.color;
@@ -458,9 +479,10 @@ impl Tracker {
         if self.config.refine == 0 {
             return at;
         }
-        let Some(position) = self.centroid.refine(frame, at.position, self.config.refine) else {
+        let Some(seen) = self.centroid.refine(frame, at.position, self.config.refine) else {
             return at;
         };
+        let position = self.hidden.centre(frame, seen, &self.centroid);
         if let Some(filter) = filter {
             filter.translate(position - at.position);
             self.keep_in_frame(filter);

@@ -11,6 +11,74 @@ use glam::Vec2;
 /// How many peaks of the back-projection are refined and scored.
 const CANDIDATES: usize = 4;
 
+/// The share of the first frame's marker mass (see [`Find::fill`]) that
+/// makes a find a motion-blurred marker when it matches below
+/// `accept_above`. Chosen on the tune side's `margins/jpeg` (seeds 1–5,
+/// mean error at 352×240 / 640×480 / 1280×720, px, with [`STREAK_RHO`]):
+/// 0.6 and 0.05 → 2.12 / 5.45 / 17.4; 0.45 and 0.02 → 1.43 / 3.73 / 11.2.
+pub(super) const STREAK_FILL: f32 = 0.45;
+
+/// The least ρ a motion-blurred marker needs: a sweep at 100 px/frame
+/// (the tape 32 px wide, the streak four times as long) matches 0.07–0.2,
+/// at 165 px/frame (1280×720) 0.03–0.05.
+pub(super) const STREAK_RHO: f32 = 0.02;
+
+/// ρ below which a find with [`STREAK_FILL`] looks smeared
+/// ([`Find::looks_smeared`]).
+const SMEARED_BELOW: f32 = 0.5;
+
+/// The side of the square, in windows, over which a streak's centre is
+/// looked for: a streak is the marker's size plus its move, up to about
+/// four marker sizes at the tune side's 60 px/frame.
+const STREAK_REACH: f32 = 5.0;
+
+/// Iterations of the streak's centroid.
+const STREAK_ITERATIONS: usize = 3;
+
+/// A find of the search: where, how well it matches, and how much of the
+/// marker's colour is there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Find {
+    /// The window centre after mean shift, and ρ there.
+    pub(super) at: Match,
+    /// The back-projection mass of the candidate's window, as a share of
+    /// the marker's in the first frame: about 1 for the marker, and still
+    /// for the marker smeared by motion blur (its colours, mixed with the
+    /// background's, stay marker colours), well below 1 for a window that
+    /// merely touches some.
+    pub(super) fill: f32,
+}
+
+impl Find {
+    /// Whether the find is the marker: it matches the reference at least
+    /// `accept_above`; or it holds a whole marker's worth of marker colour
+    /// ([`STREAK_FILL`]) and matches at least [`STREAK_RHO`]: a marker
+    /// smeared by motion blur, whose colours are diluted by the background
+    /// over its path so that ρ falls to 0.1–0.6 at 20 to 50 px/frame
+    /// (the tune side's `margins/jpeg`), while nothing else that skin
+    /// touches holds that much marker colour.
+    pub(super) fn is_marker(&self, accept_above: f32) -> bool {
+        self.at.rho >= accept_above || self.is_streak(accept_above)
+    }
+
+    /// Whether the find looks like a marker smeared by motion blur: a whole
+    /// marker's worth of its colour ([`STREAK_FILL`]) that matches below
+    /// [`SMEARED_BELOW`]. Such a find needs no skin around it: the finger
+    /// is smeared with the marker, and the skin test (a tenth of a ring
+    /// around the window skin-coloured) fails on a fast sweep; a red
+    /// object on the desk is not smeared, and where it holds that much
+    /// marker colour it matches well ("distractor" keeps 0.19 px).
+    pub(super) fn looks_smeared(&self) -> bool {
+        self.fill >= STREAK_FILL && self.at.rho < SMEARED_BELOW
+    }
+
+    /// Whether the find is a motion-blurred marker (a streak of its
+    /// colour) rather than a match: see [`Find::is_marker`].
+    pub(super) fn is_streak(&self, accept_above: f32) -> bool {
+        self.at.rho < accept_above && self.fill >= STREAK_FILL && self.at.rho >= STREAK_RHO
+    }
+}
+
 /// Re-acquisition: a back-projection of the reference model over a coarse
 /// grid of the whole frame, box-filtered to the window size, whose best few
 /// peaks are refined by mean shift and scored by ρ. All buffers are sized
@@ -28,6 +96,9 @@ pub(super) struct Search {
     rows: usize,
     /// The summed-area table of the back-projection, `(cols + 1) × (rows + 1)`.
     integral: Vec<f32>,
+    /// The back-projection mass of the first frame's best window, the
+    /// marker's: what [`Find::fill`] is a share of.
+    marker_mass: f32,
     /// `(mass, grid column, grid row)` of the best windows, best first.
     candidates: Vec<(f32, usize, usize)>,
 }
@@ -41,15 +112,19 @@ impl Search {
         let step = (window.width.min(window.height) / 4).max(1);
         let cols = frame.width().div_ceil(step) as usize;
         let rows = frame.height().div_ceil(step) as usize;
-        Search {
+        let mut search = Search {
             ratio,
             window: (window.width, window.height),
             step,
             cols,
             rows,
             integral: vec![0.0; (cols + 1) * (rows + 1)],
+            marker_mass: 0.0,
             candidates: Vec::with_capacity(CANDIDATES),
-        }
+        };
+        search.find(frame, bins);
+        search.marker_mass = search.candidates.first().map_or(0.0, |c| c.0);
+        search
     }
 
     /// `h₀ / (h₀ + h_background)` per bin: above ½ for the marker's
@@ -60,14 +135,15 @@ impl Search {
 
     /// Searches the whole frame: the best candidate by ρ after mean shift,
     /// among those that skin touches when `require_skin` (the marker is on
-    /// a finger: a red object lying on the desk is not taken).
+    /// a finger: a red object lying on the desk is not taken) or that look
+    /// smeared ([`Find::looks_smeared`]).
     pub(super) fn reacquire(
         &mut self,
         frame: &Frame,
         color: &mut ColorModel,
         mean_shift: &MeanShiftConfig,
         require_skin: bool,
-    ) -> Option<Match> {
+    ) -> Option<Find> {
         self.find(frame, color.bins());
         let (kw, kh) = self.window;
         let step = self.step as f32;
@@ -75,21 +151,65 @@ impl Search {
             (kw / self.step).max(1) as f32,
             (kh / self.step).max(1) as f32,
         );
-        let mut best: Option<Match> = None;
-        for &(_, gx, gy) in &self.candidates {
+        let mut best: Option<Find> = None;
+        for &(mass, gx, gy) in &self.candidates {
             let centre = (Vec2::new(gx as f32, gy as f32) + 0.5 * box_size) * step;
             let r = color.mean_shift(frame, centre, mean_shift);
-            if require_skin && !color.touches_skin(frame, r.position()) {
-                continue;
-            }
-            if best.is_none_or(|b| r.rho > b.rho) {
-                best = Some(Match {
+            let find = Find {
+                at: Match {
                     position: r.position(),
                     rho: r.rho,
-                });
+                },
+                fill: if self.marker_mass > 0.0 {
+                    mass / self.marker_mass
+                } else {
+                    0.0
+                },
+            };
+            if require_skin && !find.looks_smeared() && !color.touches_skin(frame, r.position()) {
+                continue;
+            }
+            if best.is_none_or(|b| find.at.rho > b.at.rho) {
+                best = Some(find);
             }
         }
         best
+    }
+
+    /// The centre of the streak of marker colour about `start`: the
+    /// centroid of the back-projection (the search's grid, the colours at
+    /// least as likely on the marker as elsewhere) over a square
+    /// [`STREAK_REACH`] windows on a side, [`STREAK_ITERATIONS`] times. A
+    /// streak is longer than a window, and the best window on it (where
+    /// the search and mean shift stop) lies anywhere along it; its middle
+    /// is the middle of the exposure, where the tip is.
+    pub(super) fn streak_centre(&self, frame: &Frame, bins: &BinMap, start: Vec2) -> Vec2 {
+        let (kw, kh) = self.window;
+        let half = 0.5 * STREAK_REACH * Vec2::new(kw as f32, kh as f32);
+        let max = Vec2::new(frame.width() as f32 - 1.0, frame.height() as f32 - 1.0);
+        let step = self.step as usize;
+        let mut c = start;
+        for _ in 0..STREAK_ITERATIONS {
+            let lo = (c - half).clamp(Vec2::ZERO, max);
+            let hi = (c + half).clamp(Vec2::ZERO, max);
+            let (mut sum, mut moment) = (0.0f32, Vec2::ZERO);
+            for y in (lo.y as u32..=hi.y as u32).step_by(step) {
+                let row = frame.row(y);
+                for x in (lo.x as u32..=hi.x as u32).step_by(step) {
+                    let p = &row[x as usize * 4..x as usize * 4 + 3];
+                    let r = self.ratio[bins.bin(p[0], p[1], p[2])];
+                    if r > 0.5 {
+                        sum += r;
+                        moment += r * Vec2::new(x as f32, y as f32);
+                    }
+                }
+            }
+            if sum <= 0.0 {
+                break;
+            }
+            c = moment / sum;
+        }
+        c
     }
 
     /// Fills `candidates` with up to [`CANDIDATES`] window centres (grid
@@ -147,15 +267,19 @@ impl Search {
 mod tests {
     use super::*;
     use crate::tracking::color::ColorConfig;
-    use crate::tracking::tracker::tests::desk;
+    use crate::tracking::tracker::tests::{RED, desk};
 
     const SIZE: (u32, u32) = (96, 72);
 
     /// A search made on a first frame with the square at (10, 10), and
     /// the colour model of that frame.
     fn start() -> (Search, ColorModel) {
-        let px = desk(SIZE, (10, 10), 12, true);
-        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        start_on(&desk(SIZE, (10, 10), 12, true))
+    }
+
+    /// A search made on the first frame `px`, the window about (10, 10).
+    fn start_on(px: &[u8]) -> (Search, ColorModel) {
+        let frame = Frame::new(px, SIZE.0, SIZE.1).unwrap();
         let window = Rect::new(9, 9, 14, 14);
         let color = ColorModel::new(&frame, window, ColorConfig::default()).unwrap();
         (
@@ -175,7 +299,7 @@ mod tests {
     }
 
     /// Re-acquisition in `px` by the search of [`start`].
-    fn reacquire_in(px: &[u8], require_skin: bool) -> (Option<Match>, Search) {
+    fn reacquire_in(px: &[u8], require_skin: bool) -> (Option<Find>, Search) {
         let (mut search, mut color) = start();
         let frame = Frame::new(px, SIZE.0, SIZE.1).unwrap();
         let config = MeanShiftConfig::default();
@@ -187,6 +311,9 @@ mod tests {
     fn finds_the_marker_anywhere_in_the_frame() {
         let (found, search) = reacquire_in(&desk(SIZE, (70, 50), 12, true), true);
         let found = found.unwrap();
+        assert!((found.fill - 1.0).abs() < 0.2, "{found:?}");
+        assert!(found.is_marker(0.7) && !found.is_streak(0.7) && !found.looks_smeared());
+        let found = found.at;
         assert!(
             (found.position - Vec2::new(75.5, 55.5)).length() < 2.0,
             "{found:?}"
@@ -202,7 +329,7 @@ mod tests {
     fn a_red_object_without_skin_is_not_taken_when_skin_is_required() {
         let px = desk(SIZE, (70, 50), 12, false);
         assert_eq!(reacquire_in(&px, true).0, None);
-        assert!(reacquire_in(&px, false).0.unwrap().rho > 0.9);
+        assert!(reacquire_in(&px, false).0.unwrap().at.rho > 0.9);
     }
 
     #[test]
@@ -211,5 +338,70 @@ mod tests {
         let (found, search) = reacquire_in(&px, false);
         assert_eq!(found, None);
         assert!(search.candidates.is_empty());
+    }
+
+    /// The marker's red mixed with the desk's colour, `alpha` of red.
+    fn mixed(alpha: f32) -> [u8; 3] {
+        let desk = [225u8, 215, 195];
+        let mut c = [0u8; 3];
+        for ((c, &red), &bg) in c.iter_mut().zip(&RED).zip(&desk) {
+            *c = (alpha * red as f32 + (1.0 - alpha) * bg as f32) as u8;
+        }
+        c
+    }
+
+    /// `px` with the rectangle `(x0, y0)`–`(x1, y1)` (exclusive) painted
+    /// `rgb`.
+    fn paint(mut px: Vec<u8>, (x0, y0): (u32, u32), (x1, y1): (u32, u32), rgb: [u8; 3]) -> Vec<u8> {
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let i = ((y * SIZE.0 + x) * 4) as usize;
+                px[i..i + 3].copy_from_slice(&rgb);
+            }
+        }
+        px
+    }
+
+    #[test]
+    fn a_streak_of_marker_colour_is_found_without_skin_and_centred() {
+        // The first frame's square has a rim of its red mixed with the
+        // desk, as a real edge does; a fast sweep smears the marker into a
+        // streak of such mixed colours, 60 px long, with no skin around.
+        let rim = mixed(0.6);
+        let first = paint(desk(SIZE, (0, 0), 0, false), (8, 8), (24, 24), rim);
+        let first = paint(first, (10, 10), (22, 22), RED);
+        let (mut search, mut color) = start_on(&first);
+        let px = paint(desk(SIZE, (0, 0), 0, false), (20, 40), (80, 52), rim);
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        let config = MeanShiftConfig::default();
+        let found = search.reacquire(&frame, &mut color, &config, true);
+        let found = found.expect("a streak");
+        assert!(found.fill >= STREAK_FILL, "{found:?}");
+        assert!(found.looks_smeared() && found.is_streak(0.7) && found.is_marker(0.7));
+        // The best window lies somewhere along the streak; its centre is
+        // the streak's middle.
+        let c = search.streak_centre(&frame, color.bins(), found.at.position);
+        assert!((c - Vec2::new(49.5, 45.5)).length() < 3.0, "{c}");
+    }
+
+    #[test]
+    fn what_a_find_is() {
+        let find = |rho: f32, fill: f32| Find {
+            at: Match {
+                position: Vec2::ZERO,
+                rho,
+            },
+            fill,
+        };
+        // A match is the marker whatever its fill.
+        assert!(find(0.8, 0.1).is_marker(0.7) && !find(0.8, 0.1).is_streak(0.7));
+        // A poor match with a whole marker's worth of its colour: a streak.
+        assert!(find(0.3, 0.9).is_streak(0.7) && find(0.3, 0.9).looks_smeared());
+        assert!(find(STREAK_RHO, STREAK_FILL).is_marker(0.7));
+        // Too little colour, or no match at all: nothing.
+        assert!(!find(0.3, 0.3).is_marker(0.7) && !find(0.3, 0.3).looks_smeared());
+        assert!(!find(0.01, 0.9).is_marker(0.7));
+        // A look-alike that matches well is not smeared: it needs skin.
+        assert!(!find(0.6, 0.9).looks_smeared() && find(0.6, 0.9).is_streak(0.7));
     }
 }

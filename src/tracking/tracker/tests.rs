@@ -266,12 +266,35 @@ fn judge_asks_about_skin_after_a_miss() {
         rho: 0.95,
     };
     // Not after a hit...
-    assert_eq!(t.judge(&frame(&bare), at), Verdict::Hit);
+    assert_eq!(
+        t.judge(&frame(&bare), at, Reacquisition::None),
+        Verdict::Hit
+    );
     // ...but after a miss: a match without skin is a miss.
     let nothing = Match { rho: 0.1, ..at };
-    assert_eq!(t.judge(&frame(&bare), nothing), Verdict::Miss);
-    assert_eq!(t.judge(&frame(&bare), at), Verdict::Miss);
-    assert_eq!(t.judge(&frame(&on_finger), at), Verdict::Hit);
+    assert_eq!(
+        t.judge(&frame(&bare), nothing, Reacquisition::None),
+        Verdict::Miss
+    );
+    assert_eq!(
+        t.judge(&frame(&bare), at, Reacquisition::None),
+        Verdict::Miss
+    );
+    assert_eq!(
+        t.judge(&frame(&on_finger), at, Reacquisition::None),
+        Verdict::Hit
+    );
+    // A re-acquisition is a hit however little it matches: the search has
+    // judged it (a streak of the marker's colour).
+    for _ in 0..4 {
+        t.judge(&frame(&bare), nothing, Reacquisition::None);
+    }
+    assert!(t.loss.is_lost());
+    assert_eq!(
+        t.judge(&frame(&bare), nothing, Reacquisition::Jump),
+        Verdict::Hit
+    );
+    assert!(!t.loss.is_lost());
 }
 
 #[test]
@@ -285,11 +308,14 @@ fn a_look_alike_while_lost_sends_the_particles_back() {
     };
     for _ in 0..3 {
         assert_eq!(
-            t.judge(&frame(&bare), Match { rho: 0.1, ..at }),
+            t.judge(&frame(&bare), Match { rho: 0.1, ..at }, Reacquisition::None),
             Verdict::Miss
         );
     }
-    assert_eq!(t.judge(&frame(&bare), at), Verdict::LookAlike);
+    assert_eq!(
+        t.judge(&frame(&bare), at, Reacquisition::None),
+        Verdict::LookAlike
+    );
     let mut f = t.filter.take().unwrap();
     f.reset(at.position, 2.0);
     let back = t.return_to_last_good(&mut f, at);
