@@ -124,3 +124,38 @@ fn the_reference_update_does_not_drift_and_follows_a_harsh_white_balance() {
         r[0]
     );
 }
+
+/// The frame's borders, the tune side's way (`margins`, 352×240, seeds
+/// 1–5): loops with part of the tape past a border, exits, diagonal sweeps
+/// back across the frame at 40 to 60 px/frame while the tip is reported
+/// lost, and re-entries. With `jpeg`'s full-exposure motion blur, a sweep
+/// is a streak of the marker's colour mixed with the desk, that the search
+/// takes for the tip once it lies away from the particles; before it did
+/// (and before the centre of a tape cut by
+/// the border was looked for past it), `margins/jpeg` was at 9.74 px and
+/// 6.2 % off, 5 % of its visible frames reported lost; `margins/clean` at
+/// 0.46 px.
+#[test]
+fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
+    use finger_mouse::scenes::Scene;
+    use finger_mouse_tools::eval::evaluate_with;
+    let seeds: Vec<u64> = (1..=5).collect();
+    let on = |name: &'static str| {
+        let scene = |seed| Scene::named(name, seed);
+        evaluate_with(scene, &[TrackerConfig::default()], &seeds).expect("evaluation")[0]
+    };
+    // Seen now: 0.41 px, 0.38 % off, 0.46 % of visible frames lost, back
+    // within 2 frames.
+    let clean = on("margins/clean");
+    assert!(clean.mean <= 0.45 && clean.off_percent <= 0.5, "{clean:?}");
+    assert!(clean.lost_visible_percent <= 0.5, "{clean:?}");
+    assert!(clean.recovery_worst <= 3.0, "{clean:?}");
+    // Seen now: 1.67 px, 2.0 % off (short of issue 11's 1.5 px and 1 %:
+    // the sweep's first frames in view, before the streak is far enough
+    // from the particles to take them over), 0.85 % lost, back within 3
+    // frames.
+    let jpeg = on("margins/jpeg");
+    assert!(jpeg.mean <= 1.75 && jpeg.off_percent <= 2.0, "{jpeg:?}");
+    assert!(jpeg.lost_visible_percent <= 0.9, "{jpeg:?}");
+    assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
+}

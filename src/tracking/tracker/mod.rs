@@ -9,15 +9,19 @@
 //! 2. **weigh**: each particle by the likelihood of its window
 //!    ([`crate::tracking::color`]);
 //! 3. **recover by re-acquisition**: when no particle matches, the whole
-//!    frame is searched (`search.rs`) and a good find takes the particles
-//!    over;
+//!    frame is searched (`search.rs`) and a good find, or a streak of the
+//!    marker's colour that a fast sweep smears it into, takes the
+//!    particles over;
 //! 4. **estimate**: the weighted mean, resampling, and the centring on a
 //!    motion-blur smear (`smear.rs`);
 //! 5. **judge the match**: hit, miss, or a look-alike while lost
-//!    (`loss_detector.rs`);
+//!    (`loss_detector.rs`); a re-acquisition is a hit;
 //! 6. **recover from a look-alike**: the particles go back to the last good
 //!    position;
-//! 7. **update the models**: the reference colour model (`color_model.rs`)
+//! 7. **refine** a hit to the marker's colour centroid (`local_centroid.rs`),
+//!    and past the frame's border the part of the marker that it hides
+//!    (`border.rs`);
+//! 8. **update the models**: the reference colour model (`color_model.rs`)
 //!    on a confident hit, and the estimated trajectory that feeds the prior
 //!    (`trajectory.rs`).
 //!
@@ -340,7 +344,12 @@ impl Tracker {
     /// frame is searched, and a find that matches better than the particles
     /// and is the marker ([`search::Find::is_marker`]: at least
     /// `accept_above`, or a motion-blurred streak of its colour) takes them
-    /// over (spread by σ/2, weighed again).
+    /// over (spread by σ/2, weighed again). A streak matches too little to
+    /// be compared with the particles: it takes over, at its centre
+    /// ([`Search::streak_centre`]), when it lies more than
+    /// [`search::STREAK_AWAY`] windows from the particles' mean, that is
+    /// when they have left the tip; on the streak they follow it, and the
+    /// centring on the smear (stage 4) does better.
     fn reacquire(
         &mut self,
         frame: &Frame,
@@ -358,15 +367,19 @@ impl Tracker {
         ) else {
             return Reacquisition::None;
         };
-        if !(found.at.rho > best_rho && found.is_marker(self.config.accept_above)) {
+        let streak = found.is_streak(self.config.accept_above);
+        if !(found.is_marker(self.config.accept_above) && (streak || found.at.rho > best_rho)) {
             return Reacquisition::None;
         }
-        let streak = found.is_streak(self.config.accept_above);
         let mut found = found.at;
         if streak {
             found.position = self
                 .search
                 .streak_centre(frame, self.color.bins(), found.position);
+            let away = length(found.position - filter.estimate());
+            if away < search::STREAK_AWAY * self.color.window_reach() {
+                return Reacquisition::None;
+            }
         }
         filter.reset(found.position, 0.5 * self.config.sigma());
         self.keep_in_frame(filter);
@@ -474,7 +487,13 @@ impl Tracker {
     /// the marker's colour centroid in a window around it
     /// ([`TrackerConfig::refine`] iterations), and the particles move with
     /// it, so that the prior and the next frame start from the refined
-    /// position. A window with no marker colour keeps the estimate.
+    /// position. A window with no marker colour keeps the estimate. Where
+    /// the frame's border cuts the window, the centroid is that of the part
+    /// in view, and the estimate moves on across the border to the centre
+    /// of the whole marker ([`HiddenPart::centre`]: the tune side's
+    /// `margins/clean`, frames with the tape within a tape's width of a
+    /// border, 0.77 / 1.37 / 2.04 → 0.24 / 0.29 / 0.44 px at 352×240 /
+    /// 640×480 / 1280×720).
     fn refine(&mut self, frame: &Frame, filter: Option<&mut ParticleFilter>, at: Match) -> Match {
         if self.config.refine == 0 {
             return at;

@@ -32,6 +32,14 @@ const SMEARED_BELOW: f32 = 0.5;
 /// four marker sizes at the tune side's 60 px/frame.
 const STREAK_REACH: f32 = 5.0;
 
+/// How far from the particles' mean, in windows, a streak must lie to take
+/// the particles over (see `Tracker::reacquire`). Chosen on the tune side
+/// ("blur-fast" seeds 1–10 / `margins/jpeg` 352×240 and 640×480 seeds 1–5,
+/// mean px / % off): always 1.58 / 1.0, 1.35 / 1.0, 3.32 / 3.6; beyond half
+/// a window 1.66 / 1.5, 1.38 / 1.0, 3.45 / 3.5; one 1.56 / 1.0, 1.40 / 1.1,
+/// 3.47 / 3.6; two 1.37 / 0.1 (as without streaks), 1.67 / 2.0, 3.94 / 4.1.
+pub(super) const STREAK_AWAY: f32 = 2.0;
+
 /// Iterations of the streak's centroid.
 const STREAK_ITERATIONS: usize = 3;
 
