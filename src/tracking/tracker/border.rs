@@ -43,7 +43,8 @@ impl HiddenPart {
     /// `seen`: `seen` itself unless the window around it crosses exactly
     /// one of the frame's borders on an axis; then moved out across that
     /// border by `(1 − f) · s / 2`, `s` the window's side on that axis and
-    /// `f` the share of the first frame's mass in the window, at least ½.
+    /// `f` the share of the first frame's mass in the window, at least ½;
+    /// and kept in the frame.
     pub(super) fn centre(&self, frame: &Frame, seen: Vec2, centroid: &LocalCentroid) -> Vec2 {
         let size = Vec2::new(frame.width() as f32 - 1.0, frame.height() as f32 - 1.0);
         let lo = (seen - self.half).cmplt(Vec2::ZERO);
@@ -57,7 +58,10 @@ impl HiddenPart {
         }
         let seen_mass = mass(frame, seen, self.half, centroid);
         let f = (seen_mass as f32 / self.full as f32).clamp(MIN_IN_VIEW, 1.0);
-        seen + out * (1.0 - f) * self.half
+        // The estimate stays a window centre in the frame (as the
+        // particles do): a marker half out of view has its centre at the
+        // border.
+        (seen + out * (1.0 - f) * self.half).clamp(Vec2::ZERO, size)
     }
 }
 
@@ -139,14 +143,18 @@ mod tests {
     }
 
     #[test]
-    fn at_most_half_of_the_marker_is_taken_to_be_hidden() {
+    fn at_most_half_of_the_marker_is_taken_to_be_hidden_and_the_centre_stays_in_the_frame() {
         let (centroid, hidden) = start();
-        // A sliver of the square in view at the left border: the centre
-        // moves out by at most a quarter of the window.
-        let px = desk(SIZE, (0, 30), 2, true);
+        // A sliver of the square in view at the top border, seen 5 px
+        // inside: the centre moves out by at most a quarter of the window
+        // (3.5 px)...
+        let px = desk(SIZE, (40, 0), 2, true);
         let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
-        let seen = Vec2::new(0.5, 35.5);
+        let seen = Vec2::new(41.0, 5.0);
         let c = hidden.centre(&frame, seen, &centroid);
-        assert_eq!(c, Vec2::new(0.5 - 0.25 * 14.0, 35.5));
+        assert_eq!(c, Vec2::new(41.0, 5.0 - 0.25 * 14.0));
+        // ...and no further than the border.
+        let c = hidden.centre(&frame, Vec2::new(41.0, 1.0), &centroid);
+        assert_eq!(c, Vec2::new(41.0, 0.0));
     }
 }
