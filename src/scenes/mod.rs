@@ -21,8 +21,10 @@
 //! `Scene::named("targets/jpeg", 101)`) are drawn from their seed: a
 //! *family* of paths (`scribble`: handwriting; `targets`: point-to-point
 //! moves with rests; `orbits`: circles and ellipses with reversals; `edge`:
-//! to and past the frame's borders, out, a fast sweep across, and back),
-//! with strokes up to 25–28 px/frame at 352×240 (the `edge` sweeps 45–55),
+//! to and past the frame's borders, out, a fast sweep across, and back;
+//! `margins`: the same situations by other shapes, loops past a border and
+//! diagonal sweeps past a corner), with strokes up to 25–28 px/frame at
+//! 352×240 (the `edge` sweeps 45–55, the `margins` sweeps 40–60),
 //! seen with a *degradation* (`clean`; `jpeg`: a real JPEG round trip at
 //! quality 45 with signal-dependent noise and full motion blur; `drift`:
 //! lighting and white-balance drift; `distractor`: a red object on the desk
