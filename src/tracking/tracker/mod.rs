@@ -9,15 +9,19 @@
 //! 2. **weigh**: each particle by the likelihood of its window
 //!    ([`crate::tracking::color`]);
 //! 3. **recover by re-acquisition**: when no particle matches, the whole
-//!    frame is searched (`search.rs`) and a good find takes the particles
-//!    over;
+//!    frame is searched (`search.rs`) and a good find, or a streak of the
+//!    marker's colour that a fast sweep smears it into, takes the
+//!    particles over;
 //! 4. **estimate**: the weighted mean, resampling, and the centring on a
 //!    motion-blur smear (`smear.rs`);
 //! 5. **judge the match**: hit, miss, or a look-alike while lost
-//!    (`loss_detector.rs`);
+//!    (`loss_detector.rs`); a re-acquisition is a hit;
 //! 6. **recover from a look-alike**: the particles go back to the last good
 //!    position;
-//! 7. **update the models**: the reference colour model (`color_model.rs`)
+//! 7. **refine** a hit to the marker's colour centroid (`local_centroid.rs`),
+//!    and past the frame's border the part of the marker that it hides
+//!    (`border.rs`);
+//! 8. **update the models**: the reference colour model (`color_model.rs`)
 //!    on a confident hit, and the estimated trajectory that feeds the prior
 //!    (`trajectory.rs`).
 //!
@@ -27,6 +31,7 @@
 //! random draws (predicting, a find's spread, resampling, going back),
 //! which the golden test pins.
 
+mod border;
 mod color_model;
 mod config;
 mod estimate;
@@ -45,6 +50,7 @@ use crate::frame::{Frame, Rect};
 use crate::tracking::length;
 use crate::tracking::motion::{MotionModel, Segment};
 use crate::tracking::particle_filter::{Particle, ParticleFilter};
+use border::HiddenPart;
 use color_model::ColorModel;
 use glam::Vec2;
 use local_centroid::LocalCentroid;
@@ -126,6 +132,7 @@ pub struct Tracker {
     trajectory: Trajectory,
     search: Search,
     centroid: LocalCentroid,
+    hidden: HiddenPart,
     loss: LossDetector,
     last: Estimate,
     /// The readable bounds of the frame being tracked (`region.rs`).
@@ -152,6 +159,7 @@ impl Tracker {
         let color = ColorModel::new(first, window, config.color)?;
         let search = Search::new(first, window, color.reference(), color.bins());
         let centroid = LocalCentroid::new(first, window, color.reference(), color.bins());
+        let hidden = HiddenPart::new(first, window, &centroid);
         let (cx, cy) = window.center();
         let start = Vec2::new(cx, cy);
         let filter = if config.method.is_particle_filter() {
@@ -172,6 +180,7 @@ impl Tracker {
             trajectory: Trajectory::starting_at(start),
             search,
             centroid,
+            hidden,
             loss: LossDetector::new(&config, start),
             last: Estimate {
                 x: cx,
@@ -308,7 +317,7 @@ impl Tracker {
             }
             None => self.mean_shift(frame),
         };
-        let verdict = self.judge(frame, seen.at);
+        let verdict = self.judge(frame, seen.at, seen.reacquisition);
         let at = match (verdict, filter.as_mut()) {
             (Verdict::LookAlike, Some(filter)) => self.return_to_last_good(filter, seen.at),
             (Verdict::Hit, filter) => self.refine(frame, filter, seen.at),
@@ -345,8 +354,14 @@ impl Tracker {
     /// Stage 3, recover by re-acquisition: with `redetect` on, when no
     /// particle matches well (`best_rho` below `search_below`), the whole
     /// frame is searched, and a find that matches better than the particles
-    /// and at least `accept_above` takes them over (spread by σ/2, weighed
-    /// again).
+    /// and is the marker ([`search::Find::is_marker`]: at least
+    /// `accept_above`, or a motion-blurred streak of its colour) takes them
+    /// over (spread by σ/2, weighed again). A streak matches too little to
+    /// be compared with the particles: it takes over, at its centre
+    /// ([`Search::streak_centre`]), when it lies more than
+    /// [`search::STREAK_AWAY`] windows from the particles' mean, that is
+    /// when they have left the tip; on the streak they follow it, and the
+    /// centring on the smear (stage 4) does better.
     fn reacquire(
         &mut self,
         frame: &Frame,
@@ -364,8 +379,19 @@ impl Tracker {
         ) else {
             return Reacquisition::None;
         };
-        if !(found.rho > best_rho && found.rho >= self.config.accept_above) {
+        let streak = found.is_streak(self.config.accept_above);
+        if !(found.is_marker(self.config.accept_above) && (streak || found.at.rho > best_rho)) {
             return Reacquisition::None;
+        }
+        let mut found = found.at;
+        if streak {
+            found.position = self
+                .search
+                .streak_centre(frame, self.color.bins(), found.position);
+            let away = length(found.position - filter.estimate());
+            if away < search::STREAK_AWAY * self.color.window_reach() {
+                return Reacquisition::None;
+            }
         }
         filter.reset(found.position, 0.5 * self.config.sigma());
         self.keep_in_frame(filter);
@@ -442,8 +468,16 @@ impl Tracker {
     }
 
     /// Stage 5, judge the match ([`LossDetector::judge`]), at the speed of
-    /// the last estimate.
-    fn judge(&mut self, frame: &Frame, at: Match) -> Verdict {
+    /// the last estimate. A re-acquisition is a hit
+    /// ([`LossDetector::found`]): the search has judged it already, by its
+    /// match or by its streak of marker colour, and with skin around it
+    /// when that is required; a streak matches too little for the judge,
+    /// and the tip would stay reported lost while it sweeps across the
+    /// frame in view.
+    fn judge(&mut self, frame: &Frame, at: Match, reacquisition: Reacquisition) -> Verdict {
+        if reacquisition != Reacquisition::None {
+            return self.loss.found(at.position);
+        }
         let speed = length(self.last.velocity());
         let side = self.color.window_side();
         let color = &self.color;
@@ -465,14 +499,21 @@ impl Tracker {
     /// the marker's colour centroid in a window around it
     /// ([`TrackerConfig::refine`] iterations), and the particles move with
     /// it, so that the prior and the next frame start from the refined
-    /// position. A window with no marker colour keeps the estimate.
+    /// position. A window with no marker colour keeps the estimate. Where
+    /// the frame's border cuts the window, the centroid is that of the part
+    /// in view, and the estimate moves on across the border to the centre
+    /// of the whole marker ([`HiddenPart::centre`]: the tune side's
+    /// `margins/clean`, frames with the tape within a tape's width of a
+    /// border, 0.77 / 1.37 / 2.04 → 0.24 / 0.29 / 0.44 px at 352×240 /
+    /// 640×480 / 1280×720).
     fn refine(&mut self, frame: &Frame, filter: Option<&mut ParticleFilter>, at: Match) -> Match {
         if self.config.refine == 0 {
             return at;
         }
-        let Some(position) = self.centroid.refine(frame, at.position, self.config.refine) else {
+        let Some(seen) = self.centroid.refine(frame, at.position, self.config.refine) else {
             return at;
         };
+        let position = self.hidden.centre(frame, seen, &self.centroid);
         if let Some(filter) = filter {
             filter.translate(position - at.position);
             self.keep_in_frame(filter);
