@@ -68,11 +68,15 @@ impl HiddenPart {
 /// The refinement's weights summed over the pixels of the window of half
 /// size `half` about `centre`, clipped to the frame.
 fn mass(frame: &Frame, centre: Vec2, half: Vec2, centroid: &LocalCentroid) -> u64 {
-    let lo = (centre - half).ceil().max(Vec2::ZERO);
-    let hi = (centre + half).floor().min(Vec2::new(
-        frame.width() as f32 - 1.0,
-        frame.height() as f32 - 1.0,
-    ));
+    // Only the frame's readable pixels (the tracker's region; the whole
+    // frame when nothing narrowed it).
+    let (rx0, rx1, ry0, ry1) = frame.readable_span();
+    let lo = (centre - half)
+        .ceil()
+        .max(Vec2::new(rx0 as f32, ry0 as f32));
+    let hi = (centre + half)
+        .floor()
+        .min(Vec2::new(rx1 as f32 - 1.0, ry1 as f32 - 1.0));
     if !(hi.x >= lo.x && hi.y >= lo.y) {
         return 0;
     }
@@ -114,7 +118,7 @@ mod tests {
 
     #[test]
     fn a_marker_cut_by_the_border_has_its_centre_beyond_what_is_seen() {
-        let (centroid, hidden) = start();
+        let (mut centroid, hidden) = start();
         assert!(hidden.full > 0);
         // The square from x = 90 to 101: half of it past the right border
         // (96), its centre at 95.5; what is seen, 90–95, centres at 92.5.

@@ -134,8 +134,7 @@ impl LocalCentroid {
     }
 
     /// The weight (0–255) of a pixel of colour `(r, g, b)`.
-    #[cfg(test)]
-    fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
+    pub(super) fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
         self.weight[colour_of_word(u32::from_le_bytes([r, g, b, 0]))]
     }
 
