@@ -1,12 +1,13 @@
-// `npx finger-mouse` as a person without Rust gets it: `npm pack`, the
-// tarball installed offline into a fresh folder, then the package's own bin
-// run through npx with every folder that holds cargo or rustc taken off
-// PATH. It must print its URL, and the page it serves must run the demo in
-// headless Chromium, with the same headers as `npm start`'s server.
+// `npx finger-mouse` as a person without Rust gets it: `npm pack`, then, in
+// a clean folder, `npx ./finger-mouse-VERSION.tgz --port 0` (npx unpacks the
+// tarball and runs its bin) with every folder that holds cargo or rustc
+// taken off PATH and npm offline. It must print its URL, and the page it
+// serves must run the demo in headless Chromium, with the same headers as
+// `npm start`'s server.
 
 import assert from 'node:assert/strict';
 import { execFileSync, spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
@@ -33,13 +34,12 @@ before(async () => {
   const sh = (args, cwd) => execFileSync('npm', args, { cwd, env, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
   // --ignore-scripts: prepack would build again; the build step ran already.
   const packed = JSON.parse(sh(['pack', '--json', '--ignore-scripts', '--pack-destination', dir], ROOT));
-  writeFileSync(path.join(dir, 'package.json'), JSON.stringify({ name: 'npx-user', private: true }));
-  sh(['install', '--offline', '--no-audit', '--no-fund', '--ignore-scripts', path.join(dir, packed[0].filename)], dir);
-
-  const noRust = { ...env, PATH: pathWithoutRust(), PORT: '' };
+  const tarball = `./${packed[0].filename}`;
+  // npx's cache in the folder too, so that nothing from an earlier run is used.
+  const noRust = { ...env, PATH: pathWithoutRust(), PORT: '', npm_config_cache: path.join(dir, 'npm-cache'), npm_config_offline: 'true' };
   assert.equal(spawnSync('cargo', ['--version'], { env: noRust }).error?.code, 'ENOENT', 'cargo is still on PATH');
   // Its own process group, so that the server npx starts goes with it.
-  server = spawn('npx', ['--offline', 'finger-mouse', '--port', '0'], { cwd: dir, env: noRust, stdio: ['ignore', 'pipe', 'inherit'], detached: true });
+  server = spawn('npx', ['--yes', tarball, '--port', '0'], { cwd: dir, env: noRust, stdio: ['ignore', 'pipe', 'inherit'], detached: true });
   url = await new Promise((resolve, reject) => {
     const timer = setTimeout(() => reject(new Error(`no URL within 30 s; printed: ${stdout}`)), 30000);
     server.stdout.on('data', (chunk) => {
@@ -65,7 +65,7 @@ after(async () => {
   if (dir) rmSync(dir, { recursive: true, force: true });
 });
 
-test('npx finger-mouse prints the URL of the page it serves', () => {
+test('npx ./finger-mouse-VERSION.tgz prints the URL of the page it serves', () => {
   assert.match(stdout, /serving the page at http:\/\/127\.0\.0\.1:\d+\//);
 });
 
