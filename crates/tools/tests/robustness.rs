@@ -150,12 +150,16 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
     assert!(clean.mean <= 0.45 && clean.off_percent <= 0.5, "{clean:?}");
     assert!(clean.lost_visible_percent <= 0.5, "{clean:?}");
     assert!(clean.recovery_worst <= 3.0, "{clean:?}");
-    // Seen now: 1.59 px, 1.7 % off (short of issue 11's 1.5 px and 1 %:
+    // Seen now: 1.75 px, 2.2 % off (short of issue 11's 1.5 px and 1 %:
     // the sweep's first frames in view, before the streak is far enough
-    // from the particles to take them over), 1.0 % lost, back within 3
-    // frames.
+    // from the particles to take them over), 0.7 % lost, back within 3
+    // frames. With the particles' windows sampled at 400 pixels instead of
+    // `PARTICLE_SAMPLES` = 200 it was 1.59 px and 1.7 % off: the coarser
+    // grid halves the cost of a frame (26.5 → 14.3 µs at 352×240) and
+    // costs this blurred border case 0.16 px, the report side's edge/jpeg
+    // rows within ±0.25 px (docs/results.md).
     let jpeg = on("margins/jpeg");
-    assert!(jpeg.mean <= 1.65 && jpeg.off_percent <= 1.8, "{jpeg:?}");
+    assert!(jpeg.mean <= 1.8 && jpeg.off_percent <= 2.4, "{jpeg:?}");
     assert!(jpeg.lost_visible_percent <= 1.0, "{jpeg:?}");
     assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
 }
