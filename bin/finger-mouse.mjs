@@ -10,7 +10,7 @@ import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { portFromEnv, serve } from '../scripts/serve.mjs';
+import { serveForever } from '../scripts/serve.mjs';
 import { UserError, main, say } from '../scripts/util.mjs';
 
 const PACKAGE = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -73,12 +73,12 @@ async function run(argv) {
     '/pkg/': path.join(PACKAGE, 'pkg'),
     '/js/': path.join(PACKAGE, 'js'),
   };
-  const { url } = await serve({ port: options.port ?? portFromEnv(), mounts });
-  say(`finger-mouse ${pkg.version}: serving the page at ${url} (Ctrl+C stops it)`);
+  const url = await serveForever({
+    mounts,
+    port: options.port, // undefined: PORT, else 8080
+    describe: (at) => `finger-mouse ${pkg.version}: serving the page at ${at} (Ctrl+C stops it)`,
+  });
   if (options.open) open(url);
-  const stop = () => process.exit(0);
-  process.once('SIGINT', stop);
-  process.once('SIGTERM', stop);
 }
 
 main(() => run(process.argv.slice(2)));

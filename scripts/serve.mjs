@@ -68,7 +68,8 @@ export function parseTarget(target) {
   const raw = q < 0 ? target : target.slice(0, q);
   const query = q < 0 || target[q] === '#' ? '' : target.slice(q).split('#')[0];
   // Not "//host…" (a scheme-relative URL), no backslash, no encoded '/', '\'
-  // or NUL (which would change how the path splits once decoded).
+  // or NUL (which would change how the path splits once decoded): so the
+  // decoded path has no '/', '\' or NUL that the raw one lacks.
   if (!raw.startsWith('/') || raw.includes('//') || raw.includes('\\')) return null;
   if (/%(2f|5c|00)/i.test(raw)) return null;
   let decoded;
@@ -77,7 +78,6 @@ export function parseTarget(target) {
   } catch {
     return null;
   }
-  if (decoded.includes('\0') || decoded.includes('\\') || decoded.includes('//')) return null;
   return { raw, query, decoded };
 }
 
@@ -214,17 +214,22 @@ export function portFromEnv() {
   return n;
 }
 
-/** Serves until SIGINT/SIGTERM, printing the URL. */
-export async function serveForever(root = path.join(ROOT, 'dist')) {
-  const { url } = await serve({ port: portFromEnv(), root });
-  const shown = path.relative(ROOT, root) || '.';
-  say(`serving ${shown}/ at ${url}`);
+/**
+ * Serves until SIGINT/SIGTERM, printing the URL: `root` (default dist/), or
+ * `mounts` as serve() takes them, on `port` (default: PORT, else 8080).
+ * `describe(url)` is the line printed (default "serving ROOT/ at URL").
+ * Resolves to the URL once listening.
+ */
+export async function serveForever({ root = path.join(ROOT, 'dist'), mounts, port = portFromEnv(), describe } = {}) {
+  const { url } = await serve({ port, root, mounts });
+  say(describe ? describe(url) : `serving ${path.relative(ROOT, root) || '.'}/ at ${url}`);
   // Exit at once: the OS closes the sockets, and nothing is left to flush.
   const stop = () => process.exit(0);
   process.once('SIGINT', stop);
   process.once('SIGTERM', stop);
+  return url;
 }
 
 if (isEntryPoint(import.meta.url)) {
-  main(() => serveForever(process.argv[2] ? path.resolve(process.argv[2]) : undefined));
+  main(() => serveForever(process.argv[2] ? { root: path.resolve(process.argv[2]) } : {}));
 }
