@@ -195,12 +195,16 @@ impl Search {
     pub(super) fn streak_centre(&self, frame: &Frame, bins: &BinMap, start: Vec2) -> Vec2 {
         let (kw, kh) = self.window;
         let half = 0.5 * STREAK_REACH * Vec2::new(kw as f32, kh as f32);
-        let max = Vec2::new(frame.width() as f32 - 1.0, frame.height() as f32 - 1.0);
+        // Only the frame's readable pixels (the tracker's region; the whole
+        // frame while lost).
+        let (x0, x1, y0, y1) = frame.readable_span();
+        let min = Vec2::new(x0 as f32, y0 as f32);
+        let max = Vec2::new(x1 as f32 - 1.0, y1 as f32 - 1.0);
         let step = self.step as usize;
         let mut c = start;
         for _ in 0..STREAK_ITERATIONS {
-            let lo = (c - half).clamp(Vec2::ZERO, max);
-            let hi = (c + half).clamp(Vec2::ZERO, max);
+            let lo = (c - half).clamp(min, max);
+            let hi = (c + half).clamp(min, max);
             let (mut sum, mut moment) = (0.0f32, Vec2::ZERO);
             for y in (lo.y as u32..=hi.y as u32).step_by(step) {
                 let row = frame.row(y);
@@ -400,6 +404,23 @@ mod tests {
         // the streak's middle.
         let c = search.streak_centre(&frame, color.bins(), found.at.position);
         assert!((c - Vec2::new(49.5, 45.5)).length() < 3.0, "{c}");
+    }
+
+    #[test]
+    fn a_streak_is_centred_on_the_readable_part_of_the_frame_only() {
+        // The same streak, 60 px long, in a frame whose readable bounds (the
+        // tracker's region) stop at x = 50: what lies beyond is never read
+        // (in test builds `Frame::row` would panic), and the centre is that
+        // of the part in the bounds.
+        let rim = mixed(0.6);
+        let first = paint(desk(SIZE, (0, 0), 0, false), (8, 8), (24, 24), rim);
+        let first = paint(first, (10, 10), (22, 22), RED);
+        let (search, color) = start_on(&first);
+        let px = paint(desk(SIZE, (0, 0), 0, false), (20, 40), (80, 52), rim);
+        let whole = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        let region = whole.with_bounds(Rect::new(0, 0, 50, SIZE.1));
+        let c = search.streak_centre(&region, color.bins(), Vec2::new(45.0, 45.5));
+        assert!((c - Vec2::new(34.5, 45.5)).length() < 3.0, "{c}");
     }
 
     #[test]
