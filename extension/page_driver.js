@@ -1,55 +1,135 @@
-// The page driver: the one module that touches the page's DOM for the
-// pointer. drive(state) takes what the package's Pointer gives per frame,
-// {x, y, moved, click, status, dwellProgress} in the page's viewport CSS px,
-// and leave() is called when the pointer goes to another tab or stops.
+// The page driver (a module of the isolated content script): what the
+// pointer does on this page. drive(state) takes what the package's Pointer
+// gives per frame, {x, y, moved, click, status, dwellProgress} in the page's
+// viewport CSS px, with the click window's state {action, pressed}, and
+// leave() is called when the pointer goes to another tab or stops.
 //
-// The events are the package's click model (js/click_model.js, ClickModel:
-// hit testing through open shadow roots, the pointer and mouse event
-// sequence, focus, the default targets), loaded from the extension. Where
-// that module is not built into the extension, a dwell only activates the
-// interactive element under the cursor (focus, then its click()).
+// It decides, and the page-world script (page_world.js) dispatches:
+//   - every frame the tip is seen: a move, so that the page gets the
+//     package's boundary and move events (js/click_model.js, ClickModel);
+//   - a dwell on the click window (shown here, in the cursor's closed shadow
+//     root) presses the window's button, which chooses the next dwells'
+//     action;
+//   - a dwell elsewhere, on what the package counts as interactive
+//     (DEFAULT_TARGETS), or anywhere while a drag holds the button: the
+//     service worker's ClickWindow (Rust, src/pointer/click_window.rs) says
+//     which gesture it makes (click, double click, right click, or a drag's
+//     press or release), and the page world performs it.
+// Nothing here listens to the page: the commands go one way.
 
-const FALLBACK_TARGETS = 'a[href], button, input, select, textarea, label, summary, [role=button], [role=link], [tabindex]';
+import { DEFAULT_TARGETS, closestComposed, elementAt, targetTest } from './js/click_model.js';
+import { ClickWindowView } from './js/click_window_view.js';
 
-async function clickModelDriver() {
-  const m = await import('./js/click_model.js');
-  const model = new m.ClickModel();
-  const isTarget = m.targetTest();
-  return {
-    drive(s) {
-      const seen = s.status === 'tracking' || s.status === 'still';
-      const el = seen ? model.move(s.x, s.y) : model.hover;
-      if (s.click && el && m.closestComposed(el, isTarget)) model.perform('click', el, s.x, s.y);
-    },
-    leave: () => model.leave(),
-  };
+const COMMAND = 'finger-mouse-extension';
+const isTarget = targetTest(DEFAULT_TARGETS);
+
+/** A command to the page world (page_world.js); the detail is a string, which crosses the worlds. */
+function send(command) {
+  document.dispatchEvent(new CustomEvent(COMMAND, { detail: JSON.stringify(command) }));
 }
 
-function fallbackDriver() {
-  return {
-    drive(s) {
-      if (!s.click) return;
-      const target = document.elementFromPoint(s.x, s.y)?.closest(FALLBACK_TARGETS);
-      if (!target) return;
-      target.focus({ focusVisible: false });
-      target.click();
-    },
-    leave() {},
-  };
+/**
+ * The service worker's ClickWindow as the view sees it: its action and
+ * whether a drag holds the button (from the last frame or answer), and
+ * choose(), which asks the service worker. ClickWindowView calls choose()
+ * and then update() at once, so choose() takes the answer it will most
+ * likely get (nothing changes while a drag holds the button) until the
+ * real one comes.
+ */
+class RemoteActions {
+  action = 'click';
+  pressed = false;
+  onchange = () => {};
+
+  choose(action) {
+    if (this.pressed) return false;
+    this.action = action;
+    this.onchange();
+    chrome.runtime
+      .sendMessage({ type: 'fm-choose', action })
+      .then((a) => a && this.set(a))
+      .catch(() => {});
+    return true;
+  }
+
+  /** The state the service worker says. */
+  set({ action, pressed }) {
+    if (action === this.action && pressed === this.pressed) return;
+    this.action = action;
+    this.pressed = pressed;
+    this.onchange();
+  }
+
+  /** A dwell completed (on the window or not): the gesture it makes, from the service worker's ClickWindow. */
+  async dwell(onWindow) {
+    const a = await chrome.runtime.sendMessage({ type: 'fm-dwell', onWindow });
+    if (!a?.gesture) throw new Error(a?.error ?? 'no answer from the service worker');
+    this.set(a);
+    return a.gesture;
+  }
 }
 
-// The build lists js/click_model.js as a web-accessible resource when js/ has it.
-const hasClickModel = chrome.runtime
-  .getManifest()
-  .web_accessible_resources.some((w) => w.resources.includes('js/click_model.js'));
-const driver = hasClickModel ? await clickModelDriver() : fallbackDriver();
+let ui = null;
+let actions = null;
+let view = null;
+let last = { x: NaN, y: NaN };
+let paused = false;
+// Dwells are answered one at a time (a new one waits for the answer to the last).
+let dwelling = Promise.resolve();
+
+/** Puts the click window into `container` (in the cursor's closed shadow root `root`, whose host is `host`). */
+export function attach({ root, host, container }) {
+  ui = { root, host };
+  actions = new RemoteActions();
+  view = new ClickWindowView(actions, container);
+  actions.onchange = () => {
+    view.update();
+    host.dataset.action = actions.action;
+    host.dataset.pressed = String(actions.pressed);
+  };
+  actions.onchange();
+}
+
+/** The click window's button under client (x, y), or null. */
+function windowButtonAt(x, y) {
+  if (!ui || document.elementFromPoint(x, y) !== ui.host) return null;
+  const el = ui.root.elementFromPoint(x, y);
+  return el && view.element.contains(el) ? el.closest('button') : null;
+}
 
 /** One frame's pointer state: move over, and on a dwell click, the page. */
 export function drive(state) {
-  driver.drive(state);
+  if (state.actions) actions?.set(state.actions);
+  if (state.status === 'paused') {
+    // Paused (the popup, a keyboard command): nothing more happens here; a held drag is let go.
+    if (!paused) leave();
+    paused = true;
+    return;
+  }
+  paused = false;
+  const seen = state.status === 'tracking' || state.status === 'still';
+  if (seen) {
+    last = { x: state.x, y: state.y };
+    send({ op: 'move', x: state.x, y: state.y });
+  }
+  if (state.click) dwelling = dwelling.then(() => dwelt(state.x, state.y)).catch(() => {});
 }
 
-/** The pointer left this page (another tab, or stopped). */
+async function dwelt(x, y) {
+  const button = windowButtonAt(x, y);
+  const onWindow = button !== null;
+  if (!onWindow && !actions.pressed) {
+    const el = elementAt(x, y);
+    // Our own host (the click window's gaps) and the page's non-targets: nothing happens.
+    if (!el || el === ui?.host || !closestComposed(el, isTarget)) return;
+  }
+  const gesture = await actions.dwell(onWindow);
+  if (onWindow && gesture === 'click') button.click();
+  else send({ op: 'perform', gesture, x, y });
+}
+
+/** The pointer left this page (another tab, or stopped): a held drag is released where it was. */
 export function leave() {
-  driver.leave();
+  if (Number.isFinite(last.x)) send({ op: 'leave', x: last.x, y: last.y });
+  last = { x: NaN, y: NaN };
 }

@@ -8,12 +8,24 @@
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
-// fm-ready / fm-viewport {width, height}; from the camera tab
+// fm-ready / fm-viewport {width, height}, fm-dwell {onWindow} (answered
+// with {gesture, action, pressed}) and fm-choose {action} (answered with
+// {action, pressed}); from the camera tab
 // fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
 // fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
-// (answered with its viewport), fm-frame {state, sentAt}, fm-leave. Everything the
-// popup shows goes out as fm-status.
+// (answered with its viewport), fm-frame {state (with the click window's
+// {action, pressed}), sentAt}, fm-leave. Everything the popup shows goes
+// out as fm-status.
+//
+// The click window's state (which action the next dwell makes, whether a
+// drag holds the button) is the package's ClickWindow (Rust,
+// src/pointer/click_window.rs), one for the whole browser, here: it follows
+// the pointer from tab to tab, and a tab change or a pause lets go of a held
+// drag. Only the extension's own content scripts reach these messages (the
+// manifest has no externally_connectable), never a page's scripts.
 
+import initWasm from './pkg/finger_mouse.js';
+import { ClickWindow } from './js/extras.js';
 import { loadSettings } from './settings.js';
 
 const OFFSCREEN = 'offscreen.html';
@@ -37,6 +49,38 @@ let lastStop = null;
 /** The last frame's pointer state. */
 let lastState = null;
 let permissionTab = null;
+/** The click window (loaded with the wasm module on the first use). */
+let clickWindow = null;
+const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
+/** The click window's state as the content script shows it; the defaults until it is loaded. */
+let actions = { action: 'click', pressed: false };
+
+async function dwell(onWindow) {
+  const w = await loadClickWindow();
+  const gesture = w.dwell(Boolean(onWindow));
+  actions = { action: w.action, pressed: w.pressed };
+  return { gesture, ...actions };
+}
+
+async function choose(action) {
+  const w = await loadClickWindow();
+  try {
+    w.choose(action);
+  } catch {
+    // Not an action: nothing changes.
+  }
+  actions = { action: w.action, pressed: w.pressed };
+  return actions;
+}
+
+/** Lets go of a held drag (the page driver sends the release where the pointer was). */
+function cancelDrag() {
+  if (!clickWindow) return;
+  clickWindow.then((w) => {
+    w.cancel();
+    actions = { action: w.action, pressed: w.pressed };
+  });
+}
 
 // For the tests and for debugging from the service worker's console.
 globalThis.fingerMouse = {
@@ -47,10 +91,14 @@ globalThis.fingerMouse = {
   get lastState() {
     return lastState;
   },
+  get actions() {
+    return actions;
+  },
   start,
   stop,
   setPaused,
   command,
+  choose,
 };
 
 function broadcast() {
@@ -100,11 +148,13 @@ async function stop() {
 }
 
 function setPaused(paused) {
+  if (paused) cancelDrag();
   set({ paused });
   toOffscreen({ type: 'fm-pause', paused });
 }
 
 function leaveTab(tabId) {
+  cancelDrag();
   if (tabId !== null) chrome.tabs.sendMessage(tabId, { type: 'fm-leave' }).catch(() => {});
 }
 
@@ -145,7 +195,7 @@ function onFrame({ state, tracker, sentAt }) {
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state, sentAt }).catch(() => {
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
     if (status.tabId === tabId && status.reachable) {
       set({ reachable: false });
@@ -191,6 +241,15 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
         start();
       }
       return false;
+    case 'fm-dwell':
+    case 'fm-choose':
+      // Only from the content script of the page the pointer is on.
+      if (!running() || sender.frameId !== 0 || sender.tab?.id !== status.tabId) {
+        reply({ error: 'not the pointer’s page' });
+        return false;
+      }
+      (m.type === 'fm-dwell' ? dwell(m.onWindow) : choose(m.action)).then(reply, (e) => reply({ error: String(e) }));
+      return true;
     case 'fm-ready':
     case 'fm-viewport':
       if (running() && sender.frameId === 0 && sender.tab?.id === status.tabId) reached(status.tabId, m);

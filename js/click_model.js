@@ -30,7 +30,10 @@
 // What synthetic events cannot do (open a native <select> picker, type,
 // start a native HTML drag and drop) is done as far as it can be: a dwell
 // on a <select> focuses it and steps to its next option (input and change
-// events); a text field is focused, ready for an on-screen keyboard.
+// events); a press on an <input type=range> sets it from the cursor's place
+// along it, as a real press on its track does, moves while a drag holds
+// the button follow the cursor (input events) and the release commits it
+// (change); a text field is focused, ready for an on-screen keyboard.
 
 /** What a dwell may act on by default: what is interactive. */
 export const DEFAULT_TARGETS = [
@@ -157,6 +160,9 @@ export class ClickModel {
   // Where a drag pressed, and whether its mouse events were suppressed.
   #pressed = null;
   #mouseEvents = true;
+  // The range input a press holds, and its value then (for change on release).
+  #range = null;
+  #rangeFrom = '';
 
   /** The element under the cursor at the last move(), or null. */
   get hover() {
@@ -180,6 +186,7 @@ export class ClickModel {
       const b = this.#buttons;
       this.#pointer(el, 'pointermove', x, y, { button: -1, buttons: b });
       if (this.#mouseEvents || !b) this.#mouse(el, 'mousemove', x, y, { button: 0, buttons: b });
+      if (b && this.#range) setRange(this.#range, x);
     }
     this.#x = x;
     this.#y = y;
@@ -219,6 +226,13 @@ export class ClickModel {
     let focus = true;
     if (this.#mouseEvents) focus = !this.#mouse(el, 'mousedown', x, y, { button, buttons, detail }).defaultPrevented;
     if (focus) this.#focus(el);
+    // A primary press on a range's track moves its thumb there (not when the page cancelled it).
+    const range = button === 0 && focus ? closestComposed(el, isRange) : null;
+    if (range) {
+      this.#range = range;
+      this.#rangeFrom = range.value;
+      setRange(range, x);
+    }
     this.#buttons = buttons;
     if (button === 0 && detail === 1) this.#pressed = el;
   }
@@ -229,6 +243,9 @@ export class ClickModel {
     if (this.#mouseEvents) this.#mouse(el, 'mouseup', x, y, { button, buttons: 0, detail });
     this.#mouseEvents = true;
     this.#pressed = null;
+    const range = this.#range;
+    this.#range = null;
+    if (range && range.value !== this.#rangeFrom) range.dispatchEvent(mark(new Event('change', { bubbles: true })));
   }
 
   #release(el, x, y) {
@@ -324,6 +341,27 @@ function init(type, x, y, o) {
     relatedTarget: o.related ?? null,
     view: window,
   };
+}
+
+const isRange = (n) => n instanceof HTMLInputElement && n.type === 'range' && !n.disabled;
+
+/**
+ * Sets a range input from client x along it (left to right, or right to
+ * left in an rtl one), as the browser does for a press on its track; the
+ * value snaps to its step. An input event when it changed.
+ */
+function setRange(input, x) {
+  const r = input.getBoundingClientRect();
+  if (!(r.width > 0)) return;
+  let f = Math.min(1, Math.max(0, (x - r.left) / r.width));
+  if (getComputedStyle(input).direction === 'rtl') f = 1 - f;
+  const min = Number.parseFloat(input.min);
+  const max = Number.parseFloat(input.max);
+  const lo = Number.isFinite(min) ? min : 0;
+  const hi = Number.isFinite(max) ? max : 100;
+  const before = input.value;
+  input.value = String(lo + f * Math.max(0, hi - lo));
+  if (input.value !== before) input.dispatchEvent(mark(new Event('input', { bubbles: true, composed: true })));
 }
 
 /** Selects the next enabled option of `select` (wrapping), with input and change events. */

@@ -8,7 +8,8 @@
 //
 // The manifest's version is package.json's, its icons are drawn here
 // (iconRgba, writePng); js/click_model.js is listed as a web-accessible
-// resource only when js/ has it. The zip is written with
+// resource only when js/ has it, and inlined into page_world.js (the
+// MAIN-world content script that dispatches the events: pageWorld()). The zip is written with
 // Node's zlib (deflateRawSync) and the small ZIP writer below: fixed
 // timestamps and a sorted file order, so the same sources give the same
 // bytes. readZip() reads it back (the build test checks both ways).
@@ -26,6 +27,7 @@ export const EXTENSION_ZIP = path.join(ROOT, 'dist', 'finger-mouse-extension.zip
 /** What of pkg/ the extension needs: the module's glue and the module. */
 const PKG_FILES = ['finger_mouse.js', 'finger_mouse_bg.wasm'];
 const CLICK_MODEL = 'js/click_model.js';
+const PAGE_WORLD = 'page_world.js';
 
 // ---- ZIP (PKWARE APPNOTE 6.3: local headers, central directory, end record) ----
 
@@ -198,6 +200,27 @@ function manifest() {
   return m;
 }
 
+/**
+ * page_world.js with the package's click model inlined at its `// @inline
+ * js/click_model.js` line: a MAIN-world content script is a classic script
+ * (no import), and the page's CSP may refuse a module from the extension.
+ * The module's `export`s become plain declarations inside the script's
+ * function, so nothing of it reaches the page's globals.
+ */
+export function pageWorld() {
+  const source = readFileSync(path.join(SOURCE, PAGE_WORLD), 'utf8');
+  const marker = `  // @inline ${CLICK_MODEL}\n`;
+  if (!source.includes(marker)) throw new UserError(`extension/${PAGE_WORLD} has no "// @inline ${CLICK_MODEL}" line`);
+  const file = path.join(ROOT, CLICK_MODEL);
+  if (!existsSync(file)) throw new UserError(`${CLICK_MODEL} is missing: the extension's page-world script inlines it`);
+  const model = readFileSync(file, 'utf8');
+  if (/^\s*import\b/m.test(model)) throw new UserError(`${CLICK_MODEL} imports a module: it cannot be inlined into ${PAGE_WORLD}`);
+  const body = model.replace(/^export (?=(?:const|function|class|let) )/gm, '');
+  if (/^export\b/m.test(body)) throw new UserError(`${CLICK_MODEL} has an export that cannot be inlined (only export const/function/class/let)`);
+  // Not re-indented: a template literal's lines would change.
+  return source.replace(marker, `  // ---- ${CLICK_MODEL}, inlined by scripts/extension.mjs ----\n${body}  // ---- end of ${CLICK_MODEL} ----\n`);
+}
+
 /** Writes dist/extension/ and dist/finger-mouse-extension.zip from extension/, js/ and pkg/. */
 export function buildExtension() {
   const pkg = path.join(ROOT, 'pkg');
@@ -215,6 +238,7 @@ export function buildExtension() {
   for (const n of ICON_SIZES) writeFileSync(path.join(EXTENSION_DIR, 'icons', `icon-${n}.png`), writePng(n, n, iconRgba(n)));
   mkdirSync(path.join(EXTENSION_DIR, 'pkg'));
   for (const f of PKG_FILES) cpSync(path.join(pkg, f), path.join(EXTENSION_DIR, 'pkg', f));
+  writeFileSync(path.join(EXTENSION_DIR, PAGE_WORLD), pageWorld());
   const names = listFiles(EXTENSION_DIR);
   const zip = writeZip(names.map((name) => ({ name, data: readFileSync(path.join(EXTENSION_DIR, name)) })));
   writeFileSync(EXTENSION_ZIP, zip);

@@ -7,7 +7,10 @@
 //      is an extension page, where no content script runs: paused, and the
 //      popup says so
 //   2. a page of the test's own: the cursor is drawn and a dwell clicks its
-//      button
+//      button; on a page that imports the package's isFingerMouseEvent, the
+//      click window's other actions (double click chosen with the keyboard,
+//      right click, a drag of a range slider) with their exact events, each
+//      of which the page's own script tells from a real one
 //   3. a second tab, brought to the front, takes the pointer over: only it
 //      gets frames, the first tab's cursor is hidden; a navigation in it
 //      keeps the pointer; a browser page (chrome://version) pauses it
@@ -51,6 +54,26 @@ const PAGE = (title) => `<!doctype html><html lang="en"><meta charset="utf-8"><t
   document.getElementById('big').addEventListener('click', (e) => window.__clicks.push({ trusted: e.isTrusted, x: e.clientX, y: e.clientY }));
 </script></html>`;
 
+// A page that imports the package's isFingerMouseEvent (served from js/) and
+// records every event of the click model with what it says; `?range`: a
+// range slider fills the viewport instead of a button.
+const TYPES = ['pointerdown', 'mousedown', 'pointerup', 'mouseup', 'click', 'dblclick', 'contextmenu', 'auxclick', 'input', 'change', 'pointermove'];
+const KINDS = (range) => `<!doctype html><html lang="en"><meta charset="utf-8"><title>kinds</title>
+${range ? '<input id="big" type="range" min="0" max="1000" step="1" value="0" aria-label="Level">' : '<button id="big">kinds</button>'}
+<script type="module">
+  import { isFingerMouseEvent } from '/click_model.js';
+  document.body.style.margin = '0';
+  const big = document.getElementById('big');
+  big.style.cssText = 'position: fixed; inset: 0; width: 100%; height: 100%; margin: 0; font-size: 2rem;';
+  window.__log = [];
+  for (const type of ${JSON.stringify(TYPES)}) {
+    document.addEventListener(type, (e) => window.__log.push({
+      type, fm: isFingerMouseEvent(e), button: e.button, buttons: e.buttons, detail: e.detail, x: e.clientX, value: big.value ?? null,
+    }), true);
+  }
+  window.__ready = true;
+</script></html>`;
+
 let tmp;
 let server;
 let base;
@@ -65,6 +88,18 @@ before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
   const clip = writeClip(tmp, 'hold');
   server = http.createServer((req, res) => {
+    if (req.url === '/click_model.js') {
+      res.writeHead(200, { 'Content-Type': 'text/javascript', 'Cache-Control': 'no-store' });
+      return res.end(readFileSync(path.join(ROOT, 'js/click_model.js')));
+    }
+    if (req.url.startsWith('/kinds')) {
+      res.writeHead(200, {
+        'Content-Type': 'text/html; charset=utf-8',
+        'Cache-Control': 'no-store',
+        'Content-Security-Policy': "default-src 'none'; script-src 'self' 'unsafe-inline'",
+      });
+      return res.end(KINDS(req.url.includes('range')));
+    }
     // A strict CSP, as many sites send: nothing may load or apply but the
     // page's own inline script (its styles are set through the CSSOM). The
     // extension's modules and the cursor's style must not be refused.
@@ -184,6 +219,87 @@ test('on a page of its own, the cursor follows the frames and a dwell clicks the
     assert.deepEqual(upTo, ['click']);
   }
   assert.match(await popup.locator('#state').textContent(), /^On: (following the fingertip|looking|the marker)/);
+});
+
+const actions = () => sw.evaluate(() => ({ ...globalThis.fingerMouse.actions }));
+const log = (page) => page.evaluate(() => window.__log);
+/** The events of the click model (not the moves), as `type:button:buttons:detail`. */
+const sequence = (events) => events.filter((e) => e.type !== 'pointermove').map((e) => `${e.type}:${e.button ?? ''}:${e.buttons ?? ''}:${e.detail ?? ''}`);
+
+test('the click window: a double click chosen with the keyboard, then a right click, as a mouse makes them, each event marked for the page', async () => {
+  const k = await openPage('kinds');
+  await k.waitForFunction(() => window.__ready === true);
+  await k.bringToFront();
+  await until('the kinds page to get frames', async () => (await cursor(k)).frames >= 10);
+  // The click window is on the page, keyboard operable: Tab from the page's
+  // button reaches its buttons (Click, then Double click); Enter chooses.
+  await k.locator('#big').focus();
+  await k.keyboard.press('Tab');
+  await k.keyboard.press('Tab');
+  await k.keyboard.press('Enter');
+  await until('double click to be chosen', async () => (await actions()).action === 'double-click');
+  assert.equal(await k.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.action), 'double-click');
+  await k.evaluate(() => (window.__log = []));
+  await until('a double click', async () => (await log(k)).some((e) => e.type === 'dblclick'), 20000);
+  const dbl = await log(k);
+  const upTo = dbl.slice(0, dbl.findIndex((e) => e.type === 'dblclick') + 1);
+  assert.deepEqual(sequence(upTo), [
+    'pointerdown:0:1:0', 'mousedown:0:1:1', 'pointerup:0:0:0', 'mouseup:0:0:1', 'click:0:0:1',
+    'pointerdown:0:1:0', 'mousedown:0:1:2', 'pointerup:0:0:0', 'mouseup:0:0:2', 'click:0:0:2', 'dblclick:0:0:2',
+  ]);
+  // isFingerMouseEvent, the package's, called by the page's own script: true on every one.
+  assert.deepEqual(upTo.filter((e) => !e.fm), [], 'every event is marked for the page world');
+  assert.equal((await actions()).action, 'click', 'not sticky: back to a plain click');
+
+  // A right click (chosen through the service worker's ClickWindow, as the window's button does).
+  await sw.evaluate(() => globalThis.fingerMouse.choose('right-click'));
+  await k.evaluate(() => (window.__log = []));
+  await until('a right click', async () => (await log(k)).some((e) => e.type === 'auxclick'), 20000);
+  const right = await log(k);
+  const r = right.slice(0, right.findIndex((e) => e.type === 'auxclick') + 1);
+  assert.deepEqual(sequence(r), ['pointerdown:2:2:0', 'mousedown:2:2:1', 'contextmenu:2:2:0', 'pointerup:2:0:0', 'mouseup:2:0:1', 'auxclick:2:0:1']);
+  assert.deepEqual(r.filter((e) => !e.fm), []);
+
+  // A page cannot use the page-world script's commands to reach the
+  // extension: a forged press goes no further than its own page.
+  await k.evaluate(() => document.dispatchEvent(new CustomEvent('finger-mouse-extension', { detail: JSON.stringify({ op: 'perform', gesture: 'press', x: 5, y: 5 }) })));
+  assert.deepEqual(await actions(), { action: 'click', pressed: false }, 'the extension’s click window is untouched');
+});
+
+test('the click window: a drag presses a range slider on one dwell, moves it, and releases it on the next', async () => {
+  const k = pages.kinds;
+  await k.goto(`${base}/kinds?range`, { waitUntil: 'load' });
+  await k.waitForFunction(() => window.__ready === true);
+  await until('the range page to get frames', async () => (await cursor(k)).frames >= 10);
+  await sw.evaluate(() => globalThis.fingerMouse.choose('drag'));
+  await k.evaluate(() => (window.__log = []));
+  await until('the press', async () => (await actions()).pressed, 20000);
+  assert.equal(await k.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.pressed), 'true');
+  await until('the release', async () => (await log(k)).some((e) => e.type === 'pointerup'), 20000);
+  await until('the click after it', async () => (await log(k)).some((e) => e.type === 'click'), 2000);
+  const events = await log(k);
+  const kinds = sequence(events).filter((t) => !/^(input|change)/.test(t));
+  assert.deepEqual(kinds, ['pointerdown:0:1:0', 'mousedown:0:1:1', 'pointerup:0:0:0', 'mouseup:0:0:1', 'click:0:0:1']);
+  // While held, the moves carry the button (buttons 1).
+  const down = events.findIndex((e) => e.type === 'pointerdown');
+  const up = events.findIndex((e) => e.type === 'pointerup');
+  assert.ok(events.slice(down, up).filter((e) => e.type === 'pointermove').every((e) => e.buttons === 1));
+  // The slider follows the cursor: its value is the release's place along
+  // it (0 to 1000 across the viewport), with input events as it moved and
+  // a change on the release when it changed.
+  const release = events[up];
+  const value = Number(await k.evaluate(() => document.getElementById('big').value));
+  const expected = Math.round((release.x / VIEWPORT.width) * 1000);
+  assert.ok(Math.abs(value - expected) <= 1, `value ${value}, cursor at ${release.x} px: ${expected}`);
+  if (value !== 0) {
+    assert.ok(events.some((e) => e.type === 'input' && e.fm), 'input events, marked');
+    assert.deepEqual(events.filter((e) => e.type === 'change').map((e) => [Number(e.value), e.fm]), [[value, true]]);
+  }
+  assert.deepEqual(events.filter((e) => !e.fm), []);
+  assert.deepEqual(await actions(), { action: 'click', pressed: false });
+  console.log(`# drag of a range slider: pressed at ${events[down].x.toFixed(0)} px, released at ${release.x.toFixed(0)} px: value ${value}`);
+  await pages.first.bringToFront();
+  await until('the first page to get frames again', async () => (await cursor(pages.first)).shown);
 });
 
 test('a second tab takes the pointer over when it becomes active, and keeps it across a navigation', async () => {
