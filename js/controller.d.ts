@@ -314,15 +314,22 @@ declare global {
 /** The video inputs (labels appear once camera permission is given). */
 export function listCameras(): Promise<{ deviceId: string; label: string }[]>;
 
+/** The states `<finger-mouse>`'s status names: the controller's, and 'idle' before the first start. */
+export type FingerMouseElementState = FingerMouseState | 'idle';
+
 /**
  * `<finger-mouse>` (js/element.js): the camera preview (movable by drag or
  * arrow keys), the status (a debounced polite live region), Start/Stop,
  * Pause/Resume (a dwell presses it while paused) and the click window, in an
  * open shadow root. Parts: panel, preview, status, controls, start, pause,
- * click-window. Custom properties: --fm-preview-width, --fm-gap,
+ * click-window. Custom properties: --fm-preview-width, --fm-preview-aspect
+ * (4 / 3), --fm-preview-fit (the picture's object-fit, cover), --fm-gap,
  * --fm-control-size, --fm-background, --fm-color, --fm-accent. Attributes:
- * `demo` (a scene name, or empty), `targets`, `autostart`. Events:
- * `statechange` ({ state }), and the controller's `click` and `error`.
+ * `demo` (a scene name, or empty), `targets`, `autostart`, `inline` (laid
+ * out by the host in its flow, not fixed nor movable), `mirrored` (reflects
+ * the property). Children with `slot="preview"` are laid over the picture.
+ * Events: `statechange` ({ state }), and the controller's `click` and
+ * `error` (with `starting: true` when start() failed).
  */
 export class FingerMouseElement extends HTMLElement {
   /** Registers the element (default name 'finger-mouse'); throws in Node (needs a browser). */
@@ -331,7 +338,30 @@ export class FingerMouseElement extends HTMLElement {
   options: FingerMouseOptions;
   /** The running FingerMouse, or null. */
   readonly controller: FingerMouse | null;
+  /** Whether the pointer is paused (false when it is not running). */
+  readonly paused: boolean;
+  /** Whether the preview and the pointer are mirrored; set while running, it changes the pointer's `mirror`. */
+  mirrored: boolean;
+  /**
+   * The status's text per state; set a partial map (merged over the
+   * element's own texts) for a host's own copy. Throws a TypeError on an
+   * unknown state or a text that is not a string.
+   */
+  get statusText(): Readonly<Record<FingerMouseElementState, string>>;
+  set statusText(texts: Partial<Record<FingerMouseElementState, string>>);
   /** Starts the pointer; resolves to the controller, or null when it could not start (an `error` event says why). */
   start(): Promise<FingerMouse | null>;
   stop(): void;
+  /** Pauses the pointer; the Pause button turns Resume (which a dwell can press). */
+  pause(): void;
+  resume(): void;
+  addEventListener<K extends keyof FingerMouseElementEventMap>(type: K, listener: (ev: FingerMouseElementEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
+}
+
+/** The element's own events (`click` and `error` are the controller's, re-dispatched as CustomEvents). */
+export interface FingerMouseElementEventMap {
+  statechange: CustomEvent<{ state: FingerMouseElementState }>;
+  click: CustomEvent<FingerMouseClick>;
+  error: CustomEvent<{ code: FingerMouseErrorCode; fatal: boolean; message: string; error?: unknown; starting?: boolean }>;
 }

@@ -16,10 +16,16 @@
 //
 // Attributes: `demo` (a scene name, or empty for '518': the synthetic demo
 // instead of the camera), `targets` (the selector of what a dwell acts on),
-// `autostart`. The `options` property is merged into FingerMouse.start()'s
-// options (e.g. `{ stream }`); `controller` is the running FingerMouse.
-// Events: `statechange` (detail: {state}), and the controller's `click` and
-// `error`, re-dispatched on the element.
+// `autostart`, `inline` (laid out in the page's flow by the host instead of
+// fixed at the bottom right, and not movable), `mirrored` (reflects the
+// `mirrored` property: the preview, and the pointer, flipped left to right).
+// Children with slot="preview" are laid over the camera picture (a host's
+// overlay canvas). The `options` property is merged into FingerMouse.start()'s
+// options (e.g. `{ stream }`); `statusText` replaces status texts per state;
+// `controller` is the running FingerMouse; pause(), resume() and `paused`
+// keep the Pause button in step. Events: `statechange` (detail: {state}), and
+// the controller's `click` and `error`, re-dispatched on the element (an
+// `error` with `starting: true` is a start() that failed).
 
 import { FingerMouse, FingerMouseError } from './controller.js';
 import { isFingerMouseEvent } from './click_model.js';
@@ -33,10 +39,14 @@ const CSS = `
   font: 14px/1.4 system-ui, sans-serif; color: var(--fm-color, #111); }
 .panel { display: flex; flex-direction: column; gap: var(--fm-gap, 6px); padding: 8px;
   background: var(--fm-background, #fff); border: 1px solid currentColor; border-radius: 8px; }
-.preview { width: var(--fm-preview-width, 160px); aspect-ratio: 4 / 3; background: #000; cursor: move;
-  touch-action: none; border-radius: 4px; overflow: hidden; }
+:host([inline]) { position: relative; right: auto; bottom: auto; z-index: auto; }
+.preview { position: relative; width: var(--fm-preview-width, 160px); max-width: 100%; aspect-ratio: var(--fm-preview-aspect, 4 / 3);
+  background: #000; cursor: move; touch-action: none; border-radius: 4px; overflow: hidden; }
+:host([inline]) .preview { cursor: auto; }
 .preview:focus-visible, button:focus-visible { outline: 3px solid var(--fm-accent, #0b57d0); outline-offset: 2px; }
-video { width: 100%; height: 100%; object-fit: cover; display: block; }
+video { width: 100%; height: 100%; object-fit: var(--fm-preview-fit, cover); display: block; }
+:host([mirrored]) video { transform: scaleX(-1); }
+::slotted([slot=preview]) { position: absolute; inset: 0; width: 100%; height: 100%; box-sizing: border-box; }
 .controls { display: flex; flex-wrap: wrap; gap: var(--fm-gap, 6px); }
 button { min-height: var(--fm-control-size, 48px); min-width: var(--fm-control-size, 48px); font: inherit;
   padding: 0 12px; border-radius: 6px; border: 2px solid var(--fm-accent, #0b57d0);
@@ -71,8 +81,12 @@ export class FingerMouseElement extends Base {
     return FingerMouseElement;
   }
 
+  static observedAttributes = ['inline'];
+
   /** Extra FingerMouse.start() options (e.g. `{ stream }`), merged over the attributes'. */
   options = {};
+  #statusText = STATUS;
+  #state = 'idle';
   #fm = null;
   #parts;
   #announced = '';
@@ -92,9 +106,9 @@ export class FingerMouseElement extends Base {
       return e;
     };
     const panel = el('div', { className: 'panel' }, { part: 'panel', role: 'group', 'aria-label': 'Finger pointer' });
-    const preview = el('div', { className: 'preview', tabIndex: 0 }, { part: 'preview', role: 'img', 'aria-label': 'Camera preview (arrow keys move it)' });
+    const preview = el('div', { className: 'preview' }, { part: 'preview' });
     const video = el('video', { muted: true, playsInline: true }, { 'aria-hidden': 'true' });
-    preview.append(video);
+    preview.append(video, el('slot', {}, { name: 'preview' }));
     const status = el('p', { className: 'status', textContent: STATUS.idle }, { part: 'status', role: 'status' });
     const controls = el('div', { className: 'controls' }, { part: 'controls' });
     const start = el('button', { type: 'button', textContent: 'Start' }, { part: 'start' });
@@ -105,19 +119,80 @@ export class FingerMouseElement extends Base {
     root.append(panel);
     this.#parts = { preview, video, status, start, pause, clicks };
     start.addEventListener('click', () => (this.#fm ? this.stop() : this.start()));
-    pause.addEventListener('click', () => {
-      const fm = this.#fm;
-      if (!fm) return;
-      if (fm.paused) fm.resume();
-      else fm.pause();
-      this.#show(fm.state);
-    });
+    pause.addEventListener('click', () => (this.paused ? this.resume() : this.pause()));
     this.#movable(preview);
+    this.#layout();
   }
 
   /** The running FingerMouse, or null. */
   get controller() {
     return this.#fm;
+  }
+
+  /** Whether the pointer is paused (false when it is not running). */
+  get paused() {
+    return Boolean(this.#fm?.paused);
+  }
+
+  /** Pauses the pointer (the Pause button becomes Resume, which a dwell can press). */
+  pause() {
+    this.#fm?.pause();
+    if (this.#fm) this.#show(this.#fm.state);
+  }
+
+  /** Resumes the pointer. */
+  resume() {
+    this.#fm?.resume();
+    if (this.#fm) this.#show(this.#fm.state);
+  }
+
+  /**
+   * Whether the preview and the pointer are mirrored (left and right
+   * swapped, as for a camera facing the user); reflected as the `mirrored`
+   * attribute, so that a host can flip what it lays over the preview too.
+   * Set while running, it changes the pointer's `mirror` option.
+   */
+  get mirrored() {
+    return this.hasAttribute('mirrored');
+  }
+
+  set mirrored(on) {
+    this.toggleAttribute('mirrored', Boolean(on));
+    this.#fm?.setPointerOptions({ mirror: Boolean(on) });
+  }
+
+  /** The status's text for each state (a partial map merged over the element's own). */
+  get statusText() {
+    return this.#statusText;
+  }
+
+  set statusText(texts) {
+    if (texts === null || typeof texts !== 'object') throw new TypeError('statusText must be an object of state → text');
+    for (const [k, v] of Object.entries(texts)) {
+      if (!(k in STATUS)) throw new TypeError(`statusText.${k}: not a state; the states are ${Object.keys(STATUS).join(', ')}`);
+      if (typeof v !== 'string') throw new TypeError(`statusText.${k} must be a string`);
+    }
+    this.#statusText = Object.freeze({ ...STATUS, ...texts });
+    this.#announced = '';
+    this.#show(this.#state);
+  }
+
+  attributeChangedCallback() {
+    this.#layout();
+  }
+
+  /** Fixed and movable (a preview the keyboard reaches), or inline in the host's layout. */
+  #layout() {
+    const { preview } = this.#parts;
+    if (this.hasAttribute('inline')) {
+      preview.removeAttribute('tabindex');
+      preview.removeAttribute('role');
+      preview.removeAttribute('aria-label');
+    } else {
+      preview.tabIndex = 0;
+      preview.setAttribute('role', 'img');
+      preview.setAttribute('aria-label', 'Camera preview (arrow keys move it)');
+    }
   }
 
   connectedCallback() {
@@ -146,7 +221,7 @@ export class FingerMouseElement extends Base {
       });
     } catch (e) {
       this.#show('error', e.message);
-      this.dispatchEvent(new CustomEvent('error', { detail: { code: e.code, fatal: true, message: e.message, error: e } }));
+      this.dispatchEvent(new CustomEvent('error', { detail: { code: e.code, fatal: true, starting: true, message: e.message, error: e } }));
       return null;
     } finally {
       this.#starting = false;
@@ -156,6 +231,7 @@ export class FingerMouseElement extends Base {
     for (const type of ['click', 'error']) fm.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: e.detail })));
     p.start.textContent = 'Stop';
     p.pause.disabled = false;
+    this.toggleAttribute('mirrored', Boolean(fm.pointer.options.mirror));
     this.#show(fm.state);
     return fm;
   }
@@ -173,8 +249,9 @@ export class FingerMouseElement extends Base {
   }
 
   /** Shows a state: the pause button at once, the status text once it has held for a moment. */
-  #show(state, text = STATUS[state] ?? state) {
+  #show(state, text = this.#statusText[state] ?? state) {
     const p = this.#parts;
+    this.#state = state;
     const paused = Boolean(this.#fm?.paused);
     p.pause.textContent = paused ? 'Resume' : 'Pause';
     p.pause.setAttribute('aria-pressed', String(paused));
@@ -200,6 +277,7 @@ export class FingerMouseElement extends Base {
       Object.assign(this.style, { left: `${x}px`, top: `${y}px`, right: 'auto', bottom: 'auto' });
     };
     handle.addEventListener('keydown', (e) => {
+      if (this.hasAttribute('inline')) return;
       const step = e.shiftKey ? 50 : 10;
       const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
       if (!d) return;
@@ -208,7 +286,7 @@ export class FingerMouseElement extends Base {
     });
     handle.addEventListener('pointerdown', (e) => {
       // The finger cursor's own events do not drag the preview.
-      if (isFingerMouseEvent(e) || e.button !== 0) return;
+      if (isFingerMouseEvent(e) || e.button !== 0 || this.hasAttribute('inline')) return;
       let last = [e.clientX, e.clientY];
       const onMove = (m) => {
         move(m.clientX - last[0], m.clientY - last[1]);

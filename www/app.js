@@ -1,9 +1,15 @@
-// The finger-mouse page: a thin UI over the package's FingerMouse controller.
-// It wires controls to settings, draws the overlay and runs the practice
-// task; where the tip is, where the cursor goes, when a dwell clicks and the
-// Fitts statistics are all decided in Rust (src/), through js/.
+// The finger-mouse page: a thin layer over the package's <finger-mouse>
+// element (js/element.js), which runs the pointer and shows the camera
+// picture, the status, Pause/Resume and the click window. The page adds
+// only what is its own: the overlay drawn over the picture (slotted into
+// the element's preview), the Fitts practice, the settings panel, its own
+// copy for the library's error codes and states, ?start, ?demo, ?init=,
+// ?resolution=, and remappable shortcuts (www/shortcuts.js). Where the tip
+// is, where the cursor goes, when a dwell clicks and the Fitts statistics
+// are all decided in Rust (src/), through js/.
 
-import init, { DEFAULT_TARGETS, FingerMouse, FittsSession, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
+import init, { DEFAULT_TARGETS, FingerMouseElement, FittsSession, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
+import { DEFAULT_SHORTCUT_KEYS, SHORTCUT_ACTIONS, checkShortcutKeys, isShortcutModifier, keyLabel, remapShortcut, shortcutFor } from './shortcuts.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -28,8 +34,11 @@ const DEFAULTS = Object.freeze({
   dwellRadius: 25,
   region: 'whole',
   customRegion: null,
-  // Single-key shortcuts (WCAG 2.1.4: they can be turned off).
+  // Single-key shortcuts (WCAG 2.1.4): on or off, each action's key
+  // (remappable, '' for none), and a modifier they may require.
   shortcuts: true,
+  shortcutKeys: DEFAULT_SHORTCUT_KEYS,
+  shortcutModifier: '',
 });
 
 // The pointer settings the page leaves to the package: null in DEFAULTS,
@@ -57,7 +66,11 @@ function load() {
     if (POINTER_DEFAULTED.every((k) => saved[k] === OLD_POINTER_DEFAULTS[k])) {
       for (const k of POINTER_DEFAULTED) delete saved[k];
     }
-    return { ...structuredClone(DEFAULTS), ...saved, overlay: { ...DEFAULTS.overlay, ...(saved.overlay ?? {}) } };
+    const s = { ...structuredClone(DEFAULTS), ...saved, overlay: { ...DEFAULTS.overlay, ...(saved.overlay ?? {}) } };
+    // A saved map that no longer checks (edited by hand, an older page): the defaults.
+    s.shortcutKeys = checkShortcutKeys(saved.shortcutKeys ?? {}).keys ?? { ...DEFAULT_SHORTCUT_KEYS };
+    if (!isShortcutModifier(s.shortcutModifier)) s.shortcutModifier = '';
+    return s;
   } catch {
     return structuredClone(DEFAULTS);
   }
@@ -92,6 +105,8 @@ function save() {
   }
 }
 
+FingerMouseElement.define();
+const el = $('fm');
 let fm = null;
 let starting = false;
 let lastSource = 'camera';
@@ -102,17 +117,30 @@ const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)');
 
 // ---- announcements and status ----
 
-const STATE_TEXT = {
-  idle: 'Idle: press Start camera or Try the demo.',
-  starting: 'Starting the camera…',
-  searching: 'Searching for the red marker: hold your taped finger in view, or click on it in the picture.',
-  tracking: 'Tracking the fingertip.',
-  lost: 'Lost the marker: bring your finger back into view, or press R to re-acquire.',
-  paused: 'Pointer paused: press Space to resume.',
-  reconnecting: 'The camera stopped: reconnecting…',
-  stopped: 'Stopped.',
-  error: 'The camera stopped.',
-};
+// The page's copy for the element's status (a polite live region whose
+// text settles before it is announced, so a flickering loss does not
+// chatter); the keys named are the ones now mapped (see shortcutText).
+function stateText() {
+  return {
+    idle: 'Idle: press Start camera or Try the demo.',
+    starting: 'Starting the camera…',
+    searching: 'Searching for the red marker: hold your taped finger in view, or click on it in the picture.',
+    tracking: 'Tracking the fingertip.',
+    lost: `Lost the marker: bring your finger back into view, or press ${shortcutText('reacquire') ?? 'the Re-acquire button'} to re-acquire.`,
+    paused: `Pointer paused: dwell on Resume${shortcutText('pause') ? ` or press ${shortcutText('pause')}` : ''} to resume.`,
+    reconnecting: 'The camera stopped: reconnecting…',
+    stopped: 'Stopped.',
+    error: 'The camera stopped.',
+  };
+}
+
+/** The key (with its modifier) that does `action` now, or null when shortcuts are off or it has none. */
+function shortcutText(action) {
+  const k = settings.shortcutKeys[action];
+  if (!settings.shortcuts || !k) return null;
+  const mod = { '': '', 'alt-shift': 'Alt + Shift + ', 'ctrl-alt': 'Ctrl + Alt + ' }[settings.shortcutModifier];
+  return `${mod}${keyLabel(k)}`;
+}
 
 function announce(text) {
   const live = $('live');
@@ -121,26 +149,12 @@ function announce(text) {
   requestAnimationFrame(() => (live.textContent = text));
 }
 
-// States that flicker (a marker at the edge of the picture comes and goes)
-// are announced only once they have held this long, ms; the others at once.
-const SETTLE_MS = 800;
-const FLICKERING = new Set(['searching', 'tracking', 'lost']);
-let settleTimer = 0;
-let announcedState = '';
-
+/** The state row and body[data-state]; the element's status says it in words. */
 function showState(state) {
-  const el = $('st-state');
-  el.textContent = state;
-  el.dataset.state = state;
+  const st = $('st-state');
+  st.textContent = state;
+  st.dataset.state = state;
   document.body.dataset.state = state;
-  clearTimeout(settleTimer);
-  const say = () => {
-    if (state === announcedState) return;
-    announcedState = state;
-    announce(STATE_TEXT[state] ?? state);
-  };
-  if (FLICKERING.has(state)) settleTimer = setTimeout(say, SETTLE_MS);
-  else say();
 }
 
 function showMessage(text, { retry = true, camera = true, demo = true, close = true } = {}) {
@@ -324,7 +338,9 @@ $('camera').addEventListener('change', (e) => {
 
 function setMirror(on) {
   mirrored = on;
-  $('stage').classList.toggle('mirrored', on);
+  // The element flips its picture (and sets the pointer's mirror); the
+  // page's CSS flips the overlay with it (finger-mouse[mirrored]).
+  el.mirrored = on;
   applyPointer();
 }
 
@@ -352,63 +368,63 @@ async function start(demo = false) {
   hideMessage();
   stop();
   lastSource = demo ? 'demo' : 'camera';
-  showState('starting');
   const [w, h] = settings.resolution.split('x').map(Number);
   mirrored = settings.mirror ?? !demo;
-  try {
-    fm = await FingerMouse.start({
-      video: $('video'),
-      cursor: $('cursor'),
-      demo: demo ? { scene: params.get('scene') ?? '518', width: w, height: h } : false,
-      camera: demo ? undefined : { deviceId: settings.camera || undefined, width: w, height: h },
-      width: w,
-      height: h,
-      init: settings.init,
-      tracker: trackerOptions(),
-      pointer: pointerOptions(),
-      // What is interactive, and the practice area (its targets are plain circles).
-      targets: `${DEFAULT_TARGETS}, #fitts-area`,
-      messages: COPY,
-    });
-  } catch (e) {
-    fm = null;
-    starting = false;
-    showState('idle');
-    const code = e.code ?? 'camera-busy';
-    showMessage(e.message, { retry: true, camera: code !== 'unsupported', demo: true, close: true });
-    document.body.dataset.error = code;
-    $('msg-demo').focus();
-    return;
-  }
+  el.options = {
+    cursor: $('cursor'),
+    demo: demo ? { scene: params.get('scene') ?? '518', width: w, height: h } : false,
+    camera: demo ? undefined : { deviceId: settings.camera || undefined, width: w, height: h },
+    width: w,
+    height: h,
+    init: settings.init,
+    tracker: trackerOptions(),
+    pointer: pointerOptions(),
+    // What is interactive, and the practice area (its targets are plain circles).
+    targets: `${DEFAULT_TARGETS}, #fitts-area`,
+    messages: COPY,
+  };
+  // Resolves to null when it could not start: the element's `error` event
+  // (starting: true, below) has said why.
+  const c = await el.start();
   starting = false;
+  if (!c) return;
+  fm = c;
   delete document.body.dataset.error;
-  setMirror(mirrored);
   $('mirror').checked = mirrored;
   document.body.classList.add('running');
   $('btn-stop').disabled = false;
-  fm.addEventListener('state', (e) => showState(e.detail.state));
   fm.addEventListener('frame', onFrame);
   fm.addEventListener('reconnecting', onReconnecting);
   fm.addEventListener('reconnected', onReconnected);
-  fm.addEventListener('error', (e) => {
-    const d = e.detail;
-    document.body.dataset.error = d.code;
-    if (d.fatal) {
-      delete document.body.dataset.reconnect;
-      showMessage(d.message);
-      $('msg-retry').focus();
-    } else {
-      showMessage(d.message, { retry: false, camera: d.code === 'resolution-changed', demo: false });
-    }
-  });
-  showState(fm.state);
   applyPointer();
   refreshCameras();
 }
 
+el.addEventListener('statechange', (e) => showState(e.detail.state));
+el.addEventListener('error', (e) => {
+  const d = e.detail;
+  if (d.starting) {
+    // start() failed: nothing is left open; the page is idle again.
+    showState('idle');
+    const code = d.code ?? 'camera-busy';
+    showMessage(d.message, { retry: true, camera: code !== 'unsupported', demo: true, close: true });
+    document.body.dataset.error = code;
+    $('msg-demo').focus();
+    return;
+  }
+  document.body.dataset.error = d.code;
+  if (d.fatal) {
+    delete document.body.dataset.reconnect;
+    showMessage(d.message);
+    $('msg-retry').focus();
+  } else {
+    showMessage(d.message, { retry: false, camera: d.code === 'resolution-changed', demo: false });
+  }
+});
+
 function stop() {
   if (!fm) return;
-  fm.stop();
+  el.stop();
   fm = null;
   stopCountdown();
   delete document.body.dataset.reconnect;
@@ -416,7 +432,6 @@ function stop() {
   document.body.classList.remove('running');
   $('btn-stop').disabled = true;
   clearOverlay();
-  showState('stopped');
 }
 
 function restart() {
@@ -580,10 +595,8 @@ function toggleRegionEdit(on = !editingRegion) {
 // ---- buttons and keys ----
 
 function togglePause() {
-  if (!fm) return;
-  if (fm.paused) fm.resume();
-  else fm.pause();
-  $('btn-pause').textContent = fm.paused ? 'Resume pointer (Space)' : 'Pause pointer (Space)';
+  if (el.paused) el.resume();
+  else el.pause();
 }
 
 $('btn-start').addEventListener('click', () => start(false));
@@ -593,7 +606,6 @@ $('btn-stop').addEventListener('click', () => {
   $('btn-start').focus();
 });
 $('btn-reacquire').addEventListener('click', () => fm?.reacquire());
-$('btn-pause').addEventListener('click', togglePause);
 $('btn-recenter').addEventListener('click', () => fm?.pointer.recenter());
 $('btn-region').addEventListener('click', () => toggleRegionEdit());
 // A dwell never resets at once: the first dwell arms the button for a few
@@ -616,6 +628,7 @@ $('btn-reset').addEventListener('click', (e) => {
   settings = structuredClone(DEFAULTS);
   save();
   toControls();
+  showShortcuts();
   toggleRegionEdit(false);
   if (fm) {
     setMirror(fm.source === 'demo' ? false : true);
@@ -632,22 +645,77 @@ $('msg-camera').addEventListener('click', async () => {
   $('camera').focus();
 });
 
+// ---- shortcuts: on or off, remapped, with or without a modifier ----
+
+const SHORTCUT_DO = {
+  pause: togglePause,
+  reacquire: () => fm?.reacquire(),
+  demo: () => start(true),
+};
+
 addEventListener('keydown', (e) => {
-  if (e.ctrlKey || e.metaKey || e.altKey) return;
-  if (!settings.shortcuts && e.key !== 'Escape') return;
-  const t = e.target;
-  const typing = t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement;
+  if (e.key === 'Escape' && editingRegion && !e.ctrlKey && !e.metaKey && !e.altKey) return toggleRegionEdit(false);
+  if (!settings.shortcuts) return;
+  const action = shortcutFor(e, settings.shortcutKeys, settings.shortcutModifier);
+  if (!action) return;
+  const t = e.composedPath()[0];
+  const typing = t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || t?.isContentEditable;
+  // Without a modifier a key typed into a field is the field's, and the
+  // space bar on a button or link presses it.
+  if (!settings.shortcutModifier && typing) return;
   const onButton = t instanceof HTMLButtonElement || t instanceof HTMLAnchorElement;
-  if (e.key === ' ' && !typing && !onButton) {
-    e.preventDefault();
-    togglePause();
-  } else if ((e.key === 'r' || e.key === 'R') && !typing) {
-    fm?.reacquire();
-  } else if ((e.key === 'd' || e.key === 'D') && !typing) {
-    start(true);
-  } else if (e.key === 'Escape' && editingRegion) {
-    toggleRegionEdit(false);
+  if (!settings.shortcutModifier && settings.shortcutKeys[action] === ' ' && onButton) return;
+  e.preventDefault();
+  SHORTCUT_DO[action]();
+});
+
+/** Shows the keys now mapped: the fields, the key list, the button labels, the status texts. */
+function showShortcuts() {
+  const on = settings.shortcuts;
+  for (const action of Object.keys(SHORTCUT_ACTIONS)) {
+    $(`key-${action}`).value = keyLabel(settings.shortcutKeys[action]);
+    $(`key-${action}`).disabled = !on;
+    $(`kbd-${action}`).textContent = shortcutText(action) ?? 'none';
   }
+  $('key-modifier').value = settings.shortcutModifier;
+  $('key-modifier').disabled = !on;
+  const r = shortcutText('reacquire');
+  $('btn-reacquire').textContent = r ? `Re-acquire (${r})` : 'Re-acquire';
+  el.statusText = stateText();
+}
+
+function shortcutError(text) {
+  $('key-error').textContent = text;
+}
+
+for (const action of Object.keys(SHORTCUT_ACTIONS)) {
+  $(`key-${action}`).addEventListener('change', (e) => {
+    const r = remapShortcut(settings.shortcutKeys, action, e.target.value);
+    if (r.error) {
+      // Refused: the field goes back to the key in use, and the alert says why.
+      shortcutError(`Not changed: ${r.error}.`);
+    } else {
+      shortcutError('');
+      settings.shortcutKeys = r.keys;
+      save();
+    }
+    showShortcuts();
+  });
+}
+$('key-modifier').addEventListener('change', (e) => {
+  settings.shortcutModifier = isShortcutModifier(e.target.value) ? e.target.value : '';
+  shortcutError('');
+  save();
+  showShortcuts();
+});
+$('shortcuts').addEventListener('change', showShortcuts);
+$('keys-reset').addEventListener('click', () => {
+  settings.shortcutKeys = { ...DEFAULT_SHORTCUT_KEYS };
+  settings.shortcutModifier = '';
+  shortcutError('');
+  save();
+  showShortcuts();
+  announce('The shortcut keys are back to Space, R and D.');
 });
 
 // ---- practice: the Fitts' law task ----
@@ -741,6 +809,7 @@ $('fitts-start').addEventListener('click', startPractice);
 // ---- start-up ----
 
 toControls();
+showShortcuts();
 showState('idle');
 if (resolutionParam?.error) showMessage(resolutionParam.error, { retry: false, camera: false, demo: false });
 addEventListener('pagehide', stop);
@@ -750,5 +819,5 @@ toControls();
 refreshCameras();
 if (params.has('demo')) start(true);
 else if (params.has('start')) start(false);
-// For scripts and tests: the running controller.
-Object.defineProperty(globalThis, 'fingerMouse', { get: () => fm, configurable: true });
+// For scripts and tests: the running controller (the element's).
+Object.defineProperty(globalThis, 'fingerMouse', { get: () => el.controller, configurable: true });

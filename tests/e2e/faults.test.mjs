@@ -277,7 +277,7 @@ test('stopping during a try cancels it: the stream it opens is closed, no try fo
       tracks: window.__opened.flatMap((s) => s.getTracks().map((t) => t.readyState)),
       state: document.getElementById('st-state').textContent,
       reconnected: window.__events.some((e) => e.type === 'reconnected'),
-      video: document.getElementById('video').srcObject,
+      video: document.getElementById('fm').shadowRoot.querySelector('video').srcObject,
     }));
     assert.equal(r.calls, 1);
     assert.deepEqual(r.tracks, ['ended'], 'the stream opened after stop() was closed');

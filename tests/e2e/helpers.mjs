@@ -87,7 +87,8 @@ export function recordFrames() {
   // The frame event is dispatched inside the video frame callback, so the
   // <video> still shows the frame that was tracked.
   const stamp = () => {
-    const v = document.querySelector('video');
+    // The controller's <video> (on our page, inside <finger-mouse>'s shadow root).
+    const v = globalThis.fingerMouse?.video ?? document.querySelector('video');
     if (!v || !v.videoWidth) return null;
     const side = Math.max(2, Math.floor(v.videoWidth / 80));
     const w = side * BLOCKS;

@@ -531,3 +531,78 @@ test('<finger-mouse>: the tag alone renders the preview, status and controls, op
     await done();
   }
 });
+
+test('<finger-mouse inline>: laid out by the host, not movable; a slotted overlay over the picture; mirrored, statusText, pause() and resume() from the host', async () => {
+  const { page, done } = await host(`<finger-mouse id="tag" inline demo="hold"><canvas id="over" slot="preview"></canvas></finger-mouse>`);
+  try {
+    const layout = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      const preview = t.shadowRoot.querySelector('[part=preview]');
+      const p = preview.getBoundingClientRect();
+      const o = document.getElementById('over').getBoundingClientRect();
+      return { position: getComputedStyle(t).position, tabIndex: preview.tabIndex, role: preview.getAttribute('role'), over: [o.left - p.left, o.top - p.top, o.width - p.width, o.height - p.height] };
+    });
+    // In the flow, the preview no keyboard stop (nothing to move), the slotted canvas exactly over it.
+    assert.deepEqual(layout, { position: 'relative', tabIndex: -1, role: null, over: [0, 0, 0, 0] });
+    // Arrow keys and a drag on the preview do not move it.
+    const at = () => page.evaluate(() => document.getElementById('tag').getBoundingClientRect().left);
+    const before = await at();
+    const box = await page.evaluate(() => {
+      const r = document.getElementById('tag').shadowRoot.querySelector('[part=preview]').getBoundingClientRect();
+      return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+    });
+    await page.mouse.move(box.x, box.y);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 40, box.y + 30);
+    await page.mouse.up();
+    assert.equal(await at(), before);
+    // statusText: the host's own copy, checked; unknown states are refused.
+    const refused = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      t.statusText = { tracking: 'Following your finger.', idle: 'Not started.' };
+      try {
+        t.statusText = { trakcing: 'x' };
+        return null;
+      } catch (e) {
+        return e.message;
+      }
+    });
+    assert.match(refused, /statusText\.trakcing: not a state/);
+    await page.evaluate(() => document.getElementById('tag').start());
+    await page.waitForFunction(() => document.getElementById('tag').shadowRoot.querySelector('[part=status]').textContent === 'Following your finger.', null, { timeout: 15000 });
+    // The demo is not mirrored; mirrored = true flips the picture and the pointer, reflected as the attribute.
+    const mirror = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      const before = [t.mirrored, t.controller.pointer.options.mirror];
+      t.mirrored = true;
+      const v = t.shadowRoot.querySelector('video');
+      return { before, after: [t.hasAttribute('mirrored'), t.controller.pointer.options.mirror, getComputedStyle(v).transform] };
+    });
+    assert.deepEqual(mirror, { before: [false, false], after: [true, true, 'matrix(-1, 0, 0, 1, 0, 0)'] });
+    // pause() and resume() from the host keep the element's button in step.
+    const pressed = () => page.evaluate(() => [document.getElementById('tag').paused, document.getElementById('tag').shadowRoot.querySelector('[part=pause]').getAttribute('aria-pressed')]);
+    await page.evaluate(() => document.getElementById('tag').pause());
+    assert.deepEqual(await pressed(), [true, 'true']);
+    await page.evaluate(() => document.getElementById('tag').resume());
+    assert.deepEqual(await pressed(), [false, 'false']);
+  } finally {
+    await done();
+  }
+});
+
+test('<finger-mouse>: a start() that fails resolves to null and says why in an error event marked starting, with the host\'s copy', async () => {
+  const { page, done } = await host('<finger-mouse id="tag"></finger-mouse>');
+  try {
+    const r = await page.evaluate(async () => {
+      const t = document.getElementById('tag');
+      const seen = [];
+      t.addEventListener('error', (e) => seen.push({ code: e.detail.code, starting: e.detail.starting, message: e.detail.message }));
+      t.options = { tracker: { particles: -1 }, messages: { 'invalid-option': 'Our settings are broken.' } };
+      const c = await t.start();
+      return { c, seen, state: t.dataset.state, status: t.shadowRoot.querySelector('[part=status]').textContent };
+    });
+    assert.deepEqual(r, { c: null, seen: [{ code: 'invalid-option', starting: true, message: 'Our settings are broken.' }], state: 'error', status: 'Our settings are broken.' });
+  } finally {
+    await done();
+  }
+});

@@ -1,5 +1,6 @@
 // The page for the people it is for (issue 13, item 8): single-key
-// shortcuts that can be turned off (WCAG 2.1.4), no reset by a single dwell,
+// shortcuts that can be turned off or remapped, with a modifier if wanted
+// (WCAG 2.1.4), no reset by a single dwell,
 // state announcements that do not chatter, no sideways scrolling at 390 px
 // (WCAG 1.4.10), and a first screen in plain words.
 
@@ -26,12 +27,14 @@ after(async () => {
 async function open(rel = '') {
   const page = await context.newPage();
   const log = watchPage(page);
-  // Every text the live region says, in order, from the page's first script on.
+  // Every text the live regions say, in order, from the page's first script
+  // on: the page's own (#live) and the status of its <finger-mouse>.
   await page.addInitScript(() => {
     window.said = [];
     addEventListener('DOMContentLoaded', () => {
-      const live = document.getElementById('live');
-      new MutationObserver(() => live.textContent && said.push(live.textContent)).observe(live, { childList: true, characterData: true, subtree: true });
+      for (const live of [document.getElementById('live'), document.getElementById('fm').shadowRoot.querySelector('[part=status]')]) {
+        new MutationObserver(() => live.textContent && said.push(live.textContent)).observe(live, { childList: true, characterData: true, subtree: true });
+      }
     });
   });
   await page.goto(new URL(rel, server.url).href, { waitUntil: 'load' });
@@ -78,6 +81,57 @@ test('single-key shortcuts can be turned off, and the choice is kept', async () 
     await page.locator('h1').click();
     await page.keyboard.press('d');
     await page.waitForFunction(() => ['searching', 'tracking'].includes(document.getElementById('st-state').textContent));
+  } finally {
+    await page.evaluate(() => globalThis.fingerMouse?.stop());
+    await done();
+  }
+});
+
+test('shortcuts can be remapped, a key on two actions is refused with a message, a modifier can be required; all kept', async () => {
+  const { page, done } = await open();
+  const state = () => page.locator('#st-state').textContent();
+  const press = async (key) => {
+    await page.locator('h1').click();
+    await page.keyboard.press(key);
+  };
+  try {
+    // D → G: D does nothing, G starts the demo.
+    await page.locator('#key-demo').fill('g');
+    await page.locator('#key-demo').dispatchEvent('change');
+    assert.equal(await page.locator('#key-demo').inputValue(), 'G');
+    assert.equal(await page.locator('#kbd-demo').textContent(), 'G');
+    await press('d');
+    await page.waitForTimeout(500);
+    assert.equal(await state(), 'idle', 'D is no longer a shortcut');
+    // A conflict: G for re-acquire too is refused, with a message, and the field goes back.
+    await page.locator('#key-reacquire').fill('G');
+    await page.locator('#key-reacquire').dispatchEvent('change');
+    assert.match(await page.locator('#key-error').textContent(), /^Not changed: G is already the key for "Start the demo"/);
+    assert.equal(await page.locator('#key-error').getAttribute('role'), 'alert');
+    assert.equal(await page.locator('#key-reacquire').inputValue(), 'R');
+    assert.equal(await page.locator('#btn-reacquire').textContent(), 'Re-acquire (R)');
+    // Alt + Shift required: plain G does nothing; Alt+Shift+G starts the demo.
+    await page.locator('#key-modifier').selectOption('alt-shift');
+    assert.equal(await page.locator('#kbd-demo').textContent(), 'Alt + Shift + G');
+    assert.equal(await page.locator('#key-error').textContent(), '');
+    await page.reload();
+    await page.waitForFunction(() => document.getElementById('st-state').textContent === 'idle');
+    assert.deepEqual(
+      [await page.locator('#key-demo').inputValue(), await page.locator('#key-modifier').inputValue()],
+      ['G', 'alt-shift'],
+      'kept across a reload',
+    );
+    await press('g');
+    await page.waitForTimeout(500);
+    assert.equal(await state(), 'idle', 'plain G does nothing with the modifier required');
+    await press('Alt+Shift+G');
+    await page.waitForFunction(() => ['searching', 'tracking'].includes(document.getElementById('st-state').textContent));
+    // Back to the defaults with one button.
+    await page.locator('#keys-reset').click();
+    assert.deepEqual(
+      [await page.locator('#key-pause').inputValue(), await page.locator('#key-reacquire').inputValue(), await page.locator('#key-demo').inputValue(), await page.locator('#key-modifier').inputValue()],
+      ['Space', 'R', 'D', ''],
+    );
   } finally {
     await page.evaluate(() => globalThis.fingerMouse?.stop());
     await done();
