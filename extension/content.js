@@ -15,8 +15,9 @@
 // carries data-status (the pointer's status), data-frames (frames drawn on
 // this page), data-relay-ms (the median, over the last 64 frames, of the
 // time from the offscreen document sending a frame's state to this script
-// drawing it), and data-action / data-pressed (the click window's state),
-// for people who style or test it.
+// drawing it), and data-action / data-pressed / data-click-window (the
+// click window's state, and whether it is shown: only with dwell on), for
+// people who style or test it.
 
 (() => {
   if (globalThis.__fingerMouseContent) return;
@@ -51,6 +52,7 @@
         pointer-events: none; }
       .dot[data-status=lost], .dot[data-status=paused] { background: rgba(128, 128, 128, .5); border-style: dashed; }
       .clicks { position: fixed; top: 8px; right: 8px; pointer-events: auto; font: 16px/1.2 system-ui, sans-serif; }
+      .clicks[hidden] { display: none; }
       .fm-click-window { display: flex; gap: 6px; padding: 6px; background: #fff; border: 2px solid #000; border-radius: 8px; }
       .fm-click-action { min-width: 64px; min-height: 48px; font: inherit; color: #000; background: #fff;
         border: 2px solid #0b57d0; border-radius: 6px; padding: 0 10px; cursor: pointer; }

@@ -1,7 +1,8 @@
 // The page driver (a module of the isolated content script): what the
 // pointer does on this page. drive(state) takes what the package's Pointer
 // gives per frame, {x, y, moved, click, status, dwellProgress} in the page's
-// viewport CSS px, with the click window's state {action, pressed}, and
+// viewport CSS px, with the click window's state {action, pressed, shown}
+// (shown: dwell clicking is on), and
 // leave() is called when the pointer goes to another tab or stops.
 //
 // It decides, and the page-world script (page_world.js) dispatches:
@@ -79,7 +80,7 @@ let dwelling = Promise.resolve();
 
 /** Puts the click window into `container` (in the cursor's closed shadow root `root`, whose host is `host`). */
 export function attach({ root, host, container }) {
-  ui = { root, host };
+  ui = { root, host, container };
   actions = new RemoteActions();
   view = new ClickWindowView(actions, container);
   actions.onchange = () => {
@@ -99,7 +100,14 @@ function windowButtonAt(x, y) {
 
 /** One frame's pointer state: move over, and on a dwell click, the page. */
 export function drive(state) {
-  if (state.actions) actions?.set(state.actions);
+  if (state.actions) {
+    actions?.set(state.actions);
+    const shown = String(state.actions.shown);
+    if (ui && ui.host.dataset.clickWindow !== shown) {
+      ui.container.hidden = !state.actions.shown;
+      ui.host.dataset.clickWindow = shown;
+    }
+  }
   if (state.status === 'paused') {
     // Paused (the popup, a keyboard command): nothing more happens here; a held drag is let go.
     if (!paused) leave();

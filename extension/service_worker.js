@@ -54,6 +54,9 @@ let clickWindow = null;
 const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
 /** The click window's state as the content script shows it; the defaults until it is loaded. */
 let actions = { action: 'click', pressed: false };
+/** Whether dwell clicking is on (the click window is shown only then). */
+let dwellOn = true;
+loadSettings().then((s) => (dwellOn = s.dwell), () => {});
 
 async function dwell(onWindow) {
   const w = await loadClickWindow();
@@ -195,7 +198,7 @@ function onFrame({ state, tracker, sentAt }) {
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions }, sentAt }).catch(() => {
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: dwellOn } }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
     if (status.tabId === tabId && status.reachable) {
       set({ reachable: false });
@@ -280,7 +283,9 @@ chrome.tabs.onRemoved.addListener((tabId) => {
   }
 });
 chrome.storage.onChanged.addListener((changes, area) => {
-  if (area === 'local' && changes.settings) toOffscreen({ type: 'fm-settings', settings: changes.settings.newValue });
+  if (area !== 'local' || !changes.settings) return;
+  dwellOn = changes.settings.newValue?.dwell !== false;
+  toOffscreen({ type: 'fm-settings', settings: changes.settings.newValue });
 });
 /** A keyboard command (manifest `commands`): 'toggle' starts or stops, 'pause' pauses or resumes. */
 function command(name) {

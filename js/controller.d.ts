@@ -340,7 +340,7 @@ export class FingerMouseElement extends HTMLElement {
   readonly controller: FingerMouse | null;
   /** Whether the pointer is paused (false when it is not running). */
   readonly paused: boolean;
-  /** Whether the preview and the pointer are mirrored; set while running, it changes the pointer's `mirror`. */
+  /** Whether the preview and the pointer are mirrored; set while running, it changes the pointer's `mirror`; start() sets it from the controller's choice. */
   mirrored: boolean;
   /**
    * The status's text per state; set a partial map (merged over the

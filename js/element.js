@@ -58,7 +58,7 @@ button[aria-pressed="true"] { background: var(--fm-accent, #0b57d0); color: var(
 /** How long a state must hold before the status announces it, ms. */
 const ANNOUNCE_AFTER_MS = 600;
 
-const STATUS = {
+const STATUS = Object.freeze({
   idle: 'Pointer off.',
   starting: 'Starting the camera…',
   searching: 'Looking for the marker.',
@@ -68,7 +68,7 @@ const STATUS = {
   reconnecting: 'The camera went away: reconnecting…',
   stopped: 'Pointer off.',
   error: 'The pointer stopped with an error.',
-};
+});
 
 let sheet = null;
 
@@ -150,7 +150,9 @@ export class FingerMouseElement extends Base {
    * Whether the preview and the pointer are mirrored (left and right
    * swapped, as for a camera facing the user); reflected as the `mirrored`
    * attribute, so that a host can flip what it lays over the preview too.
-   * Set while running, it changes the pointer's `mirror` option.
+   * Set while running, it changes the pointer's `mirror` option; start()
+   * sets it from the controller's choice (the `mirror` option, or its
+   * default: on for a camera facing the user).
    */
   get mirrored() {
     return this.hasAttribute('mirrored');

@@ -367,8 +367,11 @@ test('Pause in the popup holds the pointer on the page until Resume; the setting
       return settings?.dwellTime === 2000 && settings.mapping === 'absolute';
     }),
   );
+  const clickWindow = () => a.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.clickWindow);
+  assert.equal(await clickWindow(), 'true', 'the click window shows with dwell on');
   await popup.getByLabel('Click by holding still').uncheck();
   await until('the dwell time to be disabled with dwell off', () => popup.locator('#dwell-time').isDisabled());
+  await until('the click window to hide with dwell off', async () => (await clickWindow()) === 'false');
   // The running pointer gets the change: with dwell off, no dwell ring
   // fills over a whole loop of the clip (200 frames, the 120-frame rest
   // included); with it on again, one does.
@@ -386,6 +389,7 @@ test('Pause in the popup holds the pointer on the page until Resume; the setting
   await popup.getByLabel('Click by holding still').check();
   await popup.getByLabel('Mapping').selectOption('relative');
   await until('dwell progress again with dwell on', async () => (await lastState()).dwellProgress > 0, 20000);
+  assert.equal(await clickWindow(), 'true', 'and the click window again');
 });
 
 test('the keyboard commands: toggle stops and starts, pause pauses and resumes', async () => {
