@@ -8,7 +8,8 @@
 // is, where the cursor goes, when a dwell clicks and the Fitts statistics
 // are all decided in Rust (src/), through js/.
 
-import init, { DEFAULT_TARGETS, FingerMouseElement, FittsSession, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
+import init, { DEFAULT_TARGETS, FingerMouseElement, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
+import { setupPractice } from './practice.js';
 import { DEFAULT_SHORTCUT_KEYS, SHORTCUT_ACTIONS, checkShortcutKeys, isShortcutModifier, keyLabel, remapShortcut, shortcutFor } from './shortcuts.js';
 
 const $ = (id) => document.getElementById(id);
@@ -106,7 +107,8 @@ function save() {
 }
 
 FingerMouseElement.define();
-const el = $('fm');
+// The <finger-mouse> the page is built on (index.html).
+const pointerTag = $('fm');
 let fm = null;
 let starting = false;
 let lastSource = 'camera';
@@ -340,7 +342,7 @@ function setMirror(on) {
   mirrored = on;
   // The element flips its picture (and sets the pointer's mirror); the
   // page's CSS flips the overlay with it (finger-mouse[mirrored]).
-  el.mirrored = on;
+  pointerTag.mirrored = on;
   applyPointer();
 }
 
@@ -370,7 +372,7 @@ async function start(demo = false) {
   lastSource = demo ? 'demo' : 'camera';
   const [w, h] = settings.resolution.split('x').map(Number);
   mirrored = settings.mirror ?? !demo;
-  el.options = {
+  pointerTag.options = {
     cursor: $('cursor'),
     demo: demo ? { scene: params.get('scene') ?? '518', width: w, height: h } : false,
     camera: demo ? undefined : { deviceId: settings.camera || undefined, width: w, height: h },
@@ -385,7 +387,7 @@ async function start(demo = false) {
   };
   // Resolves to null when it could not start: the element's `error` event
   // (starting: true, below) has said why.
-  const c = await el.start();
+  const c = await pointerTag.start();
   starting = false;
   if (!c) return;
   fm = c;
@@ -400,8 +402,8 @@ async function start(demo = false) {
   refreshCameras();
 }
 
-el.addEventListener('statechange', (e) => showState(e.detail.state));
-el.addEventListener('error', (e) => {
+pointerTag.addEventListener('statechange', (e) => showState(e.detail.state));
+pointerTag.addEventListener('error', (e) => {
   const d = e.detail;
   if (d.starting) {
     // start() failed: nothing is left open; the page is idle again.
@@ -424,7 +426,7 @@ el.addEventListener('error', (e) => {
 
 function stop() {
   if (!fm) return;
-  el.stop();
+  pointerTag.stop();
   fm = null;
   stopCountdown();
   delete document.body.dataset.reconnect;
@@ -595,8 +597,8 @@ function toggleRegionEdit(on = !editingRegion) {
 // ---- buttons and keys ----
 
 function togglePause() {
-  if (el.paused) el.resume();
-  else el.pause();
+  if (pointerTag.paused) pointerTag.resume();
+  else pointerTag.pause();
 }
 
 $('btn-start').addEventListener('click', () => start(false));
@@ -681,7 +683,7 @@ function showShortcuts() {
   $('key-modifier').disabled = !on;
   const r = shortcutText('reacquire');
   $('btn-reacquire').textContent = r ? `Re-acquire (${r})` : 'Re-acquire';
-  el.statusText = stateText();
+  pointerTag.statusText = stateText();
 }
 
 function shortcutError(text) {
@@ -718,93 +720,9 @@ $('keys-reset').addEventListener('click', () => {
   announce('The shortcut keys are back to Space, R and D.');
 });
 
-// ---- practice: the Fitts' law task ----
+// ---- practice: the Fitts' law task (practice.js) ----
 
-const area = $('fitts-area');
-let task = null;
-
-function startPractice() {
-  const n = Number($('fitts-count').value);
-  const width = Number($('fitts-width').value);
-  for (const el of area.querySelectorAll('.target')) el.remove();
-  const r = area.getBoundingClientRect();
-  const diameter = Math.max(width * 2, Math.min(r.width, r.height) - width - 24);
-  const c = FittsSession.layout(n, r.width / 2, r.height / 2, diameter);
-  const targets = [];
-  for (let i = 0; i < n; i++) {
-    const el = document.createElement('div');
-    el.className = 'target';
-    el.style.width = el.style.height = `${width}px`;
-    el.style.left = `${c[2 * i] - width / 2}px`;
-    el.style.top = `${c[2 * i + 1] - width / 2}px`;
-    area.append(el);
-    targets.push({ el, x: c[2 * i], y: c[2 * i + 1] });
-  }
-  task?.session.free();
-  task = { n, width, targets, order: FittsSession.sequence(n), k: 0, session: new FittsSession(width), from: null, t: 0, finger: 0, mouse: 0 };
-  area.classList.add('running');
-  area.scrollIntoView({ block: 'nearest' });
-  highlight();
-  progress(`Select the highlighted circle to begin (${n} selections follow).`);
-}
-
-function highlight() {
-  task.targets.forEach((t, i) => t.el.classList.toggle('current', i === task.order[task.k]));
-}
-
-function progress(text) {
-  $('fitts-progress').textContent = text;
-}
-
-area.addEventListener('click', (e) => {
-  if (!task || task.k > task.n) return;
-  const r = area.getBoundingClientRect();
-  const p = { x: e.clientX - r.left, y: e.clientY - r.top };
-  const target = task.targets[task.order[task.k]];
-  if (isFingerMouseEvent(e)) task.finger++;
-  else task.mouse++;
-  const now = performance.now();
-  if (task.k === 0) {
-    if (!task.session.isHit(target.x, target.y, p.x, p.y)) return;
-    task.from = p;
-    task.t = now;
-    task.k = 1;
-    highlight();
-    progress(`1 of ${task.n}: go across.`);
-    return;
-  }
-  const hit = task.session.addTrial(task.from.x, task.from.y, target.x, target.y, p.x, p.y, Math.max(1, now - task.t));
-  target.el.classList.add(hit ? 'hit' : 'miss');
-  setTimeout(() => target.el.classList.remove('hit', 'miss'), 250);
-  task.from = p;
-  task.t = now;
-  task.k++;
-  if (task.k > task.n) return finishPractice();
-  highlight();
-  progress(`${task.k} of ${task.n}${hit ? '' : ' (missed)'}.`);
-});
-
-function finishPractice() {
-  const s = task.session.summary();
-  area.classList.remove('running');
-  for (const t of task.targets) t.el.classList.remove('current');
-  if (!s) return progress('Not enough selections to measure.');
-  const input = task.finger >= task.mouse ? 'finger' : 'mouse';
-  const row = document.createElement('tr');
-  const cells = [input, s.trials, s.errors, s.movementTimeMs.toFixed(0), s.id.toFixed(2), s.effectiveWidth.toFixed(1), s.effectiveId.toFixed(2), s.throughput.toFixed(2)];
-  for (const c of cells) {
-    const td = document.createElement('td');
-    td.textContent = String(c);
-    row.append(td);
-  }
-  $('fitts-results').prepend(row);
-  const text = `Done: ${s.trials} selections, ${s.errors} errors, movement time ${s.movementTimeMs.toFixed(0)} ms, throughput ${s.throughput.toFixed(2)} bits per second.`;
-  progress(text);
-  announce(text);
-  dispatchEvent(new CustomEvent('fingermouse:fitts', { detail: { input, ...s } }));
-}
-
-$('fitts-start').addEventListener('click', startPractice);
+setupPractice({ announce });
 
 // ---- start-up ----
 
@@ -820,4 +738,4 @@ refreshCameras();
 if (params.has('demo')) start(true);
 else if (params.has('start')) start(false);
 // For scripts and tests: the running controller (the element's).
-Object.defineProperty(globalThis, 'fingerMouse', { get: () => el.controller, configurable: true });
+Object.defineProperty(globalThis, 'fingerMouse', { get: () => pointerTag.controller, configurable: true });
