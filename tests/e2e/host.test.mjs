@@ -355,6 +355,39 @@ test('the click window: right click, double click and drag chosen by dwelling on
   }
 });
 
+test('a range slider: a click sets it from the cursor\'s place along it, a drag moves it and commits it on the release', async () => {
+  // 0 to 1000 across 800 px, from x = 100 to 900.
+  const { page, done } = await host(`<input id="range" type="range" min="0" max="1000" step="10" value="0" ${at(500, 350, 800, 60)}>`);
+  try {
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, clickWindow: true }`);
+    const value = () => page.evaluate(() => Number(document.getElementById('range').value));
+    const changes = (from) => page.evaluate((m) => events(m).filter((e) => e.type === 'input' || e.type === 'change').map((e) => `${e.type}:${e.fm}`), from);
+    // A plain click at x = 300: a quarter of the way (250), an input then a change.
+    let from = await page.evaluate(() => mark());
+    await dwellAt(page, 300, 350, 1);
+    assert.equal(await value(), 250);
+    assert.deepEqual(await changes(from), ['input:true', 'change:true']);
+    // A drag: pressed at x = 700 (750), released at x = 418 (397.5, snapped to the step of 10: 400).
+    const [wx, wy] = await page.evaluate(() => {
+      const r = fm.clickWindow.querySelector('[data-action="drag"]').getBoundingClientRect();
+      return [r.left + r.width / 2, r.top + r.height / 2];
+    });
+    await dwellAt(page, wx, wy, 2);
+    from = await page.evaluate(() => mark());
+    await dwellAt(page, 700, 350, 3);
+    assert.equal(await value(), 750, 'the press moves the thumb there');
+    assert.deepEqual(await changes(from), ['input:true'], 'no change while held');
+    from = await page.evaluate(() => mark());
+    await dwellAt(page, 418, 350, 4);
+    assert.equal(await value(), 400, 'the moves while held take it along, snapped to the step');
+    const after = await changes(from);
+    assert.ok(after.length >= 2 && after.slice(0, -1).every((t) => t === 'input:true'), after.join(' '));
+    assert.equal(after.at(-1), 'change:true', 'the release commits it');
+  } finally {
+    await done();
+  }
+});
+
 test('pause and resume by dwell alone (dwellWhilePaused); a <select> steps through its options', async () => {
   const { page, done } = await host(`
     <button id="resume" ${at(200, 200)}>Resume</button>
