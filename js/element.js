@@ -250,15 +250,19 @@ export class FingerMouseElement extends Base {
     this.#show('stopped');
   }
 
-  /** Shows a state: the pause button at once, the status text once it has held for a moment. */
+  /**
+   * Shows a state: the pause button at once (and `statechange` when the
+   * state changed), the status text once it has held for a moment.
+   */
   #show(state, text = this.#statusText[state] ?? state) {
     const p = this.#parts;
+    const changed = state !== this.#state;
     this.#state = state;
     const paused = Boolean(this.#fm?.paused);
     p.pause.textContent = paused ? 'Resume' : 'Pause';
     p.pause.setAttribute('aria-pressed', String(paused));
     this.dataset.state = state;
-    this.dispatchEvent(new CustomEvent('statechange', { detail: { state } }));
+    if (changed) this.dispatchEvent(new CustomEvent('statechange', { detail: { state } }));
     clearTimeout(this.#timer);
     const settle = () => {
       if (this.#announced === text) return;
