@@ -1,6 +1,6 @@
 // The offscreen document (reason USER_MEDIA): the camera and the package's
-// FingerMouse (MarkerFinder, Tracker, Pointer; no cursor, no DOM events of
-// its own) turn each camera frame into a pointer state in the active tab's
+// FingerMouse (MarkerFinder, Tracker, Pointer, in its Worker; no cursor, no
+// DOM events of its own) turn each camera frame into a pointer state in the active tab's
 // viewport, CSS px, which goes to the service worker. Nothing of the picture
 // leaves this document: only the states below.
 //
@@ -12,33 +12,9 @@ import { FingerMouse } from './js/index.js';
 import { pointerOptions } from './settings.js';
 
 // An offscreen document is never rendered, so neither requestAnimationFrame
-// nor requestVideoFrameCallback ever calls back in it. Here the <video>'s
-// requestVideoFrameCallback is a timer that calls back once the video has
-// presented a new frame (its currentTime moved), with the metadata
-// FingerMouse reads. (The document has one <video>: FingerMouse's.)
-const POLL_MS = 8;
-const callbacks = new Map();
-let nextCallback = 1;
-let presented = 0;
-HTMLVideoElement.prototype.requestVideoFrameCallback = function requestVideoFrameCallback(cb) {
-  const id = nextCallback++;
-  const from = this.currentTime;
-  const poll = () => {
-    if (!callbacks.has(id)) return;
-    if (this.currentTime === from || this.readyState < 2) {
-      callbacks.set(id, setTimeout(poll, POLL_MS));
-      return;
-    }
-    callbacks.delete(id);
-    cb(performance.now(), { presentedFrames: ++presented, mediaTime: this.currentTime });
-  };
-  callbacks.set(id, setTimeout(poll, POLL_MS));
-  return id;
-};
-HTMLVideoElement.prototype.cancelVideoFrameCallback = function cancelVideoFrameCallback(id) {
-  clearTimeout(callbacks.get(id));
-  callbacks.delete(id);
-};
+// nor requestVideoFrameCallback ever calls back in it: FingerMouse runs in
+// its Worker (`worker: true`), which reads the camera track's frames from a
+// MediaStreamTrackProcessor, with no rendering at all.
 
 let fm = null;
 let userPaused = false;
@@ -121,7 +97,7 @@ async function main() {
   userPaused = config.paused;
   reachable = config.reachable;
   try {
-    fm = await FingerMouse.start({ cursor: false, dispatch: false, pointer: pointerOptions(config.settings) });
+    fm = await FingerMouse.start({ cursor: false, dispatch: false, worker: true, pointer: pointerOptions(config.settings) });
   } catch (e) {
     send({ type: 'fm-error', code: e.code ?? 'camera-busy', message: e.message });
     return;

@@ -76,15 +76,20 @@ async function readI420(frame, tracker, box) {
   return true;
 }
 
-/** Reads the current frame of a `<video>` into RGBA frame buffers, whole or by region. */
+/**
+ * Reads camera frames into RGBA frame buffers, whole or by region: the
+ * current frame of a `<video>` (main thread), or a `VideoFrame` (a Worker's,
+ * from a MediaStreamTrackProcessor or transferred from the page).
+ */
 export class FrameReader {
   #kind;
   #ctx;
 
   /**
-   * `ctx`: a 2D context (willReadFrequently) whose canvas is the frame's size,
-   * for the canvas way; `kind`: 'videoframe' to try VideoFrame.copyTo first
-   * (where the browser has it), 'canvas' to use the canvas only.
+   * `ctx`: a 2D context (willReadFrequently) of a canvas or an
+   * OffscreenCanvas, for the canvas way (sized to each frame here);
+   * `kind`: 'videoframe' to try VideoFrame.copyTo first (where the browser
+   * has it), 'canvas' to use the canvas only.
    */
   constructor(ctx, kind = typeof VideoFrame === 'function' ? 'videoframe' : 'canvas') {
     this.#ctx = ctx;
@@ -97,19 +102,22 @@ export class FrameReader {
   }
 
   /**
-   * Writes the video's current frame (`width × height`) into `dest` (`width ×
-   * height × 4` bytes, such as `tracker.frameBuffer()`), only `rect` of it
-   * when given (clipped to the frame); `tracker`, when `dest` is its frame
-   * buffer, allows the I420 way. Resolves to false when nothing could be
-   * written (a buffer was detached meanwhile: wasm memory grew).
+   * Writes the frame of `source` (`width × height`: a `<video>`'s current
+   * frame, or a VideoFrame, which stays open: its owner closes it) into
+   * `dest` (`width × height × 4` bytes, such as `tracker.frameBuffer()`),
+   * only `rect` of it when given (clipped to the frame); `tracker`, when
+   * `dest` is its frame buffer, allows the I420 way. Resolves to false when
+   * nothing could be written (a buffer was detached meanwhile: wasm memory
+   * grew).
    */
-  async read(video, dest, width, height, rect = null, tracker = null) {
+  async read(source, dest, width, height, rect = null, tracker = null) {
     const region = clipRegion(rect, width, height);
     if (region && (region.width === 0 || region.height === 0)) return dest.byteLength !== 0;
     if (this.#kind === 'videoframe') {
+      const given = source instanceof VideoFrame;
       let f = null;
       try {
-        f = new VideoFrame(video);
+        f = given ? source : new VideoFrame(source);
         const v = f.visibleRect;
         if (v && (v.width !== width || v.height !== height)) throw new Error('size');
         if (dest.byteLength === 0) return false;
@@ -125,19 +133,20 @@ export class FrameReader {
         if (dest.byteLength === 0) return false;
         this.#kind = 'canvas';
       } finally {
-        f?.close();
+        if (!given) f?.close();
       }
     }
     const ctx = this.#ctx;
+    if (ctx.canvas.width !== width || ctx.canvas.height !== height) [ctx.canvas.width, ctx.canvas.height] = [width, height];
     if (!region) {
-      ctx.drawImage(video, 0, 0, width, height);
+      ctx.drawImage(source, 0, 0, width, height);
       const pixels = ctx.getImageData(0, 0, width, height).data;
       if (dest.byteLength === 0) return false;
       dest.set(pixels);
       return true;
     }
     const { x, y, width: w, height: h } = region;
-    ctx.drawImage(video, x, y, w, h, x, y, w, h);
+    ctx.drawImage(source, x, y, w, h, x, y, w, h);
     const pixels = ctx.getImageData(x, y, w, h).data;
     if (dest.byteLength === 0) return false;
     copyRows(dest, pixels, region, width);

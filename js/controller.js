@@ -5,23 +5,31 @@
 //   fm.addEventListener('click', (e) => …);
 //   fm.stop();
 //
-// One frame's way (ARCHITECTURE.md): camera → <video> → requestVideoFrameCallback
-// → canvas (drawn once at the camera resolution) → getImageData → the wasm
-// frame buffer → MarkerFinder.find (searching) or Tracker.trackBuffer
-// (tracking) → Pointer.update → the on-page cursor and DOM pointer events
-// (dwell click) → a `frame` event. Every decision (where the tip is, whether
-// it is lost, where the cursor goes, when a dwell clicks, which gesture it
-// makes) is made in Rust; this module moves pixels, and js/click_model.js
-// sends the DOM events.
+// One frame's way (ARCHITECTURE.md): camera → a VideoFrame → only the region
+// the tracker reads next, copied into the wasm frame buffer (js/capture.js)
+// → MarkerFinder.find (searching) or Tracker.trackBuffer (tracking) →
+// Pointer.update (js/frame_step.js) → the on-page cursor and DOM pointer
+// events (dwell click) → a `frame` event. Every decision (where the tip is,
+// whether it is lost, where the cursor goes, when a dwell clicks, which
+// gesture it makes) is made in Rust; this module moves pixels, and
+// js/click_model.js sends the DOM events.
+//
+// Where it runs (`worker` option): in a Worker (js/worker.js, fed by
+// js/frame_source.js through js/worker_loop.js), which reads, tracks and
+// updates the pointer, so that only the DOM work is left on the main thread;
+// or all on the main thread, frames scheduled by requestVideoFrameCallback.
 //
 // The frame source is pluggable: a camera (getUserMedia), a given
 // MediaStream or <video>, or the demo: a synthetic Scene rendered into a
 // canvas whose captureStream() feeds the very same <video> pipeline.
 
 import init from './index.js';
-import { Pointer, Tracker } from './core.js';
+import { Pointer } from './core.js';
 import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
 import { FrameReader } from './capture.js';
+import { FrameStep } from './frame_step.js';
+import { workerFrames } from './frame_source.js';
+import { WorkerLoop } from './worker_loop.js';
 import { ClickModel, closestComposed, elementAt, isFingerMouseEvent, targetTest } from './click_model.js';
 import { ClickWindowView } from './click_window_view.js';
 
@@ -43,7 +51,7 @@ export const ERROR_CODES = Object.freeze([
 const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback',
-  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal',
+  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
@@ -178,12 +186,12 @@ export class FingerMouse extends EventTarget {
   #canvas;
   #ctx;
   #capture = null;
-  #region = {};
   #width = 0;
   #height = 0;
-  #finder = null;
-  #tracker = null;
-  #view = null;
+  // The per-frame work: a FrameStep here (`worker: false`, or 'auto' where
+  // a Worker cannot run), or a WorkerLoop whose FrameStep is in the Worker.
+  #step = null;
+  #worker = null;
   #pointer;
   #cursor = null;
   #ring = null;
@@ -194,7 +202,6 @@ export class FingerMouse extends EventTarget {
   #targets;
   #resumeTest = null;
   #state = 'starting';
-  #pending = null;
   #trackerOptions;
   #callback = 0;
   #raf = 0;
@@ -248,6 +255,7 @@ export class FingerMouse extends EventTarget {
       if (typeof m !== 'string' && typeof m !== 'function') throw invalid(`messages.${code}`, 'must be a string or a function (error) => string');
     }
     if (o.signal !== undefined && !(o.signal instanceof AbortSignal)) throw invalid('signal', 'must be an AbortSignal');
+    if (![undefined, 'auto', true, false].includes(o.worker)) throw invalid('worker', "must be 'auto', true or false");
   }
 
   // ---- public surface ----
@@ -275,11 +283,18 @@ export class FingerMouse extends EventTarget {
   get height() {
     return this.#height;
   }
-  /** The wasm Tracker (null while searching): read particles(), window, nEff… */
+  /**
+   * The wasm Tracker (null while searching): read particles(), window,
+   * nEff…; in a Worker, a read-only view of the Worker's (its last frame).
+   */
   get tracker() {
-    return this.#tracker;
+    return this.#step?.tracker ?? this.#worker?.tracker ?? null;
   }
-  /** The wasm Pointer. */
+  /** Whether the frames are tracked in a Worker (the `worker` option, settled by start()). */
+  get worker() {
+    return this.#worker !== null;
+  }
+  /** The wasm Pointer (in a Worker: a view whose calls go to the Worker's, see controller.d.ts). */
   get pointer() {
     return this.#pointer;
   }
@@ -317,9 +332,11 @@ export class FingerMouse extends EventTarget {
   }
 
   /**
-   * Milliseconds from the frame callback to the pointer update (the cursor
-   * moved and the DOM events sent) over the last frames, and the tracker's
-   * share: `{count, median, p95, trackMedian, trackP95}`.
+   * Milliseconds from the frame's arrival (the frame callback on the main
+   * thread; in a Worker, the frame read from the camera's track) to the
+   * pointer update applied on the main thread (the cursor moved and the DOM
+   * events sent) over the last frames, and the parts:
+   * `{count, median, p95, trackMedian, trackP95, readMedian, driveMedian}`.
    */
   latency() {
     const n = Math.min(this.#latencyCount, LATENCY_SAMPLES);
@@ -341,8 +358,7 @@ export class FingerMouse extends EventTarget {
 
   /** Starts searching for the marker again (automatic initialisation on the next frames). */
   reacquire() {
-    this.#pending = { kind: 'auto' };
-    this.#drop();
+    this.#core?.reacquire();
     // While the camera is being reopened the state stays 'reconnecting'; the
     // search starts with the first frame of the new stream.
     if (!this.#retrying) this.#setState('searching');
@@ -350,12 +366,12 @@ export class FingerMouse extends EventTarget {
 
   /** Initialises on the marker at (or near) camera pixel (x, y), on the next frame. */
   initAt(x, y) {
-    this.#pending = { kind: 'at', x, y };
+    this.#core?.initAt(x, y);
   }
 
   /** Initialises on the box `{x, y, width, height}` (camera px), on the next frame. */
   initBox(box) {
-    this.#pending = { kind: 'box', box: { ...box } };
+    this.#core?.initBox(box);
   }
 
   /** Changes tracker options (method, particles, …): a new tracker starts where the tip is. */
@@ -364,7 +380,7 @@ export class FingerMouse extends EventTarget {
     // Checked now, so that a bad option throws here and not in the loop.
     checkTracker(next);
     this.#trackerOptions = next;
-    if (this.#tracker) this.#pending = { kind: 'box', box: this.#tracker.window };
+    this.#core?.setTrackerOptions(next);
   }
 
   /** Changes pointer options (see PointerOptions); camera size and page size are kept. */
@@ -413,9 +429,9 @@ export class FingerMouse extends EventTarget {
     if (this.#ownVideo) this.#video?.remove();
     else if (this.#video && this.#ownStream) this.#video.srcObject = null;
     if (this.#ownCursor) this.#cursor?.remove();
-    this.#drop();
-    this.#finder?.free();
-    this.#finder = null;
+    this.#worker?.stop();
+    this.#step?.free();
+    this.#step = null;
     this.#pointer?.free();
     this.#setState('stopped');
   }
@@ -483,7 +499,7 @@ export class FingerMouse extends EventTarget {
       for (const t of this.#stream?.getVideoTracks() ?? []) t.addEventListener('ended', this.#onEnded);
       await this.#playing();
       if (this.#stopped) throw o.signal?.reason ?? new FingerMouseError('camera-busy', 'Stopped while starting.');
-      this.#begin();
+      await this.#begin();
     } catch (e) {
       // Whatever opened is closed again: tracks, demo, video, cursor.
       this.stop();
@@ -503,6 +519,7 @@ export class FingerMouse extends EventTarget {
     if (o.stream !== undefined && !(o.stream instanceof MediaStream)) throw invalid('stream', 'must be a MediaStream');
     if (o.cursor !== undefined && o.cursor !== false && !(o.cursor instanceof HTMLElement)) throw invalid('cursor', 'must be an HTMLElement or false');
     if (o.canvas !== undefined && !(o.canvas instanceof HTMLCanvasElement)) throw invalid('canvas', 'must be an HTMLCanvasElement');
+    if (o.worker === true && !workerFrames()) throw new FingerMouseError('unsupported', 'worker: true, but this browser cannot track in a Worker (it needs Worker and VideoFrame); leave `worker` out to track on the main thread here.');
     const wrap = (name, make) => {
       try {
         return make();
@@ -529,24 +546,60 @@ export class FingerMouse extends EventTarget {
     }));
   }
 
-  /** The source plays: the pointer, the cursor, the click window and the loop. */
-  #begin() {
+  /** The source plays: the pointer, the cursor, the click window, the Worker (or the step here) and the loop. */
+  async #begin() {
     const o = this.#o;
-    this.#canvas = o.canvas ?? document.createElement('canvas');
-    this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
-    this.#capture = new FrameReader(this.#ctx, this.#reader);
+    this.#width = this.#video.videoWidth;
+    this.#height = this.#video.videoHeight;
     if (o.pointer?.mirror === undefined) this.#pointer.setOptions({ mirror: o.mirror ?? this.#isUserFacing() });
-    addEventListener('resize', this.#onResize);
-    document.addEventListener('visibilitychange', this.#onVisibility);
+    this.#pointer.setCameraSize(this.#width, this.#height);
     this.#hidden = document.visibilityState === 'hidden';
     this.#syncPointer();
+    await this.#startStep();
+    addEventListener('resize', this.#onResize);
+    document.addEventListener('visibilitychange', this.#onVisibility);
     this.#makeCursor();
     if (o.clickWindow) this.#window = new ClickWindowView(this.#actions, o.clickWindow.container);
-    this.#resize(this.#video.videoWidth, this.#video.videoHeight);
-    this.#pending = o.init === 'auto' ? { kind: 'auto' } : null;
     this.#setState('searching');
     this.#fpsSince = performance.now();
     this.#loop();
+  }
+
+  /**
+   * The per-frame work: in a Worker (`worker` true, or 'auto' where
+   * supported: a Worker that fails to start then leaves it here), or here.
+   */
+  async #startStep() {
+    const o = this.#o;
+    const onEvent = (type, detail) => this.#stepEvent(type, detail);
+    if (o.worker !== false && workerFrames()) {
+      try {
+        const loop = await WorkerLoop.start({
+          wasm: o.wasm,
+          pointer: this.#pointer,
+          trackerOptions: this.#trackerOptions,
+          init: o.init,
+          reader: this.#reader,
+          onEvent,
+          onState: (s, time) => this.#applied(s, time),
+        });
+        if (this.#stopped) {
+          loop.stop();
+          throw o.signal?.reason ?? new FingerMouseError('camera-busy', 'Stopped while starting.');
+        }
+        this.#worker = loop;
+        this.#pointer = loop.pointer;
+        return;
+      } catch (e) {
+        if (this.#stopped) throw e;
+        if (o.worker === true) throw new FingerMouseError('unsupported', `worker: true, but ${e.message}.`, e);
+      }
+    }
+    this.#canvas = o.canvas ?? document.createElement('canvas');
+    this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
+    this.#capture = new FrameReader(this.#ctx, this.#reader);
+    this.#step = new FrameStep(this.#pointer, this.#trackerOptions, o.init, onEvent);
+    this.#step.resize(this.#width, this.#height);
   }
 
   /** An error with the host's own text for its code (the `messages` option), if it gave one. */
@@ -586,34 +639,24 @@ export class FingerMouse extends EventTarget {
     this.#ring = this.#cursor.querySelector('.fm-dwell');
   }
 
-  #resize(w, h) {
-    this.#width = w;
-    this.#height = h;
-    this.#canvas.width = w;
-    this.#canvas.height = h;
-    this.#drop();
-    this.#finder?.free();
-    this.#finder = new MarkerFinder(w, h);
-    this.#view = null;
-    this.#pointer.setCameraSize(w, h);
-  }
-
-  #drop() {
-    this.#tracker?.free();
-    this.#tracker = null;
-    this.#view = null;
-  }
-
   // ---- the loop ----
+
+  /** The per-frame work's owner: the FrameStep here, or the WorkerLoop. */
+  get #core() {
+    return this.#step ?? this.#worker;
+  }
 
   /**
    * Asks for the next frame, unless one is asked for or being handled, or
    * the loop is halted (stopped, failed, page hidden, camera being
    * reopened). requestVideoFrameCallback calls back once, for the newest
    * frame: frames presented while the loop was halted are never handled.
+   * A Worker fed by a MediaStreamTrackProcessor needs none of this: it
+   * reads the track's frames itself until #cancelLoop().
    */
   #loop() {
     if (this.#stopped || this.#hidden || this.#retrying || this.#state === 'error') return;
+    if (this.#worker?.attach(this.#stream)) return;
     if (this.#callback || this.#raf || this.#inFrame) return;
     const v = this.#video;
     const handle = (presented, mediaTime) => {
@@ -642,139 +685,84 @@ export class FingerMouse extends EventTarget {
     }
   }
 
-  /**
-   * Writes the video's current frame into `dest` (w × h × 4 bytes of wasm
-   * memory), only `region` of it when given; `tracker`'s own buffers when
-   * it is the tracker's (js/capture.js).
-   */
-  #read(dest, region = null, tracker = null) {
-    return this.#capture.read(this.#video, dest, this.#width, this.#height, region, tracker);
-  }
-
   /** How frames are read: 'videoframe' (VideoFrame.copyTo) or 'canvas'. */
   get reader() {
-    return this.#capture?.kind ?? this.#reader;
+    return this.#worker?.reader ?? this.#capture?.kind ?? this.#reader;
   }
 
   #cancelLoop() {
     if (this.#callback) this.#video?.cancelVideoFrameCallback?.(this.#callback);
     if (this.#raf) cancelAnimationFrame(this.#raf);
     this.#callback = this.#raf = 0;
+    this.#worker?.detach();
   }
 
+  /** The video's current frame: to the Worker, or read and tracked here (js/frame_step.js). */
   async #frame(presentedFrames, mediaTime) {
     const t0 = performance.now();
     const v = this.#video;
-    if (!v.videoWidth || !v.videoHeight) return;
-    try {
-      if (v.videoWidth !== this.#width || v.videoHeight !== this.#height) {
-        const from = `${this.#width}×${this.#height}`;
-        // Tracking: carry the window over to the new size (Rust scales it);
-        // otherwise look for the marker afresh.
-        const carried =
-          this.#tracker && !this.#pending && !this.#tracker.lost
-            ? this.#tracker.windowIn(v.videoWidth, v.videoHeight)
-            : null;
-        this.#resize(v.videoWidth, v.videoHeight);
-        this.#pending = carried ? { kind: 'carried', box: carried } : { kind: 'auto' };
-        this.#setState('searching');
-        this.#emit('error', {
-          code: 'resolution-changed',
-          fatal: false,
-          message: carried
-            ? `The camera changed its resolution from ${from} to ${v.videoWidth}×${v.videoHeight}: tracking goes on from the same place.`
-            : `The camera changed its resolution from ${from} to ${v.videoWidth}×${v.videoHeight}: tracking restarted and is looking for the marker.`,
-        });
-      }
-      let trackMs = 0;
-      let tRead;
-      const tracker = this.#tracker;
-      if (this.#pending || !tracker) {
-        // Searching or (re)starting: the frame goes to the finder's buffer.
-        const finder = this.#finder;
-        if (!(await this.#read(finder.frameBuffer())) || finder !== this.#finder) return;
-        tRead = performance.now();
-        this.#start(this.#pending);
-        trackMs = performance.now() - tRead;
-      } else {
-        if (!this.#view || this.#view.byteLength === 0) this.#view = tracker.frameBuffer();
-        // Only the pixels the tracker reads next (the whole frame while it searches).
-        const ok = await this.#read(this.#view, tracker.nextRegion(this.#region), tracker);
-        // Re-acquired, re-initialised or stopped while the frame was copied.
-        if (!ok || tracker !== this.#tracker || this.#pending) return;
-        tRead = performance.now();
-        const wasLost = tracker.lost;
-        tracker.trackBuffer();
-        trackMs = performance.now() - tRead;
-        const lost = tracker.lost;
-        if (lost !== wasLost) {
-          this.#emit(lost ? 'lost' : 'found', { x: tracker.x, y: tracker.y, reacquired: tracker.reacquired });
-          if (!this.#userPaused) this.#setState(lost ? 'lost' : 'tracking');
-        }
-      }
-      // Stopped, hidden or the camera gone while the frame was read: the
-      // pointer waits (it is paused) and no frame event is sent.
-      if (this.#stopped || this.#hidden || this.#retrying) return;
-      const tr = this.#tracker;
-      const tip = tr && !tr.lost ? { x: tr.x, y: tr.y } : null;
-      const tPointer = performance.now();
-      const s = this.#pointer.update(tip ? tip.x : NaN, tip ? tip.y : NaN, t0);
-      this.#drive(s);
-      const t1 = performance.now();
-      const i = this.#latencyCount++ % LATENCY_SAMPLES;
-      this.#readMs[i] = tRead - t0;
-      this.#driveMs[i] = t1 - tPointer;
-      this.#latency[i] = t1 - t0;
-      this.#trackMs[i] = trackMs;
-      this.#fpsFrames++;
-      if (t1 - this.#fpsSince >= 1000) {
-        this.#fps = (this.#fpsFrames * 1000) / (t1 - this.#fpsSince);
-        this.#fpsFrames = 0;
-        this.#fpsSince = t1;
-      }
-      this.#emit('frame', {
-        tip,
-        pointer: { x: s.x, y: s.y, status: s.status, dwellProgress: s.dwellProgress, click: s.click },
-        state: this.#state,
-        confidence: tr ? tr.confidence : 0,
-        nEff: tr ? tr.nEff : 0,
-        presentedFrames,
-        mediaTime,
-        trackMs,
-        latencyMs: t1 - t0,
-        width: this.#width,
-        height: this.#height,
-        time: t0,
-      });
-    } catch (e) {
-      this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${e.message}.`, error: e });
-      this.#drop();
-      this.#pending = null;
-      this.#setState('searching');
-    }
-  }
-
-  /** Finds the marker (or takes the box) in the finder's buffer and starts a tracker. */
-  #start(pending) {
-    let box = null;
-    if (pending?.kind === 'box') box = pending.box;
-    // The window carried over to a new resolution: its reference model is
-    // taken from this frame, so snap it to the marker under its centre (the
-    // tip has moved since the last estimate); the window itself if none.
-    else if (pending?.kind === 'carried') box = this.#finder.findAt(pending.box.x + pending.box.width / 2, pending.box.y + pending.box.height / 2) ?? pending.box;
-    else if (pending?.kind === 'at') box = this.#finder.findAt(pending.x, pending.y);
-    else if (pending?.kind === 'auto') box = this.#finder.find();
-    if (pending?.kind !== 'auto') this.#pending = null;
-    if (!box) {
-      if (pending?.kind === 'at') this.#emit('error', { code: 'tracker', fatal: false, message: 'No marker was found at that point.' });
-      if (this.#tracker && pending?.kind === 'box') return;
+    const [w, h] = [v.videoWidth, v.videoHeight];
+    if (!w || !h) return;
+    if (this.#worker) {
+      await this.#worker.frame(v, t0, presentedFrames, mediaTime);
       return;
     }
-    this.#pending = null;
-    this.#drop();
-    this.#tracker = this.#finder.startTracker(box, this.#trackerOptions);
-    this.#emit('found', { x: this.#tracker.x, y: this.#tracker.y, box, reacquired: false });
-    if (!this.#userPaused) this.#setState('tracking');
+    const read = (dest, region, tracker) => this.#capture.read(v, dest, w, h, region, tracker);
+    const s = await this.#step.step(w, h, read, t0, () => this.#stopped || this.#hidden || this.#retrying);
+    if (s) this.#applied({ ...s, presentedFrames, mediaTime }, t0);
+  }
+
+  /** What the per-frame step said: its events, in the controller's terms. */
+  #stepEvent(type, detail) {
+    if (this.#stopped || this.#retrying) return;
+    if (type === 'searching') {
+      this.#setState('searching');
+      return;
+    }
+    this.#emit(type, detail);
+    if ((type === 'found' || type === 'lost') && !this.#userPaused) this.#setState(type === 'lost' ? 'lost' : 'tracking');
+  }
+
+  /**
+   * A frame's state (from the step here or from the Worker), which arrived
+   * at `t0` (ms, this thread's clock), applied: the cursor and the DOM
+   * events, the latency figures, the `frame` event.
+   */
+  #applied(s, t0) {
+    // Stopped, hidden or the camera gone meanwhile: the pointer waits (it
+    // is paused) and no frame event is sent.
+    if (this.#stopped || this.#hidden || this.#retrying) return;
+    this.#width = s.width;
+    this.#height = s.height;
+    const p = s.pointer;
+    const tPointer = performance.now();
+    this.#drive(p);
+    const t1 = performance.now();
+    const i = this.#latencyCount++ % LATENCY_SAMPLES;
+    this.#readMs[i] = s.readMs;
+    this.#driveMs[i] = t1 - tPointer;
+    this.#latency[i] = t1 - t0;
+    this.#trackMs[i] = s.trackMs;
+    this.#fpsFrames++;
+    if (t1 - this.#fpsSince >= 1000) {
+      this.#fps = (this.#fpsFrames * 1000) / (t1 - this.#fpsSince);
+      this.#fpsFrames = 0;
+      this.#fpsSince = t1;
+    }
+    this.#emit('frame', {
+      tip: s.tip,
+      pointer: { x: p.x, y: p.y, status: p.status, dwellProgress: p.dwellProgress, click: p.click },
+      state: this.#state,
+      confidence: s.confidence,
+      nEff: s.nEff,
+      presentedFrames: s.presentedFrames,
+      mediaTime: s.mediaTime,
+      trackMs: s.trackMs,
+      latencyMs: t1 - t0,
+      width: s.width,
+      height: s.height,
+      time: t0,
+    });
   }
 
   /** Moves the cursor; sends hover, move and dwell gesture events through the click model. */
@@ -866,7 +854,7 @@ export class FingerMouse extends EventTarget {
 
   /** The state the loop is in when nothing holds it: searching, tracking or lost. */
   #trackingState() {
-    return this.#tracker && !this.#pending ? (this.#tracker.lost ? 'lost' : 'tracking') : 'searching';
+    return this.#core?.trackingState ?? 'searching';
   }
 
   /**
@@ -991,6 +979,7 @@ export class FingerMouse extends EventTarget {
     if (this.#stopped || hidden === this.#hidden) return;
     this.#hidden = hidden;
     this.#syncPointer();
+    this.#worker?.hidden(hidden);
     if (hidden) {
       this.#cancelLoop();
     } else {

@@ -51,6 +51,25 @@ function dropGlueFallback() {
   };
 }
 
+/**
+ * The one-file page runs FingerMouse on the main thread: a Worker from a
+ * file:// page is refused, and a second copy of the wasm module inlined for
+ * a blob: Worker would double the file. js/worker_loop.js's spawn() returns
+ * null here, so the worker option 'auto' tracks on the main thread (and the
+ * Worker's module is not bundled at all).
+ */
+function noWorker() {
+  const spawn = "new Worker(new URL('./worker.js', import.meta.url), { type: 'module' })";
+  return {
+    name: 'finger-mouse-no-worker',
+    transform(code, id) {
+      if (!/[\\/]js[\\/]worker_loop\.js$/.test(id)) return null;
+      if (!code.includes(spawn)) throw new UserError('js/worker_loop.js no longer starts its Worker as single.mjs expects: update noWorker()');
+      return code.replace(spawn, 'null');
+    },
+  };
+}
+
 async function bundle(dist) {
   const { build } = await import('vite');
   const result = await build({
@@ -58,7 +77,7 @@ async function bundle(dist) {
     configFile: false,
     logLevel: 'warn',
     publicDir: false,
-    plugins: [dropGlueFallback()],
+    plugins: [dropGlueFallback(), noWorker()],
     build: {
       write: false,
       assetsInlineLimit: () => true,

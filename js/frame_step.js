@@ -1,0 +1,227 @@
+// One camera frame's work that needs no DOM: the marker finder or the
+// tracker, then the Rust Pointer. FingerMouse runs it on the page's main
+// thread (`worker: false`) or in its Worker (js/worker.js); either way the
+// caller reads the pixels (js/capture.js) and gets back the frame's state,
+// which the main thread applies to the DOM (js/controller.js: the cursor,
+// hit testing, the events). Private to the package.
+//
+// The state a frame produces is a small plain object (it is posted from the
+// Worker as it is): a Rust object stepped beside the pointer adds itself in
+// #point() and its result as one more field there.
+
+import { MarkerFinder } from './extras.js';
+
+/** The tracker as the main thread sees it from a Worker: plain values, no methods. */
+function trackerState(t, id, withParticles) {
+  return {
+    id,
+    x: t.x,
+    y: t.y,
+    vx: t.vx,
+    vy: t.vy,
+    lost: t.lost,
+    reacquired: t.reacquired,
+    confidence: t.confidence,
+    nEff: t.nEff,
+    window: t.window,
+    width: t.width,
+    height: t.height,
+    method: t.method,
+    seed: t.seed,
+    particleCount: t.particleCount,
+    particles: withParticles ? t.particles() : null,
+  };
+}
+
+/**
+ * The finder, the tracker and the pointer of one FingerMouse, and what a
+ * frame does with them. `emit(type, detail)` hears 'found', 'lost', 'error'
+ * (non-fatal: a resolution change, a failed start or frame) and 'searching'
+ * (the loop went back to searching), in the order they happen.
+ */
+export class FrameStep {
+  #emit;
+  #view = null;
+  #region = {};
+  #trackerId = 0;
+  /** The Rust Pointer this step updates. */
+  pointer;
+  /** The tracker options new trackers get. */
+  trackerOptions;
+  finder = null;
+  tracker = null;
+  /** What starts a tracker on the next frame: {kind: 'auto' | 'at' | 'box' | 'carried', …}, or null. */
+  pending = null;
+  width = 0;
+  height = 0;
+
+  constructor(pointer, trackerOptions, init, emit) {
+    this.pointer = pointer;
+    this.trackerOptions = trackerOptions;
+    this.pending = init === 'auto' ? { kind: 'auto' } : null;
+    this.#emit = emit;
+  }
+
+  /** 'searching', 'tracking' or 'lost': where the loop is when nothing holds it. */
+  get trackingState() {
+    return this.tracker && !this.pending ? (this.tracker.lost ? 'lost' : 'tracking') : 'searching';
+  }
+
+  /** Starts searching for the marker again. */
+  reacquire() {
+    this.pending = { kind: 'auto' };
+    this.drop();
+  }
+
+  initAt(x, y) {
+    this.pending = { kind: 'at', x, y };
+  }
+
+  initBox(box) {
+    this.pending = { kind: 'box', box: { ...box } };
+  }
+
+  /** New tracker options (checked by the caller): a new tracker starts where the tip is. */
+  setTrackerOptions(options) {
+    this.trackerOptions = options;
+    if (this.tracker) this.pending = { kind: 'box', box: this.tracker.window };
+  }
+
+  /** The frame size became `w × h`: a new finder, no tracker, the pointer told. */
+  resize(w, h) {
+    this.width = w;
+    this.height = h;
+    this.drop();
+    this.finder?.free();
+    this.finder = new MarkerFinder(w, h);
+    this.pointer.setCameraSize(w, h);
+  }
+
+  drop() {
+    this.tracker?.free();
+    this.tracker = null;
+    this.#view = null;
+  }
+
+  /** Frees the finder and the tracker (the pointer is its owner's). */
+  free() {
+    this.drop();
+    this.finder?.free();
+    this.finder = null;
+  }
+
+  /** The tracker as plain values for a Worker's message (null when there is none). */
+  trackerState(withParticles) {
+    return this.tracker ? trackerState(this.tracker, this.#trackerId, withParticles) : null;
+  }
+
+  /**
+   * One frame of `w × h` px that arrived at `t0` (ms): `read(dest, region,
+   * tracker)` writes it (or its region) into `dest` and resolves to false
+   * when nothing could be written. Resolves to the frame's state, or null
+   * when no frame event follows (nothing read, or `halted()` once read: the
+   * pointer waits).
+   */
+  async step(w, h, read, t0, halted) {
+    try {
+      if (w !== this.width || h !== this.height) this.#resized(w, h);
+      const t = await this.#track(read);
+      if (!t || halted()) return null;
+      return this.#point(t, t0);
+    } catch (e) {
+      this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${e.message}.`, error: e });
+      this.drop();
+      this.pending = null;
+      this.#emit('searching');
+      return null;
+    }
+  }
+
+  /** The camera changed its resolution: the window carried over when tracking (Rust scales it), a search otherwise. */
+  #resized(w, h) {
+    const first = this.width === 0;
+    const from = `${this.width}×${this.height}`;
+    const carried = this.tracker && !this.pending && !this.tracker.lost ? this.tracker.windowIn(w, h) : null;
+    this.resize(w, h);
+    if (first) return;
+    this.pending = carried ? { kind: 'carried', box: carried } : { kind: 'auto' };
+    this.#emit('searching');
+    this.#emit('error', {
+      code: 'resolution-changed',
+      fatal: false,
+      message: carried
+        ? `The camera changed its resolution from ${from} to ${w}×${h}: tracking goes on from the same place.`
+        : `The camera changed its resolution from ${from} to ${w}×${h}: tracking restarted and is looking for the marker.`,
+    });
+  }
+
+  /** Reads the frame and searches or tracks in it: `{readMs, trackMs}` from the start, or null when nothing was read. */
+  async #track(read) {
+    const start = performance.now();
+    const tracker = this.tracker;
+    if (this.pending || !tracker) {
+      // Searching or (re)starting: the frame goes to the finder's buffer.
+      const finder = this.finder;
+      if (!(await read(finder.frameBuffer(), null, null)) || finder !== this.finder) return null;
+      const tRead = performance.now();
+      this.#start(this.pending);
+      return { readMs: tRead - start, trackMs: performance.now() - tRead };
+    }
+    if (!this.#view || this.#view.byteLength === 0) this.#view = tracker.frameBuffer();
+    // Only the pixels the tracker reads next (the whole frame while it searches).
+    const ok = await read(this.#view, tracker.nextRegion(this.#region), tracker);
+    // Re-acquired, re-initialised or stopped while the frame was copied.
+    if (!ok || tracker !== this.tracker || this.pending) return null;
+    const tRead = performance.now();
+    const wasLost = tracker.lost;
+    tracker.trackBuffer();
+    const trackMs = performance.now() - tRead;
+    const lost = tracker.lost;
+    if (lost !== wasLost) this.#emit(lost ? 'lost' : 'found', { x: tracker.x, y: tracker.y, reacquired: tracker.reacquired });
+    return { readMs: tRead - start, trackMs };
+  }
+
+  /** Finds the marker (or takes the box) in the finder's buffer and starts a tracker. */
+  #start(pending) {
+    let box = null;
+    if (pending?.kind === 'box') box = pending.box;
+    // The window carried over to a new resolution: its reference model is
+    // taken from this frame, so snap it to the marker under its centre (the
+    // tip has moved since the last estimate); the window itself if none.
+    else if (pending?.kind === 'carried') box = this.finder.findAt(pending.box.x + pending.box.width / 2, pending.box.y + pending.box.height / 2) ?? pending.box;
+    else if (pending?.kind === 'at') box = this.finder.findAt(pending.x, pending.y);
+    else if (pending?.kind === 'auto') box = this.finder.find();
+    if (pending?.kind !== 'auto') this.pending = null;
+    if (!box) {
+      if (pending?.kind === 'at') this.#emit('error', { code: 'tracker', fatal: false, message: 'No marker was found at that point.' });
+      return;
+    }
+    this.pending = null;
+    this.drop();
+    this.tracker = this.finder.startTracker(box, this.trackerOptions);
+    this.#trackerId++;
+    this.#emit('found', { x: this.tracker.x, y: this.tracker.y, box, reacquired: false });
+  }
+
+  /**
+   * The pointer's update from the frame's tip: the frame's state. A Rust
+   * object stepped beside the pointer (e.g. a gesture recogniser) goes here,
+   * its result one more field of the state.
+   */
+  #point({ readMs, trackMs }, t0) {
+    const tr = this.tracker;
+    const tip = tr && !tr.lost ? { x: tr.x, y: tr.y } : null;
+    const s = this.pointer.update(tip ? tip.x : NaN, tip ? tip.y : NaN, t0);
+    return {
+      tip,
+      pointer: s,
+      trackingState: this.trackingState,
+      confidence: tr ? tr.confidence : 0,
+      nEff: tr ? tr.nEff : 0,
+      readMs,
+      trackMs,
+      width: this.width,
+      height: this.height,
+    };
+  }
+}

@@ -1,0 +1,126 @@
+// FingerMouse's Worker (`worker: true`, or 'auto' where supported): its own
+// wasm instance, and per camera frame the region read into the tracker's
+// frame buffer, the finder or the tracker, and the Rust Pointer
+// (js/frame_step.js). The page's main thread (js/worker_loop.js) keeps only
+// the DOM work. Private to the package; started as
+// `new Worker(new URL('./worker.js', import.meta.url), { type: 'module' })`.
+//
+// The messages (all small plain objects; VideoFrames and streams are
+// transferred, and every frame is closed here):
+//
+//   page → worker  init {wasm, pointer, paused, tracker, init, reader, timeOrigin}
+//                  readable {readable}   frames of a MediaStreamTrackProcessor
+//                  detach                stop reading them (track ended, page hidden)
+//                  frame {frame, t0, presentedFrames, mediaTime}   one VideoFrame (t0: page clock)
+//                  hidden {hidden}       frames are closed unread while hidden
+//                  pointer {method, args}   a Pointer call (checked on the page first)
+//                  step {method, args}   reacquire, initAt, initBox, setTrackerOptions
+//                  particles             the tracker's particles go with each state from now on
+//                  stop
+//   worker → page  ready {timeOrigin} | failed {message}
+//                  event {name, detail}  FrameStep's found, lost, error, searching
+//                  frame {state}         a frame's state (state.t0: its arrival, worker
+//                                        clock); one per frame posted (null: no frame event)
+
+import glueInit from '../pkg/finger_mouse.js';
+import { loader } from './load.js';
+import { Pointer } from './core.js';
+import { FrameReader } from './capture.js';
+import { FrameStep } from './frame_step.js';
+
+const wasm = loader((source) => glueInit({ module_or_path: source ?? new URL('../pkg/finger_mouse_bg.wasm', import.meta.url) }));
+
+let step = null;
+let reader = null;
+let hidden = false;
+let stopped = false;
+let particles = false;
+let busy = false;
+let frames = 0;
+// The page's performance.timeOrigin: its clock to this one's.
+let pageOrigin = performance.timeOrigin;
+// The reader of the frames' stream being read, if any.
+let source = null;
+
+const emit = (name, detail) => postMessage({ type: 'event', name, detail });
+const halted = () => hidden || stopped;
+
+/** Tracks one frame; resolves to its state (null: no frame event). The frame is closed. */
+async function handle(frame, t0, presentedFrames, mediaTime) {
+  let state = null;
+  try {
+    if (!halted() && !busy) {
+      busy = true;
+      const { width, height } = frame.visibleRect ?? { width: frame.displayWidth, height: frame.displayHeight };
+      const read = (dest, region, tracker) => reader.read(frame, dest, width, height, region, tracker);
+      state = await step.step(width, height, read, t0, halted);
+      if (state) Object.assign(state, { t0, presentedFrames, mediaTime, reader: reader.kind, tracker: step.trackerState(particles) });
+    }
+  } finally {
+    busy = false;
+    frame.close();
+  }
+  return state;
+}
+
+/** Reads a MediaStreamTrackProcessor's frames until detached, stopped or the track ends. */
+async function pump(readable) {
+  const r = readable.getReader();
+  source?.cancel().catch(() => {});
+  source = r;
+  for (;;) {
+    const { value: frame, done } = await r.read().catch(() => ({ done: true }));
+    if (done) return;
+    const t0 = performance.now();
+    if (source !== r) {
+      frame.close();
+      return;
+    }
+    const state = await handle(frame, t0, ++frames, frame.timestamp / 1e6);
+    if (state) postMessage({ type: 'frame', state });
+  }
+}
+
+function detach() {
+  source?.cancel().catch(() => {});
+  source = null;
+}
+
+async function start(m) {
+  try {
+    pageOrigin = m.timeOrigin;
+    await wasm.init(m.wasm);
+    const pointer = new Pointer(m.pointer);
+    if (m.paused) pointer.pause();
+    const ctx = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1).getContext('2d', { willReadFrequently: true, alpha: false }) : null;
+    reader = new FrameReader(ctx, ctx ? m.reader : 'videoframe');
+    step = new FrameStep(pointer, m.tracker, m.init, emit);
+    postMessage({ type: 'ready', timeOrigin: performance.timeOrigin });
+  } catch (e) {
+    postMessage({ type: 'failed', message: e?.message ?? String(e) });
+  }
+}
+
+function stop() {
+  stopped = true;
+  detach();
+  step?.free();
+  step?.pointer.free();
+  step = null;
+  close();
+}
+
+self.onmessage = ({ data: m }) => {
+  if (m.type === 'init') start(m);
+  else if (m.type === 'frame') {
+    const t0 = m.t0 + pageOrigin - performance.timeOrigin;
+    if (!step) m.frame.close();
+    else handle(m.frame, t0, m.presentedFrames, m.mediaTime).then((state) => postMessage({ type: 'frame', state }));
+  } else if (m.type === 'readable') pump(m.readable);
+  else if (m.type === 'detach') detach();
+  else if (m.type === 'hidden') hidden = m.hidden;
+  else if (m.type === 'pointer') step?.pointer[m.method](...m.args);
+  else if (m.type === 'step') step?.[m.method](...m.args);
+  else if (m.type === 'particles') particles = true;
+  else if (m.type === 'stop') stop();
+};

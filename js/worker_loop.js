@@ -1,0 +1,365 @@
+// The page's side of FingerMouse's Worker (js/worker.js; browsers only,
+// private to the package). The Worker reads, tracks and updates the Rust
+// Pointer; this side feeds it frames (js/frame_source.js), forwards the
+// controller's calls, and hands each frame's state to the controller, which
+// does the DOM work. While the Worker runs, `fm.tracker` and `fm.pointer` are
+// the views below: the values of the last frame, and the pointer's settings
+// kept in a Pointer of the page's own (so that a bad option still throws
+// where it is set, and `options` and `paused` are exact at once).
+
+import { postableWasm, trackFrames } from './frame_source.js';
+
+/**
+ * Starts the package's Worker: the one place that names the file, in the
+ * form bundlers understand (Vite bundles it as a worker of its own).
+ * scripts/single.mjs replaces the expression with null: the one-file page,
+ * opened from file://, tracks on the main thread.
+ */
+function spawn() {
+  return new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+}
+
+/** How long the Worker may take to load its wasm before it counts as failed. */
+const READY_MS = 15000;
+
+/**
+ * The Worker's tracker as the last frame left it (read-only): the getters of
+ * Tracker that describe the estimate, and `particles()` (sent from the first
+ * call on: that call returns an empty array).
+ */
+export class TrackerView {
+  #s;
+  #ask;
+
+  constructor(state, ask) {
+    this.#s = state;
+    this.#ask = ask;
+  }
+
+  /** Takes the next frame's values (the same tracker). */
+  update(state) {
+    this.#s = state;
+  }
+
+  get x() {
+    return this.#s.x;
+  }
+  get y() {
+    return this.#s.y;
+  }
+  get vx() {
+    return this.#s.vx;
+  }
+  get vy() {
+    return this.#s.vy;
+  }
+  get lost() {
+    return this.#s.lost;
+  }
+  get reacquired() {
+    return this.#s.reacquired;
+  }
+  get confidence() {
+    return this.#s.confidence;
+  }
+  get nEff() {
+    return this.#s.nEff;
+  }
+  get window() {
+    return { ...this.#s.window };
+  }
+  get width() {
+    return this.#s.width;
+  }
+  get height() {
+    return this.#s.height;
+  }
+  get method() {
+    return this.#s.method;
+  }
+  get seed() {
+    return this.#s.seed;
+  }
+  get particleCount() {
+    return this.#s.particleCount;
+  }
+  get estimate() {
+    const s = this.#s;
+    return { x: s.x, y: s.y, vx: s.vx, vy: s.vy, lost: s.lost, confidence: s.confidence, nEff: s.nEff, window: { ...s.window } };
+  }
+
+  /** The particles of the last frame, `(x, y, weight)` triples. */
+  particles() {
+    if (!this.#s.particles) {
+      this.#ask();
+      return new Float32Array(0);
+    }
+    return this.#s.particles.slice();
+  }
+
+  /** Nothing to free: the tracker is the Worker's. */
+  free() {}
+}
+
+/**
+ * The Worker's Pointer as the page sees it: every call goes to a Pointer of
+ * the page's own (which checks it and keeps the settings) and then to the
+ * Worker's; `state`, `x` and `y` are the last frame's.
+ */
+export class PointerView {
+  #shadow;
+  #post;
+  #state = null;
+
+  constructor(shadow, post) {
+    this.#shadow = shadow;
+    this.#post = post;
+  }
+
+  /** The last frame's pointer state (its full `update()` result). */
+  get state() {
+    return this.#state ?? this.#shadow.state;
+  }
+  get x() {
+    return this.state.x;
+  }
+  get y() {
+    return this.state.y;
+  }
+  get options() {
+    return this.#shadow.options;
+  }
+  get paused() {
+    return this.#shadow.paused;
+  }
+
+  #call(method, ...args) {
+    this.#shadow[method](...args);
+    this.#post(method, args);
+  }
+
+  setOptions(options) {
+    this.#call('setOptions', options);
+  }
+  setPageSize(width, height) {
+    this.#call('setPageSize', width, height);
+  }
+  setCameraSize(width, height) {
+    this.#call('setCameraSize', width, height);
+  }
+  recenter(x, y) {
+    this.#call('recenter', x, y);
+  }
+  pause() {
+    this.#call('pause');
+  }
+  resume() {
+    this.#call('resume');
+  }
+
+  update() {
+    throw new Error('Pointer.update: this pointer is updated in FingerMouse\'s Worker, from the camera (start FingerMouse with `worker: false` to drive a Pointer of the page\'s own)');
+  }
+
+  /** A frame's state arrived: its pointer, and the camera size (the Worker's pointer was told already). */
+  frame(state) {
+    this.#state = state.pointer;
+    const o = this.#shadow.options;
+    if (o.cameraWidth !== state.width || o.cameraHeight !== state.height) this.#shadow.setCameraSize(state.width, state.height);
+  }
+
+  free() {
+    this.#shadow.free();
+  }
+}
+
+/**
+ * A running Worker. `onEvent(name, detail)` hears FrameStep's events,
+ * `onState(state, time)` each frame's state, `time` being the frame's
+ * arrival on the page's clock.
+ */
+export class WorkerLoop {
+  #w;
+  #offset;
+  #onEvent;
+  #onState;
+  #tracker = null;
+  #trackingState = 'searching';
+  #reader;
+  #frames = null;
+  #replies = [];
+  #particles = false;
+  /** The PointerView over the page's `pointer`. */
+  pointer;
+
+  /**
+   * Starts the Worker and loads its wasm: `pointer` is the page's Pointer
+   * (its options and pause are the Worker's first), `trackerOptions`,
+   * `init` ('auto' | 'manual') and `reader` ('videoframe' | 'canvas') as the
+   * controller has them. Rejects with an Error saying why when the Worker
+   * cannot start (refused, not found, its wasm not loaded).
+   */
+  static async start({ wasm, pointer, trackerOptions, init, reader, onEvent, onState }) {
+    const w = spawn();
+    if (!w) throw new Error('this build of the page runs no Worker');
+    try {
+      const ready = await new Promise((resolve, reject) => {
+        const timer = setTimeout(() => reject(new Error(`the Worker did not start within ${READY_MS / 1000} s`)), READY_MS);
+        w.onmessage = ({ data }) => {
+          clearTimeout(timer);
+          if (data.type === 'ready') resolve(data);
+          else reject(new Error(`the Worker could not load the wasm module: ${data.message}`));
+        };
+        w.onerror = (e) => {
+          clearTimeout(timer);
+          e.preventDefault?.();
+          reject(new Error(`the Worker could not be started${e.message ? `: ${e.message}` : ' (refused or not found)'}`));
+        };
+        w.postMessage({
+          type: 'init',
+          wasm: postableWasm(wasm),
+          pointer: pointer.options,
+          paused: pointer.paused,
+          tracker: trackerOptions,
+          init,
+          reader,
+          timeOrigin: performance.timeOrigin,
+        });
+      });
+      return new WorkerLoop(w, ready.timeOrigin, pointer, reader, onEvent, onState);
+    } catch (e) {
+      w.terminate();
+      throw e;
+    }
+  }
+
+  constructor(w, workerOrigin, pointer, reader, onEvent, onState) {
+    this.#w = w;
+    this.#offset = workerOrigin - performance.timeOrigin;
+    this.#reader = reader;
+    this.#onEvent = onEvent;
+    this.#onState = onState;
+    this.pointer = new PointerView(pointer, (method, args) => w.postMessage({ type: 'pointer', method, args }));
+    w.onmessage = ({ data }) => this.#message(data);
+    w.onerror = (e) => {
+      e.preventDefault?.();
+      this.#onEvent('error', { code: 'tracker', fatal: false, message: `The Worker failed: ${e.message}.` });
+    };
+  }
+
+  #message(m) {
+    if (m.type === 'event') {
+      this.#onEvent(m.name, m.detail);
+      return;
+    }
+    if (m.type !== 'frame') return;
+    const s = m.state;
+    if (s) this.#frame(s);
+    this.#replies.shift()?.();
+  }
+
+  #frame(s) {
+    this.#reader = s.reader;
+    this.#trackingState = s.trackingState;
+    const t = s.tracker;
+    if (!t) this.#tracker = null;
+    else if (this.#tracker?.id === t.id) this.#tracker.view.update(t);
+    else this.#tracker = { id: t.id, view: new TrackerView(t, () => this.#askParticles()) };
+    this.pointer.frame(s);
+    this.#onState(s, s.t0 + this.#offset);
+  }
+
+  #askParticles() {
+    if (this.#particles) return;
+    this.#particles = true;
+    this.#w.postMessage({ type: 'particles' });
+  }
+
+  #step(method, ...args) {
+    this.#w.postMessage({ type: 'step', method, args });
+  }
+
+  /** The tracker's view (null while searching). */
+  get tracker() {
+    return this.#tracker?.view ?? null;
+  }
+
+  /** 'searching', 'tracking' or 'lost', as of the last frame (or call). */
+  get trackingState() {
+    return this.#trackingState;
+  }
+
+  /** How the Worker reads frames: 'videoframe' or 'canvas'. */
+  get reader() {
+    return this.#reader;
+  }
+
+  reacquire() {
+    this.#tracker = null;
+    this.#trackingState = 'searching';
+    this.#step('reacquire');
+  }
+
+  initAt(x, y) {
+    this.#step('initAt', x, y);
+  }
+
+  initBox(box) {
+    this.#step('initBox', { ...box });
+  }
+
+  setTrackerOptions(options) {
+    this.#step('setTrackerOptions', options);
+  }
+
+  /**
+   * Frames of `stream` go to the Worker by themselves from now on (a
+   * MediaStreamTrackProcessor): true; false when the caller must send them
+   * with frame() (no processor, no stream).
+   */
+  attach(stream) {
+    if (this.#frames) return true;
+    this.#frames = trackFrames(stream);
+    if (!this.#frames) return false;
+    this.#w.postMessage({ type: 'readable', readable: this.#frames.readable }, [this.#frames.readable]);
+    return true;
+  }
+
+  /** The Worker stops reading the stream's frames (the clone of its track is ended). */
+  detach() {
+    if (!this.#frames) return;
+    this.#w.postMessage({ type: 'detach' });
+    this.#frames.stop();
+    this.#frames = null;
+  }
+
+  /** The page was hidden or shown: frames are dropped unread while it is hidden. */
+  hidden(hidden) {
+    this.#w.postMessage({ type: 'hidden', hidden });
+  }
+
+  /**
+   * The <video>'s current frame, arrived at `t0` (page clock), to the
+   * Worker; resolves once the Worker has handled it.
+   */
+  frame(video, t0, presentedFrames, mediaTime) {
+    let frame;
+    try {
+      frame = new VideoFrame(video);
+    } catch {
+      // No frame to make yet (the video has no data).
+      return Promise.resolve();
+    }
+    const done = new Promise((resolve) => this.#replies.push(resolve));
+    this.#w.postMessage({ type: 'frame', frame, t0, presentedFrames, mediaTime }, [frame]);
+    return done;
+  }
+
+  /** Ends the Worker (its wasm objects go with it) and the clone of the track. */
+  stop() {
+    this.detach();
+    this.#w.postMessage({ type: 'stop' });
+    this.#w.terminate();
+    for (const r of this.#replies.splice(0)) r();
+  }
+}
