@@ -180,6 +180,18 @@ export interface FingerMouseOptions {
   /** Force the canvas reader (default: VideoFrame.copyTo where available). */
   reader?: 'canvas';
   /**
+   * Where frames are read and tracked and the pointer is updated: 'auto'
+   * (default) in a Worker where the browser can (Worker and VideoFrame;
+   * frames from a MediaStreamTrackProcessor where it has one, otherwise a
+   * VideoFrame of the <video> per frame), and on the main thread elsewhere
+   * or when the Worker cannot start (e.g. the one-file page from file://);
+   * true: in a Worker or not at all (start() rejects with 'unsupported',
+   * before the camera opens where the browser lacks Worker or VideoFrame);
+   * false: on the main thread. Only the DOM work (the cursor, hit tests,
+   * events) is on the main thread either way.
+   */
+  worker?: 'auto' | boolean;
+  /**
    * When the camera's track ends (unplugged, taken by another program): try
    * getUserMedia again with the same constraints on this schedule (default
    * 0.5 s, 1 s, 2 s, 4 s), or false to fail at once. Only for a camera the
@@ -221,12 +233,26 @@ export interface FingerMouseFrame {
   mediaTime: number;
   /** ms in the tracker (or the finder). */
   trackMs: number;
-  /** ms from the frame callback to the pointer update. */
+  /**
+   * ms from the frame's arrival (the video frame callback; in a Worker, the
+   * frame read from the track, or the callback that made the VideoFrame)
+   * to the pointer update applied on the main thread (cursor moved, DOM
+   * events sent).
+   */
   latencyMs: number;
   width: number;
   height: number;
   time: number;
 }
+
+/** The Worker's tracker as the page sees it (FingerMouse `worker` mode): its last frame's values. */
+export type TrackerView = Pick<
+  Tracker,
+  'x' | 'y' | 'vx' | 'vy' | 'lost' | 'reacquired' | 'confidence' | 'nEff' | 'window' | 'width' | 'height' | 'method' | 'seed' | 'particleCount' | 'estimate' | 'free'
+> & {
+  /** The last frame's particles (sent from the first call on, which returns an empty array). */
+  particles(): Float32Array;
+};
 
 export interface FingerMouseEventMap {
   frame: CustomEvent<FingerMouseFrame>;
@@ -263,8 +289,16 @@ export class FingerMouse extends EventTarget {
   readonly stream: MediaStream | null;
   readonly width: number;
   readonly height: number;
-  readonly tracker: Tracker | null;
+  /** The tracker (null while searching); in a Worker, a read-only view of the Worker's, as of the last frame. */
+  readonly tracker: Tracker | TrackerView | null;
+  /**
+   * The pointer. In a Worker, a view: its calls are checked here and go to
+   * the Worker's Pointer, `options` and `paused` are current, `state`, `x`
+   * and `y` the last frame's, and `update()` throws.
+   */
   readonly pointer: Pointer;
+  /** Whether frames are tracked in a Worker (the `worker` option, as start() settled it). */
+  readonly worker: boolean;
   readonly cursor: HTMLElement | null;
   /** The dwell action state (the click window's). */
   readonly actions: ClickWindow | null;

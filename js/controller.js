@@ -332,8 +332,9 @@ export class FingerMouse extends EventTarget {
   }
 
   /**
-   * Milliseconds from the frame's arrival (the frame callback on the main
-   * thread; in a Worker, the frame read from the camera's track) to the
+   * Milliseconds from the frame's arrival (when the <video> presented it,
+   * `presentationTime` of requestVideoFrameCallback; in a Worker fed by a
+   * MediaStreamTrackProcessor, when the Worker read it) to the
    * pointer update applied on the main thread (the cursor moved and the DOM
    * events sent) over the last frames, and the parts:
    * `{count, median, p95, trackMedian, trackP95, readMedian, driveMedian}`.
@@ -659,9 +660,9 @@ export class FingerMouse extends EventTarget {
     if (this.#worker?.attach(this.#stream)) return;
     if (this.#callback || this.#raf || this.#inFrame) return;
     const v = this.#video;
-    const handle = (presented, mediaTime) => {
+    const handle = (presented, mediaTime, arrived) => {
       this.#inFrame = true;
-      this.#frame(presented, mediaTime).finally(() => {
+      this.#frame(presented, mediaTime, arrived).finally(() => {
         this.#inFrame = false;
         this.#loop();
       });
@@ -669,7 +670,11 @@ export class FingerMouse extends EventTarget {
     if (typeof v.requestVideoFrameCallback === 'function' && !this.#o.noVideoFrameCallback) {
       this.#callback = v.requestVideoFrameCallback((_now, meta) => {
         this.#callback = 0;
-        handle(meta.presentedFrames, meta.mediaTime);
+        // The frame arrived when the video submitted it for composition;
+        // the callback comes at the next rendering step.
+        const now = performance.now();
+        const presented = meta.presentationTime;
+        handle(meta.presentedFrames, meta.mediaTime, Number.isFinite(presented) && presented <= now ? presented : now);
       });
     } else {
       this.#raf = requestAnimationFrame(() => {
@@ -677,7 +682,7 @@ export class FingerMouse extends EventTarget {
         // Only new frames: currentTime moves when the video presents one.
         if (v.currentTime !== this.#lastMediaTime) {
           this.#lastMediaTime = v.currentTime;
-          handle(++this.#frames, v.currentTime);
+          handle(++this.#frames, v.currentTime, performance.now());
         } else {
           this.#loop();
         }
@@ -697,9 +702,8 @@ export class FingerMouse extends EventTarget {
     this.#worker?.detach();
   }
 
-  /** The video's current frame: to the Worker, or read and tracked here (js/frame_step.js). */
-  async #frame(presentedFrames, mediaTime) {
-    const t0 = performance.now();
+  /** The video's current frame, which arrived at `t0`: to the Worker, or read and tracked here (js/frame_step.js). */
+  async #frame(presentedFrames, mediaTime, t0) {
     const v = this.#video;
     const [w, h] = [v.videoWidth, v.videoHeight];
     if (!w || !h) return;

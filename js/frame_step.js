@@ -29,6 +29,7 @@ function trackerState(t, id, withParticles) {
     method: t.method,
     seed: t.seed,
     particleCount: t.particleCount,
+    estimate: t.estimate,
     particles: withParticles ? t.particles() : null,
   };
 }

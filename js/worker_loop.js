@@ -84,8 +84,7 @@ export class TrackerView {
     return this.#s.particleCount;
   }
   get estimate() {
-    const s = this.#s;
-    return { x: s.x, y: s.y, vx: s.vx, vy: s.vy, lost: s.lost, confidence: s.confidence, nEff: s.nEff, window: { ...s.window } };
+    return { ...this.#s.estimate };
   }
 
   /** The particles of the last frame, `(x, y, weight)` triples. */

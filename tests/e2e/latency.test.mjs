@@ -1,11 +1,15 @@
 // The page's latency at two camera sizes (issue 12): headless Chromium's fake
 // camera plays the "518" scene at 640×480 and at 1280×720 (stamped clips
-// from the CLI), the page is opened with ?start&init=auto&resolution=WxH, and
-// the `latencyMs` of its frame events (from the frame callback to the pointer
-// update) is printed, median and p95, with how frames were read. No timing
-// is asserted (the machine is shared); what is asserted is that the page ran
-// at the size asked for and tracked as accurately there as the camera test
-// does (each tip against its own frame's truth).
+// from the CLI), and the `latencyMs` of the frame events (from the frame's
+// arrival to the pointer update applied on the main thread) is printed,
+// median and p95, with how frames were read: for the page opened with
+// ?start&init=auto&resolution=WxH (in its Worker), and for FingerMouse
+// started with `worker: false` and `worker: true`, where the frames per
+// second are also printed with the main thread kept busy 30 ms of every
+// 50 ms. No timing is asserted (the machine is shared); what is asserted is
+// that the page ran at the size asked for and tracked as accurately there as
+// the camera test does (each tip against its own frame's truth), and that
+// the Worker tracks the same frames as the main thread to within 0.1 px.
 
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -15,6 +19,7 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
+import { startController } from './controller_page.mjs';
 import { ROOT, errorsByFrame, framesWithTip, median, problems, quantile, recordFrames } from './helpers.mjs';
 
 /** Frames whose latency is left out: the first ones carry start-up work. */
@@ -68,19 +73,21 @@ for (const [size, maxMedianError] of [
       const [w, h] = size.split('x').map(Number);
       assert.ok(frames.every((f) => f.w === w && f.h === h), `the page ran at ${size}`);
       assert.equal(await page.locator('#resolution').inputValue(), size, 'the menu shows the size asked for');
-      const { latency, reader, split } = await page.evaluate(() => ({
+      const { latency, reader, split, worker } = await page.evaluate(() => ({
         latency: window.__latency,
         reader: globalThis.fingerMouse.reader,
         split: globalThis.fingerMouse.latency(),
+        worker: globalThis.fingerMouse.worker,
       }));
       const ms = latency.slice(WARM_UP).map(([l]) => l);
       const track = latency.slice(WARM_UP).map(([, t]) => t);
       const { errors } = errorsByFrame(frames, truth);
       console.log(
-        `# ${size} (${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames ` +
+        `# the page at ${size} (${worker ? 'Worker' : 'main thread'}, ${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames ` +
           `(medians of the parts: reading ${split.readMedian.toFixed(2)}, tracking ${median(track).toFixed(2)}, the pointer ${split.driveMedian.toFixed(2)} ms); ` +
           `tip error median ${median(errors).toFixed(2)} px over ${errors.length} tips`,
       );
+      assert.equal(worker, true, "the page tracks in a Worker (worker: 'auto')");
       assert.ok(errors.length >= TIPS / 2, `${errors.length} tips scored`);
       assert.ok(median(errors) <= maxMedianError, `median error ${median(errors)} px > ${maxMedianError} px`);
       assert.deepEqual(problems(log), []);
@@ -89,6 +96,175 @@ for (const [size, maxMedianError] of [
     }
   });
 }
+
+/**
+ * Frame events per second over `ms`, then the same while the main thread
+ * is busy 30 ms of every 50 ms: `{idle, busy}`, each `{events, frames}`:
+ * events/s on the main thread, and frames/s tracked (distinct
+ * presentedFrames among them; in a Worker, a frame tracked while the main
+ * thread was busy still arrives, later).
+ */
+async function framesPerSecond(page, ms) {
+  return page.evaluate(async (ms) => {
+    const count = async () => {
+      const from = window.__latency.length;
+      const pf = new Set();
+      const on = (e) => pf.add(e.detail.presentedFrames);
+      addEventListener('fingermouse:frame', on);
+      await new Promise((r) => setTimeout(r, ms));
+      removeEventListener('fingermouse:frame', on);
+      return { events: ((window.__latency.length - from) * 1000) / ms, frames: (pf.size * 1000) / ms };
+    };
+    const idle = await count();
+    const busy = setInterval(() => {
+      const end = performance.now() + 30;
+      while (performance.now() < end);
+    }, 50);
+    const loaded = await count();
+    clearInterval(busy);
+    return { idle, busy: loaded };
+  }, ms);
+}
+
+for (const size of ['640x480', '1280x720']) {
+  test(`latency at ${size} on the main thread and in the Worker: median and p95 latencyMs, frames/s with a busy main thread, tips on the truth`, async () => {
+    const { file, truth } = clip(size);
+    const [width, height] = size.split('x').map(Number);
+    const context = await launchChromium({ fakeVideo: file, viewport: { width: 1280, height: 720 } });
+    try {
+      for (const worker of [false, true]) {
+        const page = await context.newPage();
+        const log = watchPage(page);
+        await page.addInitScript(recordFrames);
+        await page.addInitScript(recordLatency);
+        await page.goto(server.url, { waitUntil: 'load' });
+        assert.equal((await startController(page, { worker, width, height })).ok, true);
+        const frames = await framesWithTip(page, TIPS, 60000);
+        const { latency, reader, inWorker, split } = await page.evaluate(() => ({
+          latency: window.__latency,
+          reader: globalThis.__fm.reader,
+          inWorker: globalThis.__fm.worker,
+          split: globalThis.__fm.latency(),
+        }));
+        const fps = await framesPerSecond(page, 4000);
+        await page.evaluate(() => globalThis.__fm.stop());
+        const ms = latency.slice(WARM_UP).map(([l]) => l);
+        const { errors, unknown } = errorsByFrame(frames, truth);
+        const mode = worker ? 'Worker' : 'main thread';
+        console.log(
+          `# ${size}, ${mode} (${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames ` +
+            `(medians of the parts: reading ${split.readMedian.toFixed(2)}, tracking ${split.trackMedian.toFixed(2)}, the pointer's DOM work ${split.driveMedian.toFixed(2)} ms); ` +
+            `frame events/s ${fps.idle.events.toFixed(1)} idle, ${fps.busy.events.toFixed(1)} with the main thread busy 30 of every 50 ms ` +
+            `(frames tracked/s ${fps.idle.frames.toFixed(1)} → ${fps.busy.frames.toFixed(1)}); tip error median ${median(errors).toFixed(2)} px over ${errors.length} tips (${unknown} unstamped)`,
+        );
+        assert.equal(inWorker, worker, `worker: ${worker}`);
+        assert.ok(errors.length >= TIPS / 2, `${mode}: ${errors.length} tips scored`);
+        assert.ok(median(errors) <= 2, `${mode}: median error ${median(errors)} px > 2 px`);
+        assert.deepEqual(problems(log), []);
+        await page.close();
+      }
+    } finally {
+      await context.close();
+    }
+  });
+}
+
+/**
+ * The "518" scene, 640×480, written frame by frame into a
+ * MediaStreamTrackGenerator and tracked by FingerMouse (`worker` as given,
+ * init on the scene's first box, a fixed seed): the next frame is written
+ * once the last one's frame event came (or after 2 s: a frame the loop
+ * missed). Returns each written frame's tip (null: none) and truth.
+ */
+async function trackWritten(page, worker, n) {
+  return page.evaluate(
+    async ({ worker, n }) => {
+      const base = new URL('js/', location.href).href;
+      const { default: init, FingerMouse } = await import(`${base}index.js`);
+      const { default: initScenes, Scene } = await import(`${base}scenes.js`);
+      await init();
+      await initScenes();
+      const [w, h] = [640, 480];
+      const scene = new Scene('518', 1, w, h);
+      const generator = new MediaStreamTrackGenerator({ kind: 'video' });
+      const writer = generator.writable.getWriter();
+      const write = (i) => writer.write(new VideoFrame(scene.render(i), { format: 'RGBA', codedWidth: w, codedHeight: h, timestamp: i * 33333 }));
+      // Frame 0 until the loop runs (no tracker yet: init 'manual', nothing to start).
+      let events = [];
+      let wake = null;
+      const starting = setInterval(() => write(0), 50);
+      write(0);
+      const fm = await FingerMouse.start({ stream: new MediaStream([generator]), worker, init: 'manual', tracker: { seed: 3 }, cursor: false, dispatch: false, reconnect: false });
+      fm.addEventListener('frame', (e) => {
+        events.push(e.detail);
+        wake?.();
+      });
+      while (events.length === 0) await new Promise((r) => setTimeout(r, 20));
+      clearInterval(starting);
+      await new Promise((r) => setTimeout(r, 200));
+      const out = [];
+      let missed = 0;
+      fm.initBox(scene.initialBox());
+      for (let i = 1; i <= n; i++) {
+        events = [];
+        const got = new Promise((r) => {
+          wake = r;
+          setTimeout(r, 2000);
+        });
+        write(i);
+        await got;
+        if (events.length === 0) missed++;
+        const t = scene.truth(i);
+        out.push({ tip: events[0]?.tip ?? null, truth: t ? [t.x, t.y] : null, frames: events.length });
+        // requestVideoFrameCallback is asked for again after the event.
+        await new Promise((r) => setTimeout(r, 15));
+      }
+      const inWorker = fm.worker;
+      fm.stop();
+      generator.stop();
+      scene.free();
+      return { out, missed, inWorker };
+    },
+    { worker, n },
+  );
+}
+
+test('the same frames, tracked on the main thread and in the Worker: the same tips within 0.1 px, each on its frame\'s truth', async () => {
+  const context = await launchChromium({ viewport: { width: 1280, height: 720 } });
+  try {
+    const page = await context.newPage();
+    const log = watchPage(page);
+    await page.goto(server.url, { waitUntil: 'load' });
+    const N = 120;
+    const main = await trackWritten(page, false, N);
+    const inWorker = await trackWritten(page, true, N);
+    assert.equal(main.inWorker, false);
+    assert.equal(inWorker.inWorker, true);
+    let worst = 0;
+    let both = 0;
+    const errors = [];
+    for (let i = 0; i < N; i++) {
+      const [a, b] = [main.out[i], inWorker.out[i]];
+      assert.equal(a.frames, 1, `main thread: frame ${i + 1} gave ${a.frames} frame events`);
+      assert.equal(b.frames, 1, `Worker: frame ${i + 1} gave ${b.frames} frame events`);
+      assert.equal(Boolean(a.tip), Boolean(b.tip), `frame ${i + 1}: a tip on one side only`);
+      if (!a.tip) continue;
+      both++;
+      worst = Math.max(worst, Math.hypot(a.tip.x - b.tip.x, a.tip.y - b.tip.y));
+      if (b.truth) errors.push(Math.hypot(b.tip.x - b.truth[0], b.tip.y - b.truth[1]));
+    }
+    console.log(
+      `# the same ${N} frames: ${both} tips on both threads, largest difference ${worst.toFixed(4)} px; ` +
+        `the Worker's tips against each frame's truth: median ${median(errors).toFixed(2)} px, largest ${Math.max(...errors).toFixed(2)} px`,
+    );
+    assert.ok(both >= N * 0.9, `${both} tips`);
+    assert.ok(worst <= 0.1, `tips ${worst} px apart`);
+    assert.ok(median(errors) <= 1, `median error ${median(errors)} px`);
+    assert.deepEqual(problems(log), []);
+  } finally {
+    await context.close();
+  }
+});
 
 /**
  * In the page: the "518" scene at 640×480 as I420 VideoFrames (what cameras
