@@ -109,6 +109,8 @@ export class PointerView {
   #shadow;
   #post;
   #state = null;
+  #width = 0;
+  #height = 0;
 
   constructor(shadow, post) {
     this.#shadow = shadow;
@@ -163,8 +165,10 @@ export class PointerView {
   /** A frame's state arrived: its pointer, and the camera size (the Worker's pointer was told already). */
   frame(state) {
     this.#state = state.pointer;
-    const o = this.#shadow.options;
-    if (o.cameraWidth !== state.width || o.cameraHeight !== state.height) this.#shadow.setCameraSize(state.width, state.height);
+    if (this.#width === state.width && this.#height === state.height) return;
+    this.#width = state.width;
+    this.#height = state.height;
+    this.#shadow.setCameraSize(state.width, state.height);
   }
 
   free() {

@@ -56,45 +56,57 @@ function recordLatency() {
   addEventListener('fingermouse:frame', (e) => window.__latency.push([e.detail.latencyMs, e.detail.trackMs]));
 }
 
+/** An init script that takes the page's Worker away: FingerMouse's worker 'auto' then tracks on the main thread. */
+function noWorker() {
+  delete globalThis.Worker;
+}
+
 for (const [size, maxMedianError] of [
   ['640x480', 1],
   ['1280x720', 2],
 ]) {
-  test(`latency at ${size}: ?resolution=${size} runs at that size; median and p95 latencyMs printed; tracking as accurate`, async () => {
+  test(`latency at ${size}: ?resolution=${size} runs at that size, in its Worker and (Worker taken away) on the main thread; median and p95 latencyMs printed; tracking as accurate`, async () => {
     const { file, truth } = clip(size);
     const context = await launchChromium({ fakeVideo: file, viewport: { width: 1280, height: 720 } });
     try {
-      const page = await context.newPage();
-      const log = watchPage(page);
-      await page.addInitScript(recordFrames);
-      await page.addInitScript(recordLatency);
-      await page.goto(new URL(`?start&init=auto&resolution=${size}`, server.url).href, { waitUntil: 'load' });
-      const frames = await framesWithTip(page, TIPS, 60000);
-      const [w, h] = size.split('x').map(Number);
-      assert.ok(frames.every((f) => f.w === w && f.h === h), `the page ran at ${size}`);
-      assert.equal(await page.locator('#resolution').inputValue(), size, 'the menu shows the size asked for');
-      const { latency, reader, split, worker } = await page.evaluate(() => ({
-        latency: window.__latency,
-        reader: globalThis.fingerMouse.reader,
-        split: globalThis.fingerMouse.latency(),
-        worker: globalThis.fingerMouse.worker,
-      }));
-      const ms = latency.slice(WARM_UP).map(([l]) => l);
-      const track = latency.slice(WARM_UP).map(([, t]) => t);
-      const { errors } = errorsByFrame(frames, truth);
-      console.log(
-        `# the page at ${size} (${worker ? 'Worker' : 'main thread'}, ${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames ` +
-          `(medians of the parts: reading ${split.readMedian.toFixed(2)}, tracking ${median(track).toFixed(2)}, the pointer ${split.driveMedian.toFixed(2)} ms); ` +
-          `tip error median ${median(errors).toFixed(2)} px over ${errors.length} tips`,
-      );
-      assert.equal(worker, true, "the page tracks in a Worker (worker: 'auto')");
-      assert.ok(errors.length >= TIPS / 2, `${errors.length} tips scored`);
-      assert.ok(median(errors) <= maxMedianError, `median error ${median(errors)} px > ${maxMedianError} px`);
-      assert.deepEqual(problems(log), []);
+      for (const inWorker of [true, false]) await pageLatency(context, size, truth, maxMedianError, inWorker);
     } finally {
       await context.close();
     }
   });
+}
+
+/** The page at `size` (in its Worker, or with Worker taken away): latency printed, tips checked. */
+async function pageLatency(context, size, truth, maxMedianError, inWorker) {
+  const page = await context.newPage();
+  const log = watchPage(page);
+  await page.addInitScript(recordFrames);
+  await page.addInitScript(recordLatency);
+  if (!inWorker) await page.addInitScript(noWorker);
+  await page.goto(new URL(`?start&init=auto&resolution=${size}`, server.url).href, { waitUntil: 'load' });
+  const frames = await framesWithTip(page, TIPS, 60000);
+  const [w, h] = size.split('x').map(Number);
+  assert.ok(frames.every((f) => f.w === w && f.h === h), `the page ran at ${size}`);
+  assert.equal(await page.locator('#resolution').inputValue(), size, 'the menu shows the size asked for');
+  const { latency, reader, split, worker } = await page.evaluate(() => ({
+    latency: window.__latency,
+    reader: globalThis.fingerMouse.reader,
+    split: globalThis.fingerMouse.latency(),
+    worker: globalThis.fingerMouse.worker,
+  }));
+  const ms = latency.slice(WARM_UP).map(([l]) => l);
+  const track = latency.slice(WARM_UP).map(([, t]) => t);
+  const { errors } = errorsByFrame(frames, truth);
+  console.log(
+    `# the page at ${size} (${worker ? 'Worker' : 'main thread'}, ${reader}): latencyMs median ${median(ms).toFixed(2)}, p95 ${quantile(ms, 0.95).toFixed(2)} over ${ms.length} frames ` +
+      `(medians of the parts: reading ${split.readMedian.toFixed(2)}, tracking ${median(track).toFixed(2)}, the pointer ${split.driveMedian.toFixed(2)} ms); ` +
+      `tip error median ${median(errors).toFixed(2)} px over ${errors.length} tips`,
+  );
+  assert.equal(worker, inWorker, "the page tracks in a Worker where it has one (worker: 'auto')");
+  assert.ok(errors.length >= TIPS / 2, `${errors.length} tips scored`);
+  assert.ok(median(errors) <= maxMedianError, `median error ${median(errors)} px > ${maxMedianError} px`);
+  assert.deepEqual(problems(log), []);
+  await page.close();
 }
 
 /**
