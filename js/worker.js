@@ -13,7 +13,8 @@
 //                  detach                stop reading them (track ended, page hidden)
 //                  frame {frame, t0, presentedFrames, mediaTime}   one VideoFrame (t0: page clock)
 //                  hidden {hidden}       frames are closed unread while hidden
-//                  pointer {method, args}   a Pointer call (checked on the page first)
+//                  call {object, method, args}   a call on the step's Rust object
+//                                        `object` ('pointer'; checked on the page first)
 //                  step {method, args}   reacquire, initAt, initBox, setTrackerOptions
 //                  particles             the tracker's particles go with each state from now on
 //                  stop
@@ -119,7 +120,7 @@ self.onmessage = ({ data: m }) => {
   } else if (m.type === 'readable') pump(m.readable);
   else if (m.type === 'detach') detach();
   else if (m.type === 'hidden') hidden = m.hidden;
-  else if (m.type === 'pointer') step?.pointer[m.method](...m.args);
+  else if (m.type === 'call') step?.[m.object][m.method](...m.args);
   else if (m.type === 'step') step?.[m.method](...m.args);
   else if (m.type === 'particles') particles = true;
   else if (m.type === 'stop') stop();

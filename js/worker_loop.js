@@ -242,7 +242,7 @@ export class WorkerLoop {
     this.#reader = reader;
     this.#onEvent = onEvent;
     this.#onState = onState;
-    this.pointer = new PointerView(pointer, (method, args) => w.postMessage({ type: 'pointer', method, args }));
+    this.pointer = new PointerView(pointer, (method, args) => this.call('pointer', method, args));
     w.onmessage = ({ data }) => this.#message(data);
     w.onerror = (e) => {
       e.preventDefault?.();
@@ -280,6 +280,11 @@ export class WorkerLoop {
 
   #step(method, ...args) {
     this.#w.postMessage({ type: 'step', method, args });
+  }
+
+  /** `method(...args)` on the Worker's FrameStep's `object` (its 'pointer', or another Rust object stepped beside it). */
+  call(object, method, args) {
+    this.#w.postMessage({ type: 'call', object, method, args });
   }
 
   /** The tracker's view (null while searching). */
