@@ -93,6 +93,8 @@ test('Vite: a page that registers <finger-mouse> builds, with the element and th
   const dir = path.join(project, 'dist', 'assets');
   const assets = readdirSync(dir);
   assert.ok(assets.some((f) => f.endsWith('.wasm')), `no .wasm in dist/assets: ${assets}`);
+  // FingerMouse's Worker (js/worker.js) is emitted as a chunk of its own.
+  assert.ok(assets.some((f) => /^worker-.*\.js$/.test(f)), `no worker-*.js in dist/assets: ${assets}`);
   const js = assets.filter((f) => f.endsWith('.js')).map((f) => readFileSync(path.join(dir, f), 'utf8')).join('\n');
   assert.ok(js.includes('finger-mouse') && js.includes('customElements'), 'the bundle registers the element');
   assert.ok(!js.includes('node:fs'), 'the browser bundle does not import node:fs');
