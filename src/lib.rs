@@ -70,4 +70,7 @@ pub use pointer::{
     AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
     PointerState, PointerStatus, Region,
 };
-pub use tracking::{Estimate, History, Method, Particle, Tracker, TrackerConfig};
+pub use tracking::{
+    Estimate, HandConfig, HandEstimate, HandTracker, History, Method, Particle, Tracker,
+    TrackerConfig,
+};

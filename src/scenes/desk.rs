@@ -13,7 +13,7 @@ use std::f32::consts::{PI, TAU};
 /// The desk's off-white.
 const DESK: [f32; 3] = [226.0, 216.0, 198.0];
 /// The distractor's red, close to the tape's.
-const DISTRACTOR: [f32; 3] = [192.0, 32.0, 38.0];
+pub(super) const DISTRACTOR: [f32; 3] = [192.0, 32.0, 38.0];
 
 /// The desk's smooth texture: summed low-frequency sinusoids and value
 /// noise on a coarse grid.
@@ -69,14 +69,14 @@ impl Texture {
 
 /// The static `w`×`h` RGBA desk (alpha 255) for tape of side `tape_size`:
 /// the texture, static fine grain and a slight vignette, and the distractor
-/// in the box `distractor` if any.
+/// in the box `distractor`, of its colour, if any.
 #[inline(never)]
 pub(super) fn desk(
     w: usize,
     h: usize,
     tape_size: f32,
     seed: u64,
-    distractor: Option<Rect>,
+    distractor: Option<(Rect, [f32; 3])>,
 ) -> Vec<u8> {
     let k = tape_size / 16.0;
     let mut r = rng(seed, 0x4445_534B);
@@ -99,8 +99,8 @@ pub(super) fn desk(
             }
         }
     }
-    if let Some(d) = distractor {
-        draw_distractor(&mut out, w, h, d, k);
+    if let Some((d, colour)) = distractor {
+        draw_distractor(&mut out, w, h, d, k, colour);
     }
     out
 }
@@ -157,9 +157,9 @@ pub(super) fn place_distractor(
     })
 }
 
-/// A red rounded rectangle (a lid, an eraser…) with a soft shadow and mild
-/// shading, inside the box `d`.
-fn draw_distractor(out: &mut [u8], w: usize, h: usize, d: Rect, k: f32) {
+/// A rounded rectangle of `colour` (a lid, an eraser…) with a soft shadow
+/// and mild shading, inside the box `d`.
+fn draw_distractor(out: &mut [u8], w: usize, h: usize, d: Rect, k: f32, colour: [f32; 3]) {
     let (cx, cy) = d.center();
     let (hx, hy) = (d.width as f32 * 0.5 - 0.5, d.height as f32 * 0.5 - 0.5);
     let rad = 5.0 * k;
@@ -189,7 +189,7 @@ fn draw_distractor(out: &mut [u8], w: usize, h: usize, d: Rect, k: f32) {
             if cov > 0.0 {
                 let u = ((fx - cx) / hx).clamp(-1.0, 1.0);
                 let f = 0.78 + 0.22 * (1.0 - u * u).sqrt() - 0.08 * (fy - cy) / hy;
-                blend(&mut col, DISTRACTOR.map(|v| v * f), cov);
+                blend(&mut col, colour.map(|v| v * f), cov);
             }
             for c in 0..3 {
                 out[i + c] = to_u8(col[c]);

@@ -118,6 +118,8 @@ mod degradation;
 mod degrade;
 mod desk;
 mod family;
+mod hand_scene;
+mod hand_script;
 mod jpeg;
 #[cfg(feature = "real-jpeg")]
 mod jpeg_round_trip;
@@ -132,6 +134,8 @@ mod training;
 
 pub use degradation::DEGRADATION_NAMES;
 pub use family::FAMILY_NAMES;
+pub use hand_scene::{BLUE_TAPE, GREEN_TAPE, HAND_DEGRADATION_NAMES, HAND_SCENE_NAMES, HandScene};
+pub use hand_script::HAND_FAMILY_NAMES;
 pub use named::{FAMILY_SCENE_NAMES, SCENE_NAMES};
 pub use path::{Path, min_jerk};
 pub use scene::Scene;

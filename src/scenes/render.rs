@@ -10,7 +10,7 @@ use std::f32::consts::PI;
 /// The finger's and hand's skin.
 const SKIN: [f32; 3] = [214.0, 158.0, 126.0];
 /// The red tape on the fingertip.
-const TAPE: [f32; 3] = [200.0, 28.0, 34.0];
+pub(super) const TAPE: [f32; 3] = [200.0, 28.0, 34.0];
 /// How far the centroid of the tape's area lies behind the centre of the
 /// finger's rounded cap, along the finger, in finger radii `r`. The tape is
 /// the cap's half disc (area `πr²/2`, centroid `4r/3π` ahead of the cap
@@ -107,6 +107,99 @@ impl Body {
             hand_lag_offset: Vec2::new(30.0 * k, 150.0 * k),
         }
     }
+
+    /// Where the thumb joins the hand of pose `p`, on the side `side`
+    /// (+1: along the pose's normal, −1: against it): on the hand's outline,
+    /// a quarter of its length short of its centre.
+    pub(super) fn thumb_base(&self, p: Pose, side: f32) -> Vec2 {
+        let along = self.finger_len + self.hand_offset - 0.25 * self.hand_along;
+        p.a + p.d * along + p.normal() * (side * 0.85 * self.hand_across)
+    }
+
+    /// Whether the finger of pose `p` covers the point `q`.
+    pub(super) fn finger_covers(&self, p: Pose, q: Vec2) -> bool {
+        capsule(p.a, p.d, p.normal(), self.finger_len, self.r, q).0 < 0.0
+    }
+}
+
+/// The signed distance from `q` to the capsule of radius `r` whose axis
+/// runs `len` px from `a` along the unit `d` (normal `n`), and `q`'s
+/// coordinates along and across the axis.
+#[inline]
+fn capsule(a: Vec2, d: Vec2, n: Vec2, len: f32, r: f32, q: Vec2) -> (f32, f32, f32) {
+    let v = q - a;
+    let s = v.dot(d);
+    let t = v.dot(n);
+    let sc = clamp(s, 0.0, len);
+    (((s - sc) * (s - sc) + t * t).sqrt() - r, s, t)
+}
+
+/// A second digit, the thumb: a capsule as wide as the finger from its
+/// tip's cap to where it joins the hand, its last `tape_size` pixels taped
+/// in `tape`, drawn over the hand and under or over the finger.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct ThumbGeom {
+    /// Centre of the thumb tip's rounded cap.
+    a: Vec2,
+    /// Unit vector from the tip towards the hand.
+    d: Vec2,
+    n: Vec2,
+    /// Length of the capsule's axis.
+    len: f32,
+    tape: [f32; 3],
+    /// Drawn over the finger (true) or under it.
+    on_top: bool,
+}
+
+impl ThumbGeom {
+    /// The thumb from its cap centre `a` to `base` on the hand.
+    pub(super) fn new(a: Vec2, base: Vec2, tape: [f32; 3], on_top: bool) -> ThumbGeom {
+        let v = base - a;
+        let len = v.length();
+        let d = if len > 1e-3 { v / len } else { Vec2::Y };
+        ThumbGeom {
+            a,
+            d,
+            n: Vec2::new(-d.y, d.x),
+            len,
+            tape,
+            on_top,
+        }
+    }
+
+    /// The thumb's pose: its cap centre and direction.
+    pub(super) fn pose(&self) -> Pose {
+        Pose {
+            a: self.a,
+            d: self.d,
+        }
+    }
+
+    /// Whether the thumb covers the point `q`, for a finger radius `r`.
+    pub(super) fn covers(&self, q: Vec2, r: f32) -> bool {
+        self.distance(q, r) < 0.0
+    }
+
+    #[inline]
+    fn distance(&self, q: Vec2, r: f32) -> f32 {
+        capsule(self.a, self.d, self.n, self.len, r, q).0
+    }
+
+    /// Paints the thumb over `col` at `p`.
+    #[inline]
+    fn paint(&self, p: Vec2, col: &mut [f32; 3], b: &Body) {
+        let (dist, s, t) = capsule(self.a, self.d, self.n, self.len, b.r, p);
+        let cov = (0.5 - dist).clamp(0.0, 1.0);
+        if cov > 0.0 {
+            blend(col, finger_colour(s, t, b, self.tape), cov);
+        }
+    }
+
+    /// The bounding box of the capsule.
+    fn bounds(&self, r: f32) -> (Vec2, Vec2) {
+        let end = self.a + self.d * self.len;
+        (self.a.min(end) - r, self.a.max(end) + r)
+    }
 }
 
 /// Signed distances from a point to the shapes of one pose, and the point's
@@ -141,6 +234,8 @@ pub(super) struct PoseGeom {
     d: Vec2,
     n: Vec2,
     hand: Vec2,
+    /// The thumb of a two-marker scene.
+    thumb: Option<ThumbGeom>,
 }
 
 impl PoseGeom {
@@ -150,6 +245,15 @@ impl PoseGeom {
             d: p.d,
             n: p.normal(),
             hand: p.a + p.d * (b.finger_len + b.hand_offset),
+            thumb: None,
+        }
+    }
+
+    /// The pose with a thumb.
+    pub(super) fn with_thumb(self, thumb: ThumbGeom) -> PoseGeom {
+        PoseGeom {
+            thumb: Some(thumb),
+            ..self
         }
     }
 
@@ -160,6 +264,13 @@ impl PoseGeom {
         let hr = b.hand_along.max(b.hand_across);
         let lo = (self.a - b.r).min(self.hand - hr).min(far - b.arm_r);
         let hi = (self.a + b.r).max(self.hand + hr).max(far + b.arm_r);
+        let (lo, hi) = match &self.thumb {
+            None => (lo, hi),
+            Some(t) => {
+                let (tl, th) = t.bounds(b.r);
+                (lo.min(tl), hi.max(th))
+            }
+        };
         let m = b.shadow_soft + 2.0;
         (lo.min(lo + b.shadow) - m, hi.max(hi + b.shadow) + m)
     }
@@ -167,11 +278,7 @@ impl PoseGeom {
     /// Signed distances at `p` to finger, hand ellipse and forearm.
     #[inline]
     fn sdf(&self, p: Vec2, b: &Body) -> Distances {
-        let q = p - self.a;
-        let s = q.dot(self.d);
-        let t = q.dot(self.n);
-        let sc = clamp(s, 0.0, b.finger_len);
-        let finger = ((s - sc) * (s - sc) + t * t).sqrt() - b.r;
+        let (finger, s, t) = capsule(self.a, self.d, self.n, b.finger_len, b.r, p);
         let h = p - self.hand;
         let hd = h.dot(self.d);
         let hn = h.dot(self.n);
@@ -201,17 +308,33 @@ impl PoseGeom {
         if hand_cov > 0.0 {
             blend(&mut col, hand_colour(&sd), hand_cov);
         }
+        if let Some(t) = self.thumb.filter(|t| !t.on_top) {
+            t.paint(p, &mut col, b);
+        }
         let cov = (0.5 - sd.finger).clamp(0.0, 1.0);
         if cov > 0.0 {
-            blend(&mut col, finger_colour(&sd, b), cov);
+            blend(&mut col, finger_colour(sd.along, sd.across, b, TAPE), cov);
+        }
+        if let Some(t) = self.thumb.filter(|t| t.on_top) {
+            t.paint(p, &mut col, b);
         }
         col
+    }
+
+    /// The distance from `p` to the nearest shape, the thumb's included.
+    #[inline]
+    fn nearest(&self, p: Vec2, b: &Body) -> f32 {
+        let d = self.sdf(p, b).nearest();
+        match &self.thumb {
+            None => d,
+            Some(t) => d.min(t.distance(p, b.r)),
+        }
     }
 
     /// `bg` darkened by the soft shadow cast down-right of the pose.
     #[inline]
     fn shadowed(&self, p: Vec2, bg: [f32; 3], b: &Body) -> [f32; 3] {
-        let dmin = self.sdf(p - b.shadow, b).nearest();
+        let dmin = self.nearest(p - b.shadow, b);
         let mut col = bg;
         if dmin < b.shadow_soft {
             let x = ((b.shadow_soft - dmin) / (2.0 * b.shadow_soft)).clamp(0.0, 1.0);
@@ -230,8 +353,8 @@ impl PoseGeom {
         // all shapes (and their shadow) than the tile's half-diagonal plus
         // the antialiasing and shadow margins is untouched.
         let reach = TILE as f32 * std::f32::consts::FRAC_1_SQRT_2 + 1.0;
-        let dmin = self.sdf(c, b).nearest();
-        let smin = self.sdf(c - b.shadow, b).nearest();
+        let dmin = self.nearest(c, b);
+        let smin = self.nearest(c - b.shadow, b);
         dmin < reach || smin < reach + b.shadow_soft
     }
 }
@@ -249,12 +372,12 @@ fn hand_colour(sd: &Distances) -> [f32; 3] {
     SKIN.map(|s| s * f * 0.97)
 }
 
-/// The finger, and the tape over its last `tape_size` pixels, with
-/// cylindrical shading (a sphere on the cap) and the tape's specular stripe
-/// on the side towards the light.
+/// The finger (or the thumb) at `s` along and `t` across its axis from
+/// its cap's centre, and the tape of colour `tape` over its last
+/// `tape_size` pixels, with cylindrical shading (a sphere on the cap) and
+/// the tape's specular stripe on the side towards the light.
 #[inline]
-fn finger_colour(sd: &Distances, b: &Body) -> [f32; 3] {
-    let (s, t) = (sd.along, sd.across);
+fn finger_colour(s: f32, t: f32, b: &Body, tape: [f32; 3]) -> [f32; 3] {
     // Surface normal across the finger (sphere on the cap).
     let u = if s < 0.0 {
         ((s * s + t * t).sqrt() / b.r).min(1.0)
@@ -270,8 +393,8 @@ fn finger_colour(sd: &Distances, b: &Body) -> [f32; 3] {
     let mut fc = [0.0; 3];
     for c in 0..3 {
         let skin = SKIN[c] * skin_f;
-        let tape = TAPE[c] * tape_f + spec;
-        fc[c] = skin + (tape - skin) * tape_cov;
+        let taped = tape[c] * tape_f + spec;
+        fc[c] = skin + (taped - skin) * tape_cov;
     }
     fc
 }

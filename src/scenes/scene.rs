@@ -2,7 +2,7 @@
 //! rendering a frame.
 
 use super::degrade::{Exposure, SensorNoise, gains};
-use super::desk::{desk, place_distractor};
+use super::desk::{DISTRACTOR, desk, place_distractor};
 use super::jpeg::Jpeg;
 #[cfg(feature = "real-jpeg")]
 use super::jpeg_round_trip::JpegRoundTrip;
@@ -235,7 +235,8 @@ impl Scene {
             scene.distractor = Some(place_distractor(&scene.caps, w, h, tape, gap)?);
         }
         let (w, h) = (config.width as usize, config.height as usize);
-        scene.background = desk(w, h, config.tape_size, seed, scene.distractor);
+        let distractor = scene.distractor.map(|d| (d, DISTRACTOR));
+        scene.background = desk(w, h, config.tape_size, seed, distractor);
         Ok(scene)
     }
 
@@ -323,7 +324,7 @@ impl Scene {
 
     /// The pose at time `t` (frames): tip from the path, direction towards
     /// the lagging hand anchor (interpolated between frames).
-    fn pose_at(&self, t: f32) -> Pose {
+    pub(super) fn pose_at(&self, t: f32) -> Pose {
         let last = self.anchors.len() - 1;
         let tc = clamp(t, 0.0, last as f32);
         let i0 = (tc.floor() as usize).min(last);
@@ -336,6 +337,12 @@ impl Scene {
     /// Fraction of the tape's area inside the frame.
     #[inline(never)]
     fn visible_fraction(&self, p: Pose) -> f32 {
+        self.visible_fraction_where(p, |_| false)
+    }
+
+    /// Fraction of the area of the tape of pose `p` (the index's or the
+    /// thumb's) inside the frame and not `hidden`.
+    pub(super) fn visible_fraction_where(&self, p: Pose, hidden: impl Fn(Vec2) -> bool) -> f32 {
         const K: usize = 12;
         let r = self.body.r;
         let n = p.normal();
@@ -350,12 +357,24 @@ impl Scene {
                 }
                 total += 1;
                 let q = p.a + p.d * s + n * t;
-                if q.x >= -0.5 && q.x < w && q.y >= -0.5 && q.y < h {
+                if q.x >= -0.5 && q.x < w && q.y >= -0.5 && q.y < h && !hidden(q) {
                     inside += 1;
                 }
             }
         }
         inside as f32 / total.max(1) as f32
+    }
+
+    /// The body's sizes.
+    pub(super) fn body(&self) -> &Body {
+        &self.body
+    }
+
+    /// Replaces the desk by one with a distractor of `colour` in `box_`.
+    pub(super) fn redraw_desk(&mut self, distractor: Option<(Rect, [f32; 3])>) {
+        let (w, h) = (self.width() as usize, self.height() as usize);
+        self.distractor = distractor.map(|d| d.0);
+        self.background = desk(w, h, self.config.tape_size, self.seed, distractor);
     }
 
     /// Renders frame `i` into `rgba` (tightly packed, `width × height × 4`
@@ -370,6 +389,22 @@ impl Scene {
     /// [`Error::Io`] if the real JPEG codec fails (it does not on frames of
     /// a valid scene).
     pub fn render_mut(&self, i: usize, rgba: &mut [u8]) -> Result<(), Error> {
+        self.start_frame(i, rgba)?;
+        let exposure = Exposure::new(&self.path, i as f32, self.config.motion_blur);
+        let mut poses = [PoseGeom::default(); MAX_SUBSTEPS];
+        for (j, pg) in poses.iter_mut().enumerate().take(exposure.len()) {
+            *pg = PoseGeom::new(self.pose_at(exposure.time(j)), &self.body);
+        }
+        self.finish_frame(i, &poses[..exposure.len()], rgba)
+    }
+
+    /// Checks that `rgba` is a frame of this scene and `i` one of its
+    /// frames, and puts the desk into it.
+    ///
+    /// # Errors
+    ///
+    /// As [`Scene::render_mut`].
+    pub(super) fn start_frame(&self, i: usize, rgba: &mut [u8]) -> Result<(), Error> {
         let (w, h) = (self.width() as usize, self.height() as usize);
         if rgba.len() != w * h * 4 {
             return Err(Error::BufferLength {
@@ -385,22 +420,27 @@ impl Scene {
             });
         }
         rgba.copy_from_slice(&self.background);
-        self.compose(i, rgba);
+        Ok(())
+    }
+
+    /// Draws `poses` (one exposure) over the desk in `rgba`, then the
+    /// lighting, the noise and the compression of frame `i`.
+    ///
+    /// # Errors
+    ///
+    /// As [`Scene::render_mut`].
+    pub(super) fn finish_frame(
+        &self,
+        i: usize,
+        poses: &[PoseGeom],
+        rgba: &mut [u8],
+    ) -> Result<(), Error> {
+        let (w, h) = (self.width() as usize, self.height() as usize);
+        draw_poses(poses, &self.body, rgba, w, h);
         let g = gains(&self.config, i, self.len());
         let c = &self.config;
         self.noise.apply(i, g, c.noise_sigma, c.shot_noise, rgba);
         self.compression.apply(rgba, w, h)
-    }
-
-    /// Draws shadow, hand, finger and tape, averaged over the exposure.
-    fn compose(&self, i: usize, rgba: &mut [u8]) {
-        let exposure = Exposure::new(&self.path, i as f32, self.config.motion_blur);
-        let mut poses = [PoseGeom::default(); MAX_SUBSTEPS];
-        for (j, pg) in poses.iter_mut().enumerate().take(exposure.len()) {
-            *pg = PoseGeom::new(self.pose_at(exposure.time(j)), &self.body);
-        }
-        let (w, h) = (self.width() as usize, self.height() as usize);
-        draw_poses(&poses[..exposure.len()], &self.body, rgba, w, h);
     }
 
     /// A zeroed frame buffer of this scene's size.

@@ -1,7 +1,7 @@
 //! The held-out evaluation: which scenes a tracker may be tuned on, and
 //! which its reported numbers come from ([`Split`]).
 
-use super::Scene;
+use super::{HandScene, Scene};
 use crate::error::Error;
 use std::ops::RangeInclusive;
 
@@ -34,6 +34,40 @@ const REPORT_SCENES: &[&str] = &[
     "edge/distractor",
 ];
 
+/// The tune side's two-marker scenes ([`HandScene`]): `pointing` is its
+/// own family.
+const TUNE_HAND_SCENES: &[&str] = &[
+    "click/clean",
+    "click/jpeg",
+    "drag/clean",
+    "drag/blur",
+    "scroll/clean",
+    "scroll/jpeg",
+    "near/clean",
+    "near/blur",
+    "occlusion/clean",
+    "occlusion/jpeg",
+    "pointing/clean",
+    "pointing/drift",
+];
+
+/// The report side's two-marker scenes: `lookalike` (an object of the
+/// thumb's colour on the desk) is its own family.
+const REPORT_HAND_SCENES: &[&str] = &[
+    "click/clean",
+    "click/jpeg",
+    "drag/clean",
+    "drag/jpeg",
+    "scroll/clean",
+    "scroll/blur",
+    "near/clean",
+    "near/jpeg",
+    "occlusion/clean",
+    "occlusion/blur",
+    "lookalike/clean",
+    "lookalike/jpeg",
+];
+
 /// A side of the held-out evaluation: which scenes a tracker may be tuned
 /// on, and which its reported numbers come from.
 ///
@@ -57,6 +91,15 @@ const REPORT_SCENES: &[&str] = &[
 /// blur + noise + real JPEG); their desks, noise and paths come from
 /// different seeds. The named scenes ([`SCENE_NAMES`](super::SCENE_NAMES))
 /// are neither: they are the regression cases, and the tests guard them.
+///
+/// The two-marker scenes ([`HandScene`], [`Split::hand_cases`]) split the
+/// same way: their scripts are drawn from the side's seeds, so the two
+/// sides share no script, and each side has a family the other never sees
+/// (`pointing`, plain pointing with the thumb wandering open, to tune
+/// against false presses; `lookalike`, an object of the thumb's colour on
+/// the desk, reported only). The gesture families (`click`, `drag`,
+/// `scroll`, `near`, `occlusion`) are on both sides, with their looks
+/// (`clean`, `blur`, `jpeg`, `drift`) mixed differently.
 ///
 /// ```
 /// use finger_mouse::scenes::Split;
@@ -96,6 +139,16 @@ impl SplitCase {
     /// `real-jpeg` feature).
     pub fn scene(&self, seed: u64) -> Result<Scene, Error> {
         Scene::named_with_size(self.scene, seed, self.width, self.height)
+    }
+
+    /// The case's two-marker scene with `seed` (for a case of
+    /// [`Split::hand_cases`]).
+    ///
+    /// # Errors
+    ///
+    /// As [`HandScene::named_with_size`].
+    pub fn hand_scene(&self, seed: u64) -> Result<HandScene, Error> {
+        HandScene::named_with_size(self.scene, seed, self.width, self.height)
     }
 
     /// `"name width×height"`, e.g. `"edge/jpeg 640×480"`.
@@ -146,19 +199,46 @@ impl Split {
         }
     }
 
+    /// Its two-marker scenes' names ([`HandScene`]).
+    pub fn hand_scene_names(self) -> &'static [&'static str] {
+        match self {
+            Split::Tune => TUNE_HAND_SCENES,
+            Split::Report => REPORT_HAND_SCENES,
+        }
+    }
+
+    /// Every two-marker scene at every size of [`SPLIT_SIZES`], scene by
+    /// scene ([`SplitCase::hand_scene`] makes them).
+    ///
+    /// ```
+    /// use finger_mouse::scenes::Split;
+    /// let cases = Split::Tune.hand_cases();
+    /// assert_eq!(cases.len(), 36);
+    /// let scene = cases[3].hand_scene(1).unwrap();
+    /// assert_eq!((scene.name(), scene.width()), ("click/jpeg", 352));
+    /// ```
+    pub fn hand_cases(self) -> Vec<SplitCase> {
+        cases_of(self.hand_scene_names())
+    }
+
     /// Every scene at every size of [`SPLIT_SIZES`], scene by scene.
     pub fn cases(self) -> Vec<SplitCase> {
-        self.scene_names()
-            .iter()
-            .flat_map(|&scene| {
-                SPLIT_SIZES.iter().map(move |&(width, height)| SplitCase {
-                    scene,
-                    width,
-                    height,
-                })
-            })
-            .collect()
+        cases_of(self.scene_names())
     }
+}
+
+/// Each of `names` at each size of [`SPLIT_SIZES`].
+fn cases_of(names: &'static [&'static str]) -> Vec<SplitCase> {
+    names
+        .iter()
+        .flat_map(|&scene| {
+            SPLIT_SIZES.iter().map(move |&(width, height)| SplitCase {
+                scene,
+                width,
+                height,
+            })
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -192,6 +272,26 @@ mod tests {
             Split::from_name("test"),
             Err(Error::UnknownName { kind: "split", .. })
         ));
+    }
+
+    #[test]
+    fn hand_sides_hold_out_a_family_each_and_every_case_builds() {
+        let families =
+            |s: Split| -> Vec<&str> { s.hand_scene_names().iter().map(|n| family(n)).collect() };
+        let (tune, report) = (families(Split::Tune), families(Split::Report));
+        assert!(tune.iter().any(|f| !report.contains(f)));
+        assert!(report.iter().any(|f| !tune.contains(f)));
+        for split in [Split::Tune, Split::Report] {
+            for name in split.hand_scene_names() {
+                assert!(super::super::HAND_SCENE_NAMES.contains(name), "{name}");
+            }
+            for case in split.hand_cases() {
+                let seed = *split.seeds().start();
+                let s = case.hand_scene(seed);
+                let s = s.unwrap_or_else(|e| panic!("{}: {e}", case.label()));
+                assert!(s.index_truth(0).is_some() && s.thumb_truth(0).is_some());
+            }
+        }
     }
 
     #[test]

@@ -25,17 +25,94 @@ pub struct MarkerColor {
 }
 
 impl Default for MarkerColor {
+    /// [`MarkerColor::RED`].
     fn default() -> Self {
-        MarkerColor {
-            hue: 0.0,
-            hue_tolerance: 0.05,
-            min_saturation: 0.55,
-            min_value: 0.25,
-        }
+        MarkerColor::RED
     }
 }
 
 impl MarkerColor {
+    /// The red tape of the index fingertip (the default).
+    pub const RED: MarkerColor = MarkerColor {
+        hue: 0.0,
+        hue_tolerance: 0.05,
+        min_saturation: 0.55,
+        min_value: 0.25,
+    };
+
+    /// Blue tape (the thumb's default): hue 0.62 ± 0.06, saturation at
+    /// least 0.5 (the desk and the skin are far below), value at least 0.2.
+    pub const BLUE: MarkerColor = MarkerColor {
+        hue: 0.62,
+        hue_tolerance: 0.06,
+        min_saturation: 0.5,
+        min_value: 0.2,
+    };
+
+    /// Green tape: hue 0.36 ± 0.07, saturation at least 0.45, value at
+    /// least 0.2.
+    pub const GREEN: MarkerColor = MarkerColor {
+        hue: 0.36,
+        hue_tolerance: 0.07,
+        min_saturation: 0.45,
+        min_value: 0.2,
+    };
+
+    /// The names [`MarkerColor::parse`] takes besides `R,G,B`.
+    pub const NAMES: &'static [&'static str] = &["red", "blue", "green"];
+
+    /// The marker colour around an RGB colour: its hue ± 0.05, at least
+    /// 60 % of its saturation and half its value (the tape's shading and
+    /// noise), with the saturation floor at least 0.35 (the skin's and
+    /// the desk's stay below it for a saturated tape).
+    ///
+    /// ```
+    /// use finger_mouse::tracking::MarkerColor;
+    /// let c = MarkerColor::from_rgb(30, 72, 190);
+    /// assert!((c.hue - 0.625).abs() < 0.01);
+    /// assert!(c.matches(30, 72, 190) && !c.matches(214, 158, 126));
+    /// ```
+    pub fn from_rgb(r: u8, g: u8, b: u8) -> MarkerColor {
+        let (h, s, v) = rgb_to_hsv(r, g, b);
+        MarkerColor {
+            hue: h.clamp(0.0, 1.0),
+            hue_tolerance: 0.05,
+            min_saturation: (0.6 * s).max(0.35).min(s),
+            min_value: 0.5 * v,
+        }
+    }
+
+    /// `red`, `blue`, `green` (the presets) or `R,G,B` (three numbers
+    /// 0–255, [`MarkerColor::from_rgb`]).
+    ///
+    /// ```
+    /// use finger_mouse::tracking::MarkerColor;
+    /// assert_eq!(MarkerColor::parse("blue").unwrap(), MarkerColor::BLUE);
+    /// assert_eq!(MarkerColor::parse("40,150,60").unwrap(), MarkerColor::from_rgb(40, 150, 60));
+    /// assert!(MarkerColor::parse("purple").is_err());
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`Error::UnknownName`] for anything else.
+    pub fn parse(text: &str) -> Result<MarkerColor, Error> {
+        match text {
+            "red" => return Ok(MarkerColor::RED),
+            "blue" => return Ok(MarkerColor::BLUE),
+            "green" => return Ok(MarkerColor::GREEN),
+            _ => {}
+        }
+        let mut parts = text.split(',').map(|p| p.trim().parse::<u8>());
+        match (parts.next(), parts.next(), parts.next(), parts.next()) {
+            (Some(Ok(r)), Some(Ok(g)), Some(Ok(b)), None) => Ok(MarkerColor::from_rgb(r, g, b)),
+            _ => Err(Error::UnknownName {
+                kind: "marker colour (or R,G,B)",
+                name: text.to_string(),
+                known: MarkerColor::NAMES,
+            }),
+        }
+    }
+
     /// Checks every field.
     ///
     /// # Errors

@@ -7,19 +7,22 @@
 //! [`tracker`] (the one front door over all four methods, with loss and
 //! re-acquisition: its `track` is a pipeline of named stages, predict,
 //! weigh, re-acquire, estimate, judge, recover and update), and
-//! [`marker_finder`] (finding the taped tip with no box drawn).
+//! [`marker_finder`] (finding the taped tip with no box drawn). Over two
+//! trackers, [`hand`] follows two markers, index and thumb, for pinches.
 //!
 //! Positions, velocities and displacements are [`glam::Vec2`]s inside; the
 //! public structs ([`Estimate`], [`Particle`]) keep their `x`/`y` fields and
 //! give them as `position()`.
 
 pub mod color;
+pub mod hand;
 pub mod marker_finder;
 pub mod mean_shift;
 pub mod motion;
 pub mod particle_filter;
 pub mod tracker;
 
+pub use hand::{HandConfig, HandEstimate, HandTracker};
 pub use marker_finder::{MarkerColor, MarkerFinder, MarkerRegion};
 pub use particle_filter::{History, Particle};
 pub use tracker::{Estimate, Method, Tracker, TrackerConfig};

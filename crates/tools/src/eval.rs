@@ -22,6 +22,8 @@ use finger_mouse::scenes::Scene;
 use finger_mouse::tracking::tracker::{Estimate, Tracker, TrackerConfig};
 use std::time::Instant;
 
+pub mod hand;
+
 /// Error above which a frame is off the tip, px.
 pub const OFF_PX: f32 = 10.0;
 /// Error within which a tracker counts as back on the tip, px.

@@ -35,6 +35,7 @@ mod border;
 mod color_model;
 mod config;
 mod estimate;
+mod keep_out;
 mod local_centroid;
 mod loss_detector;
 mod region;
@@ -44,6 +45,7 @@ mod trajectory;
 
 pub use config::{METHOD_NAMES, Method, TrackerConfig};
 pub use estimate::Estimate;
+pub(crate) use keep_out::KeepOut;
 
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
@@ -141,6 +143,11 @@ pub struct Tracker {
     /// that the next frame reads the whole frame (`region.rs`); true before
     /// the first frame.
     search_needed: bool,
+    /// The other marker's window, for this `track` only (`keep_out.rs`):
+    /// always `None` outside a [`HandTracker`]'s call.
+    ///
+    /// [`HandTracker`]: crate::tracking::hand::HandTracker
+    keep_out: Option<KeepOut>,
 }
 
 impl Tracker {
@@ -194,6 +201,7 @@ impl Tracker {
             },
             bounds: Rect::new(0, 0, first.width(), first.height()),
             search_needed: true,
+            keep_out: None,
             config,
         })
     }
@@ -341,12 +349,16 @@ impl Tracker {
     /// its window (eqs. 3.11–3.12). Returns the best particle's ρ.
     fn weigh(&mut self, frame: &Frame, filter: &mut ParticleFilter) -> f32 {
         let lambda = self.config.lambda;
+        let (keep_out, half) = (self.keep_out, self.half_window());
         let color = &mut self.color;
         let mut best_rho = 0.0f32;
         filter.weigh(|p| {
             let rho = color.particle_rho_at(frame, p);
             best_rho = best_rho.max(rho);
-            -lambda * (1.0 - rho)
+            match keep_out {
+                None => -lambda * (1.0 - rho),
+                Some(k) => -lambda * (1.0 - rho + k.penalty(p, half)),
+            }
         });
         best_rho
     }
@@ -381,6 +393,11 @@ impl Tracker {
         };
         let streak = found.is_streak(self.config.accept_above);
         if !(found.is_marker(self.config.accept_above) && (streak || found.at.rho > best_rho)) {
+            return Reacquisition::None;
+        }
+        if let Some(k) = self.keep_out
+            && k.claims(found.at.position, self.half_window())
+        {
             return Reacquisition::None;
         }
         let mut found = found.at;

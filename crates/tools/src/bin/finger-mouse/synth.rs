@@ -1,12 +1,13 @@
-//! `finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json]
-//! [--seed S] [--size WxH] [--stamp]`: a synthetic scene as a YUV4MPEG2
-//! clip, and its exact truth as JSON ([`TruthFile`]); `--stamp` writes each
-//! frame's index into its top-left corner
-//! ([`finger_mouse_tools::frame_stamp`]).
+//! `finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape
+//! blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
+//! [--stamp]`: a synthetic scene as a YUV4MPEG2 clip, and its exact truth
+//! as JSON ([`TruthFile`], or for a two-marker scene of `--hand`,
+//! [`HandTruthFile`]); `--stamp` writes each frame's index into its
+//! top-left corner ([`finger_mouse_tools::frame_stamp`]).
 
 use crate::CliError;
 use crate::flags;
-use finger_mouse::scenes::Scene;
+use finger_mouse::scenes::{BLUE_TAPE, GREEN_TAPE, HandScene, Scene};
 use finger_mouse::{Error, Rect, y4m};
 use finger_mouse_tools::frame_stamp;
 use lexopt::Parser;
@@ -17,8 +18,13 @@ use std::io::BufWriter;
 /// The flags of `synth`.
 struct Options {
     /// `--scene`: a name of [`finger_mouse::scenes::SCENE_NAMES`] or of
-    /// [`finger_mouse::scenes::FAMILY_SCENE_NAMES`] (the held-out scenes).
+    /// [`finger_mouse::scenes::FAMILY_SCENE_NAMES`] (the held-out scenes);
+    /// or `--hand`: a name of [`finger_mouse::scenes::HAND_SCENE_NAMES`].
     scene: String,
+    /// Whether `--hand` named it.
+    hand: bool,
+    /// `--thumb-tape`: the thumb tape's colour (default blue).
+    thumb_tape: [u8; 3],
     /// `--out`: the clip's file.
     out: String,
     /// `--truth`: the truth file, if wanted.
@@ -38,40 +44,81 @@ struct Options {
 /// A usage error, or an unknown scene or a file that cannot be written.
 pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let options = parse(parser)?;
+    if options.hand {
+        return run_hand(&options);
+    }
     let scene = match options.size {
         None => Scene::named(&options.scene, options.seed)?,
         Some((w, h)) => Scene::named_with_size(&options.scene, options.seed, w, h)?,
     };
     let out = &options.out;
-    let file =
-        std::fs::File::create(out).map_err(|e| Error::Io(format!("cannot create {out}: {e}")))?;
     let (w, h) = (scene.width(), scene.height());
-    y4m::write_scene_with(&scene, BufWriter::new(file), |i, rgba| {
+    y4m::write_scene_with(&scene, create(out)?, |i, rgba| {
         if options.stamp {
             frame_stamp::stamp_mut(rgba, w, h, i as u32);
         }
     })?;
     if let Some(path) = &options.truth {
         let json = TruthFile::new(&scene, &options.scene, options.seed).to_json()?;
-        std::fs::write(path, json).map_err(|e| Error::Io(format!("cannot write {path}: {e}")))?;
+        write(path, json)?;
     }
-    eprintln!(
-        "finger-mouse: wrote {} frames of '{}' ({}×{}) to {out}",
-        scene.len(),
-        options.scene,
-        scene.width(),
-        scene.height()
-    );
+    wrote(scene.len(), &options, (w, h));
     Ok(())
+}
+
+/// `synth --hand`: the two-marker scene's clip and truth.
+fn run_hand(options: &Options) -> Result<(), CliError> {
+    let (w, h) = options.size.unwrap_or((352, 240));
+    let scene = HandScene::named_with_size(&options.scene, options.seed, w, h)?
+        .with_thumb_tape(options.thumb_tape);
+    let mut out = y4m::Writer::new(create(&options.out)?, w, h, scene.fps() as u32, 1)?;
+    let mut rgba = vec![0u8; w as usize * h as usize * 4];
+    for i in 0..scene.len() {
+        scene.render_mut(i, &mut rgba)?;
+        if options.stamp {
+            frame_stamp::stamp_mut(&mut rgba, w, h, i as u32);
+        }
+        out.write_rgba(&rgba)?;
+    }
+    out.flush()?;
+    if let Some(path) = &options.truth {
+        let json = HandTruthFile::new(&scene, &options.scene, options.seed).to_json()?;
+        write(path, json)?;
+    }
+    wrote(scene.len(), options, (w, h));
+    Ok(())
+}
+
+/// The clip's file, buffered.
+fn create(out: &str) -> Result<BufWriter<std::fs::File>, Error> {
+    let file =
+        std::fs::File::create(out).map_err(|e| Error::Io(format!("cannot create {out}: {e}")))?;
+    Ok(BufWriter::new(file))
+}
+
+/// Writes the truth file.
+fn write(path: &str, json: String) -> Result<(), Error> {
+    std::fs::write(path, json).map_err(|e| Error::Io(format!("cannot write {path}: {e}")))
+}
+
+/// Says what was written.
+fn wrote(frames: usize, options: &Options, (w, h): (u32, u32)) {
+    eprintln!(
+        "finger-mouse: wrote {frames} frames of '{}' ({w}×{h}) to {}",
+        options.scene, options.out
+    );
 }
 
 /// Reads the flags of `synth`.
 fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut out, mut truth, mut seed, mut size) = (None, None, None, None, None);
+    let (mut hand, mut thumb_tape) = (None, None);
     let mut stamp = false;
     while let Some(flag) = flags::next(parser)? {
         match flag.as_str() {
             "scene" => flags::value(parser, "scene", &mut scene)?,
+            "hand" => flags::value(parser, "hand", &mut hand)?,
+            "thumb-tape" => flags::parsed(parser, "thumb-tape", &mut thumb_tape, parse_tape)?,
             "out" => flags::value(parser, "out", &mut out)?,
             "truth" => flags::value(parser, "truth", &mut truth)?,
             "seed" => flags::number(parser, "seed", &mut seed)?,
@@ -80,14 +127,36 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
             _ => return Err(flags::unknown(&flag)),
         }
     }
+    let is_hand = hand.is_some();
+    let scene = match (scene, hand) {
+        (Some(_), Some(_)) => return Err(CliError::usage("give --scene or --hand, not both")),
+        (scene, None) => flags::required(scene, "scene")?,
+        (None, Some(hand)) => hand,
+    };
+    if thumb_tape.is_some() && !is_hand {
+        return Err(CliError::usage("--thumb-tape is for a --hand scene"));
+    }
     Ok(Options {
-        scene: flags::required(scene, "scene")?,
+        scene,
+        hand: is_hand,
+        thumb_tape: thumb_tape.unwrap_or(BLUE_TAPE),
         out: flags::required(out, "out")?,
         truth,
         seed: seed.unwrap_or(1),
         size,
         stamp,
     })
+}
+
+/// `blue` or `green`.
+fn parse_tape(s: &str) -> Result<[u8; 3], CliError> {
+    match s {
+        "blue" => Ok(BLUE_TAPE),
+        "green" => Ok(GREEN_TAPE),
+        _ => Err(CliError::usage(format!(
+            "--thumb-tape {s}: expected blue or green"
+        ))),
+    }
 }
 
 /// `WxH` in pixels, e.g. `640x480`.
@@ -155,10 +224,73 @@ impl From<Rect> for InitialBox {
     }
 }
 
+/// A point to 3 decimals.
+fn centre((x, y): (f32, f32)) -> [Box<RawValue>; 2] {
+    [number(format!("{x:.3}")), number(format!("{y:.3}"))]
+}
+
+/// The truth file of `synth --hand --truth`, one JSON object on one line:
+///
+/// ```text
+/// {"scene":"click/clean","seed":1,"width":352,"height":240,"fps":30,"tapeSize":16,
+///  "initialBox":{…},"truth":[[107.720,64.070],…],"thumbBox":{…},
+///  "thumb":[[…],…,null,…],"pressed":[0,0,1,…],"scrollDy":[0,…,-2.125,…]}
+/// ```
+///
+/// The fields of [`TruthFile`] (its `truth` the index's), and more:
+/// `truth[i]` and `thumb[i]` are the tapes' centres (null while less than
+/// half of a tape is in view or uncovered), `pressed[i]` the script's pinch
+/// (0/1), `scrollDy[i]` its intended scroll this frame (camera px, down
+/// positive), as [`HandScene`] gives them.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct HandTruthFile<'a> {
+    /// The scene's name, the index's initial box and the common fields.
+    #[serde(flatten)]
+    common: TruthFile<'a>,
+    /// The thumb's starting window.
+    thumb_box: InitialBox,
+    /// The thumb tape's centre per frame.
+    thumb: Vec<Option<[Box<RawValue>; 2]>>,
+    /// The script's pinch per frame, 0 or 1.
+    pressed: Vec<u8>,
+    /// The intended scroll per frame, 3 decimals.
+    scroll_dy: Vec<Box<RawValue>>,
+}
+
+impl<'a> HandTruthFile<'a> {
+    /// The truth of `scene`, made by `HandScene::named_with_size(name, seed, …)`.
+    fn new(scene: &HandScene, name: &'a str, seed: u64) -> Self {
+        let n = scene.len();
+        HandTruthFile {
+            common: TruthFile {
+                scene: name,
+                seed,
+                width: scene.width(),
+                height: scene.height(),
+                fps: number(scene.fps().to_string()),
+                tape_size: number(scene.tape_size().to_string()),
+                initial_box: scene.initial_box().into(),
+                truth: (0..n).map(|i| scene.index_truth(i).map(centre)).collect(),
+            },
+            thumb_box: scene.thumb_box().into(),
+            thumb: (0..n).map(|i| scene.thumb_truth(i).map(centre)).collect(),
+            pressed: (0..n).map(|i| scene.pressed(i) as u8).collect(),
+            scroll_dy: (0..n)
+                .map(|i| number(format!("{:.3}", scene.scroll_dy(i))))
+                .collect(),
+        }
+    }
+
+    /// The file's text: the object and a newline.
+    fn to_json(&self) -> Result<String, Error> {
+        json_line(self, self.common.scene)
+    }
+}
+
 impl<'a> TruthFile<'a> {
     /// The truth of `scene`, made by `Scene::named(name, seed)`.
     fn new(scene: &Scene, name: &'a str, seed: u64) -> Self {
-        let centre = |(x, y): (f32, f32)| [number(format!("{x:.3}")), number(format!("{y:.3}"))];
         TruthFile {
             scene: name,
             seed,
@@ -175,11 +307,16 @@ impl<'a> TruthFile<'a> {
 
     /// The file's text: the object and a newline.
     fn to_json(&self) -> Result<String, Error> {
-        let mut json = serde_json::to_string(self)
-            .map_err(|e| Error::Io(format!("cannot write the truth of {}: {e}", self.scene)))?;
-        json.push('\n');
-        Ok(json)
+        json_line(self, self.scene)
     }
+}
+
+/// `truth` of `scene` as a line of JSON.
+fn json_line(truth: &impl Serialize, scene: &str) -> Result<String, Error> {
+    let mut json = serde_json::to_string(truth)
+        .map_err(|e| Error::Io(format!("cannot write the truth of {scene}: {e}")))?;
+    json.push('\n');
+    Ok(json)
 }
 
 /// A JSON number written as `text`, which is a finite number formatted by

@@ -1,0 +1,390 @@
+//! The two-marker scenes' gesture scripts: the index fingertip's path and
+//! the thumb's offset from it, built together frame for frame, with the
+//! frames of every pinch and scroll ([`HAND_FAMILY_NAMES`] says what each
+//! family does).
+
+use super::path::Path;
+use super::random::rng;
+use glam::Vec2;
+use rand::RngExt;
+use rand::rngs::Xoshiro256PlusPlus;
+
+/// The two-marker scenes' script families, in a stable order. Paths are
+/// drawn in design px (the tape 16 px wide, the frame 240 high) and scaled
+/// with the tape, as the single-marker families are; durations are frames
+/// at 30 fps. The thumb's offset from the index tip is in tape widths, in
+/// the finger's frame: along the finger towards the hand, and across it
+/// towards the thumb's side. Open, it is 2.2 along and 2.4 across (a gap of
+/// 3.3 tape widths between the tips), or anywhere from 1.9 to 2.8 along and
+/// 2.0 to 3.0 across for `pointing`; pinched, 0.5 and 0.87 (the tapes
+/// touch, their centres a tape width apart).
+///
+/// * `click`: five moves to random targets (6 to 16 px/frame, a fifth of
+///   them up to 24), each followed by a rest and a quick pinch: closing in
+///   4–6 frames, held 2–6, opening in 4–6. The index tip gives way by 0.3
+///   tape widths towards the thumb while the pinch closes, and back while
+///   it opens.
+/// * `drag`: three drags: a pinch, held 2–4 frames, moved at once 50 to
+///   140 px (5 to 10 px/frame), held 3–6 frames, released.
+/// * `scroll`: three scrolls, the gesture of issue 15's contract: a pinch
+///   held still 11–15 frames (367–500 ms, at least 300), then moved
+///   vertically 40 to 100 px (4 to 8 px/frame), held 2–4 frames, released.
+/// * `near`: five near misses: the thumb comes within 1.8 to 2.4 tape
+///   widths of the index tip (a gap of 0.8 to 1.4 tapes) and goes back,
+///   once in three while the hand moves; never a pinch.
+/// * `occlusion`: three tight pinches in which one marker covers the other
+///   (offset 0.1 along, 0.12 across): closing in 5–7 frames, held 8–16,
+///   opening in 5–7. The thumb is drawn over the finger on odd seeds,
+///   under it on even ones, so that each marker is the hidden one.
+/// * `pointing`: eight moves with rests and no pinch, the thumb wandering
+///   between open poses (for false presses).
+/// * `lookalike`: `click`'s script with three clicks and three plain moves,
+///   and a static object of the thumb tape's colour on the desk, at least
+///   62 px (tape-scaled) from both tips.
+pub const HAND_FAMILY_NAMES: &[&str] = &[
+    "click",
+    "drag",
+    "scroll",
+    "near",
+    "occlusion",
+    "pointing",
+    "lookalike",
+];
+
+/// The thumb's offset when the hand is open, tape widths.
+pub(super) const OPEN: Vec2 = Vec2::new(2.2, 2.4);
+/// The thumb's offset in a pinch: the tapes touch.
+pub(super) const PINCHED: Vec2 = Vec2::new(0.5, 0.87);
+/// The thumb's offset in a tight pinch, one marker over the other.
+pub(super) const OVER: Vec2 = Vec2::new(0.1, 0.12);
+/// How far the index tip gives way towards the thumb as a pinch closes,
+/// tape widths.
+const GIVE: f32 = 0.3;
+
+/// A script family.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum HandFamily {
+    Click,
+    Drag,
+    Scroll,
+    Near,
+    Occlusion,
+    Pointing,
+    Lookalike,
+}
+
+/// A script: both paths and the truth of the gestures.
+#[derive(Debug, Clone)]
+pub(super) struct Script {
+    /// The index fingertip's path, design px.
+    pub(super) index: Path,
+    /// The thumb's offset from the index tip, tape widths.
+    pub(super) thumb: Path,
+    /// Times (frames) at which each pinch begins (the tapes touch) and
+    /// ends (they start to part).
+    pub(super) presses: Vec<(f32, f32)>,
+    /// Times between which a pinch is moved to scroll.
+    pub(super) scrolls: Vec<(f32, f32)>,
+    /// The thumb's side of the finger, ±1.
+    pub(super) side: f32,
+}
+
+/// Where the index tip may go, design px.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct HandStage {
+    lo: Vec2,
+    hi: Vec2,
+}
+
+impl HandStage {
+    /// The stage of a frame `frame` design px large, keeping room on the
+    /// right for a look-alike if `room_right`.
+    pub(super) fn new(frame: Vec2, room_right: bool) -> HandStage {
+        let right = if room_right {
+            0.62 * frame.x
+        } else {
+            frame.x - 50.0
+        };
+        HandStage {
+            lo: Vec2::new(50.0, 35.0),
+            hi: Vec2::new(right, (frame.y - 90.0).max(60.0)),
+        }
+    }
+
+    fn random_point(&self, r: &mut Xoshiro256PlusPlus) -> Vec2 {
+        Vec2::new(
+            r.random_range(self.lo.x..=self.hi.x),
+            r.random_range(self.lo.y..=self.hi.y),
+        )
+    }
+
+    /// A target 40 to 160 px from `from`.
+    fn target(&self, r: &mut Xoshiro256PlusPlus, from: Vec2) -> Vec2 {
+        for _ in 0..50 {
+            let p = self.random_point(r);
+            let d = (p - from).length();
+            if (40.0..=160.0).contains(&d) {
+                return p;
+            }
+        }
+        self.random_point(r)
+    }
+}
+
+impl Script {
+    fn new(start: Vec2, side: f32) -> Script {
+        Script {
+            index: Path::new(start.into()),
+            thumb: Path::new(OPEN.into()),
+            presses: Vec::new(),
+            scrolls: Vec::new(),
+            side,
+        }
+    }
+
+    fn time(&self) -> f32 {
+        self.index.duration()
+    }
+
+    fn tip(&self) -> Vec2 {
+        self.index.end_point()
+    }
+
+    /// Both rest.
+    fn rest(mut self, frames: f32) -> Script {
+        self.index = self.index.pause(frames);
+        self.thumb = self.thumb.pause(frames);
+        self
+    }
+
+    /// The index tip moves to `to` (the thumb keeps its offset).
+    fn move_to(mut self, to: Vec2, frames: f32) -> Script {
+        self.index = self.index.line_to(to.into(), frames);
+        self.thumb = self.thumb.pause(frames);
+        self
+    }
+
+    /// The thumb moves to `offset` while the index tip moves by `shift`.
+    fn thumb_to(mut self, offset: Vec2, shift: Vec2, frames: f32) -> Script {
+        let to = self.tip() + shift;
+        self.index = self.index.line_to(to.into(), frames);
+        self.thumb = self.thumb.line_to(offset.into(), frames);
+        self
+    }
+
+    /// The index tip's give towards the thumb, design px (the finger
+    /// pointing up, the thumb's side is to the left for side +1).
+    fn give(&self) -> Vec2 {
+        Vec2::new(-self.side, 0.3) * (GIVE * 16.0)
+    }
+
+    /// A pinch closes onto `offset` in `close` frames; it is pressed from
+    /// then on.
+    fn close(self, offset: Vec2, close: f32) -> Script {
+        let give = self.give();
+        let mut s = self.thumb_to(offset, give, close);
+        s.presses.push((s.time(), f32::INFINITY));
+        s
+    }
+
+    /// The pinch opens to `offset` in `open` frames; it is released from
+    /// the start.
+    fn open(mut self, offset: Vec2, open: f32) -> Script {
+        if let Some(p) = self.presses.last_mut() {
+            p.1 = self.index.duration();
+        }
+        let give = -self.give();
+        self.thumb_to(offset, give, open)
+    }
+
+    /// A scroll: the pinched hand moves vertically by `dy` in `frames`.
+    fn scroll(self, dy: f32, frames: f32) -> Script {
+        let t0 = self.time();
+        let to = self.tip() + Vec2::new(0.0, dy);
+        let mut s = self.move_to(to, frames);
+        s.scrolls.push((t0, s.time()));
+        s
+    }
+}
+
+/// Frames of a minimum-jerk move of `len` px peaking at `peak` px/frame.
+fn frames_for(len: f32, peak: f32) -> f32 {
+    (1.875 * len / peak).max(4.0)
+}
+
+/// A move to a new target at a pointing speed.
+fn point(r: &mut Xoshiro256PlusPlus, s: Script, st: &HandStage) -> Script {
+    let to = st.target(r, s.tip());
+    let peak = if r.random_bool(0.2) {
+        r.random_range(16.0..24.0)
+    } else {
+        r.random_range(6.0..16.0)
+    };
+    let frames = frames_for((to - s.tip()).length(), peak);
+    s.move_to(to, frames)
+}
+
+fn click(r: &mut Xoshiro256PlusPlus, s: Script) -> Script {
+    let s = s.close(PINCHED, r.random_range(4.0..=6.0));
+    let s = s.rest(r.random_range(2.0..=6.0));
+    s.open(OPEN, r.random_range(4.0..=6.0))
+}
+
+fn clicks(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage, n: usize) -> Script {
+    for _ in 0..n {
+        s = point(r, s, st).rest(r.random_range(6.0..=12.0));
+        s = click(r, s).rest(r.random_range(4.0..=10.0));
+    }
+    s
+}
+
+fn drags(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script {
+    for _ in 0..3 {
+        s = point(r, s, st).rest(r.random_range(6.0..=10.0));
+        s = s.close(PINCHED, r.random_range(4.0..=6.0));
+        s = s.rest(r.random_range(2.0..=4.0));
+        let mut to = st.target(r, s.tip());
+        let far = to - s.tip();
+        if far.length() > 140.0 {
+            to = s.tip() + far * (140.0 / far.length());
+        }
+        let frames = frames_for((to - s.tip()).length(), r.random_range(5.0..10.0));
+        s = s.move_to(to, frames).rest(r.random_range(3.0..=6.0));
+        s = s
+            .open(OPEN, r.random_range(4.0..=6.0))
+            .rest(r.random_range(6.0..=10.0));
+    }
+    s
+}
+
+fn scrolls(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script {
+    for _ in 0..3 {
+        s = point(r, s, st).rest(r.random_range(6.0..=10.0));
+        s = s.close(PINCHED, r.random_range(4.0..=6.0));
+        s = s.rest(r.random_range(11.0..=15.0));
+        let len = r.random_range(40.0..100.0f32);
+        let (up, down) = (s.tip().y - st.lo.y, st.hi.y - s.tip().y);
+        let dy = if up >= down {
+            -len.min(up)
+        } else {
+            len.min(down)
+        };
+        let frames = frames_for(dy.abs(), r.random_range(4.0..8.0));
+        s = s.scroll(dy, frames).rest(r.random_range(2.0..=4.0));
+        s = s
+            .open(OPEN, r.random_range(4.0..=6.0))
+            .rest(r.random_range(6.0..=10.0));
+    }
+    s
+}
+
+fn near_misses(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script {
+    for k in 0..5 {
+        s = point(r, s, st).rest(r.random_range(6.0..=12.0));
+        let near = PINCHED.normalize() * r.random_range(1.8..2.4);
+        s = s.thumb_to(near, Vec2::ZERO, r.random_range(4.0..=6.0));
+        s = if k % 3 == 2 {
+            point(r, s, st)
+        } else {
+            s.rest(r.random_range(3.0..=8.0))
+        };
+        s = s.thumb_to(OPEN, Vec2::ZERO, r.random_range(4.0..=6.0));
+        s = s.rest(r.random_range(4.0..=10.0));
+    }
+    s
+}
+
+fn occlusions(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script {
+    for _ in 0..3 {
+        s = point(r, s, st).rest(r.random_range(6.0..=10.0));
+        s = s.close(OVER, r.random_range(5.0..=7.0));
+        s = s.rest(r.random_range(8.0..=16.0));
+        s = s
+            .open(OPEN, r.random_range(5.0..=7.0))
+            .rest(r.random_range(8.0..=12.0));
+    }
+    s
+}
+
+fn pointing(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage, n: usize) -> Script {
+    for _ in 0..n {
+        let open = Vec2::new(r.random_range(1.9..2.8), r.random_range(2.0..3.0));
+        let to = st.target(r, s.tip());
+        let frames = frames_for((to - s.tip()).length(), r.random_range(6.0..18.0));
+        s.index = s.index.line_to(to.into(), frames);
+        s.thumb = s.thumb.line_to(open.into(), frames);
+        s = s.rest(r.random_range(5.0..=15.0));
+    }
+    s
+}
+
+impl HandFamily {
+    /// The family called `name` (one of [`HAND_FAMILY_NAMES`]).
+    pub(super) fn from_name(name: &str) -> Option<HandFamily> {
+        let all = [
+            HandFamily::Click,
+            HandFamily::Drag,
+            HandFamily::Scroll,
+            HandFamily::Near,
+            HandFamily::Occlusion,
+            HandFamily::Pointing,
+            HandFamily::Lookalike,
+        ];
+        HAND_FAMILY_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| all[i])
+    }
+
+    /// The family's script for `seed` on `stage`, in design px.
+    pub(super) fn script(self, seed: u64, stage: &HandStage) -> Script {
+        let mut r = rng(seed, 0x4841_4E00 + self as u64);
+        let side = if r.random_bool(0.5) { 1.0 } else { -1.0 };
+        let start = stage.random_point(&mut r);
+        let s = Script::new(start, side).rest(r.random_range(8.0..=12.0));
+        let r = &mut r;
+        let s = match self {
+            HandFamily::Click => clicks(r, s, stage, 5),
+            HandFamily::Drag => drags(r, s, stage),
+            HandFamily::Scroll => scrolls(r, s, stage),
+            HandFamily::Near => near_misses(r, s, stage),
+            HandFamily::Occlusion => occlusions(r, s, stage),
+            HandFamily::Pointing => pointing(r, s, stage, 8),
+            HandFamily::Lookalike => {
+                let s = clicks(r, s, stage, 3);
+                pointing(r, s, stage, 3)
+            }
+        };
+        s.rest(r.random_range(8.0..=12.0))
+    }
+
+    /// Whether the thumb is drawn over the finger.
+    pub(super) fn thumb_on_top(self, seed: u64) -> bool {
+        self != HandFamily::Occlusion || seed % 2 == 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn both_paths_last_as_long_and_presses_are_ordered() {
+        let st = HandStage::new(Vec2::new(352.0, 240.0), false);
+        for name in HAND_FAMILY_NAMES {
+            let f = HandFamily::from_name(name).unwrap();
+            for seed in 1..=4 {
+                let s = f.script(seed, &st);
+                assert_eq!(s.index.duration(), s.thumb.duration(), "{name}");
+                assert!(s.index.duration() > 150.0, "{name}: {}", s.index.duration());
+                for &(a, b) in &s.presses {
+                    assert!(a < b && b.is_finite(), "{name}: {a} {b}");
+                }
+                let pinches = matches!(name, &"near" | &"pointing");
+                assert_eq!(s.presses.is_empty(), pinches, "{name}");
+                assert_eq!(!s.scrolls.is_empty(), *name == "scroll", "{name}");
+            }
+        }
+        assert_eq!(HandFamily::from_name("nope"), None);
+    }
+}

@@ -1,0 +1,80 @@
+//! [`HandConfig`]: everything a [`HandTracker`](super::HandTracker) can be
+//! told.
+
+use crate::error::{Error, check_range};
+use crate::tracking::{MarkerColor, TrackerConfig};
+
+/// Seed of the thumb's particle filter by default (the index keeps
+/// [`TrackerConfig::default`]'s, so that one marker tracks as [`Tracker`]
+/// does).
+///
+/// [`Tracker`]: crate::Tracker
+pub const THUMB_SEED: u64 = 0x7407_b5ee;
+
+/// Everything a [`HandTracker`](super::HandTracker) can be told.
+/// `HandConfig::default()`: both markers tracked by the default tracker
+/// (the thumb's filter with its own seed), the thumb's tape blue, and the
+/// markers kept apart with the weight the tune side chose
+/// (`docs/method.md`).
+///
+/// ```
+/// use finger_mouse::tracking::MarkerColor;
+/// use finger_mouse::HandConfig;
+/// let c = HandConfig { thumb_color: MarkerColor::GREEN, ..HandConfig::default() };
+/// assert!(c.validate().is_ok());
+/// assert_ne!(c.index.seed, c.thumb.seed);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandConfig {
+    /// The index fingertip's tracker (the pointer).
+    pub index: TrackerConfig,
+    /// The thumb tip's tracker.
+    pub thumb: TrackerConfig,
+    /// The thumb tape's colour, by which the thumb is found when no box is
+    /// given (default [`MarkerColor::BLUE`]). A box given for the thumb
+    /// makes its reference model the box's histogram, whatever this says.
+    pub thumb_color: MarkerColor,
+    /// How hard each marker's particles are kept off the other's window, in
+    /// units of λ (0–10, default 1): a particle whose window overlaps the
+    /// other's by more than 35 % loses up to `keep_apart · λ` of its
+    /// log-likelihood, and a re-acquisition there is refused. Only a
+    /// marker that is seen (not lost) keeps the other off.
+    pub keep_apart: f32,
+}
+
+impl Default for HandConfig {
+    fn default() -> Self {
+        HandConfig {
+            index: TrackerConfig::default(),
+            thumb: TrackerConfig {
+                seed: THUMB_SEED,
+                ..TrackerConfig::default()
+            },
+            thumb_color: MarkerColor::BLUE,
+            keep_apart: 1.0,
+        }
+    }
+}
+
+impl HandConfig {
+    /// Checks every field.
+    ///
+    /// # Errors
+    ///
+    /// [`TrackerConfig::validate`]'s for each tracker,
+    /// [`MarkerColor::validate`]'s, and [`Error::InvalidParameter`] for
+    /// `keepApart` outside 0–10.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.index.validate()?;
+        self.thumb.validate()?;
+        self.thumb_color.validate()?;
+        check_range(
+            "keepApart",
+            self.keep_apart,
+            0.0,
+            10.0,
+            "a number from 0 to 10",
+        )?;
+        Ok(())
+    }
+}

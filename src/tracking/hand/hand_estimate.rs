@@ -1,0 +1,42 @@
+//! [`HandEstimate`]: the [`HandTracker`](super::HandTracker)'s answer for
+//! one frame.
+
+use crate::tracking::Estimate;
+
+/// Both tips in one frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandEstimate {
+    /// The index fingertip (the pointer), as [`Tracker::track`] gives it.
+    ///
+    /// [`Tracker::track`]: crate::Tracker::track
+    pub index: Estimate,
+    /// The thumb tip; `None` while the thumb has never been found.
+    /// [`Estimate::lost`] while it is hidden or out of view: its `x, y`
+    /// then hold its last good position.
+    pub thumb: Option<Estimate>,
+    /// The index marker's window width, camera px: the size a pinch
+    /// threshold is a fraction of.
+    pub index_size: f32,
+    /// The thumb marker's window width, camera px (0 while the thumb has
+    /// never been found).
+    pub thumb_size: f32,
+}
+
+impl HandEstimate {
+    /// The distance between the tips, camera px, when both are seen
+    /// (neither lost).
+    ///
+    /// ```
+    /// use finger_mouse::{Estimate, HandEstimate};
+    /// let tip = |x: f32, y: f32| Estimate {
+    ///     x, y, vx: 0.0, vy: 0.0, confidence: 0.9, n_eff: 50.0, lost: false, reacquired: false,
+    /// };
+    /// let e = HandEstimate { index: tip(10.0, 10.0), thumb: Some(tip(13.0, 14.0)), index_size: 18.0, thumb_size: 18.0 };
+    /// assert_eq!(e.tip_distance(), Some(5.0));
+    /// ```
+    pub fn tip_distance(&self) -> Option<f32> {
+        let thumb = self.thumb.filter(|t| !t.lost)?;
+        (!self.index.lost)
+            .then(|| crate::tracking::length(self.index.position() - thumb.position()))
+    }
+}
