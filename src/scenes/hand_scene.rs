@@ -356,15 +356,8 @@ impl HandScene {
     /// The thumb's starting window: a square `ceil(tape_size) + 2` px wide
     /// centred on its truth in frame 0 (inside the frame).
     pub fn thumb_box(&self) -> Rect {
-        let side = self.initial_box().width;
-        let c = self.thumb_truth[0].unwrap_or(self.thumb_tips[0]);
-        let r = Rect::centered(c.x, c.y, side, side);
-        Rect::new(
-            r.x.clamp(0, (self.width() - side) as i32),
-            r.y.clamp(0, (self.height() - side) as i32),
-            side,
-            side,
-        )
+        self.scene
+            .box_around(self.thumb_truth[0].unwrap_or(self.thumb_tips[0]))
     }
 
     /// The bounding box of the look-alike of the thumb's colour, if the

@@ -238,30 +238,38 @@ fn clicks(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage, n: usize) -
     s
 }
 
+/// A move to a new target, a rest, and a pinch held still for `hold`
+/// frames.
+fn pinch_there(r: &mut Xoshiro256PlusPlus, s: Script, st: &HandStage, hold: (f32, f32)) -> Script {
+    let s = point(r, s, st).rest(r.random_range(6.0..=10.0));
+    let s = s.close(PINCHED, r.random_range(4.0..=6.0));
+    s.rest(r.random_range(hold.0..=hold.1))
+}
+
+/// A rest while pinched, the release and a rest.
+fn release(r: &mut Xoshiro256PlusPlus, s: Script, hold: (f32, f32)) -> Script {
+    let s = s.rest(r.random_range(hold.0..=hold.1));
+    s.open(OPEN, r.random_range(4.0..=6.0))
+        .rest(r.random_range(6.0..=10.0))
+}
+
 fn drags(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script {
     for _ in 0..3 {
-        s = point(r, s, st).rest(r.random_range(6.0..=10.0));
-        s = s.close(PINCHED, r.random_range(4.0..=6.0));
-        s = s.rest(r.random_range(2.0..=4.0));
+        s = pinch_there(r, s, st, (2.0, 4.0));
         let mut to = st.target(r, s.tip());
         let far = to - s.tip();
         if far.length() > 140.0 {
             to = s.tip() + far * (140.0 / far.length());
         }
         let frames = frames_for((to - s.tip()).length(), r.random_range(5.0..10.0));
-        s = s.move_to(to, frames).rest(r.random_range(3.0..=6.0));
-        s = s
-            .open(OPEN, r.random_range(4.0..=6.0))
-            .rest(r.random_range(6.0..=10.0));
+        s = release(r, s.move_to(to, frames), (3.0, 6.0));
     }
     s
 }
 
 fn scrolls(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script {
     for _ in 0..3 {
-        s = point(r, s, st).rest(r.random_range(6.0..=10.0));
-        s = s.close(PINCHED, r.random_range(4.0..=6.0));
-        s = s.rest(r.random_range(11.0..=15.0));
+        s = pinch_there(r, s, st, (11.0, 15.0));
         let len = r.random_range(40.0..100.0f32);
         let (up, down) = (s.tip().y - st.lo.y, st.hi.y - s.tip().y);
         let dy = if up >= down {
@@ -270,10 +278,7 @@ fn scrolls(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script 
             len.min(down)
         };
         let frames = frames_for(dy.abs(), r.random_range(4.0..8.0));
-        s = s.scroll(dy, frames).rest(r.random_range(2.0..=4.0));
-        s = s
-            .open(OPEN, r.random_range(4.0..=6.0))
-            .rest(r.random_range(6.0..=10.0));
+        s = release(r, s.scroll(dy, frames), (2.0, 4.0));
     }
     s
 }

@@ -306,8 +306,13 @@ impl Scene {
     /// The starting window: a square `ceil(tape_size) + 2` pixels wide,
     /// centred on `truth(0)` (moved inside the frame if needed).
     pub fn initial_box(&self) -> Rect {
+        self.box_around(self.truth[0].unwrap_or(self.tips[0]))
+    }
+
+    /// A square `ceil(tape_size) + 2` pixels wide centred on `c`, moved
+    /// inside the frame if needed.
+    pub(super) fn box_around(&self, c: Vec2) -> Rect {
         let side = (self.config.tape_size.ceil() as u32 + 2).min(self.width().min(self.height()));
-        let c = self.truth[0].unwrap_or(self.tips[0]);
         let r = Rect::centered(c.x, c.y, side, side);
         Rect::new(
             r.x.clamp(0, (self.width() - side) as i32),

@@ -40,6 +40,13 @@ pub struct HandConfig {
     /// log-likelihood, and a re-acquisition there is refused. Only a
     /// marker that is seen (not lost) keeps the other off.
     pub keep_apart: f32,
+    /// While the thumb has never been found, it is looked for on every
+    /// `find_thumb_every`-th frame (1–1000, default 8: within 0.27 s at
+    /// 30 fps). The marker finder reads the whole frame (about 1.5 ms at
+    /// 640×480, 80 times the index's own tracking), and
+    /// [`HandTracker::next_region`](super::HandTracker::next_region) is the
+    /// whole frame only before the frames it runs on.
+    pub find_thumb_every: u32,
 }
 
 impl Default for HandConfig {
@@ -52,6 +59,7 @@ impl Default for HandConfig {
             },
             thumb_color: MarkerColor::BLUE,
             keep_apart: 1.0,
+            find_thumb_every: 8,
         }
     }
 }
@@ -63,7 +71,7 @@ impl HandConfig {
     ///
     /// [`TrackerConfig::validate`]'s for each tracker,
     /// [`MarkerColor::validate`]'s, and [`Error::InvalidParameter`] for
-    /// `keepApart` outside 0–10.
+    /// `keepApart` outside 0–10 or `findThumbEvery` outside 1–1000.
     pub fn validate(&self) -> Result<(), Error> {
         self.index.validate()?;
         self.thumb.validate()?;
@@ -75,6 +83,13 @@ impl HandConfig {
             10.0,
             "a number from 0 to 10",
         )?;
+        if !(1..=1000).contains(&self.find_thumb_every) {
+            return Err(Error::InvalidParameter {
+                name: "findThumbEvery",
+                expected: "a whole number from 1 to 1000",
+                value: self.find_thumb_every.to_string(),
+            });
+        }
         Ok(())
     }
 }

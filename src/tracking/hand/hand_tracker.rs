@@ -23,7 +23,8 @@ use glam::Vec2;
 /// good position and found again by its own colour, never by the other's,
 /// so the two never swap.
 ///
-/// Without a thumb box the thumb is searched for on every frame with a
+/// Without a thumb box the thumb is looked for in the first frame, and
+/// then on every [`HandConfig::find_thumb_every`]-th, with a
 /// [`MarkerFinder`] for [`HandConfig::thumb_color`] (a region that skin
 /// touches, not on the index's window) until it is found; until then
 /// [`HandEstimate::thumb`] is `None` and the index tracks exactly as a
@@ -56,6 +57,8 @@ pub struct HandTracker {
     thumb: Option<Tracker>,
     /// Looks for the thumb while it has never been found.
     finder: MarkerFinder,
+    /// Frames tracked since the thumb was last looked for.
+    since_search: u32,
 }
 
 impl HandTracker {
@@ -84,6 +87,7 @@ impl HandTracker {
             index,
             thumb,
             finder,
+            since_search: 0,
         };
         if hand.thumb.is_none() {
             hand.find_thumb(first);
@@ -128,18 +132,26 @@ impl HandTracker {
                 let index_out = (!index.lost).then(|| keep_out_of(&self.index, self.config));
                 thumb.track_keeping_out(frame, index_out)?;
             }
-            None => self.find_thumb(frame),
+            None => {
+                self.since_search += 1;
+                if self.since_search >= self.config.find_thumb_every {
+                    self.since_search = 0;
+                    self.find_thumb(frame);
+                }
+            }
         }
         Ok(self.estimate(index))
     }
 
     /// The pixels the next [`track`](Self::track) will read: the box around
-    /// both trackers' [`Tracker::next_region`]s; the whole frame while the
-    /// thumb has never been found.
+    /// both trackers' [`Tracker::next_region`]s; while the thumb has never
+    /// been found, the whole frame before a frame on which it is looked
+    /// for, and the index's region before the others.
     pub fn next_region(&self) -> Rect {
         let (w, h) = self.index.frame_size();
         match &self.thumb {
-            None => Rect::new(0, 0, w, h),
+            None if self.since_search + 1 >= self.config.find_thumb_every => Rect::new(0, 0, w, h),
+            None => self.index.next_region(),
             Some(thumb) => bounding_box(self.index.next_region(), thumb.next_region()),
         }
     }

@@ -11,6 +11,17 @@ fn rgba_for(w: u32, h: u32) -> Vec<u8> {
     vec![0u8; (w * h * 4) as usize]
 }
 
+/// Only `region` of the `w`-wide frame `px`, the rest a fixed grey.
+fn only(px: &[u8], w: u32, region: Rect) -> Vec<u8> {
+    let mut partial = vec![0x55u8; px.len()];
+    for y in region.y..region.y + region.height as i32 {
+        let row = (y as usize * w as usize + region.x as usize) * 4;
+        let len = region.width as usize * 4;
+        partial[row..row + len].copy_from_slice(&px[row..row + len]);
+    }
+    partial
+}
+
 #[test]
 fn without_a_thumb_the_index_tracks_as_tracker_does_bit_for_bit() {
     for name in ["518", "distractor", "exit-reenter", "blur-fast"] {
@@ -33,8 +44,47 @@ fn without_a_thumb_the_index_tracks_as_tracker_does_bit_for_bit() {
                 "{name} frame {i}: no blue in a one-marker scene"
             );
         }
-        assert_eq!(hand.next_region(), Rect::new(0, 0, w, h));
     }
+}
+
+#[test]
+fn track_reads_only_the_next_region() {
+    for (name, thumb_box) in [("click/clean", false), ("occlusion/blur", true)] {
+        let s = HandScene::named(name, 2).unwrap();
+        let (w, h) = (s.width(), s.height());
+        let mut px = rgba_for(w, h);
+        s.render_mut(0, &mut px).unwrap();
+        let first = Frame::new(&px, w, h).unwrap();
+        let thumb = thumb_box.then(|| s.thumb_box());
+        let config = HandConfig::default();
+        let mut hand = HandTracker::new(&first, s.initial_box(), thumb, config).unwrap();
+        let mut twin = hand.clone();
+        let mut partial_frames = 0;
+        for i in 1..s.len() {
+            s.render_mut(i, &mut px).unwrap();
+            let region = twin.next_region();
+            partial_frames += (region != Rect::new(0, 0, w, h)) as usize;
+            let part = only(&px, w, region);
+            let e = hand.track(&Frame::new(&px, w, h).unwrap()).unwrap();
+            let t = twin.track(&Frame::new(&part, w, h).unwrap()).unwrap();
+            assert_eq!(e, t, "{name} frame {i}");
+        }
+        assert!(partial_frames > s.len() / 2, "{name}: {partial_frames}");
+    }
+    // No thumb in view: the whole frame only before the finder's frames.
+    let s = Scene::named("518", 1).unwrap();
+    let (w, h) = (s.width(), s.height());
+    let mut px = rgba_for(w, h);
+    s.render_mut(0, &mut px).unwrap();
+    let f = Frame::new(&px, w, h).unwrap();
+    let mut hand = HandTracker::new(&f, s.initial_box(), None, HandConfig::default()).unwrap();
+    let whole = (1..33)
+        .filter(|_| {
+            hand.track(&f).unwrap();
+            hand.next_region() == Rect::new(0, 0, w, h)
+        })
+        .count();
+    assert_eq!(whole, 4, "one frame in 8");
 }
 
 /// Mean error of both tips over the frames where each is seen and tracked

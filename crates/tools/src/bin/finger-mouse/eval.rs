@@ -2,13 +2,17 @@
 //! [--redetect]`: the trackers' error table (px) per scene, as Markdown, from
 //! [`finger_mouse_tools::eval`]; with `--split`, one table over a side of the
 //! held-out evaluation ([`Split`]): a row per scene and frame size, a column
-//! per tracker.
+//! per tracker. `finger-mouse eval --hand --split tune|report [--seeds K]
+//! [--thumb-box] [--keep-apart W]`: the two-marker tracker
+//! ([`finger_mouse::HandTracker`]) on the side's two-marker scenes
+//! ([`finger_mouse_tools::eval::hand`]), a row per scene and size.
 
 use crate::CliError;
 use crate::flags;
 use finger_mouse::scenes::{SCENE_NAMES, Split};
 use finger_mouse::tracking::tracker::METHOD_NAMES;
-use finger_mouse::{Method, TrackerConfig};
+use finger_mouse::{HandConfig, Method, TrackerConfig};
+use finger_mouse_tools::eval::hand::{HandSummary, ThumbStart, evaluate_hand};
 use finger_mouse_tools::eval::{Summary, evaluate, evaluate_with};
 use lexopt::Parser;
 use std::io::Write;
@@ -25,6 +29,10 @@ struct Options {
     /// centring, refinement) on for every particle filter; off, they run as
     /// published ([`TrackerConfig::published`]).
     redetect: bool,
+    /// `--hand`: the two-marker tracker on the split's two-marker scenes,
+    /// with `--thumb-box` (start the thumb from its box) and
+    /// `--keep-apart W` ([`HandConfig::keep_apart`]).
+    hand: Option<(ThumbStart, HandConfig)>,
 }
 
 /// The scenes of an evaluation.
@@ -45,6 +53,9 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let rows = rows(options.redetect);
     let out = std::io::stdout();
     let mut out = out.lock();
+    if let (What::Split(split), Some(hand)) = (&options.what, options.hand) {
+        return run_hand_split(&mut out, *split, options.seeds, hand);
+    }
     let scenes = match options.what {
         What::Split(split) => return run_split(&mut out, split, &options, &rows),
         What::Scenes(scenes) => scenes,
@@ -79,8 +90,12 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
 fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut all, mut seeds, mut redetect) = (None, false, None, false);
     let mut split = None;
+    let (mut hand, mut thumb_box, mut keep_apart) = (false, false, None);
     while let Some(flag) = flags::next(parser)? {
         match flag.as_str() {
+            "hand" => flags::switch("hand", &mut hand)?,
+            "thumb-box" => flags::switch("thumb-box", &mut thumb_box)?,
+            "keep-apart" => flags::number(parser, "keep-apart", &mut keep_apart)?,
             "scene" => flags::value(parser, "scene", &mut scene)?,
             "all" => flags::switch("all", &mut all)?,
             "split" => flags::parsed(parser, "split", &mut split, |name| {
@@ -118,11 +133,109 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
             flags::seed_count(seeds, 10)?,
         ),
     };
+    if (thumb_box || keep_apart.is_some()) && !hand {
+        return Err(CliError::usage(
+            "--thumb-box and --keep-apart go with --hand",
+        ));
+    }
+    if hand && (!matches!(what, What::Split(_)) || redetect) {
+        return Err(CliError::usage(
+            "--hand goes with --split, without --redetect",
+        ));
+    }
+    let start = if thumb_box {
+        ThumbStart::Box
+    } else {
+        ThumbStart::Found
+    };
+    let config = HandConfig {
+        keep_apart: keep_apart.unwrap_or(HandConfig::default().keep_apart),
+        ..HandConfig::default()
+    };
+    config.validate()?;
     Ok(Options {
         what,
         seeds,
         redetect,
+        hand: hand.then_some((start, config)),
     })
+}
+
+/// Prints the two-marker table of a side: a row per scene and size, each
+/// tip's mean error / % of frames more than 10 px off, the thumb's visible
+/// frames reported lost, the reappearances of a hidden tip (mean frames to
+/// be back within 5 px / never of all), the swaps, and the cost of a frame.
+fn run_hand_split(
+    out: &mut impl Write,
+    split: Split,
+    seeds: u64,
+    (start, config): (ThumbStart, HandConfig),
+) -> Result<(), CliError> {
+    let seeds: Vec<u64> = split.seeds().take(seeds as usize).collect();
+    let (first, last) = (seeds[0], seeds[seeds.len() - 1]);
+    let how = match start {
+        ThumbStart::Box => "from its box",
+        ThumbStart::Found => "found by its colour (blue)",
+    };
+    writeln!(
+        out,
+        "Two markers, {} side: mean error in px / % of frames > 10 px off per tip, pooled \
+         over seeds {first}–{last}; the thumb {how}; keep-apart {}.\n",
+        split.name(),
+        config.keep_apart
+    )?;
+    writeln!(
+        out,
+        "| scene | size | index | thumb | thumb lost % | reappearances (frames / never of all) | swaps | µs/frame |"
+    )?;
+    writeln!(out, "|---|---|---:|---:|---:|---|---:|---:|")?;
+    let start_time = Instant::now();
+    let mut total = (0.0f32, 0.0f32, 0usize);
+    let cases = split.hand_cases();
+    for case in &cases {
+        let s = evaluate_hand(|seed| case.hand_scene(seed), config, &seeds, start)?;
+        total.0 += s.index.mean;
+        total.1 += s.thumb.mean;
+        total.2 += s.swaps;
+        let size = format!("{}×{}", case.width, case.height);
+        writeln!(out, "| {} | {size} | {} |", case.scene, hand_cells(&s))?;
+        out.flush()?;
+    }
+    let n = cases.len() as f32;
+    writeln!(
+        out,
+        "| mean of the rows | | {:.2} | {:.2} | | | {} (total) | |",
+        total.0 / n,
+        total.1 / n,
+        total.2
+    )?;
+    writeln!(out, "\n({:.0} s)", start_time.elapsed().as_secs_f64())?;
+    Ok(())
+}
+
+/// The cells of a two-marker row after the scene and size.
+fn hand_cells(s: &HandSummary) -> String {
+    let events = s.index.events + s.thumb.events;
+    let never = s.index.never_recovered + s.thumb.never_recovered;
+    let recovered = (events - never) as f32;
+    let frames = [s.index, s.thumb]
+        .iter()
+        .filter(|t| !t.recovery_frames.is_nan())
+        .map(|t| t.recovery_frames * (t.events - t.never_recovered) as f32)
+        .sum::<f32>();
+    let reappear = if events == 0 {
+        "–".to_string()
+    } else {
+        format!("{:.1} / {never} of {events}", frames / recovered.max(1.0))
+    };
+    format!(
+        "{} | {} | {:.1} | {reappear} | {} | {:.0}",
+        s.index.mean_and_off(),
+        s.thumb.mean_and_off(),
+        s.thumb.lost_visible_percent,
+        s.swaps,
+        s.index.us_per_frame
+    )
 }
 
 /// Prints the table of a side of the held-out split: a row per scene and
@@ -250,5 +363,17 @@ mod tests {
         let o = options(&[]).unwrap();
         assert!(matches!(o.what, What::Scenes(ref s) if s.len() == SCENE_NAMES.len()));
         assert_eq!(o.seeds, 10);
+    }
+
+    #[test]
+    fn hand_goes_with_a_split() {
+        let o = options(&["--hand", "--split", "tune", "--keep-apart", "2"]).unwrap();
+        let (start, config) = o.hand.unwrap();
+        assert_eq!((start, config.keep_apart), (ThumbStart::Found, 2.0));
+        let o = options(&["--hand", "--thumb-box", "--split", "report"]).unwrap();
+        assert_eq!(o.hand.unwrap().0, ThumbStart::Box);
+        assert!(usage(&["--hand", "--scene", "518"]).contains("--split"));
+        assert!(usage(&["--thumb-box", "--split", "tune"]).contains("--hand"));
+        assert!(options(&["--hand", "--split", "tune", "--keep-apart", "-1"]).is_err());
     }
 }

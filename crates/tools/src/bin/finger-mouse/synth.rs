@@ -262,17 +262,15 @@ impl<'a> HandTruthFile<'a> {
     /// The truth of `scene`, made by `HandScene::named_with_size(name, seed, …)`.
     fn new(scene: &HandScene, name: &'a str, seed: u64) -> Self {
         let n = scene.len();
+        let clip = Clip {
+            size: (scene.width(), scene.height()),
+            fps: scene.fps(),
+            tape_size: scene.tape_size(),
+            initial_box: scene.initial_box(),
+        };
+        let truth = (0..n).map(|i| scene.index_truth(i).map(centre)).collect();
         HandTruthFile {
-            common: TruthFile {
-                scene: name,
-                seed,
-                width: scene.width(),
-                height: scene.height(),
-                fps: number(scene.fps().to_string()),
-                tape_size: number(scene.tape_size().to_string()),
-                initial_box: scene.initial_box().into(),
-                truth: (0..n).map(|i| scene.index_truth(i).map(centre)).collect(),
-            },
+            common: TruthFile::of(name, seed, clip, truth),
             thumb_box: scene.thumb_box().into(),
             thumb: (0..n).map(|i| scene.thumb_truth(i).map(centre)).collect(),
             pressed: (0..n).map(|i| scene.pressed(i) as u8).collect(),
@@ -288,20 +286,40 @@ impl<'a> HandTruthFile<'a> {
     }
 }
 
+/// What a truth file says of a clip besides its truth.
+struct Clip {
+    size: (u32, u32),
+    fps: f32,
+    tape_size: f32,
+    initial_box: Rect,
+}
+
 impl<'a> TruthFile<'a> {
     /// The truth of `scene`, made by `Scene::named(name, seed)`.
     fn new(scene: &Scene, name: &'a str, seed: u64) -> Self {
+        let clip = Clip {
+            size: (scene.width(), scene.height()),
+            fps: scene.fps(),
+            tape_size: scene.tape_size(),
+            initial_box: scene.initial_box(),
+        };
+        let truth = (0..scene.len())
+            .map(|i| scene.truth(i).map(centre))
+            .collect();
+        TruthFile::of(name, seed, clip, truth)
+    }
+
+    /// The file of the clip `name` with `seed`.
+    fn of(name: &'a str, seed: u64, clip: Clip, truth: Vec<Option<[Box<RawValue>; 2]>>) -> Self {
         TruthFile {
             scene: name,
             seed,
-            width: scene.width(),
-            height: scene.height(),
-            fps: number(scene.fps().to_string()),
-            tape_size: number(scene.tape_size().to_string()),
-            initial_box: scene.initial_box().into(),
-            truth: (0..scene.len())
-                .map(|i| scene.truth(i).map(centre))
-                .collect(),
+            width: clip.size.0,
+            height: clip.size.1,
+            fps: number(clip.fps.to_string()),
+            tape_size: number(clip.tape_size.to_string()),
+            initial_box: clip.initial_box.into(),
+            truth,
         }
     }
 
