@@ -3,7 +3,8 @@
 //! error is bounded, and neither tip ever takes the other's place, through
 //! pinches where the tapes touch and where one covers the other. The
 //! report side's figures are in docs/results.md
-//! (`finger-mouse eval --hand --split report`).
+//! (`finger-mouse eval --hand --split report`). And `synth --hand` writes
+//! a scene with its gesture truth.
 
 use finger_mouse::HandConfig;
 use finger_mouse::scenes::HandScene;
@@ -49,4 +50,60 @@ fn blur_noise_and_real_jpeg_keep_both_tips() {
     // Measured: 0.74 / 0.49 and 0.71 / 0.43 px.
     check("occlusion/jpeg", (352, 240), 1.5, 1.5);
     check("scroll/jpeg", (352, 240), 1.5, 1.5);
+}
+
+#[test]
+fn synth_hand_writes_the_scene_and_its_gesture_truth() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("hand");
+    std::fs::create_dir_all(&dir).expect("scratch folder");
+    let (clip, truth) = (dir.join("occlusion.y4m"), dir.join("occlusion.json"));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_finger-mouse"))
+        .args([
+            "synth",
+            "--hand",
+            "occlusion/clean",
+            "--seed",
+            "3",
+            "--size",
+            "176x120",
+        ])
+        .args(["--thumb-tape", "green", "--stamp", "--out"])
+        .arg(&clip)
+        .arg("--truth")
+        .arg(&truth)
+        .output()
+        .expect("finger-mouse runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&truth).expect("truth file");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    let scene = HandScene::named_with_size("occlusion/clean", 3, 176, 120).unwrap();
+    let n = scene.len();
+    let pressed = (0..n).filter(|&i| scene.pressed(i)).count();
+    let hidden = (0..n).filter(|&i| scene.index_truth(i).is_none()).count();
+    let list = |key: &str| {
+        json[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("{key}"))
+            .clone()
+    };
+    assert_eq!(list("truth").len(), n);
+    assert_eq!(list("thumb").len(), n);
+    assert_eq!(list("scrollDy").len(), n);
+    let ones = list("pressed")
+        .iter()
+        .filter(|v| v.as_u64() == Some(1))
+        .count();
+    assert!(pressed > 10 && ones == pressed, "{ones} of {pressed}");
+    let nulls = list("truth").iter().filter(|v| v.is_null()).count();
+    assert!(
+        hidden > 5 && nulls == hidden,
+        "{nulls} of {hidden}: the thumb covers the index"
+    );
+    assert_eq!(json["thumbBox"]["width"], scene.thumb_box().width);
+    let y4m = std::fs::metadata(&clip).expect("clip").len() as usize;
+    assert!(y4m > n * 176 * 120 * 3 / 2, "{y4m} bytes");
 }

@@ -163,8 +163,9 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
 
 /// Prints the two-marker table of a side: a row per scene and size, each
 /// tip's mean error / % of frames more than 10 px off, the thumb's visible
-/// frames reported lost, the reappearances of a hidden tip (mean frames to
-/// be back within 5 px / never of all), the swaps, and the cost of a frame.
+/// frames reported lost, the recovery events of both tips (a tape that
+/// reappears, or a jump of more than 20 px in a frame: mean frames to be
+/// back within 5 px / never of all), the swaps, and the cost of a frame.
 fn run_hand_split(
     out: &mut impl Write,
     split: Split,
@@ -186,7 +187,7 @@ fn run_hand_split(
     )?;
     writeln!(
         out,
-        "| scene | size | index | thumb | thumb lost % | reappearances (frames / never of all) | swaps | µs/frame |"
+        "| scene | size | index | thumb | thumb lost % | recoveries (frames / never of all) | swaps | µs/frame |"
     )?;
     writeln!(out, "|---|---|---:|---:|---:|---|---:|---:|")?;
     let start_time = Instant::now();
