@@ -39,4 +39,30 @@ impl HandEstimate {
         (!self.index.lost)
             .then(|| crate::tracking::length(self.index.position() - thumb.position()))
     }
+
+    /// Whether one tip is hidden behind the other: exactly one is lost, and
+    /// its last good position lies within one window width of the other,
+    /// which is seen (a tight pinch seen from the side, where one tape
+    /// covers the other).
+    ///
+    /// ```
+    /// use finger_mouse::{Estimate, HandEstimate};
+    /// let tip = |x: f32, lost: bool| Estimate {
+    ///     x, y: 50.0, vx: 0.0, vy: 0.0, confidence: 0.9, n_eff: 50.0, lost, reacquired: false,
+    /// };
+    /// let e = |index, thumb| HandEstimate { index, thumb: Some(thumb), index_size: 18.0, thumb_size: 18.0 };
+    /// assert!(e(tip(50.0, true), tip(60.0, false)).one_covers_the_other());
+    /// assert!(!e(tip(50.0, true), tip(90.0, false)).one_covers_the_other());
+    /// assert!(!e(tip(50.0, false), tip(60.0, false)).one_covers_the_other());
+    /// ```
+    pub fn one_covers_the_other(&self) -> bool {
+        let Some(thumb) = self.thumb else {
+            return false;
+        };
+        if self.index.lost == thumb.lost {
+            return false;
+        }
+        let d = crate::tracking::length(self.index.position() - thumb.position());
+        d <= self.index_size.max(self.thumb_size)
+    }
 }

@@ -13,7 +13,7 @@ mod hand_config;
 mod hand_estimate;
 mod hand_tracker;
 
-pub use hand_config::HandConfig;
+pub use hand_config::{HandConfig, THUMB_SEED};
 pub use hand_estimate::HandEstimate;
 pub use hand_tracker::HandTracker;
 

@@ -202,3 +202,35 @@ fn a_frame_of_another_size_is_an_error_and_changes_nothing() {
     let region = hand.next_region();
     assert!(region.width < w && region.height < h, "{region:?}");
 }
+
+#[test]
+fn a_pinch_shows_in_the_estimate_even_when_one_tape_covers_the_other() {
+    // On every pressed frame the tips are within 1.5 windows of each other,
+    // or one is hidden behind the other; on no frame where the tapes are
+    // more than two tape widths apart.
+    for (name, seed) in [("occlusion/clean", 1), ("occlusion/clean", 2), ("click/clean", 1)] {
+        let s = HandScene::named(name, seed).unwrap();
+        let (w, h) = (s.width(), s.height());
+        let mut px = rgba_for(w, h);
+        s.render_mut(0, &mut px).unwrap();
+        let f = Frame::new(&px, w, h).unwrap();
+        let mut hand = HandTracker::new(&f, s.initial_box(), None, HandConfig::default()).unwrap();
+        let (mut pressed, mut shown, mut open_shown) = (0, 0, 0);
+        for i in 1..s.len() {
+            s.render_mut(i, &mut px).unwrap();
+            let e = hand.track(&Frame::new(&px, w, h).unwrap()).unwrap();
+            let close = e.tip_distance().is_some_and(|d| d <= 1.5 * e.index_size);
+            let pinch = close || e.one_covers_the_other();
+            if s.pressed(i) {
+                pressed += 1;
+                shown += pinch as usize;
+            } else {
+                let (a, b) = (s.index_tip(i).unwrap(), s.thumb_tip(i).unwrap());
+                let apart = (a.0 - b.0).hypot(a.1 - b.1) > 2.0 * s.tape_size();
+                open_shown += (pinch && apart) as usize;
+            }
+        }
+        assert_eq!(shown, pressed, "{name}/{seed}");
+        assert_eq!(open_shown, 0, "{name}/{seed}");
+    }
+}
