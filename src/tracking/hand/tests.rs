@@ -208,7 +208,11 @@ fn a_pinch_shows_in_the_estimate_even_when_one_tape_covers_the_other() {
     // On every pressed frame the tips are within 1.5 windows of each other,
     // or one is hidden behind the other; on no frame where the tapes are
     // more than two tape widths apart.
-    for (name, seed) in [("occlusion/clean", 1), ("occlusion/clean", 2), ("click/clean", 1)] {
+    for (name, seed) in [
+        ("occlusion/clean", 1),
+        ("occlusion/clean", 2),
+        ("click/clean", 1),
+    ] {
         let s = HandScene::named(name, seed).unwrap();
         let (w, h) = (s.width(), s.height());
         let mut px = rgba_for(w, h);
