@@ -42,7 +42,7 @@ pub struct HandConfig {
     pub keep_apart: f32,
     /// While the thumb has never been found, it is looked for on every
     /// `find_thumb_every`-th frame (1–1000, default 8: within 0.27 s at
-    /// 30 fps). The marker finder reads the whole frame (at 640×480, 28
+    /// 30 fps). The marker finder reads the whole frame (at 640×480, 24–30
     /// times the cost of the index's own tracking: docs/results.md), and
     /// [`HandTracker::next_region`](super::HandTracker::next_region) is the
     /// whole frame only before the frames it runs on.
