@@ -25,18 +25,32 @@ fn main() {
     };
     let sigma: Option<f32> = pos.get(2).and_then(|s| s.parse().ok());
     let seed: u64 = pos.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
-    let scene = match Scene::named(scene_name, seed) {
+    let sized = scene_name.split_once('@').and_then(|(name, size)| {
+        let (w, h) = size.split_once('x')?;
+        Some((name, w.parse().ok()?, h.parse().ok()?))
+    });
+    let scene = match sized.map_or_else(
+        || Scene::named(scene_name, seed),
+        |(name, w, h)| Scene::named_with_size(name, seed, w, h),
+    ) {
         Ok(s) => s,
         Err(e) => return eprintln!("{e}"),
     };
     let (w, h) = (scene.width(), scene.height());
     let mut px = vec![0u8; (w * h * 4) as usize];
     scene.render_mut(0, &mut px).expect("render");
-    let config = TrackerConfig {
-        sigma,
-        redetect,
-        seed,
-        ..TrackerConfig::with_method(method, 50)
+    let config = if args.iter().any(|a| a == "--default") {
+        TrackerConfig {
+            seed,
+            ..TrackerConfig::default()
+        }
+    } else {
+        TrackerConfig {
+            sigma,
+            redetect,
+            seed,
+            ..TrackerConfig::with_method(method, 50)
+        }
     };
     let first = Frame::new(&px, w, h).expect("frame");
     let mut tracker = Tracker::new(&first, scene.initial_box(), config).expect("tracker");

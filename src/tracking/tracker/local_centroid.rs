@@ -11,10 +11,11 @@
 //! its simplest form, a centroid of marker likelihood on the final window
 //! rather than mean shift per particle.
 
+use super::tape_share::TapeShare;
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference, colour_of_word};
 use crate::tracking::tracker::color_model::marker_ratio;
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
 /// Colours are looked up by their top five bits a channel, as [`BinMap`]
 /// does: `2^15` entries.
@@ -68,11 +69,13 @@ const RUN: usize = 4096;
 /// construction: refining allocates nothing.
 #[derive(Debug, Clone)]
 pub(super) struct LocalCentroid {
-    /// Per 15-bit colour, the weight 0–255 of a pixel of that colour:
-    /// `max(0, 2r − 1)` with `r = h₀/(h₀ + h_ring)` of its bin, h₀ the
-    /// reference and `h_ring` the histogram of the ring of the first frame
-    /// around the window (one window wide). Colours that the surroundings
-    /// show as often as the window (skin, desk) weigh 0, the marker's 255.
+    /// Per 15-bit colour, the weight 0–255 of a pixel of that colour: a
+    /// mixture of the tape with its surroundings weighs by the tape's share
+    /// in it ([`TapeShare`]); any other colour by its bin, `max(0, 2r − 1)`
+    /// with `r = h₀/(h₀ + h_ring)`, h₀ the reference and `h_ring` the
+    /// histogram of the ring of the first frame around the window (one
+    /// window wide). Colours that the surroundings show as often as the
+    /// window (skin, desk) weigh 0, the marker's 255.
     weight: Box<[u8; COLOURS]>,
     /// Half the centroid window's size, px.
     half: Vec2,
@@ -113,6 +116,16 @@ impl LocalCentroid {
             // The colour at the middle of its cell, as BinMap's table has it.
             let u = bins.bin((r << 3) | 4, (g << 3) | 4, (b << 3) | 4);
             *w = (255.0 * (2.0 * ratio_of[u] - 1.0)).clamp(0.0, 255.0) as u8;
+        }
+        let by_bin = |r: u8, g: u8, b: u8| weight[colour_of_word(u32::from_le_bytes([r, g, b, 0]))];
+        if let Some(share) = TapeShare::measure(first, window, by_bin) {
+            for (i, w) in weight.iter_mut().enumerate() {
+                let middle = |bits: usize| (((bits & 31) << 3) | 4) as f32;
+                let c = Vec3::new(middle(i >> 10), middle(i >> 5), middle(i));
+                if let Some(mixed) = share.weight(c) {
+                    *w = mixed;
+                }
+            }
         }
         let half = 0.5 * SCALE * Vec2::new(window.width as f32, window.height as f32);
         // The most pixels a window holds on a side, and the margin round it.

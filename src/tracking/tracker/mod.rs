@@ -40,6 +40,7 @@ mod loss_detector;
 mod region;
 mod search;
 mod smear;
+mod tape_share;
 mod trajectory;
 
 pub use config::{METHOD_NAMES, Method, TrackerConfig};

@@ -1,0 +1,210 @@
+//! [`TapeShare`]: how much of a pixel is the marker, by unmixing its colour
+//! between the marker's colour and the colour of what lies around it.
+//!
+//! A pixel on the marker's rim (anti-aliased, motion-blurred, or smeared by
+//! a JPEG's chroma subsampling) mixes the tape with what is next to it: skin
+//! towards the hand, the desk elsewhere. A weight by colour bin alone
+//! ([`LocalCentroid`](super::local_centroid)'s `2r − 1`) treats the two
+//! rims differently: a red-and-skin mixture falls in bins that only the
+//! tape showed in the first frame and weighs fully, a red-and-desk one in
+//! bins the desk shares and weighs nothing, so the centroid slides towards
+//! the hand, the more so the more the tape is blurred. The tune side's
+//! `scribble/jpeg` at 1280×720 showed it: the error grew with speed, along
+//! the finger, from 1.0 px below 20 px/frame to 2.5–3 px above.
+//!
+//! Unmixing weighs both rims alike: a colour on the segment between the
+//! tape's mean colour and one of its surroundings' weighs by where it lies
+//! on it, the share of the tape in the pixel.
+
+use crate::frame::{Frame, Rect};
+use crate::tracking::marker_finder::is_skin;
+use glam::Vec3;
+
+/// A colour further than this from both segments (RGB units, 0–255) is no
+/// mixture of the tape with one of its surroundings (the tape's shading and
+/// highlight, a third colour): it keeps its bin's weight. Chosen on the
+/// tune side, seeds 1–2: 20 and 25 gain more on `jpeg` (at 1280×720 1.20
+/// and 1.14 px against 1.35) but take the desk under a changed light for a
+/// mixture (`drift` at 1280×720 0.75 and 0.89 px against 0.66, 0.63
+/// before); 15 is no worse than before on any of the side's rows.
+const OFF_SEGMENT: f32 = 15.0;
+
+/// Shares below this weigh nothing, and the rest are stretched to 0–1: the
+/// noise of the surroundings' own colours, a few RGB units along the
+/// segment, must not weigh (0.15 and 0.45 were worse on the tune side).
+const NOISE_SHARE: f32 = 0.3;
+
+/// A colour of the marker in the first frame weighs at least this (0–255)
+/// by its bin; the tape's mean colour is theirs.
+const MARKER_WEIGHT: u8 = 200;
+
+/// The marker's mean colour and its surroundings' (skin; the rest), as the
+/// first frame shows them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct TapeShare {
+    tape: Vec3,
+    skin: Option<Vec3>,
+    desk: Option<Vec3>,
+}
+
+/// Sums of RGB and a count.
+#[derive(Default, Clone, Copy)]
+struct Mean {
+    sum: Vec3,
+    count: u32,
+}
+
+impl Mean {
+    fn add(&mut self, c: Vec3) {
+        self.sum += c;
+        self.count += 1;
+    }
+
+    fn get(self) -> Option<Vec3> {
+        (self.count > 0).then(|| self.sum / self.count as f32)
+    }
+}
+
+impl TapeShare {
+    /// The colours of `first` in `window` (the marker: pixels whose bin
+    /// `weight` is at least [`MARKER_WEIGHT`]) and in the ring one window
+    /// wide around it (skin by [`is_skin`], the rest where the bin weighs
+    /// nothing). `None` when the window shows no marker colour.
+    pub(super) fn measure(
+        first: &Frame,
+        window: Rect,
+        weight: impl Fn(u8, u8, u8) -> u8,
+    ) -> Option<Self> {
+        let (w, h) = (window.width as i32, window.height as i32);
+        let (bx0, bx1, by0, by1) = first.readable_span();
+        let (mut tape, mut skin, mut desk) = (Mean::default(), Mean::default(), Mean::default());
+        let ys = (window.y - h).max(by0 as i32)..(window.y + 2 * h).min(by1 as i32);
+        for y in ys {
+            let row = first.row(y as u32);
+            for x in (window.x - w).max(bx0 as i32)..(window.x + 2 * w).min(bx1 as i32) {
+                let p = &row[x as usize * 4..x as usize * 4 + 3];
+                let c = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
+                let inside =
+                    (window.x..window.x + w).contains(&x) && (window.y..window.y + h).contains(&y);
+                let bin_weight = weight(p[0], p[1], p[2]);
+                if inside {
+                    if bin_weight >= MARKER_WEIGHT {
+                        tape.add(c);
+                    }
+                } else if is_skin(p[0], p[1], p[2]) {
+                    skin.add(c);
+                } else if bin_weight == 0 {
+                    desk.add(c);
+                }
+            }
+        }
+        Some(TapeShare {
+            tape: tape.get()?,
+            skin: skin.get(),
+            desk: desk.get(),
+        })
+    }
+
+    /// The weight (0–255) of colour `c`: its share of the tape on the
+    /// nearer of the segments from the tape's colour to the surroundings',
+    /// shares below [`NOISE_SHARE`] weighing nothing; `None` for a colour
+    /// further than [`OFF_SEGMENT`] from both.
+    pub(super) fn weight(&self, c: Vec3) -> Option<u8> {
+        let mut nearest: Option<(f32, f32)> = None;
+        for around in [self.skin, self.desk].into_iter().flatten() {
+            let along = self.tape - around;
+            let length2 = along.length_squared();
+            if length2 <= 0.0 {
+                continue;
+            }
+            let share = ((c - around).dot(along) / length2).clamp(0.0, 1.0);
+            let off = (c - around - share * along).length();
+            if nearest.is_none_or(|(d, _)| off < d) {
+                nearest = Some((off, share));
+            }
+        }
+        let (off, share) = nearest?;
+        (off < OFF_SEGMENT).then(|| {
+            let stretched = ((share - NOISE_SHARE) / (1.0 - NOISE_SHARE)).clamp(0.0, 1.0);
+            (255.0 * stretched) as u8
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DESK: [u8; 3] = [211, 201, 186];
+    const SKIN: [u8; 3] = [199, 147, 118];
+    const TAPE: [u8; 3] = [182, 39, 43];
+
+    fn v(c: [u8; 3]) -> Vec3 {
+        Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
+    }
+
+    /// A 60×60 frame: desk, a skin bar from the bottom up to the middle,
+    /// and a 10×10 tape square at (25, 25).
+    fn frame() -> Vec<u8> {
+        let mut px = Vec::new();
+        for y in 0..60 {
+            for x in 0..60 {
+                let c = if (25..35).contains(&x) && (25..35).contains(&y) {
+                    TAPE
+                } else if (25..35).contains(&x) && y >= 35 {
+                    SKIN
+                } else {
+                    DESK
+                };
+                px.extend_from_slice(&[c[0], c[1], c[2], 255]);
+            }
+        }
+        px
+    }
+
+    fn share() -> TapeShare {
+        let px = frame();
+        let f = Frame::new(&px, 60, 60).unwrap();
+        let by_bin = |r: u8, g: u8, b: u8| if [r, g, b] == TAPE { 255 } else { 0 };
+        TapeShare::measure(&f, Rect::new(25, 25, 10, 10), by_bin).unwrap()
+    }
+
+    #[test]
+    fn measures_the_tape_and_both_surroundings() {
+        let s = share();
+        assert_eq!(s.tape, v(TAPE));
+        assert_eq!(s.skin, Some(v(SKIN)));
+        assert_eq!(s.desk, Some(v(DESK)));
+    }
+
+    #[test]
+    fn a_half_mixture_weighs_the_same_on_either_rim() {
+        let s = share();
+        let half = |a: [u8; 3]| 0.5 * (v(TAPE) + v(a));
+        let (on_skin, on_desk) = (s.weight(half(SKIN)).unwrap(), s.weight(half(DESK)).unwrap());
+        assert_eq!(on_skin, on_desk);
+        // (0.5 − 0.3) / 0.7 of 255.
+        assert_eq!(on_skin, 72);
+        assert_eq!(s.weight(v(TAPE)), Some(255));
+        assert_eq!(s.weight(v(SKIN)), Some(0));
+        assert_eq!(s.weight(v(DESK)), Some(0));
+    }
+
+    #[test]
+    fn a_colour_off_both_segments_is_no_mixture() {
+        let s = share();
+        // The tape's highlight, and a dark green.
+        assert_eq!(s.weight(Vec3::new(235.0, 150.0, 150.0)), None);
+        assert_eq!(s.weight(Vec3::new(20.0, 90.0, 30.0)), None);
+    }
+
+    #[test]
+    fn no_marker_colour_in_the_window_measures_nothing() {
+        let px = frame();
+        let f = Frame::new(&px, 60, 60).unwrap();
+        assert_eq!(
+            TapeShare::measure(&f, Rect::new(0, 0, 10, 10), |_, _, _| 0),
+            None
+        );
+    }
+}
