@@ -67,7 +67,8 @@ pub use frame::{Frame, Rect};
 /// displacements), so that callers need not depend on glam themselves.
 pub use glam::{DVec2, Vec2};
 pub use pointer::{
-    AccelerationConfig, DwellConfig, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
+    AccelerationConfig, ClickSource, DwellConfig, GestureConfig, GesturePhase, GestureState,
+    Gestures, HandTips, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
     PointerState, PointerStatus, Region,
 };
 pub use tracking::{Estimate, History, Method, Particle, Tracker, TrackerConfig};

@@ -1,4 +1,5 @@
-//! The pointer: fingertip positions in, a page cursor and dwell clicks out.
+//! The pointer: fingertip positions in, a page cursor and dwell clicks out;
+//! with a second marker, pinch, drag and scroll gestures ([`Gestures`]).
 //!
 //! [`Pointer`] turns the tracker's fingertip position (camera pixels, once per
 //! camera frame) into a cursor position on the page (CSS pixels). It is pure:
@@ -111,6 +112,11 @@
 //! | `click_window.rs`, `click_action.rs`, `click_gesture.rs` | [`ClickWindow`]: which gesture a dwell makes (click, double click, right click, drag), as chosen in an on-screen click window |
 //! | `dwell.rs` | [`DwellConfig`] and the dwell bookkeeping (anchor, dwell time, arming, cooldown) |
 //! | `mapping.rs`, `region.rs` | [`Mapping`], [`Region`] |
+//! | `gestures.rs` | [`Gestures`]: pinch, click, drag and scroll from two markers, driving a [`Pointer`] (its rules) |
+//! | `gesture_config.rs` | [`GestureConfig`], [`ClickSource`] and their checks |
+//! | `gesture_state.rs` | [`HandTips`] (what the gestures take), [`GestureState`], [`GesturePhase`] (what they report) |
+//! | `pinch.rs` | the pinch state with hysteresis |
+//! | `gestures_tests.rs` | the gestures' tests on constructed sequences |
 //! | `check.rs` | the checks that name a bad setting as JavaScript spells it |
 
 mod acceleration;
@@ -119,9 +125,15 @@ mod click_action;
 mod click_gesture;
 mod click_window;
 mod dwell;
+mod gesture_config;
+mod gesture_state;
+mod gestures;
+#[cfg(test)]
+mod gestures_tests;
 mod history;
 mod mapping;
 mod one_euro_filter;
+mod pinch;
 // The module holding `Pointer` is named after it, like its siblings.
 #[allow(clippy::module_inception)]
 mod pointer;
@@ -136,6 +148,9 @@ pub use click_action::ClickAction;
 pub use click_gesture::ClickGesture;
 pub use click_window::ClickWindow;
 pub use dwell::DwellConfig;
+pub use gesture_config::{ClickSource, GestureConfig};
+pub use gesture_state::{GesturePhase, GestureState, HandTips};
+pub use gestures::Gestures;
 pub use mapping::Mapping;
 pub use one_euro_filter::{OneEuroConfig, OneEuroFilter};
 pub use pointer::{MAX_FRAME_GAP_MS, Pointer};

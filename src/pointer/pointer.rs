@@ -69,6 +69,8 @@ pub struct Pointer {
     /// Absolute mapping: the mean tip that last moved the cursor.
     anchor: Option<DVec2>,
     dwell: Dwell,
+    /// Whether the cursor is held still (see [`Pointer::set_frozen`]).
+    frozen: bool,
 }
 
 impl Pointer {
@@ -93,6 +95,7 @@ impl Pointer {
             filters: None,
             anchor: None,
             dwell: Dwell::new(),
+            frozen: false,
         };
         p.apply_config(config);
         p.recenter();
@@ -151,6 +154,46 @@ impl Pointer {
     /// Whether the pointer is paused.
     pub fn is_paused(&self) -> bool {
         self.paused
+    }
+
+    /// Holds the cursor still (`true`) or lets it move again (`false`).
+    /// While frozen every update runs as usual (history, filter, dwell) but
+    /// the cursor does not move and the status is at most
+    /// [`PointerStatus::Still`]. Unfreezing restarts the averaging history
+    /// and the filter as a lost tip does (the dwell aside), so that neither
+    /// the motion made while frozen nor the filter's lag behind it moves the
+    /// cursor afterwards: in relative mapping it moves on from where it was
+    /// held, without a jump; in absolute mapping it goes to where the tip
+    /// maps. The gestures freeze the cursor while a pinch closes
+    /// ([`Gestures`](super::Gestures)).
+    pub fn set_frozen(&mut self, frozen: bool) {
+        if self.frozen && !frozen {
+            self.history.clear();
+            if let Some((fx, fy)) = &mut self.filters {
+                fx.reset();
+                fy.reset();
+            }
+            self.anchor = None;
+        }
+        self.frozen = frozen;
+    }
+
+    /// Whether the cursor is frozen.
+    pub fn is_frozen(&self) -> bool {
+        self.frozen
+    }
+
+    /// Moves the cursor as a displacement of the tip by `(dx, dy)` camera px
+    /// moves it in relative mapping (times the pixel gain, x flipped when
+    /// mirrored; no acceleration), clamped to the page. Nothing happens in
+    /// absolute mapping, for a non-finite displacement or while frozen.
+    pub fn nudge(&mut self, dx: f32, dy: f32) {
+        if self.frozen || self.config.mapping != Mapping::Relative {
+            return;
+        }
+        let sx = if self.config.mirror { -1.0 } else { 1.0 };
+        let step = DVec2::new(sx * dx as f64, dy as f64) * self.pixel_gain() as f64;
+        self.move_cursor(self.cursor + step);
     }
 
     /// Puts the cursor at the page centre, `((pageWidth − 1) / 2,
@@ -345,6 +388,9 @@ impl Pointer {
         } else {
             averaged
         };
+        if self.frozen {
+            return PointerStatus::Still;
+        }
         self.move_cursor(self.cursor + k * step);
         PointerStatus::Tracking
     }
@@ -368,6 +414,9 @@ impl Pointer {
             if d < self.config.dead_zone as f64 || d == 0.0 {
                 return PointerStatus::Still;
             }
+        }
+        if self.frozen {
+            return PointerStatus::Still;
         }
         self.anchor = Some(mean);
         let mut uv = self.region.fraction(mean);
