@@ -64,7 +64,7 @@ use glam::DVec2;
 /// let mut gestures = Gestures::new(GestureConfig::default()).unwrap();
 /// let tips = |gap: f32| HandTips {
 ///     index: Some((300.0, 200.0)),
-///     thumb: Some((300.0 + gap, 230.0)),
+///     thumb: Some((300.0 + gap, 200.0)),
 ///     index_size: 20.0,
 ///     thumb_size: 20.0,
 /// };
