@@ -14,6 +14,7 @@
 //! | `FittsSession` | [`JsFittsSession`] | `fitts`                              |
 //! | `Reconnect`    | [`JsReconnect`]    | `reconnect::Reconnect`               |
 //! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
+//! | `Gestures`     | [`JsGestures`]     | `pointer::Gestures`                  |
 //!
 //! and `options` (options objects read into the core's configs and back,
 //! one table per config), over the two modules it shares with the scenes
@@ -60,6 +61,7 @@ use finger_mouse_wasm_convert::{convert, rgba};
 mod click_window;
 mod fitts_session;
 mod frame_buffer;
+mod gestures;
 mod i420;
 mod marker_finder;
 mod options;
@@ -69,6 +71,7 @@ mod tracker;
 
 pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;
+pub use gestures::JsGestures;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
 pub use reconnect::JsReconnect;

@@ -343,3 +343,13 @@ impl JsPointer {
         POINTER_OPTIONS.object(*self.pointer.config())
     }
 }
+
+impl JsPointer {
+    /// Runs `f` on the core pointer (the gestures drive it, `Gestures.update`);
+    /// the pointer state `f` returns becomes the last update's (`state`).
+    pub(crate) fn drive<R>(&mut self, f: impl FnOnce(&mut Pointer) -> (PointerState, R)) -> R {
+        let (state, r) = f(&mut self.pointer);
+        self.last = state;
+        r
+    }
+}
