@@ -147,6 +147,18 @@ export class Pointer extends glue.Pointer {
   }
 }
 
+/** Pinch, click, drag and scroll from two markers, driving a Pointer; see index.d.ts. */
+export class Gestures extends glue.Gestures {
+  static {
+    guard(glue.Gestures, 'Gestures');
+  }
+
+  constructor(options) {
+    requireInit('new Gestures()');
+    super(options);
+  }
+}
+
 /** The module's WebAssembly.Memory (views of it go stale when it grows). */
 export function wasmMemory() {
   requireInit('wasmMemory()');

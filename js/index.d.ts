@@ -371,6 +371,80 @@ export class Pointer {
   free(): void;
 }
 
+/** What clicks: the dwell (one marker), the pinch (index and thumb), or both. */
+export type ClickSource = 'dwell' | 'pinch' | 'both';
+
+/**
+ * Options of `new Gestures` and `setOptions` (the core's `GestureConfig`).
+ * Ratios are the markers' distance over their size (the mean of their
+ * windows' widths). Every key is optional; the defaults are in brackets.
+ */
+export interface GestureOptions {
+  /** What clicks ['pinch']; 'dwell': the pinch presses nothing. */
+  clicks?: ClickSource;
+  /** A pinch starts below this ratio [1.3] (> 0, ≤ 10). */
+  pinchEnter?: number;
+  /** A pinch ends above this ratio [1.7] (pinchEnter to 10). */
+  pinchLeave?: number;
+  /** Frames beyond a threshold before the pinch changes [1] (1 to 30). */
+  minFrames?: number;
+  /** The cursor freezes below this ratio [2.4] (pinchLeave to 20). */
+  freezeRatio?: number;
+  /** …or when the ratio falls this fast, sizes per second [4]. */
+  freezeSpeed?: number;
+  /** A freeze no pinch follows ends after this, ms [400] (0 to 10000). */
+  freezeMaxMs?: number;
+  /** A pinch moved this many sizes is a drag [0.35] (> 0, ≤ 10). */
+  dragStart?: number;
+  /** A pinch held this long, ms, then moved, scrolls [300] (0 to 10000). */
+  scrollHoldMs?: number;
+  /** Wheel px per cursor px [1] (−100 to 100, not 0). */
+  scrollGain?: number;
+  /** Frames a marker may be missing during a pinch [3] (0 to 30). */
+  lostFrames?: number;
+}
+
+/** Where a pinch is: none, on (a release now clicks), a drag (button down), a scroll. */
+export type GesturePhase = 'open' | 'pinched' | 'drag' | 'scroll';
+
+/** The result of one `Gestures.update`. */
+export interface GestureState {
+  /** The pointer's update (as `Pointer.update` returns; `click` is a dwell click). */
+  pointer: PointerState;
+  phase: GesturePhase;
+  /** Whether the cursor was held still (a pinch closing, on, or opening). */
+  frozen: boolean;
+  /** The button goes down at (pointer.x, pointer.y). */
+  press: boolean;
+  /** The button goes up there (press and release together: a click). */
+  release: boolean;
+  /** Whether the button is down after this update. */
+  button: boolean;
+  /** Vertical hand motion this update while scrolling, camera px. */
+  scrollDy: number;
+  /** The wheel's deltaY for this update, page px. */
+  wheelDy: number;
+  /** The markers' distance over their size (NaN without both). */
+  ratio: number;
+}
+
+/**
+ * Pinch, click, drag and scroll from two markers (index and thumb), driving
+ * a Pointer: call `update` every camera frame instead of `pointer.update`.
+ */
+export class Gestures {
+  constructor(options?: GestureOptions);
+  /** One frame: both markers' centres (camera px, NaN: lost), their sizes (px) and the time. */
+  update(pointer: Pointer, indexX: number, indexY: number, thumbX: number, thumbY: number, indexSize: number, thumbSize: number, tMs: number): GestureState;
+  readonly phase: GesturePhase;
+  /** Whether the button is down (a drag). */
+  readonly button: boolean;
+  /** Changes the options given and keeps the others; on error nothing changes. */
+  setOptions(options: GestureOptions): void;
+  readonly options: Required<GestureOptions>;
+  free(): void;
+}
+
 /** The module's `WebAssembly.Memory` (`frameBuffer()` views are views of its buffer). */
 export function wasmMemory(): WebAssembly.Memory;
 
