@@ -31,6 +31,16 @@
 // start a native HTML drag and drop) is done as far as it can be: a dwell
 // on a <select> focuses it and steps to its next option (input and change
 // events); a text field is focused, ready for an on-screen keyboard.
+//
+// The pinch (js/gesture_driver.js) holds the button down across moves, which
+// a dwell drag does too: while it is down, a press on an <input type=range>
+// sets its value from the cursor's x, as a real press does, and so does each
+// move (input events; change on the release); a press elsewhere starts a
+// text selection at the caret under the cursor (unless the pointerdown or
+// mousedown was cancelled or the text is user-select: none) and each move
+// extends it. wheel(el, x, y, deltaY) sends a WheelEvent and, unless it is
+// cancelled, scrolls the nearest element under the cursor that can scroll
+// that way (else the page), as a wheel does.
 
 /** What a dwell may act on by default: what is interactive. */
 export const DEFAULT_TARGETS = [
@@ -157,6 +167,11 @@ export class ClickModel {
   // Where a drag pressed, and whether its mouse events were suppressed.
   #pressed = null;
   #mouseEvents = true;
+  // While the button is down: the range input it moves, or where a text
+  // selection started.
+  #range = null;
+  #rangeFrom = '';
+  #selectFrom = null;
 
   /** The element under the cursor at the last move(), or null. */
   get hover() {
@@ -166,6 +181,11 @@ export class ClickModel {
   /** Whether a drag holds the button. */
   get pressed() {
     return this.#pressed !== null;
+  }
+
+  /** The element a held button was pressed on, or null. */
+  get pressedElement() {
+    return this.#pressed;
   }
 
   /**
@@ -180,6 +200,7 @@ export class ClickModel {
       const b = this.#buttons;
       this.#pointer(el, 'pointermove', x, y, { button: -1, buttons: b });
       if (this.#mouseEvents || !b) this.#mouse(el, 'mousemove', x, y, { button: 0, buttons: b });
+      if (this.#pressed) this.#dragTo(x, y);
     }
     this.#x = x;
     this.#y = y;
@@ -221,6 +242,47 @@ export class ClickModel {
     if (focus) this.#focus(el);
     this.#buttons = buttons;
     if (button === 0 && detail === 1) this.#pressed = el;
+    if (button === 0 && focus) this.#startDrag(el, x, y);
+  }
+
+  /**
+   * Sends a wheel event (deltaY page px, deltaMode 0) to `el` at (x, y)
+   * and, unless it is cancelled, scrolls the nearest element there that can
+   * scroll that way (else the page). Returns what scrolled, or null.
+   */
+  wheel(el, x, y, deltaY) {
+    const e = new WheelEvent('wheel', { ...init('wheel', x, y, { button: 0, buttons: this.#buttons }), deltaX: 0, deltaY, deltaZ: 0, deltaMode: 0 });
+    el.dispatchEvent(mark(e));
+    if (e.defaultPrevented) return null;
+    const s = closestComposed(el, (n) => canScroll(n, deltaY)) ?? document.scrollingElement;
+    s?.scrollBy({ top: deltaY, behavior: 'instant' });
+    return s ?? null;
+  }
+
+  /** The button went down on `el` (not cancelled): a range takes the value at x, else a text selection starts. */
+  #startDrag(el, x, y) {
+    const range = closestComposed(el, (n) => n instanceof HTMLInputElement && n.type === 'range' && !n.disabled);
+    if (range) {
+      this.#range = range;
+      this.#rangeFrom = range.value;
+      setRange(range, x);
+      return;
+    }
+    const caret = caretAt(x, y);
+    if (!caret || getComputedStyle(el).userSelect === 'none') return;
+    this.#selectFrom = caret;
+    getSelection()?.collapse(caret.node, caret.offset);
+  }
+
+  /** A move with the button down: the range follows x, or the selection extends to the caret. */
+  #dragTo(x, y) {
+    if (this.#range) {
+      setRange(this.#range, x);
+      return;
+    }
+    const from = this.#selectFrom;
+    const to = from && caretAt(x, y);
+    if (to) getSelection()?.setBaseAndExtent(from.node, from.offset, to.node, to.offset);
   }
 
   #up(el, x, y, button, detail) {
@@ -229,6 +291,10 @@ export class ClickModel {
     if (this.#mouseEvents) this.#mouse(el, 'mouseup', x, y, { button, buttons: 0, detail });
     this.#mouseEvents = true;
     this.#pressed = null;
+    const range = this.#range;
+    if (range && range.value !== this.#rangeFrom) range.dispatchEvent(mark(new Event('change', { bubbles: true })));
+    this.#range = null;
+    this.#selectFrom = null;
   }
 
   #release(el, x, y) {
@@ -324,6 +390,33 @@ function init(type, x, y, o) {
     relatedTarget: o.related ?? null,
     view: window,
   };
+}
+
+/** Whether `n` can scroll vertically by `dy` (its overflow lets it, and it is not at that end). */
+function canScroll(n, dy) {
+  if (!(n instanceof Element) || n.scrollHeight <= n.clientHeight) return false;
+  const o = getComputedStyle(n).overflowY;
+  if (o !== 'auto' && o !== 'scroll' && o !== 'overlay') return false;
+  return dy < 0 ? n.scrollTop > 0 : Math.ceil(n.scrollTop + n.clientHeight) < n.scrollHeight;
+}
+
+/** The caret position at client (x, y) as {node, offset}, or null. */
+function caretAt(x, y) {
+  const p = document.caretPositionFromPoint?.(x, y);
+  if (p?.offsetNode) return { node: p.offsetNode, offset: p.offset };
+  const r = document.caretRangeFromPoint?.(x, y);
+  return r ? { node: r.startContainer, offset: r.startOffset } : null;
+}
+
+/** Sets a range input from client x along its box (min at the left), with an input event when it changed. */
+function setRange(input, x) {
+  const box = input.getBoundingClientRect();
+  const f = box.width > 0 ? Math.min(1, Math.max(0, (x - box.left) / box.width)) : 0;
+  const min = Number(input.min || 0);
+  const max = Number(input.max || 100);
+  const before = input.value;
+  input.value = String(min + f * (max - min));
+  if (input.value !== before) input.dispatchEvent(mark(new Event('input', { bubbles: true, composed: true })));
 }
 
 /** Selects the next enabled option of `select` (wrapping), with input and change events. */
