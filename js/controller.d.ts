@@ -1,7 +1,7 @@
 // Types of js/extras.js (MarkerFinder, FittsSession, Reconnect: both entry points) and
 // js/controller.js (FingerMouse: both entry points; start() needs a browser).
 
-import type { Box, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
+import type { Box, ClickSource, GestureOptions, GesturePhase, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
 
 /** Marker colour for `new MarkerFinder` (all 0 to 1; default: red tape). */
 export interface MarkerColor {
@@ -134,7 +134,12 @@ export interface FingerMouseClick {
   /** The deepest element under the cursor (through open shadow roots). */
   element: Element | null;
   action: ClickGesture;
+  /** 'pinch' for a pinch's click, press or release (absent for a dwell). */
+  source?: 'pinch';
 }
+
+/** The thumb's marker colour: a preset, 'R,G,B' of the tape, or a colour range. */
+export type ThumbColor = 'blue' | 'green' | string | MarkerColor;
 
 export type FingerMouseState = 'starting' | 'searching' | 'tracking' | 'lost' | 'paused' | 'reconnecting' | 'stopped' | 'error';
 export type FingerMouseErrorCode =
@@ -208,6 +213,17 @@ export interface FingerMouseOptions {
   messages?: Partial<Record<FingerMouseErrorCode, string | ((error: { code: FingerMouseErrorCode; message: string }) => string)>>;
   /** Aborting it rejects a pending start() (AbortError) and stops a running controller. */
   signal?: AbortSignal;
+  /**
+   * A second marker on the thumb (default false: one marker, dwell clicks):
+   * its colour ('blue', 'green', …), or { color, box } with the thumb's box
+   * on the first frame (otherwise it is found by its colour). With it, a
+   * pinch presses, drags, clicks and scrolls (docs/package.md, "Gestures").
+   */
+  thumb?: 'blue' | 'green' | false | { color?: ThumbColor; box?: Box };
+  /** What clicks: 'dwell' (default without a thumb), 'pinch' (default with one) or 'both'. */
+  clicks?: ClickSource;
+  /** Gesture thresholds over the defaults (needs `thumb`). */
+  gestures?: Omit<GestureOptions, 'clicks'>;
 }
 
 export interface FingerMouseFrame {
@@ -242,6 +258,8 @@ export interface FingerMouseEventMap {
   reconnected: CustomEvent<{ attempt: number; attempts: number }>;
   /** The page was hidden (the loop and the pointer pause) or shown again (they resume). */
   visibility: CustomEvent<{ hidden: boolean }>;
+  /** A pinch held still then moved sent a wheel event of `deltaY` page px at the cursor. */
+  scroll: CustomEvent<{ x: number; y: number; deltaY: number; element: Element | null }>;
 }
 
 export class FingerMouseError extends Error {

@@ -19,11 +19,12 @@
 // canvas whose captureStream() feeds the very same <video> pipeline.
 
 import init from './index.js';
-import { Pointer, Tracker } from './core.js';
+import { Gestures, HandTracker, Pointer, Tracker } from './core.js';
 import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
 import { FrameReader } from './capture.js';
 import { ClickModel, closestComposed, elementAt, isFingerMouseEvent, targetTest } from './click_model.js';
 import { ClickWindowView } from './click_window_view.js';
+import { applyGesture, gestureActs, gestureStep } from './gesture_driver.js';
 
 export { DEFAULT_TARGETS, elementAt, isFingerMouseEvent } from './click_model.js';
 
@@ -43,7 +44,7 @@ export const ERROR_CODES = Object.freeze([
 const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback',
-  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal',
+  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'thumb', 'clicks', 'gestures',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
@@ -185,6 +186,10 @@ export class FingerMouse extends EventTarget {
   #tracker = null;
   #view = null;
   #pointer;
+  // The thumb's marker ({color, box} or null: one marker) and the gestures
+  // (Rust Gestures, null without a thumb).
+  #thumb = null;
+  #gestures = null;
   #cursor = null;
   #ring = null;
   #ownCursor = false;
@@ -248,6 +253,7 @@ export class FingerMouse extends EventTarget {
       if (typeof m !== 'string' && typeof m !== 'function') throw invalid(`messages.${code}`, 'must be a string or a function (error) => string');
     }
     if (o.signal !== undefined && !(o.signal instanceof AbortSignal)) throw invalid('signal', 'must be an AbortSignal');
+    this.#thumb = thumbOption(o.thumb, o.clicks, o.gestures);
   }
 
   // ---- public surface ----
@@ -417,6 +423,7 @@ export class FingerMouse extends EventTarget {
     this.#finder?.free();
     this.#finder = null;
     this.#pointer?.free();
+    this.#gestures?.free();
     this.#setState('stopped');
   }
 
@@ -521,6 +528,10 @@ export class FingerMouse extends EventTarget {
     // one-euro filter), dwell clicking aside: on, with its defaults, unless
     // `pointer: { dwell: false }`. Mirroring is settled once the source is
     // known (#begin).
+    if (this.#thumb) {
+      wrap('thumb', () => checkHand(this.#trackerOptions, this.#thumb));
+      this.#gestures = wrap('gestures', () => new Gestures({ ...(o.gestures ?? {}), clicks: o.clicks ?? 'pinch' }));
+    }
     this.#pointer = wrap('pointer', () => new Pointer({
       dwell: true,
       ...(o.pointer ?? {}),
@@ -718,8 +729,11 @@ export class FingerMouse extends EventTarget {
       const tr = this.#tracker;
       const tip = tr && !tr.lost ? { x: tr.x, y: tr.y } : null;
       const tPointer = performance.now();
-      const s = this.#pointer.update(tip ? tip.x : NaN, tip ? tip.y : NaN, t0);
-      this.#drive(s);
+      // Two markers: the gestures update the pointer (and freeze it while a
+      // pinch closes); js/gesture_driver.js turns their state into events.
+      const g = this.#gestures?.update(this.#pointer, tip ? tip.x : NaN, tip ? tip.y : NaN, tr?.thumbX ?? NaN, tr?.thumbY ?? NaN, tr?.indexSize ?? 0, tr?.thumbSize ?? 0, t0);
+      const s = g ? g.pointer : this.#pointer.update(tip ? tip.x : NaN, tip ? tip.y : NaN, t0);
+      this.#drive(s, g && gestureStep(g));
       const t1 = performance.now();
       const i = this.#latencyCount++ % LATENCY_SAMPLES;
       this.#readMs[i] = tRead - t0;
@@ -772,13 +786,18 @@ export class FingerMouse extends EventTarget {
     }
     this.#pending = null;
     this.#drop();
-    this.#tracker = this.#finder.startTracker(box, this.#trackerOptions);
+    const thumb = this.#thumb;
+    this.#tracker = thumb
+      ? new HandTracker(this.#finder.frameBuffer(), this.#width, this.#height, box, thumb.box ?? null, this.#trackerOptions, { thumbColor: thumb.color })
+      : this.#finder.startTracker(box, this.#trackerOptions);
+    // A thumb box is where the thumb is on the first frame only.
+    if (thumb?.box) this.#thumb = { color: thumb.color };
     this.#emit('found', { x: this.#tracker.x, y: this.#tracker.y, box, reacquired: false });
     if (!this.#userPaused) this.#setState('tracking');
   }
 
   /** Moves the cursor; sends hover, move and dwell gesture events through the click model. */
-  #drive(s) {
+  #drive(s, gesture = null) {
     const c = this.#cursor;
     if (c) {
       c.style.transform = `translate(${s.x}px, ${s.y}px)`;
@@ -787,9 +806,11 @@ export class FingerMouse extends EventTarget {
       if (c.dataset.status !== status) c.dataset.status = status;
       const action = this.#actions.pressed ? 'release' : this.#actions.action;
       if (c.dataset.action !== action) c.dataset.action = action;
+      if (gesture && c.dataset.gesture !== gesture.phase) c.dataset.gesture = gesture.phase;
     }
     if (!this.#o.dispatch) {
       if (s.click) this.#emit('click', { x: s.x, y: s.y, target: null, element: null, action: 'click' });
+      if (gesture) this.#gesture(gesture, null);
       return;
     }
     // Paused with `dwellWhilePaused`: the cursor moves and dwells, but only
@@ -810,6 +831,7 @@ export class FingerMouse extends EventTarget {
     const seen = s.status === 'tracking' || s.status === 'still';
     const el = seen ? this.#model.move(s.x, s.y) : this.#model.hover;
     if (s.click) this.#dwelt(el, s.x, s.y);
+    if (gesture) this.#gesture(gesture, el);
     this.#window?.update();
   }
 
@@ -830,9 +852,21 @@ export class FingerMouse extends EventTarget {
     this.#emit('click', detail);
   }
 
-  /** Lets go of a held drag and leaves the element under the cursor. */
+  /**
+   * A pinch's press, release, click or wheel (js/gesture_driver.js) on
+   * `el` (null: no DOM events), and its `click` or `scroll` event.
+   */
+  #gesture(a, el) {
+    if (!gestureActs(a)) return;
+    const sent = el || this.#model.pressed ? applyGesture(this.#model, a, el) : null;
+    if (a.wheelDy !== 0) this.#emit('scroll', { x: a.x, y: a.y, deltaY: a.wheelDy, element: el });
+    const action = a.click ? 'click' : a.press ? 'press' : a.release ? 'release' : null;
+    if (action) this.#emit('click', { x: a.x, y: a.y, target: sent ? el : null, element: el, action, source: 'pinch' });
+  }
+
+  /** Lets go of a held drag (dwell or pinch) and leaves the element under the cursor. */
   #leave() {
-    if (this.#actions?.cancel() && this.#model.hover && this.#o.dispatch) {
+    if ((this.#actions?.cancel() || this.#model.pressed) && this.#model.hover && this.#o.dispatch) {
       const s = this.#pointer.state;
       this.#model.perform('release', this.#model.hover, s.x, s.y);
     }
@@ -1012,6 +1046,38 @@ function checkTracker(options) {
   const probe = new MarkerFinder(16, 16);
   try {
     probe.startTracker({ x: 4, y: 4, width: 8, height: 8 }, options).free();
+  } finally {
+    probe.free();
+  }
+}
+
+/**
+ * The `thumb` option as {color, box} (null: one marker, no gestures),
+ * checked with `clicks` and `gestures`: 'blue', 'green', false, or
+ * { color: 'blue' | 'green' | 'R,G,B' | {hue, …}, box: {x, y, width, height} }.
+ */
+function thumbOption(thumb, clicks, gestures) {
+  const CLICKS = ['dwell', 'pinch', 'both'];
+  if (clicks !== undefined && !CLICKS.includes(clicks)) throw invalid('clicks', "must be 'dwell', 'pinch' or 'both'");
+  if (thumb === undefined || thumb === false || thumb === null) {
+    if (clicks !== undefined && clicks !== 'dwell') throw invalid('clicks', `= '${clicks}' needs a second marker: give the thumb option too`);
+    if (gestures !== undefined) throw invalid('gestures', 'needs a second marker: give the thumb option too');
+    return null;
+  }
+  if (gestures !== undefined && (gestures === null || typeof gestures !== 'object')) throw invalid('gestures', 'must be an object of gesture options');
+  if (thumb === true) return { color: 'blue' };
+  if (typeof thumb === 'string') return { color: thumb };
+  if (typeof thumb !== 'object') throw invalid('thumb', "must be 'blue', 'green', false or { color, box }");
+  for (const k of Object.keys(thumb)) if (k !== 'color' && k !== 'box') throw invalid(`thumb.${k}`, 'is not an option of thumb; the options are color, box');
+  return { color: thumb.color ?? 'blue', box: thumb.box };
+}
+
+/** Throws the HandTracker's own message when the tracker options and thumb would not make one. */
+function checkHand(options, thumb) {
+  const probe = new MarkerFinder(32, 32);
+  try {
+    const box = thumb.box ? { x: 0, y: 0, width: 8, height: 8 } : null;
+    new HandTracker(probe.frameBuffer(), 32, 32, { x: 16, y: 16, width: 8, height: 8 }, box, options, { thumbColor: thumb.color }).free();
   } finally {
     probe.free();
   }
