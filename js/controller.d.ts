@@ -1,7 +1,7 @@
 // Types of js/extras.js (MarkerFinder, FittsSession, Reconnect: both entry points) and
 // js/controller.js (FingerMouse: both entry points; start() needs a browser).
 
-import type { Box, ClickSource, GestureOptions, GesturePhase, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
+import type { Box, ClickSource, GestureOptions, GesturePhase, Gestures, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
 
 /** Marker colour for `new MarkerFinder` (all 0 to 1; default: red tape). */
 export interface MarkerColor {
@@ -230,6 +230,8 @@ export interface FingerMouseFrame {
   /** The fingertip, camera px (null while searching or lost). */
   tip: { x: number; y: number } | null;
   pointer: { x: number; y: number; status: PointerStatus; dwellProgress: number; click: boolean };
+  /** With a thumb: the pinch's phase, whether the cursor is frozen, the button, the markers' ratio and the thumb (camera px, null while lost). */
+  gesture: { phase: GesturePhase; frozen: boolean; button: boolean; ratio: number; thumb: { x: number; y: number } | null } | null;
   state: FingerMouseState;
   confidence: number;
   nEff: number;
@@ -283,6 +285,8 @@ export class FingerMouse extends EventTarget {
   readonly height: number;
   readonly tracker: Tracker | null;
   readonly pointer: Pointer;
+  /** The wasm Gestures (null without a thumb). */
+  readonly gestures: Gestures | null;
   readonly cursor: HTMLElement | null;
   /** The dwell action state (the click window's). */
   readonly actions: ClickWindow | null;

@@ -289,6 +289,10 @@ export class FingerMouse extends EventTarget {
   get pointer() {
     return this.#pointer;
   }
+  /** The wasm Gestures (null without a thumb). */
+  get gestures() {
+    return this.#gestures;
+  }
   /** The dwell action state (Rust ClickWindow): `action`, `pressed`, `choose(name)`. */
   get actions() {
     return this.#actions;
@@ -749,6 +753,7 @@ export class FingerMouse extends EventTarget {
       this.#emit('frame', {
         tip,
         pointer: { x: s.x, y: s.y, status: s.status, dwellProgress: s.dwellProgress, click: s.click },
+        gesture: g ? { phase: g.phase, frozen: g.frozen, button: g.button, ratio: g.ratio, thumb: Number.isFinite(tr?.thumbX) ? { x: tr.thumbX, y: tr.thumbY } : null } : null,
         state: this.#state,
         confidence: tr ? tr.confidence : 0,
         nEff: tr ? tr.nEff : 0,

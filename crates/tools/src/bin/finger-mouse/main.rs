@@ -6,6 +6,8 @@
 //! finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
 //! finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
 //! finger-mouse eval-pointer [--seeds K]
+//! finger-mouse eval-gestures [--split tune|report] [--seeds K]
+//! finger-mouse gestures --input clip.y4m [--init X,Y,W,H] [--thumb-init X,Y,W,H] [--thumb-color C]
 //! ```
 //!
 //! One file per subcommand, each reading its own flags ([`flags`]) and
@@ -14,8 +16,10 @@
 
 mod cli_error;
 mod eval;
+mod eval_gestures;
 mod eval_pointer;
 mod flags;
+mod gestures;
 mod synth;
 mod track;
 
@@ -46,6 +50,19 @@ USAGE:
       scenes through raw / thesis rule / one-euro / both, relative and
       absolute: jitter at rest, lag, path error, dwell clicks; K seeds
       (default 5).
+  finger-mouse eval-gestures [--split tune|report] [--seeds K]
+      Gesture table on the two-marker scenes of one side of the split
+      (default tune): pinches detected / missed, false presses per minute of
+      ordinary motion, press and release latency (frames), the cursor's
+      drift during a click pinch and drags completed within 10 page px
+      (1280×720 page), scroll distance error, false scrolls and drags; K
+      seeds (default: all of the side's).
+  finger-mouse gestures --input clip.y4m [--init X,Y,W,H] [--thumb-init X,Y,W,H]
+                        [--thumb-color auto|blue|green|R,G,B]
+      Track both markers (the index's red one found in frame 0 without
+      --init, the thumb's by its colour without --thumb-init) and run the
+      gestures. Prints CSV frame,x,y,thumb_x,thumb_y,pressed,scroll_dy:
+      camera px, empty while a marker is lost, pressed 0/1.
 
   methods: adaptive (default), velocity, general, mean-shift
   scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
@@ -65,6 +82,8 @@ fn main() -> ExitCode {
         Some("track") => track::run(&mut parser),
         Some("eval") => eval::run(&mut parser),
         Some("eval-pointer") => eval_pointer::run(&mut parser),
+        Some("eval-gestures") => eval_gestures::run(&mut parser),
+        Some("gestures") => gestures::run(&mut parser),
         Some("-h" | "--help" | "help") => {
             print!("{USAGE}");
             return ExitCode::SUCCESS;

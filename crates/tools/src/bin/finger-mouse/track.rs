@@ -90,7 +90,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
 }
 
 /// `X,Y,W,H` in whole pixels: the top-left pixel and the size.
-fn parse_box(s: &str) -> Result<Rect, CliError> {
+pub(crate) fn parse_box(s: &str) -> Result<Rect, CliError> {
     let v: Vec<i64> = s
         .split(',')
         .map(|p| p.trim().parse::<i64>())
