@@ -17,6 +17,8 @@
 //! `trackBuffer()` throws when the view last handed out no longer is the
 //! frame buffer (memory grew, or a `reset` changed the size).
 
+use finger_mouse::frame::Rect;
+use js_sys::Uint8Array;
 use std::cell::RefCell;
 
 thread_local! {
@@ -78,6 +80,36 @@ impl FrameBuffer {
     /// The frame's length in bytes.
     pub(crate) fn len(&self) -> usize {
         self.len
+    }
+
+    /// Copies the rows of `region` of a `width`-wide RGBA frame from `array`
+    /// (a whole frame of this buffer's length) to the same place here: what
+    /// a tracker's `track(rgba)` reads next, and nothing else.
+    pub(crate) fn copy_region(&mut self, array: &Uint8Array, region: Rect, width: u32) {
+        let stride = width as usize * 4;
+        let (x, row) = (region.x as usize * 4, region.width as usize * 4);
+        let buffer = self.as_mut_slice();
+        for y in region.y as usize..(region.y as usize + region.height as usize) {
+            let at = y * stride + x;
+            array
+                .subarray(at as u32, (at + row) as u32)
+                .copy_to(&mut buffer[at..at + row]);
+        }
+    }
+
+    /// A `Uint8Array` view of the frame in wasm memory (a tracker's
+    /// `frameBuffer()`).
+    pub(crate) fn view(&mut self) -> Uint8Array {
+        let len = self.len;
+        // SAFETY: the view aliases this allocation, which is only ever used
+        // for frames (see the module docs): while its owner lives it is the
+        // owner's, and afterwards a pooled frame buffer's, never another
+        // object's memory. JavaScript may write into it between calls; Rust
+        // reads it only inside the owner's calls, when no JavaScript runs.
+        #[allow(unsafe_code)]
+        unsafe {
+            Uint8Array::view_mut_raw(self.ptr(), len)
+        }
     }
 }
 

@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::*;
 const FRACTION: Takes = Takes::number("a number from 0 to 1");
 
 /// The options of `new MarkerFinder(width, height, color)`.
-const COLOR_OPTIONS: Options<MarkerColor> = Options(&[
+pub(crate) const COLOR_OPTIONS: Options<MarkerColor> = Options(&[
     Key::f32("hue", &FRACTION, |c| &mut c.hue),
     Key::f32("hueTolerance", &FRACTION, |c| &mut c.hue_tolerance),
     Key::f32("minSaturation", &FRACTION, |c| &mut c.min_saturation),

@@ -139,10 +139,10 @@ pub struct JsTracker {
 }
 
 /// The property names of an estimate object, made once per tracker.
-struct EstimateKeys([JsValue; 8]);
+pub(crate) struct EstimateKeys([JsValue; 8]);
 
 impl EstimateKeys {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         EstimateKeys(
             [
                 "x",
@@ -195,16 +195,7 @@ impl JsTracker {
     pub fn track(&mut self, rgba: &JsValue) -> JsResult<Object> {
         let (w, h) = self.tracker.frame_size();
         let array = rgba_array("rgba", rgba, self.buffer.len(), w, h)?;
-        let r = self.region;
-        let stride = w as usize * 4;
-        let (x, row) = (r.x as usize * 4, r.width as usize * 4);
-        let buffer = self.buffer.as_mut_slice();
-        for y in r.y as usize..(r.y as usize + r.height as usize) {
-            let at = y * stride + x;
-            array
-                .subarray((at) as u32, (at + row) as u32)
-                .copy_to(&mut buffer[at..at + row]);
-        }
+        self.buffer.copy_region(&array, self.region, w);
         self.step()?;
         Ok(self.estimate())
     }
@@ -270,17 +261,7 @@ impl JsTracker {
     /// `trackBuffer()` while the stale one is the last handed out).
     #[wasm_bindgen(js_name = frameBuffer)]
     pub fn frame_buffer(&mut self) -> Uint8Array {
-        let len = self.buffer.len();
-        // SAFETY: the view aliases the frame buffer's allocation, which is
-        // only ever used for frames (frame_buffer.rs): while the tracker
-        // lives it is this tracker's, and afterwards a pooled frame
-        // buffer's, never another object's memory. JavaScript may write into
-        // it between calls; Rust reads it only inside `track_buffer`, when
-        // no JavaScript runs.
-        #[allow(unsafe_code)]
-        unsafe {
-            Uint8Array::view_mut_raw(self.buffer.ptr(), len)
-        }
+        self.buffer.view()
     }
 
     /// A `Uint8Array` view of the tracker's I420 buffer in wasm memory, room
@@ -517,9 +498,15 @@ impl JsTracker {
     /// The last estimate as an object, like `track` returns.
     #[wasm_bindgen(getter)]
     pub fn estimate(&self) -> Object {
-        let e = &self.last;
+        self.keys.object(&self.last)
+    }
+}
+
+impl EstimateKeys {
+    /// `e` as `{x, y, vx, vy, confidence, nEff, lost, reacquired}`.
+    pub(crate) fn object(&self, e: &Estimate) -> Object {
         let o = Object::new();
-        let k = &self.keys.0;
+        let k = &self.0;
         set(&o, &k[0], e.x.into());
         set(&o, &k[1], e.y.into());
         set(&o, &k[2], e.vx.into());
