@@ -71,4 +71,7 @@ pub use pointer::{
     Gestures, HandTips, Mapping, OneEuroConfig, OneEuroFilter, Pointer, PointerConfig,
     PointerState, PointerStatus, Region,
 };
-pub use tracking::{Estimate, History, Method, Particle, Tracker, TrackerConfig};
+pub use tracking::{
+    Estimate, HandConfig, HandEstimate, HandTracker, History, Method, Particle, Tracker,
+    TrackerConfig,
+};
