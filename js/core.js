@@ -71,7 +71,7 @@ function frameBufferChecks(cls) {
     }
     trackBuffer.call(this);
   };
-  proto.reset = function (...args) {
+  if (reset) proto.reset = function (...args) {
     const view = this[VIEW];
     reset.apply(this, args);
     if (view && view.byteLength !== 0 && (view.byteLength !== this.frameBufferLength || view.byteOffset !== frameBufferPtr.call(this))) {
@@ -144,6 +144,19 @@ export class Pointer extends glue.Pointer {
   constructor(options) {
     requireInit('new Pointer()');
     super(options);
+  }
+}
+
+/** The index and thumb markers of one hand (Tracker's conventions); see index.d.ts. */
+export class HandTracker extends glue.HandTracker {
+  static {
+    guard(glue.HandTracker, 'HandTracker');
+    frameBufferChecks(glue.HandTracker);
+  }
+
+  constructor(rgba, width, height, indexBox, thumbBox, options, hand) {
+    requireInit('new HandTracker()');
+    super(rgba, width, height, indexBox, thumbBox, options, hand);
   }
 }
 

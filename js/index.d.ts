@@ -371,6 +371,52 @@ export class Pointer {
   free(): void;
 }
 
+/** The options of `new HandTracker(…, hand)`. */
+export interface HandOptions {
+  /** The thumb tape's colour: 'blue' (default), 'green', 'R,G,B', or a colour range. */
+  thumbColor?: 'blue' | 'green' | string | { hue?: number; hueTolerance?: number; minSaturation?: number; minValue?: number };
+  /** How hard each marker is kept off the other's window, in units of λ (0 to 10, default 1). */
+  keepApart?: number;
+}
+
+/**
+ * The index and thumb markers of one hand, with Tracker's conventions
+ * (track(rgba), frameBuffer() + trackBuffer(), nextRegion()); the index's
+ * estimate through Tracker's getters, the thumb's beside them.
+ */
+export class HandTracker {
+  /** `thumbBox` null: the thumb is found by its colour. `options`: Tracker's, for both markers. */
+  constructor(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number, indexBox: Box, thumbBox: Box | null, options?: TrackerOptions, hand?: HandOptions);
+  /** Tracks into `rgba` (only the next region is read); returns the index's estimate. */
+  track(rgba: Uint8Array | Uint8ClampedArray): Estimate;
+  frameBuffer(): Uint8Array;
+  frameBufferPtr(): number;
+  readonly frameBufferLength: number;
+  trackBuffer(): void;
+  /** The pixels the next frame's tracking reads (both markers'), written into `out` when given. */
+  nextRegion(out?: Box): Box;
+  readonly width: number;
+  readonly height: number;
+  /** The index's last estimate. */
+  readonly x: number;
+  readonly y: number;
+  readonly confidence: number;
+  readonly nEff: number;
+  readonly lost: boolean;
+  readonly reacquired: boolean;
+  readonly estimate: Estimate;
+  readonly window: Box;
+  windowIn(width: number, height: number): Box;
+  /** The thumb, camera px: NaN while lost or not yet found. */
+  readonly thumbX: number;
+  readonly thumbY: number;
+  readonly thumbLost: boolean;
+  /** The markers' sizes (their windows' widths), px: what pinch thresholds are fractions of. */
+  readonly indexSize: number;
+  readonly thumbSize: number;
+  free(): void;
+}
+
 /** What clicks: the dwell (one marker), the pinch (index and thumb), or both. */
 export type ClickSource = 'dwell' | 'pinch' | 'both';
 
@@ -400,7 +446,7 @@ export interface GestureOptions {
   scrollHoldMs?: number;
   /** Wheel px per cursor px [1] (−100 to 100, not 0). */
   scrollGain?: number;
-  /** Frames a marker may be missing during a pinch [3] (0 to 30). */
+  /** Frames a marker may be missing during a pinch [30] (0 to 300). */
   lostFrames?: number;
 }
 

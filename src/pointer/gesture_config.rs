@@ -43,7 +43,7 @@ impl ClickSource {
 /// `pinch_enter = 1.3`, `pinch_leave = 1.7`, `min_frames = 1`,
 /// `freeze_ratio = 2.4`, `freeze_speed = 4` sizes/s, `freeze_max_ms = 400`,
 /// `drag_start = 0.35`, `scroll_hold_ms = 300`, `scroll_gain = 1`,
-/// `lost_frames = 3`, clicks by pinch.
+/// `lost_frames = 30`, clicks by pinch.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GestureConfig {
     /// A pinch starts when the ratio is below this (`pinchEnter`, > 0, ≤ 10).
@@ -76,8 +76,8 @@ pub struct GestureConfig {
     /// −100 to 100, not 0; negative: the page scrolls against the hand).
     pub scroll_gain: f32,
     /// Frames a marker may be missing during a pinch before the pinch is
-    /// released (`lostFrames`, 0 to 30): one marker may hide the other for a
-    /// moment when they touch.
+    /// released (`lostFrames`, 0 to 300): one marker may hide the other for
+    /// the whole of a tight pinch.
     pub lost_frames: u32,
     /// What makes a click (`clicks`).
     pub clicks: ClickSource,
@@ -95,7 +95,7 @@ impl Default for GestureConfig {
             drag_start: 0.35,
             scroll_hold_ms: 300.0,
             scroll_gain: 1.0,
-            lost_frames: 3,
+            lost_frames: 30,
             clicks: ClickSource::Pinch,
         }
     }
@@ -159,8 +159,8 @@ impl GestureConfig {
             10.0,
             "a ratio greater than 0 and at most 10",
         )?;
-        check_frames("minFrames", self.min_frames, 1)?;
-        check_frames("lostFrames", self.lost_frames, 0)?;
+        check_frames("minFrames", self.min_frames, 1, 30)?;
+        check_frames("lostFrames", self.lost_frames, 0, 300)?;
         const MS: &str = "a time in ms from 0 to 10000";
         let ms = |name, v: f64| check_f64(name, v, (0.0..=10_000.0).contains(&v), MS);
         ms("freezeMaxMs", self.freeze_max_ms)?;
@@ -175,15 +175,15 @@ impl GestureConfig {
     }
 }
 
-/// A frame count from `lo` to 30.
-fn check_frames(name: &'static str, n: u32, lo: u32) -> Result<(), Error> {
-    if (lo..=30).contains(&n) {
+/// A frame count from `lo` to `hi` (1 to 30 or 0 to 300).
+fn check_frames(name: &'static str, n: u32, lo: u32, hi: u32) -> Result<(), Error> {
+    if (lo..=hi).contains(&n) {
         Ok(())
     } else {
         Err(Error::InvalidParameter {
             name,
             expected: if lo == 0 {
-                "a whole number from 0 to 30"
+                "a whole number from 0 to 300"
             } else {
                 "a whole number from 1 to 30"
             },
@@ -206,7 +206,7 @@ mod tests {
             ("freezeSpeed", |c| c.freeze_speed = f32::NAN),
             ("dragStart", |c| c.drag_start = -1.0),
             ("minFrames", |c| c.min_frames = 0),
-            ("lostFrames", |c| c.lost_frames = 31),
+            ("lostFrames", |c| c.lost_frames = 301),
             ("freezeMaxMs", |c| c.freeze_max_ms = -1.0),
             ("scrollHoldMs", |c| c.scroll_hold_ms = f64::INFINITY),
             ("scrollGain", |c| c.scroll_gain = 0.0),

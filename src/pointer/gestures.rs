@@ -27,25 +27,32 @@ use glam::DVec2;
 ///    ends after `freeze_max_ms`, and the ratio must go back above
 ///    `freeze_ratio` before another can start (fingers held close without
 ///    pinching do not hold the cursor).
-/// 3. **Click, drag or scroll.** When the pinch starts the index tip's
-///    position is its anchor ([`GesturePhase::Pinched`]; the button is not
-///    down yet). Then, whichever comes first:
+/// 3. **Click, drag or scroll.** When the pinch starts, and again on every
+///    update while the ratio still falls faster than `freeze_speed` (the
+///    pinch settling), both tips' positions are its anchors and its hold
+///    time restarts ([`GesturePhase::Pinched`]; the button is not down
+///    yet). Then, whichever comes first:
 ///    * the pinch ends: a **click** (press and release in one update, at the
 ///      frozen cursor);
-///    * the index tip moves `drag_start` sizes from its anchor: a **drag**
+///    * both tips move `drag_start` sizes from their anchors (the smaller
+///      of the two moves counts, so that one marker wobbling while it hides
+///      behind the other is no drag): a **drag**
 ///      ([`GesturePhase::Drag`]): the button goes down at the frozen cursor;
 ///      on the next update the cursor is freed and moved by the tip's motion
 ///      since the anchor ([`Pointer::nudge`]), and follows from there, so
-///      that the drag covers the whole motion; the release
-///      comes when the pinch ends, where the cursor is;
+///      that the drag covers the whole motion; while the ratio rises faster
+///      than `freeze_speed` (the fingers opening) the cursor holds still;
+///      the release comes when the pinch ends, where the cursor is;
 ///    * the pinch is held within `drag_start` for `scroll_hold_ms`: a
 ///      **scroll** ([`GesturePhase::Scroll`]): no button; every update's
-///      vertical motion of the index tip is `scroll_dy` (camera px) and
+///      vertical motion of the tips' midpoint is `scroll_dy` (camera px) and
 ///      `wheel_dy` = `scroll_dy` × the pointer's page px per camera px ×
 ///      `scroll_gain`; the cursor stays frozen until the pinch ends.
 /// 4. **Loss.** While a pinch is on, either marker may be missing for
 ///    `lost_frames` updates (one hides the other when they touch); the
-///    pinch state is kept meanwhile. After that the pinch ends without a
+///    pinch state is kept meanwhile, and a hidden index is taken to be
+///    where the thumb is plus their last offset (so that a drag goes on).
+///    After that the pinch ends without a
 ///    click: a drag's button is released where the cursor is (never a stuck
 ///    button). The pointer goes on with the index alone, and without the
 ///    thumb no pinch starts. A paused pointer ends a pinch the same way.
@@ -80,8 +87,15 @@ pub struct Gestures {
     config: GestureConfig,
     pinch: Pinch,
     phase: GesturePhase,
-    /// The index tip where the pinch started, camera px.
+    /// The index tip where the pinch settled, camera px.
     anchor: DVec2,
+    /// The thumb tip where the pinch settled, camera px.
+    thumb_anchor: DVec2,
+    /// The index tip minus the thumb tip when both were last seen: where the
+    /// index is taken to be while it is hidden during a pinch.
+    offset: DVec2,
+    /// The midpoint of both tips when both were last seen (scrolling).
+    last_mid: Option<DVec2>,
     /// How long the pinch has been on, ms.
     pinched_ms: f64,
     /// A drag that has pressed but not yet caught up the motion since the
@@ -96,8 +110,6 @@ pub struct Gestures {
     freeze_spent: bool,
     /// The last update's ratio, to tell how fast it falls.
     last_ratio: Option<f32>,
-    /// The last index tip seen, camera px.
-    last_index: Option<DVec2>,
     last_t: Option<f64>,
 }
 
@@ -115,13 +127,15 @@ impl Gestures {
             pinch: Pinch::default(),
             phase: GesturePhase::Open,
             anchor: DVec2::ZERO,
+            thumb_anchor: DVec2::ZERO,
+            offset: DVec2::ZERO,
+            last_mid: None,
             pinched_ms: 0.0,
             catch_up: false,
             missing: 0,
             frozen_ms: None,
             freeze_spent: false,
             last_ratio: None,
-            last_index: None,
             last_t: None,
         })
     }
@@ -159,21 +173,27 @@ impl Gestures {
     /// above).
     pub fn update(&mut self, pointer: &mut Pointer, tips: HandTips, t_ms: f64) -> GestureState {
         let dt = self.advance_clock(t_ms);
-        let index = tips
-            .index
-            .filter(|t| t.0.is_finite() && t.1.is_finite())
-            .map(|t| DVec2::new(t.0 as f64, t.1 as f64));
+        let index = finite(tips.index);
+        let thumb = finite(tips.thumb);
         let ratio = tips.ratio();
         let mut out = Step::default();
         if !self.config.clicks.pinch() || pointer.is_paused() {
             self.end(&mut out);
         } else {
-            self.decide(&mut out, ratio, index, tips.size(), dt);
+            self.decide(&mut out, ratio, (index, thumb), tips.size(), dt);
         }
+        if let (Some(i), Some(t)) = (index, thumb) {
+            self.offset = i - t;
+        }
+        // During a pinch a hidden index is where the thumb says it is.
+        let index = match (index, thumb) {
+            (None, Some(t)) if self.phase != GesturePhase::Open => Some(t + self.offset),
+            _ => index,
+        };
         let catch_up = self.catch_up && !out.press;
         self.catch_up &= out.press;
         pointer.set_frozen(self.frozen_ms.is_some() || out.press);
-        let mut state = pointer.update(tips.index, t_ms);
+        let mut state = pointer.update(index.map(|i| (i.x as f32, i.y as f32)), t_ms);
         if catch_up && let Some(index) = index {
             let d = index - self.anchor;
             pointer.nudge(d.x as f32, d.y as f32);
@@ -185,9 +205,6 @@ impl Gestures {
             state.dwell_progress = 0.0;
         }
         self.last_ratio = ratio;
-        if index.is_some() {
-            self.last_index = index;
-        }
         let wheel = out.scroll_dy as f64 * pointer.pixel_gain() as f64;
         GestureState {
             pointer: state,
@@ -223,11 +240,11 @@ impl Gestures {
         &mut self,
         out: &mut Step,
         ratio: Option<f32>,
-        index: Option<DVec2>,
+        (index, thumb): (Option<DVec2>, Option<DVec2>),
         size: f32,
         dt: f64,
     ) {
-        let (Some(ratio), Some(index)) = (ratio, index) else {
+        let (Some(ratio), Some(index), Some(thumb)) = (ratio, index, thumb) else {
             self.missing += 1;
             if self.phase == GesturePhase::Open || self.missing > self.config.lost_frames {
                 self.end(out);
@@ -236,21 +253,28 @@ impl Gestures {
         };
         self.missing = 0;
         let edge = self.pinch.step(&self.config, ratio);
+        let mid = (index + thumb) * 0.5;
         match self.phase {
             GesturePhase::Open => {
                 if edge == PinchEdge::Enter {
-                    self.start_pinch(index);
+                    self.start_pinch(index, thumb);
                 } else {
                     self.follow_freeze(ratio, dt);
                 }
             }
             GesturePhase::Pinched => {
                 self.pinched_ms += dt;
+                let moved = (index - self.anchor)
+                    .length()
+                    .min((thumb - self.thumb_anchor).length());
                 if edge == PinchEdge::Leave {
                     out.press = true;
                     out.release = true;
                     self.open();
-                } else if (index - self.anchor).length() > (self.config.drag_start * size) as f64 {
+                } else if self.ratio_speed(ratio, dt) >= self.config.freeze_speed as f64 {
+                    // Still closing: the pinch settles where the closing ends.
+                    self.start_pinch(index, thumb);
+                } else if moved > (self.config.drag_start * size) as f64 {
                     out.press = true;
                     self.phase = GesturePhase::Drag;
                     self.frozen_ms = None;
@@ -260,22 +284,39 @@ impl Gestures {
                 }
             }
             GesturePhase::Drag | GesturePhase::Scroll => {
+                let opening = -self.ratio_speed(ratio, dt) >= self.config.freeze_speed as f64;
                 if edge == PinchEdge::Leave {
                     out.release = self.phase == GesturePhase::Drag;
                     self.open();
+                } else if self.phase == GesturePhase::Drag {
+                    // The fingers opening move the tips: the drag holds
+                    // still until the release (or until they stop).
+                    self.frozen_ms = opening.then_some(0.0);
                 } else if self.phase == GesturePhase::Scroll
-                    && let Some(last) = self.last_index
+                    && let Some(last) = self.last_mid
                 {
-                    out.scroll_dy = (index.y - last.y) as f32;
+                    out.scroll_dy = (mid.y - last.y) as f32;
                 }
             }
         }
+        self.last_mid = Some(mid);
     }
 
-    /// The pinch starts at `index`: the cursor freezes (if it is not yet).
-    fn start_pinch(&mut self, index: DVec2) {
+    /// How fast the ratio falls, sizes per second (0 on the first update or
+    /// without time passing).
+    fn ratio_speed(&self, ratio: f32, dt: f64) -> f64 {
+        match self.last_ratio {
+            Some(last) if dt > 0.0 => (last - ratio) as f64 * 1000.0 / dt,
+            _ => 0.0,
+        }
+    }
+
+    /// The pinch starts (or settles) at `index` and `thumb`: the cursor
+    /// freezes (if it is not yet).
+    fn start_pinch(&mut self, index: DVec2, thumb: DVec2) {
         self.phase = GesturePhase::Pinched;
         self.anchor = index;
+        self.thumb_anchor = thumb;
         self.pinched_ms = 0.0;
         self.frozen_ms = Some(0.0);
     }
@@ -295,10 +336,7 @@ impl Gestures {
     /// fast either way below twice that.
     fn follow_freeze(&mut self, ratio: f32, dt: f64) {
         let c = &self.config;
-        let speed = match self.last_ratio {
-            Some(last) if dt > 0.0 => (last - ratio) as f64 * 1000.0 / dt,
-            _ => 0.0,
-        };
+        let speed = self.ratio_speed(ratio, dt);
         let fast = if self.frozen_ms.is_some() {
             speed.abs()
         } else {
@@ -333,7 +371,14 @@ impl Gestures {
         self.missing = 0;
         self.frozen_ms = None;
         self.freeze_spent = false;
+        self.last_mid = None;
     }
+}
+
+/// A point with finite coordinates, as a vector.
+fn finite(p: Option<(f32, f32)>) -> Option<DVec2> {
+    p.filter(|t| t.0.is_finite() && t.1.is_finite())
+        .map(|t| DVec2::new(t.0 as f64, t.1 as f64))
 }
 
 /// What one update decides besides the phase.

@@ -213,12 +213,13 @@ fn a_near_miss_presses_nothing_and_frees_the_cursor() {
 fn losing_a_marker_releases_a_drag_once_and_short_losses_are_bridged() {
     let path = |k: usize| (5.0 * k.min(10) as f32, 0.0);
     let base = pinch(300.0, 200.0, 5, 30, path);
-    // Thumb hidden for 3 frames (lostFrames) in the drag: bridged.
+    // Thumb hidden for 3 frames (lostFrames 3 here) in the drag: bridged.
+    let lost3 = |g: &mut GestureConfig, _: &mut PointerConfig| g.lost_frames = 3;
     let mut short = base.clone();
     for f in &mut short[22..25] {
         f.thumb = None;
     }
-    let (states, _) = run(&short, true, |_, _| {});
+    let (states, _) = run(&short, true, lost3);
     assert_eq!(
         (count(&states, |s| s.press), count(&states, |s| s.release)),
         (1, 1)
@@ -233,7 +234,7 @@ fn losing_a_marker_releases_a_drag_once_and_short_losses_are_bridged() {
                 f.index = None;
             }
         }
-        let (states, _) = run(&long, true, |_, _| {});
+        let (states, _) = run(&long, true, lost3);
         let r: Vec<_> = (0..states.len()).filter(|&i| states[i].release).collect();
         assert_eq!(r, [25], "{lose}: released on the 4th missing frame");
         assert_eq!(count(&states, |s| s.press), 1);

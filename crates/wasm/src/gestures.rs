@@ -15,7 +15,7 @@ use wasm_bindgen::prelude::*;
 const NUMBER: Takes = Takes::number("a number");
 
 /// What the frame counts take.
-const FRAMES: Takes = Takes::whole(u32::MAX, "a whole number from 0 to 30");
+const FRAMES: Takes = Takes::whole(u32::MAX, "a whole number of frames");
 
 /// The options of `new Gestures`, `setOptions` and `options`.
 const GESTURE_OPTIONS: Options<GestureConfig> = Options(&[

@@ -15,6 +15,7 @@
 //! | `Reconnect`    | [`JsReconnect`]    | `reconnect::Reconnect`               |
 //! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
 //! | `Gestures`     | [`JsGestures`]     | `pointer::Gestures`                  |
+//! | `HandTracker`  | [`JsHandTracker`]  | `tracking::HandTracker`              |
 //!
 //! and `options` (options objects read into the core's configs and back,
 //! one table per config), over the two modules it shares with the scenes
@@ -62,6 +63,7 @@ mod click_window;
 mod fitts_session;
 mod frame_buffer;
 mod gestures;
+mod hand_tracker;
 mod i420;
 mod marker_finder;
 mod options;
@@ -72,6 +74,7 @@ mod tracker;
 pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;
 pub use gestures::JsGestures;
+pub use hand_tracker::JsHandTracker;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
 pub use reconnect::JsReconnect;

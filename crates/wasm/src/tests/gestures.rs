@@ -1,7 +1,7 @@
 //! `Gestures` through the binding: its options are checked and read back,
 //! and a pinch drives the pointer as the core does.
 
-use super::support::{assert_msg, get, json, message};
+use super::support::{assert_msg, get, json, message, num};
 use crate::{JsGestures, JsPointer};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_test::*;
@@ -19,7 +19,7 @@ fn gestures_check_their_options_and_read_them_back() {
             &["pinchLeave = 1.5", "from pinchEnter"],
         ),
         (r#"{"minFrames": 1.5}"#, &["minFrames = 1.5"]),
-        (r#"{"lostFrames": 31}"#, &["lostFrames = 31"]),
+        (r#"{"lostFrames": 301}"#, &["lostFrames = 301"]),
         (r#"{"scrollGain": 0}"#, &["scrollGain = 0"]),
         (r#"{"scrollHoldMs": "300"}"#, &["scrollHoldMs = \"300\""]),
         (
@@ -83,4 +83,83 @@ fn a_pinch_through_the_binding_clicks_at_the_cursor_and_lost_markers_are_nan() {
         Some("tracking")
     );
     assert!(!g.button());
+}
+
+/// A two-marker scene's frame `i` as a JavaScript array.
+fn hand_frame(scene: &finger_mouse::scenes::HandScene, i: usize) -> js_sys::Uint8Array {
+    let mut out = vec![0u8; scene.width() as usize * scene.height() as usize * 4];
+    scene.render_mut(i, &mut out).unwrap();
+    js_sys::Uint8Array::from(&out[..])
+}
+
+#[wasm_bindgen_test]
+fn a_hand_tracker_follows_both_markers_through_both_paths_and_refuses_bad_arguments() {
+    use crate::JsHandTracker;
+    use finger_mouse::scenes::HandScene;
+    let scene = HandScene::named_with_size("click/clean", 1, 352, 240).unwrap();
+    let rect = |r: finger_mouse::Rect| -> JsValue { crate::convert::rect_object(r).into() };
+    let (w, h) = (num(352.0), num(240.0));
+    let first = hand_frame(&scene, 0);
+    let new = |thumb: &JsValue, options: &str, hand: &str| {
+        JsHandTracker::new(
+            &first,
+            &w,
+            &h,
+            &rect(scene.initial_box()),
+            thumb,
+            &json(options),
+            &json(hand),
+        )
+    };
+    assert_msg(
+        new(&JsValue::NULL, r#"{"partciles": 5}"#, "{}"),
+        &["did you mean 'particles'"],
+    );
+    assert_msg(
+        new(&JsValue::NULL, "{}", r#"{"thumbColor": "purple"}"#),
+        &["purple"],
+    );
+    assert_msg(
+        new(&JsValue::NULL, "{}", r#"{"keepApart": 11}"#),
+        &["keepApart = 11"],
+    );
+    assert_msg(new(&json(r#"{"x": 1}"#), "{}", "{}"), &["thumbBox"]);
+    let mut copying = new(
+        &rect(scene.thumb_box()),
+        r#"{"seed": 3}"#,
+        r#"{"thumbColor": "blue"}"#,
+    )
+    .map_err(message)
+    .unwrap();
+    let mut zero_copy = new(&rect(scene.thumb_box()), r#"{"seed": 3}"#, "{}")
+        .map_err(message)
+        .unwrap();
+    assert_msg(copying.track(&num(1.0)), &["rgba must be"]);
+    let mut worst: f32 = 0.0;
+    for i in 1..40 {
+        let frame = hand_frame(&scene, i);
+        copying
+            .track(&frame.clone().into())
+            .map_err(message)
+            .unwrap();
+        zero_copy.frame_buffer().set(&frame, 0);
+        zero_copy.track_buffer().map_err(message).unwrap();
+        // Both paths read the same pixels: the same estimates.
+        assert_eq!(
+            (copying.x(), copying.thumb_x()),
+            (zero_copy.x(), zero_copy.thumb_x()),
+            "{i}"
+        );
+        if let (Some(t), false) = (scene.thumb_truth(i), copying.thumb_lost()) {
+            worst = worst.max(
+                (copying.thumb_x() - t.0)
+                    .abs()
+                    .max((copying.thumb_y() - t.1).abs()),
+            );
+        }
+    }
+    assert!(worst < 6.0, "thumb off its truth by {worst} px");
+    assert!(copying.index_size() > 0.0 && copying.thumb_size() > 0.0);
+    let e: JsValue = copying.estimate().into();
+    assert_eq!(get(&e, "x").as_f64(), Some(copying.x() as f64));
 }
