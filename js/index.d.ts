@@ -430,7 +430,7 @@ export interface GestureOptions {
   clicks?: ClickSource;
   /** A pinch starts below this ratio [1.3] (> 0, ≤ 10). */
   pinchEnter?: number;
-  /** A pinch ends above this ratio [1.7] (pinchEnter to 10). */
+  /** A pinch ends above this ratio [1.4] (pinchEnter to 10). */
   pinchLeave?: number;
   /** Frames beyond a threshold before the pinch changes [1] (1 to 30). */
   minFrames?: number;
@@ -440,9 +440,9 @@ export interface GestureOptions {
   freezeSpeed?: number;
   /** A freeze no pinch follows ends after this, ms [400] (0 to 10000). */
   freezeMaxMs?: number;
-  /** A pinch moved this many sizes is a drag [0.35] (> 0, ≤ 10). */
+  /** A pinch whose tips both move this many sizes is a drag [0.2] (> 0, ≤ 10). */
   dragStart?: number;
-  /** A pinch held this long, ms, then moved, scrolls [300] (0 to 10000). */
+  /** A pinch held this long, ms, then moved, scrolls [330] (0 to 10000). */
   scrollHoldMs?: number;
   /** Wheel px per cursor px [1] (−100 to 100, not 0). */
   scrollGain?: number;

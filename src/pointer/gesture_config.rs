@@ -40,10 +40,13 @@ impl ClickSource {
 ///
 /// Defaults (tuned on the gesture evaluation's tune side, `finger-mouse
 /// eval-gestures --split tune`; docs/results.md, "Gestures"):
-/// `pinch_enter = 1.3`, `pinch_leave = 1.7`, `min_frames = 1`,
+/// `pinch_enter = 1.3`, `pinch_leave = 1.4`, `min_frames = 1`,
 /// `freeze_ratio = 2.4`, `freeze_speed = 4` sizes/s, `freeze_max_ms = 400`,
-/// `drag_start = 0.35`, `scroll_hold_ms = 300`, `scroll_gain = 1`,
-/// `lost_frames = 30`, clicks by pinch.
+/// `drag_start = 0.2`, `scroll_hold_ms = 330`, `scroll_gain = 1`,
+/// `lost_frames = 30`, clicks by pinch. On the tune side (2 seeds) a
+/// `drag_start` of 0.35 or a `scroll_hold_ms` of 300 turned 2 to 4 of 36
+/// drags into scrolls (the scripted drags start slowly after a 2–4 frame
+/// hold); `pinch_leave` 1.7 released 2.3 frames late on average, 1.4 1.9.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GestureConfig {
     /// A pinch starts when the ratio is below this (`pinchEnter`, > 0, ≤ 10).
@@ -87,13 +90,13 @@ impl Default for GestureConfig {
     fn default() -> Self {
         GestureConfig {
             pinch_enter: 1.3,
-            pinch_leave: 1.7,
+            pinch_leave: 1.4,
             min_frames: 1,
             freeze_ratio: 2.4,
             freeze_speed: 4.0,
             freeze_max_ms: 400.0,
-            drag_start: 0.35,
-            scroll_hold_ms: 300.0,
+            drag_start: 0.2,
+            scroll_hold_ms: 330.0,
             scroll_gain: 1.0,
             lost_frames: 30,
             clicks: ClickSource::Pinch,
@@ -202,7 +205,7 @@ mod tests {
         let cases: [(&str, Edit); 11] = [
             ("pinchEnter", |c| c.pinch_enter = 0.0),
             ("pinchLeave", |c| c.pinch_leave = 1.0),
-            ("freezeRatio", |c| c.freeze_ratio = 1.5),
+            ("freezeRatio", |c| c.freeze_ratio = 1.35),
             ("freezeSpeed", |c| c.freeze_speed = f32::NAN),
             ("dragStart", |c| c.drag_start = -1.0),
             ("minFrames", |c| c.min_frames = 0),

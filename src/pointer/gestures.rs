@@ -36,7 +36,9 @@ use glam::DVec2;
 ///      frozen cursor);
 ///    * both tips move `drag_start` sizes from their anchors (the smaller
 ///      of the two moves counts, so that one marker wobbling while it hides
-///      behind the other is no drag): a **drag**
+///      behind the other is no drag) while the ratio does not rise faster
+///      than `freeze_speed` (tips moving apart are the release coming): a
+///      **drag**
 ///      ([`GesturePhase::Drag`]): the button goes down at the frozen cursor;
 ///      on the next update the cursor is freed and moved by the tip's motion
 ///      since the anchor ([`Pointer::nudge`]), and follows from there, so
@@ -45,7 +47,7 @@ use glam::DVec2;
 ///      the release comes when the pinch ends, where the cursor is;
 ///    * the pinch is held within `drag_start` for `scroll_hold_ms`: a
 ///      **scroll** ([`GesturePhase::Scroll`]): no button; every update's
-///      vertical motion of the tips' midpoint is `scroll_dy` (camera px) and
+///      vertical motion of the index tip is `scroll_dy` (camera px) and
 ///      `wheel_dy` = `scroll_dy` × the pointer's page px per camera px ×
 ///      `scroll_gain`; the cursor stays frozen until the pinch ends.
 /// 4. **Loss.** While a pinch is on, either marker may be missing for
@@ -94,8 +96,8 @@ pub struct Gestures {
     /// The index tip minus the thumb tip when both were last seen: where the
     /// index is taken to be while it is hidden during a pinch.
     offset: DVec2,
-    /// The midpoint of both tips when both were last seen (scrolling).
-    last_mid: Option<DVec2>,
+    /// The index tip when both tips were last seen (scrolling).
+    last_index: Option<DVec2>,
     /// How long the pinch has been on, ms.
     pinched_ms: f64,
     /// A drag that has pressed but not yet caught up the motion since the
@@ -129,7 +131,7 @@ impl Gestures {
             anchor: DVec2::ZERO,
             thumb_anchor: DVec2::ZERO,
             offset: DVec2::ZERO,
-            last_mid: None,
+            last_index: None,
             pinched_ms: 0.0,
             catch_up: false,
             missing: 0,
@@ -253,7 +255,6 @@ impl Gestures {
         };
         self.missing = 0;
         let edge = self.pinch.step(&self.config, ratio);
-        let mid = (index + thumb) * 0.5;
         match self.phase {
             GesturePhase::Open => {
                 if edge == PinchEdge::Enter {
@@ -267,14 +268,17 @@ impl Gestures {
                 let moved = (index - self.anchor)
                     .length()
                     .min((thumb - self.thumb_anchor).length());
+                let speed = self.ratio_speed(ratio, dt);
+                let fast = self.config.freeze_speed as f64;
                 if edge == PinchEdge::Leave {
                     out.press = true;
                     out.release = true;
                     self.open();
-                } else if self.ratio_speed(ratio, dt) >= self.config.freeze_speed as f64 {
+                } else if speed >= fast {
                     // Still closing: the pinch settles where the closing ends.
                     self.start_pinch(index, thumb);
-                } else if moved > (self.config.drag_start * size) as f64 {
+                } else if speed > -fast && moved > (self.config.drag_start * size) as f64 {
+                    // (Tips moving apart fast are a release coming, not a drag.)
                     out.press = true;
                     self.phase = GesturePhase::Drag;
                     self.frozen_ms = None;
@@ -293,13 +297,13 @@ impl Gestures {
                     // still until the release (or until they stop).
                     self.frozen_ms = opening.then_some(0.0);
                 } else if self.phase == GesturePhase::Scroll
-                    && let Some(last) = self.last_mid
+                    && let Some(last) = self.last_index
                 {
-                    out.scroll_dy = (mid.y - last.y) as f32;
+                    out.scroll_dy = (index.y - last.y) as f32;
                 }
             }
         }
-        self.last_mid = Some(mid);
+        self.last_index = Some(index);
     }
 
     /// How fast the ratio falls, sizes per second (0 on the first update or
@@ -371,7 +375,7 @@ impl Gestures {
         self.missing = 0;
         self.frozen_ms = None;
         self.freeze_spent = false;
-        self.last_mid = None;
+        self.last_index = None;
     }
 }
 

@@ -37,7 +37,7 @@ fn gestures_check_their_options_and_read_them_back() {
     let o: JsValue = g.options().into();
     assert_eq!(get(&o, "clicks").as_string().as_deref(), Some("both"));
     assert_eq!(get(&o, "scrollGain").as_f64(), Some(-2.0));
-    assert_eq!(get(&o, "scrollHoldMs").as_f64(), Some(300.0));
+    assert_eq!(get(&o, "scrollHoldMs").as_f64(), Some(330.0));
     // A failed setOptions changes nothing.
     assert_msg(
         g.set_options(&json(r#"{"clicks": "pinch", "dragStart": -1}"#)),
