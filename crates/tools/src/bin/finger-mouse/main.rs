@@ -2,7 +2,7 @@
 //! evaluation tables of the README.
 //!
 //! ```text
-//! finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
+//! finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
 //! finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
 //! finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
 //! finger-mouse eval-pointer [--seeds K]
@@ -31,9 +31,11 @@ const USAGE: &str = "\
 finger-mouse: fingertip tracking after Zhu (2011), on synthetic or recorded clips
 
 USAGE:
-  finger-mouse synth --scene NAME --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
+  finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
+                     [--truth truth.json] [--seed S] [--size WxH] [--stamp]
       Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
-      exact truth as JSON. --stamp writes each frame's index into its
+      exact truth as JSON; --hand: a two-marker scene (family/look, e.g.
+      drag/clean) with its gesture truth (pinches, scroll). --stamp writes each frame's index into its
       top-left corner (white/black blocks), for tests of a camera's frames.
   finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
       Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0.
