@@ -40,7 +40,9 @@ mod score;
 
 pub use score::{DRAG_TOLERANCE, MATCH_FRAMES, Tally, score};
 
-use finger_mouse::pointer::{GestureConfig, GestureState, Gestures, HandTips, Pointer, PointerConfig};
+use finger_mouse::pointer::{
+    GestureConfig, GestureState, Gestures, HandTips, Pointer, PointerConfig,
+};
 use finger_mouse::scenes::{HandScene, Split};
 use finger_mouse::{Error, Frame, HandConfig, HandEstimate, HandTracker};
 

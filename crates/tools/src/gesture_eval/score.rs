@@ -188,7 +188,10 @@ pub fn score(scene: &HandScene, run: &Run) -> Tally {
             let press = s as i64 - p.first as i64;
             let release = e as i64 - p.end as i64;
             t.press_latency = (t.press_latency.0 + press, t.press_latency.1.max(press));
-            t.release_latency = (t.release_latency.0 + release, t.release_latency.1.max(release));
+            t.release_latency = (
+                t.release_latency.0 + release,
+                t.release_latency.1.max(release),
+            );
         }
         match p.kind {
             Kind::Click => score_click(scene, run, p, &mut t),
@@ -216,7 +219,9 @@ fn score_click(scene: &HandScene, run: &Run, p: &Scripted, t: &mut Tally) {
     };
     let aim = at(c);
     let last = (p.end + MATCH_FRAMES).min(run.frames.len() - 1);
-    let drift = (c..=last).map(|i| distance(at(i), aim) as f64).fold(0.0, f64::max);
+    let drift = (c..=last)
+        .map(|i| distance(at(i), aim) as f64)
+        .fold(0.0, f64::max);
     t.clicks += 1;
     t.drift = (t.drift.0 + drift, t.drift.1.max(drift));
 }

@@ -67,7 +67,10 @@ fn write_table(
     let mut all = Tally::default();
     for family in families {
         let mut t = Tally::default();
-        cases.iter().filter(|c| c.family == family).for_each(|c| t.add(&c.tally));
+        cases
+            .iter()
+            .filter(|c| c.family == family)
+            .for_each(|c| t.add(&c.tally));
         write_row(out, &format!("**{family}** (all sizes)"), &t)?;
         all.add(&t);
     }
@@ -84,14 +87,30 @@ fn write_row(out: &mut impl Write, label: &str, t: &Tally) -> std::io::Result<()
         t.false_presses,
         cell(t.false_per_minute(), 2),
         cell(t.press_latency_mean(), 2),
-        if t.detected > 0 { t.press_latency.1.to_string() } else { "–".into() },
+        if t.detected > 0 {
+            t.press_latency.1.to_string()
+        } else {
+            "–".into()
+        },
         cell(t.release_latency_mean(), 2),
-        if t.detected > 0 { t.release_latency.1.to_string() } else { "–".into() },
+        if t.detected > 0 {
+            t.release_latency.1.to_string()
+        } else {
+            "–".into()
+        },
         cell(t.drift_mean(), 2),
-        if t.clicks > 0 { format!("{:.2}", t.drift.1) } else { "–".into() },
+        if t.clicks > 0 {
+            format!("{:.2}", t.drift.1)
+        } else {
+            "–".into()
+        },
         t.drags_completed,
         t.drags,
-        if t.scrolls > 0 { format!("{:.1} %", 100.0 * t.scroll_error_ratio()) } else { "–".into() },
+        if t.scrolls > 0 {
+            format!("{:.1} %", 100.0 * t.scroll_error_ratio())
+        } else {
+            "–".into()
+        },
         t.false_scrolls,
         t.false_drags,
     )

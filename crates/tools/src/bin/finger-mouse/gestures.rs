@@ -82,7 +82,8 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
         };
         let tips = hand_tips(&e);
         let s = gestures.update(&mut pointer, tips, i as f64 * dt);
-        let xy = |p: Option<(f32, f32)>| p.map_or(",".to_string(), |(x, y)| format!("{x:.3},{y:.3}"));
+        let xy =
+            |p: Option<(f32, f32)>| p.map_or(",".to_string(), |(x, y)| format!("{x:.3},{y:.3}"));
         writeln!(
             out,
             "{i},{},{},{},{:.3}",
@@ -121,7 +122,14 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
         match flag.as_str() {
             "input" => flags::value(parser, "input", &mut input)?,
             "init" => flags::parsed(parser, "init", &mut index, parse_box)?,
-            "thumb-init" => flags::parsed(parser, "thumb-init", &mut thumb, parse_box)?,
+            "thumb-init" => flags::parsed(parser, "thumb-init", &mut thumb, |s| {
+                // parse_box names --init in its messages.
+                parse_box(s).map_err(|_| {
+                    CliError::usage(format!(
+                        "--thumb-init {s}: expected X,Y,W,H in whole pixels"
+                    ))
+                })
+            })?,
             "thumb-color" => flags::parsed(parser, "thumb-color", &mut color, |s| match s {
                 "auto" => Ok(None),
                 _ => MarkerColor::parse(s)
