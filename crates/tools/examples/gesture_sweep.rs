@@ -1,4 +1,15 @@
-//! Sweep.
+//! The tuning of the gesture defaults (docs/results.md, "Gestures"), on the
+//! tune side only: the gestures with some thresholds changed, over the
+//! tune side's scenes of the given families and its first seeds, pooled.
+//!
+//! ```text
+//! cargo run --release -p finger-mouse-tools --example gest_sweep -- \
+//!     click,drag,scroll,near,occlusion,pointing 2 drag=0.35 hold=300
+//! ```
+//!
+//! Keys: enter, leave, freeze, speed, drag, hold, min (GestureConfig's
+//! pinch_enter, pinch_leave, freeze_ratio, freeze_speed, drag_start,
+//! scroll_hold_ms, min_frames).
 use finger_mouse::pointer::GestureConfig;
 use finger_mouse::scenes::Split;
 use finger_mouse_tools::gesture_eval::{Tally, run, score};
