@@ -24,7 +24,7 @@
 // canvas whose captureStream() feeds the very same <video> pipeline.
 
 import init from './index.js';
-import { Pointer } from './core.js';
+import { Gestures, HandTracker, Pointer } from './core.js';
 import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
 import { FrameReader } from './capture.js';
 import { FrameStep } from './frame_step.js';
@@ -32,6 +32,7 @@ import { workerFrames } from './frame_source.js';
 import { WorkerLoop } from './worker_loop.js';
 import { ClickModel, closestComposed, elementAt, isFingerMouseEvent, targetTest } from './click_model.js';
 import { ClickWindowView } from './click_window_view.js';
+import { applyGesture, gestureActs, gestureStep } from './gesture_driver.js';
 
 export { DEFAULT_TARGETS, elementAt, isFingerMouseEvent } from './click_model.js';
 
@@ -51,7 +52,7 @@ export const ERROR_CODES = Object.freeze([
 const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback',
-  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker',
+  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
@@ -193,6 +194,10 @@ export class FingerMouse extends EventTarget {
   #step = null;
   #worker = null;
   #pointer;
+  // The thumb's marker ({color, box} or null: one marker) and the gestures
+  // (Rust Gestures, null without a thumb).
+  #thumb = null;
+  #gestures = null;
   #cursor = null;
   #ring = null;
   #ownCursor = false;
@@ -256,6 +261,7 @@ export class FingerMouse extends EventTarget {
     }
     if (o.signal !== undefined && !(o.signal instanceof AbortSignal)) throw invalid('signal', 'must be an AbortSignal');
     if (![undefined, 'auto', true, false].includes(o.worker)) throw invalid('worker', "must be 'auto', true or false");
+    this.#thumb = thumbOption(o.thumb, o.clicks, o.gestures);
   }
 
   // ---- public surface ----
@@ -297,6 +303,10 @@ export class FingerMouse extends EventTarget {
   /** The wasm Pointer (in a Worker: a view whose calls go to the Worker's, see controller.d.ts). */
   get pointer() {
     return this.#pointer;
+  }
+  /** The wasm Gestures (null without a thumb). */
+  get gestures() {
+    return this.#gestures;
   }
   /** The dwell action state (Rust ClickWindow): `action`, `pressed`, `choose(name)`. */
   get actions() {
@@ -434,6 +444,7 @@ export class FingerMouse extends EventTarget {
     this.#step?.free();
     this.#step = null;
     this.#pointer?.free();
+    this.#gestures?.free();
     this.#setState('stopped');
   }
 
@@ -539,6 +550,10 @@ export class FingerMouse extends EventTarget {
     // one-euro filter), dwell clicking aside: on, with its defaults, unless
     // `pointer: { dwell: false }`. Mirroring is settled once the source is
     // known (#begin).
+    if (this.#thumb) {
+      wrap('thumb', () => checkHand(this.#trackerOptions, this.#thumb));
+      this.#gestures = wrap('gestures', () => new Gestures({ ...(o.gestures ?? {}), clicks: o.clicks ?? 'pinch' }));
+    }
     this.#pointer = wrap('pointer', () => new Pointer({
       dwell: true,
       ...(o.pointer ?? {}),
@@ -578,6 +593,8 @@ export class FingerMouse extends EventTarget {
         const loop = await WorkerLoop.start({
           wasm: o.wasm,
           pointer: this.#pointer,
+          thumb: this.#thumb,
+          gestures: this.#gestures,
           trackerOptions: this.#trackerOptions,
           init: o.init,
           reader: this.#reader,
@@ -590,6 +607,7 @@ export class FingerMouse extends EventTarget {
         }
         this.#worker = loop;
         this.#pointer = loop.pointer;
+        if (loop.gestures) this.#gestures = loop.gestures;
         return;
       } catch (e) {
         if (this.#stopped) throw e;
@@ -599,7 +617,7 @@ export class FingerMouse extends EventTarget {
     this.#canvas = o.canvas ?? document.createElement('canvas');
     this.#ctx = this.#canvas.getContext('2d', { willReadFrequently: true, alpha: false });
     this.#capture = new FrameReader(this.#ctx, this.#reader);
-    this.#step = new FrameStep(this.#pointer, this.#trackerOptions, o.init, onEvent);
+    this.#step = new FrameStep(this.#pointer, this.#trackerOptions, o.init, onEvent, { thumb: this.#thumb, gestures: this.#gestures });
     this.#step.resize(this.#width, this.#height);
   }
 
@@ -739,8 +757,11 @@ export class FingerMouse extends EventTarget {
     this.#width = s.width;
     this.#height = s.height;
     const p = s.pointer;
+    const g = s.gesture;
     const tPointer = performance.now();
-    this.#drive(p);
+    // Two markers: the gestures (Rust, beside the pointer) froze or moved
+    // the cursor; js/gesture_driver.js's step says what to send.
+    this.#drive(p, g ? g.step : null);
     const t1 = performance.now();
     const i = this.#latencyCount++ % LATENCY_SAMPLES;
     this.#readMs[i] = s.readMs;
@@ -756,6 +777,7 @@ export class FingerMouse extends EventTarget {
     this.#emit('frame', {
       tip: s.tip,
       pointer: { x: p.x, y: p.y, status: p.status, dwellProgress: p.dwellProgress, click: p.click },
+      gesture: g ? { phase: g.phase, frozen: g.frozen, button: g.button, ratio: g.ratio, thumb: g.thumb } : null,
       state: this.#state,
       confidence: s.confidence,
       nEff: s.nEff,
@@ -770,7 +792,7 @@ export class FingerMouse extends EventTarget {
   }
 
   /** Moves the cursor; sends hover, move and dwell gesture events through the click model. */
-  #drive(s) {
+  #drive(s, gesture = null) {
     const c = this.#cursor;
     if (c) {
       c.style.transform = `translate(${s.x}px, ${s.y}px)`;
@@ -779,9 +801,11 @@ export class FingerMouse extends EventTarget {
       if (c.dataset.status !== status) c.dataset.status = status;
       const action = this.#actions.pressed ? 'release' : this.#actions.action;
       if (c.dataset.action !== action) c.dataset.action = action;
+      if (gesture && c.dataset.gesture !== gesture.phase) c.dataset.gesture = gesture.phase;
     }
     if (!this.#o.dispatch) {
       if (s.click) this.#emit('click', { x: s.x, y: s.y, target: null, element: null, action: 'click' });
+      if (gesture) this.#gesture(gesture, null);
       return;
     }
     // Paused with `dwellWhilePaused`: the cursor moves and dwells, but only
@@ -802,6 +826,7 @@ export class FingerMouse extends EventTarget {
     const seen = s.status === 'tracking' || s.status === 'still';
     const el = seen ? this.#model.move(s.x, s.y) : this.#model.hover;
     if (s.click) this.#dwelt(el, s.x, s.y);
+    if (gesture) this.#gesture(gesture, el);
     this.#window?.update();
   }
 
@@ -822,9 +847,21 @@ export class FingerMouse extends EventTarget {
     this.#emit('click', detail);
   }
 
-  /** Lets go of a held drag and leaves the element under the cursor. */
+  /**
+   * A pinch's press, release, click or wheel (js/gesture_driver.js) on
+   * `el` (null: no DOM events), and its `click` or `scroll` event.
+   */
+  #gesture(a, el) {
+    if (!gestureActs(a)) return;
+    const sent = el || this.#model.pressed ? applyGesture(this.#model, a, el) : null;
+    if (a.wheelDy !== 0) this.#emit('scroll', { x: a.x, y: a.y, deltaY: a.wheelDy, element: el });
+    const action = a.click ? 'click' : a.press ? 'press' : a.release ? 'release' : null;
+    if (action) this.#emit('click', { x: a.x, y: a.y, target: sent ? el : null, element: el, action, source: 'pinch' });
+  }
+
+  /** Lets go of a held drag (dwell or pinch) and leaves the element under the cursor. */
   #leave() {
-    if (this.#actions?.cancel() && this.#model.hover && this.#o.dispatch) {
+    if ((this.#actions?.cancel() || this.#model.pressed) && this.#model.hover && this.#o.dispatch) {
       const s = this.#pointer.state;
       this.#model.perform('release', this.#model.hover, s.x, s.y);
     }
@@ -1005,6 +1042,38 @@ function checkTracker(options) {
   const probe = new MarkerFinder(16, 16);
   try {
     probe.startTracker({ x: 4, y: 4, width: 8, height: 8 }, options).free();
+  } finally {
+    probe.free();
+  }
+}
+
+/**
+ * The `thumb` option as {color, box} (null: one marker, no gestures),
+ * checked with `clicks` and `gestures`: 'blue', 'green', false, or
+ * { color: 'blue' | 'green' | 'R,G,B' | {hue, …}, box: {x, y, width, height} }.
+ */
+function thumbOption(thumb, clicks, gestures) {
+  const CLICKS = ['dwell', 'pinch', 'both'];
+  if (clicks !== undefined && !CLICKS.includes(clicks)) throw invalid('clicks', "must be 'dwell', 'pinch' or 'both'");
+  if (thumb === undefined || thumb === false || thumb === null) {
+    if (clicks !== undefined && clicks !== 'dwell') throw invalid('clicks', `= '${clicks}' needs a second marker: give the thumb option too`);
+    if (gestures !== undefined) throw invalid('gestures', 'needs a second marker: give the thumb option too');
+    return null;
+  }
+  if (gestures !== undefined && (gestures === null || typeof gestures !== 'object')) throw invalid('gestures', 'must be an object of gesture options');
+  if (thumb === true) return { color: 'blue' };
+  if (typeof thumb === 'string') return { color: thumb };
+  if (typeof thumb !== 'object') throw invalid('thumb', "must be 'blue', 'green', false or { color, box }");
+  for (const k of Object.keys(thumb)) if (k !== 'color' && k !== 'box') throw invalid(`thumb.${k}`, 'is not an option of thumb; the options are color, box');
+  return { color: thumb.color ?? 'blue', box: thumb.box };
+}
+
+/** Throws the HandTracker's own message when the tracker options and thumb would not make one. */
+function checkHand(options, thumb) {
+  const probe = new MarkerFinder(32, 32);
+  try {
+    const box = thumb.box ? { x: 0, y: 0, width: 8, height: 8 } : null;
+    new HandTracker(probe.frameBuffer(), 32, 32, { x: 16, y: 16, width: 8, height: 8 }, box, options, { thumbColor: thumb.color }).free();
   } finally {
     probe.free();
   }

@@ -9,7 +9,9 @@
 // Worker as it is): a Rust object stepped beside the pointer adds itself in
 // #point() and its result as one more field there.
 
+import { HandTracker } from './core.js';
 import { MarkerFinder } from './extras.js';
+import { gestureStep } from './gesture_driver.js';
 
 /** The tracker as the main thread sees it from a Worker: plain values, no methods. */
 function trackerState(t, id, withParticles) {
@@ -31,6 +33,12 @@ function trackerState(t, id, withParticles) {
     particleCount: t.particleCount,
     estimate: t.estimate,
     particles: withParticles ? t.particles() : null,
+    // A HandTracker's thumb (undefined for a Tracker).
+    thumbX: t.thumbX,
+    thumbY: t.thumbY,
+    thumbLost: t.thumbLost,
+    indexSize: t.indexSize,
+    thumbSize: t.thumbSize,
   };
 }
 
@@ -55,10 +63,17 @@ export class FrameStep {
   pending = null;
   width = 0;
   height = 0;
+  /** The thumb's marker ({color, box}: a HandTracker tracks both; null: one marker). */
+  thumb = null;
+  /** The Rust Gestures stepped beside the pointer (null without a thumb; its owner's, like the pointer). */
+  gestures = null;
 
-  constructor(pointer, trackerOptions, init, emit) {
+  /** `hand`: `{ thumb, gestures }` for two markers. */
+  constructor(pointer, trackerOptions, init, emit, hand = {}) {
     this.pointer = pointer;
     this.trackerOptions = trackerOptions;
+    this.thumb = hand.thumb ?? null;
+    this.gestures = hand.gestures ?? null;
     this.pending = init === 'auto' ? { kind: 'auto' } : null;
     this.#emit = emit;
   }
@@ -199,23 +214,42 @@ export class FrameStep {
     }
     this.pending = null;
     this.drop();
-    this.tracker = this.finder.startTracker(box, this.trackerOptions);
+    const thumb = this.thumb;
+    this.tracker = thumb
+      ? new HandTracker(this.finder.frameBuffer(), this.width, this.height, box, thumb.box ?? null, this.trackerOptions, { thumbColor: thumb.color })
+      : this.finder.startTracker(box, this.trackerOptions);
+    // A thumb box is where the thumb is on the first frame only.
+    if (thumb?.box) this.thumb = { color: thumb.color };
     this.#trackerId++;
     this.#emit('found', { x: this.tracker.x, y: this.tracker.y, box, reacquired: false });
   }
 
   /**
-   * The pointer's update from the frame's tip: the frame's state. A Rust
-   * object stepped beside the pointer (e.g. a gesture recogniser) goes here,
-   * its result one more field of the state.
+   * The pointer's update from the frame's tip: the frame's state. With two
+   * markers the Rust Gestures update the pointer (and freeze it while a
+   * pinch closes), and the frame's `gesture` says what they decided, with
+   * the page's actions (`step`, js/gesture_driver.js) as plain data.
    */
   #point({ readMs, trackMs }, t0) {
     const tr = this.tracker;
     const tip = tr && !tr.lost ? { x: tr.x, y: tr.y } : null;
-    const s = this.pointer.update(tip ? tip.x : NaN, tip ? tip.y : NaN, t0);
+    const [x, y] = tip ? [tip.x, tip.y] : [NaN, NaN];
+    const g = this.gestures?.update(this.pointer, x, y, tr?.thumbX ?? NaN, tr?.thumbY ?? NaN, tr?.indexSize ?? 0, tr?.thumbSize ?? 0, t0);
+    const s = g ? g.pointer : this.pointer.update(x, y, t0);
+    const gesture = g
+      ? {
+          phase: g.phase,
+          frozen: g.frozen,
+          button: g.button,
+          ratio: g.ratio,
+          thumb: Number.isFinite(tr?.thumbX) ? { x: tr.thumbX, y: tr.thumbY } : null,
+          step: gestureStep(g),
+        }
+      : null;
     return {
       tip,
       pointer: s,
+      gesture,
       trackingState: this.trackingState,
       confidence: tr ? tr.confidence : 0,
       nEff: tr ? tr.nEff : 0,

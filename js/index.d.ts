@@ -371,6 +371,126 @@ export class Pointer {
   free(): void;
 }
 
+/** The options of `new HandTracker(…, hand)`. */
+export interface HandOptions {
+  /** The thumb tape's colour: 'blue' (default), 'green', 'R,G,B', or a colour range. */
+  thumbColor?: 'blue' | 'green' | string | { hue?: number; hueTolerance?: number; minSaturation?: number; minValue?: number };
+  /** How hard each marker is kept off the other's window, in units of λ (0 to 10, default 1). */
+  keepApart?: number;
+}
+
+/**
+ * The index and thumb markers of one hand, with Tracker's conventions
+ * (track(rgba), frameBuffer() + trackBuffer(), nextRegion()); the index's
+ * estimate through Tracker's getters, the thumb's beside them.
+ */
+export class HandTracker {
+  /** `thumbBox` null: the thumb is found by its colour. `options`: Tracker's, for both markers. */
+  constructor(rgba: Uint8Array | Uint8ClampedArray, width: number, height: number, indexBox: Box, thumbBox: Box | null, options?: TrackerOptions, hand?: HandOptions);
+  /** Tracks into `rgba` (only the next region is read); returns the index's estimate. */
+  track(rgba: Uint8Array | Uint8ClampedArray): Estimate;
+  frameBuffer(): Uint8Array;
+  frameBufferPtr(): number;
+  readonly frameBufferLength: number;
+  trackBuffer(): void;
+  /** The pixels the next frame's tracking reads (both markers'), written into `out` when given. */
+  nextRegion(out?: Box): Box;
+  readonly width: number;
+  readonly height: number;
+  /** The index's last estimate. */
+  readonly x: number;
+  readonly y: number;
+  readonly confidence: number;
+  readonly nEff: number;
+  readonly lost: boolean;
+  readonly reacquired: boolean;
+  readonly estimate: Estimate;
+  readonly window: Box;
+  windowIn(width: number, height: number): Box;
+  /** The thumb, camera px: NaN while lost or not yet found. */
+  readonly thumbX: number;
+  readonly thumbY: number;
+  readonly thumbLost: boolean;
+  /** The markers' sizes (their windows' widths), px: what pinch thresholds are fractions of. */
+  readonly indexSize: number;
+  readonly thumbSize: number;
+  free(): void;
+}
+
+/** What clicks: the dwell (one marker), the pinch (index and thumb), or both. */
+export type ClickSource = 'dwell' | 'pinch' | 'both';
+
+/**
+ * Options of `new Gestures` and `setOptions` (the core's `GestureConfig`).
+ * Ratios are the markers' distance over their size (the mean of their
+ * windows' widths). Every key is optional; the defaults are in brackets.
+ */
+export interface GestureOptions {
+  /** What clicks ['pinch']; 'dwell': the pinch presses nothing. */
+  clicks?: ClickSource;
+  /** A pinch starts below this ratio [1.3] (> 0, ≤ 10). */
+  pinchEnter?: number;
+  /** A pinch ends above this ratio [1.4] (pinchEnter to 10). */
+  pinchLeave?: number;
+  /** Frames beyond a threshold before the pinch changes [1] (1 to 30). */
+  minFrames?: number;
+  /** The cursor freezes below this ratio [2.4] (pinchLeave to 20). */
+  freezeRatio?: number;
+  /** …or when the ratio falls this fast, sizes per second [4]. */
+  freezeSpeed?: number;
+  /** A freeze no pinch follows ends after this, ms [400] (0 to 10000). */
+  freezeMaxMs?: number;
+  /** A pinch whose tips both move this many sizes is a drag [0.2] (> 0, ≤ 10). */
+  dragStart?: number;
+  /** A pinch held this long, ms, then moved, scrolls [330] (0 to 10000). */
+  scrollHoldMs?: number;
+  /** Wheel px per cursor px [1] (−100 to 100, not 0). */
+  scrollGain?: number;
+  /** Frames a marker may be missing during a pinch [30] (0 to 300). */
+  lostFrames?: number;
+}
+
+/** Where a pinch is: none, on (a release now clicks), a drag (button down), a scroll. */
+export type GesturePhase = 'open' | 'pinched' | 'drag' | 'scroll';
+
+/** The result of one `Gestures.update`. */
+export interface GestureState {
+  /** The pointer's update (as `Pointer.update` returns; `click` is a dwell click). */
+  pointer: PointerState;
+  phase: GesturePhase;
+  /** Whether the cursor was held still (a pinch closing, on, or opening). */
+  frozen: boolean;
+  /** The button goes down at (pointer.x, pointer.y). */
+  press: boolean;
+  /** The button goes up there (press and release together: a click). */
+  release: boolean;
+  /** Whether the button is down after this update. */
+  button: boolean;
+  /** Vertical hand motion this update while scrolling, camera px. */
+  scrollDy: number;
+  /** The wheel's deltaY for this update, page px. */
+  wheelDy: number;
+  /** The markers' distance over their size (NaN without both). */
+  ratio: number;
+}
+
+/**
+ * Pinch, click, drag and scroll from two markers (index and thumb), driving
+ * a Pointer: call `update` every camera frame instead of `pointer.update`.
+ */
+export class Gestures {
+  constructor(options?: GestureOptions);
+  /** One frame: both markers' centres (camera px, NaN: lost), their sizes (px) and the time. */
+  update(pointer: Pointer, indexX: number, indexY: number, thumbX: number, thumbY: number, indexSize: number, thumbSize: number, tMs: number): GestureState;
+  readonly phase: GesturePhase;
+  /** Whether the button is down (a drag). */
+  readonly button: boolean;
+  /** Changes the options given and keeps the others; on error nothing changes. */
+  setOptions(options: GestureOptions): void;
+  readonly options: Required<GestureOptions>;
+  free(): void;
+}
+
 /** The module's `WebAssembly.Memory` (`frameBuffer()` views are views of its buffer). */
 export function wasmMemory(): WebAssembly.Memory;
 

@@ -25,7 +25,7 @@
 
 import glueInit from '../pkg/finger_mouse.js';
 import { loader } from './load.js';
-import { Pointer } from './core.js';
+import { Gestures, Pointer } from './core.js';
 import { FrameReader } from './capture.js';
 import { FrameStep } from './frame_step.js';
 
@@ -95,7 +95,9 @@ async function start(m) {
     if (m.paused) pointer.pause();
     const ctx = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1).getContext('2d', { willReadFrequently: true, alpha: false }) : null;
     reader = new FrameReader(ctx, ctx ? m.reader : 'videoframe');
-    step = new FrameStep(pointer, m.tracker, m.init, emit);
+    // Two markers: the Gestures live here with the Pointer they update.
+    const gestures = m.gestures ? new Gestures(m.gestures) : null;
+    step = new FrameStep(pointer, m.tracker, m.init, emit, { thumb: m.thumb, gestures });
     postMessage({ type: 'ready', timeOrigin: performance.timeOrigin });
   } catch (e) {
     postMessage({ type: 'failed', message: e?.message ?? String(e) });
@@ -107,6 +109,7 @@ function stop() {
   detach();
   step?.free();
   step?.pointer.free();
+  step?.gestures?.free();
   step = null;
   close();
 }

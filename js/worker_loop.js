@@ -177,6 +177,50 @@ export class PointerView {
 }
 
 /**
+ * The Worker's Gestures as the page sees it (two markers): every call goes
+ * to a Gestures of the page's own (which checks it and keeps the options)
+ * and then to the Worker's; `phase` and `button` are the last frame's.
+ */
+export class GesturesView {
+  #shadow;
+  #post;
+  #state = null;
+
+  constructor(shadow, post) {
+    this.#shadow = shadow;
+    this.#post = post;
+  }
+
+  get phase() {
+    return this.#state?.phase ?? this.#shadow.phase;
+  }
+  get button() {
+    return this.#state?.button ?? this.#shadow.button;
+  }
+  get options() {
+    return this.#shadow.options;
+  }
+
+  setOptions(options) {
+    this.#shadow.setOptions(options);
+    this.#post('setOptions', [options]);
+  }
+
+  update() {
+    throw new Error("Gestures.update: these gestures are updated in FingerMouse's Worker, from the camera (start FingerMouse with `worker: false` to drive a Gestures of the page's own)");
+  }
+
+  /** A frame's state arrived: its gesture. */
+  frame(state) {
+    if (state.gesture) this.#state = state.gesture;
+  }
+
+  free() {
+    this.#shadow.free();
+  }
+}
+
+/**
  * A running Worker. `onEvent(name, detail)` hears FrameStep's events,
  * `onState(state, time)` each frame's state, `time` being the frame's
  * arrival on the page's clock.
@@ -194,6 +238,8 @@ export class WorkerLoop {
   #particles = false;
   /** The PointerView over the page's `pointer`. */
   pointer;
+  /** The GesturesView over the page's `gestures` (null: one marker). */
+  gestures;
 
   /**
    * Starts the Worker and loads its wasm: `pointer` is the page's Pointer
@@ -202,7 +248,7 @@ export class WorkerLoop {
    * controller has them. Rejects with an Error saying why when the Worker
    * cannot start (refused, not found, its wasm not loaded).
    */
-  static async start({ wasm, pointer, trackerOptions, init, reader, onEvent, onState }) {
+  static async start({ wasm, pointer, thumb = null, gestures = null, trackerOptions, init, reader, onEvent, onState }) {
     const w = spawn();
     if (!w) throw new Error('this build of the page runs no Worker');
     try {
@@ -226,23 +272,26 @@ export class WorkerLoop {
           tracker: trackerOptions,
           init,
           reader,
+          thumb,
+          gestures: gestures ? gestures.options : null,
           timeOrigin: performance.timeOrigin,
         });
       });
-      return new WorkerLoop(w, ready.timeOrigin, pointer, reader, onEvent, onState);
+      return new WorkerLoop(w, ready.timeOrigin, pointer, gestures, reader, onEvent, onState);
     } catch (e) {
       w.terminate();
       throw e;
     }
   }
 
-  constructor(w, workerOrigin, pointer, reader, onEvent, onState) {
+  constructor(w, workerOrigin, pointer, gestures, reader, onEvent, onState) {
     this.#w = w;
     this.#offset = workerOrigin - performance.timeOrigin;
     this.#reader = reader;
     this.#onEvent = onEvent;
     this.#onState = onState;
     this.pointer = new PointerView(pointer, (method, args) => this.call('pointer', method, args));
+    this.gestures = gestures ? new GesturesView(gestures, (method, args) => this.call('gestures', method, args)) : null;
     w.onmessage = ({ data }) => this.#message(data);
     w.onerror = (e) => {
       e.preventDefault?.();
@@ -269,6 +318,7 @@ export class WorkerLoop {
     else if (this.#tracker?.id === t.id) this.#tracker.view.update(t);
     else this.#tracker = { id: t.id, view: new TrackerView(t, () => this.#askParticles()) };
     this.pointer.frame(s);
+    this.gestures?.frame(s);
     this.#onState(s, s.t0 + this.#offset);
   }
 
