@@ -15,9 +15,13 @@
 // (which forbids unsafe code), is where it lives.
 #![allow(unsafe_code)]
 
-use finger_mouse::scenes::{Scene, SceneConfig};
-use finger_mouse::{Frame, Method, Pointer, PointerConfig, Tracker, TrackerConfig};
+use finger_mouse::scenes::{HandScene, Scene, SceneConfig};
+use finger_mouse::{
+    Frame, GestureConfig, Gestures, HandConfig, HandTips, HandTracker, Method, Pointer,
+    PointerConfig, Tracker, TrackerConfig,
+};
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
@@ -41,8 +45,13 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// The count is the process's: one test at a time counts (the test harness
+/// runs tests on threads of their own).
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
 #[test]
 fn tracking_a_clip_allocates_nothing_per_frame() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     // The jump and the exit/re-entry make the default tracker search; the
     // fast blur makes it centre on smears.
     for (scene, method) in [
@@ -105,5 +114,59 @@ fn tracking_a_clip_allocates_nothing_per_frame() {
         }
         let after = ALLOCATIONS.load(Ordering::Relaxed);
         assert_eq!(after - before, 0, "{name}: allocations while rendering");
+    }
+}
+
+#[test]
+fn tracking_two_markers_and_their_gestures_allocates_nothing_per_frame() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    // Both boxes given, one marker hiding the other; the thumb found by its
+    // colour (looked for every few frames until seen), once with a
+    // look-alike of it on the desk.
+    for (name, thumb_box) in [
+        ("occlusion/blur", true),
+        ("occlusion/clean", false),
+        ("lookalike/blur", false),
+    ] {
+        let s = HandScene::named(name, 3).unwrap();
+        let (w, h) = (s.width(), s.height());
+        let mut px = vec![0u8; (w * h * 4) as usize];
+        s.render_mut(0, &mut px).unwrap();
+        let mut hand = HandTracker::new(
+            &Frame::new(&px, w, h).unwrap(),
+            s.initial_box(),
+            thumb_box.then(|| s.thumb_box()),
+            HandConfig::default(),
+        )
+        .unwrap();
+        let mut pointer = Pointer::new(PointerConfig::new(w, h, 1280.0, 720.0)).unwrap();
+        let mut gestures = Gestures::new(GestureConfig::default()).unwrap();
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        let mut pinched = 0;
+        for i in 1..s.len() {
+            s.render_mut(i, &mut px).unwrap();
+            let e = hand.track(&Frame::new(&px, w, h).unwrap()).unwrap();
+            let seen =
+                |m: Option<finger_mouse::Estimate>| m.filter(|m| !m.lost).map(|m| (m.x, m.y));
+            let tips = HandTips {
+                index: seen(Some(e.index)),
+                thumb: seen(e.thumb),
+                index_size: e.index_size,
+                thumb_size: e.thumb_size,
+            };
+            pinched += gestures
+                .update(&mut pointer, tips, i as f64 * 33.3)
+                .pinched() as usize;
+        }
+        let after = ALLOCATIONS.load(Ordering::Relaxed);
+        assert_eq!(
+            after - before,
+            0,
+            "{name}: allocations while tracking two markers"
+        );
+        assert!(
+            pinched > 0,
+            "{name}: no pinch seen (the gestures' path was not exercised)"
+        );
     }
 }
