@@ -43,18 +43,23 @@ export interface FittsSummary {
   throughput: number;
 }
 
+/** How a practice selection was made: the finger pointer's dwell or pinch, or anything else (the mouse, a touch, a key). */
+export type FittsSelectedBy = 'dwell' | 'pinch' | 'mouse';
+
 export class FittsSession {
   /** A session on targets of diameter `width` px. */
   constructor(width: number);
-  /** Adds a selection; returns whether it hit the target. */
-  addTrial(fromX: number, fromY: number, toX: number, toY: number, selectX: number, selectY: number, timeMs: number): boolean;
+  /** Adds a selection made `by` a dwell, a pinch or the mouse (default 'mouse': anything but the finger pointer); returns whether it hit the target. */
+  addTrial(fromX: number, fromY: number, toX: number, toY: number, selectX: number, selectY: number, timeMs: number, by?: FittsSelectedBy): boolean;
   /** Whether (x, y) lies inside the target centred at (toX, toY). */
   isHit(toX: number, toY: number, x: number, y: number): boolean;
   readonly length: number;
+  /** Trials made `by` one way (all without it). */
+  count(by?: FittsSelectedBy): number;
   readonly width: number;
   clear(): void;
-  /** The statistics, or null before two trials. */
-  summary(): FittsSummary | null;
+  /** The statistics of every trial, or with `by` of those made that way alone; null before two such trials. */
+  summary(by?: FittsSelectedBy): FittsSummary | null;
   /** ISO 9241-411 selection order of n targets (n + 1 entries). */
   static sequence(n: number): Uint32Array;
   /** Target centres [x0, y0, x1, y1, …] on a circle; target 0 at the top, clockwise. */

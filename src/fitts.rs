@@ -6,7 +6,11 @@
 //! ([`sequence`]). Each selection is a [`Trial`]: where the movement started
 //! (the previous selection point), the target's centre, where the selection
 //! landed, and how long it took. [`summarize`] turns a sequence of trials
-//! into movement time, errors and throughput:
+//! into movement time, errors and throughput. A [`Session`] holds the trials
+//! of one run with how each selection was made ([`SelectedBy`]: a dwell, a
+//! pinch, or the mouse), and summarizes them all or one way of selecting
+//! alone, so that pinch clicking and dwell clicking are compared on the same
+//! targets:
 //!
 //! * `dx`: the selection's distance from the target centre along the task
 //!   axis (from start to target), positive past the target;
@@ -55,6 +59,29 @@ impl Trial {
             p(self.select),
             n(self.time_ms)
         )
+    }
+
+    /// Checks that every coordinate is finite and the time positive.
+    fn check(&self) -> Result<(), Error> {
+        let t = self;
+        let finite = [t.from.0, t.from.1, t.to.0, t.to.1, t.select.0, t.select.1]
+            .iter()
+            .all(|v| v.is_finite());
+        if !finite {
+            return Err(Error::InvalidParameter {
+                name: "trial",
+                expected: "finite coordinates",
+                value: t.text(),
+            });
+        }
+        if !(t.time_ms.is_finite() && t.time_ms > 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "timeMs",
+                expected: "a positive number of ms",
+                value: crate::error::f64_text(t.time_ms),
+            });
+        }
+        Ok(())
     }
 
     /// Whether the selection fell inside a target of diameter `width`.
@@ -126,13 +153,7 @@ pub struct Summary {
 /// trials, a width that is not positive and finite, or a trial with a
 /// coordinate that is not finite or a time that is not positive.
 pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
-    if !(width.is_finite() && width > 0.0) {
-        return Err(Error::InvalidParameter {
-            name: "width",
-            expected: "a positive number of px",
-            value: crate::error::f64_text(width),
-        });
-    }
+    check_width(width)?;
     if trials.len() < 2 {
         return Err(Error::InvalidParameter {
             name: "trials",
@@ -141,23 +162,7 @@ pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
         });
     }
     for t in trials {
-        let finite = [t.from.0, t.from.1, t.to.0, t.to.1, t.select.0, t.select.1]
-            .iter()
-            .all(|v| v.is_finite());
-        if !finite {
-            return Err(Error::InvalidParameter {
-                name: "trial",
-                expected: "finite coordinates",
-                value: t.text(),
-            });
-        }
-        if !(t.time_ms.is_finite() && t.time_ms > 0.0) {
-            return Err(Error::InvalidParameter {
-                name: "timeMs",
-                expected: "a positive number of ms",
-                value: crate::error::f64_text(t.time_ms),
-            });
-        }
+        t.check()?;
     }
     let n = trials.len() as f64;
     let errors = trials.iter().filter(|t| !t.hit(width)).count();
@@ -194,6 +199,176 @@ pub fn summarize(trials: &[Trial], width: f64) -> Result<Summary, Error> {
         effective_id: ide,
         throughput: ide / (mt / 1000.0),
     })
+}
+
+/// Checks a target diameter: positive and finite.
+fn check_width(width: f64) -> Result<(), Error> {
+    if width.is_finite() && width > 0.0 {
+        return Ok(());
+    }
+    Err(Error::InvalidParameter {
+        name: "width",
+        expected: "a positive number of px",
+        value: crate::error::f64_text(width),
+    })
+}
+
+/// How a selection of the task was made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SelectedBy {
+    /// The finger pointer's dwell: holding still on the target.
+    Dwell,
+    /// The finger pointer's pinch: the thumb's marker closed on the index's.
+    Pinch,
+    /// Anything but the finger pointer: the mouse, a touch, a key.
+    Mouse,
+}
+
+impl SelectedBy {
+    /// Every way of selecting, in the order results list them.
+    pub const ALL: [SelectedBy; 3] = [SelectedBy::Dwell, SelectedBy::Pinch, SelectedBy::Mouse];
+
+    /// Its name: `"dwell"`, `"pinch"` or `"mouse"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            SelectedBy::Dwell => "dwell",
+            SelectedBy::Pinch => "pinch",
+            SelectedBy::Mouse => "mouse",
+        }
+    }
+
+    /// The way of selecting called `name` (as [`name`](Self::name) gives it).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] for any other name.
+    pub fn parse(name: &str) -> Result<SelectedBy, Error> {
+        SelectedBy::ALL
+            .into_iter()
+            .find(|b| b.name() == name)
+            .ok_or_else(|| Error::InvalidParameter {
+                name: "by",
+                expected: "'dwell', 'pinch' or 'mouse'",
+                value: format!("'{name}'"),
+            })
+    }
+}
+
+/// The trials of one run of the task on targets of one diameter, each with
+/// how its selection was made. Its [`summary`](Self::summary) is the whole
+/// run's; [`summary_of`](Self::summary_of) is one way of selecting's alone,
+/// so that a run clicked partly by dwell and partly by pinch gives each its
+/// own throughput. (Every trial carries its own start, target and time, so
+/// any subset of a run is a valid sequence of trials.)
+///
+/// # Examples
+///
+/// ```
+/// use finger_mouse::fitts::{SelectedBy, Session, Trial};
+/// let mut s = Session::new(20.0).unwrap();
+/// let t = |sx: f64, ms| Trial { from: (0.0, 0.0), to: (100.0, 0.0), select: (sx, 0.0), time_ms: ms };
+/// s.add(t(98.0, 1200.0), SelectedBy::Dwell).unwrap();
+/// s.add(t(102.0, 1200.0), SelectedBy::Dwell).unwrap();
+/// s.add(t(96.0, 600.0), SelectedBy::Pinch).unwrap();
+/// s.add(t(104.0, 600.0), SelectedBy::Pinch).unwrap();
+/// let dwell = s.summary_of(SelectedBy::Dwell).unwrap();
+/// let pinch = s.summary_of(SelectedBy::Pinch).unwrap();
+/// assert_eq!((dwell.trials, pinch.trials), (2, 2));
+/// assert!(pinch.throughput > dwell.throughput);
+/// assert!(s.summary_of(SelectedBy::Mouse).is_err()); // no mouse trials
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Session {
+    width: f64,
+    trials: Vec<(Trial, SelectedBy)>,
+}
+
+impl Session {
+    /// An empty session on targets of diameter `width` px.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] when `width` is not positive and finite.
+    pub fn new(width: f64) -> Result<Session, Error> {
+        check_width(width)?;
+        Ok(Session {
+            width,
+            trials: Vec::new(),
+        })
+    }
+
+    /// Target diameter, px.
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// Adds a trial selected `by`; returns whether it hit the target.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidParameter`] when a coordinate is not finite or the
+    /// time not positive (the trial is not added).
+    pub fn add(&mut self, trial: Trial, by: SelectedBy) -> Result<bool, Error> {
+        trial.check()?;
+        self.trials.push((trial, by));
+        Ok(trial.hit(self.width))
+    }
+
+    /// Whether `(x, y)` is inside a target centred at `to`.
+    pub fn is_hit(&self, to: (f64, f64), x: f64, y: f64) -> bool {
+        Trial {
+            from: to,
+            to,
+            select: (x, y),
+            time_ms: 1.0,
+        }
+        .hit(self.width)
+    }
+
+    /// Number of trials.
+    pub fn len(&self) -> usize {
+        self.trials.len()
+    }
+
+    /// Whether there is no trial.
+    pub fn is_empty(&self) -> bool {
+        self.trials.is_empty()
+    }
+
+    /// Number of trials selected `by`.
+    pub fn count(&self, by: SelectedBy) -> usize {
+        self.trials.iter().filter(|(_, b)| *b == by).count()
+    }
+
+    /// Forgets the trials.
+    pub fn clear(&mut self) {
+        self.trials.clear();
+    }
+
+    /// The statistics of every trial, however selected.
+    ///
+    /// # Errors
+    ///
+    /// As [`summarize`]: fewer than two trials.
+    pub fn summary(&self) -> Result<Summary, Error> {
+        let all: Vec<Trial> = self.trials.iter().map(|(t, _)| *t).collect();
+        summarize(&all, self.width)
+    }
+
+    /// The statistics of the trials selected `by` alone.
+    ///
+    /// # Errors
+    ///
+    /// As [`summarize`]: fewer than two such trials.
+    pub fn summary_of(&self, by: SelectedBy) -> Result<Summary, Error> {
+        let some: Vec<Trial> = self
+            .trials
+            .iter()
+            .filter(|(_, b)| *b == by)
+            .map(|(t, _)| *t)
+            .collect();
+        summarize(&some, self.width)
+    }
 }
 
 /// The ISO 9241-411 selection order of `n` targets numbered round the
@@ -353,5 +528,74 @@ mod tests {
         assert!(close(p[0].0, 100.0) && close(p[0].1, 60.0));
         assert!(close(p[1].0, 140.0) && close(p[1].1, 100.0));
         assert!(close(p[2].0, 100.0) && close(p[2].1, 140.0));
+    }
+
+    #[test]
+    fn a_session_keeps_dwell_and_pinch_apart() {
+        // Two dwell trials at 1.2 s and two pinch trials at 0.6 s, the same
+        // spread (dx ±2 and ±4): each way's summary is summarize() of its own
+        // trials, and the whole run's is of all four.
+        let t = |sx: f64, ms| trial((0.0, 0.0), (100.0, 0.0), (sx, 0.0), ms);
+        let dwell = [t(98.0, 1200.0), t(102.0, 1200.0)];
+        let pinch = [t(96.0, 600.0), t(104.0, 600.0), t(150.0, 600.0)];
+        let mut s = Session::new(20.0).unwrap();
+        for (d, p) in dwell.iter().zip(&pinch) {
+            assert!(s.add(*d, SelectedBy::Dwell).unwrap());
+            assert!(s.add(*p, SelectedBy::Pinch).unwrap());
+        }
+        assert!(!s.add(pinch[2], SelectedBy::Pinch).unwrap()); // 50 px off: a miss
+        assert_eq!(
+            (
+                s.len(),
+                s.count(SelectedBy::Dwell),
+                s.count(SelectedBy::Pinch),
+                s.count(SelectedBy::Mouse)
+            ),
+            (5, 2, 3, 0)
+        );
+        assert_eq!(
+            s.summary_of(SelectedBy::Dwell).unwrap(),
+            summarize(&dwell, 20.0).unwrap()
+        );
+        let p = s.summary_of(SelectedBy::Pinch).unwrap();
+        assert_eq!(p, summarize(&pinch, 20.0).unwrap());
+        assert_eq!((p.trials, p.errors), (3, 1));
+        let all = s.summary().unwrap();
+        assert_eq!(all.trials, 5);
+        assert!(close(
+            all.movement_time_ms,
+            (2.0 * 1200.0 + 3.0 * 600.0) / 5.0
+        ));
+        // Dwell: SDx = 2·√2, We = 4.133·2√2, De = 100, MT = 1.2 s.
+        let d = s.summary_of(SelectedBy::Dwell).unwrap();
+        let ide = (100.0 / (4.133 * 8f64.sqrt()) + 1.0).log2();
+        assert!(close(d.throughput, ide / 1.2));
+        assert!(s.summary_of(SelectedBy::Mouse).is_err());
+        s.clear();
+        assert!(s.is_empty() && s.summary().is_err());
+    }
+
+    #[test]
+    fn a_session_refuses_bad_trials_and_widths() {
+        assert!(Session::new(0.0).is_err());
+        assert!(Session::new(f64::INFINITY).is_err());
+        let mut s = Session::new(10.0).unwrap();
+        let mut bad = trial((0.0, 0.0), (1.0, 0.0), (1.0, 0.0), 100.0);
+        bad.time_ms = -1.0;
+        assert!(s.add(bad, SelectedBy::Pinch).is_err());
+        bad.time_ms = 100.0;
+        bad.to.1 = f64::NAN;
+        assert!(s.add(bad, SelectedBy::Dwell).is_err());
+        assert!(s.is_empty());
+        assert!(s.is_hit((0.0, 0.0), 3.0, 4.0) && !s.is_hit((0.0, 0.0), 3.0, 4.1));
+    }
+
+    #[test]
+    fn selected_by_names_round_trip() {
+        for b in SelectedBy::ALL {
+            assert_eq!(SelectedBy::parse(b.name()).unwrap(), b);
+        }
+        let e = SelectedBy::parse("Pinch").unwrap_err().to_string();
+        assert!(e.contains("'dwell', 'pinch' or 'mouse'"), "{e}");
     }
 }
