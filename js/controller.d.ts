@@ -344,6 +344,9 @@ export function listCameras(): Promise<{ deviceId: string; label: string }[]>;
 /** The states `<finger-mouse>`'s status names: the controller's, and 'idle' before the first start. */
 export type FingerMouseElementState = FingerMouseState | 'idle';
 
+/** The pinch as `<finger-mouse>` shows it: none, closing (the pointer held still), pinched, a drag, a scroll. */
+export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'drag' | 'scroll';
+
 /**
  * `<finger-mouse>` (js/element.js): the camera preview (movable by drag or
  * arrow keys), the status (a debounced polite live region), Start/Stop,
@@ -354,9 +357,14 @@ export type FingerMouseElementState = FingerMouseState | 'idle';
  * --fm-control-size, --fm-background, --fm-color, --fm-accent. Attributes:
  * `demo` (a scene name, or empty), `targets`, `autostart`, `inline` (laid
  * out by the host in its flow, not fixed nor movable), `mirrored` (reflects
- * the property). Children with `slot="preview"` are laid over the picture.
- * Events: `statechange` ({ state }), and the controller's `click` and
- * `error` (with `starting: true` when start() failed).
+ * the property), `thumb` (a second marker: 'blue', 'green' or 'R,G,B', empty
+ * for blue; absent or 'off': one marker) and `clicks` ('dwell', 'pinch' or
+ * 'both'), passed to FingerMouse.start(). The preview rings each marker seen
+ * (part `markers`, a canvas over the picture); the pinch's state shows at
+ * once in part `gesture` and in the status once it holds. Children with
+ * `slot="preview"` are laid over the picture. Events: `statechange`
+ * ({ state }), `gesturechange` ({ gesture }), and the controller's `click`
+ * and `error` (with `starting: true` when start() failed).
  */
 export class FingerMouseElement extends HTMLElement {
   /** Registers the element (default name 'finger-mouse'); throws in Node (needs a browser). */
@@ -369,6 +377,14 @@ export class FingerMouseElement extends HTMLElement {
   readonly paused: boolean;
   /** Whether the preview and the pointer are mirrored; set while running, it changes the pointer's `mirror`; start() sets it from the controller's choice. */
   mirrored: boolean;
+  /** The thumb's marker colour, or false for one marker (reflects the `thumb` attribute; takes effect at the next start()). */
+  get thumb(): 'blue' | 'green' | string | false;
+  set thumb(value: 'blue' | 'green' | string | false | null);
+  /** What clicks (reflects the `clicks` attribute; null: the controller's default). Set while running with a thumb, it changes at once. */
+  get clicks(): ClickSource | null;
+  set clicks(value: ClickSource | null);
+  /** The pinch's state now ('open' without a thumb). */
+  readonly gesture: FingerMouseElementGesture;
   /**
    * The status's text per state; set a partial map (merged over the
    * element's own texts) for a host's own copy. Throws a TypeError on an
@@ -389,6 +405,7 @@ export class FingerMouseElement extends HTMLElement {
 /** The element's own events (`click` and `error` are the controller's, re-dispatched as CustomEvents). */
 export interface FingerMouseElementEventMap {
   statechange: CustomEvent<{ state: FingerMouseElementState }>;
+  gesturechange: CustomEvent<{ gesture: FingerMouseElementGesture }>;
   click: CustomEvent<FingerMouseClick>;
   error: CustomEvent<{ code: FingerMouseErrorCode; fatal: boolean; message: string; error?: unknown; starting?: boolean }>;
 }

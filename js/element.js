@@ -18,14 +18,22 @@
 // instead of the camera), `targets` (the selector of what a dwell acts on),
 // `autostart`, `inline` (laid out in the page's flow by the host instead of
 // fixed at the bottom right, and not movable), `mirrored` (reflects the
-// `mirrored` property: the preview, and the pointer, flipped left to right).
+// `mirrored` property: the preview, and the pointer, flipped left to right),
+// `thumb` (a second marker on the thumb: 'blue', 'green' or 'R,G,B' of its
+// tape, empty for blue; absent or 'off': one marker, as before) and `clicks`
+// ('dwell', 'pinch' or 'both': what clicks; the controller's default without
+// it). With a thumb the preview shows both markers and the status the pinch
+// (closing, pinched, dragging, scrolling): at once in the `gesture` part,
+// and in the live region once it has held for a moment.
 // Children with slot="preview" are laid over the camera picture (a host's
 // overlay canvas). The `options` property is merged into FingerMouse.start()'s
 // options (e.g. `{ stream }`); `statusText` replaces status texts per state;
 // `controller` is the running FingerMouse; pause(), resume() and `paused`
-// keep the Pause button in step. Events: `statechange` (detail: {state}), and
-// the controller's `click` and `error`, re-dispatched on the element (an
-// `error` with `starting: true` is a start() that failed).
+// keep the Pause button in step; `thumb` and `clicks` reflect the attributes,
+// and `gesture` is the pinch's state. Events: `statechange` (detail:
+// {state}), `gesturechange` (detail: {gesture}), and the controller's
+// `click` and `error`, re-dispatched on the element (an `error` with
+// `starting: true` is a start() that failed).
 
 import { FingerMouse, FingerMouseError } from './controller.js';
 import { isFingerMouseEvent } from './click_model.js';
@@ -46,6 +54,7 @@ const CSS = `
 .preview:focus-visible, button:focus-visible { outline: 3px solid var(--fm-accent, #0b57d0); outline-offset: 2px; }
 video { width: 100%; height: 100%; object-fit: var(--fm-preview-fit, cover); display: block; }
 :host([mirrored]) video { transform: scaleX(-1); }
+.markers { position: absolute; inset: 0; width: 100%; height: 100%; pointer-events: none; }
 ::slotted([slot=preview]) { position: absolute; inset: 0; width: 100%; height: 100%; box-sizing: border-box; }
 .controls { display: flex; flex-wrap: wrap; gap: var(--fm-gap, 6px); }
 button { min-height: var(--fm-control-size, 48px); min-width: var(--fm-control-size, 48px); font: inherit;
@@ -53,6 +62,9 @@ button { min-height: var(--fm-control-size, 48px); min-width: var(--fm-control-s
   background: var(--fm-background, #fff); color: inherit; }
 button[aria-pressed="true"] { background: var(--fm-accent, #0b57d0); color: var(--fm-background, #fff); }
 .fm-click-window { display: flex; flex-wrap: wrap; gap: var(--fm-gap, 6px); }
+.gesture { margin: 0; min-height: 1.4em; font-weight: 600; }
+.status { margin: 0; }
+[hidden] { display: none !important; }
 `;
 
 /** How long a state must hold before the status announces it, ms. */
@@ -70,6 +82,33 @@ const STATUS = Object.freeze({
   error: 'The pointer stopped with an error.',
 });
 
+/** The pinch's states in words (the `gesture` part, and the status once they hold). */
+const GESTURE_TEXT = Object.freeze({
+  open: '',
+  closing: 'Pinch closing: the pointer holds still.',
+  pinched: 'Pinched: open to click, move to drag.',
+  drag: 'Dragging: open your fingers to let go.',
+  scroll: 'Scrolling: move up or down, open to stop.',
+});
+
+/** The preview's marker rings: the index's and the thumb's colours, and a pinch's. */
+const RING = Object.freeze({ index: '#ff4d4d', thumb: { blue: '#4d9bff', green: '#33d17a' }, pinched: '#ffd400' });
+
+/** `thumb`'s attribute as the controller's option: false (one marker) or its colour. */
+function thumbOption(value) {
+  if (value === null) return false;
+  const v = value.trim().toLowerCase();
+  if (v === 'off' || v === 'false' || v === 'none') return false;
+  return v || 'blue';
+}
+
+/** Where a phase of the frame event's `gesture` detail is, in the element's words. */
+function gestureName(g) {
+  if (!g) return 'open';
+  if (g.phase === 'open') return g.frozen ? 'closing' : 'open';
+  return g.phase;
+}
+
 let sheet = null;
 
 /** The `<finger-mouse>` element. */
@@ -81,7 +120,7 @@ export class FingerMouseElement extends Base {
     return FingerMouseElement;
   }
 
-  static observedAttributes = ['inline'];
+  static observedAttributes = ['inline', 'clicks'];
 
   /** Extra FingerMouse.start() options (e.g. `{ stream }`), merged over the attributes'. */
   options = {};
@@ -92,6 +131,8 @@ export class FingerMouseElement extends Base {
   #announced = '';
   #timer = 0;
   #starting = false;
+  #gesture = 'open';
+  #onFrame = (e) => this.#frame(e.detail);
 
   constructor() {
     super();
@@ -108,16 +149,20 @@ export class FingerMouseElement extends Base {
     const panel = el('div', { className: 'panel' }, { part: 'panel', role: 'group', 'aria-label': 'Finger pointer' });
     const preview = el('div', { className: 'preview' }, { part: 'preview' });
     const video = el('video', { muted: true, playsInline: true }, { 'aria-hidden': 'true' });
-    preview.append(video, el('slot', {}, { name: 'preview' }));
+    // The markers, drawn over the picture (under what the host slots in).
+    const markers = el('canvas', { className: 'markers' }, { part: 'markers', 'aria-hidden': 'true' });
+    preview.append(video, markers, el('slot', {}, { name: 'preview' }));
     const status = el('p', { className: 'status', textContent: STATUS.idle }, { part: 'status', role: 'status' });
+    // The pinch at once, for the eye; the live region says it once it holds.
+    const gesture = el('p', { className: 'gesture', hidden: true }, { part: 'gesture', 'aria-hidden': 'true' });
     const controls = el('div', { className: 'controls' }, { part: 'controls' });
     const start = el('button', { type: 'button', textContent: 'Start' }, { part: 'start' });
     const pause = el('button', { type: 'button', textContent: 'Pause', disabled: true }, { part: 'pause', 'aria-pressed': 'false', 'data-fm-resume': '' });
     controls.append(start, pause);
     const clicks = el('div', { className: 'click-window' }, { part: 'click-window' });
-    panel.append(preview, status, controls, clicks);
+    panel.append(preview, status, gesture, controls, clicks);
     root.append(panel);
-    this.#parts = { preview, video, status, start, pause, clicks };
+    this.#parts = { preview, video, markers, status, gesture, start, pause, clicks };
     start.addEventListener('click', () => (this.#fm ? this.stop() : this.start()));
     pause.addEventListener('click', () => (this.paused ? this.resume() : this.pause()));
     this.#movable(preview);
@@ -163,6 +208,40 @@ export class FingerMouseElement extends Base {
     this.#fm?.setPointerOptions({ mirror: Boolean(on) });
   }
 
+  /**
+   * The thumb's marker: its colour ('blue', 'green', 'R,G,B'), or false for
+   * one marker; reflected as the `thumb` attribute. It takes effect at the
+   * next start().
+   */
+  get thumb() {
+    return thumbOption(this.getAttribute('thumb'));
+  }
+
+  set thumb(value) {
+    if (value === false || value === null || value === undefined) this.removeAttribute('thumb');
+    else if (typeof value === 'string') this.setAttribute('thumb', value);
+    else throw new TypeError("thumb must be 'blue', 'green', 'R,G,B' or false");
+  }
+
+  /**
+   * What clicks ('dwell', 'pinch' or 'both'; null: the controller's
+   * default), reflected as the `clicks` attribute. Set while running with a
+   * thumb, it changes at once.
+   */
+  get clicks() {
+    return this.getAttribute('clicks');
+  }
+
+  set clicks(value) {
+    if (value === null || value === undefined) this.removeAttribute('clicks');
+    else this.setAttribute('clicks', String(value));
+  }
+
+  /** The pinch: 'open', 'closing' (the pointer held still), 'pinched', 'drag' or 'scroll'. */
+  get gesture() {
+    return this.#gesture;
+  }
+
   /** The status's text for each state (a partial map merged over the element's own). */
   get statusText() {
     return this.#statusText;
@@ -179,8 +258,23 @@ export class FingerMouseElement extends Base {
     this.#show(this.#state);
   }
 
-  attributeChangedCallback() {
+  attributeChangedCallback(name) {
+    if (name === 'clicks') return this.#clicksChanged();
     this.#layout();
+  }
+
+  /** A new `clicks` while running with a thumb goes to the gestures at once; the click window shows only when a dwell clicks. */
+  #clicksChanged() {
+    const g = this.#fm?.gestures;
+    const clicks = this.getAttribute('clicks');
+    if (g && ['dwell', 'pinch', 'both'].includes(clicks)) g.setOptions({ clicks });
+    this.#showClickWindow();
+  }
+
+  /** The click window chooses what a dwell does: hidden when only a pinch clicks. */
+  #showClickWindow() {
+    const g = this.#fm?.gestures;
+    this.#parts.clicks.hidden = Boolean(g && g.options.clicks === 'pinch');
   }
 
   /** Fixed and movable (a preview the keyboard reaches), or inline in the host's layout. */
@@ -217,6 +311,8 @@ export class FingerMouseElement extends Base {
         video: p.video,
         ...(demo !== null ? { demo: { scene: demo || '518' } } : {}),
         ...(this.hasAttribute('targets') ? { targets: this.getAttribute('targets') } : {}),
+        ...(this.thumb ? { thumb: this.thumb } : {}),
+        ...(this.hasAttribute('clicks') ? { clicks: this.getAttribute('clicks') } : {}),
         clickWindow: { container: p.clicks },
         dwellWhilePaused: '[data-fm-resume]',
         ...this.options,
@@ -230,10 +326,12 @@ export class FingerMouseElement extends Base {
     }
     const fm = this.#fm;
     fm.addEventListener('state', (e) => this.#show(e.detail.state));
+    fm.addEventListener('frame', this.#onFrame);
     for (const type of ['click', 'error']) fm.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: e.detail })));
     p.start.textContent = 'Stop';
     p.pause.disabled = false;
     this.toggleAttribute('mirrored', Boolean(fm.pointer.options.mirror));
+    this.#showClickWindow();
     this.#show(fm.state);
     return fm;
   }
@@ -247,14 +345,92 @@ export class FingerMouseElement extends Base {
     const p = this.#parts;
     p.start.textContent = 'Start';
     p.pause.disabled = true;
+    p.clicks.hidden = false;
+    this.#setGesture('open');
+    const m = p.markers;
+    m.getContext('2d')?.clearRect(0, 0, m.width, m.height);
     this.#show('stopped');
+  }
+
+  /** One frame: the markers drawn over the picture, the pinch's state. */
+  #frame(d) {
+    this.#setGesture(gestureName(d.gesture));
+    this.#draw(d);
+  }
+
+  /** A new pinch state: the `gesture` part at once, the live status after it settles, `gesturechange`. */
+  #setGesture(name) {
+    if (name === this.#gesture) return;
+    this.#gesture = name;
+    const p = this.#parts;
+    p.gesture.textContent = GESTURE_TEXT[name] ?? '';
+    p.gesture.hidden = !p.gesture.textContent;
+    if (name === 'open') delete this.dataset.gesture;
+    else this.dataset.gesture = name;
+    this.dispatchEvent(new CustomEvent('gesturechange', { detail: { gesture: name } }));
+    this.#show(this.#state);
+  }
+
+  /**
+   * Draws a ring on each marker seen, in the preview's CSS px (mapped as the
+   * picture is fitted: the video's object-fit), the thumb's joined to the
+   * index's by a line that turns yellow while they pinch.
+   */
+  #draw(d) {
+    const c = this.#parts.markers;
+    const w = c.clientWidth;
+    const h = c.clientHeight;
+    if (!(w > 0 && h > 0 && d.width > 0 && d.height > 0)) return;
+    const dpr = globalThis.devicePixelRatio || 1;
+    if (c.width !== Math.round(w * dpr) || c.height !== Math.round(h * dpr)) {
+      c.width = Math.round(w * dpr);
+      c.height = Math.round(h * dpr);
+    }
+    const ctx = c.getContext('2d');
+    if (!ctx) return;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, c.width, c.height);
+    const fit = getComputedStyle(this.#parts.video).objectFit;
+    const sx0 = w / d.width;
+    const sy0 = h / d.height;
+    const cover = Math.max(sx0, sy0);
+    const contain = Math.min(sx0, sy0);
+    const [sx, sy] = fit === 'fill' ? [sx0, sy0] : fit === 'contain' ? [contain, contain] : [cover, cover];
+    const mirror = this.mirrored ? -1 : 1;
+    // Camera px → canvas px: scaled, centred, flipped with the picture.
+    ctx.setTransform(mirror * sx * dpr, 0, 0, sy * dpr, (w / 2 + (mirror * -d.width * sx) / 2) * dpr, ((h - d.height * sy) / 2) * dpr);
+    const tr = this.#fm?.tracker;
+    const px = 1 / Math.min(sx, sy);
+    const ring = (x, y, size, color) => {
+      ctx.beginPath();
+      ctx.arc(x, y, Math.max(6 * px, size / 2), 0, 2 * Math.PI);
+      ctx.lineWidth = 3 * px;
+      ctx.strokeStyle = '#000';
+      ctx.stroke();
+      ctx.lineWidth = 2 * px;
+      ctx.strokeStyle = color;
+      ctx.stroke();
+    };
+    const thumb = d.gesture?.thumb;
+    if (d.tip && thumb) {
+      ctx.beginPath();
+      ctx.moveTo(d.tip.x, d.tip.y);
+      ctx.lineTo(thumb.x, thumb.y);
+      ctx.lineWidth = 2 * px;
+      ctx.strokeStyle = this.#gesture === 'open' ? 'rgba(255,255,255,0.6)' : RING.pinched;
+      ctx.stroke();
+    }
+    if (d.tip) ring(d.tip.x, d.tip.y, tr?.indexSize ?? tr?.window?.width ?? 0, RING.index);
+    if (thumb) ring(thumb.x, thumb.y, tr?.thumbSize ?? 0, RING.thumb[this.thumb] ?? RING.thumb.blue);
   }
 
   /**
    * Shows a state: the pause button at once (and `statechange` when the
    * state changed), the status text once it has held for a moment.
    */
-  #show(state, text = this.#statusText[state] ?? state) {
+  #show(state, base = this.#statusText[state] ?? state) {
+    const g = state === 'tracking' ? GESTURE_TEXT[this.#gesture] : '';
+    const text = g ? `${base} ${g}` : base;
     const p = this.#parts;
     const changed = state !== this.#state;
     this.#state = state;

@@ -508,7 +508,7 @@ test('<finger-mouse>: the tag alone renders the preview, status and controls, op
   const { page, done } = await host(`<finger-mouse id="tag" demo="hold" targets="button"></finger-mouse><button id="far" ${at(150, 150)}>far</button>`);
   try {
     const parts = await page.evaluate(() => [...document.getElementById('tag').shadowRoot.querySelectorAll('[part]')].map((e) => `${e.getAttribute('part')}:${e.tagName.toLowerCase()}:${e.getAttribute('role') ?? ''}`));
-    assert.deepEqual(parts, ['panel:div:group', 'preview:div:img', 'status:p:status', 'controls:div:', 'start:button:', 'pause:button:', 'click-window:div:']);
+    assert.deepEqual(parts, ['panel:div:group', 'preview:div:img', 'markers:canvas:', 'status:p:status', 'gesture:p:', 'controls:div:', 'start:button:', 'pause:button:', 'click-window:div:']);
     // Keyboard: Tab reaches the preview, then Start; Enter starts.
     await page.keyboard.press('Tab');
     assert.equal(await page.evaluate(() => document.getElementById('tag').shadowRoot.activeElement?.getAttribute('part')), 'preview');
@@ -635,6 +635,145 @@ test('<finger-mouse>: a start() that fails resolves to null and says why in an e
       return { c, seen, state: t.dataset.state, status: t.shadowRoot.querySelector('[part=status]').textContent };
     });
     assert.deepEqual(r, { c: null, seen: [{ code: 'invalid-option', starting: true, message: 'Our settings are broken.' }], state: 'error', status: 'Our settings are broken.' });
+  } finally {
+    await done();
+  }
+});
+
+/**
+ * A stream of scene 'hold''s first frame (the red tip at rest, centred at
+ * (273, 246) camera px, 32 px) with a blue disc drawn over it at
+ * `window.thumbAt` ({x, y}, camera px; moved by the test) on a skin-coloured
+ * thumb from the hand, redrawn at 30 fps: a thumb's tape that the test brings
+ * onto the index's to pinch.
+ */
+const THUMB_STREAM = `(async () => {
+  const { Scene } = await import('finger-mouse/scenes');
+  const scene = new Scene('hold', 1, 640, 480);
+  const canvas = document.createElement('canvas');
+  canvas.width = scene.width;
+  canvas.height = scene.height;
+  const ctx = canvas.getContext('2d');
+  const image = new ImageData(scene.width, scene.height);
+  scene.renderInto(0, image.data);
+  scene.free();
+  const stream = canvas.captureStream(30);
+  const draw = () => {
+    ctx.putImageData(image, 0, 0);
+    const t = window.thumbAt;
+    // The thumb: skin from the hand to its tip, the tape on the tip.
+    ctx.strokeStyle = 'rgb(205, 150, 110)';
+    ctx.lineWidth = 26;
+    ctx.lineCap = 'round';
+    ctx.beginPath();
+    ctx.moveTo(330, 360);
+    ctx.lineTo(t.x, t.y);
+    ctx.stroke();
+    ctx.fillStyle = 'rgb(40, 80, 230)';
+    ctx.beginPath();
+    ctx.arc(t.x, t.y, 14, 0, 2 * Math.PI);
+    ctx.fill();
+  };
+  const timer = setInterval(draw, 1000 / 30);
+  stream.getVideoTracks()[0].addEventListener('ended', () => clearInterval(timer));
+  draw();
+  return stream;
+})()`;
+
+test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch shown in words, a pinch clicks a button; clicks changes at once', async () => {
+  const { page, done } = await host(`<finger-mouse id="tag" thumb="blue" clicks="pinch" targets="button"></finger-mouse><button id="b" ${centred(300, 200)}>pinch me</button>`);
+  try {
+    const typed = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      const before = [t.thumb, t.clicks, t.gesture];
+      t.thumb = 'green';
+      const green = t.getAttribute('thumb');
+      t.thumb = false;
+      const off = [t.hasAttribute('thumb'), t.thumb];
+      t.thumb = '';
+      const empty = t.thumb;
+      t.setAttribute('thumb', 'off');
+      const offWord = t.thumb;
+      t.thumb = 'blue';
+      return { before, green, off, empty, offWord };
+    });
+    assert.deepEqual(typed, { before: ['blue', 'pinch', 'open'], green: 'green', off: [false, false], empty: 'blue', offWord: false });
+    await page.evaluate(async (stream) => {
+      window.thumbAt = { x: 360, y: 246 };
+      const t = document.getElementById('tag');
+      window.seen = { gestures: [], clicks: [], domClicks: 0 };
+      t.addEventListener('gesturechange', (e) => seen.gestures.push(e.detail.gesture));
+      t.addEventListener('click', (e) => seen.clicks.push({ action: e.detail.action, source: e.detail.source ?? 'dwell', target: e.detail.target?.id ?? null }));
+      document.getElementById('b').addEventListener('click', () => seen.domClicks++);
+      t.options = { stream: await eval(stream), pointer: { dwell: { timeMs: 300, stableMs: 200, cooldownMs: 0 } } };
+      const fm = await t.start();
+      fm.addEventListener('frame', (e) => (window.fmLastFrame = e.detail));
+    }, THUMB_STREAM);
+    // Both markers seen: the thumb found by its colour (no box given).
+    await page.waitForFunction(() => window.fmLastFrame?.gesture?.thumb, null, { timeout: 15000, polling: 100 });
+    const ready = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      const d = window.fmLastFrame;
+      return { gestures: Boolean(t.controller.gestures), clicks: t.controller.gestures.options.clicks, windowHidden: t.shadowRoot.querySelector('[part=click-window]').hidden, thumb: [Math.round(d.gesture.thumb.x), Math.round(d.gesture.thumb.y)], tip: Boolean(d.tip) };
+    });
+    assert.equal(ready.gestures, true);
+    assert.equal(ready.clicks, 'pinch');
+    // Only a pinch clicks: the click window (what a dwell does) is hidden.
+    assert.equal(ready.windowHidden, true);
+    assert.ok(Math.abs(ready.thumb[0] - 360) <= 4 && Math.abs(ready.thumb[1] - 246) <= 4, `thumb at ${ready.thumb}`);
+    // The preview rings both markers: the index's red and the thumb's blue are drawn on the markers canvas.
+    const rings = await page.evaluate(() => {
+      const c = document.getElementById('tag').shadowRoot.querySelector('[part=markers]');
+      const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let red = 0;
+      let blue = 0;
+      for (let i = 0; i < px.length; i += 4) {
+        if (px[i + 3] < 200) continue;
+        if (px[i] > 200 && px[i + 1] < 120 && px[i + 2] < 120) red++;
+        if (px[i + 2] > 200 && px[i] < 120) blue++;
+      }
+      return { red, blue, hidden: c.getAttribute('aria-hidden') };
+    });
+    assert.ok(rings.red > 20 && rings.blue > 20, `rings drawn: ${JSON.stringify(rings)}`);
+    assert.equal(rings.hidden, 'true');
+    // The dwell does not click (clicks: 'pinch'): the cursor rests on the button for 1.5 s.
+    await page.waitForTimeout(1500);
+    assert.equal(await page.evaluate(() => seen.domClicks), 0);
+    // Pinch: the thumb's tape against the index's (centres 29 px apart, about their size), held, then apart.
+    await page.evaluate(() => (window.thumbAt = { x: 302, y: 248 }));
+    await page.waitForFunction(() => document.getElementById('tag').gesture === 'pinched', null, { timeout: 10000, polling: 20 });
+    const during = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      const g = t.shadowRoot.querySelector('[part=gesture]');
+      return { data: t.dataset.gesture, text: g.textContent, hidden: g.hidden, aria: g.getAttribute('aria-hidden') };
+    });
+    assert.deepEqual(during, { data: 'pinched', text: 'Pinched: open to click, move to drag.', hidden: false, aria: 'true' });
+    // Opened at once (a quick pinch): a click on the button under the cursor.
+    await page.evaluate(() => (window.thumbAt = { x: 360, y: 246 }));
+    await page.waitForFunction(() => seen.domClicks === 1 && document.getElementById('tag').gesture === 'open', null, { timeout: 10000, polling: 20 });
+    const after = await page.evaluate(() => ({ clicks: seen.clicks, gestures: seen.gestures, gestureHidden: document.getElementById('tag').shadowRoot.querySelector('[part=gesture]').hidden }));
+    assert.deepEqual(after.clicks, [{ action: 'click', source: 'pinch', target: 'b' }]);
+    assert.equal(after.gestures.at(-1), 'open');
+    assert.ok(after.gestures.includes('pinched'), `gestures: ${after.gestures}`);
+    assert.equal(after.gestureHidden, true);
+    // A pinch held still is ready to scroll: the status says so once it has held (the live region), and opening clicks nothing.
+    await page.evaluate(() => (window.thumbAt = { x: 302, y: 248 }));
+    await page.waitForFunction(() => document.getElementById('tag').shadowRoot.querySelector('[part=status]').textContent.endsWith('Scrolling: move up or down, open to stop.'), null, { timeout: 10000 });
+    assert.equal(await page.evaluate(() => document.getElementById('tag').dataset.gesture), 'scroll');
+    await page.evaluate(() => (window.thumbAt = { x: 360, y: 246 }));
+    await page.waitForFunction(() => document.getElementById('tag').gesture === 'open', null, { timeout: 10000, polling: 20 });
+    assert.equal(await page.evaluate(() => seen.domClicks), 1);
+    // clicks = 'both' while running: the gestures take it at once, the click window is back, and a dwell clicks again.
+    const both = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      t.clicks = 'both';
+      return [t.controller.gestures.options.clicks, t.shadowRoot.querySelector('[part=click-window]').hidden];
+    });
+    assert.deepEqual(both, ['both', false]);
+    // (The dwell that 'pinch' dropped has been spent: the cursor moves on the button for a new one.)
+    await page.evaluate(([x, y]) => document.getElementById('tag').controller.pointer.recenter(x, y), [CENTRE.x + 60, CENTRE.y]);
+    await page.waitForFunction(() => seen.domClicks >= 2, null, { timeout: 10000 });
+    assert.equal(await page.evaluate(() => seen.clicks[1].source), 'dwell');
   } finally {
     await done();
   }
