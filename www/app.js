@@ -4,9 +4,11 @@
 // only what is its own: the overlay drawn over the picture (slotted into
 // the element's preview), the Fitts practice, the settings panel, its own
 // copy for the library's error codes and states, ?start, ?demo, ?init=,
-// ?resolution=, and remappable shortcuts (www/shortcuts.js). Where the tip
-// is, where the cursor goes, when a dwell clicks and the Fitts statistics
-// are all decided in Rust (src/), through js/.
+// ?resolution=, remappable shortcuts (www/shortcuts.js), and the choice of
+// a second marker on the thumb and what clicks (dwell, pinch or both),
+// passed to the element. Where the tips are, where the cursor goes, when a
+// dwell or a pinch clicks and the Fitts statistics are all decided in Rust
+// (src/), through js/.
 
 import init, { DEFAULT_TARGETS, FingerMouseElement, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
 import { setupPractice } from './practice.js';
@@ -35,6 +37,10 @@ const DEFAULTS = Object.freeze({
   dwellRadius: 25,
   region: 'whole',
   customRegion: null,
+  // A second marker on the thumb ('off', 'blue', 'green'), and what clicks
+  // with it ('both', 'pinch', 'dwell'): off, everything is as with one marker.
+  thumb: 'off',
+  clicks: 'both',
   // Single-key shortcuts (WCAG 2.1.4): on or off, each action's key
   // (remappable, '' for none), and a modifier they may require.
   shortcuts: true,
@@ -271,6 +277,8 @@ const fields = {
   dwellTime: ['dwell-time', 'number'],
   dwellRadius: ['dwell-radius', 'number'],
   region: ['region', 'value'],
+  thumb: ['thumb', 'value'],
+  clicks: ['clicks', 'value'],
   shortcuts: ['shortcuts', 'checked'],
 };
 
@@ -285,6 +293,14 @@ function toControls() {
   $('mirror').checked = settings.mirror ?? true;
   $('dwell-time').disabled = $('dwell-radius').disabled = !settings.dwell;
   $('particles').disabled = settings.method === 'mean-shift';
+  $('clicks').disabled = settings.thumb === 'off';
+}
+
+/** The element's two-marker options from the settings: the thumb's colour (or none) and what clicks. */
+function applyHand() {
+  const on = settings.thumb !== 'off';
+  pointerTag.thumb = on ? settings.thumb : false;
+  pointerTag.clicks = on ? settings.clicks : null;
 }
 
 function applyPointer() {
@@ -313,6 +329,9 @@ function onControl(key, id, kind) {
     if (key === 'region' && v === 'custom' && !settings.customRegion) settings.customRegion = { x: 0.15, y: 0.15, width: 0.7, height: 0.7 };
     if (key === 'init' && v === 'auto' && fm && !fm.tracker) fm.reacquire();
     if (key === 'resolution' && fm && fm.source === 'camera') restart();
+    // A new thumb marker needs a new tracker (a restart); what clicks changes at once.
+    if (key === 'clicks') applyHand();
+    if (key === 'thumb' && fm) restart();
     save();
     toControls();
     applyPointer();
@@ -385,6 +404,7 @@ async function start(demo = false) {
     targets: `${DEFAULT_TARGETS}, #fitts-area`,
     messages: COPY,
   };
+  applyHand();
   // Resolves to null when it could not start: the element's `error` event
   // (starting: true, below) has said why.
   const c = await pointerTag.start();
@@ -398,6 +418,7 @@ async function start(demo = false) {
   fm.addEventListener('frame', onFrame);
   fm.addEventListener('reconnecting', onReconnecting);
   fm.addEventListener('reconnected', onReconnected);
+  showGesture(pointerTag.gesture);
   applyPointer();
   refreshCameras();
 }
@@ -434,6 +455,7 @@ function stop() {
   document.body.classList.remove('running');
   $('btn-stop').disabled = true;
   clearOverlay();
+  showGesture('open');
 }
 
 function restart() {
@@ -509,6 +531,7 @@ function draw(d) {
     octx.lineWidth = 1 * scale;
     octx.strokeRect(w.x - 2 * scale, w.y - 2 * scale, w.width + 4 * scale, w.height + 4 * scale);
   }
+  if (d.gesture) drawThumb(d, t, scale);
   if (drag?.box) {
     const b = drag.box;
     octx.setLineDash([6 * scale, 4 * scale]);
@@ -518,6 +541,42 @@ function draw(d) {
     octx.setLineDash([]);
   }
 }
+
+// The thumb's ring (its tape's colour, the marker's size) and, when both
+// tips are seen, the line between them: yellow while they pinch.
+const THUMB_RING = { blue: '#4d9bff', green: '#33d17a' };
+function drawThumb(d, t, scale) {
+  const thumb = d.gesture.thumb;
+  if (!thumb) return;
+  if (d.tip) {
+    octx.lineWidth = 2 * scale;
+    octx.strokeStyle = pointerTag.gesture === 'open' ? 'rgba(255, 255, 255, 0.7)' : '#ffd400';
+    octx.beginPath();
+    octx.moveTo(d.tip.x, d.tip.y);
+    octx.lineTo(thumb.x, thumb.y);
+    octx.stroke();
+  }
+  const r = Math.max(8 * scale, (t?.thumbSize ?? 0) / 2);
+  for (const [color, width] of [['#000000', 5], [THUMB_RING[settings.thumb] ?? THUMB_RING.blue, 3]]) {
+    octx.lineWidth = width * scale;
+    octx.strokeStyle = color;
+    octx.beginPath();
+    octx.arc(thumb.x, thumb.y, r, 0, 2 * Math.PI);
+    octx.stroke();
+  }
+}
+
+// The pinch in the state row, in words (the element's status says it too, once it holds).
+const GESTURE_WORDS = { open: 'open', closing: 'closing', pinched: 'pinched', drag: 'dragging', scroll: 'scrolling' };
+function showGesture(name) {
+  const el = $('st-gesture');
+  const on = Boolean(fm?.gestures);
+  const key = on ? name : 'off';
+  el.textContent = on ? GESTURE_WORDS[name] ?? name : 'off';
+  el.dataset.gesture = key;
+  document.body.dataset.gesture = key;
+}
+pointerTag.addEventListener('gesturechange', (e) => showGesture(e.detail.gesture));
 
 // ---- the stage: click on the tape, drag a box, edit the valid region ----
 
@@ -627,6 +686,7 @@ $('btn-reset').addEventListener('click', (e) => {
   clearTimeout(resetArmed);
   resetArmed = 0;
   button.textContent = 'Reset all settings to defaults';
+  const hadThumb = settings.thumb !== 'off';
   settings = structuredClone(DEFAULTS);
   save();
   toControls();
@@ -635,6 +695,7 @@ $('btn-reset').addEventListener('click', (e) => {
   if (fm) {
     setMirror(fm.source === 'demo' ? false : true);
     fm.setTrackerOptions(trackerOptions());
+    if (hadThumb) restart();
   }
   announce('All settings are back to their defaults.');
 });
@@ -722,7 +783,7 @@ $('keys-reset').addEventListener('click', () => {
 
 // ---- practice: the Fitts' law task (practice.js) ----
 
-setupPractice({ announce });
+setupPractice({ announce, pointer: pointerTag });
 
 // ---- start-up ----
 
