@@ -641,25 +641,24 @@ test('<finger-mouse>: a start() that fails resolves to null and says why in an e
 });
 
 /**
- * A stream of scene 'hold''s first frame (the red tip at rest, centred at
- * (273, 246) camera px, 32 px) with a blue disc drawn over it at
+ * The resting stream (scene 'hold''s first frame: the red tip at rest,
+ * centred at (273, 246) camera px, 32 px) redrawn with a blue disc over it at
  * `window.thumbAt` ({x, y}, camera px; moved by the test) on a skin-coloured
  * thumb from the hand, redrawn at 30 fps: a thumb's tape that the test brings
  * onto the index's to pinch.
  */
 const THUMB_STREAM = `(async () => {
-  const { Scene } = await import('finger-mouse/scenes');
-  const scene = new Scene('hold', 1, 640, 480);
+  const video = document.createElement('video');
+  video.muted = true;
+  video.srcObject = restingStream();
+  await video.play();
   const canvas = document.createElement('canvas');
-  canvas.width = scene.width;
-  canvas.height = scene.height;
+  canvas.width = 640;
+  canvas.height = 480;
   const ctx = canvas.getContext('2d');
-  const image = new ImageData(scene.width, scene.height);
-  scene.renderInto(0, image.data);
-  scene.free();
   const stream = canvas.captureStream(30);
   const draw = () => {
-    ctx.putImageData(image, 0, 0);
+    ctx.drawImage(video, 0, 0);
     const t = window.thumbAt;
     // The thumb: skin from the hand to its tip, the tape on the tip.
     ctx.strokeStyle = 'rgb(205, 150, 110)';
@@ -675,7 +674,10 @@ const THUMB_STREAM = `(async () => {
     ctx.fill();
   };
   const timer = setInterval(draw, 1000 / 30);
-  stream.getVideoTracks()[0].addEventListener('ended', () => clearInterval(timer));
+  stream.getVideoTracks()[0].addEventListener('ended', () => {
+    clearInterval(timer);
+    for (const track of video.srcObject.getTracks()) track.stop();
+  });
   draw();
   return stream;
 })()`;
@@ -698,17 +700,20 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
       return { before, green, off, empty, offWord };
     });
     assert.deepEqual(typed, { before: ['blue', 'pinch', 'open'], green: 'green', off: [false, false], empty: 'blue', offWord: false });
-    await page.evaluate(async (stream) => {
+    await page.evaluate(`(async () => {
       window.thumbAt = { x: 360, y: 246 };
+      window.thumbStream = await ${THUMB_STREAM};
+    })()`);
+    await page.evaluate(async () => {
       const t = document.getElementById('tag');
       window.seen = { gestures: [], clicks: [], domClicks: 0 };
       t.addEventListener('gesturechange', (e) => seen.gestures.push(e.detail.gesture));
       t.addEventListener('click', (e) => seen.clicks.push({ action: e.detail.action, source: e.detail.source ?? 'dwell', target: e.detail.target?.id ?? null }));
       document.getElementById('b').addEventListener('click', () => seen.domClicks++);
-      t.options = { stream: await eval(stream), pointer: { dwell: { timeMs: 300, stableMs: 200, cooldownMs: 0 } } };
+      t.options = { stream: window.thumbStream, pointer: { dwell: { timeMs: 300, stableMs: 200, cooldownMs: 0 } } };
       const fm = await t.start();
       fm.addEventListener('frame', (e) => (window.fmLastFrame = e.detail));
-    }, THUMB_STREAM);
+    });
     // Both markers seen: the thumb found by its colour (no box given).
     await page.waitForFunction(() => window.fmLastFrame?.gesture?.thumb, null, { timeout: 15000, polling: 100 });
     const ready = await page.evaluate(() => {
