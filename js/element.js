@@ -63,7 +63,6 @@ button { min-height: var(--fm-control-size, 48px); min-width: var(--fm-control-s
 button[aria-pressed="true"] { background: var(--fm-accent, #0b57d0); color: var(--fm-background, #fff); }
 .fm-click-window { display: flex; flex-wrap: wrap; gap: var(--fm-gap, 6px); }
 .gesture { margin: 0; min-height: 1.4em; font-weight: 600; }
-.status { margin: 0; }
 [hidden] { display: none !important; }
 `;
 
