@@ -13,9 +13,10 @@ const $ = (id) => document.getElementById(id);
 let announce = () => {};
 let area = null;
 let task = null;
-// How the finger pointer's last click was made ('dwell' or 'pinch'), set by
-// the element's click event during the same frame as the DOM click.
-let fingerBy = null;
+// The finger pointer's DOM clicks waiting for the element's click event
+// that says how each was made ('dwell' or 'pinch'): it follows its DOM
+// click in the same frame (one frame may carry a dwell's and a pinch's).
+const unlabelled = [];
 
 /** The results' Input column for each way of selecting. */
 const INPUT = Object.freeze({ dwell: 'finger, dwell', pinch: 'finger, pinch', mouse: 'mouse' });
@@ -29,7 +30,10 @@ export function setupPractice(options) {
   announce = options.announce;
   area = $('fitts-area');
   area.addEventListener('click', onSelect);
-  options.pointer.addEventListener('click', (e) => (fingerBy = e.detail.source === 'pinch' ? 'pinch' : 'dwell'));
+  options.pointer.addEventListener('click', (e) => {
+    const s = unlabelled.find((u) => !u.by);
+    if (s) s.by = e.detail.source === 'pinch' ? 'pinch' : 'dwell';
+  });
   $('fitts-start').addEventListener('click', startPractice);
 }
 
@@ -74,8 +78,12 @@ function onSelect(e) {
   if (!isFingerMouseEvent(e)) return select(p, now, 'mouse');
   // The element's click event comes after this DOM click, in the same
   // frame's task: a microtask runs once both are done.
-  fingerBy = null;
-  queueMicrotask(() => select(p, now, fingerBy ?? 'dwell'));
+  const s = { by: null };
+  unlabelled.push(s);
+  queueMicrotask(() => {
+    unlabelled.splice(unlabelled.indexOf(s), 1);
+    select(p, now, s.by ?? 'dwell');
+  });
 }
 
 /** A selection at `p` (area px) at time `now`, made `by` 'dwell', 'pinch' or 'mouse'. */

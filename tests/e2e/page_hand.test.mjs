@@ -4,7 +4,8 @@
 // exact truth of both tips), the page set to a blue thumb and pinch clicks.
 // The page finds both markers, draws both on its overlay and shows the
 // pinch; pinches select the practice's targets, and the results give the
-// pinch its own throughput.
+// pinch its own throughput; with clicks by both, dwell and pinch selections
+// of one run get a row each.
 
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -66,15 +67,44 @@ function recordGestures() {
   });
 }
 
-test('two markers on the fake camera: both found and drawn, the pinch shown, pinches select the practice targets with a pinch throughput', async () => {
+/** The page on the clip with `settings` saved, recording frames and gestures, aim() steering. */
+async function openPage(settings) {
   const context = await launchChromium({ fakeVideo: clip.file, viewport: VIEWPORT });
   const page = await context.newPage();
   const log = watchPage(page);
-  await page.addInitScript(() => localStorage.setItem('finger-mouse:settings', JSON.stringify({ thumb: 'blue', clicks: 'pinch' })));
+  await page.addInitScript((s) => localStorage.setItem('finger-mouse:settings', s), JSON.stringify(settings));
   await page.addInitScript(recordFrames);
   await page.addInitScript(recordGestures);
   await page.addInitScript(aim);
   await page.goto(new URL('?start&init=auto', server.url).href, { waitUntil: 'load' });
+  return { context, page, log };
+}
+
+/**
+ * Runs a 9-target practice with the finger (aim() on the targets); returns
+ * the `fingermouse:fitts` detail, the pinch clicks counted, and the results'
+ * rows (the newest run's, one per way of selecting) as cell texts.
+ */
+async function practise(page) {
+  await page.waitForFunction(() => window.__gestures.filter((g) => g?.thumb).length >= 10, null, { timeout: 30000, polling: 100 });
+  await page.locator('#fitts-count').selectOption('9');
+  await page.locator('#fitts-start').click();
+  await page.evaluate(() => {
+    window.__fitts = null;
+    addEventListener('fingermouse:fitts', (e) => (window.__fitts = e.detail));
+    window.__pinchClicks = 0;
+    document.getElementById('fm').addEventListener('click', (e) => {
+      if (e.detail.source === 'pinch') window.__pinchClicks++;
+    });
+  });
+  await page.waitForFunction(() => window.__fitts, null, { timeout: 90000, polling: 200 });
+  const { detail, pinchClicks } = await page.evaluate(() => ({ detail: window.__fitts, pinchClicks: window.__pinchClicks }));
+  const rows = await page.locator('#fitts-results tr').evaluateAll((trs, n) => trs.slice(0, n).map((tr) => [...tr.cells].map((c) => c.textContent)), Object.keys(detail.by).length);
+  return { detail, pinchClicks, rows };
+}
+
+test('two markers on the fake camera: both found and drawn, the pinch shown, pinches select the practice targets with a pinch throughput', async () => {
+  const { context, page, log } = await openPage({ thumb: 'blue', clicks: 'pinch' });
   try {
     // The settings say it: a blue thumb, pinch clicks (the click-by menu enabled with a thumb).
     assert.deepEqual(await page.evaluate(() => [document.getElementById('thumb').value, document.getElementById('clicks').value, document.getElementById('clicks').disabled]), ['blue', 'pinch', false]);
@@ -139,27 +169,45 @@ test('two markers on the fake camera: both found and drawn, the pinch shown, pin
     // Practice by pinching: the cursor is on the highlighted target while
     // the fingers are open (aim(), the person aiming), and every pinch
     // selects where the cursor is, frozen while the pinch closes.
-    await page.locator('#fitts-count').selectOption('9');
-    await page.locator('#fitts-start').click();
-    await page.evaluate(() => {
-      window.__fitts = null;
-      addEventListener('fingermouse:fitts', (e) => (window.__fitts = e.detail));
-      window.__pinchClicks = 0;
-      document.getElementById('fm').addEventListener('click', (e) => {
-        if (e.detail.source === 'pinch') window.__pinchClicks++;
-      });
-    });
-    await page.waitForFunction(() => window.__fitts, null, { timeout: 90000, polling: 200 });
-    const fitts = await page.evaluate(() => ({ detail: window.__fitts, pinchClicks: window.__pinchClicks }));
-    const row = await page.locator('#fitts-results tr').first().locator('td').allTextContents();
-    console.log(`# practice by pinching (${fitts.pinchClicks} pinch clicks): ${row.join(' | ')}`);
+    const { detail, pinchClicks, rows } = await practise(page);
+    const [row] = rows;
+    console.log(`# practice by pinching (${pinchClicks} pinch clicks): ${row.join(' | ')}`);
     assert.equal(row[0], 'finger, pinch');
     assert.equal(row[1], '9');
-    assert.equal(fitts.detail.selectedBy, 'pinch');
-    assert.equal(fitts.detail.by.pinch.trials, 9);
-    assert.ok(!fitts.detail.by.dwell, 'no dwell selections (clicks: pinch)');
+    assert.equal(rows.length, 1);
+    assert.equal(detail.selectedBy, 'pinch');
+    assert.equal(detail.by.pinch.trials, 9);
+    assert.ok(!detail.by.dwell, 'no dwell selections (clicks: pinch)');
     assert.ok(Number(row[2]) <= 1, `${row[2]} errors`);
     assert.ok(Number(row[7]) > 0, 'a pinch throughput in bits/s');
+    assert.deepEqual(problems(log), []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('click by both: dwell and pinch selections of one practice get a row and a throughput each', async () => {
+  // A short dwell, so that the clip's still moments between pinches dwell-click too.
+  const { context, page, log } = await openPage({ thumb: 'blue', clicks: 'both', dwellTime: 200, dwellRadius: 40 });
+  try {
+    const { detail, pinchClicks, rows } = await practise(page);
+    console.log(`# practice by dwell and pinch (${pinchClicks} pinch clicks): ${rows.map((r) => r.join(' | ')).join(' ; ')}`);
+    // One row per way, dwell first; the trials of the two make the run's 9.
+    assert.deepEqual(rows.map((r) => r[0]), ['finger, dwell', 'finger, pinch']);
+    assert.equal(Number(rows[0][1]) + Number(rows[1][1]), 9);
+    // Each selection is labelled by its own click, also when one frame sends a
+    // dwell's and a pinch's: the pinch trials are the pinch clicks (but the
+    // first selection, which starts the clock and is no trial).
+    const pinchTrials = Number(rows[1][1]);
+    assert.ok(pinchTrials === pinchClicks || pinchTrials === pinchClicks - 1, `${pinchTrials} pinch trials, ${pinchClicks} pinch clicks`);
+    assert.deepEqual(Object.keys(detail.by), ['dwell', 'pinch']);
+    assert.equal(detail.by.dwell.trials + detail.by.pinch.trials, detail.trials);
+    // (Each row's figures are its own ways': a dwell that completes while a
+    // pinch closes, the cursor held still, selects just before the pinch
+    // does, so this clip's pinch row can be all misses at once after a dwell.
+    // The figures are printed, not judged: the clip's timing is not a
+    // person's.)
+    for (const r of rows) assert.ok(Number.isFinite(Number(r[7])), `${r[0]}: a throughput`);
     assert.deepEqual(problems(log), []);
   } finally {
     await context.close();
