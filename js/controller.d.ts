@@ -380,7 +380,7 @@ export class FingerMouseElement extends HTMLElement {
   /** The thumb's marker colour, or false for one marker (reflects the `thumb` attribute; takes effect at the next start()). */
   get thumb(): 'blue' | 'green' | string | false;
   set thumb(value: 'blue' | 'green' | string | false | null);
-  /** What clicks (reflects the `clicks` attribute; null: the controller's default). Set while running with a thumb, it changes at once. */
+  /** What clicks (reflects the `clicks` attribute; null: the controller's default). Set while running with a thumb, it changes at once; while paused a dwell is let through, so that Resume can be dwelt on. */
   get clicks(): ClickSource | null;
   set clicks(value: ClickSource | null);
   /** The pinch's state now ('open' without a thumb). */

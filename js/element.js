@@ -131,6 +131,10 @@ export class FingerMouseElement extends Base {
   #timer = 0;
   #starting = false;
   #gesture = 'open';
+  // Paused while only a pinch clicks: the dwell is let through (clicks
+  // 'both') so that Resume can be dwelt on, as the status says; 'pinch'
+  // again on resuming.
+  #resumeByDwell = false;
   #onFrame = (e) => this.#frame(e.detail);
 
   constructor() {
@@ -181,13 +185,19 @@ export class FingerMouseElement extends Base {
   /** Pauses the pointer (the Pause button becomes Resume, which a dwell can press). */
   pause() {
     this.#fm?.pause();
-    if (this.#fm) this.#show(this.#fm.state);
+    if (this.#fm) {
+      this.#pausedClicks();
+      this.#show(this.#fm.state);
+    }
   }
 
   /** Resumes the pointer. */
   resume() {
     this.#fm?.resume();
-    if (this.#fm) this.#show(this.#fm.state);
+    if (this.#fm) {
+      this.#pausedClicks();
+      this.#show(this.#fm.state);
+    }
   }
 
   /**
@@ -266,14 +276,41 @@ export class FingerMouseElement extends Base {
   #clicksChanged() {
     const g = this.#fm?.gestures;
     const clicks = this.getAttribute('clicks');
-    if (g && ['dwell', 'pinch', 'both'].includes(clicks)) g.setOptions({ clicks });
+    if (g && ['dwell', 'pinch', 'both'].includes(clicks)) {
+      this.#resumeByDwell = false;
+      g.setOptions({ clicks });
+      this.#pausedClicks();
+    }
     this.#showClickWindow();
+  }
+
+  /** What the gestures click by as the host chose it ('pinch' while paused too). */
+  #clicks() {
+    const g = this.#fm?.gestures;
+    return this.#resumeByDwell ? 'pinch' : g?.options.clicks ?? null;
+  }
+
+  /**
+   * A paused pointer (the Pause button, pause(), or the controller's own
+   * pause()) sends only a dwell on Resume; with pinch clicks alone no dwell
+   * would click, so the dwell is let through until it resumes.
+   */
+  #pausedClicks() {
+    const g = this.#fm?.gestures;
+    if (!g) return;
+    const paused = this.#fm.paused;
+    if (paused && !this.#resumeByDwell && g.options.clicks === 'pinch') {
+      g.setOptions({ clicks: 'both' });
+      this.#resumeByDwell = true;
+    } else if (!paused && this.#resumeByDwell) {
+      g.setOptions({ clicks: 'pinch' });
+      this.#resumeByDwell = false;
+    }
   }
 
   /** The click window chooses what a dwell does: hidden when only a pinch clicks. */
   #showClickWindow() {
-    const g = this.#fm?.gestures;
-    this.#parts.clicks.hidden = Boolean(g && g.options.clicks === 'pinch');
+    this.#parts.clicks.hidden = this.#clicks() === 'pinch';
   }
 
   /** Fixed and movable (a preview the keyboard reaches), or inline in the host's layout. */
@@ -324,7 +361,10 @@ export class FingerMouseElement extends Base {
       this.#starting = false;
     }
     const fm = this.#fm;
-    fm.addEventListener('state', (e) => this.#show(e.detail.state));
+    fm.addEventListener('state', (e) => {
+      this.#pausedClicks();
+      this.#show(e.detail.state);
+    });
     fm.addEventListener('frame', this.#onFrame);
     for (const type of ['click', 'error']) fm.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: e.detail })));
     p.start.textContent = 'Stop';
@@ -345,6 +385,7 @@ export class FingerMouseElement extends Base {
     p.start.textContent = 'Start';
     p.pause.disabled = true;
     p.clicks.hidden = false;
+    this.#resumeByDwell = false;
     this.#setGesture('open');
     const m = p.markers;
     m.getContext('2d')?.clearRect(0, 0, m.width, m.height);

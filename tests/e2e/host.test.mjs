@@ -708,7 +708,7 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
       const t = document.getElementById('tag');
       window.seen = { gestures: [], clicks: [], domClicks: 0 };
       t.addEventListener('gesturechange', (e) => seen.gestures.push(e.detail.gesture));
-      t.addEventListener('click', (e) => seen.clicks.push({ action: e.detail.action, source: e.detail.source ?? 'dwell', target: e.detail.target?.id ?? null }));
+      t.addEventListener('click', (e) => seen.clicks.push({ action: e.detail.action, source: e.detail.source ?? 'dwell', target: e.detail.target?.id || e.detail.target?.getAttribute('part') || null }));
       document.getElementById('b').addEventListener('click', () => seen.domClicks++);
       t.options = { stream: window.thumbStream, pointer: { dwell: { timeMs: 300, stableMs: 200, cooldownMs: 0 } } };
       const fm = await t.start();
@@ -768,6 +768,31 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
     await page.evaluate(() => (window.thumbAt = { x: 360, y: 246 }));
     await page.waitForFunction(() => document.getElementById('tag').gesture === 'open', null, { timeout: 10000, polling: 20 });
     assert.equal(await page.evaluate(() => seen.domClicks), 1);
+    // Paused by a pinch on Pause, it resumes by a dwell on Resume, as the
+    // status says, though only a pinch clicks: the element lets the dwell
+    // through while paused ('both'), and it is 'pinch' again on resuming.
+    const pauseAt = (dx) => page.evaluate((d) => {
+      const t = document.getElementById('tag');
+      const r = t.shadowRoot.querySelector('[part=pause]').getBoundingClientRect();
+      t.controller.pointer.recenter(r.left + r.width / 2 + d, r.top + r.height / 2);
+    }, dx);
+    await pauseAt(0);
+    await page.waitForTimeout(300);
+    await page.evaluate(() => (window.thumbAt = { x: 302, y: 248 }));
+    await page.waitForFunction(() => document.getElementById('tag').gesture === 'pinched', null, { timeout: 10000, polling: 20 });
+    await page.evaluate(() => (window.thumbAt = { x: 360, y: 246 }));
+    await page.waitForFunction(() => document.getElementById('tag').paused, null, { timeout: 10000, polling: 20 });
+    const paused = await page.evaluate(() => {
+      const t = document.getElementById('tag');
+      return { clicks: t.controller.gestures.options.clicks, attr: t.clicks, windowHidden: t.shadowRoot.querySelector('[part=click-window]').hidden, last: seen.clicks.at(-1) };
+    });
+    assert.deepEqual(paused, { clicks: 'both', attr: 'pinch', windowHidden: true, last: { action: 'click', source: 'pinch', target: 'pause' } });
+    // (The dwell at the spot was spent while only a pinch clicked: the cursor moves a little on Resume, as a hand does.)
+    await pauseAt(8);
+    await page.waitForFunction(() => !document.getElementById('tag').paused, null, { timeout: 10000, polling: 20 });
+    assert.deepEqual(await page.evaluate(() => [document.getElementById('tag').controller.gestures.options.clicks, seen.clicks.at(-1).source]), ['pinch', 'dwell']);
+    // Back on the button for what follows.
+    await page.evaluate(([x, y]) => document.getElementById('tag').controller.pointer.recenter(x, y), [CENTRE.x, CENTRE.y]);
     // clicks = 'both' while running: the gestures take it at once, the click window is back, and a dwell clicks again.
     const both = await page.evaluate(() => {
       const t = document.getElementById('tag');
