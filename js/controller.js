@@ -762,6 +762,8 @@ export class FingerMouse extends EventTarget {
     // Two markers: the gestures (Rust, beside the pointer) froze or moved
     // the cursor; js/gesture_driver.js's step says what to send.
     this.#drive(p, g ? g.step : null);
+    // A click just sent may have stopped this controller (a Stop button).
+    if (this.#stopped) return;
     const t1 = performance.now();
     const i = this.#latencyCount++ % LATENCY_SAMPLES;
     this.#readMs[i] = s.readMs;
@@ -812,7 +814,9 @@ export class FingerMouse extends EventTarget {
     // a dwell on the resume control (or within it) clicks, and nothing else
     // hears of the cursor.
     if (this.#userPaused) {
-      if (!s.click) return;
+      // A dwell or a quick pinch: either presses the resume control (with
+      // clicks: 'pinch' the dwell does not click, and a pinch must).
+      if (!s.click && !gesture?.click) return;
       const el = elementAt(s.x, s.y);
       const target = el && closestComposed(el, this.#resumeTest);
       if (!target) return;

@@ -195,6 +195,13 @@ impl Gestures {
         let catch_up = self.catch_up && !out.press;
         self.catch_up &= out.press;
         pointer.set_frozen(self.frozen_ms.is_some() || out.press);
+        // A pinch under way (closing, held, dragging, scrolling) or just
+        // ended is not a rest: the dwell starts over, so that with both
+        // ways of clicking on a pinch does not click twice.
+        let pinching = self.phase != GesturePhase::Open || pointer.is_frozen() || out.release;
+        if pinching {
+            pointer.restart_dwell();
+        }
         let mut state = pointer.update(index.map(|i| (i.x as f32, i.y as f32)), t_ms);
         if catch_up && let Some(index) = index {
             let d = index - self.anchor;

@@ -353,3 +353,23 @@ fn a_frozen_pointer_holds_and_resumes_without_a_jump() {
     assert!(close(p.position().0 - s.x, -10.0 * SCALE, 1e-3));
     assert!(close(p.position().1 - s.y, 5.0 * SCALE, 1e-3));
 }
+
+#[test]
+fn with_both_ways_a_pinch_held_at_rest_is_no_dwell_click() {
+    // Resting shorter than the dwell, then a pinch held still longer than
+    // it (the cursor frozen, so still), then opened: the dwell starts over
+    // through the pinch, and no dwell click comes during it.
+    let mut frames = vec![hand(300.0, 200.0, 3.0); 20];
+    frames.extend(pinch(300.0, 200.0, 0, 45, |_| (0.0, 0.0)));
+    let end = frames.len();
+    let (states, _) = run(&frames, true, |g, p| {
+        g.clicks = ClickSource::Both;
+        p.dwell = Some(dwell(1000.0, 500.0, 0.0));
+    });
+    assert!(
+        states[20..end]
+            .iter()
+            .any(|s| s.phase != GesturePhase::Open)
+    );
+    assert_eq!(count(&states, |s| s.pointer.click), 0);
+}

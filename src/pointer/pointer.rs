@@ -178,6 +178,14 @@ impl Pointer {
         self.frozen = frozen;
     }
 
+    /// Starts the current dwell over: the cursor must rest a whole dwell
+    /// time from now before it clicks. The gestures call it while a pinch
+    /// closes, holds or opens, so that with both ways of clicking on a
+    /// pinch is never also a dwell click.
+    pub fn restart_dwell(&mut self) {
+        self.dwell.restart_time();
+    }
+
     /// Whether the cursor is frozen.
     pub fn is_frozen(&self) -> bool {
         self.frozen
