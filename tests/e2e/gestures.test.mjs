@@ -9,53 +9,31 @@
 // the wheel events' total, and no press during a scroll.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
-import http from 'node:http';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, problems } from './helpers.mjs';
+import { ROOT, clip, pageServer, problems } from './helpers.mjs';
 
 const FIXTURES = path.join(ROOT, 'tests/e2e/fixtures');
 const VIEWPORT = { width: 1280, height: 720 };
-const TYPES = { '.js': 'text/javascript', '.wasm': 'application/wasm', '.html': 'text/html' };
-
 let server;
 let base;
 let tmp;
 
 /** The fixture page at /, the package's js/ and pkg/ under /js/ and /pkg/. */
 function fixtureServer() {
-  return http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://x').pathname;
-    let file = null;
-    if (url === '/favicon.ico') {
-      res.writeHead(204);
-      return res.end();
-    }
-    if (url === '/') file = path.join(FIXTURES, 'gestures.html');
-    else if (url === '/gestures.js') file = path.join(FIXTURES, 'gestures.js');
-    else if (/^\/(js|pkg)\/[\w./-]+$/.test(url) && !url.includes('..')) file = path.join(ROOT, url);
-    if (!file || !statSync(file, { throwIfNoEntry: false })?.isFile()) {
-      res.writeHead(404);
-      return res.end();
-    }
-    res.writeHead(200, { 'Content-Type': TYPES[path.extname(file)] ?? 'application/octet-stream' });
-    res.end(readFileSync(file));
+  return pageServer((url) => {
+    if (url === '/') return path.join(FIXTURES, 'gestures.html');
+    if (url === '/gestures.js') return path.join(FIXTURES, 'gestures.js');
+    if (/^\/(js|pkg)\/[\w./-]+$/.test(url) && !url.includes('..')) return path.join(ROOT, url);
+    return null;
   });
 }
 
-/** A two-marker scene at 640×480 as a .y4m clip, through the CLI. */
-function handClip(name, seed) {
-  const out = path.join(tmp, `${name.replace('/', '-')}-${seed}.y4m`);
-  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--hand', name, '--seed', String(seed), '--size', '640x480', '--out', out], {
-    cwd: ROOT,
-    stdio: ['ignore', 'ignore', 'inherit'],
-  });
-  return out;
-}
+/** A two-marker scene at 640×480 as a .y4m clip, through the CLI (no frame stamp). */
+const handClip = (name, seed) => clip(tmp, name, { hand: true, seed, stamp: false }).file;
 
 before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-gestures-'));

@@ -2,7 +2,8 @@
 // from the CLI, the console/error check, and matching tips to a clip's truth.
 
 import { execFileSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
+import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -10,19 +11,49 @@ export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '
 
 /**
  * Writes scene `name` at 640×480 into `dir` as a .y4m clip with its truth,
- * through the CLI, each frame's index stamped into its top-left corner
- * (`finger-mouse synth --stamp`), so that recordFrames() can tell which
- * clip frame every tip came from.
+ * through the CLI: a named scene, or with `hand` a two-marker one
+ * (`synth --hand`), with `seed` if given. By default each frame's index is
+ * stamped into its top-left corner (`finger-mouse synth --stamp`), so that
+ * recordFrames() can tell which clip frame every tip came from. Returns the
+ * clip's file and its truth file's fields (`truth`, and a hand scene's
+ * `thumb`, `pressed`, …).
  */
-export function clip(dir, name) {
-  const out = path.join(dir, `${name}.y4m`);
-  const truth = path.join(dir, `${name}.json`);
-  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', name, '--size', '640x480', '--stamp', '--out', out, '--truth', truth], {
-    cwd: ROOT,
-    stdio: ['ignore', 'ignore', 'inherit'],
+export function clip(dir, name, { hand = false, seed, stamp = true } = {}) {
+  const base = `${name.replace('/', '-')}${seed === undefined ? '' : `-${seed}`}`;
+  const out = path.join(dir, `${base}.y4m`);
+  const truth = path.join(dir, `${base}.json`);
+  const args = ['run', '--release', '--quiet', '--', 'synth', hand ? '--hand' : '--scene', name, '--size', '640x480', '--out', out, '--truth', truth];
+  if (stamp) args.push('--stamp');
+  if (seed !== undefined) args.push('--seed', String(seed));
+  execFileSync('cargo', args, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
+  return { file: out, ...JSON.parse(readFileSync(truth, 'utf8')) };
+}
+
+const TYPES = { '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.html': 'text/html' };
+
+/**
+ * A test page's HTTP server: `resolve(pathname)` gives the file to send,
+ * or `{ body, type }`, or null (404); `headers` go with every answer.
+ */
+export function pageServer(resolve, headers = {}) {
+  return http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://x').pathname;
+    if (url === '/favicon.ico') {
+      res.writeHead(204);
+      return res.end();
+    }
+    const got = resolve(url);
+    if (got && typeof got === 'object') {
+      res.writeHead(200, { 'Content-Type': got.type, ...headers });
+      return res.end(got.body);
+    }
+    if (!got || !statSync(got, { throwIfNoEntry: false })?.isFile()) {
+      res.writeHead(404);
+      return res.end();
+    }
+    res.writeHead(200, { 'Content-Type': TYPES[path.extname(got)] ?? 'application/octet-stream', ...headers });
+    res.end(readFileSync(got));
   });
-  const t = JSON.parse(readFileSync(truth, 'utf8'));
-  return { file: out, truth: t.truth };
 }
 
 /** What went wrong in a page watched by watchPage(): uncaught errors, console errors, failed requests. */

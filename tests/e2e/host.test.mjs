@@ -8,12 +8,11 @@
 
 import assert from 'node:assert/strict';
 import { createHash } from 'node:crypto';
-import { readFileSync, statSync } from 'node:fs';
-import http from 'node:http';
+import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, problems } from './helpers.mjs';
+import { ROOT, pageServer, problems } from './helpers.mjs';
 
 const FIXTURES = path.join(ROOT, 'tests/e2e/fixtures');
 const VIEWPORT = { width: 1000, height: 700 };
@@ -41,28 +40,16 @@ function hostServer() {
   const csp = `default-src 'self'; script-src 'self' 'wasm-unsafe-eval' 'sha256-${hash}'; style-src 'self'; media-src 'self' blob: mediastream:; object-src 'none'`;
   const html = readFileSync(path.join(FIXTURES, 'host.html'), 'utf8').replace('<!--IMPORTMAP-->', `<script type="importmap">${map}</script>`);
   const shipped = (rel) => pkg.files.some((f) => (f.endsWith('/') ? rel.startsWith(f) : rel === f));
-  const types = { '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.html': 'text/html' };
-  return http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://x').pathname;
-    let file = null;
-    if (url === '/favicon.ico') {
-      res.writeHead(204);
-      return res.end();
-    }
-    if (url === '/') {
-      res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Content-Security-Policy': csp });
-      return res.end(html);
-    }
-    const rel = url.startsWith('/node_modules/finger-mouse/') ? url.slice('/node_modules/finger-mouse/'.length) : null;
-    if (rel !== null && !rel.includes('..') && shipped(rel)) file = path.join(ROOT, rel);
-    else if (/^\/host\.(js|css)$/.test(url)) file = path.join(FIXTURES, url.slice(1));
-    if (!file || !statSync(file, { throwIfNoEntry: false })?.isFile()) {
-      res.writeHead(404);
-      return res.end();
-    }
-    res.writeHead(200, { 'Content-Type': types[path.extname(file)] ?? 'application/octet-stream', 'Content-Security-Policy': csp });
-    res.end(readFileSync(file));
-  });
+  return pageServer(
+    (url) => {
+      if (url === '/') return { body: html, type: 'text/html; charset=utf-8' };
+      const rel = url.startsWith('/node_modules/finger-mouse/') ? url.slice('/node_modules/finger-mouse/'.length) : null;
+      if (rel !== null && !rel.includes('..') && shipped(rel)) return path.join(ROOT, rel);
+      if (/^\/host\.(js|css)$/.test(url)) return path.join(FIXTURES, url.slice(1));
+      return null;
+    },
+    { 'Content-Security-Policy': csp },
+  );
 }
 
 before(async () => {

@@ -8,14 +8,13 @@
 // of one run get a row each.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, median, problems, recordFrames } from './helpers.mjs';
+import { ROOT, clip as synthClip, median, problems, recordFrames } from './helpers.mjs';
 
 const VIEWPORT = { width: 1280, height: 720 };
 const SCENE = 'click/clean';
@@ -26,13 +25,7 @@ let clip;
 
 before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-hand-'));
-  const out = path.join(tmp, 'click.y4m');
-  const truth = path.join(tmp, 'click.json');
-  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--hand', SCENE, '--size', '640x480', '--stamp', '--out', out, '--truth', truth], {
-    cwd: ROOT,
-    stdio: ['ignore', 'ignore', 'inherit'],
-  });
-  clip = { file: out, ...JSON.parse(readFileSync(truth, 'utf8')) };
+  clip = synthClip(tmp, SCENE, { hand: true });
   server = await serve({ port: 0, root: path.join(ROOT, 'dist'), quiet: true });
 });
 
