@@ -47,15 +47,21 @@ const emit = (name, detail) => postMessage({ type: 'event', name, detail });
 const halted = () => hidden || stopped;
 
 /** Tracks one frame; resolves to its state (null: no frame event). The frame is closed. */
+/** How many of the page's `call` messages have been applied. */
+let calls = 0;
+
 async function handle(frame, t0, presentedFrames, mediaTime) {
   let state = null;
+  // The page's calls applied before this frame's work began: a state made
+  // before a call (a recenter, a pause) is not shown after it.
+  const applied = calls;
   try {
     if (!halted() && !busy) {
       busy = true;
       const { width, height } = frame.visibleRect ?? { width: frame.displayWidth, height: frame.displayHeight };
       const read = (dest, region, tracker) => reader.read(frame, dest, width, height, region, tracker);
       state = await step.step(width, height, read, t0, halted);
-      if (state) Object.assign(state, { t0, presentedFrames, mediaTime, reader: reader.kind, tracker: step.trackerState(particles) });
+      if (state) Object.assign(state, { t0, presentedFrames, mediaTime, reader: reader.kind, tracker: step.trackerState(particles), calls: applied });
     }
   } finally {
     busy = false;
@@ -123,7 +129,10 @@ self.onmessage = ({ data: m }) => {
   } else if (m.type === 'readable') pump(m.readable);
   else if (m.type === 'detach') detach();
   else if (m.type === 'hidden') hidden = m.hidden;
-  else if (m.type === 'call') step?.[m.object][m.method](...m.args);
+  else if (m.type === 'call') {
+    step?.[m.object][m.method](...m.args);
+    calls++;
+  }
   else if (m.type === 'step') step?.[m.method](...m.args);
   else if (m.type === 'particles') particles = true;
   else if (m.type === 'stop') stop();

@@ -236,6 +236,8 @@ export class WorkerLoop {
   #frames = null;
   #replies = [];
   #particles = false;
+  /** The `call` messages sent (the Worker echoes how many it had applied with each state). */
+  #calls = 0;
   /** The PointerView over the page's `pointer`. */
   pointer;
   /** The GesturesView over the page's `gestures` (null: one marker). */
@@ -311,6 +313,9 @@ export class WorkerLoop {
   }
 
   #frame(s) {
+    // Made before the Worker had applied every call sent so far (a
+    // recenter, a pause): a newer state follows; this one would undo the call.
+    if (s.calls < this.#calls) return;
     this.#reader = s.reader;
     this.#trackingState = s.trackingState;
     const t = s.tracker;
@@ -334,6 +339,7 @@ export class WorkerLoop {
 
   /** `method(...args)` on the Worker's FrameStep's `object` (its 'pointer', or another Rust object stepped beside it). */
   call(object, method, args) {
+    this.#calls++;
     this.#w.postMessage({ type: 'call', object, method, args });
   }
 
