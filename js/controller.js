@@ -198,6 +198,8 @@ export class FingerMouse extends EventTarget {
   // (Rust Gestures, null without a thumb).
   #thumb = null;
   #gestures = null;
+  // Where the page last put the cursor (the last state applied).
+  #shown = null;
   #cursor = null;
   #ring = null;
   #ownCursor = false;
@@ -762,6 +764,7 @@ export class FingerMouse extends EventTarget {
     // Two markers: the gestures (Rust, beside the pointer) froze or moved
     // the cursor; js/gesture_driver.js's step says what to send.
     this.#drive(p, g ? g.step : null);
+    this.#shown = { x: p.x, y: p.y };
     // A click just sent may have stopped this controller (a Stop button).
     if (this.#stopped) return;
     const t1 = performance.now();
@@ -1023,6 +1026,10 @@ export class FingerMouse extends EventTarget {
     const hidden = document.visibilityState === 'hidden';
     if (this.#stopped || hidden === this.#hidden) return;
     this.#hidden = hidden;
+    // The Worker may have moved its pointer on a frame it tracked before it
+    // heard of the hiding, whose state the page dropped: the cursor goes on
+    // from where the page last showed it.
+    if (!hidden && this.#worker && this.#shown) this.#pointer.recenter(this.#shown.x, this.#shown.y);
     this.#syncPointer();
     this.#worker?.hidden(hidden);
     if (hidden) {
