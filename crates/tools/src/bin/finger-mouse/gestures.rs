@@ -12,10 +12,10 @@
 
 use crate::CliError;
 use crate::flags;
-use crate::track::parse_box;
+use crate::track::{open_clip, parse_box};
 use finger_mouse::pointer::{GestureConfig, Gestures, Pointer, PointerConfig};
 use finger_mouse::tracking::{MarkerColor, MarkerFinder};
-use finger_mouse::{Error, Frame, HandConfig, HandTracker, Rect, y4m};
+use finger_mouse::{Error, Frame, HandConfig, HandTracker, Rect};
 use finger_mouse_tools::gesture_eval::{PAGE, hand_tips};
 use lexopt::Parser;
 use std::io::{BufWriter, Write};
@@ -38,14 +38,8 @@ struct Options {
 pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let o = parse(parser)?;
     let input = &o.input;
-    let file =
-        std::fs::File::open(input).map_err(|e| Error::Io(format!("cannot open {input}: {e}")))?;
-    let mut reader = y4m::Reader::new(std::io::BufReader::new(file))?;
+    let (mut reader, mut rgba) = open_clip(input)?;
     let (w, h) = (reader.width(), reader.height());
-    let mut rgba = vec![0u8; (w * h * 4) as usize];
-    if !reader.read_rgba_mut(&mut rgba)? {
-        return Err(Error::Y4m(format!("{input} holds no frame")).into());
-    }
     let first = Frame::new(&rgba, w, h)?;
     let index = match o.index {
         Some(r) => r,

@@ -37,15 +37,8 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
         seed: options.seed,
         ..TrackerConfig::default()
     };
-    let input = &options.input;
-    let file =
-        std::fs::File::open(input).map_err(|e| Error::Io(format!("cannot open {input}: {e}")))?;
-    let mut reader = y4m::Reader::new(std::io::BufReader::new(file))?;
+    let (mut reader, mut rgba) = open_clip(&options.input)?;
     let (w, h) = (reader.width(), reader.height());
-    let mut rgba = vec![0u8; (w * h * 4) as usize];
-    if !reader.read_rgba_mut(&mut rgba)? {
-        return Err(Error::Y4m(format!("{input} holds no frame")).into());
-    }
     let mut tracker = Tracker::new(&Frame::new(&rgba, w, h)?, options.window, config)?;
     let out = std::io::stdout();
     let mut out = BufWriter::new(out.lock());
@@ -87,6 +80,21 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
         particles: particles.unwrap_or(50),
         seed: seed.unwrap_or(1),
     })
+}
+
+/// The clip at `input`, opened, and its first frame read into an RGBA
+/// buffer of the clip's size (the buffer every later frame is read into).
+pub(crate) fn open_clip(
+    input: &str,
+) -> Result<(y4m::Reader<std::io::BufReader<std::fs::File>>, Vec<u8>), CliError> {
+    let file =
+        std::fs::File::open(input).map_err(|e| Error::Io(format!("cannot open {input}: {e}")))?;
+    let mut reader = y4m::Reader::new(std::io::BufReader::new(file))?;
+    let mut rgba = vec![0u8; (reader.width() * reader.height() * 4) as usize];
+    if !reader.read_rgba_mut(&mut rgba)? {
+        return Err(Error::Y4m(format!("{input} holds no frame")).into());
+    }
+    Ok((reader, rgba))
 }
 
 /// `X,Y,W,H` in whole pixels: the top-left pixel and the size.
