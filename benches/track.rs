@@ -4,14 +4,17 @@
 //! then backwards, so that the motion stays continuous. `lost-adaptive-50`
 //! is the default tracker (re-acquisition on) on frames of "exit-reenter"
 //! with the tip out of view, so that every frame searches the whole frame:
-//! the cost while lost.
+//! the cost while lost. `hand-50` is the default `HandTracker` (index and
+//! thumb, 50 particles each) on the first frames of the two-marker scene
+//! `click/clean` from both of its boxes, the hand moving to its first
+//! target.
 //!
 //! `cargo bench --bench track` prints criterion's figures; the table in docs/results.md
 //! comes from it.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use finger_mouse::scenes::Scene;
-use finger_mouse::{Frame, Method, Tracker, TrackerConfig};
+use finger_mouse::scenes::{HandScene, Scene};
+use finger_mouse::{Frame, HandConfig, HandTracker, Method, Tracker, TrackerConfig};
 use std::hint::black_box;
 
 const FRAMES: usize = 60;
@@ -57,6 +60,7 @@ fn bench_track(c: &mut Criterion) {
         }
     }
     bench_lost(&mut group);
+    bench_hand(&mut group);
     group.finish();
 }
 
@@ -105,6 +109,47 @@ fn bench_lost(group: &mut criterion::BenchmarkGroup<criterion::measurement::Wall
                 .track(&Frame::new(&hidden[0], w, h).expect("frame"))
                 .expect("track")
                 .lost
+        );
+    }
+}
+
+/// `hand-50`: the default `HandTracker` on two-marker frames, both markers
+/// tracked.
+fn bench_hand(group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>) {
+    for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720)] {
+        let scene = HandScene::named_with_size("click/clean", 1, w, h).expect("scene");
+        let frames: Vec<Vec<u8>> = (0..FRAMES)
+            .map(|i| {
+                let mut px = vec![0u8; (w * h * 4) as usize];
+                scene.render_mut(i, &mut px).expect("render");
+                px
+            })
+            .collect();
+        let order: Vec<usize> = (0..FRAMES).chain((0..FRAMES).rev()).collect();
+        let first = Frame::new(&frames[0], w, h).expect("frame");
+        let mut tracker = HandTracker::new(
+            &first,
+            scene.initial_box(),
+            Some(scene.thumb_box()),
+            HandConfig::default(),
+        )
+        .expect("tracker");
+        let mut k = 0usize;
+        group.bench_with_input(
+            BenchmarkId::new("hand-50", format!("{w}x{h}")),
+            &(),
+            |b, _| {
+                b.iter(|| {
+                    k = (k + 1) % order.len();
+                    let f = Frame::new(&frames[order[k]], w, h).expect("frame");
+                    black_box(tracker.track(&f).expect("track"))
+                })
+            },
+        );
+        let e = tracker.last();
+        assert!(
+            !e.index.lost && e.thumb.is_some_and(|t| !t.lost),
+            "both markers tracked"
         );
     }
 }

@@ -378,8 +378,8 @@ export function listCameras(): Promise<{ deviceId: string; label: string }[]>;
 /** The states `<finger-mouse>`'s status names: the controller's, and 'idle' before the first start. */
 export type FingerMouseElementState = FingerMouseState | 'idle';
 
-/** The pinch as `<finger-mouse>` shows it: none, closing (the pointer held still), pinched, a drag, a scroll. */
-export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'drag' | 'scroll';
+/** The pinch as `<finger-mouse>` shows it: none, closing (the pointer held still), pinched, held (ready to scroll), a drag, a scroll. */
+export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'held' | 'drag' | 'scroll';
 
 /**
  * `<finger-mouse>` (js/element.js): the camera preview (movable by drag or

@@ -23,7 +23,7 @@
 // tape, empty for blue; absent or 'off': one marker, as before) and `clicks`
 // ('dwell', 'pinch' or 'both': what clicks; the controller's default without
 // it). With a thumb the preview shows both markers and the status the pinch
-// (closing, pinched, dragging, scrolling): at once in the `gesture` part,
+// (closing, pinched, held, dragging, scrolling): at once in the `gesture` part,
 // and in the live region once it has held for a moment.
 // Children with slot="preview" are laid over the camera picture (a host's
 // overlay canvas). The `options` property is merged into FingerMouse.start()'s
@@ -86,6 +86,7 @@ const GESTURE_TEXT = Object.freeze({
   open: '',
   closing: 'Pinch closing: the pointer holds still.',
   pinched: 'Pinched: open to click, move to drag.',
+  held: 'Held: move up or down to scroll, sideways to drag, open to click.',
   drag: 'Dragging: open your fingers to let go.',
   scroll: 'Scrolling: move up or down, open to stop.',
 });
@@ -246,7 +247,7 @@ export class FingerMouseElement extends Base {
     else this.setAttribute('clicks', String(value));
   }
 
-  /** The pinch: 'open', 'closing' (the pointer held still), 'pinched', 'drag' or 'scroll'. */
+  /** The pinch: 'open', 'closing' (the pointer held still), 'pinched', 'held', 'drag' or 'scroll'. */
   get gesture() {
     return this.#gesture;
   }

@@ -428,9 +428,9 @@ export type ClickSource = 'dwell' | 'pinch' | 'both';
 export interface GestureOptions {
   /** What clicks ['pinch']; 'dwell': the pinch presses nothing. */
   clicks?: ClickSource;
-  /** A pinch starts below this ratio [1.3] (> 0, ≤ 10). */
+  /** A pinch starts below this ratio [1.2] (> 0, ≤ 10). */
   pinchEnter?: number;
-  /** A pinch ends above this ratio [1.4] (pinchEnter to 10). */
+  /** A pinch ends above this ratio [1.3] (pinchEnter to 10). */
   pinchLeave?: number;
   /** Frames beyond a threshold before the pinch changes [1] (1 to 30). */
   minFrames?: number;
@@ -440,9 +440,9 @@ export interface GestureOptions {
   freezeSpeed?: number;
   /** A freeze no pinch follows ends after this, ms [400] (0 to 10000). */
   freezeMaxMs?: number;
-  /** A pinch whose tips both move this many sizes is a drag [0.2] (> 0, ≤ 10). */
+  /** A pinch whose tips move together this many sizes is a drag [0.3] (> 0, ≤ 10). */
   dragStart?: number;
-  /** A pinch held this long, ms, then moved, scrolls [330] (0 to 10000). */
+  /** A pinch held this long, ms, then moved up or down, scrolls [330] (0 to 10000). */
   scrollHoldMs?: number;
   /** Wheel px per cursor px [1] (−100 to 100, not 0). */
   scrollGain?: number;
@@ -450,8 +450,12 @@ export interface GestureOptions {
   lostFrames?: number;
 }
 
-/** Where a pinch is: none, on (a release now clicks), a drag (button down), a scroll. */
-export type GesturePhase = 'open' | 'pinched' | 'drag' | 'scroll';
+/**
+ * Where a pinch is: none, on (a release now clicks), held still for
+ * scrollHoldMs (moved up or down it scrolls, any other way it drags,
+ * released it clicks), a drag (button down), a scroll.
+ */
+export type GesturePhase = 'open' | 'pinched' | 'held' | 'drag' | 'scroll';
 
 /** The result of one `Gestures.update`. */
 export interface GestureState {

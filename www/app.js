@@ -567,7 +567,7 @@ function drawThumb(d, t, scale) {
 }
 
 // The pinch in the state row, in words (the element's status says it too, once it holds).
-const GESTURE_WORDS = { open: 'open', closing: 'closing', pinched: 'pinched', drag: 'dragging', scroll: 'scrolling' };
+const GESTURE_WORDS = { open: 'open', closing: 'closing', pinched: 'pinched', held: 'held', drag: 'dragging', scroll: 'scrolling' };
 function showGesture(name) {
   const el = $('st-gesture');
   const on = Boolean(fm?.gestures);

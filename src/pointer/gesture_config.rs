@@ -40,13 +40,16 @@ impl ClickSource {
 ///
 /// Defaults (tuned on the gesture evaluation's tune side, `finger-mouse
 /// eval-gestures --split tune`; docs/results.md, "Gestures"):
-/// `pinch_enter = 1.3`, `pinch_leave = 1.4`, `min_frames = 1`,
+/// `pinch_enter = 1.2`, `pinch_leave = 1.3`, `min_frames = 1`,
 /// `freeze_ratio = 2.4`, `freeze_speed = 4` sizes/s, `freeze_max_ms = 400`,
-/// `drag_start = 0.2`, `scroll_hold_ms = 330`, `scroll_gain = 1`,
-/// `lost_frames = 30`, clicks by pinch. On the tune side (2 seeds) a
-/// `drag_start` of 0.35 or a `scroll_hold_ms` of 300 turned 2 to 4 of 36
-/// drags into scrolls (the scripted drags start slowly after a 2–4 frame
-/// hold); `pinch_leave` 1.7 released 2.3 frames late on average, 1.4 1.9.
+/// `drag_start = 0.3`, `scroll_hold_ms = 330`, `scroll_gain = 1`,
+/// `lost_frames = 30`, clicks by pinch. On the tune side (seeds 1–5, 270
+/// pinches), fingers pressed together hold a ratio of about 0.95:
+/// `pinch_enter`/`pinch_leave` 1.3/1.4 released 1.48 frames after the
+/// tapes parted (at most 3), 1.2/1.3 1.33 (at most 2), 1.1/1.2 1.13 (at
+/// most 2) with less margin above a pinch's ratio; `drag_start` 0.2 turned
+/// 6 of 75 tight-pinch clicks into drags (a marker sliding behind the
+/// other moves both centres), 0.25 to 0.5 none, with all 90 drags done.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GestureConfig {
     /// A pinch starts when the ratio is below this (`pinchEnter`, > 0, ≤ 10).
@@ -89,13 +92,13 @@ pub struct GestureConfig {
 impl Default for GestureConfig {
     fn default() -> Self {
         GestureConfig {
-            pinch_enter: 1.3,
-            pinch_leave: 1.4,
+            pinch_enter: 1.2,
+            pinch_leave: 1.3,
             min_frames: 1,
             freeze_ratio: 2.4,
             freeze_speed: 4.0,
             freeze_max_ms: 400.0,
-            drag_start: 0.2,
+            drag_start: 0.3,
             scroll_hold_ms: 330.0,
             scroll_gain: 1.0,
             lost_frames: 30,
@@ -205,7 +208,7 @@ mod tests {
         let cases: [(&str, Edit); 11] = [
             ("pinchEnter", |c| c.pinch_enter = 0.0),
             ("pinchLeave", |c| c.pinch_leave = 1.0),
-            ("freezeRatio", |c| c.freeze_ratio = 1.35),
+            ("freezeRatio", |c| c.freeze_ratio = 1.25),
             ("freezeSpeed", |c| c.freeze_speed = f32::NAN),
             ("dragStart", |c| c.drag_start = -1.0),
             ("minFrames", |c| c.min_frames = 0),

@@ -47,9 +47,14 @@ pub enum GesturePhase {
     /// A pinch, not yet a drag or a scroll: the button is not down yet. A
     /// release now is a click.
     Pinched,
+    /// A pinch held still for `scroll_hold_ms`: the button is not down yet.
+    /// Moved up or down it scrolls, moved any other way it drags, released
+    /// it clicks.
+    Held,
     /// A pinch that moved: the button is down, the cursor follows.
     Drag,
-    /// A pinch held still and then moved: wheel events, the cursor frozen.
+    /// A pinch held still and then moved up or down: wheel events, the
+    /// cursor frozen.
     Scroll,
 }
 

@@ -7,6 +7,19 @@ use super::{GestureConfig, MAX_FRAME_GAP_MS, Pointer};
 use crate::error::Error;
 use glam::DVec2;
 
+/// A held pinch's first move is a scroll when it is at least this many
+/// times as much up or down as sideways (within 27° of vertical); any other
+/// move is a drag. A choice, not tuned (the scenes' scrolls are exactly
+/// vertical): a scroll may lean 27° either way, and a drag that starts
+/// after a long hold is a drag unless it goes nearly straight up or down.
+pub(super) const SCROLL_STEEPNESS: f64 = 2.0;
+
+/// A held pinch whose ratio changes faster than this share of
+/// `freeze_speed`, either way, is still settling: its anchors move with it
+/// and no drag starts (a drag keeps the ratio steady; a tight pinch, one
+/// marker sliding over the other, does not).
+pub(super) const SETTLING: f64 = 0.5;
+
 /// The two-marker gestures: pinch (a press and a release), click, drag and
 /// scroll, decided per camera frame from both markers' centres and sizes
 /// ([`HandTips`]), driving a [`Pointer`] so that a press lands where the
@@ -34,9 +47,11 @@ use glam::DVec2;
 ///    yet). Then, whichever comes first:
 ///    * the pinch ends: a **click** (press and release in one update, at the
 ///      frozen cursor);
-///    * both tips move `drag_start` sizes from their anchors (the smaller
-///      of the two moves counts, so that one marker wobbling while it hides
-///      behind the other is no drag) while the ratio does not rise faster
+///    * both tips move together `drag_start` sizes from their anchors (the
+///      length of their mean move less half the length of their
+///      difference counts, so that one marker sliding behind the other, or
+///      the two shifting against each other, is no drag) while the ratio
+///      does not rise faster
 ///      than `freeze_speed` (tips moving apart are the release coming): a
 ///      **drag**
 ///      ([`GesturePhase::Drag`]): the button goes down at the frozen cursor;
@@ -45,11 +60,16 @@ use glam::DVec2;
 ///      that the drag covers the whole motion; while the ratio rises faster
 ///      than `freeze_speed` (the fingers opening) the cursor holds still;
 ///      the release comes when the pinch ends, where the cursor is;
-///    * the pinch is held within `drag_start` for `scroll_hold_ms`: a
-///      **scroll** ([`GesturePhase::Scroll`]): no button; every update's
-///      vertical motion of the index tip is `scroll_dy` (camera px) and
-///      `wheel_dy` = `scroll_dy` × the pointer's page px per camera px ×
-///      `scroll_gain`; the cursor stays frozen until the pinch ends.
+///    * the pinch is held within `drag_start` for `scroll_hold_ms`
+///      ([`GesturePhase::Held`]; released now, it is still a click), and
+///      then its tips move together `drag_start` sizes nearly straight up
+///      or down (at least [`SCROLL_STEEPNESS`] times as much as sideways;
+///      a move any other way after the hold is a drag, as above): a
+///      **scroll** ([`GesturePhase::Scroll`]): no button; the index tip's
+///      vertical motion since the anchor, and then every update's, is
+///      `scroll_dy` (camera px) and `wheel_dy` = `scroll_dy` × the
+///      pointer's page px per camera px × `scroll_gain`; the cursor stays
+///      frozen until the pinch ends.
 /// 4. **Loss.** While a pinch is on, either marker may be missing for
 ///    `lost_frames` updates (one hides the other when they touch); the
 ///    pinch state is kept meanwhile, and a hidden index is taken to be
@@ -270,28 +290,36 @@ impl Gestures {
                     self.follow_freeze(ratio, dt);
                 }
             }
-            GesturePhase::Pinched => {
+            GesturePhase::Pinched | GesturePhase::Held => {
                 self.pinched_ms += dt;
-                let moved = (index - self.anchor)
-                    .length()
-                    .min((thumb - self.thumb_anchor).length());
+                let moved = common_move(index - self.anchor, thumb - self.thumb_anchor);
                 let speed = self.ratio_speed(ratio, dt);
                 let fast = self.config.freeze_speed as f64;
                 if edge == PinchEdge::Leave {
                     out.press = true;
                     out.release = true;
                     self.open();
-                } else if speed >= fast {
-                    // Still closing: the pinch settles where the closing ends.
+                } else if self.last_ratio.is_none() || speed.abs() >= SETTLING * fast {
+                    // Still changing shape (closing, one marker sliding over
+                    // the other, or a marker just seen again): the pinch
+                    // settles where that ends.
                     self.start_pinch(index, thumb);
-                } else if speed > -fast && moved > (self.config.drag_start * size) as f64 {
-                    // (Tips moving apart fast are a release coming, not a drag.)
-                    out.press = true;
-                    self.phase = GesturePhase::Drag;
-                    self.frozen_ms = None;
-                    self.catch_up = true;
+                } else if moved > (self.config.drag_start * size) as f64 {
+                    let d = index - self.anchor;
+                    let held = self.phase == GesturePhase::Held;
+                    if held && d.y.abs() >= SCROLL_STEEPNESS * d.x.abs() {
+                        // Held still, then moved up or down: a scroll, from
+                        // the anchor on (the move so far is not lost).
+                        self.phase = GesturePhase::Scroll;
+                        out.scroll_dy = d.y as f32;
+                    } else {
+                        out.press = true;
+                        self.phase = GesturePhase::Drag;
+                        self.frozen_ms = None;
+                        self.catch_up = true;
+                    }
                 } else if self.pinched_ms >= self.config.scroll_hold_ms {
-                    self.phase = GesturePhase::Scroll;
+                    self.phase = GesturePhase::Held;
                 }
             }
             GesturePhase::Drag | GesturePhase::Scroll => {
@@ -384,6 +412,15 @@ impl Gestures {
         self.freeze_spent = false;
         self.last_index = None;
     }
+}
+
+/// How far two tips moved together, given their moves: the length of their
+/// mean move less half the length of their difference. Both moving alike
+/// (a drag) count in full; one marker sliding behind the other, or the two
+/// shifting against each other as a tight pinch settles, count little or
+/// nothing.
+fn common_move(a: DVec2, b: DVec2) -> f64 {
+    ((a + b) * 0.5).length() - ((a - b) * 0.5).length()
 }
 
 /// A point with finite coordinates, as a vector.

@@ -196,6 +196,67 @@ fn a_pinch_held_then_moved_scrolls_and_never_presses() {
 }
 
 #[test]
+fn a_pinch_held_then_moved_sideways_is_a_drag() {
+    // Held still for 12 frames (480 ms), then 60 px right, or up and right
+    // at 45°: only a move nearly straight up or down scrolls.
+    for (sx, sy) in [(4.0, 0.0), (3.0, -3.0)] {
+        let path = |k: usize| {
+            let f = k.saturating_sub(11).min(15) as f32;
+            (sx * f, sy * f)
+        };
+        let frames = pinch(300.0, 200.0, 5, 30, path);
+        let (states, _) = run(&frames, true, |_, _| {});
+        assert_eq!(count(&states, |s| s.press), 1, "{sx},{sy}");
+        assert_eq!(count(&states, |s| s.release), 1);
+        assert_eq!(count(&states, |s| s.phase == GesturePhase::Scroll), 0);
+        assert_eq!(count(&states, |s| s.scroll_dy != 0.0), 0);
+        // The drag covers the whole move, from the aimed point.
+        let press = states.iter().find(|s| s.press).unwrap().pointer;
+        let release = states.iter().find(|s| s.release).unwrap().pointer;
+        let want = (15.0 * sx * SCALE, 15.0 * sy * SCALE);
+        let got = (release.x - press.x, release.y - press.y);
+        assert!(
+            close(got.0, want.0, 1.0) && close(got.1, want.1, 1.0),
+            "{got:?}"
+        );
+    }
+}
+
+#[test]
+fn a_pinch_held_long_and_released_unmoved_is_a_click() {
+    // Held still for 30 frames (1.2 s, well past scrollHoldMs), then let
+    // go: a mouse button held and released clicks too.
+    let frames = pinch(300.0, 200.0, 5, 30, |_| (0.0, 0.0));
+    let (states, _) = run(&frames, true, |_, _| {});
+    let presses: Vec<_> = states.iter().filter(|s| s.press).collect();
+    assert_eq!(presses.len(), 1);
+    assert!(presses[0].click());
+    assert_eq!(count(&states, |s| s.phase == GesturePhase::Scroll), 0);
+}
+
+#[test]
+fn tips_shifting_against_each_other_are_no_drag() {
+    // Pinched, the index slides up and the thumb down by 0.45 sizes each
+    // (one marker sliding over the other, the hand still): each tip moves
+    // more than dragStart, together they do not.
+    let mut frames = pinch(300.0, 200.0, 5, 0, |_| (0.0, 0.0));
+    let tail = frames.split_off(5 + 4);
+    let (x, y) = (300.0 + 1.2 * SIZE, 200.0);
+    for k in 0..20 {
+        let d = 0.45 * SIZE * (k as f32 / 9.0).min(1.0);
+        let mut t = hand(x, y - d, 0.6);
+        t.thumb = Some((x + 0.6 * SIZE, y + d));
+        frames.push(t);
+    }
+    frames.extend(tail);
+    let (states, _) = run(&frames, true, |_, _| {});
+    let presses: Vec<_> = states.iter().filter(|s| s.press).collect();
+    assert_eq!(presses.len(), 1);
+    assert!(presses[0].click(), "a click, not a drag");
+    assert_eq!(count(&states, |s| s.button), 0);
+}
+
+#[test]
 fn a_near_miss_presses_nothing_and_frees_the_cursor() {
     // The tips come to 1.9 sizes (inside the freeze ratio, outside the
     // pinch) and stay there for 2 s.

@@ -35,7 +35,10 @@ use rand::rngs::Xoshiro256PlusPlus;
 /// * `occlusion`: three tight pinches in which one marker covers the other
 ///   (offset 0.1 along, 0.12 across): closing in 5–7 frames, held 8–16,
 ///   opening in 5–7. The thumb is drawn over the finger on odd seeds,
-///   under it on even ones, so that each marker is the hidden one.
+///   under it on even ones, so that each marker is the hidden one. As in
+///   every family, the pinch is pressed while the tapes touch (their
+///   centres at most [`PINCHED`]'s distance apart): here from partway
+///   through the closing to partway through the opening.
 /// * `pointing`: eight moves with rests and no pinch, the thumb wandering
 ///   between open poses (for false presses).
 /// * `lookalike`: `click`'s script with three clicks and three plain moves,
@@ -179,19 +182,27 @@ impl Script {
     }
 
     /// A pinch closes onto `offset` in `close` frames; it is pressed from
-    /// then on.
+    /// the frame the tapes touch ([`touch_at`]: the end of the closing,
+    /// unless `offset` is tighter than [`PINCHED`], one marker sliding over
+    /// the other after they touch).
     fn close(self, offset: Vec2, close: f32) -> Script {
+        let from = self.thumb.end_point();
+        let t0 = self.time();
         let give = self.give();
         let mut s = self.thumb_to(offset, give, close);
-        s.presses.push((s.time(), f32::INFINITY));
+        s.presses
+            .push((t0 + close * touch_at(from, offset), f32::INFINITY));
         s
     }
 
     /// The pinch opens to `offset` in `open` frames; it is released from
-    /// the start.
+    /// the frame the tapes stop touching (at once, unless the pinch was
+    /// tighter than [`PINCHED`]).
     fn open(mut self, offset: Vec2, open: f32) -> Script {
+        let from = self.thumb.end_point();
+        let t0 = self.time();
         if let Some(p) = self.presses.last_mut() {
-            p.1 = self.index.duration();
+            p.1 = t0 + open * (1.0 - touch_at(offset, from));
         }
         let give = -self.give();
         self.thumb_to(offset, give, open)
@@ -205,6 +216,35 @@ impl Script {
         s.scrolls.push((t0, s.time()));
         s
     }
+}
+
+/// When, as a share of a minimum-jerk move of the thumb's offset from `from`
+/// to `to`, the tapes touch: the offset's length falls to [`PINCHED`]'s (the
+/// tapes' edges meet). 1 if it never gets that short before the end (or
+/// only at the end: a pinch onto [`PINCHED`] touches as it ends); 0 if it
+/// starts that short.
+fn touch_at(from: Vec2, to: Vec2) -> f32 {
+    let touching = PINCHED.length();
+    if to.length() >= touching - 1e-3 {
+        return 1.0;
+    }
+    if from.length() <= touching + 1e-3 {
+        return 0.0;
+    }
+    // The length falls monotonically along the line here (from farther out
+    // than PINCHED to nearer than it, towards the origin), and so with the
+    // minimum-jerk share of the way: bisect in time.
+    let (mut lo, mut hi) = (0.0f32, 1.0f32);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        let u = super::path::min_jerk(0.0, 1.0, mid);
+        if (from + (to - from) * u).length() > touching {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
 }
 
 /// Frames of a minimum-jerk move of `len` px peaking at `peak` px/frame.
@@ -391,5 +431,29 @@ mod tests {
             }
         }
         assert_eq!(HandFamily::from_name("nope"), None);
+    }
+
+    #[test]
+    fn a_pinch_is_pressed_while_the_tapes_touch() {
+        // Onto PINCHED: pressed from the end of the closing to the start of
+        // the opening.
+        assert_eq!(touch_at(OPEN, PINCHED), 1.0);
+        assert_eq!(touch_at(PINCHED, OVER), 0.0);
+        // Onto OVER (one marker slides over the other): the tapes touch
+        // partway, where the offset is PINCHED's length.
+        let t = touch_at(OPEN, OVER);
+        assert!(t > 0.3 && t < 0.9, "{t}");
+        let at = OPEN + (OVER - OPEN) * crate::scenes::min_jerk(0.0, 1.0, t);
+        assert!((at.length() - PINCHED.length()).abs() < 1e-4);
+        // In an occlusion scene, the truth is pressed from before the
+        // closing ends to after the opening starts.
+        let st = HandStage::new(Vec2::new(352.0, 240.0), false);
+        let s = HandFamily::Occlusion.script(3, &st);
+        let d = |f: f32| s.thumb.at(f).length();
+        for &(a, b) in &s.presses {
+            assert!((d(a) - PINCHED.length()).abs() < 1e-3, "{}", d(a));
+            assert!((d(b) - PINCHED.length()).abs() < 1e-3, "{}", d(b));
+            assert!(d(0.5 * (a + b)) < PINCHED.length());
+        }
     }
 }

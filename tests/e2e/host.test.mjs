@@ -748,13 +748,15 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
     assert.equal(after.gestures.at(-1), 'open');
     assert.ok(after.gestures.includes('pinched'), `gestures: ${after.gestures}`);
     assert.equal(after.gestureHidden, true);
-    // A pinch held still is ready to scroll: the status says so once it has held (the live region), and opening clicks nothing.
+    // A pinch held still is ready to scroll: the status says so once it has held (the live region); opened unmoved, it still clicks, as a mouse button held and let go does.
+    const clicksBefore = await page.evaluate(() => seen.clicks.length);
     await page.evaluate(() => (window.thumbAt = { x: 302, y: 248 }));
-    await page.waitForFunction(() => document.getElementById('tag').shadowRoot.querySelector('[part=status]').textContent.endsWith('Scrolling: move up or down, open to stop.'), null, { timeout: 10000 });
-    assert.equal(await page.evaluate(() => document.getElementById('tag').dataset.gesture), 'scroll');
+    await page.waitForFunction(() => document.getElementById('tag').shadowRoot.querySelector('[part=status]').textContent.endsWith('Held: move up or down to scroll, sideways to drag, open to click.'), null, { timeout: 10000 });
+    assert.equal(await page.evaluate(() => document.getElementById('tag').dataset.gesture), 'held');
     await page.evaluate(() => (window.thumbAt = { x: 360, y: 246 }));
-    await page.waitForFunction(() => document.getElementById('tag').gesture === 'open', null, { timeout: 10000, polling: 20 });
-    assert.equal(await page.evaluate(() => seen.domClicks), 1);
+    await page.waitForFunction(() => seen.domClicks === 2 && document.getElementById('tag').gesture === 'open', null, { timeout: 10000, polling: 20 });
+    assert.deepEqual(await page.evaluate((n) => seen.clicks.slice(n), clicksBefore), [{ action: 'click', source: 'pinch', target: 'b' }]);
+    assert.ok(await page.evaluate(() => seen.gestures.includes('held')));
     // Paused by a pinch on Pause, it resumes by a dwell on Resume, as the
     // status says, though only a pinch clicks: the element lets the dwell
     // through while paused ('both'), and it is 'pinch' again on resuming.
@@ -789,8 +791,8 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
     assert.deepEqual(both, ['both', false]);
     // (The dwell that 'pinch' dropped has been spent: the cursor moves on the button for a new one.)
     await page.evaluate(([x, y]) => document.getElementById('tag').controller.pointer.recenter(x, y), [CENTRE.x + 60, CENTRE.y]);
-    await page.waitForFunction(() => seen.domClicks >= 2, null, { timeout: 10000 });
-    assert.equal(await page.evaluate(() => seen.clicks[1].source), 'dwell');
+    await page.waitForFunction(() => seen.domClicks >= 3, null, { timeout: 10000 });
+    assert.equal(await page.evaluate(() => seen.clicks.filter((c) => c.target === 'b').at(-1).source), 'dwell');
   } finally {
     await done();
   }

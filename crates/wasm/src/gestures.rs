@@ -59,6 +59,7 @@ fn phase_name(p: GesturePhase) -> &'static str {
     match p {
         GesturePhase::Open => "open",
         GesturePhase::Pinched => "pinched",
+        GesturePhase::Held => "held",
         GesturePhase::Drag => "drag",
         GesturePhase::Scroll => "scroll",
     }
@@ -84,7 +85,7 @@ fn tip(x: f64, y: f64) -> Option<(f32, f32)> {
 pub struct JsGestures {
     gestures: Gestures,
     keys: [JsValue; 9],
-    phases: [JsValue; 4],
+    phases: [JsValue; 5],
 }
 
 #[wasm_bindgen(js_class = Gestures)]
@@ -105,6 +106,7 @@ impl JsGestures {
             phases: [
                 GesturePhase::Open,
                 GesturePhase::Pinched,
+                GesturePhase::Held,
                 GesturePhase::Drag,
                 GesturePhase::Scroll,
             ]
@@ -144,7 +146,8 @@ impl JsGestures {
         self.state_object(&s, pointer.state())
     }
 
-    /// The pinch's phase: `'open'`, `'pinched'`, `'drag'` or `'scroll'`.
+    /// The pinch's phase: `'open'`, `'pinched'`, `'held'`, `'drag'` or
+    /// `'scroll'`.
     #[wasm_bindgen(getter)]
     pub fn phase(&self) -> JsValue {
         self.phases[phase_index(self.gestures.phase())].clone()
@@ -198,7 +201,8 @@ fn phase_index(p: GesturePhase) -> usize {
     match p {
         GesturePhase::Open => 0,
         GesturePhase::Pinched => 1,
-        GesturePhase::Drag => 2,
-        GesturePhase::Scroll => 3,
+        GesturePhase::Held => 2,
+        GesturePhase::Drag => 3,
+        GesturePhase::Scroll => 4,
     }
 }

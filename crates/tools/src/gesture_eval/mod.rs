@@ -30,11 +30,16 @@
 //! * **Drags completed within 10 page px**: a scripted drag (the index moves
 //!   at least one tape width while pinched, no scroll) is completed when the
 //!   button went down and up once within it and the cursor moved between the
-//!   two by the mapped scripted motion within [`DRAG_TOLERANCE`] page px.
+//!   two by the mapped scripted motion within [`DRAG_TOLERANCE`] page px
+//!   (the end kept on the page, as the cursor is: a drag towards the edge
+//!   stops there).
 //! * **Scroll distance error**: over each scripted scroll, the wheel's
 //!   total minus the mapped scripted total, page px.
-//! * **False scrolls during drags, false drags during scrolls**: what
-//!   justifies the scroll gesture (a pinch held still, then moved).
+//! * **False scrolls during drags, false drags during clicks and scrolls**
+//!   (the button held down where the script clicks or scrolls): what
+//!   justifies the scroll gesture (a pinch held still, then moved up or
+//!   down), and whether a tight pinch, one marker sliding behind the
+//!   other, stays a click.
 
 mod score;
 
@@ -79,12 +84,25 @@ pub fn hand_tips(e: &HandEstimate) -> HandTips {
 }
 
 /// Runs `scene` through the default tracker, a default pointer on a
-/// 1280×720 page and gestures with `config`.
+/// 1280×720 page and gestures with `config`: [`track`], then
+/// [`run_tips`].
 ///
 /// # Errors
 ///
 /// A frame that cannot be rendered or tracked, or a bad `config`.
 pub fn run(scene: &HandScene, config: GestureConfig) -> Result<Run, Error> {
+    run_tips(scene, &track(scene)?, config)
+}
+
+/// The default [`HandTracker`]'s tips on every frame of `scene`, started
+/// from the scene's own boxes in frame 0 (what the gestures take; the
+/// tracker is deterministic, so a sweep of gesture settings can track
+/// once).
+///
+/// # Errors
+///
+/// A frame that cannot be rendered or tracked.
+pub fn track(scene: &HandScene) -> Result<Vec<HandTips>, Error> {
     let (w, h) = (scene.width(), scene.height());
     let mut rgba = vec![0u8; w as usize * h as usize * 4];
     scene.render_mut(0, &mut rgba)?;
@@ -94,10 +112,7 @@ pub fn run(scene: &HandScene, config: GestureConfig) -> Result<Run, Error> {
         Some(scene.thumb_box()),
         HandConfig::default(),
     )?;
-    let mut pointer = Pointer::new(PointerConfig::new(w, h, PAGE.0, PAGE.1))?;
-    let mut gestures = Gestures::new(config)?;
-    let dt = 1000.0 / scene.fps() as f64;
-    let mut frames = Vec::with_capacity(scene.len());
+    let mut tips = Vec::with_capacity(scene.len());
     for i in 0..scene.len() {
         let e = if i == 0 {
             tracker.last()
@@ -105,13 +120,35 @@ pub fn run(scene: &HandScene, config: GestureConfig) -> Result<Run, Error> {
             scene.render_mut(i, &mut rgba)?;
             tracker.track(&Frame::new(&rgba, w, h)?)?
         };
-        let tips = hand_tips(&e);
-        let state = gestures.update(&mut pointer, tips, i as f64 * dt);
-        frames.push(RunFrame {
-            state,
-            thumb_seen: tips.thumb.is_some(),
-        });
+        tips.push(hand_tips(&e));
     }
+    Ok(tips)
+}
+
+/// The gestures with `config` on `tips` (one per frame of `scene`, as
+/// [`track`] gives them), driving a default pointer for `scene`'s camera
+/// and a 1280×720 page, at `t = frame · 1000 / fps` ms.
+///
+/// # Errors
+///
+/// A bad `config`.
+pub fn run_tips(scene: &HandScene, tips: &[HandTips], config: GestureConfig) -> Result<Run, Error> {
+    let mut pointer = Pointer::new(PointerConfig::new(
+        scene.width(),
+        scene.height(),
+        PAGE.0,
+        PAGE.1,
+    ))?;
+    let mut gestures = Gestures::new(config)?;
+    let dt = 1000.0 / scene.fps() as f64;
+    let frames = tips
+        .iter()
+        .enumerate()
+        .map(|(i, &tips)| RunFrame {
+            state: gestures.update(&mut pointer, tips, i as f64 * dt),
+            thumb_seen: tips.thumb.is_some(),
+        })
+        .collect();
     Ok(Run {
         frames,
         pixel_gain: pointer.pixel_gain(),

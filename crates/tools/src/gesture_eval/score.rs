@@ -1,6 +1,6 @@
 //! [`score`]: one run against its scene's gesture script, as a [`Tally`].
 
-use super::Run;
+use super::{PAGE, Run};
 use finger_mouse::pointer::GesturePhase;
 use finger_mouse::scenes::HandScene;
 
@@ -48,7 +48,8 @@ pub struct Tally {
     pub scroll_error: (f64, f64),
     /// Scripted drags during which the gestures scrolled.
     pub false_scrolls: u32,
-    /// Scripted scrolls during which the button went down.
+    /// Scripted clicks and scrolls during which the button went down and
+    /// stayed down (a drag's press; for a scroll, any press).
     pub false_drags: u32,
 }
 
@@ -219,6 +220,12 @@ fn score_click(scene: &HandScene, run: &Run, p: &Scripted, t: &mut Tally) {
     };
     let aim = at(c);
     let last = (p.end + MATCH_FRAMES).min(run.frames.len() - 1);
+    let f = &run.frames;
+    if (p.first.saturating_sub(MATCH_FRAMES)..=last)
+        .any(|i| f[i].state.press && !f[i].state.release)
+    {
+        t.false_drags += 1;
+    }
     let drift = (c..=last)
         .map(|i| distance(at(i), aim) as f64)
         .fold(0.0, f64::max);
@@ -227,7 +234,7 @@ fn score_click(scene: &HandScene, run: &Run, p: &Scripted, t: &mut Tally) {
 }
 
 /// A drag: one press and one release, and the cursor's move between them
-/// against the scripted motion mapped.
+/// against the scripted motion mapped (and kept on the page).
 fn score_drag(scene: &HandScene, run: &Run, p: &Scripted, t: &mut Tally) {
     t.drags += 1;
     let (lo, hi) = window(run, p, 10);
@@ -247,10 +254,14 @@ fn score_drag(scene: &HandScene, run: &Run, p: &Scripted, t: &mut Tally) {
         return;
     };
     let g = run.pixel_gain;
-    let want = ((b.0 - a.0) * g, (b.1 - a.1) * g);
     let (s, e) = (f[press].state.pointer, f[release].state.pointer);
-    let got = (e.x - s.x, e.y - s.y);
-    let err = distance(got, want) as f64;
+    // Where the scripted motion takes the cursor from the press, kept on the
+    // page as the cursor is (a drag cannot go past the page's edge).
+    let want = (
+        (s.x + (b.0 - a.0) * g).clamp(0.0, PAGE.0 - 1.0),
+        (s.y + (b.1 - a.1) * g).clamp(0.0, PAGE.1 - 1.0),
+    );
+    let err = distance((e.x, e.y), want) as f64;
     t.drag_error = (t.drag_error.0 + err, t.drag_error.1.max(err));
     t.drags_completed += (err <= DRAG_TOLERANCE as f64) as u32;
 }
