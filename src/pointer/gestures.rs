@@ -63,7 +63,7 @@ pub(super) const SETTLING: f64 = 0.5;
 ///    * the pinch is held within `drag_start` for `scroll_hold_ms`
 ///      ([`GesturePhase::Held`]; released now, it is still a click), and
 ///      then its tips move together `drag_start` sizes nearly straight up
-///      or down (at least [`SCROLL_STEEPNESS`] times as much as sideways;
+///      or down (at least twice as much as sideways, within 27° of vertical;
 ///      a move any other way after the hold is a drag, as above): a
 ///      **scroll** ([`GesturePhase::Scroll`]): no button; the index tip's
 ///      vertical motion since the anchor, and then every update's, is

@@ -37,7 +37,7 @@ use rand::rngs::Xoshiro256PlusPlus;
 ///   opening in 5–7. The thumb is drawn over the finger on odd seeds,
 ///   under it on even ones, so that each marker is the hidden one. As in
 ///   every family, the pinch is pressed while the tapes touch (their
-///   centres at most [`PINCHED`]'s distance apart): here from partway
+///   centres at most a tape width apart): here from partway
 ///   through the closing to partway through the opening.
 /// * `pointing`: eight moves with rests and no pinch, the thumb wandering
 ///   between open poses (for false presses).
