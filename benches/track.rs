@@ -7,7 +7,8 @@
 //! the cost while lost. `hand-50` is the default `HandTracker` (index and
 //! thumb, 50 particles each) on the first frames of the two-marker scene
 //! `click/clean` from both of its boxes, the hand moving to its first
-//! target.
+//! target; `index-50` the default `Tracker` on the same frames, the index
+//! alone.
 //!
 //! `cargo bench --bench track` prints criterion's figures; the table in docs/results.md
 //! comes from it.
@@ -104,12 +105,15 @@ fn bench_lost(group: &mut criterion::BenchmarkGroup<criterion::measurement::Wall
                 })
             },
         );
-        assert!(
-            tracker
-                .track(&Frame::new(&hidden[0], w, h).expect("frame"))
-                .expect("track")
-                .lost
-        );
+        // Lost on those frames (whether or not a filter skipped the timing).
+        let last = hidden.iter().fold(None, |_, px| {
+            Some(
+                tracker
+                    .track(&Frame::new(px, w, h).expect("frame"))
+                    .expect("track"),
+            )
+        });
+        assert!(last.is_some_and(|e| e.lost));
     }
 }
 
@@ -150,6 +154,21 @@ fn bench_hand(group: &mut criterion::BenchmarkGroup<criterion::measurement::Wall
         assert!(
             !e.index.lost && e.thumb.is_some_and(|t| !t.lost),
             "both markers tracked"
+        );
+        // The index alone on the same frames, for the ratio.
+        let mut index =
+            Tracker::new(&first, scene.initial_box(), TrackerConfig::default()).expect("tracker");
+        let mut k = 0usize;
+        group.bench_with_input(
+            BenchmarkId::new("index-50", format!("{w}x{h}")),
+            &(),
+            |b, _| {
+                b.iter(|| {
+                    k = (k + 1) % order.len();
+                    let f = Frame::new(&frames[order[k]], w, h).expect("frame");
+                    black_box(index.track(&f).expect("track"))
+                })
+            },
         );
     }
 }
