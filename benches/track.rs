@@ -20,6 +20,28 @@ use std::hint::black_box;
 
 const FRAMES: usize = 60;
 
+type Group<'a> = criterion::BenchmarkGroup<'a, criterion::measurement::WallTime>;
+
+/// Times `track` on `frames` (each `w`×`h` RGBA) played forwards, then
+/// backwards, so that the motion stays continuous.
+fn time_frames<T>(
+    group: &mut Group,
+    name: &str,
+    (w, h): (u32, u32),
+    frames: &[Vec<u8>],
+    mut track: impl FnMut(&Frame) -> T,
+) {
+    let order: Vec<usize> = (0..frames.len()).chain((0..frames.len()).rev()).collect();
+    let mut k = 0usize;
+    group.bench_with_input(BenchmarkId::new(name, format!("{w}x{h}")), &(), |b, _| {
+        b.iter(|| {
+            k = (k + 1) % order.len();
+            let f = Frame::new(&frames[order[k]], w, h).expect("frame");
+            black_box(track(&f))
+        })
+    });
+}
+
 fn bench_track(c: &mut Criterion) {
     let mut group = c.benchmark_group("track");
     for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720), (1920, 1080)] {
@@ -31,7 +53,6 @@ fn bench_track(c: &mut Criterion) {
                 px
             })
             .collect();
-        let order: Vec<usize> = (0..FRAMES).chain((0..FRAMES).rev()).collect();
         for (method, n) in [
             (Method::Adaptive, 50),
             (Method::Adaptive, 200),
@@ -50,13 +71,8 @@ fn bench_track(c: &mut Criterion) {
             } else {
                 format!("{}-{n}", method.name())
             };
-            let mut k = 0usize;
-            group.bench_with_input(BenchmarkId::new(label, format!("{w}x{h}")), &(), |b, _| {
-                b.iter(|| {
-                    k = (k + 1) % order.len();
-                    let f = Frame::new(&frames[order[k]], w, h).expect("frame");
-                    black_box(tracker.track(&f).expect("track"))
-                })
+            time_frames(&mut group, &label, (w, h), &frames, |f| {
+                tracker.track(f).expect("track")
             });
         }
     }
@@ -67,7 +83,7 @@ fn bench_track(c: &mut Criterion) {
 
 /// `lost-adaptive-50`: the default tracker on frames with the tip out of
 /// view, so that every frame searches the whole frame.
-fn bench_lost(group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>) {
+fn bench_lost(group: &mut Group) {
     for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720), (1920, 1080)] {
         let scene = Scene::named_with_size("exit-reenter", 1, w, h).expect("scene");
         let render = |i: usize| {
@@ -119,7 +135,7 @@ fn bench_lost(group: &mut criterion::BenchmarkGroup<criterion::measurement::Wall
 
 /// `hand-50`: the default `HandTracker` on two-marker frames, both markers
 /// tracked.
-fn bench_hand(group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>) {
+fn bench_hand(group: &mut Group) {
     for (w, h) in [(352u32, 240u32), (640, 480), (1280, 720)] {
         let scene = HandScene::named_with_size("click/clean", 1, w, h).expect("scene");
         let frames: Vec<Vec<u8>> = (0..FRAMES)
@@ -129,7 +145,6 @@ fn bench_hand(group: &mut criterion::BenchmarkGroup<criterion::measurement::Wall
                 px
             })
             .collect();
-        let order: Vec<usize> = (0..FRAMES).chain((0..FRAMES).rev()).collect();
         let first = Frame::new(&frames[0], w, h).expect("frame");
         let mut tracker = HandTracker::new(
             &first,
@@ -138,18 +153,9 @@ fn bench_hand(group: &mut criterion::BenchmarkGroup<criterion::measurement::Wall
             HandConfig::default(),
         )
         .expect("tracker");
-        let mut k = 0usize;
-        group.bench_with_input(
-            BenchmarkId::new("hand-50", format!("{w}x{h}")),
-            &(),
-            |b, _| {
-                b.iter(|| {
-                    k = (k + 1) % order.len();
-                    let f = Frame::new(&frames[order[k]], w, h).expect("frame");
-                    black_box(tracker.track(&f).expect("track"))
-                })
-            },
-        );
+        time_frames(group, "hand-50", (w, h), &frames, |f| {
+            tracker.track(f).expect("track")
+        });
         let e = tracker.last();
         assert!(
             !e.index.lost && e.thumb.is_some_and(|t| !t.lost),
@@ -158,18 +164,9 @@ fn bench_hand(group: &mut criterion::BenchmarkGroup<criterion::measurement::Wall
         // The index alone on the same frames, for the ratio.
         let mut index =
             Tracker::new(&first, scene.initial_box(), TrackerConfig::default()).expect("tracker");
-        let mut k = 0usize;
-        group.bench_with_input(
-            BenchmarkId::new("index-50", format!("{w}x{h}")),
-            &(),
-            |b, _| {
-                b.iter(|| {
-                    k = (k + 1) % order.len();
-                    let f = Frame::new(&frames[order[k]], w, h).expect("frame");
-                    black_box(index.track(&f).expect("track"))
-                })
-            },
-        );
+        time_frames(group, "index-50", (w, h), &frames, |f| {
+            index.track(f).expect("track")
+        });
     }
 }
 
