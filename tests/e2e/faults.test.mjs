@@ -476,14 +476,20 @@ test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a not
       };
       const gBefore = gain(r.frames.slice(Math.max(n - 90, 0), at));
       const gAfter = gain(r.frames.slice(at));
+      // The hand's own motion between those two frames (clip px, from their
+      // truth) is no jump: the pointer may follow it.
+      const truthAt = (f) => (f.stamp === null ? null : clip518.truth[f.stamp % clip518.truth.length]);
+      const [a, b] = [truthAt(pre), truthAt(post)];
+      const handMoved = a && b ? Math.hypot(b[0] - a[0], b[1] - a[1]) : 0;
+      const allowed = 1 + handMoved * Math.max(gBefore, gAfter);
       console.log(
         `# ${from} → ${w}×${h}: tip found again ${refound} frames after the change, ${tips.length} tips, median error ${median(errors).toFixed(2)} px at 640×480 ` +
-          `(first 5: ${median(first).toFixed(2)}), the pointer moved ${jump.toFixed(2)} px across the change, ` +
+          `(first 5: ${median(first).toFixed(2)}), the pointer moved ${jump.toFixed(2)} px across the change (the hand ${handMoved.toFixed(2)} clip px), ` +
           `${gBefore.toFixed(2)} → ${gAfter.toFixed(2)} page px per clip px, reader ${r.reader}`,
       );
       assert.ok(median(errors) <= 1.5, `median error ${median(errors)} px`);
       assert.ok(gAfter >= 0.5 * gBefore && gAfter <= 2 * gBefore, `page px per clip px ${gBefore} → ${gAfter}`);
-      assert.ok(jump <= 1, `the pointer jumped ${jump} px: ${JSON.stringify(pre.pointer)} → ${JSON.stringify(post.pointer)}`);
+      assert.ok(jump <= allowed, `the pointer jumped ${jump} px (the hand moved ${handMoved} clip px): ${JSON.stringify(pre.pointer)} → ${JSON.stringify(post.pointer)}`);
     }
     assert.deepEqual(problems(log), []);
   } finally {
