@@ -41,19 +41,19 @@ pub(super) const SETTLING: f64 = 0.5;
 ///    `freeze_ratio` before another can start (fingers held close without
 ///    pinching do not hold the cursor).
 /// 3. **Click, drag or scroll.** When the pinch starts, and again on every
-///    update while the ratio still falls faster than `freeze_speed` (the
-///    pinch settling), both tips' positions are its anchors and its hold
-///    time restarts ([`GesturePhase::Pinched`]; the button is not down
-///    yet). Then, whichever comes first:
+///    update while it is still settling (the ratio changing faster than
+///    half of `freeze_speed` either way: closing, one marker sliding
+///    over the other, opening; or a marker missing on the update before),
+///    both tips' positions are its anchors and its hold time restarts
+///    ([`GesturePhase::Pinched`]; the button is not down yet). Then,
+///    whichever comes first:
 ///    * the pinch ends: a **click** (press and release in one update, at the
 ///      frozen cursor);
 ///    * both tips move together `drag_start` sizes from their anchors (the
 ///      length of their mean move less half the length of their
 ///      difference counts, so that one marker sliding behind the other, or
-///      the two shifting against each other, is no drag) while the ratio
-///      does not rise faster
-///      than `freeze_speed` (tips moving apart are the release coming): a
-///      **drag**
+///      the two shifting against each other, is no drag; tips moving apart
+///      fast are settling, the release coming): a **drag**
 ///      ([`GesturePhase::Drag`]): the button goes down at the frozen cursor;
 ///      on the next update the cursor is freed and moved by the tip's motion
 ///      since the anchor ([`Pointer::nudge`]), and follows from there, so
