@@ -14,7 +14,7 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, clip, errorsByFrame, framesWithTip, median, problems, recordFrames } from './helpers.mjs';
+import { ROOT, clip, errorsByFrame, framesWithTip, median, problems, recordFrames, truthOf } from './helpers.mjs';
 
 const VIEWPORT = { width: 1280, height: 720 };
 
@@ -478,8 +478,7 @@ test('resolution changed mid-stream (640×480 → 1280×960 → 320×240): a not
       const gAfter = gain(r.frames.slice(at));
       // The hand's own motion between those two frames (clip px, from their
       // truth) is no jump: the pointer may follow it.
-      const truthAt = (f) => (f.stamp === null ? null : clip518.truth[f.stamp % clip518.truth.length]);
-      const [a, b] = [truthAt(pre), truthAt(post)];
+      const [a, b] = [truthOf(pre, clip518.truth), truthOf(post, clip518.truth)];
       const handMoved = a && b ? Math.hypot(b[0] - a[0], b[1] - a[1]) : 0;
       const allowed = 1 + handMoved * Math.max(gBefore, gAfter);
       console.log(

@@ -152,6 +152,14 @@ export function recordFrames() {
 }
 
 /**
+ * The truth of the clip frame a page frame came from (by its stamp):
+ * `[x, y]`, null where the clip has no tip, undefined without a stamp.
+ */
+export function truthOf(f, truth) {
+  return f.stamp === null ? undefined : truth[f.stamp % truth.length];
+}
+
+/**
  * The error (px) of each tip against the exact truth of the frame it came
  * from, `truth[f.stamp]` of a stamped clip (`scale` maps the tip back to
  * the clip's pixels when the page ran at another resolution). Frames
@@ -163,7 +171,7 @@ export function errorsByFrame(frames, truth, scale = (p) => p) {
   let unknown = 0;
   for (const f of frames) {
     if (!f.tip) continue;
-    const t = f.stamp === null ? undefined : truth[f.stamp % truth.length];
+    const t = truthOf(f, truth);
     if (t === undefined) {
       unknown++;
       continue;

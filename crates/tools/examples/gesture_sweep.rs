@@ -20,9 +20,9 @@
 //! `drag/clean 640×480`, and a seed), that case's frames are printed for
 //! the first setting: the script's pinch, the phase, press and release, the
 //! ratio, both tips and the cursor.
-use finger_mouse::pointer::{GestureConfig, GesturePhase, HandTips};
+use finger_mouse::pointer::{GestureConfig, HandTips};
 use finger_mouse::scenes::{HandScene, Split};
-use finger_mouse_tools::gesture_eval::{Run, Tally, run_tips, score, track};
+use finger_mouse_tools::gesture_eval::{MATCH_FRAMES, Tally, detected, run_tips, score, track};
 
 fn config(spec: &str) -> GestureConfig {
     let mut c = GestureConfig::default();
@@ -45,24 +45,6 @@ fn config(spec: &str) -> GestureConfig {
         }
     }
     c
-}
-
-/// The pinches of a run as (start, end) frames.
-fn pinches(run: &Run) -> Vec<(usize, usize)> {
-    let mut out = Vec::new();
-    let mut start = None;
-    for (i, f) in run.frames.iter().enumerate() {
-        let on = f.state.phase != GesturePhase::Open;
-        match (on, start) {
-            (true, None) => start = Some(i),
-            (false, Some(s)) => {
-                out.push((s, i));
-                start = None;
-            }
-            _ => {}
-        }
-    }
-    out
 }
 
 /// The tips of `scene`, tracked, or read from `$CACHE/name` if kept there.
@@ -140,9 +122,11 @@ fn main() {
                     }
                 }
                 if detail && k == 0 {
-                    let found = pinches(&run);
+                    let found = detected(&run);
                     for (first, end) in scene.presses() {
-                        let m = found.iter().find(|p| p.0 + 3 >= first && p.0 < end);
+                        let m = found
+                            .iter()
+                            .find(|p| p.0 + MATCH_FRAMES >= first && p.0 < end);
                         let late = m.map(|p| p.1 as i64 - end as i64);
                         if late.is_none_or(|l| l > 2) {
                             println!(
@@ -152,7 +136,10 @@ fn main() {
                         }
                     }
                     for p in &found {
-                        if !scene.presses().any(|(a, b)| p.0 + 3 >= a && p.0 < b) {
+                        if !scene
+                            .presses()
+                            .any(|(a, b)| p.0 + MATCH_FRAMES >= a && p.0 < b)
+                        {
                             println!("  {} seed {seed}: false pinch {p:?}", case.label());
                         }
                     }

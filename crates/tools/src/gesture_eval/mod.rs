@@ -43,7 +43,7 @@
 
 mod score;
 
-pub use score::{DRAG_TOLERANCE, MATCH_FRAMES, Tally, score};
+pub use score::{DRAG_TOLERANCE, MATCH_FRAMES, Tally, detected, score};
 
 use finger_mouse::pointer::{
     GestureConfig, GestureState, Gestures, HandTips, Pointer, PointerConfig,

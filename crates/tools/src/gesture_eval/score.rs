@@ -148,8 +148,9 @@ fn scripted(scene: &HandScene) -> Vec<Scripted> {
         .collect()
 }
 
-/// The detected pinches of `run`, as `start..end` frames.
-fn detected(run: &Run) -> Vec<(usize, usize)> {
+/// The detected pinches of `run`, as `start..end` frames (a pinch still on
+/// at the end runs to the run's length).
+pub fn detected(run: &Run) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     let mut start = None;
     for (i, f) in run.frames.iter().enumerate() {
@@ -221,9 +222,9 @@ fn score_click(scene: &HandScene, run: &Run, p: &Scripted, t: &mut Tally) {
     let aim = at(c);
     let last = (p.end + MATCH_FRAMES).min(run.frames.len() - 1);
     let f = &run.frames;
-    if (p.first.saturating_sub(MATCH_FRAMES)..=last)
-        .any(|i| f[i].state.press && !f[i].state.release)
-    {
+    // Through `last`, as the drift.
+    let (lo, hi) = window(run, p, MATCH_FRAMES + 1);
+    if (lo..hi).any(|i| f[i].state.press && !f[i].state.release) {
         t.false_drags += 1;
     }
     let drift = (c..=last)
