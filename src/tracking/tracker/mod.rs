@@ -370,11 +370,13 @@ impl Tracker {
     /// and is the marker ([`search::Find::is_marker`]: at least
     /// `accept_above`, or a motion-blurred streak of its colour) takes them
     /// over (spread by σ/2, weighed again). A streak matches too little to
-    /// be compared with the particles: it takes over, at its centre
-    /// ([`Search::streak_centre`]), when it lies more than
-    /// [`search::STREAK_AWAY`] windows from the particles' mean, that is
-    /// when they have left the tip; on the streak they follow it, and the
-    /// centring on the smear (stage 4) does better.
+    /// be compared with the particles as a match is: it takes over, at its
+    /// centre ([`Search::streak_centre`]), when it lies more than
+    /// [`search::STREAK_AWAY`] windows from the particles' mean, or matches
+    /// [`search::STREAK_BETTER`] times better than their best, that is when
+    /// they have left the tip ([`search::streak_takes_over`]); on the
+    /// streak they follow it, and the centring on the smear (stage 4) does
+    /// better.
     fn reacquire(
         &mut self,
         frame: &Frame,
@@ -407,7 +409,8 @@ impl Tracker {
                 .search
                 .streak_centre(frame, self.color.bins(), found.position);
             let away = length(found.position - filter.estimate());
-            if away < search::STREAK_AWAY * self.color.window_reach() {
+            let reach = self.color.window_reach();
+            if !search::streak_takes_over(away, reach, found.rho, best_rho) {
                 return Reacquisition::None;
             }
         }

@@ -40,6 +40,16 @@ const STREAK_REACH: f32 = 5.0;
 /// 3.47 / 3.6; two 1.37 / 0.1 (as without streaks), 1.67 / 2.0, 3.94 / 4.1.
 pub(super) const STREAK_AWAY: f32 = 2.0;
 
+/// How much better than the best particle a streak must match to take the
+/// particles over when it lies within [`STREAK_AWAY`] windows of them
+/// ([`streak_takes_over`]). Chosen on the tune side (`margins/jpeg`, seeds
+/// 1–5, mean px / % off at 640×480, with the fill at the find's own window,
+/// [`Find::fill`]): never (the distance alone) 2.76 / 2.7; 1.15 and 1.3
+/// 2.04 / 0.9; 1.6 2.23 / 1.0; 2 2.26 / 1.1; at 352×240 1.15 and 1.3 both
+/// 1.07 / 0.5, at 1280×720 7.58 and 7.57 / 2.7; "blur-fast" (seeds 1–10)
+/// 1.13 px / 0.2 % whichever.
+pub(super) const STREAK_BETTER: f32 = 1.3;
+
 /// Iterations of the streak's centroid.
 const STREAK_ITERATIONS: usize = 3;
 
@@ -53,7 +63,14 @@ pub(super) struct Find {
     /// the marker's in the first frame: about 1 for the marker, and still
     /// for the marker smeared by motion blur (its colours, mixed with the
     /// background's, stay marker colours), well below 1 for a window that
-    /// merely touches some.
+    /// merely touches some. Of the grid's window where the candidate
+    /// started and of the one nearest to where mean shift took it, the
+    /// larger: the best window by ρ is often not the best by mass (the end
+    /// of a streak, a tape entering at speed), and the window it started
+    /// from may hold little of the marker (the tune side's `margins/jpeg`,
+    /// seeds 1–5, mean px / % off at 640×480: 3.61 / 3.5 with the start's
+    /// alone, 3.05 / 2.7 with the end's alone, 2.76 / 2.7 with the larger;
+    /// 2.04 / 0.9 with [`STREAK_BETTER`]).
     pub(super) fill: f32,
 }
 
@@ -85,6 +102,19 @@ impl Find {
     pub(super) fn is_streak(&self, accept_above: f32) -> bool {
         self.at.rho < accept_above && self.fill >= STREAK_FILL && self.at.rho >= STREAK_RHO
     }
+}
+
+/// Whether a streak of marker colour (a find with [`Find::is_streak`]),
+/// centred `away` px from the particles' mean, takes the particles over:
+/// when it lies at least [`STREAK_AWAY`] windows (`reach` px each) from
+/// them (they have left the tip), or matches at least [`STREAK_BETTER`]
+/// times better than their best (`best_rho`): they are not on the streak
+/// either, only near it (after a find on the frame before, the prior
+/// starts from rest, and the particles stay where the streak was). On the
+/// streak they follow it and match about as well as the find (0.95–1.05
+/// times on "blur-fast"), and the centring on the smear does better.
+pub(super) fn streak_takes_over(away: f32, reach: f32, rho: f32, best_rho: f32) -> bool {
+    away >= STREAK_AWAY * reach || rho >= STREAK_BETTER * best_rho
 }
 
 /// Re-acquisition: a back-projection of the reference model over a coarse
@@ -164,6 +194,7 @@ impl Search {
         for &(mass, gx, gy) in &self.candidates {
             let centre = (Vec2::new(gx as f32, gy as f32) + 0.5 * box_size) * step;
             let r = color.mean_shift(frame, centre, mean_shift);
+            let mass = mass.max(self.mass_at(r.position()));
             let find = Find {
                 at: Match {
                     position: r.position(),
@@ -275,6 +306,30 @@ impl Search {
             }
             self.candidates.push(best);
         }
+    }
+
+    /// The back-projection mass (as the last [`Search::find`] filled the
+    /// grid) of the grid's window nearest to the window centred at
+    /// `centre`, kept inside the grid.
+    fn mass_at(&self, centre: Vec2) -> f32 {
+        let (kw, kh) = self.window;
+        let step = self.step as f32;
+        let bw = ((kw / self.step) as usize).clamp(1, self.cols);
+        let bh = ((kh / self.step) as usize).clamp(1, self.rows);
+        // A window at cell g has its centre at (g + b/2)·step.
+        let origin = |c: f32, b: usize, n: usize| -> usize {
+            let g = (c / step - 0.5 * b as f32).round();
+            (g.max(0.0) as usize).min(n - b)
+        };
+        let (gx, gy) = (
+            origin(centre.x, bw, self.cols),
+            origin(centre.y, bh, self.rows),
+        );
+        let stride = self.cols + 1;
+        self.integral[(gy + bh) * stride + gx + bw]
+            - self.integral[gy * stride + gx + bw]
+            - self.integral[(gy + bh) * stride + gx]
+            + self.integral[gy * stride + gx]
     }
 
     /// Whether the window at grid cell `(gx, gy)` overlaps a candidate's.
@@ -421,6 +476,45 @@ mod tests {
         let region = whole.with_bounds(Rect::new(0, 0, 50, SIZE.1));
         let c = search.streak_centre(&region, color.bins(), Vec2::new(45.0, 45.5));
         assert!((c - Vec2::new(34.5, 45.5)).length() < 3.0, "{c}");
+    }
+
+    #[test]
+    fn the_mass_at_a_window_is_that_of_the_nearest_grid_window() {
+        let (mut search, color) = start();
+        let px = desk(SIZE, (70, 50), 12, true);
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        search.find(&frame, color.bins());
+        let marker = search.mass_at(Vec2::new(75.5, 55.5));
+        assert!((marker / search.marker_mass - 1.0).abs() < 0.2, "{marker}");
+        // Half a window off, about half of it; far off, none.
+        let half = search.mass_at(Vec2::new(75.5 - 7.0, 55.5));
+        assert!(
+            half > 0.3 * marker && half < 0.7 * marker,
+            "{half} of {marker}"
+        );
+        assert_eq!(search.mass_at(Vec2::new(20.0, 20.0)), 0.0);
+        // Centres outside the frame are kept to the grid's windows.
+        assert_eq!(search.mass_at(Vec2::new(-50.0, -50.0)), 0.0);
+        // The marker in the corner: the last window of the grid (columns
+        // 28–31 of 32, rows 20–23 of 24, centre (90, 66)) holds it.
+        let px = desk(SIZE, (84, 60), 12, true);
+        search.find(&Frame::new(&px, SIZE.0, SIZE.1).unwrap(), color.bins());
+        let last = search.mass_at(Vec2::new(90.0, 66.0));
+        assert!(last > 0.5 * search.marker_mass, "{last}");
+        assert_eq!(search.mass_at(Vec2::new(500.0, 500.0)), last);
+    }
+
+    #[test]
+    fn a_streak_takes_over_far_from_the_particles_or_matching_better() {
+        let reach = 14.0;
+        // Far away: whatever the match.
+        assert!(streak_takes_over(2.0 * reach, reach, 0.05, 0.3));
+        // Near, matching about as well as the particles: they are on it.
+        assert!(!streak_takes_over(reach, reach, 0.3, 0.3));
+        assert!(!streak_takes_over(reach, reach, 0.3, 0.25));
+        // Near, but the particles match much worse: they are beside it.
+        assert!(streak_takes_over(reach, reach, 0.3, 0.2));
+        assert!(streak_takes_over(0.0, reach, 0.1, 0.0));
     }
 
     #[test]
