@@ -19,6 +19,7 @@ const TUNE_SCENES: &[&str] = &[
     "scribble/drift",
     "margins/clean",
     "margins/jpeg",
+    "margins/distractor",
 ];
 
 /// The report side's scenes.
@@ -73,7 +74,7 @@ const REPORT_HAND_SCENES: &[&str] = &[
 ///
 /// | side | families | degradations | seeds | sizes |
 /// |---|---|---|---|---|
-/// | [`Split::Tune`] | `scribble`; `margins` | `clean`, `jpeg`, `drift`; `clean`, `jpeg` | 1–5 | 352×240, 640×480, 1280×720 |
+/// | [`Split::Tune`] | `scribble`; `margins` | `clean`, `jpeg`, `drift`; `clean`, `jpeg`, `distractor` | 1–5 | 352×240, 640×480, 1280×720 |
 /// | [`Split::Report`] | `targets`, `orbits`, `edge` | `clean`, `jpeg`, `distractor` | 101–110 | 352×240, 640×480, 1280×720 |
 ///
 /// Whatever is fitted or tuned (the motion model's coefficient sets, the
@@ -82,10 +83,14 @@ const REPORT_HAND_SCENES: &[&str] = &[
 /// docs comes from the report side. The two sides share no scene: the
 /// report's path shapes (point-to-point moves, orbits with reversals, the
 /// `edge` family's slides along a border and sweeps from a side to the
-/// opposite one) are never seen while tuning, nor its seeds, nor the red
-/// distractor. The tune side meets the frame's borders in the `margins`
-/// family instead (loops bulging past a border, diagonal sweeps past a
-/// corner): the same situations, other shapes; the lighting drift of the tune side's `drift` comes back on
+/// opposite one) are never seen while tuning, nor its seeds. The tune side
+/// meets the frame's borders in the `margins` family instead (loops
+/// bulging past a border, diagonal sweeps past a corner): the same
+/// situations, other shapes. Its `margins/distractor` puts the red object
+/// near a border (the search at the border was worked on: a rule that took
+/// the tip at the border without skin around it also took a red object
+/// lying there); the report side's distractor rows keep their own paths
+/// and seeds. The lighting drift of the tune side's `drift` comes back on
 /// the report side only together with the distractor. `clean` and `jpeg` are
 /// on both sides because the goals are stated for them (clean footage, and
 /// blur + noise + real JPEG); their desks, noise and paths come from
@@ -105,7 +110,7 @@ const REPORT_HAND_SCENES: &[&str] = &[
 /// use finger_mouse::scenes::Split;
 /// let tune = Split::Tune.cases();
 /// let report = Split::Report.cases();
-/// assert_eq!((tune.len(), report.len()), (15, 27));
+/// assert_eq!((tune.len(), report.len()), (18, 27));
 /// assert!(tune.iter().all(|c| !report.contains(c)));
 /// assert_eq!(Split::Report.seeds(), 101..=110);
 /// let scene = report[0].scene(101).unwrap();

@@ -133,36 +133,50 @@ fn the_reference_update_does_not_drift_and_follows_a_harsh_white_balance() {
 /// back across the frame at 40 to 60 px/frame while the tip is reported
 /// lost, and re-entries. With `jpeg`'s full-exposure motion blur, a sweep
 /// is a streak of the marker's colour mixed with the desk, that the search
-/// takes for the tip once it lies away from the particles; before it did
-/// (and before the centre of a tape cut by
-/// the border was looked for past it), `margins/jpeg` was at 9.74 px and
-/// 6.2 % off, 5 % of its visible frames reported lost; `margins/clean` at
-/// 0.46 px.
+/// takes for the tip once it lies away from the particles or matches 1.3
+/// times better than they do; before streaks were taken (and before the
+/// centre of a tape cut by the border was looked for past it),
+/// `margins/jpeg` was at 9.74 px and 6.2 % off, 5 % of its visible frames
+/// reported lost; `margins/clean` at 0.46 px.
 #[test]
 fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
+    // Seen now: 0.19 px, 0.1 % off and lost, back within 0 frames (0.30 px,
+    // 0.4 % off and lost, 2 frames, before a tape cut by the border could
+    // stand for its finger in the skin test).
+    let clean = on_margins("margins/clean", 352, 240);
+    assert!(clean.mean <= 0.25 && clean.off_percent <= 0.2, "{clean:?}");
+    assert!(clean.lost_visible_percent <= 0.2, "{clean:?}");
+    assert!(clean.recovery_worst <= 1.0, "{clean:?}");
+    // Seen now: 1.06 px, 0.4 % off, 0.6 % lost, back within 3 frames (1.68
+    // px, 1.7 % off, 1.0 % lost before the fill of a find's end window, the
+    // streak's takeover at 1.3 times the particles' best, and the skin test
+    // at the border).
+    let jpeg = on_margins("margins/jpeg", 352, 240);
+    assert!(jpeg.mean <= 1.2 && jpeg.off_percent <= 0.6, "{jpeg:?}");
+    assert!(jpeg.lost_visible_percent <= 0.8, "{jpeg:?}");
+    assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
+}
+
+/// A red object near the frame's border (`margins/distractor` at 1280×720,
+/// seeds 1–5: the object 4 px from the top border, the light drifting ±25
+/// %) is not taken for the tip coming into view. Its ring for the skin test
+/// leaves the frame; a rule that skipped the skin test there sent the
+/// tracker to the object: 376 px mean error, 63.7 % of frames off. Now the
+/// frame's edge must show the tape cut by the border, or skin. Seen now:
+/// 0.79 px, 0 % off, 0 % lost (0.92 px, 0.1 % before the edge rule).
+#[test]
+fn a_red_object_near_the_border_is_not_taken_for_the_tip() {
+    let s = on_margins("margins/distractor", 1280, 720);
+    assert!(s.mean <= 1.0 && s.off_percent <= 0.2, "{s:?}");
+    assert!(s.lost_visible_percent <= 0.2, "{s:?}");
+}
+
+/// The default tracker on a `margins` scene at `width`×`height`, seeds 1–5
+/// (the tune side's).
+fn on_margins(name: &'static str, width: u32, height: u32) -> Summary {
     use finger_mouse::scenes::Scene;
     use finger_mouse_tools::eval::evaluate_with;
     let seeds: Vec<u64> = (1..=5).collect();
-    let on = |name: &'static str| {
-        let scene = |seed| Scene::named(name, seed);
-        evaluate_with(scene, &[TrackerConfig::default()], &seeds).expect("evaluation")[0]
-    };
-    // Seen now: 0.41 px, 0.38 % off, 0.46 % of visible frames lost, back
-    // within 2 frames.
-    let clean = on("margins/clean");
-    assert!(clean.mean <= 0.45 && clean.off_percent <= 0.5, "{clean:?}");
-    assert!(clean.lost_visible_percent <= 0.5, "{clean:?}");
-    assert!(clean.recovery_worst <= 3.0, "{clean:?}");
-    // Seen now: 1.75 px, 2.2 % off (short of issue 11's 1.5 px and 1 %:
-    // the sweep's first frames in view, before the streak is far enough
-    // from the particles to take them over), 0.7 % lost, back within 3
-    // frames. With the particles' windows sampled at 400 pixels instead of
-    // `PARTICLE_SAMPLES` = 200 it was 1.59 px and 1.7 % off: the coarser
-    // grid halves the cost of a frame (26.5 → 14.3 µs at 352×240) and
-    // costs this blurred border case 0.16 px, the report side's edge/jpeg
-    // rows within ±0.25 px (docs/results.md).
-    let jpeg = on("margins/jpeg");
-    assert!(jpeg.mean <= 1.8 && jpeg.off_percent <= 2.4, "{jpeg:?}");
-    assert!(jpeg.lost_visible_percent <= 1.0, "{jpeg:?}");
-    assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
+    let scene = |seed| Scene::named_with_size(name, seed, width, height);
+    evaluate_with(scene, &[TrackerConfig::default()], &seeds).expect("evaluation")[0]
 }

@@ -1,12 +1,13 @@
 //! [`ColorModel`]: the reference colour model as the tracker compares
 //! windows with it.
 
+use super::region::SKIN_RING;
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{
     BinMap, ColorConfig, Kernel, PARTICLE_SAMPLES, RHO_SCRATCH, Reference, window_histogram_mut,
 };
-use crate::tracking::marker_finder::touches_skin;
+use crate::tracking::marker_finder::is_skin;
 use crate::tracking::mean_shift::{MeanShiftConfig, MeanShiftResult, mean_shift};
 use glam::Vec2;
 
@@ -138,10 +139,55 @@ impl ColorModel {
         )
     }
 
-    /// Whether skin touches the window centred at `centre` (see
-    /// [`touches_skin`]).
-    pub(super) fn touches_skin(&self, frame: &Frame, centre: Vec2) -> bool {
-        touches_skin(frame, &self.window_at(centre))
+    /// Whether skin touches the window centred at `centre` ([`touches_skin`](crate::tracking::marker_finder::touches_skin):
+    /// a tenth of a ring 3 px outside the window), where the ring's sides
+    /// that leave the frame look along the frame's edge instead, and count
+    /// there the marker's own colours as well as skin (`marker_ratio` above
+    /// ½, [`marker_ratio`]). A tape coming into view comes tip first, its
+    /// finger still beyond the border, where the ring cannot see it; what
+    /// shows at the edge is the tape itself, cut by the border, or the
+    /// finger crossing it. A red object lying on the desk near the border,
+    /// not cut by it, still needs skin around it.
+    ///
+    /// Measured on the tune side (seeds 1–5, mean px / % off at 352×240,
+    /// 640×480, 1280×720). `margins/clean`, on the first frame of a
+    /// re-entry at 40–60 px/frame, where the skin test refused matches of
+    /// ρ 0.92–0.99: 0.30 / 0.4, 0.41 / 0.2, 0.81 / 0.2 with skin only.
+    /// Skipping the skin test wherever the ring leaves the frame took that
+    /// to 0.13 / 0.0, 0.24 / 0.0, 0.45 / 0.0, but `margins/distractor` from
+    /// 0.92 to 376 px at 1280×720: the red object, 4 px from the top
+    /// border, took the tracker.
+    pub(super) fn skin_or_border(&self, frame: &Frame, centre: Vec2, marker_ratio: &[f32]) -> bool {
+        let w = self.window_at(centre);
+        let ring = SKIN_RING as i32;
+        let (x0, y0) = (w.x - ring, w.y - ring);
+        let (x1, y1) = (
+            w.x + w.width as i32 + ring - 1,
+            w.y + w.height as i32 + ring - 1,
+        );
+        let (right, bottom) = (frame.width() as i32 - 1, frame.height() as i32 - 1);
+        let (mut hits, mut all) = (0u32, 0u32);
+        let mut look = |x: i32, y: i32| {
+            let (ex, ey) = (x.clamp(0, right), y.clamp(0, bottom));
+            if !frame.readable(ex, ey) {
+                return;
+            }
+            let p = frame.pixel(ex as u32, ey as u32);
+            all += 1;
+            let at_edge = (ex, ey) != (x, y);
+            let hit = is_skin(p[0], p[1], p[2])
+                || (at_edge && marker_ratio[self.bins.bin(p[0], p[1], p[2])] > 0.5);
+            hits += hit as u32;
+        };
+        for x in x0..=x1 {
+            look(x, y0);
+            look(x, y1);
+        }
+        for y in y0 + 1..y1 {
+            look(x0, y);
+            look(x1, y);
+        }
+        all > 0 && hits * 10 >= all
     }
 
     /// Moves h₀'s marker colours (the bins whose `marker_ratio` is above ½)
@@ -260,17 +306,53 @@ mod tests {
         assert!((r.position() - centre).length() < 2.0, "{r:?}");
     }
 
+    /// A model of [`desk`]'s square at (20, 16) in a 64×48 frame, and the
+    /// square's `marker_ratio` there.
+    fn square_model() -> (ColorModel, Vec<f32>) {
+        let size = (64, 48);
+        let px = desk(size, (20, 16), 12, false);
+        let frame = Frame::new(&px, size.0, size.1).unwrap();
+        let window = Rect::new(19, 15, 14, 14);
+        let m = model_of(&px, size, window);
+        let ratio = marker_ratio(&frame, window, frame.bounds(), 1, m.reference(), m.bins());
+        (m, ratio)
+    }
+
+    /// Whether [`ColorModel::skin_or_border`] takes [`desk`]'s 12 px square
+    /// at `at` (with skin around it or not), seen through `bounds` of the
+    /// 64×48 frame, the window centred on the square.
+    fn taken(at: (u32, u32), skin: bool, bounds: Option<Rect>) -> bool {
+        let (m, ratio) = square_model();
+        let px = desk((64, 48), at, 12, skin);
+        let frame = Frame::new(&px, 64, 48).unwrap();
+        let frame = bounds.map_or(frame, |b| frame.with_bounds(b));
+        let centre = Vec2::new(at.0 as f32 + 6.0, at.1 as f32 + 6.0);
+        m.skin_or_border(&frame, centre, &ratio)
+    }
+
     #[test]
     fn skin_is_looked_for_around_the_window() {
-        let size = (64, 48);
-        let window = Rect::new(19, 15, 14, 14);
-        let (cx, cy) = window.center();
-        for skin in [false, true] {
-            let px = desk(size, (20, 16), 12, skin);
-            let frame = Frame::new(&px, size.0, size.1).unwrap();
-            let m = model_of(&px, size, window);
-            assert_eq!(m.touches_skin(&frame, Vec2::new(cx, cy)), skin);
+        assert!(taken((20, 16), true, None));
+        assert!(!taken((20, 16), false, None));
+    }
+
+    #[test]
+    fn at_the_frame_border_a_tape_cut_by_it_stands_for_its_finger() {
+        // 1 px from each border: the ring leaves the frame, and looks along
+        // its edge instead, where there is only desk.
+        for at in [(1, 20), (20, 1), (51, 20), (20, 35)] {
+            assert!(!taken(at, false, None), "{at:?}");
         }
+        // On the border: the tape is cut by it, its finger beyond.
+        for at in [(0, 20), (20, 0), (52, 20), (20, 36)] {
+            assert!(taken(at, false, None), "{at:?}");
+        }
+        // Skin still counts there.
+        assert!(taken((1, 20), true, None));
+        // A region's border is not the frame's: a square on its edge needs
+        // skin.
+        assert!(!taken((20, 16), false, Some(Rect::new(20, 10, 30, 30))));
+        assert!(taken((0, 20), false, Some(Rect::new(0, 0, 40, 48))));
     }
 
     #[test]

@@ -49,8 +49,11 @@ impl LossDetector {
 
     /// Judges this frame's estimate `at`, for a tip moving at `speed` px per
     /// frame seen through a window of mean side `side`; `touches_skin` says
-    /// whether skin touches the window at `at` (asked only when it
-    /// matters).
+    /// whether skin touches the window at `at`, or at the frame's border
+    /// the tape is cut by it, its finger beyond (the tracker's
+    /// [`ColorModel::skin_or_border`]), asked only when it matters.
+    ///
+    /// [`ColorModel::skin_or_border`]: super::color_model::ColorModel::skin_or_border
     ///
     /// A hit needs `ρ ≥ lost_below · side / (side + speed)`: motion blur
     /// smears a moving tip over its size plus its speed, which dilutes its

@@ -501,9 +501,10 @@ impl Tracker {
         }
         let speed = length(self.last.velocity());
         let side = self.color.window_side();
-        let color = &self.color;
-        self.loss
-            .judge(at, speed, side, || color.touches_skin(frame, at.position))
+        let (color, ratio) = (&self.color, self.search.marker_ratio());
+        self.loss.judge(at, speed, side, || {
+            color.skin_or_border(frame, at.position, ratio)
+        })
     }
 
     /// Stage 6, recover from a look-alike: the particles go back to the last

@@ -174,8 +174,10 @@ impl Search {
     /// Searches the whole frame (its readable bounds): the best candidate by
     /// ρ after mean shift,
     /// among those that skin touches when `require_skin` (the marker is on
-    /// a finger: a red object lying on the desk is not taken) or that look
-    /// smeared ([`Find::looks_smeared`]).
+    /// a finger: a red object lying on the desk is not taken), that the
+    /// frame's border cuts ([`ColorModel::skin_or_border`]: the finger of a
+    /// tape coming into view is still out of it), or that look smeared
+    /// ([`Find::looks_smeared`]).
     pub(super) fn reacquire(
         &mut self,
         frame: &Frame,
@@ -206,7 +208,10 @@ impl Search {
                     0.0
                 },
             };
-            if require_skin && !find.looks_smeared() && !color.touches_skin(frame, r.position()) {
+            if require_skin
+                && !find.looks_smeared()
+                && !color.skin_or_border(frame, r.position(), &self.ratio)
+            {
                 continue;
             }
             if best.is_none_or(|b| find.at.rho > b.at.rho) {
@@ -407,6 +412,20 @@ mod tests {
         let px = desk(SIZE, (70, 50), 12, false);
         assert_eq!(reacquire_in(&px, true).0, None);
         assert!(reacquire_in(&px, false).0.unwrap().at.rho > 0.9);
+    }
+
+    #[test]
+    fn a_marker_cut_by_the_frame_border_is_taken_without_skin() {
+        // Its finger would lie beyond the border, where the skin test's
+        // ring cannot see it; the tape itself shows on the frame's edge.
+        // Inside the frame (above) it is refused.
+        let px = desk(SIZE, (84, 30), 12, false);
+        let found = reacquire_in(&px, true).0.expect("the marker");
+        assert!(found.at.rho > 0.9 && found.is_marker(0.7), "{found:?}");
+        assert!((found.at.position - Vec2::new(89.5, 35.5)).length() < 2.0);
+        // Near the border but not cut by it, a red object still needs skin.
+        let px = desk(SIZE, (83, 30), 12, false);
+        assert!(reacquire_in(&px, true).0.is_none());
     }
 
     #[test]
