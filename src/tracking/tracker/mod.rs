@@ -391,7 +391,6 @@ impl Tracker {
             &mut self.color,
             &self.config.mean_shift,
             self.config.require_skin,
-            self.config.accept_above,
         ) else {
             return Reacquisition::None;
         };
