@@ -400,21 +400,27 @@ impl MarkerFinder {
 }
 
 /// Whether at least a tenth of the pixels on a ring 3 px outside `window`
-/// are skin (of those inside the frame's readable bounds).
+/// ([`skin_ring`]) are skin (of those inside the frame's readable bounds).
 pub fn touches_skin(frame: &Frame, window: &Rect) -> bool {
-    let (x0, y0) = (window.x - 3, window.y - 3);
-    let (x1, y1) = (
-        window.x + window.width as i32 + 2,
-        window.y + window.height as i32 + 2,
-    );
     let (mut skin, mut all) = (0u32, 0u32);
-    let mut look = |x: i32, y: i32| {
+    skin_ring(window, |x, y| {
         if frame.readable(x, y) {
             let p = frame.pixel(x as u32, y as u32);
             all += 1;
             skin += is_skin(p[0], p[1], p[2]) as u32;
         }
-    };
+    });
+    all > 0 && skin * 10 >= all
+}
+
+/// Calls `look` with each pixel (x, y) of the ring 3 px outside `window`
+/// that [`touches_skin`] looks at, once each, wherever it lies.
+pub(crate) fn skin_ring(window: &Rect, mut look: impl FnMut(i32, i32)) {
+    let (x0, y0) = (window.x - 3, window.y - 3);
+    let (x1, y1) = (
+        window.x + window.width as i32 + 2,
+        window.y + window.height as i32 + 2,
+    );
     for x in x0..=x1 {
         look(x, y0);
         look(x, y1);
@@ -423,7 +429,6 @@ pub fn touches_skin(frame: &Frame, window: &Rect) -> bool {
         look(x0, y);
         look(x1, y);
     }
-    all > 0 && skin * 10 >= all
 }
 
 #[cfg(test)]

@@ -1,13 +1,12 @@
 //! [`ColorModel`]: the reference colour model as the tracker compares
 //! windows with it.
 
-use super::region::SKIN_RING;
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{
     BinMap, ColorConfig, Kernel, PARTICLE_SAMPLES, RHO_SCRATCH, Reference, window_histogram_mut,
 };
-use crate::tracking::marker_finder::is_skin;
+use crate::tracking::marker_finder::{is_skin, skin_ring};
 use crate::tracking::mean_shift::{MeanShiftConfig, MeanShiftResult, mean_shift};
 use glam::Vec2;
 
@@ -158,16 +157,9 @@ impl ColorModel {
     /// 0.92 to 376 px at 1280×720: the red object, 4 px from the top
     /// border, took the tracker.
     pub(super) fn skin_or_border(&self, frame: &Frame, centre: Vec2, marker_ratio: &[f32]) -> bool {
-        let w = self.window_at(centre);
-        let ring = SKIN_RING as i32;
-        let (x0, y0) = (w.x - ring, w.y - ring);
-        let (x1, y1) = (
-            w.x + w.width as i32 + ring - 1,
-            w.y + w.height as i32 + ring - 1,
-        );
         let (right, bottom) = (frame.width() as i32 - 1, frame.height() as i32 - 1);
         let (mut hits, mut all) = (0u32, 0u32);
-        let mut look = |x: i32, y: i32| {
+        skin_ring(&self.window_at(centre), |x, y| {
             let (ex, ey) = (x.clamp(0, right), y.clamp(0, bottom));
             if !frame.readable(ex, ey) {
                 return;
@@ -178,15 +170,7 @@ impl ColorModel {
             let hit = is_skin(p[0], p[1], p[2])
                 || (at_edge && marker_ratio[self.bins.bin(p[0], p[1], p[2])] > 0.5);
             hits += hit as u32;
-        };
-        for x in x0..=x1 {
-            look(x, y0);
-            look(x, y1);
-        }
-        for y in y0 + 1..y1 {
-            look(x0, y);
-            look(x1, y);
-        }
+        });
         all > 0 && hits * 10 >= all
     }
 

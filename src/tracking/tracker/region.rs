@@ -27,7 +27,7 @@ const SIGMAS: f32 = 5.0;
 
 /// The ring of [`crate::tracking::marker_finder::touches_skin`], px
 /// outside the window.
-pub(super) const SKIN_RING: f32 = 3.0;
+const SKIN_RING: f32 = 3.0;
 
 impl Tracker {
     /// The pixels the next [`track`](Self::track) will read, clipped to the
