@@ -400,7 +400,7 @@ impl MarkerFinder {
 }
 
 /// Whether at least a tenth of the pixels on a ring 3 px outside `window`
-/// ([`skin_ring`]) are skin (of those inside the frame's readable bounds).
+/// are skin (of those inside the frame's readable bounds).
 pub fn touches_skin(frame: &Frame, window: &Rect) -> bool {
     let (mut skin, mut all) = (0u32, 0u32);
     skin_ring(window, |x, y| {
