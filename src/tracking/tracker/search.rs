@@ -289,18 +289,13 @@ impl Search {
                     self.integral[gy * stride + gx + 1] + run;
             }
         }
-        let (kw, kh) = self.window;
-        let bw = ((kw / step) as usize).clamp(1, cols);
-        let bh = ((kh / step) as usize).clamp(1, rows);
+        let (bw, bh) = self.grid_window();
         self.candidates.clear();
         for _ in 0..CANDIDATES {
             let mut best = (0.0f32, 0usize, 0usize);
             for gy in 0..=rows - bh {
                 for gx in 0..=cols - bw {
-                    let s = self.integral[(gy + bh) * stride + gx + bw]
-                        - self.integral[gy * stride + gx + bw]
-                        - self.integral[(gy + bh) * stride + gx]
-                        + self.integral[gy * stride + gx];
+                    let s = self.window_mass(gx, gy, bw, bh);
                     if s > best.0 && !self.near_taken(gx, gy, bw, bh) {
                         best = (s, gx, gy);
                     }
@@ -317,19 +312,35 @@ impl Search {
     /// grid) of the grid's window nearest to the window centred at
     /// `centre`, kept inside the grid.
     fn mass_at(&self, centre: Vec2) -> f32 {
-        let (kw, kh) = self.window;
         let step = self.step as f32;
-        let bw = ((kw / self.step) as usize).clamp(1, self.cols);
-        let bh = ((kh / self.step) as usize).clamp(1, self.rows);
+        let (bw, bh) = self.grid_window();
         // A window at cell g has its centre at (g + b/2)·step.
         let origin = |c: f32, b: usize, n: usize| -> usize {
             let g = (c / step - 0.5 * b as f32).round();
             (g.max(0.0) as usize).min(n - b)
         };
-        let (gx, gy) = (
+        self.window_mass(
             origin(centre.x, bw, self.cols),
             origin(centre.y, bh, self.rows),
-        );
+            bw,
+            bh,
+        )
+    }
+
+    /// The window's size in grid cells (columns, rows), at least one and at
+    /// most the grid's.
+    fn grid_window(&self) -> (usize, usize) {
+        let (kw, kh) = self.window;
+        (
+            ((kw / self.step) as usize).clamp(1, self.cols),
+            ((kh / self.step) as usize).clamp(1, self.rows),
+        )
+    }
+
+    /// The back-projection mass (as the last [`Search::find`] filled the
+    /// grid) of the `bw`×`bh` cells from grid cell `(gx, gy)`: four reads of
+    /// the summed-area table.
+    fn window_mass(&self, gx: usize, gy: usize, bw: usize, bh: usize) -> f32 {
         let stride = self.cols + 1;
         self.integral[(gy + bh) * stride + gx + bw]
             - self.integral[gy * stride + gx + bw]
