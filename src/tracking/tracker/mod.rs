@@ -391,6 +391,7 @@ impl Tracker {
             &mut self.color,
             &self.config.mean_shift,
             self.config.require_skin,
+            self.config.accept_above,
         ) else {
             return Reacquisition::None;
         };

@@ -3,6 +3,7 @@
 
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference};
+use crate::tracking::marker_finder::is_skin;
 use crate::tracking::mean_shift::MeanShiftConfig;
 use crate::tracking::tracker::Match;
 use crate::tracking::tracker::color_model::{ColorModel, marker_ratio};
@@ -50,6 +51,63 @@ pub(super) const STREAK_AWAY: f32 = 2.0;
 /// 1.13 px / 0.2 % whichever.
 pub(super) const STREAK_BETTER: f32 = 1.3;
 
+/// A streak longer than a window: the side, in windows, of the box about
+/// a find over which its marker's own colours are summed
+/// ([`Find::long_streak`]).
+const LONG_STREAK_SPAN: f32 = 3.0;
+
+/// A colour whose `h₀ / (h₀ + h_background)` is at least this is the
+/// marker's own: hardly anywhere in the first frame but on the marker. A
+/// streak of the tape smeared over the desk keeps such colours (on the
+/// tune side's `margins/jpeg` at 1280×720 every marker colour of a sweep
+/// is above 0.85); the finger's shaded skin, some of whose colours the
+/// tape's rim also shows, lies at 0.7–0.85.
+const OWN_COLOUR: f32 = 0.85;
+
+/// The least share of the first frame's own-colour mass (the marker's
+/// box of [`LONG_STREAK_SPAN`] windows) that the box about a find must
+/// hold to be a long streak. With [`LONG_STREAK_FILL`] and
+/// [`STREAK_SKIN`], chosen on the tune side (`margins/jpeg`, seeds
+/// 1–5, mean px at 352×240 / 640×480 / 1280×720; "exit-reenter", seeds
+/// 1–10, % of hidden frames reported lost): without long streaks 1.06 /
+/// 1.94 / 7.03, 84.3 %; 0.4 → 1.06 / 1.70 / 2.83, 84.3 %; 0.5 → 1.06 /
+/// 1.70 / 3.25, 84.3 %; 0.6 → 1.06 / 1.70 / 3.92, 84.3 %. Without the
+/// skin share, 0.5 and 0.7 let the finger pass for a streak while the tip
+/// was out of view (66.1 % and 73.1 % of hidden frames reported lost,
+/// against the 80 % that `crates/tools/tests/robustness.rs` asks); with
+/// the skin share at 0.25 instead of [`STREAK_SKIN`], 0.5 gave 1.06 /
+/// 1.91 / 3.40. Then, with the search ranking markers first
+/// ([`Find::ranks_above`]): 1.06 / 1.32 / 1.72 px and 83.2 % with the skin
+/// share asked of every streak, 0.99 / 1.32 / 1.72 and 79.8 % with it
+/// asked of long streaks only (the finger, a window on it holding 0.46 of
+/// the marker's colour, passed for a streak).
+const LONG_STREAK_MASS: f32 = 0.4;
+
+/// The least fill ([`Find::fill`]) of a long streak's window: on a sweep
+/// of 165 px/frame at 1280×720, 0.2–0.4 (0.1 and 0.2 gave the same).
+const LONG_STREAK_FILL: f32 = 0.1;
+
+/// The largest share of skin-coloured pixels in a streak's box
+/// ([`Find::skin`]): a sweep's box holds 0.11–0.25 (the finger smeared with
+/// the tape), the finger's own body, when the tape is out of view,
+/// 0.42–0.93; its shaded skin shows some of the tape's rim colours, and a
+/// window on it can hold 0.46 of the marker's.
+const STREAK_SKIN: f32 = 0.35;
+
+/// A streak longer than its window ([`Find::long_streak`]) matches below
+/// this: its colours are spread over two to five windows of desk, and its
+/// window matches little. On the tune side's `margins/jpeg` (seeds 1–5,
+/// 640×480 and 1280×720) the long streaks taken on the sweep matched
+/// 0.04–0.11. In the two-marker scene `occlusion/clean` (seed 1), with the
+/// thumb's tape over the index's, the index finger's shaded skin below it
+/// matched 0.19–0.20 and passed for a long streak (its box held the rim of
+/// the index's tape that the thumb's left in view), as did the half-hidden
+/// tape itself at 0.52–0.58; without this bound they drew the index's
+/// estimate 20–30 px off its tip, and the pinch showed on 37 of 50 pressed
+/// frames. With it `margins/jpeg` keeps its figures (1.06 / 1.32 / 1.72 px
+/// at 352×240 / 640×480 / 1280×720) and the pinch shows on all of them.
+const LONG_STREAK_RHO: f32 = 0.15;
+
 /// Iterations of the streak's centroid.
 const STREAK_ITERATIONS: usize = 3;
 
@@ -72,6 +130,15 @@ pub(super) struct Find {
     /// alone, 3.05 / 2.7 with the end's alone, 2.76 / 2.7 with the larger;
     /// 2.04 / 0.9 with [`STREAK_BETTER`]).
     pub(super) fill: f32,
+    /// Whether the find is a streak longer than its window
+    /// ([`Search::is_long_streak`]): its window holds too little of the
+    /// marker's colour for [`STREAK_FILL`], the box about it enough.
+    pub(super) long_streak: bool,
+    /// The share of skin-coloured pixels in the box of
+    /// [`LONG_STREAK_SPAN`] windows about the find
+    /// ([`Search::skin_share_about`]): a streak's box holds little skin
+    /// ([`STREAK_SKIN`]), the finger's own body much.
+    pub(super) skin: f32,
 }
 
 impl Find {
@@ -81,7 +148,9 @@ impl Find {
     /// smeared by motion blur, whose colours are diluted by the background
     /// over its path so that ρ falls to 0.1–0.6 at 20 to 50 px/frame
     /// (the tune side's `margins/jpeg`), while nothing else that skin
-    /// touches holds that much marker colour.
+    /// touches holds that much marker colour. A streak longer than its
+    /// window holds a marker's worth of colour in a box about it instead
+    /// ([`Find::long_streak`]).
     pub(super) fn is_marker(&self, accept_above: f32) -> bool {
         self.at.rho >= accept_above || self.is_streak(accept_above)
     }
@@ -94,13 +163,30 @@ impl Find {
     /// object on the desk is not smeared, and where it holds that much
     /// marker colour it matches well ("distractor" keeps 0.19 px).
     pub(super) fn looks_smeared(&self) -> bool {
-        self.fill >= STREAK_FILL && self.at.rho < SMEARED_BELOW
+        self.holds_marker_colour() && self.at.rho < SMEARED_BELOW
     }
 
     /// Whether the find is a motion-blurred marker (a streak of its
     /// colour) rather than a match: see [`Find::is_marker`].
     pub(super) fn is_streak(&self, accept_above: f32) -> bool {
-        self.at.rho < accept_above && self.fill >= STREAK_FILL && self.at.rho >= STREAK_RHO
+        self.at.rho < accept_above && self.holds_marker_colour() && self.at.rho >= STREAK_RHO
+    }
+
+    /// Whether the search prefers this find to `other`: the marker
+    /// ([`Find::is_marker`]) before what is not, then the better ρ.
+    pub(super) fn ranks_above(&self, other: &Find, accept_above: f32) -> bool {
+        let rank = |f: &Find| (f.is_marker(accept_above), f.at.rho);
+        rank(self) > rank(other)
+    }
+
+    /// Whether the find holds a whole marker's worth of its colour: in its
+    /// window ([`STREAK_FILL`]), or, a streak longer than the window, about
+    /// it ([`Find::long_streak`], matching below [`LONG_STREAK_RHO`]); and
+    /// its box is not mostly skin
+    /// ([`STREAK_SKIN`]: the finger, with the tape out of view).
+    fn holds_marker_colour(&self) -> bool {
+        (self.fill >= STREAK_FILL || (self.long_streak && self.at.rho < LONG_STREAK_RHO))
+            && self.skin < STREAK_SKIN
     }
 }
 
@@ -134,9 +220,14 @@ pub(super) struct Search {
     rows: usize,
     /// The summed-area table of the back-projection, `(cols + 1) × (rows + 1)`.
     integral: Vec<f32>,
+    /// The same of the marker's own colours ([`OWN_COLOUR`]), a count.
+    own: Vec<f32>,
     /// The back-projection mass of the first frame's best window, the
     /// marker's: what [`Find::fill`] is a share of.
     marker_mass: f32,
+    /// The own colours' count in the box of [`LONG_STREAK_SPAN`] windows
+    /// about the marker in the first frame.
+    marker_own: f32,
     /// `(mass, grid column, grid row)` of the best windows, best first.
     candidates: Vec<(f32, usize, usize)>,
 }
@@ -157,11 +248,15 @@ impl Search {
             cols,
             rows,
             integral: vec![0.0; (cols + 1) * (rows + 1)],
+            own: vec![0.0; (cols + 1) * (rows + 1)],
             marker_mass: 0.0,
+            marker_own: 0.0,
             candidates: Vec::with_capacity(CANDIDATES),
         };
         search.find(frame, bins);
         search.marker_mass = search.candidates.first().map_or(0.0, |c| c.0);
+        let (cx, cy) = window.center();
+        search.marker_own = search.own_about(Vec2::new(cx, cy));
         search
     }
 
@@ -177,13 +272,18 @@ impl Search {
     /// a finger: a red object lying on the desk is not taken), that the
     /// frame's border cuts ([`ColorModel::skin_or_border`]: the finger of a
     /// tape coming into view is still out of it), or that look smeared
-    /// ([`Find::looks_smeared`]).
+    /// ([`Find::looks_smeared`]). A candidate that is the marker
+    /// ([`Find::is_marker`] with `accept_above`) goes before one that is
+    /// not, whatever their ρ: on a sweep the streak matches at ρ 0.04–0.1,
+    /// and a window that holds a little of its colour elsewhere can match
+    /// better, but is no find.
     pub(super) fn reacquire(
         &mut self,
         frame: &Frame,
         color: &mut ColorModel,
         mean_shift: &MeanShiftConfig,
         require_skin: bool,
+        accept_above: f32,
     ) -> Option<Find> {
         self.find(frame, color.bins());
         let (kw, kh) = self.window;
@@ -197,16 +297,19 @@ impl Search {
             let centre = (Vec2::new(gx as f32, gy as f32) + 0.5 * box_size) * step;
             let r = color.mean_shift(frame, centre, mean_shift);
             let mass = mass.max(self.mass_at(r.position()));
+            let fill = if self.marker_mass > 0.0 {
+                mass / self.marker_mass
+            } else {
+                0.0
+            };
             let find = Find {
                 at: Match {
                     position: r.position(),
                     rho: r.rho,
                 },
-                fill: if self.marker_mass > 0.0 {
-                    mass / self.marker_mass
-                } else {
-                    0.0
-                },
+                fill,
+                long_streak: self.is_long_streak(r.position(), fill),
+                skin: self.skin_share_about(frame, r.position()),
             };
             if require_skin
                 && !find.looks_smeared()
@@ -214,7 +317,7 @@ impl Search {
             {
                 continue;
             }
-            if best.is_none_or(|b| find.at.rho > b.at.rho) {
+            if best.is_none_or(|b| find.ranks_above(&b, accept_above)) {
                 best = Some(find);
             }
         }
@@ -267,7 +370,7 @@ impl Search {
         let (cols, rows, step) = (self.cols, self.rows, self.step);
         let stride = cols + 1;
         for gy in 0..rows {
-            let mut run = 0.0f32;
+            let (mut run, mut run_own) = (0.0f32, 0.0f32);
             let y = (gy as u32 * step + step / 2).min(frame.height() - 1);
             // Grid points outside the frame's readable bounds count as no
             // marker: a search on a region scans only the region.
@@ -287,6 +390,8 @@ impl Search {
                 run += if r > 0.5 { r } else { 0.0 };
                 self.integral[(gy + 1) * stride + gx + 1] =
                     self.integral[gy * stride + gx + 1] + run;
+                run_own += if r >= OWN_COLOUR { 1.0 } else { 0.0 };
+                self.own[(gy + 1) * stride + gx + 1] = self.own[gy * stride + gx + 1] + run_own;
             }
         }
         let (bw, bh) = self.grid_window();
@@ -348,6 +453,71 @@ impl Search {
             + self.integral[gy * stride + gx]
     }
 
+    /// Whether a find centred at `centre` whose window holds `fill` of the
+    /// marker's colour ([`Find::fill`]) is a streak longer than its window:
+    /// the window holds at least [`LONG_STREAK_FILL`] but less than
+    /// [`STREAK_FILL`], and the box of [`LONG_STREAK_SPAN`] windows about
+    /// it holds at least [`LONG_STREAK_MASS`] of the marker's own colours
+    /// ([`OWN_COLOUR`], as the first frame's box about the marker). A sweep at 165
+    /// px/frame (1280×720) is a streak five tapes long whose best window
+    /// holds 0.2–0.4 of the marker's colour; the finger, with the tape out
+    /// of view, also holds some of the tape's rim colours, but few of its
+    /// own and much skin.
+    fn is_long_streak(&self, centre: Vec2, fill: f32) -> bool {
+        if !(LONG_STREAK_FILL..STREAK_FILL).contains(&fill) || self.marker_own <= 0.0 {
+            return false;
+        }
+        self.own_about(centre) >= LONG_STREAK_MASS * self.marker_own
+    }
+
+    /// The count of the marker's own colours ([`OWN_COLOUR`], as the last
+    /// [`Search::find`] filled the grid) in the box of [`LONG_STREAK_SPAN`]
+    /// windows centred at `centre`, clipped to the grid.
+    fn own_about(&self, centre: Vec2) -> f32 {
+        let (kw, kh) = self.window;
+        let step = self.step as f32;
+        let half = 0.5 * LONG_STREAK_SPAN * Vec2::new(kw as f32, kh as f32) / step;
+        let c = centre / step;
+        let cell = |v: f32, n: usize| (v.round().max(0.0) as usize).min(n);
+        let (x0, x1) = (cell(c.x - half.x, self.cols), cell(c.x + half.x, self.cols));
+        let (y0, y1) = (cell(c.y - half.y, self.rows), cell(c.y + half.y, self.rows));
+        let stride = self.cols + 1;
+        self.own[y1 * stride + x1] - self.own[y0 * stride + x1] - self.own[y1 * stride + x0]
+            + self.own[y0 * stride + x0]
+    }
+
+    /// The share of skin-coloured pixels ([`is_skin`]) on the search's grid
+    /// in the box of [`LONG_STREAK_SPAN`] windows centred at `centre`
+    /// (its readable part; 0 when none is).
+    fn skin_share_about(&self, frame: &Frame, centre: Vec2) -> f32 {
+        let (kw, kh) = self.window;
+        let half = 0.5 * LONG_STREAK_SPAN * Vec2::new(kw as f32, kh as f32);
+        let (x0, x1, y0, y1) = frame.readable_span();
+        if x0 >= x1 || y0 >= y1 {
+            return 0.0;
+        }
+        let lo = (centre - half).max(Vec2::new(x0 as f32, y0 as f32));
+        let hi = (centre + half).min(Vec2::new(x1 as f32 - 1.0, y1 as f32 - 1.0));
+        if !(lo.x <= hi.x && lo.y <= hi.y) {
+            return 0.0;
+        }
+        let step = self.step as usize;
+        let (mut skin, mut all) = (0u32, 0u32);
+        for y in (lo.y as u32..=hi.y as u32).step_by(step) {
+            let row = frame.row(y);
+            for x in (lo.x as u32..=hi.x as u32).step_by(step) {
+                let p = &row[x as usize * 4..x as usize * 4 + 3];
+                all += 1;
+                skin += is_skin(p[0], p[1], p[2]) as u32;
+            }
+        }
+        if all == 0 {
+            0.0
+        } else {
+            skin as f32 / all as f32
+        }
+    }
+
     /// Whether the window at grid cell `(gx, gy)` overlaps a candidate's.
     fn near_taken(&self, gx: usize, gy: usize, bw: usize, bh: usize) -> bool {
         self.candidates
@@ -360,7 +530,7 @@ impl Search {
 mod tests {
     use super::*;
     use crate::tracking::color::ColorConfig;
-    use crate::tracking::tracker::tests::{RED, desk};
+    use crate::tracking::tracker::tests::{RED, SKIN, desk};
 
     const SIZE: (u32, u32) = (96, 72);
 
@@ -396,7 +566,7 @@ mod tests {
         let (mut search, mut color) = start();
         let frame = Frame::new(px, SIZE.0, SIZE.1).unwrap();
         let config = MeanShiftConfig::default();
-        let found = search.reacquire(&frame, &mut color, &config, require_skin);
+        let found = search.reacquire(&frame, &mut color, &config, require_skin, 0.7);
         (found, search)
     }
 
@@ -481,7 +651,7 @@ mod tests {
         let px = paint(desk(SIZE, (0, 0), 0, false), (20, 40), (80, 52), rim);
         let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
         let config = MeanShiftConfig::default();
-        let found = search.reacquire(&frame, &mut color, &config, true);
+        let found = search.reacquire(&frame, &mut color, &config, true, 0.7);
         let found = found.expect("a streak");
         assert!(found.fill >= STREAK_FILL, "{found:?}");
         assert!(found.looks_smeared() && found.is_streak(0.7) && found.is_marker(0.7));
@@ -547,6 +717,53 @@ mod tests {
         assert!(streak_takes_over(0.0, reach, 0.1, 0.0));
     }
 
+    /// The desk of [`desk`] with each of `rects` painted its colour, in
+    /// order.
+    fn painted(rects: &[(Rect, [u8; 3])]) -> Vec<u8> {
+        let mut px = desk(SIZE, (0, 0), 0, false);
+        for &(r, rgb) in rects {
+            for y in r.y as u32..r.y as u32 + r.height {
+                for x in r.x as u32..r.x as u32 + r.width {
+                    let i = ((y * SIZE.0 + x) * 4) as usize;
+                    px[i..i + 3].copy_from_slice(&rgb);
+                }
+            }
+        }
+        px
+    }
+
+    #[test]
+    fn a_streak_longer_than_its_window_is_told_from_the_finger() {
+        let (mut search, color) = start();
+        // A band of the marker's red, 4 px tall and 60 long: a window (14
+        // px) on it holds about a third of the marker's colour, the box of
+        // three windows about it more than the marker's whole.
+        let band = (Rect::new(20, 40, 60, 4), RED);
+        let px = painted(&[band]);
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        search.find(&frame, color.bins());
+        let on = Vec2::new(50.0, 42.0);
+        assert!(search.is_long_streak(on, 0.3));
+        assert!(search.skin_share_about(&frame, on) < STREAK_SKIN);
+        // Its window's fill decides the rest: a whole marker's worth is a
+        // streak of its own, almost nothing no streak.
+        assert!(!search.is_long_streak(on, 0.5));
+        assert!(!search.is_long_streak(on, 0.05));
+        // Beside the band, the box holds none of it.
+        assert!(!search.is_long_streak(Vec2::new(50.0, 12.0), 0.3));
+        // The same band along a finger (skin over most of the box): the
+        // finger, not a streak, whatever colour it holds.
+        let px = painted(&[(Rect::new(30, 22, 40, 40), SKIN), band]);
+        let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
+        search.find(&frame, color.bins());
+        assert!(search.is_long_streak(on, 0.3));
+        let skin = search.skin_share_about(&frame, on);
+        assert!(skin >= STREAK_SKIN, "{skin}");
+        // Outside the readable bounds there is nothing to count.
+        let region = frame.with_bounds(Rect::new(0, 0, 10, 10));
+        assert_eq!(search.skin_share_about(&region, on), 0.0);
+    }
+
     #[test]
     fn what_a_find_is() {
         let find = |rho: f32, fill: f32| Find {
@@ -555,6 +772,8 @@ mod tests {
                 rho,
             },
             fill,
+            long_streak: false,
+            skin: 0.0,
         };
         // A match is the marker whatever its fill.
         assert!(find(0.8, 0.1).is_marker(0.7) && !find(0.8, 0.1).is_streak(0.7));
@@ -566,5 +785,39 @@ mod tests {
         assert!(!find(0.01, 0.9).is_marker(0.7));
         // A look-alike that matches well is not smeared: it needs skin.
         assert!(!find(0.6, 0.9).looks_smeared() && find(0.6, 0.9).is_streak(0.7));
+        // A streak longer than its window holds too little in it, but is a
+        // streak all the same.
+        let long = Find {
+            long_streak: true,
+            ..find(0.1, 0.3)
+        };
+        assert!(long.is_streak(0.7) && long.looks_smeared() && long.is_marker(0.7));
+        assert!(!find(0.1, 0.3).is_marker(0.7));
+        // But only as a poor match: one that matches better is a window on
+        // a tape half hidden, or on the finger beside it, not a streak.
+        for rho in [LONG_STREAK_RHO, 0.2, 0.55] {
+            let half_hidden = Find {
+                long_streak: true,
+                ..find(rho, 0.3)
+            };
+            assert!(
+                !half_hidden.is_streak(0.7) && !half_hidden.is_marker(0.7),
+                "{rho}"
+            );
+        }
+        // Nor is a box mostly of skin a streak, however much colour it
+        // holds: the finger.
+        let finger = Find {
+            skin: STREAK_SKIN,
+            ..find(0.1, 0.9)
+        };
+        assert!(!finger.is_streak(0.7) && !finger.looks_smeared() && !finger.is_marker(0.7));
+        assert!(find(0.1, 0.9).is_streak(0.7));
+        // The search takes a streak before a better match that is no
+        // marker, and among markers (or among the rest) the better ρ.
+        assert!(find(0.05, 0.9).ranks_above(&find(0.5, 0.2), 0.7));
+        assert!(!find(0.5, 0.2).ranks_above(&find(0.05, 0.9), 0.7));
+        assert!(find(0.8, 0.9).ranks_above(&find(0.3, 0.9), 0.7));
+        assert!(find(0.5, 0.2).ranks_above(&find(0.4, 0.2), 0.7));
     }
 }
