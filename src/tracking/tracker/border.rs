@@ -124,7 +124,9 @@ mod tests {
         // (96), its centre at 95.5; what is seen, 90–95, centres at 92.5.
         let px = desk(SIZE, (90, 30), 12, true);
         let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
-        let seen = centroid.refine(&frame, Vec2::new(91.0, 36.0), 3).unwrap();
+        let seen = centroid
+            .refine(&frame, Vec2::new(91.0, 36.0), 3, Vec2::ZERO)
+            .unwrap();
         assert!((seen - Vec2::new(92.5, 35.5)).length() < 0.3, "{seen}");
         let c = hidden.centre(&frame, seen, &centroid);
         assert!((c - Vec2::new(95.5, 35.5)).length() < 1.0, "{c}");

@@ -32,6 +32,23 @@ const COLOURS: usize = 1 << 15;
 /// / 0.40 / 1.25; 2.0 → 0.42 / 0.44 / 0.71 / 1.39.
 pub(super) const SCALE: f32 = 1.0;
 
+/// Along this frame's move, the centroid window reaches further by half
+/// the move on each side, by at most this share of its half-size. Motion
+/// blur smears the tip over its size plus the move (for an exposure of a
+/// whole frame interval), and on a smear longer than the window every
+/// position along it is a centroid of the window round it: the estimate
+/// wanders along the motion (on the tune side's `scribble/jpeg` at
+/// 1280×720, above 10 px/frame, 1.9–3.1 px RMS along the motion against
+/// 0.8–1.4 across it). The window reaching over the smear finds its middle,
+/// where the tip is at mid-exposure. Chosen on the tune side (seeds 1–5,
+/// mean px of the 18 rows, `scribble/clean` at 640×480 / 1280×720,
+/// `margins/distractor` at 352×240): none 0.62, 0.20 / 0.37, 0.19; 0.25
+/// 0.56, 0.15 / 0.21, 0.32; 1.0 (reaching over the whole move, up to a
+/// window) 0.80, 0.16 / 0.22, 4.53: the window took in the red object near
+/// the border as the tip passed it, and the tracker went there (on seeds
+/// 11–40, 5 of 30 taken at 1.0, 2 at 0.5, 1 at 0.25 and with none).
+pub(super) const BLUR_REACH: f32 = 0.25;
+
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
 
@@ -128,8 +145,10 @@ impl LocalCentroid {
             }
         }
         let half = 0.5 * SCALE * Vec2::new(window.width as f32, window.height as f32);
-        // The most pixels a window holds on a side, and the margin round it.
-        let (cw, ch) = (2.0 * half.x + 1.0, 2.0 * half.y + 1.0);
+        // The most pixels a window holds on a side (reaching along a move),
+        // and the margin round it.
+        let reach = 1.0 + BLUR_REACH;
+        let (cw, ch) = (2.0 * reach * half.x + 1.0, 2.0 * reach * half.y + 1.0);
         let margin = CACHE_MARGIN + window.width.max(window.height) / 16;
         let side = |n: f32| n as usize + 2 * margin as usize;
         LocalCentroid {
@@ -153,14 +172,23 @@ impl LocalCentroid {
 
     /// `start` moved to the marker's colour centroid in the window around
     /// it, then again around the new centre, `iterations` times at most
-    /// (fewer once a step moves less than 0.01 px). `None` when a window
-    /// holds no marker colour at all, or lies wholly outside the frame.
-    pub(super) fn refine(&mut self, frame: &Frame, start: Vec2, iterations: u32) -> Option<Vec2> {
+    /// (fewer once a step moves less than 0.01 px). The window reaches
+    /// further along `motion`, this frame's move ([`BLUR_REACH`]). `None`
+    /// when a window holds no marker colour at all, or lies wholly outside
+    /// the frame.
+    pub(super) fn refine(
+        &mut self,
+        frame: &Frame,
+        start: Vec2,
+        iterations: u32,
+        motion: Vec2,
+    ) -> Option<Vec2> {
         // A new frame: nothing cached.
         self.cache.x1 = self.cache.x0;
+        let half = self.half + (0.5 * motion.abs()).min(BLUR_REACH * self.half);
         let mut c = start;
         for _ in 0..iterations {
-            let next = self.centroid(frame, c)?;
+            let next = self.centroid(frame, c, half)?;
             let step = next - c;
             c = next;
             if step.x.abs() < SETTLED && step.y.abs() < SETTLED {
@@ -171,11 +199,11 @@ impl LocalCentroid {
     }
 
     /// The weighted centroid of the pixels whose centres lie in the window
-    /// around `centre` (clipped to the frame's readable bounds), in integer
-    /// sums so that every platform gets the same bits.
-    fn centroid(&mut self, frame: &Frame, centre: Vec2) -> Option<Vec2> {
-        let lo = centre - self.half;
-        let hi = centre + self.half;
+    /// of half-size `half` around `centre` (clipped to the frame's readable
+    /// bounds), in integer sums so that every platform gets the same bits.
+    fn centroid(&mut self, frame: &Frame, centre: Vec2, half: Vec2) -> Option<Vec2> {
+        let lo = centre - half;
+        let hi = centre + half;
         let (bx0, bx1, by0, by1) = frame.readable_span();
         let x0 = lo.x.ceil().max(bx0 as f32) as u32;
         let y0 = lo.y.ceil().max(by0 as f32) as u32;
@@ -308,7 +336,9 @@ mod tests {
             let px = frame(tx, ty, 8.0);
             let f = Frame::new(&px, 96, 64).unwrap();
             for (dx, dy) in [(0.0f32, 0.0f32), (3.0, -2.0), (-4.0, 3.5)] {
-                let got = c.refine(&f, Vec2::new(tx + dx, ty + dy), 3).unwrap();
+                let got = c
+                    .refine(&f, Vec2::new(tx + dx, ty + dy), 3, Vec2::ZERO)
+                    .unwrap();
                 let err = (got - Vec2::new(tx, ty)).length();
                 // Within 0.3 px: the anti-aliased rim is half over skin and
                 // half over desk, and its mixed colours weigh unevenly.
@@ -360,7 +390,7 @@ mod tests {
         ] {
             let mut want = start;
             for k in 1..=4 {
-                let got = c.refine(&f, start, k);
+                let got = c.refine(&f, start, k, Vec2::ZERO);
                 let next = centroid_looking_up(&c, &f, want);
                 assert_eq!(got, next, "from {start}, {k} iterations");
                 let Some(next) = next else { break };
@@ -373,6 +403,60 @@ mod tests {
         }
     }
 
+    /// The disc of [`frame`] smeared along x over `length` px about
+    /// `(cx, cy)`, as a motion-blurred exposure: each pixel the mean of the
+    /// disc at 16 positions along the move (no finger: the smear alone).
+    fn smeared(cx: f32, cy: f32, r: f32, length: f32) -> Vec<u8> {
+        let (w, h) = (96u32, 64u32);
+        let mut px = Vec::with_capacity((w * h * 4) as usize);
+        for y in 0..h {
+            for x in 0..w {
+                let mut red = 0.0f32;
+                for k in 0..16 {
+                    let at = cx - 0.5 * length + length * (k as f32 + 0.5) / 16.0;
+                    for sy in 0..4 {
+                        for sx in 0..4 {
+                            let (u, v) = (
+                                x as f32 - 0.375 + 0.25 * sx as f32,
+                                y as f32 - 0.375 + 0.25 * sy as f32,
+                            );
+                            if (u - at).hypot(v - cy) <= r {
+                                red += 1.0 / 256.0;
+                            }
+                        }
+                    }
+                }
+                for c in 0..3 {
+                    let v = DESK[c] as f32 + (RED[c] as f32 - DESK[c] as f32) * red;
+                    px.push(v.round() as u8);
+                }
+                px.push(255);
+            }
+        }
+        px
+    }
+
+    #[test]
+    fn on_a_motion_blurred_smear_the_window_reaching_along_the_move_finds_its_middle() {
+        let (mut c, _) = centroid_for(40.0, 30.0);
+        // The disc (16 px across, the window 18) smeared over 30 px, a
+        // smear 46 px long; the estimate starts 3 px along the move from
+        // its middle. A window of the tape's size stays 1.2 px off, one
+        // reaching along the move comes within 0.3.
+        let (tx, ty) = (46.0f32, 30.0f32);
+        let px = smeared(tx, ty, 8.0, 30.0);
+        let f = Frame::new(&px, 96, 64).unwrap();
+        let start = Vec2::new(tx + 3.0, ty);
+        let still = c.refine(&f, start, 3, Vec2::ZERO).unwrap();
+        let moving = c.refine(&f, start, 3, Vec2::new(30.0, 0.0)).unwrap();
+        let (e_still, e_moving) = ((still.x - tx).abs(), (moving.x - tx).abs());
+        assert!(
+            e_moving < 0.3 && e_still > 1.0,
+            "{e_moving} px against {e_still}"
+        );
+        assert!((moving.y - ty).abs() < 0.1, "{moving}");
+    }
+
     #[test]
     fn nothing_of_the_marker_gives_none() {
         let (mut c, _) = centroid_for(40.0, 30.0);
@@ -380,9 +464,9 @@ mod tests {
             .flat_map(|_| [DESK[0], DESK[1], DESK[2], 255])
             .collect();
         let f = Frame::new(&px, 96, 64).unwrap();
-        assert_eq!(c.refine(&f, Vec2::new(40.0, 30.0), 3), None);
+        assert_eq!(c.refine(&f, Vec2::new(40.0, 30.0), 3, Vec2::ZERO), None);
         // A window wholly outside the frame.
-        assert_eq!(c.refine(&f, Vec2::new(-100.0, 30.0), 3), None);
+        assert_eq!(c.refine(&f, Vec2::new(-100.0, 30.0), 3, Vec2::ZERO), None);
     }
 
     #[test]
@@ -392,7 +476,7 @@ mod tests {
         // is visible lies inside the frame, right of the true centre.
         let px = frame(0.0, 30.0, 8.0);
         let f = Frame::new(&px, 96, 64).unwrap();
-        let got = c.refine(&f, Vec2::new(2.0, 30.0), 3).unwrap();
+        let got = c.refine(&f, Vec2::new(2.0, 30.0), 3, Vec2::ZERO).unwrap();
         assert!(
             got.x > 0.0 && got.x < 5.0 && (got.y - 30.0).abs() < 0.2,
             "{got}"

@@ -522,8 +522,11 @@ impl Tracker {
     /// the marker's colour centroid in a window around it
     /// ([`TrackerConfig::refine`] iterations), and the particles move with
     /// it, so that the prior and the next frame start from the refined
-    /// position. A window with no marker colour keeps the estimate. Where
-    /// the frame's border cuts the window, the centroid is that of the part
+    /// position. A window with no marker colour keeps the estimate. Along
+    /// this frame's move (the estimate's from the last), the window reaches
+    /// further, over the motion-blurred smear
+    /// ([`local_centroid::BLUR_REACH`]). Where the frame's border cuts the
+    /// window, the centroid is that of the part
     /// in view, and the estimate moves on across the border to the centre
     /// of the whole marker ([`HiddenPart::centre`]: the tune side's
     /// `margins/clean`, frames with the tape within a tape's width of a
@@ -533,7 +536,11 @@ impl Tracker {
         if self.config.refine == 0 {
             return at;
         }
-        let Some(seen) = self.centroid.refine(frame, at.position, self.config.refine) else {
+        let motion = at.position - self.trajectory.latest();
+        let Some(seen) = self
+            .centroid
+            .refine(frame, at.position, self.config.refine, motion)
+        else {
             return at;
         };
         let position = self.hidden.centre(frame, seen, &self.centroid);
