@@ -351,6 +351,12 @@ impl Tracker {
     fn weigh(&mut self, frame: &Frame, filter: &mut ParticleFilter) -> f32 {
         let lambda = self.config.lambda;
         let (keep_out, half) = (self.keep_out, self.half_window());
+        // Only for its effect on the cache: the sum itself means nothing.
+        core::hint::black_box(touch_windows(
+            frame,
+            filter.particles(),
+            self.color.window(),
+        ));
         let color = &mut self.color;
         let mut best_rho = 0.0f32;
         filter.weigh(|p| {
@@ -597,6 +603,44 @@ impl Tracker {
         let (min, max) = self.centre_limits();
         filter.clamp(min, max);
     }
+}
+
+/// Reads one byte of every 64-byte cache line of the box the particles'
+/// windows cover (within the frame's readable bounds), row after row, and
+/// returns their sum: a frame fresh from memory then streams into the
+/// cache in one pass that the hardware can overlap, instead of stalling
+/// the windows' scattered reads line by line. `benches/track.rs`'s
+/// `adaptive-50` (each frame fresh in memory), µs per frame before →
+/// after, the median of five alternated rounds on a loaded machine: 13.3 →
+/// 12.6, 17.7 → 18.1, 24.8 → 22.0, 32.5 → 28.1 at 352×240, 640×480,
+/// 1280×720, 1920×1080 (`crates/tools/examples/bench_cycle.rs`).
+fn touch_windows(frame: &Frame, particles: &[Particle], window: (u32, u32)) -> u32 {
+    let (mut lo, mut hi) = (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY));
+    for p in particles {
+        lo = lo.min(p.position());
+        hi = hi.max(p.position());
+    }
+    let half = 0.5 * Vec2::new(window.0 as f32, window.1 as f32) + 1.0;
+    let (lo, hi) = (lo - half, hi + half);
+    if !(lo.is_finite() && hi.is_finite()) {
+        return 0;
+    }
+    let (bx0, bx1, by0, by1) = frame.readable_span();
+    let x0 = (lo.x.max(bx0 as f32) as u32).min(bx1);
+    let x1 = (hi.x.max(0.0) as u32).min(bx1);
+    let y0 = (lo.y.max(by0 as f32) as u32).min(by1);
+    let y1 = (hi.y.max(0.0) as u32).min(by1);
+    let mut sum = 0u32;
+    for y in y0..y1 {
+        let row = frame.row(y);
+        let Some(px) = row.get(x0 as usize * 4..x1 as usize * 4) else {
+            continue;
+        };
+        for &b in px.iter().step_by(64) {
+            sum = sum.wrapping_add(b as u32);
+        }
+    }
+    sum
 }
 
 #[cfg(test)]
