@@ -17,7 +17,7 @@
 //!   `exp(−λ (1 − ρ))` with λ = 20 ([`likelihood`]).
 
 use crate::error::{Error, check_unit};
-use crate::frame::Frame;
+use crate::frame::{Frame, Rect};
 
 /// Default λ of the likelihood `exp(−λ D²)` (thesis eq. 3.11).
 pub const DEFAULT_LAMBDA: f32 = 20.0;
@@ -579,6 +579,210 @@ impl<'a> Partials<'a> {
             at += step;
         }
     }
+    /// Adds samples of bins `b` and kernel weights `e − dx2[i]` (those
+    /// above 0), four at a time, and returns their total weight.
+    #[inline(always)]
+    fn add_lattice_row(&mut self, b: &[u8], dx2: &[f32], e: f32) -> f32 {
+        let mut total = [0.0f32; 4];
+        let mut bq = b.chunks_exact(4);
+        let mut dq = dx2.chunks_exact(4);
+        for (b, d) in (&mut bq).zip(&mut dq) {
+            for (((h, &b), &d), t) in self.h.iter_mut().zip(b).zip(d).zip(total.iter_mut()) {
+                let k = (e - d).max(0.0);
+                h[b as usize] += k;
+                *t += k;
+            }
+        }
+        for (&b, &d) in bq.remainder().iter().zip(dq.remainder()) {
+            let k = (e - d).max(0.0);
+            self.h[0][b as usize] += k;
+            total[0] += k;
+        }
+        (total[0] + total[1]) + (total[2] + total[3])
+    }
+}
+
+/// The bins of a frame's pixels on the lattice of every `step`-th column
+/// and row of the frame (pixels whose coordinates are multiples of
+/// `step`), over a box, looked up once per frame ([`LatticeBins::fill`]);
+/// and ρ of windows sampled at the lattice's pixels inside them
+/// ([`LatticeBins::rho`]). The particles' windows all sample the same
+/// pixels, so that a frame's pixels are binned once for all of them and
+/// they read one row in `step` of the frame. Its tables are sized at
+/// construction: filling and comparing allocate nothing.
+#[derive(Debug, Clone)]
+pub struct LatticeBins {
+    step: u32,
+    window: (u32, u32),
+    /// The lattice columns `c0..c0 + cols` and rows `r0..r0 + rows` filled
+    /// (frame pixel `(c · step, r · step)`).
+    c0: u32,
+    r0: u32,
+    cols: u32,
+    rows: u32,
+    bins: Vec<u8>,
+    /// Per lattice column of a window, its kernel term `dx²`.
+    dx2: Vec<f32>,
+    /// The bins of one row of a window outside the filled box.
+    row: Vec<u8>,
+}
+
+impl LatticeBins {
+    /// The lattice of every `step`-th pixel (at least 1) of a `width ×
+    /// height` frame, for windows of `window` pixels.
+    pub fn new(width: u32, height: u32, window: (u32, u32), step: u32) -> Self {
+        let step = step.max(1);
+        let cells = width.div_ceil(step) as usize * height.div_ceil(step) as usize;
+        let columns = window.0.div_ceil(step) as usize + 1;
+        LatticeBins {
+            step,
+            window,
+            c0: 0,
+            r0: 0,
+            cols: 0,
+            rows: 0,
+            bins: vec![0; cells],
+            dx2: vec![0.0; columns],
+            row: vec![0; columns],
+        }
+    }
+
+    /// Pixels between two lattice pixels.
+    pub fn step(&self) -> u32 {
+        self.step
+    }
+
+    /// Bins the lattice's pixels in `area` of `frame` (clipped to its
+    /// readable bounds), unless they are more than `limit`: then nothing
+    /// is filled, and [`rho`](Self::rho) bins every pixel it reads itself.
+    pub fn fill(&mut self, frame: &Frame, area: Rect, bins: &BinMap, limit: usize) {
+        self.cols = 0;
+        self.rows = 0;
+        let a = area.intersection(&frame.bounds());
+        if a.width == 0 || a.height == 0 {
+            return;
+        }
+        let s = self.step;
+        let (c0, c1) = ((a.x as u32).div_ceil(s), (a.x as u32 + a.width).div_ceil(s));
+        let (r0, r1) = (
+            (a.y as u32).div_ceil(s),
+            (a.y as u32 + a.height).div_ceil(s),
+        );
+        let (cols, rows) = (c1.saturating_sub(c0), r1.saturating_sub(r0));
+        let cells = cols as usize * rows as usize;
+        if cells == 0 || cells > limit || cells > self.bins.len() {
+            return;
+        }
+        for (r, out) in (r0..r1).zip(self.bins.chunks_exact_mut(cols as usize)) {
+            let px = &frame.row(r * s)[(c0 * s) as usize * 4..];
+            let step = s as usize * 4;
+            for (k, b) in out.iter_mut().enumerate() {
+                *b = bins.bin_of_word(word(px, k * step));
+            }
+        }
+        (self.c0, self.r0, self.cols, self.rows) = (c0, r0, cols, rows);
+    }
+
+    /// ρ between `reference` and the window of `frame` whose top-left pixel
+    /// is `(x0, y0)`, sampled at the lattice's pixels inside the window and
+    /// the frame's readable bounds, each weighted by the Epanechnikov
+    /// kernel of the window ([`Kernel`]'s `1 − r²`). Returns `(ρ, fraction
+    /// of the kernel's weight on the window's lattice pixels inside the
+    /// bounds)`; ρ is 0 when nothing is inside. `scratch` needs
+    /// [`RHO_SCRATCH`] slots.
+    pub fn rho(
+        &mut self,
+        reference: &Reference,
+        frame: &Frame,
+        x0: i32,
+        y0: i32,
+        bins: &BinMap,
+        scratch: &mut [f32],
+    ) -> (f32, f32) {
+        let Some(h) = Partials::cleared(scratch, bins.bin_count()) else {
+            return (0.0, 0.0);
+        };
+        let mut partial = Partials { h };
+        let s = self.step as i64;
+        let (w, h) = (self.window.0 as i64, self.window.1 as i64);
+        let (bx0, bx1, by0, by1) = frame.readable_span();
+        // The lattice columns and rows of the window inside the bounds.
+        let (xa, xb) = ((x0 as i64).max(bx0 as i64), (x0 as i64 + w).min(bx1 as i64));
+        let (ya, yb) = ((y0 as i64).max(by0 as i64), (y0 as i64 + h).min(by1 as i64));
+        let (ca, cb) = (div_ceil(xa, s), div_ceil(xb, s));
+        let (ra, rb) = (div_ceil(ya, s), div_ceil(yb, s));
+        let n = (cb - ca).clamp(0, self.dx2.len() as i64) as usize;
+        if n == 0 || rb <= ra {
+            return (0.0, 0.0);
+        }
+        let (cx, hx) = ((w as f32 - 1.0) * 0.5, w as f32 * 0.5 + 0.5);
+        let (cy, hy) = ((h as f32 - 1.0) * 0.5, h as f32 * 0.5 + 0.5);
+        let dx2 = &mut self.dx2[..n];
+        for (i, d) in dx2.iter_mut().enumerate() {
+            let dx = ((ca + i as i64) * s - x0 as i64) as f32 - cx;
+            *d = (dx / hx) * (dx / hx);
+        }
+        let filled = ca >= self.c0 as i64
+            && cb <= (self.c0 + self.cols) as i64
+            && ra >= self.r0 as i64
+            && rb <= (self.r0 + self.rows) as i64;
+        let mut total = 0.0f32;
+        for r in ra..rb {
+            let dy = (r * s - y0 as i64) as f32 - cy;
+            let e = 1.0 - (dy / hy) * (dy / hy);
+            if e <= 0.0 {
+                continue;
+            }
+            let row: &[u8] = if filled {
+                let at = (r as usize - self.r0 as usize) * self.cols as usize
+                    + (ca as usize - self.c0 as usize);
+                &self.bins[at..at + n]
+            } else {
+                let px = &frame.row((r * s) as u32)[(ca * s) as usize * 4..];
+                for (k, b) in self.row[..n].iter_mut().enumerate() {
+                    *b = bins.bin_of_word(word(px, k * s as usize * 4));
+                }
+                &self.row[..n]
+            };
+            total += partial.add_lattice_row(row, &self.dx2[..n], e);
+        }
+        if total <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let clipped = xa > x0 as i64 || xb < x0 as i64 + w || ya > y0 as i64 || yb < y0 as i64 + h;
+        let inside = if clipped {
+            total / self.kernel_sum(x0, y0)
+        } else {
+            1.0
+        };
+        (partial.rho(reference, total), inside)
+    }
+
+    /// The kernel's weight on all the lattice pixels of the window whose
+    /// top-left pixel is `(x0, y0)`, in the frame or not.
+    fn kernel_sum(&self, x0: i32, y0: i32) -> f32 {
+        let s = self.step as i64;
+        let (w, h) = (self.window.0 as i64, self.window.1 as i64);
+        let (cx, hx) = ((w as f32 - 1.0) * 0.5, w as f32 * 0.5 + 0.5);
+        let (cy, hy) = ((h as f32 - 1.0) * 0.5, h as f32 * 0.5 + 0.5);
+        let (x0, y0) = (x0 as i64, y0 as i64);
+        let mut sum = 0.0f32;
+        for r in div_ceil(y0, s)..div_ceil(y0 + h, s) {
+            let dy = (r * s - y0) as f32 - cy;
+            let e = 1.0 - (dy / hy) * (dy / hy);
+            for c in div_ceil(x0, s)..div_ceil(x0 + w, s) {
+                let dx = (c * s - x0) as f32 - cx;
+                sum += (e - (dx / hx) * (dx / hx)).max(0.0);
+            }
+        }
+        sum
+    }
+}
+
+/// `⌈a / b⌉` for `b > 0`.
+#[inline]
+fn div_ceil(a: i64, b: i64) -> i64 {
+    -((-a).div_euclid(b))
 }
 
 /// The reference model h₀ kept in the form the per-particle loop wants: the
@@ -798,6 +1002,50 @@ mod tests {
                 (0.0, 0.0)
             );
         }
+    }
+
+    #[test]
+    fn lattice_bins_give_the_same_rho_filled_or_not() {
+        let (w, h) = (40u32, 30u32);
+        let px: Vec<u8> = (0..w * h)
+            .flat_map(|i| {
+                let (x, y) = (i % w, i / w);
+                [(x * 6) as u8, (y * 8) as u8, ((x * y) % 256) as u8, 255]
+            })
+            .collect();
+        let f = Frame::new(&px, w, h).unwrap();
+        let m = BinMap::new(ColorConfig::default()).unwrap();
+        let k = Kernel::new(12, 10);
+        let r = Reference::new(Histogram::of_window(&f, 10, 8, &k, &m).bins().to_vec()).unwrap();
+        let mut scratch = vec![0.0; RHO_SCRATCH];
+        for step in [1u32, 2, 3] {
+            let mut filled = LatticeBins::new(w, h, (12, 10), step);
+            filled.fill(&f, Rect::new(-5, -5, 60, 50), &m, usize::MAX);
+            let mut direct = LatticeBins::new(w, h, (12, 10), step);
+            for (x0, y0) in [(10, 8), (11, 9), (-3, -2), (33, 25), (0, 0), (60, 60)] {
+                let a = filled.rho(&r, &f, x0, y0, &m, &mut scratch);
+                let b = direct.rho(&r, &f, x0, y0, &m, &mut scratch);
+                assert_eq!(a, b, "step {step} at {x0},{y0}");
+                assert!((0.0..=1.0).contains(&a.0) && (0.0..=1.0).contains(&a.1));
+            }
+            // Inside the frame all the kernel's weight counts; a clipped
+            // window keeps a part of it; every pixel is the dense route.
+            assert_eq!(filled.rho(&r, &f, 10, 8, &m, &mut scratch).1, 1.0);
+            let (_, part) = filled.rho(&r, &f, -8, 8, &m, &mut scratch);
+            assert!(part > 0.0 && part < 0.5, "{part}");
+            if step == 1 {
+                let (rho, _) = filled.rho(&r, &f, 10, 8, &m, &mut scratch);
+                assert!((rho - 1.0).abs() < 1e-4, "{rho}");
+            }
+        }
+        // Too many lattice pixels for the limit: nothing filled, same ρ.
+        let mut none = LatticeBins::new(w, h, (12, 10), 2);
+        none.fill(&f, Rect::new(0, 0, w, h), &m, 10);
+        let mut direct = LatticeBins::new(w, h, (12, 10), 2);
+        assert_eq!(
+            none.rho(&r, &f, 11, 9, &m, &mut scratch),
+            direct.rho(&r, &f, 11, 9, &m, &mut scratch)
+        );
     }
 
     #[test]

@@ -4,7 +4,8 @@
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{
-    BinMap, ColorConfig, Kernel, PARTICLE_SAMPLES, RHO_SCRATCH, Reference, window_histogram_mut,
+    BinMap, ColorConfig, Kernel, LatticeBins, PARTICLE_SAMPLES, RHO_SCRATCH, Reference,
+    window_histogram_mut,
 };
 use crate::tracking::marker_finder::{is_skin, skin_ring};
 use crate::tracking::mean_shift::{MeanShiftConfig, MeanShiftResult, mean_shift};
@@ -19,8 +20,10 @@ pub(super) struct ColorModel {
     window: (u32, u32),
     bins: BinMap,
     kernel: Kernel,
-    /// The coarser kernel of the particles' windows ([`PARTICLE_SAMPLES`]).
-    particle_kernel: Kernel,
+    /// The particles' windows' samples: the frame's lattice of the step of
+    /// a kernel of at most [`PARTICLE_SAMPLES`] samples, binned once a
+    /// frame ([`prepare_particles`](Self::prepare_particles)).
+    lattice: LatticeBins,
     reference: Reference,
     /// One window's histogram (mean shift, the model update).
     hist: Vec<f32>,
@@ -45,10 +48,11 @@ impl ColorModel {
         Ok(ColorModel {
             window: (window.width, window.height),
             bins,
-            particle_kernel: Kernel::with_max_samples(
-                window.width,
-                window.height,
-                PARTICLE_SAMPLES,
+            lattice: LatticeBins::new(
+                first.width(),
+                first.height(),
+                (window.width, window.height),
+                Kernel::with_max_samples(window.width, window.height, PARTICLE_SAMPLES).step(),
             ),
             kernel,
             reference,
@@ -104,20 +108,30 @@ impl ColorModel {
         )
     }
 
-    /// [`rho_at`](Self::rho_at) on the particles' coarser grid of samples
-    /// ([`PARTICLE_SAMPLES`]): the likelihood of a particle.
+    /// Bins the particles' lattice over `area` of `frame` for this frame's
+    /// [`particle_rho_at`](Self::particle_rho_at), unless it holds more
+    /// than `limit` lattice pixels.
+    pub(super) fn prepare_particles(&mut self, frame: &Frame, area: Rect, limit: usize) {
+        self.lattice.fill(frame, area, &self.bins, limit);
+    }
+
+    /// [`rho_at`](Self::rho_at) on the particles' coarser lattice of
+    /// samples ([`LatticeBins::rho`]): the likelihood of a particle. Its
+    /// bins come from the last [`prepare_particles`](Self::prepare_particles)
+    /// (on this frame) where that covered the window, else from the frame.
     #[inline]
     pub(super) fn particle_rho_at(&mut self, frame: &Frame, centre: Vec2) -> f32 {
         let r = self.window_at(centre);
-        let kernel = &self.particle_kernel;
-        rho_inside(
+        let (rho, inside) = self.lattice.rho(
             &self.reference,
             frame,
-            r,
-            kernel,
+            r.x,
+            r.y,
             &self.bins,
             &mut self.scratch,
-        )
+        );
+        // A window mostly off the frame tells too little to be trusted.
+        if inside < 0.5 { 0.0 } else { rho }
     }
 
     /// Mean shift from `start` towards the best match nearby.

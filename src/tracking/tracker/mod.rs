@@ -50,6 +50,7 @@ pub(crate) use keep_out::KeepOut;
 
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
+use crate::tracking::color::PARTICLE_SAMPLES;
 use crate::tracking::length;
 use crate::tracking::motion::{MotionModel, Segment};
 use crate::tracking::particle_filter::{Particle, ParticleFilter};
@@ -351,12 +352,10 @@ impl Tracker {
     fn weigh(&mut self, frame: &Frame, filter: &mut ParticleFilter) -> f32 {
         let lambda = self.config.lambda;
         let (keep_out, half) = (self.keep_out, self.half_window());
-        // Only for its effect on the cache: the sum itself means nothing.
-        core::hint::black_box(touch_windows(
-            frame,
-            filter.particles(),
-            self.color.window(),
-        ));
+        if let Some(area) = windows_box(filter.particles(), self.color.window()) {
+            let limit = filter.particles().len() * PARTICLE_SAMPLES as usize;
+            self.color.prepare_particles(frame, area, limit);
+        }
         let color = &mut self.color;
         let mut best_rho = 0.0f32;
         filter.weigh(|p| {
@@ -605,42 +604,30 @@ impl Tracker {
     }
 }
 
-/// Reads one byte of every 64-byte cache line of the box the particles'
-/// windows cover (within the frame's readable bounds), row after row, and
-/// returns their sum: a frame fresh from memory then streams into the
-/// cache in one pass that the hardware can overlap, instead of stalling
-/// the windows' scattered reads line by line. `benches/track.rs`'s
-/// `adaptive-50` (each frame fresh in memory), µs per frame before →
-/// after, the median of five alternated rounds on a loaded machine: 13.3 →
-/// 12.6, 17.7 → 18.1, 24.8 → 22.0, 32.5 → 28.1 at 352×240, 640×480,
-/// 1280×720, 1920×1080 (`crates/tools/examples/bench_cycle.rs`).
-fn touch_windows(frame: &Frame, particles: &[Particle], window: (u32, u32)) -> u32 {
+/// The box that the windows of `window` pixels centred on the particles
+/// cover; `None` when a particle is not finite.
+fn windows_box(particles: &[Particle], window: (u32, u32)) -> Option<Rect> {
     let (mut lo, mut hi) = (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY));
     for p in particles {
         lo = lo.min(p.position());
         hi = hi.max(p.position());
     }
+    // Rect::centered rounds a centre to the nearest pixel: one more each side.
     let half = 0.5 * Vec2::new(window.0 as f32, window.1 as f32) + 1.0;
     let (lo, hi) = (lo - half, hi + half);
     if !(lo.is_finite() && hi.is_finite()) {
-        return 0;
+        return None;
     }
-    let (bx0, bx1, by0, by1) = frame.readable_span();
-    let x0 = (lo.x.max(bx0 as f32) as u32).min(bx1);
-    let x1 = (hi.x.max(0.0) as u32).min(bx1);
-    let y0 = (lo.y.max(by0 as f32) as u32).min(by1);
-    let y1 = (hi.y.max(0.0) as u32).min(by1);
-    let mut sum = 0u32;
-    for y in y0..y1 {
-        let row = frame.row(y);
-        let Some(px) = row.get(x0 as usize * 4..x1 as usize * 4) else {
-            continue;
-        };
-        for &b in px.iter().step_by(64) {
-            sum = sum.wrapping_add(b as u32);
-        }
-    }
-    sum
+    let limit = |v: f32| v.clamp(-1.0e9, 1.0e9) as i64;
+    let (x0, y0) = (limit(lo.x.floor()), limit(lo.y.floor()));
+    let (x1, y1) = (limit(hi.x.ceil()) + 1, limit(hi.y.ceil()) + 1);
+    let side = |a: i64, b: i64| (b - a).clamp(0, u32::MAX as i64) as u32;
+    Some(Rect::new(
+        x0.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+        y0.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+        side(x0, x1),
+        side(y0, y1),
+    ))
 }
 
 #[cfg(test)]
