@@ -50,6 +50,7 @@ pub(crate) use keep_out::KeepOut;
 
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
+use crate::tracking::color::PARTICLE_SAMPLES;
 use crate::tracking::length;
 use crate::tracking::motion::{MotionModel, Segment};
 use crate::tracking::particle_filter::{Particle, ParticleFilter};
@@ -351,6 +352,10 @@ impl Tracker {
     fn weigh(&mut self, frame: &Frame, filter: &mut ParticleFilter) -> f32 {
         let lambda = self.config.lambda;
         let (keep_out, half) = (self.keep_out, self.half_window());
+        if let Some(area) = windows_box(filter.particles(), self.color.window()) {
+            let limit = filter.particles().len() * PARTICLE_SAMPLES as usize;
+            self.color.prepare_particles(frame, area, limit);
+        }
         let color = &mut self.color;
         let mut best_rho = 0.0f32;
         filter.weigh(|p| {
@@ -605,6 +610,32 @@ impl Tracker {
         let (min, max) = self.centre_limits();
         filter.clamp(min, max);
     }
+}
+
+/// The box that the windows of `window` pixels centred on the particles
+/// cover; `None` when a particle is not finite.
+fn windows_box(particles: &[Particle], window: (u32, u32)) -> Option<Rect> {
+    let (mut lo, mut hi) = (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY));
+    for p in particles {
+        lo = lo.min(p.position());
+        hi = hi.max(p.position());
+    }
+    // Rect::centered rounds a centre to the nearest pixel: one more each side.
+    let half = 0.5 * Vec2::new(window.0 as f32, window.1 as f32) + 1.0;
+    let (lo, hi) = (lo - half, hi + half);
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    let limit = |v: f32| v.clamp(-1.0e9, 1.0e9) as i64;
+    let (x0, y0) = (limit(lo.x.floor()), limit(lo.y.floor()));
+    let (x1, y1) = (limit(hi.x.ceil()) + 1, limit(hi.y.ceil()) + 1);
+    let side = |a: i64, b: i64| (b - a).clamp(0, u32::MAX as i64) as u32;
+    Some(Rect::new(
+        x0.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+        y0.clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+        side(x0, x1),
+        side(y0, y1),
+    ))
 }
 
 #[cfg(test)]
