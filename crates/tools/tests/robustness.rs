@@ -23,7 +23,7 @@ fn exit_and_reentry_is_reported_lost_then_found_within_5_frames() {
     // loss takes to declare). A frame counts as hidden once less than half
     // of the tape is in view; the refined tracker follows the visible part
     // to the border, so fewer of those are reported lost than before the
-    // refinement (91 %; 84.3 % after it, 83.2 % now: a find in the frames
+    // refinement (91 %; 84.3 % after it, 83.2 % with the long streak: a find in the frames
     // before the loss is declared).
     assert!(s.lost_hidden_percent >= 80.0, "{s:?}");
     assert_eq!(s.lost_visible_percent, 0.0, "{s:?}");
@@ -157,9 +157,10 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
     assert!(jpeg.lost_visible_percent <= 0.8, "{jpeg:?}");
     assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
     // At 640×480 the sweep is 100 px/frame, its streak four tapes long.
-    // Seen now: 1.32 px, 0.4 % off, 0.1 % lost (1.94 px, 0.8 %, 0.4 %
+    // Seen now: 1.33 px, 0.5 % off, 0.1 % lost (1.94 px, 0.8 %, 0.4 %
     // before a streak longer than its window was taken and the search put
-    // markers first; 1.70 px with the first alone).
+    // markers first; 1.70 px with the first alone; 1.32 px, 0.4 % before
+    // the refinement reached along the move).
     let jpeg = on_margins("margins/jpeg", 640, 480);
     assert!(jpeg.mean <= 1.45 && jpeg.off_percent <= 0.5, "{jpeg:?}");
     assert!(jpeg.lost_visible_percent <= 0.2, "{jpeg:?}");
