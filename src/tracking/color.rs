@@ -927,6 +927,21 @@ impl Reference {
 mod tests {
     use super::*;
 
+    /// The size of [`textured`]'s frame.
+    const TEXTURED: (u32, u32) = (40, 30);
+
+    /// A textured frame of [`TEXTURED`] size: every pixel a different
+    /// colour.
+    fn textured() -> Vec<u8> {
+        let (w, h) = TEXTURED;
+        (0..w * h)
+            .flat_map(|i| {
+                let (x, y) = (i % w, i / w);
+                [(x * 6) as u8, (y * 8) as u8, ((x * y) % 256) as u8, 255]
+            })
+            .collect()
+    }
+
     fn solid(w: u32, h: u32, rgb: [u8; 3]) -> Vec<u8> {
         (0..w * h)
             .flat_map(|_| [rgb[0], rgb[1], rgb[2], 255])
@@ -975,14 +990,8 @@ mod tests {
 
     #[test]
     fn rho_of_window_matches_the_histogram_route() {
-        // A textured frame: every pixel a different colour.
-        let (w, h) = (40u32, 30u32);
-        let px: Vec<u8> = (0..w * h)
-            .flat_map(|i| {
-                let (x, y) = (i % w, i / w);
-                [(x * 6) as u8, (y * 8) as u8, ((x * y) % 256) as u8, 255]
-            })
-            .collect();
+        let (w, h) = TEXTURED;
+        let px = textured();
         let f = Frame::new(&px, w, h).unwrap();
         let m = BinMap::new(ColorConfig::default()).unwrap();
         for (kw, kh) in [(7u32, 5u32), (18, 18), (3, 3), (25, 22)] {
@@ -1006,13 +1015,8 @@ mod tests {
 
     #[test]
     fn lattice_bins_give_the_same_rho_filled_or_not() {
-        let (w, h) = (40u32, 30u32);
-        let px: Vec<u8> = (0..w * h)
-            .flat_map(|i| {
-                let (x, y) = (i % w, i / w);
-                [(x * 6) as u8, (y * 8) as u8, ((x * y) % 256) as u8, 255]
-            })
-            .collect();
+        let (w, h) = TEXTURED;
+        let px = textured();
         let f = Frame::new(&px, w, h).unwrap();
         let m = BinMap::new(ColorConfig::default()).unwrap();
         let k = Kernel::new(12, 10);

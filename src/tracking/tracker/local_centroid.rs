@@ -287,31 +287,40 @@ mod tests {
         let mut px = Vec::with_capacity((w * h * 4) as usize);
         for y in 0..h {
             for x in 0..w {
-                let mut red = 0.0f32;
-                for sy in 0..4 {
-                    for sx in 0..4 {
-                        let (u, v) = (
-                            x as f32 - 0.375 + 0.25 * sx as f32,
-                            y as f32 - 0.375 + 0.25 * sy as f32,
-                        );
-                        if (u - cx).hypot(v - cy) <= r {
-                            red += 1.0 / 16.0;
-                        }
-                    }
-                }
                 let under = if (x as f32 - cx).abs() <= r && y as f32 >= cy {
                     SKIN
                 } else {
                     DESK
                 };
-                for c in 0..3 {
-                    let v = under[c] as f32 + (RED[c] as f32 - under[c] as f32) * red;
-                    px.push(v.round() as u8);
-                }
-                px.push(255);
+                push_mixed(&mut px, under, coverage(x, y, cx, cy, r));
             }
         }
         px
+    }
+
+    /// The share of pixel `(x, y)` inside the disc of radius `r` centred at
+    /// `(cx, cy)`, on a 4×4 grid of sub-pixel samples.
+    fn coverage(x: u32, y: u32, cx: f32, cy: f32, r: f32) -> f32 {
+        let mut inside = 0u32;
+        for sy in 0..4 {
+            for sx in 0..4 {
+                let (u, v) = (
+                    x as f32 - 0.375 + 0.25 * sx as f32,
+                    y as f32 - 0.375 + 0.25 * sy as f32,
+                );
+                inside += ((u - cx).hypot(v - cy) <= r) as u32;
+            }
+        }
+        inside as f32 / 16.0
+    }
+
+    /// Pushes the RGBA pixel that is `red` of [`RED`] over `under`.
+    fn push_mixed(px: &mut Vec<u8>, under: [u8; 3], red: f32) {
+        for c in 0..3 {
+            let v = under[c] as f32 + (RED[c] as f32 - under[c] as f32) * red;
+            px.push(v.round() as u8);
+        }
+        px.push(255);
     }
 
     fn centroid_for(cx: f32, cy: f32) -> (LocalCentroid, BinMap) {
@@ -415,26 +424,14 @@ mod tests {
         let mut px = Vec::with_capacity((w * h * 4) as usize);
         for y in 0..h {
             for x in 0..w {
-                let mut red = 0.0f32;
-                for k in 0..16 {
-                    let at = cx - 0.5 * length + length * (k as f32 + 0.5) / 16.0;
-                    for sy in 0..4 {
-                        for sx in 0..4 {
-                            let (u, v) = (
-                                x as f32 - 0.375 + 0.25 * sx as f32,
-                                y as f32 - 0.375 + 0.25 * sy as f32,
-                            );
-                            if (u - at).hypot(v - cy) <= r {
-                                red += 1.0 / 256.0;
-                            }
-                        }
-                    }
-                }
-                for c in 0..3 {
-                    let v = DESK[c] as f32 + (RED[c] as f32 - DESK[c] as f32) * red;
-                    px.push(v.round() as u8);
-                }
-                px.push(255);
+                let red = (0..16)
+                    .map(|k| {
+                        let at = cx - 0.5 * length + length * (k as f32 + 0.5) / 16.0;
+                        coverage(x, y, at, cy, r)
+                    })
+                    .sum::<f32>()
+                    / 16.0;
+                push_mixed(&mut px, DESK, red);
             }
         }
         px
