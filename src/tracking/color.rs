@@ -257,8 +257,7 @@ impl Kernel {
             (w - 1 - (samples_x - 1) * step) / 2,
             (h - 1 - (samples_y - 1) * step) / 2,
         );
-        let (hx, hy) = (w as f32 * 0.5 + 0.5, h as f32 * 0.5 + 0.5);
-        let (cx, cy) = ((w as f32 - 1.0) * 0.5, (h as f32 - 1.0) * 0.5);
+        let ((cx, hx), (cy, hy)) = kernel_axes(w, h);
         let mut weights = Vec::with_capacity((samples_x * samples_y) as usize);
         for j in 0..samples_y {
             for i in 0..samples_x {
@@ -715,8 +714,7 @@ impl LatticeBins {
         if n == 0 || rb <= ra {
             return (0.0, 0.0);
         }
-        let (cx, hx) = ((w as f32 - 1.0) * 0.5, w as f32 * 0.5 + 0.5);
-        let (cy, hy) = ((h as f32 - 1.0) * 0.5, h as f32 * 0.5 + 0.5);
+        let ((cx, hx), (cy, hy)) = kernel_axes(self.window.0, self.window.1);
         let dx2 = &mut self.dx2[..n];
         for (i, d) in dx2.iter_mut().enumerate() {
             let dx = ((ca + i as i64) * s - x0 as i64) as f32 - cx;
@@ -763,8 +761,7 @@ impl LatticeBins {
     fn kernel_sum(&self, x0: i32, y0: i32) -> f32 {
         let s = self.step as i64;
         let (w, h) = (self.window.0 as i64, self.window.1 as i64);
-        let (cx, hx) = ((w as f32 - 1.0) * 0.5, w as f32 * 0.5 + 0.5);
-        let (cy, hy) = ((h as f32 - 1.0) * 0.5, h as f32 * 0.5 + 0.5);
+        let ((cx, hx), (cy, hy)) = kernel_axes(self.window.0, self.window.1);
         let (x0, y0) = (x0 as i64, y0 as i64);
         let mut sum = 0.0f32;
         for r in div_ceil(y0, s)..div_ceil(y0 + h, s) {
@@ -777,6 +774,15 @@ impl LatticeBins {
         }
         sum
     }
+}
+
+/// The Epanechnikov kernel's centre and radius along each axis of a `w ×
+/// h` window, `((cx, rx), (cy, ry))`: the window's pixel `(i, j)` lies at
+/// `((i − cx)/rx, (j − cy)/ry)` in the unit disc's terms, and weighs
+/// `1 − ` its squared distance.
+fn kernel_axes(w: u32, h: u32) -> ((f32, f32), (f32, f32)) {
+    let axis = |n: u32| ((n as f32 - 1.0) * 0.5, n as f32 * 0.5 + 0.5);
+    (axis(w), axis(h))
 }
 
 /// `⌈a / b⌉` for `b > 0`.
