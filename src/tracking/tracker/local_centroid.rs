@@ -49,6 +49,17 @@ pub(super) const SCALE: f32 = 1.0;
 /// 11–40, 5 of 30 taken at 1.0, 2 at 0.5, 1 at 0.25 and with none).
 pub(super) const BLUR_REACH: f32 = 0.25;
 
+/// The window reaches along the move ([`BLUR_REACH`]) only from this side
+/// on, px. Its wider window takes in more of the rim of mixed colours
+/// round the tape, a pixel or two wide at any size: against a 16-px tape
+/// (352×240) that costs more than the smear gains. Tune side, seeds 1–5,
+/// the rows at 352×240 (window 18 px) with the reach and without:
+/// `scribble/clean` 0.12 / 0.10, `scribble/jpeg` 0.76 / 0.73,
+/// `scribble/drift` 0.22 / 0.21, `margins/distractor` 0.30 / 0.19 px, and
+/// the pointer evaluation's tune side (352×240) had a false dwell click;
+/// at 640×480 (window 34 px) and 1280×720 (50 px) every clean row gains.
+pub(super) const REACH_FROM_SIDE: u32 = 24;
+
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
 
@@ -100,6 +111,9 @@ pub(super) struct LocalCentroid {
     weight: Box<[u8; COLOURS]>,
     /// Half the centroid window's size, px.
     half: Vec2,
+    /// How far the window reaches along a move, as a share of `half`:
+    /// [`BLUR_REACH`] from [`REACH_FROM_SIDE`] on, else 0.
+    reach: f32,
     /// The weights of the pixels of one box of the frame being refined.
     cache: WeightCache,
 }
@@ -149,15 +163,23 @@ impl LocalCentroid {
             }
         }
         let half = 0.5 * SCALE * Vec2::new(window.width as f32, window.height as f32);
+        let reach = if window.width.min(window.height) >= REACH_FROM_SIDE {
+            BLUR_REACH
+        } else {
+            0.0
+        };
         // The most pixels a window holds on a side (reaching along a move),
         // and the margin round it.
-        let reach = 1.0 + BLUR_REACH;
-        let (cw, ch) = (2.0 * reach * half.x + 1.0, 2.0 * reach * half.y + 1.0);
+        let (cw, ch) = (
+            (2.0 + 2.0 * reach) * half.x + 1.0,
+            (2.0 + 2.0 * reach) * half.y + 1.0,
+        );
         let margin = CACHE_MARGIN + window.width.max(window.height) / 16;
         let side = |n: f32| n as usize + 2 * margin as usize;
         LocalCentroid {
             weight,
             half,
+            reach,
             cache: WeightCache {
                 weights: vec![0; side(cw) * side(ch)],
                 margin,
@@ -177,7 +199,8 @@ impl LocalCentroid {
     /// `start` moved to the marker's colour centroid in the window around
     /// it, then again around the new centre, `iterations` times at most
     /// (fewer once a step moves less than 0.01 px). The window reaches
-    /// further along `motion`, this frame's move ([`BLUR_REACH`]). `None`
+    /// further along `motion`, this frame's move ([`BLUR_REACH`], from
+    /// [`REACH_FROM_SIDE`] on). `None`
     /// when a window holds no marker colour at all, or lies wholly outside
     /// the frame.
     pub(super) fn refine(
@@ -189,7 +212,7 @@ impl LocalCentroid {
     ) -> Option<Vec2> {
         // A new frame: nothing cached.
         self.cache.x1 = self.cache.x0;
-        let half = self.half + (0.5 * motion.abs()).min(BLUR_REACH * self.half);
+        let half = self.half + (0.5 * motion.abs()).min(self.reach * self.half);
         let mut c = start;
         for _ in 0..iterations {
             let next = self.centroid(frame, c, half)?;
@@ -416,11 +439,11 @@ mod tests {
         }
     }
 
-    /// The disc of [`frame`] smeared along x over `length` px about
-    /// `(cx, cy)`, as a motion-blurred exposure: each pixel the mean of the
-    /// disc at 16 positions along the move (no finger: the smear alone).
-    fn smeared(cx: f32, cy: f32, r: f32, length: f32) -> Vec<u8> {
-        let (w, h) = (96u32, 64u32);
+    /// A `w × h` frame of desk with the disc of radius `r` about
+    /// `(cx, cy)` smeared along x over `length` px, as a motion-blurred
+    /// exposure: each pixel the mean of the disc at 16 positions along the
+    /// move (no finger: the smear alone; `length` 0 is the sharp disc).
+    fn smeared(w: u32, h: u32, (cx, cy): (f32, f32), r: f32, length: f32) -> Vec<u8> {
         let mut px = Vec::with_capacity((w * h * 4) as usize);
         for y in 0..h {
             for x in 0..w {
@@ -439,23 +462,34 @@ mod tests {
 
     #[test]
     fn on_a_motion_blurred_smear_the_window_reaching_along_the_move_finds_its_middle() {
-        let (mut c, _) = centroid_for(40.0, 30.0);
-        // The disc (16 px across, the window 18) smeared over 30 px, a
-        // smear 46 px long; the estimate starts 3 px along the move from
-        // its middle. A window of the tape's size stays 1.2 px off, one
-        // reaching along the move comes within 0.3.
-        let (tx, ty) = (46.0f32, 30.0f32);
-        let px = smeared(tx, ty, 8.0, 30.0);
-        let f = Frame::new(&px, 96, 64).unwrap();
-        let start = Vec2::new(tx + 3.0, ty);
+        // A tape 26 px across (the window 28), and the same tape smeared
+        // over 50 px, a smear 76 px long; the estimate starts 5 px along
+        // the move from its middle. In three iterations a window of the
+        // tape's size comes back 2 px of the 5 (3.1 px off), one reaching
+        // along the move 4 (1.1 px off).
+        let (w, h, tip) = (160u32, 64u32, (80.0f32, 32.0f32));
+        let sharp = smeared(w, h, tip, 13.0, 0.0);
+        let first = Frame::new(&sharp, w, h).unwrap();
+        let bins = BinMap::new(ColorConfig::default()).unwrap();
+        let window = Rect::centered(tip.0, tip.1, 28, 28);
+        let h0 = Histogram::of_window(&first, window.x, window.y, &Kernel::new(28, 28), &bins);
+        let reference = Reference::new(h0.bins().to_vec()).unwrap();
+        let mut c = LocalCentroid::new(&first, window, &reference, &bins);
+        assert_eq!(c.reach, BLUR_REACH);
+        let px = smeared(w, h, tip, 13.0, 50.0);
+        let f = Frame::new(&px, w, h).unwrap();
+        let start = Vec2::new(tip.0 + 5.0, tip.1);
         let still = c.refine(&f, start, 3, Vec2::ZERO).unwrap();
-        let moving = c.refine(&f, start, 3, Vec2::new(30.0, 0.0)).unwrap();
-        let (e_still, e_moving) = ((still.x - tx).abs(), (moving.x - tx).abs());
+        let moving = c.refine(&f, start, 3, Vec2::new(50.0, 0.0)).unwrap();
+        let (e_still, e_moving) = ((still.x - tip.0).abs(), (moving.x - tip.0).abs());
         assert!(
-            e_moving < 0.3 && e_still > 1.0,
+            e_moving < 0.5 * e_still && e_still > 1.5,
             "{e_moving} px against {e_still}"
         );
-        assert!((moving.y - ty).abs() < 0.1, "{moving}");
+        assert!((moving.y - tip.1).abs() < 0.1, "{moving}");
+        // A window below REACH_FROM_SIDE does not reach: a small tape's rim
+        // weighs more than its smear.
+        assert_eq!(centroid_for(40.0, 30.0).0.reach, 0.0);
     }
 
     #[test]
