@@ -160,7 +160,11 @@ test('defaults: dwell is on, and a dwell on a button sends the whole mouse seque
     const moves = (await page.evaluate((m) => events(m), mark)).filter((e) => /move$/.test(e.type));
     assert.deepEqual(pick(moves[0], ['type', 'target', 'button', 'buttons', 'pointerType', 'isPrimary', 'fm']), { type: 'pointermove', target: 'b', button: -1, buttons: 0, pointerType: 'mouse', isPrimary: true, fm: true });
     assert.deepEqual(pick(moves[1], ['type', 'target', 'button', 'buttons', 'fm']), { type: 'mousemove', target: 'b', button: 0, buttons: 0, fm: true });
-    assert.equal(moves[0].x, Math.fround(CENTRE.x + 30));
+    // At the recentred point, its fraction kept (a float32), give or take
+    // the still tip's refined estimate, which the refinement's reach along
+    // the move leaves a few 10⁻⁵ page px from frame to frame.
+    assert.ok(Math.abs(moves[0].x - Math.fround(CENTRE.x + 30)) < 1e-3, `${moves[0].x}`);
+    assert.ok(Math.abs(moves[0].x - Math.round(moves[0].x)) > 0.4, `${moves[0].x} keeps its fraction`);
     // Leaving: the cursor goes off the button onto the page.
     const left = await page.evaluate(() => mark());
     await page.evaluate(() => fm.pointer.recenter(20, 20));
