@@ -162,8 +162,10 @@ test('defaults: dwell is on, and a dwell on a button sends the whole mouse seque
     assert.deepEqual(pick(moves[1], ['type', 'target', 'button', 'buttons', 'fm']), { type: 'mousemove', target: 'b', button: 0, buttons: 0, fm: true });
     // At the recentred point, its fraction kept (a float32), give or take
     // the still tip's refined estimate, which the refinement's reach along
-    // the move leaves a few 10⁻⁵ page px from frame to frame.
-    assert.ok(Math.abs(moves[0].x - Math.fround(CENTRE.x + 30)) < 1e-3, `${moves[0].x}`);
+    // the move leaves 10⁻⁵–10⁻³ page px from frame to frame (seen in CI up
+    // to 0.0017); the refinement stops within 0.01 camera px of its fixed
+    // point (`SETTLED`), about 0.04 page px at this gain.
+    assert.ok(Math.abs(moves[0].x - Math.fround(CENTRE.x + 30)) < 0.1, `${moves[0].x}`);
     assert.ok(Math.abs(moves[0].x - Math.round(moves[0].x)) > 0.4, `${moves[0].x} keeps its fraction`);
     // Leaving: the cursor goes off the button onto the page.
     const left = await page.evaluate(() => mark());
