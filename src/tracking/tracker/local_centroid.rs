@@ -32,7 +32,7 @@ const COLOURS: usize = 1 << 15;
 /// / 0.40 / 1.25; 2.0 → 0.42 / 0.44 / 0.71 / 1.39.
 pub(super) const SCALE: f32 = 1.0;
 
-/// Along the last frame's move (the tracker's last velocity), the centroid
+/// Along this frame's move (the unrefined estimate's from the last), the centroid
 /// window reaches further by half the move on each side, by at most this
 /// share of its half-size. Motion
 /// blur smears the tip over its size plus the move (for an exposure of a
@@ -200,7 +200,7 @@ impl LocalCentroid {
     /// `start` moved to the marker's colour centroid in the window around
     /// it, then again around the new centre, `iterations` times at most
     /// (fewer once a step moves less than 0.01 px). The window reaches
-    /// further along `motion`, the last frame's move ([`BLUR_REACH`], from
+    /// further along `motion`, this frame's move ([`BLUR_REACH`], from
     /// [`REACH_FROM_SIDE`] on). `None`
     /// when a window holds no marker colour at all, or lies wholly outside
     /// the frame.

@@ -528,8 +528,8 @@ impl Tracker {
     /// ([`TrackerConfig::refine`] iterations), and the particles move with
     /// it, so that the prior and the next frame start from the refined
     /// position. A window with no marker colour keeps the estimate. Along
-    /// the last frame's move (the last estimate's velocity), the window
-    /// reaches further, over the motion-blurred smear
+    /// this frame's move (the unrefined estimate's from the last), the
+    /// window reaches further, over the motion-blurred smear
     /// ([`local_centroid::BLUR_REACH`]). Where the frame's border cuts the
     /// window, the centroid is that of the part
     /// in view, and the estimate moves on across the border to the centre
