@@ -920,6 +920,15 @@ export class FingerMouse extends EventTarget {
     else if (!hold && p.paused) p.resume();
   }
 
+  /**
+   * After a gap (a hidden page, a reopened camera): the Worker may have moved
+   * its pointer on a frame it tracked before it heard of the gap, whose state
+   * the page dropped. The cursor goes on from where the page last showed it.
+   */
+  #goOnFromShown() {
+    if (this.#worker && this.#shown) this.#pointer.recenter(this.#shown.x, this.#shown.y);
+  }
+
   /** Plays the video and waits for its size to be known. */
   async #playing() {
     const v = this.#video;
@@ -1006,6 +1015,7 @@ export class FingerMouse extends EventTarget {
     const detail = { attempt: r.attempt, attempts: r.attempts };
     r.succeeded();
     this.#retrying = false;
+    this.#goOnFromShown();
     this.#syncPointer();
     this.#fpsFrames = 0;
     this.#fpsSince = performance.now();
@@ -1026,10 +1036,7 @@ export class FingerMouse extends EventTarget {
     const hidden = document.visibilityState === 'hidden';
     if (this.#stopped || hidden === this.#hidden) return;
     this.#hidden = hidden;
-    // The Worker may have moved its pointer on a frame it tracked before it
-    // heard of the hiding, whose state the page dropped: the cursor goes on
-    // from where the page last showed it.
-    if (!hidden && this.#worker && this.#shown) this.#pointer.recenter(this.#shown.x, this.#shown.y);
+    if (!hidden) this.#goOnFromShown();
     this.#syncPointer();
     this.#worker?.hidden(hidden);
     if (hidden) {

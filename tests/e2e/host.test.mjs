@@ -338,7 +338,12 @@ test('the click window: right click, double click and drag chosen by dwelling on
     const from = await page.evaluate(() => mark());
     const release = await gesture(700, 450);
     assert.equal(release.c.action, 'release');
-    const moves = (await page.evaluate((m) => events(m), from)).filter((e) => /move$/.test(e.type));
+    // Up to the release: the still tip's estimate may move the cursor a
+    // hair after it, with no button held (buttons 0), as a mouse would.
+    const sinceMark = await page.evaluate((m) => events(m), from);
+    const up = sinceMark.findIndex((e) => e.type === 'pointerup');
+    assert.ok(up > 0, 'the release sent a pointerup');
+    const moves = sinceMark.slice(0, up).filter((e) => /move$/.test(e.type));
     assert.ok(moves.length >= 2 && moves.every((e) => e.buttons === 1), moves.map(fields).join(' '));
     // Released on B: the click goes to the nearest common ancestor of A and B.
     assert.deepEqual(release.ev.map(fields), ['pointerup:b:0:0:0', 'mouseup:b:0:0:1', 'click:zone:0:0:1']);
