@@ -21,7 +21,6 @@ use finger_mouse::{
     PointerConfig, Tracker, TrackerConfig,
 };
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
@@ -45,13 +44,16 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// The count is the process's: one test at a time counts (the test harness
-/// runs tests on threads of their own).
-static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
-
+/// One test, so that the harness (which allocates when it reports a test
+/// done) runs nothing meanwhile: with two, the second counted the first's
+/// report now and then.
 #[test]
+fn tracking_allocates_nothing_per_frame() {
+    tracking_a_clip_allocates_nothing_per_frame();
+    tracking_two_markers_and_their_gestures_allocates_nothing_per_frame();
+}
+
 fn tracking_a_clip_allocates_nothing_per_frame() {
-    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     // The jump and the exit/re-entry make the default tracker search; the
     // fast blur makes it centre on smears.
     for (scene, method) in [
@@ -117,9 +119,7 @@ fn tracking_a_clip_allocates_nothing_per_frame() {
     }
 }
 
-#[test]
 fn tracking_two_markers_and_their_gestures_allocates_nothing_per_frame() {
-    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     // Both boxes given, one marker hiding the other; the thumb found by its
     // colour (looked for every few frames until seen), once with a
     // look-alike of it on the desk.

@@ -95,10 +95,16 @@ pub fn run_scene(scene: &Scene, configs: &[TrackerConfig], seed: u64) -> Result<
 /// Finds the recovery events of a scene from its truth, frame by frame: a
 /// re-entry of the tape, or a jump of more than [`JUMP_PX`] after a step of
 /// less than a quarter of that (so that one fast stretch is one event).
+/// The first step after a re-entry is no jump: the step into the re-entry
+/// is unknown, and a tip that comes back moving would otherwise start a
+/// second event on the next frame, counting the re-entry as never
+/// recovered whenever its first frame was not already within
+/// [`RECOVERED_PX`].
 struct RecoveryEvents {
     /// The previous frame's truth.
     truth: Option<(f32, f32)>,
-    /// The truth's step into the previous frame, px (0 when out of view).
+    /// The truth's step into the previous frame, px (0 when out of view,
+    /// infinite into a re-entry: unknown).
     step: f32,
 }
 
@@ -119,7 +125,11 @@ impl RecoveryEvents {
             (Some(_), Some(_)) => step > JUMP_PX && self.step < JUMP_PX / 4.0,
             _ => false,
         };
-        self.step = step;
+        self.step = if self.truth.is_none() && truth.is_some() {
+            f32::INFINITY
+        } else {
+            step
+        };
         self.truth = truth;
         event
     }
@@ -313,4 +323,27 @@ pub fn evaluate_with(
         }
     }
     Ok(per_config.iter().map(|r| summarize(r)).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_re_entry_is_one_event_and_a_jump_from_rest_another() {
+        let mut e = RecoveryEvents::new(Some((10.0, 10.0)));
+        // Resting, then out of view, then back moving 25 px a frame.
+        assert!(!e.next(Some((10.0, 10.0))));
+        assert!(!e.next(None));
+        assert!(e.next(Some((50.0, 10.0))));
+        assert!(
+            !e.next(Some((75.0, 10.0))),
+            "the step after a re-entry is no jump"
+        );
+        assert!(!e.next(Some((100.0, 10.0))));
+        // At rest, then a jump of 30 px: an event; moving on fast: none.
+        assert!(!e.next(Some((100.0, 10.0))));
+        assert!(e.next(Some((130.0, 10.0))));
+        assert!(!e.next(Some((160.0, 10.0))));
+    }
 }

@@ -12,13 +12,17 @@
 //! `scribble/jpeg` at 1280×720 showed it: the error grew with speed, along
 //! the finger, from 1.0 px below 20 px/frame to 2.5–3 px above.
 //!
-//! Unmixing weighs both rims alike: a colour on the segment between the
-//! tape's mean colour and one of its surroundings' weighs by where it lies
-//! on it, the share of the tape in the pixel.
+//! Unmixing weighs both rims alike: a colour that is a mixture of the
+//! tape's mean colour with its surroundings' weighs by the share of the tape
+//! in the pixel. Under motion blur a pixel behind the moving tip mixes all
+//! three (tape, skin and desk), and a change of light scales them: a colour
+//! that is a mixture of the three at a brightness within
+//! [`BRIGHTNESS_RANGE`] of the first frame's is unmixed between them; any
+//! other falls back to the segment between the tape and one surrounding.
 
 use crate::frame::{Frame, Rect};
 use crate::tracking::marker_finder::is_skin;
-use glam::Vec3;
+use glam::{Mat3, Vec3};
 
 /// A colour further than this from both segments (RGB units, 0–255) is no
 /// mixture of the tape with one of its surroundings (the tape's shading and
@@ -38,6 +42,26 @@ const NOISE_SHARE: f32 = 0.3;
 /// by its bin; the tape's mean colour is theirs.
 const MARKER_WEIGHT: u8 = 200;
 
+/// A colour is unmixed between tape, skin and desk together when it is
+/// their mixture at a brightness this close to the first frame's (the
+/// three shares sum to 1 ± this): the smear behind a moving tip mixes all
+/// three, which lies off both segments. Chosen on the tune side (seeds 1–5,
+/// mean px of the 18 rows; `scribble/jpeg`, `margins/jpeg` at 1280×720):
+/// segments only 0.55 (1.14, 1.79); ± 0.2 0.48 (0.93, 1.45); **± 0.3 0.46
+/// (0.87, 1.41)**; ± 0.4 0.47 (0.90, 1.42), where dark pixels' mixtures
+/// begin to weigh (`scribble/clean` 0.21 → 0.25 px at 1280×720). Measured
+/// and not taken (tune side): a wider band off the segments (25 RGB units:
+/// 0.51, `drift` at 1280×720 0.46 → 0.68 px), the band only on frames that
+/// move (0.52), unmixing in chromaticity (0.59: `scribble/clean` 0.21 →
+/// 0.62 px, dark pixels' chromaticity is noise), and the three colours as
+/// an affine mixture without brightness (0.50 at a 25-unit band; `drift`
+/// 0.57 px).
+const BRIGHTNESS_RANGE: f32 = 0.3;
+
+/// How far below 0 a share of the three may be and still count as a
+/// mixture of them, as a share of the brightness (noise round the rims).
+const SHARE_SLACK: f32 = 0.05;
+
 /// The marker's mean colour and its surroundings' (skin; the rest), as the
 /// first frame shows them.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,6 +69,10 @@ pub(super) struct TapeShare {
     tape: Vec3,
     skin: Option<Vec3>,
     desk: Option<Vec3>,
+    /// The colour → (tape, skin, desk) shares map: the inverse of the
+    /// matrix whose columns are the three colours, when both surroundings
+    /// are known and the three are not nearly coplanar with black.
+    unmix: Option<Mat3>,
 }
 
 /// Sums of RGB and a count.
@@ -98,18 +126,46 @@ impl TapeShare {
                 }
             }
         }
+        let tape = tape.get()?;
+        let (skin, desk) = (skin.get(), desk.get());
+        let unmix = skin.zip(desk).and_then(|(skin, desk)| {
+            let m = Mat3::from_cols(tape, skin, desk);
+            let scale = tape.length() * skin.length() * desk.length();
+            (m.determinant().abs() > 1e-3 * scale).then(|| m.inverse())
+        });
         Some(TapeShare {
-            tape: tape.get()?,
-            skin: skin.get(),
-            desk: desk.get(),
+            tape,
+            skin,
+            desk,
+            unmix,
         })
     }
 
-    /// The weight (0–255) of colour `c`: its share of the tape on the
-    /// nearer of the segments from the tape's colour to the surroundings',
-    /// shares below [`NOISE_SHARE`] weighing nothing; `None` for a colour
-    /// further than [`OFF_SEGMENT`] from both.
+    /// The tape's share in `c` as a mixture of tape, skin and desk at a
+    /// brightness within [`BRIGHTNESS_RANGE`] of theirs; `None` when `c` is
+    /// no such mixture.
+    fn share_of_three(&self, c: Vec3) -> Option<f32> {
+        let shares = self.unmix? * c;
+        let brightness = shares.x + shares.y + shares.z;
+        let slack = -SHARE_SLACK * brightness;
+        ((brightness - 1.0).abs() <= BRIGHTNESS_RANGE && shares.min_element() >= slack)
+            .then(|| (shares.x / brightness).clamp(0.0, 1.0))
+    }
+
+    /// The weight (0–255) of colour `c`: its share of the tape as a mixture
+    /// of tape, skin and desk ([`BRIGHTNESS_RANGE`]), else on the nearer of
+    /// the segments from the tape's colour to the surroundings', shares
+    /// below [`NOISE_SHARE`] weighing nothing; `None` for a colour that is
+    /// no mixture of the three and further than [`OFF_SEGMENT`] from both
+    /// segments.
     pub(super) fn weight(&self, c: Vec3) -> Option<u8> {
+        let stretch = |share: f32| {
+            let stretched = ((share - NOISE_SHARE) / (1.0 - NOISE_SHARE)).clamp(0.0, 1.0);
+            (255.0 * stretched) as u8
+        };
+        if let Some(share) = self.share_of_three(c) {
+            return Some(stretch(share));
+        }
         let mut nearest: Option<(f32, f32)> = None;
         for around in [self.skin, self.desk].into_iter().flatten() {
             let along = self.tape - around;
@@ -124,10 +180,7 @@ impl TapeShare {
             }
         }
         let (off, share) = nearest?;
-        (off < OFF_SEGMENT).then(|| {
-            let stretched = ((share - NOISE_SHARE) / (1.0 - NOISE_SHARE)).clamp(0.0, 1.0);
-            (255.0 * stretched) as u8
-        })
+        (off < OFF_SEGMENT).then(|| stretch(share))
     }
 }
 
@@ -196,6 +249,39 @@ mod tests {
         // The tape's highlight, and a dark green.
         assert_eq!(s.weight(Vec3::new(235.0, 150.0, 150.0)), None);
         assert_eq!(s.weight(Vec3::new(20.0, 90.0, 30.0)), None);
+    }
+
+    #[test]
+    fn a_mixture_of_all_three_weighs_by_the_tape_share_at_a_changed_light() {
+        let s = share();
+        // Behind a moving tip: half tape, a quarter skin, a quarter desk.
+        let three = 0.5 * v(TAPE) + 0.25 * v(SKIN) + 0.25 * v(DESK);
+        // Either segment alone misjudges its share by far (as tape and skin
+        // 15, as tape and desk 108).
+        let no_desk = TapeShare {
+            desk: None,
+            unmix: None,
+            ..s
+        };
+        let no_skin = TapeShare {
+            skin: None,
+            unmix: None,
+            ..s
+        };
+        for segment in [no_desk, no_skin] {
+            let w = segment.weight(three);
+            assert!(w.is_none_or(|w| w.abs_diff(72) > 30), "{w:?}");
+        }
+        // (0.5 − 0.3) / 0.7 of 255, as a half mixture on one rim.
+        assert_eq!(s.weight(three), Some(72));
+        // The same under a light 20 % dimmer, or brighter.
+        assert_eq!(s.weight(0.8 * three), Some(72));
+        assert_eq!(s.weight(1.2 * three), Some(72));
+        // Twice as dim is beyond BRIGHTNESS_RANGE: no mixture of the three,
+        // and off both segments.
+        assert_eq!(s.weight(0.5 * three), None);
+        // The tape itself, dimmed: all tape.
+        assert_eq!(s.weight(0.8 * v(TAPE)), Some(255));
     }
 
     #[test]
