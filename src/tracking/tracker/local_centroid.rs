@@ -32,11 +32,11 @@ const COLOURS: usize = 1 << 15;
 /// / 0.40 / 1.25; 2.0 → 0.42 / 0.44 / 0.71 / 1.39.
 pub(super) const SCALE: f32 = 1.0;
 
-/// Along this frame's move (the unrefined estimate's from the last), the centroid
-/// window reaches further by half the move on each side, by at most this
-/// share of its half-size. Motion
-/// blur smears the tip over its size plus the move (for an exposure of a
-/// whole frame interval), and on a smear longer than the window every
+/// Along this frame's move (the unrefined estimate's from the last), the
+/// centroid window reaches further by half the move on each side, by at
+/// most this share of its half-size. Motion blur smears the tip over its
+/// size plus the move (for an exposure of a whole frame interval), and on
+/// a smear longer than the window every
 /// position along it is a centroid of the window round it: the estimate
 /// wanders along the motion (on the tune side's `scribble/jpeg` at
 /// 1280×720, above 10 px/frame, 1.9–3.1 px RMS along the motion against
@@ -349,13 +349,20 @@ mod tests {
 
     fn centroid_for(cx: f32, cy: f32) -> (LocalCentroid, BinMap) {
         let px = frame(cx, cy, 8.0);
-        let f = Frame::new(&px, 96, 64).unwrap();
+        centroid_on(
+            &Frame::new(&px, 96, 64).unwrap(),
+            Rect::centered(cx, cy, 18, 18),
+        )
+    }
+
+    /// The refinement started on `first` with the marker in `window`, its
+    /// reference the window's histogram.
+    fn centroid_on(first: &Frame, window: Rect) -> (LocalCentroid, BinMap) {
         let bins = BinMap::new(ColorConfig::default()).unwrap();
-        let window = Rect::centered(cx, cy, 18, 18);
-        let kernel = Kernel::new(18, 18);
-        let h0 = Histogram::of_window(&f, window.x, window.y, &kernel, &bins);
+        let kernel = Kernel::new(window.width, window.height);
+        let h0 = Histogram::of_window(first, window.x, window.y, &kernel, &bins);
         let reference = Reference::new(h0.bins().to_vec()).unwrap();
-        (LocalCentroid::new(&f, window, &reference, &bins), bins)
+        (LocalCentroid::new(first, window, &reference, &bins), bins)
     }
 
     #[test]
@@ -471,11 +478,7 @@ mod tests {
         let (w, h, tip) = (160u32, 64u32, (80.0f32, 32.0f32));
         let sharp = smeared(w, h, tip, 13.0, 0.0);
         let first = Frame::new(&sharp, w, h).unwrap();
-        let bins = BinMap::new(ColorConfig::default()).unwrap();
-        let window = Rect::centered(tip.0, tip.1, 28, 28);
-        let h0 = Histogram::of_window(&first, window.x, window.y, &Kernel::new(28, 28), &bins);
-        let reference = Reference::new(h0.bins().to_vec()).unwrap();
-        let mut c = LocalCentroid::new(&first, window, &reference, &bins);
+        let (mut c, _) = centroid_on(&first, Rect::centered(tip.0, tip.1, 28, 28));
         assert_eq!(c.reach, BLUR_REACH);
         let px = smeared(w, h, tip, 13.0, 50.0);
         let f = Frame::new(&px, w, h).unwrap();
