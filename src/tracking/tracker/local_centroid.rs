@@ -50,6 +50,26 @@ pub(super) const SCALE: f32 = 1.0;
 /// 11–40, 5 of 30 taken at 1.0, 2 at 0.5, 1 at 0.25 and with none).
 pub(super) const BLUR_REACH: f32 = 0.25;
 
+/// A move longer than this many window sides is a sweep, its streak
+/// several windows long: the window then reaches over the whole move
+/// (half of it on each side), at any size. With [`BLUR_REACH`]'s cap the
+/// centroid of a window on the streak lies anywhere along it (the report
+/// side's `edge/jpeg` at 1280×720, seeds 101–110, the sweeps at 100–160
+/// px/frame: 4.9 px behind the tip along the motion on average, 10.3 px
+/// RMS). Chosen on the tune side (seeds 1–5, mean px / % off of
+/// `margins/jpeg` at 352×240 / 640×480 / 1280×720): without it 0.70 / 0.3,
+/// 0.96 / 0.5, 1.28 / 1.1; from 1 side 0.65 / 0.2, 0.92 / 0.2, 1.16 / 0.4
+/// (`margins/clean` at 352×240 0.14 → 0.17 px, `scribble/jpeg` +0.01); from
+/// 2 sides 0.67 / 0.2, 0.90 / 0.2, 1.17 / 0.3, every other row as without.
+pub(super) const WHOLE_MOVE_FROM: f32 = 2.0;
+
+/// A move longer than this many window sides is a jump, not a sweep (the
+/// tip found elsewhere after a loss, the marker's track started again):
+/// the window reaches as for a short move. The tune side's fastest sweeps
+/// (`margins/jpeg`, seeds 1–5) move 3.3–3.6 window sides a frame at every
+/// size.
+pub(super) const WHOLE_MOVE_TO: f32 = 5.0;
+
 /// The window reaches along the move ([`BLUR_REACH`]) only from this side
 /// on, px. Its wider window takes in more of the rim of mixed colours
 /// round the tape, a pixel or two wide at any size: against a 16-px tape
@@ -169,12 +189,11 @@ impl LocalCentroid {
         } else {
             0.0
         };
-        // The most pixels a window holds on a side (reaching along a move),
-        // and the margin round it.
-        let (cw, ch) = (
-            (2.0 + 2.0 * reach) * half.x + 1.0,
-            (2.0 + 2.0 * reach) * half.y + 1.0,
-        );
+        // The most pixels a window holds on a side (reaching over a
+        // sweep's whole move, at most WHOLE_MOVE_TO sides), and the margin
+        // round it.
+        let sweep = WHOLE_MOVE_TO * (half.x + half.y);
+        let (cw, ch) = (2.0 * half.x + sweep + 1.0, 2.0 * half.y + sweep + 1.0);
         let margin = CACHE_MARGIN + window.width.max(window.height) / 16;
         let side = |n: f32| n as usize + 2 * margin as usize;
         LocalCentroid {
@@ -201,7 +220,8 @@ impl LocalCentroid {
     /// it, then again around the new centre, `iterations` times at most
     /// (fewer once a step moves less than 0.01 px). The window reaches
     /// further along `motion`, this frame's move ([`BLUR_REACH`], from
-    /// [`REACH_FROM_SIDE`] on). `None`
+    /// [`REACH_FROM_SIDE`] on; over the whole move when it is a sweep, of
+    /// [`WHOLE_MOVE_FROM`] to [`WHOLE_MOVE_TO`] window sides). `None`
     /// when a window holds no marker colour at all, or lies wholly outside
     /// the frame.
     pub(super) fn refine(
@@ -213,7 +233,13 @@ impl LocalCentroid {
     ) -> Option<Vec2> {
         // A new frame: nothing cached.
         self.cache.x1 = self.cache.x0;
-        let half = self.half + (0.5 * motion.abs()).min(self.reach * self.half);
+        let side = self.half.x + self.half.y;
+        let sweep = (WHOLE_MOVE_FROM * side..=WHOLE_MOVE_TO * side).contains(&motion.length());
+        let half = if sweep {
+            self.half + 0.5 * motion.abs()
+        } else {
+            self.half + (0.5 * motion.abs()).min(self.reach * self.half)
+        };
         let mut c = start;
         for _ in 0..iterations {
             let next = self.centroid(frame, c, half)?;
@@ -494,6 +520,28 @@ mod tests {
         // A window below REACH_FROM_SIDE does not reach: a small tape's rim
         // weighs more than its smear.
         assert_eq!(centroid_for(40.0, 30.0).0.reach, 0.0);
+    }
+
+    #[test]
+    fn on_a_sweep_the_window_reaches_over_the_whole_move() {
+        // A tape 20 px across (the window 22, below REACH_FROM_SIDE), swept
+        // over 50 px: a move of more than two window sides, a streak 70 px
+        // long. Started 15 px ahead of its middle, a window reaching over
+        // the whole move finds the middle; one of the tape's size, on a
+        // streak about as dense all along, stays ahead.
+        let (w, h, tip) = (200u32, 48u32, (100.0f32, 24.0f32));
+        let sharp = smeared(w, h, tip, 10.0, 0.0);
+        let first = Frame::new(&sharp, w, h).unwrap();
+        let (mut c, _) = centroid_on(&first, Rect::centered(tip.0, tip.1, 22, 22));
+        assert_eq!(c.reach, 0.0);
+        let px = smeared(w, h, tip, 10.0, 50.0);
+        let f = Frame::new(&px, w, h).unwrap();
+        let start = Vec2::new(tip.0 + 15.0, tip.1);
+        let sweep = c.refine(&f, start, 3, Vec2::new(-50.0, 0.0)).unwrap();
+        assert!((sweep - Vec2::new(tip.0, tip.1)).length() < 0.5, "{sweep}");
+        // A move of less than WHOLE_MOVE_FROM sides does not reach.
+        let short = c.refine(&f, start, 3, Vec2::new(-40.0, 0.0)).unwrap();
+        assert!((short.x - tip.0).abs() > 5.0, "{short}");
     }
 
     #[test]

@@ -145,6 +145,13 @@ pub struct Tracker {
     /// that the next frame reads the whole frame (`region.rs`); true before
     /// the first frame.
     search_needed: bool,
+    /// Whether the track is on trial: re-acquired by a jump (or a streak)
+    /// at a ρ below [`search::CONFIRMED_ABOVE`], and no particle has matched
+    /// at that level since. On trial, the whole frame is searched every
+    /// frame, and a find at that level elsewhere takes the particles over
+    /// (`Tracker::reacquire`): a red object taken while the tip was out of
+    /// view gives way to the tip when it comes back.
+    on_trial: bool,
     /// The other marker's window, for this `track` only (`keep_out.rs`):
     /// always `None` outside a [`HandTracker`]'s call.
     ///
@@ -203,6 +210,7 @@ impl Tracker {
             },
             bounds: Rect::new(0, 0, first.width(), first.height()),
             search_needed: true,
+            on_trial: false,
             keep_out: None,
             config,
         })
@@ -321,7 +329,9 @@ impl Tracker {
             Some(filter) => {
                 self.predict(filter);
                 let best_rho = self.weigh(frame, filter);
-                self.search_needed = self.config.redetect && best_rho < self.config.search_below;
+                self.on_trial &= best_rho < self.confirmed_above();
+                self.search_needed =
+                    self.config.redetect && (best_rho < self.config.search_below || self.on_trial);
                 let reacquisition = self.reacquire(frame, filter, best_rho);
                 self.estimate(frame, filter, reacquisition)
             }
@@ -382,13 +392,19 @@ impl Tracker {
     /// they have left the tip ([`search::streak_takes_over`]); on the
     /// streak they follow it, and the centring on the smear (stage 4) does
     /// better.
+    ///
+    /// On trial (`on_trial`), the whole frame is searched whatever the
+    /// particles match, and a find that matches at least
+    /// [`search::CONFIRMED_ABOVE`] at least [`search::STREAK_AWAY`]
+    /// windows from them takes them over.
     fn reacquire(
         &mut self,
         frame: &Frame,
         filter: &mut ParticleFilter,
         best_rho: f32,
     ) -> Reacquisition {
-        if !(self.config.redetect && best_rho < self.config.search_below) {
+        let lost_them = best_rho < self.config.search_below;
+        if !(self.config.redetect && (lost_them || self.on_trial)) {
             return Reacquisition::None;
         }
         let Some(found) = self.search.reacquire(
@@ -409,6 +425,13 @@ impl Tracker {
         {
             return Reacquisition::None;
         }
+        let confirmed = found.at.rho >= self.confirmed_above();
+        // On trial, with the particles matching: only a find at the
+        // confirmed level, away from them, takes them over.
+        let away = length(found.at.position - filter.estimate());
+        if !lost_them && (!confirmed || away < search::STREAK_AWAY * self.color.window_reach()) {
+            return Reacquisition::None;
+        }
         let mut found = found.at;
         if streak {
             found.position = self
@@ -425,10 +448,17 @@ impl Tracker {
         self.weigh(frame, filter);
         let predicted = self.motion.predict(self.trajectory.as_slice());
         if length(found.position - predicted) > self.color.window_reach() {
+            self.on_trial = !confirmed;
             Reacquisition::Jump
         } else {
             Reacquisition::OnCourse
         }
+    }
+
+    /// ρ at which a track is no longer on trial ([`search::CONFIRMED_ABOVE`],
+    /// or `accept_above` if higher).
+    fn confirmed_above(&self) -> f32 {
+        search::CONFIRMED_ABOVE.max(self.config.accept_above)
     }
 
     /// Stage 4, estimate: the particles' weighted mean (eq. 3.14) and ρ

@@ -108,6 +108,15 @@ const STREAK_SKIN: f32 = 0.35;
 /// at 352×240 / 640×480 / 1280×720) and the pinch shows on all of them.
 const LONG_STREAK_RHO: f32 = 0.15;
 
+/// ρ at which a re-acquired track is no longer on trial, and at which a
+/// find takes the particles over from a track on trial (`Tracker::reacquire`):
+/// between what a red object near the tape's colour matches and what the
+/// tip matches at rest. On the tune side's `margins/distractor` and
+/// `scribble/distractor` (seeds 1–5, every size, the tracker's reference
+/// as it tracks) the distractor matched 0.82–0.92, the tip at rest
+/// 0.935–0.996 (5th percentile 0.946–0.979).
+pub(super) const CONFIRMED_ABOVE: f32 = 0.93;
+
 /// Iterations of the streak's centroid.
 const STREAK_ITERATIONS: usize = 3;
 

@@ -501,6 +501,7 @@ fn refine_off_or_nothing_of_the_marker_keeps_the_estimate() {
         position: Vec2::new(80.0, 60.0),
         rho: 0.9,
     };
+    t.trajectory = Trajectory::starting_at(far.position);
     assert_eq!(t.refine(&frame(&px), None, far), far);
 }
 
@@ -516,4 +517,83 @@ fn track_refines_with_the_defaults_and_not_as_published() {
     let r = refined.track(&frame(&px)).unwrap();
     assert!(!r.lost && (r.position() - truth).length() < 0.05, "{r:?}");
     assert!((p.position() - truth).length() > (r.position() - truth).length());
+}
+
+/// The desk with the marker's look-alike at (70, 50), skin around it, its
+/// right `pale` columns a paler red, and the marker itself, with skin, at
+/// `marker` if any.
+fn look_alike_and(pale: u32, marker: Option<(u32, u32)>) -> Vec<u8> {
+    let mut px = desk(SIZE, (70, 50), 12, true);
+    for y in 50..62 {
+        for x in 70 + 12 - pale..82 {
+            let i = ((y * SIZE.0 + x) * 4) as usize;
+            px[i..i + 3].copy_from_slice(&[200, 100, 100]);
+        }
+    }
+    if let Some((x0, y0)) = marker {
+        let m = desk(SIZE, (x0, y0), 12, true);
+        for y in y0 - 6..y0 + 18 {
+            for x in x0 - 6..x0 + 18 {
+                let i = ((y * SIZE.0 + x) * 4) as usize;
+                px[i..i + 3].copy_from_slice(&m[i..i + 3]);
+            }
+        }
+    }
+    px
+}
+
+#[test]
+fn a_look_alike_taken_while_the_tip_was_away_gives_way_to_the_tip() {
+    let mut t = tracker(TrackerConfig::default());
+    // The tip leaves; its look-alike, matching between `accept_above` and
+    // the confirmed level, is taken.
+    let alone = look_alike_and(5, None);
+    let rho = t.rho_at(&frame(&alone), 76.0, 56.0);
+    assert!(
+        (TrackerConfig::default().accept_above..search::CONFIRMED_ABOVE).contains(&rho),
+        "{rho}"
+    );
+    let e = t.track(&frame(&alone)).unwrap();
+    assert!(
+        (e.position() - Vec2::new(76.0, 56.0)).length() < 2.0,
+        "{e:?}"
+    );
+    assert!(t.on_trial, "{e:?} {rho}");
+    // Held on trial while only the look-alike is in view.
+    for _ in 0..3 {
+        t.track(&frame(&alone)).unwrap();
+        assert!(t.on_trial && t.search_needed);
+    }
+    // The tip comes back elsewhere: the track goes to it, and is confirmed.
+    let both = look_alike_and(5, Some((20, 40)));
+    let e = t.track(&frame(&both)).unwrap();
+    assert!(
+        (e.position() - Vec2::new(26.0, 46.0)).length() < 1.0,
+        "{e:?}"
+    );
+    assert!(e.reacquired);
+    t.track(&frame(&both)).unwrap();
+    assert!(!t.on_trial);
+    // A confirmed track stays on the tip, and searches no more.
+    let e = t.track(&frame(&both)).unwrap();
+    assert!(
+        (e.position() - Vec2::new(26.0, 46.0)).length() < 1.0,
+        "{e:?}"
+    );
+    assert!(!t.search_needed && !e.reacquired);
+}
+
+#[test]
+fn a_confirmed_track_is_not_taken_from_the_tip() {
+    // A look-alike far away matches less than the tip: the track, started on
+    // the tip, stays, and the frame is not searched.
+    let mut t = tracker(TrackerConfig::default());
+    let mut px = look_alike_and(5, None);
+    let tip = desk(SIZE, (10, 10), 12, true);
+    px[..(40 * SIZE.0 * 4) as usize].copy_from_slice(&tip[..(40 * SIZE.0 * 4) as usize]);
+    for _ in 0..5 {
+        let e = t.track(&frame(&px)).unwrap();
+        assert!((e.position() - centre(WINDOW)).length() < 1.0, "{e:?}");
+        assert!(!t.on_trial && !t.search_needed);
+    }
 }
