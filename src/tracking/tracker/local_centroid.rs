@@ -494,6 +494,22 @@ mod tests {
         px
     }
 
+    /// A `w`×`h` frame with a tape of radius `r` at `tip`: the refinement
+    /// started on it, its window `side` px, and the same tape smeared over
+    /// `length` px along x.
+    fn started_and_smeared(
+        (w, h): (u32, u32),
+        tip: (f32, f32),
+        r: f32,
+        side: u32,
+        length: f32,
+    ) -> (LocalCentroid, Vec<u8>) {
+        let sharp = smeared(w, h, tip, r, 0.0);
+        let first = Frame::new(&sharp, w, h).unwrap();
+        let (c, _) = centroid_on(&first, Rect::centered(tip.0, tip.1, side, side));
+        (c, smeared(w, h, tip, r, length))
+    }
+
     #[test]
     fn on_a_motion_blurred_smear_the_window_reaching_along_the_move_finds_its_middle() {
         // A tape 26 px across (the window 28), and the same tape smeared
@@ -502,11 +518,8 @@ mod tests {
         // tape's size comes back 2 px of the 5 (3.1 px off), one reaching
         // along the move 4 (1.1 px off).
         let (w, h, tip) = (160u32, 64u32, (80.0f32, 32.0f32));
-        let sharp = smeared(w, h, tip, 13.0, 0.0);
-        let first = Frame::new(&sharp, w, h).unwrap();
-        let (mut c, _) = centroid_on(&first, Rect::centered(tip.0, tip.1, 28, 28));
+        let (mut c, px) = started_and_smeared((w, h), tip, 13.0, 28, 50.0);
         assert_eq!(c.reach, BLUR_REACH);
-        let px = smeared(w, h, tip, 13.0, 50.0);
         let f = Frame::new(&px, w, h).unwrap();
         let start = Vec2::new(tip.0 + 5.0, tip.1);
         let still = c.refine(&f, start, 3, Vec2::ZERO).unwrap();
@@ -530,11 +543,8 @@ mod tests {
         // the whole move finds the middle; one of the tape's size, on a
         // streak about as dense all along, stays ahead.
         let (w, h, tip) = (200u32, 48u32, (100.0f32, 24.0f32));
-        let sharp = smeared(w, h, tip, 10.0, 0.0);
-        let first = Frame::new(&sharp, w, h).unwrap();
-        let (mut c, _) = centroid_on(&first, Rect::centered(tip.0, tip.1, 22, 22));
+        let (mut c, px) = started_and_smeared((w, h), tip, 10.0, 22, 50.0);
         assert_eq!(c.reach, 0.0);
-        let px = smeared(w, h, tip, 10.0, 50.0);
         let f = Frame::new(&px, w, h).unwrap();
         let start = Vec2::new(tip.0 + 15.0, tip.1);
         let sweep = c.refine(&f, start, 3, Vec2::new(-50.0, 0.0)).unwrap();

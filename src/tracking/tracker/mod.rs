@@ -11,7 +11,8 @@
 //! 3. **recover by re-acquisition**: when no particle matches, the whole
 //!    frame is searched (`search.rs`) and a good find, or a streak of the
 //!    marker's colour that a fast sweep smears it into, takes the
-//!    particles over;
+//!    particles over; a track found by a jump is on trial until it matches
+//!    as the tip does at rest, and gives way to a find that does;
 //! 4. **estimate**: the weighted mean, resampling, and the centring on a
 //!    motion-blur smear (`smear.rs`);
 //! 5. **judge the match**: hit, miss, or a look-alike while lost
