@@ -173,7 +173,7 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
 /// leaves the frame; a rule that skipped the skin test there sent the
 /// tracker to the object: 376 px mean error, 63.7 % of frames off. Now the
 /// frame's edge must show the tape cut by the border, or skin. Seen now:
-/// 0.51 px, 0.1 % off, 0.1 % lost (0.92 px, 0.1 % before the edge rule).
+/// 0.50 px, 0 % off, 0 % lost (0.92 px, 0.1 % before the edge rule).
 #[test]
 fn a_red_object_near_the_border_is_not_taken_for_the_tip() {
     let s = on_margins("margins/distractor", 1280, 720);

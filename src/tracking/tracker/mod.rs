@@ -147,8 +147,8 @@ pub struct Tracker {
     /// the first frame.
     search_needed: bool,
     /// Whether the track is on trial: re-acquired by a jump (or a streak)
-    /// at a ρ below [`search::CONFIRMED_ABOVE`], and no particle has matched
-    /// at that level since. On trial, the whole frame is searched every
+    /// at a ρ below [`search::CONFIRMED_ABOVE`], or lost, and no particle
+    /// has matched at that level since. On trial, the whole frame is searched every
     /// frame, and a find at that level elsewhere takes the particles over
     /// (`Tracker::reacquire`): a red object taken while the tip was out of
     /// view gives way to the tip when it comes back.
@@ -339,6 +339,8 @@ impl Tracker {
             None => self.mean_shift(frame),
         };
         let verdict = self.judge(frame, seen.at, seen.reacquisition);
+        // Whatever the tracker finds after a loss is on trial too.
+        self.on_trial |= self.loss.is_lost();
         let at = match (verdict, filter.as_mut()) {
             (Verdict::LookAlike, Some(filter)) => self.return_to_last_good(filter, seen.at),
             (Verdict::Hit, filter) => self.refine(frame, filter, seen.at),

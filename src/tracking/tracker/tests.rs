@@ -584,6 +584,23 @@ fn a_look_alike_taken_while_the_tip_was_away_gives_way_to_the_tip() {
 }
 
 #[test]
+fn a_track_found_again_after_a_loss_is_on_trial_until_it_matches_as_at_rest() {
+    let mut t = tracker(TrackerConfig::default());
+    // The tip leaves, and nothing like it is in view: lost, and on trial.
+    let empty = desk(SIZE, (0, 0), 0, false);
+    for _ in 0..5 {
+        t.track(&frame(&empty)).unwrap();
+    }
+    assert!(t.last().lost && t.on_trial);
+    // Back where it was: found, matched as at rest, and no longer on trial.
+    let px = desk(SIZE, (10, 10), 12, true);
+    for _ in 0..2 {
+        t.track(&frame(&px)).unwrap();
+    }
+    assert!(!t.last().lost && !t.on_trial, "{:?}", t.last());
+}
+
+#[test]
 fn a_confirmed_track_is_not_taken_from_the_tip() {
     // A look-alike far away matches less than the tip: the track, started on
     // the tip, stays, and the frame is not searched.
