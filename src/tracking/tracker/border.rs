@@ -55,7 +55,7 @@ const EXTENT_FROM_SIDE: u32 = 24;
 
 /// A window's colour mass, and the masses of its fullest column and of
 /// its fullest row.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 struct Lines {
     mass: u64,
     fullest: (u64, u64),
@@ -97,10 +97,7 @@ impl HiddenPart {
         let half = 0.5 * Vec2::new(window.width as f32, window.height as f32);
         let (cx, cy) = window.center();
         let mut hidden = HiddenPart {
-            full: Lines {
-                mass: 0,
-                fullest: (0, 0),
-            },
+            full: Lines::default(),
             by_extent: window.width.min(window.height) >= EXTENT_FROM_SIDE,
             half,
             columns: vec![0; window.width as usize + 2],
@@ -123,7 +120,7 @@ impl HiddenPart {
         // bottom, 0 for none (or both: a window larger than the frame).
         let out = Vec2::select(lo & !hi, Vec2::NEG_ONE, Vec2::ZERO)
             + Vec2::select(hi & !lo, Vec2::ONE, Vec2::ZERO);
-        if out == Vec2::ZERO || self.full.extent().min_element() <= 0.0 {
+        if out == Vec2::ZERO || self.full.mass == 0 {
             return seen;
         }
         let f = self
@@ -150,10 +147,7 @@ impl HiddenPart {
             .floor()
             .min(Vec2::new(rx1 as f32 - 1.0, ry1 as f32 - 1.0));
         if !(hi.x >= lo.x && hi.y >= lo.y) {
-            return Lines {
-                mass: 0,
-                fullest: (0, 0),
-            };
+            return Lines::default();
         }
         let (x0, x1) = (lo.x as usize, hi.x as usize);
         let n = (x1 - x0 + 1).min(self.columns.len());

@@ -350,16 +350,22 @@ fn the_whole_track_follows_a_look_alike_back() {
     assert_eq!(e.position(), centre(WINDOW));
 }
 
-/// A square whose left half is the marker's red and right half a paler red:
-/// two marker colours, in two bins.
-fn two_reds(pale_share: u32) -> Vec<u8> {
-    let mut px = desk(SIZE, (10, 10), 12, true);
-    for y in 10..22 {
-        for x in 10 + 12 - pale_share..22 {
+/// Paints the right `pale` columns of [`desk`]'s 12 px square at `at` a
+/// paler red.
+fn pale_right(px: &mut [u8], (x0, y0): (u32, u32), pale: u32) {
+    for y in y0..y0 + 12 {
+        for x in x0 + 12 - pale..x0 + 12 {
             let i = ((y * SIZE.0 + x) * 4) as usize;
             px[i..i + 3].copy_from_slice(&[200, 100, 100]);
         }
     }
+}
+
+/// A square whose left half is the marker's red and right half a paler red:
+/// two marker colours, in two bins.
+fn two_reds(pale_share: u32) -> Vec<u8> {
+    let mut px = desk(SIZE, (10, 10), 12, true);
+    pale_right(&mut px, (10, 10), pale_share);
     px
 }
 
@@ -524,12 +530,7 @@ fn track_refines_with_the_defaults_and_not_as_published() {
 /// `marker` if any.
 fn look_alike_and(pale: u32, marker: Option<(u32, u32)>) -> Vec<u8> {
     let mut px = desk(SIZE, (70, 50), 12, true);
-    for y in 50..62 {
-        for x in 70 + 12 - pale..82 {
-            let i = ((y * SIZE.0 + x) * 4) as usize;
-            px[i..i + 3].copy_from_slice(&[200, 100, 100]);
-        }
-    }
+    pale_right(&mut px, (70, 50), pale);
     if let Some((x0, y0)) = marker {
         let m = desk(SIZE, (x0, y0), 12, true);
         for y in y0 - 6..y0 + 18 {
