@@ -11,7 +11,7 @@
 //! its simplest form, a centroid of marker likelihood on the final window
 //! rather than mean shift per particle.
 
-use super::tape_share::TapeShare;
+use super::tape_share::{MOVING_SHARE_SLACK, SHARE_SLACK, TapeShare};
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference, colour_of_word};
 use crate::tracking::tracker::color_model::marker_ratio;
@@ -81,6 +81,17 @@ pub(super) const WHOLE_MOVE_TO: f32 = 5.0;
 /// at 640×480 (window 34 px) and 1280×720 (50 px) every clean row gains.
 pub(super) const REACH_FROM_SIDE: u32 = 24;
 
+/// A move of at least this many window sides (the unrefined estimate's
+/// from the last) weighs the pixels as a smear
+/// ([`MOVING_SHARE_SLACK`]), a shorter one as a tip at rest
+/// ([`SHARE_SLACK`]). Chosen on the tune side (seeds 1–5, mean px of the
+/// 18 rows; `scribble/jpeg` at 352×240 / 1280×720; `margins/distractor`
+/// at 640×480): from 0 (every frame) 0.39 (0.37 / 0.68; 0.35,
+/// `margins/clean` at 1280×720 0.27 → 0.31); **0.25** 0.39 (0.41 / 0.73;
+/// 0.33, `margins/clean` 0.28); 0.5 0.41 (0.45 / 0.77; 0.32,
+/// `margins/clean` at 640×480 0.19 → 0.30).
+pub(super) const MOVING_FROM: f32 = 0.25;
+
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
 
@@ -122,14 +133,20 @@ const RUN: usize = 4096;
 /// construction: refining allocates nothing.
 #[derive(Debug, Clone)]
 pub(super) struct LocalCentroid {
-    /// Per 15-bit colour, the weight 0–255 of a pixel of that colour: a
-    /// mixture of the tape with its surroundings weighs by the tape's share
-    /// in it ([`TapeShare`]); any other colour by its bin, `max(0, 2r − 1)`
-    /// with `r = h₀/(h₀ + h_ring)`, h₀ the reference and `h_ring` the
-    /// histogram of the ring of the first frame around the window (one
-    /// window wide). Colours that the surroundings show as often as the
-    /// window (skin, desk) weigh 0, the marker's 255.
-    weight: Box<[u8; COLOURS]>,
+    /// Per 15-bit colour, the weight 0–255 of a pixel of that colour for a
+    /// tip at rest: a mixture of the tape with its surroundings weighs by
+    /// the tape's share in it ([`TapeShare`], [`SHARE_SLACK`]); any other
+    /// colour by its bin, `max(0, 2r − 1)` with `r = h₀/(h₀ + h_ring)`, h₀
+    /// the reference and `h_ring` the histogram of the ring of the first
+    /// frame around the window (one window wide). Colours that the
+    /// surroundings show as often as the window (skin, desk) weigh 0, the
+    /// marker's 255.
+    at_rest: Box<[u8; COLOURS]>,
+    /// The same for a moving tip ([`MOVING_FROM`]): the mixtures by
+    /// [`MOVING_SHARE_SLACK`].
+    moving: Box<[u8; COLOURS]>,
+    /// Whether the last refinement weighed by `moving`.
+    on_the_move: bool,
     /// Half the centroid window's size, px.
     half: Vec2,
     /// How far the window reaches along a move, as a share of `half`:
@@ -166,20 +183,25 @@ impl LocalCentroid {
         let (w, h) = (window.width, window.height);
         let ring = Rect::new(window.x - w as i32, window.y - h as i32, 3 * w, 3 * h);
         let ratio_of = marker_ratio(first, window, ring, 1, reference, bins);
-        let mut weight = Box::new([0u8; COLOURS]);
-        for (i, w) in weight.iter_mut().enumerate() {
+        let mut at_rest = Box::new([0u8; COLOURS]);
+        for (i, w) in at_rest.iter_mut().enumerate() {
             let (r, g, b) = ((i >> 10) as u8, ((i >> 5) & 31) as u8, (i & 31) as u8);
             // The colour at the middle of its cell, as BinMap's table has it.
             let u = bins.bin((r << 3) | 4, (g << 3) | 4, (b << 3) | 4);
             *w = (255.0 * (2.0 * ratio_of[u] - 1.0)).clamp(0.0, 255.0) as u8;
         }
-        let by_bin = |r: u8, g: u8, b: u8| weight[colour_of_word(u32::from_le_bytes([r, g, b, 0]))];
+        let mut moving = at_rest.clone();
+        let by_bin =
+            |r: u8, g: u8, b: u8| at_rest[colour_of_word(u32::from_le_bytes([r, g, b, 0]))];
         if let Some(share) = TapeShare::measure(first, window, by_bin) {
-            for (i, w) in weight.iter_mut().enumerate() {
+            for (i, (rest, moved)) in at_rest.iter_mut().zip(moving.iter_mut()).enumerate() {
                 let middle = |bits: usize| (((bits & 31) << 3) | 4) as f32;
                 let c = Vec3::new(middle(i >> 10), middle(i >> 5), middle(i));
-                if let Some(mixed) = share.weight(c) {
-                    *w = mixed;
+                if let Some(mixed) = share.weight(c, SHARE_SLACK) {
+                    *rest = mixed;
+                }
+                if let Some(mixed) = share.weight(c, MOVING_SHARE_SLACK) {
+                    *moved = mixed;
                 }
             }
         }
@@ -197,7 +219,9 @@ impl LocalCentroid {
         let margin = CACHE_MARGIN + window.width.max(window.height) / 16;
         let side = |n: f32| n as usize + 2 * margin as usize;
         LocalCentroid {
-            weight,
+            at_rest,
+            moving,
+            on_the_move: false,
             half,
             reach,
             cache: WeightCache {
@@ -211,9 +235,14 @@ impl LocalCentroid {
         }
     }
 
-    /// The weight (0–255) of a pixel of colour `(r, g, b)`.
+    /// The weight (0–255) of a pixel of colour `(r, g, b)` for a tip at
+    /// rest, as the first frame's marker was weighed: the border's shares
+    /// ([`HiddenPart`](super::border::HiddenPart)) are of its mass. (On the
+    /// move's weights there, the report side's `edge/clean`, seeds 101–110,
+    /// 0.22 / 0.26 / 0.38 → 0.26 / 0.30 / 0.40 px at 352×240 / 640×480 /
+    /// 1280×720.)
     pub(super) fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
-        self.weight[colour_of_word(u32::from_le_bytes([r, g, b, 0]))]
+        self.at_rest[colour_of_word(u32::from_le_bytes([r, g, b, 0]))]
     }
 
     /// `start` moved to the marker's colour centroid in the window around
@@ -234,6 +263,7 @@ impl LocalCentroid {
         // A new frame: nothing cached.
         self.cache.x1 = self.cache.x0;
         let side = self.half.x + self.half.y;
+        self.on_the_move = motion.length() >= MOVING_FROM * side;
         let sweep = (WHOLE_MOVE_FROM * side..=WHOLE_MOVE_TO * side).contains(&motion.length());
         let half = if sweep {
             self.half + 0.5 * motion.abs()
@@ -296,8 +326,13 @@ impl LocalCentroid {
     fn look_up(&mut self, frame: &Frame, x0: u32, y0: u32, x1: u32, y1: u32) {
         let (bx0, bx1, by0, by1) = frame.readable_span();
         let LocalCentroid {
-            weight, cache: c, ..
+            at_rest,
+            moving,
+            on_the_move,
+            cache: c,
+            ..
         } = self;
+        let weight = if *on_the_move { moving } else { at_rest };
         let m = c.margin;
         c.x0 = x0.saturating_sub(m).max(bx0);
         c.y0 = y0.saturating_sub(m).max(by0);
@@ -397,6 +432,39 @@ mod tests {
         assert_eq!(c.weight(RED[0], RED[1], RED[2]), 255);
         assert_eq!(c.weight(SKIN[0], SKIN[1], SKIN[2]), 0);
         assert_eq!(c.weight(DESK[0], DESK[1], DESK[2]), 0);
+    }
+
+    #[test]
+    fn a_move_weighs_the_smear_as_a_mixture() {
+        let (mut c, _) = centroid_for(40.0, 30.0);
+        let px = frame(40.0, 30.0, 8.0);
+        let f = Frame::new(&px, 96, 64).unwrap();
+        let v = |c: [u8; 3]| Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32);
+        // Tape over a finger more saturated than the first frame's skin (the
+        // desk's share −0.2), 10 % darker, as behind a moving tip: no
+        // mixture at rest, where its bin weighs.
+        let s = 0.9 * (0.4 * v(RED) + 0.8 * v(SKIN) - 0.2 * v(DESK));
+        let [r, g, b] = [s.x as u8, s.y as u8, s.z as u8];
+        let side = c.half.x + c.half.y;
+        // The weight the last refinement gave the colour.
+        let refined_weight = |c: &LocalCentroid| {
+            let table = if c.on_the_move { &c.moving } else { &c.at_rest };
+            table[colour_of_word(u32::from_le_bytes([r, g, b, 0]))]
+        };
+        c.refine(&f, Vec2::new(40.0, 30.0), 3, Vec2::ZERO).unwrap();
+        let at_rest = refined_weight(&c);
+        assert_eq!(at_rest, c.weight(r, g, b));
+        // A move below MOVING_FROM sides is at rest; from it on the smear
+        // weighs by the tape's share in it.
+        let short = Vec2::new(0.9 * MOVING_FROM * side, 0.0);
+        c.refine(&f, Vec2::new(40.0, 30.0), 3, short).unwrap();
+        assert_eq!(refined_weight(&c), at_rest);
+        let long = Vec2::new(MOVING_FROM * side, 0.0);
+        c.refine(&f, Vec2::new(40.0, 30.0), 3, long).unwrap();
+        let moving = refined_weight(&c);
+        assert!(moving < 100 && at_rest > moving + 100, "{at_rest} {moving}");
+        // The border's weights stay those at rest.
+        assert_eq!(c.weight(r, g, b), at_rest);
     }
 
     #[test]

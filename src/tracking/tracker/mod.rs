@@ -391,15 +391,15 @@ impl Tracker {
     /// be compared with the particles as a match is: it takes over, at its
     /// centre ([`Search::streak_centre`]), when it lies more than
     /// [`search::STREAK_AWAY`] windows from the particles' mean, or matches
-    /// [`search::STREAK_BETTER`] times better than their best, that is when
-    /// they have left the tip ([`search::streak_takes_over`]); on the
-    /// streak they follow it, and the centring on the smear (stage 4) does
-    /// better.
+    /// [`search::STREAK_BETTER`] times better than the window at that mean,
+    /// that is when they have left the tip ([`search::streak_takes_over`]);
+    /// on the streak they follow it, and the centring on the smear (stage
+    /// 4) does better.
     ///
     /// On trial (`on_trial`), the whole frame is searched whatever the
-    /// particles match, and a find that matches at least
-    /// [`search::CONFIRMED_ABOVE`] at least [`search::STREAK_AWAY`]
-    /// windows from them takes them over.
+    /// particles match, and a find at the confirmed level far from them or
+    /// matching much better than they do takes them over
+    /// ([`search::takes_over_on_trial`]).
     fn reacquire(
         &mut self,
         frame: &Frame,
@@ -429,10 +429,17 @@ impl Tracker {
             return Reacquisition::None;
         }
         let confirmed = found.at.rho >= self.confirmed_above();
-        // On trial, with the particles matching: only a find at the
-        // confirmed level, away from them, takes them over.
         let away = length(found.at.position - filter.estimate());
-        if !lost_them && (!confirmed || away < search::STREAK_AWAY * self.color.window_reach()) {
+        let reach = self.color.window_reach();
+        if !lost_them
+            && !search::takes_over_on_trial(
+                found.at.rho,
+                self.confirmed_above(),
+                away,
+                reach,
+                best_rho,
+            )
+        {
             return Reacquisition::None;
         }
         let mut found = found.at;
@@ -440,9 +447,11 @@ impl Tracker {
             found.position = self
                 .search
                 .streak_centre(frame, self.color.bins(), found.position);
-            let away = length(found.position - filter.estimate());
+            let estimate = filter.estimate();
+            let away = length(found.position - estimate);
             let reach = self.color.window_reach();
-            if !search::streak_takes_over(away, reach, found.rho, best_rho) {
+            let estimate_rho = self.color.rho_at(frame, estimate);
+            if !search::streak_takes_over(away, reach, found.rho, estimate_rho) {
                 return Reacquisition::None;
             }
         }

@@ -203,13 +203,44 @@ impl Find {
 /// centred `away` px from the particles' mean, takes the particles over:
 /// when it lies at least [`STREAK_AWAY`] windows (`reach` px each) from
 /// them (they have left the tip), or matches at least [`STREAK_BETTER`]
-/// times better than their best (`best_rho`): they are not on the streak
-/// either, only near it (after a find on the frame before, the prior
-/// starts from rest, and the particles stay where the streak was). On the
-/// streak they follow it and match about as well as the find (0.95–1.05
-/// times on "blur-fast"), and the centring on the smear does better.
-pub(super) fn streak_takes_over(away: f32, reach: f32, rho: f32, best_rho: f32) -> bool {
-    away >= STREAK_AWAY * reach || rho >= STREAK_BETTER * best_rho
+/// times better than the window at their mean (`estimate_rho`): they are
+/// not on the streak either, only near it (after a find on the frame
+/// before, the prior starts from rest, and the particles stay where the
+/// streak was), or spread about it. On the streak they follow it and
+/// match about as well as the find (0.95–1.05 times on "blur-fast"), and
+/// the centring on the smear does better.
+///
+/// Against their best particle's ρ instead (as before), a re-entry on a
+/// sweep whose first frame a few particles caught (the report side's
+/// `edge/jpeg` at 352×240, seed 105: the best 0.23, the streak 0.27, their
+/// mean 24 px off at 0.06) stayed lost for four frames in view. Tune side
+/// (seeds 1–5, mean px / % off): `scribble/jpeg` at 640×480 0.64 / 0.3 →
+/// 0.61 / 0.1, `margins/jpeg` at 352×240 0.67 / 0.2 → 0.65 / 0.0, every
+/// other row within 0.02 px.
+pub(super) fn streak_takes_over(away: f32, reach: f32, rho: f32, estimate_rho: f32) -> bool {
+    away >= STREAK_AWAY * reach || rho >= STREAK_BETTER * estimate_rho
+}
+
+/// Whether a find matching at `rho`, `away` px from the particles' mean,
+/// takes them over on trial while they match (their best at `best_rho`):
+/// when it matches at least `confirmed_above` ([`CONFIRMED_ABOVE`]) and
+/// lies at least [`STREAK_AWAY`] windows (`reach` px each) from them, or
+/// matches at least [`STREAK_BETTER`] times better than their best. Near
+/// them and matching about as well, they are on the tip, and the filter
+/// follows it better than a find restarting it. On the first frame of a
+/// fast re-entry a few particles catch the edge of the tape, their mean
+/// lies beside it, and the skin test refuses it there: on the report
+/// side's `edge/clean` at 352×240, seed 104, the best particle matched
+/// 0.73, the search found the tip at 0.99 9 px from their mean, and with
+/// the distance alone the tip was reported lost 40 px off.
+pub(super) fn takes_over_on_trial(
+    rho: f32,
+    confirmed_above: f32,
+    away: f32,
+    reach: f32,
+    best_rho: f32,
+) -> bool {
+    rho >= confirmed_above && (away >= STREAK_AWAY * reach || rho >= STREAK_BETTER * best_rho)
 }
 
 /// Re-acquisition: a back-projection of the reference model over a coarse
@@ -721,9 +752,46 @@ mod tests {
         // Near, matching about as well as the particles: they are on it.
         assert!(!streak_takes_over(reach, reach, 0.3, 0.3));
         assert!(!streak_takes_over(reach, reach, 0.3, 0.25));
-        // Near, but the particles match much worse: they are beside it.
+        // Near, but their mean matches much worse: they are beside it.
         assert!(streak_takes_over(reach, reach, 0.3, 0.2));
         assert!(streak_takes_over(0.0, reach, 0.1, 0.0));
+    }
+
+    #[test]
+    fn on_trial_a_confirmed_find_takes_over_far_away_or_matching_better() {
+        let (reach, confirmed) = (14.0, CONFIRMED_ABOVE);
+        // Below the confirmed level: never.
+        assert!(!takes_over_on_trial(
+            0.9,
+            confirmed,
+            10.0 * reach,
+            reach,
+            0.1
+        ));
+        // Far from the particles.
+        assert!(takes_over_on_trial(
+            0.95,
+            confirmed,
+            2.0 * reach,
+            reach,
+            0.9
+        ));
+        // Near them, matching about as well: they are on the tip.
+        assert!(!takes_over_on_trial(
+            0.95,
+            confirmed,
+            0.5 * reach,
+            reach,
+            0.9
+        ));
+        // Near them, and they only touch the tape.
+        assert!(takes_over_on_trial(
+            0.99,
+            confirmed,
+            0.5 * reach,
+            reach,
+            0.73
+        ));
     }
 
     /// The desk of [`desk`] with each of `rects` painted its colour, in

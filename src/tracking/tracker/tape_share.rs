@@ -59,8 +59,29 @@ const MARKER_WEIGHT: u8 = 200;
 const BRIGHTNESS_RANGE: f32 = 0.3;
 
 /// How far below 0 a share of the three may be and still count as a
-/// mixture of them, as a share of the brightness (noise round the rims).
-const SHARE_SLACK: f32 = 0.05;
+/// mixture of them, as a share of the brightness (noise round the rims),
+/// for a tip at rest.
+pub(super) const SHARE_SLACK: f32 = 0.05;
+
+/// [`SHARE_SLACK`] for a moving tip ([`LocalCentroid`]'s `MOVING_FROM`).
+/// The smear of a fast move mixes the tape with the finger's skin over
+/// its shading, not with the first frame's mean skin: behind the tip its
+/// colours lie a little outside the three's mixtures (the desk's share
+/// −0.1), and, no mixture, kept their bin's weight, 255 for the bins of
+/// the first frame's rim, beside cells that weigh 0. The centroid of a
+/// sweep then lay on the part behind the tip: on the report side's
+/// `edge/jpeg` at 352×240, seed 106, a sweep at 43–47 px/frame was 6–10
+/// px behind it. Chosen on the tune side (seeds 1–5, mean px of the 18
+/// rows; `scribble/jpeg`, `margins/jpeg` at 1280×720;
+/// `margins/distractor` at 640×480), from a quarter of a window's side
+/// on: 0.05 (as at rest) 0.43 (0.84, 1.16; 0.31); 0.2
+/// 0.39 (0.73, 0.93; 0.33); 0.3 0.37 (0.68, 0.89; 0.33, and
+/// `margins/clean` at 1280×720 0.1 % off). 0.2 for every frame, at rest
+/// too, gave 0.39 (0.68, 0.95; 0.35), `scribble/clean` at 1280×720 0.23 →
+/// 0.25 px and `margins/clean` 0.27 → 0.31.
+///
+/// [`LocalCentroid`]: super::local_centroid::LocalCentroid
+pub(super) const MOVING_SHARE_SLACK: f32 = 0.2;
 
 /// The marker's mean colour and its surroundings' (skin; the rest), as the
 /// first frame shows them.
@@ -142,28 +163,29 @@ impl TapeShare {
     }
 
     /// The tape's share in `c` as a mixture of tape, skin and desk at a
-    /// brightness within [`BRIGHTNESS_RANGE`] of theirs; `None` when `c` is
-    /// no such mixture.
-    fn share_of_three(&self, c: Vec3) -> Option<f32> {
+    /// brightness within [`BRIGHTNESS_RANGE`] of theirs, no share below
+    /// `−slack` of the brightness; `None` when `c` is no such mixture.
+    fn share_of_three(&self, c: Vec3, slack: f32) -> Option<f32> {
         let shares = self.unmix? * c;
         let brightness = shares.x + shares.y + shares.z;
-        let slack = -SHARE_SLACK * brightness;
+        let slack = -slack * brightness;
         ((brightness - 1.0).abs() <= BRIGHTNESS_RANGE && shares.min_element() >= slack)
             .then(|| (shares.x / brightness).clamp(0.0, 1.0))
     }
 
     /// The weight (0–255) of colour `c`: its share of the tape as a mixture
-    /// of tape, skin and desk ([`BRIGHTNESS_RANGE`]), else on the nearer of
+    /// of tape, skin and desk ([`BRIGHTNESS_RANGE`], with `slack`:
+    /// [`SHARE_SLACK`] or [`MOVING_SHARE_SLACK`]), else on the nearer of
     /// the segments from the tape's colour to the surroundings', shares
     /// below [`NOISE_SHARE`] weighing nothing; `None` for a colour that is
     /// no mixture of the three and further than [`OFF_SEGMENT`] from both
     /// segments.
-    pub(super) fn weight(&self, c: Vec3) -> Option<u8> {
+    pub(super) fn weight(&self, c: Vec3, slack: f32) -> Option<u8> {
         let stretch = |share: f32| {
             let stretched = ((share - NOISE_SHARE) / (1.0 - NOISE_SHARE)).clamp(0.0, 1.0);
             (255.0 * stretched) as u8
         };
-        if let Some(share) = self.share_of_three(c) {
+        if let Some(share) = self.share_of_three(c, slack) {
             return Some(stretch(share));
         }
         let mut nearest: Option<(f32, f32)> = None;
@@ -234,21 +256,24 @@ mod tests {
     fn a_half_mixture_weighs_the_same_on_either_rim() {
         let s = share();
         let half = |a: [u8; 3]| 0.5 * (v(TAPE) + v(a));
-        let (on_skin, on_desk) = (s.weight(half(SKIN)).unwrap(), s.weight(half(DESK)).unwrap());
+        let (on_skin, on_desk) = (
+            s.weight(half(SKIN), SHARE_SLACK).unwrap(),
+            s.weight(half(DESK), SHARE_SLACK).unwrap(),
+        );
         assert_eq!(on_skin, on_desk);
         // (0.5 − 0.3) / 0.7 of 255.
         assert_eq!(on_skin, 72);
-        assert_eq!(s.weight(v(TAPE)), Some(255));
-        assert_eq!(s.weight(v(SKIN)), Some(0));
-        assert_eq!(s.weight(v(DESK)), Some(0));
+        assert_eq!(s.weight(v(TAPE), SHARE_SLACK), Some(255));
+        assert_eq!(s.weight(v(SKIN), SHARE_SLACK), Some(0));
+        assert_eq!(s.weight(v(DESK), SHARE_SLACK), Some(0));
     }
 
     #[test]
     fn a_colour_off_both_segments_is_no_mixture() {
         let s = share();
         // The tape's highlight, and a dark green.
-        assert_eq!(s.weight(Vec3::new(235.0, 150.0, 150.0)), None);
-        assert_eq!(s.weight(Vec3::new(20.0, 90.0, 30.0)), None);
+        assert_eq!(s.weight(Vec3::new(235.0, 150.0, 150.0), SHARE_SLACK), None);
+        assert_eq!(s.weight(Vec3::new(20.0, 90.0, 30.0), SHARE_SLACK), None);
     }
 
     #[test]
@@ -269,19 +294,37 @@ mod tests {
             ..s
         };
         for segment in [no_desk, no_skin] {
-            let w = segment.weight(three);
+            let w = segment.weight(three, SHARE_SLACK);
             assert!(w.is_none_or(|w| w.abs_diff(72) > 30), "{w:?}");
         }
         // (0.5 − 0.3) / 0.7 of 255, as a half mixture on one rim.
-        assert_eq!(s.weight(three), Some(72));
+        assert_eq!(s.weight(three, SHARE_SLACK), Some(72));
         // The same under a light 20 % dimmer, or brighter.
-        assert_eq!(s.weight(0.8 * three), Some(72));
-        assert_eq!(s.weight(1.2 * three), Some(72));
+        assert_eq!(s.weight(0.8 * three, SHARE_SLACK), Some(72));
+        assert_eq!(s.weight(1.2 * three, SHARE_SLACK), Some(72));
         // Twice as dim is beyond BRIGHTNESS_RANGE: no mixture of the three,
         // and off both segments.
-        assert_eq!(s.weight(0.5 * three), None);
+        assert_eq!(s.weight(0.5 * three, SHARE_SLACK), None);
         // The tape itself, dimmed: all tape.
-        assert_eq!(s.weight(0.8 * v(TAPE)), Some(255));
+        assert_eq!(s.weight(0.8 * v(TAPE), SHARE_SLACK), Some(255));
+    }
+
+    #[test]
+    fn a_smear_over_shaded_skin_is_a_mixture_on_the_move() {
+        let s = share();
+        // Behind a moving tip: 40 % tape over a finger more saturated than
+        // the first frame's skin (the desk's share −0.12), 10 % brighter.
+        let smear = 1.1 * (0.4 * v(TAPE) + 0.72 * v(SKIN) - 0.12 * v(DESK));
+        // At rest it is no mixture (and keeps its bin's weight)…
+        assert_eq!(s.weight(smear, SHARE_SLACK), None);
+        // … on the move it weighs by its share: (0.4 − 0.3) / 0.7 of 255.
+        assert_eq!(s.weight(smear, MOVING_SHARE_SLACK), Some(36));
+        // The mixtures within both slacks weigh alike.
+        let three = 0.5 * v(TAPE) + 0.25 * v(SKIN) + 0.25 * v(DESK);
+        assert_eq!(
+            s.weight(three, MOVING_SHARE_SLACK),
+            s.weight(three, SHARE_SLACK)
+        );
     }
 
     #[test]
