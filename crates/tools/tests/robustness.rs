@@ -135,35 +135,39 @@ fn the_reference_update_does_not_drift_and_follows_a_harsh_white_balance() {
 /// lost, and re-entries. With `jpeg`'s full-exposure motion blur, a sweep
 /// is a streak of the marker's colour mixed with the desk, that the search
 /// takes for the tip once it lies away from the particles or matches 1.3
-/// times better than they do; before streaks were taken (and before the
+/// times better than the window at their mean; before streaks were taken (and before the
 /// centre of a tape cut by the border was looked for past it),
 /// `margins/jpeg` was at 9.74 px and 6.2 % off, 5 % of its visible frames
 /// reported lost; `margins/clean` at 0.46 px.
 #[test]
 fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
-    // Seen now: 0.15 px, 0.1 % off and lost, back within 1 frame (0.30 px,
-    // 0.4 % off and lost, 2 frames, before a tape cut by the border could
-    // stand for its finger in the skin test).
+    // Seen now: 0.13 px, 0 % off and lost, back within 0 frames (0.15 px,
+    // 0.1 % off and lost, 1 frame, before the smear was weighed on the
+    // move; 0.30 px, 0.4 % off and lost, 2 frames, before a tape cut by the
+    // border could stand for its finger in the skin test).
     let clean = on_margins("margins/clean", 352, 240);
     assert!(clean.mean <= 0.25 && clean.off_percent <= 0.2, "{clean:?}");
     assert!(clean.lost_visible_percent <= 0.2, "{clean:?}");
     assert!(clean.recovery_worst <= 1.0, "{clean:?}");
-    // Seen now: 0.67 px, 0.2 % off, 0.5 % lost, back within 1 frame (1.68
-    // px, 1.7 % off, 1.0 % lost before the fill of a find's end window, the
-    // streak's takeover at 1.3 times the particles' best, and the skin test
-    // at the border; back within 4 frames with the share of the tape's
-    // extent in view at this size, `border.rs`).
+    // Seen now: 0.56 px, 0 % off, 0.2 % lost, back within 1 frame (0.67
+    // px, 0.2 % off, 0.5 % lost before a streak was weighed against the
+    // window at the particles' mean and the smear on the move; 1.68 px, 1.7
+    // % off, 1.0 % lost before the fill of a find's end window, the
+    // streak's takeover at 1.3 times better, and the skin test at the
+    // border; back within 4 frames with the share of the tape's extent in
+    // view at this size, `border.rs`).
     let jpeg = on_margins("margins/jpeg", 352, 240);
-    assert!(jpeg.mean <= 1.2 && jpeg.off_percent <= 0.6, "{jpeg:?}");
-    assert!(jpeg.lost_visible_percent <= 0.8, "{jpeg:?}");
+    assert!(jpeg.mean <= 0.9 && jpeg.off_percent <= 0.4, "{jpeg:?}");
+    assert!(jpeg.lost_visible_percent <= 0.5, "{jpeg:?}");
     assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
     // At 640×480 the sweep is 100 px/frame, its streak four tapes long.
-    // Seen now: 0.90 px, 0.2 % off, 0.1 % lost (1.94 px, 0.8 %, 0.4 %
-    // before a streak longer than its window was taken and the search put
-    // markers first; 1.70 px with the first alone; 1.32 px, 0.4 % before
-    // the refinement reached along the move).
+    // Seen now: 0.72 px, 0.2 % off, 0 % lost (0.90 px, 0.2 %, 0.1 % before
+    // the streak's rule and the smear weighed on the move; 1.94 px, 0.8 %,
+    // 0.4 % before a streak longer than its window was taken and the
+    // search put markers first; 1.70 px with the first alone; 1.32 px, 0.4
+    // % before the refinement reached along the move).
     let jpeg = on_margins("margins/jpeg", 640, 480);
-    assert!(jpeg.mean <= 1.45 && jpeg.off_percent <= 0.5, "{jpeg:?}");
+    assert!(jpeg.mean <= 1.1 && jpeg.off_percent <= 0.5, "{jpeg:?}");
     assert!(jpeg.lost_visible_percent <= 0.2, "{jpeg:?}");
 }
 
@@ -173,7 +177,7 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
 /// leaves the frame; a rule that skipped the skin test there sent the
 /// tracker to the object: 376 px mean error, 63.7 % of frames off. Now the
 /// frame's edge must show the tape cut by the border, or skin. Seen now:
-/// 0.50 px, 0 % off, 0 % lost (0.92 px, 0.1 % before the edge rule).
+/// 0.52 px, 0 % off, 0 % lost (0.92 px, 0.1 % before the edge rule).
 #[test]
 fn a_red_object_near_the_border_is_not_taken_for_the_tip() {
     let s = on_margins("margins/distractor", 1280, 720);
