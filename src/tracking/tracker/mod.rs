@@ -148,10 +148,11 @@ pub struct Tracker {
     search_needed: bool,
     /// Whether the track is on trial: re-acquired by a jump (or a streak)
     /// at a ρ below [`search::CONFIRMED_ABOVE`], or lost, and no particle
-    /// has matched at that level since. On trial, the whole frame is searched every
-    /// frame, and a find at that level elsewhere takes the particles over
-    /// (`Tracker::reacquire`): a red object taken while the tip was out of
-    /// view gives way to the tip when it comes back.
+    /// has matched at that level since. On trial, the whole frame is
+    /// searched every frame, and a find at that level elsewhere, or
+    /// matching much better beside them, takes the particles over
+    /// ([`search::takes_over_on_trial`]): a red object taken while the tip
+    /// was out of view gives way to the tip when it comes back.
     on_trial: bool,
     /// The other marker's window, for this `track` only (`keep_out.rs`):
     /// always `None` outside a [`HandTracker`]'s call.
