@@ -430,7 +430,8 @@ impl Tracker {
             return Reacquisition::None;
         }
         let confirmed = found.at.rho >= self.confirmed_above();
-        let away = length(found.at.position - filter.estimate());
+        let estimate = filter.estimate();
+        let away = length(found.at.position - estimate);
         let reach = self.color.window_reach();
         if !lost_them
             && !search::takes_over_on_trial(
@@ -448,9 +449,7 @@ impl Tracker {
             found.position = self
                 .search
                 .streak_centre(frame, self.color.bins(), found.position);
-            let estimate = filter.estimate();
             let away = length(found.position - estimate);
-            let reach = self.color.window_reach();
             let estimate_rho = self.color.rho_at(frame, estimate);
             if !search::streak_takes_over(away, reach, found.rho, estimate_rho) {
                 return Reacquisition::None;
@@ -460,7 +459,7 @@ impl Tracker {
         self.keep_in_frame(filter);
         self.weigh(frame, filter);
         let predicted = self.motion.predict(self.trajectory.as_slice());
-        if length(found.position - predicted) > self.color.window_reach() {
+        if length(found.position - predicted) > reach {
             self.on_trial = !confirmed;
             Reacquisition::Jump
         } else {

@@ -223,8 +223,9 @@ pub(super) fn streak_takes_over(away: f32, reach: f32, rho: f32, estimate_rho: f
 
 /// Whether a find matching at `rho`, `away` px from the particles' mean,
 /// takes them over on trial while they match (their best at `best_rho`):
-/// when it matches at least `confirmed_above` ([`CONFIRMED_ABOVE`]) and
-/// lies at least [`STREAK_AWAY`] windows (`reach` px each) from them, or
+/// when it matches at least `confirmed_above` ([`CONFIRMED_ABOVE`]) and,
+/// by the streak's rule ([`streak_takes_over`]) against their best, lies
+/// at least [`STREAK_AWAY`] windows (`reach` px each) from them or
 /// matches at least [`STREAK_BETTER`] times better than their best. Near
 /// them and matching about as well, they are on the tip, and the filter
 /// follows it better than a find restarting it. On the first frame of a
@@ -240,7 +241,7 @@ pub(super) fn takes_over_on_trial(
     reach: f32,
     best_rho: f32,
 ) -> bool {
-    rho >= confirmed_above && (away >= STREAK_AWAY * reach || rho >= STREAK_BETTER * best_rho)
+    rho >= confirmed_above && streak_takes_over(away, reach, rho, best_rho)
 }
 
 /// Re-acquisition: a back-projection of the reference model over a coarse
