@@ -164,8 +164,14 @@ export interface FingerMouseOptions {
   stream?: MediaStream;
   /** The work canvas frames are drawn into when VideoFrame.copyTo is unavailable. */
   canvas?: HTMLCanvasElement;
-  /** The synthetic demo instead of a camera ('518' by default), through the same pipeline. */
-  demo?: boolean | { scene?: string; width?: number; height?: number; seed?: number };
+  /**
+   * The synthetic demo instead of a camera ('518' by default), through the
+   * same pipeline. `stamp: true` writes each frame's index into the
+   * picture's top-left corner (a row of black and white blocks), so that a
+   * test can tell which frame every tip came from and score it against
+   * that frame's `Scene.truth(i)`.
+   */
+  demo?: boolean | { scene?: string; width?: number; height?: number; seed?: number; stamp?: boolean };
   /** Camera constraints (default: the user-facing camera at width × height). */
   camera?: { deviceId?: string; facingMode?: string; width?: number; height?: number };
   /** Requested frame size (default 640 × 480). */

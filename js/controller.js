@@ -105,14 +105,15 @@ const quantile = (sorted, q) => (sorted.length ? sorted[Math.min(sorted.length -
 /** The synthetic demo: a Scene played into a canvas at its frame rate, as a MediaStream. */
 class DemoSource {
   /** Loads the scenes module (finger-mouse/scenes; only the demo needs it) and starts the demo. */
-  static async open(name, width, height, seed) {
+  static async open(name, width, height, seed, stamp) {
     const scenes = await import('./scenes.js');
     await scenes.default();
-    return new DemoSource(new scenes.Scene(name, seed, width, height));
+    return new DemoSource(new scenes.Scene(name, seed, width, height), stamp);
   }
 
-  constructor(scene) {
+  constructor(scene, stamp) {
     this.scene = scene;
+    this.stamp = stamp;
     this.canvas = document.createElement('canvas');
     this.canvas.width = this.scene.width;
     this.canvas.height = this.scene.height;
@@ -125,7 +126,7 @@ class DemoSource {
   }
 
   draw() {
-    this.scene.renderInto(this.index, this.image.data);
+    this.scene.renderInto(this.index, this.image.data, this.stamp);
     this.ctx.putImageData(this.image, 0, 0);
     this.shown = this.index;
     this.index = (this.index + 1) % this.scene.len;
@@ -474,7 +475,7 @@ export class FingerMouse extends EventTarget {
     try {
       if (o.demo || o.source === 'demo') {
         const d = typeof o.demo === 'object' ? o.demo : {};
-        this.#demo = await DemoSource.open(d.scene ?? '518', d.width ?? w, d.height ?? h, d.seed ?? 1);
+        this.#demo = await DemoSource.open(d.scene ?? '518', d.width ?? w, d.height ?? h, d.seed ?? 1, d.stamp ?? false);
         this.#stream = this.#demo.stream;
         this.#ownStream = true;
       } else if (o.video instanceof MediaStream || o.stream instanceof MediaStream) {
@@ -533,6 +534,7 @@ export class FingerMouse extends EventTarget {
     if (o.stream !== undefined && !(o.stream instanceof MediaStream)) throw invalid('stream', 'must be a MediaStream');
     if (o.cursor !== undefined && o.cursor !== false && !(o.cursor instanceof HTMLElement)) throw invalid('cursor', 'must be an HTMLElement or false');
     if (o.canvas !== undefined && !(o.canvas instanceof HTMLCanvasElement)) throw invalid('canvas', 'must be an HTMLCanvasElement');
+    checkDemo(o.demo);
     if (o.worker === true && !workerFrames()) throw new FingerMouseError('unsupported', 'worker: true, but this browser cannot track in a Worker (it needs Worker and VideoFrame); leave `worker` out to track on the main thread here.');
     const wrap = (name, make) => {
       try {
@@ -1048,6 +1050,22 @@ export class FingerMouse extends EventTarget {
     this.#emit('visibility', { hidden });
     if (!hidden) this.#loop();
   }
+}
+
+/** The keys of the `demo` option's object. */
+const DEMO_KEYS = ['scene', 'width', 'height', 'seed', 'stamp'];
+
+/**
+ * Checks the `demo` option's shape: true, false, or an object of DEMO_KEYS
+ * with `stamp` a boolean (the scene module checks the scene, size and seed).
+ */
+function checkDemo(demo) {
+  if (demo === undefined || typeof demo === 'boolean') return;
+  if (demo === null || typeof demo !== 'object') throw invalid('demo', 'must be true, false or { scene, width, height, seed, stamp }');
+  for (const k of Object.keys(demo)) {
+    if (!DEMO_KEYS.includes(k)) throw invalid(`demo.${k}`, `is not an option of the demo; they are ${DEMO_KEYS.join(', ')}`);
+  }
+  if (demo.stamp !== undefined && typeof demo.stamp !== 'boolean') throw invalid('demo.stamp', 'must be true or false');
 }
 
 /** A FingerMouseError 'invalid-option' that names the option. */

@@ -45,8 +45,12 @@ export class Scene {
   /**
    * Renders frame `i` into `rgba` (`width × height × 4` bytes), e.g. a
    * tracker's `frameBuffer()` (one copy: this module has its own memory).
+   * With `stamp` true, the frame's index is written into its top-left
+   * corner: a row of 12 blocks, `max(2, floor(width / 80))` px square,
+   * white, black, then the index's 10 bits (least significant first, white
+   * for 1).
    */
-  renderInto(i: number, rgba: Rgba): void;
+  renderInto(i: number, rgba: Rgba, stamp?: boolean): void;
   /** Renders frame `i` into a new array (for `new ImageData(…)`). */
   render(i: number): Uint8ClampedArray;
   free(): void;

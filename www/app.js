@@ -3,7 +3,7 @@
 // picture, the status, Pause/Resume and the click window. The page adds
 // only what is its own: the overlay drawn over the picture (slotted into
 // the element's preview), the Fitts practice, the settings panel, its own
-// copy for the library's error codes and states, ?start, ?demo, ?init=,
+// copy for the library's error codes and states, ?start, ?demo, ?stamp, ?init=,
 // ?resolution=, remappable shortcuts (www/shortcuts.js), and the choice of
 // a second marker on the thumb and what clicks (dwell, pinch or both),
 // passed to the element. Where the tips are, where the cursor goes, when a
@@ -393,7 +393,8 @@ async function start(demo = false) {
   mirrored = settings.mirror ?? !demo;
   pointerTag.options = {
     cursor: $('cursor'),
-    demo: demo ? { scene: params.get('scene') ?? '518', width: w, height: h } : false,
+    // ?stamp: the demo writes each frame's index into its corner (tests).
+    demo: demo ? { scene: params.get('scene') ?? '518', width: w, height: h, stamp: params.has('stamp') } : false,
     camera: demo ? undefined : { deviceId: settings.camera || undefined, width: w, height: h },
     width: w,
     height: h,

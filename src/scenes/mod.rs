@@ -113,11 +113,15 @@
 //!   `real-jpeg`); `random.rs`: the seeded random streams.
 //! * [`training_strokes`] (`training.rs`): strokes for pre-learning a
 //!   motion model.
+//! * [`frame_stamp`]: a frame's index written into its pixels, so that a
+//!   browser test can tell which frame a camera (or the page's demo)
+//!   delivered.
 
 mod degradation;
 mod degrade;
 mod desk;
 mod family;
+pub mod frame_stamp;
 mod hand_scene;
 mod hand_script;
 mod jpeg;

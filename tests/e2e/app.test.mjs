@@ -11,7 +11,7 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { CSP, serve } from '../../scripts/serve.mjs';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, clip as writeClip, errorsByFrame, framesWithTip, matchToTruth, median, problems, quantile, recordFrames } from './helpers.mjs';
+import { ROOT, clip as writeClip, errorsByFrame, framesWithTip, median, problems, quantile, recordFrames } from './helpers.mjs';
 
 // Screenshots go to target/screenshots/; UPDATE_SCREENSHOTS=1 writes the
 // README's copies in docs/ instead (so that a test run leaves the tree clean).
@@ -178,7 +178,9 @@ test('dwell: the finger holds still and a dwell click activates a button in the 
 
 test('permission denied: a message offers the demo; the demo runs, tracks, and the practice works with the mouse', async () => {
   // No fake-UI flag: the headless browser denies the camera.
-  const { page, log, done } = await open('', { extraArgs: ['--use-fake-device-for-media-stream'] });
+  // ?stamp: the demo writes each frame's index into its corner, so that each
+  // tip is scored against its own frame's truth.
+  const { page, log, done } = await open('?stamp', { extraArgs: ['--use-fake-device-for-media-stream'] });
   try {
     await axe(page, 'first screen');
     await page.locator('#btn-start').click();
@@ -201,10 +203,15 @@ test('permission denied: a message offers the demo; the demo runs, tracks, and t
       s.free();
       return t;
     });
-    const tips = frames.filter((f) => f.tip).map((f) => f.tip);
-    const errors = matchToTruth(tips, truth);
-    console.log(`# demo: ${tips.length} tips, median error ${median(errors).toFixed(2)} px`);
-    assert.ok(median(errors) <= 3);
+    // Each tip against the truth of the demo frame it came from (its stamped
+    // index; demoTruth() is the frame last drawn, a frame or two ahead of
+    // the one the <video> showed), not the nearest point of the path.
+    const { errors, unknown } = errorsByFrame(frames, truth);
+    const med = median(errors);
+    console.log(`# demo: ${errors.length} tips, median error ${med.toFixed(2)} px, p95 ${quantile(errors, 0.95).toFixed(2)} px, ${errors.filter((e) => e > 10).length} tips > 10 px off (each against its own frame's truth)`);
+    assert.equal(unknown, 0, 'every tracked demo frame carries its stamp');
+    assert.ok(errors.length >= 60, `${errors.length} tips scored`);
+    assert.ok(med <= 1, `median error ${med} px > 1 px`);
     assert.equal(await page.locator('#st-state').textContent(), 'tracking');
 
     // Practice with the mouse: click every highlighted target.

@@ -63,43 +63,6 @@ export const problems = (log) => [
   ...log.failed.map((f) => `request failed: ${f}`),
 ];
 
-/**
- * Matches each tip to the truth of a looping clip: the first tip to the
- * nearest truth point anywhere, each next one to the nearest within ±12
- * frames of the previous match + 1 (the fake camera's frame index is not
- * exposed, and frames may be dropped or repeated), anywhere again when that
- * is more than 6 px off (sync lost). Returns the errors, px.
- */
-export function matchToTruth(tips, truth) {
-  const n = truth.length;
-  const dist = (p, i) => {
-    const t = truth[((i % n) + n) % n];
-    return t ? Math.hypot(p.x - t[0], p.y - t[1]) : Infinity;
-  };
-  const errors = [];
-  let at = -1;
-  for (const p of tips) {
-    let best = Infinity;
-    let bi = at;
-    const [lo, hi] = at < 0 ? [0, n - 1] : [at - 11, at + 13];
-    for (let i = lo; i <= hi; i++) {
-      const d = dist(p, i);
-      if (d < best) [best, bi] = [d, i];
-    }
-    if (best > 6 && at >= 0) {
-      // Lost sync (dropped or repeated camera frames, the path crossing
-      // itself): match anywhere on the loop again.
-      for (let i = 0; i < n; i++) {
-        const d = dist(p, i);
-        if (d < best) [best, bi] = [d, i];
-      }
-    }
-    at = bi;
-    errors.push(best);
-  }
-  return errors;
-}
-
 export const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
 export const quantile = (a, q) => [...a].sort((x, y) => x - y)[Math.min(a.length - 1, Math.floor(q * a.length))];
 
@@ -107,7 +70,7 @@ export const quantile = (a, q) => [...a].sort((x, y) => x - y)[Math.min(a.length
  * An init script: every 'fingermouse:frame' of the page, summarised, in
  * window.__frames. Each record has `stamp`, the index of the clip frame the
  * page's <video> showed when the frame was tracked (read from the blocks
- * `finger-mouse synth --stamp` writes, as crates/tools/src/frame_stamp.rs
+ * `finger-mouse synth --stamp` writes, as src/scenes/frame_stamp.rs
  * lays them out; null for an unstamped source).
  */
 export function recordFrames() {

@@ -444,6 +444,9 @@ test('start(): every option checked before the camera opens, abort and failures 
       out.top = await reject({ dwell: false });
       out.targets = await reject({ targets: '##' });
       out.window = await reject({ clickWindow: { sticky: 'yes' } });
+      out.demoKey = await reject({ demo: { scene: '518', stamped: true } });
+      out.demoStamp = await reject({ demo: { stamp: 'yes' } });
+      out.demoShape = await reject({ demo: 'hold' });
       out.openedAfterBad = opened.length;
       // Aborted before: nothing opens.
       const before = new AbortController();
@@ -486,6 +489,9 @@ test('start(): every option checked before the camera opens, abort and failures 
     assert.match(r.top.message, /^dwell is not an option of FingerMouse\.start\(\): dwell is a pointer option, e\.g\. pointer: \{ dwell: false \}/);
     assert.match(r.targets.message, /^targets = "##" is not a valid CSS selector/);
     assert.match(r.window.message, /^clickWindow: .*sticky/);
+    assert.match(r.demoKey.message, /^demo\.stamped is not an option of the demo; they are scene, width, height, seed, stamp/);
+    assert.match(r.demoStamp.message, /^demo\.stamp must be true or false/);
+    assert.match(r.demoShape.message, /^demo must be true, false or \{ scene, width, height, seed, stamp \}/);
     assert.equal(r.openedAfterBad, 0, 'no bad option opened the camera');
     assert.equal(r.abortedBefore.code, 'AbortError');
     assert.equal(r.openedAfterAbort, 0);

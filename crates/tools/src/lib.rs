@@ -10,10 +10,7 @@
 //!   on the default tracker's output.
 //! * [`gesture_eval`]: the pinch gestures (click, drag, scroll) on the
 //!   two-marker tracker's output.
-//! * [`frame_stamp`]: a frame's index written into its pixels, for the
-//!   browser tests (`finger-mouse synth --stamp`).
 
 pub mod eval;
-pub mod frame_stamp;
 pub mod gesture_eval;
 pub mod pointer_eval;

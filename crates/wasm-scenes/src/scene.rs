@@ -2,9 +2,10 @@
 //! arrays (a tracker's `frameBuffer()` view among them).
 
 use finger_mouse::error::f64_text;
-use finger_mouse::scenes::{SCENE_NAMES, Scene};
+use finger_mouse::scenes::{SCENE_NAMES, Scene, frame_stamp};
 use finger_mouse_wasm_convert::convert::{
-    JsResult, MAX_SAFE_INTEGER, core_err, frame_size, rect_object, seed, set, string, whole,
+    JsResult, MAX_SAFE_INTEGER, boolean, core_err, frame_size, rect_object, seed, set, string,
+    whole,
 };
 use finger_mouse_wasm_convert::rgba::Rgba;
 use js_sys::{Object, Uint8ClampedArray};
@@ -114,19 +115,26 @@ impl JsScene {
     /// Renders frame `i` into `rgba` (`Uint8Array` or `Uint8ClampedArray` of
     /// `width × height × 4` bytes), such as a tracker's `frameBuffer()`
     /// (a view of the main module's memory: one copy, as this module has its
-    /// own memory).
+    /// own memory). With `stamp` true, the frame's index is written into its
+    /// top-left corner ([`frame_stamp`]), so that a test can tell which
+    /// frame a tip came from after the picture went through a stream.
     ///
     /// # Errors
     ///
-    /// Throws when `i` is not a frame index or `rgba` not a frame of the
-    /// scene's size.
+    /// Throws when `i` is not a frame index, `rgba` not a frame of the
+    /// scene's size, or `stamp` given and not `true` or `false`.
     #[wasm_bindgen(js_name = renderInto)]
-    pub fn render_into(&mut self, i: &JsValue, rgba: &JsValue) -> JsResult<()> {
+    pub fn render_into(&mut self, i: &JsValue, rgba: &JsValue, stamp: &JsValue) -> JsResult<()> {
         let i = self.index(i)?;
+        let stamp = !stamp.is_undefined() && boolean("stamp", stamp)?;
         // `rgba` may be a view of wasm memory, detached if the scratch
         // buffer's allocation grows the memory: made again before writing.
         let rgba = Rgba::new(rgba, self.scene.width(), self.scene.height())?;
         self.render_scratch(i)?;
+        if stamp {
+            let (w, h) = (self.scene.width(), self.scene.height());
+            frame_stamp::stamp_mut(&mut self.scratch, w, h, i as u32);
+        }
         rgba.view()?.copy_from(&self.scratch);
         Ok(())
     }

@@ -9,7 +9,7 @@
 mod support;
 
 use crate::JsScene;
-use finger_mouse::scenes::Scene;
+use finger_mouse::scenes::{Scene, frame_stamp};
 use js_sys::Uint8Array;
 use support::{assert_msg, get, message, num};
 use wasm_bindgen::prelude::*;
@@ -30,8 +30,30 @@ fn a_scene_renders_the_cores_frames_and_truth() {
     core.render_mut(7, &mut want).unwrap();
     assert_eq!(s.render(&num(7.0)).map_err(message).unwrap().to_vec(), want);
     let into = Uint8Array::new_with_length(640 * 480 * 4);
-    s.render_into(&num(7.0), &into).map_err(message).unwrap();
+    let u = JsValue::UNDEFINED;
+    s.render_into(&num(7.0), &into, &u)
+        .map_err(message)
+        .unwrap();
     assert_eq!(into.to_vec(), want);
+    s.render_into(&num(7.0), &into, &JsValue::FALSE)
+        .map_err(message)
+        .unwrap();
+    assert_eq!(into.to_vec(), want);
+    assert_eq!(frame_stamp::read(&want, 640, 480), None, "no stamp unasked");
+    // Stamped: the index reads back, and only the stamp's corner changed.
+    s.render_into(&num(7.0), &into, &JsValue::TRUE)
+        .map_err(message)
+        .unwrap();
+    let stamped = into.to_vec();
+    assert_eq!(frame_stamp::read(&stamped, 640, 480), Some(7));
+    let side = frame_stamp::block_side(640) as usize;
+    let changed =
+        |row: usize| (0..640 * 4).any(|k| stamped[row * 640 * 4 + k] != want[row * 640 * 4 + k]);
+    assert!(changed(0), "the stamp is drawn");
+    assert!(
+        (side..480).all(|row| !changed(row)),
+        "below the stamp, the frame is the core's"
+    );
     let truth = s.truth(&num(7.0)).map_err(message).unwrap();
     let (x, y) = core.truth(7).unwrap();
     assert_eq!(get(&truth, "x").as_f64(), Some(x as f64));
@@ -61,8 +83,16 @@ fn scene_checks_its_arguments() {
     assert_msg(s.truth(&num(s.len() as f64)), &[&n, &last]);
     assert_msg(s.truth(&num(-1.0)), &["frame = -1"]);
     assert_msg(
-        s.render_into(&num(0.0), &Uint8Array::new_with_length(4)),
+        s.render_into(&num(0.0), &Uint8Array::new_with_length(4), &u),
         &["rgba has 4 bytes but a 352×240 frame needs"],
+    );
+    assert_msg(
+        s.render_into(
+            &num(0.0),
+            &Uint8Array::new_with_length(352 * 240 * 4),
+            &num(1.0),
+        ),
+        &["stamp = 1", "true or false"],
     );
     assert_msg(
         JsScene::new(&"518".into(), &num(1.0), &num(0.0), &u),

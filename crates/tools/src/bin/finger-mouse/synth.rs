@@ -3,13 +3,12 @@
 //! [--stamp]`: a synthetic scene as a YUV4MPEG2 clip, and its exact truth
 //! as JSON ([`TruthFile`], or for a two-marker scene of `--hand`,
 //! [`HandTruthFile`]); `--stamp` writes each frame's index into its
-//! top-left corner ([`finger_mouse_tools::frame_stamp`]).
+//! top-left corner ([`finger_mouse::scenes::frame_stamp`]).
 
 use crate::CliError;
 use crate::flags;
-use finger_mouse::scenes::{BLUE_TAPE, GREEN_TAPE, HandScene, Scene};
+use finger_mouse::scenes::{BLUE_TAPE, GREEN_TAPE, HandScene, Scene, frame_stamp};
 use finger_mouse::{Error, Rect, y4m};
-use finger_mouse_tools::frame_stamp;
 use lexopt::Parser;
 use serde::Serialize;
 use serde_json::value::RawValue;

@@ -1,7 +1,10 @@
 //! A frame's index written into its pixels, so that a test can tell which
 //! frame of a clip a camera delivered, and score the tip the page reported
 //! for it against that frame's exact truth (a fake camera exposes no frame
-//! index, and drops or repeats frames).
+//! index, and drops or repeats frames; the page's demo goes through a
+//! canvas stream and a `<video>`, which lag it by a frame or two). The
+//! command line's `synth --stamp` writes it into a clip; the scenes
+//! module's `renderInto(i, rgba, true)` into a demo frame.
 //!
 //! The stamp is a row of [`BLOCKS`] square blocks along the top-left edge of
 //! the frame, each `width / 80` px on a side (8 px at 640×480, so that it
