@@ -149,7 +149,8 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
     assert!(clean.mean <= 0.25 && clean.off_percent <= 0.2, "{clean:?}");
     assert!(clean.lost_visible_percent <= 0.2, "{clean:?}");
     assert!(clean.recovery_worst <= 1.0, "{clean:?}");
-    // Seen now: 0.56 px, 0 % off, 0.2 % lost, back within 1 frame (0.67
+    // Seen now: 0.56 px, 0 % off, 0.1 % lost, back within 1 frame (0.2 %
+    // lost before a streak took over while the tip was lost; 0.67
     // px, 0.2 % off, 0.5 % lost before a streak was weighed against the
     // window at the particles' mean and the smear on the move; 1.68 px, 1.7
     // % off, 1.0 % lost before the fill of a find's end window, the
@@ -158,10 +159,12 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
     // view at this size, `border.rs`).
     let jpeg = on_margins("margins/jpeg", 352, 240);
     assert!(jpeg.mean <= 0.9 && jpeg.off_percent <= 0.4, "{jpeg:?}");
-    assert!(jpeg.lost_visible_percent <= 0.5, "{jpeg:?}");
+    assert!(jpeg.lost_visible_percent <= 0.3, "{jpeg:?}");
     assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
     // At 640×480 the sweep is 100 px/frame, its streak four tapes long.
-    // Seen now: 0.72 px, 0.2 % off, 0 % lost (0.90 px, 0.2 %, 0.1 % before
+    // Seen now: 0.71 px, 0.2 % off, 0 % lost, back within 1 frame (0.72
+    // px before a sweep's streak was placed by its extent; 0.90 px, 0.2 %,
+    // 0.1 % before
     // the streak's rule and the smear weighed on the move; 1.94 px, 0.8 %,
     // 0.4 % before a streak longer than its window was taken and the
     // search put markers first; 1.70 px with the first alone; 1.32 px, 0.4
@@ -169,6 +172,7 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
     let jpeg = on_margins("margins/jpeg", 640, 480);
     assert!(jpeg.mean <= 1.1 && jpeg.off_percent <= 0.5, "{jpeg:?}");
     assert!(jpeg.lost_visible_percent <= 0.2, "{jpeg:?}");
+    assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
 }
 
 /// A red object near the frame's border (`margins/distractor` at 1280×720,

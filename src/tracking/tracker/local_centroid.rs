@@ -92,6 +92,22 @@ pub(super) const REACH_FROM_SIDE: u32 = 24;
 /// `margins/clean` at 640×480 0.19 → 0.30).
 pub(super) const MOVING_FROM: f32 = 0.25;
 
+/// A bin of a sweep's profile along the move belongs to the streak when it
+/// weighs at least this share of the heaviest bin
+/// ([`LocalCentroid::extent_middle`]). Tune side (seeds 1–5, mean px of
+/// `margins/jpeg` at 352×240 / 640×480 / 1280×720): 0.15 0.57 / 0.72 /
+/// 0.92; **0.25** 0.56 / 0.71 / 0.92; 0.5 0.57 / 0.73 / 0.95; without the
+/// extent 0.56 / 0.72 / 0.93.
+const EXTENT_LEVEL: f32 = 0.25;
+
+/// A sweep's streak is placed by its extent only when it is this many
+/// window sides long at least, clearly longer than the tape: a sharp tape
+/// moved far (no motion blur) is no streak, and the middle of its extent is
+/// not its centroid (the tape's cap and band, the finger's rim behind it).
+/// Tune side (seeds 1–5, mean px of `margins/clean` at 1280×720): from 0
+/// sides 0.34, from 1 0.32, **from 1.5** 0.28, as without the extent.
+const STREAK_LONGER: f32 = 1.5;
+
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
 
@@ -154,6 +170,11 @@ pub(super) struct LocalCentroid {
     reach: f32,
     /// The weights of the pixels of one box of the frame being refined.
     cache: WeightCache,
+    /// The weight along a sweep's move, in bins of `profile_bin` px
+    /// ([`LocalCentroid::extent_middle`]), sized at construction.
+    profile: Vec<u64>,
+    /// The profile's bin, px: an eighth of the window's side, at least 2.
+    profile_bin: f32,
 }
 
 /// The weights of the pixels of the box `x0..x1 × y0..y1` of a frame, row
@@ -191,6 +212,7 @@ impl LocalCentroid {
             *w = (255.0 * (2.0 * ratio_of[u] - 1.0)).clamp(0.0, 255.0) as u8;
         }
         let mut moving = at_rest.clone();
+
         let by_bin =
             |r: u8, g: u8, b: u8| at_rest[colour_of_word(u32::from_le_bytes([r, g, b, 0]))];
         if let Some(share) = TapeShare::measure(first, window, by_bin) {
@@ -218,7 +240,13 @@ impl LocalCentroid {
         let (cw, ch) = (2.0 * half.x + sweep + 1.0, 2.0 * half.y + sweep + 1.0);
         let margin = CACHE_MARGIN + window.width.max(window.height) / 16;
         let side = |n: f32| n as usize + 2 * margin as usize;
+        let profile_bin = (0.125 * (half.x + half.y)).max(2.0);
+        // The longest box across a sweep: the window and a half window
+        // each side, and the whole move.
+        let span = 4.0 * (half.x + half.y) + WHOLE_MOVE_TO * (half.x + half.y) * 1.5;
         LocalCentroid {
+            profile: vec![0; (span / profile_bin) as usize + 4],
+            profile_bin,
             at_rest,
             moving,
             on_the_move: false,
@@ -250,9 +278,11 @@ impl LocalCentroid {
     /// (fewer once a step moves less than 0.01 px). The window reaches
     /// further along `motion`, this frame's move ([`BLUR_REACH`], from
     /// [`REACH_FROM_SIDE`] on; over the whole move when it is a sweep, of
-    /// [`WHOLE_MOVE_FROM`] to [`WHOLE_MOVE_TO`] window sides). `None`
-    /// when a window holds no marker colour at all, or lies wholly outside
-    /// the frame.
+    /// [`WHOLE_MOVE_FROM`] to [`WHOLE_MOVE_TO`] window sides). On a sweep
+    /// whose streak is [`STREAK_LONGER`] sides long or more, the centre then
+    /// moves along the move to the middle of the streak's extent
+    /// ([`LocalCentroid::extent_middle`]). `None` when a window holds no
+    /// marker colour at all, or lies wholly outside the frame.
     pub(super) fn refine(
         &mut self,
         frame: &Frame,
@@ -279,7 +309,76 @@ impl LocalCentroid {
                 break;
             }
         }
+        if sweep
+            && let Some((middle, length)) = self.extent_middle(frame, c, motion)
+            && length >= STREAK_LONGER * side
+        {
+            c = middle;
+        }
         Some(c)
+    }
+
+    /// The middle of a sweep's streak along its move, and the streak's
+    /// length: the box about `c` that holds the window, a half window more
+    /// each side and the whole `motion`, its weights (as on the move)
+    /// summed along the move in bins of `profile_bin` px, and the middle of
+    /// the first and last bins that weigh at least [`EXTENT_LEVEL`] of the
+    /// heaviest; `c` moved there along the move. `None` when the frame's
+    /// readable bounds cut the box, or nothing weighs.
+    ///
+    /// The streak's middle is where the tip is at mid-exposure, but its
+    /// centroid is not: one end of the streak mixes the tape with the
+    /// finger's shaded skin, whose colours lie off the three's mixtures and
+    /// keep their bins' weight, the other with the desk, whose mixtures at
+    /// a quarter of tape weigh little. On the report side's `edge/jpeg`
+    /// sweeps of 90–140 px/frame (640×480 seed 110, 1280×720 seed 106) the
+    /// centroid lay 5–9 px off along the move, towards the finger's end;
+    /// the extent's middle lies within 1–4 px.
+    fn extent_middle(&mut self, frame: &Frame, c: Vec2, motion: Vec2) -> Option<(Vec2, f32)> {
+        let u = motion.normalize_or_zero();
+        if u == Vec2::ZERO {
+            return None;
+        }
+        let half = 2.0 * self.half + 0.5 * motion.abs();
+        let (lo, hi) = (c - half, c + half);
+        let (bx0, bx1, by0, by1) = frame.readable_span();
+        if lo.x < bx0 as f32
+            || lo.y < by0 as f32
+            || hi.x > bx1 as f32 - 1.0
+            || hi.y > by1 as f32 - 1.0
+        {
+            return None;
+        }
+        let (x0, y0) = (lo.x.ceil() as u32, lo.y.ceil() as u32);
+        let (x1, y1) = (hi.x.floor() as u32, hi.y.floor() as u32);
+        let reach = half.x * u.x.abs() + half.y * u.y.abs();
+        let bin = self.profile_bin;
+        let n = ((2.0 * reach / bin) as usize + 1).min(self.profile.len());
+        let profile = &mut self.profile[..n];
+        profile.fill(0);
+        let table = &self.moving;
+        for y in y0..=y1 {
+            let row = &frame.row(y)[x0 as usize * 4..(x1 as usize + 1) * 4];
+            let dy = (y as f32 - c.y) * u.y;
+            for (x, p) in (x0..).zip(row.chunks_exact(4)) {
+                let w = table[colour_of_word(u32::from_le_bytes([p[0], p[1], p[2], p[3]]))];
+                if w == 0 {
+                    continue;
+                }
+                let t = (x as f32 - c.x) * u.x + dy + reach;
+                let i = ((t / bin) as usize).min(n - 1);
+                profile[i] += u64::from(w);
+            }
+        }
+        let heaviest = *profile.iter().max()?;
+        if heaviest == 0 {
+            return None;
+        }
+        let level = (EXTENT_LEVEL * heaviest as f32) as u64;
+        let first = profile.iter().position(|&w| w >= level)?;
+        let last = profile.iter().rposition(|&w| w >= level)?;
+        let middle = 0.5 * (first + last + 1) as f32 * bin - reach;
+        Some((c + middle * u, (last + 1 - first) as f32 * bin))
     }
 
     /// The weighted centroid of the pixels whose centres lie in the window
@@ -620,6 +719,51 @@ mod tests {
         // A move of less than WHOLE_MOVE_FROM sides does not reach.
         let short = c.refine(&f, start, 3, Vec2::new(-40.0, 0.0)).unwrap();
         assert!((short.x - tip.0).abs() > 5.0, "{short}");
+    }
+
+    #[test]
+    fn on_a_sweep_the_streaks_extent_places_it_where_its_weight_is_uneven() {
+        // A streak 60 px long of a tape 20 px across (the window 22): its
+        // back half pure tape, its front half the tape mixed with the desk
+        // (as a streak's ends mix with the finger and with the desk), so
+        // that its centroid lies 6 px behind its middle. On a sweep of 60
+        // px the refinement puts it at the middle of its extent.
+        let (w, h, tip) = (200u32, 64u32, (100.0f32, 32.0f32));
+        let (mut c, _) = started_and_smeared((w, h), tip, 10.0, 22, 0.0);
+        let mut px = smeared(w, h, tip, 10.0, 0.0);
+        for y in 22..42u32 {
+            for x in 70..130u32 {
+                let i = ((y * w + x) * 4) as usize;
+                let red = if x < 100 { 1.0 } else { 0.6 };
+                for (k, v) in px[i..i + 3].iter_mut().enumerate() {
+                    *v = (red * RED[k] as f32 + (1.0 - red) * DESK[k] as f32).round() as u8;
+                }
+            }
+        }
+        let f = Frame::new(&px, w, h).unwrap();
+        let half = Vec2::new(41.0, 11.0);
+        let centroid = c.centroid(&f, Vec2::new(tip.0, tip.1), half).unwrap();
+        assert!(centroid.x < tip.0 - 4.0, "{centroid}");
+        let sweep = c
+            .refine(&f, Vec2::new(tip.0 + 8.0, tip.1), 3, Vec2::new(60.0, 0.0))
+            .unwrap();
+        assert!((sweep.x - tip.0).abs() < 1.5, "{sweep}");
+        assert!((sweep.y - tip.1).abs() < 0.5, "{sweep}");
+        // Near the frame's border (the box cut by it) the centroid stays.
+        let mut px_left = vec![0u8; px.len()];
+        for y in 0..h as usize {
+            let row = y * w as usize * 4;
+            // The same frame moved 60 px to the left.
+            px_left[row..row + (w as usize - 60) * 4]
+                .copy_from_slice(&px[row + 240..row + w as usize * 4]);
+            px_left[row + (w as usize - 60) * 4..row + w as usize * 4]
+                .copy_from_slice(&px[row..row + 240]);
+        }
+        let f = Frame::new(&px_left, w, h).unwrap();
+        let at_border = c
+            .refine(&f, Vec2::new(tip.0 - 52.0, tip.1), 3, Vec2::new(60.0, 0.0))
+            .unwrap();
+        assert!(at_border.x < tip.0 - 60.0 - 3.0, "{at_border}");
     }
 
     #[test]

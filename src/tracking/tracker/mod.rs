@@ -411,12 +411,19 @@ impl Tracker {
         if !(self.config.redetect && (lost_them || self.on_trial)) {
             return Reacquisition::None;
         }
+        // The tip is most likely about where it was: the window there is
+        // a candidate too.
+        let near = Some((
+            self.trajectory.latest(),
+            search::NEAR_REACH * self.color.window_reach(),
+        ));
         let Some(found) = self.search.reacquire(
             frame,
             &mut self.color,
             &self.config.mean_shift,
             self.config.require_skin,
             self.config.accept_above,
+            near,
         ) else {
             return Reacquisition::None;
         };
@@ -451,7 +458,12 @@ impl Tracker {
                 .streak_centre(frame, self.color.bins(), found.position);
             let away = length(found.position - estimate);
             let estimate_rho = self.color.rho_at(frame, estimate);
-            if !search::streak_takes_over(away, reach, found.rho, estimate_rho) {
+            let takes_over = if self.loss.is_lost() {
+                search::streak_takes_over_while_lost(away, reach, found.rho, estimate_rho)
+            } else {
+                search::streak_takes_over(away, reach, found.rho, estimate_rho)
+            };
+            if !takes_over {
                 return Reacquisition::None;
             }
         }
