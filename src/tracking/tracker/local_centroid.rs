@@ -241,8 +241,10 @@ impl LocalCentroid {
         let margin = CACHE_MARGIN + window.width.max(window.height) / 16;
         let side = |n: f32| n as usize + 2 * margin as usize;
         let profile_bin = (0.125 * (half.x + half.y)).max(2.0);
-        // The longest box across a sweep: the window and a half window
-        // each side, and the whole move.
+        // The profile's span covers twice the reach along the move of the
+        // box about a sweep's streak (`extent_middle`: half-sides of a
+        // window side plus half the move, a move of at most WHOLE_MOVE_TO
+        // sides), at most 2 · (√2 + WHOLE_MOVE_TO / 2) sides.
         let span = 4.0 * (half.x + half.y) + WHOLE_MOVE_TO * (half.x + half.y) * 1.5;
         LocalCentroid {
             profile: vec![0; (span / profile_bin) as usize + 4],

@@ -8,6 +8,7 @@ use crate::tracking::mean_shift::MeanShiftConfig;
 use crate::tracking::tracker::Match;
 use crate::tracking::tracker::color_model::{ColorModel, marker_ratio};
 use glam::Vec2;
+use std::ops::RangeInclusive;
 
 /// How many peaks of the back-projection are refined and scored.
 const CANDIDATES: usize = 4;
@@ -505,15 +506,7 @@ impl Search {
         let (bw, bh) = self.grid_window();
         self.candidates.clear();
         for _ in 0..CANDIDATES {
-            let mut best = (0.0f32, 0usize, 0usize);
-            for gy in 0..=rows - bh {
-                for gx in 0..=cols - bw {
-                    let s = self.window_mass(gx, gy, bw, bh);
-                    if s > best.0 && !self.near_taken(gx, gy, bw, bh) {
-                        best = (s, gx, gy);
-                    }
-                }
-            }
+            let best = self.best_free_window(0..=cols - bw, 0..=rows - bh);
             if best.0 <= 0.0 {
                 break;
             }
@@ -644,18 +637,31 @@ impl Search {
             cell(centre.y - radius, bh, self.rows),
             cell(centre.y + radius, bh, self.rows),
         );
+        let best = self.best_free_window(gx0..=gx1, gy0..=gy1);
+        if best.0 > 0.0 {
+            self.candidates.push(best);
+        }
+    }
+
+    /// `(mass, column, row)` of the grid window of the largest mass
+    /// (`0.0` when none holds any) among those from the cells `columns` ×
+    /// `rows` that overlap no candidate.
+    fn best_free_window(
+        &self,
+        columns: RangeInclusive<usize>,
+        rows: RangeInclusive<usize>,
+    ) -> (f32, usize, usize) {
+        let (bw, bh) = self.grid_window();
         let mut best = (0.0f32, 0usize, 0usize);
-        for gy in gy0..=gy1 {
-            for gx in gx0..=gx1 {
+        for gy in rows {
+            for gx in columns.clone() {
                 let s = self.window_mass(gx, gy, bw, bh);
                 if s > best.0 && !self.near_taken(gx, gy, bw, bh) {
                     best = (s, gx, gy);
                 }
             }
         }
-        if best.0 > 0.0 {
-            self.candidates.push(best);
-        }
+        best
     }
 
     /// Whether the window at grid cell `(gx, gy)` overlaps a candidate's.
