@@ -18,11 +18,11 @@
 //     press or release), and the page world performs it.
 // Nothing here listens to the page: the commands go one way.
 
-import { DEFAULT_TARGETS, closestComposed, elementAt, targetTest } from './js/click_model.js';
+import { elementAt, targetFinder } from './js/click_model.js';
 import { ClickWindowView } from './js/click_window_view.js';
 
 const COMMAND = 'finger-mouse-extension';
-const isTarget = targetTest(DEFAULT_TARGETS);
+const findTarget = targetFinder(null);
 
 /** A command to the page world (page_world.js); the detail is a string, which crosses the worlds. */
 function send(command) {
@@ -129,7 +129,7 @@ async function dwelt(x, y) {
   if (!onWindow && !actions.pressed) {
     const el = elementAt(x, y);
     // Our own host (the click window's gaps) and the page's non-targets: nothing happens.
-    if (!el || el === ui?.host || !closestComposed(el, isTarget)) return;
+    if (!el || el === ui?.host || !findTarget(el)) return;
   }
   const gesture = await actions.dwell(onWindow);
   if (onWindow && gesture === 'click') button.click();

@@ -43,7 +43,13 @@
 // cancelled, scrolls the nearest element under the cursor that can scroll
 // that way (else the page), as a wheel does.
 
-/** What a dwell may act on by default: what is interactive. */
+/**
+ * What a dwell may act on by default: what a mouse user can click. Searched
+ * on the element under the cursor and its composed ancestors; an `onclick`
+ * handler counts only on the element under the cursor itself (a handler on
+ * `body` or a page's `<main>` would make the whole page a target), and a
+ * negative `tabindex` (focusable by script, not by the user) not at all.
+ */
 export const DEFAULT_TARGETS = [
   'a[href]',
   'area[href]',
@@ -61,9 +67,20 @@ export const DEFAULT_TARGETS = [
   '[role=tab]',
   '[role=menuitem]',
   '[role=option]',
-  '[tabindex]',
+  '[tabindex]:not([tabindex^="-"])',
   '[contenteditable]:not([contenteditable=false])',
-  '[onclick]',
+].join(', ');
+
+/**
+ * The controls whose action cannot be taken back, which the `confirm` option
+ * of the extension guards by default: a form's submit buttons.
+ */
+export const CONFIRM_TARGETS = [
+  'button[type=submit]',
+  'form button:not([type])',
+  'button[form]:not([type])',
+  'input[type=submit]',
+  'input[type=image]',
 ].join(', ');
 
 /** What a real click can focus (disabled controls excepted). */
@@ -85,9 +102,17 @@ const FOCUSABLE = [
 /** The mouse's pointerId in Chromium and Firefox: capture calls on it do not throw. */
 const POINTER_ID = 1;
 
-/** Whether an event was sent by a FingerMouse (its cursor) rather than the mouse. */
+/**
+ * Whether an event says it was sent by a FingerMouse cursor rather than the
+ * mouse: an untrusted event (`isTrusted` false) with the cursor's own
+ * `fingerMouse` property. A hint, not proof: any script of the page can
+ * make such an event too. A property inherited from a prototype
+ * (`Event.prototype.fingerMouse = true`) does not count, and a real mouse's
+ * events are trusted, so they never pass.
+ */
 export function isFingerMouseEvent(e) {
-  return e?.fingerMouse === true;
+  if (e === null || typeof e !== 'object' || e.isTrusted !== false) return false;
+  return Object.getOwnPropertyDescriptor(e, 'fingerMouse')?.value === true;
 }
 
 /** The deepest element at client (x, y), through open shadow roots; null off the page. */
@@ -128,24 +153,53 @@ function deepActive() {
 
 const focusable = (n) => (n.matches(FOCUSABLE) && !n.matches(':disabled')) || n.shadowRoot?.delegatesFocus === true;
 
+/** Whether the element itself has a click handler (an `onclick` attribute or property). */
+const hasOwnClick = (n) => n.hasAttribute?.('onclick') || typeof n.onclick === 'function';
+
 /**
- * Turns a `targets` option (a CSS selector, a predicate on an element, or
- * null for the default) into a test; throws a TypeError naming the option.
+ * Turns a `targets`-like option (a CSS selector, a predicate on an element,
+ * or null/undefined for `fallback`) into a finder `(el) => target | null`:
+ * the nearest of `el` and its composed ancestors that matches. The default
+ * (`fallback` DEFAULT_TARGETS) also takes `el` itself when it has its own
+ * click handler. `fallback` null: no element matches. Throws a TypeError
+ * naming the option.
  */
-export function targetTest(targets, name = 'targets') {
+export function targetFinder(targets, name = 'targets', fallback = DEFAULT_TARGETS) {
   if (targets === undefined || targets === null) {
-    return (n) => n.matches(DEFAULT_TARGETS) || typeof n.onclick === 'function';
+    if (fallback === null) return () => null;
+    const isDefault = fallback === DEFAULT_TARGETS;
+    return (el) => closestComposed(el, (n) => n.matches(fallback)) ?? (isDefault && hasOwnClick(el) ? el : null);
   }
-  if (typeof targets === 'function') return (n) => Boolean(targets(n));
+  if (typeof targets === 'function') return (el) => closestComposed(el, (n) => Boolean(targets(n)));
   if (typeof targets === 'string') {
     try {
       document.createDocumentFragment().querySelector(targets);
     } catch {
       throw new TypeError(`${name} = ${JSON.stringify(targets)} is not a valid CSS selector`);
     }
-    return (n) => n.matches(targets);
+    return (el) => closestComposed(el, (n) => n.matches(targets));
   }
   throw new TypeError(`${name} must be a CSS selector string or a function (element) => boolean, not ${typeof targets}`);
+}
+
+/**
+ * The keys `ClickWindow.dwell(onWindow, guard)` names guarded targets by:
+ * one small whole number per element, kept only while the element lives.
+ */
+export class GuardKeys {
+  #keys = new WeakMap();
+  #next = 1;
+
+  /** The key of `el` (the same one every time). */
+  key(el) {
+    let k = this.#keys.get(el);
+    if (k === undefined) {
+      k = this.#next;
+      this.#next = (this.#next % 0xffffffff) + 1;
+      this.#keys.set(el, k);
+    }
+    return k;
+  }
 }
 
 /** Marks an event as the cursor's (isFingerMouseEvent). */
@@ -159,6 +213,7 @@ function mark(e) {
  * events of each gesture (the names ClickWindow.dwell returns) on an element.
  */
 export class ClickModel {
+  #hoverClass;
   #hover = null;
   // The hovered element and its composed ancestors when it was entered.
   #chain = [];
@@ -173,6 +228,14 @@ export class ClickModel {
   #range = null;
   #rangeFrom = '';
   #selectFrom = null;
+
+  /**
+   * `hoverClass`: the class the hovered element gets (default 'fm-hover',
+   * the stand-in for `:hover`); null: none (the page sees no class).
+   */
+  constructor({ hoverClass = 'fm-hover' } = {}) {
+    this.#hoverClass = hoverClass;
+  }
 
   /** The element under the cursor at the last move(), or null. */
   get hover() {
@@ -330,7 +393,7 @@ export class ClickModel {
     const next = el ? ancestors(el) : [];
     const keep = new Set(next);
     if (from) {
-      from.classList.remove('fm-hover');
+      if (this.#hoverClass) from.classList.remove(this.#hoverClass);
       const left = this.#chain.filter((n) => !keep.has(n) && n.isConnected);
       const o = { button: -1, buttons: this.#buttons, related: el };
       if (from.isConnected) this.#pointer(from, 'pointerout', x, y, o);
@@ -350,7 +413,7 @@ export class ClickModel {
     const m = { ...o, button: 0 };
     this.#mouse(el, 'mouseover', x, y, m);
     for (const n of entered) this.#mouse(n, 'mouseenter', x, y, m);
-    el.classList.add('fm-hover');
+    if (this.#hoverClass) el.classList.add(this.#hoverClass);
   }
 
   #pointer(el, type, x, y, o) {

@@ -104,15 +104,22 @@ export class Reconnect {
 
 /** What a dwell does, as chosen in the click window. */
 export type ClickAction = 'click' | 'double-click' | 'right-click' | 'drag';
-/** What one dwell dispatches: an action's gesture, or a drag's press and release. */
-export type ClickGesture = 'click' | 'double-click' | 'right-click' | 'press' | 'release';
+/**
+ * What one dwell dispatches: an action's gesture, a drag's press and
+ * release, or 'confirm' (a guarded target armed: nothing is sent, the next
+ * dwell on it acts).
+ */
+export type ClickGesture = 'click' | 'double-click' | 'right-click' | 'press' | 'release' | 'confirm';
 
 /**
  * Which gesture each dwell makes (src/pointer/click_window.rs): a plain click
  * until another action is chosen; a dwell on the click window itself is a
  * plain click and uses nothing up; a drag presses on one dwell and releases
  * on the next, wherever it is; not sticky (default), a used action returns
- * to 'click'. FingerMouse holds one (`fm.actions`).
+ * to 'click'. A guarded target (`guard`, a key the caller keeps per element,
+ * such as a form's submit button) acts on the second dwell on it: the first
+ * arms it ('confirm'); a dwell elsewhere or cancel() disarms it.
+ * FingerMouse holds one (`fm.actions`).
  */
 export class ClickWindow {
   constructor(options?: { sticky?: boolean });
@@ -122,9 +129,11 @@ export class ClickWindow {
   readonly pressed: boolean;
   /** Chooses the next dwells' action; false (nothing changes) while a drag holds the button. */
   choose(action: ClickAction): boolean;
-  /** A dwell completed, on the click window or elsewhere: its gesture. */
-  dwell(onWindow: boolean): ClickGesture;
-  /** Lets go of a held button without a dwell; whether one was held. */
+  /** The key of the guarded target the last dwell armed, or undefined. */
+  readonly armed: number | undefined;
+  /** A dwell completed, on the click window or elsewhere (on a guarded target: its key): its gesture. */
+  dwell(onWindow: boolean, guard?: number): ClickGesture;
+  /** Lets go of a held button without a dwell and disarms a guarded target; whether a button was held. */
   cancel(): boolean;
   free(): void;
 }
@@ -219,15 +228,34 @@ export interface FingerMouseOptions {
   /**
    * What a dwell may act on: a CSS selector or a predicate, tested on the
    * element under the cursor and its composed ancestors (the nearest that
-   * passes is the target). Default DEFAULT_TARGETS: buttons, links, form
-   * controls, labels, summary, ARIA widget roles, [tabindex],
-   * contenteditable, [onclick] and elements with an `onclick` handler
-   * (listeners added with addEventListener cannot be known). A dwell
-   * elsewhere does nothing.
+   * passes is the target). Default DEFAULT_TARGETS, what a mouse user can
+   * click: buttons, links, form controls, labels, summary, ARIA widget
+   * roles, a tabindex of 0 or more, contenteditable, and the element under
+   * the cursor itself when it has an `onclick` handler (not its ancestors:
+   * a handler on the body would make the whole page a target; listeners
+   * added with addEventListener cannot be known). A dwell elsewhere does
+   * nothing. A pinch acts anywhere, as a mouse button does, unless
+   * `targets` is given: then it acts only on targets too.
    */
   targets?: string | ((element: Element) => boolean);
-  /** Called instead of sending the gesture's events (hover and move events still go). */
+  /**
+   * What needs a second dwell to act (a selector or a predicate, like
+   * `targets`; default none): the first dwell on it only arms it (a
+   * `confirm` event, the cursor's data-action 'confirm'), the next dwell on
+   * the same element acts, and a dwell on anything else disarms it.
+   * CONFIRM_TARGETS is a form's submit buttons.
+   */
+  confirm?: string | ((element: Element) => boolean);
+  /**
+   * Called instead of sending the gesture's events, for dwells and pinches
+   * alike (hover and move events still go).
+   */
   click?: (detail: FingerMouseClick) => void;
+  /**
+   * How long start() waits for the source's first picture, ms (default
+   * 10000): a camera or stream that gives none rejects with 'camera-busy'.
+   */
+  startTimeoutMs?: number;
   /** An on-screen click window (click, double click, right click, drag), fixed at the top right or in `container`. */
   clickWindow?: boolean | { sticky?: boolean; container?: HTMLElement };
   /** A selector of a resume control: while paused the cursor still dwells, but clicks only on it. */
@@ -287,6 +315,8 @@ export interface FingerMouseEventMap {
   frame: CustomEvent<FingerMouseFrame>;
   /** A dwell made a gesture (not sent when the dwell was off every target). */
   click: CustomEvent<FingerMouseClick>;
+  /** A dwell armed a guarded control (the `confirm` option): the next dwell on `target` acts. */
+  confirm: CustomEvent<{ x: number; y: number; target: Element; element: Element | null }>;
   lost: CustomEvent<{ x: number; y: number; reacquired: boolean }>;
   found: CustomEvent<{ x: number; y: number; reacquired: boolean; box?: Box }>;
   state: CustomEvent<{ state: FingerMouseState; from: FingerMouseState }>;
@@ -364,10 +394,16 @@ export class FingerMouse extends EventTarget {
 
 export const ERROR_CODES: readonly FingerMouseErrorCode[];
 export function cameraError(e: unknown): FingerMouseError;
-/** Whether an event was sent by a FingerMouse cursor (not the mouse). */
+/**
+ * Whether an event says it was sent by a FingerMouse cursor (not the mouse):
+ * an untrusted event with the cursor's own `fingerMouse` property. A hint,
+ * not proof: any script of the page can make such an event.
+ */
 export function isFingerMouseEvent(e: Event): boolean;
 /** The selector of what a dwell acts on by default (the `targets` option). */
 export const DEFAULT_TARGETS: string;
+/** The selector of a form's submit buttons (for the `confirm` option; the extension's default). */
+export const CONFIRM_TARGETS: string;
 /** The deepest element at client (x, y), through open shadow roots. */
 export function elementAt(x: number, y: number, root?: Document | ShadowRoot): Element | null;
 

@@ -30,11 +30,11 @@ import { FrameReader } from './capture.js';
 import { FrameStep } from './frame_step.js';
 import { workerFrames } from './frame_source.js';
 import { WorkerLoop } from './worker_loop.js';
-import { ClickModel, closestComposed, elementAt, isFingerMouseEvent, targetTest } from './click_model.js';
+import { ClickModel, GuardKeys, elementAt, targetFinder } from './click_model.js';
 import { ClickWindowView } from './click_window_view.js';
 import { applyGesture, gestureActs, gestureStep } from './gesture_driver.js';
 
-export { DEFAULT_TARGETS, elementAt, isFingerMouseEvent } from './click_model.js';
+export { CONFIRM_TARGETS, DEFAULT_TARGETS, elementAt, isFingerMouseEvent } from './click_model.js';
 
 /** Error codes of `error` events and of rejected `start()` promises. */
 export const ERROR_CODES = Object.freeze([
@@ -52,10 +52,13 @@ export const ERROR_CODES = Object.freeze([
 const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback',
-  'targets', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
+  'targets', 'confirm', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
+  'startTimeoutMs',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
+/** How long start() waits for the source's first picture before it gives up, ms (`startTimeoutMs`). */
+const START_TIMEOUT_MS = 10000;
 const TRACK_ENDED = 'The camera stopped (unplugged or taken by another program).';
 const LATENCY_SAMPLES = 600;
 
@@ -207,8 +210,16 @@ export class FingerMouse extends EventTarget {
   #model = new ClickModel();
   #actions = null;
   #window = null;
-  #targets;
-  #resumeTest = null;
+  // What a dwell or a pinch acts on, what needs a second dwell, and the
+  // resume control while paused: finders (el) => element | null.
+  #findTarget;
+  #findPinchTarget;
+  #findGuarded;
+  #findResume = null;
+  #guardKeys = new GuardKeys();
+  // The target a pinch's press went to (on the page or to `click`), or
+  // null: its release goes where the press went, or nowhere.
+  #pinchTarget = null;
   #state = 'starting';
   #trackerOptions;
   #callback = 0;
@@ -225,6 +236,10 @@ export class FingerMouse extends EventTarget {
   #readMs = new Float64Array(LATENCY_SAMPLES);
   #driveMs = new Float64Array(LATENCY_SAMPLES);
   #stopped = false;
+  // Resolved by stop(): whatever start() waits for gives way to it.
+  #onStop = () => {};
+  #untilStopped = new Promise((resolve) => (this.#onStop = resolve));
+  #startTimeoutMs = 0;
   #inFrame = false;
   // Why the pointer is paused: by pause(), while the page is hidden, while
   // the camera is being reopened. The pointer is paused while any holds.
@@ -251,11 +266,16 @@ export class FingerMouse extends EventTarget {
     if (options.reader === 'canvas') this.#reader = 'canvas';
     const o = this.#o;
     if (o.init !== 'auto' && o.init !== 'manual') throw invalid('init', "must be 'auto' or 'manual'");
-    this.#targets = targetTest(o.targets);
+    this.#findTarget = targetFinder(o.targets);
+    // A pinch is a deliberate press, as a mouse button's: it acts anywhere
+    // unless the host narrowed `targets` (the default targets keep a dwell,
+    // which comes by itself, off what cannot be clicked).
+    this.#findPinchTarget = o.targets === undefined || o.targets === null ? (el) => el : this.#findTarget;
+    this.#findGuarded = targetFinder(o.confirm, 'confirm', null);
     if (o.click !== undefined && typeof o.click !== 'function') throw invalid('click', 'must be a function (detail) => void');
     if (o.dwellWhilePaused !== undefined) {
       if (typeof o.dwellWhilePaused !== 'string') throw invalid('dwellWhilePaused', 'must be a CSS selector string');
-      this.#resumeTest = targetTest(o.dwellWhilePaused, 'dwellWhilePaused');
+      this.#findResume = targetFinder(o.dwellWhilePaused, 'dwellWhilePaused');
     }
     if (o.messages !== undefined && (o.messages === null || typeof o.messages !== 'object')) throw invalid('messages', 'must be an object of error code → text or (error) => text');
     for (const [code, m] of Object.entries(o.messages ?? {})) {
@@ -264,6 +284,9 @@ export class FingerMouse extends EventTarget {
     }
     if (o.signal !== undefined && !(o.signal instanceof AbortSignal)) throw invalid('signal', 'must be an AbortSignal');
     if (![undefined, 'auto', true, false].includes(o.worker)) throw invalid('worker', "must be 'auto', true or false");
+    const timeout = o.startTimeoutMs ?? START_TIMEOUT_MS;
+    if (typeof timeout !== 'number' || !(timeout > 0 && timeout <= 600000)) throw invalid('startTimeoutMs', 'must be a time in ms greater than 0 and at most 600000');
+    this.#startTimeoutMs = timeout;
     this.#thumb = thumbOption(o.thumb, o.clicks, o.gestures);
   }
 
@@ -426,6 +449,18 @@ export class FingerMouse extends EventTarget {
   stop() {
     if (this.#stopped) return;
     this.#stopped = true;
+    this.#onStop();
+    this.#teardown();
+    this.#setState('stopped');
+  }
+
+  /**
+   * Releases whatever is open: the loop, the camera's tracks, the demo, the
+   * video and cursor made here, the Worker and the wasm objects. Each part
+   * is let go once (so a start() that finds itself stopped after an await
+   * calls it again for what opened meanwhile).
+   */
+  #teardown() {
     this.#cancelLoop();
     this.#cancelRetry();
     this.#reconnect?.free();
@@ -446,9 +481,9 @@ export class FingerMouse extends EventTarget {
     this.#worker?.stop();
     this.#step?.free();
     this.#step = null;
+    // Freed, not dropped: a call on them says they were freed.
     this.#pointer?.free();
     this.#gestures?.free();
-    this.#setState('stopped');
   }
 
   /** `using fm = await FingerMouse.start()`: stop() at the end of the block. */
@@ -497,9 +532,6 @@ export class FingerMouse extends EventTarget {
         this.#ownStream = true;
         // Kept for reopening the camera when its track ends.
         this.#constraints = constraints;
-        // Aborted while the permission prompt was up: stop() ran before
-        // the stream existed, so release it here.
-        if (this.#stopped) this.#release();
       }
       if (this.#stopped) throw o.signal?.reason ?? new FingerMouseError('camera-busy', 'Stopped while starting.');
       if (!this.#video) {
@@ -516,8 +548,10 @@ export class FingerMouse extends EventTarget {
       if (this.#stopped) throw o.signal?.reason ?? new FingerMouseError('camera-busy', 'Stopped while starting.');
       await this.#begin();
     } catch (e) {
-      // Whatever opened is closed again: tracks, demo, video, cursor.
+      // Whatever opened is closed again: tracks, demo, video, cursor (also
+      // what opened after a stop() that came while this waited).
       this.stop();
+      this.#teardown();
       this.#state = 'error';
       if (e === o.signal?.reason || e instanceof FingerMouseError) throw e;
       throw cameraError(e);
@@ -806,7 +840,8 @@ export class FingerMouse extends EventTarget {
       c.style.setProperty('--fm-dwell', String(s.dwellProgress));
       const status = this.#userPaused ? 'paused' : s.status;
       if (c.dataset.status !== status) c.dataset.status = status;
-      const action = this.#actions.pressed ? 'release' : this.#actions.action;
+      const a = this.#actions;
+      const action = a.pressed ? 'release' : a.armed !== undefined ? 'confirm' : a.action;
       if (c.dataset.action !== action) c.dataset.action = action;
       if (gesture && c.dataset.gesture !== gesture.phase) c.dataset.gesture = gesture.phase;
     }
@@ -823,7 +858,7 @@ export class FingerMouse extends EventTarget {
       // clicks: 'pinch' the dwell does not click, and a pinch must).
       if (!s.click && !gesture?.click) return;
       const el = elementAt(s.x, s.y);
-      const target = el && closestComposed(el, this.#resumeTest);
+      const target = el && this.#findResume(el);
       if (!target) return;
       this.#model.perform('click', el, s.x, s.y);
       this.#emit('click', { x: s.x, y: s.y, target, element: el, action: 'click' });
@@ -842,15 +877,22 @@ export class FingerMouse extends EventTarget {
   /**
    * A dwell completed over `el`: the gesture the click window's state
    * (Rust) makes, on a target. Off the targets nothing happens (and a
-   * chosen action is kept), except a release, which lands anywhere.
+   * chosen action is kept), except a release, which lands anywhere. On a
+   * `confirm` target the first dwell only arms it (a `confirm` event), the
+   * next one on it acts.
    */
   #dwelt(el, x, y) {
     const onWindow = Boolean(el && this.#window?.element.contains(el));
     const pressed = this.#actions.pressed;
-    const target = el && (onWindow || pressed ? el : closestComposed(el, this.#targets));
+    const target = el && (onWindow || pressed ? el : this.#findTarget(el));
     if (!target && !pressed) return;
-    const action = this.#actions.dwell(onWindow);
+    const guarded = onWindow || pressed ? null : this.#findGuarded(target);
+    const action = this.#actions.dwell(onWindow, guarded ? this.#guardKeys.key(guarded) : undefined);
     const detail = { x, y, target, element: el, action };
+    if (action === 'confirm') {
+      this.#emit('confirm', { x, y, target: guarded, element: el });
+      return;
+    }
     if (this.#o.click && !onWindow) this.#o.click(detail);
     else if (el) this.#model.perform(action, el, x, y);
     this.#emit('click', detail);
@@ -858,18 +900,42 @@ export class FingerMouse extends EventTarget {
 
   /**
    * A pinch's press, release, click or wheel (js/gesture_driver.js) on
-   * `el` (null: no DOM events), and its `click` or `scroll` event.
+   * `el` (null: no DOM events), and its `click` or `scroll` event. A click
+   * or a press acts anywhere, or only on a target when the host gave
+   * `targets`, and goes to the host's `click` instead of the page when it
+   * gave one; the release goes where its press went.
    */
   #gesture(a, el) {
     if (!gestureActs(a)) return;
-    const sent = el || this.#model.pressed ? applyGesture(this.#model, a, el) : null;
+    const host = this.#o.click;
+    let action = null;
+    let target = null;
+    if (!this.#o.dispatch) {
+      // No DOM: every pinch is the host's (the `click` event).
+      action = a.click ? 'click' : a.press ? 'press' : a.release ? 'release' : null;
+    } else if (a.click || a.press) {
+      target = el && this.#findPinchTarget(el);
+      if (target) action = a.click ? 'click' : 'press';
+    } else if (a.release && this.#pinchTarget) {
+      target = this.#pinchTarget;
+      action = 'release';
+    }
+    if (a.press) this.#pinchTarget = action ? target : null;
+    if (a.release) this.#pinchTarget = null;
+    if (el || this.#model.pressed) {
+      const own = !host && action !== null;
+      applyGesture(this.#model, { ...a, click: own && a.click, press: own && a.press, release: own && action === 'release' }, el);
+    }
     if (a.wheelDy !== 0) this.#emit('scroll', { x: a.x, y: a.y, deltaY: a.wheelDy, element: el });
-    const action = a.click ? 'click' : a.press ? 'press' : a.release ? 'release' : null;
-    if (action) this.#emit('click', { x: a.x, y: a.y, target: sent ? el : null, element: el, action, source: 'pinch' });
+    if (!action) return;
+    const detail = { x: a.x, y: a.y, target, element: el, action, source: 'pinch' };
+    if (host && this.#o.dispatch) host(detail);
+    this.#emit('click', detail);
   }
 
   /** Lets go of a held drag (dwell or pinch) and leaves the element under the cursor. */
   #leave() {
+    this.#pinchTarget = null;
     if ((this.#actions?.cancel() || this.#model.pressed) && this.#model.hover && this.#o.dispatch) {
       const s = this.#pointer.state;
       this.#model.perform('release', this.#model.hover, s.x, s.y);
@@ -917,7 +983,7 @@ export class FingerMouse extends EventTarget {
   #syncPointer() {
     const p = this.#pointer;
     if (!p) return;
-    const hold = (this.#userPaused && !this.#resumeTest) || this.#hidden || this.#retrying;
+    const hold = (this.#userPaused && !this.#findResume) || this.#hidden || this.#retrying;
     if (hold && !p.paused) p.pause();
     else if (!hold && p.paused) p.resume();
   }
@@ -931,11 +997,37 @@ export class FingerMouse extends EventTarget {
     if (this.#worker && this.#shown) this.#pointer.recenter(this.#shown.x, this.#shown.y);
   }
 
-  /** Plays the video and waits for its size to be known. */
+  /**
+   * Plays the video and waits for its first picture (its size known), for
+   * at most `startTimeoutMs`: a source that never delivers a frame rejects
+   * ('camera-busy'), and stop() ends the wait at once (the caller then sees
+   * `#stopped`).
+   */
   async #playing() {
     const v = this.#video;
-    await v.play().catch(() => {});
-    if (!v.videoWidth) await new Promise((r) => v.addEventListener('loadedmetadata', r, { once: true }));
+    let timer = 0;
+    let onData = null;
+    const shown = new Promise((resolve) => {
+      onData = () => v.videoWidth > 0 && resolve();
+      v.addEventListener('loadedmetadata', onData);
+      v.addEventListener('resize', onData);
+      onData();
+    });
+    const ms = this.#startTimeoutMs;
+    const late = new Promise((_, reject) => {
+      timer = setTimeout(() => {
+        const source = this.#demo ? 'The demo' : this.#ownStream ? 'The camera' : 'The video source';
+        reject(new FingerMouseError('camera-busy', `${source} gave no picture within ${ms / 1000} s: another program may be holding the camera, or the stream delivers no frames.`));
+      }, ms);
+    });
+    v.play().catch(() => {});
+    try {
+      await Promise.race([shown, late, this.#untilStopped]);
+    } finally {
+      clearTimeout(timer);
+      v.removeEventListener('loadedmetadata', onData);
+      v.removeEventListener('resize', onData);
+    }
   }
 
   /** Lets go of the stream: listeners off, our own tracks stopped, the video emptied. */
@@ -1011,7 +1103,19 @@ export class FingerMouse extends EventTarget {
     this.#ownStream = true;
     for (const t of stream.getVideoTracks()) t.addEventListener('ended', this.#onEnded);
     this.#video.srcObject = stream;
-    await this.#playing();
+    try {
+      await this.#playing();
+    } catch (e) {
+      // A camera that opened but gives no picture: a failed try.
+      if (this.#stopped || this.#stream !== stream) return;
+      this.#release();
+      this.#stream = null;
+      this.#video.srcObject = null;
+      const next = this.#reconnect.failed(e.code);
+      if (next === undefined) this.#fail(new FingerMouseError('track-ended', TRACK_ENDED, e));
+      else this.#schedule(next, e.code);
+      return;
+    }
     if (this.#stopped || this.#stream !== stream) return;
     const r = this.#reconnect;
     const detail = { attempt: r.attempt, attempts: r.attempts };

@@ -91,6 +91,12 @@ const GESTURE_TEXT = Object.freeze({
   scroll: 'Scrolling: move up or down, open to stop.',
 });
 
+/** What the status says when a dwell armed a guarded control (`confirm`): its name, and what to do. */
+function confirmText(target) {
+  const name = (target?.getAttribute?.('aria-label') || target?.textContent || target?.value || '').trim().replace(/\s+/g, ' ').slice(0, 60);
+  return name ? `Dwell on “${name}” again to confirm.` : 'Dwell on it again to confirm.';
+}
+
 /** The preview's marker rings: the index's and the thumb's colours, and a pinch's. */
 const RING = Object.freeze({ index: '#ff4d4d', thumb: { blue: '#4d9bff', green: '#33d17a' }, pinched: '#ffd400' });
 
@@ -131,6 +137,8 @@ export class FingerMouseElement extends Base {
   #announced = '';
   #timer = 0;
   #starting = false;
+  // Aborts the start() in progress (stop(), removal from the page).
+  #abort = null;
   #gesture = 'open';
   // Paused while only a pinch clicks: the dwell is let through (clicks
   // 'both') so that Resume can be dwelt on, as the status says; 'pinch'
@@ -336,13 +344,22 @@ export class FingerMouseElement extends Base {
     this.stop();
   }
 
-  /** Starts the pointer (the camera, or the demo with the `demo` attribute); resolves to the controller. */
+  /**
+   * Starts the pointer (the camera, or the demo with the `demo` attribute);
+   * resolves to the controller, or to null when it failed or stop() (or
+   * the element's removal) came first: a start in progress is aborted, and
+   * no camera stays on.
+   */
   async start() {
     if (this.#fm || this.#starting) return this.#fm;
     this.#starting = true;
+    const abort = new AbortController();
+    this.#abort = abort;
     const p = this.#parts;
     this.#show('starting');
     const demo = this.getAttribute('demo');
+    const given = this.options?.signal;
+    const signal = given instanceof AbortSignal ? AbortSignal.any([abort.signal, given]) : abort.signal;
     try {
       this.#fm = await FingerMouse.start({
         video: p.video,
@@ -353,13 +370,20 @@ export class FingerMouseElement extends Base {
         clickWindow: { container: p.clicks },
         dwellWhilePaused: '[data-fm-resume]',
         ...this.options,
+        signal,
       });
     } catch (e) {
+      if (abort.signal.aborted) {
+        // Stopped (or removed) while starting: nothing is on, and that is no error.
+        this.#show('stopped');
+        return null;
+      }
       this.#show('error', e.message);
       this.dispatchEvent(new CustomEvent('error', { detail: { code: e.code, fatal: true, starting: true, message: e.message, error: e } }));
       return null;
     } finally {
       this.#starting = false;
+      if (this.#abort === abort) this.#abort = null;
     }
     const fm = this.#fm;
     fm.addEventListener('state', (e) => {
@@ -367,7 +391,9 @@ export class FingerMouseElement extends Base {
       this.#show(e.detail.state);
     });
     fm.addEventListener('frame', this.#onFrame);
-    for (const type of ['click', 'error']) fm.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: e.detail })));
+    for (const type of ['click', 'confirm', 'error']) fm.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: e.detail })));
+    // A guarded control (the `confirm` option) armed by a dwell: said at once.
+    fm.addEventListener('confirm', (e) => this.#say(confirmText(e.detail.target)));
     p.start.textContent = 'Stop';
     p.pause.disabled = false;
     this.toggleAttribute('mirrored', Boolean(fm.pointer.options.mirror));
@@ -376,8 +402,10 @@ export class FingerMouseElement extends Base {
     return fm;
   }
 
-  /** Stops the pointer and releases the camera. */
+  /** Stops the pointer and releases the camera; a start() in progress is aborted. */
   stop() {
+    this.#abort?.abort(new DOMException('The pointer was stopped while starting.', 'AbortError'));
+    this.#abort = null;
     const fm = this.#fm;
     if (!fm) return;
     this.#fm = null;
@@ -489,6 +517,13 @@ export class FingerMouseElement extends Base {
     // Starting, stopping and errors are said at once; tracking states settle first.
     if (['starting', 'stopped', 'error', 'paused'].includes(state)) settle();
     else this.#timer = setTimeout(settle, ANNOUNCE_AFTER_MS);
+  }
+
+  /** Says `text` in the live status at once (until the next state settles). */
+  #say(text) {
+    clearTimeout(this.#timer);
+    this.#announced = text;
+    this.#parts.status.textContent = text;
   }
 
   /** Moves the element by dragging the preview with a mouse or pen, or with the arrow keys on it. */

@@ -2,11 +2,14 @@
 // render (browsers only; private to the package):
 //
 //   'processor'  a MediaStreamTrackProcessor on a clone of the camera's video
-//                track (Chromium has it in the window): its `readable` is
-//                transferred to the Worker, which reads each VideoFrame as it
-//                arrives, whatever the page's main thread is doing.
+//                track (Chromium has it in the window): the page reads each
+//                VideoFrame as it arrives, with no rendering, and transfers
+//                it to the Worker (js/worker_loop.js).
 //   'frames'     elsewhere: a VideoFrame made from the <video> on each
 //                requestVideoFrameCallback and transferred to the Worker.
+
+/** How long a processor's track is disabled before it is ended (trackFrames' stop). */
+const STOP_AFTER_DISABLE_MS = 50;
 
 /** 'processor', 'frames', or null where a Worker cannot track (no Worker or no VideoFrame). */
 export function workerFrames() {
@@ -15,10 +18,10 @@ export function workerFrames() {
 }
 
 /**
- * The frames of `stream`'s video track as a transferable ReadableStream of
- * VideoFrames, read from a clone of the track (so that letting go of it
+ * The frames of `stream`'s video track as a ReadableStream of VideoFrames,
+ * read from a clone of the track (so that letting go of it
  * never ends a track the host gave): `{readable, stop}`, where `stop()` ends
- * the clone. Null when there is no track or no MediaStreamTrackProcessor.
+ * the clone (a moment later, which ends the readable). Null when there is no track or no MediaStreamTrackProcessor.
  */
 export function trackFrames(stream) {
   const track = stream?.getVideoTracks()[0];
@@ -27,7 +30,16 @@ export function trackFrames(stream) {
   // maxBufferSize 1: a frame that waits while the Worker is busy is
   // replaced by the next one, so the newest frame is the one handled.
   const { readable } = new MediaStreamTrackProcessor({ track: clone, maxBufferSize: 1 });
-  return { readable, stop: () => clone.stop() };
+  // Disabled first and ended a moment later: a processor whose live track
+  // is ended drops a frame it holds unclosed (Chromium then warns "A
+  // VideoFrame was garbage collected without being closed"); once
+  // disabled it holds none.
+  const stop = () => {
+    if (clone.readyState === 'ended' || !clone.enabled) return;
+    clone.enabled = false;
+    setTimeout(() => clone.stop(), STOP_AFTER_DISABLE_MS);
+  };
+  return { readable, stop };
 }
 
 /**

@@ -5,20 +5,18 @@
 // the DOM work. Private to the package; started as
 // `new Worker(new URL('./worker.js', import.meta.url), { type: 'module' })`.
 //
-// The messages (all small plain objects; VideoFrames and streams are
-// transferred, and every frame is closed here):
+// The messages (all small plain objects; VideoFrames are transferred, and
+// every frame is closed here):
 //
 //   page → worker  init {wasm, pointer, paused, tracker, init, reader, timeOrigin}
-//                  readable {readable}   frames of a MediaStreamTrackProcessor
-//                  detach                stop reading them (track ended, page hidden)
 //                  frame {frame, t0, presentedFrames, mediaTime}   one VideoFrame (t0: page clock)
 //                  hidden {hidden}       frames are closed unread while hidden
 //                  call {object, method, args}   a call on the step's Rust object
 //                                        `object` ('pointer'; checked on the page first)
 //                  step {method, args}   reacquire, initAt, initBox, setTrackerOptions
 //                  particles             the tracker's particles go with each state from now on
-//                  stop
-//   worker → page  ready {timeOrigin} | failed {message}
+//                  stop                  every frame held is closed, then 'stopped' and the end
+//   worker → page  ready {timeOrigin} | failed {message} | stopped
 //                  event {name, detail}  FrameStep's found, lost, error, searching
 //                  frame {state}         a frame's state (state.t0: its arrival, worker
 //                                        clock); one per frame posted (null: no frame event)
@@ -37,11 +35,8 @@ let hidden = false;
 let stopped = false;
 let particles = false;
 let busy = false;
-let frames = 0;
 // The page's performance.timeOrigin: its clock to this one's.
 let pageOrigin = performance.timeOrigin;
-// The reader of the frames' stream being read, if any.
-let source = null;
 
 const emit = (name, detail) => postMessage({ type: 'event', name, detail });
 const halted = () => hidden || stopped;
@@ -66,31 +61,10 @@ async function handle(frame, t0, presentedFrames, mediaTime) {
   } finally {
     busy = false;
     frame.close();
+    // A stop that came while this frame was read: the Worker ends now.
+    if (stopped) finish();
   }
   return state;
-}
-
-/** Reads a MediaStreamTrackProcessor's frames until detached, stopped or the track ends. */
-async function pump(readable) {
-  const r = readable.getReader();
-  source?.cancel().catch(() => {});
-  source = r;
-  for (;;) {
-    const { value: frame, done } = await r.read().catch(() => ({ done: true }));
-    if (done) return;
-    const t0 = performance.now();
-    if (source !== r) {
-      frame.close();
-      return;
-    }
-    const state = await handle(frame, t0, ++frames, frame.timestamp / 1e6);
-    if (state) postMessage({ type: 'frame', state });
-  }
-}
-
-function detach() {
-  source?.cancel().catch(() => {});
-  source = null;
 }
 
 async function start(m) {
@@ -110,13 +84,27 @@ async function start(m) {
   }
 }
 
+/**
+ * Stops: no more frames are handled, and the Worker ends once no VideoFrame
+ * is left open here (at once, or when the frame being read is closed), after
+ * saying 'stopped'; a frame posted meanwhile is closed unread.
+ */
 function stop() {
   stopped = true;
-  detach();
+  if (!busy) finish();
+}
+
+let finished = false;
+
+function finish() {
+  if (finished) return;
+  finished = true;
   step?.free();
   step?.pointer.free();
   step?.gestures?.free();
   step = null;
+  reader = null;
+  postMessage({ type: 'stopped' });
   close();
 }
 
@@ -124,7 +112,7 @@ self.onmessage = ({ data: m }) => {
   if (m.type === 'init') start(m);
   else if (m.type === 'frame') {
     const t0 = m.t0 + pageOrigin - performance.timeOrigin;
-    if (!step) m.frame.close();
+    if (!step || stopped) m.frame.close();
     else handle(m.frame, t0, m.presentedFrames, m.mediaTime).then((state) => postMessage({ type: 'frame', state }));
   } else if (m.type === 'readable') pump(m.readable);
   else if (m.type === 'detach') detach();

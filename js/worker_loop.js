@@ -21,6 +21,12 @@ function spawn() {
 
 /** How long the Worker may take to load its wasm before it counts as failed. */
 const READY_MS = 15000;
+/**
+ * How long a stopping Worker may take to close the frames it holds before it
+ * is terminated anyway (it says 'stopped' once it has: a frame being read
+ * closes when its read ends, a few ms).
+ */
+const STOP_MS = 2000;
 
 /**
  * The Worker's tracker as the last frame left it (read-only): the getters of
@@ -235,6 +241,9 @@ export class WorkerLoop {
   #reader;
   #frames = null;
   #replies = [];
+  #stopped = false;
+  /** Frames read from the processor so far (the frame events' presentedFrames). */
+  #presented = 0;
   #particles = false;
   /** The `call` messages sent (the Worker echoes how many it had applied with each state). */
   #calls = 0;
@@ -378,23 +387,73 @@ export class WorkerLoop {
 
   /**
    * Frames of `stream` go to the Worker by themselves from now on (a
-   * MediaStreamTrackProcessor): true; false when the caller must send them
+   * MediaStreamTrackProcessor read here, each frame transferred to the
+   * Worker as soon as it has handled the one before, so that the newest
+   * frame is the one tracked): true; false when the caller must send them
    * with frame() (no processor, no stream).
+   *
+   * The processor's stream is read here rather than transferred to the
+   * Worker: a transferred stream drops frames in flight unclosed now and
+   * then (Chromium 148 warns "A VideoFrame was garbage collected without
+   * being closed", measured by the host test's start/stop loop: every run
+   * with a transferred stream, none with this), while every frame read
+   * here is closed by the Worker, or here when it is not sent. Reading costs
+   * the page a promise and a postMessage per frame.
    */
   attach(stream) {
     if (this.#frames) return true;
-    this.#frames = trackFrames(stream);
-    if (!this.#frames) return false;
-    this.#w.postMessage({ type: 'readable', readable: this.#frames.readable }, [this.#frames.readable]);
+    const frames = trackFrames(stream);
+    if (!frames) return false;
+    this.#frames = frames;
+    this.#pump(frames);
     return true;
   }
 
-  /** The Worker stops reading the stream's frames (the clone of its track is ended). */
+  /**
+   * Reads `frames` to their end, always with a read pending (so that the
+   * processor never drops a frame it made, and no frame is left in the
+   * stream's queue when the track ends: either would be collected
+   * unclosed). Each frame goes to the Worker when it is idle; one that
+   * arrives while it is busy waits, replaced (and closed) by a newer one,
+   * so that the newest frame is the one tracked; the rest are closed here.
+   */
+  async #pump(frames) {
+    const reader = frames.readable.getReader();
+    for (;;) {
+      const { value: frame, done } = await reader.read().catch(() => ({ done: true }));
+      if (done) break;
+      if (frames.detached || this.#stopped) {
+        frame.close();
+        continue;
+      }
+      frames.waiting?.close();
+      frames.waiting = { frame, t0: performance.now(), presented: ++this.#presented, close: () => frame.close() };
+      if (!frames.busy) this.#sendWaiting(frames);
+    }
+    frames.waiting?.close();
+    frames.waiting = null;
+  }
+
+  /** The frame waiting in `frames` to the Worker, then the next that came meanwhile. */
+  async #sendWaiting(frames) {
+    frames.busy = true;
+    while (frames.waiting && !frames.detached && !this.#stopped) {
+      const { frame, t0, presented } = frames.waiting;
+      frames.waiting = null;
+      await this.#send(frame, t0, presented, frame.timestamp / 1e6);
+    }
+    frames.busy = false;
+  }
+
+  /** The page stops sending the stream's frames: their track (a clone) is ended, which ends the stream. */
   detach() {
-    if (!this.#frames) return;
-    this.#w.postMessage({ type: 'detach' });
-    this.#frames.stop();
+    const frames = this.#frames;
+    if (!frames) return;
     this.#frames = null;
+    frames.detached = true;
+    frames.waiting?.close();
+    frames.waiting = null;
+    frames.stop();
   }
 
   /** The page was hidden or shown: frames are dropped unread while it is hidden. */
@@ -407,6 +466,7 @@ export class WorkerLoop {
    * Worker; resolves once the Worker has handled it.
    */
   frame(video, t0, presentedFrames, mediaTime) {
+    if (this.#stopped) return Promise.resolve();
     let frame;
     try {
       frame = new VideoFrame(video);
@@ -414,16 +474,34 @@ export class WorkerLoop {
       // No frame to make yet (the video has no data).
       return Promise.resolve();
     }
+    return this.#send(frame, t0, presentedFrames, mediaTime);
+  }
+
+  /** `frame` (a VideoFrame, arrived at `t0`) transferred to the Worker, which closes it; resolves once it has handled it. */
+  #send(frame, t0, presentedFrames, mediaTime) {
     const done = new Promise((resolve) => this.#replies.push(resolve));
     this.#w.postMessage({ type: 'frame', frame, t0, presentedFrames, mediaTime }, [frame]);
     return done;
   }
 
-  /** Ends the Worker (its wasm objects go with it) and the clone of the track. */
+  /**
+   * Ends the Worker (its wasm objects go with it) and the clone of the
+   * track. The Worker first closes every VideoFrame it holds (one being
+   * read, one posted meanwhile) and then itself; it is terminated only if it
+   * has not within STOP_MS. Frames the page still sends are closed here.
+   */
   stop() {
+    if (this.#stopped) return;
+    this.#stopped = true;
     this.detach();
-    this.#w.postMessage({ type: 'stop' });
-    this.#w.terminate();
+    const w = this.#w;
+    const timer = setTimeout(() => w.terminate(), STOP_MS);
+    w.onmessage = ({ data }) => {
+      if (data.type !== 'stopped') return;
+      clearTimeout(timer);
+      w.terminate();
+    };
+    w.postMessage({ type: 'stop' });
     for (const r of this.#replies.splice(0)) r();
   }
 }

@@ -16,4 +16,8 @@ pub enum ClickGesture {
     /// Release the held left button (the drag ends), then a click where it
     /// was pressed and released.
     Release,
+    /// Nothing is sent: the dwell armed a guarded target, and the next dwell
+    /// on the same target makes the chosen action's gesture. The embedding
+    /// says so on the cursor ("dwell again to confirm").
+    Confirm,
 }

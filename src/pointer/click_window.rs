@@ -1,18 +1,26 @@
 //! [`ClickWindow`]: the dwell action state machine behind an on-screen click
 //! window (left, double, right click, drag), as eViacam and Camera Mouse have.
 
-use super::{ClickAction, ClickGesture};
+use super::{ClickAction, ClickGesture, DwellSite};
 
 /// Which gesture each dwell click makes, as chosen in an on-screen click
 /// window: a plain click by default; a double click, a right click or a
 /// drag (press on one dwell, release on the next) once chosen.
 ///
 /// Rules, exactly:
-/// * A dwell on the click window itself is always a plain
-///   [`ClickGesture::Click`] (it presses the window's button, which chooses
-///   an action) and uses up nothing, unless the button is held by a drag.
+/// * A dwell on the click window itself ([`DwellSite::Window`]) is always
+///   a plain [`ClickGesture::Click`] (it presses the window's button, which
+///   chooses an action) and uses up nothing, unless the button is held by a
+///   drag.
 /// * While a drag holds the button, the next dwell, wherever it is, is
 ///   [`ClickGesture::Release`]; [`Self::choose`] changes nothing meanwhile.
+/// * A dwell on a guarded target ([`DwellSite::Guarded`], a form's submit
+///   button) that is not the armed one arms it and gives
+///   [`ClickGesture::Confirm`]: nothing is sent and nothing is used up. The
+///   next dwell on the same target acts; a dwell anywhere else, or
+///   [`Self::cancel`], disarms it. (The pointer's dwell never clicks twice
+///   in one place: the second dwell needs the cursor to leave and come
+///   back, so holding still does not confirm.)
 /// * Otherwise the dwell makes the chosen action's gesture:
 ///   [`ClickAction::Drag`] gives [`ClickGesture::Press`] and holds the
 ///   button.
@@ -25,21 +33,28 @@ use super::{ClickAction, ClickGesture};
 /// # Examples
 ///
 /// ```
-/// use finger_mouse::pointer::{ClickAction, ClickGesture, ClickWindow};
+/// use finger_mouse::pointer::{ClickAction, ClickGesture, ClickWindow, DwellSite};
 ///
 /// let mut w = ClickWindow::new(false);
-/// assert_eq!(w.dwell(false), ClickGesture::Click);
+/// assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Click);
 /// assert!(w.choose(ClickAction::Drag));
-/// assert_eq!(w.dwell(false), ClickGesture::Press);
+/// assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Press);
 /// assert!(w.is_pressed());
-/// assert_eq!(w.dwell(true), ClickGesture::Release); // even on the window
+/// assert_eq!(w.dwell(DwellSite::Window), ClickGesture::Release); // even on the window
 /// assert_eq!(w.action(), ClickAction::Click); // not sticky: back to click
+///
+/// // A submit button: the first dwell arms it, the second clicks.
+/// assert_eq!(w.dwell(DwellSite::Guarded(7)), ClickGesture::Confirm);
+/// assert_eq!(w.armed(), Some(7));
+/// assert_eq!(w.dwell(DwellSite::Guarded(7)), ClickGesture::Click);
+/// assert_eq!(w.armed(), None);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ClickWindow {
     action: ClickAction,
     sticky: bool,
     pressed: bool,
+    armed: Option<u32>,
 }
 
 impl ClickWindow {
@@ -50,6 +65,7 @@ impl ClickWindow {
             action: ClickAction::Click,
             sticky,
             pressed: false,
+            armed: None,
         }
     }
 
@@ -68,6 +84,12 @@ impl ClickWindow {
         self.pressed
     }
 
+    /// The guarded target armed by the last dwell (its key), if any: the
+    /// next dwell on it acts.
+    pub fn armed(&self) -> Option<u32> {
+        self.armed
+    }
+
     /// Chooses the action of the next dwells; returns false (and changes
     /// nothing) while a drag holds the button.
     pub fn choose(&mut self, action: ClickAction) -> bool {
@@ -78,16 +100,21 @@ impl ClickWindow {
         true
     }
 
-    /// A dwell completed, on the click window (`on_window`) or elsewhere:
-    /// the gesture it makes.
-    pub fn dwell(&mut self, on_window: bool) -> ClickGesture {
+    /// A dwell completed at `site`: the gesture it makes.
+    pub fn dwell(&mut self, site: DwellSite) -> ClickGesture {
+        let armed = self.armed.take();
         if self.pressed {
             self.pressed = false;
             self.used();
             return ClickGesture::Release;
         }
-        if on_window {
-            return ClickGesture::Click;
+        match site {
+            DwellSite::Window => return ClickGesture::Click,
+            DwellSite::Guarded(key) if armed != Some(key) => {
+                self.armed = Some(key);
+                return ClickGesture::Confirm;
+            }
+            DwellSite::Guarded(_) | DwellSite::Page => {}
         }
         match self.action {
             ClickAction::Click => ClickGesture::Click,
@@ -106,9 +133,11 @@ impl ClickWindow {
         }
     }
 
-    /// Lets go of a held button without a dwell; returns whether one was
-    /// held (the embedding then sends the release).
+    /// Lets go of a held button without a dwell, and disarms a guarded
+    /// target; returns whether a button was held (the embedding then sends
+    /// the release).
     pub fn cancel(&mut self) -> bool {
+        self.armed = None;
         let was = self.pressed;
         if was {
             self.pressed = false;
@@ -132,8 +161,8 @@ mod tests {
     #[test]
     fn plain_clicks_by_default_and_on_the_window() {
         let mut w = ClickWindow::default();
-        for on_window in [false, true, false] {
-            assert_eq!(w.dwell(on_window), ClickGesture::Click);
+        for site in [DwellSite::Page, DwellSite::Window, DwellSite::Page] {
+            assert_eq!(w.dwell(site), ClickGesture::Click);
         }
         assert_eq!(w.action(), ClickAction::Click);
         assert!(!w.is_pressed());
@@ -148,11 +177,11 @@ mod tests {
             let mut w = ClickWindow::new(false);
             assert!(w.choose(action));
             // A dwell on the window does not use the choice up.
-            assert_eq!(w.dwell(true), ClickGesture::Click);
+            assert_eq!(w.dwell(DwellSite::Window), ClickGesture::Click);
             assert_eq!(w.action(), action);
-            assert_eq!(w.dwell(false), gesture);
+            assert_eq!(w.dwell(DwellSite::Page), gesture);
             assert_eq!(w.action(), ClickAction::Click);
-            assert_eq!(w.dwell(false), ClickGesture::Click);
+            assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Click);
         }
     }
 
@@ -162,12 +191,12 @@ mod tests {
         assert!(w.is_sticky());
         w.choose(ClickAction::RightClick);
         for _ in 0..3 {
-            assert_eq!(w.dwell(false), ClickGesture::RightClick);
+            assert_eq!(w.dwell(DwellSite::Page), ClickGesture::RightClick);
         }
         w.choose(ClickAction::Drag);
         for _ in 0..2 {
-            assert_eq!(w.dwell(false), ClickGesture::Press);
-            assert_eq!(w.dwell(false), ClickGesture::Release);
+            assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Press);
+            assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Release);
         }
         assert_eq!(w.action(), ClickAction::Drag);
     }
@@ -176,12 +205,12 @@ mod tests {
     fn drag_presses_then_releases_anywhere_and_holds_the_choice() {
         let mut w = ClickWindow::new(false);
         w.choose(ClickAction::Drag);
-        assert_eq!(w.dwell(false), ClickGesture::Press);
+        assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Press);
         assert!(w.is_pressed());
         // No change of action while the button is held.
         assert!(!w.choose(ClickAction::RightClick));
         assert_eq!(w.action(), ClickAction::Drag);
-        assert_eq!(w.dwell(true), ClickGesture::Release);
+        assert_eq!(w.dwell(DwellSite::Window), ClickGesture::Release);
         assert!(!w.is_pressed());
         assert_eq!(w.action(), ClickAction::Click);
     }
@@ -193,10 +222,51 @@ mod tests {
         w.choose(ClickAction::Drag);
         assert!(!w.cancel());
         assert_eq!(w.action(), ClickAction::Drag);
-        w.dwell(false);
+        w.dwell(DwellSite::Page);
         assert!(w.cancel());
         assert!(!w.is_pressed());
         assert_eq!(w.action(), ClickAction::Click);
-        assert_eq!(w.dwell(false), ClickGesture::Click);
+        assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Click);
+    }
+
+    #[test]
+    fn a_guarded_target_acts_on_the_second_dwell_on_it() {
+        let mut w = ClickWindow::new(false);
+        w.choose(ClickAction::DoubleClick);
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::Confirm);
+        // Arming used nothing up.
+        assert_eq!(w.action(), ClickAction::DoubleClick);
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::DoubleClick);
+        assert_eq!(w.armed(), None);
+        // And the next dwell on it must arm it again.
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::Confirm);
+    }
+
+    #[test]
+    fn a_dwell_elsewhere_or_a_cancel_disarms() {
+        let mut w = ClickWindow::new(false);
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::Confirm);
+        // Another guarded target arms itself instead.
+        assert_eq!(w.dwell(DwellSite::Guarded(2)), ClickGesture::Confirm);
+        assert_eq!(w.armed(), Some(2));
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::Confirm);
+        // An ordinary target, or the window, disarms.
+        assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Click);
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::Confirm);
+        assert_eq!(w.dwell(DwellSite::Window), ClickGesture::Click);
+        assert_eq!(w.armed(), None);
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::Confirm);
+        assert!(!w.cancel());
+        assert_eq!(w.armed(), None);
+        assert_eq!(w.dwell(DwellSite::Guarded(1)), ClickGesture::Confirm);
+    }
+
+    #[test]
+    fn a_held_drag_is_released_on_a_guarded_target_without_confirming() {
+        let mut w = ClickWindow::new(false);
+        w.choose(ClickAction::Drag);
+        assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Press);
+        assert_eq!(w.dwell(DwellSite::Guarded(3)), ClickGesture::Release);
+        assert_eq!(w.armed(), None);
     }
 }

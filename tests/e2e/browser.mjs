@@ -78,3 +78,39 @@ export function watchPage(page) {
   page.on('requestfailed', (r) => log.failed.push(`${r.url()}: ${r.failure()?.errorText}`));
   return log;
 }
+
+/**
+ * Adds what the page's dedicated Workers say to `log` (from watchPage):
+ * the browser's own warnings and errors (the CDP Log domain: "A VideoFrame
+ * was garbage collected without being closed", for one), which reach
+ * Playwright only through a session on each Worker, as console entries
+ * `{type: 'error' | 'warning', text, worker: true}`. Resolves to
+ * `{collectGarbage}`, which runs a full GC in the page and every Worker
+ * still alive (so that unclosed frames are reported now).
+ */
+export async function watchWorkers(context, page, log) {
+  const cdp = await context.newCDPSession(page);
+  const workers = new Map();
+  let id = 0;
+  cdp.on('Target.attachedToTarget', ({ sessionId, targetInfo }) => {
+    if (targetInfo.type !== 'worker') return;
+    const send = (method, params = {}) =>
+      cdp.send('Target.sendMessageToTarget', { sessionId, message: JSON.stringify({ id: ++id, method, params }) }).catch(() => {});
+    workers.set(sessionId, send);
+    send('Log.enable');
+  });
+  cdp.on('Target.detachedFromTarget', ({ sessionId }) => workers.delete(sessionId));
+  cdp.on('Target.receivedMessageFromTarget', ({ message }) => {
+    const m = JSON.parse(message);
+    if (m.method !== 'Log.entryAdded') return;
+    const { level, text } = m.params.entry;
+    if (level === 'error' || level === 'warning') log.console.push({ type: level, text, worker: true });
+  });
+  await cdp.send('Target.setAutoAttach', { autoAttach: true, waitForDebuggerOnStart: false, flatten: false });
+  return {
+    async collectGarbage() {
+      await Promise.all([...workers.values()].map((send) => send('HeapProfiler.collectGarbage')));
+      await cdp.send('HeapProfiler.collectGarbage');
+    },
+  };
+}

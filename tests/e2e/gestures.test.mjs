@@ -48,11 +48,11 @@ after(async () => {
 });
 
 /** The page on a fake camera playing `clip`, FingerMouse tracking. */
-async function open(clip) {
+async function open(clip, query = '') {
   const context = await launchChromium({ fakeVideo: clip, viewport: VIEWPORT });
   const page = await context.newPage();
   const log = watchPage(page);
-  await page.goto(base, { waitUntil: 'load' });
+  await page.goto(`${base}${query}`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.__ready && window.__fm.state === 'tracking', null, { timeout: 30_000 });
   return { context, page, log };
 }
@@ -142,6 +142,34 @@ test('a pinch held still and then moved scrolls the area under the cursor and pr
     const max = await page.evaluate(() => { const s = document.getElementById('scroller'); return s.scrollHeight - s.clientHeight; });
     const want = Math.min(max, Math.max(0, total));
     assert.ok(Math.abs(top - want) <= wheels.length, `scrollTop ${top}, wheels total ${total}`);
+    assert.deepEqual(problems(log), []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('a pinch obeys targets and the host\'s click: off the targets it presses nothing, and click(detail) replaces the events', { timeout: 180_000 }, async () => {
+  const { context, page, log } = await open(handClip('drag/clean', 1), '?targets=%23slider&click');
+  try {
+    // On the box, which is no target: a whole pinch (closed, then open
+    // again) sends no press and reaches neither the page nor click().
+    const before = await page.evaluate(() => window.__log.length);
+    await page.evaluate(() => window.__pin('box'));
+    await page.waitForFunction(() => window.__fm.gestures.phase !== 'open', null, { timeout: 60_000, polling: 20 });
+    await page.waitForFunction(() => window.__fm.gestures.phase === 'open', null, { timeout: 60_000, polling: 20 });
+    await page.evaluate(() => window.__pin(null));
+    const onBox = (await page.evaluate(() => window.__log)).slice(before);
+    assert.deepEqual(onBox.filter((e) => /down|up|click/.test(e.type)).map((e) => `${e.type}:${e.target}`), [], 'no press, release or click on a non-target');
+    assert.deepEqual(await page.evaluate(() => window.__hostClicks), []);
+    assert.deepEqual(await page.evaluate(() => [document.getElementById('box').offsetLeft, document.getElementById('box').offsetTop]), [300, 250], 'the box stayed');
+    // On the slider, a target: the press and the release go to click(), not to the page.
+    const from = await page.evaluate(() => window.__log.length);
+    const { gestures } = await pinchOn(page, 'slider', 'release');
+    assert.deepEqual(await page.evaluate(() => window.__hostClicks), [{ action: 'press', target: 'slider' }, { action: 'release', target: 'slider' }]);
+    assert.ok(gestures.some((g) => g.action === 'press'), JSON.stringify(gestures));
+    const onSlider = (await page.evaluate(() => window.__log)).slice(from);
+    assert.deepEqual(onSlider.filter((e) => /down|up|click|input|change/.test(e.type)).map((e) => e.type), [], 'the host handles the clicks: no DOM events');
+    assert.equal(await page.evaluate(() => Number(document.getElementById('slider').value)), 50, 'the slider did not move');
     assert.deepEqual(problems(log), []);
   } finally {
     await context.close();

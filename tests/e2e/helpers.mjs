@@ -59,7 +59,9 @@ export function pageServer(resolve, headers = {}) {
 /** What went wrong in a page watched by watchPage(): uncaught errors, console errors, failed requests. */
 export const problems = (log) => [
   ...log.errors.map((e) => `uncaught: ${e}`),
-  ...log.console.filter((m) => m.type === 'error').map((m) => `console.error: ${m.text}`),
+  ...log.console
+    .filter((m) => m.type === 'error' || /VideoFrame was garbage collected/.test(m.text))
+    .map((m) => `${m.worker ? 'worker ' : ''}console.${m.type}: ${m.text}`),
   ...log.failed.map((f) => `request failed: ${f}`),
 ];
 

@@ -11,7 +11,7 @@ import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { launchChromium, watchPage } from './browser.mjs';
+import { launchChromium, watchPage, watchWorkers } from './browser.mjs';
 import { ROOT, pageServer, problems } from './helpers.mjs';
 
 const FIXTURES = path.join(ROOT, 'tests/e2e/fixtures');
@@ -72,6 +72,7 @@ after(async () => {
 async function host(html = '') {
   const page = await context.newPage();
   const log = watchPage(page);
+  const workers = await watchWorkers(context, page, log);
   await page.goto(base);
   await page.waitForFunction(() => window.hostReady === true);
   await page.evaluate((h) => {
@@ -86,10 +87,13 @@ async function host(html = '') {
       window.fm?.stop();
       for (const t of document.querySelectorAll('finger-mouse')) t.stop();
     });
-    assert.deepEqual(problems(log), [], 'the host page logged no errors');
+    // Every VideoFrame left unclosed is reported when it is collected.
+    await workers.collectGarbage();
+    await page.waitForTimeout(200);
+    assert.deepEqual(problems(log), [], 'the host page (and its Workers) logged no errors');
     await page.close();
   };
-  return { page, done };
+  return { page, done, log, workers };
 }
 
 /** Starts FingerMouse on the resting stream with `options` (a JS expression), recording its clicks. */
@@ -810,6 +814,195 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
     await page.evaluate(([x, y]) => document.getElementById('tag').controller.pointer.recenter(x, y), [CENTRE.x + 60, CENTRE.y]);
     await page.waitForFunction(() => seen.domClicks >= 3, null, { timeout: 10000 });
     assert.equal(await page.evaluate(() => seen.clicks.filter((c) => c.target === 'b').at(-1).source), 'dwell');
+  } finally {
+    await done();
+  }
+});
+
+test('the default targets are what a mouse user can click: no negative tabindex, no onclick but the element\'s own', async () => {
+  const { page, done } = await host(`
+    <main id="main" tabindex="-1" ${at(300, 350, 500, 500)}>a page's main, focusable by script only</main>
+    <div id="neg" tabindex="-1" ${at(800, 200)}>scripted focus only</div>
+    <div id="own" ${at(800, 500)}>its own click handler</div>`);
+  try {
+    // A click handler on the body (as many pages have, for analytics or to
+    // close menus) and one on #own itself, set through the DOM (the host's
+    // CSP runs no inline handlers).
+    await page.evaluate(() => {
+      document.body.onclick = () => {};
+      document.getElementById('own').onclick = () => (window.ownClicked = true);
+    });
+    await start(page, JSON.stringify({ pointer: QUICK }));
+    for (const [x, y] of [[300, 350], [800, 200]]) {
+      await page.evaluate(([px, py]) => fm.pointer.recenter(px, py), [x, y]);
+      await page.waitForTimeout(1200);
+    }
+    assert.equal(await page.evaluate(() => fmClicks.length), 0, 'no dwell acts on a tabindex=-1 element or under the body\'s handler');
+    const c = await dwellAt(page, 800, 500, 1);
+    assert.deepEqual([c.target, c.element], ['own', 'own']);
+    assert.equal(await page.evaluate(() => window.ownClicked), true);
+  } finally {
+    await done();
+  }
+});
+
+test('confirm: a guarded target acts on the second dwell on it; the first arms it and a dwell elsewhere disarms it', async () => {
+  const { page, done } = await host(`
+    <form id="form"><input id="name" ${at(200, 150)}><button id="send" ${at(200, 450)}>Send</button></form>
+    <button id="other" ${at(700, 450)}>Other</button>`);
+  try {
+    await page.evaluate(() => {
+      window.submits = 0;
+      document.getElementById('form').addEventListener('submit', (e) => {
+        e.preventDefault();
+        window.submits++;
+      });
+    });
+    await start(page, `{ pointer: ${JSON.stringify(QUICK)}, confirm: 'form button' }`);
+    await page.evaluate(() => {
+      window.fmConfirms = [];
+      fm.addEventListener('confirm', (e) => fmConfirms.push(e.detail.target.id));
+    });
+    const confirms = (k) => page.waitForFunction((n) => window.fmConfirms.length >= n, k, { timeout: 15000, polling: 50 });
+    const away = async () => {
+      await page.evaluate(() => fm.pointer.recenter(450, 650));
+      await page.waitForTimeout(400);
+    };
+    // The first dwell on Send arms it: no click, no submit, the cursor says so.
+    await page.evaluate(() => fm.pointer.recenter(200, 450));
+    await confirms(1);
+    assert.deepEqual(await page.evaluate(() => [fmClicks.length, window.submits, fm.actions.armed !== undefined]), [0, 0, true]);
+    await page.waitForFunction(() => document.querySelector('.fm-cursor').dataset.action === 'confirm');
+    assert.ok(!(await page.evaluate(() => events())).some((e) => e.target === 'send' && e.type === 'pointerdown'), 'nothing pressed');
+    // Away (a plain spot: no dwell there) and back: the second dwell on it submits, once.
+    await away();
+    const c = await dwellAt(page, 200, 450, 1);
+    assert.deepEqual([c.target, c.action], ['send', 'click']);
+    await page.waitForFunction(() => window.submits === 1);
+    assert.equal(await page.evaluate(() => fm.actions.armed), undefined);
+    // Armed again, then a dwell on another target: that one acts, and Send is disarmed.
+    await away();
+    await page.evaluate(() => fm.pointer.recenter(200, 450));
+    await confirms(2);
+    assert.equal((await dwellAt(page, 700, 450, 2)).target, 'other');
+    assert.equal(await page.evaluate(() => fm.actions.armed), undefined, 'a dwell elsewhere disarms');
+    await page.evaluate(() => fm.pointer.recenter(200, 450));
+    await confirms(3);
+    assert.deepEqual(await page.evaluate(() => [fmClicks.length, window.submits]), [2, 1], 'the next dwell on Send arms it again');
+    // An ordinary target is not guarded: the text field acts at once.
+    await away();
+    assert.equal((await dwellAt(page, 200, 150, 3)).target, 'name');
+    assert.deepEqual(await page.evaluate(() => fmConfirms), ['send', 'send', 'send']);
+  } finally {
+    await done();
+  }
+});
+
+test('stopping while starting releases the camera: <finger-mouse> removed during the permission prompt, FingerMouse aborted or on a stream that never plays', async () => {
+  const { page, done } = await host('');
+  try {
+    const out = await page.evaluate(async () => {
+      const wait = (ms) => new Promise((r) => setTimeout(r, ms));
+      // A camera whose permission prompt takes 600 ms; every stream it gave is kept.
+      const given = [];
+      navigator.mediaDevices.getUserMedia = () => new Promise((r) => setTimeout(() => {
+        const s = restingStream();
+        given.push(s);
+        r(s);
+      }, 600));
+      const live = () => given.flatMap((s) => s.getTracks()).filter((t) => t.readyState === 'live').length;
+      const r = {};
+      // 1. The tag, removed while the prompt is up.
+      const el = document.createElement('finger-mouse');
+      document.body.append(el);
+      const errors = [];
+      el.addEventListener('error', (e) => errors.push(e.detail.code));
+      const started = el.start();
+      await wait(150);
+      el.remove();
+      r.elementResult = await started;
+      await wait(300);
+      r.elementLive = live();
+      r.elementController = el.controller;
+      r.elementErrors = errors;
+      r.elementStatus = el.shadowRoot?.querySelector('[part~=status]')?.textContent ?? null;
+      // 2. stop() on the tag while starting, then a start that runs.
+      const el2 = document.createElement('finger-mouse');
+      el2.setAttribute('inline', '');
+      document.body.append(el2);
+      const s2 = el2.start();
+      await wait(100);
+      el2.stop();
+      r.stopResult = await s2;
+      r.stopLive = live();
+      // 3. FingerMouse.start aborted while its camera is opening.
+      const ac = new AbortController();
+      const p = FingerMouse.start({ signal: ac.signal, cursor: false });
+      setTimeout(() => ac.abort(new Error('aborted by the host')), 100);
+      r.aborted = await p.then(() => 'resolved', (e) => e.message);
+      await wait(700);
+      r.abortedLive = live();
+      // 4. A stream that never gives a frame (a canvas captured at 0 fps, never drawn):
+      //    start() fails after startTimeoutMs, and a signal aborted meanwhile ends the wait at once.
+      const mute = () => document.createElement('canvas').captureStream(0);
+      let t0 = performance.now();
+      r.never = await FingerMouse.start({ stream: mute(), cursor: false, startTimeoutMs: 800 }).then(() => 'resolved', (e) => `${e.code}: ${e.message}`);
+      r.neverMs = performance.now() - t0;
+      const ac2 = new AbortController();
+      t0 = performance.now();
+      setTimeout(() => ac2.abort(new Error('gave up')), 200);
+      r.neverAborted = await FingerMouse.start({ stream: mute(), cursor: false, signal: ac2.signal }).then(() => 'resolved', (e) => e.message);
+      r.neverAbortedMs = performance.now() - t0;
+      // 5. The camera of its own that never plays: its track is stopped too.
+      navigator.mediaDevices.getUserMedia = async () => {
+        const s = mute();
+        given.push(s);
+        return s;
+      };
+      r.ownNever = await FingerMouse.start({ cursor: false, startTimeoutMs: 500 }).then(() => 'resolved', (e) => e.code);
+      r.ownNeverLive = live();
+      return r;
+    });
+    assert.equal(out.elementResult, null);
+    assert.equal(out.elementLive, 0, 'no live camera track after the tag was removed during the prompt');
+    assert.equal(out.elementController, null);
+    assert.deepEqual(out.elementErrors, [], 'a stop is no error');
+    assert.equal(out.stopResult, null);
+    assert.equal(out.stopLive, 0);
+    assert.equal(out.aborted, 'aborted by the host');
+    assert.equal(out.abortedLive, 0, 'the stream that came after the abort was stopped');
+    assert.match(out.never, /^camera-busy: The video source gave no picture within 0.8 s/);
+    assert.ok(out.neverMs >= 750 && out.neverMs < 3000, `gave up after ${out.neverMs} ms`);
+    assert.equal(out.neverAborted, 'gave up');
+    assert.ok(out.neverAbortedMs < 1000, `the abort ended the wait at once (${out.neverAbortedMs} ms)`);
+    assert.equal(out.ownNever, 'camera-busy');
+    assert.equal(out.ownNeverLive, 0, 'the camera of its own that never played was stopped');
+  } finally {
+    await done();
+  }
+});
+
+test('every VideoFrame is closed: start and stop in a Worker, again and again, leave none to the garbage collector', { timeout: 120_000 }, async () => {
+  const { page, done, log, workers } = await host('');
+  try {
+    // A moving tip, so that the Worker searches, tracks and reads regions,
+    // stopped at different points of its work; collected after each.
+    for (let k = 0; k < 10; k++) {
+      const worker = await page.evaluate(async (ms) => {
+        const stream = movingStream();
+        const fm = await FingerMouse.start({ stream, cursor: false, worker: true });
+        await new Promise((r) => setTimeout(r, ms));
+        fm.stop();
+        stream.stop();
+        return fm.worker;
+      }, 200 + ((k * 397) % 1400));
+      assert.equal(worker, true);
+      await workers.collectGarbage();
+    }
+    await page.waitForTimeout(500);
+    await workers.collectGarbage();
+    await page.waitForTimeout(500);
+    assert.deepEqual(problems(log), []);
   } finally {
     await done();
   }

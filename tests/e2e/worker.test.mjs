@@ -86,17 +86,22 @@ test('stop() ends the Worker and every track it read (the camera\'s and the clon
     assert.ok(score.median <= 1, `median error ${score.median} px`);
     assert.equal(page.workers().length, 1, 'one Worker runs');
     const closed = page.workers()[0].waitForEvent('close');
-    const tracks = await page.evaluate(() => {
+    const tracks = await page.evaluate(async () => {
       const fm = globalThis.__fm;
       const camera = fm.stream.getTracks();
       fm.stop();
-      return { camera: camera.map((t) => t.readyState), clones: window.__clones.map((t) => t.readyState), state: fm.state };
+      // A clone is disabled at once and ended a moment later (js/frame_source.js).
+      const disabled = window.__clones.map((t) => t.enabled);
+      const end = performance.now() + 1000;
+      while (window.__clones.some((t) => t.readyState !== 'ended') && performance.now() < end) await new Promise((r) => setTimeout(r, 10));
+      return { camera: camera.map((t) => t.readyState), clones: window.__clones.map((t) => t.readyState), disabled, state: fm.state };
     });
     await closed;
     assert.equal(page.workers().length, 0, 'no Worker is left');
     assert.equal(tracks.state, 'stopped');
     assert.deepEqual(tracks.camera, ['ended']);
     assert.ok(tracks.clones.length >= 1, 'the processor read a clone');
+    assert.deepEqual(new Set(tracks.disabled), new Set([false]), 'every clone is disabled at once');
     assert.deepEqual(new Set(tracks.clones), new Set(['ended']), 'every clone ended');
     assert.deepEqual(problems(log), []);
 

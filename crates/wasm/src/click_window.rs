@@ -1,11 +1,12 @@
 //! `ClickWindow`: the core's [`ClickWindow`], the dwell action state machine
 //! behind the on-screen click window (click, double click, right click,
 //! drag). Actions and gestures go by name: `'click'`, `'double-click'`,
-//! `'right-click'`, `'drag'`; gestures also `'press'` and `'release'`.
+//! `'right-click'`, `'drag'`; gestures also `'press'`, `'release'` and
+//! `'confirm'` (a guarded target armed: nothing is sent).
 
-use crate::convert::{JsResult, not_allowed, string};
+use crate::convert::{JsResult, not_allowed, string, whole};
 use crate::options::{Key, Options};
-use finger_mouse::pointer::{ClickAction, ClickGesture, ClickWindow};
+use finger_mouse::pointer::{ClickAction, ClickGesture, ClickWindow, DwellSite};
 use wasm_bindgen::prelude::*;
 
 /// The settings of `new ClickWindow(options)`.
@@ -39,6 +40,7 @@ fn gesture_name(g: ClickGesture) -> &'static str {
         ClickGesture::RightClick => "right-click",
         ClickGesture::Press => "press",
         ClickGesture::Release => "release",
+        ClickGesture::Confirm => "confirm",
     }
 }
 
@@ -101,14 +103,43 @@ impl JsClickWindow {
         Ok(self.window.choose(a))
     }
 
-    /// A dwell completed, on the click window or elsewhere: the gesture's
-    /// name.
-    pub fn dwell(&mut self, on_window: bool) -> String {
-        gesture_name(self.window.dwell(on_window)).into()
+    /// A dwell completed, on the click window (`onWindow`) or elsewhere:
+    /// the gesture's name. `guard`, a whole number the caller keeps per
+    /// element, names a guarded target (a form's submit button): the first
+    /// dwell on it arms it (`'confirm'`), the next on the same one acts.
+    ///
+    /// # Errors
+    ///
+    /// Throws when `guard` is given (not undefined) and is not a whole number
+    /// from 0 to 4294967295.
+    pub fn dwell(&mut self, on_window: bool, guard: &JsValue) -> JsResult<String> {
+        let key = if guard.is_undefined() {
+            None
+        } else {
+            Some(whole(
+                "guard",
+                guard,
+                0.0,
+                f64::from(u32::MAX),
+                "a whole number from 0 to 4294967295",
+            )? as u32)
+        };
+        let site = match (on_window, key) {
+            (true, _) => DwellSite::Window,
+            (false, Some(key)) => DwellSite::Guarded(key),
+            (false, None) => DwellSite::Page,
+        };
+        Ok(gesture_name(self.window.dwell(site)).into())
     }
 
-    /// Lets go of a held button without a dwell; returns whether one was
-    /// held.
+    /// The key of the guarded target the last dwell armed, or undefined.
+    #[wasm_bindgen(getter)]
+    pub fn armed(&self) -> Option<u32> {
+        self.window.armed()
+    }
+
+    /// Lets go of a held button without a dwell, and disarms a guarded
+    /// target; returns whether a button was held.
     pub fn cancel(&mut self) -> bool {
         self.window.cancel()
     }
