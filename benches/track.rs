@@ -14,8 +14,8 @@
 //! comes from it.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use finger_mouse::scenes::{HandScene, Scene};
 use finger_mouse::{Frame, HandConfig, HandTracker, Method, Tracker, TrackerConfig};
+use finger_mouse_scenes::{HandScene, Scene};
 use std::hint::black_box;
 
 const FRAMES: usize = 60;

@@ -147,8 +147,13 @@ impl From<std::io::Error> for Error {
     }
 }
 
-/// Checks that `value` is finite and within `lo..=hi`.
-pub(crate) fn check_range(
+/// Checks that `value` is finite and within `lo..=hi`: the core's check of
+/// every bounded parameter, and the scenes crate's.
+///
+/// # Errors
+///
+/// [`Error::InvalidParameter`] naming `name`, with `expected` and the value.
+pub fn check_range(
     name: &'static str,
     value: f32,
     lo: f32,
@@ -193,7 +198,7 @@ pub fn f64_text(v: f64) -> String {
 }
 
 /// `(x, y)` with [`f32_text`].
-pub(crate) fn point_text(x: f32, y: f32) -> String {
+pub fn point_text(x: f32, y: f32) -> String {
     format!("({}, {})", f32_text(x), f32_text(y))
 }
 

@@ -12,7 +12,7 @@
 //! (`crates/wasm`) is the only one that does.
 //!
 //! ```
-//! use finger_mouse::scenes::Scene;
+//! use finger_mouse_scenes::Scene;
 //! use finger_mouse::{Frame, Pointer, PointerConfig, Tracker, TrackerConfig};
 //!
 //! // A synthetic webcam clip with exact truth: the digits "518" written slowly.
@@ -36,28 +36,29 @@
 //! }
 //! ```
 //!
-//! The crate is three layers and a few helpers:
+//! The crate is two layers and a few helpers:
 //!
 //! * [`tracking`]: the colour model, the priors, the particle filter, mean
 //!   shift, the [`Tracker`] over them, and the marker finder;
-//! * [`pointer`](mod@pointer): the fingertip's estimate to a cursor on the page;
-//! * [`scenes`]: synthetic clips with exact truth.
+//! * [`pointer`](mod@pointer): the fingertip's estimate to a cursor on the page.
 //!
 //! Beside them: [`frame`] (the borrowed RGBA image and the window),
 //! [`error`], [`y4m`] (reading and writing clips), [`fitts`] (scoring the
-//! practice task) and [`reconnect`] (when the page tries a camera that went
-//! away again). The JavaScript binding and the native tools are crates of
-//! their own (`crates/wasm`, `crates/tools`); `ARCHITECTURE.md` follows one
-//! frame through all of them.
+//! practice task), [`reconnect`] (when the page tries a camera that went
+//! away again) and [`num`] (numeric helpers that cannot panic). The
+//! synthetic world the tests and tools run on (scenes with exact truth) is
+//! the `finger-mouse-scenes` crate (`crates/scenes`); the JavaScript binding
+//! and the native tools are crates of their own (`crates/wasm`,
+//! `crates/tools`); `ARCHITECTURE.md` follows one frame through all of
+//! them.
 #![forbid(unsafe_code)]
 
 pub mod error;
 pub mod fitts;
 pub mod frame;
-mod num;
+pub mod num;
 pub mod pointer;
 pub mod reconnect;
-pub mod scenes;
 pub mod tracking;
 pub mod y4m;
 

@@ -10,7 +10,7 @@
 /// `v` limited to `lo..=hi` exactly as `f32::clamp` and `f64::clamp` do
 /// (NaN stays NaN), for bounds that are known to be ordered.
 #[inline(always)]
-pub(crate) fn clamp<T: PartialOrd>(v: T, lo: T, hi: T) -> T {
+pub fn clamp<T: PartialOrd>(v: T, lo: T, hi: T) -> T {
     let mut x = v;
     if x < lo {
         x = lo;

@@ -1,8 +1,10 @@
 //! YUV4MPEG2 (`.y4m`) reading and writing, 8-bit 4:2:0 only.
 //!
 //! The writer makes clips for Chromium's fake webcam
-//! (`--use-fake-device-for-media-stream --use-file-for-fake-video-capture=clip.y4m`);
-//! the reader feeds recorded or synthetic clips to the CLI.
+//! (`--use-fake-device-for-media-stream --use-file-for-fake-video-capture=clip.y4m`;
+//! the synthetic scenes' clips are written by the `finger-mouse-scenes`
+//! crate through it); the reader feeds recorded or synthetic clips to the
+//! CLI.
 //!
 //! Colour: BT.601, limited ("studio") range: Y from 16 to 235, Cb and Cr from
 //! 16 to 240, which is what Chromium assumes for y4m input. Chroma is the
@@ -19,7 +21,6 @@
 
 use crate::error::Error;
 use crate::frame::check_dimensions;
-use crate::scenes::Scene;
 use std::io::{ErrorKind, Read, Write};
 
 const MAGIC: &str = "YUV4MPEG2";
@@ -404,8 +405,9 @@ impl<R: Read> Reader<R> {
     }
 }
 
-/// The frame rate as a reduced ratio of whole numbers (to 1/1000 fps).
-fn fps_ratio(fps: f32) -> (u32, u32) {
+/// The frame rate as a reduced ratio of whole numbers (to 1/1000 fps), as
+/// [`Writer::new`] takes it: `30` is 30/1, `29.97` is 30000/1001.
+pub fn fps_ratio(fps: f32) -> (u32, u32) {
     let rounded = fps.round();
     if (fps - rounded).abs() < 1e-3 && rounded >= 1.0 {
         return (rounded as u32, 1);
@@ -420,40 +422,6 @@ fn fps_ratio(fps: f32) -> (u32, u32) {
         (a, b) = (b, a % b);
     }
     (num / a, 1000 / a)
-}
-
-/// Writes every frame of `scene` as a y4m stream to `out` (the scene's size
-/// must be even). Allocates one frame buffer for the whole clip.
-///
-/// # Errors
-///
-/// As [`Writer::new`] and [`Writer::write_rgba`], and any error of
-/// [`Scene::render_mut`].
-pub fn write_scene<W: Write>(scene: &Scene, out: W) -> Result<(), Error> {
-    write_scene_with(scene, out, |_, _| {})
-}
-
-/// [`write_scene`], with each frame passed to `each` (its index and its
-/// RGBA bytes) after it is rendered and before it is written: to mark the
-/// frames of a clip, for instance.
-///
-/// # Errors
-///
-/// As [`write_scene`].
-pub fn write_scene_with<W: Write>(
-    scene: &Scene,
-    out: W,
-    mut each: impl FnMut(usize, &mut [u8]),
-) -> Result<(), Error> {
-    let (num, den) = fps_ratio(scene.fps());
-    let mut w = Writer::new(out, scene.width(), scene.height(), num, den)?;
-    let mut rgba = vec![0u8; scene.width() as usize * scene.height() as usize * 4];
-    for i in 0..scene.len() {
-        scene.render_mut(i, &mut rgba)?;
-        each(i, &mut rgba);
-        w.write_rgba(&rgba)?;
-    }
-    w.flush()
 }
 
 #[cfg(test)]
@@ -701,31 +669,8 @@ mod tests {
     }
 
     #[test]
-    fn scene_round_trip() {
-        let scene = crate::scenes::Scene::named("518", 1).unwrap();
-        let mut out = Vec::new();
-        write_scene(&scene, &mut out).unwrap();
-        let (mut r, mut back) = decode(&out);
-        assert_eq!(r.fps_ratio(), (30, 1));
-        let mut orig = back.clone();
-        let mut n = 0;
-        while r.read_rgba_mut(&mut back).unwrap() {
-            if n == 50 {
-                scene.render_mut(n, &mut orig).unwrap();
-                let (x, y) = scene.truth(n).unwrap();
-                let i = (y.round() as usize * 352 + x.round() as usize) * 4;
-                assert!(back[i] > 120 && back[i + 1] < 80, "{:?}", &back[i..i + 4]);
-                let mean: f64 = orig
-                    .iter()
-                    .zip(&back)
-                    .map(|(a, b)| (*a as f64 - *b as f64).abs())
-                    .sum::<f64>()
-                    / orig.len() as f64;
-                assert!(mean < 3.0, "{mean}");
-            }
-            n += 1;
-        }
-        assert_eq!(n, scene.len());
+    fn fps_ratios() {
+        assert_eq!(fps_ratio(30.0), (30, 1));
         assert_eq!(fps_ratio(29.97), (30000, 1001));
         assert_eq!(fps_ratio(12.5), (25, 2));
     }

@@ -8,8 +8,8 @@
 #[path = "support/golden.rs"]
 mod golden;
 
-use finger_mouse::scenes::Scene;
 use finger_mouse::{Frame, Tracker, TrackerConfig};
+use finger_mouse_scenes::Scene;
 use golden::Row;
 
 fn run() -> Vec<Row> {

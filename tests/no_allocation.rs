@@ -15,11 +15,11 @@
 // (which forbids unsafe code), is where it lives.
 #![allow(unsafe_code)]
 
-use finger_mouse::scenes::{HandScene, Scene, SceneConfig};
 use finger_mouse::{
     Frame, GestureConfig, Gestures, HandConfig, HandTips, HandTracker, Method, Pointer,
     PointerConfig, Tracker, TrackerConfig,
 };
+use finger_mouse_scenes::{HandScene, Scene, SceneConfig};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 

@@ -6,8 +6,8 @@
 //! test profile keeps debug assertions, under which reading a row or a pixel
 //! outside a frame's readable bounds panics.)
 
-use finger_mouse::scenes::Scene;
 use finger_mouse::{Estimate, Frame, Method, Rect, Tracker, TrackerConfig};
+use finger_mouse_scenes::Scene;
 
 /// The estimate's fields as bits, so that equality is bit-for-bit.
 fn bits(e: &Estimate) -> [u32; 6] {

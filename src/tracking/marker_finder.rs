@@ -435,42 +435,6 @@ pub(crate) fn skin_ring(window: &Rect, mut look: impl FnMut(i32, i32)) {
 #[allow(clippy::disallowed_methods)] // tests run natively only
 mod tests {
     use super::*;
-    use crate::scenes::Scene;
-
-    #[test]
-    fn finds_the_tape_in_every_scene_start() {
-        for name in crate::scenes::SCENE_NAMES {
-            for seed in 1..=3 {
-                let s = Scene::named(name, seed).unwrap();
-                let (w, h) = (s.width(), s.height());
-                let mut px = vec![0u8; (w * h * 4) as usize];
-                s.render_mut(0, &mut px).unwrap();
-                let f = Frame::new(&px, w, h).unwrap();
-                let mut finder = MarkerFinder::new(w, h, MarkerColor::default()).unwrap();
-                let found = finder.find(&f).unwrap().expect("a marker");
-                assert!(found.on_skin, "{name}/{seed}");
-                let (cx, cy) = found.window.center();
-                let (tx, ty) = s.truth(0).unwrap();
-                assert!(
-                    (cx - tx).hypot(cy - ty) < 3.0,
-                    "{name}/{seed}: found {:?}, truth ({tx}, {ty})",
-                    found.window
-                );
-                let side = s.tape_size();
-                assert!(
-                    (found.window.width as f32 - side).abs() <= 5.0,
-                    "{name}: {:?}",
-                    found.window
-                );
-                // Clicking near the tape finds the same region.
-                let at = finder
-                    .find_at(&f, tx + 6.0, ty - 5.0)
-                    .unwrap()
-                    .expect("a click");
-                assert_eq!(at.window, found.window, "{name}/{seed}");
-            }
-        }
-    }
 
     #[test]
     fn nothing_red_means_none_and_bad_input_is_an_error() {

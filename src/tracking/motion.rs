@@ -373,10 +373,11 @@ impl AdaptiveAr {
     }
 
     /// The coefficient sets pre-learned by [`AdaptiveAr::learned`] at order 3
-    /// from [`crate::scenes::training_strokes`]`(7, 200)` (minimum-jerk
-    /// strokes), stored so that a tracker does not refit them: the default
+    /// from the synthetic world's training strokes (`finger_mouse_scenes::
+    /// training_strokes(7, 200)`, minimum-jerk strokes), stored so that a
+    /// tracker does not refit them: the default
     /// prior, since it measured best (README, "Which reading of eq. 3.8").
-    /// A test refits them and checks these numbers.
+    /// A test (`tests/scenes.rs`) refits them and checks these numbers.
     pub fn pre_learned() -> Self {
         AdaptiveAr {
             linear: ArCoefficients::constant(PRE_LEARNED_LINEAR),
@@ -561,23 +562,6 @@ mod tests {
         let cv = ArCoefficients::new(&[2.0, -1.0]).unwrap().predict(&hist);
         let err = |p: Vec2| (p - truth).length();
         assert!(err(pred) < err(cv), "{} vs {}", err(pred), err(cv));
-    }
-
-    #[test]
-    fn pre_learned_coefficients_are_the_fit_of_the_training_strokes() {
-        let strokes = crate::scenes::training_strokes(7, 200);
-        let fitted = AdaptiveAr::learned(&strokes, 3).unwrap();
-        let stored = AdaptiveAr::pre_learned();
-        for (f, s) in [
-            (fitted.linear, stored.linear),
-            (fitted.curved, stored.curved),
-        ] {
-            for (a, b) in f.coefficients().iter().zip(s.coefficients()) {
-                assert!((a - b).abs() < 1e-3, "{:?} vs {:?}", f, s);
-            }
-            // Translation invariant, as the fit guarantees.
-            assert!((s.coefficients().iter().sum::<f32>() - 1.0).abs() < 1e-4);
-        }
     }
 
     #[test]

@@ -72,7 +72,7 @@ export const quantile = (a, q) => [...a].sort((x, y) => x - y)[Math.min(a.length
  * An init script: every 'fingermouse:frame' of the page, summarised, in
  * window.__frames. Each record has `stamp`, the index of the clip frame the
  * page's <video> showed when the frame was tracked (read from the blocks
- * `finger-mouse synth --stamp` writes, as src/scenes/frame_stamp.rs
+ * `finger-mouse synth --stamp` writes, as crates/scenes/src/frame_stamp.rs
  * lays them out; null for an unstamped source).
  */
 export function recordFrames() {

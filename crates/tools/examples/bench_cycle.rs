@@ -10,8 +10,8 @@
 //!
 //! `taskset -c 1 cargo run --release -p finger-mouse-tools --example bench_cycle [cycles]`
 
-use finger_mouse::scenes::Scene;
 use finger_mouse::{Frame, Rect, Tracker, TrackerConfig};
+use finger_mouse_scenes::Scene;
 use std::time::Instant;
 
 const FRAMES: usize = 60;

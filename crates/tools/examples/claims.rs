@@ -1,5 +1,5 @@
 //! The thesis's claims re-checked on the report side of the held-out split
-//! (`finger_mouse::scenes::Split::Report`: scenes, path shapes and seeds
+//! (`finger_mouse_scenes::Split::Report`: scenes, path shapes and seeds
 //! that nothing was tuned on): the adaptive prior with 50 particles against
 //! the velocity prior with 200, and the curvature switching of the adaptive
 //! prior against one coefficient set everywhere. Prints a Markdown table of
@@ -9,9 +9,9 @@
 //!
 //! `cargo run --release --example claims [SEEDS]`
 
-use finger_mouse::scenes::{SPLIT_SIZES, Split};
 use finger_mouse::tracking::motion::AdaptiveAr;
 use finger_mouse::{Method, TrackerConfig};
+use finger_mouse_scenes::{SPLIT_SIZES, Split};
 use finger_mouse_tools::eval::{Summary, evaluate_with};
 
 fn main() {
@@ -67,7 +67,7 @@ fn main() {
         let mut per_row: Vec<Vec<Summary>> = vec![Vec::new(); rows.len()];
         for name in Split::Report.scene_names() {
             let summaries = evaluate_with(
-                |seed| finger_mouse::scenes::Scene::named_with_size(name, seed, w, h),
+                |seed| finger_mouse_scenes::Scene::named_with_size(name, seed, w, h),
                 &configs,
                 &seeds,
             )

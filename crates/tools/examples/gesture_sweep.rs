@@ -21,7 +21,7 @@
 //! the first setting: the script's pinch, the phase, press and release, the
 //! ratio, both tips and the cursor.
 use finger_mouse::pointer::{GestureConfig, HandTips};
-use finger_mouse::scenes::{HandScene, Split};
+use finger_mouse_scenes::{HandScene, Split};
 use finger_mouse_tools::gesture_eval::{MATCH_FRAMES, Tally, detected, run_tips, score, track};
 
 fn config(spec: &str) -> GestureConfig {

@@ -9,8 +9,8 @@
 //!
 //! `cargo run --release -p finger-mouse-tools --example hand_cost`
 
-use finger_mouse::scenes::{HandScene, Scene};
 use finger_mouse::{Frame, HandConfig, HandTracker, Rect, Tracker, TrackerConfig};
+use finger_mouse_scenes::{HandScene, Scene};
 use std::time::Instant;
 
 /// Frames of one clip, RGBA, and the boxes of its first frame.

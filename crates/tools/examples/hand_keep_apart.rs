@@ -8,7 +8,7 @@
 //! `cargo run --release -p finger-mouse-tools --example hand_keep_apart`
 
 use finger_mouse::HandConfig;
-use finger_mouse::scenes::{BLUE_TAPE, HandScene};
+use finger_mouse_scenes::{BLUE_TAPE, HandScene};
 use finger_mouse_tools::eval::hand::{ThumbStart, evaluate_hand};
 
 /// The index tape's red.

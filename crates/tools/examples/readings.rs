@@ -5,9 +5,9 @@
 //!
 //! `cargo run --release --example readings`
 
-use finger_mouse::scenes::training_strokes;
 use finger_mouse::tracking::motion::AdaptiveAr;
 use finger_mouse::{History, Method, TrackerConfig};
+use finger_mouse_scenes::training_strokes;
 use finger_mouse_tools::eval::{Summary, across};
 
 fn main() {

@@ -9,7 +9,7 @@
 //! of the side's; SEEDS the side's first K (default all).
 
 use finger_mouse::TrackerConfig;
-use finger_mouse::scenes::Split;
+use finger_mouse_scenes::Split;
 use finger_mouse_tools::eval::evaluate_with;
 use std::time::Instant;
 

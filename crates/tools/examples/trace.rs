@@ -7,8 +7,8 @@
 //!
 //! e.g. `cargo run --release --example trace -- circle-fast velocity - 1`
 
-use finger_mouse::scenes::Scene;
 use finger_mouse::{Frame, Method, Tracker, TrackerConfig};
+use finger_mouse_scenes::Scene;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

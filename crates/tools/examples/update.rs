@@ -8,7 +8,7 @@
 //! `cargo run --release --example update`
 
 use finger_mouse::TrackerConfig;
-use finger_mouse::scenes::{Scene, SceneConfig};
+use finger_mouse_scenes::{Scene, SceneConfig};
 use finger_mouse_tools::eval::{Summary, across, evaluate_with};
 
 /// A harsher variant of a named scene: `(white-balance shift, light drift)`.

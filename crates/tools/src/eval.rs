@@ -5,8 +5,8 @@
 //! Error is the pixel distance between the estimated window centre and the
 //! true centroid of the tape, over the frames in which the tape is in view
 //! ([`Scene::truth`] is `Some`), frame 0 (the hand-drawn first window)
-//! excluded. The held-out scenes of [`finger_mouse::scenes::Split`] go
-//! through [`evaluate_with`], one [`finger_mouse::scenes::SplitCase`] at a
+//! excluded. The held-out scenes of [`finger_mouse_scenes::Split`] go
+//! through [`evaluate_with`], one [`finger_mouse_scenes::SplitCase`] at a
 //! time (`finger-mouse eval --split`). A frame counts as *off* when its error exceeds 10 px, the
 //! tape's own half-width plus a margin: the window no longer holds the tip.
 //! A *recovery event* is a re-entry after the tape was out of view, or a jump
@@ -18,8 +18,8 @@
 
 use finger_mouse::error::Error;
 use finger_mouse::frame::{Frame, Rect};
-use finger_mouse::scenes::Scene;
 use finger_mouse::tracking::tracker::{Estimate, Tracker, TrackerConfig};
+use finger_mouse_scenes::Scene;
 use std::time::Instant;
 
 pub mod hand;
@@ -305,7 +305,7 @@ pub fn evaluate(
 }
 
 /// [`evaluate`] on scenes made by `scene(seed)`, e.g. a named scene with
-/// another [`finger_mouse::scenes::SceneConfig`].
+/// another [`finger_mouse_scenes::SceneConfig`].
 ///
 /// # Errors
 ///

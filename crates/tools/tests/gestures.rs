@@ -4,7 +4,7 @@
 //! and the gesture evaluation's scores on a scene with exact truth.
 
 use finger_mouse::pointer::GestureConfig;
-use finger_mouse::scenes::HandScene;
+use finger_mouse_scenes::HandScene;
 use finger_mouse_tools::gesture_eval::{run, score};
 use std::path::PathBuf;
 use std::process::{Command, Output};

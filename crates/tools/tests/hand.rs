@@ -7,7 +7,7 @@
 //! a scene with its gesture truth.
 
 use finger_mouse::HandConfig;
-use finger_mouse::scenes::HandScene;
+use finger_mouse_scenes::HandScene;
 use finger_mouse_tools::eval::hand::{HandSummary, ThumbStart, evaluate_hand};
 
 fn run(name: &str, (w, h): (u32, u32)) -> HandSummary {

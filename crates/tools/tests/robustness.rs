@@ -67,7 +67,7 @@ fn blur_noise_and_jpeg_do_not_lose_the_tip() {
 /// skin around it, so the look-alike never captures the tracker.
 #[test]
 fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
-    use finger_mouse::scenes::{Scene, SceneConfig};
+    use finger_mouse_scenes::{Scene, SceneConfig};
     use finger_mouse_tools::eval::evaluate_with;
     let scene = |seed| {
         let config = SceneConfig {
@@ -94,7 +94,7 @@ fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
 /// frame's model, as the thesis does.
 #[test]
 fn the_reference_update_does_not_drift_and_follows_a_harsh_white_balance() {
-    use finger_mouse::scenes::{Scene, SceneConfig};
+    use finger_mouse_scenes::{Scene, SceneConfig};
     use finger_mouse_tools::eval::evaluate_with;
     let seeds: Vec<u64> = (1..=10).collect();
     let off = TrackerConfig::default();
@@ -192,7 +192,7 @@ fn a_red_object_near_the_border_is_not_taken_for_the_tip() {
 /// The default tracker on a `margins` scene at `width`×`height`, seeds 1–5
 /// (the tune side's).
 fn on_margins(name: &'static str, width: u32, height: u32) -> Summary {
-    use finger_mouse::scenes::Scene;
+    use finger_mouse_scenes::Scene;
     use finger_mouse_tools::eval::evaluate_with;
     let seeds: Vec<u64> = (1..=5).collect();
     let scene = |seed| Scene::named_with_size(name, seed, width, height);

@@ -2,7 +2,7 @@
 //! arrays (a tracker's `frameBuffer()` view among them).
 
 use finger_mouse::error::f64_text;
-use finger_mouse::scenes::{SCENE_NAMES, Scene, frame_stamp};
+use finger_mouse_scenes::{SCENE_NAMES, Scene, frame_stamp};
 use finger_mouse_wasm_convert::convert::{
     JsResult, MAX_SAFE_INTEGER, boolean, core_err, frame_size, rect_object, seed, set, string,
     whole,

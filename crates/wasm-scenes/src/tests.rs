@@ -9,7 +9,7 @@
 mod support;
 
 use crate::JsScene;
-use finger_mouse::scenes::{Scene, frame_stamp};
+use finger_mouse_scenes::{Scene, frame_stamp};
 use js_sys::Uint8Array;
 use support::{assert_msg, get, message, num};
 use wasm_bindgen::prelude::*;

@@ -33,7 +33,7 @@ use glam::Vec2;
 /// # Examples
 ///
 /// ```
-/// use finger_mouse::scenes::HandScene;
+/// use finger_mouse_scenes::HandScene;
 /// use finger_mouse::{Frame, HandConfig, HandTracker};
 /// let scene = HandScene::named("click/clean", 1).unwrap();
 /// let (w, h) = (scene.width(), scene.height());

@@ -16,6 +16,3 @@ mod hand_tracker;
 pub use hand_config::{HandConfig, THUMB_SEED};
 pub use hand_estimate::HandEstimate;
 pub use hand_tracker::HandTracker;
-
-#[cfg(test)]
-mod tests;

@@ -436,31 +436,6 @@ fn update_motion_extends_the_trajectory_unless_the_tip_jumped() {
 }
 
 #[test]
-fn a_jump_in_a_scene_is_reacquired_and_the_prior_restarts() {
-    use crate::scenes::Scene;
-    let scene = Scene::named("jump", 1).unwrap();
-    let (w, h) = (scene.width(), scene.height());
-    let mut px = vec![0u8; (w * h * 4) as usize];
-    scene.render_mut(0, &mut px).unwrap();
-    let first = Frame::new(&px, w, h).unwrap();
-    let mut t = Tracker::new(&first, scene.initial_box(), TrackerConfig::default()).unwrap();
-    let mut jumps = 0;
-    for i in 1..scene.len() {
-        scene.render_mut(i, &mut px).unwrap();
-        let e = t.track(&Frame::new(&px, w, h).unwrap()).unwrap();
-        if e.reacquired && e.velocity() == Vec2::ZERO && t.trajectory.as_slice().len() == 1 {
-            jumps += 1;
-            let (tx, ty) = scene.truth(i).expect("tip in view");
-            assert!(
-                (e.position() - Vec2::new(tx, ty)).length() < 5.0,
-                "frame {i}"
-            );
-        }
-    }
-    assert!(jumps > 0);
-}
-
-#[test]
 fn refine_moves_a_matched_estimate_and_the_particles_to_the_marker_centroid() {
     // The square moved to (30, 20): its centre is (35.5, 25.5).
     let px = desk(SIZE, (30, 20), 12, true);

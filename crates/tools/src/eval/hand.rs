@@ -15,9 +15,9 @@
 use super::{RecoveryEvents, Run, Summary, summarize};
 use finger_mouse::error::Error;
 use finger_mouse::frame::Frame;
-use finger_mouse::scenes::HandScene;
 use finger_mouse::tracking::tracker::Estimate;
 use finger_mouse::{HandConfig, HandTracker};
+use finger_mouse_scenes::HandScene;
 use std::time::Instant;
 
 /// One run of the hand tracker over one two-marker scene.

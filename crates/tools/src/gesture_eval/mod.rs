@@ -48,8 +48,8 @@ pub use score::{DRAG_TOLERANCE, MATCH_FRAMES, Tally, detected, score};
 use finger_mouse::pointer::{
     GestureConfig, GestureState, Gestures, HandTips, Pointer, PointerConfig,
 };
-use finger_mouse::scenes::{HandScene, Split};
 use finger_mouse::{Error, Frame, HandConfig, HandEstimate, HandTracker};
+use finger_mouse_scenes::{HandScene, Split};
 
 /// Page size of the evaluation, CSS px.
 pub const PAGE: (f32, f32) = (1280.0, 720.0);

@@ -2,7 +2,7 @@
 
 use super::{PAGE, Run};
 use finger_mouse::pointer::GesturePhase;
-use finger_mouse::scenes::HandScene;
+use finger_mouse_scenes::HandScene;
 
 /// A detected pinch matches a scripted one when it starts at most this many
 /// frames before the scripted start, or at any frame before its end.

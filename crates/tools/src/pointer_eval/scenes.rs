@@ -4,7 +4,7 @@
 
 use super::POINTER_SCENES;
 use finger_mouse::error::Error;
-use finger_mouse::scenes::{DEFAULT_WIDTH, Path, Scene, SceneConfig};
+use finger_mouse_scenes::{DEFAULT_WIDTH, Path, Scene, SceneConfig};
 
 /// A small seeded generator (splitmix64), for the paths' perturbations.
 struct Mix(u64);

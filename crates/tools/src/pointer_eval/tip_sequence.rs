@@ -4,8 +4,8 @@
 use super::{REST_SPEED, scene};
 use finger_mouse::error::Error;
 use finger_mouse::frame::Frame;
-use finger_mouse::scenes::Scene;
 use finger_mouse::tracking::tracker::{Tracker, TrackerConfig};
+use finger_mouse_scenes::Scene;
 
 /// The tracker's tips over one synthetic scene, with the truth.
 #[derive(Debug, Clone)]

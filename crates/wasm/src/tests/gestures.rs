@@ -86,7 +86,7 @@ fn a_pinch_through_the_binding_clicks_at_the_cursor_and_lost_markers_are_nan() {
 }
 
 /// A two-marker scene's frame `i` as a JavaScript array.
-fn hand_frame(scene: &finger_mouse::scenes::HandScene, i: usize) -> js_sys::Uint8Array {
+fn hand_frame(scene: &finger_mouse_scenes::HandScene, i: usize) -> js_sys::Uint8Array {
     let mut out = vec![0u8; scene.width() as usize * scene.height() as usize * 4];
     scene.render_mut(i, &mut out).unwrap();
     js_sys::Uint8Array::from(&out[..])
@@ -95,7 +95,7 @@ fn hand_frame(scene: &finger_mouse::scenes::HandScene, i: usize) -> js_sys::Uint
 #[wasm_bindgen_test]
 fn a_hand_tracker_follows_both_markers_through_both_paths_and_refuses_bad_arguments() {
     use crate::JsHandTracker;
-    use finger_mouse::scenes::HandScene;
+    use finger_mouse_scenes::HandScene;
     let scene = HandScene::named_with_size("click/clean", 1, 352, 240).unwrap();
     let rect = |r: finger_mouse::Rect| -> JsValue { crate::convert::rect_object(r).into() };
     let (w, h) = (num(352.0), num(240.0));

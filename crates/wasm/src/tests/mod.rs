@@ -14,7 +14,7 @@ mod support;
 
 use crate::{JsPointer, JsReconnect, JsTracker};
 use finger_mouse::Estimate;
-use finger_mouse::scenes::Scene;
+use finger_mouse_scenes::Scene;
 use golden::Row;
 use js_sys::{Uint8Array, Uint8ClampedArray};
 use support::{assert_msg, err, get, json, message, num};

@@ -9,9 +9,9 @@
 
 use crate::CliError;
 use crate::flags;
-use finger_mouse::scenes::{SCENE_NAMES, Split};
 use finger_mouse::tracking::tracker::METHOD_NAMES;
 use finger_mouse::{HandConfig, Method, TrackerConfig};
+use finger_mouse_scenes::{SCENE_NAMES, Split};
 use finger_mouse_tools::eval::hand::{HandSummary, ThumbStart, evaluate_hand};
 use finger_mouse_tools::eval::{Summary, evaluate, evaluate_with};
 use lexopt::Parser;

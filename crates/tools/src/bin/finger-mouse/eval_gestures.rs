@@ -5,7 +5,7 @@
 use crate::CliError;
 use crate::flags;
 use finger_mouse::pointer::GestureConfig;
-use finger_mouse::scenes::Split;
+use finger_mouse_scenes::Split;
 use finger_mouse_tools::gesture_eval::{CaseReport, DRAG_TOLERANCE, MATCH_FRAMES, Tally, evaluate};
 use lexopt::Parser;
 use std::io::Write;

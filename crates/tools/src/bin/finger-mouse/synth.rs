@@ -3,12 +3,12 @@
 //! [--stamp]`: a synthetic scene as a YUV4MPEG2 clip, and its exact truth
 //! as JSON ([`TruthFile`], or for a two-marker scene of `--hand`,
 //! [`HandTruthFile`]); `--stamp` writes each frame's index into its
-//! top-left corner ([`finger_mouse::scenes::frame_stamp`]).
+//! top-left corner ([`finger_mouse_scenes::frame_stamp`]).
 
 use crate::CliError;
 use crate::flags;
-use finger_mouse::scenes::{BLUE_TAPE, GREEN_TAPE, HandScene, Scene, frame_stamp};
 use finger_mouse::{Error, Rect, y4m};
+use finger_mouse_scenes::{BLUE_TAPE, GREEN_TAPE, HandScene, Scene, frame_stamp};
 use lexopt::Parser;
 use serde::Serialize;
 use serde_json::value::RawValue;
@@ -16,9 +16,9 @@ use std::io::BufWriter;
 
 /// The flags of `synth`.
 struct Options {
-    /// `--scene`: a name of [`finger_mouse::scenes::SCENE_NAMES`] or of
-    /// [`finger_mouse::scenes::FAMILY_SCENE_NAMES`] (the held-out scenes);
-    /// or `--hand`: a name of [`finger_mouse::scenes::HAND_SCENE_NAMES`].
+    /// `--scene`: a name of [`finger_mouse_scenes::SCENE_NAMES`] or of
+    /// [`finger_mouse_scenes::FAMILY_SCENE_NAMES`] (the held-out scenes);
+    /// or `--hand`: a name of [`finger_mouse_scenes::HAND_SCENE_NAMES`].
     scene: String,
     /// Whether `--hand` named it.
     hand: bool,
@@ -52,7 +52,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     };
     let out = &options.out;
     let (w, h) = (scene.width(), scene.height());
-    y4m::write_scene_with(&scene, create(out)?, |i, rgba| {
+    finger_mouse_scenes::write_scene_with(&scene, create(out)?, |i, rgba| {
         if options.stamp {
             frame_stamp::stamp_mut(rgba, w, h, i as u32);
         }

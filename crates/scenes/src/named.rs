@@ -8,8 +8,8 @@ use super::family::{FAMILY_NAMES, Family, Stage};
 use super::path::on_circle;
 use super::random::rng;
 use super::{DEFAULT_HEIGHT, DEFAULT_WIDTH, Path, Scene, SceneConfig};
-use crate::error::Error;
-use crate::frame::check_dimensions;
+use finger_mouse::Error;
+use finger_mouse::frame::check_dimensions;
 use glam::Vec2;
 use rand::RngExt;
 use rand::rngs::Xoshiro256PlusPlus;
@@ -127,7 +127,7 @@ impl Scene {
     /// ([`SceneConfig::named`]).
     ///
     /// ```
-    /// use finger_mouse::scenes::Scene;
+    /// use finger_mouse_scenes::Scene;
     /// let a = Scene::named("targets/clean", 101).unwrap();
     /// assert_eq!((a.width(), a.height(), a.tape_size()), (352, 240, 16.0));
     /// // Another seed, another path.
@@ -153,7 +153,7 @@ impl Scene {
     /// # Errors
     ///
     /// [`Error::Dimensions`] if the size is outside 32 to
-    /// [`crate::frame::MAX_DIMENSION`] on either side, and as
+    /// [`finger_mouse::frame::MAX_DIMENSION`] on either side, and as
     /// [`Scene::with_config`].
     pub fn named_with_size(name: &str, seed: u64, width: u32, height: u32) -> Result<Scene, Error> {
         check_dimensions(width, height)?;
@@ -225,7 +225,7 @@ impl Scene {
                 name: "tape_size",
                 expected: "for a scene family, at most a tenth of the frame's width and \
                            2/15 of its height",
-                value: crate::error::f32_text(config.tape_size),
+                value: finger_mouse::error::f32_text(config.tape_size),
             });
         }
         let stage = Stage::new(frame, config.distractor);

@@ -9,8 +9,8 @@ use super::hand_script::{HandFamily, HandStage, Script};
 use super::path::Path;
 use super::render::{MAX_SUBSTEPS, Pose, PoseGeom, TAPE_CENTROID_BEHIND, ThumbGeom};
 use super::{DEFAULT_HEIGHT, Scene, SceneConfig};
-use crate::error::Error;
-use crate::frame::{Rect, check_dimensions};
+use finger_mouse::Error;
+use finger_mouse::frame::{Rect, check_dimensions};
 use glam::Vec2;
 
 /// The thumb's blue tape.
@@ -86,7 +86,7 @@ pub const HAND_SCENE_NAMES: &[&str] = &[
 /// # Examples
 ///
 /// ```
-/// use finger_mouse::scenes::HandScene;
+/// use finger_mouse_scenes::HandScene;
 /// let scene = HandScene::named("click/clean", 3).unwrap();
 /// let mut rgba = vec![0u8; scene.width() as usize * scene.height() as usize * 4];
 /// scene.render_mut(0, &mut rgba).unwrap();
@@ -150,7 +150,7 @@ impl HandScene {
     /// 640×480 and 1280×720).
     ///
     /// ```
-    /// use finger_mouse::scenes::HandScene;
+    /// use finger_mouse_scenes::HandScene;
     /// let s = HandScene::named_with_size("drag/clean", 1, 640, 480).unwrap();
     /// assert_eq!((s.width(), s.tape_size()), (640, 32.0));
     /// ```

@@ -8,7 +8,7 @@ use glam::Vec2;
 /// (a NaN `tau` counts as 0).
 ///
 /// ```
-/// use finger_mouse::scenes::min_jerk;
+/// use finger_mouse_scenes::min_jerk;
 /// assert_eq!(min_jerk(2.0, 6.0, 0.0), 2.0);
 /// assert_eq!(min_jerk(2.0, 6.0, 0.5), 4.0);
 /// assert_eq!(min_jerk(2.0, 6.0, 1.0), 6.0);
@@ -146,7 +146,7 @@ impl Segment {
 /// pixels. Build one with [`Path::new`] and the chaining methods:
 ///
 /// ```
-/// use finger_mouse::scenes::Path;
+/// use finger_mouse_scenes::Path;
 /// let p = Path::new((10.0, 10.0))
 ///     .line_to((50.0, 10.0), 20.0)
 ///     .pause(5.0)

@@ -117,6 +117,7 @@
 //!   browser test can tell which frame a camera (or the page's demo)
 //!   delivered.
 
+mod clip;
 mod degradation;
 mod degrade;
 mod desk;
@@ -136,6 +137,7 @@ mod scene_config;
 mod split;
 mod training;
 
+pub use clip::{write_scene, write_scene_with};
 pub use degradation::DEGRADATION_NAMES;
 pub use family::FAMILY_NAMES;
 pub use hand_scene::{BLUE_TAPE, GREEN_TAPE, HAND_DEGRADATION_NAMES, HAND_SCENE_NAMES, HandScene};

@@ -3,7 +3,7 @@
 use super::path::{Path, on_circle};
 use super::random::rng;
 use super::scene_config::{DEFAULT_HEIGHT, DEFAULT_WIDTH};
-use crate::num::clamp;
+use finger_mouse::num::clamp;
 use glam::Vec2;
 use rand::RngExt;
 use rand::rngs::Xoshiro256PlusPlus;

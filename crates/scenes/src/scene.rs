@@ -9,9 +9,9 @@ use super::jpeg_round_trip::JpegRoundTrip;
 use super::path::Path;
 use super::render::{Body, MAX_SUBSTEPS, Pose, PoseGeom, draw_poses};
 use super::scene_config::{JpegCodec, SceneConfig};
-use crate::error::Error;
-use crate::frame::Rect;
-use crate::num::clamp;
+use finger_mouse::Error;
+use finger_mouse::frame::Rect;
+use finger_mouse::num::clamp;
 use glam::Vec2;
 use std::fmt;
 
@@ -24,7 +24,7 @@ use std::fmt;
 /// tape where the truth says it is:
 ///
 /// ```
-/// use finger_mouse::scenes::Scene;
+/// use finger_mouse_scenes::Scene;
 /// let scene = Scene::named("518", 7).unwrap();
 /// let mut rgba = vec![0u8; scene.width() as usize * scene.height() as usize * 4];
 /// scene.render_mut(0, &mut rgba).unwrap();
@@ -36,7 +36,7 @@ use std::fmt;
 /// A scene along a path of one's own:
 ///
 /// ```
-/// use finger_mouse::scenes::{Path, Scene, SceneConfig};
+/// use finger_mouse_scenes::{Path, Scene, SceneConfig};
 /// let path = Path::new((100.0, 120.0)).line_to((250.0, 120.0), 30.0);
 /// let scene = Scene::from_path(path, SceneConfig::default(), 1).unwrap();
 /// assert_eq!(scene.len(), 31);
@@ -148,7 +148,7 @@ fn check_path(path: &Path) -> Result<(), Error> {
         return Err(Error::InvalidParameter {
             name: "path",
             expected: "at most 100000 frames long",
-            value: crate::error::f32_text(dur),
+            value: finger_mouse::error::f32_text(dur),
         });
     }
     Ok(())
@@ -226,7 +226,7 @@ impl Scene {
             return Err(Error::InvalidParameter {
                 name: "path",
                 expected: "a path whose start shows the tape (at least half of it in the frame)",
-                value: crate::error::point_text(scene.caps[0].x, scene.caps[0].y),
+                value: finger_mouse::error::point_text(scene.caps[0].x, scene.caps[0].y),
             });
         }
         if config.distractor {

@@ -3,7 +3,7 @@
 //! the desk.
 
 use super::path::Path;
-use crate::num::clamp;
+use finger_mouse::num::clamp;
 use glam::Vec2;
 use std::f32::consts::PI;
 

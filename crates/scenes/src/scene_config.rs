@@ -1,7 +1,7 @@
 //! How a scene looks, apart from its path.
 
-use crate::error::{Error, check_range};
-use crate::frame::check_dimensions;
+use finger_mouse::error::{Error, check_range};
+use finger_mouse::frame::check_dimensions;
 
 /// Width of the default frame, the thesis's 352×240.
 pub const DEFAULT_WIDTH: u32 = 352;
@@ -11,9 +11,9 @@ pub const DEFAULT_HEIGHT: u32 = 240;
 /// How a scene looks, apart from its path.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SceneConfig {
-    /// Frame width in pixels (32 to [`crate::frame::MAX_DIMENSION`]).
+    /// Frame width in pixels (32 to [`finger_mouse::frame::MAX_DIMENSION`]).
     pub width: u32,
-    /// Frame height in pixels (32 to [`crate::frame::MAX_DIMENSION`]).
+    /// Frame height in pixels (32 to [`finger_mouse::frame::MAX_DIMENSION`]).
     pub height: u32,
     /// Frames per second (1 to 240); only reported, e.g. to the y4m header.
     pub fps: f32,

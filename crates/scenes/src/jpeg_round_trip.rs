@@ -11,7 +11,7 @@
 //!
 //! [`JpegCodec::Real`]: super::JpegCodec::Real
 
-use crate::error::Error;
+use finger_mouse::Error;
 use jpeg_encoder::{ChromaSubsamplingMethod, ColorType, Encoder, SamplingFactor};
 use std::sync::{Mutex, PoisonError};
 

@@ -443,7 +443,7 @@ mod tests {
         // partway, where the offset is PINCHED's length.
         let t = touch_at(OPEN, OVER);
         assert!(t > 0.3 && t < 0.9, "{t}");
-        let at = OPEN + (OVER - OPEN) * crate::scenes::min_jerk(0.0, 1.0, t);
+        let at = OPEN + (OVER - OPEN) * crate::min_jerk(0.0, 1.0, t);
         assert!((at.length() - PINCHED.length()).abs() < 1e-4);
         // In an occlusion scene, the truth is pressed from before the
         // closing ends to after the opening starts.

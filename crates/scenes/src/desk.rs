@@ -3,8 +3,8 @@
 
 use super::random::rng;
 use super::render::{blend, to_u8};
-use crate::error::Error;
-use crate::frame::Rect;
+use finger_mouse::Error;
+use finger_mouse::frame::Rect;
 use glam::Vec2;
 use rand::RngExt;
 use rand::rngs::Xoshiro256PlusPlus;

@@ -2,7 +2,7 @@
 //! which its reported numbers come from ([`Split`]).
 
 use super::{HandScene, Scene};
-use crate::error::Error;
+use finger_mouse::Error;
 use std::ops::RangeInclusive;
 
 /// The frame sizes of the held-out evaluation (the tape 16, 32 and 48 px
@@ -107,7 +107,7 @@ const REPORT_HAND_SCENES: &[&str] = &[
 /// (`clean`, `blur`, `jpeg`, `drift`) mixed differently.
 ///
 /// ```
-/// use finger_mouse::scenes::Split;
+/// use finger_mouse_scenes::Split;
 /// let tune = Split::Tune.cases();
 /// let report = Split::Report.cases();
 /// assert_eq!((tune.len(), report.len()), (18, 27));
@@ -216,7 +216,7 @@ impl Split {
     /// scene ([`SplitCase::hand_scene`] makes them).
     ///
     /// ```
-    /// use finger_mouse::scenes::Split;
+    /// use finger_mouse_scenes::Split;
     /// let cases = Split::Tune.hand_cases();
     /// assert_eq!(cases.len(), 36);
     /// let scene = cases[3].hand_scene(1).unwrap();

@@ -2,10 +2,9 @@
 
 #![allow(clippy::disallowed_methods)] // tests run natively only
 
-use super::*;
-use crate::frame::{Frame, Rect};
-use crate::scenes::{HandScene, Scene};
-use crate::tracking::{MarkerColor, Tracker};
+use finger_mouse::tracking::{HandConfig, HandTracker, MarkerColor, Tracker};
+use finger_mouse::{Frame, Rect};
+use finger_mouse_scenes::{HandScene, Scene};
 
 fn rgba_for(w: u32, h: u32) -> Vec<u8> {
     vec![0u8; (w * h * 4) as usize]
@@ -155,7 +154,7 @@ fn the_thumb_is_found_by_its_colour_and_survives_occlusion() {
 fn a_green_thumb_is_found_with_the_green_preset() {
     let s = HandScene::named("click/clean", 3)
         .unwrap()
-        .with_thumb_tape(crate::scenes::GREEN_TAPE);
+        .with_thumb_tape(finger_mouse_scenes::GREEN_TAPE);
     let (w, h) = (s.width(), s.height());
     let mut px = rgba_for(w, h);
     s.render_mut(0, &mut px).unwrap();
