@@ -25,12 +25,17 @@ pub(super) struct Exposure {
 impl Exposure {
     /// The exposure of `exposure` frames centred on time `t` of `path`.
     pub(super) fn new(path: &Path, t: f32, exposure: f32) -> Exposure {
+        Exposure::with_cap(path, t, exposure, MAX_SUBSTEPS)
+    }
+
+    /// [`Exposure::new`] with at most `cap` instants (1 to 32).
+    pub(super) fn with_cap(path: &Path, t: f32, exposure: f32, cap: usize) -> Exposure {
         let n = if exposure > 0.0 {
             let p0 = path.at(t - 0.5 * exposure);
             let pm = path.at(t);
             let p1 = path.at(t + 0.5 * exposure);
             let dist = (pm - p0).length() + (p1 - pm).length();
-            ((dist / 1.5).ceil() as usize).clamp(1, MAX_SUBSTEPS)
+            ((dist / 1.5).ceil() as usize).clamp(1, cap.clamp(1, 32))
         } else {
             1
         };
@@ -105,6 +110,26 @@ impl SensorNoise {
                 let signal = v as f32 * gains[c];
                 signal + (shot * signal.max(0.0) + read).sqrt() * n
             });
+        }
+    }
+
+    /// Calls `each(k, n)` for the pixels `k` of `0..count` with three
+    /// standard normal samples `n` from frame `i`'s stream (the stream
+    /// [`SensorNoise::apply`] draws from).
+    #[inline]
+    pub(super) fn each_normal(
+        &self,
+        i: usize,
+        count: usize,
+        mut each: impl FnMut(usize, [f32; 3]),
+    ) {
+        let mut r = rng(self.seed, 0x1000_0000_0000 + i as u64);
+        let mask = (NOISE_LEN - 1) as u64;
+        let table = &self.table[..NOISE_LEN];
+        let at = |bits: u64, c: usize| table[((bits >> (NOISE_BITS as usize * c)) & mask) as usize];
+        for k in 0..count {
+            let bits = r.next_u64();
+            each(k, [at(bits, 0), at(bits, 1), at(bits, 2)]);
         }
     }
 

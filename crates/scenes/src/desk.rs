@@ -157,19 +157,25 @@ pub(super) fn place_distractor(
     })
 }
 
+/// The signed distance from `p` to the distractor's rounded rectangle in
+/// the box `d`, for tape of scale `k` (negative inside).
+pub(super) fn distractor_distance(d: &Rect, k: f32, p: Vec2) -> f32 {
+    let (cx, cy) = d.center();
+    let (hx, hy) = (d.width as f32 * 0.5 - 0.5, d.height as f32 * 0.5 - 0.5);
+    let rad = 5.0 * k;
+    let qx = (p.x - cx).abs() - (hx - rad);
+    let qy = (p.y - cy).abs() - (hy - rad);
+    let ox = qx.max(0.0);
+    let oy = qy.max(0.0);
+    (ox * ox + oy * oy).sqrt() + qx.max(qy).min(0.0) - rad
+}
+
 /// A rounded rectangle of `colour` (a lid, an eraser…) with a soft shadow
 /// and mild shading, inside the box `d`.
 fn draw_distractor(out: &mut [u8], w: usize, h: usize, d: Rect, k: f32, colour: [f32; 3]) {
     let (cx, cy) = d.center();
     let (hx, hy) = (d.width as f32 * 0.5 - 0.5, d.height as f32 * 0.5 - 0.5);
-    let rad = 5.0 * k;
-    let sdf = |x: f32, y: f32| {
-        let qx = (x - cx).abs() - (hx - rad);
-        let qy = (y - cy).abs() - (hy - rad);
-        let ox = qx.max(0.0);
-        let oy = qy.max(0.0);
-        (ox * ox + oy * oy).sqrt() + qx.max(qy).min(0.0) - rad
-    };
+    let sdf = |x: f32, y: f32| distractor_distance(&d, k, Vec2::new(x, y));
     let sh = (3.0 * k, 4.0 * k);
     let x0 = (d.x - 2).max(0) as usize;
     let y0 = (d.y - 2).max(0) as usize;

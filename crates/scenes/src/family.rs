@@ -135,7 +135,7 @@ impl Family {
 
 /// Frames of a minimum-jerk move of `len` px that peaks at `peak` px/frame
 /// (its peak speed is 1.875 times its mean), at least 4.
-fn frames_for(len: f32, peak: f32) -> f32 {
+pub(crate) fn frames_for(len: f32, peak: f32) -> f32 {
     (1.875 * len / peak).max(4.0)
 }
 

@@ -3,11 +3,12 @@
 //! and of the gesture script's pinches and scrolls.
 
 use super::degradation::Degradation;
-use super::degrade::Exposure;
 use super::desk::place_distractor;
+use super::facing::{Person, facing_look_of, linear_from_srgb8};
 use super::hand_script::{HandFamily, HandStage, Script};
+use super::label::Label;
 use super::path::Path;
-use super::render::{MAX_SUBSTEPS, Pose, PoseGeom, TAPE_CENTROID_BEHIND, ThumbGeom};
+use super::render::{Pose, PoseGeom, TAPE_CENTROID_BEHIND, ThumbGeom};
 use super::{DEFAULT_HEIGHT, Scene, SceneConfig};
 use finger_mouse::Error;
 use finger_mouse::frame::{Rect, check_dimensions};
@@ -17,7 +18,8 @@ use glam::Vec2;
 pub const BLUE_TAPE: [u8; 3] = [30, 72, 190];
 /// The thumb's green tape.
 pub const GREEN_TAPE: [u8; 3] = [40, 150, 60];
-/// The look-alike's colour beside [`BLUE_TAPE`] (a blue lid on the desk).
+/// The look-alike's colour beside [`BLUE_TAPE`] (a blue lid on the desk, a
+/// blue mug in a facing scene's room).
 const BLUE_LOOKALIKE: [f32; 3] = [36.0, 80.0, 182.0];
 
 /// The names of the two-marker scenes' looks: `clean` (read noise σ =
@@ -129,7 +131,10 @@ fn hand_scene(name: &str) -> Result<(HandFamily, SceneConfig), Error> {
             ..SceneConfig::default()
         },
         "clean" | "jpeg" | "drift" => Degradation::from_name(d).ok_or_else(unknown)?.config(),
-        _ => return Err(unknown()),
+        _ => match facing_look_of(name) {
+            Some(look) => look.config(),
+            None => return Err(unknown()),
+        },
     };
     Ok((family, config))
 }
@@ -179,12 +184,22 @@ impl HandScene {
         config.tape_size = (16.0 * k).clamp(4.0, 128.0);
         config.check()?;
         let lookalike = family == HandFamily::Lookalike;
-        let stage = HandStage::new(frame, lookalike);
-        let script = family.script(seed, &stage);
+        let facing = config.stage.facing().copied();
+        let stage = match &facing {
+            Some(setup) => HandStage::facing(&Person::drawn(seed, frame, setup, 0.0), frame),
+            None => HandStage::new(frame, lookalike),
+        };
+        let mut script = family.script(seed, &stage);
+        if config.fps != 30.0 && facing.is_some() {
+            script = script.retimed(config.fps / 30.0);
+        }
         let index = script.index.transformed(k, Vec2::ZERO);
         let scene = Scene::build(name.to_string(), index, config, seed, k)?;
         let mut hand = HandScene::with_script(scene, script, family.thumb_on_top(seed));
-        if lookalike {
+        if lookalike && facing.is_some() {
+            // A blue mug on a shelf in the room.
+            hand.scene.set_facing_world(Some(BLUE_LOOKALIKE));
+        } else if lookalike {
             let tips: Vec<Vec2> = (0..hand.len())
                 .flat_map(|i| [hand.scene.pose_at(i as f32).a, hand.thumb_tips[i]])
                 .collect();
@@ -247,7 +262,12 @@ impl HandScene {
         let off = self.thumb.at(t) * (2.0 * body.r);
         let a = pose.a + pose.d * off.x + pose.normal() * (self.side * off.y);
         let base = body.thumb_base(pose, self.side);
-        ThumbGeom::new(a, base, self.thumb_tape, self.thumb_on_top)
+        // The facing stage draws in linear light.
+        let tape = match self.scene.facing_world() {
+            Some(_) => linear_from_srgb8(self.thumb_tape),
+            None => self.thumb_tape,
+        };
+        ThumbGeom::new(a, base, tape, self.thumb_on_top)
     }
 
     /// The scene's name, `family/look`.
@@ -379,16 +399,27 @@ impl HandScene {
     ///
     /// As [`Scene::render_mut`].
     pub fn render_mut(&self, i: usize, rgba: &mut [u8]) -> Result<(), Error> {
-        self.scene.start_frame(i, rgba)?;
-        let blur = self.scene.config().motion_blur;
-        let exposure = Exposure::new(self.scene.path(), i as f32, blur);
-        let mut poses = [PoseGeom::default(); MAX_SUBSTEPS];
-        for (j, pg) in poses.iter_mut().enumerate().take(exposure.len()) {
-            let t = exposure.time(j);
-            let pose = self.scene.pose_at(t);
-            *pg = PoseGeom::new(pose, self.scene.body()).with_thumb(self.thumb_at(pose, t));
-        }
-        self.scene.finish_frame(i, &poses[..exposure.len()], rgba)
+        self.scene.render_with(i, rgba, &|t| self.pose_geom(t))
+    }
+
+    /// The index's and thumb's shapes at time `t`.
+    fn pose_geom(&self, t: f32) -> PoseGeom {
+        let pose = self.scene.pose_at(t);
+        PoseGeom::new(pose, self.scene.body()).with_thumb(self.thumb_at(pose, t))
+    }
+
+    /// What the pixel at `(x, y)` of frame `i` shows, as
+    /// [`Scene::label_at`], the thumb and its tape included.
+    ///
+    /// ```
+    /// use finger_mouse_scenes::{HandScene, Label};
+    /// let s = HandScene::named("click/clean", 3).unwrap();
+    /// let (x, y) = s.thumb_truth(0).unwrap();
+    /// assert_eq!(s.label_at(0, x, y), Label::ThumbTape);
+    /// ```
+    pub fn label_at(&self, i: usize, x: f32, y: f32) -> Label {
+        self.scene
+            .label_with(i, Vec2::new(x, y), &|t| self.pose_geom(t))
     }
 }
 

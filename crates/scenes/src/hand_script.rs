@@ -3,6 +3,7 @@
 //! frames of every pinch and scroll ([`HAND_FAMILY_NAMES`] says what each
 //! family does).
 
+use super::facing::Person;
 use super::path::Path;
 use super::random::rng;
 use glam::Vec2;
@@ -114,6 +115,23 @@ impl HandStage {
         }
     }
 
+    /// The stage in front of the facing `person` in a frame `frame` design
+    /// px large: over the body's width, from the forehead down to where the
+    /// thumb (below and beside the index) stays in view.
+    pub(super) fn facing(person: &Person, frame: Vec2) -> HandStage {
+        let (_, sw) = person.shoulders();
+        let c = person.centre;
+        let lo = Vec2::new(
+            (c.x - sw + 30.0).max(45.0),
+            (c.y - 0.6 * person.b).max(30.0),
+        );
+        let hi = Vec2::new(
+            (c.x + sw - 30.0).min(frame.x - 45.0),
+            (frame.y - 80.0).max(lo.y + 20.0),
+        );
+        HandStage { lo, hi }
+    }
+
     fn random_point(&self, r: &mut Xoshiro256PlusPlus) -> Vec2 {
         Vec2::new(
             r.random_range(self.lo.x..=self.hi.x),
@@ -135,6 +153,23 @@ impl HandStage {
 }
 
 impl Script {
+    /// The same script at another frame rate (every time multiplied by
+    /// `factor`).
+    pub(super) fn retimed(self, factor: f32) -> Script {
+        let scale = |v: Vec<(f32, f32)>| {
+            v.into_iter()
+                .map(|(a, b)| (a * factor, b * factor))
+                .collect()
+        };
+        Script {
+            index: self.index.retimed(factor),
+            thumb: self.thumb.retimed(factor),
+            presses: scale(self.presses),
+            scrolls: scale(self.scrolls),
+            side: self.side,
+        }
+    }
+
     fn new(start: Vec2, side: f32) -> Script {
         Script {
             index: Path::new(start.into()),

@@ -15,11 +15,13 @@ use finger_mouse::Error;
 use jpeg_encoder::{ChromaSubsamplingMethod, ColorType, Encoder, SamplingFactor};
 use std::sync::{Mutex, PoisonError};
 
-/// Encodes a frame as a baseline JPEG (4:2:0, chroma box-averaged as
-/// libjpeg does) and decodes it back.
+/// Encodes a frame as a baseline JPEG (4:2:0 or 4:2:2, chroma
+/// box-averaged as libjpeg does) and decodes it back.
 #[derive(Debug)]
 pub(super) struct JpegRoundTrip {
     quality: u8,
+    /// 4:2:2 rather than 4:2:0.
+    s422: bool,
     /// The last frame's JPEG file, kept to reuse its memory.
     encoded: Mutex<Vec<u8>>,
 }
@@ -27,7 +29,7 @@ pub(super) struct JpegRoundTrip {
 impl Clone for JpegRoundTrip {
     /// The same codec with a buffer of its own.
     fn clone(&self) -> Self {
-        JpegRoundTrip::new(self.quality)
+        JpegRoundTrip::with_chroma(self.quality, self.s422)
     }
 }
 
@@ -37,10 +39,17 @@ fn codec_error(what: &str, e: impl std::fmt::Display) -> Error {
 }
 
 impl JpegRoundTrip {
-    /// The round trip at `quality` (1 to 100).
+    /// The round trip at `quality` (1 to 100), 4:2:0.
+    #[cfg(test)]
     pub(super) fn new(quality: u8) -> JpegRoundTrip {
+        JpegRoundTrip::with_chroma(quality, false)
+    }
+
+    /// The round trip at `quality` (1 to 100), 4:2:2 if `s422`, else 4:2:0.
+    pub(super) fn with_chroma(quality: u8, s422: bool) -> JpegRoundTrip {
         JpegRoundTrip {
             quality,
+            s422,
             encoded: Mutex::new(Vec::new()),
         }
     }
@@ -60,7 +69,11 @@ impl JpegRoundTrip {
             _ => return Err(codec_error("size", format!("{w}×{h}"))),
         };
         let mut encoder = Encoder::new(&mut *bytes, self.quality);
-        encoder.set_sampling_factor(SamplingFactor::R_4_2_0);
+        encoder.set_sampling_factor(if self.s422 {
+            SamplingFactor::R_4_2_2
+        } else {
+            SamplingFactor::R_4_2_0
+        });
         encoder.set_chroma_subsampling_method(ChromaSubsamplingMethod::Average);
         encoder
             .encode(rgba, wu, hu, ColorType::Rgba)

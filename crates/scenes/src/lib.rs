@@ -34,7 +34,21 @@
 //! reported: the tuning never sees the report's families, seeds or
 //! distractor.
 //!
-//! # What is rendered
+//! # The facing stage
+//!
+//! The same machinery ([`Scene`], [`HandScene`]) also renders a webcam
+//! facing the person who points ([`Stage::Facing`], module `facing`): a
+//! room behind, head and shoulders (face, eyes, eyebrows, nose, ears,
+//! hair, lips natural or with lipstick, neck, clothes of many colours), the
+//! hand raised in front with the forearm coming up from below, six skin
+//! tones across Fitzpatrick I–VI ([`SkinTone`]), daylight, warm, cool, dim
+//! and backlit rooms ([`Light`]), auto-exposure and auto-white-balance
+//! over the clip, 15 and 30 fps, and real codecs natively (MJPEG; H.264
+//! behind the feature `real-h264`). Its scenes are named `family/look`
+//! ([`FACING_SCENE_NAMES`]). [`Scene::label_at`] says what any pixel shows
+//! ([`Label`]), on either stage.
+//!
+//! # What is rendered on the desk
 //!
 //! * The desk: off-white/beige, a smooth low-frequency texture (summed
 //!   sinusoids and value noise), static fine grain and a slight vignette. It
@@ -101,6 +115,9 @@
 //! * [`SCENE_NAMES`], [`FAMILY_SCENE_NAMES`], [`Scene::named`] and
 //!   [`SceneConfig::named`] (`named.rs`): the named scenes' paths and looks,
 //!   and the held-out scenes' names.
+//! * `facing/`: the facing stage (see its module documentation);
+//!   `label.rs` ([`Label`]); `h264_round_trip.rs`: H.264 (feature
+//!   `real-h264`).
 //! * `family.rs` ([`FAMILY_NAMES`]): the held-out scenes' paths;
 //!   `degradation.rs` ([`DEGRADATION_NAMES`]): their looks; [`Split`]
 //!   (`split.rs`): the tune and report sides.
@@ -117,17 +134,23 @@
 //!   browser test can tell which frame a camera (or the page's demo)
 //!   delivered.
 
+#![forbid(unsafe_code)]
+
 mod clip;
 mod degradation;
 mod degrade;
 mod desk;
+mod facing;
 mod family;
 pub mod frame_stamp;
+#[cfg(feature = "real-h264")]
+mod h264_round_trip;
 mod hand_scene;
 mod hand_script;
 mod jpeg;
 #[cfg(feature = "real-jpeg")]
 mod jpeg_round_trip;
+mod label;
 mod named;
 mod path;
 mod random;
@@ -139,12 +162,17 @@ mod training;
 
 pub use clip::{write_scene, write_scene_with};
 pub use degradation::DEGRADATION_NAMES;
+pub use facing::{
+    Cloth, FACING_FAMILY_NAMES, FACING_LOOK_NAMES, FACING_SCENE_NAMES, FacingSetup, Light, Palette,
+    Pattern, SkinTone, Stage,
+};
 pub use family::FAMILY_NAMES;
 pub use hand_scene::{BLUE_TAPE, GREEN_TAPE, HAND_DEGRADATION_NAMES, HAND_SCENE_NAMES, HandScene};
 pub use hand_script::HAND_FAMILY_NAMES;
+pub use label::Label;
 pub use named::{FAMILY_SCENE_NAMES, SCENE_NAMES};
 pub use path::{Path, min_jerk};
 pub use scene::Scene;
-pub use scene_config::{DEFAULT_HEIGHT, DEFAULT_WIDTH, JpegCodec, SceneConfig};
+pub use scene_config::{Chroma, DEFAULT_HEIGHT, DEFAULT_WIDTH, JpegCodec, SceneConfig};
 pub use split::{SPLIT_NAMES, SPLIT_SIZES, Split, SplitCase};
 pub use training::training_strokes;

@@ -4,6 +4,7 @@
 //! size and a look.
 
 use super::degradation::{DEGRADATION_NAMES, Degradation};
+use super::facing::{FacingFamily, FacingStage, Person, facing_scene};
 use super::family::{FAMILY_NAMES, Family, Stage};
 use super::path::on_circle;
 use super::random::rng;
@@ -99,6 +100,9 @@ impl SceneConfig {
     /// [`Error::UnknownName`] if `name` is not one of [`SCENE_NAMES`] or
     /// [`FAMILY_SCENE_NAMES`].
     pub fn named(name: &str) -> Result<SceneConfig, Error> {
+        if let Some((_, look)) = facing_scene(name) {
+            return Ok(look.config());
+        }
         if let Some((_, degradation)) = family_scene(name)? {
             return Ok(degradation.config());
         }
@@ -162,7 +166,7 @@ impl Scene {
             width as f32 / DEFAULT_WIDTH as f32,
             height as f32 / DEFAULT_HEIGHT as f32,
         );
-        let k = if family_scene(name)?.is_some() {
+        let k = if facing_scene(name).is_some() || family_scene(name)?.is_some() {
             kh
         } else {
             kw.min(kh)
@@ -192,6 +196,9 @@ impl Scene {
     /// asked for without the `real-jpeg` feature.
     pub fn with_config(name: &str, seed: u64, config: SceneConfig) -> Result<Scene, Error> {
         config.check()?;
+        if let Some((family, _)) = facing_scene(name) {
+            return Scene::of_facing_family(name, family, seed, config);
+        }
         if let Some((family, _)) = family_scene(name)? {
             return Scene::of_family(name, family, seed, config);
         }
@@ -230,6 +237,40 @@ impl Scene {
         }
         let stage = Stage::new(frame, config.distractor);
         let path = family.path(seed, &stage).transformed(k, Vec2::ZERO);
+        Scene::build(name.to_string(), path, config, seed, k)
+    }
+}
+
+impl Scene {
+    /// The facing scene `name` of `family` with a checked `config` (whose
+    /// stage should be the facing one; a desk config shows the path on the
+    /// desk): the person drawn from `seed`, the path drawn about them at
+    /// 30 fps and run at the config's frame rate.
+    fn of_facing_family(
+        name: &str,
+        family: FacingFamily,
+        seed: u64,
+        config: SceneConfig,
+    ) -> Result<Scene, Error> {
+        let k = config.tape_size / 16.0;
+        let frame = Vec2::new(config.width as f32, config.height as f32) / k;
+        if frame.cmplt(MIN_DESIGN_FRAME).any() {
+            return Err(Error::InvalidParameter {
+                name: "tape_size",
+                expected: "for a scene family, at most a tenth of the frame's width and \
+                           2/15 of its height",
+                value: finger_mouse::error::f32_text(config.tape_size),
+            });
+        }
+        let setup = config.stage.facing().copied().unwrap_or_default();
+        let person = Person::drawn(seed, frame, &setup, 0.0);
+        let stage = FacingStage::new(&person, frame);
+        let path = family.path(seed, &stage).transformed(k, Vec2::ZERO);
+        let path = if config.fps == 30.0 {
+            path
+        } else {
+            path.retimed(config.fps / 30.0)
+        };
         Scene::build(name.to_string(), path, config, seed, k)
     }
 }

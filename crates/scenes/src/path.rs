@@ -359,6 +359,25 @@ impl Path {
         }
     }
 
+    /// The same motion at another frame rate: every time multiplied by
+    /// `factor` (0.5: the motion of a 30 fps path over the frames of a
+    /// 15 fps clip).
+    #[inline(never)]
+    pub(super) fn retimed(&self, factor: f32) -> Path {
+        Path {
+            start: self.start,
+            segments: self
+                .segments
+                .iter()
+                .map(|s| Segment {
+                    t0: s.t0 * factor,
+                    frames: s.frames * factor,
+                    ..*s
+                })
+                .collect(),
+        }
+    }
+
     /// Whether every point and radius of the path is finite.
     pub(super) fn is_finite(&self) -> bool {
         self.start.is_finite()

@@ -11,6 +11,84 @@ use std::f32::consts::PI;
 const SKIN: [f32; 3] = [214.0, 158.0, 126.0];
 /// The red tape on the fingertip.
 pub(super) const TAPE: [f32; 3] = [200.0, 28.0, 34.0];
+
+/// The colours a pose is painted in, in the units of the canvas it is
+/// drawn on: 8-bit sRGB levels on the desk, linear light on the facing
+/// stage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct HandPaint {
+    /// The finger's (and thumb's) skin.
+    pub(super) finger: [f32; 3],
+    /// The hand's skin, before [`HandPaint::hand_k`].
+    pub(super) hand: [f32; 3],
+    /// The forearm: its skin, before [`HandPaint::hand_k`].
+    pub(super) arm: [f32; 3],
+    /// The hand's and forearm's shade against the finger's.
+    pub(super) hand_k: f32,
+    /// The index's tape.
+    pub(super) tape: [f32; 3],
+    /// The peak of the tape's specular stripe.
+    pub(super) spec: f32,
+    /// How much the soft shadow darkens what it falls on (0: no shadow).
+    pub(super) shadow: f32,
+    /// A sleeve over the forearm, from this far along it from the hand's
+    /// centre (px), of this colour; `None`: a bare forearm.
+    pub(super) sleeve: Option<(f32, [f32; 3])>,
+}
+
+impl HandPaint {
+    /// The desk's hand: one skin, the red tape, a shadow on the desk.
+    pub(super) const DESK: HandPaint = HandPaint {
+        finger: SKIN,
+        hand: SKIN,
+        arm: SKIN,
+        hand_k: 0.97,
+        tape: TAPE,
+        spec: 105.0,
+        shadow: 0.32,
+        sleeve: None,
+    };
+}
+
+/// A frame being drawn: a colour per pixel, read and written by index
+/// (`y · width + x`).
+pub(super) trait Canvas {
+    /// The colour of pixel `i`.
+    fn get(&self, i: usize) -> [f32; 3];
+    /// Sets the colour of pixel `i`.
+    fn set(&mut self, i: usize, c: [f32; 3]);
+}
+
+/// A tightly packed RGBA8 frame: levels read as they are, written rounded
+/// ([`to_u8`]); alpha untouched.
+impl Canvas for [u8] {
+    #[inline]
+    fn get(&self, i: usize) -> [f32; 3] {
+        let px = &self[i * 4..i * 4 + 3];
+        [px[0] as f32, px[1] as f32, px[2] as f32]
+    }
+
+    #[inline]
+    fn set(&mut self, i: usize, c: [f32; 3]) {
+        let px = &mut self[i * 4..i * 4 + 3];
+        for k in 0..3 {
+            px[k] = to_u8(c[k]);
+        }
+    }
+}
+
+/// A frame of linear light, one RGB triple per pixel.
+impl Canvas for [[f32; 3]] {
+    #[inline]
+    fn get(&self, i: usize) -> [f32; 3] {
+        self[i]
+    }
+
+    #[inline]
+    fn set(&mut self, i: usize, c: [f32; 3]) {
+        self[i] = c;
+    }
+}
 /// How far the centroid of the tape's area lies behind the centre of the
 /// finger's rounded cap, along the finger, in finger radii `r`. The tape is
 /// the cap's half disc (area `πr²/2`, centroid `4r/3π` ahead of the cap
@@ -108,6 +186,23 @@ impl Body {
         }
     }
 
+    /// The same body with the hand anchored at `offset` from the lagging tip
+    /// and a hand `across` px wide on each side of its axis.
+    pub(super) fn with_hand(self, offset: Vec2, across: f32) -> Body {
+        Body {
+            hand_lag_offset: offset,
+            hand_across: across,
+            ..self
+        }
+    }
+
+    /// The hand's centre of pose `p`, and the half-lengths of its ellipse
+    /// along and across the finger's axis.
+    pub(super) fn hand_ellipse(&self, p: Pose) -> (Vec2, f32, f32) {
+        let c = p.a + p.d * (self.finger_len + self.hand_offset);
+        (c, self.hand_along, self.hand_across)
+    }
+
     /// Where the thumb joins the hand of pose `p`, on the side `side`
     /// (+1: along the pose's normal, −1: against it): on the hand's outline,
     /// a quarter of its length short of its centre.
@@ -187,12 +282,20 @@ impl ThumbGeom {
 
     /// Paints the thumb over `col` at `p`.
     #[inline]
-    fn paint(&self, p: Vec2, col: &mut [f32; 3], b: &Body) {
+    fn paint(&self, p: Vec2, col: &mut [f32; 3], b: &Body, paint: &HandPaint) {
         let (dist, s, t) = capsule(self.a, self.d, self.n, self.len, b.r, p);
         let cov = (0.5 - dist).clamp(0.0, 1.0);
         if cov > 0.0 {
-            blend(col, finger_colour(s, t, b, self.tape), cov);
+            blend(col, finger_colour(s, t, b, paint, self.tape), cov);
         }
+    }
+
+    /// Whether the thumb's tape covers `q` (the thumb covers it within a
+    /// finger radius of its cap's centre along its axis), for a finger
+    /// radius `r`.
+    pub(super) fn tape_covers(&self, q: Vec2, r: f32) -> bool {
+        let (dist, s, _) = capsule(self.a, self.d, self.n, self.len, r, q);
+        dist < 0.0 && s <= r
     }
 
     /// The bounding box of the capsule.
@@ -217,6 +320,8 @@ struct Distances {
     hand_radius: f32,
     /// Across the forearm, in forearm radii.
     arm_across: f32,
+    /// Along the forearm from the hand's centre, px.
+    arm_along: f32,
 }
 
 impl Distances {
@@ -296,29 +401,74 @@ impl PoseGeom {
             across: t,
             hand_radius: k,
             arm_across: hn / b.arm_r,
+            arm_along: hd,
         }
     }
 
-    /// The colour at `p` over the desk colour `bg`.
+    /// The colour at `p` over the background colour `bg`.
     #[inline]
-    fn shade(&self, p: Vec2, bg: [f32; 3], b: &Body) -> [f32; 3] {
-        let mut col = self.shadowed(p, bg, b);
+    fn shade(&self, p: Vec2, bg: [f32; 3], b: &Body, paint: &HandPaint) -> [f32; 3] {
+        let mut col = if paint.shadow > 0.0 {
+            self.shadowed(p, bg, b, paint.shadow)
+        } else {
+            bg
+        };
         let sd = self.sdf(p, b);
         let hand_cov = (0.5 - sd.hand.min(sd.arm)).clamp(0.0, 1.0);
         if hand_cov > 0.0 {
-            blend(&mut col, hand_colour(&sd), hand_cov);
+            blend(&mut col, hand_colour(&sd, paint), hand_cov);
         }
         if let Some(t) = self.thumb.filter(|t| !t.on_top) {
-            t.paint(p, &mut col, b);
+            t.paint(p, &mut col, b, paint);
         }
         let cov = (0.5 - sd.finger).clamp(0.0, 1.0);
         if cov > 0.0 {
-            blend(&mut col, finger_colour(sd.along, sd.across, b, TAPE), cov);
+            let fc = finger_colour(sd.along, sd.across, b, paint, paint.tape);
+            blend(&mut col, fc, cov);
         }
         if let Some(t) = self.thumb.filter(|t| t.on_top) {
-            t.paint(p, &mut col, b);
+            t.paint(p, &mut col, b, paint);
         }
         col
+    }
+
+    /// What the pose shows at `q`, front first: its tapes, the finger and
+    /// thumb, the hand, the forearm (bare or sleeved); `None` where it
+    /// shows nothing (the pixel's centre outside every shape).
+    pub(super) fn part_at(&self, q: Vec2, b: &Body, paint: &HandPaint) -> Option<HandPart> {
+        let thumb = |t: &ThumbGeom| -> Option<HandPart> {
+            if t.tape_covers(q, b.r) {
+                Some(HandPart::ThumbTape)
+            } else if t.covers(q, b.r) {
+                Some(HandPart::Skin)
+            } else {
+                None
+            }
+        };
+        if let Some(part) = self.thumb.filter(|t| t.on_top).as_ref().and_then(thumb) {
+            return Some(part);
+        }
+        let sd = self.sdf(q, b);
+        if sd.finger < 0.0 {
+            return Some(if sd.along <= b.r {
+                HandPart::Tape
+            } else {
+                HandPart::Skin
+            });
+        }
+        if let Some(part) = self.thumb.filter(|t| !t.on_top).as_ref().and_then(thumb) {
+            return Some(part);
+        }
+        if sd.hand < 0.0 || (sd.arm < 0.0 && sd.hand <= sd.arm) {
+            return Some(HandPart::Skin);
+        }
+        if sd.arm < 0.0 {
+            return Some(match paint.sleeve {
+                Some((cuff, _)) if sd.arm_along > cuff => HandPart::Sleeve,
+                _ => HandPart::Skin,
+            });
+        }
+        None
     }
 
     /// The distance from `p` to the nearest shape, the thumb's included.
@@ -331,14 +481,15 @@ impl PoseGeom {
         }
     }
 
-    /// `bg` darkened by the soft shadow cast down-right of the pose.
+    /// `bg` darkened by the soft shadow cast down-right of the pose, by
+    /// up to `strength`.
     #[inline]
-    fn shadowed(&self, p: Vec2, bg: [f32; 3], b: &Body) -> [f32; 3] {
+    fn shadowed(&self, p: Vec2, bg: [f32; 3], b: &Body, strength: f32) -> [f32; 3] {
         let dmin = self.nearest(p - b.shadow, b);
         let mut col = bg;
         if dmin < b.shadow_soft {
             let x = ((b.shadow_soft - dmin) / (2.0 * b.shadow_soft)).clamp(0.0, 1.0);
-            let a = 0.32 * x * x * (3.0 - 2.0 * x);
+            let a = strength * x * x * (3.0 - 2.0 * x);
             for c in &mut col {
                 *c *= 1.0 - a;
             }
@@ -346,30 +497,52 @@ impl PoseGeom {
         col
     }
 
-    /// Whether this pose or its shadow may touch the 8×8 tile centred at `c`.
+    /// Whether this pose (or its shadow, if `shadow`) may touch the 8×8
+    /// tile centred at `c`.
     #[inline]
-    fn reaches(&self, c: Vec2, b: &Body) -> bool {
+    fn reaches(&self, c: Vec2, b: &Body, shadow: bool) -> bool {
         // The distances are 1-Lipschitz: a tile whose centre is farther from
         // all shapes (and their shadow) than the tile's half-diagonal plus
         // the antialiasing and shadow margins is untouched.
         let reach = TILE as f32 * std::f32::consts::FRAC_1_SQRT_2 + 1.0;
         let dmin = self.nearest(c, b);
+        if !shadow {
+            return dmin < reach;
+        }
         let smin = self.nearest(c - b.shadow, b);
         dmin < reach || smin < reach + b.shadow_soft
     }
 }
 
-/// The hand (an ellipse) or forearm (a capsule) with cylindrical shading.
+/// The hand (an ellipse) or forearm (a capsule, bare or in a sleeve) with
+/// cylindrical shading.
 #[inline]
-fn hand_colour(sd: &Distances) -> [f32; 3] {
-    let f = if sd.hand <= sd.arm {
+fn hand_colour(sd: &Distances, paint: &HandPaint) -> [f32; 3] {
+    let (f, base) = if sd.hand <= sd.arm {
         let k = sd.hand_radius;
-        0.80 + 0.20 * (1.0 - k * k).max(0.0).sqrt()
+        (0.80 + 0.20 * (1.0 - k * k).max(0.0).sqrt(), paint.hand)
     } else {
         let hd = sd.arm_across;
-        0.78 + 0.22 * (1.0 - hd * hd).max(0.0).sqrt()
+        let f = 0.78 + 0.22 * (1.0 - hd * hd).max(0.0).sqrt();
+        match paint.sleeve {
+            Some((cuff, cloth)) if sd.arm_along > cuff => (f, cloth),
+            _ => (f, paint.arm),
+        }
     };
-    SKIN.map(|s| s * f * 0.97)
+    base.map(|s| s * f * paint.hand_k)
+}
+
+/// What a pose shows at a point ([`PoseGeom::part_at`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum HandPart {
+    /// The index's tape.
+    Tape,
+    /// The thumb's tape.
+    ThumbTape,
+    /// Finger, thumb, hand or bare forearm.
+    Skin,
+    /// The sleeve over the forearm.
+    Sleeve,
 }
 
 /// The finger (or the thumb) at `s` along and `t` across its axis from
@@ -377,7 +550,7 @@ fn hand_colour(sd: &Distances) -> [f32; 3] {
 /// `tape_size` pixels, with cylindrical shading (a sphere on the cap) and
 /// the tape's specular stripe on the side towards the light.
 #[inline]
-fn finger_colour(s: f32, t: f32, b: &Body, tape: [f32; 3]) -> [f32; 3] {
+fn finger_colour(s: f32, t: f32, b: &Body, paint: &HandPaint, tape: [f32; 3]) -> [f32; 3] {
     // Surface normal across the finger (sphere on the cap).
     let u = if s < 0.0 {
         ((s * s + t * t).sqrt() / b.r).min(1.0)
@@ -389,10 +562,10 @@ fn finger_colour(s: f32, t: f32, b: &Body, tape: [f32; 3]) -> [f32; 3] {
     let skin_f = 0.68 + 0.32 * cosn;
     let tape_f = 0.50 + 0.50 * cosn;
     let st = (t / b.r + 0.4) / 0.14;
-    let spec = 105.0 * libm::expf(-st * st) * cosn;
+    let spec = paint.spec * libm::expf(-st * st) * cosn;
     let mut fc = [0.0; 3];
     for c in 0..3 {
-        let skin = SKIN[c] * skin_f;
+        let skin = paint.finger[c] * skin_f;
         let taped = tape[c] * tape_f + spec;
         fc[c] = skin + (taped - skin) * tape_cov;
     }
@@ -402,9 +575,16 @@ fn finger_colour(s: f32, t: f32, b: &Body, tape: [f32; 3]) -> [f32; 3] {
 /// Side of the tiles on which poses are culled.
 const TILE: usize = 8;
 
-/// Draws the `poses` of one exposure (shadow, hand, finger and tape) over
-/// the tightly packed `w`×`h` RGBA frame, averaging them (motion blur).
-pub(super) fn draw_poses(poses: &[PoseGeom], b: &Body, rgba: &mut [u8], w: usize, h: usize) {
+/// Draws the `poses` of one exposure (shadow, hand, finger and tape) in
+/// `paint` over the `w`×`h` `canvas`, averaging them (motion blur).
+pub(super) fn draw_poses<C: Canvas + ?Sized>(
+    poses: &[PoseGeom],
+    b: &Body,
+    paint: &HandPaint,
+    canvas: &mut C,
+    w: usize,
+    h: usize,
+) {
     let (mut lo, mut hi) = (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN));
     for pg in poses {
         let (l, u) = pg.bounds(b);
@@ -422,8 +602,9 @@ pub(super) fn draw_poses(poses: &[PoseGeom], b: &Body, rgba: &mut [u8], w: usize
             let tx1 = (tx + TILE).min(xb);
             let c = Vec2::new((tx + tx1 - 1) as f32 * 0.5, (ty + ty1 - 1) as f32 * 0.5);
             let mut active = 0u32;
+            let shadow = paint.shadow > 0.0;
             for (j, pg) in poses.iter().enumerate() {
-                if pg.reaches(c, b) {
+                if pg.reaches(c, b, shadow) {
                     active |= 1 << j;
                 }
             }
@@ -433,7 +614,7 @@ pub(super) fn draw_poses(poses: &[PoseGeom], b: &Body, rgba: &mut [u8], w: usize
                     ys: (ty, ty1),
                     active,
                 };
-                tile.shade(poses, b, rgba, w);
+                tile.shade(poses, b, paint, canvas, w);
             }
         }
     }
@@ -448,30 +629,34 @@ struct Tile {
 }
 
 impl Tile {
-    /// Shades the tile's pixels: the average over all poses, the desk
-    /// standing in for the poses that do not reach it.
-    fn shade(&self, poses: &[PoseGeom], b: &Body, rgba: &mut [u8], w: usize) {
+    /// Shades the tile's pixels: the average over all poses, the
+    /// background standing in for the poses that do not reach it.
+    fn shade<C: Canvas + ?Sized>(
+        &self,
+        poses: &[PoseGeom],
+        b: &Body,
+        paint: &HandPaint,
+        canvas: &mut C,
+        w: usize,
+    ) {
         let inv = 1.0 / poses.len() as f32;
         let idle = (poses.len() - self.active.count_ones() as usize) as f32;
         for y in self.ys.0..self.ys.1 {
-            let row = &mut rgba[y * w * 4..(y + 1) * w * 4];
             for x in self.xs.0..self.xs.1 {
-                let px = &mut row[x * 4..x * 4 + 3];
-                let bg = [px[0] as f32, px[1] as f32, px[2] as f32];
+                let i = y * w + x;
+                let bg = canvas.get(i);
                 let p = Vec2::new(x as f32, y as f32);
                 let mut acc = bg.map(|v| v * idle);
                 for (j, pg) in poses.iter().enumerate() {
                     if self.active & (1 << j) == 0 {
                         continue;
                     }
-                    let c = pg.shade(p, bg, b);
+                    let c = pg.shade(p, bg, b, paint);
                     acc[0] += c[0];
                     acc[1] += c[1];
                     acc[2] += c[2];
                 }
-                for c in 0..3 {
-                    px[c] = to_u8(acc[c] * inv);
-                }
+                canvas.set(i, acc.map(|v| v * inv));
             }
         }
     }

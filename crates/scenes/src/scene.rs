@@ -3,17 +3,22 @@
 
 use super::degrade::{Exposure, SensorNoise, gains};
 use super::desk::{DISTRACTOR, desk, place_distractor};
+use super::facing::{FacingWorld, Stage, facing_body};
+#[cfg(feature = "real-h264")]
+use super::h264_round_trip::H264Clip;
 use super::jpeg::Jpeg;
 #[cfg(feature = "real-jpeg")]
 use super::jpeg_round_trip::JpegRoundTrip;
+use super::label::Label;
 use super::path::Path;
-use super::render::{Body, MAX_SUBSTEPS, Pose, PoseGeom, draw_poses};
+use super::render::{Body, HandPaint, HandPart, MAX_SUBSTEPS, Pose, PoseGeom, draw_poses};
 use super::scene_config::{JpegCodec, SceneConfig};
 use finger_mouse::Error;
 use finger_mouse::frame::Rect;
 use finger_mouse::num::clamp;
 use glam::Vec2;
 use std::fmt;
+use std::sync::Arc;
 
 /// A deterministic synthetic clip with exact ground truth. See the
 /// [module documentation](super) for what it shows.
@@ -63,19 +68,33 @@ pub struct Scene {
     anchors: Vec<Vec2>,
     truth: Vec<Option<Vec2>>,
     distractor: Option<Rect>,
-    /// RGBA desk (with the distractor), alpha 255.
+    /// RGBA desk (with the distractor), alpha 255; empty on the facing
+    /// stage.
     background: Vec<u8>,
+    /// The facing stage's world, if the scene is on it.
+    facing: Option<Arc<FacingWorld>>,
     noise: SensorNoise,
     compression: Compression,
 }
 
-/// How each frame is compressed ([`SceneConfig::jpeg_quality`]).
+/// The most sub-frame poses a facing scene's exposure averages: its 15 fps
+/// sweeps move up to 100 px and more in a frame.
+const FACING_SUBSTEPS: usize = 24;
+
+/// The hand's lag behind the tip per 30 fps frame: each frame it closes
+/// this share of the way.
+const HAND_LAG: f32 = 0.15;
+
+/// How each frame is compressed ([`SceneConfig::jpeg_quality`],
+/// [`SceneConfig::h264_kbps`]).
 #[derive(Debug, Clone)]
 enum Compression {
     None,
     Simulated(Box<Jpeg>),
     #[cfg(feature = "real-jpeg")]
     Real(JpegRoundTrip),
+    #[cfg(feature = "real-h264")]
+    H264(Box<H264Clip>),
 }
 
 impl Compression {
@@ -86,13 +105,27 @@ impl Compression {
     /// [`Error::InvalidParameter`] for [`JpegCodec::Real`] without the
     /// `real-jpeg` feature.
     fn new(config: &SceneConfig) -> Result<Compression, Error> {
+        if let Some(kbps) = config.h264_kbps {
+            #[cfg(feature = "real-h264")]
+            return Ok(Compression::H264(Box::new(H264Clip::new(kbps, config.fps))));
+            #[cfg(not(feature = "real-h264"))]
+            return Err(Error::InvalidParameter {
+                name: "h264_kbps",
+                expected: "none: H.264 needs finger-mouse-scenes' `real-h264` feature \
+                           (native tools and tests only)",
+                value: kbps.to_string(),
+            });
+        }
         let Some(q) = config.jpeg_quality else {
             return Ok(Compression::None);
         };
         match config.jpeg_codec {
             JpegCodec::Simulated => Ok(Compression::Simulated(Box::new(Jpeg::new(q)))),
             #[cfg(feature = "real-jpeg")]
-            JpegCodec::Real => Ok(Compression::Real(JpegRoundTrip::new(q))),
+            JpegCodec::Real => Ok(Compression::Real(JpegRoundTrip::with_chroma(
+                q,
+                config.jpeg_chroma == super::scene_config::Chroma::S422,
+            ))),
             #[cfg(not(feature = "real-jpeg"))]
             JpegCodec::Real => Err(Error::InvalidParameter {
                 name: "jpeg_codec",
@@ -114,6 +147,9 @@ impl Compression {
             Compression::Simulated(j) => j.apply(rgba, w, h),
             #[cfg(feature = "real-jpeg")]
             Compression::Real(j) => j.apply(rgba, w, h)?,
+            // The clip's frames are encoded in order by `Scene::render_with`.
+            #[cfg(feature = "real-h264")]
+            Compression::H264(_) => {}
         }
         Ok(())
     }
@@ -155,8 +191,9 @@ fn check_path(path: &Path) -> Result<(), Error> {
 }
 
 /// The cap centre on `path` at each of its `n` frames, and the hand anchor
-/// that follows it with a lag (and takes its jumps at once).
-fn caps_and_anchors(path: &Path, body: &Body, n: usize) -> (Vec<Vec2>, Vec<Vec2>) {
+/// that follows it with a lag, closing `share` of the way each frame (and
+/// taking its jumps at once).
+fn caps_and_anchors(path: &Path, body: &Body, n: usize, share: f32) -> (Vec<Vec2>, Vec<Vec2>) {
     let mut caps = Vec::with_capacity(n);
     let mut anchors = Vec::with_capacity(n);
     let mut lag = path.at(0.0);
@@ -164,7 +201,7 @@ fn caps_and_anchors(path: &Path, body: &Body, n: usize) -> (Vec<Vec2>, Vec<Vec2>
         let a = path.at(i as f32);
         if i > 0 {
             let jmp = path.jumps_between(i as f32 - 1.0, i as f32);
-            lag += jmp + 0.15 * (a - lag - jmp);
+            lag += jmp + share * (a - lag - jmp);
         }
         caps.push(a);
         anchors.push(lag + body.hand_lag_offset);
@@ -197,9 +234,15 @@ impl Scene {
         distractor_scale: f32,
     ) -> Result<Scene, Error> {
         check_path(&path)?;
-        let body = Body::new(config.tape_size, config.width, config.height);
+        let mut body = Body::new(config.tape_size, config.width, config.height);
+        let mut share = HAND_LAG;
+        if config.stage != Stage::Desk {
+            body = facing_body(seed, body, config.tape_size / 16.0);
+            // The same lag in time at any frame rate.
+            share = 1.0 - libm::powf(1.0 - HAND_LAG, 30.0 / config.fps);
+        }
         let n = path.duration().floor() as usize + 1;
-        let (caps, anchors) = caps_and_anchors(&path, &body, n);
+        let (caps, anchors) = caps_and_anchors(&path, &body, n, share);
         let mut scene = Scene {
             name,
             seed,
@@ -212,6 +255,7 @@ impl Scene {
             truth: Vec::new(),
             distractor: None,
             background: Vec::new(),
+            facing: None,
             noise: SensorNoise::new(seed),
             compression: Compression::new(&config)?,
         };
@@ -229,6 +273,10 @@ impl Scene {
                 value: finger_mouse::error::point_text(scene.caps[0].x, scene.caps[0].y),
             });
         }
+        if config.stage != Stage::Desk {
+            scene.set_facing_world(None);
+            return Ok(scene);
+        }
         if config.distractor {
             let (w, h, tape) = (config.width, config.height, config.tape_size);
             let gap = DISTRACTOR_GAP * distractor_scale;
@@ -238,6 +286,27 @@ impl Scene {
         let distractor = scene.distractor.map(|d| (d, DISTRACTOR));
         scene.background = desk(w, h, config.tape_size, seed, distractor);
         Ok(scene)
+    }
+
+    /// Builds the facing stage's world (the scene must be on it), with the
+    /// look-alike mug of colour `mug` (8-bit sRGB) if given, else the
+    /// config's red one if it asks for a distractor.
+    pub(super) fn set_facing_world(&mut self, mug: Option<[f32; 3]>) {
+        let Stage::Facing(setup) = self.config.stage else {
+            return;
+        };
+        let n = self.len();
+        let world = FacingWorld::new(
+            &setup,
+            &self.config,
+            self.seed,
+            &self.body,
+            n,
+            |i| PoseGeom::new(self.pose_at(i as f32), &self.body),
+            (mug, &self.caps),
+        );
+        self.distractor = world.mug_box();
+        self.facing = Some(Arc::new(world));
     }
 
     /// The scene's name ("custom" for [`Scene::from_path`]).
@@ -383,33 +452,95 @@ impl Scene {
     }
 
     /// Renders frame `i` into `rgba` (tightly packed, `width × height × 4`
-    /// bytes, alpha 255). Allocates nothing, unless the scene uses the real
-    /// JPEG codec ([`JpegCodec::Real`]), whose encoder and decoder allocate
-    /// their working memory on every frame.
+    /// bytes, alpha 255). On the desk it allocates nothing, unless the scene
+    /// uses the real JPEG codec ([`JpegCodec::Real`]), whose encoder and
+    /// decoder allocate their working memory on every frame. An H.264 scene
+    /// ([`SceneConfig::h264_kbps`]) encodes its frames in order, once, as
+    /// they are first asked for (the frames up to `i`), and decodes them
+    /// forward from the last one decoded (from the start when `i` lies
+    /// before it): frames asked for in order cost one encode and one decode
+    /// each.
     ///
     /// # Errors
     ///
     /// [`Error::BufferLength`] if `rgba` is not `width × height × 4` bytes
     /// long, [`Error::InvalidParameter`] if `i` is not below [`Scene::len`],
-    /// [`Error::Io`] if the real JPEG codec fails (it does not on frames of
-    /// a valid scene).
+    /// [`Error::Io`] if a real codec fails (it does not on frames of a
+    /// valid scene).
     pub fn render_mut(&self, i: usize, rgba: &mut [u8]) -> Result<(), Error> {
-        self.start_frame(i, rgba)?;
-        let exposure = Exposure::new(&self.path, i as f32, self.config.motion_blur);
-        let mut poses = [PoseGeom::default(); MAX_SUBSTEPS];
-        for (j, pg) in poses.iter_mut().enumerate().take(exposure.len()) {
-            *pg = PoseGeom::new(self.pose_at(exposure.time(j)), &self.body);
-        }
-        self.finish_frame(i, &poses[..exposure.len()], rgba)
+        self.render_with(i, rgba, &|t| PoseGeom::new(self.pose_at(t), &self.body))
     }
 
-    /// Checks that `rgba` is a frame of this scene and `i` one of its
-    /// frames, and puts the desk into it.
+    /// Renders frame `i` into `rgba` with the poses `pose(t)` gives for the
+    /// instants `t` of each frame's exposure: the raw frame, then the codec.
     ///
     /// # Errors
     ///
     /// As [`Scene::render_mut`].
-    pub(super) fn start_frame(&self, i: usize, rgba: &mut [u8]) -> Result<(), Error> {
+    pub(super) fn render_with(
+        &self,
+        i: usize,
+        rgba: &mut [u8],
+        pose: &dyn Fn(f32) -> PoseGeom,
+    ) -> Result<(), Error> {
+        self.check_frame(i, rgba)?;
+        let (w, h) = (self.width() as usize, self.height() as usize);
+        match &self.compression {
+            #[cfg(feature = "real-h264")]
+            Compression::H264(clip) => clip.frame(i, rgba, (w, h), |j, buf| {
+                self.raw_frame(j, buf, pose);
+                Ok(())
+            }),
+            c => {
+                self.raw_frame(i, rgba, pose);
+                c.apply(rgba, w, h)
+            }
+        }
+    }
+
+    /// Renders frame `i` before any codec: the background, the poses of
+    /// one exposure, the light, the noise.
+    fn raw_frame(&self, i: usize, rgba: &mut [u8], pose: &dyn Fn(f32) -> PoseGeom) {
+        let blur = self.config.motion_blur;
+        match &self.facing {
+            None => {
+                let exposure = Exposure::new(&self.path, i as f32, blur);
+                let mut poses = [PoseGeom::default(); MAX_SUBSTEPS];
+                for (j, pg) in poses.iter_mut().enumerate().take(exposure.len()) {
+                    *pg = pose(exposure.time(j));
+                }
+                rgba.copy_from_slice(&self.background);
+                let (w, h) = (self.width() as usize, self.height() as usize);
+                draw_poses(
+                    &poses[..exposure.len()],
+                    &self.body,
+                    &HandPaint::DESK,
+                    rgba,
+                    w,
+                    h,
+                );
+                let g = gains(&self.config, i, self.len());
+                let c = &self.config;
+                self.noise.apply(i, g, c.noise_sigma, c.shot_noise, rgba);
+            }
+            Some(world) => {
+                let exposure = Exposure::with_cap(&self.path, i as f32, blur, FACING_SUBSTEPS);
+                let mut poses = [PoseGeom::default(); FACING_SUBSTEPS];
+                for (j, pg) in poses.iter_mut().enumerate().take(exposure.len()) {
+                    *pg = pose(exposure.time(j));
+                }
+                world.render(i, &poses[..exposure.len()], &self.body, &self.noise, rgba);
+            }
+        }
+    }
+
+    /// Checks that `rgba` is a frame of this scene and `i` one of its
+    /// frames.
+    ///
+    /// # Errors
+    ///
+    /// As [`Scene::render_mut`].
+    fn check_frame(&self, i: usize, rgba: &[u8]) -> Result<(), Error> {
         let (w, h) = (self.width() as usize, self.height() as usize);
         if rgba.len() != w * h * 4 {
             return Err(Error::BufferLength {
@@ -424,28 +555,81 @@ impl Scene {
                 value: format!("{i} (length {})", self.len()),
             });
         }
-        rgba.copy_from_slice(&self.background);
         Ok(())
     }
 
-    /// Draws `poses` (one exposure) over the desk in `rgba`, then the
-    /// lighting, the noise and the compression of frame `i`.
+    /// What the pixel at `(x, y)` of frame `i` shows ([`Label`]): from the
+    /// scene's geometry at the frame's time (the middle of its exposure),
+    /// not from its colours. Frames past the end are the last frame.
+    ///
+    /// ```
+    /// use finger_mouse_scenes::{Label, Scene};
+    /// let s = Scene::named_with_size("point/red", 201, 640, 480).unwrap();
+    /// let (x, y) = s.truth(0).unwrap();
+    /// assert_eq!(s.label_at(0, x, y), Label::Tape);
+    /// let (lx, ly) = s.lips(0).unwrap();
+    /// assert_eq!(s.label_at(0, lx, ly + 2.0), Label::Lips);
+    /// ```
+    pub fn label_at(&self, i: usize, x: f32, y: f32) -> Label {
+        self.label_with(i, Vec2::new(x, y), &|t| {
+            PoseGeom::new(self.pose_at(t), &self.body)
+        })
+    }
+
+    /// [`Scene::label_at`] with the poses `pose` gives.
+    pub(super) fn label_with(&self, i: usize, p: Vec2, pose: &dyn Fn(f32) -> PoseGeom) -> Label {
+        let i = i.min(self.len() - 1);
+        let paint = self.facing.as_ref().map_or(&HandPaint::DESK, |w| w.paint());
+        match pose(i as f32).part_at(p, &self.body, paint) {
+            Some(HandPart::Tape) => return Label::Tape,
+            Some(HandPart::ThumbTape) => return Label::ThumbTape,
+            Some(HandPart::Skin) => return Label::Hand,
+            Some(HandPart::Sleeve) => return Label::Clothes,
+            None => {}
+        }
+        if let Some(world) = &self.facing {
+            return world.label_behind(i, p);
+        }
+        match self.distractor {
+            Some(d)
+                if super::desk::distractor_distance(&d, self.config.tape_size / 16.0, p) < 0.0 =>
+            {
+                Label::Lookalike
+            }
+            _ => Label::Desk,
+        }
+    }
+
+    /// Where the lips' centre is in frame `i` (px), on the facing stage;
+    /// `None` on the desk.
+    pub fn lips(&self, i: usize) -> Option<(f32, f32)> {
+        let world = self.facing.as_ref()?;
+        Some(world.lips_at(i).into())
+    }
+
+    /// The facing stage's world, if the scene is on it.
+    pub(super) fn facing_world(&self) -> Option<&FacingWorld> {
+        self.facing.as_deref()
+    }
+
+    /// The H.264 bitstream's bytes over the first `frames` frames (encoding
+    /// them if need be), or `None` for a scene without H.264.
     ///
     /// # Errors
     ///
     /// As [`Scene::render_mut`].
-    pub(super) fn finish_frame(
-        &self,
-        i: usize,
-        poses: &[PoseGeom],
-        rgba: &mut [u8],
-    ) -> Result<(), Error> {
-        let (w, h) = (self.width() as usize, self.height() as usize);
-        draw_poses(poses, &self.body, rgba, w, h);
-        let g = gains(&self.config, i, self.len());
-        let c = &self.config;
-        self.noise.apply(i, g, c.noise_sigma, c.shot_noise, rgba);
-        self.compression.apply(rgba, w, h)
+    #[cfg(all(test, feature = "real-h264"))]
+    pub(super) fn h264_bytes(&self, frames: usize) -> Result<Option<usize>, Error> {
+        let Compression::H264(clip) = &self.compression else {
+            return Ok(None);
+        };
+        let size = (self.width() as usize, self.height() as usize);
+        let pose = |t: f32| PoseGeom::new(self.pose_at(t), &self.body);
+        let bytes = clip.encoded_bytes(frames.min(self.len()), size, |j, buf| {
+            self.raw_frame(j, buf, &pose);
+            Ok(())
+        })?;
+        Ok(Some(bytes))
     }
 
     /// A zeroed frame buffer of this scene's size.

@@ -10,7 +10,7 @@ use std::ops::RangeInclusive;
 pub const SPLIT_SIZES: &[(u32, u32)] = &[(352, 240), (640, 480), (1280, 720)];
 
 /// The names of the sides, as [`Split::from_name`] takes them.
-pub const SPLIT_NAMES: &[&str] = &["tune", "report"];
+pub const SPLIT_NAMES: &[&str] = &["tune", "report", "seen"];
 
 /// The tune side's scenes.
 const TUNE_SCENES: &[&str] = &[
@@ -69,13 +69,105 @@ const REPORT_HAND_SCENES: &[&str] = &[
     "lookalike/jpeg",
 ];
 
+/// The tune side's facing scenes and their frame sizes: the families
+/// `reach` and `trace`, the looks at 640×480 (`mjpeg` at 1280×720, the
+/// size it is meant for), the six skin tones on `trace`.
+const TUNE_FACING: &[(&str, u32, u32)] = &[
+    ("reach/light", 640, 480),
+    ("reach/dark", 640, 480),
+    ("reach/red", 640, 480),
+    ("reach/backlit", 640, 480),
+    ("reach/cool", 640, 480),
+    ("reach/awb", 640, 480),
+    ("reach/mjpeg", 1280, 720),
+    ("reach/dim-h264", 640, 480),
+    ("trace/light", 640, 480),
+    ("trace/dark", 640, 480),
+    ("trace/red", 640, 480),
+    ("trace/backlit", 640, 480),
+    ("trace/cool", 640, 480),
+    ("trace/awb", 640, 480),
+    ("trace/mjpeg", 1280, 720),
+    ("trace/dim-h264", 640, 480),
+    ("trace/tone1", 640, 480),
+    ("trace/tone2", 640, 480),
+    ("trace/tone3", 640, 480),
+    ("trace/tone4", 640, 480),
+    ("trace/tone5", 640, 480),
+    ("trace/tone6", 640, 480),
+];
+
+/// The report side's facing scenes: the families `point` and `wave`, the
+/// same looks and sizes, the six skin tones on `point`.
+const REPORT_FACING: &[(&str, u32, u32)] = &[
+    ("point/light", 640, 480),
+    ("point/dark", 640, 480),
+    ("point/red", 640, 480),
+    ("point/backlit", 640, 480),
+    ("point/cool", 640, 480),
+    ("point/awb", 640, 480),
+    ("point/mjpeg", 1280, 720),
+    ("point/dim-h264", 640, 480),
+    ("wave/light", 640, 480),
+    ("wave/dark", 640, 480),
+    ("wave/red", 640, 480),
+    ("wave/backlit", 640, 480),
+    ("wave/cool", 640, 480),
+    ("wave/awb", 640, 480),
+    ("wave/mjpeg", 1280, 720),
+    ("wave/dim-h264", 640, 480),
+    ("point/tone1", 640, 480),
+    ("point/tone2", 640, 480),
+    ("point/tone3", 640, 480),
+    ("point/tone4", 640, 480),
+    ("point/tone5", 640, 480),
+    ("point/tone6", 640, 480),
+];
+
+/// The tune side's two-marker facing scenes, 640×480: the gesture
+/// families with facing looks, `pointing` its own.
+const TUNE_FACING_HAND: &[&str] = &[
+    "click/light",
+    "click/red",
+    "drag/dark",
+    "scroll/backlit",
+    "near/red",
+    "occlusion/light",
+    "pointing/awb",
+    "pointing/dim-h264",
+];
+
+/// The report side's two-marker facing scenes, 640×480: `lookalike` (a
+/// blue mug on a shelf) its own.
+const REPORT_FACING_HAND: &[&str] = &[
+    "click/light",
+    "click/red",
+    "drag/red",
+    "scroll/dark",
+    "near/light",
+    "occlusion/red",
+    "click/dim-h264",
+    "lookalike/cool",
+];
+
 /// A side of the held-out evaluation: which scenes a tracker may be tuned
 /// on, and which its reported numbers come from.
 ///
-/// | side | families | degradations | seeds | sizes |
-/// |---|---|---|---|---|
-/// | [`Split::Tune`] | `scribble`; `margins` | `clean`, `jpeg`, `drift`; `clean`, `jpeg`, `distractor` | 1–5 | 352×240, 640×480, 1280×720 |
-/// | [`Split::Report`] | `targets`, `orbits`, `edge` | `clean`, `jpeg`, `distractor` | 101–110 | 352×240, 640×480, 1280×720 |
+/// | side | stage | families | looks | seeds | sizes |
+/// |---|---|---|---|---|---|
+/// | [`Split::Tune`] | desk | `scribble`; `margins` | `clean`, `jpeg`, `drift`; `clean`, `jpeg`, `distractor` | 1–5 | 352×240, 640×480, 1280×720 |
+/// | | facing | `reach`, `trace` | `light`, `dark`, `red`, `backlit`, `cool`, `awb`, `mjpeg`, `dim-h264`; `tone1`–`tone6` on `trace` | 1–5 | 640×480 (`mjpeg` 1280×720) |
+/// | [`Split::Report`] | desk | `targets`, `orbits`, `edge` | `clean`, `jpeg`, `distractor` | 201–210 | 352×240, 640×480, 1280×720 |
+/// | | facing | `point`, `wave` | the same; `tone1`–`tone6` on `point` | 201–210 | 640×480 (`mjpeg` 1280×720) |
+/// | [`Split::Seen`] | desk | the report side's | the report side's | 101–110 | 352×240, 640×480, 1280×720 |
+///
+/// **The report side's seeds are fresh** (201–210, for the desk and the
+/// facing scenes alike): its first seeds, 101–110, were looked at while
+/// the tracker was tuned (several of its rules were diagnosed on them), so
+/// they are no longer held out. They stay reachable as [`Split::Seen`], so
+/// that numbers measured on them before can be compared with the same
+/// scenes after a change; nothing should be chosen on them, and no table
+/// should call them held out.
 ///
 /// Whatever is fitted or tuned (the motion model's coefficient sets, the
 /// noise σ per method, the thresholds, a refinement's window and
@@ -106,22 +198,38 @@ const REPORT_HAND_SCENES: &[&str] = &[
 /// `scroll`, `near`, `occlusion`) are on both sides, with their looks
 /// (`clean`, `blur`, `jpeg`, `drift`) mixed differently.
 ///
+/// The facing scenes ([`Split::facing_cases`], [`Split::facing_hand_cases`])
+/// split by family as the desk's do: the tune side's paths (`reach`,
+/// `trace`) are not the report side's (`point`, `wave`), and where a look
+/// chooses colours (the clothes, the lipstick, the mug) the tune side's
+/// seeds choose from other colours than the report side's
+/// ([`Palette::of_seed`](super::Palette::of_seed)), so that tuning on one
+/// side's reds cannot learn the other's. The looks are on both sides
+/// (the goals are stated for them). The two-marker facing scenes hold out
+/// a family each, as the desk's: `pointing` (tune), `lookalike` (report).
+///
 /// ```
 /// use finger_mouse_scenes::Split;
 /// let tune = Split::Tune.cases();
 /// let report = Split::Report.cases();
 /// assert_eq!((tune.len(), report.len()), (18, 27));
 /// assert!(tune.iter().all(|c| !report.contains(c)));
-/// assert_eq!(Split::Report.seeds(), 101..=110);
-/// let scene = report[0].scene(101).unwrap();
+/// assert_eq!(Split::Report.seeds(), 201..=210);
+/// assert_eq!(Split::Seen.seeds(), 101..=110);
+/// let scene = report[0].scene(201).unwrap();
 /// assert_eq!(scene.name(), "targets/clean");
+/// let facing = Split::Report.facing_cases();
+/// assert_eq!((facing[2].scene, facing[2].width), ("point/red", 640));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Split {
     /// What may be fitted and tuned on.
     Tune,
-    /// What the docs' tables report, never tuned on.
+    /// What the docs' tables report, never tuned on: fresh seeds.
     Report,
+    /// The report side's first seeds, looked at while tuning: for
+    /// comparisons with numbers measured on them before, not held out.
+    Seen,
 }
 
 /// One scene of a side at one frame size.
@@ -163,7 +271,7 @@ impl SplitCase {
 }
 
 impl Split {
-    /// The side called `name`, `"tune"` or `"report"`.
+    /// The side called `name`, `"tune"`, `"report"` or `"seen"`.
     ///
     /// # Errors
     ///
@@ -172,6 +280,7 @@ impl Split {
         match name {
             "tune" => Ok(Split::Tune),
             "report" => Ok(Split::Report),
+            "seen" => Ok(Split::Seen),
             _ => Err(Error::UnknownName {
                 kind: "split",
                 name: name.to_string(),
@@ -185,31 +294,67 @@ impl Split {
         match self {
             Split::Tune => "tune",
             Split::Report => "report",
+            Split::Seen => "seen",
         }
     }
 
-    /// Its scenes' names.
+    /// Its desk scenes' names.
     pub fn scene_names(self) -> &'static [&'static str] {
         match self {
             Split::Tune => TUNE_SCENES,
-            Split::Report => REPORT_SCENES,
+            Split::Report | Split::Seen => REPORT_SCENES,
         }
     }
 
-    /// Its seeds: 1–5 to tune on, 101–110 to report.
+    /// Its seeds: 1–5 to tune on, 201–210 to report, 101–110 seen.
     pub fn seeds(self) -> RangeInclusive<u64> {
         match self {
             Split::Tune => 1..=5,
-            Split::Report => 101..=110,
+            Split::Report => 201..=210,
+            Split::Seen => 101..=110,
         }
     }
 
-    /// Its two-marker scenes' names ([`HandScene`]).
+    /// Its two-marker desk scenes' names ([`HandScene`]).
     pub fn hand_scene_names(self) -> &'static [&'static str] {
         match self {
             Split::Tune => TUNE_HAND_SCENES,
-            Split::Report => REPORT_HAND_SCENES,
+            Split::Report | Split::Seen => REPORT_HAND_SCENES,
         }
+    }
+
+    /// Its facing scenes, each at its size (none on the seen side).
+    pub fn facing_cases(self) -> Vec<SplitCase> {
+        let cases = match self {
+            Split::Tune => TUNE_FACING,
+            Split::Report => REPORT_FACING,
+            Split::Seen => &[],
+        };
+        cases
+            .iter()
+            .map(|&(scene, width, height)| SplitCase {
+                scene,
+                width,
+                height,
+            })
+            .collect()
+    }
+
+    /// Its two-marker facing scenes at 640×480 (none on the seen side).
+    pub fn facing_hand_cases(self) -> Vec<SplitCase> {
+        let names = match self {
+            Split::Tune => TUNE_FACING_HAND,
+            Split::Report => REPORT_FACING_HAND,
+            Split::Seen => &[],
+        };
+        names
+            .iter()
+            .map(|&scene| SplitCase {
+                scene,
+                width: 640,
+                height: 480,
+            })
+            .collect()
     }
 
     /// Every two-marker scene at every size of [`SPLIT_SIZES`], scene by
@@ -267,6 +412,9 @@ mod tests {
         }
         let (a, b) = (tune.seeds(), report.seeds());
         assert!(a.end() < b.start());
+        let seen = Split::Seen.seeds();
+        assert!(a.end() < seen.start() && seen.end() < b.start());
+        assert_eq!(Split::Seen.cases(), report.cases());
         let cases = report.cases();
         assert_eq!(cases.len(), report.scene_names().len() * SPLIT_SIZES.len());
         assert!(tune.cases().iter().all(|c| !cases.contains(c)));
@@ -286,7 +434,7 @@ mod tests {
         let (tune, report) = (families(Split::Tune), families(Split::Report));
         assert!(tune.iter().any(|f| !report.contains(f)));
         assert!(report.iter().any(|f| !tune.contains(f)));
-        for split in [Split::Tune, Split::Report] {
+        for split in [Split::Tune, Split::Report, Split::Seen] {
             for name in split.hand_scene_names() {
                 assert!(super::super::HAND_SCENE_NAMES.contains(name), "{name}");
             }
@@ -297,6 +445,73 @@ mod tests {
                 assert!(s.index_truth(0).is_some() && s.thumb_truth(0).is_some());
             }
         }
+    }
+
+    #[test]
+    fn facing_sides_split_by_family_and_every_case_builds() {
+        let families = |cases: Vec<SplitCase>| -> Vec<String> {
+            cases.iter().map(|c| family(c.scene).to_string()).collect()
+        };
+        let (tune, report) = (Split::Tune.facing_cases(), Split::Report.facing_cases());
+        for f in families(tune.clone()) {
+            assert!(!families(report.clone()).contains(&f), "{f}");
+        }
+        assert!(
+            Split::Seen.facing_cases().is_empty() && Split::Seen.facing_hand_cases().is_empty()
+        );
+        for (split, cases) in [(Split::Tune, tune), (Split::Report, report)] {
+            let looks: Vec<&str> = cases
+                .iter()
+                .map(|c| c.scene.split_once('/').unwrap().1)
+                .collect();
+            for look in [
+                "light", "dark", "red", "backlit", "cool", "awb", "mjpeg", "dim-h264",
+            ] {
+                assert!(looks.contains(&look), "{look}");
+            }
+            for t in 1..=6 {
+                assert!(looks.contains(&format!("tone{t}").as_str()));
+            }
+            for case in &cases {
+                assert!(
+                    super::super::FACING_SCENE_NAMES.contains(&case.scene),
+                    "{}",
+                    case.scene
+                );
+                let seed = *split.seeds().start();
+                let s = case
+                    .scene(seed)
+                    .unwrap_or_else(|e| panic!("{}: {e}", case.label()));
+                assert!(s.truth(0).is_some(), "{}", case.label());
+            }
+            for case in split.facing_hand_cases() {
+                let seed = *split.seeds().start();
+                let s = case
+                    .hand_scene(seed)
+                    .unwrap_or_else(|e| panic!("{}: {e}", case.label()));
+                assert!(
+                    s.index_truth(0).is_some() && s.thumb_truth(0).is_some(),
+                    "{}",
+                    case.label()
+                );
+            }
+        }
+        let hand = |s: Split| -> Vec<String> {
+            s.facing_hand_cases()
+                .iter()
+                .map(|c| family(c.scene).to_string())
+                .collect()
+        };
+        assert!(
+            hand(Split::Tune)
+                .iter()
+                .any(|f| !hand(Split::Report).contains(f))
+        );
+        assert!(
+            hand(Split::Report)
+                .iter()
+                .any(|f| !hand(Split::Tune).contains(f))
+        );
     }
 
     #[test]
