@@ -22,6 +22,7 @@ use finger_mouse::tracking::tracker::{Estimate, Tracker, TrackerConfig};
 use finger_mouse_scenes::Scene;
 use std::time::Instant;
 
+pub mod facing;
 pub mod hand;
 
 /// Error above which a frame is off the tip, px.

@@ -112,7 +112,11 @@ fn unknown_flags_are_usage_errors() {
     assert_usage_error(&["eval", "--scenes", "518"], "unknown option --scenes");
     assert_usage_error(&["eval-pointer", "--all"], "unknown option --all");
     assert_usage_error(&["eval", "-s", "518"], "unexpected argument '-s'");
-    assert_usage_error(&["synth", "stray"], "unexpected argument 'stray'");
+    assert_usage_error(&["synth", "518", "stray"], "unexpected argument 'stray'");
+    assert_usage_error(
+        &["synth", "518", "--scene", "osu", "--out", "x.y4m"],
+        "give the scene once: NAME, --scene or --hand",
+    );
 }
 
 #[test]
@@ -253,6 +257,59 @@ fn the_truth_file_reads_back_with_serde_json() {
             "{c}"
         );
     }
+}
+
+#[test]
+fn synth_writes_a_facing_clip_named_alone_with_its_codec() {
+    for (name, fps) in [("point/red", "F30:1"), ("point/dim-h264", "F15:1")] {
+        let (file, truth) = (scratch("facing.y4m"), scratch("facing.json"));
+        let out = finger_mouse(&[
+            "synth", name, "--seed", "201", "--size", "320x240", "--out", &file, "--truth", &truth,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let clip = std::fs::read(&file).expect("clip written");
+        let header =
+            String::from_utf8_lossy(&clip[..clip.iter().position(|&b| b == b'\n').unwrap()])
+                .into_owned();
+        assert!(
+            header.contains("W320 H240") && header.contains(fps),
+            "{header}"
+        );
+        let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth).unwrap()).unwrap();
+        let frames = truth["truth"].as_array().unwrap().len();
+        let frame_bytes = 6 + 320 * 240 * 3 / 2;
+        assert_eq!(
+            clip.len(),
+            header.len() + 1 + frames * frame_bytes,
+            "{name}"
+        );
+        assert_eq!(truth["scene"], name);
+    }
+    // A gesture family's name alone is a two-marker scene.
+    let (file, truth) = (scratch("hand.y4m"), scratch("hand.json"));
+    let out = finger_mouse(&[
+        "synth",
+        "click/red",
+        "--seed",
+        "201",
+        "--size",
+        "320x240",
+        "--out",
+        &file,
+        "--truth",
+        &truth,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth).unwrap()).unwrap();
+    assert!(truth["thumb"].is_array() && truth["pressed"].is_array());
 }
 
 #[test]

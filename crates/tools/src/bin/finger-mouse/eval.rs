@@ -1,17 +1,22 @@
-//! `finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K]
-//! [--redetect]`: the trackers' error table (px) per scene, as Markdown, from
-//! [`finger_mouse_tools::eval`]; with `--split`, one table over a side of the
-//! held-out evaluation ([`Split`]): a row per scene and frame size, a column
-//! per tracker. `finger-mouse eval --hand --split tune|report [--seeds K]
-//! [--thumb-box] [--keep-apart W]`: the two-marker tracker
-//! ([`finger_mouse::HandTracker`]) on the side's two-marker scenes
-//! ([`finger_mouse_tools::eval::hand`]), a row per scene and size.
+//! `finger-mouse eval [--scene NAME | --all | --split tune|report|seen]
+//! [--seeds K] [--redetect]`: the trackers' error table (px) per scene, as
+//! Markdown, from [`finger_mouse_tools::eval`]; with `--split`, one table
+//! over a side's desk scenes ([`Split`]): a row per scene and frame size, a
+//! column per tracker. `--split … --facing`: the default tracker on the
+//! side's facing scenes ([`finger_mouse_tools::eval::facing`]), started
+//! from the marker finder (as the page's `init=auto`) and from the truth
+//! box, a row per scene and start. `finger-mouse eval --hand --split
+//! tune|report|seen [--facing] [--seeds K] [--thumb-box] [--keep-apart W]`:
+//! the two-marker tracker ([`finger_mouse::HandTracker`]) on the side's
+//! two-marker desk (or facing) scenes ([`finger_mouse_tools::eval::hand`]),
+//! a row per scene and size.
 
 use crate::CliError;
 use crate::flags;
 use finger_mouse::tracking::tracker::METHOD_NAMES;
 use finger_mouse::{HandConfig, Method, TrackerConfig};
 use finger_mouse_scenes::{SCENE_NAMES, Split};
+use finger_mouse_tools::eval::facing::{StartSummary, evaluate_facing, starts_cell};
 use finger_mouse_tools::eval::hand::{HandSummary, ThumbStart, evaluate_hand};
 use finger_mouse_tools::eval::{Summary, evaluate, evaluate_with};
 use lexopt::Parser;
@@ -33,6 +38,8 @@ struct Options {
     /// with `--thumb-box` (start the thumb from its box) and
     /// `--keep-apart W` ([`HandConfig::keep_apart`]).
     hand: Option<(ThumbStart, HandConfig)>,
+    /// `--facing`: the split's facing scenes rather than its desk scenes.
+    facing: bool,
 }
 
 /// The scenes of an evaluation.
@@ -54,7 +61,10 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let out = std::io::stdout();
     let mut out = out.lock();
     if let (What::Split(split), Some(hand)) = (&options.what, options.hand) {
-        return run_hand_split(&mut out, *split, options.seeds, hand);
+        return run_hand_split(&mut out, *split, options.seeds, hand, options.facing);
+    }
+    if let (What::Split(split), true) = (&options.what, options.facing) {
+        return run_facing_split(&mut out, *split, options.seeds);
     }
     let scenes = match options.what {
         What::Split(split) => return run_split(&mut out, split, &options, &rows),
@@ -91,9 +101,11 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut all, mut seeds, mut redetect) = (None, false, None, false);
     let mut split = None;
     let (mut hand, mut thumb_box, mut keep_apart) = (false, false, None);
+    let mut facing = false;
     while let Some(flag) = flags::next(parser)? {
         match flag.as_str() {
             "hand" => flags::switch("hand", &mut hand)?,
+            "facing" => flags::switch("facing", &mut facing)?,
             "thumb-box" => flags::switch("thumb-box", &mut thumb_box)?,
             "keep-apart" => flags::number(parser, "keep-apart", &mut keep_apart)?,
             "scene" => flags::value(parser, "scene", &mut scene)?,
@@ -143,6 +155,16 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
             "--hand goes with --split, without --redetect",
         ));
     }
+    if facing && (!matches!(what, What::Split(_)) || redetect) {
+        return Err(CliError::usage(
+            "--facing goes with --split, without --redetect",
+        ));
+    }
+    if facing && matches!(what, What::Split(Split::Seen)) {
+        return Err(CliError::usage(
+            "--facing: the seen side has no facing scenes (they were never looked at)",
+        ));
+    }
     let start = if thumb_box {
         ThumbStart::Box
     } else {
@@ -158,6 +180,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
         seeds,
         redetect,
         hand: hand.then_some((start, config)),
+        facing,
     })
 }
 
@@ -171,6 +194,7 @@ fn run_hand_split(
     split: Split,
     seeds: u64,
     (start, config): (ThumbStart, HandConfig),
+    facing: bool,
 ) -> Result<(), CliError> {
     let seeds: Vec<u64> = split.seeds().take(seeds as usize).collect();
     let (first, last) = (seeds[0], seeds[seeds.len() - 1]);
@@ -178,9 +202,10 @@ fn run_hand_split(
         ThumbStart::Box => "from its box",
         ThumbStart::Found => "found by its colour (blue)",
     };
+    let stage = if facing { "facing scenes, " } else { "" };
     writeln!(
         out,
-        "Two markers, {} side: mean error in px / % of frames > 10 px off per tip, pooled \
+        "Two markers, {stage}{} side: mean error in px / % of frames > 10 px off per tip, pooled \
          over seeds {first}–{last}; the thumb {how}; keep-apart {}.\n",
         split.name(),
         config.keep_apart
@@ -192,7 +217,11 @@ fn run_hand_split(
     writeln!(out, "|---|---|---:|---:|---:|---|---:|---:|")?;
     let start_time = Instant::now();
     let mut total = (0.0f32, 0.0f32, 0usize);
-    let cases = split.hand_cases();
+    let cases = if facing {
+        split.facing_hand_cases()
+    } else {
+        split.hand_cases()
+    };
     for case in &cases {
         let s = evaluate_hand(|seed| case.hand_scene(seed), config, &seeds, start)?;
         total.0 += s.index.mean;
@@ -286,6 +315,83 @@ fn run_split(
     Ok(())
 }
 
+/// Prints the facing table of a side: a row per scene and start (the
+/// marker finder, as the page's `init=auto`, and the truth box), the
+/// default tracker's mean error, frames more than 10 px off, visible frames
+/// reported lost, frames to recover after a loss, what the estimate sat on
+/// while off, and where the finder started in frame 0, pooled over the
+/// side's first `seeds` seeds; and the mean over each start's rows.
+fn run_facing_split(out: &mut impl Write, split: Split, seeds: u64) -> Result<(), CliError> {
+    let seeds: Vec<u64> = split.seeds().take(seeds as usize).collect();
+    let (first, last) = (seeds[0], seeds[seeds.len() - 1]);
+    writeln!(
+        out,
+        "Facing scenes, {} side: the default tracker, pooled over seeds {first}–{last}; started \
+         from the marker finder (the page's init=auto: the first frame it finds a marker in) \
+         and from the truth box. Off: more than 10 px from the truth; lost: reported lost \
+         while the tape is in view; recovery: frames from a loss (off or lost) to within \
+         5 px, mean / worst, and the losses never recovered.\n",
+        split.name()
+    )?;
+    writeln!(
+        out,
+        "| scene | size | start | mean px | % > 10 px | % lost | recovery after a loss | off frames on | finder in frame 0 |"
+    )?;
+    writeln!(out, "|---|---|---|---:|---:|---:|---|---|---|")?;
+    let start_time = Instant::now();
+    let mut sums = [(0.0f32, 0.0f32, 0.0f32); 2];
+    let cases = split.facing_cases();
+    for case in &cases {
+        let s = evaluate_facing(|seed| case.scene(seed), TrackerConfig::default(), &seeds)?;
+        let size = format!("{}×{}", case.width, case.height);
+        for (k, (name, st)) in [("finder", &s.from_finder), ("box", &s.from_box)]
+            .into_iter()
+            .enumerate()
+        {
+            let starts = if k == 0 {
+                starts_cell(&s.starts)
+            } else {
+                "–".to_string()
+            };
+            writeln!(
+                out,
+                "| {} | {size} | {name} | {} | {starts} |",
+                case.scene,
+                facing_cells(st)
+            )?;
+            sums[k].0 += st.summary.mean;
+            sums[k].1 += st.summary.off_percent;
+            sums[k].2 += st.summary.lost_visible_percent;
+        }
+        out.flush()?;
+    }
+    let n = cases.len() as f32;
+    for (k, name) in ["finder", "box"].into_iter().enumerate() {
+        let (m, o, l) = sums[k];
+        writeln!(
+            out,
+            "| mean of the rows | | {name} | {:.2} | {:.1} | {:.1} | | | |",
+            m / n,
+            o / n,
+            l / n
+        )?;
+    }
+    writeln!(out, "\n({:.0} s)", start_time.elapsed().as_secs_f64())?;
+    Ok(())
+}
+
+/// A facing row's cells from the mean error to the labels off the tape.
+fn facing_cells(s: &StartSummary) -> String {
+    format!(
+        "{:.2} | {:.1} | {:.1} | {} | {}",
+        s.summary.mean,
+        s.summary.off_percent,
+        s.summary.lost_visible_percent,
+        s.recovery_cell(),
+        s.off_cell()
+    )
+}
+
 /// A row's name without its parenthesised note.
 fn short_name(name: &str) -> &str {
     name.split(" (").next().unwrap_or(name)
@@ -359,6 +465,12 @@ mod tests {
         assert_eq!(o.seeds, 2);
         assert!(usage(&["--split", "tune", "--seeds", "6"]).contains("from 1 to 5"));
         assert!(usage(&["--split", "both"]).contains("--split"));
+        let o = options(&["--split", "seen"]).unwrap();
+        assert!(matches!(o.what, What::Split(Split::Seen)));
+        let o = options(&["--split", "report", "--facing"]).unwrap();
+        assert!(o.facing && matches!(o.what, What::Split(Split::Report)));
+        assert!(usage(&["--facing", "--scene", "518"]).contains("--split"));
+        assert!(usage(&["--facing", "--split", "seen"]).contains("seen side"));
         assert!(usage(&["--split", "tune", "--all"]).contains("alone"));
         assert!(usage(&["--scene", "518", "--split", "tune"]).contains("alone"));
         let o = options(&[]).unwrap();

@@ -35,6 +35,34 @@ pub fn next(parser: &mut Parser) -> Result<Option<String>, CliError> {
     }
 }
 
+/// A word of the command line: a flag's name (without `--`), or a value
+/// standing alone (a positional argument).
+pub enum Word {
+    /// `--name`.
+    Flag(String),
+    /// A word that is not a flag.
+    Value(String),
+}
+
+/// The next word, flag or positional value, `None` after the last.
+///
+/// # Errors
+///
+/// As [`next`], but a word that is not a flag is returned, not refused.
+pub fn next_word(parser: &mut Parser) -> Result<Option<Word>, CliError> {
+    match parser.next() {
+        Ok(Some(Arg::Value(word))) => Ok(Some(Word::Value(word.to_string_lossy().into_owned()))),
+        Ok(None) => Ok(None),
+        Ok(Some(Arg::Long(name))) => Ok(Some(Word::Flag(name.to_string()))),
+        Ok(Some(Arg::Short(c))) => Err(CliError::usage(format!("unexpected argument '-{c}'"))),
+        Err(lexopt::Error::UnexpectedValue { option, value }) => Err(CliError::usage(format!(
+            "{option} takes no value ('{}')",
+            value.to_string_lossy()
+        ))),
+        Err(e) => Err(CliError::usage(e.to_string())),
+    }
+}
+
 /// The usage error for a flag the subcommand does not know.
 pub fn unknown(name: &str) -> CliError {
     CliError::usage(format!("unknown option --{name}"))

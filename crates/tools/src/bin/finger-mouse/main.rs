@@ -2,9 +2,9 @@
 //! evaluation tables of the README.
 //!
 //! ```text
-//! finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
+//! finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
 //! finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
-//! finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
+//! finger-mouse eval [--scene NAME | --all | --split tune|report|seen [--facing]] [--seeds K] [--redetect]
 //! finger-mouse eval-pointer [--seeds K]
 //! finger-mouse eval-gestures [--split tune|report] [--seeds K]
 //! finger-mouse gestures --input clip.y4m [--init X,Y,W,H] [--thumb-init X,Y,W,H] [--thumb-color C]
@@ -31,22 +31,28 @@ const USAGE: &str = "\
 finger-mouse: fingertip tracking after Zhu (2011), on synthetic or recorded clips
 
 USAGE:
-  finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
+  finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
                      [--truth truth.json] [--seed S] [--size WxH] [--stamp]
       Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
-      exact truth as JSON; --hand: a two-marker scene (family/look, e.g.
-      drag/clean) with its gesture truth (pinches, scroll). --stamp writes each frame's index into its
-      top-left corner (white/black blocks), for tests of a camera's frames.
+      exact truth as JSON; a facing scene (e.g. point/red) with its codec
+      (H.264, MJPEG) baked in; --hand (or a NAME whose family is a gesture
+      script's): a two-marker scene (family/look, e.g. drag/clean or
+      click/red) with its gesture truth (pinches, scroll). --stamp writes
+      each frame's index into its top-left corner (white/black blocks), for
+      tests of a camera's frames.
   finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
       Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0.
       Prints CSV frame,x,y,confidence,lost to stdout, frame 0 first.
-  finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
+  finger-mouse eval [--scene NAME | --all | --split tune|report|seen [--facing]] [--seeds K] [--redetect]
       Error table (px) of every method at 50 and 200 particles, averaged over
       K seeds (default 10). --redetect turns the project's additions
       (re-acquisition, smear centring, refinement) on for every particle
       filter (off reproduces the thesis's filters). --split evaluates one
       side of the held-out split (scenes::Split) at 352×240, 640×480 and
-      1280×720: tune (what may be tuned on) or report (what the docs show).
+      1280×720: tune (what may be tuned on), report (what the docs show, on
+      fresh seeds) or seen (the report side's old seeds, looked at while
+      tuning). --facing: the side's facing scenes (a webcam facing a person),
+      the default tracker started from the marker finder and from the box.
   finger-mouse eval-pointer [--seeds K]
       Pointer table: the default tracker's tips on the hold, strokes and osu
       scenes through raw / thesis rule / one-euro / both, relative and
@@ -68,7 +74,9 @@ USAGE:
 
   methods: adaptive (default), velocity, general, mean-shift
   scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
-           blur-noise-jpeg, blur-fast, white-balance, hold
+           blur-noise-jpeg, blur-fast, white-balance, hold; family/look,
+           e.g. targets/jpeg; facing: reach, trace, point, wave with light,
+           dark, tone1…tone6, red, backlit, cool, awb, mjpeg, dim-h264
 ";
 
 fn main() -> ExitCode {

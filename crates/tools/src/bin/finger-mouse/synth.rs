@@ -1,6 +1,7 @@
-//! `finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape
+//! `finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape
 //! blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
-//! [--stamp]`: a synthetic scene as a YUV4MPEG2 clip, and its exact truth
+//! [--stamp]`: a synthetic scene as a YUV4MPEG2 clip (a facing scene's
+//! codec, H.264 or MJPEG, baked into its frames), and its exact truth
 //! as JSON ([`TruthFile`], or for a two-marker scene of `--hand`,
 //! [`HandTruthFile`]); `--stamp` writes each frame's index into its
 //! top-left corner ([`finger_mouse_scenes::frame_stamp`]).
@@ -8,7 +9,9 @@
 use crate::CliError;
 use crate::flags;
 use finger_mouse::{Error, Rect, y4m};
-use finger_mouse_scenes::{BLUE_TAPE, GREEN_TAPE, HandScene, Scene, frame_stamp};
+use finger_mouse_scenes::{
+    BLUE_TAPE, GREEN_TAPE, HAND_FAMILY_NAMES, HandScene, Scene, frame_stamp,
+};
 use lexopt::Parser;
 use serde::Serialize;
 use serde_json::value::RawValue;
@@ -16,9 +19,13 @@ use std::io::BufWriter;
 
 /// The flags of `synth`.
 struct Options {
-    /// `--scene`: a name of [`finger_mouse_scenes::SCENE_NAMES`] or of
-    /// [`finger_mouse_scenes::FAMILY_SCENE_NAMES`] (the held-out scenes);
-    /// or `--hand`: a name of [`finger_mouse_scenes::HAND_SCENE_NAMES`].
+    /// `--scene` (or the name alone): a name of
+    /// [`finger_mouse_scenes::SCENE_NAMES`], of
+    /// [`finger_mouse_scenes::FAMILY_SCENE_NAMES`] (the held-out scenes) or
+    /// of [`finger_mouse_scenes::FACING_SCENE_NAMES`]; or `--hand` (or the
+    /// name alone, its family a gesture script's): a name of
+    /// [`finger_mouse_scenes::HAND_SCENE_NAMES`], or a gesture family with a
+    /// facing look.
     scene: String,
     /// Whether `--hand` named it.
     hand: bool,
@@ -113,7 +120,18 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut out, mut truth, mut seed, mut size) = (None, None, None, None, None);
     let (mut hand, mut thumb_tape) = (None, None);
     let mut stamp = false;
-    while let Some(flag) = flags::next(parser)? {
+    let mut positional: Option<String> = None;
+    while let Some(word) = flags::next_word(parser)? {
+        let flag = match word {
+            flags::Word::Flag(flag) => flag,
+            flags::Word::Value(name) if positional.is_none() => {
+                positional = Some(name);
+                continue;
+            }
+            flags::Word::Value(name) => {
+                return Err(CliError::usage(format!("unexpected argument '{name}'")));
+            }
+        };
         match flag.as_str() {
             "scene" => flags::value(parser, "scene", &mut scene)?,
             "hand" => flags::value(parser, "hand", &mut hand)?,
@@ -124,6 +142,20 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
             "size" => flags::parsed(parser, "size", &mut size, parse_size)?,
             "stamp" => flags::switch("stamp", &mut stamp)?,
             _ => return Err(flags::unknown(&flag)),
+        }
+    }
+    if let Some(name) = positional {
+        if scene.is_some() || hand.is_some() {
+            return Err(CliError::usage(
+                "give the scene once: NAME, --scene or --hand",
+            ));
+        }
+        // A two-marker scene's family is a gesture script's.
+        let family = name.split_once('/').map_or("", |(f, _)| f);
+        if HAND_FAMILY_NAMES.contains(&family) {
+            hand = Some(name);
+        } else {
+            scene = Some(name);
         }
     }
     let is_hand = hand.is_some();
