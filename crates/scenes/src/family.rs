@@ -133,6 +133,14 @@ impl Family {
     }
 }
 
+/// The one of `all` whose name, in the same order in `names`, is `name`.
+pub(crate) fn by_name<T: Copy>(names: &[&str], all: &[T], name: &str) -> Option<T> {
+    names
+        .iter()
+        .position(|n| *n == name)
+        .and_then(|i| all.get(i).copied())
+}
+
 /// Frames of a minimum-jerk move of `len` px that peaks at `peak` px/frame
 /// (its peak speed is 1.875 times its mean), at least 4.
 pub(crate) fn frames_for(len: f32, peak: f32) -> f32 {

@@ -401,19 +401,9 @@ fn pointing(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage, n: usize)
 impl HandFamily {
     /// The family called `name` (one of [`HAND_FAMILY_NAMES`]).
     pub(super) fn from_name(name: &str) -> Option<HandFamily> {
-        let all = [
-            HandFamily::Click,
-            HandFamily::Drag,
-            HandFamily::Scroll,
-            HandFamily::Near,
-            HandFamily::Occlusion,
-            HandFamily::Pointing,
-            HandFamily::Lookalike,
-        ];
-        HAND_FAMILY_NAMES
-            .iter()
-            .position(|n| *n == name)
-            .map(|i| all[i])
+        use HandFamily::*;
+        let all = [Click, Drag, Scroll, Near, Occlusion, Pointing, Lookalike];
+        super::family::by_name(HAND_FAMILY_NAMES, &all, name)
     }
 
     /// The family's script for `seed` on `stage`, in design px.

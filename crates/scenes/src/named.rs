@@ -225,23 +225,12 @@ impl Scene {
         seed: u64,
         config: SceneConfig,
     ) -> Result<Scene, Error> {
-        let k = config.tape_size / 16.0;
-        let frame = Vec2::new(config.width as f32, config.height as f32) / k;
-        if frame.cmplt(MIN_DESIGN_FRAME).any() {
-            return Err(Error::InvalidParameter {
-                name: "tape_size",
-                expected: "for a scene family, at most a tenth of the frame's width and \
-                           2/15 of its height",
-                value: finger_mouse::error::f32_text(config.tape_size),
-            });
-        }
-        let stage = Stage::new(frame, config.distractor);
-        let path = family.path(seed, &stage).transformed(k, Vec2::ZERO);
-        Scene::build(name.to_string(), path, config, seed, k)
+        let room = config.distractor;
+        Scene::drawn(name, seed, config, |frame| {
+            family.path(seed, &Stage::new(frame, room))
+        })
     }
-}
 
-impl Scene {
     /// The facing scene `name` of `family` with a checked `config` (whose
     /// stage should be the facing one; a desk config shows the path on the
     /// desk): the person drawn from `seed`, the path drawn about them at
@@ -250,29 +239,55 @@ impl Scene {
         name: &str,
         family: FacingFamily,
         seed: u64,
-        config: SceneConfig,
+        c: SceneConfig,
     ) -> Result<Scene, Error> {
-        let k = config.tape_size / 16.0;
-        let frame = Vec2::new(config.width as f32, config.height as f32) / k;
-        if frame.cmplt(MIN_DESIGN_FRAME).any() {
-            return Err(Error::InvalidParameter {
-                name: "tape_size",
-                expected: "for a scene family, at most a tenth of the frame's width and \
-                           2/15 of its height",
-                value: finger_mouse::error::f32_text(config.tape_size),
-            });
-        }
-        let setup = config.stage.facing().copied().unwrap_or_default();
-        let person = Person::drawn(seed, frame, &setup, 0.0);
-        let stage = FacingStage::new(&person, frame);
-        let path = family.path(seed, &stage).transformed(k, Vec2::ZERO);
-        let path = if config.fps == 30.0 {
-            path
-        } else {
-            path.retimed(config.fps / 30.0)
-        };
+        let setup = c.stage.facing().copied().unwrap_or_default();
+        let rate = c.fps / 30.0;
+        Scene::drawn(name, seed, c, |frame| {
+            let person = Person::drawn(seed, frame, &setup, 0.0);
+            let path = family.path(seed, &FacingStage::new(&person, frame));
+            if rate == 1.0 {
+                path
+            } else {
+                path.retimed(rate)
+            }
+        })
+    }
+
+    /// The scene `name` whose path `draw(frame)` draws in design px for
+    /// the checked `config`'s frame (`frame` design px large), scaled with
+    /// the tape.
+    fn drawn(
+        name: &str,
+        seed: u64,
+        config: SceneConfig,
+        draw: impl FnOnce(Vec2) -> Path,
+    ) -> Result<Scene, Error> {
+        let (k, frame) = design_frame(&config)?;
+        let path = draw(frame).transformed(k, Vec2::ZERO);
         Scene::build(name.to_string(), path, config, seed, k)
     }
+}
+
+/// The tape's scale `tape_size / 16` of a scene family's `config`, and its
+/// frame in design px.
+///
+/// # Errors
+///
+/// [`Error::InvalidParameter`] if the tape is wider than a tenth of the
+/// frame or 2/15 of its height.
+fn design_frame(config: &SceneConfig) -> Result<(f32, Vec2), Error> {
+    let k = config.tape_size / 16.0;
+    let frame = Vec2::new(config.width as f32, config.height as f32) / k;
+    if frame.cmplt(MIN_DESIGN_FRAME).any() {
+        return Err(Error::InvalidParameter {
+            name: "tape_size",
+            expected: "for a scene family, at most a tenth of the frame's width and \
+                       2/15 of its height",
+            value: finger_mouse::error::f32_text(config.tape_size),
+        });
+    }
+    Ok((k, frame))
 }
 
 /// Small seeded perturbations of waypoints and durations.

@@ -69,86 +69,39 @@ const REPORT_HAND_SCENES: &[&str] = &[
     "lookalike/jpeg",
 ];
 
-/// The tune side's facing scenes and their frame sizes: the families
-/// `reach` and `trace`, the looks at 640×480 (`mjpeg` at 1280×720, the
-/// size it is meant for), the six skin tones on `trace`.
-const TUNE_FACING: &[(&str, u32, u32)] = &[
-    ("reach/light", 640, 480),
-    ("reach/dark", 640, 480),
-    ("reach/red", 640, 480),
-    ("reach/backlit", 640, 480),
-    ("reach/cool", 640, 480),
-    ("reach/awb", 640, 480),
-    ("reach/mjpeg", 1280, 720),
-    ("reach/dim-h264", 640, 480),
-    ("trace/light", 640, 480),
-    ("trace/dark", 640, 480),
-    ("trace/red", 640, 480),
-    ("trace/backlit", 640, 480),
-    ("trace/cool", 640, 480),
-    ("trace/awb", 640, 480),
-    ("trace/mjpeg", 1280, 720),
-    ("trace/dim-h264", 640, 480),
-    ("trace/tone1", 640, 480),
-    ("trace/tone2", 640, 480),
-    ("trace/tone3", 640, 480),
-    ("trace/tone4", 640, 480),
-    ("trace/tone5", 640, 480),
-    ("trace/tone6", 640, 480),
-];
+/// The tune side's facing scenes: the families `reach` and `trace`, the
+/// looks, the six skin tones on `trace`; each at 640×480 but `mjpeg` at
+/// 1280×720, the size it is meant for ([`facing_size`]).
+const TUNE_FACING: &str = "reach/light reach/dark reach/red reach/backlit reach/cool reach/awb \
+    reach/mjpeg reach/dim-h264 trace/light trace/dark trace/red trace/backlit trace/cool \
+    trace/awb trace/mjpeg trace/dim-h264 trace/tone1 trace/tone2 trace/tone3 trace/tone4 \
+    trace/tone5 trace/tone6";
 
 /// The report side's facing scenes: the families `point` and `wave`, the
 /// same looks and sizes, the six skin tones on `point`.
-const REPORT_FACING: &[(&str, u32, u32)] = &[
-    ("point/light", 640, 480),
-    ("point/dark", 640, 480),
-    ("point/red", 640, 480),
-    ("point/backlit", 640, 480),
-    ("point/cool", 640, 480),
-    ("point/awb", 640, 480),
-    ("point/mjpeg", 1280, 720),
-    ("point/dim-h264", 640, 480),
-    ("wave/light", 640, 480),
-    ("wave/dark", 640, 480),
-    ("wave/red", 640, 480),
-    ("wave/backlit", 640, 480),
-    ("wave/cool", 640, 480),
-    ("wave/awb", 640, 480),
-    ("wave/mjpeg", 1280, 720),
-    ("wave/dim-h264", 640, 480),
-    ("point/tone1", 640, 480),
-    ("point/tone2", 640, 480),
-    ("point/tone3", 640, 480),
-    ("point/tone4", 640, 480),
-    ("point/tone5", 640, 480),
-    ("point/tone6", 640, 480),
-];
+const REPORT_FACING: &str = "point/light point/dark point/red point/backlit point/cool point/awb \
+    point/mjpeg point/dim-h264 wave/light wave/dark wave/red wave/backlit wave/cool wave/awb \
+    wave/mjpeg wave/dim-h264 point/tone1 point/tone2 point/tone3 point/tone4 point/tone5 \
+    point/tone6";
 
 /// The tune side's two-marker facing scenes, 640×480: the gesture
 /// families with facing looks, `pointing` its own.
-const TUNE_FACING_HAND: &[&str] = &[
-    "click/light",
-    "click/red",
-    "drag/dark",
-    "scroll/backlit",
-    "near/red",
-    "occlusion/light",
-    "pointing/awb",
-    "pointing/dim-h264",
-];
+const TUNE_FACING_HAND: &str = "click/light click/red drag/dark scroll/backlit near/red \
+    occlusion/light pointing/awb pointing/dim-h264";
 
 /// The report side's two-marker facing scenes, 640×480: `lookalike` (a
 /// blue mug on a shelf) its own.
-const REPORT_FACING_HAND: &[&str] = &[
-    "click/light",
-    "click/red",
-    "drag/red",
-    "scroll/dark",
-    "near/light",
-    "occlusion/red",
-    "click/dim-h264",
-    "lookalike/cool",
-];
+const REPORT_FACING_HAND: &str = "click/light click/red drag/red scroll/dark near/light \
+    occlusion/red click/dim-h264 lookalike/cool";
+
+/// The frame size of a facing case: 1280×720 for `mjpeg`, else 640×480.
+fn facing_size(scene: &str) -> (u32, u32) {
+    if scene.ends_with("/mjpeg") {
+        (1280, 720)
+    } else {
+        (640, 480)
+    }
+}
 
 /// A side of the held-out evaluation: which scenes a tracker may be tuned
 /// on, and which its reported numbers come from.
@@ -325,36 +278,20 @@ impl Split {
 
     /// Its facing scenes, each at its size (none on the seen side).
     pub fn facing_cases(self) -> Vec<SplitCase> {
-        let cases = match self {
+        listed_cases(match self {
             Split::Tune => TUNE_FACING,
             Split::Report => REPORT_FACING,
-            Split::Seen => &[],
-        };
-        cases
-            .iter()
-            .map(|&(scene, width, height)| SplitCase {
-                scene,
-                width,
-                height,
-            })
-            .collect()
+            Split::Seen => "",
+        })
     }
 
     /// Its two-marker facing scenes at 640×480 (none on the seen side).
     pub fn facing_hand_cases(self) -> Vec<SplitCase> {
-        let names = match self {
+        listed_cases(match self {
             Split::Tune => TUNE_FACING_HAND,
             Split::Report => REPORT_FACING_HAND,
-            Split::Seen => &[],
-        };
-        names
-            .iter()
-            .map(|&scene| SplitCase {
-                scene,
-                width: 640,
-                height: 480,
-            })
-            .collect()
+            Split::Seen => "",
+        })
     }
 
     /// Every two-marker scene at every size of [`SPLIT_SIZES`], scene by
@@ -375,6 +312,20 @@ impl Split {
     pub fn cases(self) -> Vec<SplitCase> {
         cases_of(self.scene_names())
     }
+}
+
+/// The cases of a list of scenes, each at its [`facing_size`].
+fn listed_cases(list: &'static str) -> Vec<SplitCase> {
+    list.split_whitespace()
+        .map(|scene| {
+            let (width, height) = facing_size(scene);
+            SplitCase {
+                scene,
+                width,
+                height,
+            }
+        })
+        .collect()
 }
 
 /// Each of `names` at each size of [`SPLIT_SIZES`].

@@ -266,11 +266,8 @@ fn synth_writes_a_facing_clip_named_alone_with_its_codec() {
         let out = finger_mouse(&[
             "synth", name, "--seed", "201", "--size", "320x240", "--out", &file, "--truth", &truth,
         ]);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{err}");
         let clip = std::fs::read(&file).expect("clip written");
         let header =
             String::from_utf8_lossy(&clip[..clip.iter().position(|&b| b == b'\n').unwrap()])
@@ -303,11 +300,8 @@ fn synth_writes_a_facing_clip_named_alone_with_its_codec() {
         "--truth",
         &truth,
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
     let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth).unwrap()).unwrap();
     assert!(truth["thumb"].is_array() && truth["pressed"].is_array());
 }

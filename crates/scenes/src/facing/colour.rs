@@ -55,6 +55,20 @@ pub(crate) fn linear_to_srgb(v: f32) -> f32 {
     }
 }
 
+/// A colour written `0xRRGGBB` (8-bit sRGB) as its levels (0–255, floats).
+pub(crate) const fn levels(hex: u32) -> [f32; 3] {
+    [
+        ((hex >> 16) & 0xFF) as f32,
+        ((hex >> 8) & 0xFF) as f32,
+        (hex & 0xFF) as f32,
+    ]
+}
+
+/// A colour written `0xRRGGBB` (8-bit sRGB) in linear light.
+pub(crate) fn linear_hex(hex: u32) -> [f32; 3] {
+    linear_from_srgb8(levels(hex))
+}
+
 /// An 8-bit sRGB colour (levels 0–255, as floats) in linear light.
 pub(crate) fn linear_from_srgb8(rgb: [f32; 3]) -> [f32; 3] {
     rgb.map(|c| srgb_to_linear(c / 255.0))

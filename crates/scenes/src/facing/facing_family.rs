@@ -3,7 +3,7 @@
 //! are).
 
 use super::person::Person;
-use crate::family::frames_for;
+use crate::family::{by_name, frames_for};
 use crate::path::Path;
 use crate::random::rng;
 use glam::Vec2;
@@ -39,11 +39,6 @@ use std::f32::consts::TAU;
 ///   clothes, now and then a rest beside the lips.
 pub const FACING_FAMILY_NAMES: &[&str] = &["reach", "trace", "point", "wave"];
 
-/// Frames a path lasts at least.
-const MIN_FRAMES: f32 = 240.0;
-/// The distance of the stage from the frame's borders, design px.
-const MARGIN: f32 = 22.0;
-
 /// A facing path family.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum FacingFamily {
@@ -52,6 +47,11 @@ pub(crate) enum FacingFamily {
     Point,
     Wave,
 }
+
+/// Frames a path lasts at least, and the stage's distance from the
+/// frame's borders (design px).
+const MIN_FRAMES: f32 = 240.0;
+const MARGIN: f32 = 22.0;
 
 /// Where a facing path may go and what it goes near, design px.
 #[derive(Debug, Clone, Copy)]
@@ -202,25 +202,16 @@ fn line(p: Path, to: Vec2, peak: f32) -> Path {
 impl FacingFamily {
     /// The family called `name` (one of [`FACING_FAMILY_NAMES`]).
     pub(crate) fn from_name(name: &str) -> Option<FacingFamily> {
-        match name {
-            "reach" => Some(FacingFamily::Reach),
-            "trace" => Some(FacingFamily::Trace),
-            "point" => Some(FacingFamily::Point),
-            "wave" => Some(FacingFamily::Wave),
-            _ => None,
-        }
+        use FacingFamily::*;
+        by_name(FACING_FAMILY_NAMES, &[Reach, Trace, Point, Wave], name)
     }
 
     /// The family's path for `seed` on `stage`, design px at 30 fps.
     pub(crate) fn path(self, seed: u64, stage: &FacingStage) -> Path {
         let mut r = rng(seed, 0x4641_4300 + self as u64);
-        let p = match self {
-            FacingFamily::Reach => reach(&mut r, stage),
-            FacingFamily::Trace => trace(&mut r, stage),
-            FacingFamily::Point => point(&mut r, stage),
-            FacingFamily::Wave => wave(&mut r, stage),
-        };
-        p.pause(r.random_range(5.0..10.0))
+        let draw: [fn(&mut Xoshiro256PlusPlus, &FacingStage) -> Path; 4] =
+            [reach, trace, point, wave];
+        draw[self as usize](&mut r, stage).pause(r.random_range(5.0..10.0))
     }
 }
 
@@ -228,13 +219,11 @@ fn reach(r: &mut Xoshiro256PlusPlus, st: &FacingStage) -> Path {
     let mut p = Path::new(st.reach_target(r).into()).pause(r.random_range(8.0..16.0));
     while p.duration() < MIN_FRAMES {
         let e = p.end_point();
-        let mut to = st.reach_target(r);
-        for _ in 0..20 {
-            if (to - e).length() >= 25.0 {
-                break;
-            }
-            to = st.reach_target(r);
-        }
+        // A target at least 25 px away (of 20 tries).
+        let to = (0..20)
+            .map(|_| st.reach_target(r))
+            .find(|t| (*t - e).length() >= 25.0)
+            .unwrap_or_else(|| st.reach_target(r));
         let peak = if r.random_bool(0.4) {
             fast(r)
         } else {

@@ -183,10 +183,12 @@ mod tests {
 
     #[test]
     fn names_round_trip_and_looks_are_valid() {
-        for name in FACING_LOOK_NAMES {
-            let look = FacingLook::from_name(name).unwrap();
-            assert!(look.config().check().is_ok(), "{name}");
-        }
+        let looks: Vec<FacingLook> = FACING_LOOK_NAMES
+            .iter()
+            .filter_map(|n| FacingLook::from_name(n))
+            .collect();
+        assert_eq!(looks.len(), FACING_LOOK_NAMES.len());
+        assert!(looks.iter().all(|l| l.config().check().is_ok()));
         for bad in ["tone0", "tone7", "tone11", "clean", "tone"] {
             assert_eq!(FacingLook::from_name(bad), None, "{bad}");
         }

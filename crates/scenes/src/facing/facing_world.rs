@@ -22,27 +22,28 @@ use std::sync::{Mutex, PoisonError};
 
 /// The hand on the facing stage: the finger points up at the tip from a
 /// fist held in front of the body, the forearm coming up from below the
-/// view. The hand anchors 150 design px below the lagging tip and 10–35
-/// to the side of the hand in use (the finger leans 4–13° towards the
-/// body's middle); the fist is 68 design px long and 68 wide (a fist of
-/// 8–9 cm beside a 1.6–2 cm finger).
+/// view.
+///
+/// | constant | value | why |
+/// |---|---:|---|
+/// | `SIDE` | 10–35 design px | the hand's anchor beside the lagging tip, towards the hand in use: the finger leans 4–13° to the body's middle |
+/// | `DROP` | 150 design px | the anchor below the tip: the forearm comes up from below the view |
+/// | `HALF_WIDTH` | 34 design px | a fist of 8–9 cm beside a 1.6–2 cm finger (68 wide, as long) |
+/// | `CUFF` | 12 design px | a sleeve's cuff beyond the fist's end |
+/// | `SHARE` | 0.5 | the seeds whose palm faces the camera; the seeds in long sleeves |
+/// | `SPEC` | 0.25 | the tape's specular stripe, linear light (the desk's +105 levels on the tape's red come to about this much light) |
+/// | `SHADE` | 0.95 | the hand's shade against the finger's |
 mod hand {
-    /// The anchor's side offset, design px.
     pub(super) const SIDE: (f32, f32) = (10.0, 35.0);
-    /// The anchor's drop below the tip, design px.
     pub(super) const DROP: f32 = 150.0;
-    /// The fist's half-width, design px.
     pub(super) const HALF_WIDTH: f32 = 34.0;
-    /// The share of seeds whose palm faces the camera.
-    pub(super) const PALM_SHARE: f64 = 0.5;
-    /// The share of seeds in long sleeves, and the cuff's distance beyond
-    /// the fist's end, design px.
-    pub(super) const SLEEVE_SHARE: f64 = 0.5;
     pub(super) const CUFF: f32 = 12.0;
-    /// The tape's specular stripe, linear light (the desk's +105 levels on
-    /// the tape's red come to about this much light).
+}
+
+/// The hand's paint (see [`hand`]).
+mod paint {
+    pub(super) const SHARE: f64 = 0.5;
     pub(super) const SPEC: f32 = 0.25;
-    /// The hand's shade against the finger's.
     pub(super) const SHADE: f32 = 0.95;
 }
 
@@ -325,8 +326,8 @@ impl FacingWorld {
 /// tape's red, no shadow; linear light.
 fn hand_paint(seed: u64, person: &Person, body: &Body, k: f32) -> HandPaint {
     let mut r = rng(seed, HAND_STREAM + 2);
-    let palm = r.random_bool(hand::PALM_SHARE);
-    let sleeve = r.random_bool(hand::SLEEVE_SHARE);
+    let palm = r.random_bool(paint::SHARE);
+    let sleeve = r.random_bool(paint::SHARE);
     let (skin, arm) = if palm {
         (person.palm, mix3(person.palm, person.back, 0.5))
     } else {
@@ -338,9 +339,9 @@ fn hand_paint(seed: u64, person: &Person, body: &Body, k: f32) -> HandPaint {
         finger: skin,
         hand: skin,
         arm,
-        hand_k: hand::SHADE,
+        hand_k: paint::SHADE,
         tape: linear_from_srgb8(TAPE),
-        spec: hand::SPEC,
+        spec: paint::SPEC,
         shadow: 0.0,
         sleeve: sleeve.then_some((along + hand::CUFF * k, cloth)),
     }

@@ -9,6 +9,8 @@
 //! chosen colours, so that tuning on one side's reds cannot learn the
 //! other's.
 
+use super::colour::levels;
+
 /// What a piece of clothing looks like: one colour, or two in a pattern.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cloth {
@@ -38,84 +40,32 @@ pub enum Palette {
     Report,
 }
 
-const fn solid(colour: [f32; 3]) -> Cloth {
-    Cloth {
-        colour,
-        pattern: Pattern::Solid,
-    }
-}
-
-/// The tune side's red-family clothes: red, maroon, pink, orange, a red
-/// and white check.
-const TUNE_RED_CLOTHES: &[Cloth] = &[
-    solid([184.0, 32.0, 42.0]),
-    solid([104.0, 26.0, 36.0]),
-    solid([226.0, 128.0, 158.0]),
-    solid([224.0, 108.0, 40.0]),
-    Cloth {
-        colour: [176.0, 30.0, 38.0],
-        pattern: Pattern::Check([226.0, 222.0, 214.0], 14.0),
-    },
+/// The clothes' solid colours, `0xRRGGBB`: the tune side's red family
+/// (red, maroon, pink, orange), the report side's (scarlet, the tape's red
+/// within a few levels; burgundy, hot pink, coral), the tune side's others
+/// (navy, mid grey, white, black, bottle green, denim), the report side's
+/// (royal blue, charcoal, cream, black, teal, olive).
+const SOLIDS: [u32; 20] = [
+    0xB8202A, 0x681A24, 0xE2809E, 0xE06C28, 0xC61E24, 0x76142E, 0xDC3C80, 0xE66250, 0x242E52,
+    0x808082, 0xE4E4E0, 0x1C1C1E, 0x30603E, 0x486084, 0x2E4898, 0x3C3C40, 0xE6DEC8, 0x141416,
+    0x1E6E74, 0x606038,
 ];
 
-/// The report side's red-family clothes: scarlet (the tape's red within a
-/// few levels), burgundy, hot pink, coral, red and navy stripes.
-const REPORT_RED_CLOTHES: &[Cloth] = &[
-    solid([198.0, 30.0, 36.0]),
-    solid([118.0, 20.0, 46.0]),
-    solid([220.0, 60.0, 128.0]),
-    solid([230.0, 98.0, 80.0]),
-    Cloth {
-        colour: [192.0, 34.0, 40.0],
-        pattern: Pattern::Stripes([38.0, 44.0, 82.0], 10.0),
-    },
+/// Each palette's patterned cloth, `(main, second, stripes or a check,
+/// design px a pair)`: a red and white check, red and navy stripes, navy
+/// and white stripes, a grey and white check.
+const PATTERNED: [(u32, u32, bool, f32); 4] = [
+    (0xB01E26, 0xE2DED6, false, 14.0),
+    (0xC02228, 0x262C52, true, 10.0),
+    (0x242E52, 0xE2E2DE, true, 9.0),
+    (0x707074, 0xE0E0DC, false, 12.0),
 ];
 
-/// The tune side's other clothes: navy, mid grey, white, black, bottle
-/// green, denim, navy and white stripes.
-const TUNE_CLOTHES: &[Cloth] = &[
-    solid([36.0, 46.0, 82.0]),
-    solid([128.0, 128.0, 130.0]),
-    solid([228.0, 228.0, 224.0]),
-    solid([28.0, 28.0, 30.0]),
-    solid([48.0, 96.0, 62.0]),
-    solid([72.0, 96.0, 132.0]),
-    Cloth {
-        colour: [36.0, 46.0, 82.0],
-        pattern: Pattern::Stripes([226.0, 226.0, 222.0], 9.0),
-    },
-];
-
-/// The report side's other clothes: royal blue, charcoal, cream, black,
-/// teal, olive, a grey and white check.
-const REPORT_CLOTHES: &[Cloth] = &[
-    solid([46.0, 72.0, 152.0]),
-    solid([60.0, 60.0, 64.0]),
-    solid([230.0, 222.0, 200.0]),
-    solid([20.0, 20.0, 22.0]),
-    solid([30.0, 110.0, 116.0]),
-    solid([96.0, 96.0, 56.0]),
-    Cloth {
-        colour: [112.0, 112.0, 116.0],
-        pattern: Pattern::Check([224.0, 224.0, 220.0], 12.0),
-    },
-];
-
-/// The tune side's lipsticks: cherry, brick, rose, berry.
-const TUNE_LIPSTICKS: &[[f32; 3]] = &[
-    [166.0, 26.0, 46.0],
-    [146.0, 46.0, 40.0],
-    [196.0, 80.0, 106.0],
-    [130.0, 30.0, 72.0],
-];
-
-/// The report side's lipsticks: scarlet (the tape's red within a few
-/// levels), crimson, fuchsia, coral.
-const REPORT_LIPSTICKS: &[[f32; 3]] = &[
-    [196.0, 30.0, 36.0],
-    [160.0, 20.0, 52.0],
-    [200.0, 46.0, 122.0],
-    [210.0, 86.0, 76.0],
+/// The lipsticks, `0xRRGGBB`: the tune side's (cherry, brick, rose,
+/// berry), the report side's (scarlet, the tape's red within a few levels;
+/// crimson, fuchsia, coral).
+const LIPSTICKS: [u32; 8] = [
+    0xA61A2E, 0x922E28, 0xC4506A, 0x821E48, 0xC41E24, 0xA01434, 0xC82E7A, 0xD2564C,
 ];
 
 impl Palette {
@@ -133,22 +83,41 @@ impl Palette {
     /// split's tune seeds lie below it, its report seeds above).
     pub const REPORT_FROM: u64 = 101;
 
-    /// The clothes to choose from: the red family's, or the others.
-    pub fn clothes(self, red: bool) -> &'static [Cloth] {
-        match (self, red) {
-            (Palette::Tune, true) => TUNE_RED_CLOTHES,
-            (Palette::Tune, false) => TUNE_CLOTHES,
-            (Palette::Report, true) => REPORT_RED_CLOTHES,
-            (Palette::Report, false) => REPORT_CLOTHES,
-        }
+    /// The clothes to choose from: the red family's, or the others; each
+    /// colour once in one colour, and the palette's patterned one.
+    pub fn clothes(self, red: bool) -> Vec<Cloth> {
+        let (range, k) = match (self, red) {
+            (Palette::Tune, true) => (0..4, 0),
+            (Palette::Report, true) => (4..8, 1),
+            (Palette::Tune, false) => (8..14, 2),
+            (Palette::Report, false) => (14..20, 3),
+        };
+        let (main, second, stripes, period) = PATTERNED[k];
+        let second = levels(second);
+        let pattern = if stripes {
+            Pattern::Stripes(second, period)
+        } else {
+            Pattern::Check(second, period)
+        };
+        let solid = |&c: &u32| Cloth {
+            colour: levels(c),
+            pattern: Pattern::Solid,
+        };
+        let mut all: Vec<Cloth> = SOLIDS[range].iter().map(solid).collect();
+        all.push(Cloth {
+            colour: levels(main),
+            pattern,
+        });
+        all
     }
 
-    /// The lipsticks to choose from.
-    pub fn lipsticks(self) -> &'static [[f32; 3]] {
-        match self {
-            Palette::Tune => TUNE_LIPSTICKS,
-            Palette::Report => REPORT_LIPSTICKS,
-        }
+    /// The lipsticks to choose from, 8-bit sRGB.
+    pub fn lipsticks(self) -> Vec<[f32; 3]> {
+        let half = match self {
+            Palette::Tune => &LIPSTICKS[..4],
+            Palette::Report => &LIPSTICKS[4..],
+        };
+        half.iter().map(|&c| levels(c)).collect()
     }
 }
 
@@ -164,6 +133,13 @@ mod tests {
         }
         let (t, r) = (Palette::Tune.lipsticks(), Palette::Report.lipsticks());
         assert!(t.iter().all(|c| !r.contains(c)));
+        assert_eq!(
+            (
+                Palette::Tune.clothes(true).len(),
+                Palette::Report.clothes(false).len()
+            ),
+            (5, 7)
+        );
         assert_eq!(Palette::of_seed(5), Palette::Tune);
         assert_eq!(Palette::of_seed(201), Palette::Report);
     }

@@ -2,7 +2,7 @@
 //! their shapes (design px about the face's centre), colours (linear
 //! light), and motion (head sway, breathing, talking).
 
-use super::colour::linear_from_srgb8;
+use super::colour::{linear_from_srgb8, linear_hex};
 use super::facing_setup::FacingSetup;
 use super::palette::{Cloth, Pattern};
 use super::shape::{Layers, coverage, ellipse, mix, rounded_box, scale, smoothstep};
@@ -73,45 +73,6 @@ mod motion {
     pub(super) const OPEN: f32 = 3.2;
 }
 
-/// The hair colours a seed chooses from, 8-bit sRGB: black, dark brown,
-/// brown, blonde, grey; and auburn, whose saturated orange-red is within
-/// the red tape's hue (15°), only where the look's clothes are of the red
-/// family ([`HAIR_RED`]).
-const HAIR: &[[f32; 3]] = &[
-    [26.0, 22.0, 20.0],
-    [52.0, 37.0, 28.0],
-    [92.0, 63.0, 42.0],
-    [186.0, 156.0, 106.0],
-    [152.0, 150.0, 146.0],
-];
-/// [`HAIR`] and auburn.
-const HAIR_RED: &[[f32; 3]] = &[
-    [26.0, 22.0, 20.0],
-    [52.0, 37.0, 28.0],
-    [92.0, 63.0, 42.0],
-    [186.0, 156.0, 106.0],
-    [152.0, 150.0, 146.0],
-    [122.0, 54.0, 30.0],
-];
-
-/// The iris colours, 8-bit sRGB: dark brown, brown, hazel, blue, green,
-/// grey.
-const IRIS: &[[f32; 3]] = &[
-    [48.0, 32.0, 24.0],
-    [88.0, 58.0, 38.0],
-    [112.0, 90.0, 50.0],
-    [78.0, 108.0, 140.0],
-    [80.0, 110.0, 78.0],
-    [110.0, 116.0, 120.0],
-];
-
-/// The white of the eye, the mouth's inside, the teeth, and the lashes,
-/// 8-bit sRGB.
-const SCLERA: [f32; 3] = [222.0, 214.0, 204.0];
-const MOUTH: [f32; 3] = [62.0, 26.0, 28.0];
-const TEETH: [f32; 3] = [214.0, 206.0, 190.0];
-const LASH: [f32; 3] = [34.0, 26.0, 22.0];
-
 /// A hair style.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Hair {
@@ -136,17 +97,34 @@ pub(crate) enum Neckline {
     Collar,
 }
 
+/// The hair colours a seed chooses from, `0xRRGGBB`: black, dark brown,
+/// brown, blonde, grey; and last auburn, whose saturated orange-red is
+/// within the red tape's hue (15°), only where the look's clothes are of
+/// the red family.
+const HAIR: [u32; 6] = [0x1A1614, 0x34251C, 0x5C3F2A, 0xBA9C6A, 0x989692, 0x7A361E];
+
+/// The iris colours, `0xRRGGBB`: dark brown, brown, hazel, blue, green,
+/// grey.
+const IRIS: [u32; 6] = [0x302018, 0x583A26, 0x705A32, 0x4E6C8C, 0x506E4E, 0x6E7478];
+
+/// The white of the eye, the mouth's inside, the teeth, and the lashes,
+/// `0xRRGGBB`.
+const SCLERA: u32 = 0xDED6CC;
+const MOUTH: u32 = 0x3E1A1C;
+const TEETH: u32 = 0xD6CEBE;
+const LASH: u32 = 0x221A16;
+
 /// A person facing the camera, drawn from a seed: every size in design px,
 /// every colour in linear light (reflectance under D65).
 #[derive(Debug, Clone)]
 pub(crate) struct Person {
+    face: [f32; 3],
+    lips: [f32; 3],
     /// The face's centre at rest, design px in the frame.
     pub(crate) centre: Vec2,
     /// The face's half-width and half-height.
     pub(crate) a: f32,
     pub(crate) b: f32,
-    face: [f32; 3],
-    lips: [f32; 3],
     /// The natural lips' colour (the cheeks' and ears' flush).
     flush: [f32; 3],
     /// Whether the lips wear a lipstick (glossier).
@@ -261,10 +239,10 @@ impl Person {
         let palette = setup
             .palette
             .unwrap_or(super::palette::Palette::of_seed(seed));
-        let cloth = pick(&mut c, palette.clothes(setup.red_clothes));
-        let lipstick = pick(&mut c, palette.lipsticks());
-        let hair = pick(&mut c, if setup.red_clothes { HAIR_RED } else { HAIR });
-        let iris = pick(&mut c, IRIS);
+        let cloth = pick(&mut c, &palette.clothes(setup.red_clothes));
+        let lipstick = pick(&mut c, &palette.lipsticks());
+        let hair = pick(&mut c, if setup.red_clothes { &HAIR } else { &HAIR[..5] });
+        let iris = pick(&mut c, &IRIS);
         let lips = if setup.lipstick {
             linear_from_srgb8(lipstick)
         } else {
@@ -284,9 +262,9 @@ impl Person {
             lipstick: setup.lipstick,
             palm: SkinTone::linear(tone.palm),
             back: SkinTone::linear(tone.back),
-            hair: linear_from_srgb8(hair),
+            hair: linear_hex(hair),
             hair_style,
-            iris: linear_from_srgb8(iris),
+            iris: linear_hex(iris),
             gaze,
             lips_half_width,
             lip_heights,
@@ -630,7 +608,7 @@ impl Person {
             cov(white),
             || {
                 let lid = smoothstep(-half.y, 0.2 * half.y, local.y);
-                scale(linear_from_srgb8(SCLERA), 0.55 + 0.3 * lid)
+                scale(linear_hex(SCLERA), 0.55 + 0.3 * lid)
             },
             Label::Eyes,
         );
@@ -653,7 +631,7 @@ impl Person {
         // The upper lid's edge and lashes: a band along the top of the eye.
         let rim = ellipse(q, c - Vec2::new(0.0, 0.2), pointed + Vec2::new(0.6, 0.9));
         let lashes = rim.max(-white - 0.05).max(local.y + 0.15 * half.y);
-        s.layer(cov(lashes), || linear_from_srgb8(LASH), Label::Eyes);
+        s.layer(cov(lashes), || linear_hex(LASH), Label::Eyes);
     }
 
     /// An eyebrow on `side` (±1): an arc over the eye, thinning at its
@@ -704,7 +682,7 @@ impl Person {
                 let teeth = open > 1.0
                     && q.y < upper_end + 0.45 * (lower_start - upper_end)
                     && x.abs() < 0.7;
-                linear_from_srgb8(if teeth { TEETH } else { MOUTH })
+                linear_hex(if teeth { TEETH } else { MOUTH })
             },
             Label::Lips,
         );

@@ -3,7 +3,7 @@
 //! shelf of books or a picture; and the look-alike object, a mug of a
 //! tape's colour.
 
-use super::colour::linear_from_srgb8;
+use super::colour::{linear_from_srgb8, linear_hex};
 use super::light::Light;
 use super::shape::{Layers, coverage, ellipse, mix, rounded_box, scale, smoothstep};
 use crate::label::Label;
@@ -12,45 +12,31 @@ use glam::{Mat3, Vec2, Vec3};
 use rand::RngExt;
 use rand::rngs::Xoshiro256PlusPlus;
 
-/// The wall paints a seed chooses from, 8-bit sRGB: off-white, beige,
+/// The wall paints a seed chooses from, `0xRRGGBB`: off-white, beige,
 /// light grey, pale blue, pale green, warm yellow.
-const WALLS: &[[f32; 3]] = &[
-    [232.0, 228.0, 220.0],
-    [222.0, 210.0, 190.0],
-    [205.0, 205.0, 205.0],
-    [198.0, 212.0, 224.0],
-    [204.0, 216.0, 196.0],
-    [230.0, 214.0, 172.0],
-];
+const WALLS: [u32; 6] = [0xE8E4DC, 0xDED2BE, 0xCDCDCD, 0xC6D4E0, 0xCCD8C4, 0xE6D6AC];
 
-/// Book spines, 8-bit sRGB: muted blue, green, beige, brown, grey, mustard,
+/// Book spines, `0xRRGGBB`: muted blue, green, beige, brown, grey, mustard,
 /// off-white (no reds: the look-alike is the mug's job).
-const BOOKS: &[[f32; 3]] = &[
-    [40.0, 50.0, 92.0],
-    [40.0, 72.0, 52.0],
-    [200.0, 184.0, 150.0],
-    [110.0, 70.0, 46.0],
-    [120.0, 120.0, 126.0],
-    [180.0, 150.0, 62.0],
-    [220.0, 214.0, 200.0],
+const BOOKS: [u32; 7] = [
+    0x28325C, 0x284834, 0xC8B896, 0x6E462E, 0x78787E, 0xB4963E, 0xDCD6C8,
 ];
 
-/// Doors: white paint or wood, 8-bit sRGB.
-const DOORS: &[[f32; 3]] = &[[226.0, 224.0, 218.0], [132.0, 90.0, 58.0]];
+/// Doors: white paint or wood; a picture's two colours (a sky, a ground),
+/// `0xRRGGBB`.
+const DOORS: [u32; 2] = [0xE2E0DA, 0x845A3A];
+const PICTURE_SKY: [u32; 3] = [0x6E8296, 0x96A078, 0xBEAA82];
+const PICTURE_GROUND: [u32; 3] = [0xDCC8A0, 0xC8D2DC, 0x5A6450];
 /// The shelf's wood, the window's frame, the picture's frame, the door's
-/// handle, 8-bit sRGB.
-const SHELF: [f32; 3] = [112.0, 80.0, 52.0];
-const FRAME: [f32; 3] = [230.0, 230.0, 226.0];
-const PICTURE_FRAME: [f32; 3] = [62.0, 52.0, 42.0];
-const HANDLE: [f32; 3] = [160.0, 160.0, 166.0];
+/// handle, `0xRRGGBB`.
+const SHELF: u32 = 0x705034;
+const FRAME: u32 = 0xE6E6E2;
+const PICTURE_FRAME: u32 = 0x3E342A;
+const HANDLE: u32 = 0xA0A0A6;
 /// A window's view by day (sky at the top, at the horizon, trees) and its
-/// glass by night, 8-bit sRGB.
-const SKY: [[f32; 3]; 3] = [
-    [168.0, 198.0, 236.0],
-    [226.0, 232.0, 240.0],
-    [80.0, 112.0, 72.0],
-];
-const NIGHT_GLASS: [f32; 3] = [28.0, 32.0, 44.0];
+/// glass by night, `0xRRGGBB`.
+const SKY: [u32; 3] = [0xA8C6EC, 0xE2E8F0, 0x507048];
+const NIGHT_GLASS: u32 = 0x1C202C;
 /// The daylight outside a window, K.
 const OUTSIDE_KELVIN: f32 = 6500.0;
 
@@ -108,7 +94,7 @@ impl Room {
         outside: impl Fn(f32) -> Mat3,
     ) -> Room {
         let mut r = rng(seed, 0x524F_4F4D);
-        let wall = linear_from_srgb8(pick(&mut r, WALLS));
+        let wall = linear_hex(pick(&mut r, &WALLS));
         let corner = r.random_bool(0.3).then(|| {
             let right = r.random_bool(0.5);
             let x = r.random_range(0.06..0.2f32) * frame.x;
@@ -146,11 +132,7 @@ impl Room {
                     door_used = true;
                     let w = width.min(r.random_range(70.0..86.0));
                     let (lo, hi) = at(w, r.random_range(10.0..24.0), frame.y + 5.0);
-                    (
-                        Feature::Door(linear_from_srgb8(pick(&mut r, DOORS))),
-                        lo,
-                        hi,
-                    )
+                    (Feature::Door(linear_hex(pick(&mut r, &DOORS))), lo, hi)
                 }
                 1 | 0 => {
                     let w = width.min(r.random_range(90.0..140.0));
@@ -165,7 +147,7 @@ impl Room {
                             continue;
                         }
                         let h = r.random_range(18.0..30.0f32);
-                        let c = linear_from_srgb8(pick(&mut r, BOOKS));
+                        let c = linear_hex(pick(&mut r, &BOOKS));
                         books.push((x, bw, h, c));
                         x += bw + r.random_range(0.0..1.5f32);
                     }
@@ -175,22 +157,8 @@ impl Room {
                     let w = width.min(r.random_range(44.0..70.0));
                     let top = r.random_range(26.0..60.0);
                     let (lo, hi) = at(w, top, top + w * r.random_range(0.65..0.9f32));
-                    let a = linear_from_srgb8(pick(
-                        &mut r,
-                        &[
-                            [110.0, 130.0, 150.0],
-                            [150.0, 160.0, 120.0],
-                            [190.0, 170.0, 130.0],
-                        ],
-                    ));
-                    let b = linear_from_srgb8(pick(
-                        &mut r,
-                        &[
-                            [220.0, 200.0, 160.0],
-                            [200.0, 210.0, 220.0],
-                            [90.0, 100.0, 80.0],
-                        ],
-                    ));
+                    let a = linear_hex(pick(&mut r, &PICTURE_SKY));
+                    let b = linear_hex(pick(&mut r, &PICTURE_GROUND));
                     (Feature::Picture(a, b), lo, hi)
                 }
                 _ => (Feature::Plain, Vec2::ZERO, Vec2::ZERO),
@@ -285,7 +253,7 @@ impl Room {
         let c = 0.5 * (lo + hi);
         let h = 0.5 * (hi - lo);
         let outer = rounded_box(p, c, h, 1.0);
-        s.layer(cov(outer), || linear_from_srgb8(FRAME), Label::Window);
+        s.layer(cov(outer), || linear_hex(FRAME), Label::Window);
         let glass = rounded_box(p, c, h - Vec2::splat(4.0), 0.0);
         let bars = (p.x - c.x)
             .abs()
@@ -297,19 +265,19 @@ impl Room {
             || {
                 if self.window_light <= 0.0 {
                     let t = (p.y - lo.y) / (hi.y - lo.y);
-                    return scale(linear_from_srgb8(NIGHT_GLASS), 0.9 + 0.2 * t);
+                    return scale(linear_hex(NIGHT_GLASS), 0.9 + 0.2 * t);
                 }
                 let t = ((p.y - lo.y) / (hi.y - lo.y)).clamp(0.0, 1.0);
                 let sky = mix(
-                    linear_from_srgb8(SKY[0]),
-                    linear_from_srgb8(SKY[1]),
+                    linear_hex(SKY[0]),
+                    linear_hex(SKY[1]),
                     smoothstep(0.0, 0.7, t),
                 );
                 let trees =
                     0.72 + 0.06 * libm::sinf(p.x * 0.19) + 0.04 * libm::sinf(p.x * 0.47 + 1.0);
                 let view = mix(
                     sky,
-                    linear_from_srgb8(SKY[2]),
+                    linear_hex(SKY[2]),
                     smoothstep(trees - 0.02, trees + 0.02, t),
                 );
                 let lit = (self.outside * Vec3::from_array(view)).to_array();
@@ -343,11 +311,7 @@ impl Room {
                 Feature::Window => self.window(p, (lo, hi), k, s),
                 Feature::Door(paint) => {
                     let casing = rounded_box(p, c, h + Vec2::new(3.0, 0.0), 0.0);
-                    s.layer(
-                        cov(casing),
-                        || scale(linear_from_srgb8(FRAME), 0.92),
-                        Label::Room,
-                    );
+                    s.layer(cov(casing), || scale(linear_hex(FRAME), 0.92), Label::Room);
                     let leaf = rounded_box(p, c, h - Vec2::new(1.0, 0.0), 0.0);
                     s.layer(
                         cov(leaf),
@@ -376,7 +340,7 @@ impl Room {
                         lo.x + 8.0
                     };
                     let handle = (p - Vec2::new(hx, lo.y + 0.52 * (hi.y - lo.y))).length() - 2.6;
-                    s.layer(cov(handle), || linear_from_srgb8(HANDLE), Label::Room);
+                    s.layer(cov(handle), || linear_hex(HANDLE), Label::Room);
                 }
                 Feature::Shelf(y, books) => {
                     for &(bx, bw, bh, colour) in books {
@@ -404,7 +368,7 @@ impl Room {
                         );
                     }
                     let plank = rounded_box(p, Vec2::new(c.x, y + 2.0), Vec2::new(h.x, 2.0), 0.5);
-                    s.layer(cov(plank), || linear_from_srgb8(SHELF), Label::Room);
+                    s.layer(cov(plank), || linear_hex(SHELF), Label::Room);
                     let under =
                         rounded_box(p, Vec2::new(c.x, y + 6.0), Vec2::new(h.x - 1.0, 2.0), 2.0);
                     s.layer(
@@ -415,7 +379,7 @@ impl Room {
                 }
                 Feature::Picture(a, b) => {
                     let frame = rounded_box(p, c, h, 0.0);
-                    s.layer(cov(frame), || linear_from_srgb8(PICTURE_FRAME), Label::Room);
+                    s.layer(cov(frame), || linear_hex(PICTURE_FRAME), Label::Room);
                     let inner = rounded_box(p, c, h - Vec2::splat(3.0), 0.0);
                     s.layer(
                         cov(inner),

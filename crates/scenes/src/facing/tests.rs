@@ -12,12 +12,10 @@ use glam::Vec2;
 
 #[test]
 fn facing_scene_names_are_every_family_with_every_look() {
-    let mut want = Vec::new();
-    for f in FACING_FAMILY_NAMES {
-        for l in FACING_LOOK_NAMES {
-            want.push(format!("{f}/{l}"));
-        }
-    }
+    let want: Vec<String> = FACING_FAMILY_NAMES
+        .iter()
+        .flat_map(|f| FACING_LOOK_NAMES.iter().map(move |l| format!("{f}/{l}")))
+        .collect();
     assert_eq!(FACING_SCENE_NAMES, want);
     for name in FACING_SCENE_NAMES {
         assert!(facing_scene(name).is_some(), "{name}");
@@ -242,16 +240,21 @@ fn lips_and_eyes_move_and_the_head_sways() {
     assert!(s.facing_world().unwrap().talks());
 }
 
+/// The least and the largest exposure gain over a facing scene's frames.
+fn gain_span(s: &Scene) -> (f32, f32) {
+    let cam = s.facing_world().unwrap().camera();
+    (0..s.len())
+        .map(|i| cam.gain(i))
+        .fold((f32::MAX, f32::MIN), |(a, b), g| (a.min(g), b.max(g)))
+}
+
 #[test]
 fn the_camera_adapts_over_time() {
     // `awb`: opened unadapted, the light drifting: exposure and balance
     // change by tens of percent.
     let s = Scene::named_with_size("point/awb", 207, 320, 240).unwrap();
     let cam = s.facing_world().unwrap().camera();
-    let gains: Vec<f32> = (0..s.len()).map(|i| cam.gain(i)).collect();
-    let (lo, hi) = gains
-        .iter()
-        .fold((f32::MAX, f32::MIN), |(a, b), &g| (a.min(g), b.max(g)));
+    let (lo, hi) = gain_span(&s);
     assert!(hi / lo > 1.4, "{lo} {hi}");
     let z: Vec<f32> = (0..s.len()).map(|i| cam.balance(i).z).collect();
     assert!(
@@ -262,11 +265,7 @@ fn the_camera_adapts_over_time() {
     );
     // A settled camera still follows the hand a little.
     let s = Scene::named_with_size("point/light", 207, 320, 240).unwrap();
-    let cam = s.facing_world().unwrap().camera();
-    let gains: Vec<f32> = (0..s.len()).map(|i| cam.gain(i)).collect();
-    let (lo, hi) = gains
-        .iter()
-        .fold((f32::MAX, f32::MIN), |(a, b), &g| (a.min(g), b.max(g)));
+    let (lo, hi) = gain_span(&s);
     assert!(hi / lo > 1.005 && hi / lo < 1.5, "{lo} {hi}");
     // Frames show it: the first frames of `awb` differ in brightness from
     // the later ones.

@@ -15,6 +15,7 @@
 //!
 //! [`Split::facing_cases`]: finger_mouse_scenes::Split::facing_cases
 
+use super::hand::unseen;
 use super::{OFF_PX, RECOVERED_PX, RecoveryEvents, Run, Summary, summarize};
 use finger_mouse::error::Error;
 use finger_mouse::frame::Frame;
@@ -100,16 +101,7 @@ impl StartRun {
         pending: &mut Option<u32>,
         losses: &mut Losses,
     ) {
-        let est = e.copied().unwrap_or(Estimate {
-            x: f32::NAN,
-            y: f32::NAN,
-            vx: 0.0,
-            vy: 0.0,
-            confidence: 0.0,
-            n_eff: 0.0,
-            lost: true,
-            reacquired: false,
-        });
+        let est = e.copied().unwrap_or(unseen((f32::NAN, f32::NAN)));
         let Some((tx, ty)) = truth else {
             self.run
                 .record(&est, truth, scene.distractor_box(), event, pending);
@@ -192,10 +184,9 @@ pub fn run_facing_scene(
     let mut losses = [Losses::default(); 2];
     let mut events = RecoveryEvents::new(scene.truth(0));
     for i in 1..scene.len() {
+        let (truth, event) = (scene.truth(i), events.next(scene.truth(i)));
         scene.render_mut(i, &mut rgba)?;
         let frame = Frame::new(&rgba, w, h)?;
-        let truth = scene.truth(i);
-        let event = events.next(truth);
         let t0 = Instant::now();
         let e = boxed.track(&frame)?;
         runs[0].run.seconds += t0.elapsed().as_secs_f64();

@@ -109,8 +109,8 @@ pub fn run_hand_scene(
     Ok(run)
 }
 
-/// The "estimate" of a thumb not found yet: lost, at `at`.
-fn unseen(at: (f32, f32)) -> Estimate {
+/// The "estimate" of a tip not found yet: lost, at `at`.
+pub(super) fn unseen(at: (f32, f32)) -> Estimate {
     Estimate {
         x: at.0,
         y: at.1,

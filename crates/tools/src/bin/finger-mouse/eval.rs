@@ -323,21 +323,19 @@ fn run_split(
 /// side's first `seeds` seeds; and the mean over each start's rows.
 fn run_facing_split(out: &mut impl Write, split: Split, seeds: u64) -> Result<(), CliError> {
     let seeds: Vec<u64> = split.seeds().take(seeds as usize).collect();
-    let (first, last) = (seeds[0], seeds[seeds.len() - 1]);
+    let range = format!("{}–{}", seeds[0], seeds[seeds.len() - 1]);
     writeln!(
         out,
-        "Facing scenes, {} side: the default tracker, pooled over seeds {first}–{last}; started \
+        "Facing scenes, {} side: the default tracker, pooled over seeds {range}; started \
          from the marker finder (the page's init=auto: the first frame it finds a marker in) \
          and from the truth box. Off: more than 10 px from the truth; lost: reported lost \
          while the tape is in view; recovery: frames from a loss (off or lost) to within \
          5 px, mean / worst, and the losses never recovered.\n",
         split.name()
     )?;
-    writeln!(
-        out,
-        "| scene | size | start | mean px | % > 10 px | % lost | recovery after a loss | off frames on | finder in frame 0 |"
-    )?;
-    writeln!(out, "|---|---|---|---:|---:|---:|---|---|---|")?;
+    let head = "| scene | size | start | mean px | % > 10 px | % lost | recovery after a loss \
+                | off frames on | finder in frame 0 |";
+    writeln!(out, "{head}\n|---|---|---|---:|---:|---:|---|---|---|")?;
     let start_time = Instant::now();
     let mut sums = [(0.0f32, 0.0f32, 0.0f32); 2];
     let cases = split.facing_cases();
