@@ -46,7 +46,12 @@
 //! the path each from a stream of its own, so that a look that changes one
 //! choice, such as `tone1` … `tone6` the skin, keeps the others), and every
 //! transcendental function is `libm`'s. H.264 is OpenH264's C++ and runs
-//! natively only; its output is the same for the same frames in order.
+//! natively only: a build gives the same clip on every run, in any order
+//! of frames asked for, but two builds of the same source have been seen
+//! to code a clip differently from some frame on (`wave/dim-h264`, seed
+//! 205, from frame 34: a rate-control decision, the C++ code's own
+//! floating point being outside this crate's control); the truth does not
+//! change.
 
 mod camera;
 mod colour;
