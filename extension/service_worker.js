@@ -168,9 +168,25 @@ async function target(tabId) {
   if (tabId !== status.tabId) leaveTab(status.tabId);
   set({ tabId, reachable: false, viewport: null });
   toOffscreen({ type: 'fm-target', reachable: false });
-  if (tabId === null) return;
-  const viewport = await chrome.tabs.sendMessage(tabId, { type: 'fm-hello' }).catch(() => null);
-  if (viewport && status.tabId === tabId) reached(tabId, viewport);
+  if (tabId !== null) await hello(tabId);
+}
+
+/**
+ * Asks tab `tabId`'s content script for its viewport: reached when it
+ * answers; when none does (the document went away), unreachable until the
+ * next document's content script says fm-ready.
+ */
+async function hello(tabId) {
+  const viewport = await chrome.tabs.sendMessage(tabId, { type: 'fm-hello' }, { frameId: 0 }).catch(() => null);
+  if (status.tabId !== tabId) return;
+  if (viewport) reached(tabId, viewport);
+  else unreachable();
+}
+
+function unreachable() {
+  if (!status.reachable) return;
+  set({ reachable: false });
+  toOffscreen({ type: 'fm-target', reachable: false });
 }
 
 function reached(tabId, { width, height }) {
@@ -200,10 +216,7 @@ function onFrame({ state, tracker, sentAt }) {
   if (!status.reachable || tabId === null) return;
   chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: dwellOn } }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
-    if (status.tabId === tabId && status.reachable) {
-      set({ reachable: false });
-      toOffscreen({ type: 'fm-target', reachable: false });
-    }
+    if (status.tabId === tabId) unreachable();
   });
 }
 
@@ -269,11 +282,13 @@ chrome.windows.onFocusChanged.addListener((windowId) => {
   if (running() && windowId !== chrome.windows.WINDOW_ID_NONE) followActiveTab();
 });
 chrome.tabs.onUpdated.addListener((tabId, info) => {
-  // A navigation: the old page's script is gone; the new one says fm-ready.
-  if (tabId === status.tabId && info.status === 'loading' && status.reachable) {
-    set({ reachable: false });
-    toOffscreen({ type: 'fm-target', reachable: false });
-  }
+  // The pointer's tab loads or has loaded: a navigation to a new document
+  // (whose content script says fm-ready when it runs), or one within the
+  // same document (history.pushState, replaceState, a hash change), for
+  // which Chromium sends the same 'loading' and 'complete' and the content
+  // script stays. Either way it is asked again. (Updates without a status,
+  // such as a title changing, do not move the page.)
+  if (running() && tabId === status.tabId && info.status) hello(tabId);
 });
 chrome.tabs.onRemoved.addListener((tabId) => {
   if (tabId === status.tabId) set({ tabId: null, reachable: false });

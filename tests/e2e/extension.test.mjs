@@ -10,7 +10,8 @@
 //      button; on a page that imports the package's isFingerMouseEvent, the
 //      click window's other actions (double click chosen with the keyboard,
 //      right click, a drag of a range slider) with their exact events, each
-//      of which the page's own script tells from a real one
+//      of which the page's own script tells from a real one; the pointer
+//      stays through pushState, a hash change and replaceState
 //   3. a second tab, brought to the front, takes the pointer over: only it
 //      gets frames, the first tab's cursor is hidden; a navigation in it
 //      keeps the pointer; a browser page (chrome://version) pauses it
@@ -219,6 +220,28 @@ test('on a page of its own, the cursor follows the frames and a dwell clicks the
     assert.deepEqual(upTo, ['click']);
   }
   assert.match(await popup.locator('#state').textContent(), /^On: (following the fingertip|looking|the marker)/);
+});
+
+test('the pointer stays through history.pushState, a hash change and history.replaceState: frames keep coming, a dwell still clicks', async () => {
+  // Chromium sends tabs.onUpdated 'loading' for each of these, though the
+  // document and its content script stay (issue 28, finding 1).
+  const a = pages.first;
+  const navigations = {
+    pushState: () => history.pushState({}, '', '/first/pushed'),
+    hash: () => {
+      location.hash = '#section';
+    },
+    replaceState: () => history.replaceState({}, '', '/first/replaced'),
+  };
+  for (const [name, navigate] of Object.entries(navigations)) {
+    const from = (await cursor(a)).frames;
+    await a.evaluate(navigate);
+    await until(`frames after ${name}`, async () => (await cursor(a)).frames >= from + 30);
+  }
+  assert.equal(new URL(a.url()).pathname, '/first/replaced');
+  const clicks = await a.evaluate(() => window.__clicks.length);
+  await until('a dwell click after them', () => a.evaluate((n) => window.__clicks.length > n, clicks), 20000);
+  assert.equal((await status()).reachable, true);
 });
 
 const actions = () => sw.evaluate(() => ({ ...globalThis.fingerMouse.actions }));
