@@ -1,9 +1,16 @@
-// The content script (every page, top frame, the isolated world; a classic
-// script, so the DOM work is loaded as a module: page_driver.js). It tells
-// the service worker its viewport, draws the cursor and the click window,
-// and hands each frame to the page driver, which decides what the pointer
-// does and has the page-world script (page_world.js) send the events of
-// the package's click model. It sees pointer states only, never the picture.
+// The content script (every page, top frame, the isolated world). A content
+// script is a classic script: the build (scripts/inline.mjs) puts the
+// modules imported below into its function at the @inline-imports line, so
+// that no file of the extension needs to be web-accessible. It sees pointer
+// states only, never the picture.
+//
+// It adds nothing to a page until the pointer comes to it. Then it draws
+// the cursor and the click window, and asks the service worker (fm-attach)
+// to inject the page-world script (page_world.js) into this page; the
+// answer is the random event type that script listens on, which the page
+// driver (page_driver.js) sends its commands to. When the pointer leaves the
+// page or stops (fm-leave), the page-world script detaches and the cursor's
+// host is removed: nothing of the extension stays in the page.
 //
 // The cursor and the click window live in a closed shadow root (the page's
 // styles and scripts cannot reach them). The cursor lets every event
@@ -12,31 +19,34 @@
 // the popup, because a person who points with a finger must reach it by
 // dwelling, and the popup closes as soon as the page has the focus. It is
 // operable by mouse and keyboard too (Tab reaches its buttons). The host
-// carries data-status (the pointer's status), data-frames (frames drawn on
-// this page), data-relay-ms (the median, over the last 64 frames, of the
-// time from the offscreen document sending a frame's state to this script
-// drawing it), and data-action / data-pressed / data-click-window (the
-// click window's state, and whether it is shown: only with dwell on), for
-// people who style or test it.
+// carries nothing a page could read the pointer's state from; the state is
+// the answer to fm-cursor, which only the extension can send ({frames drawn
+// on this page, shown, status, relayMs: the median, over the last 64
+// frames, of the time from the offscreen document sending a frame's state to
+// this script drawing it, attachMs: how long the page-world script took to
+// attach, and the click window's action, pressed, clickWindow}), for tests
+// and debugging.
+
+import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
 (() => {
-  if (globalThis.__fingerMouseContent) return;
-  globalThis.__fingerMouseContent = true;
+  'use strict';
+  // @inline-imports
 
   let host = null;
   let root = null;
   let dot = null;
   let clicks = null;
   let frames = 0;
+  let status = null;
   const RELAY_SAMPLES = 64;
   const relay = [];
-  // Loaded with the first frame: a page the pointer never visits loads nothing.
-  let driver = null;
-  const loadDriver = () =>
-    (driver ??= import(chrome.runtime.getURL('page_driver.js')).then((d) => {
-      d.attach({ root, host, container: clicks });
-      return d;
-    }));
+  let attachMs = null;
+  /** The pending fm-attach, and when a failed one may be asked again. */
+  let attaching = false;
+  let retryAt = 0;
+  /** Counts the pointer's visits to this page: an attach answered after the visit ended is detached at once. */
+  let visit = 0;
 
   const viewport = () => ({ width: Math.max(1, innerWidth), height: Math.max(1, innerHeight) });
 
@@ -68,34 +78,72 @@
     clicks.className = 'clicks';
     root.append(style, dot, clicks);
     document.documentElement.append(host);
-    // A page that removed the host: the driver's click window goes into the new one.
-    if (driver) driver.then((d) => d.attach({ root, host, container: clicks }));
+    attachView({ root, host, container: clicks });
   }
 
   function draw(s, sentAt) {
+    // Made on the first frame, and again if the page removed it.
     if (!host?.isConnected) makeCursor();
-    host.hidden = false;
+    status = s.status;
     dot.style.transform = `translate(${s.x}px, ${s.y}px)`;
     dot.style.setProperty('--fm-dwell', String(s.dwellProgress));
     dot.dataset.status = s.status;
-    host.dataset.status = s.status;
-    host.dataset.frames = String(++frames);
-    relay[frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
-    const sorted = relay.filter(Number.isFinite).sort((p, q) => p - q);
-    host.dataset.relayMs = sorted.length ? sorted[sorted.length >> 1].toFixed(2) : '';
+    relay[++frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
   }
 
-  async function leave() {
-    if (host) host.hidden = true;
-    if (driver) (await driver).leave();
+  /** Asks the service worker for the page-world script (at most one request at a time, a failed one again after a second). */
+  function askToAttach() {
+    if (attaching || performance.now() < retryAt) return;
+    attaching = true;
+    const mine = visit;
+    const t0 = performance.now();
+    chrome.runtime
+      .sendMessage({ type: 'fm-attach' })
+      .then((a) => {
+        if (typeof a?.channel !== 'string') throw new Error(a?.error ?? 'no answer from the service worker');
+        connect(a.channel);
+        attachMs = performance.now() - t0;
+        // The pointer left while the script was injected: detach it again.
+        if (mine !== visit) disconnect();
+      })
+      .catch(() => {
+        retryAt = performance.now() + 1000;
+      })
+      .finally(() => {
+        attaching = false;
+      });
+  }
+
+  /** The pointer left this page: the page-world script detaches, and the cursor's host goes. */
+  function depart() {
+    visit++;
+    if (connected()) disconnect();
+    host?.remove();
+    host = root = dot = clicks = null;
+  }
+
+  function cursorState() {
+    const sorted = relay.filter(Number.isFinite).sort((p, q) => p - q);
+    return {
+      href: location.href,
+      frames,
+      shown: Boolean(host?.isConnected),
+      status,
+      relayMs: sorted.length ? sorted[sorted.length >> 1] : null,
+      attachMs,
+      attached: connected(),
+      ...driverState(),
+    };
   }
 
   chrome.runtime.onMessage.addListener((m, _sender, reply) => {
     if (m.type === 'fm-hello') reply(viewport());
     else if (m.type === 'fm-frame') {
       draw(m.state, m.sentAt);
-      loadDriver().then((d) => d.drive(m.state));
-    } else if (m.type === 'fm-leave') leave();
+      if (!connected()) askToAttach();
+      drive(m.state);
+    } else if (m.type === 'fm-leave') depart();
+    else if (m.type === 'fm-cursor') reply(cursorState());
     return false;
   });
   addEventListener('resize', () => chrome.runtime.sendMessage({ type: 'fm-viewport', ...viewport() }).catch(() => {}));

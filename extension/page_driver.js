@@ -1,9 +1,9 @@
-// The page driver (a module of the isolated content script): what the
-// pointer does on this page. drive(state) takes what the package's Pointer
-// gives per frame, {x, y, moved, click, status, dwellProgress} in the page's
-// viewport CSS px, with the click window's state {action, pressed, shown}
-// (shown: dwell clicking is on), and
-// leave() is called when the pointer goes to another tab or stops.
+// The page driver (a module of the isolated content script, content.js,
+// inlined into it by the build): what the pointer does on this page.
+// drive(state) takes what the package's Pointer gives per frame, {x, y,
+// moved, click, status, dwellProgress} in the page's viewport CSS px, with
+// the click window's state {action, pressed, shown} (shown: dwell clicking
+// is on).
 //
 // It decides, and the page-world script (page_world.js) dispatches:
 //   - every frame the tip is seen: a move, so that the page gets the
@@ -16,17 +16,23 @@
 //     service worker's ClickWindow (Rust, src/pointer/click_window.rs) says
 //     which gesture it makes (click, double click, right click, or a drag's
 //     press or release), and the page world performs it.
+//
+// The commands go to the page-world script on its channel, an event type
+// that the service worker chose at random when it injected that script
+// (connect(channel)); disconnect() releases a held drag and detaches it.
 // Nothing here listens to the page: the commands go one way.
 
 import { DEFAULT_TARGETS, closestComposed, elementAt, targetTest } from './js/click_model.js';
 import { ClickWindowView } from './js/click_window_view.js';
 
-const COMMAND = 'finger-mouse-extension';
 const isTarget = targetTest(DEFAULT_TARGETS);
+
+/** The page-world script's event type while it is attached, else null. */
+let channel = null;
 
 /** A command to the page world (page_world.js); the detail is a string, which crosses the worlds. */
 function send(command) {
-  document.dispatchEvent(new CustomEvent(COMMAND, { detail: JSON.stringify(command) }));
+  if (channel) document.dispatchEvent(new CustomEvent(channel, { detail: JSON.stringify(command) }));
 }
 
 /**
@@ -79,16 +85,32 @@ let paused = false;
 let dwelling = Promise.resolve();
 
 /** Puts the click window into `container` (in the cursor's closed shadow root `root`, whose host is `host`). */
-export function attach({ root, host, container }) {
+export function attachView({ root, host, container }) {
   ui = { root, host, container };
-  actions = new RemoteActions();
+  actions ??= new RemoteActions();
   view = new ClickWindowView(actions, container);
-  actions.onchange = () => {
-    view.update();
-    host.dataset.action = actions.action;
-    host.dataset.pressed = String(actions.pressed);
-  };
+  actions.onchange = () => view.update();
   actions.onchange();
+}
+
+/** The page-world script listens on `type` now: the commands go there. */
+export function connect(type) {
+  channel = type;
+}
+
+/** Whether the page-world script is attached (connect() was called, and no disconnect() since). */
+export const connected = () => channel !== null;
+
+/** The pointer left this page (another tab, or stopped): a held drag is released where it was, and the page-world script detaches. */
+export function disconnect() {
+  leave();
+  send({ op: 'detach' });
+  channel = null;
+}
+
+/** The click window's state, for fm-cursor: the action, whether a drag holds the button, whether it is shown. */
+export function driverState() {
+  return { action: actions?.action ?? null, pressed: actions?.pressed ?? false, clickWindow: Boolean(ui && !ui.container.hidden) };
 }
 
 /** The click window's button under client (x, y), or null. */
@@ -98,16 +120,13 @@ function windowButtonAt(x, y) {
   return el && view.element.contains(el) ? el.closest('button') : null;
 }
 
-/** One frame's pointer state: move over, and on a dwell click, the page. */
+/** One frame's pointer state: move over, and on a dwell click, the page (once the page-world script is attached). */
 export function drive(state) {
   if (state.actions) {
     actions?.set(state.actions);
-    const shown = String(state.actions.shown);
-    if (ui && ui.host.dataset.clickWindow !== shown) {
-      ui.container.hidden = !state.actions.shown;
-      ui.host.dataset.clickWindow = shown;
-    }
+    if (ui && ui.container.hidden === state.actions.shown) ui.container.hidden = !state.actions.shown;
   }
+  if (!channel) return;
   if (state.status === 'paused') {
     // Paused (the popup, a keyboard command): nothing more happens here; a held drag is let go.
     if (!paused) leave();
@@ -136,8 +155,8 @@ async function dwelt(x, y) {
   else send({ op: 'perform', gesture, x, y });
 }
 
-/** The pointer left this page (another tab, or stopped): a held drag is released where it was. */
-export function leave() {
-  if (Number.isFinite(last.x)) send({ op: 'leave', x: last.x, y: last.y });
+/** The pointer left this page or paused: a held drag is released where it was, then the leave events. */
+function leave() {
+  send({ op: 'leave', ...(Number.isFinite(last.x) ? last : {}) });
   last = { x: NaN, y: NaN };
 }

@@ -1,69 +1,83 @@
-// The page-world dispatcher (a content script with world: 'MAIN', run at
-// document_start): the one script of the extension that sends events to
+// The page-world script: the one part of the extension that sends events to
 // the page, so that they carry the package's marker where the page's own
 // scripts can read it. An event that a script of the isolated world (the
-// other content scripts) dispatches is the same DOM event, but a property it
+// content script) dispatches is the same DOM event, but a property it
 // defines on it lives on that world's wrapper only: the page would read
 // `fingerMouse` as undefined and `isFingerMouseEvent(e)` as false. Sent
 // from here, the events are the page world's own objects, marked as the
-// package marks them (js/click_model.js, mark()).
+// package marks them (js/click_model.js).
 //
-// It is fed by the isolated content script (page_driver.js), one way only:
-// each command is a `finger-mouse-extension` CustomEvent on the document
-// whose detail is a JSON string (a string crosses the worlds as it is):
+// The service worker injects pageWorld(channel) into the page the pointer
+// is on, only while the pointer is there (chrome.scripting.executeScript,
+// world 'MAIN', func: pageWorld, args: [channel]); `channel` is an event
+// type chosen at random for this injection and given to this page's content
+// script only. executeScript sends the function as its source text, so it
+// holds everything it uses: the build (scripts/inline.mjs) puts the click
+// model's module into it at the @inline-imports line.
+//
+// It is fed by the content script (page_driver.js), one way only: each
+// command is a CustomEvent of type `channel` on the document whose detail
+// is a JSON string (a string crosses the worlds as it is):
 //
 //   {op: 'move', x, y}               the cursor is at client (x, y)
 //   {op: 'perform', gesture, x, y}   a dwell's gesture, as the extension's
 //                                    ClickWindow (Rust) chose it
-//   {op: 'leave', x, y}              the pointer left the page (or paused)
-//                                    at (x, y): a held drag is released
-//                                    there, then the leave events
+//   {op: 'leave', x?, y?}            the pointer paused: a held drag is
+//                                    released at (x, y), then the leave
+//                                    events
+//   {op: 'detach', x?, y?}           the pointer left the page or stopped:
+//                                    as leave, then the listener goes and
+//                                    the state is forgotten
 //
-// This script has no extension API (MAIN-world scripts get none) and sends
-// nothing back, so a page that dispatches such commands itself can only
-// make this script send events into the page, which its own scripts could
-// send (and mark) anyway: nothing reaches the extension, its click window,
-// its settings or any other tab. docs/extension.md, "Which world sends the
-// events".
-//
-// The click model is the package's, inlined by scripts/extension.mjs at the
-// line below (a MAIN-world content script is a classic script, and the
-// page's CSP may forbid loading a module from the extension).
+// It keeps nothing on the page (no global, no attribute, no class), has no
+// extension API (MAIN-world scripts get none) and sends nothing back; what
+// a page can still do with it is in docs/extension.md, "Which world sends
+// the events".
 
-(() => {
-  // @inline js/click_model.js
+import { ClickModel, elementAt } from './js/click_model.js';
 
-  const model = new ClickModel();
-  const COMMAND = 'finger-mouse-extension';
+/** Listens for the content script's commands on event type `channel`, until a detach. */
+export function pageWorld(channel) {
+  'use strict';
+  // @inline-imports
 
-  const run = (c) => {
-    if (c.op === 'move') {
+  const GESTURES = ['click', 'double-click', 'right-click', 'press', 'release'];
+  let model = new ClickModel({ hoverClass: null });
+
+  const at = (c) => Number.isFinite(c.x) && Number.isFinite(c.y);
+
+  /** The pointer leaves the page: a held drag is released where it was, then the leave events. */
+  function leaveAt(c) {
+    if (model.pressed && model.hover && at(c)) model.perform('release', model.hover, c.x, c.y);
+    model.leave();
+  }
+
+  function run(c) {
+    if (c.op === 'move' && at(c)) {
       model.move(c.x, c.y);
-    } else if (c.op === 'perform') {
+    } else if (c.op === 'perform' && at(c) && GESTURES.includes(c.gesture)) {
       const el = elementAt(c.x, c.y) ?? model.hover;
       if (el) model.perform(c.gesture, el, c.x, c.y);
     } else if (c.op === 'leave') {
-      if (model.pressed && model.hover) model.perform('release', model.hover, c.x, c.y);
-      model.leave();
+      leaveAt(c);
+    } else if (c.op === 'detach') {
+      leaveAt(c);
+      removeEventListener(channel, listen, true);
+      model = null;
     }
-  };
+  }
 
-  // Captured on the window before any page script runs (document_start).
-  window.addEventListener(
-    COMMAND,
-    (e) => {
-      if (typeof e.detail !== 'string') return;
-      let c;
-      try {
-        c = JSON.parse(e.detail);
-      } catch {
-        return;
-      }
-      if (c === null || typeof c !== 'object') return;
-      if (!(Number.isFinite(c.x) && Number.isFinite(c.y))) return;
-      if (c.op === 'perform' && !['click', 'double-click', 'right-click', 'press', 'release'].includes(c.gesture)) return;
-      run(c);
-    },
-    true,
-  );
-})();
+  function listen(e) {
+    // After a detach nothing is done, even if a page kept the listener.
+    if (!model || typeof e.detail !== 'string') return;
+    let c;
+    try {
+      c = JSON.parse(e.detail);
+    } catch {
+      return;
+    }
+    if (c !== null && typeof c === 'object') run(c);
+  }
+
+  addEventListener(channel, listen, true);
+}

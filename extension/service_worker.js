@@ -3,19 +3,23 @@
 // state to the content script of the tab that is active now. It follows tab
 // switches, window focus and navigation; on a page where no content script
 // runs (browser pages, the Web Store, other extensions' pages:
-// docs/extension.md) the pointer pauses and the popup says why.
+// docs/extension.md) the pointer pauses and the popup says why. It injects
+// the page-world script (page_world.js) into the page the pointer is on
+// when that page's content script asks.
 //
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
 // fm-ready / fm-viewport {width, height}, fm-dwell {onWindow} (answered
-// with {gesture, action, pressed}) and fm-choose {action} (answered with
-// {action, pressed}); from the camera tab
+// with {gesture, action, pressed}), fm-choose {action} (answered with
+// {action, pressed}) and fm-attach (answered with {channel}, once the
+// page-world script listens on it); from the camera tab
 // fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
 // fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
 // (answered with its viewport), fm-frame {state (with the click window's
-// {action, pressed}), sentAt}, fm-leave. Everything the popup shows goes
-// out as fm-status.
+// {action, pressed}), sentAt}, fm-leave, fm-cursor (answered with the
+// cursor's state, for the tests and debugging: cursors()). Everything the
+// popup shows goes out as fm-status.
 //
 // The click window's state (which action the next dwell makes, whether a
 // drag holds the button) is the package's ClickWindow (Rust,
@@ -26,6 +30,7 @@
 
 import initWasm from './pkg/finger_mouse.js';
 import { ClickWindow } from './js/extras.js';
+import { pageWorld } from './page_world.js';
 import { loadSettings } from './settings.js';
 
 const OFFSCREEN = 'offscreen.html';
@@ -85,8 +90,33 @@ function cancelDrag() {
   });
 }
 
+/**
+ * Injects the page-world script into the sender's document (the pointer's
+ * page, frame 0) with a new random channel, which only that page's content
+ * script gets (as the answer to its fm-attach).
+ */
+async function attachPageWorld(sender) {
+  const channel = crypto.randomUUID();
+  await chrome.scripting.executeScript({
+    target: { tabId: sender.tab.id, documentIds: [sender.documentId] },
+    world: 'MAIN',
+    injectImmediately: true,
+    func: pageWorld,
+    args: [channel],
+  });
+  return { channel };
+}
+
+/** The state of each tab's cursor, as its content script answers fm-cursor (tabs without one are left out). */
+async function cursors() {
+  const tabs = await chrome.tabs.query({});
+  const states = await Promise.all(tabs.map((t) => chrome.tabs.sendMessage(t.id, { type: 'fm-cursor' }, { frameId: 0 }).then((c) => ({ tabId: t.id, ...c }), () => null)));
+  return states.filter(Boolean);
+}
+
 // For the tests and for debugging from the service worker's console.
 globalThis.fingerMouse = {
+  cursors,
   status,
   get lastStop() {
     return lastStop;
@@ -259,12 +289,15 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
       return false;
     case 'fm-dwell':
     case 'fm-choose':
+    case 'fm-attach':
       // Only from the content script of the page the pointer is on.
       if (!running() || sender.frameId !== 0 || sender.tab?.id !== status.tabId) {
         reply({ error: 'not the pointer’s page' });
         return false;
       }
-      (m.type === 'fm-dwell' ? dwell(m.onWindow) : choose(m.action)).then(reply, (e) => reply({ error: String(e) }));
+      (m.type === 'fm-dwell' ? dwell(m.onWindow) : m.type === 'fm-choose' ? choose(m.action) : attachPageWorld(sender)).then(reply, (e) =>
+        reply({ error: String(e) }),
+      );
       return true;
     case 'fm-ready':
     case 'fm-viewport':

@@ -7,9 +7,11 @@
 //                                   unzipping, or for a store upload
 //
 // The manifest's version is package.json's, its icons are drawn here
-// (iconRgba, writePng); js/click_model.js is listed as a web-accessible
-// resource only when js/ has it, and inlined into page_world.js (the
-// MAIN-world content script that dispatches the events: pageWorld()). The zip is written with
+// (iconRgba, writePng). The content script and the page-world function are
+// built by scripts/inline.mjs, which puts the modules they import into them
+// (INLINED): a content script is a classic script and the page-world
+// function is sent as its source text, and the extension has no
+// web-accessible file a page could load instead. The zip is written with
 // Node's zlib (deflateRawSync) and the small ZIP writer below: fixed
 // timestamps and a sorted file order, so the same sources give the same
 // bytes. readZip() reads it back (the build test checks both ways).
@@ -19,6 +21,7 @@
 import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { crc32, deflateRawSync, deflateSync, inflateRawSync } from 'node:zlib';
+import { inline } from './inline.mjs';
 import { ROOT, UserError, isEntryPoint, main, say } from './util.mjs';
 
 const SOURCE = path.join(ROOT, 'extension');
@@ -26,8 +29,8 @@ export const EXTENSION_DIR = path.join(ROOT, 'dist', 'extension');
 export const EXTENSION_ZIP = path.join(ROOT, 'dist', 'finger-mouse-extension.zip');
 /** What of pkg/ the extension needs: the module's glue and the module. */
 const PKG_FILES = ['finger_mouse.js', 'finger_mouse_bg.wasm'];
-const CLICK_MODEL = 'js/click_model.js';
-const PAGE_WORLD = 'page_world.js';
+/** The scripts built with the modules they import inlined: the content script, and the page-world function the service worker injects. */
+export const INLINED = ['content.js', 'page_world.js'];
 
 // ---- ZIP (PKWARE APPNOTE 6.3: local headers, central directory, end record) ----
 
@@ -194,31 +197,7 @@ function manifest() {
   m.version = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8')).version;
   m.icons = Object.fromEntries(ICON_SIZES.map((n) => [String(n), `icons/icon-${n}.png`]));
   m.action.default_icon = m.icons;
-  if (!existsSync(path.join(ROOT, CLICK_MODEL))) {
-    for (const w of m.web_accessible_resources) w.resources = w.resources.filter((r) => r !== CLICK_MODEL);
-  }
   return m;
-}
-
-/**
- * page_world.js with the package's click model inlined at its `// @inline
- * js/click_model.js` line: a MAIN-world content script is a classic script
- * (no import), and the page's CSP may refuse a module from the extension.
- * The module's `export`s become plain declarations inside the script's
- * function, so nothing of it reaches the page's globals.
- */
-export function pageWorld() {
-  const source = readFileSync(path.join(SOURCE, PAGE_WORLD), 'utf8');
-  const marker = `  // @inline ${CLICK_MODEL}\n`;
-  if (!source.includes(marker)) throw new UserError(`extension/${PAGE_WORLD} has no "// @inline ${CLICK_MODEL}" line`);
-  const file = path.join(ROOT, CLICK_MODEL);
-  if (!existsSync(file)) throw new UserError(`${CLICK_MODEL} is missing: the extension's page-world script inlines it`);
-  const model = readFileSync(file, 'utf8');
-  if (/^\s*import\b/m.test(model)) throw new UserError(`${CLICK_MODEL} imports a module: it cannot be inlined into ${PAGE_WORLD}`);
-  const body = model.replace(/^export (?=(?:const|function|class|let) )/gm, '');
-  if (/^export\b/m.test(body)) throw new UserError(`${CLICK_MODEL} has an export that cannot be inlined (only export const/function/class/let)`);
-  // Not re-indented: a template literal's lines would change.
-  return source.replace(marker, `  // ---- ${CLICK_MODEL}, inlined by scripts/extension.mjs ----\n${body}  // ---- end of ${CLICK_MODEL} ----\n`);
 }
 
 /** Writes dist/extension/ and dist/finger-mouse-extension.zip from extension/, js/ and pkg/. */
@@ -238,7 +217,15 @@ export function buildExtension() {
   for (const n of ICON_SIZES) writeFileSync(path.join(EXTENSION_DIR, 'icons', `icon-${n}.png`), writePng(n, n, iconRgba(n)));
   mkdirSync(path.join(EXTENSION_DIR, 'pkg'));
   for (const f of PKG_FILES) cpSync(path.join(pkg, f), path.join(EXTENSION_DIR, 'pkg', f));
-  writeFileSync(path.join(EXTENSION_DIR, PAGE_WORLD), pageWorld());
+  // In place: their imports are the copies in dist/extension/ (js/ among them).
+  const inlined = new Set();
+  for (const entry of INLINED) {
+    const { code, files } = inline(path.join(EXTENSION_DIR, entry));
+    writeFileSync(path.join(EXTENSION_DIR, entry), code);
+    for (const f of files) inlined.add(f);
+  }
+  // The extension's own modules that were inlined are not shipped again (the package's js/ is).
+  for (const f of inlined) if (path.dirname(f) === EXTENSION_DIR && !INLINED.includes(path.basename(f))) rmSync(f);
   const names = listFiles(EXTENSION_DIR);
   const zip = writeZip(names.map((name) => ({ name, data: readFileSync(path.join(EXTENSION_DIR, name)) })));
   writeFileSync(EXTENSION_ZIP, zip);

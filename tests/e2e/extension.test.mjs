@@ -22,8 +22,11 @@
 // and, in a second browser whose camera is behind the permission prompt,
 // the tab that asks for the camera.
 //
-// Which tab gets frames is read from the cursor's data-frames (frames drawn
-// on that page); the service worker's state from globalThis.fingerMouse.
+// Which tab gets frames is read from the extension: each tab's content
+// script answers the service worker with the frames it drew
+// (extension_session.mjs, cursorOn), nothing of which is in the page; the
+// service worker's state from globalThis.fingerMouse. What a page can see
+// of the extension and do with it: extension_page.test.mjs.
 
 import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -32,11 +35,10 @@ import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { launchChromium, watchPage } from './browser.mjs';
+import { watchPage } from './browser.mjs';
+import { EXT, cursorOn, launchExtension, statusOf, until } from './extension_session.mjs';
 import { ROOT, clip as writeClip, problems } from './helpers.mjs';
 
-// FINGER_MOUSE_EXTENSION: another unpacked build to test (default: the build's).
-const EXT = process.env.FINGER_MOUSE_EXTENSION ? path.resolve(process.env.FINGER_MOUSE_EXTENSION) : path.join(ROOT, 'dist', 'extension');
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const VIEWPORT = { width: 1024, height: 640 };
 
@@ -113,13 +115,7 @@ before(async () => {
   });
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
   base = `http://127.0.0.1:${server.address().port}`;
-  context = await launchChromium({
-    fakeVideo: clip.file,
-    viewport: VIEWPORT,
-    extraArgs: ['--headless=new', `--disable-extensions-except=${EXT}`, `--load-extension=${EXT}`],
-  });
-  sw = context.serviceWorkers()[0] ?? (await context.waitForEvent('serviceworker'));
-  id = new URL(sw.url()).host;
+  ({ context, sw, id } = await launchExtension({ fakeVideo: clip.file, viewport: VIEWPORT }));
 });
 
 after(async () => {
@@ -128,23 +124,9 @@ after(async () => {
   if (tmp) rmSync(tmp, { recursive: true, force: true });
 });
 
-const status = () => sw.evaluate(() => ({ ...globalThis.fingerMouse.status }));
+const status = () => statusOf(sw);
 const offscreenDocuments = () => sw.evaluate(() => chrome.runtime.getContexts({ contextTypes: ['OFFSCREEN_DOCUMENT'] }).then((c) => c.length));
-/** Frames drawn on `page` (its cursor's data-frames), and whether its cursor shows. */
-const cursor = (page) =>
-  page.evaluate(() => {
-    const c = document.querySelector('finger-mouse-cursor');
-    return { frames: Number(c?.dataset.frames ?? 0), shown: Boolean(c && !c.hidden), status: c?.dataset.status ?? null };
-  });
-async function until(what, fn, timeout = 15000) {
-  const end = Date.now() + timeout;
-  for (;;) {
-    const v = await fn();
-    if (v) return v;
-    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+const cursor = (page) => cursorOn(sw, page);
 async function openPage(name) {
   const page = await context.newPage();
   logs.push(watchPage(page));
@@ -156,8 +138,9 @@ async function openPage(name) {
 test('the manifest asks for no more than it needs, and its CSP allows nothing remote', () => {
   const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
   assert.equal(m.manifest_version, 3);
-  assert.deepEqual(m.permissions, ['offscreen', 'storage']);
-  assert.equal(m.host_permissions, undefined);
+  assert.deepEqual(m.permissions, ['offscreen', 'scripting', 'storage']);
+  assert.deepEqual(m.host_permissions, ['<all_urls>']);
+  assert.equal(m.web_accessible_resources, undefined);
   assert.equal(m.content_security_policy.extension_pages, "script-src 'self' 'wasm-unsafe-eval'; object-src 'self'");
   assert.deepEqual(Object.keys(m.commands).sort(), ['pause', 'toggle']);
 });
@@ -208,17 +191,11 @@ test('on a page of its own, the cursor follows the frames and a dwell clicks the
   assert.equal(click.trusted, false, 'the click is the extension’s, not the browser’s');
   const events = await a.evaluate(() => window.__events);
   const upTo = events.slice(0, events.indexOf('click') + 1);
-  const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
-  if (m.web_accessible_resources[0].resources.includes('js/click_model.js')) {
-    // The package's click model: hover first, then a press and release as a mouse makes them.
-    assert.ok(upTo.includes('pointerover') && upTo.includes('mouseover'), upTo.join(' '));
-    assert.deepEqual(upTo.filter((t) => /down|up|click/.test(t)), ['pointerdown', 'mousedown', 'pointerup', 'mouseup', 'click']);
-    assert.ok(click.x >= 0 && click.x < s.viewport.width && click.y >= 0 && click.y < s.viewport.height, `click at ${click.x}, ${click.y}`);
-    assert.notDeepEqual([click.x, click.y], [0, 0], 'clientX/Y at the cursor, not the 0, 0 of element.click()');
-  } else {
-    // Without it (js/click_model.js not built in), the dwell only activates the element.
-    assert.deepEqual(upTo, ['click']);
-  }
+  // The package's click model: hover first, then a press and release as a mouse makes them.
+  assert.ok(upTo.includes('pointerover') && upTo.includes('mouseover'), upTo.join(' '));
+  assert.deepEqual(upTo.filter((t) => /down|up|click/.test(t)), ['pointerdown', 'mousedown', 'pointerup', 'mouseup', 'click']);
+  assert.ok(click.x >= 0 && click.x < s.viewport.width && click.y >= 0 && click.y < s.viewport.height, `click at ${click.x}, ${click.y}`);
+  assert.notDeepEqual([click.x, click.y], [0, 0], 'clientX/Y at the cursor, not the 0, 0 of element.click()');
   assert.match(await popup.locator('#state').textContent(), /^On: (following the fingertip|looking|the marker)/);
 });
 
@@ -261,7 +238,7 @@ test('the click window: a double click chosen with the keyboard, then a right cl
   await k.keyboard.press('Tab');
   await k.keyboard.press('Enter');
   await until('double click to be chosen', async () => (await actions()).action === 'double-click');
-  assert.equal(await k.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.action), 'double-click');
+  assert.equal((await cursor(k)).action, 'double-click', 'the click window shows it');
   await k.evaluate(() => (window.__log = []));
   await until('a double click', async () => (await log(k)).some((e) => e.type === 'dblclick'), 20000);
   const dbl = await log(k);
@@ -297,7 +274,7 @@ test('the click window: a drag presses a range slider on one dwell, moves it, an
   await sw.evaluate(() => globalThis.fingerMouse.choose('drag'));
   await k.evaluate(() => (window.__log = []));
   await until('the press', async () => (await actions()).pressed, 20000);
-  assert.equal(await k.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.pressed), 'true');
+  assert.equal((await cursor(k)).pressed, true, 'the click window shows the held button');
   await until('the release', async () => (await log(k)).some((e) => e.type === 'pointerup'), 20000);
   await until('the click after it', async () => (await log(k)).some((e) => e.type === 'click'), 2000);
   const events = await log(k);
@@ -333,14 +310,16 @@ test('a second tab takes the pointer over when it becomes active, and keeps it a
   const before = await cursor(a);
   assert.equal(before.shown, false, 'the first tab’s cursor is hidden');
   await until('70 more frames on the second page', async () => (await cursor(b)).frames >= 80);
-  const relayMs = await b.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.relayMs);
-  console.log(`# relay from the offscreen document to the active tab's content script: median ${relayMs} ms over the last 64 frames`);
+  const { relayMs, attachMs } = await cursor(b);
+  console.log(`# relay from the offscreen document to the active tab's content script: median ${relayMs.toFixed(2)} ms over the last 64 frames`);
+  console.log(`# the page-world script attached (fm-attach, executeScript, the answer) in ${attachMs.toFixed(1)} ms`);
   const later = await cursor(a);
   assert.equal(later.frames, before.frames, 'the first tab gets no frames once the second is active');
   // A navigation in the active tab: the new page's content script takes over.
   await b.goto(`${base}/third`, { waitUntil: 'load' });
   await until('the navigated page to get frames', async () => (await cursor(b)).frames >= 10);
   assert.equal(await b.title(), 'third');
+  await until('the page-world script to attach to the new document', async () => (await cursor(b)).attached);
   // And back to the first tab: it gets the frames again.
   await a.bringToFront();
   await until('the first page to get frames again', async () => (await cursor(a)).frames > later.frames + 10);
@@ -390,11 +369,11 @@ test('Pause in the popup holds the pointer on the page until Resume; the setting
       return settings?.dwellTime === 2000 && settings.mapping === 'absolute';
     }),
   );
-  const clickWindow = () => a.evaluate(() => document.querySelector('finger-mouse-cursor').dataset.clickWindow);
-  assert.equal(await clickWindow(), 'true', 'the click window shows with dwell on');
+  const clickWindow = async () => (await cursor(a)).clickWindow;
+  assert.equal(await clickWindow(), true, 'the click window shows with dwell on');
   await popup.getByLabel('Click by holding still').uncheck();
   await until('the dwell time to be disabled with dwell off', () => popup.locator('#dwell-time').isDisabled());
-  await until('the click window to hide with dwell off', async () => (await clickWindow()) === 'false');
+  await until('the click window to hide with dwell off', async () => (await clickWindow()) === false);
   // The running pointer gets the change: with dwell off, no dwell ring
   // fills over a whole loop of the clip (200 frames, the 120-frame rest
   // included); with it on again, one does.
@@ -412,7 +391,7 @@ test('Pause in the popup holds the pointer on the page until Resume; the setting
   await popup.getByLabel('Click by holding still').check();
   await popup.getByLabel('Mapping').selectOption('relative');
   await until('dwell progress again with dwell on', async () => (await lastState()).dwellProgress > 0, 20000);
-  assert.equal(await clickWindow(), 'true', 'and the click window again');
+  assert.equal(await clickWindow(), true, 'and the click window again');
 });
 
 test('the keyboard commands: toggle stops and starts, pause pauses and resumes', async () => {
@@ -428,9 +407,11 @@ test('the keyboard commands: toggle stops and starts, pause pauses and resumes',
   await command('toggle');
   assert.equal((await status()).phase, 'stopped');
   assert.equal(await offscreenDocuments(), 0);
+  const stopped = await cursor(pages.first);
+  assert.equal(stopped.shown, false, 'stopped: no cursor');
   await command('toggle');
   await until('the pointer to start again', async () => (await status()).phase === 'on');
-  await until('the first page to get frames again', async () => (await cursor(pages.first)).status !== null && (await status()).reachable);
+  await until('the first page to get frames again', async () => (await cursor(pages.first)).frames >= stopped.frames + 10 && (await status()).reachable);
 });
 
 test('a service worker that Chromium stops and starts again takes the pointer up where it was', async () => {
@@ -451,8 +432,13 @@ test('a service worker that Chromium stops and starts again takes the pointer up
     return null;
   });
   const from = (await cursor(a)).frames;
+  const moves = () => a.evaluate(() => window.__events.filter((t) => t === 'pointermove').length);
+  const movedBefore = await moves();
   await until('the page to get frames from the new worker', async () => (await cursor(a)).frames >= from + 10);
   assert.equal((await status()).reachable, true);
+  // The content script kept its page-world script's channel: the page still gets the moves.
+  assert.equal((await cursor(a)).attached, true);
+  await until('moves on the page from the new worker', async () => (await moves()) > movedBefore + 5);
 });
 
 test('Stop ends the camera tracks and closes the offscreen document', async () => {
@@ -468,6 +454,8 @@ test('Stop ends the camera tracks and closes the offscreen document', async () =
   assert.equal(await offscreenDocuments(), 0);
   const gone = await cursor(a);
   assert.equal(gone.shown, false, 'the cursor is gone from the page');
+  assert.equal(gone.attached, false, 'the page-world script detached');
+  assert.equal(await a.evaluate(() => document.querySelector('finger-mouse-cursor')), null, 'the cursor’s host removed');
   await new Promise((r) => setTimeout(r, 500));
   assert.equal((await cursor(a)).frames, gone.frames, 'no frames after Stop');
   assert.equal(await popup.locator('#state').textContent(), 'Stopped.');
@@ -478,18 +466,9 @@ test('Stop ends the camera tracks and closes the offscreen document', async () =
 test('without the camera permission, Start opens a tab that asks for it, and the pointer starts once it is given', async () => {
   // A second browser whose fake camera is behind the permission prompt
   // (no --use-fake-ui-for-media-stream): the offscreen document cannot ask.
-  const ctx = await launchChromium({
-    viewport: VIEWPORT,
-    extraArgs: [
-      '--headless=new',
-      '--use-fake-device-for-media-stream',
-      `--disable-extensions-except=${EXT}`,
-      `--load-extension=${EXT}`,
-    ],
-  });
+  const { context: ctx, sw: worker, id: otherId } = await launchExtension({ viewport: VIEWPORT, extraArgs: ['--use-fake-device-for-media-stream'] });
   try {
-    const worker = ctx.serviceWorkers()[0] ?? (await ctx.waitForEvent('serviceworker'));
-    const origin = `chrome-extension://${new URL(worker.url()).host}`;
+    const origin = `chrome-extension://${otherId}`;
     const phase = () => worker.evaluate(() => globalThis.fingerMouse.status.phase);
     const p = await ctx.newPage();
     await p.goto(`${origin}/popup.html`);

@@ -137,19 +137,22 @@ test('writeZip: stored and deflated entries, an empty file, a UTF-8 name; readZi
   }
 });
 
-test('the extension: Manifest V3, the fewest permissions, nothing remote, every file it names present', () => {
+test('the extension: Manifest V3, the fewest permissions, nothing web-accessible, nothing remote, every file it names present', () => {
   const m = JSON.parse(readFileSync(path.join(EXT, 'manifest.json'), 'utf8'));
   assert.equal(m.manifest_version, 3);
   assert.equal(m.version, pkgJson.version);
-  assert.deepEqual(m.permissions, ['offscreen', 'storage']);
-  assert.equal(m.host_permissions, undefined);
+  assert.deepEqual(m.permissions, ['offscreen', 'scripting', 'storage']);
+  // executeScript (the page-world script) needs it; the content script's match gives the same install warning.
+  assert.deepEqual(m.host_permissions, ['<all_urls>']);
   assert.equal(m.optional_permissions, undefined);
+  assert.equal(m.web_accessible_resources, undefined, 'a page could fetch a web-accessible file and tell the extension is installed');
+  assert.equal(m.externally_connectable, undefined);
+  assert.deepEqual(m.content_scripts.map((c) => [c.js, c.world ?? 'ISOLATED', c.all_frames]), [[['content.js'], 'ISOLATED', false]]);
   assert.equal(m.content_security_policy.extension_pages, "script-src 'self' 'wasm-unsafe-eval'; object-src 'self'");
   const named = [
     m.background.service_worker,
     m.action.default_popup,
     ...m.content_scripts.flatMap((c) => c.js),
-    ...m.web_accessible_resources.flatMap((w) => w.resources),
     ...Object.values(m.icons),
     ...Object.values(m.action.default_icon),
     'offscreen.html',
@@ -159,13 +162,29 @@ test('the extension: Manifest V3, the fewest permissions, nothing remote, every 
     'pkg/finger_mouse_bg.wasm',
   ];
   for (const f of named) assert.ok(existsSync(path.join(EXT, f)), `dist/extension/${f} is missing`);
-  assert.equal(m.web_accessible_resources.some((w) => w.resources.includes('js/click_model.js')), existsSync(path.join(ROOT, 'js/click_model.js')));
   // No page or script of the extension loads anything from outside it.
   for (const f of named.filter((n) => /\.(html|js)$/.test(n))) {
     const text = readFileSync(path.join(EXT, f), 'utf8');
     assert.doesNotMatch(text, /<script[^>]+src="(https?:)?\/\/|import\s*\(?\s*['"]https?:|from\s+['"]https?:/, f);
   }
   assert.deepEqual(readFileSync(path.join(EXT, 'pkg/finger_mouse_bg.wasm')), readFileSync(path.join(ROOT, 'pkg/finger_mouse_bg.wasm')));
+});
+
+test('the extension: the content script is one classic script and the page-world function holds all it uses (scripts/inline.mjs)', async () => {
+  const { INLINED } = await import('../../scripts/extension.mjs');
+  const vm = await import('node:vm');
+  for (const f of INLINED) assert.doesNotMatch(readFileSync(path.join(EXT, f), 'utf8'), /^\s*import\b|\bimport\s*\(|chrome\.runtime\.getURL/m, f);
+  // A classic script: it compiles as one, and says 'use strict' inside its function.
+  const content = readFileSync(path.join(EXT, 'content.js'), 'utf8');
+  new vm.Script(content, { filename: 'content.js' });
+  assert.match(content, /^\(\(\) => \{\n {2}'use strict';\n/m);
+  // executeScript sends the function as its source: it compiles alone, with the click model in it.
+  const { pageWorld } = await import(pathToFileURL(path.join(EXT, 'page_world.js')).href);
+  assert.equal(typeof pageWorld, 'function');
+  new vm.Script(`(${pageWorld})`, { filename: 'pageWorld' });
+  assert.match(String(pageWorld), /class ClickModel\b/);
+  // The extension's own modules that were inlined are not shipped as files.
+  assert.equal(existsSync(path.join(EXT, 'page_driver.js')), false);
 });
 
 test('the extension icons: valid PNGs of their sizes, the red dot in the middle, the corners transparent', async () => {

@@ -1,0 +1,50 @@
+// What the browser extension's tests (tests/e2e/extension*.test.mjs) share:
+// headless Chromium with the unpacked extension loaded, its service worker,
+// waiting for a condition, and the cursor's state on a page, which is read
+// from the extension (nothing of it is in the page's DOM).
+
+import path from 'node:path';
+import { launchChromium } from './browser.mjs';
+import { ROOT } from './helpers.mjs';
+
+// FINGER_MOUSE_EXTENSION: another unpacked build to test (default: the build's).
+export const EXT = process.env.FINGER_MOUSE_EXTENSION ? path.resolve(process.env.FINGER_MOUSE_EXTENSION) : path.join(ROOT, 'dist', 'extension');
+
+/**
+ * Headless Chromium (Playwright context) with the extension loaded: {context,
+ * sw (its service worker), id (the extension's id)}. `fakeVideo`: the clip
+ * the fake camera plays; other options go to launchChromium.
+ */
+export async function launchExtension({ extraArgs = [], ...options } = {}) {
+  const context = await launchChromium({ ...options, extraArgs: ['--headless=new', `--disable-extensions-except=${EXT}`, `--load-extension=${EXT}`, ...extraArgs] });
+  const sw = context.serviceWorkers()[0] ?? (await context.waitForEvent('serviceworker'));
+  return { context, sw, id: new URL(sw.url()).host };
+}
+
+/** Resolves with fn()'s first truthy value, polling every 100 ms; throws "timed out waiting for <what>". */
+export async function until(what, fn, timeout = 15000) {
+  const end = Date.now() + timeout;
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/**
+ * The cursor's state on `page` as its content script answers the service
+ * worker `sw` (fm-cursor): frames drawn on that page, whether the cursor
+ * shows, the pointer's status, the relay's median delay (relayMs), how long
+ * the page-world script took to attach (attachMs) and whether it is
+ * attached, and the click window's action, pressed and clickWindow (shown).
+ */
+export async function cursorOn(sw, page) {
+  const all = await sw.evaluate(() => globalThis.fingerMouse.cursors());
+  return all.find((c) => c.href === page.url()) ?? { frames: 0, shown: false, status: null, attached: false };
+}
+
+/** The service worker's status (globalThis.fingerMouse.status). */
+export const statusOf = (sw) => sw.evaluate(() => ({ ...globalThis.fingerMouse.status }));
