@@ -9,6 +9,7 @@
 // so no dwell carries over from one page to another.
 
 import { FingerMouse } from './js/index.js';
+import { sentBy } from './senders.js';
 import { pointerOptions } from './settings.js';
 
 // An offscreen document is never rendered, so neither requestAnimationFrame
@@ -72,8 +73,9 @@ function stop() {
   return { tracks: tracks.map((t) => t.readyState) };
 }
 
-chrome.runtime.onMessage.addListener((m, _sender, reply) => {
-  if (m.to !== 'offscreen') return false;
+chrome.runtime.onMessage.addListener((m, sender, reply) => {
+  // Only the service worker's: a content script can send {to: 'offscreen'} too.
+  if (m.to !== 'offscreen' || !sentBy(sender, 'service_worker.js', { tabless: true })) return false;
   if (m.type === 'fm-stop') {
     reply(stop());
     return false;

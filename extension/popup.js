@@ -2,6 +2,7 @@
 // preview stream of the popup's own, stopped when the popup closes: the
 // tracker's picture never leaves the offscreen document), and the settings.
 
+import { sentBy } from './senders.js';
 import { DEFAULT_SETTINGS, DWELL_TIME_MAX, DWELL_TIME_MIN, loadSettings, saveSettings } from './settings.js';
 
 const $ = (id) => document.getElementById(id);
@@ -99,8 +100,8 @@ async function keys() {
 $('start').addEventListener('click', () => send('fm-start'));
 $('stop').addEventListener('click', () => send('fm-stop'));
 $('pause').addEventListener('click', () => send('fm-pause'));
-chrome.runtime.onMessage.addListener((m) => {
-  if (m.type === 'fm-status') show(m.status);
+chrome.runtime.onMessage.addListener((m, sender) => {
+  if (m.type === 'fm-status' && sentBy(sender, 'service_worker.js', { tabless: true })) show(m.status);
   return false;
 });
 addEventListener('pagehide', stopPreview);

@@ -25,12 +25,18 @@
 // drag holds the button) is the package's ClickWindow (Rust,
 // src/pointer/click_window.rs), one for the whole browser, here: it follows
 // the pointer from tab to tab, and a tab change or a pause lets go of a held
-// drag. Only the extension's own content scripts reach these messages (the
-// manifest has no externally_connectable), never a page's scripts.
+// drag. Only the extension's own scripts reach these messages (the
+// manifest has no externally_connectable), never a page's scripts, and each
+// message is taken only from the sender that has a reason to send it
+// (SENDERS): a content script, which runs inside web pages, cannot start,
+// stop or pause the pointer, nor pass itself off as the offscreen document.
+// The settings in chrome.storage.local are the extension pages' and the
+// service worker's only (TRUSTED_CONTEXTS).
 
 import initWasm from './pkg/finger_mouse.js';
 import { ClickWindow } from './js/extras.js';
 import { pageWorld } from './page_world.js';
+import { sentBy } from './senders.js';
 import { loadSettings } from './settings.js';
 
 const OFFSCREEN = 'offscreen.html';
@@ -62,6 +68,11 @@ let actions = { action: 'click', pressed: false };
 /** Whether dwell clicking is on (the click window is shown only then). */
 let dwellOn = true;
 loadSettings().then((s) => (dwellOn = s.dwell), () => {});
+// Content scripts may read and write chrome.storage.local unless told
+// otherwise; they have no use for it. (Set on every start of the worker;
+// onStartup makes it start with the browser.)
+chrome.storage.local.setAccessLevel({ accessLevel: 'TRUSTED_CONTEXTS' }).catch((e) => console.error('finger-mouse: storage access level:', e));
+chrome.runtime.onStartup.addListener(() => {});
 
 async function dwell(onWindow) {
   const w = await loadClickWindow();
@@ -250,8 +261,40 @@ function onFrame({ state, tracker, sentAt }) {
   });
 }
 
+const fromPopup = (s) => sentBy(s, 'popup.html');
+const fromOffscreen = (s) => sentBy(s, OFFSCREEN, { tabless: true });
+const fromCameraTab = (s) => sentBy(s, 'camera.html');
+/** The content script of the page the pointer is on (its top frame), while the pointer runs. */
+const fromPointerPage = (s) => s.id === chrome.runtime.id && running() && s.frameId === 0 && s.tab?.id === status.tabId;
+
+/**
+ * Who may send each message; a message from anyone else is answered with
+ * an error and does nothing. (The keyboard commands come from
+ * chrome.commands, here.)
+ */
+const SENDERS = {
+  'fm-start': fromPopup,
+  'fm-stop': fromPopup,
+  'fm-pause': fromPopup,
+  'fm-status': fromPopup,
+  'fm-camera-granted': fromCameraTab,
+  'fm-offscreen-ready': fromOffscreen,
+  'fm-started': fromOffscreen,
+  'fm-frame': fromOffscreen,
+  'fm-error': fromOffscreen,
+  'fm-ready': fromPointerPage,
+  'fm-viewport': fromPointerPage,
+  'fm-dwell': fromPointerPage,
+  'fm-choose': fromPointerPage,
+  'fm-attach': fromPointerPage,
+};
+
 chrome.runtime.onMessage.addListener((m, sender, reply) => {
-  if (m.to === 'offscreen') return false;
+  if (m.to === 'offscreen' || !Object.hasOwn(SENDERS, m.type)) return false;
+  if (!SENDERS[m.type](sender)) {
+    reply({ error: `${m.type} is not taken from ${sender.url ?? 'this sender'}` });
+    return false;
+  }
   switch (m.type) {
     case 'fm-start':
       start().then(() => reply(status), (e) => reply({ error: String(e) }));
@@ -290,18 +333,13 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
     case 'fm-dwell':
     case 'fm-choose':
     case 'fm-attach':
-      // Only from the content script of the page the pointer is on.
-      if (!running() || sender.frameId !== 0 || sender.tab?.id !== status.tabId) {
-        reply({ error: 'not the pointer’s page' });
-        return false;
-      }
       (m.type === 'fm-dwell' ? dwell(m.onWindow) : m.type === 'fm-choose' ? choose(m.action) : attachPageWorld(sender)).then(reply, (e) =>
         reply({ error: String(e) }),
       );
       return true;
     case 'fm-ready':
     case 'fm-viewport':
-      if (running() && sender.frameId === 0 && sender.tab?.id === status.tabId) reached(status.tabId, m);
+      reached(status.tabId, m);
       return false;
     default:
       return false;

@@ -48,3 +48,22 @@ export async function cursorOn(sw, page) {
 
 /** The service worker's status (globalThis.fingerMouse.status). */
 export const statusOf = (sw) => sw.evaluate(() => ({ ...globalThis.fingerMouse.status }));
+
+/**
+ * Runs code in the extension's content script on `page` (its isolated
+ * world, found through the DevTools protocol): `run(fn, arg)` evaluates
+ * `fn(arg)` there and resolves with its (awaited) value. The context is the
+ * page's document at the time of the call.
+ */
+export async function contentScriptOf(context, page, id) {
+  const cdp = await context.newCDPSession(page);
+  const contexts = [];
+  cdp.on('Runtime.executionContextCreated', (e) => contexts.push(e.context));
+  await cdp.send('Runtime.enable');
+  const world = await until('the content script’s world', () => contexts.find((c) => c.origin === `chrome-extension://${id}` && c.auxData?.type === 'isolated'), 5000);
+  return async (fn, arg) => {
+    const r = await cdp.send('Runtime.evaluate', { contextId: world.id, expression: `(${fn})(${JSON.stringify(arg)})`, awaitPromise: true, returnByValue: true });
+    if (r.exceptionDetails) throw new Error(`in the content script: ${r.exceptionDetails.exception?.description ?? r.exceptionDetails.text}`);
+    return r.result.value;
+  };
+}
