@@ -1,9 +1,10 @@
-// The popup: Start / Stop / Pause, the state, the camera's picture (a
-// preview stream of the popup's own, stopped when the popup closes: the
-// tracker's picture never leaves the offscreen document), and the settings.
+// The popup: Start / Stop / Pause, the state, "Off on this site" (the
+// active tab's), the camera's picture (a preview stream of the popup's own,
+// stopped when the popup closes: the tracker's picture never leaves the
+// offscreen document), and the settings.
 
 import { sentBy } from './senders.js';
-import { DEFAULT_SETTINGS, DWELL_TIME_MAX, DWELL_TIME_MIN, loadSettings, saveSettings } from './settings.js';
+import { DEFAULT_SETTINGS, DWELL_TIME_MAX, DWELL_TIME_MIN, loadSettings, saveSettings, siteOf } from './settings.js';
 
 const $ = (id) => document.getElementById(id);
 let preview = null;
@@ -20,6 +21,7 @@ function describe(s) {
   if (s.phase === 'starting') return 'Starting the camera…';
   if (s.phase === 'permission') return 'finger-mouse needs the camera: allow it in the tab that opened, and the pointer starts.';
   if (s.phase === 'error') return `Stopped: ${s.message}`;
+  if (s.off) return `Off on ${new URL(s.site).host}: the pointer does nothing on this site. Uncheck "Off on this site" to turn it back on.`;
   if (!s.reachable) {
     return 'Paused on this page: the browser lets no extension into it (browser pages, the Web Store, other extensions’ pages; a page open since before the install needs a reload). Switch to another tab.';
   }
@@ -28,6 +30,7 @@ function describe(s) {
 }
 
 function show(s) {
+  showSite();
   const on = s.phase === 'on' || s.phase === 'starting' || s.phase === 'permission';
   const hadFocus = document.activeElement;
   $('state').textContent = describe(s);
@@ -91,6 +94,26 @@ async function settingsForm() {
   for (const id of ['dwell', 'dwell-time', 'mapping', 'mirror']) $(id).addEventListener('change', save);
 }
 
+/** The active tab's site, which "Off on this site" turns off and on (null: not a web page). */
+let site = null;
+
+/** "Off on this site" for the active tab (the tab the pointer follows). */
+async function showSite() {
+  const [tab] = await chrome.tabs.query({ active: true, lastFocusedWindow: true });
+  site = siteOf(tab?.url);
+  const { offSites } = await loadSettings();
+  $('site-off').disabled = site === null;
+  $('site-off').checked = site !== null && offSites.includes(site);
+  $('site-name').textContent = site ? `(${new URL(site).host})` : '(not a web page)';
+}
+
+async function toggleSite() {
+  if (site === null) return;
+  const here = site;
+  const { offSites } = await loadSettings();
+  await saveSettings({ offSites: $('site-off').checked ? [...offSites, here] : offSites.filter((o) => o !== here) });
+}
+
 async function keys() {
   const commands = await chrome.commands.getAll();
   const key = (name) => commands.find((c) => c.name === name)?.shortcut || 'not set';
@@ -100,6 +123,7 @@ async function keys() {
 $('start').addEventListener('click', () => send('fm-start'));
 $('stop').addEventListener('click', () => send('fm-stop'));
 $('pause').addEventListener('click', () => send('fm-pause'));
+$('site-off').addEventListener('change', toggleSite);
 chrome.runtime.onMessage.addListener((m, sender) => {
   if (m.type === 'fm-status' && sentBy(sender, 'service_worker.js', { tabless: true })) show(m.status);
   return false;

@@ -3,9 +3,10 @@
 // state to the content script of the tab that is active now. It follows tab
 // switches, window focus and navigation; on a page where no content script
 // runs (browser pages, the Web Store, other extensions' pages:
-// docs/extension.md) the pointer pauses and the popup says why. It injects
-// the page-world script (page_world.js) into the page the pointer is on
-// when that page's content script asks.
+// docs/extension.md), and on a site the person turned it off on (the
+// settings' offSites), the pointer pauses and the popup says why. It
+// injects the page-world script (page_world.js) into the page the pointer
+// is on when that page's content script asks.
 //
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
@@ -37,7 +38,7 @@ import initWasm from './pkg/finger_mouse.js';
 import { ClickWindow } from './js/extras.js';
 import { pageWorld } from './page_world.js';
 import { sentBy } from './senders.js';
-import { loadSettings } from './settings.js';
+import { checkSettings, loadSettings, siteOf } from './settings.js';
 
 const OFFSCREEN = 'offscreen.html';
 
@@ -51,6 +52,9 @@ const status = {
   tabId: null,
   reachable: false,
   viewport: null,
+  /** The site of the pointer's page (its origin, or null), and whether the person turned the pointer off there. */
+  site: null,
+  off: false,
   tracker: null,
   message: '',
   frames: 0,
@@ -65,9 +69,12 @@ let clickWindow = null;
 const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
 /** The click window's state as the content script shows it; the defaults until it is loaded. */
 let actions = { action: 'click', pressed: false };
-/** Whether dwell clicking is on (the click window is shown only then). */
-let dwellOn = true;
-loadSettings().then((s) => (dwellOn = s.dwell), () => {});
+/** The settings in force, kept up to date from chrome.storage.local; settingsLoaded resolves once they are read. */
+let settings = checkSettings();
+const settingsLoaded = loadSettings().then(
+  (s) => (settings = s),
+  () => settings,
+);
 // Content scripts may read and write chrome.storage.local unless told
 // otherwise; they have no use for it. (Set on every start of the worker;
 // onStartup makes it start with the browser.)
@@ -188,7 +195,7 @@ async function stop() {
     await chrome.offscreen.closeDocument().catch(() => {});
   }
   leaveTab(status.tabId);
-  set({ phase: 'stopped', tracker: null, message: '', tabId: null, reachable: false, viewport: null });
+  set({ phase: 'stopped', tracker: null, message: '', tabId: null, reachable: false, viewport: null, site: null, off: false });
 }
 
 function setPaused(paused) {
@@ -202,12 +209,12 @@ function leaveTab(tabId) {
   if (tabId !== null) chrome.tabs.sendMessage(tabId, { type: 'fm-leave' }).catch(() => {});
 }
 
-/** The pointer's page is now tab `tabId`'s (reachable when its content script answers). */
+/** The pointer's page is now tab `tabId`'s (reachable when its content script answers and its site is not off). */
 async function target(tabId) {
-  // The same page, still reached (a window got the focus back): nothing changes.
-  if (tabId === status.tabId && status.reachable) return;
+  // The same page, still reached or still off (a window got the focus back): nothing changes.
+  if (tabId === status.tabId && (status.reachable || status.off)) return;
   if (tabId !== status.tabId) leaveTab(status.tabId);
-  set({ tabId, reachable: false, viewport: null });
+  set({ tabId, reachable: false, viewport: null, site: null, off: false });
   toOffscreen({ type: 'fm-target', reachable: false });
   if (tabId !== null) await hello(tabId);
 }
@@ -215,13 +222,37 @@ async function target(tabId) {
 /**
  * Asks tab `tabId`'s content script for its viewport: reached when it
  * answers; when none does (the document went away), unreachable until the
- * next document's content script says fm-ready.
+ * next document's content script says fm-ready. On a site where the
+ * pointer is off it asks nothing.
  */
 async function hello(tabId) {
+  const tab = await chrome.tabs.get(tabId).catch(() => null);
+  if (status.tabId !== tabId || (await offOn(tabId, tab?.url))) return;
   const viewport = await chrome.tabs.sendMessage(tabId, { type: 'fm-hello' }, { frameId: 0 }).catch(() => null);
   if (status.tabId !== tabId) return;
   if (viewport) reached(tabId, viewport);
   else unreachable();
+}
+
+/**
+ * Whether the person turned the pointer off on the site of `url`, tab
+ * `tabId`'s page (the settings' offSites). If so the pointer leaves that
+ * page (its page-world script detaches, its cursor goes), pauses, and sends
+ * nothing there; the popup says so.
+ */
+async function offOn(tabId, url) {
+  const site = siteOf(url);
+  await settingsLoaded;
+  const off = site !== null && settings.offSites.includes(site);
+  if (off && !status.off) leaveTab(tabId);
+  set({ site, off, ...(off && { reachable: false }) });
+  if (off) toOffscreen({ type: 'fm-target', reachable: false });
+  return off;
+}
+
+/** The pointer's page's content script said its viewport (fm-ready, fm-viewport): reached, unless its site is off. */
+async function reachedFrom(sender, viewport) {
+  if (!(await offOn(sender.tab.id, sender.url)) && status.tabId === sender.tab.id) reached(sender.tab.id, viewport);
 }
 
 function unreachable() {
@@ -255,7 +286,7 @@ function onFrame({ state, tracker, sentAt }) {
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: dwellOn } }, sentAt }).catch(() => {
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell } }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
     if (status.tabId === tabId) unreachable();
   });
@@ -266,6 +297,8 @@ const fromOffscreen = (s) => sentBy(s, OFFSCREEN, { tabless: true });
 const fromCameraTab = (s) => sentBy(s, 'camera.html');
 /** The content script of the page the pointer is on (its top frame), while the pointer runs. */
 const fromPointerPage = (s) => s.id === chrome.runtime.id && running() && s.frameId === 0 && s.tab?.id === status.tabId;
+/** …and reaches it (not on a site where it is off). */
+const fromReachedPage = (s) => fromPointerPage(s) && status.reachable;
 
 /**
  * Who may send each message; a message from anyone else is answered with
@@ -284,9 +317,9 @@ const SENDERS = {
   'fm-error': fromOffscreen,
   'fm-ready': fromPointerPage,
   'fm-viewport': fromPointerPage,
-  'fm-dwell': fromPointerPage,
-  'fm-choose': fromPointerPage,
-  'fm-attach': fromPointerPage,
+  'fm-dwell': fromReachedPage,
+  'fm-choose': fromReachedPage,
+  'fm-attach': fromReachedPage,
 };
 
 chrome.runtime.onMessage.addListener((m, sender, reply) => {
@@ -310,9 +343,7 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
       reply(status);
       return false;
     case 'fm-offscreen-ready':
-      loadSettings().then((settings) =>
-        reply({ settings, paused: status.paused, reachable: status.reachable, viewport: status.viewport }),
-      );
+      settingsLoaded.then(() => reply({ settings, paused: status.paused, reachable: status.reachable, viewport: status.viewport }));
       return true;
     case 'fm-started':
       set({ phase: 'on', message: '' });
@@ -339,7 +370,7 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
       return true;
     case 'fm-ready':
     case 'fm-viewport':
-      reached(status.tabId, m);
+      reachedFrom(sender, m);
       return false;
     default:
       return false;
@@ -370,8 +401,11 @@ chrome.tabs.onRemoved.addListener((tabId) => {
 });
 chrome.storage.onChanged.addListener((changes, area) => {
   if (area !== 'local' || !changes.settings) return;
-  dwellOn = changes.settings.newValue?.dwell !== false;
-  toOffscreen({ type: 'fm-settings', settings: changes.settings.newValue });
+  const before = settings;
+  settings = checkSettings(changes.settings.newValue);
+  toOffscreen({ type: 'fm-settings', settings });
+  // A site turned off or on: the pointer's page is looked at again.
+  if (running() && status.tabId !== null && String(before.offSites) !== String(settings.offSites)) hello(status.tabId);
 });
 /** A keyboard command (manifest `commands`): 'toggle' starts or stops, 'pause' pauses or resumes. */
 function command(name) {

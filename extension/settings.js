@@ -13,10 +13,22 @@ export const DEFAULT_SETTINGS = Object.freeze({
   mapping: 'relative',
   /** Mirror left and right (a camera that faces the user). */
   mirror: true,
+  /** The sites (origins, as siteOf gives them) where the pointer is off: nothing is injected or drawn there. */
+  offSites: Object.freeze([]),
 });
 
 export const DWELL_TIME_MIN = 300;
 export const DWELL_TIME_MAX = 5000;
+
+/** The site of a page at `url` as the settings name it (its origin), or null for what is not a web page (browser and extension pages, files). */
+export function siteOf(url) {
+  try {
+    const u = new URL(url);
+    return u.protocol === 'http:' || u.protocol === 'https:' ? u.origin : null;
+  } catch {
+    return null;
+  }
+}
 
 /** `s` with every unknown key dropped and every bad value replaced by its default. */
 export function checkSettings(s = {}) {
@@ -26,6 +38,7 @@ export function checkSettings(s = {}) {
   if (Number.isFinite(t)) out.dwellTime = Math.min(DWELL_TIME_MAX, Math.max(DWELL_TIME_MIN, Math.round(t)));
   if (s.mapping === 'relative' || s.mapping === 'absolute') out.mapping = s.mapping;
   if (typeof s.mirror === 'boolean') out.mirror = s.mirror;
+  if (Array.isArray(s.offSites)) out.offSites = [...new Set(s.offSites.filter((o) => typeof o === 'string' && siteOf(o) === o))].sort();
   return out;
 }
 
