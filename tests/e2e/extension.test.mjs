@@ -29,15 +29,13 @@
 // of the extension and do with it: extension_page.test.mjs.
 
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import http from 'node:http';
+import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { watchPage } from './browser.mjs';
-import { EXT, cursorOn, launchExtension, statusOf, until } from './extension_session.mjs';
-import { ROOT, clip as writeClip, problems } from './helpers.mjs';
+import { EXT, cursorOn, launchExtension, sendHtml, startSession, statusOf, until } from './extension_session.mjs';
+import { ROOT, problems } from './helpers.mjs';
 
 const AXE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 const VIEWPORT = { width: 1024, height: 640 };
@@ -77,8 +75,7 @@ ${range ? '<input id="big" type="range" min="0" max="1000" step="1" value="0" ar
   window.__ready = true;
 </script></html>`;
 
-let tmp;
-let server;
+let session;
 let base;
 let context;
 let sw;
@@ -88,41 +85,24 @@ const pages = {};
 const logs = [];
 
 before(async () => {
-  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
-  const clip = writeClip(tmp, 'hold');
-  server = http.createServer((req, res) => {
-    if (req.url === '/click_model.js') {
-      res.writeHead(200, { 'Content-Type': 'text/javascript', 'Cache-Control': 'no-store' });
-      return res.end(readFileSync(path.join(ROOT, 'js/click_model.js')));
-    }
-    if (req.url.startsWith('/kinds')) {
-      res.writeHead(200, {
-        'Content-Type': 'text/html; charset=utf-8',
-        'Cache-Control': 'no-store',
-        'Content-Security-Policy': "default-src 'none'; script-src 'self' 'unsafe-inline'",
-      });
-      return res.end(KINDS(req.url.includes('range')));
-    }
-    // A strict CSP, as many sites send: nothing may load or apply but the
-    // page's own inline script (its styles are set through the CSSOM). The
-    // extension's modules and the cursor's style must not be refused.
-    res.writeHead(200, {
-      'Content-Type': 'text/html; charset=utf-8',
-      'Cache-Control': 'no-store',
-      'Content-Security-Policy': "default-src 'none'; script-src 'unsafe-inline'",
-    });
-    res.end(PAGE(req.url.slice(1) || 'home'));
-  });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  base = `http://127.0.0.1:${server.address().port}`;
-  ({ context, sw, id } = await launchExtension({ fakeVideo: clip.file, viewport: VIEWPORT }));
+  session = await startSession(
+    (req, res) => {
+      if (req.url === '/click_model.js') {
+        res.writeHead(200, { 'Content-Type': 'text/javascript', 'Cache-Control': 'no-store' });
+        return res.end(readFileSync(path.join(ROOT, 'js/click_model.js')));
+      }
+      if (req.url.startsWith('/kinds')) return sendHtml(res, KINDS(req.url.includes('range')), { 'Content-Security-Policy': "default-src 'none'; script-src 'self' 'unsafe-inline'" });
+      // A strict CSP, as many sites send: nothing may load or apply but the
+      // page's own inline script (its styles are set through the CSSOM). The
+      // cursor's style must not be refused.
+      return sendHtml(res, PAGE(req.url.slice(1) || 'home'), { 'Content-Security-Policy': "default-src 'none'; script-src 'unsafe-inline'" });
+    },
+    { viewport: VIEWPORT },
+  );
+  ({ context, sw, id, base } = session);
 });
 
-after(async () => {
-  await context?.close();
-  await new Promise((r) => (server ? server.close(r) : r()));
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 const status = () => statusOf(sw);
 const offscreenDocuments = () => sw.evaluate(() => chrome.runtime.getContexts({ contextTypes: ['OFFSCREEN_DOCUMENT'] }).then((c) => c.length));

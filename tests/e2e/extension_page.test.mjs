@@ -17,14 +17,9 @@
 //      nothing.
 
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import http from 'node:http';
-import { tmpdir } from 'node:os';
-import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { listFiles } from '../../scripts/extension.mjs';
-import { EXT, cursorOn, launchExtension, sleep, statusOf, until } from './extension_session.mjs';
-import { clip as writeClip } from './helpers.mjs';
+import { EXT, cursorOn, sendHtml, sleep, startSession, statusOf, until, untilAttached } from './extension_session.mjs';
 
 const VIEWPORT = { width: 800, height: 600 };
 const TYPES = ['pointerover', 'pointerenter', 'pointermove', 'pointerdown', 'pointerup', 'pointerout', 'mouseover', 'mousemove', 'mousedown', 'mouseup', 'click'];
@@ -65,9 +60,7 @@ const DETECT = `<!doctype html><html lang="en"><head><meta charset="utf-8"><titl
   window.__watching = true;
 </script></body></html>`;
 
-let tmp;
-let server;
-let base;
+let session;
 let context;
 let sw;
 let id;
@@ -75,23 +68,12 @@ let page;
 let other;
 
 before(async () => {
-  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-page-'));
-  const clip = writeClip(tmp, 'hold');
   // No Content-Security-Policy: nothing in the page keeps it from fetching a chrome-extension:// URL.
-  server = http.createServer((req, res) => {
-    res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Cache-Control': 'no-store' });
-    res.end(req.url === '/other' ? '<!doctype html><title>other</title><p>another page</p>' : DETECT);
-  });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  base = `http://127.0.0.1:${server.address().port}`;
-  ({ context, sw, id } = await launchExtension({ fakeVideo: clip.file, viewport: VIEWPORT }));
+  session = await startSession((req, res) => sendHtml(res, req.url === '/other' ? '<!doctype html><title>other</title><p>another page</p>' : DETECT), { viewport: VIEWPORT });
+  ({ context, sw, id } = session);
 });
 
-after(async () => {
-  await context?.close();
-  await new Promise((r) => (server ? server.close(r) : r()));
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 /** What the page holds that it did not make: new globals, listeners on the window, DOM mutations, and its HTML now (the cursor's host taken out) against after its set-up. */
 const traces = () =>
@@ -123,7 +105,7 @@ const eventsAt = (x, y) => page.evaluate(({ x, y }) => window.__events.filter((e
 
 test('installed but stopped, a page cannot tell the extension is there', async () => {
   page = await context.newPage();
-  await page.goto(`${base}/detect`, { waitUntil: 'load' });
+  await page.goto(`${session.base}/detect`, { waitUntil: 'load' });
   await page.bringToFront();
   // The content script runs at document_idle, at the latest just after load.
   await sleep(500);
@@ -146,10 +128,7 @@ test('installed but stopped, a page cannot tell the extension is there', async (
 test('while it runs, the page sees the cursor and gets marked events, and its own commands make none', async () => {
   await sw.evaluate(() => globalThis.fingerMouse.start());
   await until('the pointer to start', async () => (await statusOf(sw)).phase === 'on');
-  await until('the page-world script to attach and frames to come', async () => {
-    const c = await cursorOn(sw, page);
-    return c.attached && c.frames >= 30;
-  });
+  await untilAttached(sw, page, 30);
   // The extension's own events reach the page, marked.
   await until('marked moves', () => page.evaluate(() => window.__events.some((e) => e.type === 'pointermove' && e.fm)));
   // Of the extension, the page holds the cursor's host, with nothing on it but its style.
@@ -176,7 +155,7 @@ test('while it runs, the page sees the cursor and gets marked events, and its ow
 
 test('when the pointer leaves the page and when it stops, nothing of the extension is left there and commands do nothing', async () => {
   other = await context.newPage();
-  await other.goto(`${base}/other`, { waitUntil: 'load' });
+  await other.goto(`${session.base}/other`, { waitUntil: 'load' });
   await other.bringToFront();
   await until('the other page to get frames', async () => (await cursorOn(sw, other)).frames >= 10);
   await until('the page-world script to detach', async () => !(await cursorOn(sw, page)).attached);

@@ -16,13 +16,8 @@
 // and the popup, the real sender, still stops the pointer.
 
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import http from 'node:http';
-import { tmpdir } from 'node:os';
-import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { contentScriptOf, cursorOn, launchExtension, sleep, statusOf, until } from './extension_session.mjs';
-import { clip as writeClip } from './helpers.mjs';
+import { contentScriptOf, cursorOn, sendHtml, sleep, startSession, statusOf, until, untilAttached } from './extension_session.mjs';
 
 const VIEWPORT = { width: 800, height: 600 };
 // A button that fills the viewport: any click the extension makes lands on it.
@@ -33,8 +28,7 @@ const PAGE = `<!doctype html><html lang="en"><meta charset="utf-8"><title>sender
   document.getElementById('big').addEventListener('click', () => window.__clicks++);
 </script></html>`;
 
-let tmp;
-let server;
+let session;
 let context;
 let sw;
 let id;
@@ -43,28 +37,18 @@ let popup;
 let inContent;
 
 before(async () => {
-  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-senders-'));
-  const clip = writeClip(tmp, 'hold');
-  server = http.createServer((_req, res) => {
-    res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Cache-Control': 'no-store' });
-    res.end(PAGE);
-  });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  ({ context, sw, id } = await launchExtension({ fakeVideo: clip.file, viewport: VIEWPORT }));
+  session = await startSession((_req, res) => sendHtml(res, PAGE), { viewport: VIEWPORT });
+  ({ context, sw, id } = session);
   await sw.evaluate(() => chrome.storage.local.set({ settings: { dwell: false } }));
   popup = await context.newPage();
   await popup.goto(`chrome-extension://${id}/popup.html`);
   page = await context.newPage();
-  await page.goto(`http://127.0.0.1:${server.address().port}/`, { waitUntil: 'load' });
+  await page.goto(`${session.base}/`, { waitUntil: 'load' });
   await page.bringToFront();
   inContent = await contentScriptOf(context, page, id);
 });
 
-after(async () => {
-  await context?.close();
-  await new Promise((r) => (server ? server.close(r) : r()));
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 /** Sends each message from the content script; resolves with the answers (or the errors' text). */
 const sendFromContent = (messages) =>
@@ -92,10 +76,7 @@ test('stopped: a content script cannot open the camera, pass for the offscreen d
 test('running: a content script cannot click, stop, pause or blind the pointer, nor change the offscreen document’s settings', async () => {
   await sw.evaluate(() => globalThis.fingerMouse.start());
   await until('the pointer to start', async () => (await statusOf(sw)).phase === 'on');
-  await until('the page to get frames, its page-world script attached', async () => {
-    const c = await cursorOn(sw, page);
-    return c.attached && c.frames >= 10;
-  });
+  await untilAttached(sw, page);
   const forged = { x: 400, y: 300, moved: false, click: true, status: 'tracking', dwellProgress: 1 };
   await sendFromContent([
     ...Array.from({ length: 5 }, () => ({ type: 'fm-frame', state: forged, tracker: 'tracking', sentAt: Date.now() })),

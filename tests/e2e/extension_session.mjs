@@ -3,9 +3,12 @@
 // waiting for a condition, and the cursor's state on a page, which is read
 // from the extension (nothing of it is in the page's DOM).
 
+import { mkdtempSync, rmSync } from 'node:fs';
+import http from 'node:http';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { launchChromium } from './browser.mjs';
-import { ROOT } from './helpers.mjs';
+import { ROOT, clip as writeClip } from './helpers.mjs';
 
 // FINGER_MOUSE_EXTENSION: another unpacked build to test (default: the build's).
 export const EXT = process.env.FINGER_MOUSE_EXTENSION ? path.resolve(process.env.FINGER_MOUSE_EXTENSION) : path.join(ROOT, 'dist', 'extension');
@@ -19,6 +22,42 @@ export async function launchExtension({ extraArgs = [], ...options } = {}) {
   const context = await launchChromium({ ...options, extraArgs: ['--headless=new', `--disable-extensions-except=${EXT}`, `--load-extension=${EXT}`, ...extraArgs] });
   const sw = context.serviceWorkers()[0] ?? (await context.waitForEvent('serviceworker'));
   return { context, sw, id: new URL(sw.url()).host };
+}
+
+/**
+ * What each extension test file starts with: a temporary folder holding
+ * the "hold" clip (the tip moves, then rests for 4 s), an HTTP server on
+ * 127.0.0.1 answering with `handler(req, res)`, and Chromium with the
+ * extension, its fake camera playing the clip. Resolves with {context, sw,
+ * id, port, base (the server's http://127.0.0.1:port), close()}; close()
+ * ends all three.
+ */
+export async function startSession(handler, { viewport } = {}) {
+  const tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
+  const server = http.createServer(handler);
+  let context = null;
+  const close = async () => {
+    await context?.close();
+    if (server.listening) await new Promise((r) => server.close(r));
+    rmSync(tmp, { recursive: true, force: true });
+  };
+  try {
+    const clip = writeClip(tmp, 'hold');
+    await new Promise((r) => server.listen(0, '127.0.0.1', r));
+    const launched = await launchExtension({ fakeVideo: clip.file, viewport });
+    context = launched.context;
+    const { port } = server.address();
+    return { ...launched, port, base: `http://127.0.0.1:${port}`, close };
+  } catch (e) {
+    await close();
+    throw e;
+  }
+}
+
+/** Answers a request with the HTML page `body` (not cached), with `headers` too. */
+export function sendHtml(res, body, headers = {}) {
+  res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Cache-Control': 'no-store', ...headers });
+  res.end(body);
 }
 
 /** Resolves with fn()'s first truthy value, polling every 100 ms; throws "timed out waiting for <what>". */
@@ -45,6 +84,13 @@ export async function cursorOn(sw, page) {
   const all = await sw.evaluate(() => globalThis.fingerMouse.cursors());
   return all.find((c) => c.href === page.url()) ?? { frames: 0, shown: false, status: null, attached: false };
 }
+
+/** Waits until the pointer is on `page`: its page-world script attached and `frames` frames drawn there. */
+export const untilAttached = (sw, page, frames = 10) =>
+  until(`the pointer on ${page.url()}, its page-world script attached`, async () => {
+    const c = await cursorOn(sw, page);
+    return c.attached && c.frames >= frames;
+  });
 
 /** The service worker's status (globalThis.fingerMouse.status). */
 export const statusOf = (sw) => sw.evaluate(() => ({ ...globalThis.fingerMouse.status }));

@@ -6,13 +6,8 @@
 // popup turns it back on.
 
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import http from 'node:http';
-import { tmpdir } from 'node:os';
-import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { cursorOn, launchExtension, sleep, statusOf, until } from './extension_session.mjs';
-import { clip as writeClip } from './helpers.mjs';
+import { cursorOn, sendHtml, sleep, startSession, statusOf, until, untilAttached } from './extension_session.mjs';
 
 const VIEWPORT = { width: 800, height: 600 };
 // The page counts the listeners registered on its window (the page-world
@@ -29,11 +24,9 @@ const PAGE = (title) => `<!doctype html><html lang="en"><meta charset="utf-8"><t
   document.addEventListener('pointermove', () => window.__events++, true);
 </script><p>${title}</p></html>`;
 
-let tmp;
-let server;
+let session;
 let context;
 let sw;
-let id;
 let popup;
 let here;
 let elsewhere;
@@ -42,29 +35,19 @@ let siteA;
 let siteB;
 
 before(async () => {
-  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-site-'));
-  const clip = writeClip(tmp, 'hold');
-  server = http.createServer((req, res) => {
-    res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8', 'Cache-Control': 'no-store' });
-    res.end(PAGE(req.url.slice(1)));
-  });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  siteA = `http://127.0.0.1:${server.address().port}`;
-  siteB = `http://localhost:${server.address().port}`;
-  ({ context, sw, id } = await launchExtension({ fakeVideo: clip.file, viewport: VIEWPORT }));
+  session = await startSession((req, res) => sendHtml(res, PAGE(req.url.slice(1))), { viewport: VIEWPORT });
+  ({ context, sw } = session);
+  siteA = session.base;
+  siteB = `http://localhost:${session.port}`;
   popup = await context.newPage();
-  await popup.goto(`chrome-extension://${id}/popup.html`);
+  await popup.goto(`chrome-extension://${session.id}/popup.html`);
   here = await context.newPage();
   await here.goto(`${siteA}/here`, { waitUntil: 'load' });
   elsewhere = await context.newPage();
   await elsewhere.goto(`${siteB}/elsewhere`, { waitUntil: 'load' });
 });
 
-after(async () => {
-  await context?.close();
-  await new Promise((r) => (server ? server.close(r) : r()));
-  if (tmp) rmSync(tmp, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 const offBox = () => popup.getByRole('checkbox', { name: /^Off on this site/ });
 const state = () => popup.locator('#state').textContent();
@@ -74,10 +57,7 @@ const got = async (page) => ({ ...(await page.evaluate(() => ({ listeners: windo
 test('the popup turns the pointer off on the active tab’s site; there it pauses and the page gets nothing', async () => {
   await popup.getByRole('button', { name: /^Start/ }).click();
   await here.bringToFront();
-  await until('the pointer on the page, its page-world script attached', async () => {
-    const c = await cursorOn(sw, here);
-    return c.attached && c.frames >= 10;
-  });
+  await untilAttached(sw, here);
   await popup.reload();
   assert.equal(await popup.locator('#site-name').textContent(), `(127.0.0.1:${new URL(siteA).port})`);
   assert.equal(await offBox().isChecked(), false);
@@ -120,10 +100,7 @@ test('another site keeps the pointer; back on the site that is off, and on a new
 
 test('the popup turns the site back on: the pointer comes back to it', async () => {
   await offBox().uncheck();
-  await until('frames on the page again, its page-world script attached', async () => {
-    const c = await cursorOn(sw, here);
-    return c.attached && c.frames >= 10;
-  });
+  await untilAttached(sw, here);
   assert.deepEqual(await sw.evaluate(async () => (await chrome.storage.local.get('settings')).settings.offSites), []);
   assert.equal((await statusOf(sw)).off, false);
   await until('the popup to say it is on', async () => /^On: /.test(await state()));
