@@ -22,10 +22,10 @@
 // (connect(channel)); disconnect() releases a held drag and detaches it.
 // Nothing here listens to the page: the commands go one way.
 
-import { DEFAULT_TARGETS, closestComposed, elementAt, targetTest } from './js/click_model.js';
+import { elementAt, targetFinder } from './js/click_model.js';
 import { ClickWindowView } from './js/click_window_view.js';
 
-const isTarget = targetTest(DEFAULT_TARGETS);
+const findTarget = targetFinder(null);
 
 /** The page-world script's event type while it is attached, else null. */
 let channel = null;
@@ -148,7 +148,7 @@ async function dwelt(x, y) {
   if (!onWindow && !actions.pressed) {
     const el = elementAt(x, y);
     // Our own host (the click window's gaps) and the page's non-targets: nothing happens.
-    if (!el || el === ui?.host || !closestComposed(el, isTarget)) return;
+    if (!el || el === ui?.host || !findTarget(el)) return;
   }
   const gesture = await actions.dwell(onWindow);
   if (onWindow && gesture === 'click') button.click();
