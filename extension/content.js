@@ -18,14 +18,16 @@
 // right click, drag, as eViacam's and Camera Mouse's) is on the page, not in
 // the popup, because a person who points with a finger must reach it by
 // dwelling, and the popup closes as soon as the page has the focus. It is
-// operable by mouse and keyboard too (Tab reaches its buttons). The host
-// carries nothing a page could read the pointer's state from; the state is
-// the answer to fm-cursor, which only the extension can send ({frames drawn
-// on this page, shown, status, relayMs: the median, over the last 64
-// frames, of the time from the offscreen document sending a frame's state to
-// this script drawing it, attachMs: how long the page-world script took to
-// attach, and the click window's action, pressed, clickWindow}), for tests
-// and debugging.
+// operable by mouse and keyboard too (Tab reaches its buttons). While a
+// submit button is armed by a first dwell, the cursor says "Dwell again to
+// confirm", and a live region in the same root says it to a screen reader.
+// The host carries nothing a page could read the pointer's state from; the
+// state is the answer to fm-cursor, which only the extension can send
+// ({frames drawn on this page, shown, status, relayMs: the median, over the
+// last 64 frames, of the time from the offscreen document sending a frame's
+// state to this script drawing it, attachMs: how long the page-world script
+// took to attach, attached, confirm: {shown, said}, and the click window's
+// action, pressed, armed, clickWindow}), for tests and debugging.
 
 import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
@@ -37,6 +39,8 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
   let root = null;
   let dot = null;
   let clicks = null;
+  let confirm = null;
+  let live = null;
   let frames = 0;
   let status = null;
   const RELAY_SAMPLES = 64;
@@ -61,6 +65,10 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
         background: conic-gradient(rgba(255, 0, 80, .85) calc(var(--fm-dwell, 0) * 360deg), rgba(255, 0, 80, .3) 0);
         pointer-events: none; }
       .dot[data-status=lost], .dot[data-status=paused] { background: rgba(128, 128, 128, .5); border-style: dashed; }
+      .confirm { position: absolute; left: 30px; top: -8px; white-space: nowrap; font: bold 16px/1.2 system-ui, sans-serif;
+        color: #fff; background: #000; border: 2px solid #fff; border-radius: 6px; padding: 4px 8px; }
+      .confirm[hidden] { display: none; }
+      .live { position: fixed; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
       .clicks { position: fixed; top: 8px; right: 8px; pointer-events: auto; font: 16px/1.2 system-ui, sans-serif; }
       .clicks[hidden] { display: none; }
       .fm-click-window { display: flex; gap: 6px; padding: 6px; background: #fff; border: 2px solid #000; border-radius: 8px; }
@@ -74,9 +82,19 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     dot = document.createElement('div');
     dot.className = 'dot';
     dot.setAttribute('aria-hidden', 'true');
+    // A submit button armed by a first dwell: said beside the cursor, and to a screen reader.
+    confirm = document.createElement('div');
+    confirm.className = 'confirm';
+    confirm.textContent = 'Dwell again to confirm';
+    confirm.hidden = true;
+    dot.append(confirm);
+    live = document.createElement('div');
+    live.className = 'live';
+    live.setAttribute('role', 'status');
+    live.setAttribute('aria-live', 'polite');
     clicks = document.createElement('div');
     clicks.className = 'clicks';
-    root.append(style, dot, clicks);
+    root.append(style, dot, live, clicks);
     document.documentElement.append(host);
     attachView({ root, host, container: clicks });
   }
@@ -88,6 +106,11 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     dot.style.transform = `translate(${s.x}px, ${s.y}px)`;
     dot.style.setProperty('--fm-dwell', String(s.dwellProgress));
     dot.dataset.status = s.status;
+    const armed = Boolean(s.actions?.armed);
+    if (confirm.hidden === armed) {
+      confirm.hidden = !armed;
+      live.textContent = armed ? confirm.textContent : '';
+    }
     relay[++frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
   }
 
@@ -119,7 +142,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     visit++;
     if (connected()) disconnect();
     host?.remove();
-    host = root = dot = clicks = null;
+    host = root = dot = clicks = confirm = live = null;
   }
 
   function cursorState() {
@@ -132,6 +155,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
       relayMs: sorted.length ? sorted[sorted.length >> 1] : null,
       attachMs,
       attached: connected(),
+      confirm: confirm ? { shown: !confirm.hidden, said: live.textContent } : null,
       ...driverState(),
     };
   }

@@ -2,8 +2,8 @@
 // inlined into it by the build): what the pointer does on this page.
 // drive(state) takes what the package's Pointer gives per frame, {x, y,
 // moved, click, status, dwellProgress} in the page's viewport CSS px, with
-// the click window's state {action, pressed, shown} (shown: dwell clicking
-// is on).
+// the click window's state {action, pressed, armed, shown} (armed: a
+// submit button waits for its second dwell; shown: dwell clicking is on).
 //
 // It decides, and the page-world script (page_world.js) dispatches:
 //   - every frame the tip is seen: a move, so that the page gets the
@@ -12,20 +12,28 @@
 //     root) presses the window's button, which chooses the next dwells'
 //     action;
 //   - a dwell elsewhere, on what the package counts as interactive
-//     (DEFAULT_TARGETS), or anywhere while a drag holds the button: the
-//     service worker's ClickWindow (Rust, src/pointer/click_window.rs) says
-//     which gesture it makes (click, double click, right click, or a drag's
-//     press or release), and the page world performs it.
+//     (DEFAULT_TARGETS, through its targetFinder), or anywhere while a drag
+//     holds the button: the service worker's ClickWindow (Rust,
+//     src/pointer/click_window.rs) says which gesture it makes (click,
+//     double click, right click, or a drag's press or release), and the
+//     page world performs it. A submit button (CONFIRM_TARGETS) goes with a
+//     guard, a small number this page keeps for that element: with "Confirm
+//     submit buttons" on, the ClickWindow answers the first dwell on it with
+//     'confirm' (it armed it, and the cursor says "dwell again to confirm")
+//     and a second one on the same element with the click.
 //
 // The commands go to the page-world script on its channel, an event type
 // that the service worker chose at random when it injected that script
 // (connect(channel)); disconnect() releases a held drag and detaches it.
 // Nothing here listens to the page: the commands go one way.
 
-import { elementAt, targetFinder } from './js/click_model.js';
+import { CONFIRM_TARGETS, GuardKeys, elementAt, targetFinder } from './js/click_model.js';
 import { ClickWindowView } from './js/click_window_view.js';
 
 const findTarget = targetFinder(null);
+const findGuarded = targetFinder(CONFIRM_TARGETS, 'confirm', null);
+/** The guard of each submit button dwelt on: the same element, the same small number. */
+const guards = new GuardKeys();
 
 /** The page-world script's event type while it is attached, else null. */
 let channel = null;
@@ -46,6 +54,7 @@ function send(command) {
 class RemoteActions {
   action = 'click';
   pressed = false;
+  armed = false;
   onchange = () => {};
 
   choose(action) {
@@ -60,16 +69,17 @@ class RemoteActions {
   }
 
   /** The state the service worker says. */
-  set({ action, pressed }) {
-    if (action === this.action && pressed === this.pressed) return;
+  set({ action, pressed, armed }) {
+    if (action === this.action && pressed === this.pressed && armed === this.armed) return;
     this.action = action;
     this.pressed = pressed;
+    this.armed = armed;
     this.onchange();
   }
 
-  /** A dwell completed (on the window or not): the gesture it makes, from the service worker's ClickWindow. */
-  async dwell(onWindow) {
-    const a = await chrome.runtime.sendMessage({ type: 'fm-dwell', onWindow });
+  /** A dwell completed (on the window or not, on a guarded target or not): the gesture it makes, from the service worker's ClickWindow. */
+  async dwell(onWindow, guard) {
+    const a = await chrome.runtime.sendMessage({ type: 'fm-dwell', onWindow, guard });
     if (!a?.gesture) throw new Error(a?.error ?? 'no answer from the service worker');
     this.set(a);
     return a.gesture;
@@ -108,9 +118,9 @@ export function disconnect() {
   channel = null;
 }
 
-/** The click window's state, for fm-cursor: the action, whether a drag holds the button, whether it is shown. */
+/** The click window's state, for fm-cursor: the action, whether a drag holds the button or a submit button is armed, whether it is shown. */
 export function driverState() {
-  return { action: actions?.action ?? null, pressed: actions?.pressed ?? false, clickWindow: Boolean(ui && !ui.container.hidden) };
+  return { action: actions?.action ?? null, pressed: actions?.pressed ?? false, armed: actions?.armed ?? false, clickWindow: Boolean(ui && !ui.container.hidden) };
 }
 
 /** The click window's button under client (x, y), or null. */
@@ -145,12 +155,18 @@ export function drive(state) {
 async function dwelt(x, y) {
   const button = windowButtonAt(x, y);
   const onWindow = button !== null;
-  if (!onWindow && !actions.pressed) {
+  let target = null;
+  if (!onWindow) {
     const el = elementAt(x, y);
-    // Our own host (the click window's gaps) and the page's non-targets: nothing happens.
-    if (!el || el === ui?.host || !findTarget(el)) return;
+    // Our own host (the click window's gaps) is no target.
+    target = el && el !== ui?.host ? findTarget(el) : null;
+    // The page's non-targets: nothing happens (but a drag's release).
+    if (!target && !actions.pressed) return;
   }
-  const gesture = await actions.dwell(onWindow);
+  const guarded = target && !actions.pressed ? findGuarded(target) : null;
+  const gesture = await actions.dwell(onWindow, guarded ? guards.key(guarded) : undefined);
+  // Armed: nothing happens yet; the cursor says "dwell again to confirm".
+  if (gesture === 'confirm') return;
   if (onWindow && gesture === 'click') button.click();
   else send({ op: 'perform', gesture, x, y });
 }

@@ -79,19 +79,23 @@ async function settingsForm() {
   $('dwell-time').min = DWELL_TIME_MIN;
   $('dwell-time').max = DWELL_TIME_MAX;
   $('dwell-time').disabled = !s.dwell;
+  $('confirm-submit').checked = s.confirmSubmit;
+  $('confirm-submit').disabled = !s.dwell;
   $('mapping').value = s.mapping;
   $('mirror').checked = s.mirror;
   const save = async () => {
     const next = await saveSettings({
       dwell: $('dwell').checked,
       dwellTime: Number($('dwell-time').value || DEFAULT_SETTINGS.dwellTime),
+      confirmSubmit: $('confirm-submit').checked,
       mapping: $('mapping').value,
       mirror: $('mirror').checked,
     });
     $('dwell-time').value = next.dwellTime;
     $('dwell-time').disabled = !next.dwell;
+    $('confirm-submit').disabled = !next.dwell;
   };
-  for (const id of ['dwell', 'dwell-time', 'mapping', 'mirror']) $(id).addEventListener('change', save);
+  for (const id of ['dwell', 'dwell-time', 'confirm-submit', 'mapping', 'mirror']) $(id).addEventListener('change', save);
 }
 
 /** The active tab's site, which "Off on this site" turns off and on (null: not a web page). */

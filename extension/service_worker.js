@@ -11,14 +11,14 @@
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
-// fm-ready / fm-viewport {width, height}, fm-dwell {onWindow} (answered
-// with {gesture, action, pressed}), fm-choose {action} (answered with
-// {action, pressed}) and fm-attach (answered with {channel}, once the
+// fm-ready / fm-viewport {width, height}, fm-dwell {onWindow, guard?}
+// (answered with {gesture, action, pressed, armed}), fm-choose {action}
+// (answered with {action, pressed, armed}) and fm-attach (answered with {channel}, once the
 // page-world script listens on it); from the camera tab
 // fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
 // fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
 // (answered with its viewport), fm-frame {state (with the click window's
-// {action, pressed}), sentAt}, fm-leave, fm-cursor (answered with the
+// {action, pressed, armed, shown}), sentAt}, fm-leave, fm-cursor (answered with the
 // cursor's state, for the tests and debugging: cursors()). Everything the
 // popup shows goes out as fm-status.
 //
@@ -68,7 +68,7 @@ let permissionTab = null;
 let clickWindow = null;
 const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
 /** The click window's state as the content script shows it; the defaults until it is loaded. */
-let actions = { action: 'click', pressed: false };
+let actions = { action: 'click', pressed: false, armed: false };
 /** The settings in force, kept up to date from chrome.storage.local; settingsLoaded resolves once they are read. */
 let settings = checkSettings();
 const settingsLoaded = loadSettings().then(
@@ -81,10 +81,20 @@ const settingsLoaded = loadSettings().then(
 chrome.storage.local.setAccessLevel({ accessLevel: 'TRUSTED_CONTEXTS' }).catch((e) => console.error('finger-mouse: storage access level:', e));
 chrome.runtime.onStartup.addListener(() => {});
 
-async function dwell(onWindow) {
+/** The click window's state as the content script shows it: the action, whether a drag holds the button, whether a guarded target is armed. */
+const stateOf = (w) => ({ action: w.action, pressed: w.pressed, armed: w.armed !== undefined });
+
+/**
+ * A dwell completed, on the click window or not: the gesture it makes
+ * (ClickWindow.dwell). `guard`: the content script's key of the submit
+ * button dwelt on; with "Confirm submit buttons" on, the first dwell on it
+ * only arms it ('confirm') and a second one on the same key clicks.
+ */
+async function dwell(onWindow, guard) {
   const w = await loadClickWindow();
-  const gesture = w.dwell(Boolean(onWindow));
-  actions = { action: w.action, pressed: w.pressed };
+  const key = settings.confirmSubmit && Number.isSafeInteger(guard) && guard > 0 ? guard : undefined;
+  const gesture = w.dwell(Boolean(onWindow), key);
+  actions = stateOf(w);
   return { gesture, ...actions };
 }
 
@@ -95,16 +105,16 @@ async function choose(action) {
   } catch {
     // Not an action: nothing changes.
   }
-  actions = { action: w.action, pressed: w.pressed };
+  actions = stateOf(w);
   return actions;
 }
 
-/** Lets go of a held drag (the page driver sends the release where the pointer was). */
+/** Lets go of a held drag (the page driver sends the release where the pointer was) and disarms a guarded target. */
 function cancelDrag() {
   if (!clickWindow) return;
   clickWindow.then((w) => {
     w.cancel();
-    actions = { action: w.action, pressed: w.pressed };
+    actions = stateOf(w);
   });
 }
 
@@ -364,7 +374,7 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
     case 'fm-dwell':
     case 'fm-choose':
     case 'fm-attach':
-      (m.type === 'fm-dwell' ? dwell(m.onWindow) : m.type === 'fm-choose' ? choose(m.action) : attachPageWorld(sender)).then(reply, (e) =>
+      (m.type === 'fm-dwell' ? dwell(m.onWindow, m.guard) : m.type === 'fm-choose' ? choose(m.action) : attachPageWorld(sender)).then(reply, (e) =>
         reply({ error: String(e) }),
       );
       return true;

@@ -9,6 +9,8 @@ export const DEFAULT_SETTINGS = Object.freeze({
   dwell: true,
   /** How long to hold still for a click, ms. */
   dwellTime: 1000,
+  /** A submit button needs a second dwell: the first arms it ("dwell again to confirm"). */
+  confirmSubmit: true,
   /** 'relative' (like a mouse) or 'absolute' (the camera's picture is the page). */
   mapping: 'relative',
   /** Mirror left and right (a camera that faces the user). */
@@ -34,6 +36,7 @@ export function siteOf(url) {
 export function checkSettings(s = {}) {
   const out = { ...DEFAULT_SETTINGS };
   if (typeof s.dwell === 'boolean') out.dwell = s.dwell;
+  if (typeof s.confirmSubmit === 'boolean') out.confirmSubmit = s.confirmSubmit;
   const t = Number(s.dwellTime);
   if (Number.isFinite(t)) out.dwellTime = Math.min(DWELL_TIME_MAX, Math.max(DWELL_TIME_MIN, Math.round(t)));
   if (s.mapping === 'relative' || s.mapping === 'absolute') out.mapping = s.mapping;

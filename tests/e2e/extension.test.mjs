@@ -148,11 +148,12 @@ test('the popup starts the pointer; on its own extension page the pointer pauses
   await until('the preview to play', () => popup.evaluate(() => document.getElementById('preview').videoWidth > 0));
   // Every enabled control is reached with Tab, in order, and axe finds nothing at any impact.
   const order = [];
-  for (let i = 0; i < 5; i++) {
+  for (let i = 0; i < 6; i++) {
     await popup.keyboard.press('Tab');
     order.push(await popup.evaluate(() => document.activeElement?.id));
   }
-  assert.deepEqual(order, ['pause', 'dwell', 'dwell-time', 'mapping', 'mirror'], 'Tab from Stop (Start is disabled)');
+  // ("Off on this site" is disabled: the active tab is the popup's own.)
+  assert.deepEqual(order, ['pause', 'dwell', 'dwell-time', 'confirm-submit', 'mapping', 'mirror'], 'Tab from Stop (Start is disabled)');
   await popup.evaluate(AXE);
   const violations = await popup.evaluate(async () => (await globalThis.axe.run(document)).violations.map((v) => `${v.id}: ${v.help}`));
   assert.deepEqual(violations, []);
@@ -243,7 +244,7 @@ test('the click window: a double click chosen with the keyboard, then a right cl
   // A page cannot use the page-world script's commands to reach the
   // extension: a forged press goes no further than its own page.
   await k.evaluate(() => document.dispatchEvent(new CustomEvent('finger-mouse-extension', { detail: JSON.stringify({ op: 'perform', gesture: 'press', x: 5, y: 5 }) })));
-  assert.deepEqual(await actions(), { action: 'click', pressed: false }, 'the extension’s click window is untouched');
+  assert.deepEqual(await actions(), { action: 'click', pressed: false, armed: false }, 'the extension’s click window is untouched');
 });
 
 test('the click window: a drag presses a range slider on one dwell, moves it, and releases it on the next', async () => {
@@ -276,7 +277,7 @@ test('the click window: a drag presses a range slider on one dwell, moves it, an
     assert.deepEqual(events.filter((e) => e.type === 'change').map((e) => [Number(e.value), e.fm]), [[value, true]]);
   }
   assert.deepEqual(events.filter((e) => !e.fm), []);
-  assert.deepEqual(await actions(), { action: 'click', pressed: false });
+  assert.deepEqual(await actions(), { action: 'click', pressed: false, armed: false });
   console.log(`# drag of a range slider: pressed at ${events[down].x.toFixed(0)} px, released at ${release.x.toFixed(0)} px: value ${value}`);
   await pages.first.bringToFront();
   await until('the first page to get frames again', async () => (await cursor(pages.first)).shown);
