@@ -29,10 +29,8 @@ let popup;
 before(async () => {
   session = await startSession((_req, res) => sendHtml(res, PAGE), { viewport: VIEWPORT });
   ({ sw } = session);
-  popup = await session.context.newPage();
-  await popup.goto(`chrome-extension://${session.id}/popup.html`);
-  page = await session.context.newPage();
-  await page.goto(`${session.base}/`, { waitUntil: 'load' });
+  popup = await session.openPopup();
+  page = await session.openPage('/');
   await page.bringToFront();
 });
 

@@ -61,7 +61,6 @@ const DETECT = `<!doctype html><html lang="en"><head><meta charset="utf-8"><titl
 </script></body></html>`;
 
 let session;
-let context;
 let sw;
 let id;
 let page;
@@ -70,7 +69,7 @@ let other;
 before(async () => {
   // No Content-Security-Policy: nothing in the page keeps it from fetching a chrome-extension:// URL.
   session = await startSession((req, res) => sendHtml(res, req.url === '/other' ? '<!doctype html><title>other</title><p>another page</p>' : DETECT), { viewport: VIEWPORT });
-  ({ context, sw, id } = session);
+  ({ sw, id } = session);
 });
 
 after(() => session?.close());
@@ -104,8 +103,7 @@ const forge = (types, x, y) =>
 const eventsAt = (x, y) => page.evaluate(({ x, y }) => window.__events.filter((e) => e.x === x && e.y === y), { x, y });
 
 test('installed but stopped, a page cannot tell the extension is there', async () => {
-  page = await context.newPage();
-  await page.goto(`${session.base}/detect`, { waitUntil: 'load' });
+  page = await session.openPage('/detect');
   await page.bringToFront();
   // The content script runs at document_idle, at the latest just after load.
   await sleep(500);
@@ -154,8 +152,7 @@ test('while it runs, the page sees the cursor and gets marked events, and its ow
 });
 
 test('when the pointer leaves the page and when it stops, nothing of the extension is left there and commands do nothing', async () => {
-  other = await context.newPage();
-  await other.goto(`${session.base}/other`, { waitUntil: 'load' });
+  other = await session.openPage('/other');
   await other.bringToFront();
   await until('the other page to get frames', async () => (await cursorOn(sw, other)).frames >= 10);
   await until('the page-world script to detach', async () => !(await cursorOn(sw, page)).attached);

@@ -40,10 +40,8 @@ before(async () => {
   session = await startSession((_req, res) => sendHtml(res, PAGE), { viewport: VIEWPORT });
   ({ context, sw, id } = session);
   await sw.evaluate(() => chrome.storage.local.set({ settings: { dwell: false } }));
-  popup = await context.newPage();
-  await popup.goto(`chrome-extension://${id}/popup.html`);
-  page = await context.newPage();
-  await page.goto(`${session.base}/`, { waitUntil: 'load' });
+  popup = await session.openPopup();
+  page = await session.openPage('/');
   await page.bringToFront();
   inContent = await contentScriptOf(context, page, id);
 });

@@ -29,8 +29,8 @@ export async function launchExtension({ extraArgs = [], ...options } = {}) {
  * the "hold" clip (the tip moves, then rests for 4 s), an HTTP server on
  * 127.0.0.1 answering with `handler(req, res)`, and Chromium with the
  * extension, its fake camera playing the clip. Resolves with {context, sw,
- * id, port, base (the server's http://127.0.0.1:port), close()}; close()
- * ends all three.
+ * id, port, base (the server's http://127.0.0.1:port), openPage(url),
+ * openPopup(), close()}; close() ends all three.
  */
 export async function startSession(handler, { viewport } = {}) {
   const tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
@@ -47,7 +47,16 @@ export async function startSession(handler, { viewport } = {}) {
     const launched = await launchExtension({ fakeVideo: clip.file, viewport });
     context = launched.context;
     const { port } = server.address();
-    return { ...launched, port, base: `http://127.0.0.1:${port}`, close };
+    const base = `http://127.0.0.1:${port}`;
+    /** A new tab loaded with `url` (a path: on the server). */
+    const openPage = async (url) => {
+      const page = await context.newPage();
+      await page.goto(url.startsWith('/') ? base + url : url, { waitUntil: 'load' });
+      return page;
+    };
+    /** The popup, opened in a tab of its own (in the background once another tab comes to the front). */
+    const openPopup = () => openPage(`chrome-extension://${launched.id}/popup.html`);
+    return { ...launched, port, base, openPage, openPopup, close };
   } catch (e) {
     await close();
     throw e;

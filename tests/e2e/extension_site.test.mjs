@@ -25,7 +25,6 @@ const PAGE = (title) => `<!doctype html><html lang="en"><meta charset="utf-8"><t
 </script><p>${title}</p></html>`;
 
 let session;
-let context;
 let sw;
 let popup;
 let here;
@@ -36,15 +35,12 @@ let siteB;
 
 before(async () => {
   session = await startSession((req, res) => sendHtml(res, PAGE(req.url.slice(1))), { viewport: VIEWPORT });
-  ({ context, sw } = session);
+  ({ sw } = session);
   siteA = session.base;
   siteB = `http://localhost:${session.port}`;
-  popup = await context.newPage();
-  await popup.goto(`chrome-extension://${session.id}/popup.html`);
-  here = await context.newPage();
-  await here.goto(`${siteA}/here`, { waitUntil: 'load' });
-  elsewhere = await context.newPage();
-  await elsewhere.goto(`${siteB}/elsewhere`, { waitUntil: 'load' });
+  popup = await session.openPopup();
+  here = await session.openPage('/here');
+  elsewhere = await session.openPage(`${siteB}/elsewhere`);
 });
 
 after(() => session?.close());
