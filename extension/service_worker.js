@@ -3,30 +3,42 @@
 // state to the content script of the tab that is active now. It follows tab
 // switches, window focus and navigation; on a page where no content script
 // runs (browser pages, the Web Store, other extensions' pages:
-// docs/extension.md) the pointer pauses and the popup says why.
+// docs/extension.md), and on a site the person turned it off on (the
+// settings' offSites), the pointer pauses and the popup says why. It
+// injects the page-world script (page_world.js) into the page the pointer
+// is on when that page's content script asks.
 //
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
-// fm-ready / fm-viewport {width, height}, fm-dwell {onWindow} (answered
-// with {gesture, action, pressed}) and fm-choose {action} (answered with
-// {action, pressed}); from the camera tab
+// fm-ready / fm-viewport {width, height}, fm-dwell {onWindow, guard?}
+// (answered with {gesture, action, pressed, armed}), fm-choose {action}
+// (answered with {action, pressed, armed}) and fm-attach (answered with {channel}, once the
+// page-world script listens on it); from the camera tab
 // fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
 // fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
 // (answered with its viewport), fm-frame {state (with the click window's
-// {action, pressed}), sentAt}, fm-leave. Everything the popup shows goes
-// out as fm-status.
+// {action, pressed, armed, shown}), sentAt}, fm-leave, fm-cursor (answered with the
+// cursor's state, for the tests and debugging: cursors()). Everything the
+// popup shows goes out as fm-status.
 //
 // The click window's state (which action the next dwell makes, whether a
 // drag holds the button) is the package's ClickWindow (Rust,
 // src/pointer/click_window.rs), one for the whole browser, here: it follows
 // the pointer from tab to tab, and a tab change or a pause lets go of a held
-// drag. Only the extension's own content scripts reach these messages (the
-// manifest has no externally_connectable), never a page's scripts.
+// drag. Only the extension's own scripts reach these messages (the
+// manifest has no externally_connectable), never a page's scripts, and each
+// message is taken only from the sender that has a reason to send it
+// (SENDERS): a content script, which runs inside web pages, cannot start,
+// stop or pause the pointer, nor pass itself off as the offscreen document.
+// The settings in chrome.storage.local are the extension pages' and the
+// service worker's only (TRUSTED_CONTEXTS).
 
 import initWasm from './pkg/finger_mouse.js';
 import { ClickWindow } from './js/extras.js';
-import { loadSettings } from './settings.js';
+import { pageWorld } from './page_world.js';
+import { sentBy } from './senders.js';
+import { checkSettings, loadSettings, siteOf } from './settings.js';
 
 const OFFSCREEN = 'offscreen.html';
 
@@ -40,6 +52,9 @@ const status = {
   tabId: null,
   reachable: false,
   viewport: null,
+  /** The site of the pointer's page (its origin, or null), and whether the person turned the pointer off there. */
+  site: null,
+  off: false,
   tracker: null,
   message: '',
   frames: 0,
@@ -53,15 +68,33 @@ let permissionTab = null;
 let clickWindow = null;
 const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
 /** The click window's state as the content script shows it; the defaults until it is loaded. */
-let actions = { action: 'click', pressed: false };
-/** Whether dwell clicking is on (the click window is shown only then). */
-let dwellOn = true;
-loadSettings().then((s) => (dwellOn = s.dwell), () => {});
+let actions = { action: 'click', pressed: false, armed: false };
+/** The settings in force, kept up to date from chrome.storage.local; settingsLoaded resolves once they are read. */
+let settings = checkSettings();
+const settingsLoaded = loadSettings().then(
+  (s) => (settings = s),
+  () => settings,
+);
+// Content scripts may read and write chrome.storage.local unless told
+// otherwise; they have no use for it. (Set on every start of the worker;
+// onStartup makes it start with the browser.)
+chrome.storage.local.setAccessLevel({ accessLevel: 'TRUSTED_CONTEXTS' }).catch((e) => console.error('finger-mouse: storage access level:', e));
+chrome.runtime.onStartup.addListener(() => {});
 
-async function dwell(onWindow) {
+/** The click window's state as the content script shows it: the action, whether a drag holds the button, whether a guarded target is armed. */
+const stateOf = (w) => ({ action: w.action, pressed: w.pressed, armed: w.armed !== undefined });
+
+/**
+ * A dwell completed, on the click window or not: the gesture it makes
+ * (ClickWindow.dwell). `guard`: the content script's key of the submit
+ * button dwelt on; with "Confirm submit buttons" on, the first dwell on it
+ * only arms it ('confirm') and a second one on the same key clicks.
+ */
+async function dwell(onWindow, guard) {
   const w = await loadClickWindow();
-  const gesture = w.dwell(Boolean(onWindow));
-  actions = { action: w.action, pressed: w.pressed };
+  const key = settings.confirmSubmit && Number.isSafeInteger(guard) && guard > 0 ? guard : undefined;
+  const gesture = w.dwell(Boolean(onWindow), key);
+  actions = stateOf(w);
   return { gesture, ...actions };
 }
 
@@ -72,21 +105,46 @@ async function choose(action) {
   } catch {
     // Not an action: nothing changes.
   }
-  actions = { action: w.action, pressed: w.pressed };
+  actions = stateOf(w);
   return actions;
 }
 
-/** Lets go of a held drag (the page driver sends the release where the pointer was). */
+/** Lets go of a held drag (the page driver sends the release where the pointer was) and disarms a guarded target. */
 function cancelDrag() {
   if (!clickWindow) return;
   clickWindow.then((w) => {
     w.cancel();
-    actions = { action: w.action, pressed: w.pressed };
+    actions = stateOf(w);
   });
+}
+
+/**
+ * Injects the page-world script into the sender's document (the pointer's
+ * page, frame 0) with a new random channel, which only that page's content
+ * script gets (as the answer to its fm-attach).
+ */
+async function attachPageWorld(sender) {
+  const channel = crypto.randomUUID();
+  await chrome.scripting.executeScript({
+    target: { tabId: sender.tab.id, documentIds: [sender.documentId] },
+    world: 'MAIN',
+    injectImmediately: true,
+    func: pageWorld,
+    args: [channel],
+  });
+  return { channel };
+}
+
+/** The state of each tab's cursor, as its content script answers fm-cursor (tabs without one are left out). */
+async function cursors() {
+  const tabs = await chrome.tabs.query({});
+  const states = await Promise.all(tabs.map((t) => chrome.tabs.sendMessage(t.id, { type: 'fm-cursor' }, { frameId: 0 }).then((c) => ({ tabId: t.id, ...c }), () => null)));
+  return states.filter(Boolean);
 }
 
 // For the tests and for debugging from the service worker's console.
 globalThis.fingerMouse = {
+  cursors,
   status,
   get lastStop() {
     return lastStop;
@@ -147,7 +205,7 @@ async function stop() {
     await chrome.offscreen.closeDocument().catch(() => {});
   }
   leaveTab(status.tabId);
-  set({ phase: 'stopped', tracker: null, message: '', tabId: null, reachable: false, viewport: null });
+  set({ phase: 'stopped', tracker: null, message: '', tabId: null, reachable: false, viewport: null, site: null, off: false });
 }
 
 function setPaused(paused) {
@@ -161,16 +219,56 @@ function leaveTab(tabId) {
   if (tabId !== null) chrome.tabs.sendMessage(tabId, { type: 'fm-leave' }).catch(() => {});
 }
 
-/** The pointer's page is now tab `tabId`'s (reachable when its content script answers). */
+/** The pointer's page is now tab `tabId`'s (reachable when its content script answers and its site is not off). */
 async function target(tabId) {
-  // The same page, still reached (a window got the focus back): nothing changes.
-  if (tabId === status.tabId && status.reachable) return;
+  // The same page, still reached or still off (a window got the focus back): nothing changes.
+  if (tabId === status.tabId && (status.reachable || status.off)) return;
   if (tabId !== status.tabId) leaveTab(status.tabId);
-  set({ tabId, reachable: false, viewport: null });
+  set({ tabId, reachable: false, viewport: null, site: null, off: false });
   toOffscreen({ type: 'fm-target', reachable: false });
-  if (tabId === null) return;
-  const viewport = await chrome.tabs.sendMessage(tabId, { type: 'fm-hello' }).catch(() => null);
-  if (viewport && status.tabId === tabId) reached(tabId, viewport);
+  if (tabId !== null) await hello(tabId);
+}
+
+/**
+ * Asks tab `tabId`'s content script for its viewport: reached when it
+ * answers; when none does (the document went away), unreachable until the
+ * next document's content script says fm-ready. On a site where the
+ * pointer is off it asks nothing.
+ */
+async function hello(tabId) {
+  const tab = await chrome.tabs.get(tabId).catch(() => null);
+  if (status.tabId !== tabId || (await offOn(tabId, tab?.url))) return;
+  const viewport = await chrome.tabs.sendMessage(tabId, { type: 'fm-hello' }, { frameId: 0 }).catch(() => null);
+  if (status.tabId !== tabId) return;
+  if (viewport) reached(tabId, viewport);
+  else unreachable();
+}
+
+/**
+ * Whether the person turned the pointer off on the site of `url`, tab
+ * `tabId`'s page (the settings' offSites). If so the pointer leaves that
+ * page (its page-world script detaches, its cursor goes), pauses, and sends
+ * nothing there; the popup says so.
+ */
+async function offOn(tabId, url) {
+  const site = siteOf(url);
+  await settingsLoaded;
+  const off = site !== null && settings.offSites.includes(site);
+  if (off && !status.off) leaveTab(tabId);
+  set({ site, off, ...(off && { reachable: false }) });
+  if (off) toOffscreen({ type: 'fm-target', reachable: false });
+  return off;
+}
+
+/** The pointer's page's content script said its viewport (fm-ready, fm-viewport): reached, unless its site is off. */
+async function reachedFrom(sender, viewport) {
+  if (!(await offOn(sender.tab.id, sender.url)) && status.tabId === sender.tab.id) reached(sender.tab.id, viewport);
+}
+
+function unreachable() {
+  if (!status.reachable) return;
+  set({ reachable: false });
+  toOffscreen({ type: 'fm-target', reachable: false });
 }
 
 function reached(tabId, { width, height }) {
@@ -198,17 +296,48 @@ function onFrame({ state, tracker, sentAt }) {
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: dwellOn } }, sentAt }).catch(() => {
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell } }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
-    if (status.tabId === tabId && status.reachable) {
-      set({ reachable: false });
-      toOffscreen({ type: 'fm-target', reachable: false });
-    }
+    if (status.tabId === tabId) unreachable();
   });
 }
 
+const fromPopup = (s) => sentBy(s, 'popup.html');
+const fromOffscreen = (s) => sentBy(s, OFFSCREEN, { tabless: true });
+const fromCameraTab = (s) => sentBy(s, 'camera.html');
+/** The content script of the page the pointer is on (its top frame), while the pointer runs. */
+const fromPointerPage = (s) => s.id === chrome.runtime.id && running() && s.frameId === 0 && s.tab?.id === status.tabId;
+/** …and reaches it (not on a site where it is off). */
+const fromReachedPage = (s) => fromPointerPage(s) && status.reachable;
+
+/**
+ * Who may send each message; a message from anyone else is answered with
+ * an error and does nothing. (The keyboard commands come from
+ * chrome.commands, here.)
+ */
+const SENDERS = {
+  'fm-start': fromPopup,
+  'fm-stop': fromPopup,
+  'fm-pause': fromPopup,
+  'fm-status': fromPopup,
+  'fm-camera-granted': fromCameraTab,
+  'fm-offscreen-ready': fromOffscreen,
+  'fm-started': fromOffscreen,
+  'fm-frame': fromOffscreen,
+  'fm-error': fromOffscreen,
+  'fm-ready': fromPointerPage,
+  'fm-viewport': fromPointerPage,
+  'fm-dwell': fromReachedPage,
+  'fm-choose': fromReachedPage,
+  'fm-attach': fromReachedPage,
+};
+
 chrome.runtime.onMessage.addListener((m, sender, reply) => {
-  if (m.to === 'offscreen') return false;
+  if (m.to === 'offscreen' || !Object.hasOwn(SENDERS, m.type)) return false;
+  if (!SENDERS[m.type](sender)) {
+    reply({ error: `${m.type} is not taken from ${sender.url ?? 'this sender'}` });
+    return false;
+  }
   switch (m.type) {
     case 'fm-start':
       start().then(() => reply(status), (e) => reply({ error: String(e) }));
@@ -224,9 +353,7 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
       reply(status);
       return false;
     case 'fm-offscreen-ready':
-      loadSettings().then((settings) =>
-        reply({ settings, paused: status.paused, reachable: status.reachable, viewport: status.viewport }),
-      );
+      settingsLoaded.then(() => reply({ settings, paused: status.paused, reachable: status.reachable, viewport: status.viewport }));
       return true;
     case 'fm-started':
       set({ phase: 'on', message: '' });
@@ -246,16 +373,14 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
       return false;
     case 'fm-dwell':
     case 'fm-choose':
-      // Only from the content script of the page the pointer is on.
-      if (!running() || sender.frameId !== 0 || sender.tab?.id !== status.tabId) {
-        reply({ error: 'not the pointer’s page' });
-        return false;
-      }
-      (m.type === 'fm-dwell' ? dwell(m.onWindow) : choose(m.action)).then(reply, (e) => reply({ error: String(e) }));
+    case 'fm-attach':
+      (m.type === 'fm-dwell' ? dwell(m.onWindow, m.guard) : m.type === 'fm-choose' ? choose(m.action) : attachPageWorld(sender)).then(reply, (e) =>
+        reply({ error: String(e) }),
+      );
       return true;
     case 'fm-ready':
     case 'fm-viewport':
-      if (running() && sender.frameId === 0 && sender.tab?.id === status.tabId) reached(status.tabId, m);
+      reachedFrom(sender, m);
       return false;
     default:
       return false;
@@ -269,11 +394,13 @@ chrome.windows.onFocusChanged.addListener((windowId) => {
   if (running() && windowId !== chrome.windows.WINDOW_ID_NONE) followActiveTab();
 });
 chrome.tabs.onUpdated.addListener((tabId, info) => {
-  // A navigation: the old page's script is gone; the new one says fm-ready.
-  if (tabId === status.tabId && info.status === 'loading' && status.reachable) {
-    set({ reachable: false });
-    toOffscreen({ type: 'fm-target', reachable: false });
-  }
+  // The pointer's tab loads or has loaded: a navigation to a new document
+  // (whose content script says fm-ready when it runs), or one within the
+  // same document (history.pushState, replaceState, a hash change), for
+  // which Chromium sends the same 'loading' and 'complete' and the content
+  // script stays. Either way it is asked again. (Updates without a status,
+  // such as a title changing, do not move the page.)
+  if (running() && tabId === status.tabId && info.status) hello(tabId);
 });
 chrome.tabs.onRemoved.addListener((tabId) => {
   if (tabId === status.tabId) set({ tabId: null, reachable: false });
@@ -284,8 +411,11 @@ chrome.tabs.onRemoved.addListener((tabId) => {
 });
 chrome.storage.onChanged.addListener((changes, area) => {
   if (area !== 'local' || !changes.settings) return;
-  dwellOn = changes.settings.newValue?.dwell !== false;
-  toOffscreen({ type: 'fm-settings', settings: changes.settings.newValue });
+  const before = settings;
+  settings = checkSettings(changes.settings.newValue);
+  toOffscreen({ type: 'fm-settings', settings });
+  // A site turned off or on: the pointer's page is looked at again.
+  if (running() && status.tabId !== null && String(before.offSites) !== String(settings.offSites)) hello(status.tabId);
 });
 /** A keyboard command (manifest `commands`): 'toggle' starts or stops, 'pause' pauses or resumes. */
 function command(name) {
