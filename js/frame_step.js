@@ -10,36 +10,23 @@
 // #point() and its result as one more field there.
 
 import { HandTracker } from './core.js';
+
+/** @import { Tracker } from './index.js' */
 import { MarkerFinder } from './extras.js';
 import { gestureStep } from './gesture_driver.js';
+import { mirrorValues } from './mirror.js';
 
-/** The tracker as the main thread sees it from a Worker: plain values, no methods. */
+/**
+ * The tracker as the main thread sees it from a Worker: the values its
+ * mirror names (js/mirror.js), plain, with the tracker's number and kind,
+ * and the particles when asked for.
+ * @param {Tracker | HandTracker} t
+ * @param {number} id
+ * @param {boolean} withParticles
+ */
 function trackerState(t, id, withParticles) {
-  return {
-    id,
-    x: t.x,
-    y: t.y,
-    vx: t.vx,
-    vy: t.vy,
-    lost: t.lost,
-    reacquired: t.reacquired,
-    confidence: t.confidence,
-    nEff: t.nEff,
-    window: t.window,
-    width: t.width,
-    height: t.height,
-    method: t.method,
-    seed: t.seed,
-    particleCount: t.particleCount,
-    estimate: t.estimate,
-    particles: withParticles ? t.particles() : null,
-    // A HandTracker's thumb (undefined for a Tracker).
-    thumbX: t.thumbX,
-    thumbY: t.thumbY,
-    thumbLost: t.thumbLost,
-    indexSize: t.indexSize,
-    thumbSize: t.thumbSize,
-  };
+  const kind = t instanceof HandTracker ? 'hand' : 'tracker';
+  return { ...mirrorValues(kind, t), id, kind, particles: withParticles && kind === 'tracker' ? /** @type {Tracker} */ (t).particles() : null };
 }
 
 /**

@@ -21,13 +21,10 @@
 //                  frame {state}         a frame's state (state.t0: its arrival, worker
 //                                        clock); one per frame posted (null: no frame event)
 
-import glueInit from '../pkg/finger_mouse.js';
-import { loader } from './load.js';
+import init from './wasm.js';
 import { Gestures, Pointer } from './core.js';
 import { FrameReader } from './capture.js';
 import { FrameStep } from './frame_step.js';
-
-const wasm = loader((source) => glueInit({ module_or_path: source ?? new URL('../pkg/finger_mouse_bg.wasm', import.meta.url) }));
 
 let step = null;
 let reader = null;
@@ -70,7 +67,7 @@ async function handle(frame, t0, presentedFrames, mediaTime) {
 async function start(m) {
   try {
     pageOrigin = m.timeOrigin;
-    await wasm.init(m.wasm);
+    await init(m.wasm);
     const pointer = new Pointer(m.pointer);
     if (m.paused) pointer.pause();
     const ctx = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1).getContext('2d', { willReadFrequently: true, alpha: false }) : null;
@@ -114,9 +111,7 @@ self.onmessage = ({ data: m }) => {
     const t0 = m.t0 + pageOrigin - performance.timeOrigin;
     if (!step || stopped) m.frame.close();
     else handle(m.frame, t0, m.presentedFrames, m.mediaTime).then((state) => postMessage({ type: 'frame', state }));
-  } else if (m.type === 'readable') pump(m.readable);
-  else if (m.type === 'detach') detach();
-  else if (m.type === 'hidden') hidden = m.hidden;
+  } else if (m.type === 'hidden') hidden = m.hidden;
   else if (m.type === 'call') {
     step?.[m.object][m.method](...m.args);
     calls++;

@@ -2,12 +2,14 @@
 // private to the package). The Worker reads, tracks and updates the Rust
 // Pointer; this side feeds it frames (js/frame_source.js), forwards the
 // controller's calls, and hands each frame's state to the controller, which
-// does the DOM work. While the Worker runs, `fm.tracker` and `fm.pointer` are
-// the views below: the values of the last frame, and the pointer's settings
-// kept in a Pointer of the page's own (so that a bad option still throws
-// where it is set, and `options` and `paused` are exact at once).
+// does the DOM work. While the Worker runs, `fm.tracker`, `fm.pointer` and
+// `fm.gestures` are views of the Worker's (js/mirror.js): the values of the
+// last frame, and the settings kept in a Pointer (and Gestures) of the
+// page's own (so that a bad option still throws where it is set, and
+// `options` and `paused` are exact at once).
 
 import { postableWasm, trackFrames } from './frame_source.js';
+import { GesturesView, HandTrackerView, PointerView, TrackerView } from './mirror.js';
 
 /**
  * Starts the package's Worker: the one place that names the file, in the
@@ -29,204 +31,6 @@ const READY_MS = 15000;
 const STOP_MS = 2000;
 
 /**
- * The Worker's tracker as the last frame left it (read-only): the getters of
- * Tracker that describe the estimate, and `particles()` (sent from the first
- * call on: that call returns an empty array).
- */
-export class TrackerView {
-  #s;
-  #ask;
-
-  constructor(state, ask) {
-    this.#s = state;
-    this.#ask = ask;
-  }
-
-  /** Takes the next frame's values (the same tracker). */
-  update(state) {
-    this.#s = state;
-  }
-
-  get x() {
-    return this.#s.x;
-  }
-  get y() {
-    return this.#s.y;
-  }
-  get vx() {
-    return this.#s.vx;
-  }
-  get vy() {
-    return this.#s.vy;
-  }
-  get lost() {
-    return this.#s.lost;
-  }
-  get reacquired() {
-    return this.#s.reacquired;
-  }
-  get confidence() {
-    return this.#s.confidence;
-  }
-  get nEff() {
-    return this.#s.nEff;
-  }
-  get window() {
-    return { ...this.#s.window };
-  }
-  get width() {
-    return this.#s.width;
-  }
-  get height() {
-    return this.#s.height;
-  }
-  get method() {
-    return this.#s.method;
-  }
-  get seed() {
-    return this.#s.seed;
-  }
-  get particleCount() {
-    return this.#s.particleCount;
-  }
-  get estimate() {
-    return { ...this.#s.estimate };
-  }
-
-  /** The particles of the last frame, `(x, y, weight)` triples. */
-  particles() {
-    if (!this.#s.particles) {
-      this.#ask();
-      return new Float32Array(0);
-    }
-    return this.#s.particles.slice();
-  }
-
-  /** Nothing to free: the tracker is the Worker's. */
-  free() {}
-}
-
-/**
- * The Worker's Pointer as the page sees it: every call goes to a Pointer of
- * the page's own (which checks it and keeps the settings) and then to the
- * Worker's; `state`, `x` and `y` are the last frame's.
- */
-export class PointerView {
-  #shadow;
-  #post;
-  #state = null;
-  #width = 0;
-  #height = 0;
-
-  constructor(shadow, post) {
-    this.#shadow = shadow;
-    this.#post = post;
-  }
-
-  /** The last frame's pointer state (its full `update()` result). */
-  get state() {
-    return this.#state ?? this.#shadow.state;
-  }
-  get x() {
-    return this.state.x;
-  }
-  get y() {
-    return this.state.y;
-  }
-  get options() {
-    return this.#shadow.options;
-  }
-  get paused() {
-    return this.#shadow.paused;
-  }
-
-  #call(method, ...args) {
-    this.#shadow[method](...args);
-    this.#post(method, args);
-  }
-
-  setOptions(options) {
-    this.#call('setOptions', options);
-  }
-  setPageSize(width, height) {
-    this.#call('setPageSize', width, height);
-  }
-  setCameraSize(width, height) {
-    this.#call('setCameraSize', width, height);
-  }
-  recenter(x, y) {
-    this.#call('recenter', x, y);
-  }
-  pause() {
-    this.#call('pause');
-  }
-  resume() {
-    this.#call('resume');
-  }
-
-  update() {
-    throw new Error('Pointer.update: this pointer is updated in FingerMouse\'s Worker, from the camera (start FingerMouse with `worker: false` to drive a Pointer of the page\'s own)');
-  }
-
-  /** A frame's state arrived: its pointer, and the camera size (the Worker's pointer was told already). */
-  frame(state) {
-    this.#state = state.pointer;
-    if (this.#width === state.width && this.#height === state.height) return;
-    this.#width = state.width;
-    this.#height = state.height;
-    this.#shadow.setCameraSize(state.width, state.height);
-  }
-
-  free() {
-    this.#shadow.free();
-  }
-}
-
-/**
- * The Worker's Gestures as the page sees it (two markers): every call goes
- * to a Gestures of the page's own (which checks it and keeps the options)
- * and then to the Worker's; `phase` and `button` are the last frame's.
- */
-export class GesturesView {
-  #shadow;
-  #post;
-  #state = null;
-
-  constructor(shadow, post) {
-    this.#shadow = shadow;
-    this.#post = post;
-  }
-
-  get phase() {
-    return this.#state?.phase ?? this.#shadow.phase;
-  }
-  get button() {
-    return this.#state?.button ?? this.#shadow.button;
-  }
-  get options() {
-    return this.#shadow.options;
-  }
-
-  setOptions(options) {
-    this.#shadow.setOptions(options);
-    this.#post('setOptions', [options]);
-  }
-
-  update() {
-    throw new Error("Gestures.update: these gestures are updated in FingerMouse's Worker, from the camera (start FingerMouse with `worker: false` to drive a Gestures of the page's own)");
-  }
-
-  /** A frame's state arrived: its gesture. */
-  frame(state) {
-    if (state.gesture) this.#state = state.gesture;
-  }
-
-  free() {
-    this.#shadow.free();
-  }
-}
-
-/**
  * A running Worker. `onEvent(name, detail)` hears FrameStep's events,
  * `onState(state, time)` each frame's state, `time` being the frame's
  * arrival on the page's clock.
@@ -236,6 +40,7 @@ export class WorkerLoop {
   #offset;
   #onEvent;
   #onState;
+  /** The tracker's view and its last frame's values (null while searching). */
   #tracker = null;
   #trackingState = 'searching';
   #reader;
@@ -247,6 +52,12 @@ export class WorkerLoop {
   #particles = false;
   /** The `call` messages sent (the Worker echoes how many it had applied with each state). */
   #calls = 0;
+  /** The last frame's pointer and gesture values, which the views read. */
+  #pointerValues = null;
+  #gestureValues = null;
+  /** The camera size the page's own pointer was last told. */
+  #size = { width: 0, height: 0 };
+  #ownPointer;
   /** The PointerView over the page's `pointer`. */
   pointer;
   /** The GesturesView over the page's `gestures` (null: one marker). */
@@ -301,8 +112,9 @@ export class WorkerLoop {
     this.#reader = reader;
     this.#onEvent = onEvent;
     this.#onState = onState;
-    this.pointer = new PointerView(pointer, (method, args) => this.call('pointer', method, args));
-    this.gestures = gestures ? new GesturesView(gestures, (method, args) => this.call('gestures', method, args)) : null;
+    this.#ownPointer = pointer;
+    this.pointer = new PointerView(() => this.#pointerValues, pointer, (method, args) => this.call('pointer', method, args));
+    this.gestures = gestures ? new GesturesView(() => this.#gestureValues, gestures, (method, args) => this.call('gestures', method, args)) : null;
     w.onmessage = ({ data }) => this.#message(data);
     w.onerror = (e) => {
       e.preventDefault?.();
@@ -329,11 +141,24 @@ export class WorkerLoop {
     this.#trackingState = s.trackingState;
     const t = s.tracker;
     if (!t) this.#tracker = null;
-    else if (this.#tracker?.id === t.id) this.#tracker.view.update(t);
-    else this.#tracker = { id: t.id, view: new TrackerView(t, () => this.#askParticles()) };
-    this.pointer.frame(s);
-    this.gestures?.frame(s);
+    else if (this.#tracker?.values.id === t.id) this.#tracker.values = t;
+    else this.#tracker = this.#view(t);
+    this.#pointerValues = { state: s.pointer, x: s.pointer.x, y: s.pointer.y };
+    if (s.gesture) this.#gestureValues = s.gesture;
+    // The Worker's pointer was told of a new camera size; the page's own is told here.
+    if (this.#size.width !== s.width || this.#size.height !== s.height) {
+      this.#size = { width: s.width, height: s.height };
+      this.#ownPointer.setCameraSize(s.width, s.height);
+    }
     this.#onState(s, s.t0 + this.#offset);
+  }
+
+  /** A view of the Worker's new tracker, whose last frame's values are `values`. */
+  #view(values) {
+    const entry = { values, view: null };
+    const last = () => entry.values;
+    entry.view = values.kind === 'hand' ? new HandTrackerView(last) : new TrackerView(last, null, () => this.#askParticles());
+    return entry;
   }
 
   #askParticles() {

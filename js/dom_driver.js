@@ -1,0 +1,322 @@
+// The DOM driver: what the pointer does to the page, frame by frame
+// (browsers only; private to the package). It moves the cursor element,
+// sends the hover and move events (a ClickModel, js/click_model.js, or
+// anything with its move/perform/leave), and turns each dwell and pinch
+// into the gesture the Rust objects chose, on a target: `targets`, the
+// second dwell of `confirm`, the host's `click` instead of the page's
+// events, the click window (js/click_window_view.js), and while paused the
+// resume control alone (`dwellWhilePaused`).
+//
+// Which gesture a dwell makes is the `actions`' answer: the Rust
+// ClickWindow (FingerMouse's), or the extension's remote one
+// (extension/page_driver.js), whose answer comes later (a promise); the
+// dwell logic below is the same for both. Where a frame's state comes from
+// (a Worker or not) is none of its business: js/frame_loop.js.
+
+import { ClickModel, GuardKeys, elementAt } from './click_model.js';
+import { ClickWindowView } from './click_window_view.js';
+import { applyGesture, gestureActs } from './gesture_driver.js';
+
+/** @import { ClickGesture, FingerMouseClick } from './controller.js' */
+/** @import { PointerState } from './index.js' */
+/** @import { gestureStep } from './gesture_driver.js' */
+
+/**
+ * Which gesture a dwell makes: the Rust ClickWindow's interface, whose
+ * `dwell` may answer later (a remote one).
+ * @typedef {object} Actions
+ * @property {string} action
+ * @property {boolean} pressed
+ * @property {unknown} armed
+ * @property {(onWindow: boolean, guard?: number) => ClickGesture | Promise<ClickGesture>} dwell
+ * @property {(action: any) => boolean} choose
+ * @property {() => boolean} cancel
+ */
+
+/**
+ * Where the cursor's events go: a ClickModel, or a stand-in that sends them
+ * elsewhere (the extension's page world).
+ * @typedef {Pick<ClickModel, 'move' | 'perform' | 'leave' | 'hover' | 'pressed'>} Page
+ */
+
+/**
+ * What a dwell or a pinch may act on, as `(el) => target | null`
+ * (targetFinder): `target` a dwell's, `pinchTarget` a pinch's, `guarded`
+ * what needs a second dwell, `resume` the control a dwell may press while
+ * paused (null: none).
+ * @typedef {object} Finders
+ * @property {(el: Element) => Element | null} target
+ * @property {(el: Element) => Element | null} pinchTarget
+ * @property {(el: Element) => Element | null} guarded
+ * @property {((el: Element) => Element | null) | null} resume
+ */
+
+/** A pinch's actions for one frame (js/gesture_driver.js). */
+/** @typedef {ReturnType<typeof gestureStep>} GestureActions */
+
+/**
+ * Moves `cursor` to the pointer's place and fills its dwell ring
+ * (`--fm-dwell`); `data-status` is `status`.
+ * @param {HTMLElement} cursor
+ * @param {{ x: number, y: number, dwellProgress: number }} s
+ * @param {string} status
+ */
+export function drawCursor(cursor, s, status) {
+  cursor.style.transform = `translate(${s.x}px, ${s.y}px)`;
+  cursor.style.setProperty('--fm-dwell', String(s.dwellProgress));
+  if (cursor.dataset.status !== status) cursor.dataset.status = status;
+}
+
+/** The cursor FingerMouse makes when the host gives none: a ring, fixed, above everything, letting every event through. */
+function defaultCursor() {
+  const c = document.createElement('div');
+  c.className = 'fm-cursor';
+  c.setAttribute('aria-hidden', 'true');
+  Object.assign(c.style, {
+    position: 'fixed', left: '0', top: '0', width: '28px', height: '28px', margin: '-14px 0 0 -14px',
+    borderRadius: '50%', border: '3px solid #fff', boxShadow: '0 0 0 3px #000', background: 'rgba(255,0,80,.35)',
+    pointerEvents: 'none', zIndex: '2147483647',
+  });
+  document.body.append(c);
+  return c;
+}
+
+/** The pointer on the page: the cursor, the events, the dwell and pinch gestures, the click window. */
+export class DomDriver {
+  #actions;
+  #page;
+  #finders;
+  #dispatch;
+  #click;
+  #emit;
+  #guardKeys = new GuardKeys();
+  /** @type {HTMLElement | null} */
+  #cursor = null;
+  #ownCursor = false;
+  /** @type {ClickWindowView | null} */
+  #window = null;
+  /** @type {(x: number, y: number, el: Element | null) => Element | null} */
+  #windowAt;
+  // The target a pinch's press went to (on the page or to `click`), or
+  // null: its release goes where the press went, or nowhere.
+  /** @type {Element | null} */
+  #pinchTarget = null;
+  // Dwells answered later (a remote `actions`) are taken one at a time.
+  /** @type {Promise<void> | null} */
+  #answering = null;
+
+  /**
+   * @param {object} o
+   * @param {Actions} o.actions  which gesture each dwell makes
+   * @param {Finders} o.finders  what a dwell or a pinch may act on
+   * @param {Page} [o.page]  where the events go (default: a ClickModel)
+   * @param {boolean} [o.dispatch]  send DOM events (default true); false: only the `click` events
+   * @param {(detail: FingerMouseClick) => void} [o.click]  called instead of sending a gesture's events
+   * @param {(type: string, detail: any) => void} [o.emit]  hears 'click', 'confirm' and 'scroll'
+   * @param {(x: number, y: number, el: Element | null) => Element | null} [o.windowAt]  the click window's control at (x, y), over `el` (default: `el` when the window holds it)
+   */
+  constructor({ actions, finders, page = new ClickModel(), dispatch = true, click, emit = () => {}, windowAt }) {
+    this.#actions = actions;
+    this.#finders = finders;
+    this.#page = page;
+    this.#dispatch = dispatch;
+    this.#click = click;
+    this.#emit = emit;
+    this.#windowAt = windowAt ?? ((_x, _y, el) => (el && this.#window?.element.contains(el) ? el : null));
+  }
+
+  /** The cursor element (null: none). */
+  get cursor() {
+    return this.#cursor;
+  }
+
+  /** The click window's element (null: none). */
+  get windowElement() {
+    return this.#window?.element ?? null;
+  }
+
+  /**
+   * The cursor: `given` (an element of the host's), none (false), or one
+   * made here (undefined). It lets every event through.
+   * @param {HTMLElement | false | undefined} given
+   */
+  showCursor(given) {
+    if (given === false) return;
+    this.#ownCursor = !(given instanceof HTMLElement);
+    this.#cursor = given instanceof HTMLElement ? given : defaultCursor();
+    this.#cursor.style.pointerEvents = 'none';
+  }
+
+  /**
+   * The click window, in `container` (or fixed at the top right of the page).
+   * @param {HTMLElement} [container]
+   */
+  showWindow(container) {
+    this.#window?.remove();
+    this.#window = new ClickWindowView(this.#actions, container);
+  }
+
+  /** Shows the click window's state now (its action, a drag held). */
+  updateWindow() {
+    this.#window?.update();
+  }
+
+  /**
+   * One frame's pointer state `s`: the cursor moved, then hover, move and
+   * dwell gesture events, and the pinch's (`gesture`: its actions, or null
+   * without a thumb). While `paused` only a dwell or a quick pinch on the
+   * resume control acts, and nothing else hears of the cursor.
+   * @param {PointerState} s
+   * @param {GestureActions | null} gesture
+   * @param {boolean} paused
+   */
+  frame(s, gesture, paused) {
+    const c = this.#cursor;
+    if (c) {
+      drawCursor(c, s, paused ? 'paused' : s.status);
+      const a = this.#actions;
+      const action = a.pressed ? 'release' : a.armed !== undefined ? 'confirm' : a.action;
+      if (c.dataset.action !== action) c.dataset.action = action;
+      if (gesture && c.dataset.gesture !== gesture.phase) c.dataset.gesture = gesture.phase;
+    }
+    if (!this.#dispatch) {
+      if (s.click) this.#emit('click', { x: s.x, y: s.y, target: null, element: null, action: 'click' });
+      if (gesture) this.#gesture(gesture, null);
+      return;
+    }
+    if (paused) {
+      // A dwell or a quick pinch: either presses the resume control (with
+      // clicks: 'pinch' the dwell does not click, and a pinch must).
+      if (!s.click && !gesture?.click) return;
+      const el = elementAt(s.x, s.y);
+      const target = el && this.#finders.resume?.(el);
+      if (!el || !target) return;
+      this.#page.perform('click', el, s.x, s.y);
+      this.#emit('click', { x: s.x, y: s.y, target, element: el, action: 'click' });
+      return;
+    }
+    // Hit-tested on every frame the tip is seen, so that a page that
+    // changed under a still cursor gets its boundary events (a real mouse
+    // does too) and a dwell acts on what is under the cursor now.
+    const seen = s.status === 'tracking' || s.status === 'still';
+    const el = seen ? this.#page.move(s.x, s.y) : this.#page.hover;
+    if (s.click) this.#dwell(el, s.x, s.y);
+    if (gesture) this.#gesture(gesture, el);
+    this.#window?.update();
+  }
+
+  /**
+   * A dwell completed over `el` at (x, y), answered at once (the Rust
+   * ClickWindow) or, for a remote `actions`, one dwell after the other.
+   * @param {Element | null} el
+   * @param {number} x
+   * @param {number} y
+   */
+  #dwell(el, x, y) {
+    if (this.#answering) {
+      this.#answering = this.#answering.then(() => this.#dwelt(el, x, y)).catch(() => {});
+      return;
+    }
+    const answer = this.#dwelt(el, x, y);
+    if (answer) this.#answering = answer.catch(() => {}).finally(() => (this.#answering = null));
+  }
+
+  /**
+   * The gesture the click window's state (Rust) makes of a dwell over `el`,
+   * on a target. Off the targets nothing happens (and a chosen action is
+   * kept), except a release, which lands anywhere. On a `confirm` target
+   * the first dwell only arms it (a `confirm` event), the next one on it
+   * acts. Returns a promise when the answer comes later.
+   * @param {Element | null} el
+   * @param {number} x
+   * @param {number} y
+   * @returns {Promise<void> | undefined}
+   */
+  #dwelt(el, x, y) {
+    const button = this.#windowAt(x, y, el);
+    const onWindow = button !== null;
+    const pressed = this.#actions.pressed;
+    const target = onWindow ? button : el && (pressed ? el : this.#finders.target(el));
+    if (!target && !pressed) return;
+    const guarded = onWindow || pressed || !target ? null : this.#finders.guarded(target);
+    const answer = this.#actions.dwell(onWindow, guarded ? this.#guardKeys.key(guarded) : undefined);
+    /** @param {ClickGesture} action */
+    const act = (action) => {
+      if (action === 'confirm') {
+        this.#emit('confirm', { x, y, target: guarded, element: el });
+        return;
+      }
+      const on = onWindow ? button : el;
+      const detail = { x, y, target, element: el, action };
+      if (this.#click && !onWindow) this.#click(detail);
+      else if (on) this.#page.perform(action, on, x, y);
+      this.#emit('click', detail);
+    };
+    if (answer instanceof Promise) return answer.then(act);
+    act(answer);
+    return undefined;
+  }
+
+  /**
+   * A pinch's press, release, click or wheel (js/gesture_driver.js) on
+   * `el` (null: no DOM events), and its `click` or `scroll` event. A click
+   * or a press acts anywhere, or only on a target when the host gave
+   * `targets`, and goes to the host's `click` instead of the page when it
+   * gave one; the release goes where its press went.
+   * @param {GestureActions} a
+   * @param {Element | null} el
+   */
+  #gesture(a, el) {
+    if (!gestureActs(a)) return;
+    const host = this.#click;
+    const model = /** @type {ClickModel} */ (this.#page);
+    /** @type {'click' | 'press' | 'release' | null} */
+    let action = null;
+    /** @type {Element | null} */
+    let target = null;
+    if (!this.#dispatch) {
+      // No DOM: every pinch is the host's (the `click` event).
+      action = a.click ? 'click' : a.press ? 'press' : a.release ? 'release' : null;
+    } else if (a.click || a.press) {
+      target = el && this.#finders.pinchTarget(el);
+      if (target) action = a.click ? 'click' : 'press';
+    } else if (a.release && this.#pinchTarget) {
+      target = this.#pinchTarget;
+      action = 'release';
+    }
+    if (a.press) this.#pinchTarget = action ? target : null;
+    if (a.release) this.#pinchTarget = null;
+    if (el || model.pressed) {
+      const own = !host && action !== null;
+      applyGesture(model, { ...a, click: own && a.click, press: own && a.press, release: own && action === 'release' }, el);
+    }
+    if (a.wheelDy !== 0) this.#emit('scroll', { x: a.x, y: a.y, deltaY: a.wheelDy, element: el });
+    if (!action) return;
+    const detail = { x: a.x, y: a.y, target, element: el, action, source: 'pinch' };
+    if (host && this.#dispatch) host(detail);
+    this.#emit('click', detail);
+  }
+
+  /**
+   * The cursor leaves the page (a pause, a stop): a held drag (dwell or
+   * pinch) is let go where the pointer is (`at()`, asked only then), then
+   * the leave events.
+   * @param {() => { x: number, y: number }} at
+   */
+  leave(at) {
+    this.#pinchTarget = null;
+    const page = this.#page;
+    if ((this.#actions.cancel() || page.pressed) && page.hover && this.#dispatch) {
+      const { x, y } = at();
+      page.perform('release', page.hover, x, y);
+    }
+    page.leave();
+  }
+
+  /** Removes the click window, and the cursor if it was made here. */
+  remove() {
+    this.#window?.remove();
+    this.#window = null;
+    if (this.#ownCursor) this.#cursor?.remove();
+  }
+}
