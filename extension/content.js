@@ -29,6 +29,7 @@
 // took to attach, attached, confirm: {shown, said}, and the click window's
 // action, pressed, armed, clickWindow}), for tests and debugging.
 
+import { drawCursor } from '../js/dom_driver.js';
 import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
 (() => {
@@ -103,9 +104,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     // Made on the first frame, and again if the page removed it.
     if (!host?.isConnected) makeCursor();
     status = s.status;
-    dot.style.transform = `translate(${s.x}px, ${s.y}px)`;
-    dot.style.setProperty('--fm-dwell', String(s.dwellProgress));
-    dot.dataset.status = s.status;
+    drawCursor(dot, s, s.status);
     const armed = Boolean(s.actions?.armed);
     if (confirm.hidden === armed) {
       confirm.hidden = !armed;

@@ -8,7 +8,7 @@
 // cannot be reached (no content script there); a new tab resumes it afresh,
 // so no dwell carries over from one page to another.
 
-import { FingerMouse } from './js/index.js';
+import { FingerMouse } from '../js/index.js';
 import { sentBy } from './senders.js';
 import { pointerOptions } from './settings.js';
 

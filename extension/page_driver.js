@@ -5,7 +5,9 @@
 // the click window's state {action, pressed, armed, shown} (armed: a
 // submit button waits for its second dwell; shown: dwell clicking is on).
 //
-// It decides, and the page-world script (page_world.js) dispatches:
+// The package's DOM driver (js/dom_driver.js) decides, as it does for
+// FingerMouse on a page of its own, and the page-world script
+// (page_world.js) dispatches:
 //   - every frame the tip is seen: a move, so that the page gets the
 //     package's boundary and move events (js/click_model.js, ClickModel);
 //   - a dwell on the click window (shown here, in the cursor's closed shadow
@@ -14,42 +16,42 @@
 //   - a dwell elsewhere, on what the package counts as interactive
 //     (DEFAULT_TARGETS, through its targetFinder), or anywhere while a drag
 //     holds the button: the service worker's ClickWindow (Rust,
-//     src/pointer/click_window.rs) says which gesture it makes (click,
-//     double click, right click, or a drag's press or release), and the
-//     page world performs it. A submit button (CONFIRM_TARGETS) goes with a
-//     guard, a small number this page keeps for that element: with "Confirm
-//     submit buttons" on, the ClickWindow answers the first dwell on it with
-//     'confirm' (it armed it, and the cursor says "dwell again to confirm")
-//     and a second one on the same element with the click.
+//     src/pointer/click_window.rs, reached by RemoteActions below) says
+//     which gesture it makes (click, double click, right click, or a drag's
+//     press or release), and the page world performs it. A submit button
+//     (CONFIRM_TARGETS) goes with a guard: with "Confirm submit buttons" on,
+//     the ClickWindow answers the first dwell on it with 'confirm' (it armed
+//     it, and the cursor says "dwell again to confirm") and a second one on
+//     the same element with the click.
 //
 // The commands go to the page-world script on its channel, an event type
 // that the service worker chose at random when it injected that script
 // (connect(channel)); disconnect() releases a held drag and detaches it.
 // Nothing here listens to the page: the commands go one way.
 
-import { CONFIRM_TARGETS, GuardKeys, elementAt, targetFinder } from './js/click_model.js';
-import { ClickWindowView } from './js/click_window_view.js';
-
-const findTarget = targetFinder(null);
-const findGuarded = targetFinder(CONFIRM_TARGETS, 'confirm', null);
-/** The guard of each submit button dwelt on: the same element, the same small number. */
-const guards = new GuardKeys();
+import { CONFIRM_TARGETS, elementAt, targetFinder } from '../js/click_model.js';
+import { DomDriver } from '../js/dom_driver.js';
 
 /** The page-world script's event type while it is attached, else null. */
+/** @type {string | null} */
 let channel = null;
 
-/** A command to the page world (page_world.js); the detail is a string, which crosses the worlds. */
+/**
+ * A command to the page world (page_world.js); the detail is a string, which crosses the worlds.
+ * @param {Record<string, unknown>} command
+ */
 function send(command) {
   if (channel) document.dispatchEvent(new CustomEvent(channel, { detail: JSON.stringify(command) }));
 }
 
 /**
- * The service worker's ClickWindow as the view sees it: its action and
- * whether a drag holds the button (from the last frame or answer), and
- * choose(), which asks the service worker. ClickWindowView calls choose()
- * and then update() at once, so choose() takes the answer it will most
- * likely get (nothing changes while a drag holds the button) until the
- * real one comes.
+ * The service worker's ClickWindow as the DOM driver and the click window
+ * see it: its action, whether a drag holds the button and whether a
+ * submit button is armed (from the last frame or answer); dwell() and
+ * choose() ask the service worker. ClickWindowView calls choose() and
+ * then update() at once, so choose() takes the answer it will most likely
+ * get (nothing changes while a drag holds the button) until the real one
+ * comes.
  */
 class RemoteActions {
   action = 'click';
@@ -57,6 +59,7 @@ class RemoteActions {
   armed = false;
   onchange = () => {};
 
+  /** @param {string} action */
   choose(action) {
     if (this.pressed) return false;
     this.action = action;
@@ -68,7 +71,10 @@ class RemoteActions {
     return true;
   }
 
-  /** The state the service worker says. */
+  /**
+   * The state the service worker says.
+   * @param {{ action: string, pressed: boolean, armed: boolean }} a
+   */
   set({ action, pressed, armed }) {
     if (action === this.action && pressed === this.pressed && armed === this.armed) return;
     this.action = action;
@@ -77,33 +83,87 @@ class RemoteActions {
     this.onchange();
   }
 
-  /** A dwell completed (on the window or not, on a guarded target or not): the gesture it makes, from the service worker's ClickWindow. */
+  /**
+   * A dwell completed (on the window or not, on a guarded target or not): the gesture it makes, from the service worker's ClickWindow.
+   * @param {boolean} onWindow
+   * @param {number} [guard]
+   */
   async dwell(onWindow, guard) {
     const a = await chrome.runtime.sendMessage({ type: 'fm-dwell', onWindow, guard });
     if (!a?.gesture) throw new Error(a?.error ?? 'no answer from the service worker');
     this.set(a);
     return a.gesture;
   }
+
+  /** The service worker lets go of a held drag itself (on a pause or a tab change; the next frame's state says so): nothing to do here. */
+  cancel() {
+    return false;
+  }
 }
 
+/** The cursor's shadow root, its host and the click window's container, once the cursor is drawn. */
+/** @type {{ root: ShadowRoot, host: HTMLElement, container: HTMLElement } | null} */
 let ui = null;
-let actions = null;
-let view = null;
+/** Where the cursor was last seen, for a held drag's release when it leaves. */
 let last = { x: NaN, y: NaN };
 let paused = false;
-// Dwells are answered one at a time (a new one waits for the answer to the last).
-let dwelling = Promise.resolve();
+const actions = new RemoteActions();
+const findTarget = targetFinder(null);
 
-/** Puts the click window into `container` (in the cursor's closed shadow root `root`, whose host is `host`). */
-export function attachView({ root, host, container }) {
-  ui = { root, host, container };
-  actions ??= new RemoteActions();
-  view = new ClickWindowView(actions, container);
-  actions.onchange = () => view.update();
+/**
+ * The page world's ClickModel as the DOM driver reaches it: commands on the
+ * channel, one way. The hovered element and a held button are the page
+ * world's, not known here; a click on the click window's own button is
+ * that button's click.
+ */
+const pageWorldModel = {
+  hover: null,
+  pressed: false,
+  /** @param {number} x @param {number} y */
+  move(x, y) {
+    last = { x, y };
+    send({ op: 'move', x, y });
+    return elementAt(x, y);
+  },
+  /** @param {string} gesture @param {Element} el @param {number} x @param {number} y */
+  perform(gesture, el, x, y) {
+    if (gesture === 'click' && el instanceof HTMLElement && driver.windowElement?.contains(el)) el.click();
+    else send({ op: 'perform', gesture, x, y });
+  },
+  leave() {
+    send({ op: 'leave', ...(Number.isFinite(last.x) ? last : {}) });
+    last = { x: NaN, y: NaN };
+  },
+};
+
+const driver = new DomDriver({
+  actions,
+  page: /** @type {any} */ (pageWorldModel),
+  finders: {
+    // Our own host (the click window's gaps) is no target.
+    target: (el) => (el === ui?.host ? null : findTarget(el)),
+    pinchTarget: () => null,
+    guarded: targetFinder(CONFIRM_TARGETS, 'confirm', null),
+    resume: null,
+  },
+  windowAt: (x, y) => windowButtonAt(x, y),
+});
+
+/**
+ * Puts the click window into `container` (in the cursor's closed shadow root `root`, whose host is `host`).
+ * @param {{ root: ShadowRoot, host: HTMLElement, container: HTMLElement }} parts
+ */
+export function attachView(parts) {
+  ui = parts;
+  driver.showWindow(parts.container);
+  actions.onchange = () => driver.updateWindow();
   actions.onchange();
 }
 
-/** The page-world script listens on `type` now: the commands go there. */
+/**
+ * The page-world script listens on `type` now: the commands go there.
+ * @param {string} type
+ */
 export function connect(type) {
   channel = type;
 }
@@ -113,66 +173,43 @@ export const connected = () => channel !== null;
 
 /** The pointer left this page (another tab, or stopped): a held drag is released where it was, and the page-world script detaches. */
 export function disconnect() {
-  leave();
+  driver.leave(() => last);
   send({ op: 'detach' });
   channel = null;
 }
 
 /** The click window's state, for fm-cursor: the action, whether a drag holds the button or a submit button is armed, whether it is shown. */
 export function driverState() {
-  return { action: actions?.action ?? null, pressed: actions?.pressed ?? false, armed: actions?.armed ?? false, clickWindow: Boolean(ui && !ui.container.hidden) };
+  return { action: ui ? actions.action : null, pressed: actions.pressed, armed: actions.armed, clickWindow: Boolean(ui && !ui.container.hidden) };
 }
 
-/** The click window's button under client (x, y), or null. */
+/**
+ * The click window's button under client (x, y), or null.
+ * @param {number} x
+ * @param {number} y
+ */
 function windowButtonAt(x, y) {
   if (!ui || document.elementFromPoint(x, y) !== ui.host) return null;
   const el = ui.root.elementFromPoint(x, y);
-  return el && view.element.contains(el) ? el.closest('button') : null;
+  return el && driver.windowElement?.contains(el) ? el.closest('button') : null;
 }
 
-/** One frame's pointer state: move over, and on a dwell click, the page (once the page-world script is attached). */
+/**
+ * One frame's pointer state: move over, and on a dwell click, the page (once the page-world script is attached).
+ * @param {any} state
+ */
 export function drive(state) {
   if (state.actions) {
-    actions?.set(state.actions);
+    actions.set(state.actions);
     if (ui && ui.container.hidden === state.actions.shown) ui.container.hidden = !state.actions.shown;
   }
   if (!channel) return;
   if (state.status === 'paused') {
     // Paused (the popup, a keyboard command): nothing more happens here; a held drag is let go.
-    if (!paused) leave();
+    if (!paused) driver.leave(() => last);
     paused = true;
     return;
   }
   paused = false;
-  const seen = state.status === 'tracking' || state.status === 'still';
-  if (seen) {
-    last = { x: state.x, y: state.y };
-    send({ op: 'move', x: state.x, y: state.y });
-  }
-  if (state.click) dwelling = dwelling.then(() => dwelt(state.x, state.y)).catch(() => {});
-}
-
-async function dwelt(x, y) {
-  const button = windowButtonAt(x, y);
-  const onWindow = button !== null;
-  let target = null;
-  if (!onWindow) {
-    const el = elementAt(x, y);
-    // Our own host (the click window's gaps) is no target.
-    target = el && el !== ui?.host ? findTarget(el) : null;
-    // The page's non-targets: nothing happens (but a drag's release).
-    if (!target && !actions.pressed) return;
-  }
-  const guarded = target && !actions.pressed ? findGuarded(target) : null;
-  const gesture = await actions.dwell(onWindow, guarded ? guards.key(guarded) : undefined);
-  // Armed: nothing happens yet; the cursor says "dwell again to confirm".
-  if (gesture === 'confirm') return;
-  if (onWindow && gesture === 'click') button.click();
-  else send({ op: 'perform', gesture, x, y });
-}
-
-/** The pointer left this page or paused: a held drag is released where it was, then the leave events. */
-function leave() {
-  send({ op: 'leave', ...(Number.isFinite(last.x) ? last : {}) });
-  last = { x: NaN, y: NaN };
+  driver.frame(state, null, false);
 }

@@ -34,7 +34,7 @@
 // a page can still do with it is in docs/extension.md, "Which world sends
 // the events".
 
-import { ClickModel, elementAt } from './js/click_model.js';
+import { ClickModel, elementAt } from '../js/click_model.js';
 
 /** Listens for the content script's commands on event type `channel`, until a detach. */
 export function pageWorld(channel) {

@@ -34,8 +34,8 @@
 // The settings in chrome.storage.local are the extension pages' and the
 // service worker's only (TRUSTED_CONTEXTS).
 
-import initWasm from './pkg/finger_mouse.js';
-import { ClickWindow } from './js/extras.js';
+import initWasm from '../pkg/finger_mouse.js';
+import { ClickWindow } from '../js/extras.js';
 import { pageWorld } from './page_world.js';
 import { sentBy } from './senders.js';
 import { checkSettings, loadSettings, siteOf } from './settings.js';

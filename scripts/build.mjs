@@ -11,7 +11,9 @@
 //      demo and the tests: `finger-mouse/scenes`) to pkg/scenes/finger_mouse_scenes*
 //   3. wasm-opt -Oz (binaryen from node_modules) on each *_bg.wasm
 //   4. dist/ = www/* + pkg/ + js/ (when present), so the page imports
-//      ./pkg/… and ./js/… with relative URLs and works from any static host;
+//      ./pkg/… and ./js/… with relative URLs and works from any static host
+//      (www/ imports them as ../js/…, which resolve in the source tree:
+//      layout.mjs rewrites them);
 //      dist/_headers carries the server's headers for static hosts
 //      (headers.mjs)
 //   5. dist/finger-mouse.html: the page in one file (single.mjs)
@@ -31,6 +33,7 @@ import path from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { buildExtension } from './extension.mjs';
 import { headersFile } from './headers.mjs';
+import { rewriteImports } from './layout.mjs';
 import { buildSingleFile } from './single.mjs';
 import { setup, WASM_TARGET } from './setup.mjs';
 import { ROOT, UserError, capture, elapsed, isEntryPoint, main, run, say } from './util.mjs';
@@ -132,6 +135,7 @@ function buildDist() {
   rmSync(DIST, { recursive: true, force: true });
   mkdirSync(DIST, { recursive: true });
   cpSync(WWW, DIST, { recursive: true });
+  rewriteImports(DIST);
   const skip = new Set([STAMP_NAME]);
   cpSync(PKG, path.join(DIST, 'pkg'), { recursive: true, filter: (src) => !skip.has(path.basename(src)) });
   if (existsSync(JS)) cpSync(JS, path.join(DIST, 'js'), { recursive: true });

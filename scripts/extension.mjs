@@ -22,6 +22,7 @@ import { cpSync, existsSync, mkdirSync, readFileSync, readdirSync, rmSync, statS
 import path from 'node:path';
 import { crc32, deflateRawSync, deflateSync, inflateRawSync } from 'node:zlib';
 import { inline } from './inline.mjs';
+import { rewriteImports } from './layout.mjs';
 import { ROOT, UserError, isEntryPoint, main, say } from './util.mjs';
 
 const SOURCE = path.join(ROOT, 'extension');
@@ -208,6 +209,8 @@ export function buildExtension() {
   rmSync(EXTENSION_DIR, { recursive: true, force: true });
   mkdirSync(EXTENSION_DIR, { recursive: true });
   cpSync(SOURCE, EXTENSION_DIR, { recursive: true });
+  // extension/ imports ../js/… and ../pkg/…; here they are inside it.
+  rewriteImports(EXTENSION_DIR);
   writeFileSync(path.join(EXTENSION_DIR, 'manifest.json'), `${JSON.stringify(manifest(), null, 2)}\n`);
   // Not the types, nor Node's entry points, nor the scenes module's (the
   // extension has no demo).

@@ -10,7 +10,7 @@
 // dwell or a pinch clicks and the Fitts statistics are all decided in Rust
 // (src/), through js/.
 
-import init, { DEFAULT_TARGETS, FingerMouseElement, Pointer, isFingerMouseEvent, listCameras } from './js/index.js';
+import init, { DEFAULT_TARGETS, FingerMouseElement, Pointer, isFingerMouseEvent, listCameras } from '../js/index.js';
 import { setupPractice } from './practice.js';
 import { DEFAULT_SHORTCUT_KEYS, SHORTCUT_ACTIONS, checkShortcutKeys, isShortcutModifier, keyLabel, remapShortcut, shortcutFor } from './shortcuts.js';
 

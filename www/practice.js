@@ -7,7 +7,7 @@
 // element's `click` event, which follows the DOM click it made, says which)
 // or the mouse. The results give each way its own row and throughput.
 
-import { FittsSession, isFingerMouseEvent } from './js/index.js';
+import { FittsSession, isFingerMouseEvent } from '../js/index.js';
 
 const $ = (id) => document.getElementById(id);
 let announce = () => {};
