@@ -37,6 +37,7 @@
 
 import { FingerMouse, FingerMouseError } from './controller.js';
 import { isFingerMouseEvent } from './click_model.js';
+import { drawMarkers, markerSizes } from './markers.js';
 
 // Node has no HTMLElement: the class is still exported there (the same
 // exports in every condition), and define() says it needs a browser.
@@ -96,9 +97,6 @@ function confirmText(target) {
   const name = (target?.getAttribute?.('aria-label') || target?.textContent || target?.value || '').trim().replace(/\s+/g, ' ').slice(0, 60);
   return name ? `Dwell on “${name}” again to confirm.` : 'Dwell on it again to confirm.';
 }
-
-/** The preview's marker rings: the index's and the thumb's colours, and a pinch's. */
-const RING = Object.freeze({ index: '#ff4d4d', thumb: { blue: '#4d9bff', green: '#33d17a' }, pinched: '#ffd400' });
 
 /** `thumb`'s attribute as the controller's option: false (one marker) or its colour. */
 function thumbOption(value) {
@@ -468,29 +466,8 @@ export class FingerMouseElement extends Base {
     const mirror = this.mirrored ? -1 : 1;
     // Camera px → canvas px: scaled, centred, flipped with the picture.
     ctx.setTransform(mirror * sx * dpr, 0, 0, sy * dpr, (w / 2 + (mirror * -d.width * sx) / 2) * dpr, ((h - d.height * sy) / 2) * dpr);
-    const tr = this.#fm?.tracker;
-    const px = 1 / Math.min(sx, sy);
-    const ring = (x, y, size, color) => {
-      ctx.beginPath();
-      ctx.arc(x, y, Math.max(6 * px, size / 2), 0, 2 * Math.PI);
-      ctx.lineWidth = 3 * px;
-      ctx.strokeStyle = '#000';
-      ctx.stroke();
-      ctx.lineWidth = 2 * px;
-      ctx.strokeStyle = color;
-      ctx.stroke();
-    };
-    const thumb = d.gesture?.thumb;
-    if (d.tip && thumb) {
-      ctx.beginPath();
-      ctx.moveTo(d.tip.x, d.tip.y);
-      ctx.lineTo(thumb.x, thumb.y);
-      ctx.lineWidth = 2 * px;
-      ctx.strokeStyle = this.#gesture === 'open' ? 'rgba(255,255,255,0.6)' : RING.pinched;
-      ctx.stroke();
-    }
-    if (d.tip) ring(d.tip.x, d.tip.y, tr?.indexSize ?? tr?.window?.width ?? 0, RING.index);
-    if (thumb) ring(thumb.x, thumb.y, tr?.thumbSize ?? 0, RING.thumb[this.thumb] ?? RING.thumb.blue);
+    const at = { tip: d.tip, thumb: d.gesture?.thumb };
+    drawMarkers(ctx, at, markerSizes(this.#fm?.tracker ?? null), { px: 1 / Math.min(sx, sy), pinching: this.#gesture !== 'open', thumbColor: this.thumb });
   }
 
   /**

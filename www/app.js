@@ -10,80 +10,25 @@
 // dwell or a pinch clicks and the Fitts statistics are all decided in Rust
 // (src/), through js/.
 
-import init, { DEFAULT_TARGETS, FingerMouseElement, Pointer, isFingerMouseEvent, listCameras } from '../js/index.js';
+import init, { DEFAULT_TARGETS, FingerMouseElement, isFingerMouseEvent, listCameras } from '../js/index.js';
 import { setupPractice } from './practice.js';
-import { DEFAULT_SHORTCUT_KEYS, SHORTCUT_ACTIONS, checkShortcutKeys, isShortcutModifier, keyLabel, remapShortcut, shortcutFor } from './shortcuts.js';
+import { shortcutFor } from './shortcuts.js';
+import { setupShortcutPanel, shortcutText as keyText } from './shortcut_panel.js';
+import { DEFAULTS, corePointerDefaults, loadSettings, saveSettings } from './settings.js';
+import { COPY, announce, hideMessage, onReconnected, onReconnecting, showMessage, stopCountdown } from './messages.js';
+import { Overlay } from './overlay.js';
+import { setupStage } from './stage.js';
 
+/** @import { FingerMouse } from '../js/index.js' */
+/** @import { Settings } from './settings.js' */
+
+/** The page's element of that id (index.html has each one the page uses). @param {string} id @returns {any} */
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
-const STORE = 'finger-mouse:settings';
 
-const DEFAULTS = Object.freeze({
-  camera: '',
-  resolution: '640x480',
-  mirror: null, // null: on for a camera facing the user, off for the demo
-  init: 'auto',
-  method: 'adaptive',
-  particles: 50,
-  overlay: { particles: true, window: true, trail: true, region: true },
-  mapping: 'relative',
-  // null: the package's default (POINTER_DEFAULTED below).
-  averageFrames: null,
-  deadZone: null,
-  gain: 1,
-  oneEuro: null,
-  dwell: true,
-  dwellTime: 1000,
-  dwellRadius: 25,
-  region: 'whole',
-  customRegion: null,
-  // A second marker on the thumb ('off', 'blue', 'green'), and what clicks
-  // with it ('both', 'pinch', 'dwell'): off, everything is as with one marker.
-  thumb: 'off',
-  clicks: 'both',
-  // Single-key shortcuts (WCAG 2.1.4): on or off, each action's key
-  // (remappable, '' for none), and a modifier they may require.
-  shortcuts: true,
-  shortcutKeys: DEFAULT_SHORTCUT_KEYS,
-  shortcutModifier: '',
-});
-
-// The pointer settings the page leaves to the package: null in DEFAULTS,
-// read from the core's own defaults (`new Pointer().options`) once it is
-// loaded, so that the page restates no number (docs/results.md, "Pointer").
-const POINTER_DEFAULTED = ['averageFrames', 'deadZone', 'oneEuro'];
-// What the page saved before it left them to the package: the thesis rule.
-// Saved as they were, they are dropped (the package's defaults then apply).
-const OLD_POINTER_DEFAULTS = { averageFrames: 4, deadZone: 1.5, oneEuro: false };
+/** The package's defaults of the pointer settings the page leaves to it (read once it is loaded). @type {Record<string, unknown>} */
 let corePointer = {};
-
-function readCorePointer() {
-  const p = new Pointer({});
-  try {
-    const o = p.options;
-    return { averageFrames: o.averageFrames, deadZone: o.deadZone, oneEuro: o.oneEuro };
-  } finally {
-    p.free();
-  }
-}
-
-function load() {
-  try {
-    const saved = JSON.parse(localStorage.getItem(STORE) ?? '{}');
-    if (POINTER_DEFAULTED.every((k) => saved[k] === OLD_POINTER_DEFAULTS[k])) {
-      for (const k of POINTER_DEFAULTED) delete saved[k];
-    }
-    const s = { ...structuredClone(DEFAULTS), ...saved, overlay: { ...DEFAULTS.overlay, ...(saved.overlay ?? {}) } };
-    // A saved map that no longer checks (edited by hand, an older page): the defaults.
-    s.shortcutKeys = checkShortcutKeys(saved.shortcutKeys ?? {}).keys ?? { ...DEFAULT_SHORTCUT_KEYS };
-    if (!isShortcutModifier(s.shortcutModifier)) s.shortcutModifier = '';
-    return s;
-  } catch {
-    return structuredClone(DEFAULTS);
-  }
-}
-
-let settings = load();
+let settings = loadSettings();
 if (params.has('init')) settings.init = params.get('init') === 'manual' ? 'manual' : 'auto';
 // ?resolution=WxH: the camera (and demo) size asked for, so that a setup can
 // be linked and tested; a size the menu lacks is added to it. A bad value is
@@ -104,24 +49,17 @@ function readResolution(text) {
   return { value };
 }
 
-function save() {
-  try {
-    localStorage.setItem(STORE, JSON.stringify(settings));
-  } catch {
-    // Private mode or storage off: settings then last for this visit.
-  }
-}
+const save = () => saveSettings(settings);
 
 FingerMouseElement.define();
 // The <finger-mouse> the page is built on (index.html).
 const pointerTag = $('fm');
+/** The running controller (the element's), or null. @type {FingerMouse | null} */
 let fm = null;
 let starting = false;
 let lastSource = 'camera';
 let mirrored = false;
-const trail = [];
-const TRAIL = 40;
-const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)');
+const overlay = new Overlay($('overlay'));
 
 // ---- announcements and status ----
 
@@ -143,19 +81,8 @@ function stateText() {
 }
 
 /** The key (with its modifier) that does `action` now, or null when shortcuts are off or it has none. */
-function shortcutText(action) {
-  const k = settings.shortcutKeys[action];
-  if (!settings.shortcuts || !k) return null;
-  const mod = { '': '', 'alt-shift': 'Alt + Shift + ', 'ctrl-alt': 'Ctrl + Alt + ' }[settings.shortcutModifier];
-  return `${mod}${keyLabel(k)}`;
-}
-
-function announce(text) {
-  const live = $('live');
-  live.textContent = '';
-  // A fresh text node so that screen readers announce a repeated message too.
-  requestAnimationFrame(() => (live.textContent = text));
-}
+/** @param {string} action */
+const shortcutText = (action) => keyText(settings, action);
 
 /** The state row and body[data-state]; the element's status says it in words. */
 function showState(state) {
@@ -163,58 +90,6 @@ function showState(state) {
   st.textContent = state;
   st.dataset.state = state;
   document.body.dataset.state = state;
-}
-
-function showMessage(text, { retry = true, camera = true, demo = true, close = true } = {}) {
-  stopCountdown();
-  $('message-text').textContent = text;
-  $('msg-retry').hidden = !retry;
-  $('msg-camera').hidden = !camera;
-  $('msg-demo').hidden = !demo;
-  $('msg-close').hidden = !close;
-  $('message').hidden = false;
-}
-
-function hideMessage() {
-  stopCountdown();
-  $('message').hidden = true;
-}
-
-// The countdown to the next try to reopen the camera: shown in the message,
-// hidden from screen readers (the live region announces each try instead,
-// and a changing text in the alert would be read out again and again).
-let countdown = 0;
-function startCountdown(at) {
-  stopCountdown();
-  const el = $('message-countdown');
-  const tick = () => {
-    const s = Math.max(0, (at - performance.now()) / 1000);
-    el.textContent = s > 0 ? `Next try in ${s.toFixed(1)} s.` : 'Trying now…';
-  };
-  tick();
-  countdown = setInterval(tick, 100);
-}
-function stopCountdown() {
-  clearInterval(countdown);
-  countdown = 0;
-  $('message-countdown').textContent = '';
-}
-
-function onReconnecting(e) {
-  const { attempt, attempts, delayMs, at } = e.detail;
-  const secs = delayMs / 1000;
-  const text = `The camera stopped (unplugged or taken by another program). Reconnecting: try ${attempt} of ${attempts}.`;
-  showMessage(text, { retry: false, camera: false, demo: false, close: true });
-  startCountdown(at);
-  document.body.dataset.reconnect = `${attempt}/${attempts}`;
-  announce(`The camera stopped. Reconnecting: try ${attempt} of ${attempts} in ${secs} ${secs === 1 ? 'second' : 'seconds'}.`);
-}
-
-function onReconnected() {
-  hideMessage();
-  delete document.body.dataset.error;
-  document.body.dataset.reconnect = 'done';
-  announce('The camera is back: tracking goes on.');
 }
 
 let statusAt = 0;
@@ -343,7 +218,7 @@ for (const k of Object.keys(DEFAULTS.overlay)) {
   $(`ov-${k}`).addEventListener('change', (e) => {
     settings.overlay[k] = e.target.checked;
     save();
-    if (!settings.overlay.trail) trail.length = 0;
+    if (!settings.overlay.trail) overlay.clearTrail();
   });
 }
 $('mirror').addEventListener('change', (e) => {
@@ -366,22 +241,6 @@ function setMirror(on) {
 }
 
 // ---- starting and stopping ----
-
-// The page's own copy for the library's error codes: the library's texts are
-// neutral (they cannot know this page has a demo or a Re-acquire button).
-const AND_THE_DEMO = 'Retry, pick another camera, or try the demo.';
-const COPY = {
-  'permission-denied': 'The browser was not allowed to use the camera. Allow camera access for this page (the camera icon in the address bar), then retry, or try the demo.',
-  'no-camera': (e) =>
-    e.cause?.name === 'OverconstrainedError'
-      ? 'The chosen camera cannot deliver that picture: pick another camera or resolution, or try the demo.'
-      : 'No camera was found. Plug one in and retry, or try the demo.',
-  'camera-busy': (e) => `${e.message} ${/busy/.test(e.message) ? 'Close it and retry, pick another camera, or try the demo.' : AND_THE_DEMO}`,
-  unsupported: (e) => `${e.message} Try the demo.`,
-  // The fatal end of the track (the non-fatal notes say what happens next).
-  'track-ended': (e) => (e.fatal === false ? e.message : `${e.message} ${AND_THE_DEMO}`),
-  tracker: (e) => (e.message.startsWith('No marker') ? 'No red marker there: click on the tape, or drag a box round it.' : `${e.message} Press Re-acquire to start again.`),
-};
 
 async function start(demo = false) {
   if (starting) return;
@@ -452,10 +311,10 @@ function stop() {
   fm = null;
   stopCountdown();
   delete document.body.dataset.reconnect;
-  trail.length = 0;
+  overlay.clearTrail();
   document.body.classList.remove('running');
   $('btn-stop').disabled = true;
-  clearOverlay();
+  overlay.clear();
   showGesture('open');
 }
 
@@ -474,97 +333,20 @@ async function refreshCameras() {
 
 // ---- per frame: page event, overlay, status ----
 
-const overlay = $('overlay');
-const octx = overlay.getContext('2d');
-
-function clearOverlay() {
-  octx.clearRect(0, 0, overlay.width, overlay.height);
-}
-
 function onFrame(e) {
   const d = e.detail;
   dispatchEvent(new CustomEvent('fingermouse:frame', { detail: d }));
   showStatus(d);
-  if (d.tip && settings.overlay.trail && !reducedMotion.matches) {
-    trail.push(d.tip.x, d.tip.y);
-    if (trail.length > TRAIL * 2) trail.splice(0, 2);
-  }
-  draw(d);
-}
-
-function draw(d) {
-  if (overlay.width !== d.width || overlay.height !== d.height) {
-    overlay.width = d.width;
-    overlay.height = d.height;
-  }
-  clearOverlay();
-  const scale = Math.max(1, d.width / 640);
-  const ov = settings.overlay;
-  const region = regionBox();
-  if (ov.region && region) {
-    octx.setLineDash([10 * scale, 6 * scale]);
-    octx.lineWidth = 3 * scale;
-    octx.strokeStyle = editingRegion ? '#ffd400' : '#00e5ff';
-    octx.strokeRect(region.x, region.y, region.width, region.height);
-    octx.setLineDash([]);
-  }
-  const t = fm?.tracker;
-  if (t && ov.particles && t.particleCount) {
-    const p = t.particles();
-    octx.fillStyle = '#ffd400';
-    const r = 2 * scale;
-    for (let i = 0; i < p.length; i += 3) octx.fillRect(p[i] - r / 2, p[i + 1] - r / 2, r, r);
-  }
-  if (ov.trail && trail.length > 2) {
-    octx.strokeStyle = '#00ff66';
-    octx.lineWidth = 3 * scale;
-    octx.beginPath();
-    octx.moveTo(trail[0], trail[1]);
-    for (let i = 2; i < trail.length; i += 2) octx.lineTo(trail[i], trail[i + 1]);
-    octx.stroke();
-  }
-  if (t && ov.window) {
-    const w = t.window;
-    octx.lineWidth = 3 * scale;
-    octx.strokeStyle = d.tip ? '#ffffff' : '#ff3b3b';
-    octx.strokeRect(w.x, w.y, w.width, w.height);
-    octx.strokeStyle = '#000000';
-    octx.lineWidth = 1 * scale;
-    octx.strokeRect(w.x - 2 * scale, w.y - 2 * scale, w.width + 4 * scale, w.height + 4 * scale);
-  }
-  if (d.gesture) drawThumb(d, t, scale);
-  if (drag?.box) {
-    const b = drag.box;
-    octx.setLineDash([6 * scale, 4 * scale]);
-    octx.lineWidth = 2 * scale;
-    octx.strokeStyle = '#ffffff';
-    octx.strokeRect(b.x, b.y, b.width, b.height);
-    octx.setLineDash([]);
-  }
-}
-
-// The thumb's ring (its tape's colour, the marker's size) and, when both
-// tips are seen, the line between them: yellow while they pinch.
-const THUMB_RING = { blue: '#4d9bff', green: '#33d17a' };
-function drawThumb(d, t, scale) {
-  const thumb = d.gesture.thumb;
-  if (!thumb) return;
-  if (d.tip) {
-    octx.lineWidth = 2 * scale;
-    octx.strokeStyle = pointerTag.gesture === 'open' ? 'rgba(255, 255, 255, 0.7)' : '#ffd400';
-    octx.beginPath();
-    octx.moveTo(d.tip.x, d.tip.y);
-    octx.lineTo(thumb.x, thumb.y);
-    octx.stroke();
-  }
-  const r = Math.max(8 * scale, (t?.thumbSize ?? 0) / 2);
-  for (const [color, width] of [['#000000', 5], [THUMB_RING[settings.thumb] ?? THUMB_RING.blue, 3]]) {
-    octx.lineWidth = width * scale;
-    octx.strokeStyle = color;
-    octx.beginPath();
-    octx.arc(thumb.x, thumb.y, r, 0, 2 * Math.PI);
-    octx.stroke();
-  }
+  if (settings.overlay.trail) overlay.follow(d.tip);
+  overlay.draw(d, {
+    show: settings.overlay,
+    region: regionBox(),
+    editing: stage.editing,
+    tracker: fm?.tracker ?? null,
+    box: stage.box,
+    pinching: pointerTag.gesture !== 'open',
+    thumbColor: settings.thumb,
+  });
 }
 
 // The pinch in the state row, in words (the element's status says it too, once it holds).
@@ -581,73 +363,27 @@ pointerTag.addEventListener('gesturechange', (e) => showGesture(e.detail.gesture
 
 // ---- the stage: click on the tape, drag a box, edit the valid region ----
 
-let drag = null;
-let editingRegion = false;
-
-function cameraPoint(e) {
-  const r = overlay.getBoundingClientRect();
-  const w = fm?.width || overlay.width;
-  const h = fm?.height || overlay.height;
-  let x = ((e.clientX - r.left) / r.width) * w;
-  const y = ((e.clientY - r.top) / r.height) * h;
-  if (mirrored) x = w - x;
-  return { x, y };
-}
-
-const boxOf = (a, b) => ({ x: Math.min(a.x, b.x), y: Math.min(a.y, b.y), width: Math.abs(a.x - b.x), height: Math.abs(a.y - b.y) });
-
-const stage = $('stage');
-stage.addEventListener('pointerdown', (e) => {
-  if (!fm || isFingerMouseEvent(e) || e.button !== 0) return;
-  const p = cameraPoint(e);
-  const region = regionBox();
-  const inside = region && p.x >= region.x && p.x <= region.x + region.width && p.y >= region.y && p.y <= region.y + region.height;
-  drag = { start: p, box: null, move: editingRegion && inside ? region : null };
-  stage.setPointerCapture(e.pointerId);
-  e.preventDefault();
+const stage = setupStage({
+  stage: $('stage'),
+  overlay: overlay.canvas,
+  controller: () => fm,
+  mirrored: () => mirrored,
+  region: regionBox,
+  setRegion: (r) => {
+    const w = /** @type {FingerMouse} */ (fm).width;
+    const h = /** @type {FingerMouse} */ (fm).height;
+    settings.customRegion = { x: r.x / w, y: r.y / h, width: r.width / w, height: r.height / h };
+    settings.region = 'custom';
+    $('region').value = 'custom';
+    save();
+    applyPointer();
+  },
 });
-stage.addEventListener('pointermove', (e) => {
-  if (!drag || isFingerMouseEvent(e)) return;
-  const p = cameraPoint(e);
-  if (drag.move) {
-    const r = drag.move;
-    setCustomRegion({ x: r.x + p.x - drag.start.x, y: r.y + p.y - drag.start.y, width: r.width, height: r.height });
-  } else if (Math.hypot(p.x - drag.start.x, p.y - drag.start.y) > 4) {
-    drag.box = boxOf(drag.start, p);
-  }
-});
-stage.addEventListener('pointerup', (e) => {
-  if (!drag || isFingerMouseEvent(e)) return;
-  const d = drag;
-  drag = null;
-  if (!fm || d.move) return;
-  if (editingRegion) {
-    if (d.box && d.box.width > 20 && d.box.height > 20) setCustomRegion(d.box);
-    return;
-  }
-  if (d.box && d.box.width >= 4 && d.box.height >= 4) fm.initBox(d.box);
-  else fm.initAt(d.start.x, d.start.y);
-});
-stage.addEventListener('pointercancel', () => (drag = null));
 
-function setCustomRegion(r) {
-  const w = fm.width;
-  const h = fm.height;
-  const width = Math.min(r.width, w);
-  const height = Math.min(r.height, h);
-  const x = Math.max(0, Math.min(w - width, r.x));
-  const y = Math.max(0, Math.min(h - height, r.y));
-  settings.customRegion = { x: x / w, y: y / h, width: width / w, height: height / h };
-  settings.region = 'custom';
-  $('region').value = 'custom';
-  save();
-  applyPointer();
-}
-
-function toggleRegionEdit(on = !editingRegion) {
-  editingRegion = on;
+/** Starts or ends editing the valid region (a drag moves it or draws a new one). */
+function toggleRegionEdit(on = !stage.editing) {
+  stage.editing = on;
   $('btn-region').setAttribute('aria-pressed', String(on));
-  stage.classList.toggle('editing', on);
   if (on) {
     settings.overlay.region = true;
     $('ov-region').checked = true;
@@ -691,7 +427,7 @@ $('btn-reset').addEventListener('click', (e) => {
   settings = structuredClone(DEFAULTS);
   save();
   toControls();
-  showShortcuts();
+  shortcutPanel.show();
   toggleRegionEdit(false);
   if (fm) {
     setMirror(fm.source === 'demo' ? false : true);
@@ -718,7 +454,7 @@ const SHORTCUT_DO = {
 };
 
 addEventListener('keydown', (e) => {
-  if (e.key === 'Escape' && editingRegion && !e.ctrlKey && !e.metaKey && !e.altKey) return toggleRegionEdit(false);
+  if (e.key === 'Escape' && stage.editing && !e.ctrlKey && !e.metaKey && !e.altKey) return toggleRegionEdit(false);
   if (!settings.shortcuts) return;
   const action = shortcutFor(e, settings.shortcutKeys, settings.shortcutModifier);
   if (!action) return;
@@ -733,53 +469,16 @@ addEventListener('keydown', (e) => {
   SHORTCUT_DO[action]();
 });
 
-/** Shows the keys now mapped: the fields, the key list, the button labels, the status texts. */
-function showShortcuts() {
-  const on = settings.shortcuts;
-  for (const action of Object.keys(SHORTCUT_ACTIONS)) {
-    $(`key-${action}`).value = keyLabel(settings.shortcutKeys[action]);
-    $(`key-${action}`).disabled = !on;
-    $(`kbd-${action}`).textContent = shortcutText(action) ?? 'none';
-  }
-  $('key-modifier').value = settings.shortcutModifier;
-  $('key-modifier').disabled = !on;
-  const r = shortcutText('reacquire');
-  $('btn-reacquire').textContent = r ? `Re-acquire (${r})` : 'Re-acquire';
-  pointerTag.statusText = stateText();
-}
-
-function shortcutError(text) {
-  $('key-error').textContent = text;
-}
-
-for (const action of Object.keys(SHORTCUT_ACTIONS)) {
-  $(`key-${action}`).addEventListener('change', (e) => {
-    const r = remapShortcut(settings.shortcutKeys, action, e.target.value);
-    if (r.error) {
-      // Refused: the field goes back to the key in use, and the alert says why.
-      shortcutError(`Not changed: ${r.error}.`);
-    } else {
-      shortcutError('');
-      settings.shortcutKeys = r.keys;
-      save();
-    }
-    showShortcuts();
-  });
-}
-$('key-modifier').addEventListener('change', (e) => {
-  settings.shortcutModifier = isShortcutModifier(e.target.value) ? e.target.value : '';
-  shortcutError('');
-  save();
-  showShortcuts();
-});
-$('shortcuts').addEventListener('change', showShortcuts);
-$('keys-reset').addEventListener('click', () => {
-  settings.shortcutKeys = { ...DEFAULT_SHORTCUT_KEYS };
-  settings.shortcutModifier = '';
-  shortcutError('');
-  save();
-  showShortcuts();
-  announce('The shortcut keys are back to Space, R and D.');
+const shortcutPanel = setupShortcutPanel({
+  settings: () => settings,
+  save,
+  announce,
+  // The keys in the Re-acquire button's label and in the status texts.
+  shown: () => {
+    const r = shortcutText('reacquire');
+    $('btn-reacquire').textContent = r ? `Re-acquire (${r})` : 'Re-acquire';
+    pointerTag.statusText = stateText();
+  },
 });
 
 // ---- practice: the Fitts' law task (practice.js) ----
@@ -789,12 +488,12 @@ setupPractice({ announce, pointer: pointerTag });
 // ---- start-up ----
 
 toControls();
-showShortcuts();
+shortcutPanel.show();
 showState('idle');
 if (resolutionParam?.error) showMessage(resolutionParam.error, { retry: false, camera: false, demo: false });
 addEventListener('pagehide', stop);
 await init();
-corePointer = readCorePointer();
+corePointer = corePointerDefaults();
 toControls();
 refreshCameras();
 if (params.has('demo')) start(true);

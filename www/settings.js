@@ -1,0 +1,91 @@
+// The page's settings (www/app.js): their defaults, and keeping them in
+// this browser's local storage. The pointer settings the page leaves to the
+// package are null here and read from the core's own defaults once it is
+// loaded (corePointerDefaults), so that the page restates no number
+// (docs/results.md, "Pointer").
+
+import { Pointer } from '../js/index.js';
+import { DEFAULT_SHORTCUT_KEYS, checkShortcutKeys, isShortcutModifier } from './shortcuts.js';
+
+const STORE = 'finger-mouse:settings';
+
+export const DEFAULTS = Object.freeze({
+  camera: '',
+  resolution: '640x480',
+  /** @type {boolean | null} null: on for a camera facing the user, off for the demo */
+  mirror: null,
+  init: 'auto',
+  method: 'adaptive',
+  particles: 50,
+  overlay: { particles: true, window: true, trail: true, region: true },
+  mapping: 'relative',
+  // null: the package's default (POINTER_DEFAULTED below).
+  /** @type {number | null} */
+  averageFrames: null,
+  /** @type {number | null} */
+  deadZone: null,
+  gain: 1,
+  /** @type {boolean | null} */
+  oneEuro: null,
+  dwell: true,
+  dwellTime: 1000,
+  dwellRadius: 25,
+  region: 'whole',
+  /** @type {{ x: number, y: number, width: number, height: number } | null} fractions of the frame */
+  customRegion: null,
+  // A second marker on the thumb ('off', 'blue', 'green'), and what clicks
+  // with it ('both', 'pinch', 'dwell'): off, everything is as with one marker.
+  thumb: 'off',
+  clicks: 'both',
+  // Single-key shortcuts (WCAG 2.1.4): on or off, each action's key
+  // (remappable, '' for none), and a modifier they may require.
+  shortcuts: true,
+  shortcutKeys: DEFAULT_SHORTCUT_KEYS,
+  shortcutModifier: '',
+});
+
+/** @typedef {{ -readonly [K in keyof typeof DEFAULTS]: (typeof DEFAULTS)[K] } & Record<string, any>} Settings */
+
+// The pointer settings the page leaves to the package.
+const POINTER_DEFAULTED = ['averageFrames', 'deadZone', 'oneEuro'];
+// What the page saved before it left them to the package: the thesis rule.
+// Saved as they were, they are dropped (the package's defaults then apply).
+/** @type {Record<string, unknown>} */
+const OLD_POINTER_DEFAULTS = { averageFrames: 4, deadZone: 1.5, oneEuro: false };
+
+/** The package's own defaults of the settings the page leaves to it (`new Pointer().options`); needs init(). */
+export function corePointerDefaults() {
+  const p = new Pointer({});
+  try {
+    const o = p.options;
+    return { averageFrames: o.averageFrames, deadZone: o.deadZone, oneEuro: o.oneEuro };
+  } finally {
+    p.free();
+  }
+}
+
+/** The settings saved in this browser over the defaults (the defaults when none are, or they do not read). @returns {Settings} */
+export function loadSettings() {
+  try {
+    const saved = JSON.parse(localStorage.getItem(STORE) ?? '{}');
+    if (POINTER_DEFAULTED.every((k) => saved[k] === OLD_POINTER_DEFAULTS[k])) {
+      for (const k of POINTER_DEFAULTED) delete saved[k];
+    }
+    const s = { ...structuredClone(DEFAULTS), ...saved, overlay: { ...DEFAULTS.overlay, ...(saved.overlay ?? {}) } };
+    // A saved map that no longer checks (edited by hand, an older page): the defaults.
+    s.shortcutKeys = checkShortcutKeys(saved.shortcutKeys ?? {}).keys ?? { ...DEFAULT_SHORTCUT_KEYS };
+    if (!isShortcutModifier(s.shortcutModifier)) s.shortcutModifier = '';
+    return s;
+  } catch {
+    return structuredClone(DEFAULTS);
+  }
+}
+
+/** Keeps `settings` in this browser. @param {Settings} settings */
+export function saveSettings(settings) {
+  try {
+    localStorage.setItem(STORE, JSON.stringify(settings));
+  } catch {
+    // Private mode or storage off: settings then last for this visit.
+  }
+}
