@@ -36,16 +36,26 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
   'use strict';
   // @inline-imports
 
+  // The cursor's parts, made on the pointer's first frame here (null while it is elsewhere).
+  /** @type {HTMLElement | null} */
   let host = null;
+  /** @type {ShadowRoot | null} */
   let root = null;
+  /** @type {any} */
   let dot = null;
+  /** @type {HTMLElement | null} */
   let clicks = null;
+  /** @type {any} */
   let confirm = null;
+  /** @type {any} */
   let live = null;
   let frames = 0;
+  /** @type {string | null} */
   let status = null;
   const RELAY_SAMPLES = 64;
+  /** @type {number[]} */
   const relay = [];
+  /** @type {number | null} */
   let attachMs = null;
   /** The pending fm-attach, and when a failed one may be asked again. */
   let attaching = false;

@@ -17,6 +17,7 @@ import { pointerOptions } from './settings.js';
 // its Worker (`worker: true`), which reads the camera track's frames from a
 // MediaStreamTrackProcessor, with no rendering at all.
 
+/** @type {import('../js/index.js').FingerMouse | null} */
 let fm = null;
 let userPaused = false;
 let reachable = false;
@@ -100,7 +101,7 @@ async function main() {
   reachable = config.reachable;
   try {
     fm = await FingerMouse.start({ cursor: false, dispatch: false, worker: true, pointer: pointerOptions(config.settings) });
-  } catch (e) {
+  } catch (/** @type {any} */ e) {
     send({ type: 'fm-error', code: e.code ?? 'camera-busy', message: e.message });
     return;
   }

@@ -42,22 +42,26 @@ export function pageWorld(channel) {
   // @inline-imports
 
   const GESTURES = ['click', 'double-click', 'right-click', 'press', 'release'];
+  /** @type {ClickModel | null} */
   let model = new ClickModel({ hoverClass: null });
 
   const at = (c) => Number.isFinite(c.x) && Number.isFinite(c.y);
 
   /** The pointer leaves the page: a held drag is released where it was, then the leave events. */
   function leaveAt(c) {
-    if (model.pressed && model.hover && at(c)) model.perform('release', model.hover, c.x, c.y);
-    model.leave();
+    const m = /** @type {ClickModel} */ (model);
+    if (m.pressed && m.hover && at(c)) m.perform('release', m.hover, c.x, c.y);
+    m.leave();
   }
 
+  /** One command, while attached (listen() checks). */
   function run(c) {
+    const m = /** @type {ClickModel} */ (model);
     if (c.op === 'move' && at(c)) {
-      model.move(c.x, c.y);
+      m.move(c.x, c.y);
     } else if (c.op === 'perform' && at(c) && GESTURES.includes(c.gesture)) {
-      const el = elementAt(c.x, c.y) ?? model.hover;
-      if (el) model.perform(c.gesture, el, c.x, c.y);
+      const el = elementAt(c.x, c.y) ?? m.hover;
+      if (el) m.perform(c.gesture, el, c.x, c.y);
     } else if (c.op === 'leave') {
       leaveAt(c);
     } else if (c.op === 'detach') {

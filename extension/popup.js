@@ -6,7 +6,9 @@
 import { sentBy } from './senders.js';
 import { DEFAULT_SETTINGS, DWELL_TIME_MAX, DWELL_TIME_MIN, loadSettings, saveSettings, siteOf } from './settings.js';
 
+/** The page's element of that id (its HTML has each one used here). @param {string} id @returns {any} */
 const $ = (id) => document.getElementById(id);
+/** @type {MediaStream | null} */
 let preview = null;
 
 const TRACKER = {
@@ -32,7 +34,7 @@ function describe(s) {
 function show(s) {
   showSite();
   const on = s.phase === 'on' || s.phase === 'starting' || s.phase === 'permission';
-  const hadFocus = document.activeElement;
+  const hadFocus = /** @type {HTMLButtonElement | null} */ (document.activeElement);
   $('state').textContent = describe(s);
   $('start').disabled = on;
   $('stop').disabled = !on;
@@ -63,7 +65,7 @@ async function startPreview() {
     note.textContent = '';
     await v.play().catch(() => {});
   } catch (e) {
-    note.textContent = `No camera picture (${e.name ?? e}).`;
+    note.textContent = `No camera picture (${/** @type {any} */ (e).name ?? e}).`;
   }
 }
 
@@ -99,6 +101,7 @@ async function settingsForm() {
 }
 
 /** The active tab's site, which "Off on this site" turns off and on (null: not a web page). */
+/** @type {string | null} */
 let site = null;
 
 /** "Off on this site" for the active tab (the tab the pointer follows). */

@@ -65,6 +65,7 @@ let lastStop = null;
 let lastState = null;
 let permissionTab = null;
 /** The click window (loaded with the wasm module on the first use). */
+/** @type {Promise<ClickWindow> | null} */
 let clickWindow = null;
 const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
 /** The click window's state as the content script shows it; the defaults until it is loaded. */

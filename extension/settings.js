@@ -3,7 +3,17 @@
 // Pointer options. Used by the service worker and the popup; the offscreen
 // document (which has no chrome.storage) gets them from the service worker.
 
-/** The settings a person can change in the popup. */
+/**
+ * @typedef {object} Settings
+ * @property {boolean} dwell
+ * @property {number} dwellTime
+ * @property {boolean} confirmSubmit
+ * @property {'relative' | 'absolute'} mapping
+ * @property {boolean} mirror
+ * @property {readonly string[]} offSites
+ */
+
+/** The settings a person can change in the popup. @type {Readonly<Settings>} */
 export const DEFAULT_SETTINGS = Object.freeze({
   /** Click by holding the cursor still. */
   dwell: true,
@@ -16,7 +26,7 @@ export const DEFAULT_SETTINGS = Object.freeze({
   /** Mirror left and right (a camera that faces the user). */
   mirror: true,
   /** The sites (origins, as siteOf gives them) where the pointer is off: nothing is injected or drawn there. */
-  offSites: Object.freeze([]),
+  offSites: Object.freeze(/** @type {string[]} */ ([])),
 });
 
 export const DWELL_TIME_MIN = 300;
@@ -33,7 +43,8 @@ export function siteOf(url) {
 }
 
 /** `s` with every unknown key dropped and every bad value replaced by its default. */
-export function checkSettings(s = {}) {
+export function checkSettings(/** @type {any} */ s = {}) {
+  /** @type {Settings} */
   const out = { ...DEFAULT_SETTINGS };
   if (typeof s.dwell === 'boolean') out.dwell = s.dwell;
   if (typeof s.confirmSubmit === 'boolean') out.confirmSubmit = s.confirmSubmit;

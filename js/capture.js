@@ -109,12 +109,20 @@ export class FrameReader {
    * `dest` is its frame buffer, allows the I420 way. Resolves to false when
    * nothing could be written (a buffer was detached meanwhile: wasm memory
    * grew).
+   * @param {HTMLVideoElement | VideoFrame} source
+   * @param {Uint8Array} dest
+   * @param {number} width
+   * @param {number} height
+   * @param {import('./index.js').Box | null} [rect]
+   * @param {import('./index.js').Tracker | import('./index.js').HandTracker | null} [tracker]
+   * @returns {Promise<boolean>}
    */
   async read(source, dest, width, height, rect = null, tracker = null) {
     const region = clipRegion(rect, width, height);
     if (region && (region.width === 0 || region.height === 0)) return dest.byteLength !== 0;
     if (this.#kind === 'videoframe') {
       const given = source instanceof VideoFrame;
+      /** @type {VideoFrame | null} */
       let f = null;
       try {
         f = given ? source : new VideoFrame(source);

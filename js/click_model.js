@@ -163,6 +163,10 @@ const hasOwnClick = (n) => n.hasAttribute?.('onclick') || typeof n.onclick === '
  * (`fallback` DEFAULT_TARGETS) also takes `el` itself when it has its own
  * click handler. `fallback` null: no element matches. Throws a TypeError
  * naming the option.
+ * @param {unknown} targets
+ * @param {string} [name]
+ * @param {string | null} [fallback]
+ * @returns {(el: Element) => Element | null}
  */
 export function targetFinder(targets, name = 'targets', fallback = DEFAULT_TARGETS) {
   if (targets === undefined || targets === null) {
@@ -214,25 +218,31 @@ function mark(e) {
  */
 export class ClickModel {
   #hoverClass;
+  /** @type {Element | null} */
   #hover = null;
   // The hovered element and its composed ancestors when it was entered.
+  /** @type {Element[]} */
   #chain = [];
   #x = NaN;
   #y = NaN;
   #buttons = 0;
   // Where a drag pressed, and whether its mouse events were suppressed.
+  /** @type {Element | null} */
   #pressed = null;
   #mouseEvents = true;
   // While the button is down: the range input it moves, or where a text
   // selection started.
+  /** @type {HTMLInputElement | null} */
   #range = null;
   #rangeFrom = '';
+  /** @type {{ node: Node, offset: number } | null} */
   #selectFrom = null;
 
   /**
    * `hoverClass`: the class the hovered element gets (default 'fm-hover',
    * the stand-in for `:hover`); null: none (the page sees no class).
    */
+  /** @param {{ hoverClass?: string | null }} [options] */
   constructor({ hoverClass = 'fm-hover' } = {}) {
     this.#hoverClass = hoverClass;
   }
@@ -383,7 +393,7 @@ export class ClickModel {
     if (f) {
       if (deepActive() !== f) f.focus({ focusVisible: false });
     } else {
-      deepActive()?.blur?.();
+      /** @type {HTMLElement | null} */ (deepActive())?.blur?.();
     }
   }
 

@@ -1,142 +1,15 @@
-// Types of js/extras.js (MarkerFinder, FittsSession, Reconnect: both entry points) and
-// js/controller.js (FingerMouse: both entry points; start() needs a browser).
+// Types of js/controller.js (FingerMouse: both entry points; start() needs a
+// browser), and through it of js/extras.js (extras.d.ts: MarkerFinder,
+// FittsSession, Reconnect, ClickWindow), js/element.js (element.d.ts:
+// <finger-mouse>) and the Worker's views (mirror.d.ts).
 
-import type { Box, ClickSource, GestureOptions, GesturePhase, Gestures, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
+import type { Box, ClickSource, GestureOptions, GesturePhase, Gestures, HandTracker, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
+import type { ClickGesture, ClickWindow, MarkerColor, ReconnectOptions } from './extras.js';
+import type { HandTrackerView, TrackerView } from './mirror.js';
 
-/** Marker colour for `new MarkerFinder` (all 0 to 1; default: red tape). */
-export interface MarkerColor {
-  hue?: number;
-  hueTolerance?: number;
-  minSaturation?: number;
-  minValue?: number;
-}
-
-/** Finds the marker in a frame: automatic and click-to-initialise (src/tracking/marker_finder.rs). */
-export class MarkerFinder {
-  constructor(width: number, height: number, color?: MarkerColor);
-  readonly width: number;
-  readonly height: number;
-  /** A view of the finder's frame buffer in wasm memory (stale when memory grows: byteLength 0). */
-  frameBuffer(): Uint8Array;
-  /** The largest compact marker region (preferring one that touches skin): the window to track, or null. */
-  find(): Box | null;
-  /** The marker region at (or within 12 px of) pixel (x, y), or null. */
-  findAt(x: number, y: number): Box | null;
-  /** A new Tracker on the frame in this finder's buffer. */
-  startTracker(box: Box, options?: TrackerOptions): Tracker;
-  free(): void;
-}
-
-/** Fitts' law statistics (effective-width method) of one sequence (src/fitts.rs). */
-export interface FittsSummary {
-  trials: number;
-  errors: number;
-  errorRate: number;
-  movementTimeMs: number;
-  width: number;
-  amplitude: number;
-  id: number;
-  sdX: number;
-  effectiveWidth: number;
-  effectiveAmplitude: number;
-  effectiveId: number;
-  throughput: number;
-}
-
-/** How a practice selection was made: the finger pointer's dwell or pinch, or anything else (the mouse, a touch, a key). */
-export type FittsSelectedBy = 'dwell' | 'pinch' | 'mouse';
-
-export class FittsSession {
-  /** A session on targets of diameter `width` px. */
-  constructor(width: number);
-  /** Adds a selection made `by` a dwell, a pinch or the mouse (default 'mouse': anything but the finger pointer); returns whether it hit the target. */
-  addTrial(fromX: number, fromY: number, toX: number, toY: number, selectX: number, selectY: number, timeMs: number, by?: FittsSelectedBy): boolean;
-  /** Whether (x, y) lies inside the target centred at (toX, toY). */
-  isHit(toX: number, toY: number, x: number, y: number): boolean;
-  readonly length: number;
-  /** Trials made `by` one way (all without it). */
-  count(by?: FittsSelectedBy): number;
-  readonly width: number;
-  clear(): void;
-  /** The statistics of every trial, or with `by` of those made that way alone; null before two such trials. */
-  summary(by?: FittsSelectedBy): FittsSummary | null;
-  /** ISO 9241-411 selection order of n targets (n + 1 entries). */
-  static sequence(n: number): Uint32Array;
-  /** Target centres [x0, y0, x1, y1, …] on a circle; target 0 at the top, clockwise. */
-  static layout(n: number, cx: number, cy: number, diameter: number): Float64Array;
-  free(): void;
-}
-
-/** `new Reconnect(config)`: the reconnection schedule's parameters (src/reconnect.rs). */
-export interface ReconnectOptions {
-  /** Delay before the first try, ms (0 to 600000; default 500). */
-  firstDelayMs?: number;
-  /** Each delay is this many times the one before (1 to 10; default 2). */
-  factor?: number;
-  /** No delay is longer, ms (firstDelayMs to 600000; default 4000). */
-  maxDelayMs?: number;
-  /** Tries in all (0 to 100; 0: no reconnection; default 4). */
-  attempts?: number;
-}
-
-/**
- * When to try a camera whose video track ended again (src/reconnect.rs):
- * 0.5 s, 1 s, 2 s, 4 s by default; a withdrawn permission or a browser
- * without cameras ends it at once. The controller uses one; it is exported
- * for embedders with their own camera code.
- */
-export class Reconnect {
-  constructor(config?: ReconnectOptions);
-  /** The track ended: the delay before try 1 (ms), or undefined when reconnection is off. */
-  start(): number | undefined;
-  /** The try under way failed with this error code: the delay before the next try (ms), or undefined to give up. */
-  failed(code: FingerMouseErrorCode | string): number | undefined;
-  /** The camera is back: idle again. */
-  succeeded(): void;
-  /** The number of the try scheduled or under way (1-based), 0 when idle. */
-  readonly attempt: number;
-  /** Tries in all. */
-  readonly attempts: number;
-  /** Every delay of the schedule, in order, ms. */
-  schedule(): Float64Array;
-  free(): void;
-}
-
-/** What a dwell does, as chosen in the click window. */
-export type ClickAction = 'click' | 'double-click' | 'right-click' | 'drag';
-/**
- * What one dwell dispatches: an action's gesture, a drag's press and
- * release, or 'confirm' (a guarded target armed: nothing is sent, the next
- * dwell on it acts).
- */
-export type ClickGesture = 'click' | 'double-click' | 'right-click' | 'press' | 'release' | 'confirm';
-
-/**
- * Which gesture each dwell makes (src/pointer/click_window.rs): a plain click
- * until another action is chosen; a dwell on the click window itself is a
- * plain click and uses nothing up; a drag presses on one dwell and releases
- * on the next, wherever it is; not sticky (default), a used action returns
- * to 'click'. A guarded target (`guard`, a key the caller keeps per element,
- * such as a form's submit button) acts on the second dwell on it: the first
- * arms it ('confirm'); a dwell elsewhere or cancel() disarms it.
- * FingerMouse holds one (`fm.actions`).
- */
-export class ClickWindow {
-  constructor(options?: { sticky?: boolean });
-  readonly action: ClickAction;
-  readonly sticky: boolean;
-  /** Whether a drag holds the button (the next dwell releases it). */
-  readonly pressed: boolean;
-  /** Chooses the next dwells' action; false (nothing changes) while a drag holds the button. */
-  choose(action: ClickAction): boolean;
-  /** The key of the guarded target the last dwell armed, or undefined. */
-  readonly armed: number | undefined;
-  /** A dwell completed, on the click window or elsewhere (on a guarded target: its key): its gesture. */
-  dwell(onWindow: boolean, guard?: number): ClickGesture;
-  /** Lets go of a held button without a dwell and disarms a guarded target; whether a button was held. */
-  cancel(): boolean;
-  free(): void;
-}
+export * from './extras.js';
+export * from './element.js';
+export type { HandTrackerView, TrackerView } from './mirror.js';
 
 /** What `click(detail)` and the `click` event get. */
 export interface FingerMouseClick {
@@ -166,7 +39,12 @@ export type FingerMouseErrorCode =
   | 'tracker'
   | 'invalid-option';
 
+/** What `FingerMouse.source` says the frames come from. */
+export type FingerMouseSource = 'camera' | 'demo' | 'stream' | 'video';
+
 export interface FingerMouseOptions {
+  /** What `fm.source` reports (default 'camera'; 'demo' while the demo plays); 'demo' plays the demo, as `demo: true` does. */
+  source?: FingerMouseSource;
   /** A <video> to play into (the page's own, to show the picture), or a MediaStream to use. */
   video?: HTMLVideoElement | MediaStream;
   /** A MediaStream to use instead of opening the camera. */
@@ -266,11 +144,11 @@ export interface FingerMouseOptions {
   signal?: AbortSignal;
   /**
    * A second marker on the thumb (default false: one marker, dwell clicks):
-   * its colour ('blue', 'green', …), or { color, box } with the thumb's box
+   * its colour ('blue', 'green', or 'R,G,B' of the tape), or { color, box } with the thumb's box
    * on the first frame (otherwise it is found by its colour). With it, a
    * pinch presses, drags, clicks and scrolls (docs/package.md, "Gestures").
    */
-  thumb?: 'blue' | 'green' | false | { color?: ThumbColor; box?: Box };
+  thumb?: 'blue' | 'green' | string | false | { color?: ThumbColor; box?: Box };
   /** What clicks: 'dwell' (default without a thumb), 'pinch' (default with one) or 'both'. */
   clicks?: ClickSource;
   /** Gesture thresholds over the defaults (needs `thumb`). */
@@ -302,15 +180,6 @@ export interface FingerMouseFrame {
   time: number;
 }
 
-/** The Worker's tracker as the page sees it (FingerMouse `worker` mode): its last frame's values. */
-export type TrackerView = Pick<
-  Tracker,
-  'x' | 'y' | 'vx' | 'vy' | 'lost' | 'reacquired' | 'confidence' | 'nEff' | 'window' | 'width' | 'height' | 'method' | 'seed' | 'particleCount' | 'estimate' | 'free'
-> & {
-  /** The last frame's particles (sent from the first call on, which returns an empty array). */
-  particles(): Float32Array;
-};
-
 export interface FingerMouseEventMap {
   frame: CustomEvent<FingerMouseFrame>;
   /** A dwell made a gesture (not sent when the dwell was off every target). */
@@ -332,6 +201,7 @@ export interface FingerMouseEventMap {
 }
 
 export class FingerMouseError extends Error {
+  constructor(code: FingerMouseErrorCode, message: string, cause?: unknown);
   readonly code: FingerMouseErrorCode;
 }
 
@@ -345,13 +215,18 @@ export class FingerMouse extends EventTarget {
    */
   static start(options?: FingerMouseOptions): Promise<FingerMouse>;
   readonly state: FingerMouseState;
-  readonly source: 'camera' | 'demo' | string;
+  /** Where the frames come from: the `source` option, 'demo' while the demo plays, else 'camera'. */
+  readonly source: FingerMouseSource;
   readonly video: HTMLVideoElement;
   readonly stream: MediaStream | null;
   readonly width: number;
   readonly height: number;
-  /** The tracker (null while searching); in a Worker, a read-only view of the Worker's, as of the last frame. */
-  readonly tracker: Tracker | TrackerView | null;
+  /**
+   * The tracker (null while searching): a Tracker, or with a thumb a
+   * HandTracker; in a Worker, a read-only view of the Worker's (TrackerView,
+   * HandTrackerView), as of the last frame.
+   */
+  readonly tracker: Tracker | HandTracker | TrackerView | HandTrackerView | null;
   /**
    * The pointer. In a Worker, a view: its calls are checked here and go to
    * the Worker's Pointer, `options` and `paused` are current, `state`, `x`
@@ -416,72 +291,3 @@ declare global {
 }
 /** The video inputs (labels appear once camera permission is given). */
 export function listCameras(): Promise<{ deviceId: string; label: string }[]>;
-
-/** The states `<finger-mouse>`'s status names: the controller's, and 'idle' before the first start. */
-export type FingerMouseElementState = FingerMouseState | 'idle';
-
-/** The pinch as `<finger-mouse>` shows it: none, closing (the pointer held still), pinched, held (ready to scroll), a drag, a scroll. */
-export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'held' | 'drag' | 'scroll';
-
-/**
- * `<finger-mouse>` (js/element.js): the camera preview (movable by drag or
- * arrow keys), the status (a debounced polite live region), Start/Stop,
- * Pause/Resume (a dwell presses it while paused) and the click window, in an
- * open shadow root. Parts: panel, preview, status, controls, start, pause,
- * click-window. Custom properties: --fm-preview-width, --fm-preview-aspect
- * (4 / 3), --fm-preview-fit (the picture's object-fit, cover), --fm-gap,
- * --fm-control-size, --fm-background, --fm-color, --fm-accent. Attributes:
- * `demo` (a scene name, or empty), `targets`, `autostart`, `inline` (laid
- * out by the host in its flow, not fixed nor movable), `mirrored` (reflects
- * the property), `thumb` (a second marker: 'blue', 'green' or 'R,G,B', empty
- * for blue; absent or 'off': one marker) and `clicks` ('dwell', 'pinch' or
- * 'both'), passed to FingerMouse.start(). The preview rings each marker seen
- * (part `markers`, a canvas over the picture); the pinch's state shows at
- * once in part `gesture` and in the status once it holds. Children with
- * `slot="preview"` are laid over the picture. Events: `statechange`
- * ({ state }), `gesturechange` ({ gesture }), and the controller's `click`
- * and `error` (with `starting: true` when start() failed).
- */
-export class FingerMouseElement extends HTMLElement {
-  /** Registers the element (default name 'finger-mouse'); throws in Node (needs a browser). */
-  static define(name?: string): typeof FingerMouseElement;
-  /** Extra FingerMouse.start() options (e.g. `{ stream }`), merged over the attributes'. */
-  options: FingerMouseOptions;
-  /** The running FingerMouse, or null. */
-  readonly controller: FingerMouse | null;
-  /** Whether the pointer is paused (false when it is not running). */
-  readonly paused: boolean;
-  /** Whether the preview and the pointer are mirrored; set while running, it changes the pointer's `mirror`; start() sets it from the controller's choice. */
-  mirrored: boolean;
-  /** The thumb's marker colour, or false for one marker (reflects the `thumb` attribute; takes effect at the next start()). */
-  get thumb(): 'blue' | 'green' | string | false;
-  set thumb(value: 'blue' | 'green' | string | false | null);
-  /** What clicks (reflects the `clicks` attribute; null: the controller's default). Set while running with a thumb, it changes at once; while paused a dwell is let through, so that Resume can be dwelt on. */
-  get clicks(): ClickSource | null;
-  set clicks(value: ClickSource | null);
-  /** The pinch's state now ('open' without a thumb). */
-  readonly gesture: FingerMouseElementGesture;
-  /**
-   * The status's text per state; set a partial map (merged over the
-   * element's own texts) for a host's own copy. Throws a TypeError on an
-   * unknown state or a text that is not a string.
-   */
-  get statusText(): Readonly<Record<FingerMouseElementState, string>>;
-  set statusText(texts: Partial<Record<FingerMouseElementState, string>>);
-  /** Starts the pointer; resolves to the controller, or null when it could not start (an `error` event says why). */
-  start(): Promise<FingerMouse | null>;
-  stop(): void;
-  /** Pauses the pointer; the Pause button turns Resume (which a dwell can press). */
-  pause(): void;
-  resume(): void;
-  addEventListener<K extends keyof FingerMouseElementEventMap>(type: K, listener: (ev: FingerMouseElementEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
-}
-
-/** The element's own events (`click` and `error` are the controller's, re-dispatched as CustomEvents). */
-export interface FingerMouseElementEventMap {
-  statechange: CustomEvent<{ state: FingerMouseElementState }>;
-  gesturechange: CustomEvent<{ gesture: FingerMouseElementGesture }>;
-  click: CustomEvent<FingerMouseClick>;
-  error: CustomEvent<{ code: FingerMouseErrorCode; fatal: boolean; message: string; error?: unknown; starting?: boolean }>;
-}

@@ -29,7 +29,9 @@ export { ERROR_CODES, FingerMouseError, cameraError };
 /** @import { ClickWindow } from './extras.js' */
 /** @import { FrameState } from './frame_step.js' */
 
-/** @implements {Declared} */
+/** What the class declares (its disposal keys aside, whose computed names TypeScript cannot follow). @typedef {Omit<Declared, typeof Symbol.dispose | typeof Symbol.asyncDispose>} Checked */
+
+/** @implements {Checked} */
 export class FingerMouse extends EventTarget {
   /** Checks every option, then opens the source and starts; a failure (or an abort) stops what opened. @param {FingerMouseOptions} [options] */
   static async start(options = {}) {

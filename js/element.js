@@ -36,8 +36,9 @@
 // `starting: true` is a start() that failed).
 
 import { FingerMouse, FingerMouseError } from './controller.js';
-import { isFingerMouseEvent } from './click_model.js';
 import { drawMarkers, markerSizes } from './markers.js';
+import { GESTURE_TEXT, STATUS, confirmText, gestureName, thumbOption } from './element_text.js';
+import { movable } from './movable.js';
 
 // Node has no HTMLElement: the class is still exported there (the same
 // exports in every condition), and define() says it needs a browser.
@@ -70,52 +71,12 @@ button[aria-pressed="true"] { background: var(--fm-accent, #0b57d0); color: var(
 /** How long a state must hold before the status announces it, ms. */
 const ANNOUNCE_AFTER_MS = 600;
 
-const STATUS = Object.freeze({
-  idle: 'Pointer off.',
-  starting: 'Starting the camera…',
-  searching: 'Looking for the marker.',
-  tracking: 'Tracking: hold still on something to click it.',
-  lost: 'The marker is out of sight.',
-  paused: 'Paused: dwell on Resume to go on.',
-  reconnecting: 'The camera went away: reconnecting…',
-  stopped: 'Pointer off.',
-  error: 'The pointer stopped with an error.',
-});
-
-/** The pinch's states in words (the `gesture` part, and the status once they hold). */
-const GESTURE_TEXT = Object.freeze({
-  open: '',
-  closing: 'Pinch closing: the pointer holds still.',
-  pinched: 'Pinched: open to click, move to drag.',
-  held: 'Held: move up or down to scroll, sideways to drag, open to click.',
-  drag: 'Dragging: open your fingers to let go.',
-  scroll: 'Scrolling: move up or down, open to stop.',
-});
-
-/** What the status says when a dwell armed a guarded control (`confirm`): its name, and what to do. */
-function confirmText(target) {
-  const name = (target?.getAttribute?.('aria-label') || target?.textContent || target?.value || '').trim().replace(/\s+/g, ' ').slice(0, 60);
-  return name ? `Dwell on “${name}” again to confirm.` : 'Dwell on it again to confirm.';
-}
-
-/** `thumb`'s attribute as the controller's option: false (one marker) or its colour. */
-function thumbOption(value) {
-  if (value === null) return false;
-  const v = value.trim().toLowerCase();
-  if (v === 'off' || v === 'false' || v === 'none') return false;
-  return v || 'blue';
-}
-
-/** Where a phase of the frame event's `gesture` detail is, in the element's words. */
-function gestureName(g) {
-  if (!g) return 'open';
-  if (g.phase === 'open') return g.frozen ? 'closing' : 'open';
-  return g.phase;
-}
-
+/** @type {CSSStyleSheet | null} */
 let sheet = null;
 
-/** The `<finger-mouse>` element. */
+/** @import { FingerMouseElement as Declared } from './element.js' */
+
+/** The `<finger-mouse>` element. @implements {Declared} */
 export class FingerMouseElement extends Base {
   /** Registers the element as `name` (default 'finger-mouse'); does nothing if that name is taken. */
   static define(name = 'finger-mouse') {
@@ -128,21 +89,25 @@ export class FingerMouseElement extends Base {
 
   /** Extra FingerMouse.start() options (e.g. `{ stream }`), merged over the attributes'. */
   options = {};
+  /** @type {Readonly<Record<string, string>>} */
   #statusText = STATUS;
   #state = 'idle';
+  /** @type {FingerMouse | null} */
   #fm = null;
   #parts;
   #announced = '';
   #timer = 0;
   #starting = false;
   // Aborts the start() in progress (stop(), removal from the page).
+  /** @type {AbortController | null} */
   #abort = null;
+  /** @type {import('./element.js').FingerMouseElementGesture} */
   #gesture = 'open';
   // Paused while only a pinch clicks: the dwell is let through (clicks
   // 'both') so that Resume can be dwelt on, as the status says; 'pinch'
   // again on resuming.
   #resumeByDwell = false;
-  #onFrame = (e) => this.#frame(e.detail);
+  #onFrame = (/** @type {CustomEvent} */ e) => this.#frame(e.detail);
 
   constructor() {
     super();
@@ -175,7 +140,7 @@ export class FingerMouseElement extends Base {
     this.#parts = { preview, video, markers, status, gesture, start, pause, clicks };
     start.addEventListener('click', () => (this.#fm ? this.stop() : this.start()));
     pause.addEventListener('click', () => (this.paused ? this.resume() : this.pause()));
-    this.#movable(preview);
+    movable(this, preview);
     this.#layout();
   }
 
@@ -245,9 +210,10 @@ export class FingerMouseElement extends Base {
    * thumb, it changes at once.
    */
   get clicks() {
-    return this.getAttribute('clicks');
+    return /** @type {import('./index.js').ClickSource | null} */ (this.getAttribute('clicks'));
   }
 
+  /** @param {import('./index.js').ClickSource | null} value */
   set clicks(value) {
     if (value === null || value === undefined) this.removeAttribute('clicks');
     else this.setAttribute('clicks', String(value));
@@ -282,7 +248,7 @@ export class FingerMouseElement extends Base {
   /** A new `clicks` while running with a thumb goes to the gestures at once; the click window shows only when a dwell clicks. */
   #clicksChanged() {
     const g = this.#fm?.gestures;
-    const clicks = this.getAttribute('clicks');
+    const clicks = /** @type {import('./index.js').ClickSource} */ (this.getAttribute('clicks'));
     if (g && ['dwell', 'pinch', 'both'].includes(clicks)) {
       this.#resumeByDwell = false;
       g.setOptions({ clicks });
@@ -304,7 +270,7 @@ export class FingerMouseElement extends Base {
    */
   #pausedClicks() {
     const g = this.#fm?.gestures;
-    if (!g) return;
+    if (!g || !this.#fm) return;
     const paused = this.#fm.paused;
     if (paused && !this.#resumeByDwell && g.options.clicks === 'pinch') {
       g.setOptions({ clicks: 'both' });
@@ -362,15 +328,15 @@ export class FingerMouseElement extends Base {
       this.#fm = await FingerMouse.start({
         video: p.video,
         ...(demo !== null ? { demo: { scene: demo || '518' } } : {}),
-        ...(this.hasAttribute('targets') ? { targets: this.getAttribute('targets') } : {}),
+        ...(this.hasAttribute('targets') ? { targets: /** @type {string} */ (this.getAttribute('targets')) } : {}),
         ...(this.thumb ? { thumb: this.thumb } : {}),
-        ...(this.hasAttribute('clicks') ? { clicks: this.getAttribute('clicks') } : {}),
+        ...(this.hasAttribute('clicks') ? { clicks: /** @type {import('./index.js').ClickSource} */ (this.getAttribute('clicks')) } : {}),
         clickWindow: { container: p.clicks },
         dwellWhilePaused: '[data-fm-resume]',
         ...this.options,
         signal,
       });
-    } catch (e) {
+    } catch (/** @type {any} */ e) {
       if (abort.signal.aborted) {
         // Stopped (or removed) while starting: nothing is on, and that is no error.
         this.#show('stopped');
@@ -383,13 +349,13 @@ export class FingerMouseElement extends Base {
       this.#starting = false;
       if (this.#abort === abort) this.#abort = null;
     }
-    const fm = this.#fm;
+    const fm = /** @type {FingerMouse} */ (this.#fm);
     fm.addEventListener('state', (e) => {
       this.#pausedClicks();
       this.#show(e.detail.state);
     });
     fm.addEventListener('frame', this.#onFrame);
-    for (const type of ['click', 'confirm', 'error']) fm.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: e.detail })));
+    for (const type of ['click', 'confirm', 'error']) fm.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: /** @type {CustomEvent} */ (e).detail })));
     // A guarded control (the `confirm` option) armed by a dwell: said at once.
     fm.addEventListener('confirm', (e) => this.#say(confirmText(e.detail.target)));
     p.start.textContent = 'Stop';
@@ -501,38 +467,5 @@ export class FingerMouseElement extends Base {
     clearTimeout(this.#timer);
     this.#announced = text;
     this.#parts.status.textContent = text;
-  }
-
-  /** Moves the element by dragging the preview with a mouse or pen, or with the arrow keys on it. */
-  #movable(handle) {
-    const move = (dx, dy) => {
-      const r = this.getBoundingClientRect();
-      const x = Math.min(Math.max(0, r.left + dx), innerWidth - r.width);
-      const y = Math.min(Math.max(0, r.top + dy), innerHeight - r.height);
-      Object.assign(this.style, { left: `${x}px`, top: `${y}px`, right: 'auto', bottom: 'auto' });
-    };
-    handle.addEventListener('keydown', (e) => {
-      if (this.hasAttribute('inline')) return;
-      const step = e.shiftKey ? 50 : 10;
-      const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
-      if (!d) return;
-      e.preventDefault();
-      move(...d);
-    });
-    handle.addEventListener('pointerdown', (e) => {
-      // The finger cursor's own events do not drag the preview.
-      if (isFingerMouseEvent(e) || e.button !== 0 || this.hasAttribute('inline')) return;
-      let last = [e.clientX, e.clientY];
-      const onMove = (m) => {
-        move(m.clientX - last[0], m.clientY - last[1]);
-        last = [m.clientX, m.clientY];
-      };
-      const onUp = () => {
-        removeEventListener('pointermove', onMove);
-        removeEventListener('pointerup', onUp);
-      };
-      addEventListener('pointermove', onMove);
-      addEventListener('pointerup', onUp);
-    });
   }
 }

@@ -17,14 +17,13 @@ export const ERROR_CODES = Object.freeze([
 /** An Error with a `code` from ERROR_CODES. */
 export class FingerMouseError extends Error {
   /**
-   * @param {string} code
+   * @param {import('./controller.js').FingerMouseErrorCode} code
    * @param {string} message
    * @param {unknown} [cause]
    */
   constructor(code, message, cause) {
     super(message, cause ? { cause } : undefined);
     this.name = 'FingerMouseError';
-    /** @type {any} */
     this.code = code;
   }
 }

@@ -212,7 +212,7 @@ export class FrameLoop {
     return this.#step ?? this.#worker;
   }
 
-  /** 'searching', 'tracking' or 'lost' (searching before the work starts). */
+  /** 'searching', 'tracking' or 'lost' (searching before the work starts). @returns {'searching' | 'tracking' | 'lost'} */
   get trackingState() {
     return this.#core?.trackingState ?? 'searching';
   }

@@ -11,7 +11,40 @@
 
 import { HandTracker } from './core.js';
 
-/** @import { Tracker } from './index.js' */
+/** @import { Box, Gestures, HandTracker as HandTrackerType, Pointer, PointerState, Tracker, TrackerOptions } from './index.js' */
+/** @import { Thumb } from './options.js' */
+
+/**
+ * Writes the frame (or only `region` of it, for `tracker`) into `dest`;
+ * resolves to false when nothing could be written.
+ * @typedef {(dest: Uint8Array, region: Box | null, tracker: Tracker | HandTrackerType | null) => Promise<boolean>} Read
+ */
+
+/**
+ * A frame's state: the tip, the pointer's state, the pinch's (with the
+ * page's actions, `step`), the loop's state and the figures; in a Worker
+ * also its arrival (`t0`), the reader, the tracker's values and the calls
+ * applied. Plain data (a Worker posts it as it is).
+ * @typedef {object} FrameState
+ * @property {{ x: number, y: number } | null} tip
+ * @property {PointerState} pointer
+ * @property {{ phase: import('./index.js').GesturePhase, frozen: boolean, button: boolean, ratio: number, thumb: { x: number, y: number } | null, step: ReturnType<typeof gestureStep> } | null} gesture
+ * @property {'searching' | 'tracking' | 'lost'} trackingState
+ * @property {number} confidence
+ * @property {number} nEff
+ * @property {number} readMs
+ * @property {number} trackMs
+ * @property {number} width
+ * @property {number} height
+ * @property {number} [presentedFrames]
+ * @property {number} [mediaTime]
+ * @property {number} [t0]
+ * @property {'videoframe' | 'canvas'} [reader]
+ * @property {(import('./mirror.js').Snapshot & { id: number, kind: 'tracker' | 'hand' }) | null} [tracker]
+ * @property {number} [calls]
+ */
+
+/** What starts a tracker on the next frame. @typedef {{ kind: 'auto' } | { kind: 'at', x: number, y: number } | { kind: 'box' | 'carried', box: Box }} Pending */
 import { MarkerFinder } from './extras.js';
 import { gestureStep } from './gesture_driver.js';
 import { mirrorValues } from './mirror.js';
@@ -25,6 +58,7 @@ import { mirrorValues } from './mirror.js';
  * @param {boolean} withParticles
  */
 function trackerState(t, id, withParticles) {
+  /** @type {'hand' | 'tracker'} */
   const kind = t instanceof HandTracker ? 'hand' : 'tracker';
   return { ...mirrorValues(kind, t), id, kind, particles: withParticles && kind === 'tracker' ? /** @type {Tracker} */ (t).particles() : null };
 }
@@ -37,25 +71,36 @@ function trackerState(t, id, withParticles) {
  */
 export class FrameStep {
   #emit;
+  /** @type {Uint8Array | null} */
   #view = null;
-  #region = {};
+  /** @type {Box} */
+  #region = { x: 0, y: 0, width: 0, height: 0 };
   #trackerId = 0;
   /** The Rust Pointer this step updates. */
   pointer;
   /** The tracker options new trackers get. */
   trackerOptions;
+  /** @type {MarkerFinder | null} */
   finder = null;
+  /** @type {Tracker | HandTrackerType | null} */
   tracker = null;
-  /** What starts a tracker on the next frame: {kind: 'auto' | 'at' | 'box' | 'carried', …}, or null. */
+  /** What starts a tracker on the next frame, or null. @type {Pending | null} */
   pending = null;
   width = 0;
   height = 0;
-  /** The thumb's marker ({color, box}: a HandTracker tracks both; null: one marker). */
+  /** The thumb's marker ({color, box}: a HandTracker tracks both; null: one marker). @type {Thumb | null} */
   thumb = null;
-  /** The Rust Gestures stepped beside the pointer (null without a thumb; its owner's, like the pointer). */
+  /** The Rust Gestures stepped beside the pointer (null without a thumb; its owner's, like the pointer). @type {Gestures | null} */
   gestures = null;
 
-  /** `hand`: `{ thumb, gestures }` for two markers. */
+  /**
+   * `hand`: `{ thumb, gestures }` for two markers.
+   * @param {Pointer} pointer
+   * @param {TrackerOptions} trackerOptions
+   * @param {'auto' | 'manual'} init
+   * @param {(type: string, detail?: any) => void} emit
+   * @param {{ thumb?: Thumb | null, gestures?: Gestures | null }} [hand]
+   */
   constructor(pointer, trackerOptions, init, emit, hand = {}) {
     this.pointer = pointer;
     this.trackerOptions = trackerOptions;
@@ -65,7 +110,7 @@ export class FrameStep {
     this.#emit = emit;
   }
 
-  /** 'searching', 'tracking' or 'lost': where the loop is when nothing holds it. */
+  /** 'searching', 'tracking' or 'lost': where the loop is when nothing holds it. @returns {'searching' | 'tracking' | 'lost'} */
   get trackingState() {
     return this.tracker && !this.pending ? (this.tracker.lost ? 'lost' : 'tracking') : 'searching';
   }
@@ -132,7 +177,7 @@ export class FrameStep {
       if (!t || halted()) return null;
       return this.#point(t, t0);
     } catch (e) {
-      this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${e.message}.`, error: e });
+      this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${/** @type {Error} */ (e).message}.`, error: e });
       this.drop();
       this.pending = null;
       this.#emit('searching');
@@ -164,7 +209,7 @@ export class FrameStep {
     const tracker = this.tracker;
     if (this.pending || !tracker) {
       // Searching or (re)starting: the frame goes to the finder's buffer.
-      const finder = this.finder;
+      const finder = /** @type {MarkerFinder} */ (this.finder);
       if (!(await read(finder.frameBuffer(), null, null)) || finder !== this.finder) return null;
       const tRead = performance.now();
       this.#start(this.pending);
@@ -186,14 +231,16 @@ export class FrameStep {
 
   /** Finds the marker (or takes the box) in the finder's buffer and starts a tracker. */
   #start(pending) {
+    const finder = /** @type {MarkerFinder} */ (this.finder);
+    /** @type {Box | null} */
     let box = null;
     if (pending?.kind === 'box') box = pending.box;
     // The window carried over to a new resolution: its reference model is
     // taken from this frame, so snap it to the marker under its centre (the
     // tip has moved since the last estimate); the window itself if none.
-    else if (pending?.kind === 'carried') box = this.finder.findAt(pending.box.x + pending.box.width / 2, pending.box.y + pending.box.height / 2) ?? pending.box;
-    else if (pending?.kind === 'at') box = this.finder.findAt(pending.x, pending.y);
-    else if (pending?.kind === 'auto') box = this.finder.find();
+    else if (pending?.kind === 'carried') box = finder.findAt(pending.box.x + pending.box.width / 2, pending.box.y + pending.box.height / 2) ?? pending.box;
+    else if (pending?.kind === 'at') box = finder.findAt(pending.x, pending.y);
+    else if (pending?.kind === 'auto') box = finder.find();
     if (pending?.kind !== 'auto') this.pending = null;
     if (!box) {
       if (pending?.kind === 'at') this.#emit('error', { code: 'tracker', fatal: false, message: 'No marker was found at that point.' });
@@ -202,13 +249,14 @@ export class FrameStep {
     this.pending = null;
     this.drop();
     const thumb = this.thumb;
-    this.tracker = thumb
-      ? new HandTracker(this.finder.frameBuffer(), this.width, this.height, box, thumb.box ?? null, this.trackerOptions, { thumbColor: thumb.color })
-      : this.finder.startTracker(box, this.trackerOptions);
+    const tracker = thumb
+      ? new HandTracker(finder.frameBuffer(), this.width, this.height, box, thumb.box ?? null, this.trackerOptions, { thumbColor: thumb.color })
+      : finder.startTracker(box, this.trackerOptions);
+    this.tracker = tracker;
     // A thumb box is where the thumb is on the first frame only.
     if (thumb?.box) this.thumb = { color: thumb.color };
     this.#trackerId++;
-    this.#emit('found', { x: this.tracker.x, y: this.tracker.y, box, reacquired: false });
+    this.#emit('found', { x: tracker.x, y: tracker.y, box, reacquired: false });
   }
 
   /**
@@ -221,7 +269,9 @@ export class FrameStep {
     const tr = this.tracker;
     const tip = tr && !tr.lost ? { x: tr.x, y: tr.y } : null;
     const [x, y] = tip ? [tip.x, tip.y] : [NaN, NaN];
-    const g = this.gestures?.update(this.pointer, x, y, tr?.thumbX ?? NaN, tr?.thumbY ?? NaN, tr?.indexSize ?? 0, tr?.thumbSize ?? 0, t0);
+    // The thumb's tip and the markers' sizes, with two markers (a HandTracker).
+    const hand = tr && 'thumbX' in tr ? tr : null;
+    const g = this.gestures?.update(this.pointer, x, y, hand?.thumbX ?? NaN, hand?.thumbY ?? NaN, hand?.indexSize ?? 0, hand?.thumbSize ?? 0, t0);
     const s = g ? g.pointer : this.pointer.update(x, y, t0);
     const gesture = g
       ? {
@@ -229,7 +279,7 @@ export class FrameStep {
           frozen: g.frozen,
           button: g.button,
           ratio: g.ratio,
-          thumb: Number.isFinite(tr?.thumbX) ? { x: tr.thumbX, y: tr.thumbY } : null,
+          thumb: hand && Number.isFinite(hand.thumbX) ? { x: hand.thumbX, y: hand.thumbY } : null,
           step: gestureStep(g),
         }
       : null;

@@ -52,6 +52,7 @@ export function gestureActs(a) {
  * events.
  */
 export function applyGesture(model, a, el) {
+  /** @type {'click' | 'press' | 'release' | 'scroll' | null} */
   let sent = null;
   if (a.click && el) {
     model.perform('click', el, a.x, a.y);

@@ -21,12 +21,13 @@ const FREED = /null pointer passed to rust/;
  * Wraps every method and accessor of a glue class so that a call on a freed
  * object (or with a freed object as argument) throws a readable Error.
  */
-export function guard(cls, name) {
+export function guard(/** @type {{ prototype: any }} */ cls, /** @type {string} */ name) {
   const proto = cls.prototype;
-  const freed = (key) =>
+  const freed = (/** @type {string} */ key) =>
     new Error(`${name}.${key}: this ${name} has been freed (free() was called); make a new ${name} to go on`);
-  const wrap = (key, fn) =>
-    function (...args) {
+  const wrap = (/** @type {string} */ key, /** @type {Function} */ fn) =>
+    /** @this {any} */
+    function (/** @type {unknown[]} */ ...args) {
       if (this.__wbg_ptr === 0) throw freed(key);
       try {
         return fn.apply(this, args);
@@ -39,7 +40,7 @@ export function guard(cls, name) {
     };
   for (const key of Object.getOwnPropertyNames(proto)) {
     if (key === 'constructor' || key === 'free' || key.startsWith('__')) continue;
-    const d = Object.getOwnPropertyDescriptor(proto, key);
+    const d = /** @type {PropertyDescriptor} */ (Object.getOwnPropertyDescriptor(proto, key));
     if (typeof d.value === 'function') d.value = wrap(key, d.value);
     if (d.get) d.get = wrap(key, d.get);
     if (d.set) d.set = wrap(key, d.set);

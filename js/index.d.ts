@@ -395,6 +395,11 @@ export class HandTracker {
   trackBuffer(): void;
   /** The pixels the next frame's tracking reads (both markers'), written into `out` when given. */
   nextRegion(out?: Box): Box;
+  /** `nextRegion()` field by field (no allocation). */
+  readonly regionX: number;
+  readonly regionY: number;
+  readonly regionWidth: number;
+  readonly regionHeight: number;
   readonly width: number;
   readonly height: number;
   /** The index's last estimate. */

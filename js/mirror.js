@@ -8,7 +8,7 @@
 // which tsc checks the table).
 
 /** @import { Mirrors, Snapshot } from './mirror.js' */
-/** @typedef {import('./mirror.js')} Declared */
+/** @typedef {typeof import('./mirror.js')} Declared */
 
 /** @type {Mirrors} */
 export const MIRRORS = {
@@ -78,24 +78,37 @@ function viewClass(kind, { update, extra = {} } = {}) {
       const define = (/** @type {string} */ name, /** @type {PropertyDescriptor} */ d) => Object.defineProperty(this.prototype, name, { ...d, configurable: true });
       for (const f of values) {
         define(f, {
-          get() {
+          get: /** @this {View} */ function () {
             const s = this.#last();
             const v = s ? s[f] : this.#own[f];
             return v !== null && typeof v === 'object' ? { ...v } : v;
           },
         });
       }
-      for (const f of kept) define(f, { get() { return this.#own[f]; } });
+      for (const f of kept) {
+        define(f, {
+          get: /** @this {View} */ function () {
+            return this.#own[f];
+          },
+        });
+      }
       for (const f of calls) {
         define(f, {
-          value(/** @type {unknown[]} */ ...args) {
+          value: /** @this {View} */ function (/** @type {unknown[]} */ ...args) {
             this.#own[f](...args);
             this.#post(f, args);
           },
           writable: true,
         });
       }
-      for (const [f, fn] of Object.entries(extra)) define(f, { value() { return fn(this.#last(), this.#post); }, writable: true });
+      for (const [f, fn] of Object.entries(extra)) {
+        define(f, {
+          value: /** @this {View} */ function () {
+            return fn(this.#last(), this.#post);
+          },
+          writable: true,
+        });
+      }
       if (update) {
         define('update', {
           value() {
@@ -105,7 +118,7 @@ function viewClass(kind, { update, extra = {} } = {}) {
         });
       }
       define('free', {
-        value() {
+        value: /** @this {View} */ function () {
           this.#own?.free();
         },
         writable: true,

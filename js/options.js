@@ -99,8 +99,8 @@ export function readOptions(options) {
 export function makeParts(o, trackerOptions, thumb) {
   const width = o.width ?? 640;
   const height = o.height ?? 480;
-  for (const [k, v] of [['width', width], ['height', height]]) {
-    if (!Number.isInteger(v) || v < 2 || v > 8192) throw invalid(String(k), 'must be a whole number of pixels from 2 to 8192');
+  for (const [k, v] of /** @type {[string, number][]} */ ([['width', width], ['height', height]])) {
+    if (!Number.isInteger(v) || v < 2 || v > 8192) throw invalid(k, 'must be a whole number of pixels from 2 to 8192');
   }
   if (o.video !== undefined && !(o.video instanceof HTMLVideoElement || o.video instanceof MediaStream)) throw invalid('video', 'must be an HTMLVideoElement or a MediaStream');
   if (o.stream !== undefined && !(o.stream instanceof MediaStream)) throw invalid('stream', 'must be a MediaStream');
@@ -119,11 +119,12 @@ export function makeParts(o, trackerOptions, thumb) {
     return part;
   };
   try {
-    const reconnect = o.reconnect === false ? null : keep('reconnect', () => new Reconnect(o.reconnect));
+    const reconnect = o.reconnect === false ? null : keep('reconnect', () => new Reconnect(/** @type {import('./extras.js').ReconnectOptions | undefined} */ (o.reconnect)));
     const cw = o.clickWindow;
     const actions = keep('clickWindow', () => new ClickWindow(typeof cw === 'object' && cw !== null ? { sticky: cw.sticky ?? false } : undefined));
     if (cw !== undefined && typeof cw !== 'boolean' && (cw === null || typeof cw !== 'object')) throw invalid('clickWindow', 'must be true, false or { sticky, container }');
     if (typeof cw === 'object' && cw?.container !== undefined && !(cw.container instanceof HTMLElement)) throw invalid('clickWindow.container', 'must be an HTMLElement');
+    /** @type {Gestures | null} */
     let gestures = null;
     if (thumb) {
       wrap('thumb', () => checkHand(trackerOptions, thumb));

@@ -26,7 +26,9 @@ import { Gestures, Pointer } from './core.js';
 import { FrameReader } from './capture.js';
 import { FrameStep } from './frame_step.js';
 
+/** @type {FrameStep | null} */
 let step = null;
+/** @type {FrameReader | null} */
 let reader = null;
 let hidden = false;
 let stopped = false;
@@ -38,22 +40,31 @@ let pageOrigin = performance.timeOrigin;
 const emit = (name, detail) => postMessage({ type: 'event', name, detail });
 const halted = () => hidden || stopped;
 
-/** Tracks one frame; resolves to its state (null: no frame event). The frame is closed. */
 /** How many of the page's `call` messages have been applied. */
 let calls = 0;
 
+/**
+ * Tracks one frame; resolves to its state (null: no frame event). The frame is closed.
+ * @param {VideoFrame} frame
+ * @param {number} t0
+ * @param {number} presentedFrames
+ * @param {number} mediaTime
+ */
 async function handle(frame, t0, presentedFrames, mediaTime) {
+  /** @type {import('./frame_step.js').FrameState | null} */
   let state = null;
   // The page's calls applied before this frame's work began: a state made
   // before a call (a recenter, a pause) is not shown after it.
   const applied = calls;
   try {
-    if (!halted() && !busy) {
+    if (step && reader && !halted() && !busy) {
       busy = true;
+      const [s, r] = [step, reader];
       const { width, height } = frame.visibleRect ?? { width: frame.displayWidth, height: frame.displayHeight };
-      const read = (dest, region, tracker) => reader.read(frame, dest, width, height, region, tracker);
-      state = await step.step(width, height, read, t0, halted);
-      if (state) Object.assign(state, { t0, presentedFrames, mediaTime, reader: reader.kind, tracker: step.trackerState(particles), calls: applied });
+      /** @type {import('./frame_step.js').Read} */
+      const read = (dest, region, tracker) => r.read(frame, dest, width, height, region, tracker);
+      state = await s.step(width, height, read, t0, halted);
+      if (state) Object.assign(state, { t0, presentedFrames, mediaTime, reader: r.kind, tracker: s.trackerState(particles), calls: applied });
     }
   } finally {
     busy = false;
@@ -77,7 +88,7 @@ async function start(m) {
     step = new FrameStep(pointer, m.tracker, m.init, emit, { thumb: m.thumb, gestures });
     postMessage({ type: 'ready', timeOrigin: performance.timeOrigin });
   } catch (e) {
-    postMessage({ type: 'failed', message: e?.message ?? String(e) });
+    postMessage({ type: 'failed', message: /** @type {Error} */ (e)?.message ?? String(e) });
   }
 }
 
@@ -105,7 +116,8 @@ function finish() {
   close();
 }
 
-self.onmessage = ({ data: m }) => {
+/** The page's messages (js/worker_loop.js); `call` and `step` name a method of the step's. */
+self.onmessage = (/** @type {MessageEvent<any>} */ { data: m }) => {
   if (m.type === 'init') start(m);
   else if (m.type === 'frame') {
     const t0 = m.t0 + pageOrigin - performance.timeOrigin;
@@ -113,10 +125,10 @@ self.onmessage = ({ data: m }) => {
     else handle(m.frame, t0, m.presentedFrames, m.mediaTime).then((state) => postMessage({ type: 'frame', state }));
   } else if (m.type === 'hidden') hidden = m.hidden;
   else if (m.type === 'call') {
-    step?.[m.object][m.method](...m.args);
+    /** @type {any} */ (step)?.[m.object][m.method](...m.args);
     calls++;
   }
-  else if (m.type === 'step') step?.[m.method](...m.args);
+  else if (m.type === 'step') /** @type {any} */ (step)?.[m.method](...m.args);
   else if (m.type === 'particles') particles = true;
   else if (m.type === 'stop') stop();
 };

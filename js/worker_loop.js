@@ -11,6 +11,17 @@
 import { postableWasm, trackFrames } from './frame_source.js';
 import { GesturesView, HandTrackerView, PointerView, TrackerView } from './mirror.js';
 
+/** @import { Gestures, Pointer, TrackerOptions } from './index.js' */
+/** @import { Snapshot } from './mirror.js' */
+/** @import { FrameState } from './frame_step.js' */
+/** @import { Options, Thumb } from './options.js' */
+
+/**
+ * What the frames of a track are while the page reads them: the processor's
+ * stream, the clone's stop, and the frame waiting for the Worker.
+ * @typedef {{ readable: ReadableStream<VideoFrame>, stop: () => void, detached?: boolean, busy?: boolean, waiting?: { frame: VideoFrame, t0: number, presented: number, close: () => void } | null }} Frames
+ */
+
 /**
  * Starts the package's Worker: the one place that names the file, in the
  * form bundlers understand (Vite bundles it as a worker of its own).
@@ -40,11 +51,14 @@ export class WorkerLoop {
   #offset;
   #onEvent;
   #onState;
-  /** The tracker's view and its last frame's values (null while searching). */
+  /** The tracker's view and its last frame's values (null while searching). @type {{ values: Snapshot & { id: number, kind: string }, view: import('./mirror.js').TrackerView | import('./mirror.js').HandTrackerView } | null} */
   #tracker = null;
+  /** @type {'searching' | 'tracking' | 'lost'} */
   #trackingState = 'searching';
   #reader;
+  /** @type {Frames | null} */
   #frames = null;
+  /** @type {(() => void)[]} */
   #replies = [];
   #stopped = false;
   /** Frames read from the processor so far (the frame events' presentedFrames). */
@@ -52,15 +66,16 @@ export class WorkerLoop {
   #particles = false;
   /** The `call` messages sent (the Worker echoes how many it had applied with each state). */
   #calls = 0;
-  /** The last frame's pointer and gesture values, which the views read. */
+  /** The last frame's pointer and gesture values, which the views read. @type {Snapshot | null} */
   #pointerValues = null;
+  /** @type {Snapshot | null} */
   #gestureValues = null;
   /** The camera size the page's own pointer was last told. */
   #size = { width: 0, height: 0 };
   #ownPointer;
-  /** The PointerView over the page's `pointer`. */
+  /** The PointerView over the page's `pointer`. @type {Pointer} */
   pointer;
-  /** The GesturesView over the page's `gestures` (null: one marker). */
+  /** The GesturesView over the page's `gestures` (null: one marker). @type {Gestures | null} */
   gestures;
 
   /**
@@ -69,6 +84,16 @@ export class WorkerLoop {
    * `init` ('auto' | 'manual') and `reader` ('videoframe' | 'canvas') as the
    * controller has them. Rejects with an Error saying why when the Worker
    * cannot start (refused, not found, its wasm not loaded).
+   * @param {object} p
+   * @param {Options['wasm']} p.wasm
+   * @param {Pointer} p.pointer
+   * @param {Thumb | null} [p.thumb]
+   * @param {Gestures | null} [p.gestures]
+   * @param {TrackerOptions} p.trackerOptions
+   * @param {'auto' | 'manual'} p.init
+   * @param {'videoframe' | 'canvas'} p.reader
+   * @param {(type: string, detail?: any) => void} p.onEvent
+   * @param {(state: FrameState, t0: number) => void} p.onState
    */
   static async start({ wasm, pointer, thumb = null, gestures = null, trackerOptions, init, reader, onEvent, onState }) {
     const w = spawn();
@@ -133,6 +158,7 @@ export class WorkerLoop {
     this.#replies.shift()?.();
   }
 
+  /** @param {FrameState & { calls: number, reader: 'videoframe' | 'canvas', t0: number }} s */
   #frame(s) {
     // Made before the Worker had applied every call sent so far (a
     // recenter, a pause): a newer state follows; this one would undo the call.
@@ -141,7 +167,7 @@ export class WorkerLoop {
     this.#trackingState = s.trackingState;
     const t = s.tracker;
     if (!t) this.#tracker = null;
-    else if (this.#tracker?.values.id === t.id) this.#tracker.values = t;
+    else if (this.#tracker && this.#tracker.values.id === t.id) this.#tracker.values = t;
     else this.#tracker = this.#view(t);
     this.#pointerValues = { state: s.pointer, x: s.pointer.x, y: s.pointer.y };
     if (s.gesture) this.#gestureValues = s.gesture;
@@ -153,11 +179,14 @@ export class WorkerLoop {
     this.#onState(s, s.t0 + this.#offset);
   }
 
-  /** A view of the Worker's new tracker, whose last frame's values are `values`. */
+  /**
+   * A view of the Worker's new tracker, whose last frame's values are `values`.
+   * @param {Snapshot & { id: number, kind: string }} values
+   */
   #view(values) {
-    const entry = { values, view: null };
     const last = () => entry.values;
-    entry.view = values.kind === 'hand' ? new HandTrackerView(last) : new TrackerView(last, null, () => this.#askParticles());
+    const view = values.kind === 'hand' ? new HandTrackerView(last) : new TrackerView(last, null, () => this.#askParticles());
+    const entry = { values, view };
     return entry;
   }
 
@@ -304,7 +333,7 @@ export class WorkerLoop {
 
   /** `frame` (a VideoFrame, arrived at `t0`) transferred to the Worker, which closes it; resolves once it has handled it. */
   #send(frame, t0, presentedFrames, mediaTime) {
-    const done = new Promise((resolve) => this.#replies.push(resolve));
+    const done = new Promise((resolve) => this.#replies.push(() => resolve(undefined)));
     this.#w.postMessage({ type: 'frame', frame, t0, presentedFrames, mediaTime }, [frame]);
     return done;
   }

@@ -12,6 +12,8 @@
 //   wasm         cargo test -p finger-mouse-wasm --target wasm32-unknown-unknown
 //                (crates/wasm/src/tests.rs: #[wasm_bindgen_test]s, in Node
 //                via wasm-bindgen-test-runner)
+//   types        tsc -p tsconfig.json        (js/, www/ and extension/ type-checked
+//                against the package's declarations: checkJs, strict)
 //   js           node --test tests/js/**/*.test.mjs
 //   e2e          node --test tests/e2e/**/*.test.mjs   (headless Chromium)
 //
@@ -71,6 +73,13 @@ const STEPS = [
     name: 'wasm',
     title: 'Rust tests in wasm32 (Node, wasm-bindgen-test-runner)',
     run: () => run('cargo', ['test', ...WASM_CRATE, '--target', WASM_TARGET]),
+  },
+  {
+    name: 'types',
+    title: 'Type check of js/, www/ and extension/ (tsc, checkJs)',
+    // pkg/'s glue declarations are the build's.
+    needsBuild: true,
+    run: () => run(process.execPath, [path.join('node_modules', 'typescript', 'bin', 'tsc'), '-p', 'tsconfig.json']),
   },
   { name: 'js', title: 'JS tests (Node)', needsBuild: true, run: () => nodeTest(testFiles('js')) },
   {

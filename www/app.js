@@ -93,13 +93,17 @@ function showState(state) {
 }
 
 let statusAt = 0;
+/** The figures of frame `d` in the status row, four times a second. @param {import('../js/index.js').FingerMouseFrame} d */
 function showStatus(d) {
+  if (!fm) return;
   if (d.time - statusAt < 250) return;
   statusAt = d.time;
   $('st-fps').textContent = `${fm.fps.toFixed(0)} fps, ${d.width}×${d.height}`;
   $('st-track').textContent = `${d.trackMs.toFixed(2)} ms`;
   $('st-conf').textContent = d.tip ? d.confidence.toFixed(2) : '–';
-  $('st-neff').textContent = d.tip && fm.tracker?.particleCount ? d.nEff.toFixed(1) : '–';
+  const t = fm.tracker;
+  // The particle filter's N_eff (not mean shift's, nor two markers').
+  $('st-neff').textContent = d.tip && t && 'particleCount' in t && t.particleCount ? d.nEff.toFixed(1) : '–';
 }
 
 // ---- settings ↔ controls ----
@@ -182,7 +186,7 @@ function applyPointer() {
   if (!fm) return;
   try {
     fm.setPointerOptions(pointerOptions());
-  } catch (e) {
+  } catch (/** @type {any} */ e) {
     showMessage(`That pointer setting is not allowed: ${e.message}`, { retry: false, camera: false, demo: false });
   }
 }
@@ -197,7 +201,7 @@ function onControl(key, id, kind) {
     settings[key] = v;
     try {
       if (key === 'method' || key === 'particles') fm?.setTrackerOptions(trackerOptions());
-    } catch (e) {
+    } catch (/** @type {any} */ e) {
       settings[key] = before;
       showMessage(`That tracking setting is not allowed: ${e.message}`, { retry: false, camera: false, demo: false });
     }
@@ -275,9 +279,9 @@ async function start(demo = false) {
   $('mirror').checked = mirrored;
   document.body.classList.add('running');
   $('btn-stop').disabled = false;
-  fm.addEventListener('frame', onFrame);
-  fm.addEventListener('reconnecting', onReconnecting);
-  fm.addEventListener('reconnected', onReconnected);
+  c.addEventListener('frame', onFrame);
+  c.addEventListener('reconnecting', onReconnecting);
+  c.addEventListener('reconnected', onReconnected);
   showGesture(pointerTag.gesture);
   applyPointer();
   refreshCameras();
@@ -458,7 +462,7 @@ addEventListener('keydown', (e) => {
   if (!settings.shortcuts) return;
   const action = shortcutFor(e, settings.shortcutKeys, settings.shortcutModifier);
   if (!action) return;
-  const t = e.composedPath()[0];
+  const t = /** @type {any} */ (e.composedPath()[0]);
   const typing = t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || t?.isContentEditable;
   // Without a modifier a key typed into a field is the field's, and the
   // space bar on a button or link presses it.

@@ -9,9 +9,13 @@
 
 import { FittsSession, isFingerMouseEvent } from '../js/index.js';
 
+/** The page's element of that id (its HTML has each one used here). @param {string} id @returns {any} */
 const $ = (id) => document.getElementById(id);
+/** @type {(text: string) => void} */
 let announce = () => {};
+/** @type {any} */
 let area = null;
+/** The practice under way: its targets, their order, the trial it is at, the statistics. @type {any} */
 let task = null;
 // The finger pointer's DOM clicks waiting for the element's click event
 // that says how each was made ('dwell' or 'pinch'): it follows its DOM

@@ -9,10 +9,39 @@ import { DEFAULT_SHORTCUT_KEYS, checkShortcutKeys, isShortcutModifier } from './
 
 const STORE = 'finger-mouse:settings';
 
+/**
+ * The settings (the controls' names in index.html, the package's option names where they are its).
+ * @typedef {object} SettingValues
+ * @property {string} camera  a deviceId, '' for the default camera
+ * @property {string} resolution  'WxH'
+ * @property {boolean | null} mirror  null: on for a camera facing the user, off for the demo
+ * @property {'auto' | 'manual'} init
+ * @property {import('../js/index.js').Method} method
+ * @property {number} particles
+ * @property {{ particles: boolean, window: boolean, trail: boolean, region: boolean }} overlay
+ * @property {'relative' | 'absolute'} mapping
+ * @property {number | null} averageFrames
+ * @property {number | null} deadZone
+ * @property {number} gain
+ * @property {boolean | null} oneEuro
+ * @property {boolean} dwell
+ * @property {number} dwellTime
+ * @property {number} dwellRadius
+ * @property {string} region  'whole', a percentage, or 'custom'
+ * @property {{ x: number, y: number, width: number, height: number } | null} customRegion  fractions of the frame
+ * @property {string} thumb  'off', 'blue', 'green'
+ * @property {string} clicks  'both', 'pinch', 'dwell'
+ * @property {boolean} shortcuts
+ * @property {Record<string, string>} shortcutKeys
+ * @property {string} shortcutModifier
+ */
+/** @typedef {SettingValues & Record<string, any>} Settings */
+
+/** @type {Readonly<SettingValues>} */
 export const DEFAULTS = Object.freeze({
   camera: '',
   resolution: '640x480',
-  /** @type {boolean | null} null: on for a camera facing the user, off for the demo */
+  // null: on for a camera facing the user, off for the demo
   mirror: null,
   init: 'auto',
   method: 'adaptive',
@@ -20,18 +49,14 @@ export const DEFAULTS = Object.freeze({
   overlay: { particles: true, window: true, trail: true, region: true },
   mapping: 'relative',
   // null: the package's default (POINTER_DEFAULTED below).
-  /** @type {number | null} */
   averageFrames: null,
-  /** @type {number | null} */
   deadZone: null,
   gain: 1,
-  /** @type {boolean | null} */
   oneEuro: null,
   dwell: true,
   dwellTime: 1000,
   dwellRadius: 25,
   region: 'whole',
-  /** @type {{ x: number, y: number, width: number, height: number } | null} fractions of the frame */
   customRegion: null,
   // A second marker on the thumb ('off', 'blue', 'green'), and what clicks
   // with it ('both', 'pinch', 'dwell'): off, everything is as with one marker.
@@ -43,8 +68,6 @@ export const DEFAULTS = Object.freeze({
   shortcutKeys: DEFAULT_SHORTCUT_KEYS,
   shortcutModifier: '',
 });
-
-/** @typedef {{ -readonly [K in keyof typeof DEFAULTS]: (typeof DEFAULTS)[K] } & Record<string, any>} Settings */
 
 // The pointer settings the page leaves to the package.
 const POINTER_DEFAULTED = ['averageFrames', 'deadZone', 'oneEuro'];

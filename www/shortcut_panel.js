@@ -55,7 +55,7 @@ export function setupShortcutPanel({ settings, save, announce, shown }) {
         error(`Not changed: ${r.error}.`);
       } else {
         error('');
-        s.shortcutKeys = r.keys;
+        s.shortcutKeys = /** @type {Record<string, string>} */ (r.keys);
         save();
       }
       show();

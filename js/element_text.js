@@ -1,0 +1,51 @@
+// What <finger-mouse> (js/element.js) says: its status per state, the
+// pinch's states in words, the prompt of a guarded control's first dwell,
+// and its attributes read as the controller's options.
+
+/** The status's text per state (a host replaces them with `statusText`). */
+export const STATUS = Object.freeze({
+  idle: 'Pointer off.',
+  starting: 'Starting the camera…',
+  searching: 'Looking for the marker.',
+  tracking: 'Tracking: hold still on something to click it.',
+  lost: 'The marker is out of sight.',
+  paused: 'Paused: dwell on Resume to go on.',
+  reconnecting: 'The camera went away: reconnecting…',
+  stopped: 'Pointer off.',
+  error: 'The pointer stopped with an error.',
+});
+
+/** The pinch's states in words (the `gesture` part, and the status once they hold). */
+export const GESTURE_TEXT = Object.freeze({
+  open: '',
+  closing: 'Pinch closing: the pointer holds still.',
+  pinched: 'Pinched: open to click, move to drag.',
+  held: 'Held: move up or down to scroll, sideways to drag, open to click.',
+  drag: 'Dragging: open your fingers to let go.',
+  scroll: 'Scrolling: move up or down, open to stop.',
+});
+
+/** What the status says when a dwell armed a guarded control (`confirm`): its name, and what to do. */
+/** @param {any} target */
+export function confirmText(target) {
+  const name = (target?.getAttribute?.('aria-label') || target?.textContent || target?.value || '').trim().replace(/\s+/g, ' ').slice(0, 60);
+  return name ? `Dwell on “${name}” again to confirm.` : 'Dwell on it again to confirm.';
+}
+
+/** `thumb`'s attribute as the controller's option: false (one marker) or its colour. */
+/** @param {string | null} value @returns {string | false} */
+export function thumbOption(value) {
+  if (value === null) return false;
+  const v = value.trim().toLowerCase();
+  if (v === 'off' || v === 'false' || v === 'none') return false;
+  return v || 'blue';
+}
+
+/** Where a phase of the frame event's `gesture` detail is, in the element's words. */
+/** @param {{ phase: string, frozen: boolean } | null} g @returns {import('./element.js').FingerMouseElementGesture} */
+export function gestureName(g) {
+  if (!g) return 'open';
+  if (g.phase === 'open') return g.frozen ? 'closing' : 'open';
+  return /** @type {import('./element.js').FingerMouseElementGesture} */ (g.phase);
+}
+

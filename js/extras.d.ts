@@ -1,0 +1,142 @@
+// Types of js/extras.js: MarkerFinder, FittsSession, Reconnect and
+// ClickWindow (both entry points; js/controller.d.ts, and so js/index.d.ts,
+// re-export them).
+
+import type { Box, Tracker, TrackerOptions } from './index.js';
+import type { FingerMouseErrorCode } from './controller.js';
+
+/** Marker colour for `new MarkerFinder` (all 0 to 1; default: red tape). */
+export interface MarkerColor {
+  hue?: number;
+  hueTolerance?: number;
+  minSaturation?: number;
+  minValue?: number;
+}
+
+/** Finds the marker in a frame: automatic and click-to-initialise (src/tracking/marker_finder.rs). */
+export class MarkerFinder {
+  constructor(width: number, height: number, color?: MarkerColor);
+  readonly width: number;
+  readonly height: number;
+  /** A view of the finder's frame buffer in wasm memory (stale when memory grows: byteLength 0). */
+  frameBuffer(): Uint8Array;
+  /** The largest compact marker region (preferring one that touches skin): the window to track, or null. */
+  find(): Box | null;
+  /** The marker region at (or within 12 px of) pixel (x, y), or null. */
+  findAt(x: number, y: number): Box | null;
+  /** A new Tracker on the frame in this finder's buffer. */
+  startTracker(box: Box, options?: TrackerOptions): Tracker;
+  free(): void;
+}
+
+/** Fitts' law statistics (effective-width method) of one sequence (src/fitts.rs). */
+export interface FittsSummary {
+  trials: number;
+  errors: number;
+  errorRate: number;
+  movementTimeMs: number;
+  width: number;
+  amplitude: number;
+  id: number;
+  sdX: number;
+  effectiveWidth: number;
+  effectiveAmplitude: number;
+  effectiveId: number;
+  throughput: number;
+}
+
+/** How a practice selection was made: the finger pointer's dwell or pinch, or anything else (the mouse, a touch, a key). */
+export type FittsSelectedBy = 'dwell' | 'pinch' | 'mouse';
+
+export class FittsSession {
+  /** A session on targets of diameter `width` px. */
+  constructor(width: number);
+  /** Adds a selection made `by` a dwell, a pinch or the mouse (default 'mouse': anything but the finger pointer); returns whether it hit the target. */
+  addTrial(fromX: number, fromY: number, toX: number, toY: number, selectX: number, selectY: number, timeMs: number, by?: FittsSelectedBy): boolean;
+  /** Whether (x, y) lies inside the target centred at (toX, toY). */
+  isHit(toX: number, toY: number, x: number, y: number): boolean;
+  readonly length: number;
+  /** Trials made `by` one way (all without it). */
+  count(by?: FittsSelectedBy): number;
+  readonly width: number;
+  clear(): void;
+  /** The statistics of every trial, or with `by` of those made that way alone; null before two such trials. */
+  summary(by?: FittsSelectedBy): FittsSummary | null;
+  /** ISO 9241-411 selection order of n targets (n + 1 entries). */
+  static sequence(n: number): Uint32Array;
+  /** Target centres [x0, y0, x1, y1, …] on a circle; target 0 at the top, clockwise. */
+  static layout(n: number, cx: number, cy: number, diameter: number): Float64Array;
+  free(): void;
+}
+
+/** `new Reconnect(config)`: the reconnection schedule's parameters (src/reconnect.rs). */
+export interface ReconnectOptions {
+  /** Delay before the first try, ms (0 to 600000; default 500). */
+  firstDelayMs?: number;
+  /** Each delay is this many times the one before (1 to 10; default 2). */
+  factor?: number;
+  /** No delay is longer, ms (firstDelayMs to 600000; default 4000). */
+  maxDelayMs?: number;
+  /** Tries in all (0 to 100; 0: no reconnection; default 4). */
+  attempts?: number;
+}
+
+/**
+ * When to try a camera whose video track ended again (src/reconnect.rs):
+ * 0.5 s, 1 s, 2 s, 4 s by default; a withdrawn permission or a browser
+ * without cameras ends it at once. The controller uses one; it is exported
+ * for embedders with their own camera code.
+ */
+export class Reconnect {
+  constructor(config?: ReconnectOptions);
+  /** The track ended: the delay before try 1 (ms), or undefined when reconnection is off. */
+  start(): number | undefined;
+  /** The try under way failed with this error code: the delay before the next try (ms), or undefined to give up. */
+  failed(code: FingerMouseErrorCode | string): number | undefined;
+  /** The camera is back: idle again. */
+  succeeded(): void;
+  /** The number of the try scheduled or under way (1-based), 0 when idle. */
+  readonly attempt: number;
+  /** Tries in all. */
+  readonly attempts: number;
+  /** Every delay of the schedule, in order, ms. */
+  schedule(): Float64Array;
+  free(): void;
+}
+
+/** What a dwell does, as chosen in the click window. */
+export type ClickAction = 'click' | 'double-click' | 'right-click' | 'drag';
+/**
+ * What one dwell dispatches: an action's gesture, a drag's press and
+ * release, or 'confirm' (a guarded target armed: nothing is sent, the next
+ * dwell on it acts).
+ */
+export type ClickGesture = 'click' | 'double-click' | 'right-click' | 'press' | 'release' | 'confirm';
+
+/**
+ * Which gesture each dwell makes (src/pointer/click_window.rs): a plain click
+ * until another action is chosen; a dwell on the click window itself is a
+ * plain click and uses nothing up; a drag presses on one dwell and releases
+ * on the next, wherever it is; not sticky (default), a used action returns
+ * to 'click'. A guarded target (`guard`, a key the caller keeps per element,
+ * such as a form's submit button) acts on the second dwell on it: the first
+ * arms it ('confirm'); a dwell elsewhere or cancel() disarms it.
+ * FingerMouse holds one (`fm.actions`).
+ */
+export class ClickWindow {
+  constructor(options?: { sticky?: boolean });
+  readonly action: ClickAction;
+  readonly sticky: boolean;
+  /** Whether a drag holds the button (the next dwell releases it). */
+  readonly pressed: boolean;
+  /** Chooses the next dwells' action; false (nothing changes) while a drag holds the button. */
+  choose(action: ClickAction): boolean;
+  /** The key of the guarded target the last dwell armed, or undefined. */
+  readonly armed: number | undefined;
+  /** A dwell completed, on the click window or elsewhere (on a guarded target: its key): its gesture. */
+  dwell(onWindow: boolean, guard?: number): ClickGesture;
+  /** Lets go of a held button without a dwell and disarms a guarded target; whether a button was held. */
+  cancel(): boolean;
+  free(): void;
+}
+
