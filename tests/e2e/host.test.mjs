@@ -727,9 +727,25 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
     const ready = await page.evaluate(() => {
       const t = document.getElementById('tag');
       const d = window.fmLastFrame;
-      return { gestures: Boolean(t.controller.gestures), clicks: t.controller.gestures.options.clicks, windowHidden: t.shadowRoot.querySelector('[part=click-window]').hidden, thumb: [Math.round(d.gesture.thumb.x), Math.round(d.gesture.thumb.y)], tip: Boolean(d.tip) };
+      const tr = t.controller.tracker;
+      return {
+        gestures: Boolean(t.controller.gestures),
+        clicks: t.controller.gestures.options.clicks,
+        windowHidden: t.shadowRoot.querySelector('[part=click-window]').hidden,
+        thumb: [Math.round(d.gesture.thumb.x), Math.round(d.gesture.thumb.y)],
+        tip: Boolean(d.tip),
+        // The rings' sizes, as the preview draws them: the Worker's two-marker tracker, through its view.
+        worker: t.controller.worker,
+        sizes: [tr.indexSize, tr.thumbSize, tr.window.width],
+        thumbAt: [Math.round(tr.thumbX), Math.round(tr.thumbY), tr.thumbLost],
+      };
     });
     assert.equal(ready.gestures, true);
+    // In a Worker (the default here) the view has the markers' sizes and the thumb: the rings are the markers' size, not the fallback's.
+    assert.equal(ready.worker, true);
+    assert.ok(ready.sizes.every((n) => Number.isFinite(n) && n > 6), `ring sizes ${JSON.stringify(ready.sizes)}`);
+    assert.equal(ready.sizes[0], ready.sizes[2], "the index's size is its window's");
+    assert.ok(Math.abs(ready.thumbAt[0] - ready.thumb[0]) <= 1 && Math.abs(ready.thumbAt[1] - ready.thumb[1]) <= 1 && ready.thumbAt[2] === false, `thumb ${JSON.stringify(ready.thumbAt)}`);
     assert.equal(ready.clicks, 'pinch');
     // Only a pinch clicks: the click window (what a dwell does) is hidden.
     assert.equal(ready.windowHidden, true);

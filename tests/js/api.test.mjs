@@ -313,24 +313,81 @@ test('freed objects throw a readable Error; free() twice is harmless', async () 
   assert.throws(() => scene.len, /Scene.len: this Scene has been freed/);
 });
 
-test('js/index.d.ts and js/scenes.d.ts declare exactly what the classes have', async () => {
+/** The members a d.ts class body declares (getters, setters, statics, fields and methods; not the constructor). */
+function declaredMembers(body) {
+  const names = [...body.replace(/\/\*\*[\s\S]*?\*\//g, '').matchAll(/^\s+(?:static\s+)?(?:readonly\s+)?(?:get\s+|set\s+)?(\w+)\??[(:<]/gm)].map((m) => m[1]);
+  return new Set(names.filter((n) => n !== 'constructor'));
+}
+
+/** Every `export class` of the package's d.ts files: {name: {file, members}}. */
+function declaredClasses() {
+  const out = {};
+  for (const file of ['index.d.ts', 'extras.d.ts', 'controller.d.ts', 'element.d.ts', 'scenes.d.ts', 'mirror.d.ts']) {
+    const dts = readFileSync(path.join(ROOT, 'js', file), 'utf8');
+    for (const m of dts.matchAll(/^export class (\w+)[^{]*\{([\s\S]*?)\n\}/gm)) out[m[1]] = { file, members: declaredMembers(m[2]) };
+  }
+  return out;
+}
+
+/** The public members a class has at run time: its prototype's (and, for a wasm class, its glue's), its statics'. */
+function runtimeMembers(cls, { glue = false, fields = [] } = {}) {
+  const protos = glue ? [cls.prototype, Object.getPrototypeOf(cls.prototype)] : [cls.prototype];
+  const statics = [cls, ...(glue ? [Object.getPrototypeOf(cls)] : [])].flatMap((c) => Object.getOwnPropertyNames(c)).filter((k) => !['length', 'name', 'prototype'].includes(k));
+  const names = [...protos.flatMap((p) => Object.getOwnPropertyNames(p)), ...statics, ...fields];
+  return new Set(names.filter((k) => k !== 'constructor' && !k.startsWith('__')));
+}
+
+test('the d.ts files declare exactly what every exported class and view has', async () => {
   await init();
   await initScenes();
-  const types = readFileSync(path.join(ROOT, 'js/index.d.ts'), 'utf8');
+  const pkg = await import('../../js/node.js');
+  const views = await import('../../js/mirror.js');
   const sceneTypes = readFileSync(path.join(ROOT, 'js/scenes.d.ts'), 'utf8');
   const sceneNames = [...sceneTypes.match(/export type SceneName =([\s\S]*?);/)[1].matchAll(/'([^']+)'/g)].map((m) => m[1]);
   assert.deepEqual(sceneNames, Scene.names(), 'SceneName lists the scenes');
-  for (const [name, cls, dts] of [['Tracker', Tracker, types], ['Pointer', Pointer, types], ['Scene', Scene, sceneTypes]]) {
-    const body = dts.match(new RegExp(`export class ${name} \\{([\\s\\S]*?)\\n\\}`))[1].replace(/\/\*\*[\s\S]*?\*\//g, '');
-    const declared = new Set([...body.matchAll(/^\s+(?:static |readonly )?(\w+)[(?:<]/gm)].map((m) => m[1]));
-    declared.delete('constructor');
-    const proto = Object.getPrototypeOf(cls.prototype);
-    const actual = new Set(
-      [...Object.getOwnPropertyNames(proto), ...Object.getOwnPropertyNames(cls.prototype), ...Object.getOwnPropertyNames(Object.getPrototypeOf(cls))]
-        .filter((k) => !['constructor', 'length', 'name', 'prototype'].includes(k) && !k.startsWith('__')),
-    );
-    if (Object.hasOwn(cls, 'names')) actual.add('names');
-    assert.deepEqual([...declared].sort(), [...actual].sort(), name);
+  const declared = declaredClasses();
+  // The wasm classes (their JS subclass and the glue), and the controller's
+  // own classes, whose base classes' members (EventTarget's, HTMLElement's,
+  // Error's) the d.ts repeats only for their types.
+  const glue = ['Tracker', 'Pointer', 'HandTracker', 'Gestures', 'MarkerFinder', 'FittsSession', 'Reconnect', 'ClickWindow'];
+  const own = {
+    FingerMouse: { cls: pkg.FingerMouse, base: ['addEventListener'] },
+    FingerMouseError: { cls: pkg.FingerMouseError, fields: Object.keys(new pkg.FingerMouseError('tracker', 'x')).filter((k) => k !== 'name') },
+    // In Node the element's base is an empty class; its one public field is `options` (js/element.js).
+    FingerMouseElement: { cls: pkg.FingerMouseElement, base: ['addEventListener'], fields: [...readFileSync(path.join(ROOT, 'js/element.js'), 'utf8').matchAll(/^ {2}([a-z]\w*) = /gm)].map((m) => m[1]) },
+  };
+  assert.deepEqual(Object.keys(declared).sort(), [...glue, ...Object.keys(own), 'Scene'].sort(), 'every exported class is checked here');
+  for (const name of glue) assert.deepEqual([...declared[name].members].sort(), [...runtimeMembers(pkg[name], { glue: true })].sort(), name);
+  const scene = runtimeMembers(Scene, { glue: true });
+  assert.deepEqual([...declared.Scene.members].sort(), [...scene].sort(), 'Scene');
+  for (const [name, { cls, base = [], fields = [] }] of Object.entries(own)) {
+    const d = [...declared[name].members].filter((m) => !base.includes(m));
+    assert.deepEqual(d.sort(), [...runtimeMembers(cls, { fields })].sort(), name);
+  }
+
+  // The Worker's views (js/mirror.js): their types are derived from the
+  // table in mirror.d.ts, which must be the one the views are made from.
+  const mirrorTypes = readFileSync(path.join(ROOT, 'js/mirror.d.ts'), 'utf8');
+  const tuple = (t) => [...t.matchAll(/'(\w+)'/g)].map((m) => m[1]);
+  const table = {};
+  for (const m of mirrorTypes.matchAll(/readonly (\w+): Mirror<\s*readonly \[([^\]]*)\],\s*readonly \[([^\]]*)\],\s*readonly \[([^\]]*)\]\s*>/g)) {
+    table[m[1]] = { values: tuple(m[2]), kept: tuple(m[3]), calls: tuple(m[4]) };
+  }
+  assert.deepEqual(table, JSON.parse(JSON.stringify(views.MIRRORS)), 'mirror.d.ts declares the table js/mirror.js has');
+  const VIEWS = { TrackerView: 'tracker', HandTrackerView: 'hand', PointerView: 'pointer', GesturesView: 'gestures' };
+  const { Tracker: T, Pointer: P, HandTracker: H, Gestures: G } = pkg;
+  const mirrored = { tracker: T, hand: H, pointer: P, gestures: G };
+  for (const [view, kind] of Object.entries(VIEWS)) {
+    const type = mirrorTypes.match(new RegExp(`export type ${view} = ([\\s\\S]*?);\\n\\n`))[1];
+    // Pick<Class, Named<Mirrors['kind']> | 'extra' …> and a type literal's members.
+    const picked = tuple(type.match(/Named<Mirrors\['\w+'\]>([^>]*)>/)[1]);
+    const literal = type.includes('& {') ? [...declaredMembers(type.slice(type.indexOf('& {') + 3))] : [];
+    const { values, kept, calls } = table[kind];
+    const d = new Set([...values, ...kept, ...calls, ...picked, ...literal]);
+    assert.deepEqual([...d].sort(), [...runtimeMembers(views[view])].sort(), view);
+    // What a view mirrors is its class's: every name is a member of it.
+    const cls = runtimeMembers(mirrored[kind], { glue: true });
+    for (const n of [...values, ...kept, ...calls]) assert.ok(cls.has(n), `${view}: ${n} is not a member of the class it mirrors`);
   }
 });
 
