@@ -23,20 +23,45 @@ fn scratch(name: &str) -> String {
 }
 
 /// Asserts that `args` is a usage error: status 2, nothing on stdout, and
-/// on stderr `finger-mouse: {message}` then the usage text.
+/// on stderr `finger-mouse: {message}` then the usage text: the
+/// subcommand's (its synopsis alone) when `args` names one, else the whole.
 #[track_caller]
 fn assert_usage_error(args: &[&str], message: &str) {
     let out = finger_mouse(args);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
     assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
+    let command = args.first().copied().filter(|c| COMMANDS.contains(c));
+    let title = command.map_or("finger-mouse: fingertip".to_string(), |c| {
+        format!("finger-mouse {c}: ")
+    });
     assert!(
-        stderr.starts_with(&format!(
-            "finger-mouse: {message}\n\nfinger-mouse: fingertip"
-        )),
+        stderr.starts_with(&format!("finger-mouse: {message}\n\n{title}")),
         "{args:?}: {stderr}"
     );
     assert!(stderr.contains("\nUSAGE:\n"), "{args:?}: {stderr}");
+    if let Some(c) = command {
+        assert_eq!(synopses(&stderr), [c], "{args:?}: {stderr}");
+    }
+}
+
+/// The subcommands.
+const COMMANDS: [&str; 6] = [
+    "synth",
+    "track",
+    "eval",
+    "eval-pointer",
+    "eval-gestures",
+    "gestures",
+];
+
+/// The subcommands whose synopsis (`  finger-mouse NAME …`) a usage text holds, in order.
+fn synopses(text: &str) -> Vec<&str> {
+    text.lines()
+        .filter_map(|l| l.strip_prefix("  finger-mouse "))
+        .filter_map(|rest| rest.split(' ').next())
+        .filter(|name| COMMANDS.contains(name))
+        .collect()
 }
 
 /// A scene rendered by `synth` at 176×120 with its truth file.
@@ -98,6 +123,42 @@ fn help_prints_the_usage_to_stdout() {
             );
         }
     }
+}
+
+#[test]
+fn help_per_subcommand() {
+    for command in COMMANDS {
+        // `--help` or `-h` among the subcommand's flags, or `help COMMAND`:
+        // that subcommand's usage alone, on stdout.
+        for args in [
+            vec![command, "--help"],
+            vec![command, "-h"],
+            vec!["help", command],
+        ] {
+            let out = finger_mouse(&args);
+            let stdout = String::from_utf8_lossy(&out.stdout);
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
+            assert!(out.stderr.is_empty(), "{args:?}: {stderr}");
+            assert!(
+                stdout.starts_with(&format!("finger-mouse {command}: ")),
+                "{args:?}: {stdout}"
+            );
+            assert_eq!(synopses(&stdout), [command], "{args:?}: {stdout}");
+        }
+    }
+    // After other flags too, and before a missing required one is noticed.
+    let out = finger_mouse(&["track", "--input", "clip.y4m", "--help"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(synopses(&String::from_utf8_lossy(&out.stdout)), ["track"]);
+    // The whole usage names every subcommand, and how to get one's.
+    let whole = String::from_utf8_lossy(&finger_mouse(&["--help"]).stdout).into_owned();
+    assert_eq!(synopses(&whole), COMMANDS);
+    assert!(whole.contains("finger-mouse COMMAND --help"), "{whole}");
+    assert_usage_error(
+        &["help", "frobnicate"],
+        "help: unknown command 'frobnicate'",
+    );
 }
 
 #[test]

@@ -2,10 +2,13 @@
 
 use finger_mouse::Error;
 
-/// Why a subcommand stopped: the command line was wrong (exit status 2, with
-/// the usage text) or the work failed (exit status 1).
+/// Why a subcommand stopped: its usage was asked for (`--help`, `-h`: exit
+/// status 0), the command line was wrong (exit status 2, with the usage
+/// text) or the work failed (exit status 1).
 #[derive(Debug)]
 pub enum CliError {
+    /// `--help` or `-h`: the subcommand's usage, and nothing else done.
+    Help,
     /// The command line was wrong; the message says how.
     Usage(String),
     /// Reading, writing, rendering or tracking failed.

@@ -4,6 +4,9 @@
 //! `--out --truth t.json` is a missing value, not a file named `--truth`;
 //! no flag may be given twice.
 //!
+//! `--help` and `-h`, wherever they come, ask for the subcommand's usage
+//! ([`CliError::Help`]).
+//!
 //! A subcommand reads its flags in a loop over [`next`], with [`value`],
 //! [`number`] or [`switch`] for each one it knows and [`unknown`] for the
 //! rest, then takes defaults and [`required`] ones.
@@ -16,11 +19,12 @@ use std::str::FromStr;
 ///
 /// # Errors
 ///
-/// A word that is not a flag (`unexpected argument '…'`), or a value given
-/// to a switch (`--all=1`).
+/// [`CliError::Help`] for `--help` or `-h`; a word that is not a flag
+/// (`unexpected argument '…'`), or a value given to a switch (`--all=1`).
 pub fn next(parser: &mut Parser) -> Result<Option<String>, CliError> {
     match parser.next() {
         Ok(None) => Ok(None),
+        Ok(Some(Arg::Long("help") | Arg::Short('h'))) => Err(CliError::Help),
         Ok(Some(Arg::Long(name))) => Ok(Some(name.to_string())),
         Ok(Some(Arg::Short(c))) => Err(CliError::usage(format!("unexpected argument '-{c}'"))),
         Ok(Some(Arg::Value(word))) => Err(CliError::usage(format!(

@@ -11,8 +11,11 @@
 //! ```
 //!
 //! One file per subcommand, each reading its own flags ([`flags`]) and
-//! running; a usage error exits with status 2 and the usage text, any other
-//! failure with status 1.
+//! running. `--help` or `-h` prints the usage ([`usage`]): the whole of it
+//! before a subcommand (or `help`), the subcommand's after one (or `help
+//! COMMAND`), and exits with status 0. A usage error exits with status 2, its
+//! message naming the word that was wrong and then the usage (the
+//! subcommand's, when there is one); any other failure with status 1.
 
 mod cli_error;
 mod eval;
@@ -22,82 +25,37 @@ mod flags;
 mod gestures;
 mod synth;
 mod track;
+mod usage;
 
 use cli_error::CliError;
 use std::process::ExitCode;
-
-/// What `finger-mouse --help` prints, and every usage error after its message.
-const USAGE: &str = "\
-finger-mouse: fingertip tracking after Zhu (2011), on synthetic or recorded clips
-
-USAGE:
-  finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
-                     [--truth truth.json] [--seed S] [--size WxH] [--stamp]
-      Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
-      exact truth as JSON; --hand: a two-marker scene (family/look, e.g.
-      drag/clean) with its gesture truth (pinches, scroll). --stamp writes each frame's index into its
-      top-left corner (white/black blocks), for tests of a camera's frames.
-  finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
-      Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0.
-      Prints CSV frame,x,y,confidence,lost to stdout, frame 0 first.
-  finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
-      Error table (px) of every method at 50 and 200 particles, averaged over
-      K seeds (default 10). --redetect turns the project's additions
-      (re-acquisition, smear centring, refinement) on for every particle
-      filter (off reproduces the thesis's filters). --split evaluates one
-      side of the held-out split (scenes::Split) at 352×240, 640×480 and
-      1280×720: tune (what may be tuned on) or report (what the docs show).
-  finger-mouse eval-pointer [--seeds K]
-      Pointer table: the default tracker's tips on the hold, strokes and osu
-      scenes through raw / thesis rule / one-euro / both, relative and
-      absolute: jitter at rest, lag, path error, dwell clicks; K seeds
-      (default 5).
-  finger-mouse eval-gestures [--split tune|report] [--seeds K]
-      Gesture table on the two-marker scenes of one side of the split
-      (default tune): pinches detected / missed, false presses per minute of
-      ordinary motion, press and release latency (frames), the cursor's
-      drift during a click pinch and drags completed within 10 page px
-      (1280×720 page), scroll distance error, false scrolls and drags; K
-      seeds (default: all of the side's).
-  finger-mouse gestures --input clip.y4m [--init X,Y,W,H] [--thumb-init X,Y,W,H]
-                        [--thumb-color auto|blue|green|R,G,B]
-      Track both markers (the index's red one found in frame 0 without
-      --init, the thumb's by its colour without --thumb-init) and run the
-      gestures. Prints CSV frame,x,y,thumb_x,thumb_y,pressed,scroll_dy:
-      camera px, empty while a marker is lost, pressed 0/1.
-
-  methods: adaptive (default), velocity, general, mean-shift
-  scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
-           blur-noise-jpeg, blur-fast, white-balance, hold
-";
 
 fn main() -> ExitCode {
     let mut parser = lexopt::Parser::from_env();
     // The subcommand is the first word as typed, whatever it looks like
     // (`-h` and `--help` included).
     let Some(command) = parser.try_raw_args().and_then(|mut raw| raw.next()) else {
-        eprint!("{USAGE}");
+        eprint!("{}", usage::all());
         return ExitCode::from(2);
     };
-    let result = match command.to_str() {
-        Some("synth") => synth::run(&mut parser),
-        Some("track") => track::run(&mut parser),
-        Some("eval") => eval::run(&mut parser),
-        Some("eval-pointer") => eval_pointer::run(&mut parser),
-        Some("eval-gestures") => eval_gestures::run(&mut parser),
-        Some("gestures") => gestures::run(&mut parser),
-        Some("-h" | "--help" | "help") => {
-            print!("{USAGE}");
-            return ExitCode::SUCCESS;
-        }
-        _ => {
-            let message = format!("unknown command '{}'", command.to_string_lossy());
-            return usage_error(&message);
-        }
+    let command = command.to_string_lossy().into_owned();
+    let result = match command.as_str() {
+        "synth" => synth::run(&mut parser),
+        "track" => track::run(&mut parser),
+        "eval" => eval::run(&mut parser),
+        "eval-pointer" => eval_pointer::run(&mut parser),
+        "eval-gestures" => eval_gestures::run(&mut parser),
+        "gestures" => gestures::run(&mut parser),
+        "-h" | "--help" | "help" => return help(&mut parser),
+        _ => return usage_error(&format!("unknown command '{command}'"), None),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(CliError::Usage(message)) => usage_error(&message),
+        Err(CliError::Help) => {
+            print!("{}", usage::of(&command).unwrap_or_else(usage::all));
+            ExitCode::SUCCESS
+        }
+        Err(CliError::Usage(message)) => usage_error(&message, Some(&command)),
         Err(CliError::Run(e)) => {
             eprintln!("finger-mouse: {e}");
             ExitCode::FAILURE
@@ -105,8 +63,32 @@ fn main() -> ExitCode {
     }
 }
 
-/// Prints `message` and the usage text to stderr; exit status 2.
-fn usage_error(message: &str) -> ExitCode {
-    eprintln!("finger-mouse: {message}\n\n{USAGE}");
+/// `finger-mouse help [COMMAND]`: the whole usage, or the command's.
+fn help(parser: &mut lexopt::Parser) -> ExitCode {
+    let rest: Vec<String> = parser
+        .try_raw_args()
+        .map(|raw| raw.map(|w| w.to_string_lossy().into_owned()).collect())
+        .unwrap_or_default();
+    match rest.as_slice() {
+        [] => {
+            print!("{}", usage::all());
+            ExitCode::SUCCESS
+        }
+        [command] => match usage::of(command) {
+            Some(text) => {
+                print!("{text}");
+                ExitCode::SUCCESS
+            }
+            None => usage_error(&format!("help: unknown command '{command}'"), None),
+        },
+        [_, extra, ..] => usage_error(&format!("help: unexpected argument '{extra}'"), None),
+    }
+}
+
+/// Prints `message` and the usage text (`command`'s, or the whole) to
+/// stderr; exit status 2.
+fn usage_error(message: &str, command: Option<&str>) -> ExitCode {
+    let text = command.and_then(usage::of).unwrap_or_else(usage::all);
+    eprintln!("finger-mouse: {message}\n\n{text}");
     ExitCode::from(2)
 }

@@ -1,0 +1,98 @@
+//! The usage texts: the whole command line's (`finger-mouse --help`) and
+//! each subcommand's (`finger-mouse track --help`), one section per
+//! subcommand, written once.
+
+/// The first line of the whole command line's usage.
+const TITLE: &str =
+    "finger-mouse: fingertip tracking after Zhu (2011), on synthetic or recorded clips";
+
+/// The methods and the scenes, after the sections.
+const NAMES: &str = "  methods: adaptive (default), velocity, general, mean-shift
+  scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
+           blur-noise-jpeg, blur-fast, white-balance, hold
+";
+
+/// Each subcommand: its name, what it does in a line, and its section (the
+/// synopsis and what it prints).
+pub const COMMANDS: [(&str, &str, &str); 6] = [
+    (
+        "synth",
+        "render a synthetic clip and its truth",
+        "  finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
+                     [--truth truth.json] [--seed S] [--size WxH] [--stamp]
+      Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
+      exact truth as JSON; --hand: a two-marker scene (family/look, e.g.
+      drag/clean) with its gesture truth (pinches, scroll). --stamp writes each frame's index into its
+      top-left corner (white/black blocks), for tests of a camera's frames.
+",
+    ),
+    (
+        "track",
+        "track a clip into CSV",
+        "  finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
+      Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0.
+      Prints CSV frame,x,y,confidence,lost to stdout, frame 0 first.
+",
+    ),
+    (
+        "eval",
+        "the trackers' error table",
+        "  finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
+      Error table (px) of every method at 50 and 200 particles, averaged over
+      K seeds (default 10). --redetect turns the project's additions
+      (re-acquisition, smear centring, refinement) on for every particle
+      filter (off reproduces the thesis's filters). --split evaluates one
+      side of the held-out split (scenes::Split) at 352×240, 640×480 and
+      1280×720: tune (what may be tuned on) or report (what the docs show).
+",
+    ),
+    (
+        "eval-pointer",
+        "the pointer's table",
+        "  finger-mouse eval-pointer [--seeds K]
+      Pointer table: the default tracker's tips on the hold, strokes and osu
+      scenes through raw / thesis rule / one-euro / both, relative and
+      absolute: jitter at rest, lag, path error, dwell clicks; K seeds
+      (default 5).
+",
+    ),
+    (
+        "eval-gestures",
+        "the gestures' table",
+        "  finger-mouse eval-gestures [--split tune|report] [--seeds K]
+      Gesture table on the two-marker scenes of one side of the split
+      (default tune): pinches detected / missed, false presses per minute of
+      ordinary motion, press and release latency (frames), the cursor's
+      drift during a click pinch and drags completed within 10 page px
+      (1280×720 page), scroll distance error, false scrolls and drags; K
+      seeds (default: all of the side's).
+",
+    ),
+    (
+        "gestures",
+        "track both markers of a clip and run the gestures",
+        "  finger-mouse gestures --input clip.y4m [--init X,Y,W,H] [--thumb-init X,Y,W,H]
+                        [--thumb-color auto|blue|green|R,G,B]
+      Track both markers (the index's red one found in frame 0 without
+      --init, the thumb's by its colour without --thumb-init) and run the
+      gestures. Prints CSV frame,x,y,thumb_x,thumb_y,pressed,scroll_dy:
+      camera px, empty while a marker is lost, pressed 0/1.
+",
+    ),
+];
+
+/// What `finger-mouse --help` prints: every subcommand's section.
+pub fn all() -> String {
+    let sections: String = COMMANDS.iter().map(|(_, _, section)| *section).collect();
+    format!(
+        "{TITLE}\n\nUSAGE:\n{sections}\n  finger-mouse COMMAND --help   one command's usage\n\n{NAMES}"
+    )
+}
+
+/// What `finger-mouse COMMAND --help` prints, or `None` for an unknown command.
+pub fn of(command: &str) -> Option<String> {
+    let (name, what, section) = COMMANDS.iter().find(|(name, _, _)| *name == command)?;
+    Some(format!(
+        "finger-mouse {name}: {what}\n\nUSAGE:\n{section}\n{NAMES}"
+    ))
+}
