@@ -29,7 +29,8 @@
 // (connect(channel)); disconnect() releases a held drag and detaches it.
 // Nothing here listens to the page: the commands go one way.
 
-import { CONFIRM_TARGETS, elementAt, targetFinder } from '../js/click_model.js';
+import { elementAt } from '../js/click_model.js';
+import { CONFIRM_TARGETS, targetFinder } from '../js/targets.js';
 import { DomDriver } from '../js/dom_driver.js';
 
 /** The page-world script's event type while it is attached, else null. */

@@ -21,7 +21,8 @@ export { listCameras } from './source.js';
 import { FrameLoop, FrameStats, frameDetail } from './frame_loop.js';
 import { DomDriver } from './dom_driver.js';
 
-export { CONFIRM_TARGETS, DEFAULT_TARGETS, elementAt, isFingerMouseEvent } from './click_model.js';
+export { elementAt, isFingerMouseEvent } from './click_model.js';
+export { CONFIRM_TARGETS, DEFAULT_TARGETS } from './targets.js';
 export { ERROR_CODES, FingerMouseError, cameraError };
 
 /** @import { FingerMouse as Declared, FingerMouseOptions, FingerMouseState } from './controller.js' */

@@ -13,7 +13,8 @@
 // dwell logic below is the same for both. Where a frame's state comes from
 // (a Worker or not) is none of its business: js/frame_loop.js.
 
-import { ClickModel, GuardKeys, elementAt } from './click_model.js';
+import { ClickModel, elementAt } from './click_model.js';
+import { GuardKeys } from './targets.js';
 import { ClickWindowView } from './click_window_view.js';
 import { applyGesture, gestureActs } from './gesture_driver.js';
 

@@ -8,7 +8,7 @@
 
 import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
 import { Gestures, HandTracker, Pointer } from './core.js';
-import { targetFinder } from './click_model.js';
+import { targetFinder } from './targets.js';
 import { workerFrames } from './frame_source.js';
 import { ERROR_CODES, FingerMouseError, invalid } from './errors.js';
 

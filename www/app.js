@@ -1,14 +1,10 @@
 // The finger-mouse page: a thin layer over the package's <finger-mouse>
-// element (js/element.js), which runs the pointer and shows the camera
-// picture, the status, Pause/Resume and the click window. The page adds
-// only what is its own: the overlay drawn over the picture (slotted into
-// the element's preview), the Fitts practice, the settings panel, its own
-// copy for the library's error codes and states, ?start, ?demo, ?stamp, ?init=,
-// ?resolution=, remappable shortcuts (www/shortcuts.js), and the choice of
-// a second marker on the thumb and what clicks (dwell, pinch or both),
-// passed to the element. Where the tips are, where the cursor goes, when a
-// dwell or a pinch clicks and the Fitts statistics are all decided in Rust
-// (src/), through js/.
+// element (js/element.js), which runs the pointer and shows the picture,
+// the status, Pause/Resume and the click window. This file wires the page's
+// own parts (settings.js, messages.js, overlay.js, stage.js, the shortcuts,
+// practice.js) to it: ?start, ?demo, ?stamp, ?init=, ?resolution=, the
+// settings' controls, a thumb marker and what clicks. Every decision about
+// tips, the cursor, clicks and the Fitts statistics is Rust's, through js/.
 
 import init, { DEFAULT_TARGETS, FingerMouseElement, isFingerMouseEvent, listCameras } from '../js/index.js';
 import { setupPractice } from './practice.js';

@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 import init, { ClickWindow, isFingerMouseEvent } from '../../js/node.js';
-import { CONFIRM_TARGETS, DEFAULT_TARGETS, GuardKeys } from '../../js/click_model.js';
+import { CONFIRM_TARGETS, DEFAULT_TARGETS, GuardKeys } from '../../js/targets.js';
 
 test('isFingerMouseEvent: only an untrusted event\'s own marker counts; a prototype\'s does not', () => {
   const mark = (e) => Object.defineProperty(e, 'fingerMouse', { value: true });
