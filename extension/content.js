@@ -29,22 +29,33 @@
 // took to attach, attached, confirm: {shown, said}, and the click window's
 // action, pressed, armed, clickWindow}), for tests and debugging.
 
+import { drawCursor } from '../js/dom_driver.js';
 import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
 (() => {
   'use strict';
   // @inline-imports
 
+  // The cursor's parts, made on the pointer's first frame here (null while it is elsewhere).
+  /** @type {HTMLElement | null} */
   let host = null;
+  /** @type {ShadowRoot | null} */
   let root = null;
+  /** @type {any} */
   let dot = null;
+  /** @type {HTMLElement | null} */
   let clicks = null;
+  /** @type {any} */
   let confirm = null;
+  /** @type {any} */
   let live = null;
   let frames = 0;
+  /** @type {string | null} */
   let status = null;
   const RELAY_SAMPLES = 64;
+  /** @type {number[]} */
   const relay = [];
+  /** @type {number | null} */
   let attachMs = null;
   /** The pending fm-attach, and when a failed one may be asked again. */
   let attaching = false;
@@ -103,9 +114,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     // Made on the first frame, and again if the page removed it.
     if (!host?.isConnected) makeCursor();
     status = s.status;
-    dot.style.transform = `translate(${s.x}px, ${s.y}px)`;
-    dot.style.setProperty('--fm-dwell', String(s.dwellProgress));
-    dot.dataset.status = s.status;
+    drawCursor(dot, s, s.status);
     const armed = Boolean(s.actions?.armed);
     if (confirm.hidden === armed) {
       confirm.hidden = !armed;

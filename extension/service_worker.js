@@ -34,8 +34,8 @@
 // The settings in chrome.storage.local are the extension pages' and the
 // service worker's only (TRUSTED_CONTEXTS).
 
-import initWasm from './pkg/finger_mouse.js';
-import { ClickWindow } from './js/extras.js';
+import initWasm from '../pkg/finger_mouse.js';
+import { ClickWindow } from '../js/extras.js';
 import { pageWorld } from './page_world.js';
 import { sentBy } from './senders.js';
 import { checkSettings, loadSettings, siteOf } from './settings.js';
@@ -65,6 +65,7 @@ let lastStop = null;
 let lastState = null;
 let permissionTab = null;
 /** The click window (loaded with the wasm module on the first use). */
+/** @type {Promise<ClickWindow> | null} */
 let clickWindow = null;
 const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
 /** The click window's state as the content script shows it; the defaults until it is loaded. */
