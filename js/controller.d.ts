@@ -16,7 +16,13 @@ export class MarkerFinder {
   constructor(width: number, height: number, color?: MarkerColor);
   readonly width: number;
   readonly height: number;
-  /** A view of the finder's frame buffer in wasm memory (stale when memory grows: byteLength 0). */
+  /**
+   * A view of the finder's frame buffer in wasm memory, the same one until
+   * wasm memory grows and detaches it (byteLength 0; then a new one): call
+   * it before each write. `find`, `findAt` and `startTracker` throw while
+   * the view it last returned is detached. Its bytes stay frame-buffer
+   * memory after `free()`, so a view kept writes into no other object.
+   */
   frameBuffer(): Uint8Array;
   /** The largest compact marker region (preferring one that touches skin): the window to track, or null. */
   find(): Box | null;

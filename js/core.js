@@ -23,10 +23,11 @@
 
 import * as glue from '../pkg/finger_mouse.js';
 
-import { guard, requireInit } from './guard.js';
+import { DETACHED, guard, requireInit, staleView } from './guard.js';
 
 const VIEW = Symbol('the frameBuffer() view last handed out');
 const STALE = Symbol('why that view no longer is the frame buffer');
+const I420 = Symbol('the i420Buffer() view last handed out');
 
 /**
  * `frameBuffer()` hands out one view per frame buffer, made again only when
@@ -40,13 +41,17 @@ const STALE = Symbol('why that view no longer is the frame buffer');
  *     frame_buffer.rs keeps such allocations for frame buffers only, so the
  *     write went nowhere harmful).
  *
+ * `writeI420()` refuses in the same way to convert while the view
+ * `i420Buffer()` last returned is detached (its bytes are frame-buffer memory
+ * too, crates/wasm/src/frame_buffer.rs).
+ *
  * Installed on the glue's prototype (after guard()), so that trackers made by
  * `MarkerFinder.startTracker` get it too. A view made by hand from
  * `frameBufferPtr()` is the caller's to check.
  */
 function frameBufferChecks(cls) {
   const proto = cls.prototype;
-  const { frameBuffer, frameBufferPtr, trackBuffer, reset, free } = proto;
+  const { frameBuffer, frameBufferPtr, trackBuffer, reset, free, i420Buffer, writeI420 } = proto;
   proto.frameBuffer = function () {
     const view = this[VIEW];
     if (view && view.byteLength !== 0 && !this[STALE]) return view;
@@ -61,16 +66,20 @@ function frameBufferChecks(cls) {
   proto.trackBuffer = function () {
     const view = this[VIEW];
     if (view && (view.byteLength === 0 || this[STALE])) {
-      const why =
-        this[STALE] ??
-        'wasm memory grew (an allocation, such as a new Tracker, grew it) and detached it, so a frame written into it since did not reach the tracker';
-      throw new Error(
-        `Tracker.trackBuffer: the view frameBuffer() last returned is stale: ${why}. ` +
-          'Call tracker.frameBuffer() again and write the frame into that view (calling it before every write costs nothing)',
-      );
+      throw staleView('Tracker', 'trackBuffer', 'tracker', 'frameBuffer', this[STALE] ?? `${DETACHED} the tracker`);
     }
     trackBuffer.call(this);
   };
+  if (i420Buffer) {
+    proto.i420Buffer = function () {
+      this[I420] = i420Buffer.call(this);
+      return this[I420];
+    };
+    proto.writeI420 = function (...args) {
+      if (this[I420]?.byteLength === 0) throw staleView('Tracker', 'writeI420', 'tracker', 'i420Buffer', `${DETACHED} the tracker`);
+      writeI420.apply(this, args);
+    };
+  }
   if (reset) proto.reset = function (...args) {
     const view = this[VIEW];
     reset.apply(this, args);
@@ -79,7 +88,7 @@ function frameBufferChecks(cls) {
     }
   };
   proto.free = function () {
-    this[VIEW] = null;
+    this[VIEW] = this[I420] = null;
     free.call(this);
   };
   // track(rgba): only the region the tracker reads next, copied row by row

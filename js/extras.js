@@ -5,12 +5,46 @@
 // js/node.js both re-export them.
 
 import * as glue from '../pkg/finger_mouse.js';
-import { guard, requireInit } from './guard.js';
+import { DETACHED, guard, requireInit, staleView } from './guard.js';
+
+const VIEW = Symbol('the frameBuffer() view last handed out');
+
+/**
+ * The finder's `frameBuffer()` as the Tracker's (core.js): one view, made
+ * again only once wasm memory grew and detached it; `find()`, `findAt()` and
+ * `startTracker()` refuse to read the buffer while the view last handed out
+ * is detached, since a frame written into it did not reach the finder. Its
+ * bytes are frame-buffer memory (crates/wasm/src/frame_buffer.rs), so a view
+ * kept after `free()` never writes into another object.
+ */
+function finderBufferChecks(cls) {
+  const proto = cls.prototype;
+  const { frameBuffer, free } = proto;
+  proto.frameBuffer = function () {
+    const view = this[VIEW];
+    if (view && view.byteLength !== 0) return view;
+    this[VIEW] = frameBuffer.call(this);
+    return this[VIEW];
+  };
+  for (const key of ['find', 'findAt', 'startTracker']) {
+    const read = proto[key];
+    proto[key] = function (...args) {
+      if (this[VIEW]?.byteLength === 0) throw staleView('MarkerFinder', key, 'finder', 'frameBuffer', `${DETACHED} the finder`);
+      return read.apply(this, args);
+    };
+  }
+  proto.free = function () {
+    this[VIEW] = null;
+    free.call(this);
+  };
+  if (Symbol.dispose) proto[Symbol.dispose] = proto.free;
+}
 
 /** Finds the red marker in a frame; see index.d.ts. */
 export class MarkerFinder extends glue.MarkerFinder {
   static {
     guard(glue.MarkerFinder, 'MarkerFinder');
+    finderBufferChecks(glue.MarkerFinder);
   }
 
   constructor(width, height, color) {

@@ -52,3 +52,22 @@ export function guard(cls, name) {
   };
   if (Symbol.dispose) proto[Symbol.dispose] = proto.free;
 }
+
+/**
+ * Why a view of wasm memory that a call reads was refused: it was detached
+ * when wasm memory grew (any allocation may grow it), so what was written
+ * into it since never reached the buffer.
+ */
+export const DETACHED =
+  'wasm memory grew (an allocation, such as a new Tracker, grew it) and detached it, so a frame written into it since did not reach';
+
+/**
+ * The Error of `name.key` refused because the view `maker()` last returned
+ * (a buffer of `owner`, e.g. `tracker`) is stale, for the reason `why`.
+ */
+export function staleView(name, key, owner, maker, why) {
+  return new Error(
+    `${name}.${key}: the view ${maker}() last returned is stale: ${why}. ` +
+      `Call ${owner}.${maker}() again and write the frame into that view (calling it before every write costs nothing)`,
+  );
+}

@@ -172,7 +172,9 @@ export class Tracker {
    * A view of the tracker's I420 buffer in wasm memory (room for a whole
    * frame: `width × height × 3 / 2` bytes and a little; allocated on the
    * first call, which may grow wasm memory): `videoFrame.copyTo(view, { rect })`
-   * of an I420 frame's region, then `writeI420`. Make it before each copy.
+   * of an I420 frame's region, then `writeI420`. Make it before each copy:
+   * `writeI420` throws while the view it last returned is detached. Its
+   * bytes are frame-buffer memory, as `frameBuffer()`'s are.
    */
   i420Buffer(): Uint8Array;
   /**

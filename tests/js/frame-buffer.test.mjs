@@ -2,7 +2,9 @@
 // held across a memory growth, a reset() to another size, or free() is never
 // silently used (trackBuffer() throws, saying why), and writing through it
 // never touches another object's memory (crates/wasm/src/frame_buffer.rs
-// keeps frame-buffer allocations for frame buffers only).
+// keeps frame-buffer allocations for frame buffers only). The same for the
+// MarkerFinder's frameBuffer() and the Tracker's i420Buffer() (issue 28,
+// finding 7).
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -126,4 +128,120 @@ test('a view made by hand from frameBufferPtr() is the caller\'s: trackBuffer() 
   t.trackBuffer();
   assert.deepEqual(t.estimate, control.track(smallFrames[1]));
   for (const o of [t, control]) o.free();
+});
+
+// Issue 28, finding 7: MarkerFinder.frameBuffer() and Tracker.i420Buffer()
+// were plain allocations, given back to the allocator by free(): a view kept
+// after free() then wrote into whatever was allocated there next (another
+// tracker's tables, the allocator's own bookkeeping), which changed its
+// estimates and trapped with "memory access out of bounds".
+
+/**
+ * Objects made after `makeStale()` made views and freed their owners, each
+ * run against a control made the same way before, with the views filled
+ * with `byte` before each object's frame is written and after it is read
+ * (never between: a stale view may point at another frame buffer, whose
+ * owner writes it before every frame, never at anything else): a marker
+ * finder, trackers through both paths (one with many particles), a hand
+ * tracker, a pointer and gestures. Asserts that every result equals its
+ * control's, and so that nothing threw (a trap included).
+ */
+async function runsBesideStaleViews(makeStale, byte) {
+  const { Gestures, HandTracker } = await import('../../js/node.js');
+  const build = () => ({
+    hand: new HandTracker(smallFrames[0], small.width, small.height, small.initialBox(), null, { seed: 12, particles: 80 }),
+    tracker: make(small, 11),
+    many: new Tracker(smallFrames[0], small.width, small.height, small.initialBox(), { seed: 13, particles: 3000 }),
+    pointer: new Pointer({ cameraWidth: small.width, cameraHeight: small.height }),
+    gestures: new Gestures(),
+    finder: new MarkerFinder(small.width, small.height),
+  });
+  const control = build();
+  const stale = makeStale();
+  // Made right after the owners were freed: their allocations land where
+  // the views point, unless that memory is kept for frames.
+  const objects = build();
+  const dirty = () => stale.forEach((v) => v.byteLength && v.fill(byte));
+  const step = (o, i, before) => {
+    before();
+    o.finder.frameBuffer().set(smallFrames[i]);
+    const box = o.finder.find();
+    before();
+    o.tracker.frameBuffer().set(smallFrames[i]);
+    o.tracker.trackBuffer();
+    before();
+    const many = o.many.track(smallFrames[i]);
+    before();
+    const h = o.hand.track(smallFrames[i]);
+    before();
+    const g = o.gestures.update(o.pointer, o.tracker.x, o.tracker.y, o.hand.thumbX, o.hand.thumbY, 18, 18, 33 * i);
+    before();
+    return { box, estimate: o.tracker.estimate, many, hand: h, thumb: [o.hand.thumbX, o.hand.thumbY], gesture: g, particles: Array.from(o.tracker.particles()) };
+  };
+  for (let i = 1; i < smallFrames.length; i++) {
+    assert.deepEqual(step(objects, i, dirty), step(control, i, () => {}), `frame ${i}`);
+  }
+  for (const o of [objects, control]) for (const v of Object.values(o)) v.free();
+}
+
+test('MarkerFinder.frameBuffer(): a view kept after free() writes into frame-buffer memory only, and never traps', async () => {
+  await runsBesideStaleViews(() => {
+    const finder = new MarkerFinder(small.width, small.height);
+    const view = finder.frameBuffer();
+    view.set(smallFrames[0]);
+    assert.ok(finder.find(), 'the finder works on its view');
+    finder.free();
+    assert.throws(() => finder.find(), /this MarkerFinder has been freed/);
+    return [view];
+  }, 0xa5);
+});
+
+test('Tracker.i420Buffer(): a view kept after free() writes into frame-buffer memory only, and never traps', async () => {
+  await runsBesideStaleViews(() => {
+    // Trackers of several sizes: their I420 buffers are of the sizes of the
+    // tables and particles that the objects made next allocate.
+    const owners = [24, 40, 64, 352].map((side) => new Tracker(new Uint8Array(side * side * 4), side, side, { x: 4, y: 4, width: 9, height: 9 }, { seed: 1 }));
+    const views = owners.map((t) => t.i420Buffer());
+    owners.forEach((t, k) => assert.ok(views[k].byteLength >= (t.width * t.height * 3) / 2));
+    for (const t of owners) t.free();
+    return views;
+  }, 0x3c);
+});
+
+test('MarkerFinder: one frameBuffer() view until memory grows; find, findAt and startTracker refuse a detached one', () => {
+  const finder = new MarkerFinder(small.width, small.height);
+  const control = new MarkerFinder(small.width, small.height);
+  const view = finder.frameBuffer();
+  assert.equal(finder.frameBuffer(), view, 'the same view: calling it before every write allocates nothing');
+  view.set(smallFrames[3]);
+  const filler = new MarkerFinder(2600, 2600);
+  assert.equal(view.byteLength, 0, 'memory grew, so the case was exercised');
+  const stale = /MarkerFinder\.(find|findAt|startTracker): the view frameBuffer\(\) last returned is stale: wasm memory grew .* Call finder\.frameBuffer\(\) again/;
+  assert.throws(() => finder.find(), stale);
+  assert.throws(() => finder.findAt(100, 100), stale);
+  assert.throws(() => finder.startTracker(small.initialBox(), { seed: 1 }), stale);
+  finder.frameBuffer().set(smallFrames[4]);
+  control.frameBuffer().set(smallFrames[4]);
+  assert.deepEqual(finder.find(), control.find());
+  const a = finder.startTracker(small.initialBox(), { seed: 2 });
+  const b = control.startTracker(small.initialBox(), { seed: 2 });
+  assert.deepEqual(a.track(smallFrames[5]), b.track(smallFrames[5]));
+  for (const o of [finder, control, filler, a, b]) o.free();
+});
+
+test('Tracker.writeI420 refuses while the view i420Buffer() last returned is detached', () => {
+  const t = make();
+  const i420 = t.i420Buffer();
+  const filler = new MarkerFinder(2700, 2700);
+  assert.equal(i420.byteLength, 0, 'memory grew, so the case was exercised');
+  const planes = [0, 16, 16 * 16, 8, 16 * 16 + 8 * 8, 8];
+  assert.throws(
+    () => t.writeI420(0, 0, 16, 16, ...planes),
+    /Tracker\.writeI420: the view i420Buffer\(\) last returned is stale: wasm memory grew .* Call tracker\.i420Buffer\(\) again/,
+  );
+  const fresh = t.i420Buffer();
+  fresh.fill(128, 0, 16 * 16 + 2 * 8 * 8);
+  t.writeI420(0, 0, 16, 16, ...planes);
+  assert.deepEqual([...t.frameBuffer().subarray(0, 4)], [130, 130, 130, 255], 'mid grey, converted');
+  for (const o of [t, filler]) o.free();
 });

@@ -1,21 +1,27 @@
-//! [`FrameBuffer`]: a tracker's frame in wasm memory, whose allocation only
-//! ever holds frames, so that a `frameBuffer()` view JavaScript still holds
-//! can never write into memory that belongs to anything else.
+//! [`FrameBuffer`]: a buffer in wasm memory that JavaScript writes frames
+//! into through a `Uint8Array` view (a tracker's or a marker finder's
+//! `frameBuffer()`, a tracker's `i420Buffer()`), whose allocation only ever
+//! holds frames, so that a view JavaScript still holds can never write into
+//! memory that belongs to anything else.
 //!
 //! A `Uint8Array` view of wasm memory cannot be revoked: after `reset` to
 //! another size or `free()`, a view made before still points at the same
 //! bytes. So the bytes behind a view are never given back to the allocator:
 //!
-//! * the allocation is kept for the tracker's life and sized for the largest
+//! * the allocation is kept for its owner's life and sized for the largest
 //!   frame seen (a `reset` to a smaller size keeps it);
 //! * an allocation that is given up (a `reset` to a larger size, or the
-//!   tracker's `free()`) goes to a pool that only frame buffers are taken
+//!   owner's `free()`) goes to a pool that only frame buffers are taken
 //!   from, so that a stale view writes at worst into another frame buffer's
-//!   pixels, which its owner writes before every frame.
+//!   pixels, which its owner writes before every frame. (Issue 28: the
+//!   marker finder's buffer and the I420 buffer were plain allocations;
+//!   writing through a view of one kept after `free()` changed another
+//!   tracker's estimates and trapped.)
 //!
-//! That a view went stale is made visible in JavaScript (js/core.js):
-//! `trackBuffer()` throws when the view last handed out no longer is the
-//! frame buffer (memory grew, or a `reset` changed the size).
+//! That a view went stale is made visible in JavaScript (js/core.js,
+//! js/extras.js): `trackBuffer()`, `writeI420()` and the finder's `find()`,
+//! `findAt()` and `startTracker()` throw when the view last handed out no
+//! longer is their buffer (memory grew, or a `reset` changed the size).
 
 use finger_mouse::frame::Rect;
 use js_sys::Uint8Array;
@@ -48,6 +54,27 @@ impl FrameBuffer {
         };
         buffer.as_mut_slice().copy_from_slice(frame);
         buffer
+    }
+
+    /// A frame buffer of `len` zero bytes, from the pool as [`Self::new`]
+    /// (none at all for 0 bytes: an empty buffer owns no allocation).
+    pub(crate) fn zeroed(len: usize) -> FrameBuffer {
+        let mut buffer = FrameBuffer {
+            bytes: if len == 0 { Vec::new() } else { take(len) },
+            len,
+        };
+        buffer.as_mut_slice().fill(0);
+        buffer
+    }
+
+    /// Makes the buffer `len` bytes long, zeroed, when it is shorter (an
+    /// allocation too small swapped for one from the pool, the old one going
+    /// there); a buffer at least that long is left as it is.
+    pub(crate) fn grow_zeroed(&mut self, len: usize) {
+        if len > self.len {
+            let old = std::mem::replace(self, FrameBuffer::zeroed(len));
+            drop(old);
+        }
     }
 
     /// Makes this the frame buffer of `frame` (`frame.len()` bytes), keeping
@@ -97,8 +124,8 @@ impl FrameBuffer {
         }
     }
 
-    /// A `Uint8Array` view of the frame in wasm memory (a tracker's
-    /// `frameBuffer()`).
+    /// A `Uint8Array` view of the frame in wasm memory (a tracker's or a
+    /// finder's `frameBuffer()`, a tracker's `i420Buffer()`).
     pub(crate) fn view(&mut self) -> Uint8Array {
         let len = self.len;
         // SAFETY: the view aliases this allocation, which is only ever used
@@ -119,8 +146,8 @@ impl Drop for FrameBuffer {
     }
 }
 
-/// The smallest pooled allocation of at least `len` bytes (of those, the
-/// one given up last), or a new one of exactly `len` bytes.
+/// The smallest pooled allocation of at least `len` bytes (`len` > 0; of
+/// those, the one given up last), or a new one of exactly `len` bytes.
 fn take(len: usize) -> Vec<u8> {
     POOL.with_borrow_mut(|pool| {
         // The last given up first among equals: its pages are the warmest.
@@ -176,5 +203,34 @@ mod tests {
             (big, 20),
             "a freed frame buffer's, from the pool"
         );
+    }
+
+    #[test]
+    fn zeroed_buffers_come_from_the_pool_too_and_grow_through_it() {
+        let mut empty = FrameBuffer::zeroed(0);
+        assert_eq!(
+            (empty.len(), empty.bytes.capacity()),
+            (0, 0),
+            "no allocation"
+        );
+        let given = FrameBuffer::new(&[9; 64]).bytes.as_ptr();
+        // That one went to the pool when dropped: a zeroed buffer takes it,
+        // zeroed.
+        empty.grow_zeroed(40);
+        assert_eq!(
+            (empty.bytes.as_ptr(), empty.as_slice()),
+            (given, &[0u8; 40][..])
+        );
+        empty.as_mut_slice().fill(7);
+        empty.grow_zeroed(10);
+        assert_eq!(empty.len(), 40, "a long enough buffer is left as it is");
+        assert_eq!(empty.as_slice(), &[7u8; 40][..]);
+        empty.grow_zeroed(100);
+        assert_eq!(empty.as_slice(), &[0u8; 100][..]);
+        let big = empty.bytes.as_ptr();
+        let again = FrameBuffer::zeroed(50);
+        assert_eq!(again.bytes.as_ptr(), given, "the smaller one, given up");
+        drop(empty);
+        assert_eq!(FrameBuffer::zeroed(90).bytes.as_ptr(), big);
     }
 }

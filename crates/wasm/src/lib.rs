@@ -47,8 +47,10 @@
 //! view of the tracker's own frame buffer in wasm memory; JavaScript writes a
 //! frame there and calls [`JsTracker::track_buffer`], which allocates nothing
 //! on either side and returns nothing; the estimate is read through getters
-//! (`x`, `y`, `confidence`, `lost`, …). Those views, here and in
-//! [`JsMarkerFinder::frame_buffer`], are the crate's only `unsafe` code.
+//! (`x`, `y`, `confidence`, `lost`, …). Those views (and the finder's
+//! `frameBuffer()` and the tracker's `i420Buffer()`) are made in one place,
+//! `frame_buffer::FrameBuffer::view`, the crate's only `unsafe` code, over
+//! allocations that only ever hold frames.
 //!
 //! The binding takes typed arrays and plain objects, which `js-sys` covers;
 //! it takes no browser type (the camera, the video and the canvas stay in

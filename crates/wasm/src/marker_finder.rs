@@ -2,6 +2,7 @@
 //! automatic and click-to-initialise starts of a tracker.
 
 use crate::convert::{JsResult, core_err, frame, frame_size, number, rect, rect_object};
+use crate::frame_buffer::FrameBuffer;
 use crate::options::{Key, Options, Takes};
 use crate::tracker::{JsTracker, tracker_config};
 use finger_mouse::tracking::{MarkerColor, MarkerFinder, MarkerRegion};
@@ -28,7 +29,9 @@ pub(crate) const COLOR_OPTIONS: Options<MarkerColor> = Options(&[
 #[wasm_bindgen(js_name = MarkerFinder)]
 pub struct JsMarkerFinder {
     finder: MarkerFinder,
-    buffer: Vec<u8>,
+    /// `width × height × 4` bytes, in an allocation only ever used for
+    /// frames (a view kept after `free()` writes into frame buffers only).
+    buffer: FrameBuffer,
     width: u32,
     height: u32,
 }
@@ -50,7 +53,7 @@ impl JsMarkerFinder {
         let finder = MarkerFinder::new(w, h, c).map_err(core_err)?;
         Ok(JsMarkerFinder {
             finder,
-            buffer: vec![0u8; w as usize * h as usize * 4],
+            buffer: FrameBuffer::zeroed(w as usize * h as usize * 4),
             width: w,
             height: h,
         })
@@ -70,17 +73,11 @@ impl JsMarkerFinder {
 
     /// A `Uint8Array` view of the finder's frame buffer (`width × height × 4`
     /// bytes) in wasm memory; stale when memory grows (`byteLength` 0), like
-    /// `Tracker.frameBuffer()`.
+    /// `Tracker.frameBuffer()` (js/extras.js refuses to `find` while the
+    /// view it last handed out is stale).
     #[wasm_bindgen(js_name = frameBuffer)]
     pub fn frame_buffer(&mut self) -> Uint8Array {
-        // SAFETY: as for `JsTracker::frame_buffer`: the view aliases
-        // `self.buffer`, which lives as long as the finder and is never
-        // reallocated; Rust reads it only inside `find`, `find_at` and
-        // `start_tracker`, when no JavaScript runs.
-        #[allow(unsafe_code)]
-        unsafe {
-            Uint8Array::view_mut_raw(self.buffer.as_mut_ptr(), self.buffer.len())
-        }
+        self.buffer.view()
     }
 
     /// The marker in the frame buffer: the window `{x, y, width, height}` to
@@ -91,7 +88,7 @@ impl JsMarkerFinder {
     /// Throws only if the core refuses the frame buffer, which is always of
     /// the finder's size.
     pub fn find(&mut self) -> JsResult<JsValue> {
-        let frame = frame(&self.buffer, self.width, self.height)?;
+        let frame = frame(self.buffer.as_slice(), self.width, self.height)?;
         let found = self.finder.find(&frame).map_err(core_err)?;
         Ok(window_or_null(found))
     }
@@ -106,7 +103,7 @@ impl JsMarkerFinder {
     pub fn find_at(&mut self, x: &JsValue, y: &JsValue) -> JsResult<JsValue> {
         let x = number("x", x, "a number of px")? as f32;
         let y = number("y", y, "a number of px")? as f32;
-        let frame = frame(&self.buffer, self.width, self.height)?;
+        let frame = frame(self.buffer.as_slice(), self.width, self.height)?;
         let found = self.finder.find_at(&frame, x, y).map_err(core_err)?;
         Ok(window_or_null(found))
     }
@@ -125,7 +122,13 @@ impl JsMarkerFinder {
     ) -> JsResult<JsTracker> {
         let window = rect("box", window)?;
         let config = tracker_config(options)?;
-        JsTracker::start(&self.buffer, self.width, self.height, window, config)
+        JsTracker::start(
+            self.buffer.as_slice(),
+            self.width,
+            self.height,
+            window,
+            config,
+        )
     }
 }
 

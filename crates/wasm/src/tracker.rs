@@ -131,9 +131,11 @@ pub struct JsTracker {
     /// `tracker.next_region()`, kept after every call that moves the
     /// tracker, for the getters.
     region: Rect,
-    /// A frame's worth of I420 (`width × height × 3 / 2` bytes, allocated on
-    /// the first `i420Buffer()`), for `writeI420`.
-    i420: Vec<u8>,
+    /// A frame's worth of I420 (`width × height × 3 / 2` bytes and a little,
+    /// allocated on the first `i420Buffer()`), for `writeI420`; a frame
+    /// buffer too, so that a view kept after `free()` writes into frame
+    /// buffers only.
+    i420: FrameBuffer,
     last: Estimate,
     keys: EstimateKeys,
 }
@@ -273,16 +275,8 @@ impl JsTracker {
     pub fn i420_buffer(&mut self) -> Uint8Array {
         let (w, h) = self.tracker.frame_size();
         let len = w as usize * h as usize * 3 / 2 + w as usize + h as usize + 2;
-        if self.i420.len() < len {
-            self.i420.resize(len, 0);
-        }
-        // SAFETY: as for `frame_buffer`: the view aliases `self.i420`, which
-        // is never reallocated once it has its length, and Rust reads it only
-        // inside `write_i420`, when no JavaScript runs.
-        #[allow(unsafe_code)]
-        unsafe {
-            Uint8Array::view_mut_raw(self.i420.as_mut_ptr(), self.i420.len())
-        }
+        self.i420.grow_zeroed(len);
+        self.i420.view()
     }
 
     /// Converts the I420 block in `i420Buffer()` (`width × height` pixels,
@@ -332,7 +326,7 @@ impl JsTracker {
         let at = y as usize * stride + x as usize * 4;
         let size = (width as usize, height as usize);
         let out = self.buffer.as_mut_slice();
-        if i420_to_rgba(&self.i420, planes, size, out, (at, stride)) {
+        if i420_to_rgba(self.i420.as_slice(), planes, size, out, (at, stride)) {
             Ok(())
         } else {
             Err(JsError::new(
@@ -534,7 +528,7 @@ impl JsTracker {
         Ok(JsTracker {
             last: *tracker.last(),
             region: tracker.next_region(),
-            i420: Vec::new(),
+            i420: FrameBuffer::zeroed(0),
             tracker,
             buffer: FrameBuffer::new(rgba),
             keys: EstimateKeys::new(),
