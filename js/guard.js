@@ -17,9 +17,15 @@ export function requireInit(what) {
 
 const FREED = /null pointer passed to rust/;
 
+/** Set on an object while one of its own calls runs. */
+const BUSY = Symbol('in a call of its own');
+
 /**
  * Wraps every method and accessor of a glue class so that a call on a freed
- * object (or with a freed object as argument) throws a readable Error.
+ * object (or with a freed object as argument) throws a readable Error, and
+ * so that `free()` called from inside one of the object's own calls (a
+ * getter of the options it is reading, issue 28) throws instead of
+ * detaching the object that Rust still holds.
  */
 export function guard(cls, name) {
   const proto = cls.prototype;
@@ -28,6 +34,8 @@ export function guard(cls, name) {
   const wrap = (key, fn) =>
     function (...args) {
       if (this.__wbg_ptr === 0) throw freed(key);
+      const busy = this[BUSY];
+      this[BUSY] = true;
       try {
         return fn.apply(this, args);
       } catch (e) {
@@ -35,6 +43,8 @@ export function guard(cls, name) {
           throw new Error(`${name}.${key}: an object passed to it has been freed (free() was called)`);
         }
         throw e;
+      } finally {
+        this[BUSY] = busy;
       }
     };
   for (const key of Object.getOwnPropertyNames(proto)) {
@@ -48,6 +58,9 @@ export function guard(cls, name) {
   // free() twice, or on a never-constructed object, does nothing.
   const free = proto.free;
   proto.free = function () {
+    if (this[BUSY]) {
+      throw new Error(`${name}.free: called while a call of this ${name} runs (from a getter or a Proxy it is reading?); free it once that call has returned`);
+    }
     if (this.__wbg_ptr !== 0) free.call(this);
   };
   if (Symbol.dispose) proto[Symbol.dispose] = proto.free;

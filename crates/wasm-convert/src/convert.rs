@@ -9,6 +9,14 @@
 //! The converters called from the options tables and from every class are
 //! not inlined (`#[inline(never)]`): at the wasm profile's `opt-level = 3`
 //! each call site would get a copy, 0.6 KB of the module in all.
+//!
+//! Reading a JavaScript object can run the caller's code (a getter, a
+//! Proxy's traps), which may throw. An exception thrown through wasm leaves
+//! the object whose method was running borrowed for good ("recursive use of
+//! an object detected" on every later call) and the Rust frames it crossed
+//! unfinished, so every read of a caller's object here goes through a call
+//! that catches ([`get`], [`own_keys`], [`is_object`]), and what was thrown
+//! becomes an `Error` that names what could not be read (issue 28).
 
 use finger_mouse::error::{Error, f64_text};
 use finger_mouse::frame::{Frame, MAX_DIMENSION, Rect, check_dimensions};
@@ -21,6 +29,17 @@ pub type JsResult<T> = Result<T, JsError>;
 
 /// The largest integer a JavaScript number holds exactly, `2^53 − 1`.
 pub const MAX_SAFE_INTEGER: f64 = 9_007_199_254_740_991.0;
+
+#[wasm_bindgen]
+extern "C" {
+    /// `Array.isArray(v)`, which throws for a revoked Proxy.
+    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
+    fn try_is_array(v: &JsValue) -> Result<bool, JsValue>;
+
+    /// `Object.keys(v)`, which runs a Proxy's traps.
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
+    fn try_keys(v: &JsValue) -> Result<Array, JsValue>;
+}
 
 /// The core's error as a JavaScript `Error` with its `Display` text.
 pub fn core_err(e: Error) -> JsError {
@@ -48,7 +67,7 @@ pub fn describe(v: &JsValue) -> String {
         "a function".into()
     } else if v.is_symbol() {
         "a symbol".into()
-    } else if Array::is_array(v) {
+    } else if try_is_array(v) == Ok(true) {
         "an array".into()
     } else {
         "an object".into()
@@ -125,10 +144,49 @@ pub fn seed(v: &JsValue) -> JsResult<u64> {
     Ok(whole("seed", v, 0.0, MAX_SAFE_INTEGER, EXPECTED)? as u64)
 }
 
-/// The property `key` of `obj` (`undefined` when it has none).
+/// The property `key` of `obj` (`undefined` when it has none), named
+/// `name` in messages (`dwell.timeMs`).
+///
+/// # Errors
+///
+/// Throws (a `JsError` naming `name`) when reading it threw (a getter, a
+/// Proxy's trap).
 #[inline(never)]
-pub fn get(obj: &JsValue, key: &str) -> JsValue {
-    Reflect::get(obj, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+pub fn get(obj: &JsValue, key: &str, name: &str) -> JsResult<JsValue> {
+    Reflect::get(obj, &JsValue::from_str(key))
+        .map_err(|e| unreadable(name, "reading it", &e, "plain values"))
+}
+
+/// The own enumerable string keys of the object `obj` (`Object.keys`),
+/// named `what` in messages.
+///
+/// # Errors
+///
+/// Throws (a `JsError` naming `what`) when listing them threw (a Proxy's
+/// traps, a revoked Proxy).
+pub fn own_keys(obj: &JsValue, what: &str) -> JsResult<Vec<String>> {
+    let keys =
+        try_keys(obj).map_err(|e| unreadable(what, "listing its keys", &e, "a plain object"))?;
+    Ok(keys
+        .iter()
+        .map(|k| k.as_string().unwrap_or_default())
+        .collect())
+}
+
+/// `name could not be read: reading it threw "boom"; it must be plain
+/// values`: what the caller's code threw while the binding read `name`.
+fn unreadable(name: &str, doing: &str, thrown: &JsValue, must_be: &str) -> JsError {
+    // An Error's message, itself read through a call that catches; any
+    // other value as `describe` says it.
+    let message = thrown
+        .is_object()
+        .then(|| Reflect::get(thrown, &JsValue::from_str("message")).ok())
+        .flatten()
+        .and_then(|m| m.as_string());
+    let what = message.map_or_else(|| describe(thrown), |m| format!("\"{m}\""));
+    JsError::new(&format!(
+        "{name} could not be read: {doing} threw {what}; it must be {must_be}"
+    ))
 }
 
 /// Sets the property `key` of `obj`.
@@ -138,9 +196,9 @@ pub fn set(obj: &Object, key: &JsValue, value: JsValue) {
 }
 
 /// Whether `v` is an object other than an array (a function counts, as in
-/// JavaScript).
+/// JavaScript; so does a revoked Proxy, which the reads of its keys refuse).
 pub fn is_object(v: &JsValue) -> bool {
-    v.is_object() && !Array::is_array(v)
+    v.is_object() && try_is_array(v) != Ok(true)
 }
 
 /// A frame's `width × height` in pixels, checked by the core.
@@ -171,7 +229,8 @@ pub fn frame(buffer: &[u8], w: u32, h: u32) -> JsResult<Frame<'_>> {
 ///
 /// # Errors
 ///
-/// Throws when `v` is not such an object, a side is missing or not a finite number, or the width or height is negative.
+/// Throws when `v` is not such an object, a side is missing, could not be
+/// read or is not a finite number, or the width or height is negative.
 pub fn rect(name: &str, v: &JsValue) -> JsResult<Rect> {
     if !is_object(v) {
         return Err(JsError::new(&format!(
@@ -182,7 +241,7 @@ pub fn rect(name: &str, v: &JsValue) -> JsResult<Rect> {
     let mut out = [0.0f64; 4];
     for (slot, key) in out.iter_mut().zip(["x", "y", "width", "height"]) {
         let path = format!("{name}.{key}");
-        let raw = get(v, key);
+        let raw = get(v, key, &path)?;
         if raw.is_undefined() {
             return Err(JsError::new(&format!(
                 "{path} is missing: {name} must be {{x, y, width, height}} in pixels"

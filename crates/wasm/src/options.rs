@@ -15,7 +15,7 @@
 //! hand that they replaced.
 
 use crate::convert::{
-    JsResult, boolean, describe, get, is_object, not_allowed, number, set, whole,
+    JsResult, boolean, describe, get, is_object, not_allowed, number, own_keys, set, whole,
 };
 use js_sys::Object;
 use wasm_bindgen::prelude::*;
@@ -214,10 +214,20 @@ impl<C: Copy> Options<C> {
         o
     }
 
-    /// The last of the table's keys that the object `obj` does not have
-    /// (`undefined`), for a config without defaults.
-    pub(crate) fn last_missing(&self, obj: &JsValue) -> Option<&'static str> {
-        names(self).filter(|k| get(obj, k).is_undefined()).last()
+    /// The last of the table's keys that the object `obj` (named `what`)
+    /// does not have (`undefined`), for a config without defaults.
+    ///
+    /// # Errors
+    ///
+    /// Throws as [`get`] does when a key could not be read.
+    pub(crate) fn last_missing(&self, obj: &JsValue, what: &str) -> JsResult<Option<&'static str>> {
+        let mut missing = None;
+        for k in names(self) {
+            if get(obj, k, &format!("{what}.{k}"))?.is_undefined() {
+                missing = Some(k);
+            }
+        }
+        Ok(missing)
     }
 
     /// [`Self::object`] for a config that can be off: `null` when off.
@@ -255,13 +265,11 @@ fn each_given(
     read: &mut dyn FnMut(usize, &str, &JsValue) -> JsResult<()>,
 ) -> JsResult<()> {
     for (i, name) in names(table).enumerate() {
-        let v = get(obj, name);
-        if v.is_undefined() {
-            continue;
-        }
-        match prefix {
-            Some(p) => read(i, &format!("{p}.{name}"), &v)?,
-            None => read(i, name, &v)?,
+        let path = prefix.map(|p| format!("{p}.{name}"));
+        let path = path.as_deref().unwrap_or(name);
+        let v = get(obj, name, path)?;
+        if !v.is_undefined() {
+            read(i, path, &v)?;
         }
     }
     Ok(())
@@ -320,8 +328,7 @@ fn check_keys(v: &JsValue, what: &str, table: &dyn Names) -> JsResult<()> {
             describe(v)
         )));
     }
-    for key in Object::keys(v.unchecked_ref::<Object>()).iter() {
-        let key = key.as_string().unwrap_or_default();
+    for key in own_keys(v, what)? {
         if !names(table).any(|k| k == key) {
             return Err(unknown_key(&key, what, &names(table).collect::<Vec<_>>()));
         }

@@ -143,7 +143,7 @@ fn read_valid_region(c: &mut PointerConfig, k: &str, v: &JsValue) -> JsResult<()
     let placeholder = Region::new(f32::NAN, f32::NAN, f32::NAN, f32::NAN);
     let region = REGION_OPTIONS.read_switch(v, k, None, placeholder)?;
     if region.is_some()
-        && let Some(key) = REGION_OPTIONS.last_missing(v)
+        && let Some(key) = REGION_OPTIONS.last_missing(v, k)?
     {
         return Err(JsError::new(&format!(
             "{k}.{key} is missing: {k} must be {{x, y, width, height}} in camera px"
