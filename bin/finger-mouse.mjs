@@ -21,8 +21,9 @@ Serves the finger-mouse page on http://127.0.0.1 and prints its URL.
 Open it in a browser and point with a fingertip wrapped in red tape; with no
 camera it runs its built-in demo.
 
-  --port N   listen on port N (default: $PORT, else 8080; a busy port falls
-             back to a free one; 0 takes any free port)
+  --port N   listen on port N (default: $PORT, else 8080; a busy 8080 falls
+             back to a free port, a busy port asked for is an error; 0 takes
+             any free port)
   --open     open the page in the default browser ($BROWSER if set)
   --help     this text
   --version  the package's version`;
@@ -75,7 +76,7 @@ async function run(argv) {
   };
   const url = await serveForever({
     mounts,
-    port: options.port, // undefined: PORT, else 8080
+    port: options.port, // undefined: PORT, else 8080 (or a free port)
     describe: (at) => `finger-mouse ${pkg.version}: serving the page at ${at} (Ctrl+C stops it)`,
   });
   if (options.open) open(url);

@@ -7,7 +7,10 @@
 // directives for hosts that send no headers at all; frame-ancestors cannot
 // be set from a <meta> and needs the header.
 
-/** The Content-Security-Policy: nothing remote, wasm allowed, no inline script or style. */
+/**
+ * The Content-Security-Policy: nothing remote, wasm allowed, no inline script
+ * or style, no form submitted anywhere (the page posts none).
+ */
 export const CSP = [
   "default-src 'self'",
   "script-src 'self' 'wasm-unsafe-eval'",
@@ -17,6 +20,7 @@ export const CSP = [
   "style-src 'self'",
   "object-src 'none'",
   "base-uri 'none'",
+  "form-action 'none'",
   "frame-ancestors 'self'",
 ].join('; ');
 

@@ -1,7 +1,9 @@
 // A small static file server for dist/, with no dependencies.
 //
-// Bound to 127.0.0.1 only. Port: PORT, else 8080; when that port is busy it
-// takes a free one. Sends the page's headers (headers.mjs: CSP,
+// Bound to 127.0.0.1 only. Port: PORT, else 8080; when 8080, the default, is
+// busy it takes a free one, while a port asked for (PORT, --port) that is
+// busy is an error (issue 28: a page bookmarked at that port must not be
+// served by something else while this one listens elsewhere). Sends the page's headers (headers.mjs: CSP,
 // Permissions-Policy, COOP, …), never caches, never lists folders, and never
 // serves a file outside its root (no `..`, no symlinks pointing out).
 // Hostile requests are refused before any file is looked at: a path that is
@@ -81,9 +83,18 @@ export function parseTarget(target) {
   return { raw, query, decoded };
 }
 
-/** Whether the Host header names this server (127.0.0.1 or localhost, its port). */
-function hostIsOurs(host, port) {
-  return host === `${HOST}:${port}` || host === `localhost:${port}` || host === `[::1]:${port}`;
+/** The port a browser leaves out of `Host` (the scheme's default: this server speaks http only). */
+export const HTTP_PORT = 80;
+
+/**
+ * Whether the Host header names this server: 127.0.0.1, localhost or
+ * [::1] with its port, or without one when the port is http's default,
+ * which browsers leave out (issue 28: with PORT=80 every request was
+ * refused with 421).
+ */
+export function hostIsOurs(host, port) {
+  const names = [HOST, 'localhost', '[::1]'];
+  return names.some((name) => host === `${name}:${port}` || (port === HTTP_PORT && host === name));
 }
 
 /**
@@ -167,10 +178,11 @@ function listen(server, port) {
  * Serves `root` on 127.0.0.1, or a site put together from `mounts`: an
  * object from URL prefix (ending in `/`) to folder, such as
  * `{ '/': 'www', '/pkg/': 'pkg' }` (what `npx finger-mouse` serves from the
- * installed package). `port` 0 takes a free port; a busy port falls back to
- * a free one. Resolves to `{ url, port, close }`.
+ * installed package). `port` 0 takes a free port; left out, 8080, or a free
+ * one when 8080 is busy; any other port given that is busy is an error (a
+ * UserError saying so). Resolves to `{ url, port, close }`.
  */
-export async function serve({ port = DEFAULT_PORT, root = path.join(ROOT, 'dist'), mounts, quiet = false } = {}) {
+export async function serve({ port, root = path.join(ROOT, 'dist'), mounts, quiet = false } = {}) {
   const list = [];
   for (const [prefix, dir] of Object.entries(mounts ?? { '/': root })) {
     if (!prefix.startsWith('/') || !prefix.endsWith('/')) throw new Error(`mount prefix ${prefix} must start and end with /`);
@@ -190,11 +202,16 @@ export async function serve({ port = DEFAULT_PORT, root = path.join(ROOT, 'dist'
     });
   });
   try {
-    actual = await listen(server, port);
+    actual = await listen(server, port ?? DEFAULT_PORT);
   } catch (e) {
-    if (e.code !== 'EADDRINUSE' || port === 0) throw e;
+    if (e.code !== 'EADDRINUSE') throw e;
+    if (port !== undefined) {
+      throw new UserError(
+        `port ${port} is busy: something else listens on ${HOST}:${port}. Stop it, or ask for another port (PORT=N or --port N; 0 takes any free port)`,
+      );
+    }
     actual = await listen(server, 0);
-    if (!quiet) say(`port ${port} is busy; using ${actual} instead`);
+    if (!quiet) say(`port ${DEFAULT_PORT} is busy; using ${actual} instead`);
   }
   const url = `http://${HOST}:${actual}/`;
   const close = () =>
@@ -205,10 +222,10 @@ export async function serve({ port = DEFAULT_PORT, root = path.join(ROOT, 'dist'
   return { url, port: actual, close };
 }
 
-/** Port from the PORT environment variable, else the default. */
+/** Port from the PORT environment variable; undefined (the default port, which may fall back) without one. */
 export function portFromEnv() {
   const raw = process.env.PORT;
-  if (raw === undefined || raw === '') return DEFAULT_PORT;
+  if (raw === undefined || raw === '') return undefined;
   const n = Number(raw);
   if (!Number.isInteger(n) || n < 0 || n > 65535) throw new UserError(`PORT=${raw} is not a port number (0–65535)`);
   return n;
@@ -216,7 +233,8 @@ export function portFromEnv() {
 
 /**
  * Serves until SIGINT/SIGTERM, printing the URL: `root` (default dist/), or
- * `mounts` as serve() takes them, on `port` (default: PORT, else 8080).
+ * `mounts` as serve() takes them, on `port` (default: PORT, else 8080 or a
+ * free port when 8080 is busy).
  * `describe(url)` is the line printed (default "serving ROOT/ at URL").
  * Resolves to the URL once listening.
  */

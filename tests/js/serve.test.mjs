@@ -7,8 +7,14 @@ import net from 'node:net';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
+import { spawn } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
 import { headersFile } from '../../scripts/headers.mjs';
-import { CSP, PERMISSIONS_POLICY, parseTarget, serve } from '../../scripts/serve.mjs';
+import { CSP, DEFAULT_PORT, PERMISSIONS_POLICY, hostIsOurs, parseTarget, serve } from '../../scripts/serve.mjs';
+import { singleFileCsp } from '../../scripts/single.mjs';
+import { UserError } from '../../scripts/util.mjs';
+
+const REPO = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
 let dir;
 let root;
@@ -158,16 +164,126 @@ test('answers HEAD without a body and refuses other methods', async () => {
   assert.equal(post.headers.allow, 'GET, HEAD');
 });
 
-test('falls back to a free port when the asked-for one is busy', async () => {
+/** A TCP server on 127.0.0.1:`port` (0: any), or null when that port is taken already. */
+async function occupy(port = 0) {
   const blocker = net.createServer();
-  await new Promise((resolve) => blocker.listen(0, '127.0.0.1', resolve));
-  const busy = blocker.address().port;
-  const other = await serve({ port: busy, root, quiet: true });
   try {
-    assert.notEqual(other.port, busy);
+    await new Promise((resolve, reject) => {
+      blocker.once('error', reject);
+      blocker.listen(port, '127.0.0.1', resolve);
+    });
+  } catch (e) {
+    if (e.code === 'EADDRINUSE') return null;
+    throw e;
+  }
+  return { port: blocker.address().port, close: () => new Promise((resolve) => blocker.close(resolve)) };
+}
+
+test('a busy port that was asked for is an error that says so (issue 28)', async () => {
+  const blocker = await occupy();
+  try {
+    // A server that listened elsewhere instead is closed, so that the test
+    // fails rather than hangs.
+    const served = serve({ port: blocker.port, root, quiet: true }).then(async (s) => {
+      await s.close();
+      return s;
+    });
+    await assert.rejects(served, (e) => {
+      assert.ok(e instanceof UserError, String(e));
+      assert.match(e.message, new RegExp(`^port ${blocker.port} is busy: something else listens on 127\\.0\\.0\\.1:${blocker.port}\\. Stop it, or ask for another port`));
+      return true;
+    });
+  } finally {
+    await blocker.close();
+  }
+});
+
+test('only the default port, when busy, falls back to a free one', async () => {
+  // Busy, by this test or by something else on the machine.
+  const blocker = await occupy(DEFAULT_PORT);
+  const other = await serve({ root, quiet: true });
+  try {
+    assert.notEqual(other.port, DEFAULT_PORT);
     assert.equal((await fetch(other.url)).status, 200);
   } finally {
     await other.close();
-    await new Promise((resolve) => blocker.close(resolve));
+    await blocker?.close();
   }
+});
+
+/** Runs `node args…` with `env` added; resolves to its exit status and stderr once it exits (or is killed after 10 s). */
+function runNode(args, env = {}) {
+  return new Promise((resolve) => {
+    const child = spawn(process.execPath, args, { cwd: REPO, env: { ...process.env, ...env }, stdio: ['ignore', 'pipe', 'pipe'] });
+    let stderr = '';
+    child.stderr.on('data', (c) => (stderr += c));
+    const timer = setTimeout(() => child.kill(), 10_000);
+    child.on('exit', (code) => {
+      clearTimeout(timer);
+      resolve({ code, stderr });
+    });
+  });
+}
+
+test('npx finger-mouse and npm start refuse a busy --port or PORT rather than serve elsewhere', async () => {
+  const blocker = await occupy();
+  try {
+    const busy = new RegExp(`finger-mouse: error: port ${blocker.port} is busy`);
+    const bin = await runNode(['bin/finger-mouse.mjs', '--port', String(blocker.port)]);
+    assert.equal(bin.code, 1, bin.stderr);
+    assert.match(bin.stderr, busy);
+    const env = await runNode(['bin/finger-mouse.mjs'], { PORT: String(blocker.port) });
+    assert.equal(env.code, 1, env.stderr);
+    assert.match(env.stderr, busy);
+    const script = await runNode(['scripts/serve.mjs', root], { PORT: String(blocker.port) });
+    assert.equal(script.code, 1, script.stderr);
+    assert.match(script.stderr, busy);
+  } finally {
+    await blocker.close();
+  }
+});
+
+test('a port-less Host is its own when the port is http\'s default, 80 (issue 28)', () => {
+  for (const host of ['127.0.0.1', 'localhost', '[::1]', '127.0.0.1:80', 'localhost:80']) {
+    assert.equal(hostIsOurs(host, 80), true, host);
+  }
+  for (const host of ['127.0.0.1', 'localhost', '127.0.0.1:80', 'attacker.example', 'attacker.example:8080', undefined, '']) {
+    assert.equal(hostIsOurs(host, 8080), false, `${host} for 8080`);
+  }
+  for (const host of ['attacker.example', '127.0.0.2', 'localhost:8080', '127.0.0.1.attacker.example']) {
+    assert.equal(hostIsOurs(host, 80), false, `${host} for 80`);
+  }
+  assert.equal(hostIsOurs('127.0.0.1:8080', 8080), true);
+});
+
+test('served on port 80, a request with a port-less Host is answered (where port 80 can be had)', async (t) => {
+  let on80;
+  try {
+    on80 = await serve({ port: 80, root, quiet: true });
+  } catch (e) {
+    return t.skip(`port 80 cannot be had here: ${e.code ?? e.message}`);
+  }
+  try {
+    const get = (host) =>
+      new Promise((resolve, reject) => {
+        const req = http.request({ host: '127.0.0.1', port: 80, path: '/', headers: { Host: host } }, (res) => {
+          res.resume();
+          res.on('end', () => resolve(res.statusCode));
+        });
+        req.on('error', reject);
+        req.end();
+      });
+    assert.equal(on80.url, 'http://127.0.0.1:80/');
+    assert.equal(await get('127.0.0.1'), 200);
+    assert.equal(await get('localhost'), 200);
+    assert.equal(await get('attacker.example'), 421);
+  } finally {
+    await on80.close();
+  }
+});
+
+test('the CSP lets no form be submitted, the server\'s and the one-file page\'s (issue 28)', () => {
+  assert.match(CSP, /(^|; )form-action 'none'(;|$)/);
+  assert.match(singleFileCsp("'sha256-a'", "'sha256-b'"), /(^|; )form-action 'none'(;|$)/);
+  assert.match(headersFile(), /Content-Security-Policy: .*form-action 'none'/);
 });
