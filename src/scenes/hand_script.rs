@@ -5,6 +5,7 @@
 
 use super::path::Path;
 use super::random::rng;
+use super::render::{Body, Pose, tape_gap};
 use glam::Vec2;
 use rand::RngExt;
 use rand::rngs::Xoshiro256PlusPlus;
@@ -29,9 +30,14 @@ use rand::rngs::Xoshiro256PlusPlus;
 /// * `scroll`: three scrolls, the gesture of issue 15's contract: a pinch
 ///   held still 11–15 frames (367–500 ms, at least 300), then moved
 ///   vertically 40 to 100 px (4 to 8 px/frame), held 2–4 frames, released.
-/// * `near`: five near misses: the thumb comes within 1.8 to 2.4 tape
-///   widths of the index tip (a gap of 0.8 to 1.4 tapes) and goes back,
-///   once in three while the hand moves; never a pinch.
+/// * `near`: ten near misses: the thumb swings to one of [`NEAR_ANGLES`]
+///   from the finger's axis (each angle twice, in a random order; 45° is
+///   the diagonal, the finger pointing up) and comes straight in until the
+///   tapes are 0.5 to 0.8 tape widths apart ([`NEAR_GAP`], the shortest
+///   distance between the two tapes' shapes, [`near_offset`]), then goes
+///   back, once in three while the hand moves; never a pinch. (Before issue
+///   28: five, along [`PINCHED`]'s line only, the tips 1.8 to 2.4 tape
+///   widths apart, gaps of about 0.8 to 1.4.)
 /// * `occlusion`: three tight pinches in which one marker covers the other
 ///   (offset 0.1 along, 0.12 across): closing in 5–7 frames, held 8–16,
 ///   opening in 5–7. The thumb is drawn over the finger on odd seeds,
@@ -63,6 +69,14 @@ pub(super) const OVER: Vec2 = Vec2::new(0.1, 0.12);
 /// How far the index tip gives way towards the thumb as a pinch closes,
 /// tape widths.
 const GIVE: f32 = 0.3;
+/// The directions of the `near` family's near misses: the thumb's offset
+/// from the index tip, degrees from the finger's axis (towards the hand)
+/// towards the thumb's side. [`PINCHED`] lies at 60°; with the finger
+/// pointing up, 45° is the image's diagonal and 90° straight across.
+pub(super) const NEAR_ANGLES: [f32; 5] = [30.0, 45.0, 60.0, 75.0, 90.0];
+/// The near misses' closest gaps between the tapes, tape widths: at least
+/// half a tape width (issue 28).
+pub(super) const NEAR_GAP: (f32, f32) = (0.5, 0.8);
 
 /// A script family.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -323,10 +337,57 @@ fn scrolls(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script 
     s
 }
 
+/// The gap between the two tapes (tape widths, as [`tape_gap`] measures
+/// it) with the thumb's tip at `offset` from the index tip (tape widths, in
+/// the finger's frame: along it towards the hand, across it towards the
+/// thumb's side), the thumb pointing at where it joins the hand.
+pub(super) fn tape_gap_at(offset: Vec2) -> f32 {
+    // In design px, the tape 16 px wide; the frame's size plays no part.
+    let body = Body::new(16.0, 352, 240);
+    let index = Pose {
+        a: Vec2::ZERO,
+        d: Vec2::X,
+    };
+    let base = body.thumb_base(index, 1.0);
+    let a = offset * 16.0;
+    let thumb = Pose {
+        a,
+        d: (base - a).normalize(),
+    };
+    tape_gap(index, thumb, body.r) / 16.0
+}
+
+/// The thumb's offset, in the direction `degrees` from the finger's axis
+/// ([`NEAR_ANGLES`]), at which the tapes are `gap` tape widths apart.
+pub(super) fn near_offset(degrees: f32, gap: f32) -> Vec2 {
+    let angle = degrees.to_radians();
+    let dir = Vec2::new(libm::cosf(angle), libm::sinf(angle));
+    // The gap grows with the distance along the ray: bisect.
+    let (mut lo, mut hi) = (0.0f32, 4.0f32);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if tape_gap_at(dir * mid) < gap {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    dir * hi
+}
+
 fn near_misses(r: &mut Xoshiro256PlusPlus, mut s: Script, st: &HandStage) -> Script {
-    for k in 0..5 {
+    // Each angle twice, in a random order.
+    let mut angles: Vec<f32> = NEAR_ANGLES.iter().chain(&NEAR_ANGLES).copied().collect();
+    for i in (1..angles.len()).rev() {
+        angles.swap(i, r.random_range(0..=i));
+    }
+    for (k, angle) in angles.into_iter().enumerate() {
         s = point(r, s, st).rest(r.random_range(6.0..=12.0));
-        let near = PINCHED.normalize() * r.random_range(1.8..2.4);
+        let near = near_offset(angle, r.random_range(NEAR_GAP.0..=NEAR_GAP.1));
+        // Swung round at the open hand's reach first, then straight in, so
+        // that no point of the way comes closer than its end.
+        let swung = near.normalize() * OPEN.length();
+        s = s.thumb_to(swung, Vec2::ZERO, r.random_range(4.0..=6.0));
         s = s.thumb_to(near, Vec2::ZERO, r.random_range(4.0..=6.0));
         s = if k % 3 == 2 {
             point(r, s, st)
@@ -431,6 +492,41 @@ mod tests {
             }
         }
         assert_eq!(HandFamily::from_name("nope"), None);
+    }
+
+    #[test]
+    fn near_misses_keep_the_tapes_half_a_tape_apart_at_every_angle() {
+        // The pinch's offset is where the tapes touch.
+        assert!(tape_gap_at(PINCHED) < 0.01, "{}", tape_gap_at(PINCHED));
+        for angle in NEAR_ANGLES {
+            let at = near_offset(angle, 0.5);
+            assert!((tape_gap_at(at) - 0.5).abs() < 0.01, "{angle}°");
+        }
+        let st = HandStage::new(Vec2::new(352.0, 240.0), false);
+        for seed in 1..=6 {
+            let s = HandFamily::Near.script(seed, &st);
+            let frames = s.thumb.duration() as usize;
+            let gaps: Vec<f32> = (0..=4 * frames)
+                .map(|i| tape_gap_at(s.thumb.at(i as f32 * 0.25)))
+                .collect();
+            let closest = gaps.iter().copied().fold(f32::INFINITY, f32::min);
+            assert!(closest >= NEAR_GAP.0 - 0.01, "seed {seed}: {closest}");
+            // Ten approaches, each to within NEAR_GAP.
+            let near = gaps
+                .windows(2)
+                .filter(|w| w[0] > 1.0 && w[1] <= 1.0)
+                .count();
+            assert_eq!(near, 10, "seed {seed}");
+            // Every angle is met (the script's offsets, in degrees).
+            for angle in NEAR_ANGLES {
+                let met = (0..=frames).any(|i| {
+                    let o = s.thumb.at(i as f32);
+                    tape_gap_at(o) < NEAR_GAP.1 + 0.01
+                        && (libm::atan2f(o.y, o.x).to_degrees() - angle).abs() < 0.5
+                });
+                assert!(met, "seed {seed}: {angle}°");
+            }
+        }
     }
 
     #[test]

@@ -70,6 +70,59 @@ impl Pose {
     pub(super) fn normal(&self) -> Vec2 {
         Vec2::new(-self.d.y, self.d.x)
     }
+
+    /// The distance from `q` to this pose's tape, for a finger of radius
+    /// `r` (0 on or inside it). The tape is what [`finger_colour`] tapes:
+    /// the cap's half disc of radius `r` on the tip's side of `a` and the
+    /// `2r × r` band behind it, a convex shape.
+    pub(super) fn tape_distance(&self, q: Vec2, r: f32) -> f32 {
+        let v = q - self.a;
+        let (s, t) = (v.dot(self.d), v.dot(self.normal()).abs());
+        // The half disc: its round side, or its flat side (the band's end).
+        let disc = if s <= 0.0 {
+            (v.length() - r).max(0.0)
+        } else {
+            Vec2::new(s, (t - r).max(0.0)).length()
+        };
+        let band = Vec2::new((-s).max(s - r).max(0.0), (t - r).max(0.0)).length();
+        disc.min(band)
+    }
+
+    /// A point of this pose's tape's outline, `u` from 0 to 1 once round it
+    /// (the cap's arc, then the band's three sides), for a radius `r`.
+    fn tape_outline(&self, u: f32, r: f32) -> Vec2 {
+        // In (along, across) from `a`: the arc is πr long, the band's sides
+        // r, 2r and r.
+        let arc = PI * r;
+        let mut l = u * (arc + 4.0 * r);
+        let (s, t) = if l < arc {
+            let angle = 0.5 * PI + l / r;
+            (r * libm::cosf(angle), r * libm::sinf(angle))
+        } else {
+            l -= arc;
+            if l < r {
+                (l, -r)
+            } else if l < 3.0 * r {
+                (r, l - 2.0 * r)
+            } else {
+                (4.0 * r - l, r)
+            }
+        };
+        self.a + self.d * s + self.normal() * t
+    }
+}
+
+/// The gap between the tapes of poses `a` and `b` (finger radius `r`): the
+/// shortest distance between them, px, 0 where they touch or overlap; to a
+/// hundredth of `r` (their outlines sampled at 256 points).
+pub(super) fn tape_gap(a: Pose, b: Pose, r: f32) -> f32 {
+    const SAMPLES: usize = 256;
+    let one_way = |from: Pose, to: Pose| {
+        (0..SAMPLES)
+            .map(|i| to.tape_distance(from.tape_outline(i as f32 / SAMPLES as f32, r), r))
+            .fold(f32::INFINITY, f32::min)
+    };
+    one_way(a, b).min(one_way(b, a))
 }
 
 /// Sizes derived from the tape size.
@@ -474,5 +527,38 @@ impl Tile {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pose(x: f32, y: f32, dx: f32, dy: f32) -> Pose {
+        Pose {
+            a: Vec2::new(x, y),
+            d: Vec2::new(dx, dy).normalize(),
+        }
+    }
+
+    #[test]
+    fn tape_gaps_side_by_side_tip_to_tip_and_overlapping() {
+        let r = 8.0;
+        let up = pose(0.0, 0.0, 0.0, 1.0);
+        // Side by side: the bands' sides 10 px apart.
+        let beside = pose(2.0 * r + 10.0, 0.0, 0.0, 1.0);
+        assert!((tape_gap(up, beside, r) - 10.0).abs() < 0.05 * r);
+        // Tip to tip: the caps' round ends.
+        let facing = pose(0.0, -2.0 * r - 6.0, 0.0, -1.0);
+        assert!((tape_gap(up, facing, r) - 6.0).abs() < 0.01 * r);
+        // Back to back: the bands' flat ends.
+        let behind = pose(0.0, r + 20.0 + r, 0.0, -1.0);
+        assert!((tape_gap(up, behind, r) - 20.0).abs() < 0.05 * r);
+        assert_eq!(tape_gap(up, pose(r, 0.5 * r, 1.0, 1.0), r), 0.0);
+        assert_eq!(tape_gap(up, up, r), 0.0);
+        // A point inside is at 0; one beside the band at its distance.
+        assert_eq!(up.tape_distance(Vec2::new(0.0, 0.5 * r), r), 0.0);
+        assert!((up.tape_distance(Vec2::new(r + 3.0, 0.5 * r), r) - 3.0).abs() < 1e-4);
+        assert!((up.tape_distance(Vec2::new(0.0, -r - 2.0), r) - 2.0).abs() < 1e-4);
     }
 }
