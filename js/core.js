@@ -103,12 +103,17 @@ function frameBufferChecks(cls) {
   const { track } = proto;
   proto.track = function (rgba) {
     const len = this.frameBufferLength;
-    if (!((rgba instanceof Uint8Array || rgba instanceof Uint8ClampedArray) && rgba.length === len)) return track.call(this, rgba);
+    // ArrayBuffer.isView first: it never throws (a revoked Proxy makes
+    // instanceof throw); anything else goes to the binding's typed error.
+    if (!(ArrayBuffer.isView(rgba) && (rgba instanceof Uint8Array || rgba instanceof Uint8ClampedArray) && rgba.length === len)) return track.call(this, rgba);
     copyRows(this.frameBuffer(), rgba, this.regionX, this.regionY, this.regionWidth, this.regionHeight, this.width);
     trackBuffer.call(this);
     return this.estimate;
   };
   proto.nextRegion = function (out = {}) {
+    if (out === null || typeof out !== 'object') {
+      throw new Error(`${cls.name}.nextRegion: out must be an object to write {x, y, width, height} into, not ${out === null ? 'null' : typeof out}`);
+    }
     out.x = this.regionX;
     out.y = this.regionY;
     out.width = this.regionWidth;

@@ -17,8 +17,31 @@ export function requireInit(what) {
 
 const FREED = /null pointer passed to rust/;
 
-/** Set on an object while one of its own calls runs. */
+/** Set on an object while one of its own calls runs, or a call it is passed to. */
 const BUSY = Symbol('in a call of its own');
+
+/**
+ * The package's objects among `args`, each marked busy, with what it was
+ * before; null when there are none. An argument that throws when looked at
+ * (a Proxy) is none of them.
+ */
+function heldArgs(args) {
+  let held = null;
+  for (const a of args) {
+    if (a === null || typeof a !== 'object') continue;
+    let ours = false;
+    try {
+      ours = typeof a.__wbg_ptr === 'number' && a.__wbg_ptr !== 0;
+    } catch {
+      // not one of the package's objects
+    }
+    if (ours) {
+      (held ??= []).push([a, a[BUSY]]);
+      a[BUSY] = true;
+    }
+  }
+  return held;
+}
 
 /**
  * Wraps every method and accessor of a glue class so that a call on a freed
@@ -36,7 +59,12 @@ export function guard(cls, name) {
       if (this.__wbg_ptr === 0) throw freed(key);
       const busy = this[BUSY];
       this[BUSY] = true;
+      let held = null;
       try {
+        // An object passed to the call (Gestures.update's Pointer) is in it
+        // too: an argument's valueOf may run before wasm is entered, with
+        // the object's address already taken.
+        held = heldArgs(args);
         return fn.apply(this, args);
       } catch (e) {
         if (e instanceof Error && FREED.test(e.message)) {
@@ -44,6 +72,8 @@ export function guard(cls, name) {
         }
         throw e;
       } finally {
+        // In reverse, `this` last: it may be among its own arguments.
+        if (held) for (let i = held.length - 1; i >= 0; i--) held[i][0][BUSY] = held[i][1];
         this[BUSY] = busy;
       }
     };
@@ -59,7 +89,7 @@ export function guard(cls, name) {
   const free = proto.free;
   proto.free = function () {
     if (this[BUSY]) {
-      throw new Error(`${name}.free: called while a call of this ${name} runs (from a getter or a Proxy it is reading?); free it once that call has returned`);
+      throw new Error(`${name}.free: called while a call of (or with) this ${name} runs (from a getter, a valueOf or a Proxy it is reading?); free it once that call has returned`);
     }
     if (this.__wbg_ptr !== 0) free.call(this);
   };

@@ -149,7 +149,7 @@ test('a getter that re-enters the object it configures is refused, and the objec
       return 3;
     },
   };
-  assert.throws(() => p.setOptions(freeing), /^Error: gain could not be read: reading it threw "Pointer.free: called while a call of this Pointer runs/);
+  assert.throws(() => p.setOptions(freeing), /^Error: gain could not be read: reading it threw "Pointer.free: called while a call of \(or with\) this Pointer runs/);
   assert.equal(p.options.gain, 2, 'the pointer was not freed while it was being configured');
   p.free();
 });

@@ -1,14 +1,87 @@
 //! RGBA frame arguments: a `Uint8Array` or `Uint8ClampedArray` checked to
 //! hold one frame, and [`Rgba`], which still reads one after wasm memory
 //! grows.
+//!
+//! A frame argument is read through the typed arrays' own getters
+//! (`%TypedArray%.prototype`'s `buffer`, `byteOffset`, `byteLength` and
+//! `@@toStringTag`), taken once, never through the argument's properties: a
+//! Proxy of a `Uint8Array` passes `instanceof` and then throws from every
+//! property read, and an array can be given properties of its own that lie
+//! or throw. An exception thrown there passed through wasm, which leaves the
+//! Rust frames it crossed unfinished (after some two hundred, the module
+//! trapped: "table index is out of bounds"); a lie could point a frame's
+//! view anywhere in a module's memory (issue 28, found by
+//! scripts/fuzz-wasm.mjs). The getters read the array's internal slots, so
+//! neither can happen: anything but a genuine typed array is refused.
 
 use crate::convert::{JsResult, describe};
-use js_sys::{Uint8Array, Uint8ClampedArray};
+use js_sys::{Function, Reflect, Symbol, Uint8Array};
 use wasm_bindgen::prelude::*;
 
+/// The getters of `%TypedArray%.prototype` that a frame argument is read
+/// through.
+struct Intrinsics {
+    /// `@@toStringTag`: the array's type name, `undefined` for anything
+    /// that is not a typed array (a Proxy included); never throws.
+    tag: Function,
+    buffer: Function,
+    byte_offset: Function,
+    byte_length: Function,
+}
+
+thread_local! {
+    /// Taken once, from the module's own first typed array.
+    static INTRINSICS: Option<Intrinsics> = Intrinsics::new();
+}
+
+impl Intrinsics {
+    fn new() -> Option<Intrinsics> {
+        let own: JsValue = Uint8Array::new_with_length(0).into();
+        let proto: JsValue = Reflect::get_prototype_of(&own).ok()?.into();
+        let typed = Reflect::get_prototype_of(&proto).ok()?;
+        let getter = |key: JsValue| -> Option<Function> {
+            let d = Reflect::get_own_property_descriptor(&typed, &key).ok()?;
+            Reflect::get(&d, &JsValue::from_str("get"))
+                .ok()?
+                .dyn_into::<Function>()
+                .ok()
+        };
+        Some(Intrinsics {
+            tag: getter(Symbol::to_string_tag().into())?,
+            buffer: getter("buffer".into())?,
+            byte_offset: getter("byteOffset".into())?,
+            byte_length: getter("byteLength".into())?,
+        })
+    }
+
+    /// The bytes of `v` as a `Uint8Array` of the module's own making, when
+    /// `v` is a `Uint8Array` or a `Uint8ClampedArray`.
+    fn bytes(&self, v: &JsValue) -> Option<Uint8Array> {
+        let tag = self.tag.call0(v).ok()?.as_string()?;
+        if tag != "Uint8Array" && tag != "Uint8ClampedArray" {
+            return None;
+        }
+        let read = |f: &Function| f.call0(v).ok();
+        let length = read(&self.byte_length)?.as_f64()?;
+        if length == 0.0 {
+            // Detached, or of no pixels: a view of a detached buffer cannot
+            // be made.
+            return Some(Uint8Array::new_with_length(0));
+        }
+        let offset = read(&self.byte_offset)?.as_f64()?;
+        let buffer = read(&self.buffer)?;
+        Some(Uint8Array::new_with_byte_offset_and_length(
+            &buffer,
+            offset as u32,
+            length as u32,
+        ))
+    }
+}
+
 /// An RGBA buffer argument: a `Uint8Array` or `Uint8ClampedArray` of exactly
-/// `expected` bytes. Returns the bytes as a `Uint8Array` (a view over the same
-/// memory for a `Uint8ClampedArray`, which costs one small JS object).
+/// `expected` bytes. Returns the bytes as a `Uint8Array` of the module's own
+/// making over the same memory (one small JS object), read through the
+/// typed arrays' own getters (see the module docs).
 ///
 /// # Errors
 ///
@@ -20,11 +93,8 @@ pub fn rgba_array(
     width: u32,
     height: u32,
 ) -> JsResult<Uint8Array> {
-    let array = if let Some(a) = v.dyn_ref::<Uint8Array>() {
-        a.clone()
-    } else if let Some(a) = v.dyn_ref::<Uint8ClampedArray>() {
-        Uint8Array::new_with_byte_offset_and_length(&a.buffer(), a.byte_offset(), a.length())
-    } else {
+    let array = INTRINSICS.with(|i| i.as_ref().and_then(|i| i.bytes(v)));
+    let Some(array) = array else {
         return Err(JsError::new(&format!(
             "{name} must be a Uint8Array or Uint8ClampedArray of RGBA pixels (such as \
              ImageData.data), not {}",
