@@ -465,7 +465,9 @@ export class Fuzz {
     } catch (e) {
       if (this.panicked) this.fail('panic', what, e);
       else if (e instanceof WebAssembly.RuntimeError) this.fail('trap', what, e);
-      else if (e instanceof Error && /recursive use of an object|attempted to take ownership|null pointer passed to rust/.test(e.message)) this.fail('poisoned', what, e);
+      // wasm-bindgen's own errors, raw (a typed error may quote one: a
+      // getter that re-entered the object being configured).
+      else if (e instanceof Error && /^(recursive use of an object|attempted to take ownership|null pointer passed to rust)/.test(e.message)) this.fail('poisoned', what, e);
       // A call made from inside another (a getter that wasm called) is
       // caught here, inside that getter: it does not pass through wasm.
       else if (this.depth === 1 && throughWasm(e)) this.fail('through wasm', what, e);
