@@ -413,7 +413,11 @@ export class HandTracker {
   readonly thumbX: number;
   readonly thumbY: number;
   readonly thumbLost: boolean;
-  /** The markers' sizes (their windows' widths), px: what pinch thresholds are fractions of. */
+  /**
+   * The markers' sizes along the line between their centres, px (taken
+   * while both are seen, still and apart; the last taken otherwise): what
+   * pinch thresholds are multiples of, the same at every angle.
+   */
   readonly indexSize: number;
   readonly thumbSize: number;
   free(): void;
@@ -425,14 +429,16 @@ export type ClickSource = 'dwell' | 'pinch' | 'both';
 /**
  * Options of `new Gestures` and `setOptions` (the core's `GestureConfig`).
  * Ratios are the markers' distance over their size (the mean of their
- * windows' widths). Every key is optional; the defaults are in brackets.
+ * sizes along the line between them, `HandTracker.indexSize` and
+ * `thumbSize`: about 1 where the tapes touch). Every key is optional; the
+ * defaults are in brackets.
  */
 export interface GestureOptions {
   /** What clicks ['pinch']; 'dwell': the pinch presses nothing. */
   clicks?: ClickSource;
-  /** A pinch starts below this ratio [1.2] (> 0, ≤ 10). */
+  /** A pinch starts below this ratio [1.1] (> 0, ≤ 10). */
   pinchEnter?: number;
-  /** A pinch ends above this ratio [1.3] (pinchEnter to 10). */
+  /** A pinch ends above this ratio [1.2] (pinchEnter to 10). */
   pinchLeave?: number;
   /** Frames beyond a threshold before the pinch changes [1] (1 to 30). */
   minFrames?: number;

@@ -34,22 +34,36 @@ impl ClickSource {
 /// [`Gestures`](crate::pointer::Gestures) for the rules they enter).
 ///
 /// Distances are *ratios*: the distance between the index and thumb markers'
-/// centres over the markers' size (the mean of the two windows' widths, camera
-/// px), so that the same settings hold at every resolution and every
-/// distance from the camera.
+/// centres over the markers' size along the line between them (the mean of
+/// the two tapes' sizes along it, camera px, [`HandTips`]), so that the same
+/// settings hold at every resolution, every distance from the camera and
+/// every angle: tapes that touch read about 1. (Until issue 28 the size was
+/// the mean of the two windows' widths, which grow when a tape is seen
+/// across a diagonal, so that the same touch read differently at
+/// different angles.)
+///
+/// [`HandTips`]: super::HandTips
 ///
 /// Defaults (tuned on the gesture evaluation's tune side, `finger-mouse
 /// eval-gestures --split tune`; docs/results.md, "Gestures"):
-/// `pinch_enter = 1.2`, `pinch_leave = 1.3`, `min_frames = 1`,
+/// `pinch_enter = 1.1`, `pinch_leave = 1.2`, `min_frames = 1`,
 /// `freeze_ratio = 2.4`, `freeze_speed = 4` sizes/s, `freeze_max_ms = 400`,
 /// `drag_start = 0.3`, `scroll_hold_ms = 330`, `scroll_gain = 1`,
-/// `lost_frames = 30`, clicks by pinch. On the tune side (seeds 1–5, 270
-/// pinches), fingers pressed together hold a ratio of about 0.95:
-/// `pinch_enter`/`pinch_leave` 1.3/1.4 released 1.48 frames after the
-/// tapes parted (at most 3), 1.2/1.3 1.33 (at most 2), 1.1/1.2 1.13 (at
-/// most 2) with less margin above a pinch's ratio; `drag_start` 0.2 turned
-/// 6 of 75 tight-pinch clicks into drags (a marker sliding behind the
-/// other moves both centres), 0.25 to 0.5 none, with all 90 drags done.
+/// `lost_frames = 30`, clicks by pinch. On the tune side (seeds 1–5, 420
+/// pinches, 300 near misses; `crates/tools/examples/gesture_sweep.rs`),
+/// with the sizes along the line between the tips (issue 28): touching
+/// tapes read 0.82 to 0.92 and the closest near miss, the tapes half a
+/// tape width apart, 1.41 (at every angle from the finger's axis, 1.41 to
+/// 1.52; by the windows' widths 1.34 to 1.57). `pinch_enter`/`pinch_leave`
+/// 1.2/1.3 (the defaults before) released 1.41 frames after the tapes
+/// parted (at most 2), 1.1/1.2 1.24 (at most 2), 1.1/1.15 1.11 but split a
+/// tight pinch in two (2 false presses against 1); `pinch_enter` from 1.0
+/// to 1.2 under 1.2 changes only how early the press comes (−0.83 to
+/// −1.28 frames), and 1.1 keeps the most margin both ways. (With the
+/// windows' widths, 1.3/1.4 released in 1.48 frames, 1.2/1.3 in 1.33.)
+/// `drag_start` 0.2 turned 6 of 75 tight-pinch clicks into drags (a marker
+/// sliding behind the other moves both centres), 0.25 to 0.5 none, with
+/// all 90 drags done.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GestureConfig {
     /// A pinch starts when the ratio is below this (`pinchEnter`, > 0, ≤ 10).
@@ -92,8 +106,8 @@ pub struct GestureConfig {
 impl Default for GestureConfig {
     fn default() -> Self {
         GestureConfig {
-            pinch_enter: 1.2,
-            pinch_leave: 1.3,
+            pinch_enter: 1.1,
+            pinch_leave: 1.2,
             min_frames: 1,
             freeze_ratio: 2.4,
             freeze_speed: 4.0,
@@ -208,7 +222,7 @@ mod tests {
         let cases: [(&str, Edit); 11] = [
             ("pinchEnter", |c| c.pinch_enter = 0.0),
             ("pinchLeave", |c| c.pinch_leave = 1.0),
-            ("freezeRatio", |c| c.freeze_ratio = 1.25),
+            ("freezeRatio", |c| c.freeze_ratio = 1.15),
             ("freezeSpeed", |c| c.freeze_speed = f32::NAN),
             ("dragStart", |c| c.drag_start = -1.0),
             ("minFrames", |c| c.min_frames = 0),

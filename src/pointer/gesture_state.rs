@@ -12,16 +12,19 @@ pub struct HandTips {
     pub index: Option<(f32, f32)>,
     /// The thumb marker's centre; `None` while it is lost or never found.
     pub thumb: Option<(f32, f32)>,
-    /// The index marker's size (its window's width), camera px.
+    /// The index marker's size along the line between the two markers'
+    /// centres, camera px (the two-marker tracker's
+    /// [`HandEstimate::index_size`](crate::HandEstimate::index_size)).
     pub index_size: f32,
-    /// The thumb marker's size (its window's width), camera px.
+    /// The thumb marker's size along that line, camera px.
     pub thumb_size: f32,
 }
 
 impl HandTips {
-    /// The distance between the markers' centres over their size (the mean
-    /// of the sizes that are finite and positive, at least 1 px); `None`
-    /// without both centres (or with a non-finite one).
+    /// The distance between the markers' centres over their size along the
+    /// line between them (the mean of the sizes that are finite and
+    /// positive, at least 1 px): about 1 where the tapes touch, at any
+    /// angle; `None` without both centres (or with a non-finite one).
     pub fn ratio(&self) -> Option<f32> {
         let (i, t) = (self.index?, self.thumb?);
         let d = glam::Vec2::new(i.0 - t.0, i.1 - t.1).length();

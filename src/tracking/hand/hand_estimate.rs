@@ -14,11 +14,19 @@ pub struct HandEstimate {
     /// [`Estimate::lost`] while it is hidden or out of view: its `x, y`
     /// then hold its last good position.
     pub thumb: Option<Estimate>,
-    /// The index marker's window width, camera px: the size a pinch
-    /// threshold is a fraction of.
+    /// The index marker's size along the line between the two markers'
+    /// centres, camera px ([`Tracker::reach_along`] both ways, taken while
+    /// both are seen with their tapes apart; the last taken while one is
+    /// not, or they touch; its window's width before the first): the size
+    /// a pinch threshold is a multiple of. (The
+    /// window's width until issue 28, which grows when a tape is seen
+    /// across a diagonal, so that the same touch read differently at
+    /// different angles.)
+    ///
+    /// [`Tracker::reach_along`]: crate::Tracker::reach_along
     pub index_size: f32,
-    /// The thumb marker's window width, camera px (0 while the thumb has
-    /// never been found).
+    /// The thumb marker's size along the same line, camera px (0 while the
+    /// thumb has never been found).
     pub thumb_size: f32,
 }
 

@@ -9,6 +9,24 @@ use crate::tracking::tracker::KeepOut;
 use crate::tracking::{Estimate, MarkerFinder, Tracker};
 use glam::Vec2;
 
+/// The markers' sizes along the line between them are taken only while
+/// their tapes' edges along it are at least this many sizes apart: closer,
+/// one may cover part of the other, and what shows of a covered tape is no
+/// measure of it (on the tune side's `occlusion/jpeg`, measured at every
+/// distance, a covered index measured 4 px of its 32 and a tight pinch read
+/// as open: 18 false presses in 90 pinches). The sizes last taken hold
+/// meanwhile, along nearly the same line as the tips close in. A choice,
+/// not tuned.
+const MEASURE_APART: f32 = 0.25;
+
+/// The markers' sizes are taken only while both tips move less than this
+/// many sizes a frame: motion blur stretches a tape along its motion and
+/// thins its colour (on the tune side's `drag/blur`, measured on the move,
+/// a drag read its tapes a quarter small and the pinch as opening, which
+/// held the cursor still: 10 of 90 drags came short; a thumb closing fast
+/// read 30 % long). A choice, not tuned.
+const MEASURE_STILL: f32 = 0.1;
+
 /// Two fingertip trackers over one sequence of frames: the index (the
 /// pointer) and the thumb.
 ///
@@ -59,6 +77,10 @@ pub struct HandTracker {
     finder: MarkerFinder,
     /// Frames tracked since the thumb was last looked for.
     since_search: u32,
+    /// The markers' sizes along the line between them when last measured
+    /// ([`HandEstimate::index_size`], [`HandEstimate::thumb_size`]); their
+    /// windows' widths before.
+    sizes: (f32, f32),
 }
 
 impl HandTracker {
@@ -84,6 +106,7 @@ impl HandTracker {
         let finder = MarkerFinder::new(first.width(), first.height(), config.thumb_color)?;
         let mut hand = HandTracker {
             config,
+            sizes: (index.window_size().0 as f32, 0.0),
             index,
             thumb,
             finder,
@@ -92,6 +115,7 @@ impl HandTracker {
         if hand.thumb.is_none() {
             hand.find_thumb(first);
         }
+        hand.measure_sizes(first);
         Ok(hand)
     }
 
@@ -125,6 +149,7 @@ impl HandTracker {
     /// [`Error::FrameSizeChanged`] when `frame` is not of the first frame's
     /// size; the tracker is then unchanged.
     pub fn track(&mut self, frame: &Frame) -> Result<HandEstimate, Error> {
+        let region = self.next_region();
         let thumb_out = self.thumb.as_ref().and_then(|t| self.keep_out(t));
         let index = self.index.track_keeping_out(frame, thumb_out)?;
         match self.thumb.as_mut() {
@@ -140,7 +165,42 @@ impl HandTracker {
                 }
             }
         }
+        self.measure_sizes(&frame.with_bounds(region));
         Ok(self.estimate(index))
+    }
+
+    /// Measures both markers' sizes along the line between them
+    /// ([`Tracker::reach_along`]) while both are seen, still
+    /// ([`MEASURE_STILL`]) and their tapes' edges along it at least
+    /// [`MEASURE_APART`] sizes apart; otherwise (or when a size cannot be
+    /// measured) the last sizes hold, and a thumb found anew starts from
+    /// its window's width.
+    fn measure_sizes(&mut self, frame: &Frame) {
+        let Some(thumb) = &self.thumb else {
+            return;
+        };
+        if self.sizes.1 == 0.0 {
+            self.sizes.1 = thumb.window_size().0 as f32;
+        }
+        let (i, t) = (self.index.last(), thumb.last());
+        let still = |e: &crate::tracking::Estimate, size: f32| {
+            Vec2::new(e.vx, e.vy).length() < MEASURE_STILL * size
+        };
+        if i.lost || t.lost || !still(i, self.sizes.0) || !still(t, self.sizes.1) {
+            return;
+        }
+        let line = t.position() - i.position();
+        let (Some((to_thumb, away)), Some((thumb_away, to_index))) = (
+            self.index.reach_along(frame, line),
+            thumb.reach_along(frame, line),
+        ) else {
+            return;
+        };
+        let sizes = (to_thumb + away, thumb_away + to_index);
+        let gap = line.length() - to_thumb - to_index;
+        if gap >= MEASURE_APART * 0.5 * (sizes.0 + sizes.1) {
+            self.sizes = sizes;
+        }
     }
 
     /// The pixels the next [`track`](Self::track) will read: the box around
@@ -161,11 +221,8 @@ impl HandTracker {
         HandEstimate {
             index,
             thumb: self.thumb.as_ref().map(|t| *t.last()),
-            index_size: self.index.window_size().0 as f32,
-            thumb_size: self
-                .thumb
-                .as_ref()
-                .map_or(0.0, |t| t.window_size().0 as f32),
+            index_size: self.sizes.0,
+            thumb_size: self.sizes.1,
         }
     }
 

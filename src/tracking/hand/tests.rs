@@ -205,9 +205,11 @@ fn a_frame_of_another_size_is_an_error_and_changes_nothing() {
 
 #[test]
 fn a_pinch_shows_in_the_estimate_even_when_one_tape_covers_the_other() {
-    // On every pressed frame the tips are within 1.5 windows of each other,
-    // or one is hidden behind the other; on no frame where the tapes are
-    // more than two tape widths apart.
+    // On every pressed frame the tips are within 1.5 times the markers'
+    // mean size along the line between them of each other (a tape partly
+    // covered by the other measures only what shows of it), or one is
+    // hidden behind the other; on no frame where the tapes are more than
+    // two tape widths apart.
     for (name, seed) in [
         ("occlusion/clean", 1),
         ("occlusion/clean", 2),
@@ -223,7 +225,8 @@ fn a_pinch_shows_in_the_estimate_even_when_one_tape_covers_the_other() {
         for i in 1..s.len() {
             s.render_mut(i, &mut px).unwrap();
             let e = hand.track(&Frame::new(&px, w, h).unwrap()).unwrap();
-            let close = e.tip_distance().is_some_and(|d| d <= 1.5 * e.index_size);
+            let size = 0.5 * (e.index_size + e.thumb_size);
+            let close = e.tip_distance().is_some_and(|d| d <= 1.5 * size);
             let pinch = close || e.one_covers_the_other();
             if s.pressed(i) {
                 pressed += 1;
@@ -237,4 +240,91 @@ fn a_pinch_shows_in_the_estimate_even_when_one_tape_covers_the_other() {
         assert_eq!(shown, pressed, "{name}/{seed}");
         assert_eq!(open_shown, 0, "{name}/{seed}");
     }
+}
+
+/// A `w × h` frame of skin with two taped tips: `tapes` of (centre, the
+/// unit vector of its long side, colour), each a rectangle 24 × 12 px,
+/// anti-aliased (4 × 4 samples a pixel).
+fn two_tapes(w: u32, h: u32, tapes: [(glam::Vec2, glam::Vec2, [u8; 3]); 2]) -> Vec<u8> {
+    const SKIN: [f32; 3] = [205.0, 150.0, 125.0];
+    let mut px = Vec::with_capacity((w * h * 4) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let mut c = SKIN;
+            for (centre, along, rgb) in tapes {
+                let across = glam::Vec2::new(-along.y, along.x);
+                let mut inside = 0.0;
+                for k in 0..16 {
+                    let q = glam::Vec2::new(
+                        x as f32 - 0.375 + 0.25 * (k % 4) as f32,
+                        y as f32 - 0.375 + 0.25 * (k / 4) as f32,
+                    ) - centre;
+                    inside +=
+                        (q.dot(along).abs() <= 12.0 && q.dot(across).abs() <= 6.0) as u8 as f32;
+                }
+                for (ch, t) in c.iter_mut().zip(rgb) {
+                    *ch += (t as f32 - *ch) * inside / 16.0;
+                }
+            }
+            px.extend(c.map(|v| v.round() as u8));
+            px.push(255);
+        }
+    }
+    px
+}
+
+#[test]
+fn the_same_touch_reads_the_same_at_every_angle() {
+    // Two tapes 24 × 12 px side by side, the thumb's coming in along their
+    // short sides' normal until they touch (their centres 12 px apart),
+    // both turned by 0° to 90°. The windows are the tapes' bounding boxes
+    // and 2 px round them in the first frame (as the marker finder makes
+    // them), which grow on the diagonal: the distance over the windows'
+    // widths reads 0.39 to 0.73; over the tapes' sizes along the line
+    // between them it reads 1 at every angle (issue 28).
+    let (w, h) = (160u32, 120u32);
+    let mut by_window = Vec::new();
+    for degrees in [0.0f32, 30.0, 45.0, 60.0, 90.0] {
+        let along = glam::Vec2::from_angle(degrees.to_radians());
+        let normal = glam::Vec2::new(-along.y, along.x);
+        let centre = glam::Vec2::new(80.0, 50.0);
+        let frame = |gap: f32| {
+            two_tapes(
+                w,
+                h,
+                [
+                    (centre, along, [200, 25, 35]),
+                    (centre + normal * (12.0 + gap), along, [30, 72, 190]),
+                ],
+            )
+        };
+        let bw = (24.0 * along.x.abs() + 12.0 * along.y.abs()).ceil() as u32 + 4;
+        let bh = (24.0 * along.y.abs() + 12.0 * along.x.abs()).ceil() as u32 + 4;
+        let bounding = |c: glam::Vec2| Rect::centered(c.x, c.y, bw, bh);
+        let first = frame(30.0);
+        let f = Frame::new(&first, w, h).unwrap();
+        let thumb_box = bounding(centre + normal * 42.0);
+        let mut hand =
+            HandTracker::new(&f, bounding(centre), Some(thumb_box), HandConfig::default()).unwrap();
+        // In over 10 frames, then held for 5.
+        let mut e = hand.last();
+        for k in 1..=15 {
+            let px = frame(30.0 * (1.0 - k as f32 / 10.0).max(0.0));
+            e = hand.track(&Frame::new(&px, w, h).unwrap()).unwrap();
+        }
+        let d = e.tip_distance().expect("both seen");
+        assert!((d - 12.0).abs() < 0.5, "{degrees}°: {d}");
+        let ratio = d / (0.5 * (e.index_size + e.thumb_size));
+        assert!((ratio - 1.0).abs() < 0.05, "{degrees}°: {ratio} ({e:?})");
+        let windows =
+            [hand.index_tracker(), hand.thumb_tracker().unwrap()].map(|t| t.window_size().0 as f32);
+        by_window.push(d / (0.5 * (windows[0] + windows[1])));
+    }
+    let (lo, hi) = by_window
+        .iter()
+        .fold((f32::INFINITY, 0.0f32), |(l, u), &r| (l.min(r), u.max(r)));
+    assert!(
+        hi > 1.4 * lo,
+        "the windows' widths do change with the angle: {by_window:?}"
+    );
 }

@@ -11,7 +11,7 @@
 //! its simplest form, a centroid of marker likelihood on the final window
 //! rather than mean shift per particle.
 
-use super::tape_share::{MOVING_SHARE_SLACK, SHARE_SLACK, TapeShare};
+use super::tape_share::{EDGE_WEIGHT, MOVING_SHARE_SLACK, SHARE_SLACK, TapeShare};
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference, colour_of_word};
 use crate::tracking::tracker::color_model::marker_ratio;
@@ -110,6 +110,13 @@ const STREAK_LONGER: f32 = 1.5;
 
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
+
+/// How far the marker reaches along a line ([`LocalCentroid::reaches`]) is
+/// read on a strip across the line this many window sides wide (at least
+/// two pixels): three rays, at its middle and edges, whose weights are
+/// averaged, so that a pixel of noise or the tape's specular stripe does
+/// not end the marker. A choice, not tuned.
+const STRIP: f32 = 1.0 / 8.0;
 
 /// The weights of a frame's pixels are looked up once per refinement, for
 /// the first window and this many pixels round it (plus one per 16 of the
@@ -381,6 +388,76 @@ impl LocalCentroid {
         let last = profile.iter().rposition(|&w| w >= level)?;
         let middle = 0.5 * (first + last + 1) as f32 * bin - reach;
         Some((c + middle * u, (last + 1 - first) as f32 * bin))
+    }
+
+    /// How far the marker's colour reaches from `c` along the unit vector
+    /// `u` and against it, px (their sum is the marker's size along that
+    /// line). Each way, a strip across the line ([`STRIP`]) is stepped
+    /// along half a pixel at a time, its three rays' weights (at rest, as
+    /// the first frame's marker was weighed, a mixture by the tape's share
+    /// in it, bilinear between pixels) averaged; the marker ends where that
+    /// falls below [`EDGE_WEIGHT`], a pixel half tape, and stays below for
+    /// a strip's width, the crossing interpolated between the two samples:
+    /// the tape's edge, to a fraction of a pixel, at every angle. `None`
+    /// when the strip at `c` weighs less than half (no marker there), or a
+    /// way reaches the readable bounds or a window's side from `c` before
+    /// the marker ends.
+    pub(super) fn reaches(&self, frame: &Frame, c: Vec2, u: Vec2) -> Option<(f32, f32)> {
+        let side = self.half.x + self.half.y;
+        let across = Vec2::new(-u.y, u.x) * (0.5 * STRIP * side).max(1.0);
+        let strip = |p: Vec2| -> Option<f32> {
+            let w = [p - across, p, p + across].map(|q| self.weight_at(frame, q));
+            Some((w[0]? + w[1]? + w[2]?) / 3.0)
+        };
+        // No marker at `c`: its strip weighs less than half of 255.
+        if strip(c)? < 127.5 {
+            return None;
+        }
+        let step = 0.5;
+        let hold = ((STRIP * side).max(2.0) / step) as u32;
+        let reach = |dir: Vec2| -> Option<f32> {
+            let (mut t, mut last) = (0.0f32, strip(c)?);
+            let mut edge = None;
+            let mut below = 0;
+            while t < side {
+                t += step;
+                let m = strip(c + dir * t)?;
+                if m >= EDGE_WEIGHT {
+                    (edge, below) = (None, 0);
+                } else {
+                    if edge.is_none() {
+                        // Between t − step (at `last`) and t.
+                        edge = Some(t - step * (EDGE_WEIGHT - m) / (last - m));
+                    }
+                    below += 1;
+                    if below >= hold {
+                        return edge;
+                    }
+                }
+                last = m;
+            }
+            None
+        };
+        Some((reach(u)?, reach(-u)?))
+    }
+
+    /// The weight (at rest) at the point `p`, bilinear between the four
+    /// pixels round it; `None` when one of them lies outside the readable
+    /// bounds.
+    fn weight_at(&self, frame: &Frame, p: Vec2) -> Option<f32> {
+        let (x, y) = (p.x.floor(), p.y.floor());
+        let (fx, fy) = (p.x - x, p.y - y);
+        let (x, y) = (x as i32, y as i32);
+        if !(frame.readable(x, y) && frame.readable(x + 1, y + 1)) {
+            return None;
+        }
+        let w = |dx: i32, dy: i32| {
+            let [r, g, b, _] = frame.pixel((x + dx) as u32, (y + dy) as u32);
+            self.weight(r, g, b) as f32
+        };
+        let top = w(0, 0) + (w(1, 0) - w(0, 0)) * fx;
+        let bottom = w(0, 1) + (w(1, 1) - w(0, 1)) * fx;
+        Some(top + (bottom - top) * fy)
     }
 
     /// The weighted centroid of the pixels whose centres lie in the window

@@ -290,6 +290,45 @@ impl Tracker {
         self.color.reference().histogram()
     }
 
+    /// How far the marker's colour reaches from the last estimate along
+    /// `direction` (any length but 0) and against it, px: their sum is the
+    /// marker's size along that line (the tape's width across it, its
+    /// length along it, its chord at any angle). Read from `frame`, the
+    /// frame last tracked, within the pixels that track read
+    /// ([`Self::next_region`] as it was before), to where the marker's
+    /// weight falls below an even mixture of tape and surroundings, a
+    /// fraction of a pixel at any angle. The pinch gestures divide the
+    /// tips' distance by the markers' sizes along the line between them
+    /// (issue 28), which stay the same at every angle, where the window's
+    /// width does not. `None` when the marker's colour is not at the
+    /// estimate, the line leaves those pixels (or a window's side) before
+    /// the marker ends, or `direction` is 0 or not finite.
+    ///
+    /// ```
+    /// use finger_mouse::{Frame, Rect, Tracker, TrackerConfig};
+    /// use glam::Vec2;
+    /// // A red 12 × 6 bar on grey, centred at (20.5, 15.5).
+    /// let (w, h) = (40u32, 32u32);
+    /// let px: Vec<u8> = (0..w * h)
+    ///     .flat_map(|i| {
+    ///         let (x, y) = (i % w, i / w);
+    ///         let bar = (15..27).contains(&x) && (13..19).contains(&y);
+    ///         if bar { [200, 25, 35, 255] } else { [120, 120, 120, 255] }
+    ///     })
+    ///     .collect();
+    /// let frame = Frame::new(&px, w, h).unwrap();
+    /// let t = Tracker::new(&frame, Rect::new(13, 9, 16, 14), TrackerConfig::default()).unwrap();
+    /// let (right, left) = t.reach_along(&frame, Vec2::X).unwrap();
+    /// let (down, up) = t.reach_along(&frame, Vec2::Y).unwrap();
+    /// assert!((right + left - 12.0).abs() < 0.5 && (down + up - 6.0).abs() < 0.5);
+    /// assert!((right - left).abs() < 0.5, "the estimate is the bar's centre");
+    /// ```
+    pub fn reach_along(&self, frame: &Frame, direction: Vec2) -> Option<(f32, f32)> {
+        let u = direction.try_normalize()?;
+        let frame = frame.with_bounds(self.bounds);
+        self.centroid.reaches(&frame, self.last.position(), u)
+    }
+
     /// ρ between the reference and the window centred at `(x, y)` of `frame`;
     /// 0 when less than half of the window is inside the frame.
     pub fn rho_at(&mut self, frame: &Frame, x: f32, y: f32) -> f32 {

@@ -38,6 +38,11 @@ const OFF_SEGMENT: f32 = 15.0;
 /// segment, must not weigh (0.15 and 0.45 were worse on the tune side).
 const NOISE_SHARE: f32 = 0.3;
 
+/// The weight (0–255) of an even mixture of the tape with its surroundings,
+/// a pixel that the tape's edge halves: where a marker ends
+/// ([`LocalCentroid::reaches`](super::local_centroid::LocalCentroid::reaches)).
+pub(super) const EDGE_WEIGHT: f32 = 255.0 * (0.5 - NOISE_SHARE) / (1.0 - NOISE_SHARE);
+
 /// A colour of the marker in the first frame weighs at least this (0–255)
 /// by its bin; the tape's mean colour is theirs.
 const MARKER_WEIGHT: u8 = 200;
