@@ -61,7 +61,7 @@ export class Fuzz {
     /** Live objects by class name, and freed ones (all classes). */
     this.live = new Map();
     this.freed = [];
-    this.counts = { calls: 0, returned: 0, typed: new Map(), panics: 0, traps: 0, poisoned: 0, throughWasm: 0, other: new Map() };
+    this.counts = { calls: 0, returned: 0, typed: new Map(), panics: 0, traps: 0, poisoned: 0, throughWasm: 0, harness: 0, other: new Map() };
     this.failures = [];
     this.called = new Map();
     this.panicked = false;
@@ -137,7 +137,7 @@ export class Fuzz {
       // A call on some object from inside a read: a getter that frees, or
       // uses, what is being configured.
       const o = this.anyObject();
-      if (o && this.chance(0.5)) o.free?.();
+      if (o && this.chance(0.5)) this.release(o);
       else this.callOn(o, true);
       return 1;
     };
@@ -437,7 +437,13 @@ export class Fuzz {
       case 'render':
         return [this.chance(0.9) ? this.int(-2, (len | 0) + 2) : this.wrong()];
       case 'renderInto': {
-        const view = this.chance(0.3) ? this.pick(this.live.get('Tracker').concat(this.live.get('HandTracker')))?.frameBuffer?.() : undefined;
+        const owner = this.chance(0.3) ? this.pick(this.live.get('Tracker').concat(this.live.get('HandTracker'))) : undefined;
+        let view;
+        try {
+          view = owner?.frameBuffer();
+        } catch {
+          // freed from inside an earlier call: no view
+        }
         return [this.chance(0.9) ? this.int(-1, (len | 0) + 1) : this.wrong(), view ?? this.frame(w, h), this.chance(0.8) ? undefined : this.chance(0.5) ? this.chance(0.5) : this.wrong()];
       }
       case 'nextRegion':
@@ -485,7 +491,7 @@ export class Fuzz {
   }
 
   fail(how, what, e) {
-    this.counts[{ panic: 'panics', trap: 'traps', poisoned: 'poisoned', 'through wasm': 'throughWasm' }[how]]++;
+    this.counts[{ panic: 'panics', trap: 'traps', poisoned: 'poisoned', 'through wasm': 'throughWasm', harness: 'harness' }[how]]++;
     if (this.failures.length < 10) this.failures.push({ how, call: this.counts.calls, what, error: String(e?.stack ?? e) });
   }
 
@@ -566,7 +572,15 @@ export class Fuzz {
   /** Runs `calls` calls; returns the summary. */
   run(calls) {
     const start = performance.now();
-    while (this.counts.calls < calls) this.step();
+    while (this.counts.calls < calls) {
+      try {
+        this.step();
+      } catch (e) {
+        // The fuzzer's own slip (a value it looked at threw outside a
+        // call it made): counted, so that a long run is not lost to it.
+        this.fail('harness', 'the fuzzer', e);
+      }
+    }
     const seconds = (performance.now() - start) / 1000;
     for (const list of this.live.values()) for (const o of list.splice(0)) this.attempt('free', () => o.free());
     return { ...this.counts, seconds, perSecond: this.counts.calls / seconds, failures: this.failures, called: this.called };
@@ -676,7 +690,7 @@ function parse(argv) {
 export function report(s, seed) {
   const lines = [
     `fuzz-wasm: seed ${seed}: ${s.calls.toLocaleString('en')} calls in ${s.seconds.toFixed(1)} s (${Math.round(s.perSecond).toLocaleString('en')} calls/s)`,
-    `  returned ${s.returned.toLocaleString('en')}; panics ${s.panics}, traps ${s.traps}, poisoned objects ${s.poisoned}, exceptions through wasm ${s.throughWasm}`,
+    `  returned ${s.returned.toLocaleString('en')}; panics ${s.panics}, traps ${s.traps}, poisoned objects ${s.poisoned}, exceptions through wasm ${s.throughWasm} (and the fuzzer's own slips ${s.harness})`,
     '  typed errors by kind:',
     ...[...s.typed].sort((a, b) => b[1] - a[1]).map(([k, n]) => `    ${n.toLocaleString('en').padStart(12)}  ${k}`),
     '  JavaScript TypeErrors and RangeErrors (argument coercion in the glue, before wasm):',

@@ -11,7 +11,7 @@ import { Fuzz, fuzz, report } from '../../scripts/fuzz-wasm.mjs';
 test('30,000 random calls across the wasm API: no panic, trap, poisoned object or exception through wasm', async () => {
   const s = await fuzz({ calls: 30_000, seed: 28 });
   const text = report(s, 28);
-  assert.equal(s.panics + s.traps + s.poisoned + s.throughWasm, 0, text);
+  assert.equal(s.panics + s.traps + s.poisoned + s.throughWasm + s.harness, 0, text);
   assert.ok(s.calls >= 30_000);
   assert.ok(s.returned > s.calls / 2, `most calls return: ${text}`);
   assert.ok(s.typed.size > 10, `errors of many kinds: ${text}`);
