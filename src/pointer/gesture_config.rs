@@ -51,10 +51,11 @@ impl ClickSource {
 /// `drag_start = 0.3`, `scroll_hold_ms = 330`, `scroll_gain = 1`,
 /// `lost_frames = 30`, clicks by pinch. On the tune side (seeds 1–5, 420
 /// pinches, 300 near misses; `crates/tools/examples/gesture_sweep.rs`),
-/// with the sizes along the line between the tips (issue 28): touching
-/// tapes read 0.82 to 0.92 and the closest near miss, the tapes half a
-/// tape width apart, 1.41 (at every angle from the finger's axis, 1.41 to
-/// 1.52; by the windows' widths 1.34 to 1.57). `pinch_enter`/`pinch_leave`
+/// with the sizes along the line between the tips (issue 28): a pinch's
+/// frames read at most 0.93 (clicks) to 0.97 (drags, scrolls) and the
+/// closest near miss, the tapes half a tape width apart, 1.41 (by the
+/// line's angle in the image, 1.41 to 1.59; by the windows' widths 1.34 to
+/// 1.57). `pinch_enter`/`pinch_leave`
 /// 1.2/1.3 (the defaults before) released 1.41 frames after the tapes
 /// parted (at most 2), 1.1/1.2 1.24 (at most 2), 1.1/1.15 1.11 but split a
 /// tight pinch in two (2 false presses against 1); `pinch_enter` from 1.0

@@ -19,7 +19,14 @@
 //! the folder after changing it). With `TRACE=LABEL:SEED` (a case's label, as
 //! `drag/clean 640×480`, and a seed), that case's frames are printed for
 //! the first setting: the script's pinch, the phase, press and release, the
-//! ratio, both tips and the cursor.
+//! ratio, both tips and the cursor. With `MARGINS=1`, the ratios the tips
+//! read are summed up per family: the least on a frame the script does not
+//! pinch (for `near`, the closest near miss) and the greatest on a frame it
+//! does (a touch), by the line's angle in the image (in bins of 15° from
+//! the horizontal), over the sizes along the line and, as before issue 28,
+//! over the windows' widths (the scene's boxes). `SPLIT=report` runs on
+//! the report side instead, for reporting a setting chosen on the tune
+//! side, never for choosing one.
 use finger_mouse::pointer::{GestureConfig, HandTips};
 use finger_mouse::scenes::{HandScene, Split};
 use finger_mouse_tools::gesture_eval::{MATCH_FRAMES, Tally, detected, run_tips, score, track};
@@ -92,14 +99,52 @@ fn main() {
     let configs: Vec<GestureConfig> = a[3..].iter().map(|s| config(s)).collect();
     let detail = std::env::var_os("DETAIL").is_some();
     let trace = std::env::var("TRACE").ok();
+    let margins = std::env::var_os("MARGINS").is_some();
+    let split = match std::env::var("SPLIT").as_deref() {
+        Ok("report") => Split::Report,
+        _ => Split::Tune,
+    };
+    // Per family and angle bin, over the sizes and over the windows: the
+    // least ratio while open, the greatest while pinched.
+    let mut ratios: Vec<(String, usize, [f32; 4])> = Vec::new();
     let mut all = vec![Tally::default(); configs.len()];
-    for case in Split::Tune.hand_cases() {
+    for case in split.hand_cases() {
         if !families.iter().any(|f| case.scene.starts_with(f)) {
             continue;
         }
-        for seed in Split::Tune.seeds().take(seeds) {
+        for seed in split.seeds().take(seeds) {
             let scene = case.hand_scene(seed).expect("scene");
-            let tips = cached(&scene, &format!("{}-{seed}", case.label()));
+            let tips = cached(&scene, &format!("{}-{}-{seed}", split.name(), case.label()));
+            if margins {
+                let family = case.scene.split('/').next().unwrap_or("").to_string();
+                let windows = 0.5 * (scene.initial_box().width + scene.thumb_box().width) as f32;
+                for (i, t) in tips.iter().enumerate() {
+                    let (Some(ratio), Some(a), Some(b)) = (t.ratio(), t.index, t.thumb) else {
+                        continue;
+                    };
+                    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+                    let angle = (dy.abs().atan2(dx.abs())).to_degrees();
+                    let bin = ((angle / 15.0) as usize).min(5);
+                    let by_window = (dx * dx + dy * dy).sqrt() / windows;
+                    if !ratios.iter().any(|r| r.0 == family && r.1 == bin) {
+                        ratios.push((
+                            family.clone(),
+                            bin,
+                            [f32::INFINITY, 0.0, f32::INFINITY, 0.0],
+                        ));
+                    }
+                    let r = &mut ratios
+                        .iter_mut()
+                        .find(|r| r.0 == family && r.1 == bin)
+                        .expect("bin")
+                        .2;
+                    if scene.pressed(i) {
+                        (r[1], r[3]) = (r[1].max(ratio), r[3].max(by_window));
+                    } else {
+                        (r[0], r[2]) = (r[0].min(ratio), r[2].min(by_window));
+                    }
+                }
+            }
             for (k, c) in configs.iter().enumerate() {
                 let run = run_tips(&scene, &tips, *c).expect("run");
                 let t = score(&scene, &run);
@@ -165,6 +210,18 @@ fn main() {
                 all[k].add(&t);
             }
         }
+    }
+    ratios.sort_by(|a, b| (&a.0, a.1).cmp(&(&b.0, b.1)));
+    for (family, bin, r) in &ratios {
+        println!(
+            "{family} {:>2}–{:>2}°: least while open {:.2} (windows {:.2}), greatest while pinched {:.2} (windows {:.2})",
+            bin * 15,
+            bin * 15 + 15,
+            r[0],
+            r[2],
+            r[1],
+            r[3]
+        );
     }
     for (spec, t) in a[3..].iter().zip(&all) {
         println!(
