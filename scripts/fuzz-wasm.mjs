@@ -630,6 +630,7 @@ function kind(message) {
     [/frame size|frame of \d+×\d+|dimensions|px from 1 to 8192/i, 'frame size'],
     [/free: called while/, 'free() from inside a call'],
     [/expected instance of/, 'wrong class'],
+    [/^fuzz$/, "the caller's own exception (a valueOf, before wasm)"],
   ];
   for (const [re, name] of patterns) if (re.test(m)) return name;
   return m.replace(/[0-9.]+/g, 'N').slice(0, 60);
