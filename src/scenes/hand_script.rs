@@ -30,14 +30,14 @@ use rand::rngs::Xoshiro256PlusPlus;
 /// * `scroll`: three scrolls, the gesture of issue 15's contract: a pinch
 ///   held still 11–15 frames (367–500 ms, at least 300), then moved
 ///   vertically 40 to 100 px (4 to 8 px/frame), held 2–4 frames, released.
-/// * `near`: ten near misses: the thumb swings to one of [`NEAR_ANGLES`]
-///   from the finger's axis (each angle twice, in a random order; 45° is
-///   the diagonal, the finger pointing up) and comes straight in until the
-///   tapes are 0.5 to 0.8 tape widths apart ([`NEAR_GAP`], the shortest
-///   distance between the two tapes' shapes, [`near_offset`]), then goes
-///   back, once in three while the hand moves; never a pinch. (Before issue
-///   28: five, along [`PINCHED`]'s line only, the tips 1.8 to 2.4 tape
-///   widths apart, gaps of about 0.8 to 1.4.)
+/// * `near`: ten near misses: the thumb swings to 30°, 45°, 60°, 75° or
+///   90° from the finger's axis (each angle twice, in a random order; 45°
+///   is the diagonal, the finger pointing up) and comes straight in until
+///   the tapes are 0.5 to 0.8 tape widths apart (the shortest distance
+///   between the two tapes' shapes), then goes back, once in three while
+///   the hand moves; never a pinch. (Before issue 28: five, along the
+///   pinch's line only, the tips 1.8 to 2.4 tape widths apart, gaps of
+///   about 0.8 to 1.4.)
 /// * `occlusion`: three tight pinches in which one marker covers the other
 ///   (offset 0.1 along, 0.12 across): closing in 5–7 frames, held 8–16,
 ///   opening in 5–7. The thumb is drawn over the finger on odd seeds,
