@@ -110,7 +110,7 @@ function frameBufferChecks(cls) {
     trackBuffer.call(this);
     return this.estimate;
   };
-  proto.nextRegion = function (out = {}) {
+  proto.nextRegion = function (/** @type {any} */ out = {}) {
     if (out === null || typeof out !== 'object') {
       throw new Error(`${cls.name}.nextRegion: out must be an object to write {x, y, width, height} into, not ${out === null ? 'null' : typeof out}`);
     }

@@ -25,19 +25,21 @@ const BUSY = Symbol('in a call of its own');
  * before; null when there are none. An argument that throws when looked at
  * (a Proxy) is none of them.
  */
-function heldArgs(args) {
+function heldArgs(/** @type {unknown[]} */ args) {
+  /** @type {Array<[any, unknown]> | null} */
   let held = null;
   for (const a of args) {
     if (a === null || typeof a !== 'object') continue;
     let ours = false;
+    const o = /** @type {any} */ (a);
     try {
-      ours = typeof a.__wbg_ptr === 'number' && a.__wbg_ptr !== 0;
+      ours = typeof o.__wbg_ptr === 'number' && o.__wbg_ptr !== 0;
     } catch {
       // not one of the package's objects
     }
     if (ours) {
-      (held ??= []).push([a, a[BUSY]]);
-      a[BUSY] = true;
+      (held ??= []).push([o, o[BUSY]]);
+      o[BUSY] = true;
     }
   }
   return held;
@@ -60,6 +62,7 @@ export function guard(/** @type {{ prototype: any }} */ cls, /** @type {string} 
       if (this.__wbg_ptr === 0) throw freed(key);
       const busy = this[BUSY];
       this[BUSY] = true;
+      /** @type {Array<[any, unknown]> | null} */
       let held = null;
       try {
         // An object passed to the call (Gestures.update's Pointer) is in it
