@@ -744,7 +744,8 @@ test('<finger-mouse thumb clicks>: two markers ringed in the preview, the pinch 
     // In a Worker (the default here) the view has the markers' sizes and the thumb: the rings are the markers' size, not the fallback's.
     assert.equal(ready.worker, true);
     assert.ok(ready.sizes.every((n) => Number.isFinite(n) && n > 6), `ring sizes ${JSON.stringify(ready.sizes)}`);
-    assert.equal(ready.sizes[0], ready.sizes[2], "the index's size is its window's");
+    // The index's size is its tape's chord along the line to the thumb (issue 28): at most its window's diagonal.
+    assert.ok(ready.sizes[0] <= Math.SQRT2 * ready.sizes[2] + 1e-3, `the index's size ${ready.sizes[0]} against its window ${ready.sizes[2]}`);
     assert.ok(Math.abs(ready.thumbAt[0] - ready.thumb[0]) <= 1 && Math.abs(ready.thumbAt[1] - ready.thumb[1]) <= 1 && ready.thumbAt[2] === false, `thumb ${JSON.stringify(ready.thumbAt)}`);
     assert.equal(ready.clicks, 'pinch');
     // Only a pinch clicks: the click window (what a dwell does) is hidden.

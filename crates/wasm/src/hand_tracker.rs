@@ -245,13 +245,16 @@ impl JsHandTracker {
         self.thumb().is_none()
     }
 
-    /// The index marker's size (its window's width, px).
+    /// The index marker's size along the line between the two tapes (px;
+    /// its window's width until both were measured): what a pinch's ratio
+    /// divides by.
     #[wasm_bindgen(getter, js_name = indexSize)]
     pub fn index_size(&self) -> f32 {
         self.last.index_size
     }
 
-    /// The thumb marker's size (its window's width, px).
+    /// The thumb marker's size along the same line (px; 0 while it has never
+    /// been found).
     #[wasm_bindgen(getter, js_name = thumbSize)]
     pub fn thumb_size(&self) -> f32 {
         self.last.thumb_size
