@@ -107,7 +107,14 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     clicks.className = 'clicks';
     root.append(style, dot, live, clicks);
     document.documentElement.append(host);
-    attachView({ root, host, container: clicks });
+    attachView({ root, host, container: clicks }, showArmed);
+  }
+
+  /** A submit button armed or not (the page driver's state, as soon as it changes): said beside the cursor and in the live region. */
+  function showArmed(armed) {
+    if (!confirm || confirm.hidden !== armed) return;
+    confirm.hidden = !armed;
+    live.textContent = armed ? confirm.textContent : '';
   }
 
   function draw(s, sentAt) {
@@ -115,11 +122,6 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     if (!host?.isConnected) makeCursor();
     status = s.status;
     drawCursor(dot, s, s.status);
-    const armed = Boolean(s.actions?.armed);
-    if (confirm.hidden === armed) {
-      confirm.hidden = !armed;
-      live.textContent = armed ? confirm.textContent : '';
-    }
     relay[++frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
   }
 

@@ -151,13 +151,18 @@ const driver = new DomDriver({
 });
 
 /**
- * Puts the click window into `container` (in the cursor's closed shadow root `root`, whose host is `host`).
+ * Puts the click window into `container` (in the cursor's closed shadow root `root`, whose host is `host`);
+ * `onArmed(armed)` is told whenever a guarded target's arming changes (from a dwell's answer or a frame), and once now.
  * @param {{ root: ShadowRoot, host: HTMLElement, container: HTMLElement }} parts
+ * @param {(armed: boolean) => void} onArmed
  */
-export function attachView(parts) {
+export function attachView(parts, onArmed) {
   ui = parts;
   driver.showWindow(parts.container);
-  actions.onchange = () => driver.updateWindow();
+  actions.onchange = () => {
+    driver.updateWindow();
+    onArmed(actions.armed);
+  };
   actions.onchange();
 }
 
