@@ -1,9 +1,16 @@
-// The content script (every page, top frame, the isolated world; a classic
-// script, so the DOM work is loaded as a module: page_driver.js). It tells
-// the service worker its viewport, draws the cursor and the click window,
-// and hands each frame to the page driver, which decides what the pointer
-// does and has the page-world script (page_world.js) send the events of
-// the package's click model. It sees pointer states only, never the picture.
+// The content script (every page, top frame, the isolated world). A content
+// script is a classic script: the build (scripts/inline.mjs) puts the
+// modules imported below into its function at the @inline-imports line, so
+// that no file of the extension needs to be web-accessible. It sees pointer
+// states only, never the picture.
+//
+// It adds nothing to a page until the pointer comes to it. Then it draws
+// the cursor and the click window, and asks the service worker (fm-attach)
+// to inject the page-world script (page_world.js) into this page; the
+// answer is the random event type that script listens on, which the page
+// driver (page_driver.js) sends its commands to. When the pointer leaves the
+// page or stops (fm-leave), the page-world script detaches and the cursor's
+// host is removed: nothing of the extension stays in the page.
 //
 // The cursor and the click window live in a closed shadow root (the page's
 // styles and scripts cannot reach them). The cursor lets every event
@@ -11,32 +18,50 @@
 // right click, drag, as eViacam's and Camera Mouse's) is on the page, not in
 // the popup, because a person who points with a finger must reach it by
 // dwelling, and the popup closes as soon as the page has the focus. It is
-// operable by mouse and keyboard too (Tab reaches its buttons). The host
-// carries data-status (the pointer's status), data-frames (frames drawn on
-// this page), data-relay-ms (the median, over the last 64 frames, of the
-// time from the offscreen document sending a frame's state to this script
-// drawing it), and data-action / data-pressed / data-click-window (the
-// click window's state, and whether it is shown: only with dwell on), for
-// people who style or test it.
+// operable by mouse and keyboard too (Tab reaches its buttons). While a
+// submit button is armed by a first dwell, the cursor says "Dwell again to
+// confirm", and a live region in the same root says it to a screen reader.
+// The host carries nothing a page could read the pointer's state from; the
+// state is the answer to fm-cursor, which only the extension can send
+// ({frames drawn on this page, shown, status, relayMs: the median, over the
+// last 64 frames, of the time from the offscreen document sending a frame's
+// state to this script drawing it, attachMs: how long the page-world script
+// took to attach, attached, confirm: {shown, said}, and the click window's
+// action, pressed, armed, clickWindow}), for tests and debugging.
+
+import { drawCursor } from '../js/dom_driver.js';
+import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
 (() => {
-  if (globalThis.__fingerMouseContent) return;
-  globalThis.__fingerMouseContent = true;
+  'use strict';
+  // @inline-imports
 
+  // The cursor's parts, made on the pointer's first frame here (null while it is elsewhere).
+  /** @type {HTMLElement | null} */
   let host = null;
+  /** @type {ShadowRoot | null} */
   let root = null;
+  /** @type {any} */
   let dot = null;
+  /** @type {HTMLElement | null} */
   let clicks = null;
+  /** @type {any} */
+  let confirm = null;
+  /** @type {any} */
+  let live = null;
   let frames = 0;
+  /** @type {string | null} */
+  let status = null;
   const RELAY_SAMPLES = 64;
+  /** @type {number[]} */
   const relay = [];
-  // Loaded with the first frame: a page the pointer never visits loads nothing.
-  let driver = null;
-  const loadDriver = () =>
-    (driver ??= import(chrome.runtime.getURL('page_driver.js')).then((d) => {
-      d.attach({ root, host, container: clicks });
-      return d;
-    }));
+  /** @type {number | null} */
+  let attachMs = null;
+  /** The pending fm-attach, and when a failed one may be asked again. */
+  let attaching = false;
+  let retryAt = 0;
+  /** Counts the pointer's visits to this page: an attach answered after the visit ended is detached at once. */
+  let visit = 0;
 
   const viewport = () => ({ width: Math.max(1, innerWidth), height: Math.max(1, innerHeight) });
 
@@ -51,6 +76,10 @@
         background: conic-gradient(rgba(255, 0, 80, .85) calc(var(--fm-dwell, 0) * 360deg), rgba(255, 0, 80, .3) 0);
         pointer-events: none; }
       .dot[data-status=lost], .dot[data-status=paused] { background: rgba(128, 128, 128, .5); border-style: dashed; }
+      .confirm { position: absolute; left: 30px; top: -8px; white-space: nowrap; font: bold 16px/1.2 system-ui, sans-serif;
+        color: #fff; background: #000; border: 2px solid #fff; border-radius: 6px; padding: 4px 8px; }
+      .confirm[hidden] { display: none; }
+      .live { position: fixed; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
       .clicks { position: fixed; top: 8px; right: 8px; pointer-events: auto; font: 16px/1.2 system-ui, sans-serif; }
       .clicks[hidden] { display: none; }
       .fm-click-window { display: flex; gap: 6px; padding: 6px; background: #fff; border: 2px solid #000; border-radius: 8px; }
@@ -64,38 +93,92 @@
     dot = document.createElement('div');
     dot.className = 'dot';
     dot.setAttribute('aria-hidden', 'true');
+    // A submit button armed by a first dwell: said beside the cursor, and to a screen reader.
+    confirm = document.createElement('div');
+    confirm.className = 'confirm';
+    confirm.textContent = 'Dwell again to confirm';
+    confirm.hidden = true;
+    dot.append(confirm);
+    live = document.createElement('div');
+    live.className = 'live';
+    live.setAttribute('role', 'status');
+    live.setAttribute('aria-live', 'polite');
     clicks = document.createElement('div');
     clicks.className = 'clicks';
-    root.append(style, dot, clicks);
+    root.append(style, dot, live, clicks);
     document.documentElement.append(host);
-    // A page that removed the host: the driver's click window goes into the new one.
-    if (driver) driver.then((d) => d.attach({ root, host, container: clicks }));
+    attachView({ root, host, container: clicks }, showArmed);
+  }
+
+  /** A submit button armed or not (the page driver's state, as soon as it changes): said beside the cursor and in the live region. */
+  function showArmed(armed) {
+    if (!confirm || confirm.hidden !== armed) return;
+    confirm.hidden = !armed;
+    live.textContent = armed ? confirm.textContent : '';
   }
 
   function draw(s, sentAt) {
+    // Made on the first frame, and again if the page removed it.
     if (!host?.isConnected) makeCursor();
-    host.hidden = false;
-    dot.style.transform = `translate(${s.x}px, ${s.y}px)`;
-    dot.style.setProperty('--fm-dwell', String(s.dwellProgress));
-    dot.dataset.status = s.status;
-    host.dataset.status = s.status;
-    host.dataset.frames = String(++frames);
-    relay[frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
-    const sorted = relay.filter(Number.isFinite).sort((p, q) => p - q);
-    host.dataset.relayMs = sorted.length ? sorted[sorted.length >> 1].toFixed(2) : '';
+    status = s.status;
+    drawCursor(dot, s, s.status);
+    relay[++frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
   }
 
-  async function leave() {
-    if (host) host.hidden = true;
-    if (driver) (await driver).leave();
+  /** Asks the service worker for the page-world script (at most one request at a time, a failed one again after a second). */
+  function askToAttach() {
+    if (attaching || performance.now() < retryAt) return;
+    attaching = true;
+    const mine = visit;
+    const t0 = performance.now();
+    chrome.runtime
+      .sendMessage({ type: 'fm-attach' })
+      .then((a) => {
+        if (typeof a?.channel !== 'string') throw new Error(a?.error ?? 'no answer from the service worker');
+        connect(a.channel);
+        attachMs = performance.now() - t0;
+        // The pointer left while the script was injected: detach it again.
+        if (mine !== visit) disconnect();
+      })
+      .catch(() => {
+        retryAt = performance.now() + 1000;
+      })
+      .finally(() => {
+        attaching = false;
+      });
+  }
+
+  /** The pointer left this page: the page-world script detaches, and the cursor's host goes. */
+  function depart() {
+    visit++;
+    if (connected()) disconnect();
+    host?.remove();
+    host = root = dot = clicks = confirm = live = null;
+  }
+
+  function cursorState() {
+    const sorted = relay.filter(Number.isFinite).sort((p, q) => p - q);
+    return {
+      href: location.href,
+      frames,
+      shown: Boolean(host?.isConnected),
+      status,
+      relayMs: sorted.length ? sorted[sorted.length >> 1] : null,
+      attachMs,
+      attached: connected(),
+      confirm: confirm ? { shown: !confirm.hidden, said: live.textContent } : null,
+      ...driverState(),
+    };
   }
 
   chrome.runtime.onMessage.addListener((m, _sender, reply) => {
     if (m.type === 'fm-hello') reply(viewport());
     else if (m.type === 'fm-frame') {
       draw(m.state, m.sentAt);
-      loadDriver().then((d) => d.drive(m.state));
-    } else if (m.type === 'fm-leave') leave();
+      if (!connected()) askToAttach();
+      drive(m.state);
+    } else if (m.type === 'fm-leave') depart();
+    else if (m.type === 'fm-cursor') reply(cursorState());
     return false;
   });
   addEventListener('resize', () => chrome.runtime.sendMessage({ type: 'fm-viewport', ...viewport() }).catch(() => {}));

@@ -8,7 +8,8 @@
 // cannot be reached (no content script there); a new tab resumes it afresh,
 // so no dwell carries over from one page to another.
 
-import { FingerMouse } from './js/index.js';
+import { FingerMouse } from '../js/index.js';
+import { sentBy } from './senders.js';
 import { pointerOptions } from './settings.js';
 
 // An offscreen document is never rendered, so neither requestAnimationFrame
@@ -16,6 +17,7 @@ import { pointerOptions } from './settings.js';
 // its Worker (`worker: true`), which reads the camera track's frames from a
 // MediaStreamTrackProcessor, with no rendering at all.
 
+/** @type {import('../js/index.js').FingerMouse | null} */
 let fm = null;
 let userPaused = false;
 let reachable = false;
@@ -72,8 +74,9 @@ function stop() {
   return { tracks: tracks.map((t) => t.readyState) };
 }
 
-chrome.runtime.onMessage.addListener((m, _sender, reply) => {
-  if (m.to !== 'offscreen') return false;
+chrome.runtime.onMessage.addListener((m, sender, reply) => {
+  // Only the service worker's: a content script can send {to: 'offscreen'} too.
+  if (m.to !== 'offscreen' || !sentBy(sender, 'service_worker.js', { tabless: true })) return false;
   if (m.type === 'fm-stop') {
     reply(stop());
     return false;
@@ -98,7 +101,7 @@ async function main() {
   reachable = config.reachable;
   try {
     fm = await FingerMouse.start({ cursor: false, dispatch: false, worker: true, pointer: pointerOptions(config.settings) });
-  } catch (e) {
+  } catch (/** @type {any} */ e) {
     send({ type: 'fm-error', code: e.code ?? 'camera-busy', message: e.message });
     return;
   }
