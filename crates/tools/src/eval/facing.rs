@@ -149,10 +149,25 @@ pub fn run_facing_scene(
     config: TrackerConfig,
     seed: u64,
 ) -> Result<FacingRun, Error> {
+    run_facing_frames(scene, config, seed, |i, rgba| scene.render_mut(i, rgba))
+}
+
+/// [`run_facing_scene`] on frames from `render(i, rgba)` (the scene's own
+/// frames, or a cache of them: `crates/tools/examples/facing_default.rs`).
+///
+/// # Errors
+///
+/// As [`run_facing_scene`], and `render`'s.
+pub fn run_facing_frames(
+    scene: &Scene,
+    config: TrackerConfig,
+    seed: u64,
+    mut render: impl FnMut(usize, &mut [u8]) -> Result<(), Error>,
+) -> Result<FacingRun, Error> {
     let (w, h) = (scene.width(), scene.height());
     let config = TrackerConfig { seed, ..config };
     let mut rgba = vec![0u8; (w * h * 4) as usize];
-    scene.render_mut(0, &mut rgba)?;
+    render(0, &mut rgba)?;
     let first = Frame::new(&rgba, w, h)?;
     let mut boxed = Tracker::new(&first, scene.initial_box(), config)?;
     let mut finder = MarkerFinder::new(w, h, MarkerColor::RED)?;
@@ -185,7 +200,7 @@ pub fn run_facing_scene(
     let mut events = RecoveryEvents::new(scene.truth(0));
     for i in 1..scene.len() {
         let (truth, event) = (scene.truth(i), events.next(scene.truth(i)));
-        scene.render_mut(i, &mut rgba)?;
+        render(i, &mut rgba)?;
         let frame = Frame::new(&rgba, w, h)?;
         let t0 = Instant::now();
         let e = boxed.track(&frame)?;
@@ -302,13 +317,18 @@ pub fn evaluate_facing(
     for &seed in seeds {
         runs.push(run_facing_scene(&scene(seed)?, config, seed)?);
     }
+    Ok(summarize_facing(&runs))
+}
+
+/// The summary of one scene's runs, one per seed.
+pub fn summarize_facing(runs: &[FacingRun]) -> FacingSummary {
     let boxed: Vec<&StartRun> = runs.iter().map(|r| &r.from_box).collect();
     let found: Vec<&StartRun> = runs.iter().map(|r| &r.from_finder).collect();
-    Ok(FacingSummary {
+    FacingSummary {
         from_box: summarize_starts(&boxed),
         from_finder: summarize_starts(&found),
         starts: runs.iter().map(|r| r.start).collect(),
-    })
+    }
 }
 
 impl StartSummary {
