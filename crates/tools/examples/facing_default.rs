@@ -12,7 +12,7 @@
 
 use finger_mouse::error::Error;
 use finger_mouse::{Frame, Tracker, TrackerConfig};
-use finger_mouse_scenes::{Scene, Split};
+use finger_mouse_scenes::{Label, Scene, Split};
 use finger_mouse_tools::eval::facing::{StartSummary, run_facing_frames, summarize_facing};
 use std::fs;
 use std::path::PathBuf;
@@ -44,12 +44,28 @@ fn frames(scene: &Scene, name: &str, seed: u64) -> Result<Vec<u8>, Error> {
     Ok(all)
 }
 
+/// The share of the visible frames whose estimate, off the tape, lay on a
+/// look-alike of its colour: the lips, the clothes or a red object, %.
+fn on_look_alikes(s: &StartSummary) -> f32 {
+    let off: usize = s.off_on.iter().sum();
+    let on: usize = [Label::Lips, Label::Clothes, Label::Lookalike]
+        .iter()
+        .map(|l| s.off_on[l.index()])
+        .sum();
+    if off == 0 {
+        0.0
+    } else {
+        s.summary.off_percent * on as f32 / off as f32
+    }
+}
+
 fn cells(s: &StartSummary) -> String {
     format!(
-        "{:.2} | {:.1} | {:.1} | {} | {}",
+        "{:.2} | {:.1} | {:.1} | {:.1} | {} | {}",
         s.summary.mean,
         s.summary.off_percent,
         s.summary.lost_visible_percent,
+        on_look_alikes(s),
         s.recovery_cell(),
         s.off_cell()
     )
@@ -95,14 +111,17 @@ fn trace(split: Split, spec: &str) -> Result<(), Error> {
         config,
     )?;
     for i in 1..scene.len() {
-        let e = t.track(&Frame::new(&all[i * size..(i + 1) * size], w, h)?)?;
+        let frame = Frame::new(&all[i * size..(i + 1) * size], w, h)?;
+        let e = t.track(&frame)?;
         let (tx, ty) = scene.truth(i).unwrap_or((f32::NAN, f32::NAN));
         let err = (e.x - tx).hypot(e.y - ty);
         println!(
-            "{i:4} truth {tx:6.1} {ty:6.1} est {:6.1} {:6.1} err {err:6.1} rho {:.3} v {:5.1} {:5.1}{}{} on {:?}",
+            "{i:4} truth {tx:6.1} {ty:6.1} est {:6.1} {:6.1} err {err:6.1} rho {:.3} share {:.2} (truth {:.2}) v {:5.1} {:5.1}{}{} on {:?}",
             e.x,
             e.y,
             e.confidence,
+            t.look_alike_share(&frame, e.x, e.y),
+            t.look_alike_share(&frame, tx, ty),
             e.vx,
             e.vy,
             if e.lost { " LOST" } else { "" },
@@ -136,7 +155,11 @@ fn main() {
     }
     let seeds: Vec<u64> = split.seeds().take(k).collect();
     let start = Instant::now();
-    let mut sums = [(0.0f32, 0.0f32); 2];
+    println!(
+        "| scene | start | mean px | % > 10 px | % lost | % on lips, clothes, look-alike | recovery | off frames on |"
+    );
+    println!("|---|---|---:|---:|---:|---:|---|---|");
+    let mut sums = [(0.0f32, 0.0f32, 0.0f32); 2];
     let mut rows = 0;
     for case in split.facing_cases() {
         if !scenes.is_empty() && !scenes.iter().any(|s| s == case.scene) {
@@ -165,15 +188,17 @@ fn main() {
             println!("| {} | {name} | {} |", case.scene, cells(st));
             sums[k].0 += st.summary.mean;
             sums[k].1 += st.summary.off_percent;
+            sums[k].2 += on_look_alikes(st);
         }
         rows += 1;
     }
     for (k, name) in ["finder", "box"].into_iter().enumerate() {
         let n = rows.max(1) as f32;
         println!(
-            "mean of {rows} rows, {name}: {:.2} px, {:.1} % off",
+            "| mean of {rows} rows | {name} | {:.2} | {:.1} | | {:.1} | | |",
             sums[k].0 / n,
-            sums[k].1 / n
+            sums[k].1 / n,
+            sums[k].2 / n
         );
     }
     eprintln!("({:.0} s)", start.elapsed().as_secs_f64());

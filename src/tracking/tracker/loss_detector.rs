@@ -58,14 +58,23 @@ impl LossDetector {
     /// A hit needs `ρ ≥ lost_below · side / (side + speed)`: motion blur
     /// smears a moving tip over its size plus its speed, which dilutes its
     /// colours. Coming out of a miss, with the skin rule, it also needs
-    /// skin around the window.
+    /// skin around the window. A window that is a `look_alike` (the
+    /// tracker's memory of where the tape's colours stay while it is
+    /// elsewhere, `look_alikes.rs`) is never a hit, however well it
+    /// matches: a miss, and the verdict [`Verdict::LookAlike`].
     pub(super) fn judge(
         &mut self,
         at: Match,
         speed: f32,
         side: f32,
+        look_alike: bool,
         touches_skin: impl FnOnce() -> bool,
     ) -> Verdict {
+        if look_alike {
+            // Where the tape's colours stayed while the tape was elsewhere.
+            self.misses = self.misses.saturating_add(1);
+            return Verdict::LookAlike;
+        }
         let blur = side / (side + speed);
         let hit = at.rho >= self.lost_below * blur
             && (self.misses == 0 || !self.skin_rule || touches_skin());
@@ -123,9 +132,15 @@ mod tests {
     fn a_match_is_a_hit_and_is_remembered() {
         let mut d = detector();
         let no_skin = || panic!("skin is not asked about without a miss");
-        assert_eq!(d.judge(seen(3.0, 0.8), 0.0, SIDE, no_skin), Verdict::Hit);
+        assert_eq!(
+            d.judge(seen(3.0, 0.8), 0.0, SIDE, false, no_skin),
+            Verdict::Hit
+        );
         assert_eq!(d.last_good(), Vec2::new(3.0, 5.0));
-        assert_eq!(d.judge(seen(4.0, 0.3), 0.0, SIDE, || true), Verdict::Miss);
+        assert_eq!(
+            d.judge(seen(4.0, 0.3), 0.0, SIDE, false, || true),
+            Verdict::Miss
+        );
         assert_eq!(d.last_good(), Vec2::new(3.0, 5.0));
         assert!(!d.is_lost());
     }
@@ -134,40 +149,69 @@ mod tests {
     fn a_moving_tip_may_match_less() {
         // lost_below 0.5; at 14 px/frame through a 14 px window, half that.
         let mut d = detector();
-        assert_eq!(d.judge(seen(0.0, 0.3), 0.0, SIDE, || true), Verdict::Miss);
+        assert_eq!(
+            d.judge(seen(0.0, 0.3), 0.0, SIDE, false, || true),
+            Verdict::Miss
+        );
         let mut d = detector();
-        assert_eq!(d.judge(seen(0.0, 0.3), 14.0, SIDE, || true), Verdict::Hit);
+        assert_eq!(
+            d.judge(seen(0.0, 0.3), 14.0, SIDE, false, || true),
+            Verdict::Hit
+        );
     }
 
     #[test]
     fn lost_after_so_many_misses_in_a_row() {
         let mut d = detector();
         for k in 1..=3 {
-            assert_eq!(d.judge(seen(0.0, 0.1), 0.0, SIDE, || true), Verdict::Miss);
+            assert_eq!(
+                d.judge(seen(0.0, 0.1), 0.0, SIDE, false, || true),
+                Verdict::Miss
+            );
             assert_eq!(d.is_lost(), k >= 3, "after {k} misses");
         }
         // Coming back needs skin around the window.
         assert_eq!(
-            d.judge(seen(0.0, 0.9), 0.0, SIDE, || false),
+            d.judge(seen(0.0, 0.9), 0.0, SIDE, false, || false),
             Verdict::LookAlike
         );
         assert!(d.is_lost());
-        assert_eq!(d.judge(seen(0.0, 0.9), 0.0, SIDE, || true), Verdict::Hit);
+        assert_eq!(
+            d.judge(seen(0.0, 0.9), 0.0, SIDE, false, || true),
+            Verdict::Hit
+        );
         assert!(!d.is_lost());
+    }
+
+    #[test]
+    fn a_match_on_a_look_alike_is_never_a_hit() {
+        let mut d = detector();
+        for k in 1..=3 {
+            let v = d.judge(seen(9.0, 0.99), 0.0, SIDE, true, || true);
+            assert_eq!(v, Verdict::LookAlike);
+            assert_eq!(d.is_lost(), k >= 3);
+        }
+        assert_eq!(d.last_good(), Vec2::ZERO, "not remembered");
     }
 
     #[test]
     fn a_look_alike_needs_a_confident_match_while_lost() {
         let mut d = detector();
-        d.judge(seen(0.0, 0.1), 0.0, SIDE, || true);
+        d.judge(seen(0.0, 0.1), 0.0, SIDE, false, || true);
         // One miss, not yet lost: a skinless match is only a miss.
-        assert_eq!(d.judge(seen(9.0, 0.9), 0.0, SIDE, || false), Verdict::Miss);
-        d.judge(seen(0.0, 0.1), 0.0, SIDE, || true);
+        assert_eq!(
+            d.judge(seen(9.0, 0.9), 0.0, SIDE, false, || false),
+            Verdict::Miss
+        );
+        d.judge(seen(0.0, 0.1), 0.0, SIDE, false, || true);
         // Lost (three misses) and one more: now it is a look-alike, but
         // only if it matches at least accept_above (0.7).
-        assert_eq!(d.judge(seen(9.0, 0.6), 0.0, SIDE, || false), Verdict::Miss);
         assert_eq!(
-            d.judge(seen(9.0, 0.7), 0.0, SIDE, || false),
+            d.judge(seen(9.0, 0.6), 0.0, SIDE, false, || false),
+            Verdict::Miss
+        );
+        assert_eq!(
+            d.judge(seen(9.0, 0.7), 0.0, SIDE, false, || false),
             Verdict::LookAlike
         );
     }
@@ -187,9 +231,12 @@ mod tests {
         ] {
             let mut d = LossDetector::new(&config, Vec2::ZERO);
             for _ in 0..5 {
-                d.judge(seen(0.0, 0.1), 0.0, SIDE, || true);
+                d.judge(seen(0.0, 0.1), 0.0, SIDE, false, || true);
             }
-            assert_eq!(d.judge(seen(2.0, 0.9), 0.0, SIDE, || false), Verdict::Hit);
+            assert_eq!(
+                d.judge(seen(2.0, 0.9), 0.0, SIDE, false, || false),
+                Verdict::Hit
+            );
             assert_eq!(d.last_good(), Vec2::new(2.0, 5.0));
         }
     }
@@ -198,7 +245,7 @@ mod tests {
     fn a_find_of_the_search_is_a_hit_even_while_lost() {
         let mut d = detector();
         for _ in 0..5 {
-            d.judge(seen(0.0, 0.05), 0.0, SIDE, || true);
+            d.judge(seen(0.0, 0.05), 0.0, SIDE, false, || true);
         }
         assert!(d.is_lost());
         assert_eq!(d.found(Vec2::new(7.0, 8.0)), Verdict::Hit);

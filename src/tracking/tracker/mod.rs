@@ -7,7 +7,8 @@
 //! 1. **predict**: the particles move by the motion prior
 //!    ([`crate::tracking::motion`]) with this frame's σ;
 //! 2. **weigh**: each particle by the likelihood of its window
-//!    ([`crate::tracking::color`]);
+//!    ([`crate::tracking::color`]), less where the window is a look-alike
+//!    (`look_alikes.rs`);
 //! 3. **recover by re-acquisition**: when no particle matches, the whole
 //!    frame is searched (`search.rs`) and a good find, or a streak of the
 //!    marker's colour that a fast sweep smears it into, takes the
@@ -15,16 +16,19 @@
 //!    as the tip does at rest, and gives way to a find that does;
 //! 4. **estimate**: the weighted mean, resampling, and the centring on a
 //!    motion-blur smear (`smear.rs`);
-//! 5. **judge the match**: hit, miss, or a look-alike while lost
-//!    (`loss_detector.rs`); a re-acquisition is a hit;
+//! 5. **judge the match**: hit, miss, or a look-alike (`loss_detector.rs`:
+//!    a confident match without skin while lost, or a match where the
+//!    tape's colours stayed while the tape was elsewhere); a re-acquisition
+//!    is a hit (the search passes look-alikes over);
 //! 6. **recover from a look-alike**: the particles go back to the last good
 //!    position;
 //! 7. **refine** a hit to the marker's colour centroid (`local_centroid.rs`),
 //!    and past the frame's border the part of the marker that it hides
 //!    (`border.rs`);
-//! 8. **update the models**: the reference colour model (`color_model.rs`)
-//!    on a confident hit, and the estimated trajectory that feeds the prior
-//!    (`trajectory.rs`).
+//! 8. **update the models**: the memory of look-alikes (`look_alikes.rs`)
+//!    on a hit that is not on trial, the reference colour model
+//!    (`color_model.rs`) on a confident hit, and the estimated trajectory
+//!    that feeds the prior (`trajectory.rs`).
 //!
 //! Mean shift takes the place of stages 1–4. The search (3) comes before
 //! the estimate (4) because a find replaces the particles the estimate is
@@ -38,6 +42,7 @@ mod config;
 mod estimate;
 mod keep_out;
 mod local_centroid;
+mod look_alikes;
 mod loss_detector;
 mod region;
 mod search;
@@ -59,6 +64,7 @@ use border::HiddenPart;
 use color_model::ColorModel;
 use glam::Vec2;
 use local_centroid::LocalCentroid;
+use look_alikes::LookAlikes;
 use loss_detector::{LossDetector, Verdict};
 use search::Search;
 use trajectory::Trajectory;
@@ -139,6 +145,9 @@ pub struct Tracker {
     centroid: LocalCentroid,
     hidden: HiddenPart,
     loss: LossDetector,
+    /// Where the view shows the tape's colours while the tape is elsewhere
+    /// (`look_alikes.rs`); `None` but for a particle filter with `redetect`.
+    look_alikes: Option<LookAlikes>,
     last: Estimate,
     /// The readable bounds of the frame being tracked (`region.rs`).
     bounds: Rect,
@@ -178,6 +187,8 @@ impl Tracker {
         let search = Search::new(first, window, color.reference(), color.bins());
         let centroid = LocalCentroid::new(first, window, color.reference(), color.bins());
         let hidden = HiddenPart::new(first, window, &centroid);
+        let look_alikes = (config.redetect && config.method.is_particle_filter())
+            .then(|| LookAlikes::new(first, window, color.bins()));
         let (cx, cy) = window.center();
         let start = Vec2::new(cx, cy);
         let filter = if config.method.is_particle_filter() {
@@ -200,6 +211,7 @@ impl Tracker {
             centroid,
             hidden,
             loss: LossDetector::new(&config, start),
+            look_alikes,
             last: Estimate {
                 x: cx,
                 y: cy,
@@ -329,6 +341,17 @@ impl Tracker {
         self.centroid.reaches(&frame, self.last.position(), u)
     }
 
+    /// Of the tape's colours that the window centred at `(x, y)` of `frame`
+    /// shows, the share that stayed there while the tape was elsewhere
+    /// (`look_alikes.rs`): near 1 on lips or a shirt of the tape's colour,
+    /// near 0 on the tape; from 0.5 the tracker takes the window for a
+    /// look-alike. Always 0 but for a particle filter with `redetect`.
+    pub fn look_alike_share(&self, frame: &Frame, x: f32, y: f32) -> f32 {
+        self.look_alikes
+            .as_ref()
+            .map_or(0.0, |l| l.share(frame, self.color.bins(), Vec2::new(x, y)))
+    }
+
     /// ρ between the reference and the window centred at `(x, y)` of `frame`;
     /// 0 when less than half of the window is inside the frame.
     pub fn rho_at(&mut self, frame: &Frame, x: f32, y: f32) -> f32 {
@@ -387,6 +410,18 @@ impl Tracker {
             _ => seen.at,
         };
         self.filter = filter;
+        // Learnt from a confirmed track only: one on trial may be on a look-alike not yet known.
+        if verdict == Verdict::Hit
+            && !self.on_trial
+            && let Some(looks) = self.look_alikes.as_mut()
+        {
+            looks.observe(
+                frame,
+                self.color.bins(),
+                self.trajectory.latest(),
+                at.position,
+            );
+        }
         self.update_reference(frame, at);
         Ok(self.update_motion(seen, at))
     }
@@ -409,15 +444,14 @@ impl Tracker {
             let limit = filter.particles().len() * PARTICLE_SAMPLES as usize;
             self.color.prepare_particles(frame, area, limit);
         }
-        let color = &mut self.color;
+        let (color, looks) = (&mut self.color, self.look_alikes.as_ref());
         let mut best_rho = 0.0f32;
         filter.weigh(|p| {
             let rho = color.particle_rho_at(frame, p);
-            best_rho = best_rho.max(rho);
-            match keep_out {
-                None => -lambda * (1.0 - rho),
-                Some(k) => -lambda * (1.0 - rho + k.penalty(p, half)),
-            }
+            let penalty = looks.map_or(0.0, |l| l.penalty(frame, color.bins(), p))
+                + keep_out.map_or(0.0, |k| k.penalty(p, half));
+            best_rho = best_rho.max(rho - penalty);
+            -lambda * (1.0 - rho + penalty)
         });
         best_rho
     }
@@ -460,8 +494,11 @@ impl Tracker {
             frame,
             &mut self.color,
             &self.config.mean_shift,
-            self.config.require_skin,
-            self.config.accept_above,
+            search::FindRules {
+                require_skin: self.config.require_skin,
+                accept_above: self.config.accept_above,
+                look_alikes: self.look_alikes.as_ref(),
+            },
             near,
         ) else {
             return Reacquisition::None;
@@ -505,6 +542,14 @@ impl Tracker {
             if !takes_over {
                 return Reacquisition::None;
             }
+        }
+        // Wherever the find ended up (a streak's centre), never on a look-alike.
+        if self
+            .look_alikes
+            .as_ref()
+            .is_some_and(|l| l.holds(frame, self.color.bins(), found.position))
+        {
+            return Reacquisition::None;
         }
         filter.reset(found.position, 0.5 * self.config.sigma());
         self.keep_in_frame(filter);
@@ -600,8 +645,12 @@ impl Tracker {
         }
         let speed = length(self.last.velocity());
         let side = self.color.window_side();
+        let look_alike = self
+            .look_alikes
+            .as_ref()
+            .is_some_and(|l| l.holds(frame, self.color.bins(), at.position));
         let (color, ratio) = (&self.color, self.search.marker_ratio());
-        self.loss.judge(at, speed, side, || {
+        self.loss.judge(at, speed, side, look_alike, || {
             color.skin_or_border(frame, at.position, ratio)
         })
     }
@@ -642,6 +691,15 @@ impl Tracker {
             return at;
         };
         let position = self.hidden.centre(frame, seen, &self.centroid);
+        // Beside lips or a shirt of the tape's colours, the centroid of
+        // those colours may lie on them: the match stays as it was judged.
+        if self
+            .look_alikes
+            .as_ref()
+            .is_some_and(|l| l.holds(frame, self.color.bins(), position))
+        {
+            return at;
+        }
         if let Some(filter) = filter {
             filter.translate(position - at.position);
             self.keep_in_frame(filter);

@@ -7,6 +7,7 @@ use crate::tracking::marker_finder::is_skin;
 use crate::tracking::mean_shift::MeanShiftConfig;
 use crate::tracking::tracker::Match;
 use crate::tracking::tracker::color_model::{ColorModel, marker_ratio};
+use crate::tracking::tracker::look_alikes::LookAlikes;
 use glam::Vec2;
 use std::ops::RangeInclusive;
 
@@ -298,6 +299,18 @@ pub(super) fn takes_over_on_trial(
 /// grid of the whole frame, box-filtered to the window size, whose best few
 /// peaks are refined by mean shift and scored by ρ. All buffers are sized
 /// at construction.
+/// What a find must be to be taken ([`Search::reacquire`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct FindRules<'a> {
+    /// Skin must touch it (or it be a smear of the marker's colour).
+    pub(super) require_skin: bool,
+    /// The ρ a match needs (a streak needs less).
+    pub(super) accept_above: f32,
+    /// Where the tape's colours stayed while the tape was elsewhere: never
+    /// taken.
+    pub(super) look_alikes: Option<&'a LookAlikes>,
+}
+
 #[derive(Debug, Clone)]
 pub(super) struct Search {
     /// `h₀ / (h₀ + h_background)` per bin: how much more the colour belongs
@@ -380,10 +393,14 @@ impl Search {
         frame: &Frame,
         color: &mut ColorModel,
         mean_shift: &MeanShiftConfig,
-        require_skin: bool,
-        accept_above: f32,
+        rules: FindRules,
         near: Option<(Vec2, f32)>,
     ) -> Option<Find> {
+        let FindRules {
+            require_skin,
+            accept_above,
+            look_alikes,
+        } = rules;
         self.find(frame, color.bins());
         let found = self.candidates.len();
         if let Some((centre, radius)) = near {
@@ -418,6 +435,10 @@ impl Search {
             // rim, with the tape out of view, holds a streak's worth of the
             // marker's colour there.
             if k >= found && find.at.rho < accept_above {
+                continue;
+            }
+            // A look-alike is passed over, however well it matches.
+            if look_alikes.is_some_and(|l| l.holds(frame, color.bins(), find.at.position)) {
                 continue;
             }
             if require_skin
@@ -680,6 +701,14 @@ mod tests {
 
     const SIZE: (u32, u32) = (96, 72);
 
+    fn rules(require_skin: bool, accept_above: f32) -> FindRules<'static> {
+        FindRules {
+            require_skin,
+            accept_above,
+            look_alikes: None,
+        }
+    }
+
     /// A search made on a first frame with the square at (10, 10), and
     /// the colour model of that frame.
     fn start() -> (Search, ColorModel) {
@@ -712,7 +741,7 @@ mod tests {
         let (mut search, mut color) = start();
         let frame = Frame::new(px, SIZE.0, SIZE.1).unwrap();
         let config = MeanShiftConfig::default();
-        let found = search.reacquire(&frame, &mut color, &config, require_skin, 0.7, None);
+        let found = search.reacquire(&frame, &mut color, &config, rules(require_skin, 0.7), None);
         (found, search)
     }
 
@@ -797,7 +826,7 @@ mod tests {
         let px = paint(desk(SIZE, (0, 0), 0, false), (20, 40), (80, 52), rim);
         let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
         let config = MeanShiftConfig::default();
-        let found = search.reacquire(&frame, &mut color, &config, true, 0.7, None);
+        let found = search.reacquire(&frame, &mut color, &config, rules(true, 0.7), None);
         let found = found.expect("a streak");
         assert!(found.fill >= STREAK_FILL, "{found:?}");
         assert!(found.looks_smeared() && found.is_streak(0.7) && found.is_marker(0.7));
@@ -945,7 +974,8 @@ mod tests {
         let config = MeanShiftConfig::default();
         let px = on_finger(Rect::new(70, 50, 12, 12));
         let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
-        let mut reacquire = |near| search.reacquire(&frame, &mut color, &config, true, 0.7, near);
+        let mut reacquire =
+            |near| search.reacquire(&frame, &mut color, &config, rules(true, 0.7), near);
         assert_eq!(reacquire(None), None);
         // Within two windows of the last estimate, the marker is found.
         let found = reacquire(Some((Vec2::new(60.0, 62.0), 28.0))).expect("the marker");
@@ -959,11 +989,11 @@ mod tests {
         let px = on_finger(Rect::new(64, 54, 24, 3));
         let frame = Frame::new(&px, SIZE.0, SIZE.1).unwrap();
         let near = Some((Vec2::new(75.0, 55.0), 28.0));
-        let band = search.reacquire(&frame, &mut color, &config, true, 0.7, near);
+        let band = search.reacquire(&frame, &mut color, &config, rules(true, 0.7), near);
         let rho = band.expect("the band, matching above 0.7").at.rho;
         assert!((0.7..0.8).contains(&rho), "{rho}");
         assert_eq!(
-            search.reacquire(&frame, &mut color, &config, true, 0.8, near),
+            search.reacquire(&frame, &mut color, &config, rules(true, 0.8), near),
             None
         );
     }

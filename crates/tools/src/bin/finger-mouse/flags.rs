@@ -57,6 +57,7 @@ pub fn next_word(parser: &mut Parser) -> Result<Option<Word>, CliError> {
     match parser.next() {
         Ok(Some(Arg::Value(word))) => Ok(Some(Word::Value(word.to_string_lossy().into_owned()))),
         Ok(None) => Ok(None),
+        Ok(Some(Arg::Long("help") | Arg::Short('h'))) => Err(CliError::Help),
         Ok(Some(Arg::Long(name))) => Ok(Some(Word::Flag(name.to_string()))),
         Ok(Some(Arg::Short(c))) => Err(CliError::usage(format!("unexpected argument '-{c}'"))),
         Err(lexopt::Error::UnexpectedValue { option, value }) => Err(CliError::usage(format!(
