@@ -4,6 +4,7 @@
 //! size and a look.
 
 use super::degradation::{DEGRADATION_NAMES, Degradation};
+use super::facing::{FacingFamily, FacingStage, Person, facing_scene};
 use super::family::{FAMILY_NAMES, Family, Stage};
 use super::path::on_circle;
 use super::random::rng;
@@ -99,6 +100,9 @@ impl SceneConfig {
     /// [`Error::UnknownName`] if `name` is not one of [`SCENE_NAMES`] or
     /// [`FAMILY_SCENE_NAMES`].
     pub fn named(name: &str) -> Result<SceneConfig, Error> {
+        if let Some((_, look)) = facing_scene(name) {
+            return Ok(look.config());
+        }
         if let Some((_, degradation)) = family_scene(name)? {
             return Ok(degradation.config());
         }
@@ -162,7 +166,7 @@ impl Scene {
             width as f32 / DEFAULT_WIDTH as f32,
             height as f32 / DEFAULT_HEIGHT as f32,
         );
-        let k = if family_scene(name)?.is_some() {
+        let k = if facing_scene(name).is_some() || family_scene(name)?.is_some() {
             kh
         } else {
             kw.min(kh)
@@ -192,6 +196,9 @@ impl Scene {
     /// asked for without the `real-jpeg` feature.
     pub fn with_config(name: &str, seed: u64, config: SceneConfig) -> Result<Scene, Error> {
         config.check()?;
+        if let Some((family, _)) = facing_scene(name) {
+            return Scene::of_facing_family(name, family, seed, config);
+        }
         if let Some((family, _)) = family_scene(name)? {
             return Scene::of_family(name, family, seed, config);
         }
@@ -218,20 +225,69 @@ impl Scene {
         seed: u64,
         config: SceneConfig,
     ) -> Result<Scene, Error> {
-        let k = config.tape_size / 16.0;
-        let frame = Vec2::new(config.width as f32, config.height as f32) / k;
-        if frame.cmplt(MIN_DESIGN_FRAME).any() {
-            return Err(Error::InvalidParameter {
-                name: "tape_size",
-                expected: "for a scene family, at most a tenth of the frame's width and \
-                           2/15 of its height",
-                value: finger_mouse::error::f32_text(config.tape_size),
-            });
-        }
-        let stage = Stage::new(frame, config.distractor);
-        let path = family.path(seed, &stage).transformed(k, Vec2::ZERO);
+        let room = config.distractor;
+        Scene::drawn(name, seed, config, |frame| {
+            family.path(seed, &Stage::new(frame, room))
+        })
+    }
+
+    /// The facing scene `name` of `family` with a checked `config` (whose
+    /// stage should be the facing one; a desk config shows the path on the
+    /// desk): the person drawn from `seed`, the path drawn about them at
+    /// 30 fps and run at the config's frame rate.
+    fn of_facing_family(
+        name: &str,
+        family: FacingFamily,
+        seed: u64,
+        c: SceneConfig,
+    ) -> Result<Scene, Error> {
+        let setup = c.stage.facing().copied().unwrap_or_default();
+        let rate = c.fps / 30.0;
+        Scene::drawn(name, seed, c, |frame| {
+            let person = Person::drawn(seed, frame, &setup, 0.0);
+            let path = family.path(seed, &FacingStage::new(&person, frame));
+            if rate == 1.0 {
+                path
+            } else {
+                path.retimed(rate)
+            }
+        })
+    }
+
+    /// The scene `name` whose path `draw(frame)` draws in design px for
+    /// the checked `config`'s frame (`frame` design px large), scaled with
+    /// the tape.
+    fn drawn(
+        name: &str,
+        seed: u64,
+        config: SceneConfig,
+        draw: impl FnOnce(Vec2) -> Path,
+    ) -> Result<Scene, Error> {
+        let (k, frame) = design_frame(&config)?;
+        let path = draw(frame).transformed(k, Vec2::ZERO);
         Scene::build(name.to_string(), path, config, seed, k)
     }
+}
+
+/// The tape's scale `tape_size / 16` of a scene family's `config`, and its
+/// frame in design px.
+///
+/// # Errors
+///
+/// [`Error::InvalidParameter`] if the tape is wider than a tenth of the
+/// frame or 2/15 of its height.
+fn design_frame(config: &SceneConfig) -> Result<(f32, Vec2), Error> {
+    let k = config.tape_size / 16.0;
+    let frame = Vec2::new(config.width as f32, config.height as f32) / k;
+    if frame.cmplt(MIN_DESIGN_FRAME).any() {
+        return Err(Error::InvalidParameter {
+            name: "tape_size",
+            expected: "for a scene family, at most a tenth of the frame's width and \
+                       2/15 of its height",
+            value: finger_mouse::error::f32_text(config.tape_size),
+        });
+    }
+    Ok((k, frame))
 }
 
 /// Small seeded perturbations of waypoints and durations.

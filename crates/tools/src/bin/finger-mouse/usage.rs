@@ -9,7 +9,9 @@ const TITLE: &str =
 /// The methods and the scenes, after the sections.
 const NAMES: &str = "  methods: adaptive (default), velocity, general, mean-shift
   scenes:  518, osu, circle-fast, jump, exit-reenter, distractor,
-           blur-noise-jpeg, blur-fast, white-balance, hold
+           blur-noise-jpeg, blur-fast, white-balance, hold; family/look,
+           e.g. targets/jpeg; facing: reach, trace, point, wave with light,
+           dark, tone1…tone6, red, backlit, cool, awb, mjpeg, dim-h264
 ";
 
 /// Each subcommand: its name, what it does in a line, and its section (the
@@ -18,12 +20,15 @@ pub const COMMANDS: [(&str, &str, &str); 6] = [
     (
         "synth",
         "render a synthetic clip and its truth",
-        "  finger-mouse synth (--scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
+        "  finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
                      [--truth truth.json] [--seed S] [--size WxH] [--stamp]
       Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
-      exact truth as JSON; --hand: a two-marker scene (family/look, e.g.
-      drag/clean) with its gesture truth (pinches, scroll). --stamp writes each frame's index into its
-      top-left corner (white/black blocks), for tests of a camera's frames.
+      exact truth as JSON; a facing scene (e.g. point/red) with its codec
+      (H.264, MJPEG) baked in; --hand (or a NAME whose family is a gesture
+      script's): a two-marker scene (family/look, e.g. drag/clean or
+      click/red) with its gesture truth (pinches, scroll). --stamp writes
+      each frame's index into its top-left corner (white/black blocks), for
+      tests of a camera's frames.
 ",
     ),
     (
@@ -37,13 +42,16 @@ pub const COMMANDS: [(&str, &str, &str); 6] = [
     (
         "eval",
         "the trackers' error table",
-        "  finger-mouse eval [--scene NAME | --all | --split tune|report] [--seeds K] [--redetect]
+        "  finger-mouse eval [--scene NAME | --all | --split tune|report|seen [--facing]] [--seeds K] [--redetect]
       Error table (px) of every method at 50 and 200 particles, averaged over
       K seeds (default 10). --redetect turns the project's additions
       (re-acquisition, smear centring, refinement) on for every particle
       filter (off reproduces the thesis's filters). --split evaluates one
       side of the held-out split (scenes::Split) at 352×240, 640×480 and
-      1280×720: tune (what may be tuned on) or report (what the docs show).
+      1280×720: tune (what may be tuned on), report (what the docs show, on
+      fresh seeds) or seen (the report side's old seeds, looked at while
+      tuning). --facing: the side's facing scenes (a webcam facing a person),
+      the default tracker started from the marker finder and from the box.
 ",
     ),
     (
