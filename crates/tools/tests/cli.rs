@@ -183,7 +183,6 @@ fn unknown_flags_are_usage_errors() {
 #[test]
 fn missing_and_malformed_values_are_usage_errors() {
     assert_usage_error(&["synth", "--scene", "518"], "--out is required");
-    assert_usage_error(&["track", "--input", "clip.y4m"], "--init is required");
     assert_usage_error(&["track", "--input"], "--input needs a value");
     // A word starting with `--` is the next flag, never a value.
     assert_usage_error(
@@ -365,6 +364,53 @@ fn synth_writes_a_facing_clip_named_alone_with_its_codec() {
     assert_eq!(out.status.code(), Some(0), "{err}");
     let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth).unwrap()).unwrap();
     assert!(truth["thumb"].is_array() && truth["pressed"].is_array());
+}
+
+#[test]
+fn track_without_init_starts_from_the_marker_the_finder_sees() {
+    let Clip {
+        file: clip,
+        frames,
+        truth,
+        ..
+    } = synth_small("518");
+    let out = finger_mouse(&["track", "--input", &clip]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8(out.stdout).expect("UTF-8");
+    let rows: Vec<Vec<f64>> = stdout
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').take(3).map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), frames);
+    // Frame 0 is the centre of the window the finder found: on the tape,
+    // within a few px of the initial box's centre.
+    let b = &truth["initialBox"];
+    let centre =
+        |p: &str, side: &str| b[p].as_f64().unwrap() + (b[side].as_f64().unwrap() - 1.0) / 2.0;
+    let (dx, dy) = (
+        rows[0][1] - centre("x", "width"),
+        rows[0][2] - centre("y", "height"),
+    );
+    assert!(dx.abs() < 3.0 && dy.abs() < 3.0, "frame 0 at {:?}", rows[0]);
+
+    // A clip with no red marker: the error says to give the box.
+    let grey = scratch("grey.y4m");
+    let mut y4m = b"YUV4MPEG2 W16 H16 F30:1 Ip A1:1 C420\n".to_vec();
+    y4m.extend_from_slice(b"FRAME\n");
+    y4m.extend(std::iter::repeat_n(128u8, 16 * 16 + 2 * 8 * 8));
+    std::fs::write(&grey, &y4m).unwrap();
+    let out = finger_mouse(&["track", "--input", &grey]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no red marker in frame 0; give its box with --init"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -12,9 +12,9 @@
 
 use crate::CliError;
 use crate::flags;
-use crate::track::{open_clip, parse_box};
+use crate::track::{find_marker, open_clip, parse_box};
 use finger_mouse::pointer::{GestureConfig, Gestures, Pointer, PointerConfig};
-use finger_mouse::tracking::{MarkerColor, MarkerFinder};
+use finger_mouse::tracking::MarkerColor;
 use finger_mouse::{Error, Frame, HandConfig, HandTracker, Rect};
 use finger_mouse_tools::gesture_eval::{PAGE, hand_tips};
 use lexopt::Parser;
@@ -43,7 +43,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let first = Frame::new(&rgba, w, h)?;
     let index = match o.index {
         Some(r) => r,
-        None => find(&first, MarkerColor::RED)?.ok_or_else(|| {
+        None => find_marker(&first, MarkerColor::RED)?.ok_or_else(|| {
             CliError::Run(Error::Y4m(format!(
                 "{input}: no red marker in frame 0; give its box with --init X,Y,W,H"
             )))
@@ -92,17 +92,11 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The window of the marker of `color` in `frame`, if the finder sees one.
-fn find(frame: &Frame, color: MarkerColor) -> Result<Option<Rect>, Error> {
-    let mut finder = MarkerFinder::new(frame.width(), frame.height(), color)?;
-    Ok(finder.find(frame)?.map(|m| m.window))
-}
-
 /// Blue if the finder sees a blue marker in `frame`, else green if it sees a
 /// green one, else blue.
 fn auto_color(frame: &Frame) -> Result<MarkerColor, Error> {
     for c in [MarkerColor::BLUE, MarkerColor::GREEN] {
-        if find(frame, c)?.is_some() {
+        if find_marker(frame, c)?.is_some() {
             return Ok(c);
         }
     }

@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
-//! finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
+//! finger-mouse track --input clip.y4m [--init X,Y,W,H] [--method M] [--particles N] [--seed S]
 //! finger-mouse eval [--scene NAME | --all | --split tune|report|seen [--facing]] [--seeds K] [--redetect]
 //! finger-mouse eval-pointer [--seeds K]
 //! finger-mouse eval-gestures [--split tune|report] [--seeds K]

@@ -1,10 +1,12 @@
-//! `finger-mouse track --input clip.y4m --init X,Y,W,H [--method M]
+//! `finger-mouse track --input clip.y4m [--init X,Y,W,H] [--method M]
 //! [--particles N] [--seed S]`: tracks a clip and prints CSV
 //! `frame,x,y,confidence,lost` to stdout, frame 0 (the centre of the initial
-//! box) first.
+//! box) first. Without `--init` the red marker is found in frame 0 as the
+//! page's `init=auto` finds it (the marker finder).
 
 use crate::CliError;
 use crate::flags;
+use finger_mouse::tracking::{MarkerColor, MarkerFinder};
 use finger_mouse::{Error, Frame, Method, Rect, Tracker, TrackerConfig, y4m};
 use lexopt::Parser;
 use std::io::{BufWriter, Write};
@@ -13,8 +15,8 @@ use std::io::{BufWriter, Write};
 struct Options {
     /// `--input`: the clip.
     input: String,
-    /// `--init`: the window in frame 0.
-    window: Rect,
+    /// `--init`: the window in frame 0 (`None`: found by the marker finder).
+    window: Option<Rect>,
     /// `--method` (default `adaptive`).
     method: Option<String>,
     /// `--particles` (default 50).
@@ -27,8 +29,9 @@ struct Options {
 ///
 /// # Errors
 ///
-/// A usage error, an unknown method, or a clip that cannot be read or whose
-/// first frame does not hold the window.
+/// A usage error, an unknown method, or a clip that cannot be read, whose
+/// first frame does not hold the window, or (without `--init`) shows no
+/// red marker.
 pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let options = parse(parser)?;
     let config = TrackerConfig {
@@ -39,11 +42,21 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     };
     let (mut reader, mut rgba) = open_clip(&options.input)?;
     let (w, h) = (reader.width(), reader.height());
-    let mut tracker = Tracker::new(&Frame::new(&rgba, w, h)?, options.window, config)?;
+    let first = Frame::new(&rgba, w, h)?;
+    let window = match options.window {
+        Some(r) => r,
+        None => find_marker(&first, MarkerColor::RED)?.ok_or_else(|| {
+            CliError::Run(Error::Y4m(format!(
+                "{}: no red marker in frame 0; give its box with --init X,Y,W,H",
+                options.input
+            )))
+        })?,
+    };
+    let mut tracker = Tracker::new(&first, window, config)?;
     let out = std::io::stdout();
     let mut out = BufWriter::new(out.lock());
     writeln!(out, "frame,x,y,confidence,lost")?;
-    let (cx, cy) = options.window.center();
+    let (cx, cy) = window.center();
     writeln!(out, "0,{cx:.3},{cy:.3},1.0000,false")?;
     let mut i = 1;
     while reader.read_rgba_mut(&mut rgba)? {
@@ -75,7 +88,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     }
     Ok(Options {
         input: flags::required(input, "input")?,
-        window: flags::required(window, "init")?,
+        window,
         method,
         particles: particles.unwrap_or(50),
         seed: seed.unwrap_or(1),
@@ -95,6 +108,13 @@ pub(crate) fn open_clip(
         return Err(Error::Y4m(format!("{input} holds no frame")).into());
     }
     Ok((reader, rgba))
+}
+
+/// The window of the marker of `color` in `frame`, if the marker finder
+/// sees one (the largest compact region of its colour that skin touches).
+pub(crate) fn find_marker(frame: &Frame, color: MarkerColor) -> Result<Option<Rect>, Error> {
+    let mut finder = MarkerFinder::new(frame.width(), frame.height(), color)?;
+    Ok(finder.find(frame)?.map(|m| m.window))
 }
 
 /// `X,Y,W,H` in whole pixels: the top-left pixel and the size.

@@ -34,9 +34,11 @@ pub const COMMANDS: [(&str, &str, &str); 6] = [
     (
         "track",
         "track a clip into CSV",
-        "  finger-mouse track --input clip.y4m --init X,Y,W,H [--method M] [--particles N] [--seed S]
-      Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0.
-      Prints CSV frame,x,y,confidence,lost to stdout, frame 0 first.
+        "  finger-mouse track --input clip.y4m [--init X,Y,W,H] [--method M] [--particles N] [--seed S]
+      Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0,
+      or without --init from the red marker found in frame 0 as the page's
+      init=auto finds it. Prints CSV frame,x,y,confidence,lost to stdout,
+      frame 0 first.
 ",
     ),
     (
