@@ -14,11 +14,8 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { pathToFileURL } from 'node:url';
-import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, clip as writeClip, errorsByFrame, framesWithTip, median, problems, recordFrames } from './helpers.mjs';
+import { clip as writeClip, median, problems, tipsOnOneFile } from './helpers.mjs';
 
-const FILE = path.join(ROOT, 'dist', 'finger-mouse.html');
 let tmp;
 let clip;
 
@@ -32,23 +29,13 @@ after(() => {
 });
 
 test('a webcam facing the person: init=auto starts on the tape by itself, and the tips follow it', async () => {
-  const context = await launchChromium({ fakeVideo: clip.file, viewport: { width: 1280, height: 800 } });
-  try {
-    const page = await context.newPage();
-    const log = watchPage(page);
-    await page.addInitScript(recordFrames);
-    await page.goto(`${pathToFileURL(FILE).href}?start&init=auto`, { waitUntil: 'load' });
-    const frames = await framesWithTip(page, 90);
-    const { errors, unknown } = errorsByFrame(frames, clip.truth);
-    const med = median(errors);
-    const far = errors.filter((e) => e > 10).length;
-    console.log(`# point/light (seed 201) on the fake camera, init=auto: ${errors.length} tips, median error ${med.toFixed(2)} px, ${far} more than 10 px off`);
-    assert.equal(unknown, 0, 'every tracked frame carries its stamp');
-    assert.ok(errors.length >= 60, `${errors.length} tips scored`);
-    assert.ok(med <= 1.5, `median error ${med} px > 1.5 px`);
-    assert.ok(far <= errors.length * 0.05, `${far} of ${errors.length} tips more than 10 px off`);
-    assert.deepEqual(problems(log), []);
-  } finally {
-    await context.close();
-  }
+  const { errors, unknown, log } = await tipsOnOneFile(clip, 90);
+  const med = median(errors);
+  const far = errors.filter((e) => e > 10).length;
+  console.log(`# point/light (seed 201) on the fake camera, init=auto: ${errors.length} tips, median error ${med.toFixed(2)} px, ${far} more than 10 px off`);
+  assert.equal(unknown, 0, 'every tracked frame carries its stamp');
+  assert.ok(errors.length >= 60, `${errors.length} tips scored`);
+  assert.ok(med <= 1.5, `median error ${med} px > 1.5 px`);
+  assert.ok(far <= errors.length * 0.05, `${far} of ${errors.length} tips more than 10 px off`);
+  assert.deepEqual(problems(log), []);
 });

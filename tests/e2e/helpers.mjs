@@ -5,7 +5,8 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync, statSync } from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { launchChromium, watchPage } from './browser.mjs';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -152,4 +153,27 @@ export function errorsByFrame(frames, truth, scale = (p) => p) {
 export async function framesWithTip(page, n, timeout = 20000) {
   await page.waitForFunction((k) => window.__frames.filter((f) => f.tip).length >= k, n, { timeout, polling: 100 });
   return page.evaluate(() => window.__frames);
+}
+
+/** The page in one file (dist/finger-mouse.html), as `npm run build` writes it. */
+export const ONE_FILE = path.join(ROOT, 'dist', 'finger-mouse.html');
+
+/**
+ * Opens the one-file page from file:// with `?start&init=auto`, the fake
+ * camera playing `clip` (a stamped clip()), waits for `count` frames with a
+ * tip, and scores each against its own frame's truth: errorsByFrame()'s
+ * `errors` and `unknown`, and the page's watchPage() `log`.
+ */
+export async function tipsOnOneFile(clip, count) {
+  const context = await launchChromium({ fakeVideo: clip.file, viewport: { width: 1280, height: 800 } });
+  try {
+    const page = await context.newPage();
+    const log = watchPage(page);
+    await page.addInitScript(recordFrames);
+    await page.goto(`${pathToFileURL(ONE_FILE).href}?start&init=auto`, { waitUntil: 'load' });
+    const frames = await framesWithTip(page, count);
+    return { ...errorsByFrame(frames, clip.truth), log };
+  } finally {
+    await context.close();
+  }
 }

@@ -8,11 +8,8 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
-import { pathToFileURL } from 'node:url';
-import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, clip as writeClip, errorsByFrame, framesWithTip, median, problems, recordFrames } from './helpers.mjs';
+import { ONE_FILE as FILE, clip as writeClip, median, problems, tipsOnOneFile } from './helpers.mjs';
 
-const FILE = path.join(ROOT, 'dist', 'finger-mouse.html');
 let tmp;
 let clip;
 
@@ -42,24 +39,14 @@ test('the one file inlines everything, and its CSP allows exactly its inline blo
 });
 
 test('opened from file:// with a camera, it tracks the tip, and fetches nothing but data: and blob: URLs', async () => {
-  const context = await launchChromium({ fakeVideo: clip.file, viewport: { width: 1280, height: 800 } });
-  try {
-    const page = await context.newPage();
-    const log = watchPage(page);
-    await page.addInitScript(recordFrames);
-    await page.goto(`${pathToFileURL(FILE).href}?start&init=auto`, { waitUntil: 'load' });
-    const frames = await framesWithTip(page, 90);
-    const { errors, unknown } = errorsByFrame(frames, clip.truth);
-    const med = median(errors);
-    console.log(`# one file from file://: ${errors.length} tips, median error ${med.toFixed(2)} px (each against its own frame's truth)`);
-    assert.equal(unknown, 0, 'every tracked frame carries its stamp');
-    assert.ok(errors.length >= 60, `${errors.length} tips scored`);
-    assert.ok(med <= 1, `median error ${med} px > 1 px`);
-    const foreign = log.requests.filter((u) => !/^(data|blob|file):/.test(u));
-    assert.deepEqual(foreign, []);
-    assert.ok(log.requests.some((u) => u.startsWith('file:')));
-    assert.deepEqual(problems(log), []);
-  } finally {
-    await context.close();
-  }
+  const { errors, unknown, log } = await tipsOnOneFile(clip, 90);
+  const med = median(errors);
+  console.log(`# one file from file://: ${errors.length} tips, median error ${med.toFixed(2)} px (each against its own frame's truth)`);
+  assert.equal(unknown, 0, 'every tracked frame carries its stamp');
+  assert.ok(errors.length >= 60, `${errors.length} tips scored`);
+  assert.ok(med <= 1, `median error ${med} px > 1 px`);
+  const foreign = log.requests.filter((u) => !/^(data|blob|file):/.test(u));
+  assert.deepEqual(foreign, []);
+  assert.ok(log.requests.some((u) => u.startsWith('file:')));
+  assert.deepEqual(problems(log), []);
 });

@@ -1,6 +1,6 @@
 //! How a scene looks, apart from its path.
 
-use super::facing::Stage;
+use super::facing::stage::Stage;
 use finger_mouse::error::{Error, check_range};
 use finger_mouse::frame::check_dimensions;
 

@@ -66,7 +66,7 @@ mod room;
 mod shape;
 mod skin_tone;
 mod sprite;
-mod stage;
+pub(crate) mod stage;
 
 pub(crate) use colour::linear_from_srgb8;
 pub use facing_family::FACING_FAMILY_NAMES;
