@@ -19,7 +19,8 @@
 //! skin near 0.
 //!
 //! A window's *look-alike share* ([`LookAlikes::share`]) is, of the tape's
-//! colours its centre shows now, the share the memory held there: near 1
+//! colours it shows now (weighted by its kernel, as its histogram is), the
+//! share the memory held there: near 1
 //! on the lips, near 0 for the tape in front of the face. The tracker uses
 //! it three ways: in the likelihood, a penalty of up to λ above a share of
 //! [`LOOK_ALIKE`] (as [`KeepOut`] keeps one marker off the other); in the
@@ -38,8 +39,8 @@ use glam::Vec2;
 /// learnt).
 pub(super) const LEARN_RATE: f32 = 0.1;
 
-/// The share of the tape's colours in a window's centre that, seen there
-/// before while the tape was elsewhere, makes it a look-alike.
+/// The share of the tape's colours in a window that, seen there before
+/// while the tape was elsewhere, makes it a look-alike.
 pub(super) const LOOK_ALIKE: f32 = 0.5;
 
 /// The weight from which a pixel shows one of the tape's main colours:
@@ -50,7 +51,7 @@ const MAIN: f32 = 0.5;
 /// window must show now for its look-alike share to mean anything.
 const FLOOR: f32 = 0.1;
 
-/// A grid point not read yet.
+/// A grid point never read.
 const UNREAD: f32 = -1.0;
 /// A grid point of the tape's own run of colour (not learnt).
 const OWN: f32 = -2.0;
@@ -73,7 +74,8 @@ pub(super) struct LookAlikes {
     /// The grid points this frame read: columns `.0...1`, rows `.2...3`.
     span: (usize, usize, usize, usize),
     /// Per grid point, what this frame showed: its pixel's tape weight,
-    /// or [`UNREAD`], or [`OWN`].
+    /// [`OWN`] or [`RIM`]; [`UNREAD`] until first read (only the span is
+    /// ever read back).
     seen: Vec<f32>,
     /// The tape's share of its window's centre in the first frame.
     fill: f32,
@@ -105,23 +107,22 @@ impl LookAlikes {
         };
         let (cx, cy) = window.center();
         let centre = Vec2::new(cx, cy);
-        looks.see(first, bins, centre, centre);
-        let (x0, x1, y0, y1) = looks.centre_cells(centre);
-        // The tape's weight over its centre, read before the run was
-        // marked its own.
-        let (mut tape, mut all) = (0.0f32, 0u32);
-        for gy in y0..y1 {
-            let row = first.row((gy as u32 * step + step / 2).min(first.height() - 1));
-            for gx in x0..x1 {
-                let x = (gx as u32 * step + step / 2).min(first.width() - 1) as usize;
-                let p = &row[x * 4..x * 4 + 3];
-                tape += looks.tape[bins.bin(p[0], p[1], p[2])];
-                all += 1;
-            }
-        }
-        // A window whose centre shows little tape (a loose box) still
+        looks.sample(first, bins);
+        // The tape's weight over its centre, before its run is marked its
+        // own. A window whose centre shows little tape (a loose box) still
         // needs a share of a quarter to count a look-alike.
-        looks.fill = (tape / all.max(1) as f32).max(0.25);
+        let (x0, x1, y0, y1) = looks.centre_cells(centre);
+        let tape: f32 = (y0..y1)
+            .map(|gy| {
+                looks.seen[gy * cols + x0..gy * cols + x1]
+                    .iter()
+                    .map(|w| w.max(0.0))
+                    .sum::<f32>()
+            })
+            .sum();
+        let all = ((x1 - x0) * (y1 - y0)).max(1) as f32;
+        looks.fill = (tape / all).max(0.25);
+        looks.mark_own(centre, centre);
         looks.least_weight = looks.least_kernel_weight();
         looks.learn(1.0);
         looks
@@ -240,14 +241,14 @@ impl LookAlikes {
     /// `at`: the readable grid points outside the tape's run move towards
     /// what they show.
     pub(super) fn observe(&mut self, frame: &Frame, bins: &BinMap, from: Vec2, at: Vec2) {
-        self.see(frame, bins, from, at);
+        self.sample(frame, bins);
+        self.mark_own(from, at);
         self.learn(LEARN_RATE);
     }
 
-    /// Fills `seen` from `frame`'s readable pixels, and marks the tape's
-    /// own: the centres of the windows from `from` to `at`, and the run of
-    /// its colour connected to them.
-    fn see(&mut self, frame: &Frame, bins: &BinMap, from: Vec2, at: Vec2) {
+    /// Fills `seen` with the tape weights of `frame`'s readable grid points
+    /// (the span).
+    fn sample(&mut self, frame: &Frame, bins: &BinMap) {
         let step = self.step;
         let (x0, x1, y0, y1) = frame.readable_span();
         // Grid point g samples the pixel g·step + step/2: those in [a, b).
@@ -272,6 +273,14 @@ impl LookAlikes {
                 self.seen[gy * self.cols + gx] = self.tape[bins.bin(p[0], p[1], p[2])];
             }
         }
+    }
+
+    /// Marks the tape's own in `seen`: the centres of the windows from
+    /// `from` to `at`, the run of its colour connected to them, and that
+    /// run's rim.
+    fn mark_own(&mut self, from: Vec2, at: Vec2) {
+        let step = self.step;
+        let (gx0, gx1, gy0, gy1) = self.span;
         // The tape swept from `from` to `at` this frame (a smear along the
         // way): the centres of the windows on that stretch are its own,
         // and so is the run of its colour from them, up to a window beyond
@@ -372,7 +381,8 @@ impl LookAlikes {
         self.cells(centre, 0.25)
     }
 
-    /// [`cells`](Self::cells) without the grid's bounds.
+    /// [`cells`](Self::cells) without the grid's bounds (a centre that is
+    /// not finite gives an empty range).
     fn cells_unclamped(&self, centre: Vec2, reach: f32) -> (usize, usize, usize, usize) {
         let half = reach * Vec2::new(self.window.0 as f32, self.window.1 as f32);
         let step = self.step as f32;
@@ -386,24 +396,9 @@ impl LookAlikes {
     /// columns `x0..x1`, rows `y0..y1`.
     #[inline]
     fn cells(&self, centre: Vec2, reach: f32) -> (usize, usize, usize, usize) {
-        let half = reach * Vec2::new(self.window.0 as f32, self.window.1 as f32);
-        let step = self.step as f32;
-        // Grid point g samples the pixel g·step + step/2.
-        let cell = |v: f32, n: usize| -> usize {
-            if !v.is_finite() {
-                return 0;
-            }
-            ((v - 0.5 * step) / step).ceil().clamp(0.0, n as f32) as usize
-        };
-        let (x0, x1) = (
-            cell(centre.x - half.x, self.cols),
-            cell(centre.x + half.x, self.cols),
-        );
-        let (y0, y1) = (
-            cell(centre.y - half.y, self.rows),
-            cell(centre.y + half.y, self.rows),
-        );
-        (x0, x1.max(x0), y0, y1.max(y0))
+        let (x0, x1, y0, y1) = self.cells_unclamped(centre, reach);
+        let (x1, y1) = (x1.min(self.cols), y1.min(self.rows));
+        (x0.min(x1), x1, y0.min(y1), y1)
     }
 }
 

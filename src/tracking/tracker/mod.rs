@@ -539,17 +539,11 @@ impl Tracker {
             } else {
                 search::streak_takes_over(away, reach, found.rho, estimate_rho)
             };
-            if !takes_over {
+            // The search passed over look-alikes at the find; its streak's
+            // centre lies elsewhere.
+            if !takes_over || self.on_look_alike(frame, found.position) {
                 return Reacquisition::None;
             }
-        }
-        // Wherever the find ended up (a streak's centre), never on a look-alike.
-        if self
-            .look_alikes
-            .as_ref()
-            .is_some_and(|l| l.holds(frame, self.color.bins(), found.position))
-        {
-            return Reacquisition::None;
         }
         filter.reset(found.position, 0.5 * self.config.sigma());
         self.keep_in_frame(filter);
@@ -561,6 +555,14 @@ impl Tracker {
         } else {
             Reacquisition::OnCourse
         }
+    }
+
+    /// Whether the window centred at `position` of `frame` is a look-alike
+    /// (`look_alikes.rs`); never without the memory.
+    fn on_look_alike(&self, frame: &Frame, position: Vec2) -> bool {
+        self.look_alikes
+            .as_ref()
+            .is_some_and(|l| l.holds(frame, self.color.bins(), position))
     }
 
     /// ρ at which a track is no longer on trial ([`search::CONFIRMED_ABOVE`],
@@ -645,10 +647,7 @@ impl Tracker {
         }
         let speed = length(self.last.velocity());
         let side = self.color.window_side();
-        let look_alike = self
-            .look_alikes
-            .as_ref()
-            .is_some_and(|l| l.holds(frame, self.color.bins(), at.position));
+        let look_alike = self.on_look_alike(frame, at.position);
         let (color, ratio) = (&self.color, self.search.marker_ratio());
         self.loss.judge(at, speed, side, look_alike, || {
             color.skin_or_border(frame, at.position, ratio)
@@ -693,11 +692,7 @@ impl Tracker {
         let position = self.hidden.centre(frame, seen, &self.centroid);
         // Beside lips or a shirt of the tape's colours, the centroid of
         // those colours may lie on them: the match stays as it was judged.
-        if self
-            .look_alikes
-            .as_ref()
-            .is_some_and(|l| l.holds(frame, self.color.bins(), position))
-        {
+        if self.on_look_alike(frame, position) {
             return at;
         }
         if let Some(filter) = filter {
