@@ -19,7 +19,7 @@ use glam::Vec2;
 /// fullest line along the border ([`Lines::extent`]): a motion blur along
 /// the border dilutes every line alike and leaves it as it is, where the
 /// mass alone falls with the blur and took the centre too far out (the
-/// report side's `edge/jpeg` at 1280×720, seeds 101–110, a diagnosis: 0.8
+/// seen side's `edge/jpeg` at 1280×720, seeds 101–110, a diagnosis: 0.8
 /// / 1.8 / 2.6 / 3.9 px towards the border at speeds of 0–5 / 5–15 /
 /// 15–30 / 30+ px/frame). The share in view is the larger of the shares
 /// of the extent and of the mass ([`Lines::share_of`]).
@@ -50,7 +50,7 @@ const MIN_IN_VIEW: f32 = 0.5;
 /// 1280×720 (windows of 34 and 50 px) `margins/jpeg` gains 0.96 → 0.90 and
 /// 1.28 → 1.18 px by the extent (the larger share; by the share of the
 /// extent alone 0.91 and 1.17, the side's mean 0.44 against 0.43 px, and
-/// the report side's `edge/clean` at 640×480 lost 0.05 px).
+/// the seen side's `edge/clean` at 640×480 lost 0.05 px).
 const EXTENT_FROM_SIDE: u32 = 24;
 
 /// A window's colour mass, and the masses of its fullest column and of

@@ -53,7 +53,7 @@ pub(super) const BLUR_REACH: f32 = 0.25;
 /// A move longer than this many window sides is a sweep, its streak
 /// several windows long: the window then reaches over the whole move
 /// (half of it on each side), at any size. With [`BLUR_REACH`]'s cap the
-/// centroid of a window on the streak lies anywhere along it (the report
+/// centroid of a window on the streak lies anywhere along it (the seen
 /// side's `edge/jpeg` at 1280×720, seeds 101–110, the sweeps at 100–160
 /// px/frame: 4.9 px behind the tip along the motion on average, 10.3 px
 /// RMS). Chosen on the tune side (seeds 1–5, mean px / % off of
@@ -275,7 +275,7 @@ impl LocalCentroid {
     /// The weight (0–255) of a pixel of colour `(r, g, b)` for a tip at
     /// rest, as the first frame's marker was weighed: the border's shares
     /// ([`HiddenPart`](super::border::HiddenPart)) are of its mass. (On the
-    /// move's weights there, the report side's `edge/clean`, seeds 101–110,
+    /// move's weights there, the seen side's `edge/clean`, seeds 101–110,
     /// 0.22 / 0.26 / 0.38 → 0.26 / 0.30 / 0.40 px at 352×240 / 640×480 /
     /// 1280×720.)
     pub(super) fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
@@ -339,7 +339,7 @@ impl LocalCentroid {
     /// centroid is not: one end of the streak mixes the tape with the
     /// finger's shaded skin, whose colours lie off the three's mixtures and
     /// keep their bins' weight, the other with the desk, whose mixtures at
-    /// a quarter of tape weigh little. On the report side's `edge/jpeg`
+    /// a quarter of tape weigh little. On the seen side's `edge/jpeg`
     /// sweeps of 90–140 px/frame (640×480 seed 110, 1280×720 seed 106) the
     /// centroid lay 5–9 px off along the move, towards the finger's end;
     /// the extent's middle lies within 1–4 px.

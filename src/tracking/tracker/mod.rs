@@ -35,6 +35,12 @@
 //! made from; and the order of the stages is the order of the filter's
 //! random draws (predicting, a find's spread, resampling, going back),
 //! which the golden test pins.
+//!
+//! Where a doc comment here cites "the seen side" (seeds 101–110), it
+//! records a diagnosis made while those seeds were the report side: they
+//! were looked at while tuning, so they are the seen side now
+//! (`Split::Seen`), and the report side has fresh seeds (201–210) that no
+//! rule was chosen on.
 
 mod border;
 mod color_model;

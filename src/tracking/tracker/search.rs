@@ -55,7 +55,7 @@ pub(super) const STREAK_AWAY: f32 = 2.0;
 /// (a streak taken while the tip was out of view led the particles off),
 /// 82; from 0.2 0.0 / 0.0 / 0.0 %, 0.26, 80 / 15; **from 0.3** 0.1 / 0.0 /
 /// 0.1 %, 0.26, 79 / 14. Every other row of the side as without it. (From
-/// 0.2, the report side's `edge/clean` at 352×240 took the finger's rim
+/// 0.2, the seen side's `edge/clean` at 352×240 took the finger's rim
 /// for the tip while it was out of view, seed 104, and missed its return,
 /// 80 px off.)
 pub(super) const LOST_STREAK_RHO: f32 = 0.3;
@@ -65,7 +65,7 @@ pub(super) const LOST_STREAK_RHO: f32 = 0.3;
 /// most marker colour there, which must match (at least `accept_above`).
 /// The frame's best windows are the largest masses of marker colour, and a
 /// tape half out of view at a border holds half a marker's: the hand and
-/// the finger, whose rim colours count, outweigh it. On the report side's
+/// the finger, whose rim colours count, outweigh it. On the seen side's
 /// `edge/clean` at 352×240 (seed 104) a tape leaving at 32 px/frame and
 /// one coming back were each reported 31 and 78 px off on the frame with
 /// half of it in view (the particles, after the finds of a sweep, start
@@ -243,7 +243,7 @@ impl Find {
 /// the centring on the smear does better.
 ///
 /// Against their best particle's ρ instead (as before), a re-entry on a
-/// sweep whose first frame a few particles caught (the report side's
+/// sweep whose first frame a few particles caught (the seen side's
 /// `edge/jpeg` at 352×240, seed 105: the best 0.23, the streak 0.27, their
 /// mean 24 px off at 0.06) stayed lost for four frames in view. Tune side
 /// (seeds 1–5, mean px / % off): `scribble/jpeg` at 640×480 0.64 / 0.3 →
@@ -258,7 +258,7 @@ pub(super) fn streak_takes_over(away: f32, reach: f32, rho: f32, estimate_rho: f
 /// [`LOST_STREAK_RHO`] and better than the window at their mean. Lost,
 /// the particles follow no tip, and a re-entry's streak that a few of them
 /// caught lies about as near and matches only a little better than their
-/// window: on the report side's `edge/jpeg` at 640×480 (seeds 102, 103,
+/// window: on the seen side's `edge/jpeg` at 640×480 (seeds 102, 103,
 /// 109, a diagnosis) the first frame of a re-entry at 45–73 px/frame stayed
 /// reported lost, 10–17 px off, the streak matching 1.04–1.21 times their
 /// window's ρ.
@@ -281,7 +281,7 @@ pub(super) fn streak_takes_over_while_lost(
 /// them and matching about as well, they are on the tip, and the filter
 /// follows it better than a find restarting it. On the first frame of a
 /// fast re-entry a few particles catch the edge of the tape, their mean
-/// lies beside it, and the skin test refuses it there: on the report
+/// lies beside it, and the skin test refuses it there: on the seen
 /// side's `edge/clean` at 352×240, seed 104, the best particle matched
 /// 0.73, the search found the tip at 0.99 9 px from their mean, and with
 /// the distance alone the tip was reported lost 40 px off.

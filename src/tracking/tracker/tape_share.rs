@@ -74,7 +74,7 @@ pub(super) const SHARE_SLACK: f32 = 0.05;
 /// colours lie a little outside the three's mixtures (the desk's share
 /// −0.1), and, no mixture, kept their bin's weight, 255 for the bins of
 /// the first frame's rim, beside cells that weigh 0. The centroid of a
-/// sweep then lay on the part behind the tip: on the report side's
+/// sweep then lay on the part behind the tip: on the seen side's
 /// `edge/jpeg` at 352×240, seed 106, a sweep at 43–47 px/frame was 6–10
 /// px behind it. Chosen on the tune side (seeds 1–5, mean px of the 18
 /// rows; `scribble/jpeg`, `margins/jpeg` at 1280×720;
