@@ -10,7 +10,7 @@ import init, { DEFAULT_TARGETS, FingerMouseElement, isFingerMouseEvent, listCame
 import { setupPractice } from './practice.js';
 import { shortcutFor } from './shortcuts.js';
 import { setupShortcutPanel, shortcutText as keyText } from './shortcut_panel.js';
-import { DEFAULTS, corePointerDefaults, loadSettings, saveSettings } from './settings.js';
+import { DEFAULTS, corePointerDefaults, loadSettings, parseResolution, saveSettings } from './settings.js';
 import { COPY, announce, hideMessage, onReconnected, onReconnecting, showMessage, stopCountdown } from './messages.js';
 import { Overlay } from './overlay.js';
 import { setupStage } from './stage.js';
@@ -32,17 +32,11 @@ if (params.has('init')) settings.init = params.get('init') === 'manual' ? 'manua
 const resolutionParam = params.has('resolution') ? readResolution(params.get('resolution')) : null;
 if (resolutionParam?.value) settings.resolution = resolutionParam.value;
 
-/** `{value: 'WxH'}` for a size of 1–8192 px a side (the tracker's limit), else `{error}`. */
+/** parseResolution(text), the size added to the menu if it lacks it. @param {string | null} text */
 function readResolution(text) {
-  const m = /^(\d{1,4})x(\d{1,4})$/.exec(text ?? '');
-  const [w, h] = m ? [Number(m[1]), Number(m[2])] : [0, 0];
-  if (w < 1 || h < 1 || w > 8192 || h > 8192) {
-    return { error: `?resolution=${text} is not allowed: it must be WIDTHxHEIGHT in pixels, each from 1 to 8192 (such as 1280x720)` };
-  }
-  const value = `${w}x${h}`;
-  const menu = $('resolution');
-  if (![...menu.options].some((o) => o.value === value)) menu.add(new Option(`${w} × ${h}`, value));
-  return { value };
+  const r = parseResolution(text);
+  if (r.value && ![...$('resolution').options].some((o) => o.value === r.value)) $('resolution').add(new Option(r.value.replace('x', ' × '), r.value));
+  return r;
 }
 
 const save = () => saveSettings(settings);

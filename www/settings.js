@@ -112,3 +112,18 @@ export function saveSettings(settings) {
     // Private mode or storage off: settings then last for this visit.
   }
 }
+
+/**
+ * A camera size as `?resolution=` gives it: `{value: 'WxH'}` for 1–8192 px a
+ * side (the tracker's limit), else `{error}`, the message the page shows.
+ * @param {string | null} text
+ * @returns {{ value?: string, error?: string }}
+ */
+export function parseResolution(text) {
+  const m = /^(\d{1,4})x(\d{1,4})$/.exec(text ?? '');
+  const [w, h] = m ? [Number(m[1]), Number(m[2])] : [0, 0];
+  if (w < 1 || h < 1 || w > 8192 || h > 8192) {
+    return { error: `?resolution=${text} is not allowed: it must be WIDTHxHEIGHT in pixels, each from 1 to 8192 (such as 1280x720)` };
+  }
+  return { value: `${w}x${h}` };
+}
