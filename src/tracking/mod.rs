@@ -15,6 +15,7 @@
 //! give them as `position()`.
 
 pub mod color;
+pub(crate) mod constants;
 pub mod hand;
 pub mod marker_finder;
 pub mod mean_shift;

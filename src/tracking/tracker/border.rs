@@ -2,6 +2,7 @@
 //! cuts lies, from the part of it in view.
 
 use crate::frame::{Frame, Rect};
+use crate::tracking::constants::{MIN_IN_VIEW, SMALL_WINDOW};
 use crate::tracking::tracker::local_centroid::LocalCentroid;
 use glam::Vec2;
 
@@ -28,30 +29,13 @@ pub(super) struct HiddenPart {
     /// The first frame's window: its mass and fullest lines.
     full: Lines,
     /// Whether the share in view is of the extent (from
-    /// [`EXTENT_FROM_SIDE`] on) or of the mass.
+    /// [`SMALL_WINDOW`] on) or of the mass.
     by_extent: bool,
     /// Half the window's size, px.
     half: Vec2,
     /// Per-column masses of one window: `extent`'s scratch.
     columns: Vec<u64>,
 }
-
-/// The least share of the marker's extent taken to be in view: the truth
-/// is the centre of a marker at least half in view.
-const MIN_IN_VIEW: f32 = 0.5;
-
-/// The window's least side, px, for the share in view to be of the extent
-/// rather than the mass: a line of a smaller window is a few pixels, and
-/// its fullest one is noise. Chosen on the tune side (seeds 1–5,
-/// `margins/clean`, `margins/jpeg`, `margins/distractor` at 352×240, whose
-/// window is 18 px, mean px / % of visible frames lost / worst recovery):
-/// by the extent 0.14 / 0.0 / 0, 0.67 / 0.7 / 4, 0.25 / 0.1 / 1; by the
-/// mass 0.15 / 0.1 / 1, 0.67 / 0.5 / 1, 0.24 / 0.1 / 1. At 640×480 and
-/// 1280×720 (windows of 34 and 50 px) `margins/jpeg` gains 0.96 → 0.90 and
-/// 1.28 → 1.18 px by the extent (the larger share; by the share of the
-/// extent alone 0.91 and 1.17, the side's mean 0.44 against 0.43 px, and
-/// the seen side's `edge/clean` at 640×480 lost 0.05 px).
-const EXTENT_FROM_SIDE: u32 = 24;
 
 /// A window's colour mass, and the masses of its fullest column and of
 /// its fullest row.
@@ -98,7 +82,7 @@ impl HiddenPart {
         let (cx, cy) = window.center();
         let mut hidden = HiddenPart {
             full: Lines::default(),
-            by_extent: window.width.min(window.height) >= EXTENT_FROM_SIDE,
+            by_extent: window.width.min(window.height) >= SMALL_WINDOW,
             half,
             columns: vec![0; window.width as usize + 2],
         };
@@ -258,7 +242,7 @@ mod tests {
             let c = hidden.centre(&frame, seen, &centroid);
             assert!((c.y - 3.5).abs() < 0.8, "{c} from {seen}");
         }
-        // A window below EXTENT_FROM_SIDE measures by the mass.
+        // A window below SMALL_WINDOW measures by the mass.
         assert!(!start().1.by_extent);
     }
 

@@ -5,15 +5,9 @@
 
 use super::Tracker;
 use crate::frame::Frame;
+use crate::tracking::constants::FREE_OVERLAP;
 use crate::tracking::tracker::Estimate;
 use glam::Vec2;
-
-/// Share of a particle's window that may overlap the other marker's window
-/// before the likelihood is penalised: two taped tips that touch, side by
-/// side or end to end, overlap their windows by up to about a fifth
-/// (`(tape + 2)` px windows whose centres are a tape apart); a particle
-/// beyond this share lies on the other marker.
-pub(crate) const FREE_OVERLAP: f32 = 0.35;
 
 /// The other marker's window, which this tracker's particles are kept off:
 /// a particle's log-likelihood loses `weight · λ · (f − FREE_OVERLAP) /

@@ -11,9 +11,13 @@
 //! its simplest form, a centroid of marker likelihood on the final window
 //! rather than mean shift per particle.
 
-use super::tape_share::{EDGE_WEIGHT, MOVING_SHARE_SLACK, SHARE_SLACK, TapeShare};
+use super::tape_share::{EDGE_WEIGHT, TapeShare};
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference, colour_of_word};
+use crate::tracking::constants::{
+    BLUR_REACH, EXTENT_LEVEL, MOVING_FROM, MOVING_SHARE_SLACK, SHARE_SLACK, SMALL_WINDOW,
+    STREAK_LONGER, STRIP, WHOLE_MOVE_FROM, WHOLE_MOVE_TO,
+};
 use crate::tracking::tracker::color_model::marker_ratio;
 use glam::{Vec2, Vec3};
 
@@ -21,102 +25,8 @@ use glam::{Vec2, Vec3};
 /// does: `2^15` entries.
 const COLOURS: usize = 1 << 15;
 
-/// The centroid window is this many times the tracker's window on a side.
-/// The tracker's own size (the tape and a pixel or two around it) is best:
-/// a larger window takes in the rim of mixed and shadowed colours around
-/// the tape, a smaller one cuts the tape; the iterations bring a window
-/// that starts off the tape's centre onto it. Mean error of the default
-/// tracker, seeds 1–3 ("518" / "circle-fast" / "distractor" /
-/// "blur-noise-jpeg", px): 0.8 → 0.48 / 0.50 / 0.50 / 1.10; 1.0 → 0.16 /
-/// 0.16 / 0.19 / 1.15; 1.25 → 0.22 / 0.23 / 0.29 / 1.22; 1.5 → 0.27 / 0.29
-/// / 0.40 / 1.25; 2.0 → 0.42 / 0.44 / 0.71 / 1.39.
-pub(super) const SCALE: f32 = 1.0;
-
-/// Along this frame's move (the unrefined estimate's from the last), the
-/// centroid window reaches further by half the move on each side, by at
-/// most this share of its half-size. Motion blur smears the tip over its
-/// size plus the move (for an exposure of a whole frame interval), and on
-/// a smear longer than the window every
-/// position along it is a centroid of the window round it: the estimate
-/// wanders along the motion (on the tune side's `scribble/jpeg` at
-/// 1280×720, above 10 px/frame, 1.9–3.1 px RMS along the motion against
-/// 0.8–1.4 across it). The window reaching over the smear finds its middle,
-/// where the tip is at mid-exposure. Chosen on the tune side (seeds 1–5,
-/// mean px of the 18 rows, `scribble/clean` at 640×480 / 1280×720,
-/// `margins/distractor` at 352×240): none 0.62, 0.20 / 0.37, 0.19; 0.25
-/// 0.56, 0.15 / 0.21, 0.32; 1.0 (reaching over the whole move, up to a
-/// window) 0.80, 0.16 / 0.22, 4.53: the window took in the red object near
-/// the border as the tip passed it, and the tracker went there (on seeds
-/// 11–40, 5 of 30 taken at 1.0, 2 at 0.5, 1 at 0.25 and with none).
-pub(super) const BLUR_REACH: f32 = 0.25;
-
-/// A move longer than this many window sides is a sweep, its streak
-/// several windows long: the window then reaches over the whole move
-/// (half of it on each side), at any size. With [`BLUR_REACH`]'s cap the
-/// centroid of a window on the streak lies anywhere along it (the seen
-/// side's `edge/jpeg` at 1280×720, seeds 101–110, the sweeps at 100–160
-/// px/frame: 4.9 px behind the tip along the motion on average, 10.3 px
-/// RMS). Chosen on the tune side (seeds 1–5, mean px / % off of
-/// `margins/jpeg` at 352×240 / 640×480 / 1280×720): without it 0.70 / 0.3,
-/// 0.96 / 0.5, 1.28 / 1.1; from 1 side 0.65 / 0.2, 0.92 / 0.2, 1.16 / 0.4
-/// (`margins/clean` at 352×240 0.14 → 0.17 px, `scribble/jpeg` +0.01); from
-/// 2 sides 0.67 / 0.2, 0.90 / 0.2, 1.17 / 0.3, every other row as without.
-pub(super) const WHOLE_MOVE_FROM: f32 = 2.0;
-
-/// A move longer than this many window sides is a jump, not a sweep (the
-/// tip found elsewhere after a loss, the marker's track started again):
-/// the window reaches as for a short move. The tune side's fastest sweeps
-/// (`margins/jpeg`, seeds 1–5) move 3.3–3.6 window sides a frame at every
-/// size.
-pub(super) const WHOLE_MOVE_TO: f32 = 5.0;
-
-/// The window reaches along the move ([`BLUR_REACH`]) only from this side
-/// on, px. Its wider window takes in more of the rim of mixed colours
-/// round the tape, a pixel or two wide at any size: against a 16-px tape
-/// (352×240) that costs more than the smear gains. Tune side, seeds 1–5,
-/// the rows at 352×240 (window 18 px) with the reach and without:
-/// `scribble/clean` 0.12 / 0.10, `scribble/jpeg` 0.76 / 0.73,
-/// `scribble/drift` 0.22 / 0.21, `margins/distractor` 0.30 / 0.19 px, and
-/// the pointer evaluation's tune side (352×240) had a false dwell click;
-/// at 640×480 (window 34 px) and 1280×720 (50 px) every clean row gains.
-pub(super) const REACH_FROM_SIDE: u32 = 24;
-
-/// A move of at least this many window sides (the unrefined estimate's
-/// from the last) weighs the pixels as a smear
-/// ([`MOVING_SHARE_SLACK`]), a shorter one as a tip at rest
-/// ([`SHARE_SLACK`]). Chosen on the tune side (seeds 1–5, mean px of the
-/// 18 rows; `scribble/jpeg` at 352×240 / 1280×720; `margins/distractor`
-/// at 640×480): from 0 (every frame) 0.39 (0.37 / 0.68; 0.35,
-/// `margins/clean` at 1280×720 0.27 → 0.31); **0.25** 0.39 (0.41 / 0.73;
-/// 0.33, `margins/clean` 0.28); 0.5 0.41 (0.45 / 0.77; 0.32,
-/// `margins/clean` at 640×480 0.19 → 0.30).
-pub(super) const MOVING_FROM: f32 = 0.25;
-
-/// A bin of a sweep's profile along the move belongs to the streak when it
-/// weighs at least this share of the heaviest bin
-/// ([`LocalCentroid::extent_middle`]). Tune side (seeds 1–5, mean px of
-/// `margins/jpeg` at 352×240 / 640×480 / 1280×720): 0.15 0.57 / 0.72 /
-/// 0.92; **0.25** 0.56 / 0.71 / 0.92; 0.5 0.57 / 0.73 / 0.95; without the
-/// extent 0.56 / 0.72 / 0.93.
-const EXTENT_LEVEL: f32 = 0.25;
-
-/// A sweep's streak is placed by its extent only when it is this many
-/// window sides long at least, clearly longer than the tape: a sharp tape
-/// moved far (no motion blur) is no streak, and the middle of its extent is
-/// not its centroid (the tape's cap and band, the finger's rim behind it).
-/// Tune side (seeds 1–5, mean px of `margins/clean` at 1280×720): from 0
-/// sides 0.34, from 1 0.32, **from 1.5** 0.28, as without the extent.
-const STREAK_LONGER: f32 = 1.5;
-
 /// Iterations stop once a step moves the centre by less than this, px.
 const SETTLED: f32 = 0.01;
-
-/// How far the marker reaches along a line ([`LocalCentroid::reaches`]) is
-/// read on a strip across the line this many window sides wide (at least
-/// two pixels): three rays, at its middle and edges, whose weights are
-/// averaged, so that a pixel of noise or the tape's specular stripe does
-/// not end the marker. A choice, not tuned.
-const STRIP: f32 = 1.0 / 8.0;
 
 /// The weights of a frame's pixels are looked up once per refinement, for
 /// the first window and this many pixels round it (plus one per 16 of the
@@ -173,7 +83,7 @@ pub(super) struct LocalCentroid {
     /// Half the centroid window's size, px.
     half: Vec2,
     /// How far the window reaches along a move, as a share of `half`:
-    /// [`BLUR_REACH`] from [`REACH_FROM_SIDE`] on, else 0.
+    /// [`BLUR_REACH`] from [`SMALL_WINDOW`] on, else 0.
     reach: f32,
     /// The weights of the pixels of one box of the frame being refined.
     cache: WeightCache,
@@ -234,8 +144,8 @@ impl LocalCentroid {
                 }
             }
         }
-        let half = 0.5 * SCALE * Vec2::new(window.width as f32, window.height as f32);
-        let reach = if window.width.min(window.height) >= REACH_FROM_SIDE {
+        let half = 0.5 * Vec2::new(window.width as f32, window.height as f32);
+        let reach = if window.width.min(window.height) >= SMALL_WINDOW {
             BLUR_REACH
         } else {
             0.0
@@ -286,7 +196,7 @@ impl LocalCentroid {
     /// it, then again around the new centre, `iterations` times at most
     /// (fewer once a step moves less than 0.01 px). The window reaches
     /// further along `motion`, this frame's move ([`BLUR_REACH`], from
-    /// [`REACH_FROM_SIDE`] on; over the whole move when it is a sweep, of
+    /// [`SMALL_WINDOW`] on; over the whole move when it is a sweep, of
     /// [`WHOLE_MOVE_FROM`] to [`WHOLE_MOVE_TO`] window sides). On a sweep
     /// whose streak is [`STREAK_LONGER`] sides long or more, the centre then
     /// moves along the move to the middle of the streak's extent
@@ -776,14 +686,14 @@ mod tests {
             "{e_moving} px against {e_still}"
         );
         assert!((moving.y - tip.1).abs() < 0.1, "{moving}");
-        // A window below REACH_FROM_SIDE does not reach: a small tape's rim
+        // A window below SMALL_WINDOW does not reach: a small tape's rim
         // weighs more than its smear.
         assert_eq!(centroid_for(40.0, 30.0).0.reach, 0.0);
     }
 
     #[test]
     fn on_a_sweep_the_window_reaches_over_the_whole_move() {
-        // A tape 20 px across (the window 22, below REACH_FROM_SIDE), swept
+        // A tape 20 px across (the window 22, below SMALL_WINDOW), swept
         // over 50 px: a move of more than two window sides, a streak 70 px
         // long. Started 15 px ahead of its middle, a window reaching over
         // the whole move finds the middle; one of the tape's size, on a

@@ -31,25 +31,8 @@
 
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::BinMap;
+use crate::tracking::constants::{LEARN_RATE, LOOK_ALIKE, LOOK_ALIKE_FLOOR, MAIN_COLOUR};
 use glam::Vec2;
-
-/// The running mean's rate per frame: a look-alike that stays in place is
-/// half learnt in 7 frames (a quarter second at 30 fps), while the tape,
-/// moving, leaves a point before it counts (and its own run is never
-/// learnt).
-pub(super) const LEARN_RATE: f32 = 0.1;
-
-/// The share of the tape's colours in a window that, seen there before
-/// while the tape was elsewhere, makes it a look-alike.
-pub(super) const LOOK_ALIKE: f32 = 0.5;
-
-/// The weight from which a pixel shows one of the tape's main colours:
-/// the run of them about the estimate is the tape's own.
-const MAIN: f32 = 0.5;
-
-/// The least of the tape's colours, as a share of the tape's own, that a
-/// window must show now for its look-alike share to mean anything.
-const FLOOR: f32 = 0.1;
 
 /// A grid point never read.
 const UNREAD: f32 = -1.0;
@@ -171,7 +154,7 @@ impl LookAlikes {
                     .sum::<f32>()
             })
             .sum();
-        before >= LOOK_ALIKE * FLOOR * self.fill * self.least_weight
+        before >= LOOK_ALIKE * LOOK_ALIKE_FLOOR * self.fill * self.least_weight
     }
 
     /// The look-alike share of the window centred at `centre` of `frame`
@@ -210,7 +193,7 @@ impl LookAlikes {
                 n += k;
             }
         }
-        if n <= 0.0 || now < FLOOR * self.fill * n {
+        if n <= 0.0 || now < LOOK_ALIKE_FLOOR * self.fill * n {
             return 0.0;
         }
         (before / now).min(1.0)
@@ -300,7 +283,7 @@ impl LookAlikes {
         for gy in cy0.max(gy0)..cy1.min(gy1) {
             for gx in cx0.max(gx0)..cx1.min(gx1) {
                 let g = gy * self.cols + gx;
-                if self.seen[g] >= MAIN {
+                if self.seen[g] >= MAIN_COLOUR {
                     self.stack.push(g);
                 }
                 self.seen[g] = OWN;
@@ -327,7 +310,7 @@ impl LookAlikes {
                     continue;
                 }
                 let n = ny as usize * self.cols + nx as usize;
-                if self.seen[n] >= MAIN {
+                if self.seen[n] >= MAIN_COLOUR {
                     self.seen[n] = OWN;
                     self.stack.push(n);
                 }

@@ -53,6 +53,7 @@ mod loss_detector;
 mod region;
 mod search;
 mod smear;
+mod take_over;
 mod tape_share;
 mod trajectory;
 
@@ -63,6 +64,7 @@ pub(crate) use keep_out::KeepOut;
 use crate::error::Error;
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::PARTICLE_SAMPLES;
+use crate::tracking::constants::{CONFIRMED_ABOVE, NEAR};
 use crate::tracking::length;
 use crate::tracking::motion::{MotionModel, Segment};
 use crate::tracking::particle_filter::{Particle, ParticleFilter};
@@ -73,6 +75,7 @@ use local_centroid::LocalCentroid;
 use look_alikes::LookAlikes;
 use loss_detector::{LossDetector, Verdict};
 use search::Search;
+use take_over::{FindKind, TakeOver, TrackState};
 use trajectory::Trajectory;
 
 /// A window centre and how well the window there matches the reference:
@@ -162,11 +165,11 @@ pub struct Tracker {
     /// the first frame.
     search_needed: bool,
     /// Whether the track is on trial: re-acquired by a jump (or a streak)
-    /// at a ρ below [`search::CONFIRMED_ABOVE`], or lost, and no particle
+    /// at a ρ below [`CONFIRMED_ABOVE`], or lost, and no particle
     /// has matched at that level since. On trial, the whole frame is
     /// searched every frame, and a find at that level elsewhere, or
     /// matching much better beside them, takes the particles over
-    /// ([`search::takes_over_on_trial`]): a red object taken while the tip
+    /// ([`TakeOver`]): a red object taken while the tip
     /// was out of view gives way to the tip when it comes back.
     on_trial: bool,
     /// The other marker's window, for this `track` only (`keep_out.rs`):
@@ -463,23 +466,15 @@ impl Tracker {
     }
 
     /// Stage 3, recover by re-acquisition: with `redetect` on, when no
-    /// particle matches well (`best_rho` below `search_below`), the whole
-    /// frame is searched, and a find that matches better than the particles
-    /// and is the marker ([`search::Find::is_marker`]: at least
-    /// `accept_above`, or a motion-blurred streak of its colour) takes them
-    /// over (spread by σ/2, weighed again). A streak matches too little to
-    /// be compared with the particles as a match is: it takes over, at its
-    /// centre ([`Search::streak_centre`]), when it lies more than
-    /// [`search::STREAK_AWAY`] windows from the particles' mean, or matches
-    /// [`search::STREAK_BETTER`] times better than the window at that mean,
-    /// that is when they have left the tip ([`search::streak_takes_over`]);
-    /// on the streak they follow it, and the centring on the smear (stage
-    /// 4) does better.
-    ///
-    /// On trial (`on_trial`), the whole frame is searched whatever the
-    /// particles match, and a find at the confirmed level far from them or
-    /// matching much better than they do takes them over
-    /// ([`search::takes_over_on_trial`]).
+    /// particle matches well (`best_rho` below `search_below`) or the track
+    /// is on trial, the whole frame is searched ([`Search::reacquire`]), and
+    /// a find that is the marker ([`search::Find::is_marker`]: at least
+    /// `accept_above`, or a motion-blurred streak of its colour) takes the
+    /// particles over (spread by σ/2, weighed again) by one decision over
+    /// the kind of find and the state of the track ([`TakeOver`]). A streak
+    /// is judged at its centre ([`Search::streak_centre`]), against the
+    /// window at the particles' mean. Never onto a look-alike, nor onto the
+    /// other marker.
     fn reacquire(
         &mut self,
         frame: &Frame,
@@ -492,10 +487,7 @@ impl Tracker {
         }
         // The tip is most likely about where it was: the window there is
         // a candidate too.
-        let near = Some((
-            self.trajectory.latest(),
-            search::NEAR_REACH * self.color.window_reach(),
-        ));
+        let near = Some((self.trajectory.latest(), NEAR * self.color.window_reach()));
         let Some(found) = self.search.reacquire(
             frame,
             &mut self.color,
@@ -509,53 +501,57 @@ impl Tracker {
         ) else {
             return Reacquisition::None;
         };
-        let streak = found.is_streak(self.config.accept_above);
-        if !(found.is_marker(self.config.accept_above) && (streak || found.at.rho > best_rho)) {
+        let kind = if found.is_streak(self.config.accept_above) {
+            FindKind::Streak
+        } else if found.is_marker(self.config.accept_above) {
+            FindKind::Match
+        } else {
             return Reacquisition::None;
-        }
+        };
         if let Some(k) = self.keep_out
             && k.claims(found.at.position, self.half_window())
         {
             return Reacquisition::None;
         }
-        let confirmed = found.at.rho >= self.confirmed_above();
+        let state = match (lost_them, self.loss.is_lost()) {
+            (false, _) => TrackState::OnTrial,
+            (true, false) => TrackState::Slipping,
+            (true, true) => TrackState::Lost,
+        };
         let estimate = filter.estimate();
-        let away = length(found.at.position - estimate);
-        let reach = self.color.window_reach();
-        if !lost_them
-            && !search::takes_over_on_trial(
-                found.at.rho,
-                self.confirmed_above(),
-                away,
-                reach,
-                best_rho,
-            )
+        let mut found = found.at;
+        let rival = match kind {
+            FindKind::Match => best_rho,
+            // Never taken (a streak confirms nothing): not centred.
+            FindKind::Streak if state == TrackState::OnTrial => best_rho,
+            FindKind::Streak => {
+                found.position =
+                    self.search
+                        .streak_centre(frame, self.color.bins(), found.position);
+                self.color.rho_at(frame, estimate)
+            }
+        };
+        let take_over = TakeOver {
+            kind,
+            state,
+            rho: found.rho,
+            away: length(found.position - estimate),
+            reach: self.color.window_reach(),
+            rival,
+        };
+        // The search passed over look-alikes at the find; a streak's centre
+        // lies elsewhere.
+        if !take_over.holds(self.confirmed_above())
+            || (kind == FindKind::Streak && self.on_look_alike(frame, found.position))
         {
             return Reacquisition::None;
         }
-        let mut found = found.at;
-        if streak {
-            found.position = self
-                .search
-                .streak_centre(frame, self.color.bins(), found.position);
-            let away = length(found.position - estimate);
-            let estimate_rho = self.color.rho_at(frame, estimate);
-            let takes_over = if self.loss.is_lost() {
-                search::streak_takes_over_while_lost(away, reach, found.rho, estimate_rho)
-            } else {
-                search::streak_takes_over(away, reach, found.rho, estimate_rho)
-            };
-            // The search passed over look-alikes at the find; its streak's
-            // centre lies elsewhere.
-            if !takes_over || self.on_look_alike(frame, found.position) {
-                return Reacquisition::None;
-            }
-        }
+        let confirmed = found.rho >= self.confirmed_above();
         filter.reset(found.position, 0.5 * self.config.sigma());
         self.keep_in_frame(filter);
         self.weigh(frame, filter);
         let predicted = self.motion.predict(self.trajectory.as_slice());
-        if length(found.position - predicted) > reach {
+        if length(found.position - predicted) > take_over.reach {
             self.on_trial = !confirmed;
             Reacquisition::Jump
         } else {
@@ -571,10 +567,10 @@ impl Tracker {
             .is_some_and(|l| l.holds(frame, self.color.bins(), position))
     }
 
-    /// ρ at which a track is no longer on trial ([`search::CONFIRMED_ABOVE`],
+    /// ρ at which a track is no longer on trial ([`CONFIRMED_ABOVE`],
     /// or `accept_above` if higher).
     fn confirmed_above(&self) -> f32 {
-        search::CONFIRMED_ABOVE.max(self.config.accept_above)
+        CONFIRMED_ABOVE.max(self.config.accept_above)
     }
 
     /// Stage 4, estimate: the particles' weighted mean (eq. 3.14) and ρ
@@ -677,7 +673,7 @@ impl Tracker {
     /// position. A window with no marker colour keeps the estimate. Along
     /// this frame's move (the unrefined estimate's from the last), the
     /// window reaches further, over the motion-blurred smear
-    /// ([`local_centroid::BLUR_REACH`]). Where the frame's border cuts the
+    /// ([`BLUR_REACH`](crate::tracking::constants::BLUR_REACH)). Where the frame's border cuts the
     /// window, the centroid is that of the part
     /// in view, and the estimate moves on across the border to the centre
     /// of the whole marker ([`HiddenPart::centre`]: the tune side's

@@ -3,6 +3,10 @@
 
 use crate::frame::{Frame, Rect};
 use crate::tracking::color::{BinMap, Reference};
+use crate::tracking::constants::{
+    CANDIDATES, LONG_STREAK_FILL, LONG_STREAK_MASS, LONG_STREAK_RHO, LONG_STREAK_SPAN, OWN_COLOUR,
+    SMEARED_BELOW, STREAK_FILL, STREAK_REACH, STREAK_RHO, STREAK_SKIN,
+};
 use crate::tracking::marker_finder::is_skin;
 use crate::tracking::mean_shift::MeanShiftConfig;
 use crate::tracking::tracker::Match;
@@ -10,144 +14,6 @@ use crate::tracking::tracker::color_model::{ColorModel, marker_ratio};
 use crate::tracking::tracker::look_alikes::LookAlikes;
 use glam::Vec2;
 use std::ops::RangeInclusive;
-
-/// How many peaks of the back-projection are refined and scored.
-const CANDIDATES: usize = 4;
-
-/// The share of the first frame's marker mass (see [`Find::fill`]) that
-/// makes a find a motion-blurred marker when it matches below
-/// `accept_above`. Chosen on the tune side's `margins/jpeg` (seeds 1–5,
-/// mean error at 352×240 / 640×480 / 1280×720, px, with [`STREAK_RHO`]):
-/// 0.6 and 0.05 → 2.12 / 5.45 / 17.4; 0.45 and 0.02 → 1.43 / 3.73 / 11.2.
-pub(super) const STREAK_FILL: f32 = 0.45;
-
-/// The least ρ a motion-blurred marker needs: a sweep at 100 px/frame
-/// (the tape 32 px wide, the streak four times as long) matches 0.07–0.2,
-/// at 165 px/frame (1280×720) 0.03–0.05.
-pub(super) const STREAK_RHO: f32 = 0.02;
-
-/// ρ below which a find with [`STREAK_FILL`] looks smeared
-/// ([`Find::looks_smeared`]).
-const SMEARED_BELOW: f32 = 0.5;
-
-/// The side of the square, in windows, over which a streak's centre is
-/// looked for: a streak is the marker's size plus its move, up to about
-/// four marker sizes at the tune side's 60 px/frame.
-const STREAK_REACH: f32 = 5.0;
-
-/// How far from the particles' mean, in windows, a streak must lie to take
-/// the particles over (see `Tracker::reacquire`). Chosen on the tune side
-/// ("blur-fast" seeds 1–10 / `margins/jpeg` 352×240 and 640×480 seeds 1–5,
-/// mean px / % off): always 1.58 / 1.0, 1.35 / 1.0, 3.32 / 3.6; beyond half
-/// a window 1.66 / 1.5, 1.38 / 1.0, 3.45 / 3.5; one 1.56 / 1.0, 1.40 / 1.1,
-/// 3.47 / 3.6; two 1.37 / 0.1 (as without streaks), 1.67 / 2.0, 3.94 / 4.1.
-pub(super) const STREAK_AWAY: f32 = 2.0;
-
-/// ρ from which a streak takes the particles over while the tip is lost
-/// when it merely matches better than the window at their mean
-/// ([`streak_takes_over_while_lost`]). Out of view, the finger's rim
-/// holds a streak's worth of marker colour matching 0.19–0.21. Chosen on
-/// the tune side (seeds 1–5): `margins/jpeg`'s visible frames reported
-/// lost at 352×240 / 640×480 / 1280×720, `margins/distractor` at 352×240
-/// (px), and the `margins` frames with the tip out of view on which the
-/// tracker reported a find (352×240 and 640×480 / 1280×720): without the
-/// rule 0.2 / 0.0 / 0.1 %, 0.26, 78 / 14; from 0 0.0 / 0.0 / 0.0 %, 0.37
-/// (a streak taken while the tip was out of view led the particles off),
-/// 82; from 0.2 0.0 / 0.0 / 0.0 %, 0.26, 80 / 15; **from 0.3** 0.1 / 0.0 /
-/// 0.1 %, 0.26, 79 / 14. Every other row of the side as without it. (From
-/// 0.2, the seen side's `edge/clean` at 352×240 took the finger's rim
-/// for the tip while it was out of view, seed 104, and missed its return,
-/// 80 px off.)
-pub(super) const LOST_STREAK_RHO: f32 = 0.3;
-
-/// How far from the last estimate, in windows on each axis, the search
-/// looks for one more candidate ([`Search::reacquire`]'s `near`): the window of
-/// most marker colour there, which must match (at least `accept_above`).
-/// The frame's best windows are the largest masses of marker colour, and a
-/// tape half out of view at a border holds half a marker's: the hand and
-/// the finger, whose rim colours count, outweigh it. On the seen side's
-/// `edge/clean` at 352×240 (seed 104) a tape leaving at 32 px/frame and
-/// one coming back were each reported 31 and 78 px off on the frame with
-/// half of it in view (the particles, after the finds of a sweep, start
-/// from rest); with the window near the last estimate they are 0.6 px off.
-/// Measured on the tune side: every row as without, to the hundredth.
-pub(super) const NEAR_REACH: f32 = 2.0;
-
-/// How much better than the best particle a streak must match to take the
-/// particles over when it lies within [`STREAK_AWAY`] windows of them
-/// ([`streak_takes_over`]). Chosen on the tune side (`margins/jpeg`, seeds
-/// 1–5, mean px / % off at 640×480, with the fill at the find's own window,
-/// [`Find::fill`]): never (the distance alone) 2.76 / 2.7; 1.15 and 1.3
-/// 2.04 / 0.9; 1.6 2.23 / 1.0; 2 2.26 / 1.1; at 352×240 1.15 and 1.3 both
-/// 1.07 / 0.5, at 1280×720 7.58 and 7.57 / 2.7; "blur-fast" (seeds 1–10)
-/// 1.13 px / 0.2 % whichever.
-pub(super) const STREAK_BETTER: f32 = 1.3;
-
-/// A streak longer than a window: the side, in windows, of the box about
-/// a find over which its marker's own colours are summed
-/// ([`Find::long_streak`]).
-const LONG_STREAK_SPAN: f32 = 3.0;
-
-/// A colour whose `h₀ / (h₀ + h_background)` is at least this is the
-/// marker's own: hardly anywhere in the first frame but on the marker. A
-/// streak of the tape smeared over the desk keeps such colours (on the
-/// tune side's `margins/jpeg` at 1280×720 every marker colour of a sweep
-/// is above 0.85); the finger's shaded skin, some of whose colours the
-/// tape's rim also shows, lies at 0.7–0.85.
-const OWN_COLOUR: f32 = 0.85;
-
-/// The least share of the first frame's own-colour mass (the marker's
-/// box of [`LONG_STREAK_SPAN`] windows) that the box about a find must
-/// hold to be a long streak. With [`LONG_STREAK_FILL`] and
-/// [`STREAK_SKIN`], chosen on the tune side (`margins/jpeg`, seeds
-/// 1–5, mean px at 352×240 / 640×480 / 1280×720; "exit-reenter", seeds
-/// 1–10, % of hidden frames reported lost): without long streaks 1.06 /
-/// 1.94 / 7.03, 84.3 %; 0.4 → 1.06 / 1.70 / 2.83, 84.3 %; 0.5 → 1.06 /
-/// 1.70 / 3.25, 84.3 %; 0.6 → 1.06 / 1.70 / 3.92, 84.3 %. Without the
-/// skin share, 0.5 and 0.7 let the finger pass for a streak while the tip
-/// was out of view (66.1 % and 73.1 % of hidden frames reported lost,
-/// against the 80 % that `crates/tools/tests/robustness.rs` asks); with
-/// the skin share at 0.25 instead of [`STREAK_SKIN`], 0.5 gave 1.06 /
-/// 1.91 / 3.40. Then, with the search ranking markers first
-/// ([`Find::ranks_above`]): 1.06 / 1.32 / 1.72 px and 83.2 % with the skin
-/// share asked of every streak, 0.99 / 1.32 / 1.72 and 79.8 % with it
-/// asked of long streaks only (the finger, a window on it holding 0.46 of
-/// the marker's colour, passed for a streak).
-const LONG_STREAK_MASS: f32 = 0.4;
-
-/// The least fill ([`Find::fill`]) of a long streak's window: on a sweep
-/// of 165 px/frame at 1280×720, 0.2–0.4 (0.1 and 0.2 gave the same).
-const LONG_STREAK_FILL: f32 = 0.1;
-
-/// The largest share of skin-coloured pixels in a streak's box
-/// ([`Find::skin`]): a sweep's box holds 0.11–0.25 (the finger smeared with
-/// the tape), the finger's own body, when the tape is out of view,
-/// 0.42–0.93; its shaded skin shows some of the tape's rim colours, and a
-/// window on it can hold 0.46 of the marker's.
-const STREAK_SKIN: f32 = 0.35;
-
-/// A streak longer than its window ([`Find::long_streak`]) matches below
-/// this: its colours are spread over two to five windows of desk, and its
-/// window matches little. On the tune side's `margins/jpeg` (seeds 1–5,
-/// 640×480 and 1280×720) the long streaks taken on the sweep matched
-/// 0.04–0.11. In the two-marker scene `occlusion/clean` (seed 1), with the
-/// thumb's tape over the index's, the index finger's shaded skin below it
-/// matched 0.19–0.20 and passed for a long streak (its box held the rim of
-/// the index's tape that the thumb's left in view), as did the half-hidden
-/// tape itself at 0.52–0.58; without this bound they drew the index's
-/// estimate 20–30 px off its tip, and the pinch showed on 37 of 50 pressed
-/// frames. With it `margins/jpeg` keeps its figures (1.06 / 1.32 / 1.72 px
-/// at 352×240 / 640×480 / 1280×720) and the pinch shows on all of them.
-const LONG_STREAK_RHO: f32 = 0.15;
-
-/// ρ at which a re-acquired track is no longer on trial, and at which a
-/// find takes the particles over from a track on trial (`Tracker::reacquire`):
-/// between what a red object near the tape's colour matches and what the
-/// tip matches at rest. On the tune side's `margins/distractor` and
-/// `scribble/distractor` (seeds 1–5, every size, the tracker's reference
-/// as it tracks) the distractor matched 0.82–0.92, the tip at rest
-/// 0.935–0.996 (5th percentile 0.946–0.979).
-pub(super) const CONFIRMED_ABOVE: f32 = 0.93;
 
 /// Iterations of the streak's centroid.
 const STREAK_ITERATIONS: usize = 3;
@@ -229,70 +95,6 @@ impl Find {
         (self.fill >= STREAK_FILL || (self.long_streak && self.at.rho < LONG_STREAK_RHO))
             && self.skin < STREAK_SKIN
     }
-}
-
-/// Whether a streak of marker colour (a find with [`Find::is_streak`]),
-/// centred `away` px from the particles' mean, takes the particles over:
-/// when it lies at least [`STREAK_AWAY`] windows (`reach` px each) from
-/// them (they have left the tip), or matches at least [`STREAK_BETTER`]
-/// times better than the window at their mean (`estimate_rho`): they are
-/// not on the streak either, only near it (after a find on the frame
-/// before, the prior starts from rest, and the particles stay where the
-/// streak was), or spread about it. On the streak they follow it and
-/// match about as well as the find (0.95–1.05 times on "blur-fast"), and
-/// the centring on the smear does better.
-///
-/// Against their best particle's ρ instead (as before), a re-entry on a
-/// sweep whose first frame a few particles caught (the seen side's
-/// `edge/jpeg` at 352×240, seed 105: the best 0.23, the streak 0.27, their
-/// mean 24 px off at 0.06) stayed lost for four frames in view. Tune side
-/// (seeds 1–5, mean px / % off): `scribble/jpeg` at 640×480 0.64 / 0.3 →
-/// 0.61 / 0.1, `margins/jpeg` at 352×240 0.67 / 0.2 → 0.65 / 0.0, every
-/// other row within 0.02 px.
-pub(super) fn streak_takes_over(away: f32, reach: f32, rho: f32, estimate_rho: f32) -> bool {
-    away >= STREAK_AWAY * reach || rho >= STREAK_BETTER * estimate_rho
-}
-
-/// Whether a streak takes the particles over while the tip is reported
-/// lost: by [`streak_takes_over`], or when it matches at least
-/// [`LOST_STREAK_RHO`] and better than the window at their mean. Lost,
-/// the particles follow no tip, and a re-entry's streak that a few of them
-/// caught lies about as near and matches only a little better than their
-/// window: on the seen side's `edge/jpeg` at 640×480 (seeds 102, 103,
-/// 109, a diagnosis) the first frame of a re-entry at 45–73 px/frame stayed
-/// reported lost, 10–17 px off, the streak matching 1.04–1.21 times their
-/// window's ρ.
-pub(super) fn streak_takes_over_while_lost(
-    away: f32,
-    reach: f32,
-    rho: f32,
-    estimate_rho: f32,
-) -> bool {
-    streak_takes_over(away, reach, rho, estimate_rho)
-        || (rho >= LOST_STREAK_RHO && rho > estimate_rho)
-}
-
-/// Whether a find matching at `rho`, `away` px from the particles' mean,
-/// takes them over on trial while they match (their best at `best_rho`):
-/// when it matches at least `confirmed_above` ([`CONFIRMED_ABOVE`]) and,
-/// by the streak's rule ([`streak_takes_over`]) against their best, lies
-/// at least [`STREAK_AWAY`] windows (`reach` px each) from them or
-/// matches at least [`STREAK_BETTER`] times better than their best. Near
-/// them and matching about as well, they are on the tip, and the filter
-/// follows it better than a find restarting it. On the first frame of a
-/// fast re-entry a few particles catch the edge of the tape, their mean
-/// lies beside it, and the skin test refuses it there: on the seen
-/// side's `edge/clean` at 352×240, seed 104, the best particle matched
-/// 0.73, the search found the tip at 0.99 9 px from their mean, and with
-/// the distance alone the tip was reported lost 40 px off.
-pub(super) fn takes_over_on_trial(
-    rho: f32,
-    confirmed_above: f32,
-    away: f32,
-    reach: f32,
-    best_rho: f32,
-) -> bool {
-    rho >= confirmed_above && streak_takes_over(away, reach, rho, best_rho)
 }
 
 /// Re-acquisition: a back-projection of the reference model over a coarse
@@ -877,70 +679,6 @@ mod tests {
         let last = search.mass_at(Vec2::new(90.0, 66.0));
         assert!(last > 0.5 * search.marker_mass, "{last}");
         assert_eq!(search.mass_at(Vec2::new(500.0, 500.0)), last);
-    }
-
-    #[test]
-    fn a_streak_takes_over_far_from_the_particles_or_matching_better() {
-        let reach = 14.0;
-        // Far away: whatever the match.
-        assert!(streak_takes_over(2.0 * reach, reach, 0.05, 0.3));
-        // Near, matching about as well as the particles: they are on it.
-        assert!(!streak_takes_over(reach, reach, 0.3, 0.3));
-        assert!(!streak_takes_over(reach, reach, 0.3, 0.25));
-        // Near, but their mean matches much worse: they are beside it.
-        assert!(streak_takes_over(reach, reach, 0.3, 0.2));
-        assert!(streak_takes_over(0.0, reach, 0.1, 0.0));
-    }
-
-    #[test]
-    fn while_lost_a_streak_takes_over_matching_better_than_the_particles_window() {
-        let reach = 20.0;
-        // Near them, 1.1 times their window's ρ: only while lost.
-        assert!(!streak_takes_over(10.0, reach, 0.44, 0.4));
-        assert!(streak_takes_over_while_lost(10.0, reach, 0.44, 0.4));
-        // Not below LOST_STREAK_RHO (the finger's rim), nor matching worse.
-        assert!(!streak_takes_over_while_lost(10.0, reach, 0.29, 0.27));
-        assert!(!streak_takes_over_while_lost(10.0, reach, 0.3, 0.35));
-        // What takes over when not lost does while lost too.
-        assert!(streak_takes_over_while_lost(2.0 * reach, reach, 0.05, 0.1));
-        assert!(streak_takes_over_while_lost(10.0, reach, 0.13, 0.1));
-    }
-
-    #[test]
-    fn on_trial_a_confirmed_find_takes_over_far_away_or_matching_better() {
-        let (reach, confirmed) = (14.0, CONFIRMED_ABOVE);
-        // Below the confirmed level: never.
-        assert!(!takes_over_on_trial(
-            0.9,
-            confirmed,
-            10.0 * reach,
-            reach,
-            0.1
-        ));
-        // Far from the particles.
-        assert!(takes_over_on_trial(
-            0.95,
-            confirmed,
-            2.0 * reach,
-            reach,
-            0.9
-        ));
-        // Near them, matching about as well: they are on the tip.
-        assert!(!takes_over_on_trial(
-            0.95,
-            confirmed,
-            0.5 * reach,
-            reach,
-            0.9
-        ));
-        // Near them, and they only touch the tape.
-        assert!(takes_over_on_trial(
-            0.99,
-            confirmed,
-            0.5 * reach,
-            reach,
-            0.73
-        ));
     }
 
     /// The desk of [`desk`] with each of `rects` painted its colour, in

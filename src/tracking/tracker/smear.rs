@@ -2,13 +2,11 @@
 //! stage, described at [`Tracker::track`](super::Tracker::track)).
 
 use crate::num::clamp;
+use crate::tracking::constants::SMEAR_KEEP;
 use crate::tracking::length;
 use crate::tracking::tracker::Match;
 use glam::Vec2;
 
-/// The fraction of the estimate's ρ that a point along a motion-blur smear
-/// keeps while it still counts as on the smear.
-const SMEAR_KEEP: f32 = 0.75;
 /// The most steps the walk along a smear takes each way.
 const SMEAR_STEPS: i32 = 16;
 

@@ -21,72 +21,14 @@
 //! other falls back to the segment between the tape and one surrounding.
 
 use crate::frame::{Frame, Rect};
+use crate::tracking::constants::{BRIGHTNESS_RANGE, MARKER_WEIGHT, NOISE_SHARE, OFF_SEGMENT};
 use crate::tracking::marker_finder::is_skin;
 use glam::{Mat3, Vec3};
-
-/// A colour further than this from both segments (RGB units, 0–255) is no
-/// mixture of the tape with one of its surroundings (the tape's shading and
-/// highlight, a third colour): it keeps its bin's weight. Chosen on the
-/// tune side, seeds 1–2: 20 and 25 gain more on `jpeg` (at 1280×720 1.20
-/// and 1.14 px against 1.35) but take the desk under a changed light for a
-/// mixture (`drift` at 1280×720 0.75 and 0.89 px against 0.66, 0.63
-/// before); 15 is no worse than before on any of the side's rows.
-const OFF_SEGMENT: f32 = 15.0;
-
-/// Shares below this weigh nothing, and the rest are stretched to 0–1: the
-/// noise of the surroundings' own colours, a few RGB units along the
-/// segment, must not weigh (0.15 and 0.45 were worse on the tune side).
-const NOISE_SHARE: f32 = 0.3;
 
 /// The weight (0–255) of an even mixture of the tape with its surroundings,
 /// a pixel that the tape's edge halves: where a marker ends
 /// ([`LocalCentroid::reaches`](super::local_centroid::LocalCentroid::reaches)).
 pub(super) const EDGE_WEIGHT: f32 = 255.0 * (0.5 - NOISE_SHARE) / (1.0 - NOISE_SHARE);
-
-/// A colour of the marker in the first frame weighs at least this (0–255)
-/// by its bin; the tape's mean colour is theirs.
-const MARKER_WEIGHT: u8 = 200;
-
-/// A colour is unmixed between tape, skin and desk together when it is
-/// their mixture at a brightness this close to the first frame's (the
-/// three shares sum to 1 ± this): the smear behind a moving tip mixes all
-/// three, which lies off both segments. Chosen on the tune side (seeds 1–5,
-/// mean px of the 18 rows; `scribble/jpeg`, `margins/jpeg` at 1280×720):
-/// segments only 0.55 (1.14, 1.79); ± 0.2 0.48 (0.93, 1.45); **± 0.3 0.46
-/// (0.87, 1.41)**; ± 0.4 0.47 (0.90, 1.42), where dark pixels' mixtures
-/// begin to weigh (`scribble/clean` 0.21 → 0.25 px at 1280×720). Measured
-/// and not taken (tune side): a wider band off the segments (25 RGB units:
-/// 0.51, `drift` at 1280×720 0.46 → 0.68 px), the band only on frames that
-/// move (0.52), unmixing in chromaticity (0.59: `scribble/clean` 0.21 →
-/// 0.62 px, dark pixels' chromaticity is noise), and the three colours as
-/// an affine mixture without brightness (0.50 at a 25-unit band; `drift`
-/// 0.57 px).
-const BRIGHTNESS_RANGE: f32 = 0.3;
-
-/// How far below 0 a share of the three may be and still count as a
-/// mixture of them, as a share of the brightness (noise round the rims),
-/// for a tip at rest.
-pub(super) const SHARE_SLACK: f32 = 0.05;
-
-/// [`SHARE_SLACK`] for a moving tip ([`LocalCentroid`]'s `MOVING_FROM`).
-/// The smear of a fast move mixes the tape with the finger's skin over
-/// its shading, not with the first frame's mean skin: behind the tip its
-/// colours lie a little outside the three's mixtures (the desk's share
-/// −0.1), and, no mixture, kept their bin's weight, 255 for the bins of
-/// the first frame's rim, beside cells that weigh 0. The centroid of a
-/// sweep then lay on the part behind the tip: on the seen side's
-/// `edge/jpeg` at 352×240, seed 106, a sweep at 43–47 px/frame was 6–10
-/// px behind it. Chosen on the tune side (seeds 1–5, mean px of the 18
-/// rows; `scribble/jpeg`, `margins/jpeg` at 1280×720;
-/// `margins/distractor` at 640×480), from a quarter of a window's side
-/// on: 0.05 (as at rest) 0.43 (0.84, 1.16; 0.31); 0.2
-/// 0.39 (0.73, 0.93; 0.33); 0.3 0.37 (0.68, 0.89; 0.33, and
-/// `margins/clean` at 1280×720 0.1 % off). 0.2 for every frame, at rest
-/// too, gave 0.39 (0.68, 0.95; 0.35), `scribble/clean` at 1280×720 0.23 →
-/// 0.25 px and `margins/clean` 0.27 → 0.31.
-///
-/// [`LocalCentroid`]: super::local_centroid::LocalCentroid
-pub(super) const MOVING_SHARE_SLACK: f32 = 0.2;
 
 /// The marker's mean colour and its surroundings' (skin; the rest), as the
 /// first frame shows them.
@@ -180,7 +122,7 @@ impl TapeShare {
 
     /// The weight (0–255) of colour `c`: its share of the tape as a mixture
     /// of tape, skin and desk ([`BRIGHTNESS_RANGE`], with `slack`:
-    /// [`SHARE_SLACK`] or [`MOVING_SHARE_SLACK`]), else on the nearer of
+    /// [`SHARE_SLACK`](crate::tracking::constants::SHARE_SLACK) or [`MOVING_SHARE_SLACK`](crate::tracking::constants::MOVING_SHARE_SLACK)), else on the nearer of
     /// the segments from the tape's colour to the surroundings', shares
     /// below [`NOISE_SHARE`] weighing nothing; `None` for a colour that is
     /// no mixture of the three and further than [`OFF_SEGMENT`] from both
@@ -214,6 +156,7 @@ impl TapeShare {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tracking::constants::{MOVING_SHARE_SLACK, SHARE_SLACK};
 
     const DESK: [u8; 3] = [211, 201, 186];
     const SKIN: [u8; 3] = [199, 147, 118];

@@ -526,7 +526,8 @@ fn a_look_alike_taken_while_the_tip_was_away_gives_way_to_the_tip() {
     let alone = look_alike_and(5, None);
     let rho = t.rho_at(&frame(&alone), 76.0, 56.0);
     assert!(
-        (TrackerConfig::default().accept_above..search::CONFIRMED_ABOVE).contains(&rho),
+        (TrackerConfig::default().accept_above..crate::tracking::constants::CONFIRMED_ABOVE)
+            .contains(&rho),
         "{rho}"
     );
     let e = t.track(&frame(&alone)).unwrap();
