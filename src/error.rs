@@ -16,7 +16,7 @@ pub enum Error {
         /// Bytes that were given.
         actual: usize,
     },
-    /// Width or height is zero or larger than [`crate::frame::MAX_DIMENSION`].
+    /// Width or height is zero or larger than [`crate::limits::MAX_DIMENSION`].
     Dimensions {
         /// The width given.
         width: u32,
@@ -33,16 +33,16 @@ pub enum Error {
     /// A window (box) does not lie inside the frame.
     WindowOutsideFrame {
         /// The window given.
-        window: crate::frame::Rect,
+        window: crate::rect::Rect,
         /// Frame width.
         width: u32,
         /// Frame height.
         height: u32,
     },
-    /// A window is smaller than [`crate::frame::MIN_WINDOW`] pixels on a side.
+    /// A window is smaller than [`crate::limits::MIN_WINDOW`] pixels on a side.
     WindowTooSmall {
         /// The window given.
-        window: crate::frame::Rect,
+        window: crate::rect::Rect,
     },
     /// A frame passed to `track` does not have the size of the first frame.
     FrameSizeChanged {
@@ -89,7 +89,7 @@ impl fmt::Display for Error {
                 f,
                 "frame size {width}×{height} is not allowed: width and height must be \
                  from 1 to {}",
-                crate::frame::MAX_DIMENSION
+                crate::limits::MAX_DIMENSION
             ),
             Error::Stride { stride, width } => write!(
                 f,
@@ -108,7 +108,7 @@ impl fmt::Display for Error {
             Error::WindowTooSmall { window } => write!(
                 f,
                 "box {window} is too small: width and height must be at least {} pixels",
-                crate::frame::MIN_WINDOW
+                crate::limits::MIN_WINDOW
             ),
             Error::FrameSizeChanged { expected, actual } => write!(
                 f,

@@ -56,9 +56,11 @@
 pub mod error;
 pub mod fitts;
 pub mod frame;
+mod limits;
 pub mod num;
 pub mod pointer;
 pub mod reconnect;
+mod rect;
 pub mod tracking;
 pub mod y4m;
 
