@@ -19,10 +19,8 @@ use glam::Vec2;
 /// The extent across the border is the window's colour mass over its
 /// fullest line along the border ([`Lines::extent`]): a motion blur along
 /// the border dilutes every line alike and leaves it as it is, where the
-/// mass alone falls with the blur and took the centre too far out (the
-/// seen side's `edge/jpeg` at 1280×720, seeds 101–110, a diagnosis: 0.8
-/// / 1.8 / 2.6 / 3.9 px towards the border at speeds of 0–5 / 5–15 /
-/// 15–30 / 30+ px/frame). The share in view is the larger of the shares
+/// mass alone falls with the blur and puts the centre too far out, the
+/// more so the faster the tip moves. The share in view is the larger of the shares
 /// of the extent and of the mass ([`Lines::share_of`]).
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct HiddenPart {

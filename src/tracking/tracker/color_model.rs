@@ -161,15 +161,8 @@ impl ColorModel {
     /// shows at the edge is the tape itself, cut by the border, or the
     /// finger crossing it. A red object lying on the desk near the border,
     /// not cut by it, still needs skin around it.
-    ///
-    /// Measured on the tune side (seeds 1–5, mean px / % off at 352×240,
-    /// 640×480, 1280×720). `margins/clean`, on the first frame of a
-    /// re-entry at 40–60 px/frame, where the skin test refused matches of
-    /// ρ 0.92–0.99: 0.30 / 0.4, 0.41 / 0.2, 0.81 / 0.2 with skin only.
-    /// Skipping the skin test wherever the ring leaves the frame took that
-    /// to 0.13 / 0.0, 0.24 / 0.0, 0.45 / 0.0, but `margins/distractor` from
-    /// 0.92 to 376 px at 1280×720: the red object, 4 px from the top
-    /// border, took the tracker.
+    /// (Skipping the skin test wherever the ring leaves the frame instead
+    /// lets a red object lying at the border take the tracker.)
     pub(super) fn skin_or_border(&self, frame: &Frame, centre: Vec2, marker_ratio: &[f32]) -> bool {
         let (right, bottom) = (frame.width() as i32 - 1, frame.height() as i32 - 1);
         let (mut hits, mut all) = (0u32, 0u32);

@@ -184,10 +184,8 @@ impl LocalCentroid {
 
     /// The weight (0–255) of a pixel of colour `(r, g, b)` for a tip at
     /// rest, as the first frame's marker was weighed: the border's shares
-    /// ([`HiddenPart`](super::border::HiddenPart)) are of its mass. (On the
-    /// move's weights there, the seen side's `edge/clean`, seeds 101–110,
-    /// 0.22 / 0.26 / 0.38 → 0.26 / 0.30 / 0.40 px at 352×240 / 640×480 /
-    /// 1280×720.)
+    /// ([`HiddenPart`](super::border::HiddenPart)) are of its mass, and a
+    /// moving tip's weights would measure another marker.
     pub(super) fn weight(&self, r: u8, g: u8, b: u8) -> u8 {
         self.at_rest[colour_of_word(u32::from_le_bytes([r, g, b, 0]))]
     }
@@ -249,10 +247,9 @@ impl LocalCentroid {
     /// centroid is not: one end of the streak mixes the tape with the
     /// finger's shaded skin, whose colours lie off the three's mixtures and
     /// keep their bins' weight, the other with the desk, whose mixtures at
-    /// a quarter of tape weigh little. On the seen side's `edge/jpeg`
-    /// sweeps of 90–140 px/frame (640×480 seed 110, 1280×720 seed 106) the
-    /// centroid lay 5–9 px off along the move, towards the finger's end;
-    /// the extent's middle lies within 1–4 px.
+    /// a quarter of tape weigh little: on a fast sweep the centroid lies
+    /// several px off along the move, towards the finger's end, and the
+    /// extent's middle near the tip.
     fn extent_middle(&mut self, frame: &Frame, c: Vec2, motion: Vec2) -> Option<(Vec2, f32)> {
         let u = motion.normalize_or_zero();
         if u == Vec2::ZERO {

@@ -8,9 +8,8 @@
 //! rims differently: a red-and-skin mixture falls in bins that only the
 //! tape showed in the first frame and weighs fully, a red-and-desk one in
 //! bins the desk shares and weighs nothing, so the centroid slides towards
-//! the hand, the more so the more the tape is blurred. The tune side's
-//! `scribble/jpeg` at 1280×720 showed it: the error grew with speed, along
-//! the finger, from 1.0 px below 20 px/frame to 2.5–3 px above.
+//! the hand, the more so the more the tape is blurred: the error grows with
+//! speed, along the finger.
 //!
 //! Unmixing weighs both rims alike: a colour that is a mixture of the
 //! tape's mean colour with its surroundings' weighs by the share of the tape
