@@ -63,7 +63,15 @@ fn the_documented_table_is_the_code_s() {
 #[test]
 fn the_parsers_read_what_they_should() {
     let code = constants_in("/// x\npub(crate) const A_B: f32 = 1.0 / 8.0;\nconst C: u8 = 1;\n");
-    assert_eq!(code.into_iter().collect::<Vec<_>>(), [("A_B".into(), "1.0 / 8.0".into())]);
-    let doc = table_in("# t\n## Behaviour constants\n| name | value |\n|---|---|\n| `A_B` | 1.0 / 8.0 | why |\n## Next\n| `C` | 1 |\n");
-    assert_eq!(doc.into_iter().collect::<Vec<_>>(), [("A_B".into(), "1.0 / 8.0".into())]);
+    assert_eq!(
+        code.into_iter().collect::<Vec<_>>(),
+        [("A_B".into(), "1.0 / 8.0".into())]
+    );
+    let doc = table_in(
+        "# t\n## Behaviour constants\n| name | value |\n|---|---|\n| `A_B` | 1.0 / 8.0 | why |\n## Next\n| `C` | 1 |\n",
+    );
+    assert_eq!(
+        doc.into_iter().collect::<Vec<_>>(),
+        [("A_B".into(), "1.0 / 8.0".into())]
+    );
 }
