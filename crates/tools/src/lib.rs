@@ -10,7 +10,10 @@
 //!   on the default tracker's output.
 //! * [`gesture_eval`]: the pinch gestures (click, drag, scroll) on the
 //!   two-marker tracker's output.
+//! * [`report`]: the generated tables of `docs/results.md` and the
+//!   fingerprint of the code that makes them.
 
 pub mod eval;
 pub mod gesture_eval;
 pub mod pointer_eval;
+pub mod report;

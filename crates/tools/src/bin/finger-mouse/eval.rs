@@ -245,6 +245,12 @@ fn run_hand_split(
 
 /// The cells of a two-marker row after the scene and size.
 fn hand_cells(s: &HandSummary) -> String {
+    format!("{} | {:.0}", hand_cells_untimed(s), s.index.us_per_frame)
+}
+
+/// [`hand_cells`] without the cost of a frame (the clock's, which no two
+/// runs share): the generated tables' ([`crate::report`]).
+pub(crate) fn hand_cells_untimed(s: &HandSummary) -> String {
     let events = s.index.events + s.thumb.events;
     let never = s.index.never_recovered + s.thumb.never_recovered;
     let recovered = (events - never) as f32;
@@ -259,12 +265,11 @@ fn hand_cells(s: &HandSummary) -> String {
         format!("{:.1} / {never} of {events}", frames / recovered.max(1.0))
     };
     format!(
-        "{} | {} | {:.1} | {reappear} | {} | {:.0}",
+        "{} | {} | {:.1} | {reappear} | {}",
         s.index.mean_and_off(),
         s.thumb.mean_and_off(),
         s.thumb.lost_visible_percent,
         s.swaps,
-        s.index.us_per_frame
     )
 }
 
@@ -397,7 +402,7 @@ fn short_name(name: &str) -> &str {
 
 /// The table's rows: every particle filter at 50 and 200 particles
 /// (re-acquisition as `redetect`), mean shift, and the default tracker.
-fn rows(redetect: bool) -> Vec<(String, TrackerConfig)> {
+pub(crate) fn rows(redetect: bool) -> Vec<(String, TrackerConfig)> {
     let mut rows: Vec<(String, TrackerConfig)> = Vec::new();
     for m in [Method::Adaptive, Method::Velocity, Method::General] {
         for n in [50, 200] {
@@ -422,6 +427,12 @@ fn rows(redetect: bool) -> Vec<(String, TrackerConfig)> {
 
 /// One row of the table.
 fn row(name: &str, s: &Summary) -> String {
+    format!("{} {:.1} |", untimed_row(name, s), s.us_per_frame)
+}
+
+/// [`row`] without the µs/frame column (the clock's, which no two runs
+/// share): the generated tables' ([`crate::report`]).
+pub(crate) fn untimed_row(name: &str, s: &Summary) -> String {
     let recovery = if s.events == 0 {
         "–".to_string()
     } else if s.recovery_frames.is_nan() {
@@ -433,8 +444,8 @@ fn row(name: &str, s: &Summary) -> String {
         )
     };
     format!(
-        "| {name} | {:.2} | {:.2} | {:.2} | {:.1} | {recovery} | {:.1} |",
-        s.mean, s.median, s.p90, s.off_percent, s.us_per_frame
+        "| {name} | {:.2} | {:.2} | {:.2} | {:.1} | {recovery} |",
+        s.mean, s.median, s.p90, s.off_percent
     )
 }
 

@@ -62,6 +62,16 @@ fn write_table(
     for c in cases {
         write_row(out, &c.label, &c.tally)?;
     }
+    write_families(out, split, cases)
+}
+
+/// The table's rows for each family (every size) and for the whole side:
+/// the generated table of [`crate::report`] is these alone.
+pub(crate) fn write_families(
+    out: &mut impl Write,
+    split: Split,
+    cases: &[CaseReport],
+) -> std::io::Result<()> {
     let mut families: Vec<&str> = cases.iter().map(|c| c.family.as_str()).collect();
     families.dedup();
     let mut all = Tally::default();

@@ -90,7 +90,11 @@ fn write_preamble(out: &mut impl Write) -> std::io::Result<()> {
 }
 
 /// One side: its pooled table, then one per scene.
-fn write_side(out: &mut impl Write, variants: &[Variant], side: &Side) -> std::io::Result<()> {
+pub(crate) fn write_side(
+    out: &mut impl Write,
+    variants: &[Variant],
+    side: &Side,
+) -> std::io::Result<()> {
     let held_out = if side.name == "report" {
         ", held out"
     } else {
@@ -115,7 +119,7 @@ fn write_side(out: &mut impl Write, variants: &[Variant], side: &Side) -> std::i
 }
 
 /// A pointer table: one row per variant.
-fn write_table(
+pub(crate) fn write_table(
     out: &mut impl Write,
     variants: &[Variant],
     tallies: &[Tally],
@@ -158,7 +162,7 @@ fn cells(t: &Tally) -> String {
 
 /// One run of the one-euro tuning: its targets, its trace, its pick and
 /// the pick on the report side.
-fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()> {
+pub(crate) fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()> {
     let t = &check.tuning;
     let is_default = PointerConfig::default().one_euro == Some(t.chosen);
     writeln!(
@@ -193,7 +197,10 @@ fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()
 }
 
 /// The defaults with a dead zone on top, both sides (relative).
-fn write_dead_zones(out: &mut impl Write, checks: &[DeadZoneCheck]) -> std::io::Result<()> {
+pub(crate) fn write_dead_zones(
+    out: &mut impl Write,
+    checks: &[DeadZoneCheck],
+) -> std::io::Result<()> {
     writeln!(out, "\n### a dead zone on top of the defaults (relative)\n")?;
     writeln!(
         out,

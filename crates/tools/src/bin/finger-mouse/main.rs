@@ -1,5 +1,5 @@
 //! The finger-mouse command line: synthetic clips, offline tracking, and the
-//! evaluation tables of the README.
+//! evaluation tables of docs/results.md.
 //!
 //! ```text
 //! finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH] [--stamp]
@@ -8,6 +8,7 @@
 //! finger-mouse eval-pointer [--seeds K]
 //! finger-mouse eval-gestures [--split tune|report] [--seeds K]
 //! finger-mouse gestures --input clip.y4m [--init X,Y,W,H] [--thumb-init X,Y,W,H] [--thumb-color C]
+//! finger-mouse report [--only NAME,…] [--seeds K] [--file PATH]
 //! ```
 //!
 //! One file per subcommand, each reading its own flags ([`flags`]) and
@@ -23,6 +24,7 @@ mod eval_gestures;
 mod eval_pointer;
 mod flags;
 mod gestures;
+mod report;
 mod synth;
 mod track;
 mod usage;
@@ -46,6 +48,7 @@ fn main() -> ExitCode {
         "eval-pointer" => eval_pointer::run(&mut parser),
         "eval-gestures" => eval_gestures::run(&mut parser),
         "gestures" => gestures::run(&mut parser),
+        "report" => report::run(&mut parser),
         "-h" | "--help" | "help" => return help(&mut parser),
         _ => return usage_error(&format!("unknown command '{command}'"), None),
     };

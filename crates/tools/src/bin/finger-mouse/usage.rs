@@ -16,7 +16,7 @@ const NAMES: &str = "  methods: adaptive (default), velocity, general, mean-shif
 
 /// Each subcommand: its name, what it does in a line, and its section (the
 /// synopsis and what it prints).
-pub const COMMANDS: [(&str, &str, &str); 6] = [
+pub const COMMANDS: [(&str, &str, &str); 7] = [
     (
         "synth",
         "render a synthetic clip and its truth",
@@ -87,6 +87,24 @@ pub const COMMANDS: [(&str, &str, &str); 6] = [
       --init, the thumb's by its colour without --thumb-init) and run the
       gestures. Prints CSV frame,x,y,thumb_x,thumb_y,pressed,scroll_dy:
       camera px, empty while a marker is lost, pressed 0/1.
+",
+    ),
+    (
+        "report",
+        "regenerate the tables of docs/results.md",
+        "  finger-mouse report [--only NAME,...] [--seeds K] [--file PATH]
+      Re-run the evaluations whose tables docs/results.md shows (or PATH)
+      and write each between its markers, <!-- report:NAME begin sources
+      HEX --> and <!-- report:NAME end -->, leaving the prose alone; HEX is
+      the fingerprint of the code that makes the figures, which a test
+      compares with the code's. No clock figure is written, so unchanged
+      code writes the same bytes. The tables, in the order run (default
+      seeds): named (10), desk-tune (5), desk-report (5), desk-seen (10),
+      facing-report (5), pointer (5), hand-tune (3), hand-seen (10),
+      gestures-tune (5), gestures-seen (10). --only runs those named;
+      --seeds K runs each on its side's first K seeds (a quick look: the
+      tables say their seeds). All of them take about two hours on two
+      cores; the file is written after each table.
 ",
     ),
 ];
