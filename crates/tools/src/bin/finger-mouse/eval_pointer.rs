@@ -33,7 +33,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let mut out = out.lock();
     write_preamble(&mut out)?;
     for side in [&report.tune, &report.report] {
-        write_side(&mut out, &report.variants, side)?;
+        write_side(&mut out, &report.variants, side, true)?;
     }
     writeln!(
         out,
@@ -89,11 +89,12 @@ fn write_preamble(out: &mut impl Write) -> std::io::Result<()> {
     )
 }
 
-/// One side: its pooled table, then one per scene.
+/// One side: its pooled table, then (with `per_scene`) one per scene.
 pub(crate) fn write_side(
     out: &mut impl Write,
     variants: &[Variant],
     side: &Side,
+    per_scene: bool,
 ) -> std::io::Result<()> {
     let held_out = if side.name == "report" {
         ", held out"
@@ -111,6 +112,9 @@ pub(crate) fn write_side(
         side.scenes.join(", ")
     )?;
     write_table(out, variants, &side.pooled)?;
+    if !per_scene {
+        return Ok(());
+    }
     for (scene, tallies) in side.scenes.iter().zip(&side.per_scene) {
         writeln!(out, "\n#### {}: {scene}", side.name)?;
         write_table(out, variants, tallies)?;

@@ -258,14 +258,13 @@ fn facing(split: Split, k: u64) -> Result<String, CliError> {
     }))
 }
 
-/// The pointer's tables: each side pooled and per scene, the one-euro
-/// tuning's trace, the dead zones.
+/// The pointer's tables: the tune side pooled, the report side pooled and
+/// per scene, the one-euro tuning's trace, the dead zones.
 fn pointer(k: u64) -> Result<String, CliError> {
     let report = pointer_eval::evaluate(k)?;
     let mut out = Vec::new();
-    for side in [&report.tune, &report.report] {
-        write_side(&mut out, &report.variants, side)?;
-    }
+    write_side(&mut out, &report.variants, &report.tune, false)?;
+    write_side(&mut out, &report.variants, &report.report, true)?;
     for check in &report.tunings {
         write_tuning(&mut out, check)?;
     }
