@@ -49,22 +49,15 @@ impl ClickSource {
 /// `pinch_enter = 1.1`, `pinch_leave = 1.2`, `min_frames = 1`,
 /// `freeze_ratio = 2.4`, `freeze_speed = 4` sizes/s, `freeze_max_ms = 400`,
 /// `drag_start = 0.3`, `scroll_hold_ms = 330`, `scroll_gain = 1`,
-/// `lost_frames = 30`, clicks by pinch. On the tune side (seeds 1–5, 420
-/// pinches, 300 near misses; `crates/tools/examples/gesture_sweep.rs`),
-/// with the sizes along the line between the tips (issue 28): a pinch's
-/// frames read at most 0.93 (clicks) to 0.97 (drags, scrolls) and the
-/// closest near miss, the tapes half a tape width apart, 1.41 (by the
-/// line's angle in the image, 1.41 to 1.59; by the windows' widths 1.34 to
-/// 1.57). `pinch_enter`/`pinch_leave`
-/// 1.2/1.3 (the defaults before) released 1.41 frames after the tapes
-/// parted (at most 2), 1.1/1.2 1.24 (at most 2), 1.1/1.15 1.11 but split a
-/// tight pinch in two (2 false presses against 1); `pinch_enter` from 1.0
-/// to 1.2 under 1.2 changes only how early the press comes (−0.83 to
-/// −1.28 frames), and 1.1 keeps the most margin both ways. (With the
-/// windows' widths, 1.3/1.4 released in 1.48 frames, 1.2/1.3 in 1.33.)
-/// `drag_start` 0.2 turned 6 of 75 tight-pinch clicks into drags (a marker
-/// sliding behind the other moves both centres), 0.25 to 0.5 none, with
-/// all 90 drags done.
+/// `lost_frames = 30`, clicks by pinch. With the sizes along the line
+/// between the tips, a pinch's frames read at most about 0.97 and a near
+/// miss half a tape width apart at least about 1.4, at every angle:
+/// `pinch_enter` 1.1 lies in the middle, and `pinch_leave` 1.2 sees the
+/// release within 2 frames of the tapes parting (a lower one splits more
+/// tight pinches in two). `drag_start` 0.3 lies in the middle of the range that
+/// turns no tight click into a drag (one tape sliding behind the other
+/// moves both centres) and completes every drag. The sweep:
+/// `crates/tools/examples/gesture_sweep.rs`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GestureConfig {
     /// A pinch starts when the ratio is below this (`pinchEnter`, > 0, ≤ 10).

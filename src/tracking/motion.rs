@@ -22,8 +22,8 @@
 //! the thesis writes it: `Σ Aᵢ x_{t−i}` is a sum of coefficients times
 //! positions.
 //!
-//! See the crate README for which reading of the thesis's coefficients was
-//! kept and the measurements behind the choice.
+//! docs/method.md ("Which reading of (3.8)") says which reading of the
+//! thesis's coefficients was kept, and why.
 
 use crate::error::Error;
 use crate::tracking::length;
@@ -376,7 +376,8 @@ impl AdaptiveAr {
     /// from the synthetic world's training strokes (`finger_mouse_scenes::
     /// training_strokes(7, 200)`, minimum-jerk strokes), stored so that a
     /// tracker does not refit them: the default
-    /// prior, since it measured best (README, "Which reading of eq. 3.8").
+    /// prior, since it measured best (docs/method.md, "Which reading of
+    /// (3.8)").
     /// A test (`tests/scenes.rs`) refits them and checks these numbers.
     pub fn pre_learned() -> Self {
         AdaptiveAr {

@@ -124,8 +124,8 @@ fn facing_size(scene: &str) -> (u32, u32) {
 ///
 /// Whatever is fitted or tuned (the motion model's coefficient sets, the
 /// noise σ per method, the thresholds, a refinement's window and
-/// iterations) is chosen on the tune side only; every accuracy table in the
-/// docs comes from the report side. The two sides share no scene: the
+/// iterations) is chosen on the tune side only; every held-out accuracy
+/// table in the docs is of the report side (or says it is the seen side's). The two sides share no scene: the
 /// report's path shapes (point-to-point moves, orbits with reversals, the
 /// `edge` family's slides along a border and sweeps from a side to the
 /// opposite one) are never seen while tuning, nor its seeds. The tune side

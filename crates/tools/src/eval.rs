@@ -1,6 +1,6 @@
 //! Accuracy and cost of the trackers on the synthetic scenes, whose truth is
 //! exact: what `finger-mouse eval` prints, what the accuracy tests assert,
-//! and what the README's tables come from.
+//! and what docs/results.md's tables come from.
 //!
 //! Error is the pixel distance between the estimated window centre and the
 //! true centroid of the tape, over the frames in which the tape is in view
@@ -217,7 +217,7 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// `"mean / % off"`, the cell of the README's study tables.
+    /// `"mean / % off"`, the cell of docs/results.md's split tables.
     pub fn mean_and_off(&self) -> String {
         format!("{:.2} / {:.1}", self.mean, self.off_percent)
     }

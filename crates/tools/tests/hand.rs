@@ -2,8 +2,8 @@
 //! truth, seeds 1–3 pooled, the thumb found by its colour): both tips'
 //! error is bounded, and neither tip ever takes the other's place, through
 //! pinches where the tapes touch and where one covers the other. The
-//! report side's figures are in docs/results.md
-//! (`finger-mouse eval --hand --split report`). And `synth --hand` writes
+//! held-out figures are in docs/results.md
+//! (`finger-mouse eval --hand --split report|seen`). And `synth --hand` writes
 //! a scene with its gesture truth.
 
 use finger_mouse::HandConfig;

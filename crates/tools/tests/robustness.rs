@@ -21,10 +21,8 @@ fn exit_and_reentry_is_reported_lost_then_found_within_5_frames() {
     assert!(s.recovery_worst <= 5.0, "{s:?}");
     // Out of view the tip is reported lost (after the three frames that a
     // loss takes to declare). A frame counts as hidden once less than half
-    // of the tape is in view; the refined tracker follows the visible part
-    // to the border, so fewer of those are reported lost than before the
-    // refinement (91 %; 84.3 % after it, 83.2 % with the long streak: a find in the frames
-    // before the loss is declared).
+    // of the tape is in view, and the refined tracker follows the visible
+    // part to the border, so not every hidden frame is reported lost.
     assert!(s.lost_hidden_percent >= 80.0, "{s:?}");
     assert_eq!(s.lost_visible_percent, 0.0, "{s:?}");
 }
@@ -45,18 +43,16 @@ fn a_white_balance_shift_does_not_lose_the_tip() {
 /// Fast strokes and arcs (peak about 25 px/frame) under full-exposure motion
 /// blur, sensor noise σ = 6 and JPEG blocking at quality 40; and the same
 /// with the first arc at 36 px/frame ("blur-fast"), the tape smeared over
-/// three times its length. Without the centring on the smear "blur-fast"
-/// was at 2.31 px and 2.1 % off (README).
+/// three times its length, which the centring on the smear keeps within the
+/// bounds (docs/results.md, "Robustness").
 #[test]
 fn blur_noise_and_jpeg_do_not_lose_the_tip() {
     for scene in ["blur-noise-jpeg", "blur-fast"] {
         let s = default_on(scene);
         assert!(s.mean <= 2.0 && s.off_percent <= 1.0, "{scene}: {s:?}");
-        // At most about one visible frame in a thousand reported lost
-        // ("blur-fast", whose tape is smeared over three times its length:
-        // 2 of 1,677 since the refinement weighs a mixed rim pixel by the
-        // tape's share in it, 1 before, while its mean error fell from
-        // 1.37 to 1.13 px).
+        // At most about one visible frame in a thousand reported lost: a
+        // tape smeared over three times its length matches poorly on its
+        // fastest frames.
         assert!(s.lost_visible_percent <= 0.15, "{scene}: {s:?}");
     }
 }
@@ -86,10 +82,10 @@ fn a_look_alike_does_not_capture_the_tracker_while_the_tip_is_away() {
 
 /// The reference model's update (after Nummiaro et al., on the marker's
 /// colours only), off by default: on the stable scenes it does not drift
-/// (blending every bin, as Nummiaro et al. do, took "518" from 0.86 to
-/// 1.71 px at α = 0.02: the model took in skin and the window slid along the
-/// finger), and under a white-balance shift three times the "white-balance"
-/// scene's it helps (README, `cargo run --release --example update`). On
+/// (blending every bin, as Nummiaro et al. do, took in skin and the window
+/// slid along the finger), and under a white-balance shift three times the
+/// "white-balance" scene's it helps (docs/method.md, `cargo run --release
+/// --example update`). On
 /// the named scenes it gains nothing, so the default keeps the first
 /// frame's model, as the thesis does.
 #[test]
@@ -135,40 +131,19 @@ fn the_reference_update_does_not_drift_and_follows_a_harsh_white_balance() {
 /// lost, and re-entries. With `jpeg`'s full-exposure motion blur, a sweep
 /// is a streak of the marker's colour mixed with the desk, that the search
 /// takes for the tip once it lies away from the particles or matches 1.3
-/// times better than the window at their mean; before streaks were taken (and before the
-/// centre of a tape cut by the border was looked for past it),
-/// `margins/jpeg` was at 9.74 px and 6.2 % off, 5 % of its visible frames
-/// reported lost; `margins/clean` at 0.46 px.
+/// times better than the window at their mean; without streaks the sweep
+/// lost the tip for frames at a time.
 #[test]
 fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
-    // Seen now: 0.13 px, 0 % off and lost, back within 0 frames (0.15 px,
-    // 0.1 % off and lost, 1 frame, before the smear was weighed on the
-    // move; 0.30 px, 0.4 % off and lost, 2 frames, before a tape cut by the
-    // border could stand for its finger in the skin test).
     let clean = on_margins("margins/clean", 352, 240);
     assert!(clean.mean <= 0.25 && clean.off_percent <= 0.2, "{clean:?}");
     assert!(clean.lost_visible_percent <= 0.2, "{clean:?}");
     assert!(clean.recovery_worst <= 1.0, "{clean:?}");
-    // Seen now: 0.56 px, 0 % off, 0.1 % lost, back within 1 frame (0.2 %
-    // lost before a streak took over while the tip was lost; 0.67
-    // px, 0.2 % off, 0.5 % lost before a streak was weighed against the
-    // window at the particles' mean and the smear on the move; 1.68 px, 1.7
-    // % off, 1.0 % lost before the fill of a find's end window, the
-    // streak's takeover at 1.3 times better, and the skin test at the
-    // border; back within 4 frames with the share of the tape's extent in
-    // view at this size, `border.rs`).
     let jpeg = on_margins("margins/jpeg", 352, 240);
     assert!(jpeg.mean <= 0.9 && jpeg.off_percent <= 0.4, "{jpeg:?}");
     assert!(jpeg.lost_visible_percent <= 0.3, "{jpeg:?}");
     assert!(jpeg.recovery_worst <= 3.0, "{jpeg:?}");
     // At 640×480 the sweep is 100 px/frame, its streak four tapes long.
-    // Seen now: 0.71 px, 0.2 % off, 0 % lost, back within 1 frame (0.72
-    // px before a sweep's streak was placed by its extent; 0.90 px, 0.2 %,
-    // 0.1 % before
-    // the streak's rule and the smear weighed on the move; 1.94 px, 0.8 %,
-    // 0.4 % before a streak longer than its window was taken and the
-    // search put markers first; 1.70 px with the first alone; 1.32 px, 0.4
-    // % before the refinement reached along the move).
     let jpeg = on_margins("margins/jpeg", 640, 480);
     assert!(jpeg.mean <= 1.1 && jpeg.off_percent <= 0.5, "{jpeg:?}");
     assert!(jpeg.lost_visible_percent <= 0.2, "{jpeg:?}");
@@ -179,9 +154,8 @@ fn the_borders_and_a_blurred_sweep_do_not_lose_the_tip() {
 /// seeds 1–5: the object 4 px from the top border, the light drifting ±25
 /// %) is not taken for the tip coming into view. Its ring for the skin test
 /// leaves the frame; a rule that skipped the skin test there sent the
-/// tracker to the object: 376 px mean error, 63.7 % of frames off. Now the
-/// frame's edge must show the tape cut by the border, or skin. Seen now:
-/// 0.52 px, 0 % off, 0 % lost (0.92 px, 0.1 % before the edge rule).
+/// tracker to the object. Now the frame's edge must show the tape cut by
+/// the border, or skin.
 #[test]
 fn a_red_object_near_the_border_is_not_taken_for_the_tip() {
     let s = on_margins("margins/distractor", 1280, 720);

@@ -1,7 +1,7 @@
 //! Accuracy on the project's synthetic scenes (exact truth, 352×240, tape
 //! 16 px across), pooled over seeds 1..=10: the claims of the thesis's
-//! chapter 4.2 as this implementation measures them. See the README's tables
-//! for the full figures (`finger-mouse eval --all`).
+//! chapter 4.2 as this implementation measures them. docs/results.md has
+//! the full figures (`finger-mouse eval --all`).
 
 use finger_mouse::{Method, TrackerConfig};
 use finger_mouse_tools::eval::{Summary, evaluate};
@@ -61,11 +61,11 @@ fn sudden_jump_default_is_back_within_3_frames_and_mean_shift_never() {
 }
 
 /// The thesis's central claim, each method at its default σ (the σ that
-/// suits it best, README), re-acquisition off. What holds: with 50 particles
+/// suits it best, docs/method.md), re-acquisition off. What holds: with 50 particles
 /// the adaptive prior is more accurate than the velocity prior on both the
 /// slow and the fast sequence, and the random walk loses the fast circle.
 /// What does not: velocity with 200 particles is still a little more
-/// accurate than adaptive with 50 (the README gives the numbers); the test
+/// accurate than adaptive with 50 (docs/results.md gives the numbers); the test
 /// pins "within 0.3 px".
 #[test]
 fn adaptive_prior_earns_its_place() {
