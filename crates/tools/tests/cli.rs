@@ -46,13 +46,14 @@ fn assert_usage_error(args: &[&str], message: &str) {
 }
 
 /// The subcommands.
-const COMMANDS: [&str; 6] = [
+const COMMANDS: [&str; 7] = [
     "synth",
     "track",
     "eval",
     "eval-pointer",
     "eval-gestures",
     "gestures",
+    "report",
 ];
 
 /// The subcommands whose synopsis (`  finger-mouse NAME …`) a usage text holds, in order.
@@ -168,6 +169,11 @@ fn an_unknown_command_is_a_usage_error() {
 
 #[test]
 fn unknown_flags_are_usage_errors() {
+    assert_usage_error(
+        &["report", "--only", "desk-tune,nope"],
+        "--only nope: no such table; the tables are named, desk-tune, desk-report, \
+         desk-seen, facing-report, pointer, hand-tune, hand-seen, gestures-tune, gestures-seen",
+    );
     assert_usage_error(&["synth", "--bogus", "1"], "unknown option --bogus");
     assert_usage_error(&["track", "--frames", "3"], "unknown option --frames");
     assert_usage_error(&["eval", "--scenes", "518"], "unknown option --scenes");

@@ -2,7 +2,10 @@
 //! than the code that makes its figures (`finger-mouse report` writes them
 //! with the fingerprint of that code, [`finger_mouse_tools::report`]).
 
-use finger_mouse_tools::report::{SECTIONS, blocks, fingerprint, repository_root};
+use finger_mouse_tools::report::{
+    SECTIONS, begin_marker, blocks, end_marker, fingerprint, repository_root,
+};
+use std::process::Command;
 
 fn results() -> String {
     let path = repository_root().join("docs/results.md");
@@ -38,4 +41,71 @@ fn the_tables_are_as_new_as_the_code_that_makes_them() {
          `finger-mouse report --help`).",
         stale.join(", ")
     );
+}
+
+/// `finger-mouse report --only pointer --seeds 1 --file F` on a document
+/// of prose and two blocks: the pointer's block gets a table and the
+/// sources' fingerprint, the other block and the prose stay byte for byte,
+/// a second run writes the same bytes (no clock figure), and a file without
+/// the block is refused, naming it, with nothing written.
+#[test]
+fn the_command_writes_its_block_and_leaves_the_rest() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("results.md");
+    let doc = format!(
+        "# Prose\n\nkept as it is\n\n{}\nold table\n{}\n\nbetween\n{}\nnot asked for\n{}\nend\n",
+        begin_marker("pointer", "0000000000000000"),
+        end_marker("pointer"),
+        begin_marker("named", "0000000000000000"),
+        end_marker("named"),
+    );
+    std::fs::write(&file, &doc).unwrap();
+    let run = || {
+        let out = Command::new(env!("CARGO_BIN_EXE_finger-mouse"))
+            .args(["report", "--only", "pointer", "--seeds", "1", "--file"])
+            .arg(&file)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::read_to_string(&file).unwrap()
+    };
+    let first = run();
+    let b = blocks(&first).unwrap();
+    let now = fingerprint(&repository_root()).unwrap();
+    assert_eq!(
+        (b[0].name.as_str(), b[0].sources.as_str()),
+        ("pointer", now.as_str())
+    );
+    assert!(
+        b[0].body
+            .contains("### report side, held out: targets, osu, seeds 101–101"),
+        "{}",
+        b[0].body
+    );
+    assert!(!b[0].body.contains("old table"));
+    assert_eq!(b[1].body, "not asked for\n");
+    assert_eq!(b[1].sources, "0000000000000000");
+    let outside = |d: &str| {
+        let start = d.find("<!-- report:pointer begin").unwrap();
+        let end = d.find("<!-- report:pointer end -->").unwrap();
+        format!("{}{}", &d[..start], &d[end..])
+    };
+    assert_eq!(outside(&first), outside(&doc));
+    assert_eq!(run(), first, "a second run wrote other bytes");
+
+    let other = dir.join("no-block.md");
+    std::fs::write(&other, "prose only\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_finger-mouse"))
+        .args(["report", "--only", "pointer", "--file"])
+        .arg(&other)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no block 'pointer'"));
+    assert_eq!(std::fs::read_to_string(&other).unwrap(), "prose only\n");
 }
