@@ -192,9 +192,10 @@ pub const MAX_SAMPLES: u32 = 400;
 /// [`Kernel::with_max_samples`]): the particles only need to find the
 /// marker's basin, which the refinement and the ρ at the estimate (with
 /// [`MAX_SAMPLES`]) then judge at full precision. The particles' windows
-/// are most of a frame's cost. 200 keeps the tune side's accuracy within
-/// a hundredth of 400 at about half the cost; 100 begins to lose it under
-/// blur and JPEG.
+/// are most of a frame's cost. Tune split, seeds 1–5, default tracker,
+/// mean of the rows (px / % off): 400 → 0.671 / 0.14; 200 → 0.680 / 0.17;
+/// 100 → 0.694 / 0.19 (the difference is "scribble/jpeg" at 1280×720:
+/// 1.95 / 0.6, 2.01 / 0.9, 2.14 / 1.0).
 pub const PARTICLE_SAMPLES: u32 = 200;
 
 /// Epanechnikov kernel weights over a fixed `width × height` window:

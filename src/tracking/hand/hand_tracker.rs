@@ -12,17 +12,19 @@ use glam::Vec2;
 /// The markers' sizes along the line between them are taken only while
 /// their tapes' edges along it are at least this many sizes apart: closer,
 /// one may cover part of the other, and what shows of a covered tape is no
-/// measure of it (measured at every distance, a covered tape reads a
-/// fraction of its size and a tight pinch reads as open). The sizes last taken hold
+/// measure of it (on the tune side's `occlusion/jpeg`, measured at every
+/// distance, a covered index measured 4 px of its 32 and a tight pinch read
+/// as open: 18 false presses in 90 pinches). The sizes last taken hold
 /// meanwhile, along nearly the same line as the tips close in. A choice,
 /// not tuned.
 const MEASURE_APART: f32 = 0.25;
 
 /// The markers' sizes are taken only while both tips move less than this
 /// many sizes a frame: motion blur stretches a tape along its motion and
-/// thins its colour (measured on the move, a drag reads its tapes a quarter
-/// small and the pinch as opening, which holds the cursor still, and a
-/// thumb closing fast reads long). A choice, not tuned.
+/// thins its colour (on the tune side's `drag/blur`, measured on the move,
+/// a drag read its tapes a quarter small and the pinch as opening, which
+/// held the cursor still: 10 of 90 drags came short; a thumb closing fast
+/// read 30 % long). A choice, not tuned.
 const MEASURE_STILL: f32 = 0.1;
 
 /// Two fingertip trackers over one sequence of frames: the index (the
