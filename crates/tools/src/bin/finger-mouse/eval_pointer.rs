@@ -33,7 +33,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let mut out = out.lock();
     write_preamble(&mut out)?;
     for side in [&report.tune, &report.report] {
-        write_side(&mut out, &report.variants, side)?;
+        write_side(&mut out, &report.variants, side, true)?;
     }
     writeln!(
         out,
@@ -89,8 +89,13 @@ fn write_preamble(out: &mut impl Write) -> std::io::Result<()> {
     )
 }
 
-/// One side: its pooled table, then one per scene.
-fn write_side(out: &mut impl Write, variants: &[Variant], side: &Side) -> std::io::Result<()> {
+/// One side: its pooled table, then (with `per_scene`) one per scene.
+pub(crate) fn write_side(
+    out: &mut impl Write,
+    variants: &[Variant],
+    side: &Side,
+    per_scene: bool,
+) -> std::io::Result<()> {
     let held_out = if side.name == "report" {
         ", held out"
     } else {
@@ -107,6 +112,9 @@ fn write_side(out: &mut impl Write, variants: &[Variant], side: &Side) -> std::i
         side.scenes.join(", ")
     )?;
     write_table(out, variants, &side.pooled)?;
+    if !per_scene {
+        return Ok(());
+    }
     for (scene, tallies) in side.scenes.iter().zip(&side.per_scene) {
         writeln!(out, "\n#### {}: {scene}", side.name)?;
         write_table(out, variants, tallies)?;
@@ -115,7 +123,7 @@ fn write_side(out: &mut impl Write, variants: &[Variant], side: &Side) -> std::i
 }
 
 /// A pointer table: one row per variant.
-fn write_table(
+pub(crate) fn write_table(
     out: &mut impl Write,
     variants: &[Variant],
     tallies: &[Tally],
@@ -158,7 +166,7 @@ fn cells(t: &Tally) -> String {
 
 /// One run of the one-euro tuning: its targets, its trace, its pick and
 /// the pick on the report side.
-fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()> {
+pub(crate) fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()> {
     let t = &check.tuning;
     let is_default = PointerConfig::default().one_euro == Some(t.chosen);
     writeln!(
@@ -193,7 +201,10 @@ fn write_tuning(out: &mut impl Write, check: &TuningCheck) -> std::io::Result<()
 }
 
 /// The defaults with a dead zone on top, both sides (relative).
-fn write_dead_zones(out: &mut impl Write, checks: &[DeadZoneCheck]) -> std::io::Result<()> {
+pub(crate) fn write_dead_zones(
+    out: &mut impl Write,
+    checks: &[DeadZoneCheck],
+) -> std::io::Result<()> {
     writeln!(out, "\n### a dead zone on top of the defaults (relative)\n")?;
     writeln!(
         out,

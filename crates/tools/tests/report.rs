@@ -1,0 +1,111 @@
+//! `docs/results.md`'s generated tables: each is there, and none is older
+//! than the code that makes its figures (`finger-mouse report` writes them
+//! with the fingerprint of that code, [`finger_mouse_tools::report`]).
+
+use finger_mouse_tools::report::{
+    SECTIONS, begin_marker, blocks, end_marker, fingerprint, repository_root,
+};
+use std::process::Command;
+
+fn results() -> String {
+    let path = repository_root().join("docs/results.md");
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn every_table_the_command_writes_has_its_block_in_order() {
+    let doc = results();
+    let found: Vec<String> = blocks(&doc).unwrap().into_iter().map(|b| b.name).collect();
+    let expected: Vec<&str> = SECTIONS.iter().map(|s| s.name).collect();
+    assert_eq!(found, expected, "docs/results.md's generated blocks");
+    for b in blocks(&doc).unwrap() {
+        assert!(b.body.contains("| "), "block {} holds no table", b.name);
+    }
+}
+
+#[test]
+fn the_tables_are_as_new_as_the_code_that_makes_them() {
+    let doc = results();
+    let now = fingerprint(&repository_root()).unwrap();
+    let stale: Vec<String> = blocks(&doc)
+        .unwrap()
+        .iter()
+        .filter(|b| b.sources != now)
+        .map(|b| format!("{} (written from sources {})", b.name, b.sources))
+        .collect();
+    assert!(
+        stale.is_empty(),
+        "docs/results.md: the tables {} are older than the code that makes their figures \
+         (sources now {now}). \
+         Run `cargo run --release -- report` to regenerate them (`--only NAME,…` for some; \
+         `finger-mouse report --help`).",
+        stale.join(", ")
+    );
+}
+
+/// `finger-mouse report --only pointer --seeds 1 --file F` on a document
+/// of prose and two blocks: the pointer's block gets a table and the
+/// sources' fingerprint, the other block and the prose stay byte for byte,
+/// a second run writes the same bytes (no clock figure), and a file without
+/// the block is refused, naming it, with nothing written.
+#[test]
+fn the_command_writes_its_block_and_leaves_the_rest() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("results.md");
+    let doc = format!(
+        "# Prose\n\nkept as it is\n\n{}\nold table\n{}\n\nbetween\n{}\nnot asked for\n{}\nend\n",
+        begin_marker("pointer", "0000000000000000"),
+        end_marker("pointer"),
+        begin_marker("named", "0000000000000000"),
+        end_marker("named"),
+    );
+    std::fs::write(&file, &doc).unwrap();
+    let run = || {
+        let out = Command::new(env!("CARGO_BIN_EXE_finger-mouse"))
+            .args(["report", "--only", "pointer", "--seeds", "1", "--file"])
+            .arg(&file)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::read_to_string(&file).unwrap()
+    };
+    let first = run();
+    let b = blocks(&first).unwrap();
+    let now = fingerprint(&repository_root()).unwrap();
+    assert_eq!(
+        (b[0].name.as_str(), b[0].sources.as_str()),
+        ("pointer", now.as_str())
+    );
+    assert!(
+        b[0].body
+            .contains("### report side, held out: targets, osu, seeds 101–101"),
+        "{}",
+        b[0].body
+    );
+    assert!(!b[0].body.contains("old table"));
+    assert_eq!(b[1].body, "not asked for\n");
+    assert_eq!(b[1].sources, "0000000000000000");
+    let outside = |d: &str| {
+        let start = d.find("<!-- report:pointer begin").unwrap();
+        let end = d.find("<!-- report:pointer end -->").unwrap();
+        format!("{}{}", &d[..start], &d[end..])
+    };
+    assert_eq!(outside(&first), outside(&doc));
+    assert_eq!(run(), first, "a second run wrote other bytes");
+
+    let other = dir.join("no-block.md");
+    std::fs::write(&other, "prose only\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_finger-mouse"))
+        .args(["report", "--only", "pointer", "--file"])
+        .arg(&other)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no block 'pointer'"));
+    assert_eq!(std::fs::read_to_string(&other).unwrap(), "prose only\n");
+}
