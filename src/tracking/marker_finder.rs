@@ -138,6 +138,13 @@ impl MarkerColor {
     #[inline]
     pub fn matches(&self, r: u8, g: u8, b: u8) -> bool {
         let (h, s, v) = rgb_to_hsv(r, g, b);
+        self.matches_hsv(h, s, v)
+    }
+
+    /// Whether a colour given as hue, saturation and value
+    /// ([`rgb_to_hsv`]) is the marker's.
+    #[inline]
+    pub fn matches_hsv(&self, h: f32, s: f32, v: f32) -> bool {
         let d = (h - self.hue).abs();
         let d = d.min(1.0 - d);
         d <= self.hue_tolerance && s >= self.min_saturation && v >= self.min_value
@@ -271,6 +278,54 @@ impl MarkerFinder {
         Ok(best)
     }
 
+    /// Every region of marker colour of at least [`MIN_MARKER_AREA`]
+    /// pixels, compact or not, into `out` (cleared first; its capacity is
+    /// kept, so that a caller that keeps `out` allocates nothing once it
+    /// has grown). [`MarkerFinder::mask`] holds the frame's marker pixels
+    /// afterwards.
+    ///
+    /// # Errors
+    ///
+    /// As [`MarkerFinder::find`].
+    pub fn regions(&mut self, frame: &Frame, out: &mut Vec<MarkerRegion>) -> Result<(), Error> {
+        out.clear();
+        self.fill_mask(frame)?;
+        self.labels.fill(0);
+        let mut label = 0u32;
+        for start in 0..self.mask.len() {
+            if !self.mask[start] || self.labels[start] != 0 {
+                continue;
+            }
+            label += 1;
+            if let Some(region) = self.grow(start as u32, label, frame) {
+                out.push(region);
+            }
+        }
+        Ok(())
+    }
+
+    /// Which cells of the finder's grid (`cols × rows`, a cell every
+    /// [`MarkerFinder::step`] pixels, row by row) were of marker colour in
+    /// the frame last searched.
+    pub fn mask(&self) -> &[bool] {
+        &self.mask
+    }
+
+    /// The grid's columns and rows.
+    pub fn grid(&self) -> (u32, u32) {
+        (self.cols, self.rows)
+    }
+
+    /// Pixels between the grid's cells: 1, 2 or 4 ([`MarkerFinder::new`]).
+    pub fn step(&self) -> u32 {
+        self.step
+    }
+
+    /// The marker's colour.
+    pub fn color(&self) -> MarkerColor {
+        self.color
+    }
+
     /// The marker region that holds the pixel `(x, y)`, or the nearest such
     /// region within 12 px of it (a click that falls just off the tape).
     ///
@@ -391,7 +446,10 @@ impl MarkerFinder {
         })
     }
 
-    fn is_compact(&self, r: &MarkerRegion, frame: &Frame) -> bool {
+    /// Whether a region is compact enough to be the tape, as
+    /// [`MarkerFinder::find`] asks: filling at least 35 % of its box, no
+    /// more than 4 : 1, no larger than a quarter of the frame.
+    pub fn is_compact(&self, r: &MarkerRegion, frame: &Frame) -> bool {
         let (w, h) = (r.window.width as f32, r.window.height as f32);
         let aspect = w.max(h) / w.min(h).max(1.0);
         let quarter = frame.width() as u64 * frame.height() as u64 / 4;

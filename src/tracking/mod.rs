@@ -14,6 +14,7 @@
 //! public structs ([`Estimate`], [`Particle`]) keep their `x`/`y` fields and
 //! give them as `position()`.
 
+pub mod calibration;
 pub mod color;
 pub mod hand;
 pub mod marker_finder;
@@ -22,6 +23,7 @@ pub mod motion;
 pub mod particle_filter;
 pub mod tracker;
 
+pub use calibration::{Calibration, Circle, Place, TapeColor, Verdict};
 pub use hand::{HandConfig, HandEstimate, HandTracker};
 pub use marker_finder::{MarkerColor, MarkerFinder, MarkerRegion};
 pub use particle_filter::{History, Particle};

@@ -1,0 +1,56 @@
+//! The calibration of `init=auto` ([`Calibration`]) on the tune side's
+//! facing scenes, frame by frame from frame 0, as the page runs it: for
+//! each case, the frame it starts on by itself ([`Verdict::Clear`]) and
+//! what the scene shows under the window, or the verdict it asks for the
+//! circle with.
+//!
+//! `cargo run --release -p finger-mouse-tools --example calibration_views -- [SEEDS] [FRAMES]`
+//!
+//! SEEDS: the tune side's first K (default 5); FRAMES: how many frames of
+//! each clip at most (default 90).
+
+use finger_mouse::Frame;
+use finger_mouse::error::Error;
+use finger_mouse::tracking::{Calibration, MarkerColor, Verdict};
+use finger_mouse_scenes::Split;
+
+fn main() -> Result<(), Error> {
+    let args: Vec<String> = std::env::args().collect();
+    let seeds: u64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(5);
+    let frames: usize = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(90);
+    let (mut starts, mut on_tape, mut asked) = (0, 0, 0);
+    for case in Split::Tune.facing_cases() {
+        for seed in Split::Tune.seeds().take(seeds as usize) {
+            let scene = case.scene(seed)?;
+            let (w, h) = (scene.width(), scene.height());
+            let mut rgba = vec![0u8; (w * h * 4) as usize];
+            let mut cal = Calibration::new(w, h, MarkerColor::RED)?;
+            let mut line = format!("{} seed {seed}:", case.scene);
+            let mut last = None;
+            for i in 0..frames.min(scene.len()) {
+                scene.render_mut(i, &mut rgba)?;
+                let v = cal.see(&Frame::new(&rgba, w, h)?)?;
+                if let Verdict::Clear { window } = v {
+                    let (x, y) = window.center();
+                    let label = scene.label_at(i, x, y);
+                    let off = scene
+                        .truth(i)
+                        .map_or(f32::NAN, |(tx, ty)| (x - tx).hypot(y - ty));
+                    line += &format!(" starts in frame {i} on {label:?} ({off:.1} px)");
+                    starts += 1;
+                    on_tape += (label == finger_mouse_scenes::Label::Tape) as u32;
+                    last = None;
+                    break;
+                }
+                last = Some((i, v));
+            }
+            if let Some((i, v)) = last {
+                asked += cal.circle().is_some() as u32;
+                line += &format!(" no start by frame {i}: {v:?}, circle {:?}", cal.circle());
+            }
+            println!("{line}");
+        }
+    }
+    println!("started by itself: {starts}, on the tape: {on_tape}; the circle asked for: {asked}");
+    Ok(())
+}
