@@ -704,7 +704,7 @@ mod tests {
             assert_eq!(cal.circle().is_some(), i + 1 >= STILL_FRAMES, "{i}");
         }
         // A move still starts it (lips do not move their own size).
-        let moved = frame(w, h, &finger(160, 100));
+        let moved = frame(w, h, &finger(125, 100));
         let v = cal.see(&Frame::new(&moved, w, h).unwrap()).unwrap();
         assert!(matches!(v, Verdict::Clear { .. }), "{v:?}");
         cal.reset();
