@@ -4,9 +4,9 @@
 //! index's estimate through the same getters as a `Tracker`'s (so that code
 //! written for one marker runs unchanged), the thumb's beside them.
 
-use crate::convert::{JsResult, core_err, frame, frame_size, rect, rect_object, string, whole};
+use crate::convert::{JsResult, core_err, frame, frame_size, rect, rect_object, whole};
 use crate::frame_buffer::FrameBuffer;
-use crate::marker_finder::COLOR_OPTIONS;
+use crate::marker_finder::marker_color;
 use crate::options::{Key, Options, Takes};
 use crate::rgba::{Rgba, rgba_array};
 use crate::tracker::{EstimateKeys, tracker_config};
@@ -28,14 +28,7 @@ const HAND_OPTIONS: Options<HandConfig> = Options(&[
 /// `thumbColor`: `'blue'`, `'green'`, `'R,G,B'` of the tape, or a colour
 /// range `{hue, hueTolerance, minSaturation, minValue}` over blue's.
 fn read_thumb_color(c: &mut HandConfig, k: &str, v: &JsValue) -> JsResult<()> {
-    if v.is_object() {
-        let mut color = MarkerColor::BLUE;
-        COLOR_OPTIONS.read_nested(v, k, &mut color)?;
-        c.thumb_color = color;
-        return Ok(());
-    }
-    let name = string(k, v, "'blue', 'green', 'R,G,B' or {hue, hueTolerance, …}")?;
-    c.thumb_color = MarkerColor::parse(&name).map_err(core_err)?;
+    c.thumb_color = marker_color(k, v, MarkerColor::BLUE)?;
     Ok(())
 }
 

@@ -11,6 +11,7 @@
 //! | `Tracker`      | [`JsTracker`]      | `tracking::Tracker`                  |
 //! | `Pointer`      | [`JsPointer`]      | `pointer::Pointer`                   |
 //! | `MarkerFinder` | [`JsMarkerFinder`] | `tracking::MarkerFinder`             |
+//! | `Calibration`  | [`JsCalibration`]  | `tracking::Calibration`              |
 //! | `FittsSession` | [`JsFittsSession`] | `fitts`                              |
 //! | `Reconnect`    | [`JsReconnect`]    | `reconnect::Reconnect`               |
 //! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
@@ -61,6 +62,7 @@
 
 use finger_mouse_wasm_convert::{convert, rgba};
 
+mod calibration;
 mod click_window;
 mod fitts_session;
 mod frame_buffer;
@@ -73,6 +75,7 @@ mod pointer;
 mod reconnect;
 mod tracker;
 
+pub use calibration::JsCalibration;
 pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;
 pub use gestures::JsGestures;

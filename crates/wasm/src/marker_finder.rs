@@ -1,7 +1,9 @@
 //! `MarkerFinder`: the core [`MarkerFinder`] with its own frame buffer, for
 //! automatic and click-to-initialise starts of a tracker.
 
-use crate::convert::{JsResult, core_err, frame, frame_size, number, rect, rect_object};
+use crate::convert::{
+    JsResult, core_err, frame, frame_size, is_object, number, rect, rect_object, string,
+};
 use crate::frame_buffer::FrameBuffer;
 use crate::options::{Key, Options, Takes};
 use crate::tracker::{JsTracker, tracker_config};
@@ -38,8 +40,9 @@ pub struct JsMarkerFinder {
 
 #[wasm_bindgen(js_class = MarkerFinder)]
 impl JsMarkerFinder {
-    /// A finder for `width × height` frames; `color` (`{hue, hueTolerance,
-    /// minSaturation, minValue}`, all 0–1) over the defaults (red tape).
+    /// A finder for `width × height` frames; `color`: `'red'` (the
+    /// default), `'blue'`, `'green'`, `'R,G,B'` of the tape, or `{hue,
+    /// hueTolerance, minSaturation, minValue}` (all 0–1) over red's.
     ///
     /// # Errors
     ///
@@ -48,8 +51,7 @@ impl JsMarkerFinder {
     #[wasm_bindgen(constructor)]
     pub fn new(width: &JsValue, height: &JsValue, color: &JsValue) -> JsResult<JsMarkerFinder> {
         let (w, h) = frame_size(width, height)?;
-        let mut c = MarkerColor::default();
-        COLOR_OPTIONS.read(color, "color", &mut c)?;
+        let c = marker_color("color", color, MarkerColor::RED)?;
         let finder = MarkerFinder::new(w, h, c).map_err(core_err)?;
         Ok(JsMarkerFinder {
             finder,
@@ -57,6 +59,14 @@ impl JsMarkerFinder {
             width: w,
             height: h,
         })
+    }
+
+    /// The frame in the finder's buffer, for a [`JsCalibration`] to look
+    /// at.
+    ///
+    /// [`JsCalibration`]: crate::calibration::JsCalibration
+    pub(crate) fn frame(&self) -> JsResult<finger_mouse::Frame<'_>> {
+        frame(self.buffer.as_slice(), self.width, self.height)
     }
 
     /// Frame width in pixels.
@@ -130,6 +140,23 @@ impl JsMarkerFinder {
             config,
         )
     }
+}
+
+/// A marker colour: `undefined` → `default`; `'red'`, `'blue'`, `'green'`
+/// or `'R,G,B'` of the tape; or a range `{hue, hueTolerance,
+/// minSaturation, minValue}` over `default`'s.
+pub(crate) fn marker_color(name: &str, v: &JsValue, default: MarkerColor) -> JsResult<MarkerColor> {
+    let mut color = default;
+    if v.is_undefined() || is_object(v) {
+        COLOR_OPTIONS.read_nested(v, name, &mut color)?;
+        return Ok(color);
+    }
+    let text = string(
+        name,
+        v,
+        "'red', 'blue', 'green', 'R,G,B' or {hue, hueTolerance, …}",
+    )?;
+    MarkerColor::parse(&text).map_err(core_err)
 }
 
 /// The window to track of a marker found, `{x, y, width, height}`, or
