@@ -4,7 +4,7 @@
 // <finger-mouse>) and the Worker's views (mirror.d.ts).
 
 import type { Box, ClickSource, GestureOptions, GesturePhase, Gestures, HandTracker, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
-import type { ClickGesture, ClickWindow, MarkerColor, ReconnectOptions } from './extras.js';
+import type { CalibrationCircle, CalibrationVerdict, ClickGesture, ClickWindow, MarkerColor, MarkerColorOption, ReconnectOptions } from './extras.js';
 import type { HandTrackerView, TrackerView } from './mirror.js';
 
 export * from './extras.js';
@@ -66,8 +66,15 @@ export interface FingerMouseOptions {
   height?: number;
   /** Mirror x (default: on for a user-facing camera, off for the demo). */
   mirror?: boolean;
-  /** 'auto' (default): find the marker by itself; 'manual': wait for initAt/initBox. */
+  /**
+   * 'auto' (default): find the marker by itself, once the view is safe to
+   * start on (one region of the tape's colour, seen moving), or after the
+   * person held the tape in the circle the `frame` event's `calibration`
+   * shows; 'manual': wait for initAt/initBox.
+   */
   init?: 'auto' | 'manual';
+  /** The index marker's colour (default 'red'): 'blue', 'green', a tape's 'R,G,B', or a range. */
+  marker?: MarkerColorOption;
   tracker?: TrackerOptions;
   /**
    * Pointer options over the package's defaults (`new Pointer()`'s: no
@@ -178,6 +185,19 @@ export interface FingerMouseFrame {
   width: number;
   height: number;
   time: number;
+  /**
+   * While init=auto searches: what the calibration saw (its verdict), the
+   * circle to hold the tape in (null until asked for), and the mask of the
+   * tape's colour (RGBA, `width × height`, to draw scaled over the picture);
+   * null while tracking.
+   */
+  calibration: FingerMouseCalibration | null;
+}
+
+/** The `frame` event's `calibration`. */
+export interface FingerMouseCalibration extends CalibrationVerdict {
+  circle: CalibrationCircle | null;
+  mask: { width: number; height: number; data: Uint8ClampedArray };
 }
 
 export interface FingerMouseEventMap {

@@ -19,7 +19,8 @@
 // `autostart`, `inline` (laid out in the page's flow by the host instead of
 // fixed at the bottom right, and not movable), `mirrored` (reflects the
 // `mirrored` property: the preview, and the pointer, flipped left to right),
-// `thumb` (a second marker on the thumb: 'blue', 'green' or 'R,G,B' of its
+// `marker` (the index marker's colour: 'red', the default, 'blue', 'green' or
+// 'R,G,B'), `thumb` (a second marker on the thumb: 'blue', 'green' or 'R,G,B' of its
 // tape, empty for blue; absent or 'off': one marker, as before) and `clicks`
 // ('dwell', 'pinch' or 'both': what clicks; the controller's default without
 // it). With a thumb the preview shows both markers and the status the pinch
@@ -37,7 +38,8 @@
 
 import { FingerMouse, FingerMouseError } from './controller.js';
 import { drawMarkers, markerSizes } from './markers.js';
-import { GESTURE_TEXT, STATUS, confirmText, gestureName, thumbOption } from './element_text.js';
+import { GESTURE_TEXT, STATUS, calibrationText, confirmText, gestureName, thumbOption } from './element_text.js';
+import { drawCalibration } from './calibration_view.js';
 import { movable } from './movable.js';
 
 // Node has no HTMLElement: the class is still exported there (the same
@@ -91,6 +93,8 @@ export class FingerMouseElement extends Base {
   options = {};
   /** @type {Readonly<Record<string, string>>} */
   #statusText = STATUS;
+  /** What the calibration last said while searching (null: nothing). @type {string | null} */
+  #calibrationSaid = null;
   #state = 'idle';
   /** @type {FingerMouse | null} */
   #fm = null;
@@ -330,6 +334,7 @@ export class FingerMouseElement extends Base {
         ...(demo !== null ? { demo: { scene: demo || '518' } } : {}),
         ...(this.hasAttribute('targets') ? { targets: /** @type {string} */ (this.getAttribute('targets')) } : {}),
         ...(this.thumb ? { thumb: this.thumb } : {}),
+        ...(this.getAttribute('marker') ? { marker: /** @type {string} */ (this.getAttribute('marker')) } : {}),
         ...(this.hasAttribute('clicks') ? { clicks: /** @type {import('./index.js').ClickSource} */ (this.getAttribute('clicks')) } : {}),
         clickWindow: { container: p.clicks },
         dwellWhilePaused: '[data-fm-resume]',
@@ -351,6 +356,7 @@ export class FingerMouseElement extends Base {
     }
     const fm = /** @type {FingerMouse} */ (this.#fm);
     fm.addEventListener('state', (e) => {
+      this.#calibrationSaid = null;
       this.#pausedClicks();
       this.#show(e.detail.state);
     });
@@ -385,10 +391,14 @@ export class FingerMouseElement extends Base {
     this.#show('stopped');
   }
 
-  /** One frame: the markers drawn over the picture, the pinch's state. */
+  /** One frame: the markers (and the calibration) drawn over the picture, the pinch's state, what the calibration says. */
   #frame(d) {
     this.#setGesture(gestureName(d.gesture));
     this.#draw(d);
+    const said = calibrationText(d.calibration, this.mirrored);
+    if (said === this.#calibrationSaid) return;
+    this.#calibrationSaid = said;
+    if (this.#state === 'searching') this.#show('searching', said ?? undefined);
   }
 
   /** A new pinch state: the `gesture` part at once, the live status after it settles, `gesturechange`. */
@@ -434,6 +444,7 @@ export class FingerMouseElement extends Base {
     ctx.setTransform(mirror * sx * dpr, 0, 0, sy * dpr, (w / 2 + (mirror * -d.width * sx) / 2) * dpr, ((h - d.height * sy) / 2) * dpr);
     const at = { tip: d.tip, thumb: d.gesture?.thumb };
     drawMarkers(ctx, at, markerSizes(this.#fm?.tracker ?? null), { px: 1 / Math.min(sx, sy), pinching: this.#gesture !== 'open', thumbColor: this.thumb });
+    drawCalibration(ctx, d.calibration, d.width, d.height, 1 / Math.min(sx, sy));
   }
 
   /**

@@ -32,6 +32,34 @@ export function confirmText(target) {
   return name ? `Dwell on “${name}” again to confirm.` : 'Dwell on it again to confirm.';
 }
 
+/** A third of the picture in words, as the person sees it (`mirrored`: the picture flipped). */
+/** @param {{ column: number, row: number }} p @param {boolean} mirrored */
+function placeText({ column, row }, mirrored) {
+  const col = ['left', 'middle', 'right'][mirrored ? 2 - column : column];
+  const r = ['upper', 'middle', 'lower'][row];
+  return r === 'middle' ? (col === 'middle' ? 'middle' : col) : `${r} ${col}`;
+}
+
+/**
+ * What the calibration of init=auto says while it searches (the `frame`
+ * event's `calibration`), or null when it has nothing to say beyond the
+ * state's text.
+ * @param {import('./index.js').FingerMouseCalibration | null} c
+ * @param {boolean} mirrored
+ * @returns {string | null}
+ */
+export function calibrationText(c, mirrored) {
+  if (!c) return null;
+  const circle = c.circle ? ' Hold the tape still in the circle for a moment.' : '';
+  if (c.kind === 'tooClose' && c.place && c.suggest) {
+    const tape = c.also ? `${c.suggest} or ${c.also}` : c.suggest;
+    return `Something in view (${placeText(c.place, mirrored)}) is close to the tape's colour: ${tape} tape will work better.${circle}`;
+  }
+  if (c.kind === 'lookAlikes') return `Other things in view have the tape's colour.${circle}`;
+  if (c.kind === 'waiting') return circle ? `The marker has not moved.${circle}` : 'Marker seen: move your taped finger a little to start.';
+  return null;
+}
+
 /** `thumb`'s attribute as the controller's option: false (one marker) or its colour. */
 /** @param {string | null} value @returns {string | false} */
 export function thumbOption(value) {

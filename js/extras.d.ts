@@ -1,4 +1,4 @@
-// Types of js/extras.js: MarkerFinder, FittsSession, Reconnect and
+// Types of js/extras.js: MarkerFinder, Calibration, FittsSession, Reconnect and
 // ClickWindow (both entry points; js/controller.d.ts, and so js/index.d.ts,
 // re-export them).
 
@@ -15,7 +15,7 @@ export interface MarkerColor {
 
 /** Finds the marker in a frame: automatic and click-to-initialise (src/tracking/marker_finder.rs). */
 export class MarkerFinder {
-  constructor(width: number, height: number, color?: MarkerColor);
+  constructor(width: number, height: number, color?: MarkerColorOption);
   readonly width: number;
   readonly height: number;
   /**
@@ -32,6 +32,63 @@ export class MarkerFinder {
   findAt(x: number, y: number): Box | null;
   /** A new Tracker on the frame in this finder's buffer. */
   startTracker(box: Box, options?: TrackerOptions): Tracker;
+  free(): void;
+}
+
+/** A marker colour: a preset, a tape's `'R,G,B'`, or a range. */
+export type MarkerColorOption = 'red' | 'blue' | 'green' | string | MarkerColor;
+
+/** A third of the picture (unmirrored): column 0 left to 2 right, row 0 top to 2 bottom. */
+export interface CalibrationPlace {
+  column: 0 | 1 | 2;
+  row: 0 | 1 | 2;
+}
+
+/** The circle the person is asked to hold the tape in, frame px. */
+export interface CalibrationCircle {
+  x: number;
+  y: number;
+  radius: number;
+}
+
+/**
+ * What a frame says about starting on the tape's colour:
+ * - `'none'`: nothing of the colour in view;
+ * - `'waiting'`: one region of it, not yet seen moving (lips stay still);
+ * - `'clear'`: one region that moved: start on `box`;
+ * - `'lookAlikes'`: `count` regions could be the tape (lips, a mug): hold the tape in the circle;
+ * - `'tooClose'`: something at `place` is larger than any tape and of its colour (a shirt):
+ *   `suggest` (and `also`, when the view holds next to none of it either) will work better;
+ * - `'held'`: the tape filled the circle for a moment: start on `box`.
+ */
+export interface CalibrationVerdict {
+  kind: 'none' | 'waiting' | 'clear' | 'lookAlikes' | 'tooClose' | 'held';
+  box: Box | null;
+  count: number | null;
+  place: CalibrationPlace | null;
+  suggest: 'red' | 'blue' | 'green' | null;
+  also: 'red' | 'blue' | 'green' | null;
+}
+
+/**
+ * Whether `init=auto` may start by itself (src/tracking/calibration.rs): it
+ * looks at the frame in a `MarkerFinder`'s buffer.
+ */
+export class Calibration {
+  constructor(width: number, height: number, color?: MarkerColorOption);
+  readonly width: number;
+  readonly height: number;
+  /** The size of the mask `maskInto` writes (at most 160 columns). */
+  readonly maskWidth: number;
+  readonly maskHeight: number;
+  /** The circle to hold the tape in, once asked for; else null. */
+  readonly circle: CalibrationCircle | null;
+  /** Looks at the frame in `finder`'s buffer (of this calibration's size). */
+  see(finder: MarkerFinder): CalibrationVerdict;
+  /** Writes the mask of the frame last seen into `out` (maskWidth × maskHeight × 4 bytes): `rgba` (0xRRGGBBAA) on the tape's colour, transparent elsewhere. */
+  maskInto(out: Uint8ClampedArray, rgba: number): void;
+  /** Forgets what it saw (no circle). */
+  reset(): void;
   free(): void;
 }
 

@@ -1,5 +1,6 @@
 // The page bindings of crates/wasm: MarkerFinder (automatic and click
-// initialisation, src/tracking/marker_finder.rs), FittsSession (the
+// initialisation, src/tracking/marker_finder.rs), Calibration (whether
+// init=auto may start, src/tracking/calibration.rs), FittsSession (the
 // Fitts' law statistics, src/fitts.rs) and Reconnect (when to try a camera
 // that went away again, src/reconnect.rs). Environment-neutral: js/index.js and
 // js/node.js both re-export them.
@@ -49,6 +50,18 @@ export class MarkerFinder extends glue.MarkerFinder {
 
   constructor(width, height, color) {
     requireInit('new MarkerFinder()');
+    super(width, height, color);
+  }
+}
+
+/** Whether the view is safe to start on by itself, the circle, the mask (src/tracking/calibration.rs); see extras.d.ts. */
+export class Calibration extends glue.Calibration {
+  static {
+    guard(glue.Calibration, 'Calibration');
+  }
+
+  constructor(width, height, color) {
+    requireInit('new Calibration()');
     super(width, height, color);
   }
 }

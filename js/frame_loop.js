@@ -168,6 +168,7 @@ export class FrameLoop {
           gestures: this.gestures,
           trackerOptions,
           init: o.init ?? 'auto',
+          marker: o.marker ?? 'red',
           reader: this.#reader,
           onEvent,
           onState: (s, time) => this.#onState(s, time),
@@ -188,7 +189,7 @@ export class FrameLoop {
     const canvas = o.canvas ?? document.createElement('canvas');
     const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d', { willReadFrequently: true, alpha: false }));
     this.#capture = new FrameReader(ctx, this.#reader);
-    this.#step = new FrameStep(this.pointer, trackerOptions, o.init ?? 'auto', onEvent, { thumb, gestures: this.gestures });
+    this.#step = new FrameStep(this.pointer, trackerOptions, o.init ?? 'auto', onEvent, { thumb, gestures: this.gestures, marker: o.marker ?? 'red' });
     this.#step.resize(width, height);
   }
 
@@ -359,5 +360,6 @@ export function frameDetail(s, state, t0, t1) {
     width: s.width,
     height: s.height,
     time: t0,
+    calibration: s.calibration ?? null,
   };
 }

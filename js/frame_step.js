@@ -42,10 +42,22 @@ import { HandTracker } from './core.js';
  * @property {'videoframe' | 'canvas'} [reader]
  * @property {(import('./mirror.js').Snapshot & { id: number, kind: 'tracker' | 'hand' }) | null} [tracker]
  * @property {number} [calls]
+ * @property {CalibrationState | null} [calibration]
  */
 
+/**
+ * What the calibration of `init=auto` saw in a frame while searching
+ * (src/tracking/calibration.rs): its verdict, the circle to hold the tape
+ * in (null until asked for), and the mask of the tape's colour, RGBA of
+ * `width × height` (the same array each frame on this thread).
+ * @typedef {import('./extras.js').CalibrationVerdict & { circle: import('./extras.js').CalibrationCircle | null, mask: { width: number, height: number, data: Uint8ClampedArray } }} CalibrationState
+ */
+
+/** The mask's colour over the picture, 0xRRGGBBAA: cyan, which red, skin and clothes are not. */
+const MASK_RGBA = 0x00e5ffb0;
+
 /** What starts a tracker on the next frame. @typedef {{ kind: 'auto' } | { kind: 'at', x: number, y: number } | { kind: 'box' | 'carried', box: Box }} Pending */
-import { MarkerFinder } from './extras.js';
+import { Calibration, MarkerFinder } from './extras.js';
 import { gestureStep } from './gesture_driver.js';
 import { mirrorValues } from './mirror.js';
 
@@ -82,6 +94,12 @@ export class FrameStep {
   trackerOptions;
   /** @type {MarkerFinder | null} */
   finder = null;
+  /** Whether the view is safe to start on by itself (init=auto). @type {Calibration | null} */
+  calibration = null;
+  /** What the calibration saw in the last frame searched (null while tracking). @type {CalibrationState | null} */
+  #calibrated = null;
+  /** The index marker's colour: 'red', 'blue', 'green', 'R,G,B' or a range. @type {any} */
+  marker = 'red';
   /** @type {Tracker | HandTrackerType | null} */
   tracker = null;
   /** What starts a tracker on the next frame, or null. @type {Pending | null} */
@@ -94,18 +112,20 @@ export class FrameStep {
   gestures = null;
 
   /**
-   * `hand`: `{ thumb, gestures }` for two markers.
+   * `hand`: `{ thumb, gestures }` for two markers, and `marker`, the
+   * index marker's colour (default 'red').
    * @param {Pointer} pointer
    * @param {TrackerOptions} trackerOptions
    * @param {'auto' | 'manual'} init
    * @param {(type: string, detail?: any) => void} emit
-   * @param {{ thumb?: Thumb | null, gestures?: Gestures | null }} [hand]
+   * @param {{ thumb?: Thumb | null, gestures?: Gestures | null, marker?: any }} [hand]
    */
   constructor(pointer, trackerOptions, init, emit, hand = {}) {
     this.pointer = pointer;
     this.trackerOptions = trackerOptions;
     this.thumb = hand.thumb ?? null;
     this.gestures = hand.gestures ?? null;
+    this.marker = hand.marker ?? 'red';
     this.pending = init === 'auto' ? { kind: 'auto' } : null;
     this.#emit = emit;
   }
@@ -118,6 +138,7 @@ export class FrameStep {
   /** Starts searching for the marker again. */
   reacquire() {
     this.pending = { kind: 'auto' };
+    this.calibration?.reset();
     this.drop();
   }
 
@@ -141,7 +162,12 @@ export class FrameStep {
     this.height = h;
     this.drop();
     this.finder?.free();
-    this.finder = new MarkerFinder(w, h);
+    this.calibration?.free();
+    this.finder = null;
+    this.calibration = null;
+    this.finder = new MarkerFinder(w, h, this.marker);
+    this.calibration = new Calibration(w, h, this.marker);
+    this.#calibrated = null;
     this.pointer.setCameraSize(w, h);
   }
 
@@ -156,6 +182,8 @@ export class FrameStep {
     this.drop();
     this.finder?.free();
     this.finder = null;
+    this.calibration?.free();
+    this.calibration = null;
   }
 
   /** The tracker as plain values for a Worker's message (null when there is none). */
@@ -175,7 +203,7 @@ export class FrameStep {
       if (w !== this.width || h !== this.height) this.#resized(w, h);
       const t = await this.#track(read);
       if (!t || halted()) return null;
-      return this.#point(t, t0);
+      return { ...this.#point(t, t0), calibration: this.pending?.kind === 'auto' ? this.#calibrated : null };
     } catch (e) {
       this.#emit('error', { code: 'tracker', fatal: false, message: `Tracking failed on a frame: ${/** @type {Error} */ (e).message}.`, error: e });
       this.drop();
@@ -240,7 +268,7 @@ export class FrameStep {
     // tip has moved since the last estimate); the window itself if none.
     else if (pending?.kind === 'carried') box = finder.findAt(pending.box.x + pending.box.width / 2, pending.box.y + pending.box.height / 2) ?? pending.box;
     else if (pending?.kind === 'at') box = finder.findAt(pending.x, pending.y);
-    else if (pending?.kind === 'auto') box = finder.find();
+    else if (pending?.kind === 'auto') box = this.#calibrate();
     if (pending?.kind !== 'auto') this.pending = null;
     if (!box) {
       if (pending?.kind === 'at') this.#emit('error', { code: 'tracker', fatal: false, message: 'No marker was found at that point.' });
@@ -257,6 +285,27 @@ export class FrameStep {
     if (thumb?.box) this.thumb = { color: thumb.color };
     this.#trackerId++;
     this.#emit('found', { x: tracker.x, y: tracker.y, box, reacquired: false });
+  }
+
+  /**
+   * init=auto: the calibration looks at the frame in the finder's buffer;
+   * the window to start on when it is safe (one region of the tape's
+   * colour that moved, or the tape held in the circle), else null.
+   * @returns {Box | null}
+   */
+  #calibrate() {
+    const cal = /** @type {Calibration} */ (this.calibration);
+    const v = cal.see(/** @type {MarkerFinder} */ (this.finder));
+    let mask = this.#calibrated?.mask;
+    if (!mask) {
+      const [width, height] = [cal.maskWidth, cal.maskHeight];
+      mask = { width, height, data: new Uint8ClampedArray(width * height * 4) };
+    }
+    cal.maskInto(mask.data, MASK_RGBA);
+    this.#calibrated = { ...v, circle: cal.circle, mask };
+    if (v.kind !== 'clear' && v.kind !== 'held') return null;
+    cal.reset();
+    return v.box;
   }
 
   /**

@@ -25,7 +25,7 @@ import { ERROR_CODES, FingerMouseError, invalid } from './errors.js';
 /** The keys of FingerMouse.start()'s options (anything else is a typo). */
 const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
-  'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback',
+  'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback', 'marker',
   'targets', 'confirm', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
   'startTimeoutMs',
 ]);
@@ -109,6 +109,7 @@ export function makeParts(o, trackerOptions, thumb) {
   checkDemo(o.demo);
   if (o.worker === true && !workerFrames()) throw new FingerMouseError('unsupported', 'worker: true, but this browser cannot track in a Worker (it needs Worker and VideoFrame); leave `worker` out to track on the main thread here.');
   wrap('tracker', () => checkTracker(trackerOptions));
+  if (o.marker !== undefined) wrap('marker', () => new MarkerFinder(16, 16, o.marker).free());
   // What was made is freed again when a later option is refused.
   /** @type {{ free(): void }[]} */
   const made = [];

@@ -8,7 +8,7 @@
 // The messages (all small plain objects; VideoFrames are transferred, and
 // every frame is closed here):
 //
-//   page → worker  init {wasm, pointer, paused, tracker, init, reader, timeOrigin}
+//   page → worker  init {wasm, pointer, paused, tracker, init, marker, reader, timeOrigin}
 //                  frame {frame, t0, presentedFrames, mediaTime}   one VideoFrame (t0: page clock)
 //                  hidden {hidden}       frames are closed unread while hidden
 //                  call {object, method, args}   a call on the step's Rust object
@@ -85,7 +85,7 @@ async function start(m) {
     reader = new FrameReader(ctx, ctx ? m.reader : 'videoframe');
     // Two markers: the Gestures live here with the Pointer they update.
     const gestures = m.gestures ? new Gestures(m.gestures) : null;
-    step = new FrameStep(pointer, m.tracker, m.init, emit, { thumb: m.thumb, gestures });
+    step = new FrameStep(pointer, m.tracker, m.init, emit, { thumb: m.thumb, gestures, marker: m.marker });
     postMessage({ type: 'ready', timeOrigin: performance.timeOrigin });
   } catch (e) {
     postMessage({ type: 'failed', message: /** @type {Error} */ (e)?.message ?? String(e) });

@@ -91,11 +91,12 @@ export class WorkerLoop {
    * @param {Gestures | null} [p.gestures]
    * @param {TrackerOptions} p.trackerOptions
    * @param {'auto' | 'manual'} p.init
+   * @param {any} p.marker  the index marker's colour
    * @param {'videoframe' | 'canvas'} p.reader
    * @param {(type: string, detail?: any) => void} p.onEvent
    * @param {(state: FrameState, t0: number) => void} p.onState
    */
-  static async start({ wasm, pointer, thumb = null, gestures = null, trackerOptions, init, reader, onEvent, onState }) {
+  static async start({ wasm, pointer, thumb = null, gestures = null, trackerOptions, init, marker, reader, onEvent, onState }) {
     const w = spawn();
     if (!w) throw new Error('this build of the page runs no Worker');
     try {
@@ -118,6 +119,7 @@ export class WorkerLoop {
           paused: pointer.paused,
           tracker: trackerOptions,
           init,
+          marker,
           reader,
           thumb,
           gestures: gestures ? gestures.options : null,

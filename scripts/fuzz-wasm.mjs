@@ -1,5 +1,5 @@
 // Random calls across the package's wasm API (issue 28): every exported
-// class of finger-mouse (Tracker, HandTracker, MarkerFinder, Pointer,
+// class of finger-mouse (Tracker, HandTracker, MarkerFinder, Calibration, Pointer,
 // Gestures, ClickWindow, FittsSession, Reconnect) and of finger-mouse/scenes
 // (Scene), every method and accessor their prototypes have, in a random
 // order, with random arguments: plausible ones (frames of the right length
@@ -70,6 +70,7 @@ export class Fuzz {
       Tracker: fm.Tracker,
       HandTracker: fm.HandTracker,
       MarkerFinder: fm.MarkerFinder,
+      Calibration: fm.Calibration,
       Pointer: fm.Pointer,
       Gestures: fm.Gestures,
       ClickWindow: fm.ClickWindow,
@@ -339,6 +340,10 @@ export class Fuzz {
         return new fm.HandTracker(frame(), w, h, box(), this.chance(0.5) ? null : box(), sane ? { seed: this.int(0, 1e6) } : this.optionsFor('tracker'), sane ? undefined : this.optionsFor('hand'));
       case 'MarkerFinder':
         return new fm.MarkerFinder(w, h, this.chance(0.7) ? undefined : this.optionsFor('color'));
+      case 'Calibration': {
+        const color = this.chance(0.6) ? undefined : this.chance(0.5) ? this.pick(['red', 'blue', 'green', '200,30,40', 'purple', '1,2']) : this.optionsFor('color');
+        return new fm.Calibration(w, h, color);
+      }
       case 'Pointer':
         return new fm.Pointer(this.optionsFor('pointer'));
       case 'Gestures':
@@ -448,6 +453,13 @@ export class Fuzz {
       }
       case 'nextRegion':
         return this.chance(0.5) ? [] : [{}];
+      case 'see':
+        return [this.chance(0.9) ? this.pick(this.live.get('MarkerFinder')) ?? this.anyObject() : this.wrong()];
+      case 'maskInto': {
+        const n = (peek(o, 'maskWidth') | 0) * (peek(o, 'maskHeight') | 0) * 4;
+        const out = this.chance(0.8) ? new Uint8ClampedArray(n) : this.chance(0.5) ? new Uint8ClampedArray(this.int(0, n + 8)) : this.wrong();
+        return [out, this.chance(0.8) ? this.int(0, 0xffffffff) : this.chance(0.5) ? this.number(-1e10, 1e10) : this.wrong()];
+      }
       default:
         return [];
     }

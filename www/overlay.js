@@ -1,9 +1,11 @@
 // The page's overlay over the camera picture (www/app.js), in camera px:
 // the valid region, the particles, the trail, the tracking window, the
-// thumb's ring (js/markers.js, as <finger-mouse>'s preview draws it) and a
-// box being dragged round the tape.
+// thumb's ring (js/markers.js, as <finger-mouse>'s preview draws it), a
+// box being dragged round the tape, and while init=auto searches the mask
+// of the tape's colour and the circle (js/calibration_view.js).
 
 import { drawMarkers, markerSizes } from '../js/markers.js';
+import { drawCalibration } from '../js/calibration_view.js';
 
 /** @import { FingerMouseFrame, HandTracker, HandTrackerView, Tracker, TrackerView } from '../js/index.js' */
 
@@ -73,6 +75,7 @@ export class Overlay {
       ctx.strokeRect(v.region.x, v.region.y, v.region.width, v.region.height);
       ctx.setLineDash([]);
     }
+    drawCalibration(ctx, d.calibration, d.width, d.height, scale);
     const t = v.tracker;
     if (t && ov.particles && 'particles' in t && t.particleCount) {
       const p = t.particles();

@@ -6,8 +6,9 @@
 
 use crate::convert::{JsResult, core_err, frame_size, number, rect_object, set};
 use crate::marker_finder::{JsMarkerFinder, marker_color};
+use crate::rgba::rgba_array;
 use finger_mouse::tracking::{Calibration, Circle, MarkerColor, Place, TapeColor, Verdict};
-use js_sys::{Object, Uint8ClampedArray};
+use js_sys::Object;
 use wasm_bindgen::prelude::*;
 
 /// Looks at frames before a tracker starts by itself: whether the view
@@ -104,23 +105,20 @@ impl JsCalibration {
     ///
     /// # Errors
     ///
-    /// Throws when `out` is not of that length or `rgba` is not a whole
+    /// Throws when `out` is not a `Uint8Array` or `Uint8ClampedArray` of
+    /// that length, or `rgba` is not a whole
     /// number from 0 to 0xFFFFFFFF.
     #[wasm_bindgen(js_name = maskInto)]
-    pub fn mask_into(&mut self, out: &Uint8ClampedArray, rgba: &JsValue) -> JsResult<()> {
+    pub fn mask_into(&mut self, out: &JsValue, rgba: &JsValue) -> JsResult<()> {
         let c = number("rgba", rgba, "a colour 0xRRGGBBAA")?;
         if !(c.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&c)) {
             return Err(JsError::new(&format!(
                 "rgba = {c} is not allowed: it must be a colour 0xRRGGBBAA"
             )));
         }
-        if out.length() as usize != self.mask.len() {
-            return Err(JsError::new(&format!(
-                "out has {} bytes: it must have maskWidth × maskHeight × 4 = {}",
-                out.length(),
-                self.mask.len()
-            )));
-        }
+        let (w, h) = self.calibration.mask_size();
+        // Read through the typed arrays' own getters, as a frame is.
+        let out = rgba_array("out", out, self.mask.len(), w, h)?;
         self.calibration
             .write_mask(&mut self.mask, (c as u32).to_be_bytes())
             .map_err(core_err)?;

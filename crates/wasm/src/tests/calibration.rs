@@ -48,7 +48,7 @@ fn a_red_shirt_is_too_close_and_asks_for_the_circle() {
     // The mask: the shirt's cells in the colour asked, the rest clear.
     assert_eq!((cal.mask_width(), cal.mask_height()), (160, 120));
     let out = Uint8ClampedArray::new_with_length(160 * 120 * 4);
-    cal.mask_into(&out, &num(0x00ff_ff99u32 as f64))
+    cal.mask_into(out.as_ref(), &num(0x00ff_ff99u32 as f64))
         .map_err(message)
         .unwrap();
     let bytes = out.to_vec();
@@ -94,12 +94,18 @@ fn bad_arguments_throw_and_the_calibration_still_works() {
     let other = JsMarkerFinder::new(&num(32.0), &h, &JsValue::UNDEFINED).unwrap();
     assert_msg(cal.see(&other), &["32×48", "64×48"]);
     let small = Uint8ClampedArray::new_with_length(4);
-    assert_msg(cal.mask_into(&small, &num(0.0)), &["out", "maskWidth"]);
+    assert_msg(cal.mask_into(small.as_ref(), &num(0.0)), &["out", "64×48"]);
+    assert_msg(
+        cal.mask_into(&json("{}"), &num(0.0)),
+        &["out", "Uint8Array"],
+    );
     let out = Uint8ClampedArray::new_with_length(cal.mask_width() * cal.mask_height() * 4);
-    assert_msg(cal.mask_into(&out, &num(-1.0)), &["rgba"]);
-    assert_msg(cal.mask_into(&out, &"red".into()), &["rgba"]);
+    assert_msg(cal.mask_into(out.as_ref(), &num(-1.0)), &["rgba"]);
+    assert_msg(cal.mask_into(out.as_ref(), &"red".into()), &["rgba"]);
     let finder = JsMarkerFinder::new(&w, &h, &"blue".into()).unwrap();
     let v: JsValue = cal.see(&finder).map_err(message).unwrap().into();
     assert_eq!(get(&v, "kind").as_string().as_deref(), Some("none"));
-    cal.mask_into(&out, &num(0.0)).map_err(message).unwrap();
+    cal.mask_into(out.as_ref(), &num(0.0))
+        .map_err(message)
+        .unwrap();
 }
