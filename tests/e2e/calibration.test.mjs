@@ -15,17 +15,21 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, test } from 'node:test';
 import { launchChromium, watchPage } from './browser.mjs';
+import { serve } from '../../scripts/serve.mjs';
 import { ONE_FILE, ROOT, clip as writeClip, problems } from './helpers.mjs';
 
 let tmp;
 let clip;
+let server;
 
-before(() => {
+before(async () => {
   tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-calibration-'));
   clip = writeClip(tmp, 'reach/red', { seed: 1, stamp: false });
+  server = await serve({ port: 0, root: path.join(ROOT, 'dist'), quiet: true });
 });
 
-after(() => {
+after(async () => {
+  await server?.close();
   if (tmp) rmSync(tmp, { recursive: true, force: true });
 });
 
@@ -38,15 +42,23 @@ function recordCalibration() {
   });
 }
 
-test('a red shirt in view: init=auto does not start, says the tape is too close to it, shows the circle and the mask', async () => {
+/**
+ * Opens `url` (the page, with ?start&init=auto) on the red clip and checks
+ * what the calibration does; `shot` names its screenshot, or null.
+ * @param {string} url
+ * @param {string | null} shot
+ * @param {boolean} worker  whether the page tracks in a Worker
+ */
+async function calibrates(url, shot, worker) {
   const context = await launchChromium({ fakeVideo: clip.file, viewport: { width: 1280, height: 800 } });
   try {
     const page = await context.newPage();
     const log = watchPage(page);
     await page.addInitScript(recordCalibration);
-    await page.goto(`${pathToFileURL(ONE_FILE).href}?start&init=auto`, { waitUntil: 'load' });
+    await page.goto(url, { waitUntil: 'load' });
     await page.waitForFunction(() => window.__calibration.length >= 60, null, { timeout: 30000, polling: 100 });
     const frames = await page.evaluate(() => window.__calibration);
+    assert.equal(await page.evaluate(() => globalThis.fingerMouse.worker), worker, 'where it tracks');
     assert.deepEqual(frames.filter((f) => f.tip), [], 'no tip: the tracker never started by itself');
     const tooClose = frames.filter((f) => f.kind === 'tooClose');
     assert.ok(tooClose.length >= frames.length / 2, `${tooClose.length} of ${frames.length} frames say too close`);
@@ -77,10 +89,20 @@ test('a red shirt in view: init=auto does not start, says the tape is too close 
     assert.ok(drawn.mask > 640 * 480 * 0.05, `${drawn.mask} mask pixels drawn`);
     assert.ok(drawn.ring >= 20, `${drawn.ring} of 72 points of the circle drawn white`);
     assert.deepEqual(problems(log), []);
-    // For a person to look at: target/screenshots/calibration.png.
-    mkdirSync(path.join(ROOT, 'target', 'screenshots'), { recursive: true });
-    await page.locator('#fm').screenshot({ path: path.join(ROOT, 'target', 'screenshots', 'calibration.png') });
+    if (shot) {
+      // For a person to look at, in target/screenshots/.
+      mkdirSync(path.join(ROOT, 'target', 'screenshots'), { recursive: true });
+      await page.locator('#fm').screenshot({ path: path.join(ROOT, 'target', 'screenshots', shot) });
+    }
   } finally {
     await context.close();
   }
+}
+
+test('a red shirt in view, the page in one file (tracking on the main thread): no start by itself, the too-close message, the circle and the mask', async () => {
+  await calibrates(`${pathToFileURL(ONE_FILE).href}?start&init=auto`, 'calibration.png', false);
+});
+
+test('a red shirt in view, the page served (tracking in its Worker): the same', async () => {
+  await calibrates(new URL('?start&init=auto', server.url).href, null, true);
 });

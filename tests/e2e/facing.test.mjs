@@ -5,9 +5,9 @@
 // tape by itself and the tips follow it, each against its own frame's
 // truth (the clip's frames are stamped).
 //
-// Not here: the `red` look (a shirt, lipstick and a mug of the tape's red),
-// on which the finder still starts on the mug or the shirt
-// (docs/results.md, "The facing stage").
+// The `red` look (a shirt, lipstick and a mug of the tape's red), on which
+// init=auto must not start by itself but ask for the circle and say the
+// tape is too close to the shirt: calibration.test.mjs.
 
 import assert from 'node:assert/strict';
 import { mkdtempSync, rmSync } from 'node:fs';
