@@ -30,6 +30,8 @@ export class MarkerFinder {
   find(): Box | null;
   /** The marker region at (or within 12 px of) pixel (x, y), or null. */
   findAt(x: number, y: number): Box | null;
+  /** The tape's colour learnt from `box` round it, 'R,G,B' (for `new MarkerFinder`), or null when the box holds too little of one colour or it is this finder's already. */
+  learntColor(box: Box): string | null;
   /** A new Tracker on the frame in this finder's buffer. */
   startTracker(box: Box, options?: TrackerOptions): Tracker;
   free(): void;

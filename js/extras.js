@@ -27,7 +27,7 @@ function finderBufferChecks(cls) {
     this[VIEW] = frameBuffer.call(this);
     return this[VIEW];
   };
-  for (const key of ['find', 'findAt', 'startTracker']) {
+  for (const key of ['find', 'findAt', 'learntColor', 'startTracker']) {
     const read = proto[key];
     proto[key] = function (...args) {
       if (this[VIEW]?.byteLength === 0) throw staleView('MarkerFinder', key, 'finder', 'frameBuffer', `${DETACHED} the finder`);

@@ -161,6 +161,12 @@ export class FrameStep {
     this.width = w;
     this.height = h;
     this.drop();
+    this.#finders(w, h);
+    this.pointer.setCameraSize(w, h);
+  }
+
+  /** A new finder and calibration for `w × h` frames of the marker's colour. */
+  #finders(w, h) {
     this.finder?.free();
     this.calibration?.free();
     this.finder = null;
@@ -168,7 +174,6 @@ export class FrameStep {
     this.finder = new MarkerFinder(w, h, this.marker);
     this.calibration = new Calibration(w, h, this.marker);
     this.#calibrated = null;
-    this.pointer.setCameraSize(w, h);
   }
 
   drop() {
@@ -276,6 +281,8 @@ export class FrameStep {
     }
     this.pending = null;
     this.drop();
+    // A box drawn round a tape of another colour: later searches look for that colour.
+    const learnt = pending?.kind === 'box' ? finder.learntColor(box) : null;
     const thumb = this.thumb;
     const tracker = thumb
       ? new HandTracker(finder.frameBuffer(), this.width, this.height, box, thumb.box ?? null, this.trackerOptions, { thumbColor: thumb.color })
@@ -284,6 +291,10 @@ export class FrameStep {
     // A thumb box is where the thumb is on the first frame only.
     if (thumb?.box) this.thumb = { color: thumb.color };
     this.#trackerId++;
+    if (learnt) {
+      this.marker = learnt;
+      this.#finders(this.width, this.height);
+    }
     this.#emit('found', { x: tracker.x, y: tracker.y, box, reacquired: false });
   }
 

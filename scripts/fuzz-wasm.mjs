@@ -411,6 +411,8 @@ export class Fuzz {
         return [this.number(-10, (w | 0) + 10), this.number(-10, (h | 0) + 10)];
       case 'startTracker':
         return [this.box(w, h), this.optionsFor('tracker')];
+      case 'learntColor':
+        return [this.box(w, h)];
       case 'update':
         if (o instanceof this.fm.Gestures) {
           const p = this.chance(0.9) ? this.pick(this.live.get('Pointer')) ?? this.anyObject() : this.wrong();

@@ -326,6 +326,76 @@ impl MarkerFinder {
         self.color
     }
 
+    /// The tape's colour as learnt from a window drawn round it, when it is
+    /// not the finder's colour: the mean RGB of the window's most common
+    /// saturated hue (saturation at least 0.35, value at least 0.2, skin
+    /// left out; the hue in 24 bins, the peak and its neighbours), which
+    /// must cover at least a fifth of the window. `None` when the window
+    /// holds too little of one colour, or when that colour is already the
+    /// finder's ([`MarkerColor::matches`]). Its `R,G,B` is what
+    /// [`MarkerColor::parse`] takes, for a finder of the learnt colour.
+    ///
+    /// ```
+    /// use finger_mouse::tracking::marker_finder::{MarkerColor, MarkerFinder};
+    /// use finger_mouse::{Frame, Rect};
+    /// let (w, h) = (40u32, 30u32);
+    /// let mut px: Vec<u8> = (0..w * h).flat_map(|_| [225, 215, 195, 255]).collect();
+    /// for y in 10..20 {
+    ///     for x in 10..20 {
+    ///         let i = ((y * w + x) * 4) as usize;
+    ///         px[i..i + 3].copy_from_slice(&[230, 200, 20]); // yellow tape
+    ///     }
+    /// }
+    /// let f = Frame::new(&px, w, h).unwrap();
+    /// let red = MarkerFinder::new(w, h, MarkerColor::RED).unwrap();
+    /// assert_eq!(red.learnt_color(&f, &Rect::new(9, 9, 12, 12)), Some([230, 200, 20]));
+    /// let yellow = MarkerFinder::new(w, h, MarkerColor::from_rgb(230, 200, 20)).unwrap();
+    /// assert_eq!(yellow.learnt_color(&f, &Rect::new(9, 9, 12, 12)), None);
+    /// ```
+    pub fn learnt_color(&self, frame: &Frame, window: &Rect) -> Option<[u8; 3]> {
+        const BINS: usize = 24;
+        let area = window.intersection(&frame.bounds());
+        let total = area.width * area.height;
+        if total == 0 {
+            return None;
+        }
+        let bin_of = |r: u8, g: u8, b: u8| {
+            let (h, s, v) = rgb_to_hsv(r, g, b);
+            (s >= 0.35 && v >= 0.2 && !is_skin(r, g, b))
+                .then(|| ((h * BINS as f32) as usize).min(BINS - 1))
+        };
+        let pixels = || {
+            (area.y..area.y + area.height as i32).flat_map(move |y| {
+                (area.x..area.x + area.width as i32).map(move |x| frame.pixel(x as u32, y as u32))
+            })
+        };
+        let mut counts = [0u32; BINS];
+        for p in pixels() {
+            if let Some(b) = bin_of(p[0], p[1], p[2]) {
+                counts[b] += 1;
+            }
+        }
+        let near = |b: usize, peak: usize| {
+            let d = b.abs_diff(peak);
+            d.min(BINS - d) <= 1
+        };
+        let peak = (0..BINS).max_by_key(|&b| counts[b])?;
+        let (mut sum, mut n) = ([0u64; 3], 0u64);
+        for p in pixels() {
+            if bin_of(p[0], p[1], p[2]).is_some_and(|b| near(b, peak)) {
+                for k in 0..3 {
+                    sum[k] += p[k] as u64;
+                }
+                n += 1;
+            }
+        }
+        if n * 5 < total as u64 {
+            return None;
+        }
+        let rgb = sum.map(|c| ((c + n / 2) / n) as u8);
+        (!self.color.matches(rgb[0], rgb[1], rgb[2])).then_some(rgb)
+    }
+
     /// The marker region that holds the pixel `(x, y)`, or the nearest such
     /// region within 12 px of it (a click that falls just off the tape).
     ///

@@ -118,6 +118,27 @@ impl JsMarkerFinder {
         Ok(window_or_null(found))
     }
 
+    /// The tape's colour learnt from `box` round it in the frame in the
+    /// buffer, `'R,G,B'` (as `new MarkerFinder` takes it), or `null` when
+    /// the box holds too little of one colour or it is this finder's
+    /// already (the core's `MarkerFinder::learnt_color`).
+    ///
+    /// # Errors
+    ///
+    /// Throws when `box` is not a box.
+    #[wasm_bindgen(js_name = learntColor)]
+    pub fn learnt_color(
+        &self,
+        #[wasm_bindgen(js_name = box)] window: &JsValue,
+    ) -> JsResult<JsValue> {
+        let window = rect("box", window)?;
+        let frame = frame(self.buffer.as_slice(), self.width, self.height)?;
+        Ok(self
+            .finder
+            .learnt_color(&frame, &window)
+            .map_or(JsValue::NULL, |[r, g, b]| format!("{r},{g},{b}").into()))
+    }
+
     /// A new `Tracker` started on the frame in this finder's buffer with the
     /// marker inside `box` (no copy through JavaScript).
     ///

@@ -109,3 +109,30 @@ fn bad_arguments_throw_and_the_calibration_still_works() {
         .map_err(message)
         .unwrap();
 }
+
+#[wasm_bindgen_test]
+fn a_box_round_a_tape_of_another_colour_learns_it() {
+    let (w, h) = (40u32, 30u32);
+    let mut px: Vec<u8> = (0..w * h).flat_map(|_| [225, 215, 195, 255]).collect();
+    for y in 10..20 {
+        for x in 10..20 {
+            let i = ((y * w + x) * 4) as usize;
+            px[i..i + 3].copy_from_slice(&[30, 72, 190]);
+        }
+    }
+    let (jw, jh) = (num(w as f64), num(h as f64));
+    let mut red = JsMarkerFinder::new(&jw, &jh, &JsValue::UNDEFINED).unwrap();
+    red.frame_buffer().copy_from(&px);
+    let b = json(r#"{"x": 9, "y": 9, "width": 12, "height": 12}"#);
+    let learnt = red.learnt_color(&b).map_err(message).unwrap();
+    assert_eq!(learnt.as_string().as_deref(), Some("30,72,190"));
+    // A finder of the learnt colour finds the tape, and learns nothing new.
+    let mut blue = JsMarkerFinder::new(&jw, &jh, &learnt)
+        .map_err(message)
+        .unwrap();
+    blue.frame_buffer().copy_from(&px);
+    assert!(!blue.find().unwrap().is_null());
+    assert!(blue.learnt_color(&b).unwrap().is_null());
+    assert!(red.find().unwrap().is_null());
+    assert_msg(red.learnt_color(&json("{}")), &["box"]);
+}
