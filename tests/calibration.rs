@@ -84,3 +84,59 @@ fn a_neutral_view_starts_by_itself_on_the_tape() {
         }
     }
 }
+
+#[test]
+fn the_tape_held_in_the_circle_is_learnt_on_a_red_shirts_view() {
+    let scene = scene("reach/red", 1);
+    let (w, h) = (scene.width(), scene.height());
+    let mut rgba = vec![0u8; (w * h * 4) as usize];
+    scene.render_mut(0, &mut rgba).unwrap();
+    let mut cal = Calibration::new(w, h, MarkerColor::RED).unwrap();
+    let v = cal.see(&Frame::new(&rgba, w, h).unwrap()).unwrap();
+    assert!(matches!(v, Verdict::TooClose { .. }), "{v:?}");
+    let c = cal.circle().unwrap();
+    // The circle is off the shirt, the lips and the mug.
+    for label in [Label::Clothes, Label::Lips, Label::Lookalike, Label::Face] {
+        assert_ne!(scene.label_at(0, c.x, c.y), label, "{c:?}");
+    }
+    // The tape's own pixels (as the scene labels them) moved into the circle.
+    let (tx, ty) = scene.truth(0).unwrap();
+    let mut held = rgba.clone();
+    let reach = scene.tape_size() as i32;
+    for dy in -reach..=reach {
+        for dx in -reach..=reach {
+            let (sx, sy) = (tx as i32 + dx, ty as i32 + dy);
+            let (px, py) = (c.x as i32 + dx, c.y as i32 + dy);
+            let inside = |x: i32, y: i32| x >= 0 && y >= 0 && x < w as i32 && y < h as i32;
+            if !inside(sx, sy) || !inside(px, py) {
+                continue;
+            }
+            if scene.label_at(0, sx as f32, sy as f32) == Label::Tape {
+                let (s, d) = (
+                    ((sy as u32 * w + sx as u32) * 4) as usize,
+                    ((py as u32 * w + px as u32) * 4) as usize,
+                );
+                let p: [u8; 4] = rgba[s..s + 4].try_into().unwrap();
+                held[d..d + 4].copy_from_slice(&p);
+            }
+        }
+    }
+    let frame = Frame::new(&held, w, h).unwrap();
+    let mut window = None;
+    for i in 1..=finger_mouse::tracking::calibration::HOLD_FRAMES {
+        let v = cal.see(&frame).unwrap();
+        if let Verdict::Held { window: got } = v {
+            assert_eq!(i, finger_mouse::tracking::calibration::HOLD_FRAMES);
+            window = Some(got);
+        }
+    }
+    let window = window.expect("held");
+    let (wx, wy) = window.center();
+    assert!((wx - c.x).hypot(wy - c.y) < c.radius, "{window:?} vs {c:?}");
+    let side = window.width.max(window.height) as f32;
+    assert!(
+        (0.6 * scene.tape_size()..=1.6 * scene.tape_size()).contains(&side),
+        "{window:?}, tape {}",
+        scene.tape_size()
+    );
+}
