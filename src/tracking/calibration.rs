@@ -13,7 +13,10 @@
 //!   size from where it was first seen): [`Verdict::Clear`], start there;
 //!   one that has not moved yet: [`Verdict::Waiting`] (lips stay where they
 //!   are, the head's sway is a few px; a finger raised to the camera
-//!   moves);
+//!   moves. Nothing still tells them apart on the tune side's facing
+//!   scenes: the shape (lips 1.0–5.6 times as wide as tall, the tape
+//!   0.3–2.8), the share of skin round them, and skin on all four sides
+//!   (the tape 0–4 sides, lips 1–4) all overlap);
 //! - more than one (lips, a mug beside the tape) or one that is not
 //!   tape-shaped: [`Verdict::LookAlikes`];
 //! - one larger than any tape can be ([`TOO_CLOSE_SHARE`] of the frame: a

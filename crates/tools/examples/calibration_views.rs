@@ -7,29 +7,40 @@
 //! `cargo run --release -p finger-mouse-tools --example calibration_views -- [SEEDS] [FRAMES]`
 //!
 //! SEEDS: the tune side's first K (default 5); FRAMES: how many frames of
-//! each clip at most (default 90).
+//! each clip at most (default 90). Last, the calibration's cost per frame
+//! (`see` and the mask written), by frame size.
 
 use finger_mouse::Frame;
 use finger_mouse::error::Error;
 use finger_mouse::tracking::{Calibration, MarkerColor, Verdict};
 use finger_mouse_scenes::Split;
+use std::collections::BTreeMap;
+use std::time::Instant;
 
 fn main() -> Result<(), Error> {
     let args: Vec<String> = std::env::args().collect();
     let seeds: u64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(5);
     let frames: usize = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(90);
     let (mut starts, mut on_tape, mut asked) = (0, 0, 0);
+    let mut cost: BTreeMap<(u32, u32), (f64, u32)> = BTreeMap::new();
     for case in Split::Tune.facing_cases() {
         for seed in Split::Tune.seeds().take(seeds as usize) {
             let scene = case.scene(seed)?;
             let (w, h) = (scene.width(), scene.height());
             let mut rgba = vec![0u8; (w * h * 4) as usize];
             let mut cal = Calibration::new(w, h, MarkerColor::RED)?;
+            let (mw, mh) = cal.mask_size();
+            let mut mask = vec![0u8; (mw * mh * 4) as usize];
             let mut line = format!("{} seed {seed}:", case.scene);
             let mut last = None;
             for i in 0..frames.min(scene.len()) {
                 scene.render_mut(i, &mut rgba)?;
+                let t = Instant::now();
                 let v = cal.see(&Frame::new(&rgba, w, h)?)?;
+                cal.write_mask(&mut mask, [0, 229, 255, 176])?;
+                let e = cost.entry((w, h)).or_default();
+                e.0 += t.elapsed().as_secs_f64();
+                e.1 += 1;
                 if let Verdict::Clear { window } = v {
                     let (x, y) = window.center();
                     let label = scene.label_at(i, x, y);
@@ -52,5 +63,11 @@ fn main() -> Result<(), Error> {
         }
     }
     println!("started by itself: {starts}, on the tape: {on_tape}; the circle asked for: {asked}");
+    for ((w, h), (secs, n)) in cost {
+        println!(
+            "{w}×{h}: {:.0} µs a frame (see and the mask), {n} frames",
+            1e6 * secs / n as f64
+        );
+    }
     Ok(())
 }
