@@ -10,7 +10,8 @@
 //! halves joined ([`Group`]), and gives a [`Verdict`]:
 //!
 //! - one region of the colour, and it moved like a hand (at least its own
-//!   size from where it was first seen): [`Verdict::Clear`], start there;
+//!   size from where it was first seen): [`Verdict::Clear`] on the first
+//!   frame it then moves slowly on ([`SETTLED`]), start there;
 //!   one that has not moved yet: [`Verdict::Waiting`] (lips stay where they
 //!   are, the head's sway is a few px; a finger raised to the camera
 //!   moves. Nothing still tells them apart on the tune side's facing
@@ -25,7 +26,10 @@
 //! - nothing of the colour: [`Verdict::NoMarker`].
 //!
 //! After a look-alike, or a lone region that stays still for
-//! [`STILL_FRAMES`], the calibration *asks*: it places a [`Circle`] where
+//! [`STILL_FRAMES`], the calibration *asks*; once it has seen a look-alike
+//! (since [`Calibration::reset`]) only the circle starts, not a lone region
+//! that moves later (in the tune side's dim H.264 clips a speckle of the
+//! hair, alone for a moment, jumped its own size): it places a [`Circle`] where
 //! the view holds least of the colour ([`Calibration::circle`]) and waits
 //! for the tape to fill it steadily for [`HOLD_FRAMES`] frames:
 //! [`Verdict::Held`], with the window of the tape inside the circle, from
@@ -63,6 +67,11 @@ pub const TOO_CLOSE_SHARE: f32 = 0.02;
 /// Frames a lone region may stay without moving before the calibration
 /// asks for the circle (a second at 30 fps).
 pub const STILL_FRAMES: u32 = 30;
+
+/// Once a lone region has moved, it is started on the first frame it moves
+/// less than this share of its size since the frame before (not on a
+/// smear).
+pub const SETTLED: f32 = 0.25;
 
 /// Frames the tape has to fill the circle, steadily, before it is learnt
 /// (a third of a second at 30 fps).
@@ -285,7 +294,9 @@ pub enum Verdict {
 #[derive(Debug, Clone, Copy)]
 struct Lone {
     first: (f32, f32),
+    last: (f32, f32),
     frames: u32,
+    moved: bool,
 }
 
 /// The calibration of one frame size and marker colour (see the module
@@ -299,6 +310,9 @@ pub struct Calibration {
     regions: Vec<MarkerRegion>,
     groups: Vec<Group>,
     lone: Option<Lone>,
+    /// Whether a look-alike (or a group too large for a tape) was seen
+    /// since the last reset: then only the circle starts.
+    look_alikes: bool,
     circle: Option<Circle>,
     held: u32,
     last_hold: Option<(f32, f32)>,
@@ -318,6 +332,7 @@ impl Calibration {
             regions: Vec::new(),
             groups: Vec::new(),
             lone: None,
+            look_alikes: false,
             circle: None,
             held: 0,
             last_hold: None,
@@ -327,6 +342,7 @@ impl Calibration {
     /// Forgets what it has seen: no circle, no lone region followed.
     pub fn reset(&mut self) {
         self.lone = None;
+        self.look_alikes = false;
         self.circle = None;
         self.held = 0;
         self.last_hold = None;
@@ -362,6 +378,7 @@ impl Calibration {
             return Ok(Verdict::NoMarker);
         };
         if largest.area as f32 >= TOO_CLOSE_SHARE * frame_area {
+            self.look_alikes = true;
             self.ask();
             let (x, y) = largest.center();
             let (suggest, also) = self.suggestion(frame);
@@ -374,6 +391,7 @@ impl Calibration {
         let step = self.finder.step();
         let compact = self.finder.is_compact(&largest.region(step), frame);
         if self.groups.len() > 1 || !compact || !largest.on_skin {
+            self.look_alikes = true;
             self.ask();
             let (x, y) = self.outside_circle().center();
             return Ok(Verdict::LookAlikes {
@@ -384,19 +402,27 @@ impl Calibration {
         let (x, y) = largest.center();
         let reach = largest.window.width.max(largest.window.height) as f32;
         let lone = match self.lone {
-            // The same region if it is within its size of where it was.
-            Some(l) if libm::hypotf(x - l.first.0, y - l.first.1) <= 2.0 * reach => l,
+            // The same region if it is within twice its size of where it
+            // was last.
+            Some(l) if libm::hypotf(x - l.last.0, y - l.last.1) <= 2.0 * reach => l,
             _ => Lone {
                 first: (x, y),
+                last: (x, y),
                 frames: 0,
+                moved: false,
             },
         };
-        let moved = libm::hypotf(x - lone.first.0, y - lone.first.1) >= reach;
+        let moved = lone.moved || libm::hypotf(x - lone.first.0, y - lone.first.1) >= reach;
+        let step = libm::hypotf(x - lone.last.0, y - lone.last.1);
         self.lone = Some(Lone {
+            last: (x, y),
             frames: lone.frames + 1,
+            moved,
             ..lone
         });
-        if moved {
+        // Started once it has moved, on a frame it moves slowly on: a
+        // window round a smear would teach the tracker the smear.
+        if moved && step <= SETTLED * reach && !self.look_alikes {
             return Ok(Verdict::Clear {
                 window: largest.window,
             });
@@ -687,12 +713,17 @@ mod tests {
         let still = frame(w, h, &finger(100, 100));
         let v = cal.see(&Frame::new(&still, w, h).unwrap()).unwrap();
         assert!(matches!(v, Verdict::Waiting { .. }), "{v:?}");
+        // On the move: not yet (the window would be round a smear).
         let moved = frame(w, h, &finger(130, 100));
         let v = cal.see(&Frame::new(&moved, w, h).unwrap()).unwrap();
+        assert!(matches!(v, Verdict::Waiting { .. }), "{v:?}");
+        // Slowed down (3 px in a frame, under a quarter of its size): started.
+        let settled = frame(w, h, &finger(133, 100));
+        let v = cal.see(&Frame::new(&settled, w, h).unwrap()).unwrap();
         let Verdict::Clear { window } = v else {
             panic!("{v:?}")
         };
-        assert_eq!(window, Rect::new(129, 99, 18, 18));
+        assert_eq!(window, Rect::new(132, 99, 18, 18));
         assert!(cal.circle().is_none());
     }
 
@@ -708,6 +739,8 @@ mod tests {
         }
         // A move still starts it (lips do not move their own size).
         let moved = frame(w, h, &finger(125, 100));
+        let v = cal.see(&Frame::new(&moved, w, h).unwrap()).unwrap();
+        assert!(matches!(v, Verdict::Waiting { .. }), "{v:?}");
         let v = cal.see(&Frame::new(&moved, w, h).unwrap()).unwrap();
         assert!(matches!(v, Verdict::Clear { .. }), "{v:?}");
         cal.reset();
