@@ -138,6 +138,13 @@ impl MarkerColor {
     #[inline]
     pub fn matches(&self, r: u8, g: u8, b: u8) -> bool {
         let (h, s, v) = rgb_to_hsv(r, g, b);
+        self.matches_hsv(h, s, v)
+    }
+
+    /// Whether a colour given as hue, saturation and value
+    /// ([`rgb_to_hsv`]) is the marker's.
+    #[inline]
+    pub fn matches_hsv(&self, h: f32, s: f32, v: f32) -> bool {
         let d = (h - self.hue).abs();
         let d = d.min(1.0 - d);
         d <= self.hue_tolerance && s >= self.min_saturation && v >= self.min_value
@@ -271,6 +278,124 @@ impl MarkerFinder {
         Ok(best)
     }
 
+    /// Every region of marker colour of at least [`MIN_MARKER_AREA`]
+    /// pixels, compact or not, into `out` (cleared first; its capacity is
+    /// kept, so that a caller that keeps `out` allocates nothing once it
+    /// has grown). [`MarkerFinder::mask`] holds the frame's marker pixels
+    /// afterwards.
+    ///
+    /// # Errors
+    ///
+    /// As [`MarkerFinder::find`].
+    pub fn regions(&mut self, frame: &Frame, out: &mut Vec<MarkerRegion>) -> Result<(), Error> {
+        out.clear();
+        self.fill_mask(frame)?;
+        self.labels.fill(0);
+        let mut label = 0u32;
+        for start in 0..self.mask.len() {
+            if !self.mask[start] || self.labels[start] != 0 {
+                continue;
+            }
+            label += 1;
+            if let Some(region) = self.grow(start as u32, label, frame) {
+                out.push(region);
+            }
+        }
+        Ok(())
+    }
+
+    /// Which cells of the finder's grid (`cols × rows`, a cell every
+    /// [`MarkerFinder::step`] pixels, row by row) were of marker colour in
+    /// the frame last searched.
+    pub fn mask(&self) -> &[bool] {
+        &self.mask
+    }
+
+    /// The grid's columns and rows.
+    pub fn grid(&self) -> (u32, u32) {
+        (self.cols, self.rows)
+    }
+
+    /// Pixels between the grid's cells: 1, 2 or 4 ([`MarkerFinder::new`]).
+    pub fn step(&self) -> u32 {
+        self.step
+    }
+
+    /// The marker's colour.
+    pub fn color(&self) -> MarkerColor {
+        self.color
+    }
+
+    /// The tape's colour as learnt from a window drawn round it, when it is
+    /// not the finder's colour: the mean RGB of the window's most common
+    /// saturated hue (saturation at least 0.35, value at least 0.2, skin
+    /// left out; the hue in 24 bins, the peak and its neighbours), which
+    /// must cover at least a fifth of the window. `None` when the window
+    /// holds too little of one colour, or when that colour is already the
+    /// finder's ([`MarkerColor::matches`]). Its `R,G,B` is what
+    /// [`MarkerColor::parse`] takes, for a finder of the learnt colour.
+    ///
+    /// ```
+    /// use finger_mouse::tracking::marker_finder::{MarkerColor, MarkerFinder};
+    /// use finger_mouse::{Frame, Rect};
+    /// let (w, h) = (40u32, 30u32);
+    /// let mut px: Vec<u8> = (0..w * h).flat_map(|_| [225, 215, 195, 255]).collect();
+    /// for y in 10..20 {
+    ///     for x in 10..20 {
+    ///         let i = ((y * w + x) * 4) as usize;
+    ///         px[i..i + 3].copy_from_slice(&[230, 200, 20]); // yellow tape
+    ///     }
+    /// }
+    /// let f = Frame::new(&px, w, h).unwrap();
+    /// let red = MarkerFinder::new(w, h, MarkerColor::RED).unwrap();
+    /// assert_eq!(red.learnt_color(&f, &Rect::new(9, 9, 12, 12)), Some([230, 200, 20]));
+    /// let yellow = MarkerFinder::new(w, h, MarkerColor::from_rgb(230, 200, 20)).unwrap();
+    /// assert_eq!(yellow.learnt_color(&f, &Rect::new(9, 9, 12, 12)), None);
+    /// ```
+    pub fn learnt_color(&self, frame: &Frame, window: &Rect) -> Option<[u8; 3]> {
+        const BINS: usize = 24;
+        let area = window.intersection(&frame.bounds());
+        let total = area.width * area.height;
+        if total == 0 {
+            return None;
+        }
+        let bin_of = |r: u8, g: u8, b: u8| {
+            let (h, s, v) = rgb_to_hsv(r, g, b);
+            (s >= 0.35 && v >= 0.2 && !is_skin(r, g, b))
+                .then(|| ((h * BINS as f32) as usize).min(BINS - 1))
+        };
+        let pixels = || {
+            (area.y..area.y + area.height as i32).flat_map(move |y| {
+                (area.x..area.x + area.width as i32).map(move |x| frame.pixel(x as u32, y as u32))
+            })
+        };
+        let mut counts = [0u32; BINS];
+        for p in pixels() {
+            if let Some(b) = bin_of(p[0], p[1], p[2]) {
+                counts[b] += 1;
+            }
+        }
+        let near = |b: usize, peak: usize| {
+            let d = b.abs_diff(peak);
+            d.min(BINS - d) <= 1
+        };
+        let peak = (0..BINS).max_by_key(|&b| counts[b])?;
+        let (mut sum, mut n) = ([0u64; 3], 0u64);
+        for p in pixels() {
+            if bin_of(p[0], p[1], p[2]).is_some_and(|b| near(b, peak)) {
+                for k in 0..3 {
+                    sum[k] += p[k] as u64;
+                }
+                n += 1;
+            }
+        }
+        if n * 5 < total as u64 {
+            return None;
+        }
+        let rgb = sum.map(|c| ((c + n / 2) / n) as u8);
+        (!self.color.matches(rgb[0], rgb[1], rgb[2])).then_some(rgb)
+    }
+
     /// The marker region that holds the pixel `(x, y)`, or the nearest such
     /// region within 12 px of it (a click that falls just off the tape).
     ///
@@ -391,7 +516,10 @@ impl MarkerFinder {
         })
     }
 
-    fn is_compact(&self, r: &MarkerRegion, frame: &Frame) -> bool {
+    /// Whether a region is compact enough to be the tape, as
+    /// [`MarkerFinder::find`] asks: filling at least 35 % of its box, no
+    /// more than 4 : 1, no larger than a quarter of the frame.
+    pub fn is_compact(&self, r: &MarkerRegion, frame: &Frame) -> bool {
         let (w, h) = (r.window.width as f32, r.window.height as f32);
         let aspect = w.max(h) / w.min(h).max(1.0);
         let quarter = frame.width() as u64 * frame.height() as u64 / 4;

@@ -1,7 +1,9 @@
 //! `MarkerFinder`: the core [`MarkerFinder`] with its own frame buffer, for
 //! automatic and click-to-initialise starts of a tracker.
 
-use crate::convert::{JsResult, core_err, frame, frame_size, number, rect, rect_object};
+use crate::convert::{
+    JsResult, core_err, frame, frame_size, is_object, number, rect, rect_object, string,
+};
 use crate::frame_buffer::FrameBuffer;
 use crate::options::{Key, Options, Takes};
 use crate::tracker::{JsTracker, tracker_config};
@@ -38,8 +40,9 @@ pub struct JsMarkerFinder {
 
 #[wasm_bindgen(js_class = MarkerFinder)]
 impl JsMarkerFinder {
-    /// A finder for `width × height` frames; `color` (`{hue, hueTolerance,
-    /// minSaturation, minValue}`, all 0–1) over the defaults (red tape).
+    /// A finder for `width × height` frames; `color`: `'red'` (the
+    /// default), `'blue'`, `'green'`, `'R,G,B'` of the tape, or `{hue,
+    /// hueTolerance, minSaturation, minValue}` (all 0–1) over red's.
     ///
     /// # Errors
     ///
@@ -48,8 +51,7 @@ impl JsMarkerFinder {
     #[wasm_bindgen(constructor)]
     pub fn new(width: &JsValue, height: &JsValue, color: &JsValue) -> JsResult<JsMarkerFinder> {
         let (w, h) = frame_size(width, height)?;
-        let mut c = MarkerColor::default();
-        COLOR_OPTIONS.read(color, "color", &mut c)?;
+        let c = marker_color("color", color, MarkerColor::RED)?;
         let finder = MarkerFinder::new(w, h, c).map_err(core_err)?;
         Ok(JsMarkerFinder {
             finder,
@@ -57,6 +59,14 @@ impl JsMarkerFinder {
             width: w,
             height: h,
         })
+    }
+
+    /// The frame in the finder's buffer, for a [`JsCalibration`] to look
+    /// at.
+    ///
+    /// [`JsCalibration`]: crate::calibration::JsCalibration
+    pub(crate) fn frame(&self) -> JsResult<finger_mouse::Frame<'_>> {
+        frame(self.buffer.as_slice(), self.width, self.height)
     }
 
     /// Frame width in pixels.
@@ -108,6 +118,27 @@ impl JsMarkerFinder {
         Ok(window_or_null(found))
     }
 
+    /// The tape's colour learnt from `box` round it in the frame in the
+    /// buffer, `'R,G,B'` (as `new MarkerFinder` takes it), or `null` when
+    /// the box holds too little of one colour or it is this finder's
+    /// already (the core's `MarkerFinder::learnt_color`).
+    ///
+    /// # Errors
+    ///
+    /// Throws when `box` is not a box.
+    #[wasm_bindgen(js_name = learntColor)]
+    pub fn learnt_color(
+        &self,
+        #[wasm_bindgen(js_name = box)] window: &JsValue,
+    ) -> JsResult<JsValue> {
+        let window = rect("box", window)?;
+        let frame = frame(self.buffer.as_slice(), self.width, self.height)?;
+        Ok(self
+            .finder
+            .learnt_color(&frame, &window)
+            .map_or(JsValue::NULL, |[r, g, b]| format!("{r},{g},{b}").into()))
+    }
+
     /// A new `Tracker` started on the frame in this finder's buffer with the
     /// marker inside `box` (no copy through JavaScript).
     ///
@@ -130,6 +161,23 @@ impl JsMarkerFinder {
             config,
         )
     }
+}
+
+/// A marker colour: `undefined` → `default`; `'red'`, `'blue'`, `'green'`
+/// or `'R,G,B'` of the tape; or a range `{hue, hueTolerance,
+/// minSaturation, minValue}` over `default`'s.
+pub(crate) fn marker_color(name: &str, v: &JsValue, default: MarkerColor) -> JsResult<MarkerColor> {
+    let mut color = default;
+    if v.is_undefined() || is_object(v) {
+        COLOR_OPTIONS.read_nested(v, name, &mut color)?;
+        return Ok(color);
+    }
+    let text = string(
+        name,
+        v,
+        "'red', 'blue', 'green', 'R,G,B' or {hue, hueTolerance, …}",
+    )?;
+    MarkerColor::parse(&text).map_err(core_err)
 }
 
 /// The window to track of a marker found, `{x, y, width, height}`, or
