@@ -4,7 +4,9 @@
 // that no file of the extension needs to be web-accessible. It sees pointer
 // states only, never the picture.
 //
-// It adds nothing to a page until the pointer comes to it. Then it draws
+// It adds nothing to a page until the pointer comes to it, nor while the page
+// runs a finger pointer of its own (<html data-finger-mouse>, which it
+// watches: the service worker then stands back). Then it draws
 // the cursor and the click window, and asks the service worker (fm-attach)
 // to inject the page-world script (page_world.js) into this page; the
 // answer is the random event type that script listens on, which the page
@@ -63,7 +65,8 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
   /** Counts the pointer's visits to this page: an attach answered after the visit ended is detached at once. */
   let visit = 0;
 
-  const viewport = () => ({ width: Math.max(1, innerWidth), height: Math.max(1, innerHeight) });
+  /** The viewport, and whether the page runs a finger pointer of its own (js/presence.js's attribute): then the extension stands back. */
+  const viewport = () => ({ width: Math.max(1, innerWidth), height: Math.max(1, innerHeight), pagePointer: document.documentElement.hasAttribute('data-finger-mouse') });
 
   function makeCursor() {
     host = document.createElement('finger-mouse-cursor');
@@ -181,6 +184,9 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     else if (m.type === 'fm-cursor') reply(cursorState());
     return false;
   });
-  addEventListener('resize', () => chrome.runtime.sendMessage({ type: 'fm-viewport', ...viewport() }).catch(() => {}));
+  const sendViewport = () => chrome.runtime.sendMessage({ type: 'fm-viewport', ...viewport() }).catch(() => {});
+  addEventListener('resize', sendViewport);
+  // The page's own pointer starting or stopping (only read, never written).
+  new MutationObserver(sendViewport).observe(document.documentElement, { attributes: true, attributeFilter: ['data-finger-mouse'] });
   chrome.runtime.sendMessage({ type: 'fm-ready', ...viewport() }).catch(() => {});
 })();

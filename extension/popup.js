@@ -24,6 +24,7 @@ function describe(s) {
   if (s.phase === 'permission') return 'finger-mouse needs the camera: allow it in the tab that opened, and the pointer starts.';
   if (s.phase === 'error') return `Stopped: ${s.message}`;
   if (s.off) return `Off on ${new URL(s.site).host}: the pointer does nothing on this site. Uncheck "Off on this site" to turn it back on.`;
+  if (s.pageRuns) return 'Standing back: this page runs a finger pointer of its own. The extension comes back when it stops.';
   if (!s.reachable) {
     return 'Paused on this page: the browser lets no extension into it (browser pages, the Web Store, other extensions’ pages; a page open since before the install needs a reload). Switch to another tab.';
   }

@@ -4,14 +4,16 @@
 // switches, window focus and navigation; on a page where no content script
 // runs (browser pages, the Web Store, other extensions' pages:
 // docs/extension.md), and on a site the person turned it off on (the
-// settings' offSites), the pointer pauses and the popup says why. It
+// settings' offSites), and on a page that runs a finger pointer of its own
+// (<html data-finger-mouse>, js/presence.js: one pointer at a time), the
+// pointer pauses and the popup says why. It
 // injects the page-world script (page_world.js) into the page the pointer
 // is on when that page's content script asks.
 //
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
-// fm-ready / fm-viewport {width, height}, fm-dwell {onWindow, guard?}
+// fm-ready / fm-viewport {width, height, pagePointer}, fm-dwell {onWindow, guard?}
 // (answered with {gesture, action, pressed, armed}), fm-choose {action}
 // (answered with {action, pressed, armed}) and fm-attach (answered with {channel}, once the
 // page-world script listens on it); from the camera tab
@@ -55,6 +57,8 @@ const status = {
   /** The site of the pointer's page (its origin, or null), and whether the person turned the pointer off there. */
   site: null,
   off: false,
+  /** Whether the pointer's page runs a finger pointer of its own (`<html data-finger-mouse>`): the extension stands back there. */
+  pageRuns: false,
   tracker: null,
   message: '',
   frames: 0,
@@ -206,7 +210,7 @@ async function stop() {
     await chrome.offscreen.closeDocument().catch(() => {});
   }
   leaveTab(status.tabId);
-  set({ phase: 'stopped', tracker: null, message: '', tabId: null, reachable: false, viewport: null, site: null, off: false });
+  set({ phase: 'stopped', tracker: null, message: '', tabId: null, reachable: false, viewport: null, site: null, off: false, pageRuns: false });
 }
 
 function setPaused(paused) {
@@ -223,9 +227,9 @@ function leaveTab(tabId) {
 /** The pointer's page is now tab `tabId`'s (reachable when its content script answers and its site is not off). */
 async function target(tabId) {
   // The same page, still reached or still off (a window got the focus back): nothing changes.
-  if (tabId === status.tabId && (status.reachable || status.off)) return;
+  if (tabId === status.tabId && (status.reachable || status.off || status.pageRuns)) return;
   if (tabId !== status.tabId) leaveTab(status.tabId);
-  set({ tabId, reachable: false, viewport: null, site: null, off: false });
+  set({ tabId, reachable: false, viewport: null, site: null, off: false, pageRuns: false });
   toOffscreen({ type: 'fm-target', reachable: false });
   if (tabId !== null) await hello(tabId);
 }
@@ -272,9 +276,21 @@ function unreachable() {
   toOffscreen({ type: 'fm-target', reachable: false });
 }
 
-function reached(tabId, { width, height }) {
+/**
+ * Tab `tabId`'s content script answered with its viewport: reached, unless
+ * the page runs a finger pointer of its own; then the extension stands back
+ * (its cursor and page-world script leave, no frame goes there) until the
+ * content script says the page's pointer stopped.
+ */
+function reached(tabId, { width, height, pagePointer }) {
+  if (pagePointer) {
+    if (!status.pageRuns) leaveTab(tabId);
+    set({ reachable: false, viewport: null, pageRuns: true });
+    toOffscreen({ type: 'fm-target', reachable: false });
+    return;
+  }
   const viewport = { width, height };
-  set({ reachable: true, viewport });
+  set({ reachable: true, viewport, pageRuns: false });
   toOffscreen({ type: 'fm-target', reachable: true, viewport, tabId });
 }
 

@@ -11,7 +11,8 @@
 // states, in a Worker or here) and js/dom_driver.js (the cursor, the events,
 // dwell and pinch gestures, the click window). This file holds the state and
 // the events, and what one part's news means for the others; every decision
-// is made in Rust. The public surface's types and docs: controller.d.ts.
+// is made in Rust. While it runs, the page's <html data-finger-mouse> says so
+// (js/presence.js). The public surface's types and docs: controller.d.ts.
 
 import init from './wasm.js';
 import { ERROR_CODES, FingerMouseError, cameraError, hostText } from './errors.js';
@@ -20,6 +21,7 @@ import { Source, stoppedWhileStarting } from './source.js';
 export { listCameras } from './source.js';
 import { FrameLoop, FrameStats, frameDetail } from './frame_loop.js';
 import { DomDriver } from './dom_driver.js';
+import { announcePointer } from './presence.js';
 
 export { elementAt, isFingerMouseEvent } from './click_model.js';
 export { CONFIRM_TARGETS, DEFAULT_TARGETS } from './targets.js';
@@ -84,6 +86,8 @@ export class FingerMouse extends EventTarget {
   #onStop = () => {};
   #untilStopped = new Promise((resolve) => (this.#onStop = () => resolve(undefined)));
   #onResize = () => this.#pointer?.setPageSize(Math.max(1, innerWidth), Math.max(1, innerHeight));
+  /** Counts this pointer out of the page's `data-finger-mouse` (js/presence.js). */
+  #unannounce = () => {};
 
   /** @param {FingerMouseOptions} [options] */
   constructor(options = {}) {
@@ -169,6 +173,7 @@ export class FingerMouse extends EventTarget {
 
   /** Releases whatever is open, each part once (a start() stopped while it waited calls it again for what opened since). */
   #teardown() {
+    this.#unannounce();
     this.#loop?.halt();
     removeEventListener('resize', this.#onResize);
     this.#leave();
@@ -186,6 +191,7 @@ export class FingerMouse extends EventTarget {
   async #open() {
     const o = this.#o;
     await init(o.wasm);
+    this.#unannounce = announcePointer(document);
     try {
       // Everything is checked before the camera opens, so that a bad option
       // rejects at once and leaves nothing open.
