@@ -1,12 +1,13 @@
-//! The calibration of `init=auto` ([`Calibration`]) on the tune side's
-//! facing scenes, frame by frame from frame 0, as the page runs it: for
+//! The calibration of `init=auto` ([`Calibration`]) on one side's facing
+//! scenes (the tune side's unless the first argument names another), frame by frame from frame 0, as the page runs it: for
 //! each case, the frame it starts on by itself ([`Verdict::Clear`]) and
 //! what the scene shows under the window, or the verdict it asks for the
 //! circle with.
 //!
-//! `cargo run --release -p finger-mouse-tools --example calibration_views -- [SEEDS] [FRAMES]`
+//! `cargo run --release -p finger-mouse-tools --example calibration_views -- [SIDE] [SEEDS] [FRAMES]`
 //!
-//! SEEDS: the tune side's first K (default 5); FRAMES: how many frames of
+//! SIDE: `tune` (default), `report` or `seen`; SEEDS: the side's first K
+//! (default 5); FRAMES: how many frames of
 //! each clip at most (default 90). Last, the calibration's cost per frame
 //! (`see` and the mask written), by frame size.
 
@@ -18,13 +19,20 @@ use std::collections::BTreeMap;
 use std::time::Instant;
 
 fn main() -> Result<(), Error> {
-    let args: Vec<String> = std::env::args().collect();
-    let seeds: u64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(5);
-    let frames: usize = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(90);
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let split = match args.first().map(|a| Split::from_name(a)) {
+        Some(Ok(split)) => {
+            args.remove(0);
+            split
+        }
+        _ => Split::Tune,
+    };
+    let seeds: u64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(5);
+    let frames: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(90);
     let (mut starts, mut on_tape, mut asked) = (0, 0, 0);
     let mut cost: BTreeMap<(u32, u32), (f64, u32)> = BTreeMap::new();
-    for case in Split::Tune.facing_cases() {
-        for seed in Split::Tune.seeds().take(seeds as usize) {
+    for case in split.facing_cases() {
+        for seed in split.seeds().take(seeds as usize) {
             let scene = case.scene(seed)?;
             let (w, h) = (scene.width(), scene.height());
             let mut rgba = vec![0u8; (w * h * 4) as usize];
