@@ -86,8 +86,7 @@ export class FingerMouse extends EventTarget {
   #onStop = () => {};
   #untilStopped = new Promise((resolve) => (this.#onStop = () => resolve(undefined)));
   #onResize = () => this.#pointer?.setPageSize(Math.max(1, innerWidth), Math.max(1, innerHeight));
-  /** Counts this pointer out of the page's `data-finger-mouse` (js/presence.js). */
-  #unannounce = () => {};
+  /** Counts this pointer out of the page's `data-finger-mouse` (js/presence.js). */ #unannounce = () => {};
 
   /** @param {FingerMouseOptions} [options] */
   constructor(options = {}) {
@@ -339,7 +338,6 @@ export class FingerMouse extends EventTarget {
     const text = type === 'error' ? hostText(this.#o.messages, detail) : undefined;
     this.dispatchEvent(new CustomEvent(type, { detail: text === undefined ? detail : { ...detail, message: text } }));
   }
-
 
   /** A held drag is let go where the pointer is, and the cursor leaves the page. */
   #leave() {
