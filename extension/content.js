@@ -85,7 +85,8 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
       .live { position: fixed; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
       .clicks { position: fixed; top: 8px; right: 8px; pointer-events: auto; font: 16px/1.2 system-ui, sans-serif; }
       .clicks[hidden] { display: none; }
-      .fm-click-window { display: flex; gap: 6px; padding: 6px; background: #fff; border: 2px solid #000; border-radius: 8px; }
+      .fm-click-window, .fm-go-window { display: flex; gap: 6px; padding: 6px; background: #fff; border: 2px solid #000; border-radius: 8px; }
+      .fm-go-window { margin-top: 6px; flex-wrap: wrap; max-width: 320px; }
       .fm-click-action { min-width: 64px; min-height: 48px; font: inherit; color: #000; background: #fff;
         border: 2px solid #0b57d0; border-radius: 6px; padding: 0 10px; cursor: pointer; }
       .fm-click-action[aria-pressed=true] { background: #0b57d0; color: #fff; }

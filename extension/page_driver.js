@@ -32,6 +32,7 @@
 import { elementAt } from '../js/click_model.js';
 import { CONFIRM_TARGETS, targetFinder } from '../js/targets.js';
 import { DomDriver } from '../js/dom_driver.js';
+import { GoWindowView } from './go_window.js';
 
 /** The page-world script's event type while it is attached, else null. */
 /** @type {string | null} */
@@ -105,6 +106,10 @@ class RemoteActions {
 /** The cursor's shadow root, its host and the click window's container, once the cursor is drawn. */
 /** @type {{ root: ShadowRoot, host: HTMLElement, container: HTMLElement } | null} */
 let ui = null;
+/** The go toolbar under the click window (go_window.js), once the cursor is drawn. @type {GoWindowView | null} */
+let goWindow = null;
+/** Whether `el` is one of the extension's own buttons on the page (the click window's or the go toolbar's). @param {Element} el */
+const ownButton = (el) => Boolean(driver.windowElement?.contains(el) || goWindow?.element.contains(el));
 /** Where the cursor was last seen, for a held drag's release when it leaves. */
 let last = { x: NaN, y: NaN };
 let paused = false;
@@ -128,7 +133,7 @@ const pageWorldModel = {
   },
   /** @param {string} gesture @param {Element} el @param {number} x @param {number} y */
   perform(gesture, el, x, y) {
-    if (gesture === 'click' && el instanceof HTMLElement && driver.windowElement?.contains(el)) el.click();
+    if (gesture === 'click' && el instanceof HTMLElement && ownButton(el)) el.click();
     else send({ op: 'perform', gesture, x, y });
   },
   leave() {
@@ -159,6 +164,7 @@ const driver = new DomDriver({
 export function attachView(parts, onArmed) {
   ui = parts;
   driver.showWindow(parts.container);
+  goWindow = new GoWindowView(parts.container, go);
   actions.onchange = () => {
     driver.updateWindow();
     onArmed(actions.armed);
@@ -186,7 +192,13 @@ export function disconnect() {
 
 /** The click window's state, for fm-cursor: the action, whether a drag holds the button or a submit button is armed, whether it is shown. */
 export function driverState() {
-  return { action: ui ? actions.action : null, pressed: actions.pressed, armed: actions.armed, clickWindow: Boolean(ui && !ui.container.hidden) };
+  return {
+    action: ui ? actions.action : null,
+    pressed: actions.pressed,
+    armed: actions.armed,
+    clickWindow: Boolean(ui && !ui.container.hidden),
+    goButtons: goWindow && ui && !ui.container.hidden ? goWindow.boxes() : [],
+  };
 }
 
 /**
@@ -197,7 +209,18 @@ export function driverState() {
 function windowButtonAt(x, y) {
   if (!ui || document.elementFromPoint(x, y) !== ui.host) return null;
   const el = ui.root.elementFromPoint(x, y);
-  return el && driver.windowElement?.contains(el) ? el.closest('button') : null;
+  return el && ownButton(el) ? el.closest('button') : null;
+}
+
+/**
+ * A go toolbar button pressed (by a dwell, a click or the keyboard): to the
+ * top here, the rest by the service worker (the browser's history, tabs and
+ * zoom).
+ * @param {string} action
+ */
+function go(action) {
+  if (action === 'top') scrollTo({ top: 0, behavior: 'instant' });
+  else chrome.runtime.sendMessage({ type: 'fm-go', action }).catch(() => {});
 }
 
 /**

@@ -13,7 +13,8 @@
 // Messages (chrome.runtime): from the popup fm-start, fm-stop, fm-pause
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
-// fm-ready / fm-viewport {width, height, pagePointer}, fm-dwell {onWindow, guard?}
+// fm-ready / fm-viewport {width, height, pagePointer}, fm-go {action}
+// (the go toolbar: back, forward, reload, tabs, zoom), fm-dwell {onWindow, guard?}
 // (answered with {gesture, action, pressed, armed}), fm-choose {action}
 // (answered with {action, pressed, armed}) and fm-attach (answered with {channel}, once the
 // page-world script listens on it); from the camera tab
@@ -306,6 +307,35 @@ async function openPermissionTab() {
   permissionTab = tab.id;
 }
 
+/** Chromium's zoom levels, as its menu steps through them. */
+const ZOOM_LEVELS = [0.25, 0.33, 0.5, 0.67, 0.75, 0.8, 0.9, 1, 1.1, 1.25, 1.5, 1.75, 2, 2.5, 3, 4, 5];
+
+/**
+ * The go toolbar's `action` on tab `tabId` (the pointer's page): back,
+ * forward, reload, the previous or next tab of its window (round), or the
+ * next zoom level out or in. Resolves with {action}; rejects where the
+ * browser cannot (no page to go back to).
+ * @param {number} tabId
+ * @param {string} action
+ */
+async function go(tabId, action) {
+  if (action === 'back') await chrome.tabs.goBack(tabId);
+  else if (action === 'forward') await chrome.tabs.goForward(tabId);
+  else if (action === 'reload') await chrome.tabs.reload(tabId);
+  else if (action === 'previous-tab' || action === 'next-tab') {
+    const tab = await chrome.tabs.get(tabId);
+    const tabs = await chrome.tabs.query({ windowId: tab.windowId });
+    const i = tabs.findIndex((t) => t.id === tabId);
+    const next = tabs[(i + (action === 'next-tab' ? 1 : tabs.length - 1)) % tabs.length];
+    if (next?.id !== undefined) await chrome.tabs.update(next.id, { active: true });
+  } else if (action === 'zoom-in' || action === 'zoom-out') {
+    const now = await chrome.tabs.getZoom(tabId);
+    const level = action === 'zoom-in' ? ZOOM_LEVELS.find((z) => z > now + 1e-3) : ZOOM_LEVELS.findLast((z) => z < now - 1e-3);
+    if (level !== undefined) await chrome.tabs.setZoom(tabId, level);
+  } else throw new Error(`fm-go: no action ${action}`);
+  return { action };
+}
+
 function onFrame({ state, tracker, sentAt }) {
   if (status.phase !== 'on') return;
   status.frames++;
@@ -347,6 +377,7 @@ const SENDERS = {
   'fm-dwell': fromReachedPage,
   'fm-choose': fromReachedPage,
   'fm-attach': fromReachedPage,
+  'fm-go': fromReachedPage,
 };
 
 chrome.runtime.onMessage.addListener((m, sender, reply) => {
@@ -399,6 +430,9 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
     case 'fm-viewport':
       reachedFrom(sender, m);
       return false;
+    case 'fm-go':
+      go(sender.tab.id, m.action).then(reply, (e) => reply({ error: String(e) }));
+      return true;
     default:
       return false;
   }

@@ -30,9 +30,10 @@ export async function launchExtension({ extraArgs = [], ...options } = {}) {
  * 127.0.0.1 answering with `handler(req, res)`, and Chromium with the
  * extension, its fake camera playing the clip. Resolves with {context, sw,
  * id, port, base (the server's http://127.0.0.1:port), openPage(url),
- * openPopup(), close()}; close() ends all three.
+ * openPopup(), close()}; close() ends all three. `clip(tmp)` makes another
+ * clip in the folder (its `file` is played instead).
  */
-export async function startSession(handler, { viewport } = {}) {
+export async function startSession(handler, { viewport, clip = (tmp) => writeClip(tmp, 'hold') } = {}) {
   const tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-extension-'));
   const server = http.createServer(handler);
   let context = null;
@@ -42,9 +43,9 @@ export async function startSession(handler, { viewport } = {}) {
     rmSync(tmp, { recursive: true, force: true });
   };
   try {
-    const clip = writeClip(tmp, 'hold');
+    const played = clip(tmp);
     await new Promise((r) => server.listen(0, '127.0.0.1', r));
-    const launched = await launchExtension({ fakeVideo: clip.file, viewport });
+    const launched = await launchExtension({ fakeVideo: played.file, viewport });
     context = launched.context;
     const { port } = server.address();
     const base = `http://127.0.0.1:${port}`;
