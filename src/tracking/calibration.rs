@@ -71,7 +71,7 @@ pub const STILL_FRAMES: u32 = 30;
 /// Once a lone region has moved, it is started on the first frame it moves
 /// less than this share of its size since the frame before (not on a
 /// smear).
-pub const SETTLED: f32 = 0.25;
+pub const SETTLED: f32 = 0.5;
 
 /// Frames the tape has to fill the circle, steadily, before it is learnt
 /// (a third of a second at 30 fps).
@@ -717,7 +717,7 @@ mod tests {
         let moved = frame(w, h, &finger(130, 100));
         let v = cal.see(&Frame::new(&moved, w, h).unwrap()).unwrap();
         assert!(matches!(v, Verdict::Waiting { .. }), "{v:?}");
-        // Slowed down (3 px in a frame, under a quarter of its size): started.
+        // Slowed down (3 px in a frame, under half its size): started.
         let settled = frame(w, h, &finger(133, 100));
         let v = cal.see(&Frame::new(&settled, w, h).unwrap()).unwrap();
         let Verdict::Clear { window } = v else {
