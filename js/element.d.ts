@@ -20,10 +20,12 @@ export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'held' 
  * --fm-control-size, --fm-background, --fm-color, --fm-accent. Attributes:
  * `demo` (a scene name, or empty), `targets`, `autostart`, `inline` (laid
  * out by the host in its flow, not fixed nor movable), `mirrored` (reflects
- * the property), `thumb` (a second marker: 'blue', 'green' or 'R,G,B', empty
+ * the property), `marker` (the index marker's colour: 'red', 'blue',
+ * 'green' or 'R,G,B'), `thumb` (a second marker: 'blue', 'green' or 'R,G,B', empty
  * for blue; absent or 'off': one marker) and `clicks` ('dwell', 'pinch' or
  * 'both'), passed to FingerMouse.start(). The preview rings each marker seen
- * (part `markers`, a canvas over the picture); the pinch's state shows at
+ * (part `markers`, a canvas over the picture), and while init=auto searches
+ * the calibration's mask and circle, its words in the status; the pinch's state shows at
  * once in part `gesture` and in the status once it holds. Children with
  * `slot="preview"` are laid over the picture. Events: `statechange`
  * ({ state }), `gesturechange` ({ gesture }), and the controller's `click`
