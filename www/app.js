@@ -60,7 +60,7 @@ function stateText() {
   return {
     idle: 'Idle: press Start camera or Try the demo.',
     starting: 'Starting the camera…',
-    searching: 'Searching for the red marker: hold your taped finger in view, or click on it in the picture.',
+    searching: `Searching for the ${settings.marker} marker: hold your taped finger in view, or click on it in the picture.`,
     tracking: 'Tracking the fingertip.',
     lost: `Lost the marker: bring your finger back into view, or press ${shortcutText('reacquire') ?? 'the Re-acquire button'} to re-acquire.`,
     paused: `Pointer paused: dwell on Resume${shortcutText('pause') ? ` or press ${shortcutText('pause')}` : ''} to resume.`,
@@ -146,6 +146,7 @@ const fields = {
   dwellTime: ['dwell-time', 'number'],
   dwellRadius: ['dwell-radius', 'number'],
   region: ['region', 'value'],
+  marker: ['marker', 'value'],
   thumb: ['thumb', 'value'],
   clicks: ['clicks', 'value'],
   shortcuts: ['shortcuts', 'checked'],
@@ -165,9 +166,10 @@ function toControls() {
   $('clicks').disabled = settings.thumb === 'off';
 }
 
-/** The element's two-marker options from the settings: the thumb's colour (or none) and what clicks. */
+/** The element's marker options from the settings: the index's tape, the thumb's colour (or none) and what clicks. */
 function applyHand() {
   const on = settings.thumb !== 'off';
+  pointerTag.setAttribute('marker', settings.marker);
   pointerTag.thumb = on ? settings.thumb : false;
   pointerTag.clicks = on ? settings.clicks : null;
 }
@@ -198,9 +200,9 @@ function onControl(key, id, kind) {
     if (key === 'region' && v === 'custom' && !settings.customRegion) settings.customRegion = { x: 0.15, y: 0.15, width: 0.7, height: 0.7 };
     if (key === 'init' && v === 'auto' && fm && !fm.tracker) fm.reacquire();
     if (key === 'resolution' && fm && fm.source === 'camera') restart();
-    // A new thumb marker needs a new tracker (a restart); what clicks changes at once.
-    if (key === 'clicks') applyHand();
-    if (key === 'thumb' && fm) restart();
+    // A new marker (the index's or the thumb's) needs a new tracker (a restart); what clicks changes at once.
+    if (key === 'clicks' || key === 'marker') applyHand();
+    if ((key === 'thumb' || key === 'marker') && fm) restart();
     save();
     toControls();
     applyPointer();

@@ -29,6 +29,7 @@ const STORE = 'finger-mouse:settings';
  * @property {number} dwellRadius
  * @property {string} region  'whole', a percentage, or 'custom'
  * @property {{ x: number, y: number, width: number, height: number } | null} customRegion  fractions of the frame
+ * @property {string} marker  the index finger's tape: 'red', 'blue', 'green'
  * @property {string} thumb  'off', 'blue', 'green'
  * @property {string} clicks  'both', 'pinch', 'dwell'
  * @property {boolean} shortcuts
@@ -58,6 +59,8 @@ export const DEFAULTS = Object.freeze({
   dwellRadius: 25,
   region: 'whole',
   customRegion: null,
+  // The tape on the index finger ('red', 'blue', 'green').
+  marker: 'red',
   // A second marker on the thumb ('off', 'blue', 'green'), and what clicks
   // with it ('both', 'pinch', 'dwell'): off, everything is as with one marker.
   thumb: 'off',
