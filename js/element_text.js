@@ -56,7 +56,7 @@ export function calibrationText(c, mirrored) {
     return `Something in view (${placeText(c.place, mirrored)}) is close to the tape's colour: ${tape} tape will work better.${circle}`;
   }
   if (c.kind === 'lookAlikes') return `Other things in view have the tape's colour.${circle}`;
-  if (c.kind === 'waiting') return circle ? `The marker has not moved.${circle}` : 'Marker seen: move your taped finger a little to start.';
+  if (c.kind === 'waiting') return circle ? circle.trim() : 'Marker seen: move your taped finger a little to start.';
   return null;
 }
 
