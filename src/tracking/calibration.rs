@@ -353,8 +353,9 @@ impl Calibration {
         self.circle
     }
 
-    /// The groups of the marker's colour in the frame last seen, largest
-    /// first (those of at least [`MIN_GROUP_AREA`]).
+    /// The groups of the marker's colour in the frame last seen (those of
+    /// at least [`MIN_GROUP_AREA`]), the largest first, the rest in no
+    /// order.
     pub fn groups(&self) -> &[Group] {
         &self.groups
     }
@@ -462,7 +463,12 @@ impl Calibration {
             }
             i += 1;
         }
-        self.groups.sort_by_key(|g| std::cmp::Reverse(g.area));
+        // The largest first (no sort: a stable sort's code was 4 KB of the
+        // wasm module).
+        let largest = (0..self.groups.len()).max_by_key(|&i| self.groups[i].area);
+        if let Some(i) = largest {
+            self.groups.swap(0, i);
+        }
         if let Some(largest) = self.groups.first().map(|g| g.area) {
             self.groups
                 .retain(|g| g.area as f32 >= LOOK_ALIKE_SHARE * largest as f32);
@@ -523,7 +529,8 @@ impl Calibration {
         *self
             .groups
             .iter()
-            .find(|g| !inside(g))
+            .filter(|g| !inside(g))
+            .max_by_key(|g| g.area)
             .unwrap_or(&self.groups[0])
     }
 

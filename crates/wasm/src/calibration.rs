@@ -4,7 +4,7 @@
 //! kept here (nothing allocated per frame, no view of wasm memory handed
 //! out).
 
-use crate::convert::{JsResult, core_err, frame_size, number, rect_object, set};
+use crate::convert::{JsResult, core_err, frame_size, not_allowed, number, rect_object, set};
 use crate::marker_finder::{JsMarkerFinder, marker_color};
 use crate::rgba::rgba_array;
 use finger_mouse::tracking::{Calibration, Circle, MarkerColor, Place, TapeColor, Verdict};
@@ -112,9 +112,7 @@ impl JsCalibration {
     pub fn mask_into(&mut self, out: &JsValue, rgba: &JsValue) -> JsResult<()> {
         let c = number("rgba", rgba, "a colour 0xRRGGBBAA")?;
         if !(c.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&c)) {
-            return Err(JsError::new(&format!(
-                "rgba = {c} is not allowed: it must be a colour 0xRRGGBBAA"
-            )));
+            return Err(not_allowed("rgba", rgba, "a colour 0xRRGGBBAA"));
         }
         let (w, h) = self.calibration.mask_size();
         // Read through the typed arrays' own getters, as a frame is.
