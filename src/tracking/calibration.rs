@@ -71,7 +71,7 @@ pub const STILL_FRAMES: u32 = 30;
 /// Once a lone region has moved, it is started on the first frame it moves
 /// less than this share of its size since the frame before (not on a
 /// smear).
-pub const SETTLED: f32 = 0.25;
+pub const SETTLED: f32 = 0.5;
 
 /// Frames the tape has to fill the circle, steadily, before it is learnt
 /// (a third of a second at 30 fps).
@@ -353,8 +353,9 @@ impl Calibration {
         self.circle
     }
 
-    /// The groups of the marker's colour in the frame last seen, largest
-    /// first (those of at least [`MIN_GROUP_AREA`]).
+    /// The groups of the marker's colour in the frame last seen (those of
+    /// at least [`MIN_GROUP_AREA`]), the largest first, the rest in no
+    /// order.
     pub fn groups(&self) -> &[Group] {
         &self.groups
     }
@@ -462,7 +463,12 @@ impl Calibration {
             }
             i += 1;
         }
-        self.groups.sort_by_key(|g| std::cmp::Reverse(g.area));
+        // The largest first (no sort: a stable sort's code was 4 KB of the
+        // wasm module).
+        let largest = (0..self.groups.len()).max_by_key(|&i| self.groups[i].area);
+        if let Some(i) = largest {
+            self.groups.swap(0, i);
+        }
         if let Some(largest) = self.groups.first().map(|g| g.area) {
             self.groups
                 .retain(|g| g.area as f32 >= LOOK_ALIKE_SHARE * largest as f32);
@@ -523,7 +529,8 @@ impl Calibration {
         *self
             .groups
             .iter()
-            .find(|g| !inside(g))
+            .filter(|g| !inside(g))
+            .max_by_key(|g| g.area)
             .unwrap_or(&self.groups[0])
     }
 
@@ -717,7 +724,7 @@ mod tests {
         let moved = frame(w, h, &finger(130, 100));
         let v = cal.see(&Frame::new(&moved, w, h).unwrap()).unwrap();
         assert!(matches!(v, Verdict::Waiting { .. }), "{v:?}");
-        // Slowed down (3 px in a frame, under a quarter of its size): started.
+        // Slowed down (3 px in a frame, under half its size): started.
         let settled = frame(w, h, &finger(133, 100));
         let v = cal.see(&Frame::new(&settled, w, h).unwrap()).unwrap();
         let Verdict::Clear { window } = v else {
