@@ -144,8 +144,12 @@ pub fn fingerprint_of(files: &[(String, String)]) -> String {
     format!("{:016x}", hash.0)
 }
 
-/// Every `.rs` file under `SOURCES` in `root`, as `(path relative to root,
-/// with /, text)`.
+/// Files under [`SOURCES`] that make no figure of the tables: the page's
+/// calibration before `init=auto` starts, which no evaluation runs.
+pub const NOT_SOURCES: [&str; 1] = ["src/tracking/calibration.rs"];
+
+/// Every `.rs` file under `SOURCES` in `root` but [`NOT_SOURCES`], as
+/// `(path relative to root, with /, text)`.
 ///
 /// # Errors
 ///
@@ -155,6 +159,7 @@ pub fn source_files(root: &Path) -> std::io::Result<Vec<(String, String)>> {
     for source in SOURCES {
         collect(root, &root.join(source), &mut files)?;
     }
+    files.retain(|(name, _)| !NOT_SOURCES.contains(&name.as_str()));
     Ok(files)
 }
 

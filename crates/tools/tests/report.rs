@@ -109,3 +109,28 @@ fn the_command_writes_its_block_and_leaves_the_rest() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("no block 'pointer'"));
     assert_eq!(std::fs::read_to_string(&other).unwrap(), "prose only\n");
 }
+
+/// What is left out of the sources exists, lies under them, and is left out.
+#[test]
+fn what_makes_no_figure_is_left_out_of_the_sources() {
+    let root = repository_root();
+    let files = finger_mouse_tools::report::source_files(&root).unwrap();
+    for f in finger_mouse_tools::report::NOT_SOURCES {
+        assert!(root.join(f).is_file(), "{f}: no such file");
+        assert!(
+            finger_mouse_tools::report::SOURCES
+                .iter()
+                .any(|s| f.starts_with(s)),
+            "{f} is not under the sources"
+        );
+        assert!(
+            files.iter().all(|(name, _)| name != f),
+            "{f} is fingerprinted"
+        );
+    }
+    assert!(
+        files
+            .iter()
+            .any(|(name, _)| name == "src/tracking/marker_finder.rs")
+    );
+}
