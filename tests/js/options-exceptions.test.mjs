@@ -63,7 +63,7 @@ function readError(...names) {
  * then `works(how)` must still run.
  */
 function refusesAndGoesOn(name, key, call, works, wrap = (v) => v) {
-  const keyName = ['options', 'color', 'hand', 'clickWindow', 'reconnect'].includes(name) && wrap(0) === 0 ? key : `${name}.${key}`;
+  const keyName = ['options', 'hand', 'clickWindow', 'reconnect'].includes(name) && wrap(0) === 0 ? key : `${name}.${key}`;
   // A box's keys are read, never listed: a Proxy's key traps do not run.
   const listed = !/box$/i.test(name);
   for (const [how, value] of Object.entries(hostile(key))) {
