@@ -10,9 +10,9 @@
 //! prior's order and pre-learned coefficients in [`super::motion`]), the
 //! marker finder's ([`super::MIN_MARKER_AREA`], [`super::MARGIN`]), the
 //! sampling budgets ([`super::color::MAX_SAMPLES`],
-//! [`super::color::PARTICLE_SAMPLES`]), and numerics that decide nothing
-//! (table sizes, iteration limits, convergence tolerances), which stay
-//! with their code.
+//! [`super::color::PARTICLE_SAMPLES`]), the automatic start's (public in
+//! [`super::calibration`]), and numerics that decide nothing (table sizes,
+//! iteration limits, convergence tolerances), which stay with their code.
 
 // Re-acquisition: what the search takes for the marker.
 
