@@ -36,11 +36,8 @@
 //! random draws (predicting, a find's spread, resampling, going back),
 //! which the golden test pins.
 //!
-//! Where a doc comment here cites "the seen side" (seeds 101–110), it
-//! records a diagnosis made while those seeds were the report side: they
-//! were looked at while tuning, so they are the seen side now
-//! (`Split::Seen`), and the report side has fresh seeds (201–210) that no
-//! rule was chosen on.
+//! The behaviour constants are in one table, `src/tracking/constants.rs`;
+//! the measurements that chose them are in the git history.
 
 mod border;
 mod color_model;
@@ -673,13 +670,10 @@ impl Tracker {
     /// position. A window with no marker colour keeps the estimate. Along
     /// this frame's move (the unrefined estimate's from the last), the
     /// window reaches further, over the motion-blurred smear
-    /// ([`BLUR_REACH`](crate::tracking::constants::BLUR_REACH)). Where the frame's border cuts the
-    /// window, the centroid is that of the part
-    /// in view, and the estimate moves on across the border to the centre
-    /// of the whole marker ([`HiddenPart::centre`]: the tune side's
-    /// `margins/clean`, frames with the tape within a tape's width of a
-    /// border, 0.77 / 1.37 / 2.04 → 0.24 / 0.29 / 0.44 px at 352×240 /
-    /// 640×480 / 1280×720).
+    /// ([`BLUR_REACH`](crate::tracking::constants::BLUR_REACH)). Where the
+    /// frame's border cuts the window, the centroid is that of the part in
+    /// view, and the estimate moves on across the border to the centre of
+    /// the whole marker ([`HiddenPart::centre`]).
     fn refine(&mut self, frame: &Frame, filter: Option<&mut ParticleFilter>, at: Match) -> Match {
         if self.config.refine == 0 {
             return at;

@@ -32,10 +32,7 @@ pub(super) struct Find {
     /// started and of the one nearest to where mean shift took it, the
     /// larger: the best window by ρ is often not the best by mass (the end
     /// of a streak, a tape entering at speed), and the window it started
-    /// from may hold little of the marker (the tune side's `margins/jpeg`,
-    /// seeds 1–5, mean px / % off at 640×480: 3.61 / 3.5 with the start's
-    /// alone, 3.05 / 2.7 with the end's alone, 2.76 / 2.7 with the larger;
-    /// 2.04 / 0.9 with [`STREAK_BETTER`]).
+    /// from may hold little of the marker.
     pub(super) fill: f32,
     /// Whether the find is a streak longer than its window
     /// ([`Search::is_long_streak`]): its window holds too little of the
