@@ -3,7 +3,8 @@
 //! with the fingerprint of that code, [`finger_mouse_tools::report`]).
 
 use finger_mouse_tools::report::{
-    SECTIONS, begin_marker, blocks, end_marker, fingerprint, repository_root,
+    NOT_SOURCES, SECTIONS, begin_marker, blocks, end_marker, fingerprint, repository_root,
+    source_files, unfingerprinted_reach,
 };
 use std::process::Command;
 
@@ -26,21 +27,45 @@ fn every_table_the_command_writes_has_its_block_in_order() {
 #[test]
 fn the_tables_are_as_new_as_the_code_that_makes_them() {
     let doc = results();
-    let now = fingerprint(&repository_root()).unwrap();
-    let stale: Vec<String> = blocks(&doc)
-        .unwrap()
+    let root = repository_root();
+    let mut stale = Vec::new();
+    for b in blocks(&doc).unwrap() {
+        let section = SECTIONS.iter().find(|s| s.name == b.name).unwrap();
+        let now = fingerprint(&root, section).unwrap();
+        if b.sources != now {
+            stale.push((b.name, b.sources, now));
+        }
+    }
+    let names: Vec<&str> = stale.iter().map(|s| s.0.as_str()).collect();
+    let detail: Vec<String> = stale
         .iter()
-        .filter(|b| b.sources != now)
-        .map(|b| format!("{} (written from sources {})", b.name, b.sources))
+        .map(|(name, then, now)| format!("{name} (written from sources {then}, now {now})"))
         .collect();
     assert!(
         stale.is_empty(),
-        "docs/results.md: the tables {} are older than the code that makes their figures \
-         (sources now {now}). \
-         Run `cargo run --release -- report` to regenerate them (`--only NAME,…` for some; \
-         `finger-mouse report --help`).",
-        stale.join(", ")
+        "docs/results.md: the tables {} are older than the code that makes their figures. \
+         Run `cargo run --release -- report --only {}` to regenerate them \
+         (`finger-mouse report --help`).",
+        detail.join(", "),
+        names.join(",")
     );
+}
+
+/// A fingerprint that misses code its figures depend on would let that
+/// code change them unseen: no fingerprinted file names a module left out
+/// of it, or a name only a left-out module gives.
+#[test]
+fn every_fingerprint_covers_what_its_figures_use() {
+    let root = repository_root();
+    for section in &SECTIONS {
+        let reach = unfingerprinted_reach(&root, section).unwrap();
+        assert!(
+            reach.is_empty(),
+            "table {}: its fingerprinted code reaches code it does not fingerprint:\n{}",
+            section.name,
+            reach.join("\n")
+        );
+    }
 }
 
 /// `finger-mouse report --only pointer --seeds 1 --file F` on a document
@@ -76,7 +101,8 @@ fn the_command_writes_its_block_and_leaves_the_rest() {
     };
     let first = run();
     let b = blocks(&first).unwrap();
-    let now = fingerprint(&repository_root()).unwrap();
+    let pointer = SECTIONS.iter().find(|s| s.name == "pointer").unwrap();
+    let now = fingerprint(&repository_root(), pointer).unwrap();
     assert_eq!(
         (b[0].name.as_str(), b[0].sources.as_str()),
         ("pointer", now.as_str())
@@ -110,27 +136,42 @@ fn the_command_writes_its_block_and_leaves_the_rest() {
     assert_eq!(std::fs::read_to_string(&other).unwrap(), "prose only\n");
 }
 
-/// What is left out of the sources exists, lies under them, and is left out.
+/// What is left out of the sources exists, lies under some table's
+/// sources, and is left out; a tracking table does not read the pointer.
 #[test]
 fn what_makes_no_figure_is_left_out_of_the_sources() {
     let root = repository_root();
-    let files = finger_mouse_tools::report::source_files(&root).unwrap();
-    for f in finger_mouse_tools::report::NOT_SOURCES {
+    for f in NOT_SOURCES {
         assert!(root.join(f).is_file(), "{f}: no such file");
         assert!(
-            finger_mouse_tools::report::SOURCES
+            SECTIONS
                 .iter()
-                .any(|s| f.starts_with(s)),
-            "{f} is not under the sources"
-        );
-        assert!(
-            files.iter().all(|(name, _)| name != f),
-            "{f} is fingerprinted"
+                .any(|s| s.sources.iter().any(|src| f.starts_with(src))),
+            "{f} is not under any table's sources"
         );
     }
-    assert!(
-        files
+    for section in &SECTIONS {
+        let files = source_files(&root, section.sources).unwrap();
+        for f in NOT_SOURCES {
+            assert!(
+                files.iter().all(|(name, _)| name != f),
+                "{f} is fingerprinted for {}",
+                section.name
+            );
+        }
+        assert!(
+            files
+                .iter()
+                .any(|(name, _)| name == "src/tracking/marker_finder.rs")
+        );
+        let reads_pointer = files
             .iter()
-            .any(|(name, _)| name == "src/tracking/marker_finder.rs")
-    );
+            .any(|(name, _)| name == "src/pointer/pointer.rs");
+        assert_eq!(
+            reads_pointer,
+            ["pointer", "gestures-tune", "gestures-seen"].contains(&section.name),
+            "{}",
+            section.name
+        );
+    }
 }

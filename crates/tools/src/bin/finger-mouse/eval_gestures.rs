@@ -134,3 +134,19 @@ fn cell(v: f64, decimals: usize) -> String {
         "–".to_string()
     }
 }
+
+/// `finger-mouse report`'s gesture table for a side's two-marker scenes: a
+/// row per family (every size) and one for the side.
+pub(crate) fn report_table(split: Split, k: u64) -> Result<String, CliError> {
+    let (_, range) = crate::report::side_seeds(split, k);
+    let cases = evaluate(split, k, GestureConfig::default())?;
+    let mut out = format!(
+        "The default `HandTracker`, `Pointer` and `Gestures`, {} side, seeds {range}, 1280×720 page.\n\n\
+         | scene | pinches | missed | false | false/min | press lat. mean/max | release lat. mean/max | drift mean/max | drags ok | scroll err | false scrolls | false drags |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        split.name()
+    )
+    .into_bytes();
+    write_families(&mut out, split, &cases)?;
+    crate::report::utf8(out)
+}

@@ -219,3 +219,17 @@ pub(crate) fn write_dead_zones(
     }
     Ok(())
 }
+
+/// `finger-mouse report`'s pointer table: the tune side pooled, the report
+/// side pooled and per scene, the one-euro tuning's trace, the dead zones.
+pub(crate) fn report_table(k: u64) -> Result<String, CliError> {
+    let report = finger_mouse_tools::pointer_eval::evaluate(k)?;
+    let mut out = Vec::new();
+    write_side(&mut out, &report.variants, &report.tune, false)?;
+    write_side(&mut out, &report.variants, &report.report, true)?;
+    for check in &report.tunings {
+        write_tuning(&mut out, check)?;
+    }
+    write_dead_zones(&mut out, &report.dead_zones)?;
+    crate::report::utf8(out)
+}

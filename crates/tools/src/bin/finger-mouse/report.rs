@@ -9,8 +9,6 @@
 
 use crate::CliError;
 use crate::eval::{hand_cells_untimed, rows, untimed_row};
-use crate::eval_gestures::write_families;
-use crate::eval_pointer::{write_dead_zones, write_side, write_tuning};
 use crate::flags;
 use finger_mouse::{HandConfig, TrackerConfig};
 use finger_mouse_scenes::{SCENE_NAMES, Split, SplitCase};
@@ -18,7 +16,6 @@ use finger_mouse_tools::eval::facing::{evaluate_facing, starts_cell};
 use finger_mouse_tools::eval::hand::{ThumbStart, evaluate_hand};
 use finger_mouse_tools::eval::{Summary, evaluate, evaluate_with};
 use finger_mouse_tools::report::{SECTIONS, Section, fingerprint, replace_block, repository_root};
-use finger_mouse_tools::{gesture_eval, pointer_eval};
 use lexopt::Parser;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -66,8 +63,12 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     for s in &chosen {
         replace_block(&doc, s.name, "", "").map_err(|e| run_error(&path, &e))?;
     }
-    let sources = fingerprint(&root)?;
-    for s in chosen {
+    // Stamped with the code as it is when the run begins.
+    let stamps = chosen
+        .iter()
+        .map(|s| fingerprint(&root, s))
+        .collect::<Result<Vec<_>, _>>()?;
+    for (s, sources) in chosen.into_iter().zip(stamps) {
         let k = seeds.unwrap_or(s.seeds);
         let start = Instant::now();
         eprint!("report: {} ({k} seeds)…", s.name);
@@ -94,18 +95,18 @@ fn generate(name: &str, seeds: u64) -> Result<String, CliError> {
         "desk-report" => desk(Split::Report, seeds),
         "desk-seen" => desk(Split::Seen, seeds),
         "facing-report" => facing(Split::Report, seeds),
-        "pointer" => pointer(seeds),
+        "pointer" => crate::eval_pointer::report_table(seeds),
         "hand-tune" => hand(Split::Tune, seeds),
         "hand-seen" => hand(Split::Seen, seeds),
-        "gestures-tune" => gestures(Split::Tune, seeds),
-        "gestures-seen" => gestures(Split::Seen, seeds),
+        "gestures-tune" => crate::eval_gestures::report_table(Split::Tune, seeds),
+        "gestures-seen" => crate::eval_gestures::report_table(Split::Seen, seeds),
         _ => Err(CliError::usage(format!("no table '{name}'"))),
     }
 }
 
 /// A side's first `k` seeds (all of them when `k` is more), and their range
 /// as the tables say it.
-fn side_seeds(split: Split, k: u64) -> (Vec<u64>, String) {
+pub(crate) fn side_seeds(split: Split, k: u64) -> (Vec<u64>, String) {
     let seeds: Vec<u64> = split.seeds().take(k as usize).collect();
     let range = format!("{}–{}", seeds[0], seeds[seeds.len() - 1]);
     (seeds, range)
@@ -258,20 +259,6 @@ fn facing(split: Split, k: u64) -> Result<String, CliError> {
     }))
 }
 
-/// The pointer's tables: the tune side pooled, the report side pooled and
-/// per scene, the one-euro tuning's trace, the dead zones.
-fn pointer(k: u64) -> Result<String, CliError> {
-    let report = pointer_eval::evaluate(k)?;
-    let mut out = Vec::new();
-    write_side(&mut out, &report.variants, &report.tune, false)?;
-    write_side(&mut out, &report.variants, &report.report, true)?;
-    for check in &report.tunings {
-        write_tuning(&mut out, check)?;
-    }
-    write_dead_zones(&mut out, &report.dead_zones)?;
-    utf8(out)
-}
-
 /// Two markers on a side's two-marker desk scenes, the thumb found by its
 /// colour.
 fn hand(split: Split, k: u64) -> Result<String, CliError> {
@@ -322,24 +309,8 @@ fn hand(split: Split, k: u64) -> Result<String, CliError> {
     }))
 }
 
-/// The gestures on a side's two-marker scenes: a row per family (every
-/// size) and one for the side.
-fn gestures(split: Split, k: u64) -> Result<String, CliError> {
-    let (_, range) = side_seeds(split, k);
-    let cases = gesture_eval::evaluate(split, k, finger_mouse::pointer::GestureConfig::default())?;
-    let mut out = format!(
-        "The default `HandTracker`, `Pointer` and `Gestures`, {} side, seeds {range}, 1280×720 page.\n\n\
-         | scene | pinches | missed | false | false/min | press lat. mean/max | release lat. mean/max | drift mean/max | drags ok | scroll err | false scrolls | false drags |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
-        split.name()
-    )
-    .into_bytes();
-    write_families(&mut out, split, &cases)?;
-    utf8(out)
-}
-
 /// The writers' bytes as text (they write only UTF-8).
-fn utf8(bytes: Vec<u8>) -> Result<String, CliError> {
+pub(crate) fn utf8(bytes: Vec<u8>) -> Result<String, CliError> {
     String::from_utf8(bytes).map_err(|e| std::io::Error::other(e.to_string()).into())
 }
 
