@@ -373,13 +373,18 @@ fn synth_writes_a_facing_clip_named_alone_with_its_codec() {
 }
 
 #[test]
-fn track_without_init_starts_from_the_marker_the_finder_sees() {
-    let Clip {
-        file: clip,
-        frames,
-        truth,
-        ..
-    } = synth_small("518");
+fn track_without_init_starts_as_the_page_init_auto_does() {
+    // At the scene's own 352×240 (at 176×120 the tape is too small for the
+    // finder, as it would be for the page).
+    let (clip, truth) = (scratch("518-full.y4m"), scratch("518-full.json"));
+    let out = finger_mouse(&["synth", "--scene", "518", "--out", &clip, "--truth", &truth]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth).unwrap()).unwrap();
+    let frames = truth["truth"].as_array().unwrap().len();
     let out = finger_mouse(&["track", "--input", &clip]);
     assert!(
         out.status.success(),
@@ -387,22 +392,37 @@ fn track_without_init_starts_from_the_marker_the_finder_sees() {
         String::from_utf8_lossy(&out.stderr)
     );
     let stdout = String::from_utf8(out.stdout).expect("UTF-8");
-    let rows: Vec<Vec<f64>> = stdout
+    let rows: Vec<Vec<&str>> = stdout
         .lines()
         .skip(1)
-        .map(|l| l.split(',').take(3).map(|v| v.parse().unwrap()).collect())
+        .map(|l| l.split(',').collect())
         .collect();
     assert_eq!(rows.len(), frames);
-    // Frame 0 is the centre of the window the finder found: on the tape,
-    // within a few px of the initial box's centre.
-    let b = &truth["initialBox"];
-    let centre =
-        |p: &str, side: &str| b[p].as_f64().unwrap() + (b[side].as_f64().unwrap() - 1.0) / 2.0;
+    // The rows before the start have no position; the start is the first
+    // frame the calibration finds the tape alone and moving, on the tape.
+    let start = rows.iter().position(|r| !r[1].is_empty()).expect("a start");
+    assert!(start > 0 && start < frames / 2, "started at frame {start}");
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(r[0], i.to_string());
+        if i < start {
+            assert_eq!(&r[1..], ["", "", "0.0000", "true"], "frame {i}");
+        }
+    }
+    let tip = &truth["truth"][start];
     let (dx, dy) = (
-        rows[0][1] - centre("x", "width"),
-        rows[0][2] - centre("y", "height"),
+        rows[start][1].parse::<f64>().unwrap() - tip[0].as_f64().unwrap(),
+        rows[start][2].parse::<f64>().unwrap() - tip[1].as_f64().unwrap(),
     );
-    assert!(dx.abs() < 3.0 && dy.abs() < 3.0, "frame 0 at {:?}", rows[0]);
+    assert!(
+        dx.abs() < 3.0 && dy.abs() < 3.0,
+        "frame {start} at {:?}",
+        rows[start]
+    );
+    let last = rows.last().unwrap();
+    let tip = &truth["truth"][frames - 1];
+    let off = (last[1].parse::<f64>().unwrap() - tip[0].as_f64().unwrap())
+        .hypot(last[2].parse::<f64>().unwrap() - tip[1].as_f64().unwrap());
+    assert!(off < 3.0, "the last frame {off:.1} px off");
 
     // A clip with no red marker: the error says to give the box.
     let grey = scratch("grey.y4m");
@@ -414,9 +434,44 @@ fn track_without_init_starts_from_the_marker_the_finder_sees() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("no red marker in frame 0; give its box with --init"),
+        err.contains("frame 0: no frame showed one region of the tape's colour that moved")
+            && err.contains("give its box with --init X,Y,W,H"),
         "{err}"
     );
+    // A red shirt in view: the page would ask for the circle; the command
+    // says so and names what to give.
+    let (red, red_truth) = (scratch("point-red.y4m"), scratch("point-red.json"));
+    let out = finger_mouse(&[
+        "synth",
+        "--scene",
+        "point/red",
+        "--out",
+        &red,
+        "--truth",
+        &red_truth,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = finger_mouse(&["track", "--input", &red]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("frame 0: something of the tape's colour larger than a tape lies")
+            && err.contains("tape would stand out better")
+            && err.contains("give its box with --init"),
+        "{err}"
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout).lines().count(),
+        1,
+        "only the header"
+    );
+    let out = finger_mouse(&["track", "--input", &grey, "--marker", "purple"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--marker purple"));
 }
 
 #[test]

@@ -13,6 +13,9 @@ pub enum CliError {
     Usage(String),
     /// Reading, writing, rendering or tracking failed.
     Run(Error),
+    /// The input holds nothing the command can work on; the message says
+    /// what and what to give instead.
+    Input(String),
 }
 
 impl CliError {

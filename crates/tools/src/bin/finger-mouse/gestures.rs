@@ -44,9 +44,9 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let index = match o.index {
         Some(r) => r,
         None => find_marker(&first, MarkerColor::RED)?.ok_or_else(|| {
-            CliError::Run(Error::Y4m(format!(
+            CliError::Input(format!(
                 "{input}: no red marker in frame 0; give its box with --init X,Y,W,H"
-            )))
+            ))
         })?,
     };
     let thumb_color = match o.thumb_color {

@@ -63,6 +63,10 @@ fn main() -> ExitCode {
             eprintln!("finger-mouse: {e}");
             ExitCode::FAILURE
         }
+        Err(CliError::Input(message)) => {
+            eprintln!("finger-mouse: {message}");
+            ExitCode::FAILURE
+        }
     }
 }
 

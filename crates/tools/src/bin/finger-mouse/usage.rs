@@ -34,11 +34,14 @@ pub const COMMANDS: [(&str, &str, &str); 7] = [
     (
         "track",
         "track a clip into CSV",
-        "  finger-mouse track --input clip.y4m [--init X,Y,W,H] [--method M] [--particles N] [--seed S]
+        "  finger-mouse track --input clip.y4m [--init X,Y,W,H] [--marker C] [--method M] [--particles N] [--seed S]
       Track a clip from the box X,Y,W,H (top-left pixel and size) of frame 0,
-      or without --init from the red marker found in frame 0 as the page's
-      init=auto finds it. Prints CSV frame,x,y,confidence,lost to stdout,
-      frame 0 first.
+      or without --init as the page's init=auto starts: on the first frame
+      showing one tape-shaped region of the marker's colour (--marker red,
+      blue, green or R,G,B; red by default) that has moved. Prints CSV
+      frame,x,y,confidence,lost to stdout, a row per frame; the rows before
+      the start have no position. Look-alikes of the tape in view (lips, a
+      shirt) are an error: give the box.
 ",
     ),
     (
