@@ -16,4 +16,5 @@
 pub mod eval;
 pub mod gesture_eval;
 pub mod pointer_eval;
+pub mod pointing_eval;
 pub mod report;

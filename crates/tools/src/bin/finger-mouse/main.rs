@@ -22,6 +22,7 @@ mod cli_error;
 mod eval;
 mod eval_gestures;
 mod eval_pointer;
+mod eval_pointing;
 mod flags;
 mod gestures;
 mod report;
@@ -48,6 +49,7 @@ fn main() -> ExitCode {
         "eval-pointer" => eval_pointer::run(&mut parser),
         "eval-gestures" => eval_gestures::run(&mut parser),
         "gestures" => gestures::run(&mut parser),
+        "eval-pointing" => eval_pointing::run_command(&mut parser),
         "report" => report::run(&mut parser),
         "-h" | "--help" | "help" => return help(&mut parser),
         _ => return usage_error(&format!("unknown command '{command}'"), None),

@@ -16,7 +16,7 @@ const NAMES: &str = "  methods: adaptive (default), velocity, general, mean-shif
 
 /// Each subcommand: its name, what it does in a line, and its section (the
 /// synopsis and what it prints).
-pub const COMMANDS: [(&str, &str, &str); 7] = [
+pub const COMMANDS: [(&str, &str, &str); 8] = [
     (
         "synth",
         "render a synthetic clip and its truth",
@@ -79,6 +79,22 @@ pub const COMMANDS: [(&str, &str, &str); 7] = [
       drift during a click pinch and drags completed within 10 page px
       (1280×720 page), scroll distance error, false scrolls and drags; K
       seeds (default: all of the side's).
+",
+    ),
+    (
+        "eval-pointing",
+        "pointing end to end with a model user",
+        "  finger-mouse eval-pointing [--split tune|report] [--seeds K] [--widths W,...] [--amplitude D]
+      A simulated person (submovements after Meyer et al. 1988, tremor,
+      reaction time) selects the ISO 9241-411 ring of 9 targets (default
+      widths 24,48,72 page px on a 512 px ring, 1280x720 page) through a
+      mouse-like cursor with no camera (the ceiling) and through the camera
+      (the side's desk JPEG, facing light and facing red looks at 640x480,
+      the default tracker and pointer), by switch and by dwell. Prints
+      throughput (bits/s), its share of the mouse's, effective width,
+      movement time, errors, target re-entries, failed selections and the
+      tracker's lost frames; K seeds (default 3) of the side (default
+      report).
 ",
     ),
     (
