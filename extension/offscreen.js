@@ -4,9 +4,10 @@
 // viewport, CSS px, which goes to the service worker. Nothing of the picture
 // leaves this document: only the states below.
 //
-// The pointer is paused while the person paused it or while the active tab
-// cannot be reached (no content script there); a new tab resumes it afresh,
-// so no dwell carries over from one page to another.
+// The pointer is paused while the active tab cannot be reached (no content
+// script there); a new tab resumes it afresh, so no dwell carries over from
+// one page to another. While the person paused it, it goes on, its states
+// saying 'paused': the page then takes a dwell only on its Resume control.
 
 import { FingerMouse } from '../js/index.js';
 import { sentBy } from './senders.js';
@@ -27,9 +28,14 @@ let lastY = NaN;
 
 const send = (msg) => chrome.runtime.sendMessage(msg).catch(() => {});
 
+/**
+ * The pointer holds while the tab cannot be reached. Paused by the person
+ * it goes on (the cursor shows, dwells complete): its states say 'paused',
+ * and the page acts on a dwell only on its Resume control.
+ */
 function hold() {
   if (!fm) return;
-  if (userPaused || !reachable) fm.pause();
+  if (!reachable) fm.pause();
   else fm.resume();
 }
 
@@ -87,7 +93,7 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
     reachable = m.reachable;
     if (m.viewport) resize(m.viewport);
     // A new page: the pointer starts its stretch afresh (no dwell carried over).
-    if (reachable && fm && !userPaused) fm.pause();
+    if (reachable && fm) fm.pause();
   } else if (m.type === 'fm-settings') {
     fm?.setPointerOptions(pointerOptions(m.settings));
   }

@@ -24,6 +24,11 @@
 //     it, and the cursor says "dwell again to confirm") and a second one on
 //     the same element with the click.
 //
+//   - paused, a dwell on the go toolbar's Resume (its Pause button) alone:
+//     it resumes; nothing else hears of the cursor;
+//   - a switch press (settings.switchClick: a key the service worker's
+//     Switch takes, or a gamepad button) acts as a dwell where the cursor is.
+//
 // The commands go to the page-world script on its channel, an event type
 // that the service worker chose at random when it injected that script
 // (connect(channel)); disconnect() releases a held drag and detaches it.
@@ -32,6 +37,7 @@
 import { elementAt } from '../js/click_model.js';
 import { CONFIRM_TARGETS, targetFinder } from '../js/targets.js';
 import { DomDriver } from '../js/dom_driver.js';
+import { gamepadBits, typingInto } from '../js/switch_driver.js';
 import { GoWindowView } from './go_window.js';
 
 /** The page-world script's event type while it is attached, else null. */
@@ -150,7 +156,8 @@ const driver = new DomDriver({
     target: (el) => (el === ui?.host ? null : findTarget(el)),
     pinchTarget: () => null,
     guarded: targetFinder(CONFIRM_TARGETS, 'confirm', null),
-    resume: null,
+    // While paused: the go toolbar's Resume (its pause button) alone.
+    resume: (el) => (goWindow?.element.contains(el) && el.closest('[data-go=pause]')) || null,
   },
   windowAt: (x, y) => windowButtonAt(x, y),
 });
@@ -220,7 +227,52 @@ function windowButtonAt(x, y) {
  */
 function go(action) {
   if (action === 'top') scrollTo({ top: 0, behavior: 'instant' });
-  else chrome.runtime.sendMessage({ type: 'fm-go', action }).catch(() => {});
+  else chrome.runtime.sendMessage({ type: 'fm-go', action: action === 'pause' && paused ? 'resume' : action }).catch(() => {});
+}
+
+/** Where the pointer's last frame put the cursor (paused or not): where a switch press clicks. */
+let cursorAt = { x: NaN, y: NaN };
+/** The switch's keys while it is on (each frame says them), else null. @type {'any' | string[] | null} */
+let switchKeys = null;
+/** Each gamepad's buttons as last reported, one bit a button. */
+const padBits = [0, 0, 0, 0];
+
+/** The service worker's Switch said a press clicks: the cursor's place gets it, as a dwell there would. @param {any} answer */
+function switchAnswer(answer) {
+  if (answer?.click && channel && Number.isFinite(cursorAt.x)) driver.switchPress(cursorAt.x, cursorAt.y, paused);
+}
+
+/**
+ * A key on this page: the switch's (one of its keys, not typed into a text
+ * field, no Ctrl, Alt or Meta) is kept from the page at once, and its
+ * keydown goes to the service worker's Switch, which says whether it
+ * clicks (the press edge, the debounce). Synthetic events are the page's.
+ * @param {KeyboardEvent} e
+ */
+function onKey(e) {
+  const keys = switchKeys;
+  if (!keys || !channel || !e.isTrusted) return;
+  const typing = typingInto(e.composedPath()[0]);
+  const modified = e.ctrlKey || e.altKey || e.metaKey;
+  if (typing || modified || !(keys === 'any' || keys.includes(e.code))) return;
+  e.preventDefault();
+  e.stopPropagation();
+  if (e.type !== 'keydown') return;
+  chrome.runtime.sendMessage({ type: 'fm-switch', code: e.code, repeat: e.repeat, typing, modified }).then(switchAnswer, () => {});
+}
+addEventListener('keydown', onKey, true);
+addEventListener('keyup', onKey, true);
+
+/** The gamepads' buttons, polled each frame; a change goes to the service worker's Switch (its press edge clicks). */
+function pollPads() {
+  if (!switchKeys || typeof navigator.getGamepads !== 'function') return;
+  const pads = navigator.getGamepads();
+  for (let i = 0; i < 4; i++) {
+    const bits = gamepadBits(pads[i]);
+    if (bits === padBits[i]) continue;
+    padBits[i] = bits;
+    chrome.runtime.sendMessage({ type: 'fm-switch', pad: i, buttons: bits }).then(switchAnswer, () => {});
+  }
 }
 
 /**
@@ -232,13 +284,15 @@ export function drive(state) {
     actions.set(state.actions);
     if (ui && ui.container.hidden === state.actions.shown) ui.container.hidden = !state.actions.shown;
   }
+  switchKeys = state.switchKeys ?? null;
+  cursorAt = { x: state.x, y: state.y };
   if (!channel) return;
-  if (state.status === 'paused') {
-    // Paused (the popup, a keyboard command): nothing more happens here; a held drag is let go.
-    if (!paused) driver.leave(() => last);
-    paused = true;
-    return;
-  }
-  paused = false;
-  driver.frame(state, null, false);
+  const nowPaused = state.status === 'paused';
+  // Paused (the go toolbar's Pause, the popup, a keyboard command): a held
+  // drag is let go, and a dwell acts only on Resume.
+  if (nowPaused && !paused) driver.leave(() => last);
+  if (nowPaused !== paused) goWindow?.showPaused(nowPaused);
+  paused = nowPaused;
+  driver.frame(state, null, paused);
+  pollPads();
 }

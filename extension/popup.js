@@ -84,6 +84,7 @@ async function settingsForm() {
   $('dwell-time').disabled = !s.dwell;
   $('confirm-submit').checked = s.confirmSubmit;
   $('confirm-submit').disabled = !s.dwell;
+  $('switch-click').checked = s.switchClick;
   $('mapping').value = s.mapping;
   $('mirror').checked = s.mirror;
   const save = async () => {
@@ -91,6 +92,7 @@ async function settingsForm() {
       dwell: $('dwell').checked,
       dwellTime: Number($('dwell-time').value || DEFAULT_SETTINGS.dwellTime),
       confirmSubmit: $('confirm-submit').checked,
+      switchClick: $('switch-click').checked,
       mapping: $('mapping').value,
       mirror: $('mirror').checked,
     });
@@ -98,7 +100,7 @@ async function settingsForm() {
     $('dwell-time').disabled = !next.dwell;
     $('confirm-submit').disabled = !next.dwell;
   };
-  for (const id of ['dwell', 'dwell-time', 'confirm-submit', 'mapping', 'mirror']) $(id).addEventListener('change', save);
+  for (const id of ['dwell', 'dwell-time', 'confirm-submit', 'switch-click', 'mapping', 'mirror']) $(id).addEventListener('change', save);
 }
 
 /** The active tab's site, which "Off on this site" turns off and on (null: not a web page). */

@@ -14,14 +14,16 @@
 // {paused?}, fm-status; from the offscreen document fm-offscreen-ready,
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
 // fm-ready / fm-viewport {width, height, pagePointer}, fm-go {action}
-// (the go toolbar: back, forward, reload, tabs, zoom), fm-dwell {onWindow, guard?}
+// (the go toolbar: back, forward, reload, tabs, zoom, pause and resume),
+// fm-switch {code, repeat, typing, modified} or {pad, buttons} (a key or a
+// gamepad's buttons on the page, answered with {click}), fm-dwell {onWindow, guard?}
 // (answered with {gesture, action, pressed, armed}), fm-choose {action}
 // (answered with {action, pressed, armed}) and fm-attach (answered with {channel}, once the
 // page-world script listens on it); from the camera tab
 // fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
 // fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
 // (answered with its viewport), fm-frame {state (with the click window's
-// {action, pressed, armed, shown}), sentAt}, fm-leave, fm-cursor (answered with the
+// {action, pressed, armed, shown} and the switch's keys, switchKeys), sentAt}, fm-leave, fm-cursor (answered with the
 // cursor's state, for the tests and debugging: cursors()). Everything the
 // popup shows goes out as fm-status.
 //
@@ -32,13 +34,15 @@
 // drag. Only the extension's own scripts reach these messages (the
 // manifest has no externally_connectable), never a page's scripts, and each
 // message is taken only from the sender that has a reason to send it
-// (SENDERS): a content script, which runs inside web pages, cannot start,
-// stop or pause the pointer, nor pass itself off as the offscreen document.
+// (SENDERS): a content script, which runs inside web pages, cannot start or
+// stop the pointer, nor pass itself off as the offscreen document; it
+// pauses and resumes it only as the go toolbar's Pause and Resume (fm-go),
+// which a dwell presses on the page.
 // The settings in chrome.storage.local are the extension pages' and the
 // service worker's only (TRUSTED_CONTEXTS).
 
 import initWasm from '../pkg/finger_mouse.js';
-import { ClickWindow } from '../js/extras.js';
+import { ClickWindow, Switch } from '../js/extras.js';
 import { pageWorld } from './page_world.js';
 import { sentBy } from './senders.js';
 import { checkSettings, loadSettings, siteOf } from './settings.js';
@@ -72,7 +76,45 @@ let permissionTab = null;
 /** The click window (loaded with the wasm module on the first use). */
 /** @type {Promise<ClickWindow> | null} */
 let clickWindow = null;
-const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
+/** The wasm module, loaded once (for the click window and the switch). @type {Promise<unknown> | null} */
+let wasm = null;
+const loadWasm = () => (wasm ??= initWasm());
+const loadClickWindow = () => (clickWindow ??= loadWasm().then(() => new ClickWindow()));
+/**
+ * The switch (settings.switchClick): the package's Switch, which judges the
+ * keys and gamepad buttons the pointer's page reports (fm-switch); made
+ * with the wasm module once the settings turn it on, freed when they turn
+ * it off. `switchKeys`: its keys, which each frame tells the page (null:
+ * off), so that the page keeps them from itself at once.
+ */
+/** @type {Switch | null} */
+let switchClick = null;
+/** @type {'any' | string[] | null} */
+let switchKeys = null;
+async function useSwitch(on) {
+  if (!on) {
+    switchClick?.free();
+    switchClick = switchKeys = null;
+    return;
+  }
+  if (switchClick) return;
+  await loadWasm();
+  switchClick ??= new Switch();
+  switchKeys = switchClick.keys;
+}
+
+/**
+ * A key (or a gamepad's buttons) on the pointer's page: whether it clicks
+ * now ({click}), by the Switch's rules; the page sends the click through
+ * its click window as a dwell's (fm-dwell).
+ */
+function switchPress(m) {
+  if (!switchClick) return { click: false };
+  const t = performance.now();
+  if (m.pad !== undefined) return { click: switchClick.gamepadButtons(m.pad, m.buttons, t) };
+  return { click: switchClick.keyDown(m.code, m.repeat, m.typing, m.modified, t) === 'click' };
+}
+
 /** The click window's state as the content script shows it; the defaults until it is loaded. */
 let actions = { action: 'click', pressed: false, armed: false };
 /** The settings in force, kept up to date from chrome.storage.local; settingsLoaded resolves once they are read. */
@@ -81,6 +123,7 @@ const settingsLoaded = loadSettings().then(
   (s) => (settings = s),
   () => settings,
 );
+settingsLoaded.then((s) => useSwitch(s.switchClick)).catch((e) => console.error('finger-mouse: switch:', e));
 // Content scripts may read and write chrome.storage.local unless told
 // otherwise; they have no use for it. (Set on every start of the worker;
 // onStartup makes it start with the browser.)
@@ -312,8 +355,9 @@ const ZOOM_LEVELS = [0.25, 0.33, 0.5, 0.67, 0.75, 0.8, 0.9, 1, 1.1, 1.25, 1.5, 1
 
 /**
  * The go toolbar's `action` on tab `tabId` (the pointer's page): back,
- * forward, reload, the previous or next tab of its window (round), or the
- * next zoom level out or in. Resolves with {action}; rejects where the
+ * forward, reload, the previous or next tab of its window (round), the
+ * next zoom level out or in, or pause and resume (the toolbar's Pause,
+ * which says Resume while paused: the one control a dwell presses then). Resolves with {action}; rejects where the
  * browser cannot (no page to go back to).
  * @param {number} tabId
  * @param {string} action
@@ -328,6 +372,8 @@ async function go(tabId, action) {
     const i = tabs.findIndex((t) => t.id === tabId);
     const next = tabs[(i + (action === 'next-tab' ? 1 : tabs.length - 1)) % tabs.length];
     if (next?.id !== undefined) await chrome.tabs.update(next.id, { active: true });
+  } else if (action === 'pause' || action === 'resume') {
+    setPaused(action === 'pause');
   } else if (action === 'zoom-in' || action === 'zoom-out') {
     const now = await chrome.tabs.getZoom(tabId);
     const level = action === 'zoom-in' ? ZOOM_LEVELS.find((z) => z > now + 1e-3) : ZOOM_LEVELS.findLast((z) => z < now - 1e-3);
@@ -343,7 +389,7 @@ function onFrame({ state, tracker, sentAt }) {
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell } }, sentAt }).catch(() => {
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell }, switchKeys }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
     if (status.tabId === tabId) unreachable();
   });
@@ -378,6 +424,7 @@ const SENDERS = {
   'fm-choose': fromReachedPage,
   'fm-attach': fromReachedPage,
   'fm-go': fromReachedPage,
+  'fm-switch': fromReachedPage,
 };
 
 chrome.runtime.onMessage.addListener((m, sender, reply) => {
@@ -433,6 +480,13 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
     case 'fm-go':
       go(sender.tab.id, m.action).then(reply, (e) => reply({ error: String(e) }));
       return true;
+    case 'fm-switch':
+      try {
+        reply(switchPress(m));
+      } catch (e) {
+        reply({ error: String(e) });
+      }
+      return false;
     default:
       return false;
   }
@@ -465,6 +519,7 @@ chrome.storage.onChanged.addListener((changes, area) => {
   const before = settings;
   settings = checkSettings(changes.settings.newValue);
   toOffscreen({ type: 'fm-settings', settings });
+  useSwitch(settings.switchClick).catch((e) => console.error('finger-mouse: switch:', e));
   // A site turned off or on: the pointer's page is looked at again.
   if (running() && status.tabId !== null && String(before.offSites) !== String(settings.offSites)) hello(status.tabId);
 });

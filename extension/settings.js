@@ -8,6 +8,7 @@
  * @property {boolean} dwell
  * @property {number} dwellTime
  * @property {boolean} confirmSubmit
+ * @property {boolean} switchClick
  * @property {'relative' | 'absolute'} mapping
  * @property {boolean} mirror
  * @property {readonly string[]} offSites
@@ -21,6 +22,8 @@ export const DEFAULT_SETTINGS = Object.freeze({
   dwellTime: 1000,
   /** A submit button needs a second dwell: the first arms it ("dwell again to confirm"). */
   confirmSubmit: true,
+  /** A switch or foot pedal clicks too: Space, Enter or keypad Enter on the page (not typed into a text field), judged by the package's Switch. */
+  switchClick: false,
   /** 'relative' (like a mouse) or 'absolute' (the camera's picture is the page). */
   mapping: 'relative',
   /** Mirror left and right (a camera that faces the user). */
@@ -48,6 +51,7 @@ export function checkSettings(/** @type {any} */ s = {}) {
   const out = { ...DEFAULT_SETTINGS };
   if (typeof s.dwell === 'boolean') out.dwell = s.dwell;
   if (typeof s.confirmSubmit === 'boolean') out.confirmSubmit = s.confirmSubmit;
+  if (typeof s.switchClick === 'boolean') out.switchClick = s.switchClick;
   const t = Number(s.dwellTime);
   if (Number.isFinite(t)) out.dwellTime = Math.min(DWELL_TIME_MAX, Math.max(DWELL_TIME_MIN, Math.round(t)));
   if (s.mapping === 'relative' || s.mapping === 'absolute') out.mapping = s.mapping;

@@ -4,7 +4,7 @@
 // <finger-mouse>) and the Worker's views (mirror.d.ts).
 
 import type { Box, ClickSource, GestureOptions, GesturePhase, Gestures, HandTracker, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
-import type { CalibrationCircle, CalibrationVerdict, ClickGesture, ClickWindow, MarkerColor, MarkerColorOption, ReconnectOptions } from './extras.js';
+import type { CalibrationCircle, CalibrationVerdict, ClickGesture, ClickWindow, MarkerColor, MarkerColorOption, ReconnectOptions, SwitchOptions } from './extras.js';
 import type { HandTrackerView, TrackerView } from './mirror.js';
 
 export * from './extras.js';
@@ -21,9 +21,12 @@ export interface FingerMouseClick {
   /** The deepest element under the cursor (through open shadow roots). */
   element: Element | null;
   action: ClickGesture;
-  /** 'pinch' for a pinch's click, press or release (absent for a dwell). */
-  source?: 'pinch';
+  /** 'pinch' for a pinch's click, press or release, 'switch' for a switch press's (absent for a dwell). */
+  source?: 'pinch' | 'switch';
 }
+
+/** A way to click (`clickBy`): a dwell, a pinch (with a thumb marker), a switch (a key, a gamepad button). */
+export type ClickBy = 'dwell' | 'pinch' | 'switch';
 
 /** The thumb's marker colour: a preset, 'R,G,B' of the tape, or a colour range. */
 export type ThumbColor = 'blue' | 'green' | string | MarkerColor;
@@ -156,8 +159,20 @@ export interface FingerMouseOptions {
    * pinch presses, drags, clicks and scrolls (docs/package.md, "Gestures").
    */
   thumb?: 'blue' | 'green' | string | false | { color?: ThumbColor; box?: Box };
-  /** What clicks: 'dwell' (default without a thumb), 'pinch' (default with one) or 'both'. */
+  /** What clicks: 'dwell' (default without a thumb), 'pinch' (default with one) or 'both'. `clickBy` says it with the switch too. */
   clicks?: ClickSource;
+  /**
+   * What clicks, one or more of 'dwell', 'pinch' (needs `thumb`) and
+   * 'switch' (a key or a gamepad button: a switch interface, a foot pedal;
+   * `switch` says which). Default: `clicks`' choice (dwell without a
+   * thumb). Without 'dwell' a dwell clicks nothing (and without 'pinch'
+   * either the pointer does not dwell: `pointer.dwell` must not turn it
+   * on); give `clickBy` or `clicks`, not both. A switch press clicks where
+   * the cursor is, as a dwell there would (the click window's action too).
+   */
+  clickBy?: ClickBy | ClickBy[];
+  /** Which keys and gamepads the switch is (with 'switch' in `clickBy`). */
+  switch?: SwitchOptions;
   /** Gesture thresholds over the defaults (needs `thumb`). */
   gestures?: Omit<GestureOptions, 'clicks'>;
 }

@@ -9,7 +9,8 @@
 // and defaults), js/source.js (camera, demo, stream or <video>, the start
 // timeout, reconnection, visibility), js/frame_loop.js (frames to pointer
 // states, in a Worker or here) and js/dom_driver.js (the cursor, the events,
-// dwell and pinch gestures, the click window). This file holds the state and
+// dwell and pinch gestures, the click window), with js/switch_driver.js
+// (the switch's keys and gamepads) when a switch clicks. This file holds the state and
 // the events, and what one part's news means for the others; every decision
 // is made in Rust. While it runs, the page's <html data-finger-mouse> says so
 // (js/presence.js). The public surface's types and docs: controller.d.ts.
@@ -21,6 +22,7 @@ import { Source, stoppedWhileStarting } from './source.js';
 export { listCameras } from './source.js';
 import { FrameLoop, FrameStats, frameDetail } from './frame_loop.js';
 import { DomDriver } from './dom_driver.js';
+import { SwitchDriver } from './switch_driver.js';
 import { announcePointer } from './presence.js';
 
 export { elementAt, isFingerMouseEvent } from './click_model.js';
@@ -73,6 +75,8 @@ export class FingerMouse extends EventTarget {
   /** @type {ClickWindow | null} */ #actions = null;
   /** @type {Pointer | null} */ #pointer = null;
   /** @type {Gestures | null} */ #gestures = null;
+  /** The switch's keys and gamepads (`clickBy` with 'switch'), and the Rust Switch that judges them. @type {SwitchDriver | null} */ #switchDriver = null;
+  /** @type {import('./extras.js').Switch | null} */ #switch = null;
   #stats = new FrameStats();
   /** @type {FingerMouseState} */ #state = 'starting';
   #width = 0;
@@ -174,6 +178,8 @@ export class FingerMouse extends EventTarget {
   #teardown() {
     this.#unannounce();
     this.#loop?.halt();
+    this.#switchDriver?.detach();
+    this.#switchDriver = null;
     removeEventListener('resize', this.#onResize);
     this.#leave();
     this.#driver?.remove();
@@ -185,6 +191,8 @@ export class FingerMouse extends EventTarget {
     // Freed, not dropped: a call on them says they were freed.
     this.#pointer?.free();
     this.#gestures?.free();
+    this.#switch?.free();
+    this.#switch = null;
   }
 
   async #open() {
@@ -195,7 +203,7 @@ export class FingerMouse extends EventTarget {
       // Everything is checked before the camera opens, so that a bad option
       // rejects at once and leaves nothing open.
       const parts = makeParts(o, this.#trackerOptions, this.#read.thumb);
-      ({ pointer: this.#pointer, gestures: this.#gestures, actions: this.#actions } = parts);
+      ({ pointer: this.#pointer, gestures: this.#gestures, actions: this.#actions, switch: this.#switch } = parts);
       this.#source.reconnect = parts.reconnect;
       this.#driver = new DomDriver({ actions: parts.actions, finders: this.#read.finders, dispatch: o.dispatch, click: o.click, emit: (t, d) => this.#emit(t, d) });
       await this.#source.open(o, parts.width, parts.height);
@@ -241,6 +249,10 @@ export class FingerMouse extends EventTarget {
     source.watchVisibility();
     driver.showCursor(o.cursor);
     if (o.clickWindow) driver.showWindow(typeof o.clickWindow === 'object' ? o.clickWindow.container : undefined);
+    if (this.#switch) {
+      this.#switchDriver = new SwitchDriver(this.#switch, () => this.#switchPress());
+      this.#switchDriver.attach();
+    }
     this.#setState('searching');
     this.#stats.restart(performance.now());
     loop.run();
@@ -304,11 +316,19 @@ export class FingerMouse extends EventTarget {
     const tPointer = performance.now();
     this.#driver?.frame(p, s.gesture ? s.gesture.step : null, this.#userPaused);
     this.#shown = { x: p.x, y: p.y };
+    this.#switchDriver?.poll(t0);
     // A click just sent may have stopped this controller (a Stop button).
     if (this.#stopped) return;
     const t1 = performance.now();
     this.#stats.add(t1 - t0, s.readMs, s.trackMs, t1 - tPointer, t1);
     this.#emit('frame', frameDetail(s, this.#state, t0, t1));
+  }
+
+  /** A switch press that clicks: where the page last showed the cursor, down the dwell's path (while paused: the resume control alone). */
+  #switchPress() {
+    const at = this.#shown;
+    if (!at || this.#idle() || this.#state === 'error') return;
+    this.#driver?.switchPress(at.x, at.y, this.#userPaused);
   }
 
   /** Whether frames wait: stopped, the page hidden, the camera being reopened. */

@@ -5,7 +5,8 @@
 // into the gesture the Rust objects chose, on a target: `targets`, the
 // second dwell of `confirm`, the host's `click` instead of the page's
 // events, the click window (js/click_window_view.js), and while paused the
-// resume control alone (`dwellWhilePaused`).
+// resume control alone (`dwellWhilePaused`). A switch press
+// (js/switch_driver.js) takes the dwell's path (switchPress).
 //
 // Which gesture a dwell makes is the `actions`' answer: the Rust
 // ClickWindow (FingerMouse's), or the extension's remote one
@@ -188,12 +189,7 @@ export class DomDriver {
     if (paused) {
       // A dwell or a quick pinch: either presses the resume control (with
       // clicks: 'pinch' the dwell does not click, and a pinch must).
-      if (!s.click && !gesture?.click) return;
-      const el = elementAt(s.x, s.y);
-      const target = el && this.#finders.resume?.(el);
-      if (!el || !target) return;
-      this.#page.perform('click', el, s.x, s.y);
-      this.#emit('click', { x: s.x, y: s.y, target, element: el, action: 'click' });
+      if (s.click || gesture?.click) this.#resume(s.x, s.y);
       return;
     }
     // Hit-tested on every frame the tip is seen, so that a page that
@@ -207,18 +203,58 @@ export class DomDriver {
   }
 
   /**
-   * A dwell completed over `el` at (x, y), answered at once (the Rust
-   * ClickWindow) or, for a remote `actions`, one dwell after the other.
+   * A switch press (js/switch_driver.js) with the cursor at (x, y): what a
+   * dwell completed there does (the click window's action on a target, or
+   * the window's button), with `source: 'switch'`; while `paused`, a click
+   * on the resume control alone.
+   * @param {number} x
+   * @param {number} y
+   * @param {boolean} paused
+   */
+  switchPress(x, y, paused) {
+    if (!this.#dispatch) {
+      this.#emit('click', { x, y, target: null, element: null, action: 'click', source: 'switch' });
+      return;
+    }
+    if (paused) {
+      this.#resume(x, y, 'switch');
+      return;
+    }
+    this.#dwell(elementAt(x, y), x, y, 'switch');
+    this.#window?.update();
+  }
+
+  /**
+   * While paused: a click on the resume control at (x, y), if it is there.
+   * @param {number} x
+   * @param {number} y
+   * @param {'switch'} [source]
+   */
+  #resume(x, y, source) {
+    const under = elementAt(x, y);
+    // The click window's own control there first (the extension's is in a closed shadow root).
+    const el = this.#windowAt(x, y, under) ?? under;
+    const target = el && this.#finders.resume?.(el);
+    if (!el || !target) return;
+    this.#page.perform('click', el, x, y);
+    this.#emit('click', { x, y, target, element: el, action: 'click', ...(source && { source }) });
+  }
+
+  /**
+   * A dwell (or a switch press, `source`) completed over `el` at (x, y),
+   * answered at once (the Rust ClickWindow) or, for a remote `actions`, one
+   * dwell after the other.
    * @param {Element | null} el
    * @param {number} x
    * @param {number} y
+   * @param {'switch'} [source]
    */
-  #dwell(el, x, y) {
+  #dwell(el, x, y, source) {
     if (this.#answering) {
-      this.#answering = this.#answering.then(() => this.#dwelt(el, x, y)).catch(() => {});
+      this.#answering = this.#answering.then(() => this.#dwelt(el, x, y, source)).catch(() => {});
       return;
     }
-    const answer = this.#dwelt(el, x, y);
+    const answer = this.#dwelt(el, x, y, source);
     if (answer) this.#answering = answer.catch(() => {}).finally(() => (this.#answering = null));
   }
 
@@ -231,9 +267,10 @@ export class DomDriver {
    * @param {Element | null} el
    * @param {number} x
    * @param {number} y
+   * @param {'switch'} [source]
    * @returns {Promise<void> | undefined}
    */
-  #dwelt(el, x, y) {
+  #dwelt(el, x, y, source) {
     const button = this.#windowAt(x, y, el);
     const onWindow = button !== null;
     const pressed = this.#actions.pressed;
@@ -248,7 +285,7 @@ export class DomDriver {
         return;
       }
       const on = onWindow ? button : el;
-      const detail = { x, y, target, element: el, action };
+      const detail = { x, y, target, element: el, action, ...(source && { source }) };
       if (this.#click && !onWindow) this.#click(detail);
       else if (on) this.#page.perform(action, on, x, y);
       this.#emit('click', detail);

@@ -23,7 +23,9 @@
 // 'R,G,B'), `thumb` (a second marker on the thumb: 'blue', 'green' or 'R,G,B' of its
 // tape, empty for blue; absent or 'off': one marker, as before) and `clicks`
 // ('dwell', 'pinch' or 'both': what clicks; the controller's default without
-// it). With a thumb the preview shows both markers and the status the pinch
+// it), or `click-by` (what clicks, with a switch too: 'dwell', 'pinch',
+// 'switch', several apart by spaces, e.g. "dwell switch": FingerMouse's
+// `clickBy`, from the next start). With a thumb the preview shows both markers and the status the pinch
 // (closing, pinched, held, dragging, scrolling): at once in the `gesture` part,
 // and in the live region once it has held for a moment.
 // Children with slot="preview" are laid over the camera picture (a host's
@@ -336,6 +338,7 @@ export class FingerMouseElement extends Base {
         ...(this.thumb ? { thumb: this.thumb } : {}),
         ...(this.getAttribute('marker') ? { marker: /** @type {string} */ (this.getAttribute('marker')) } : {}),
         ...(this.hasAttribute('clicks') ? { clicks: /** @type {import('./index.js').ClickSource} */ (this.getAttribute('clicks')) } : {}),
+        ...(this.hasAttribute('click-by') ? { clickBy: /** @type {import('./controller.js').ClickBy[]} */ ((this.getAttribute('click-by') ?? '').split(/[\s,]+/).filter(Boolean)) } : {}),
         clickWindow: { container: p.clicks },
         dwellWhilePaused: '[data-fm-resume]',
         ...this.options,

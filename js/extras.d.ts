@@ -1,5 +1,5 @@
-// Types of js/extras.js: MarkerFinder, Calibration, FittsSession, Reconnect and
-// ClickWindow (both entry points; js/controller.d.ts, and so js/index.d.ts,
+// Types of js/extras.js: MarkerFinder, Calibration, FittsSession, Reconnect,
+// ClickWindow and Switch (both entry points; js/controller.d.ts, and so js/index.d.ts,
 // re-export them).
 
 import type { Box, Tracker, TrackerOptions } from './index.js';
@@ -205,3 +205,43 @@ export class ClickWindow {
   free(): void;
 }
 
+/** `new Switch(options)` and FingerMouse's `switch` option: which presses click by switch. */
+export interface SwitchOptions {
+  /**
+   * The switch's keys by `KeyboardEvent.code` (the physical key, whatever
+   * the layout): up to 16, such as `['Space', 'Enter', 'F13']`, or `'any'`
+   * (default `['Space', 'Enter', 'NumpadEnter']`). A key typed into a text
+   * field or pressed with Ctrl, Alt or Meta is never the switch's.
+   */
+  keys?: 'any' | string[];
+  /** Whether a gamepad's buttons (a switch interface or pedal that appears as one) click too (default true). */
+  gamepad?: boolean;
+  /** The shortest time between two clicks, ms, 0 to 2000 (default 250): a press sooner clicks nothing. */
+  debounceMs?: number;
+}
+
+/** What a key press is to the switch: a click now, the switch's key that clicks nothing now (held, or within the debounce), or the page's own key. */
+export type SwitchPress = 'click' | 'taken' | 'page';
+
+/**
+ * Which key and gamepad button presses click (src/pointer/switch.rs): a
+ * press edge once (a held key's auto-repeat and a held button never click
+ * again), never a key typed into a text field or with Ctrl, Alt or Meta,
+ * never two within `debounceMs`. FingerMouse holds one when `clickBy`
+ * includes 'switch'.
+ */
+export class Switch {
+  constructor(options?: SwitchOptions);
+  readonly keys: 'any' | string[];
+  readonly gamepad: boolean;
+  readonly debounceMs: number;
+  /** Whether the key `code`, pressed while typing into a text field or with a modifier, is the switch's (keep it from the page, its keyup too). */
+  takes(code: string, typing: boolean, modified: boolean): boolean;
+  /** A key went down at `tMs` (`repeat`: the browser's auto-repeat): what it is to the switch. */
+  keyDown(code: string, repeat: boolean, typing: boolean, modified: boolean, tMs: number): SwitchPress;
+  /** Gamepad `pad` (0 to 3)'s buttons at `tMs`, bit i for button i: whether a press clicks now. */
+  gamepadButtons(pad: number, buttons: number, tMs: number): boolean;
+  /** Gamepad `pad` went away: its buttons count as up. */
+  gamepadGone(pad: number): void;
+  free(): void;
+}

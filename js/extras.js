@@ -1,8 +1,9 @@
 // The page bindings of crates/wasm: MarkerFinder (automatic and click
 // initialisation, src/tracking/marker_finder.rs), Calibration (whether
 // init=auto may start, src/tracking/calibration.rs), FittsSession (the
-// Fitts' law statistics, src/fitts.rs) and Reconnect (when to try a camera
-// that went away again, src/reconnect.rs). Environment-neutral: js/index.js and
+// Fitts' law statistics, src/fitts.rs), Reconnect (when to try a camera
+// that went away again, src/reconnect.rs), ClickWindow and Switch (which
+// key and gamepad presses click, src/pointer/switch.rs). Environment-neutral: js/index.js and
 // js/node.js both re-export them.
 
 import * as glue from '../pkg/finger_mouse.js';
@@ -98,6 +99,18 @@ export class ClickWindow extends glue.ClickWindow {
 
   constructor(options) {
     requireInit('new ClickWindow()');
+    super(options);
+  }
+}
+
+/** Which key and gamepad button presses click (src/pointer/switch.rs); see extras.d.ts. */
+export class Switch extends glue.Switch {
+  static {
+    guard(glue.Switch, 'Switch');
+  }
+
+  constructor(options) {
+    requireInit('new Switch()');
     super(options);
   }
 }

@@ -6,7 +6,7 @@
 // schedule, the gestures). Either throws a FingerMouseError 'invalid-option'
 // naming the option (a bad selector: the TypeError of targetFinder).
 
-import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
+import { ClickWindow, MarkerFinder, Reconnect, Switch } from './extras.js';
 import { Gestures, HandTracker, Pointer } from './core.js';
 import { targetFinder } from './targets.js';
 import { workerFrames } from './frame_source.js';
@@ -27,7 +27,7 @@ const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback', 'marker',
   'targets', 'confirm', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
-  'startTimeoutMs',
+  'startTimeoutMs', 'clickBy', 'switch',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
@@ -80,6 +80,7 @@ export function readOptions(options) {
   if (![undefined, 'auto', true, false].includes(o.worker)) throw invalid('worker', "must be 'auto', true or false");
   const startTimeoutMs = o.startTimeoutMs ?? START_TIMEOUT_MS;
   if (typeof startTimeoutMs !== 'number' || !(startTimeoutMs > 0 && startTimeoutMs <= 600000)) throw invalid('startTimeoutMs', 'must be a time in ms greater than 0 and at most 600000');
+  clickByOption(o);
   const thumb = thumbOption(o.thumb, o.clicks, o.gestures);
   return { o, trackerOptions, reader, finders, startTimeoutMs, thumb };
 }
@@ -131,13 +132,14 @@ export function makeParts(o, trackerOptions, thumb) {
       wrap('thumb', () => checkHand(trackerOptions, thumb));
       gestures = keep('gestures', () => new Gestures({ ...(o.gestures ?? {}), clicks: o.clicks ?? 'pinch' }));
     }
+    const keys = o.clickBy?.includes('switch') ? keep('switch', () => new Switch(o.switch)) : null;
     const pointer = keep('pointer', () => new Pointer({
       dwell: true,
       ...(o.pointer ?? {}),
       pageWidth: Math.max(1, innerWidth),
       pageHeight: Math.max(1, innerHeight),
     }));
-    return { width, height, reconnect, actions, gestures, pointer };
+    return { width, height, reconnect, actions, gestures, pointer, switch: keys };
   } catch (e) {
     for (const part of made) part.free();
     throw e;
@@ -185,6 +187,45 @@ export function checkTracker(options) {
   } finally {
     probe.free();
   }
+}
+
+/** The ways to click `clickBy` names. */
+const CLICK_BY = ['dwell', 'pinch', 'switch'];
+
+/**
+ * `clickBy` (one of CLICK_BY or a list of them) folded into the options
+ * that say it: `clicks` (dwell, pinch or both, with a thumb) and the
+ * pointer's `dwell` (off without 'dwell'); `o.clickBy` becomes the list
+ * (makeParts makes the Switch when it has 'switch'). Refuses `clicks` beside it, a pointer
+ * dwell it leaves out, and `switch` without it.
+ * @param {Options & { dispatch: boolean }} o
+ */
+function clickByOption(o) {
+  if (o.clickBy === undefined) {
+    if (o.switch !== undefined) throw invalid('switch', "needs clickBy to include 'switch', e.g. clickBy: ['dwell', 'switch']");
+    return false;
+  }
+  const list = typeof o.clickBy === 'string' ? [o.clickBy] : o.clickBy;
+  const must = "must be 'dwell', 'pinch', 'switch' or a list of them, e.g. ['dwell', 'switch']";
+  if (!Array.isArray(list) || list.length === 0) throw invalid('clickBy', must);
+  for (const way of list) {
+    if (!CLICK_BY.includes(way)) throw invalid('clickBy', `${must}; ${JSON.stringify(way)} is none of them`);
+  }
+  if (new Set(list).size !== list.length) throw invalid('clickBy', 'names a way to click twice');
+  if (o.clicks !== undefined) throw invalid('clicks', "and clickBy say the same: give clickBy alone (clicks: 'both' is clickBy: ['dwell', 'pinch'])");
+  const dwell = list.includes('dwell');
+  const pinch = list.includes('pinch');
+  if (pinch && (o.thumb === undefined || o.thumb === false || o.thumb === null)) throw invalid('clickBy', "'pinch' needs a second marker: give the thumb option too");
+  // Without 'dwell' the pointer's dwell clicks nothing: the gestures drop
+  // it ('pinch'), or, with no pinch either, the pointer does not dwell.
+  const pointerDwell = o.pointer?.dwell;
+  if (!dwell && !pinch && pointerDwell !== undefined && pointerDwell !== false) throw invalid('pointer.dwell', "turns the dwell on, but clickBy has no 'dwell'");
+  if (dwell && pointerDwell === false) throw invalid('pointer.dwell', "= false turns the dwell off, but clickBy has 'dwell'");
+  if (!list.includes('switch') && o.switch !== undefined) throw invalid('switch', "needs clickBy to include 'switch'");
+  o.clickBy = [...list];
+  if (pinch) o.clicks = dwell ? 'both' : 'pinch';
+  else if (o.thumb !== undefined && o.thumb !== false && o.thumb !== null) o.clicks = 'dwell';
+  if (!dwell && !pinch) o.pointer = { ...o.pointer, dwell: false };
 }
 
 /**

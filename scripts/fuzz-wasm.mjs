@@ -1,6 +1,6 @@
 // Random calls across the package's wasm API (issue 28): every exported
 // class of finger-mouse (Tracker, HandTracker, MarkerFinder, Calibration, Pointer,
-// Gestures, ClickWindow, FittsSession, Reconnect) and of finger-mouse/scenes
+// Gestures, ClickWindow, FittsSession, Reconnect, Switch) and of finger-mouse/scenes
 // (Scene), every method and accessor their prototypes have, in a random
 // order, with random arguments: plausible ones (frames of the right length
 // with a marker in them, boxes inside the frame, the options each class
@@ -76,6 +76,7 @@ export class Fuzz {
       ClickWindow: fm.ClickWindow,
       FittsSession: fm.FittsSession,
       Reconnect: fm.Reconnect,
+      Switch: fm.Switch,
       Scene: scenes.Scene,
     };
     for (const name of Object.keys(this.classes)) this.live.set(name, []);
@@ -260,6 +261,7 @@ export class Fuzz {
       gestures: (o) => new fm.Gestures(o),
       clickWindow: (o) => new fm.ClickWindow(o),
       reconnect: (o) => new fm.Reconnect(o),
+      switch: (o) => new fm.Switch(o),
     };
     for (const [name, make] of Object.entries(tables)) {
       const keys = probe(make);
@@ -281,9 +283,10 @@ export class Fuzz {
       mapping: ['relative', 'absolute', 'x'],
       clicks: ['dwell', 'pinch', 'both', 'x'],
       thumbColor: ['blue', 'green', '30,72,190', 'red', '1,2', '999,0,0'],
+      keys: ['any', ['Space'], ['Enter', 'F13'], [], ['Sp ace'], ['Space', 5], Array.from({ length: 17 }, (_, i) => `F${i}`), 'Space'],
     };
     if (enums[key]) return this.pick(enums[key]);
-    if (/^(redetect|requireSkin|mirror|sticky)$/.test(key)) return this.chance(0.9) ? this.chance(0.5) : this.wrong();
+    if (/^(redetect|requireSkin|mirror|sticky|gamepad)$/.test(key)) return this.chance(0.9) ? this.chance(0.5) : this.wrong();
     if (key === 'seed') return this.chance(0.8) ? this.int(0, 2 ** 31) : this.pick([-1, 2 ** 53, 2 ** 64, BigInt(this.int(0, 1e9)), 2n ** 64n, -1n, 0.5]);
     if (/Bins$/.test(key)) return this.int(-1, 20);
     if (/^(particles)$/.test(key)) return this.chance(0.9) ? this.int(0, 400) : this.number(-1, 2e5);
@@ -354,6 +357,8 @@ export class Fuzz {
         return new fm.FittsSession(this.chance(0.9) ? this.number(-5, 100) : this.wrong());
       case 'Reconnect':
         return new fm.Reconnect(this.optionsFor('reconnect'));
+      case 'Switch':
+        return new fm.Switch(this.optionsFor('switch'));
       case 'Scene': {
         const names = scenes.Scene.names();
         const sceneName = this.chance(0.9) ? this.pick(names) : this.wrong();
@@ -453,6 +458,16 @@ export class Fuzz {
         }
         return [this.chance(0.9) ? this.int(-1, (len | 0) + 1) : this.wrong(), view ?? this.frame(w, h), this.chance(0.8) ? undefined : this.chance(0.5) ? this.chance(0.5) : this.wrong()];
       }
+      case 'keyDown':
+      case 'takes': {
+        const code = this.chance(0.9) ? this.pick(['Space', 'Enter', 'NumpadEnter', 'KeyA', 'F13', '', 'Sp ace']) : this.wrong();
+        const flag = () => (this.chance(0.95) ? this.chance(0.3) : this.wrong());
+        return key === 'takes' ? [code, flag(), flag()] : [code, flag(), flag(), flag(), this.clock()];
+      }
+      case 'gamepadButtons':
+        return [this.chance(0.9) ? this.int(-1, 4) : this.wrong(), this.chance(0.9) ? this.int(0, 0xffff) : this.number(-1e10, 1e10), this.clock()];
+      case 'gamepadGone':
+        return [this.chance(0.9) ? this.int(-1, 4) : this.wrong()];
       case 'nextRegion':
         return this.chance(0.5) ? [] : [{}];
       case 'see':

@@ -149,6 +149,7 @@ const fields = {
   marker: ['marker', 'value'],
   thumb: ['thumb', 'value'],
   clicks: ['clicks', 'value'],
+  switch: ['switch', 'checked'],
   shortcuts: ['shortcuts', 'checked'],
 };
 
@@ -171,7 +172,14 @@ function applyHand() {
   const on = settings.thumb !== 'off';
   pointerTag.setAttribute('marker', settings.marker);
   pointerTag.thumb = on ? settings.thumb : false;
-  pointerTag.clicks = on ? settings.clicks : null;
+  pointerTag.clicks = on && !settings.switch ? settings.clicks : null;
+  // With a switch, what clicks is said as the element's `click-by`
+  // (FingerMouse's clickBy): the dwell (unless only a pinch clicks), the
+  // pinch (with a thumb, unless only the dwell clicks), and the switch.
+  if (!settings.switch) return pointerTag.removeAttribute('click-by');
+  const dwell = settings.dwell && (!on || settings.clicks !== 'pinch');
+  const pinch = on && settings.clicks !== 'dwell';
+  pointerTag.setAttribute('click-by', [dwell && 'dwell', pinch && 'pinch', 'switch'].filter(Boolean).join(' '));
 }
 
 function applyPointer() {
@@ -201,8 +209,9 @@ function onControl(key, id, kind) {
     if (key === 'init' && v === 'auto' && fm && !fm.tracker) fm.reacquire();
     if (key === 'resolution' && fm && fm.source === 'camera') restart();
     // A new marker (the index's or the thumb's) needs a new tracker (a restart); what clicks changes at once.
-    if (key === 'clicks' || key === 'marker') applyHand();
-    if ((key === 'thumb' || key === 'marker') && fm) restart();
+    if (key === 'clicks' || key === 'marker' || key === 'switch') applyHand();
+    // The switch (and, with it, what clicks) is taken at a start.
+    if ((key === 'thumb' || key === 'marker' || key === 'switch' || (settings.switch && (key === 'clicks' || key === 'dwell'))) && fm) restart();
     save();
     toControls();
     applyPointer();

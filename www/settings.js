@@ -32,6 +32,7 @@ const STORE = 'finger-mouse:settings';
  * @property {string} marker  the index finger's tape: 'red', 'blue', 'green'
  * @property {string} thumb  'off', 'blue', 'green'
  * @property {string} clicks  'both', 'pinch', 'dwell'
+ * @property {boolean} switch  a switch or foot pedal clicks too (Space, Enter, a gamepad button)
  * @property {boolean} shortcuts
  * @property {Record<string, string>} shortcutKeys
  * @property {string} shortcutModifier
@@ -65,6 +66,9 @@ export const DEFAULTS = Object.freeze({
   // with it ('both', 'pinch', 'dwell'): off, everything is as with one marker.
   thumb: 'off',
   clicks: 'both',
+  // A switch or foot pedal clicks too (`clickBy` with 'switch': Space,
+  // Enter, keypad Enter or a gamepad button).
+  switch: false,
   // Single-key shortcuts (WCAG 2.1.4): on or off, each action's key
   // (remappable, '' for none), and a modifier they may require.
   shortcuts: true,

@@ -117,6 +117,7 @@
 //! | `gesture_state.rs` | [`HandTips`] (what the gestures take), [`GestureState`], [`GesturePhase`] (what they report) |
 //! | `pinch.rs` | the pinch state with hysteresis |
 //! | `gestures_tests.rs` | the gestures' tests on constructed sequences |
+//! | `switch.rs` | [`Switch`]: which key and gamepad button presses click (the switch, a foot pedal) |
 //! | `check.rs` | the checks that name a bad setting as JavaScript spells it |
 
 mod acceleration;
@@ -141,6 +142,7 @@ mod pointer;
 mod pointer_config;
 mod pointer_state;
 mod region;
+mod switch;
 #[cfg(test)]
 mod test_support;
 
@@ -159,6 +161,10 @@ pub use pointer::{MAX_FRAME_GAP_MS, Pointer};
 pub use pointer_config::{MAX_AVERAGE_FRAMES, MAX_PAGE_SIZE, PointerConfig};
 pub use pointer_state::{PointerState, PointerStatus};
 pub use region::Region;
+pub use switch::{
+    MAX_DEBOUNCE_MS, MAX_GAMEPADS, MAX_SWITCH_KEYS, Switch, SwitchConfig, SwitchError, SwitchKeys,
+    SwitchPress,
+};
 
 /// The length of `v`, by libm's `hypot` (the same on every target; glam's
 /// `length` squares, which rounds differently and overflows sooner).

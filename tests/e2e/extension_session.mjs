@@ -3,7 +3,7 @@
 // waiting for a condition, and the cursor's state on a page, which is read
 // from the extension (nothing of it is in the page's DOM).
 
-import { mkdtempSync, rmSync } from 'node:fs';
+import { closeSync, mkdtempSync, openSync, readFileSync, rmSync, writeSync } from 'node:fs';
 import http from 'node:http';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -122,4 +122,89 @@ export async function contentScriptOf(context, page, id) {
     if (r.exceptionDetails) throw new Error(`in the content script: ${r.exceptionDetails.exception?.description ?? r.exceptionDetails.text}`);
     return r.result.value;
   };
+}
+
+/**
+ * `src` (YUV4MPEG2, C420) played once for each shift [dx, dy] of `shifts`,
+ * one after the other, every frame's picture moved by that many px (even,
+ * so that the chroma planes move by whole samples), the edges repeated,
+ * written to `out`: the tip rests where each shift puts it in turn.
+ */
+export function shiftClip(src, out, shifts) {
+  const data = readFileSync(src);
+  const headerEnd = data.indexOf(0x0a);
+  const header = data.subarray(0, headerEnd).toString();
+  const w = Number(/ W(\d+)/.exec(header)[1]);
+  const h = Number(/ H(\d+)/.exec(header)[1]);
+  const frameBytes = w * h * 1.5;
+  const fd = openSync(out, 'w');
+  writeSync(fd, data.subarray(0, headerEnd + 1));
+  for (const [dx, dy] of shifts) {
+    const planes = [
+      [w, h, dx, dy],
+      [w / 2, h / 2, dx / 2, dy / 2],
+      [w / 2, h / 2, dx / 2, dy / 2],
+    ];
+    let at = headerEnd + 1;
+    while (at < data.length) {
+      const mark = data.indexOf(0x0a, at);
+      writeSync(fd, data.subarray(at, mark + 1));
+      at = mark + 1;
+      const frame = Buffer.alloc(frameBytes);
+      let offset = 0;
+      for (const [pw, ph, sx, sy] of planes) {
+        for (let y = 0; y < ph; y++) {
+          const from = Math.min(ph - 1, Math.max(0, y - sy));
+          for (let x = 0; x < pw; x++) {
+            const fx = Math.min(pw - 1, Math.max(0, x - sx));
+            frame[offset + y * pw + x] = data[at + offset + from * pw + fx];
+          }
+        }
+        offset += pw * ph;
+      }
+      writeSync(fd, frame);
+      at += frameBytes;
+    }
+  }
+  closeSync(fd);
+}
+
+/**
+ * Where the cursor rests on `page` (its moves the same to a pixel over a
+ * second), in the page's CSS px; the page keeps its last pointermove's
+ * place in window.__at.
+ */
+export async function restingAt(page) {
+  return until(
+    'the cursor to rest',
+    async () => {
+      const a = await page.evaluate(() => window.__at);
+      await sleep(1000);
+      const b = await page.evaluate(() => window.__at);
+      return a && b && Math.hypot(a.x - b.x, a.y - b.y) < 1 ? b : null;
+    },
+    30000,
+  );
+}
+
+/** The extension's settings with the absolute mapping (and everything else as by default), and `more`. */
+export async function absoluteMapping(sw, more = {}) {
+  await sw.evaluate(async (m) => {
+    const { settings = {} } = await chrome.storage.local.get('settings');
+    await chrome.storage.local.set({ settings: { ...settings, mapping: 'absolute', ...m } });
+  }, more);
+}
+
+/**
+ * The shift [dx, dy] (camera px, even) that moves the "hold" clip's tip
+ * from where it rests on the page (`rest`, CSS px) to the middle of `box`
+ * (client px), with the absolute mapping of a mirrored 640 × 480 camera
+ * over a page of `viewport`: (W − 1) / (w − 1) camera px a page px, the x
+ * against the camera's.
+ */
+export function shiftOnto(rest, box, viewport) {
+  const [w, h] = [640, 480];
+  const even = (v) => 2 * Math.round(v / 2);
+  const target = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  return [even((-(target.x - rest.x) * (w - 1)) / (viewport.width - 1)), even(((target.y - rest.y) * (h - 1)) / (viewport.height - 1))];
 }

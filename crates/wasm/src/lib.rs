@@ -17,6 +17,7 @@
 //! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
 //! | `Gestures`     | [`JsGestures`]     | `pointer::Gestures`                  |
 //! | `HandTracker`  | [`JsHandTracker`]  | `tracking::HandTracker`              |
+//! | `Switch`       | [`JsSwitch`]       | `pointer::Switch`                    |
 //!
 //! and `options` (options objects read into the core's configs and back,
 //! one table per config), over the two modules it shares with the scenes
@@ -73,6 +74,7 @@ mod marker_finder;
 mod options;
 mod pointer;
 mod reconnect;
+mod switch;
 mod tracker;
 
 pub use calibration::JsCalibration;
@@ -83,6 +85,7 @@ pub use hand_tracker::JsHandTracker;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
 pub use reconnect::JsReconnect;
+pub use switch::JsSwitch;
 pub use tracker::JsTracker;
 
 use wasm_bindgen::prelude::*;

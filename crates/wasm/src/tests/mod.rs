@@ -12,6 +12,7 @@ mod gestures;
 #[path = "../../../../tests/support/golden.rs"]
 mod golden;
 mod support;
+mod switch;
 
 use crate::{JsPointer, JsReconnect, JsTracker};
 use finger_mouse::Estimate;
