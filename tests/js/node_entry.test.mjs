@@ -38,3 +38,26 @@ test('ClickWindow: the dwell actions by name, and bad names and options named', 
   w.free();
   assert.throws(() => w.dwell(false), /ClickWindow.dwell: this ClickWindow has been freed/);
 });
+
+test('Switch: presses by name, a held key and a debounce, a gamepad press edge, bad options named, and a freed one', async () => {
+  await node.default();
+  const s = new node.Switch({ keys: ['Space', 'F13'], debounceMs: 300 });
+  assert.deepEqual([s.keys, s.gamepad, s.debounceMs], [['Space', 'F13'], true, 300]);
+  assert.equal(s.keyDown('F13', false, false, false, 1000), 'click');
+  assert.equal(s.keyDown('F13', true, false, false, 2000), 'taken', 'the held key repeating');
+  assert.equal(s.keyDown('Space', false, false, false, 1200), 'taken', 'within the debounce');
+  assert.equal(s.keyDown('Space', false, true, false, 5000), 'page', 'typed into a field');
+  assert.equal(s.keyDown('Space', false, false, true, 5000), 'page', 'with Ctrl, Alt or Meta');
+  assert.equal(s.keyDown('Enter', false, false, false, 5000), 'page', 'not one of the keys');
+  assert.equal(s.takes('Space', false, false), true);
+  assert.equal(s.gamepadButtons(0, 0b10, 6000), true);
+  assert.equal(s.gamepadButtons(0, 0b10, 7000), false, 'held');
+  s.gamepadGone(0);
+  assert.equal(s.gamepadButtons(0, 0b10, 8000), true);
+  assert.equal(new node.Switch({ keys: 'any' }).keyDown('KeyQ', false, false, false, 0), 'click');
+  assert.throws(() => new node.Switch({ keys: [] }), /switch\.keys = \[\] is not allowed/);
+  assert.throws(() => new node.Switch({ pedal: 1 }), /unknown option 'switch\.pedal'/);
+  assert.throws(() => s.gamepadButtons(7, 1, 0), /pad = 7 is not allowed: it must be a whole number from 0 to 3/);
+  s.free();
+  assert.throws(() => s.keyDown('Space', false, false, false, 0), /Switch.keyDown: this Switch has been freed/);
+});

@@ -8,7 +8,7 @@
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import init, { ClickWindow, Gestures, HandTracker, MarkerFinder, Pointer, Reconnect, Tracker } from '../../js/node.js';
+import init, { ClickWindow, Gestures, HandTracker, MarkerFinder, Pointer, Reconnect, Switch, Tracker } from '../../js/node.js';
 import initScenes, { Scene } from '../../js/scenes-node.js';
 
 await init();
@@ -130,6 +130,17 @@ test('Gestures: new Gestures and setOptions that throw while read leave the gest
 test('ClickWindow and Reconnect: options that throw while read', () => {
   refusesAndGoesOn('clickWindow', 'sticky', (o) => new ClickWindow(o), () => assert.equal(new ClickWindow({ sticky: true }).sticky, true));
   refusesAndGoesOn('reconnect', 'attempts', (o) => new Reconnect(o), () => assert.equal(new Reconnect({ attempts: 2 }).attempts, 2));
+});
+
+test('Switch: options, and its keys array, that throw while read', () => {
+  refusesAndGoesOn('switch', 'debounceMs', (o) => new Switch(o), () => assert.equal(new Switch({ debounceMs: 0 }).debounceMs, 0));
+  const boom = () => {
+    throw new Error('boom');
+  };
+  const keys = Object.defineProperty(['Space'], 0, { get: boom });
+  assert.throws(() => new Switch({ keys }), /^Error: switch\.keys\[0\] could not be read: reading it threw "boom"; it must be plain values$/);
+  assert.throws(() => new Switch({ keys: new Proxy(['Space'], { get: boom }) }), readError('switch.keys'));
+  assert.deepEqual(new Switch({ keys: ['F13'] }).keys, ['F13']);
 });
 
 test('a getter that re-enters the object it configures is refused, and the object goes on', () => {
