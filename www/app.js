@@ -72,7 +72,8 @@ function stateText() {
 
 /** The key (with its modifier) that does `action` now, or null when shortcuts are off or it has none. */
 /** @param {string} action */
-const shortcutText = (action) => keyText(settings, action);
+// (Space, taken by the switch while it clicks, is no shortcut then.)
+const shortcutText = (action) => (settings.switch && !settings.shortcutModifier && settings.shortcutKeys[action] === ' ' ? null : keyText(settings, action));
 
 /** The state row and body[data-state]; the element's status says it in words. */
 function showState(state) {
@@ -210,6 +211,7 @@ function onControl(key, id, kind) {
     if (key === 'resolution' && fm && fm.source === 'camera') restart();
     // A new marker (the index's or the thumb's) needs a new tracker (a restart); what clicks changes at once.
     if (key === 'clicks' || key === 'marker' || key === 'switch') applyHand();
+    if (key === 'switch') pointerTag.statusText = stateText();
     // The switch (and, with it, what clicks) is taken at a start.
     if ((key === 'thumb' || key === 'marker' || key === 'switch' || (settings.switch && (key === 'clicks' || key === 'dwell'))) && fm) restart();
     save();

@@ -205,3 +205,27 @@ test('clickBy and switch are checked before the camera opens, each with its own 
     await page.close();
   }
 });
+
+test('the page: with “Click by a switch or foot pedal too” Space no longer pauses (it is the switch’s); without it Space pauses', async () => {
+  for (const on of [true, false]) {
+    const page = await context.newPage();
+    const log = watchPage(page);
+    await page.addInitScript((s) => localStorage.setItem('finger-mouse:settings', s), JSON.stringify({ switch: on }));
+    await page.goto(new URL('?start&init=auto', server.url).href, { waitUntil: 'load' });
+    try {
+      await page.waitForFunction(() => document.getElementById('fm').controller?.state === 'tracking', null, { timeout: 30000 });
+      assert.equal(await page.evaluate(() => document.getElementById('fm').getAttribute('click-by')), on ? 'dwell switch' : null);
+      await page.keyboard.press('Space');
+      if (on) {
+        await page.waitForTimeout(1500);
+        assert.equal(await page.evaluate(() => document.getElementById('fm').paused), false, 'not paused by the switch’s Space');
+      } else {
+        await page.waitForFunction(() => document.getElementById('fm').paused, null, { timeout: 5000 });
+      }
+      assert.deepEqual(problems(log), []);
+    } finally {
+      await page.evaluate(() => document.getElementById('fm').stop());
+      await page.close();
+    }
+  }
+});
