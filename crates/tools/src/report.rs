@@ -124,16 +124,18 @@ pub const SECTIONS: [Section; 10] = [
 ];
 
 /// Files under the sources that make no figure of any table: the page's
-/// calibration before `init=auto` starts, and what a dwell does once it
-/// fires (the click window, its actions and gestures, where it fell),
-/// which no evaluation runs. `crates/tools/tests/report.rs` checks that no
-/// fingerprinted file reaches them.
-pub const NOT_SOURCES: [&str; 5] = [
+/// calibration before `init=auto` starts, what a dwell does once it fires
+/// (the click window, its actions and gestures, where it fell), and the
+/// switch that clicks instead of a dwell, which no evaluation runs.
+/// `crates/tools/tests/report.rs` checks that no fingerprinted file
+/// reaches them.
+pub const NOT_SOURCES: [&str; 6] = [
     "src/tracking/calibration.rs",
     "src/pointer/click_action.rs",
     "src/pointer/click_gesture.rs",
     "src/pointer/click_window.rs",
     "src/pointer/dwell_site.rs",
+    "src/pointer/switch.rs",
 ];
 
 /// The repository root, as this crate was built from it.
