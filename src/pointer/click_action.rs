@@ -14,14 +14,18 @@ pub enum ClickAction {
     RightClick,
     /// A drag: the left button pressed on one dwell, released on the next.
     Drag,
+    /// A scroll: the dwell begins an autoscroll where it completed
+    /// ([`Autoscroll`](crate::pointer::Autoscroll)).
+    Scroll,
 }
 
 impl ClickAction {
     /// Every action, in the click window's order.
-    pub const ALL: [ClickAction; 4] = [
+    pub const ALL: [ClickAction; 5] = [
         ClickAction::Click,
         ClickAction::DoubleClick,
         ClickAction::RightClick,
         ClickAction::Drag,
+        ClickAction::Scroll,
     ];
 }

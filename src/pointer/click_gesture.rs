@@ -20,4 +20,8 @@ pub enum ClickGesture {
     /// on the same target makes the chosen action's gesture. The embedding
     /// says so on the cursor ("dwell again to confirm").
     Confirm,
+    /// No button: an autoscroll begins where the dwell completed (the
+    /// embedding starts its [`Autoscroll`](crate::pointer::Autoscroll)
+    /// there, on what is under the cursor).
+    Scroll,
 }

@@ -1,5 +1,6 @@
 //! [`ClickWindow`]: the dwell action state machine behind an on-screen click
-//! window (left, double, right click, drag), as eViacam and Camera Mouse have.
+//! window (left, double, right click, drag, scroll), as eViacam and Camera
+//! Mouse have.
 
 use super::{ClickAction, ClickGesture, DwellSite};
 
@@ -23,9 +24,10 @@ use super::{ClickAction, ClickGesture, DwellSite};
 ///   back, so holding still does not confirm.)
 /// * Otherwise the dwell makes the chosen action's gesture:
 ///   [`ClickAction::Drag`] gives [`ClickGesture::Press`] and holds the
-///   button.
+///   button; [`ClickAction::Scroll`] gives [`ClickGesture::Scroll`] (an
+///   autoscroll begins there), on a guarded target too (it sends no click).
 /// * Not sticky (the default, Camera Mouse's way): once a double click, a
-///   right click or a whole drag (its release) is done, the action returns
+///   right click, a scroll's start or a whole drag (its release) is done, the action returns
 ///   to [`ClickAction::Click`]. Sticky: the choice stays until changed.
 /// * [`Self::cancel`] lets go of a held button (the tracker lost the tip,
 ///   the controller stopped) without a dwell.
@@ -110,7 +112,8 @@ impl ClickWindow {
         }
         match site {
             DwellSite::Window => return ClickGesture::Click,
-            DwellSite::Guarded(key) if armed != Some(key) => {
+            // A scroll sends no click: nothing to confirm.
+            DwellSite::Guarded(key) if armed != Some(key) && self.action != ClickAction::Scroll => {
                 self.armed = Some(key);
                 return ClickGesture::Confirm;
             }
@@ -129,6 +132,10 @@ impl ClickWindow {
             ClickAction::Drag => {
                 self.pressed = true;
                 ClickGesture::Press
+            }
+            ClickAction::Scroll => {
+                self.used();
+                ClickGesture::Scroll
             }
         }
     }
@@ -268,5 +275,20 @@ mod tests {
         assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Press);
         assert_eq!(w.dwell(DwellSite::Guarded(3)), ClickGesture::Release);
         assert_eq!(w.armed(), None);
+    }
+
+    #[test]
+    fn scroll_begins_once_even_on_a_guarded_target_then_back_to_click() {
+        let mut w = ClickWindow::new(false);
+        assert!(w.choose(ClickAction::Scroll));
+        assert_eq!(w.dwell(DwellSite::Window), ClickGesture::Click);
+        assert_eq!(w.dwell(DwellSite::Guarded(4)), ClickGesture::Scroll);
+        assert_eq!(w.armed(), None);
+        assert_eq!(w.action(), ClickAction::Click);
+        let mut w = ClickWindow::new(true);
+        w.choose(ClickAction::Scroll);
+        for _ in 0..2 {
+            assert_eq!(w.dwell(DwellSite::Page), ClickGesture::Scroll);
+        }
     }
 }

@@ -109,7 +109,8 @@
 //! | `history.rs` | the last `N` tips (smoothed and as observed) and displacements: averaged displacement, mean tip, mean observed tip (dwell), speed |
 //! | `one_euro_filter.rs` | [`OneEuroFilter`], [`OneEuroConfig`] |
 //! | `acceleration.rs` | [`AccelerationConfig`]: the gain factor at a speed |
-//! | `click_window.rs`, `click_action.rs`, `click_gesture.rs` | [`ClickWindow`]: which gesture a dwell makes (click, double click, right click, drag), as chosen in an on-screen click window |
+//! | `click_window.rs`, `click_action.rs`, `click_gesture.rs` | [`ClickWindow`]: which gesture a dwell makes (click, double click, right click, drag, scroll), as chosen in an on-screen click window |
+//! | `autoscroll.rs` | [`Autoscroll`], [`AutoscrollConfig`]: scrolling with one marker (the click window's scroll), and the scroll zones at the viewport's edges |
 //! | `dwell.rs` | [`DwellConfig`] and the dwell bookkeeping (anchor, dwell time, arming, cooldown) |
 //! | `mapping.rs`, `region.rs` | [`Mapping`], [`Region`] |
 //! | `gestures.rs` | [`Gestures`]: pinch, click, drag and scroll from two markers, driving a [`Pointer`] (its rules) |
@@ -120,6 +121,7 @@
 //! | `check.rs` | the checks that name a bad setting as JavaScript spells it |
 
 mod acceleration;
+mod autoscroll;
 mod check;
 mod click_action;
 mod click_gesture;
@@ -145,6 +147,7 @@ mod region;
 mod test_support;
 
 pub use acceleration::AccelerationConfig;
+pub use autoscroll::{Autoscroll, AutoscrollConfig, MAX_SCROLL_STEP_MS};
 pub use click_action::ClickAction;
 pub use click_gesture::ClickGesture;
 pub use click_window::ClickWindow;

@@ -1,8 +1,9 @@
 //! `ClickWindow`: the core's [`ClickWindow`], the dwell action state machine
 //! behind the on-screen click window (click, double click, right click,
-//! drag). Actions and gestures go by name: `'click'`, `'double-click'`,
-//! `'right-click'`, `'drag'`; gestures also `'press'`, `'release'` and
-//! `'confirm'` (a guarded target armed: nothing is sent).
+//! drag, scroll). Actions and gestures go by name: `'click'`, `'double-click'`,
+//! `'right-click'`, `'drag'`, `'scroll'`; gestures also `'press'`, `'release'`
+//! and `'confirm'` (a guarded target armed: nothing is sent); the gesture
+//! `'scroll'` begins an autoscroll (`Autoscroll`) where the dwell completed.
 
 use crate::convert::{JsResult, not_allowed, string, whole};
 use crate::options::{Key, Options};
@@ -20,7 +21,7 @@ const CLICK_WINDOW_OPTIONS: Options<ClickWindowOptions> =
     Options(&[Key::bool("sticky", |c| &mut c.sticky)]);
 
 /// What an action's name must be.
-const ACTIONS: &str = "'click', 'double-click', 'right-click' or 'drag'";
+const ACTIONS: &str = "'click', 'double-click', 'right-click', 'drag' or 'scroll'";
 
 /// The name of an action in JavaScript.
 fn action_name(a: ClickAction) -> &'static str {
@@ -29,6 +30,7 @@ fn action_name(a: ClickAction) -> &'static str {
         ClickAction::DoubleClick => "double-click",
         ClickAction::RightClick => "right-click",
         ClickAction::Drag => "drag",
+        ClickAction::Scroll => "scroll",
     }
 }
 
@@ -41,6 +43,7 @@ fn gesture_name(g: ClickGesture) -> &'static str {
         ClickGesture::Press => "press",
         ClickGesture::Release => "release",
         ClickGesture::Confirm => "confirm",
+        ClickGesture::Scroll => "scroll",
     }
 }
 

@@ -15,6 +15,7 @@
 //! | `FittsSession` | [`JsFittsSession`] | `fitts`                              |
 //! | `Reconnect`    | [`JsReconnect`]    | `reconnect::Reconnect`               |
 //! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
+//! | `Autoscroll`   | [`JsAutoscroll`]   | `pointer::Autoscroll`                |
 //! | `Gestures`     | [`JsGestures`]     | `pointer::Gestures`                  |
 //! | `HandTracker`  | [`JsHandTracker`]  | `tracking::HandTracker`              |
 //!
@@ -62,6 +63,7 @@
 
 use finger_mouse_wasm_convert::{convert, rgba};
 
+mod autoscroll;
 mod calibration;
 mod click_window;
 mod fitts_session;
@@ -75,6 +77,7 @@ mod pointer;
 mod reconnect;
 mod tracker;
 
+pub use autoscroll::JsAutoscroll;
 pub use calibration::JsCalibration;
 pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;

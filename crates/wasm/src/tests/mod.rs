@@ -7,6 +7,7 @@
 // The tests' own checks (a distance, 2^53), compared with nothing native.
 #![allow(clippy::disallowed_methods)]
 
+mod autoscroll;
 mod calibration;
 mod gestures;
 #[path = "../../../../tests/support/golden.rs"]
