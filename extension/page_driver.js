@@ -24,6 +24,10 @@
 //     it, and the cursor says "dwell again to confirm") and a second one on
 //     the same element with the click.
 //
+//   - the click window's Scroll: the service worker's Autoscroll steps it
+//     with every frame (RemoteScroller below), and the page world sends the
+//     wheel events and scrolls (js/autoscroll_driver.js decides where).
+//
 // The commands go to the page-world script on its channel, an event type
 // that the service worker chose at random when it injected that script
 // (connect(channel)); disconnect() releases a held drag and detaches it.
@@ -103,6 +107,63 @@ class RemoteActions {
   }
 }
 
+/**
+ * The service worker's Autoscroll (the click window's Scroll) as the DOM
+ * driver sees it: each frame's step comes with the frame (set()); the
+ * service worker begins the scroll itself when its ClickWindow answers a
+ * dwell with 'scroll', and lets it go on a pause or a tab change. A dwell
+ * while it takes dwells is asked there (fm-scroll-dwell).
+ */
+class RemoteScroller {
+  scrolling = false;
+  takesDwells = false;
+  /** @type {number | undefined} */
+  originX = undefined;
+  /** @type {number | undefined} */
+  originY = undefined;
+  stepX = 0;
+  stepY = 0;
+
+  /**
+   * The frame's scroll, as the service worker stepped it (null: not loaded yet).
+   * @param {{ dx: number, dy: number, scrolling: boolean, takesDwells: boolean, originX?: number, originY?: number } | null | undefined} s
+   */
+  set(s) {
+    const scrolling = Boolean(s?.scrolling) && Number.isFinite(s?.originX) && Number.isFinite(s?.originY);
+    this.originX = scrolling ? s?.originX : undefined;
+    this.originY = scrolling ? s?.originY : undefined;
+    this.scrolling = scrolling;
+    this.takesDwells = Boolean(s?.takesDwells);
+    this.stepX = Number.isFinite(s?.dx) ? /** @type {number} */ (s?.dx) : 0;
+    this.stepY = Number.isFinite(s?.dy) ? /** @type {number} */ (s?.dy) : 0;
+  }
+
+  /** Begun by the service worker already. */
+  begin() {}
+
+  /** Whether this frame's step scrolls (the service worker's, set() before). */
+  update() {
+    return this.stepX !== 0 || this.stepY !== 0;
+  }
+
+  /**
+   * A dwell at (x, y): taken by the scroll or not, as the service worker's Autoscroll says.
+   * @param {number} x
+   * @param {number} y
+   * @param {boolean} onWindow
+   * @returns {boolean | Promise<boolean>}
+   */
+  dwell(x, y, onWindow) {
+    if (!this.takesDwells) return false;
+    return chrome.runtime.sendMessage({ type: 'fm-scroll-dwell', x, y, onWindow }).then((a) => Boolean(a?.taken), () => false);
+  }
+
+  /** The service worker lets go of the scroll itself. */
+  cancel() {
+    return false;
+  }
+}
+
 /** The cursor's shadow root, its host and the click window's container, once the cursor is drawn. */
 /** @type {{ root: ShadowRoot, host: HTMLElement, container: HTMLElement } | null} */
 let ui = null;
@@ -114,6 +175,9 @@ const ownButton = (el) => Boolean(driver.windowElement?.contains(el) || goWindow
 let last = { x: NaN, y: NaN };
 let paused = false;
 const actions = new RemoteActions();
+const scroller = new RemoteScroller();
+/** The element the last wheel command was for: a new one latches the page world's wheel target again. @type {Element | null} */
+let wheelFor = null;
 const findTarget = targetFinder(null);
 
 /**
@@ -136,7 +200,14 @@ const pageWorldModel = {
     if (gesture === 'click' && el instanceof HTMLElement && ownButton(el)) el.click();
     else send({ op: 'perform', gesture, x, y });
   },
+  /** @param {Element} el @param {number} x @param {number} y @param {number} dy @param {number} dx */
+  wheel(el, x, y, dy, dx) {
+    send({ op: 'wheel', x, y, dx, dy, latch: el !== wheelFor });
+    wheelFor = el;
+    return null;
+  },
   leave() {
+    wheelFor = null;
     send({ op: 'leave', ...(Number.isFinite(last.x) ? last : {}) });
     last = { x: NaN, y: NaN };
   },
@@ -153,6 +224,7 @@ const driver = new DomDriver({
     resume: null,
   },
   windowAt: (x, y) => windowButtonAt(x, y),
+  scroller,
 });
 
 /**
@@ -228,6 +300,7 @@ function go(action) {
  * @param {any} state
  */
 export function drive(state) {
+  scroller.set(state.scroll);
   if (state.actions) {
     actions.set(state.actions);
     if (ui && ui.container.hidden === state.actions.shown) ui.container.hidden = !state.actions.shown;

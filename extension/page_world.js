@@ -22,6 +22,12 @@
 //   {op: 'move', x, y}               the cursor is at client (x, y)
 //   {op: 'perform', gesture, x, y}   a dwell's gesture, as the extension's
 //                                    ClickWindow (Rust) chose it
+//   {op: 'wheel', x, y, dx, dy, latch}
+//                                    a scroll's step: a wheel event at
+//                                    client (x, y) and, unless cancelled,
+//                                    the scroll itself, on the element
+//                                    there when `latch` (the scroll's
+//                                    first step) and on that one after
 //   {op: 'leave', x?, y?}            the pointer paused: a held drag is
 //                                    released at (x, y), then the leave
 //                                    events
@@ -46,6 +52,10 @@ export function pageWorld(channel) {
   let model = new ClickModel({ hoverClass: null });
 
   const at = (c) => Number.isFinite(c.x) && Number.isFinite(c.y);
+  /** The element a scroll's wheel events go to (latched on its first step). */
+  /** @type {Element | null} */
+  let wheelAt = null;
+  const px = (v) => (Number.isFinite(v) ? Math.max(-1e5, Math.min(1e5, v)) : 0);
 
   /** The pointer leaves the page: a held drag is released where it was, then the leave events. */
   function leaveAt(c) {
@@ -62,6 +72,9 @@ export function pageWorld(channel) {
     } else if (c.op === 'perform' && at(c) && GESTURES.includes(c.gesture)) {
       const el = elementAt(c.x, c.y) ?? m.hover;
       if (el) m.perform(c.gesture, el, c.x, c.y);
+    } else if (c.op === 'wheel' && at(c)) {
+      if (c.latch || !wheelAt?.isConnected) wheelAt = elementAt(c.x, c.y) ?? m.hover;
+      if (wheelAt) m.wheel(wheelAt, c.x, c.y, px(c.dy), px(c.dx));
     } else if (c.op === 'leave') {
       leaveAt(c);
     } else if (c.op === 'detach') {

@@ -15,13 +15,16 @@
 // fm-frame {state, tracker}, fm-error {code, message}; from content scripts
 // fm-ready / fm-viewport {width, height, pagePointer}, fm-go {action}
 // (the go toolbar: back, forward, reload, tabs, zoom), fm-dwell {onWindow, guard?}
-// (answered with {gesture, action, pressed, armed}), fm-choose {action}
+// (answered with {gesture, action, pressed, armed}), fm-scroll-dwell {x, y,
+// onWindow} (a dwell while the scroll takes dwells; answered with {taken}),
+// fm-choose {action}
 // (answered with {action, pressed, armed}) and fm-attach (answered with {channel}, once the
 // page-world script listens on it); from the camera tab
 // fm-camera-granted. To the offscreen document: {to: 'offscreen', type:
 // fm-target | fm-settings | fm-pause | fm-stop}. To a tab: fm-hello
 // (answered with its viewport), fm-frame {state (with the click window's
-// {action, pressed, armed, shown}), sentAt}, fm-leave, fm-cursor (answered with the
+// {action, pressed, armed, shown} and the scroll's {dx, dy, scrolling,
+// takesDwells, originX, originY}), sentAt}, fm-leave, fm-cursor (answered with the
 // cursor's state, for the tests and debugging: cursors()). Everything the
 // popup shows goes out as fm-status.
 //
@@ -29,7 +32,8 @@
 // drag holds the button) is the package's ClickWindow (Rust,
 // src/pointer/click_window.rs), one for the whole browser, here: it follows
 // the pointer from tab to tab, and a tab change or a pause lets go of a held
-// drag. Only the extension's own scripts reach these messages (the
+// drag. So is the Scroll action's Autoscroll: each frame's step goes to the
+// page with the frame. Only the extension's own scripts reach these messages (the
 // manifest has no externally_connectable), never a page's scripts, and each
 // message is taken only from the sender that has a reason to send it
 // (SENDERS): a content script, which runs inside web pages, cannot start,
@@ -38,7 +42,7 @@
 // service worker's only (TRUSTED_CONTEXTS).
 
 import initWasm from '../pkg/finger_mouse.js';
-import { ClickWindow } from '../js/extras.js';
+import { Autoscroll, ClickWindow } from '../js/extras.js';
 import { pageWorld } from './page_world.js';
 import { sentBy } from './senders.js';
 import { checkSettings, loadSettings, siteOf } from './settings.js';
@@ -72,7 +76,14 @@ let permissionTab = null;
 /** The click window (loaded with the wasm module on the first use). */
 /** @type {Promise<ClickWindow> | null} */
 let clickWindow = null;
-const loadClickWindow = () => (clickWindow ??= initWasm().then(() => new ClickWindow()));
+const loadClickWindow = () => (clickWindow ??= initWasm().then(() => {
+  scroller = new Autoscroll();
+  return new ClickWindow();
+}));
+/** The click window's Scroll (made with the click window): begun on a dwell's 'scroll', stepped on every frame. @type {Autoscroll | null} */
+let scroller = null;
+/** The last frame's time (its sentAt, ms since the epoch): the scroll's clock. */
+let lastFrameAt = 0;
 /** The click window's state as the content script shows it; the defaults until it is loaded. */
 let actions = { action: 'click', pressed: false, armed: false };
 /** The settings in force, kept up to date from chrome.storage.local; settingsLoaded resolves once they are read. */
@@ -100,8 +111,29 @@ async function dwell(onWindow, guard) {
   const w = await loadClickWindow();
   const key = settings.confirmSubmit && Number.isSafeInteger(guard) && guard > 0 ? guard : undefined;
   const gesture = w.dwell(Boolean(onWindow), key);
+  // The scroll begins where the pointer is (no button).
+  const at = /** @type {{ x: number, y: number } | null} */ (lastState);
+  if (gesture === 'scroll' && at) scroller?.begin(at.x, at.y, lastFrameAt);
   actions = stateOf(w);
   return { gesture, ...actions };
+}
+
+/** A dwell while the scroll takes dwells (fm-scroll-dwell): whether it takes this one at (x, y), on the click window or not (Autoscroll.dwell). */
+function scrollDwell(x, y, onWindow) {
+  return { taken: Boolean(scroller?.dwell(Number(x), Number(y), Boolean(onWindow))) };
+}
+
+/**
+ * The scroll's step for the frame `state` at `t` (ms): what the content
+ * script scrolls by, and whether it takes dwells; null before the click
+ * window is loaded. No scroll zones here (the page's option only).
+ */
+function scrollStep(state, t) {
+  if (!scroller) return null;
+  const seen = state.status === 'tracking' || state.status === 'still';
+  const viewport = /** @type {{ height: number } | null} */ (status.viewport);
+  scroller.update(seen ? state.x : NaN, seen ? state.y : NaN, t, viewport?.height ?? NaN, false);
+  return { dx: scroller.stepX, dy: scroller.stepY, scrolling: scroller.scrolling, takesDwells: scroller.takesDwells, originX: scroller.originX, originY: scroller.originY };
 }
 
 async function choose(action) {
@@ -120,6 +152,7 @@ function cancelDrag() {
   if (!clickWindow) return;
   clickWindow.then((w) => {
     w.cancel();
+    scroller?.cancel();
     actions = stateOf(w);
   });
 }
@@ -340,10 +373,12 @@ function onFrame({ state, tracker, sentAt }) {
   if (status.phase !== 'on') return;
   status.frames++;
   lastState = state;
+  lastFrameAt = sentAt;
   if (tracker !== status.tracker) set({ tracker });
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell } }, sentAt }).catch(() => {
+  const scroll = scrollStep(state, sentAt);
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell }, scroll }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
     if (status.tabId === tabId) unreachable();
   });
@@ -375,6 +410,7 @@ const SENDERS = {
   'fm-ready': fromPointerPage,
   'fm-viewport': fromPointerPage,
   'fm-dwell': fromReachedPage,
+  'fm-scroll-dwell': fromReachedPage,
   'fm-choose': fromReachedPage,
   'fm-attach': fromReachedPage,
   'fm-go': fromReachedPage,
@@ -426,6 +462,9 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
         reply({ error: String(e) }),
       );
       return true;
+    case 'fm-scroll-dwell':
+      reply(scrollDwell(m.x, m.y, m.onWindow));
+      return false;
     case 'fm-ready':
     case 'fm-viewport':
       reachedFrom(sender, m);

@@ -39,9 +39,9 @@
 // move (input events; change on the release); a press elsewhere starts a
 // text selection at the caret under the cursor (unless the pointerdown or
 // mousedown was cancelled or the text is user-select: none) and each move
-// extends it. wheel(el, x, y, deltaY) sends a WheelEvent and, unless it is
-// cancelled, scrolls the nearest element under the cursor that can scroll
-// that way (else the page), as a wheel does.
+// extends it. wheel(el, x, y, deltaY, deltaX) sends a WheelEvent and, unless
+// it is cancelled, scrolls the nearest element under the cursor that can
+// scroll that way (else the page), as a wheel does.
 
 /** What a real click can focus (disabled controls excepted). */
 const FOCUSABLE = [
@@ -227,16 +227,17 @@ export class ClickModel {
   }
 
   /**
-   * Sends a wheel event (deltaY page px, deltaMode 0) to `el` at (x, y)
-   * and, unless it is cancelled, scrolls the nearest element there that can
-   * scroll that way (else the page). Returns what scrolled, or null.
+   * Sends a wheel event (deltaY, and deltaX if given, page px, deltaMode 0)
+   * to `el` at (x, y) and, unless it is cancelled, scrolls the nearest
+   * element there that can scroll that way (else the page). Returns what
+   * scrolled, or null.
    */
-  wheel(el, x, y, deltaY) {
-    const e = new WheelEvent('wheel', { ...init('wheel', x, y, { button: 0, buttons: this.#buttons }), deltaX: 0, deltaY, deltaZ: 0, deltaMode: 0 });
+  wheel(el, x, y, deltaY, deltaX = 0) {
+    const e = new WheelEvent('wheel', { ...init('wheel', x, y, { button: 0, buttons: this.#buttons }), deltaX, deltaY, deltaZ: 0, deltaMode: 0 });
     el.dispatchEvent(mark(e));
     if (e.defaultPrevented) return null;
-    const s = closestComposed(el, (n) => canScroll(n, deltaY)) ?? document.scrollingElement;
-    s?.scrollBy({ top: deltaY, behavior: 'instant' });
+    const s = closestComposed(el, (n) => canScroll(n, deltaY) || canScrollX(n, deltaX)) ?? document.scrollingElement;
+    s?.scrollBy({ top: deltaY, left: deltaX, behavior: 'instant' });
     return s ?? null;
   }
 
@@ -373,12 +374,20 @@ function init(type, x, y, o) {
   };
 }
 
-/** Whether `n` can scroll vertically by `dy` (its overflow lets it, and it is not at that end). */
+/** Whether `n` can scroll vertically by `dy` (not 0; its overflow lets it, and it is not at that end). */
 function canScroll(n, dy) {
-  if (!(n instanceof Element) || n.scrollHeight <= n.clientHeight) return false;
+  if (dy === 0 || !(n instanceof Element) || n.scrollHeight <= n.clientHeight) return false;
   const o = getComputedStyle(n).overflowY;
   if (o !== 'auto' && o !== 'scroll' && o !== 'overlay') return false;
   return dy < 0 ? n.scrollTop > 0 : Math.ceil(n.scrollTop + n.clientHeight) < n.scrollHeight;
+}
+
+/** Whether `n` can scroll horizontally by `dx` (not 0; its overflow lets it, and it is not at that end). */
+function canScrollX(n, dx) {
+  if (dx === 0 || !(n instanceof Element) || n.scrollWidth <= n.clientWidth) return false;
+  const o = getComputedStyle(n).overflowX;
+  if (o !== 'auto' && o !== 'scroll' && o !== 'overlay') return false;
+  return dx < 0 ? Math.abs(n.scrollLeft) > 0 : Math.ceil(Math.abs(n.scrollLeft) + n.clientWidth) < n.scrollWidth;
 }
 
 /** The caret position at client (x, y) as {node, offset}, or null. */

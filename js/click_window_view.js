@@ -1,5 +1,5 @@
 // The on-screen click window (eViacam's and Camera Mouse's): one button per
-// dwell action (click, double click, right click, drag), chosen by dwelling
+// dwell action (click, double click, right click, drag, scroll), chosen by dwelling
 // on it, or with the mouse or the keyboard. Its state is the Rust
 // ClickWindow the controller holds (src/pointer/click_window.rs); this is
 // only its view. Browsers only.
@@ -10,6 +10,7 @@ const ACTIONS = [
   ['double-click', 'Double click'],
   ['right-click', 'Right click'],
   ['drag', 'Drag'],
+  ['scroll', 'Scroll'],
 ];
 
 /** The click window's toolbar over a ClickWindow (`actions`). */

@@ -4,7 +4,7 @@
 // <finger-mouse>) and the Worker's views (mirror.d.ts).
 
 import type { Box, ClickSource, GestureOptions, GesturePhase, Gestures, HandTracker, Method, PointerOptions, PointerStatus, Pointer, Tracker, TrackerOptions } from './index.js';
-import type { CalibrationCircle, CalibrationVerdict, ClickGesture, ClickWindow, MarkerColor, MarkerColorOption, ReconnectOptions } from './extras.js';
+import type { Autoscroll, AutoscrollOptions, CalibrationCircle, CalibrationVerdict, ClickGesture, ClickWindow, MarkerColor, MarkerColorOption, ReconnectOptions } from './extras.js';
 import type { HandTrackerView, TrackerView } from './mirror.js';
 
 export * from './extras.js';
@@ -141,8 +141,16 @@ export interface FingerMouseOptions {
    * 10000): a camera or stream that gives none rejects with 'camera-busy'.
    */
   startTimeoutMs?: number;
-  /** An on-screen click window (click, double click, right click, drag), fixed at the top right or in `container`. */
+  /** An on-screen click window (click, double click, right click, drag, scroll), fixed at the top right or in `container`. */
   clickWindow?: boolean | { sticky?: boolean; container?: HTMLElement };
+  /**
+   * The click window's Scroll and the scroll zones (Autoscroll's options,
+   * page px and ms): the dead zone, the speed per px beyond it and its cap,
+   * how long a return to the origin ends a scroll, and the zones at the
+   * viewport's top and bottom (`edge` px, default 0: none) with how long
+   * the cursor rests there first (docs/package.md, "Scrolling").
+   */
+  scroll?: AutoscrollOptions;
   /** A selector of a resume control: while paused the cursor still dwells, but clicks only on it. */
   dwellWhilePaused?: string;
   /** The host's own text for error codes (start()'s rejections and `error` events). */
@@ -217,7 +225,8 @@ export interface FingerMouseEventMap {
   /** The page was hidden (the loop and the pointer pause) or shown again (they resume). */
   visibility: CustomEvent<{ hidden: boolean }>;
   /** A pinch held still then moved sent a wheel event of `deltaY` page px at the cursor. */
-  scroll: CustomEvent<{ x: number; y: number; deltaY: number; element: Element | null }>;
+  /** A pinch's wheel step, or the autoscroll's (`source` 'dwell': the click window's Scroll; 'edge': a scroll zone; with its deltaX). */
+  scroll: CustomEvent<{ x: number; y: number; deltaY: number; deltaX?: number; source?: 'dwell' | 'edge'; element: Element | null }>;
 }
 
 export class FingerMouseError extends Error {
@@ -260,6 +269,8 @@ export class FingerMouse extends EventTarget {
   readonly cursor: HTMLElement | null;
   /** The dwell action state (the click window's). */
   readonly actions: ClickWindow | null;
+  /** The click window's Scroll and the scroll zones (the `scroll` option). */
+  readonly autoscroll: Autoscroll | null;
   /** The on-screen click window's element, or null. */
   readonly clickWindow: HTMLElement | null;
   readonly fps: number;

@@ -29,7 +29,7 @@ export { ERROR_CODES, FingerMouseError, cameraError };
 
 /** @import { FingerMouse as Declared, FingerMouseOptions, FingerMouseState } from './controller.js' */
 /** @import { Box, Gestures, Pointer, PointerOptions, TrackerOptions } from './index.js' */
-/** @import { ClickWindow } from './extras.js' */
+/** @import { Autoscroll, ClickWindow } from './extras.js' */
 /** @import { FrameState } from './frame_step.js' */
 
 /** What the class declares (its disposal keys aside, whose computed names TypeScript cannot follow). @typedef {Omit<Declared, typeof Symbol.dispose | typeof Symbol.asyncDispose>} Checked */
@@ -71,6 +71,7 @@ export class FingerMouse extends EventTarget {
   /** @type {FrameLoop | null} */ #loop = null;
   /** @type {DomDriver | null} */ #driver = null;
   /** @type {ClickWindow | null} */ #actions = null;
+  /** @type {Autoscroll | null} */ #scroller = null;
   /** @type {Pointer | null} */ #pointer = null;
   /** @type {Gestures | null} */ #gestures = null;
   #stats = new FrameStats();
@@ -108,6 +109,7 @@ export class FingerMouse extends EventTarget {
   get pointer() { return /** @type {Pointer} */ (this.#pointer); }
   get gestures() { return this.#gestures; }
   get actions() { return this.#actions; }
+  get autoscroll() { return this.#scroller; }
   get clickWindow() { return /** @type {HTMLElement | null} */ (this.#driver?.windowElement ?? null); }
   get cursor() { return this.#driver?.cursor ?? null; }
   get paused() { return this.#userPaused; }
@@ -180,6 +182,8 @@ export class FingerMouse extends EventTarget {
     this.#driver = null;
     this.#actions?.free();
     this.#actions = null;
+    this.#scroller?.free();
+    this.#scroller = null;
     this.#source.close();
     this.#loop?.stop();
     // Freed, not dropped: a call on them says they were freed.
@@ -195,9 +199,9 @@ export class FingerMouse extends EventTarget {
       // Everything is checked before the camera opens, so that a bad option
       // rejects at once and leaves nothing open.
       const parts = makeParts(o, this.#trackerOptions, this.#read.thumb);
-      ({ pointer: this.#pointer, gestures: this.#gestures, actions: this.#actions } = parts);
+      ({ pointer: this.#pointer, gestures: this.#gestures, actions: this.#actions, scroller: this.#scroller } = parts);
       this.#source.reconnect = parts.reconnect;
-      this.#driver = new DomDriver({ actions: parts.actions, finders: this.#read.finders, dispatch: o.dispatch, click: o.click, emit: (t, d) => this.#emit(t, d) });
+      this.#driver = new DomDriver({ actions: parts.actions, finders: this.#read.finders, dispatch: o.dispatch, click: o.click, emit: (t, d) => this.#emit(t, d), scroller: parts.scroller });
       await this.#source.open(o, parts.width, parts.height);
       await this.#begin(parts.pointer, this.#driver);
     } catch (e) {
@@ -302,7 +306,7 @@ export class FingerMouse extends EventTarget {
     this.#height = s.height;
     const p = s.pointer;
     const tPointer = performance.now();
-    this.#driver?.frame(p, s.gesture ? s.gesture.step : null, this.#userPaused);
+    this.#driver?.frame(p, s.gesture ? s.gesture.step : null, this.#userPaused, t0);
     this.#shown = { x: p.x, y: p.y };
     // A click just sent may have stopped this controller (a Stop button).
     if (this.#stopped) return;

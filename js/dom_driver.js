@@ -17,10 +17,12 @@ import { ClickModel, elementAt } from './click_model.js';
 import { GuardKeys } from './targets.js';
 import { ClickWindowView } from './click_window_view.js';
 import { applyGesture, gestureActs } from './gesture_driver.js';
+import { AutoscrollDriver } from './autoscroll_driver.js';
 
 /** @import { ClickGesture, FingerMouseClick } from './controller.js' */
 /** @import { PointerState } from './index.js' */
 /** @import { gestureStep } from './gesture_driver.js' */
+/** @import { Scroller } from './autoscroll_driver.js' */
 
 /**
  * Which gesture a dwell makes: the Rust ClickWindow's interface, whose
@@ -105,6 +107,10 @@ export class DomDriver {
   // Dwells answered later (a remote `actions`) are taken one at a time.
   /** @type {Promise<void> | null} */
   #answering = null;
+  /** The click window's Scroll and the scroll zones (null: no `scroller`). @type {AutoscrollDriver | null} */
+  #scroll = null;
+  /** The time of the frame being applied, ms. */
+  #t = 0;
 
   /**
    * @param {object} o
@@ -115,8 +121,9 @@ export class DomDriver {
    * @param {(detail: FingerMouseClick) => void} [o.click]  called instead of sending a gesture's events
    * @param {(type: string, detail: any) => void} [o.emit]  hears 'click', 'confirm' and 'scroll'
    * @param {(x: number, y: number, el: Element | null) => Element | null} [o.windowAt]  the click window's control at (x, y), over `el` (default: `el` when the window holds it)
+   * @param {Scroller} [o.scroller]  the autoscroll (the Rust Autoscroll, or a remote one): the 'scroll' gesture and the scroll zones
    */
-  constructor({ actions, finders, page = new ClickModel(), dispatch = true, click, emit = () => {}, windowAt }) {
+  constructor({ actions, finders, page = new ClickModel(), dispatch = true, click, emit = () => {}, windowAt, scroller }) {
     this.#actions = actions;
     this.#finders = finders;
     this.#page = page;
@@ -124,6 +131,7 @@ export class DomDriver {
     this.#click = click;
     this.#emit = emit;
     this.#windowAt = windowAt ?? ((_x, _y, el) => (el && this.#window?.element.contains(el) ? el : null));
+    if (scroller) this.#scroll = new AutoscrollDriver(scroller, /** @type {any} */ (page), emit);
   }
 
   /** The cursor element (null: none). */
@@ -170,13 +178,15 @@ export class DomDriver {
    * @param {PointerState} s
    * @param {GestureActions | null} gesture
    * @param {boolean} paused
+   * @param {number} [t]  the frame's time, ms (default: now)
    */
-  frame(s, gesture, paused) {
+  frame(s, gesture, paused, t = performance.now()) {
+    this.#t = t;
     const c = this.#cursor;
     if (c) {
       drawCursor(c, s, paused ? 'paused' : s.status);
       const a = this.#actions;
-      const action = a.pressed ? 'release' : a.armed !== undefined ? 'confirm' : a.action;
+      const action = this.#scroll?.scrolling ? 'scrolling' : a.pressed ? 'release' : a.armed !== undefined ? 'confirm' : a.action;
       if (c.dataset.action !== action) c.dataset.action = action;
       if (gesture && c.dataset.gesture !== gesture.phase) c.dataset.gesture = gesture.phase;
     }
@@ -201,6 +211,7 @@ export class DomDriver {
     // does too) and a dwell acts on what is under the cursor now.
     const seen = s.status === 'tracking' || s.status === 'still';
     const el = seen ? this.#page.move(s.x, s.y) : this.#page.hover;
+    this.#scroll?.frame(seen ? s.x : NaN, seen ? s.y : NaN, el, seen && this.#windowAt(s.x, s.y, el) !== null, t);
     if (s.click) this.#dwell(el, s.x, s.y);
     if (gesture) this.#gesture(gesture, el);
     this.#window?.update();
@@ -235,9 +246,27 @@ export class DomDriver {
    */
   #dwelt(el, x, y) {
     const button = this.#windowAt(x, y, el);
+    // A running scroll takes its dwells first (the Rust Autoscroll says which).
+    const taken = this.#scroll?.dwell(x, y, button !== null) ?? false;
+    if (taken instanceof Promise) return taken.then((t) => (t ? undefined : this.#dwellOn(el, x, y, button)));
+    return taken ? undefined : this.#dwellOn(el, x, y, button);
+  }
+
+  /**
+   * #dwelt's gesture over `el`, the click window's `button` under the
+   * cursor or null.
+   * @param {Element | null} el
+   * @param {number} x
+   * @param {number} y
+   * @param {Element | null} button
+   * @returns {Promise<void> | undefined}
+   */
+  #dwellOn(el, x, y, button) {
     const onWindow = button !== null;
     const pressed = this.#actions.pressed;
-    const target = onWindow ? button : el && (pressed ? el : this.#finders.target(el));
+    // A release, or a scroll's start, lands on anything.
+    const anywhere = pressed || (this.#scroll !== null && this.#actions.action === 'scroll');
+    const target = onWindow ? button : el && (anywhere ? el : this.#finders.target(el));
     if (!target && !pressed) return;
     const guarded = onWindow || pressed || !target ? null : this.#finders.guarded(target);
     const answer = this.#actions.dwell(onWindow, guarded ? this.#guardKeys.key(guarded) : undefined);
@@ -245,6 +274,11 @@ export class DomDriver {
     const act = (action) => {
       if (action === 'confirm') {
         this.#emit('confirm', { x, y, target: guarded, element: el });
+        return;
+      }
+      if (action === 'scroll') {
+        // No button: the scroll begins here, on what is under the cursor.
+        this.#scroll?.begin(el, x, y, this.#t);
         return;
       }
       const on = onWindow ? button : el;
@@ -306,6 +340,7 @@ export class DomDriver {
    */
   leave(at) {
     this.#pinchTarget = null;
+    this.#scroll?.cancel();
     const page = this.#page;
     if ((this.#actions.cancel() || page.pressed) && page.hover && this.#dispatch) {
       const { x, y } = at();

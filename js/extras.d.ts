@@ -170,13 +170,13 @@ export class Reconnect {
 }
 
 /** What a dwell does, as chosen in the click window. */
-export type ClickAction = 'click' | 'double-click' | 'right-click' | 'drag';
+export type ClickAction = 'click' | 'double-click' | 'right-click' | 'drag' | 'scroll';
 /**
  * What one dwell dispatches: an action's gesture, a drag's press and
- * release, or 'confirm' (a guarded target armed: nothing is sent, the next
- * dwell on it acts).
+ * release, 'confirm' (a guarded target armed: nothing is sent, the next
+ * dwell on it acts) or 'scroll' (no button: an autoscroll begins there).
  */
-export type ClickGesture = 'click' | 'double-click' | 'right-click' | 'press' | 'release' | 'confirm';
+export type ClickGesture = 'click' | 'double-click' | 'right-click' | 'press' | 'release' | 'confirm' | 'scroll';
 
 /**
  * Which gesture each dwell makes (src/pointer/click_window.rs): a plain click
@@ -205,3 +205,60 @@ export class ClickWindow {
   free(): void;
 }
 
+/**
+ * The options of Autoscroll (FingerMouse's `scroll` option), page CSS px
+ * and ms. Defaults: deadZone 30, speed 8, maxSpeed 3000, returnMs 500,
+ * edge 0 (no scroll zones), edgeMs 500.
+ */
+export interface AutoscrollOptions {
+  /** Half the side of the square around the origin where nothing scrolls, px (0 to 500). */
+  deadZone?: number;
+  /** px/s of scrolling per px of offset beyond the dead zone (greater than 0, at most 100). */
+  speed?: number;
+  /** The fastest scroll on each axis, px/s (greater than 0, at most 20000). */
+  maxSpeed?: number;
+  /** How long the cursor, back within the dead zone after leaving it, stays there before the scroll ends, ms (0 to 10000). */
+  returnMs?: number;
+  /** The height of the scroll zones at the viewport's top and bottom edges, px (0 to 500; 0: none). */
+  edge?: number;
+  /** How long the cursor rests in a zone before it scrolls, ms (0 to 10000). */
+  edgeMs?: number;
+}
+
+/**
+ * Scrolling with one marker (src/pointer/autoscroll.rs), as a mouse's
+ * autoscroll: begun where a dwell made the click window's 'scroll' gesture,
+ * each frame's update gives the whole px to scroll by (stepX, stepY) from
+ * the cursor's offset from that origin, on each axis: nothing within the
+ * dead zone, then `speed` px/s per px beyond it, up to `maxSpeed`. It ends
+ * when the cursor, having left the dead zone, is back in it for `returnMs`
+ * (a dwell that then completes there is taken), on a dwell within the dead
+ * zone, on a dwell on the click window, or on cancel(); a dwell beyond the
+ * dead zone is taken and holds the speed. With `edge` > 0, while no scroll
+ * runs, the cursor resting `edgeMs` in a band at the viewport's top or
+ * bottom scrolls that way. FingerMouse holds one (`fm.autoscroll`).
+ */
+export class Autoscroll {
+  constructor(options?: AutoscrollOptions);
+  /** The options in force, every key. */
+  readonly options: Required<AutoscrollOptions>;
+  /** Whether a scroll runs. */
+  readonly scrolling: boolean;
+  /** Whether dwell() may take a dwell now: a scroll runs, or one just ended by the cursor's return (false: none is taken). */
+  readonly takesDwells: boolean;
+  /** Where the running scroll began, page px (undefined: none runs). */
+  readonly originX: number | undefined;
+  readonly originY: number | undefined;
+  /** The last update's steps, whole px (right and down positive). */
+  readonly stepX: number;
+  readonly stepY: number;
+  /** Begins a scroll at the cursor (x, y) at tMs. */
+  begin(x: number, y: number, tMs: number): void;
+  /** One frame: the cursor at (x, y) (NaN: not seen), the viewport `height` px tall, over the click window or not; whether anything scrolls now (stepX, stepY). */
+  update(x: number, y: number, tMs: number, height: number, onWindow: boolean): boolean;
+  /** A dwell completed at (x, y), on the click window or not: whether the autoscroll takes it (nothing else acts on it). */
+  dwell(x: number, y: number, onWindow: boolean): boolean;
+  /** Ends a running scroll; whether one ran. */
+  cancel(): boolean;
+  free(): void;
+}

@@ -101,3 +101,15 @@ export class ClickWindow extends glue.ClickWindow {
     super(options);
   }
 }
+
+/** Scrolling with one marker (the click window's Scroll) and the scroll zones; see extras.d.ts. */
+export class Autoscroll extends glue.Autoscroll {
+  static {
+    guard(glue.Autoscroll, 'Autoscroll');
+  }
+
+  constructor(options) {
+    requireInit('new Autoscroll()');
+    super(options);
+  }
+}

@@ -2,11 +2,11 @@
 // every check, in two rounds, and every default. readOptions() runs before
 // the wasm module is loaded (the shapes); makeParts() after it, before the
 // camera opens (the values the Rust objects check themselves, by making
-// them: the tracker, the pointer, the click window, the reconnection
-// schedule, the gestures). Either throws a FingerMouseError 'invalid-option'
+// them: the tracker, the pointer, the click window, the autoscroll, the
+// reconnection schedule, the gestures). Either throws a FingerMouseError 'invalid-option'
 // naming the option (a bad selector: the TypeError of targetFinder).
 
-import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
+import { Autoscroll, ClickWindow, MarkerFinder, Reconnect } from './extras.js';
 import { Gestures, HandTracker, Pointer } from './core.js';
 import { targetFinder } from './targets.js';
 import { workerFrames } from './frame_source.js';
@@ -27,7 +27,7 @@ const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback', 'marker',
   'targets', 'confirm', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
-  'startTimeoutMs',
+  'startTimeoutMs', 'scroll',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
@@ -123,6 +123,8 @@ export function makeParts(o, trackerOptions, thumb) {
     const reconnect = o.reconnect === false ? null : keep('reconnect', () => new Reconnect(/** @type {import('./extras.js').ReconnectOptions | undefined} */ (o.reconnect)));
     const cw = o.clickWindow;
     const actions = keep('clickWindow', () => new ClickWindow(typeof cw === 'object' && cw !== null ? { sticky: cw.sticky ?? false } : undefined));
+    if (o.scroll !== undefined && (o.scroll === null || typeof o.scroll !== 'object')) throw invalid('scroll', 'must be an object of scroll options: { deadZone, speed, maxSpeed, returnMs, edge, edgeMs }');
+    const scroller = keep('scroll', () => new Autoscroll(o.scroll));
     if (cw !== undefined && typeof cw !== 'boolean' && (cw === null || typeof cw !== 'object')) throw invalid('clickWindow', 'must be true, false or { sticky, container }');
     if (typeof cw === 'object' && cw?.container !== undefined && !(cw.container instanceof HTMLElement)) throw invalid('clickWindow.container', 'must be an HTMLElement');
     /** @type {Gestures | null} */
@@ -137,7 +139,7 @@ export function makeParts(o, trackerOptions, thumb) {
       pageWidth: Math.max(1, innerWidth),
       pageHeight: Math.max(1, innerHeight),
     }));
-    return { width, height, reconnect, actions, gestures, pointer };
+    return { width, height, reconnect, actions, scroller, gestures, pointer };
   } catch (e) {
     for (const part of made) part.free();
     throw e;

@@ -1,6 +1,6 @@
 // Random calls across the package's wasm API (issue 28): every exported
 // class of finger-mouse (Tracker, HandTracker, MarkerFinder, Calibration, Pointer,
-// Gestures, ClickWindow, FittsSession, Reconnect) and of finger-mouse/scenes
+// Gestures, ClickWindow, Autoscroll, FittsSession, Reconnect) and of finger-mouse/scenes
 // (Scene), every method and accessor their prototypes have, in a random
 // order, with random arguments: plausible ones (frames of the right length
 // with a marker in them, boxes inside the frame, the options each class
@@ -74,6 +74,7 @@ export class Fuzz {
       Pointer: fm.Pointer,
       Gestures: fm.Gestures,
       ClickWindow: fm.ClickWindow,
+      Autoscroll: fm.Autoscroll,
       FittsSession: fm.FittsSession,
       Reconnect: fm.Reconnect,
       Scene: scenes.Scene,
@@ -259,6 +260,7 @@ export class Fuzz {
       pointer: (o) => new fm.Pointer(o),
       gestures: (o) => new fm.Gestures(o),
       clickWindow: (o) => new fm.ClickWindow(o),
+      scroll: (o) => new fm.Autoscroll(o),
       reconnect: (o) => new fm.Reconnect(o),
     };
     for (const [name, make] of Object.entries(tables)) {
@@ -350,6 +352,8 @@ export class Fuzz {
         return new fm.Gestures(this.optionsFor('gestures'));
       case 'ClickWindow':
         return new fm.ClickWindow(this.optionsFor('clickWindow'));
+      case 'Autoscroll':
+        return new fm.Autoscroll(this.optionsFor('scroll'));
       case 'FittsSession':
         return new fm.FittsSession(this.chance(0.9) ? this.number(-5, 100) : this.wrong());
       case 'Reconnect':
@@ -413,7 +417,10 @@ export class Fuzz {
         return [this.box(w, h), this.optionsFor('tracker')];
       case 'learntColor':
         return [this.box(w, h)];
+      case 'begin':
+        return [this.number(-50, 2000), this.number(-50, 2000), this.clock()];
       case 'update':
+        if (o instanceof this.fm.Autoscroll) return [this.chance(0.1) ? NaN : this.number(-50, 2000), this.number(-50, 2000), this.clock(), this.number(-10, 2000), this.chance(0.9) ? this.chance(0.2) : this.wrong()];
         if (o instanceof this.fm.Gestures) {
           const p = this.chance(0.9) ? this.pick(this.live.get('Pointer')) ?? this.anyObject() : this.wrong();
           const n = () => (this.chance(0.1) ? NaN : this.number(-50, 700));
@@ -428,8 +435,9 @@ export class Fuzz {
       case 'setOptions':
         return [this.optionsFor(o instanceof this.fm.Pointer ? 'pointer' : 'gestures')];
       case 'choose':
-        return [this.chance(0.9) ? this.pick(['click', 'double-click', 'right-click', 'drag', 'press', 'x']) : this.wrong()];
+        return [this.chance(0.9) ? this.pick(['click', 'double-click', 'right-click', 'drag', 'scroll', 'press', 'x']) : this.wrong()];
       case 'dwell':
+        if (o instanceof this.fm.Autoscroll) return [this.number(-50, 2000), this.number(-50, 2000), this.chance(0.9) ? this.chance(0.2) : this.wrong()];
         return [this.chance(0.9) ? this.chance(0.5) : this.wrong()];
       case 'addTrial':
         return [...Array.from({ length: 7 }, () => this.number(-100, 1500)), this.chance(0.8) ? this.pick(['dwell', 'pinch', 'mouse', undefined]) : this.wrong()];

@@ -232,6 +232,13 @@ impl Autoscroll {
         matches!(self.phase, Phase::Scrolling { .. })
     }
 
+    /// Whether [`Self::dwell`] may take a dwell now: a scroll runs, or one
+    /// just ended by the cursor's return (until the cursor leaves the dead
+    /// zone or the next dwell). While false, no dwell is taken.
+    pub fn takes_dwells(&self) -> bool {
+        !matches!(self.phase, Phase::Idle)
+    }
+
     /// Where the running scroll began (none: no scroll runs).
     pub fn origin(&self) -> Option<(f64, f64)> {
         match self.phase {
@@ -530,8 +537,10 @@ mod tests {
         let (_, t) = hold(&mut a, (110.0, 90.0), t, 150.0, 30.0);
         assert!(!a.is_scrolling());
         assert_eq!(a.origin(), None);
+        assert!(a.takes_dwells());
         // The dwell that follows in the dead zone is taken, once.
         assert!(a.dwell(105.0, 95.0, false));
+        assert!(!a.takes_dwells());
         assert!(!a.dwell(105.0, 95.0, false));
         // Leaving the dead zone first: the dwell is an ordinary one.
         a.begin(100.0, 100.0, t);

@@ -66,6 +66,13 @@ impl JsAutoscroll {
         self.scroll.is_scrolling()
     }
 
+    /// Whether `dwell` may take a dwell now: a scroll runs, or one just
+    /// ended by the cursor's return (false: no dwell is taken).
+    #[wasm_bindgen(getter, js_name = takesDwells)]
+    pub fn takes_dwells(&self) -> bool {
+        self.scroll.takes_dwells()
+    }
+
     /// Where the running scroll began, page px (undefined: none runs).
     #[wasm_bindgen(getter, js_name = originX)]
     pub fn origin_x(&self) -> Option<f64> {

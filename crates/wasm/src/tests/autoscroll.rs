@@ -55,9 +55,9 @@ fn a_scroll_begun_by_the_click_window_steps_and_ends_at_the_origin() {
     let mut a = JsAutoscroll::new(&JsValue::UNDEFINED)
         .map_err(message)
         .unwrap();
-    assert!(!a.scrolling());
+    assert!(!a.scrolling() && !a.takes_dwells());
     a.begin(200.0, 300.0, 1000.0);
-    assert!(a.scrolling());
+    assert!(a.scrolling() && a.takes_dwells());
     assert_eq!((a.origin_x(), a.origin_y()), (Some(200.0), Some(300.0)));
     // 130 px above: (130 − 30) × 8 = 800 px/s up, 40 px in 50 ms.
     assert!(!a.update(200.0, 170.0, 1000.0, 600.0, false));

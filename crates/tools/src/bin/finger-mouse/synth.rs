@@ -1,16 +1,20 @@
 //! `finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape
 //! blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
-//! [--stamp]`: a synthetic scene as a YUV4MPEG2 clip (a facing scene's
+//! [--stamp] [--path STEPS]`: a synthetic scene as a YUV4MPEG2 clip (a facing scene's
 //! codec, H.264 or MJPEG, baked into its frames), and its exact truth
 //! as JSON ([`TruthFile`], or for a two-marker scene of `--hand`,
 //! [`HandTruthFile`]); `--stamp` writes each frame's index into its
-//! top-left corner ([`finger_mouse_scenes::frame_stamp`]).
+//! top-left corner ([`finger_mouse_scenes::frame_stamp`]); `--path` gives
+//! the fingertip its own way, through waypoints in the clip's pixels, on the
+//! named scene's look ([`waypoints`]): what a browser test needs to rest the
+//! cursor on its page's targets.
 
 use crate::CliError;
 use crate::flags;
 use finger_mouse::{Error, Rect, y4m};
 use finger_mouse_scenes::{
-    BLUE_TAPE, GREEN_TAPE, HAND_FAMILY_NAMES, HandScene, Scene, frame_stamp,
+    BLUE_TAPE, DEFAULT_HEIGHT, DEFAULT_WIDTH, GREEN_TAPE, HAND_FAMILY_NAMES, HandScene, Path,
+    Scene, SceneConfig, frame_stamp,
 };
 use lexopt::Parser;
 use serde::Serialize;
@@ -41,6 +45,8 @@ struct Options {
     size: Option<(u32, u32)>,
     /// `--stamp`: each frame's index in its top-left corner.
     stamp: bool,
+    /// `--path`: the tip's own way through waypoints (see [`waypoints`]).
+    path: Option<Path>,
 }
 
 /// Reads the flags of `synth` and writes the clip and the truth file.
@@ -53,9 +59,10 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     if options.hand {
         return run_hand(&options);
     }
-    let scene = match options.size {
-        None => Scene::named(&options.scene, options.seed)?,
-        Some((w, h)) => Scene::named_with_size(&options.scene, options.seed, w, h)?,
+    let scene = match (&options.path, options.size) {
+        (Some(path), size) => on_path(&options.scene, path.clone(), options.seed, size)?,
+        (None, None) => Scene::named(&options.scene, options.seed)?,
+        (None, Some((w, h))) => Scene::named_with_size(&options.scene, options.seed, w, h)?,
     };
     let out = &options.out;
     let (w, h) = (scene.width(), scene.height());
@@ -95,6 +102,56 @@ fn run_hand(options: &Options) -> Result<(), CliError> {
     Ok(())
 }
 
+/// The named scene's look (its stage, tape, lighting; the tape scaled as
+/// [`Scene::named_with_size`] scales it) at `size`, its tip on `path`.
+fn on_path(name: &str, path: Path, seed: u64, size: Option<(u32, u32)>) -> Result<Scene, Error> {
+    let mut c = SceneConfig::named(name)?;
+    if let Some((w, h)) = size {
+        let k = (w as f32 / DEFAULT_WIDTH as f32).min(h as f32 / DEFAULT_HEIGHT as f32);
+        c.width = w;
+        c.height = h;
+        c.tape_size = (c.tape_size * k).clamp(4.0, 128.0);
+    }
+    Scene::from_path(path, c, seed)
+}
+
+/// `--path STEPS`: waypoints `X,Y[,FRAMES[,HOLD]]` separated by `;`, in
+/// the clip's pixels: the tip goes to (X, Y) in FRAMES frames (a
+/// minimum-jerk stroke; the first waypoint is where it starts, and its
+/// FRAMES is ignored), then rests there HOLD frames (default 0).
+///
+/// `"320,240,0,30; 500,100,40,60"`: rest at (320, 240) for 30 frames, go
+/// to (500, 100) in 40, rest there 60.
+fn waypoints(s: &str) -> Result<Path, CliError> {
+    let bad = || {
+        CliError::usage(format!(
+            "--path {s}: expected waypoints X,Y[,FRAMES[,HOLD]] separated by ';'"
+        ))
+    };
+    let mut path: Option<Path> = None;
+    for step in s.split(';').map(str::trim).filter(|w| !w.is_empty()) {
+        let n: Vec<f32> = step
+            .split(',')
+            .map(|v| v.trim().parse::<f32>().ok().filter(|v| v.is_finite()))
+            .collect::<Option<_>>()
+            .ok_or_else(bad)?;
+        let (&[x, y], rest) = n.split_at_checked(2).ok_or_else(bad)? else {
+            return Err(bad());
+        };
+        if rest.len() > 2 || rest.iter().any(|&v| v < 0.0) {
+            return Err(bad());
+        }
+        let frames = rest.first().copied().unwrap_or(0.0);
+        let hold = rest.get(1).copied().unwrap_or(0.0);
+        let p = match path {
+            None => Path::new((x, y)),
+            Some(p) => p.line_to((x, y), frames),
+        };
+        path = Some(if hold > 0.0 { p.pause(hold) } else { p });
+    }
+    path.ok_or_else(bad)
+}
+
 /// The clip's file, buffered.
 fn create(out: &str) -> Result<BufWriter<std::fs::File>, Error> {
     let file =
@@ -120,6 +177,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut out, mut truth, mut seed, mut size) = (None, None, None, None, None);
     let (mut hand, mut thumb_tape) = (None, None);
     let mut stamp = false;
+    let mut path = None;
     let mut positional: Option<String> = None;
     while let Some(word) = flags::next_word(parser)? {
         let flag = match word {
@@ -141,6 +199,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
             "seed" => flags::number(parser, "seed", &mut seed)?,
             "size" => flags::parsed(parser, "size", &mut size, parse_size)?,
             "stamp" => flags::switch("stamp", &mut stamp)?,
+            "path" => flags::parsed(parser, "path", &mut path, waypoints)?,
             _ => return Err(flags::unknown(&flag)),
         }
     }
@@ -167,6 +226,11 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     if thumb_tape.is_some() && !is_hand {
         return Err(CliError::usage("--thumb-tape is for a --hand scene"));
     }
+    if path.is_some() && is_hand {
+        return Err(CliError::usage(
+            "--path is for a one-marker scene, not --hand",
+        ));
+    }
     Ok(Options {
         scene,
         hand: is_hand,
@@ -176,6 +240,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
         seed: seed.unwrap_or(1),
         size,
         stamp,
+        path,
     })
 }
 
@@ -372,4 +437,21 @@ fn json_line(truth: &impl Serialize, scene: &str) -> Result<String, Error> {
 /// Rust (so valid JSON; anything else is written as `null`).
 fn number(text: String) -> Box<RawValue> {
     RawValue::from_string(text).unwrap_or_else(|_| RawValue::NULL.to_owned())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn waypoints_make_strokes_and_rests() {
+        let p = waypoints("320,240,0,30; 500,100,40,60").unwrap();
+        assert_eq!(p.duration(), 130.0);
+        assert_eq!(p.position(10.0), (320.0, 240.0));
+        assert_eq!(p.position(100.0), (500.0, 100.0));
+        assert_eq!(waypoints("10,20").unwrap().duration(), 0.0);
+        for bad in ["", "1", "1,2,3,4,5", "1,x", "1,2,-3", "1,2;3,NaN,4"] {
+            assert!(waypoints(bad).is_err(), "{bad}");
+        }
+    }
 }

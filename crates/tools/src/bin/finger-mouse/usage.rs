@@ -21,14 +21,16 @@ pub const COMMANDS: [(&str, &str, &str); 7] = [
         "synth",
         "render a synthetic clip and its truth",
         "  finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
-                     [--truth truth.json] [--seed S] [--size WxH] [--stamp]
+                     [--truth truth.json] [--seed S] [--size WxH] [--stamp] [--path STEPS]
       Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
       exact truth as JSON; a facing scene (e.g. point/red) with its codec
       (H.264, MJPEG) baked in; --hand (or a NAME whose family is a gesture
       script's): a two-marker scene (family/look, e.g. drag/clean or
       click/red) with its gesture truth (pinches, scroll). --stamp writes
       each frame's index into its top-left corner (white/black blocks), for
-      tests of a camera's frames.
+      tests of a camera's frames. --path 'X,Y[,FRAMES[,HOLD]];…' moves the
+      tip of NAME's look through waypoints in the clip's pixels: to each in
+      FRAMES frames, resting HOLD frames there (the first is the start).
 ",
     ),
     (
