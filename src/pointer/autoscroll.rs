@@ -110,7 +110,8 @@ impl AutoscrollConfig {
     /// ```
     pub fn velocity(&self, d: f64) -> f64 {
         let beyond = libm::fabs(d) - self.dead_zone;
-        if !(beyond > 0.0) {
+        // Within the dead zone, or no offset at all (NaN).
+        if beyond.is_nan() || beyond <= 0.0 {
             return 0.0;
         }
         libm::copysign((beyond * self.speed).min(self.max_speed), d)
@@ -305,11 +306,11 @@ impl Autoscroll {
                     (c.velocity(dx), c.velocity(dy))
                 } else {
                     let since = back_since.or(t.filter(|_| left));
-                    if let (Some(since), Some(now)) = (since, t) {
-                        if now - since >= c.return_ms {
-                            self.end(origin);
-                            return (0.0, 0.0);
-                        }
+                    if let (Some(since), Some(now)) = (since, t)
+                        && now - since >= c.return_ms
+                    {
+                        self.end(origin);
+                        return (0.0, 0.0);
                     }
                     self.phase = Phase::Scrolling {
                         origin,

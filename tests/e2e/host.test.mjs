@@ -533,7 +533,7 @@ test('<finger-mouse>: the tag alone renders the preview, status and controls, op
       const r = t.shadowRoot;
       return { start: r.querySelector('[part=start]').textContent, pause: r.querySelector('[part=pause]').disabled, actions: [...r.querySelectorAll('[part=click-window] button')].map((b) => b.dataset.action), video: r.querySelector('video').videoWidth };
     });
-    assert.deepEqual(s, { start: 'Stop', pause: false, actions: ['click', 'double-click', 'right-click', 'drag'], video: 640 });
+    assert.deepEqual(s, { start: 'Stop', pause: false, actions: ['click', 'double-click', 'right-click', 'drag', 'scroll'], video: 640 });
     await page.waitForFunction(() => document.getElementById('tag').shadowRoot.querySelector('[part=status]').textContent.startsWith('Tracking'));
     // Stop with the mouse: the camera (here the demo) is released.
     await page.evaluate(() => document.getElementById('tag').shadowRoot.querySelector('[part=start]').click());

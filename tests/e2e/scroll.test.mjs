@@ -83,7 +83,8 @@ function render(steps) {
 /** Whether the wheel log has gone quiet for `ms` after at least one wheel event in the box. */
 const boxDone = (ms) => `(() => { const w = window.__wheels; const last = w.at(-1); return w.some((e) => e.inBox) && last && performance.now() - last.t > ${ms}; })()`;
 
-test('Scroll: a dwell on it, then the finger below and above the origin scrolls the page down and up, and a box under the cursor', { timeout: 240_000 }, async () => {
+test('Scroll: a dwell on it, then the finger below and above the origin scrolls the page down and up, and a box under the cursor', { timeout: 240_000 }, async (t) => {
+  const t0 = performance.now();
   const l = await layout();
   const scroll = centre(l.scroll);
   const box = centre(l.box);
@@ -105,6 +106,7 @@ test('Scroll: a dwell on it, then the finger below and above the origin scrolls 
     { at: { x: box.x, y: box.y + 200 }, frames: 15, hold: 45 },
     { at: box, frames: 15, hold: 60 },
   ]);
+  t.diagnostic(`laid out and rendered in ${((performance.now() - t0) / 1000).toFixed(1)} s`);
   const context = await launchChromium({ fakeVideo: file, viewport: VIEWPORT });
   try {
     const page = await context.newPage();
@@ -148,6 +150,7 @@ test('Scroll: a dwell on it, then the finger below and above the origin scrolls 
     assert.ok(inBox.every((w) => w.deltaY > 0), 'the box went down');
     assert.ok(inBox.at(-1).boxTop > 500, `the box scrolled: to ${inBox.at(-1).boxTop} px`);
     assert.ok(inBox.every((w) => w.scrollY === afterUp), 'the page stood still');
+    t.diagnostic(`page: ${onPage.length} wheel events, down to ${deepest} px, back up to ${afterUp} px; box: ${inBox.length} events, to ${inBox.at(-1).boxTop} px`);
     const state = await page.evaluate(() => ({ scrolling: window.__fm.autoscroll.scrolling, action: window.__fm.actions.action }));
     assert.deepEqual(state, { scrolling: false, action: 'click' }, 'the scroll ended at the origin; the action is back to click');
   } finally {

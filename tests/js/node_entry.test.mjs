@@ -32,7 +32,7 @@ test('ClickWindow: the dwell actions by name, and bad names and options named', 
   assert.equal(w.choose('right-click'), false, 'no change while the button is held');
   assert.equal(w.dwell(true), 'release');
   assert.equal(w.action, 'click');
-  assert.throws(() => w.choose('triple'), /action = "triple" is not allowed: it must be 'click', 'double-click', 'right-click' or 'drag'/);
+  assert.throws(() => w.choose('triple'), /action = "triple" is not allowed: it must be 'click', 'double-click', 'right-click', 'drag' or 'scroll'/);
   assert.throws(() => new node.ClickWindow({ stiky: true }), /unknown option 'clickWindow\.stiky': did you mean 'sticky'\?/);
   assert.equal(new node.ClickWindow({ sticky: true }).sticky, true);
   w.free();
