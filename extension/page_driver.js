@@ -262,7 +262,7 @@ export function disconnect() {
   channel = null;
 }
 
-/** The click window's state, for fm-cursor: the action, whether a drag holds the button or a submit button is armed, whether it is shown. */
+/** The click window's state, for fm-cursor: the action, whether a drag holds the button or a submit button is armed, whether it is shown, its and the go toolbar's buttons. */
 export function driverState() {
   return {
     action: ui ? actions.action : null,
@@ -270,7 +270,16 @@ export function driverState() {
     armed: actions.armed,
     clickWindow: Boolean(ui && !ui.container.hidden),
     goButtons: goWindow && ui && !ui.container.hidden ? goWindow.boxes() : [],
+    windowButtons: ui && !ui.container.hidden ? windowBoxes() : [],
   };
+}
+
+/** The click window's buttons: each one's action and viewport box (for fm-cursor). */
+function windowBoxes() {
+  return [...(driver.windowElement?.querySelectorAll('button') ?? [])].map((b) => {
+    const r = b.getBoundingClientRect();
+    return { action: /** @type {HTMLElement} */ (b).dataset.action, x: r.x, y: r.y, width: r.width, height: r.height };
+  });
 }
 
 /**

@@ -194,6 +194,10 @@ globalThis.fingerMouse = {
   get actions() {
     return actions;
   },
+  /** Whether the click window's Scroll runs. */
+  get scrolling() {
+    return Boolean(scroller?.scrolling);
+  },
   start,
   stop,
   setPaused,
