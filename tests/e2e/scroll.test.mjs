@@ -7,7 +7,8 @@
 // px. The tip dwells on Scroll, then on the page, goes below that origin
 // (the long page scrolls down), above it (back up), and back to it (the
 // scroll ends); then Scroll again, a dwell over the scrollable box, below
-// it (the box scrolls, the page does not). The test reads the wheel events
+// it (the box scrolls, the page does not); with FingerMouse, then through
+// <finger-mouse>. The test reads the wheel events
 // the page got and where the page and the box stood after each. Nothing
 // calls the API to scroll or to aim.
 
@@ -44,13 +45,13 @@ after(async () => {
   if (tmp) rmSync(tmp, { recursive: true, force: true });
 });
 
-/** Where the page puts the Scroll button and the box (FingerMouse on the demo: no camera needed). */
-async function layout() {
+/** Where the page puts the Scroll button and the box (FingerMouse on the demo: no camera needed); `query`: '?element' for <finger-mouse>. */
+async function layout(query) {
   const context = await launchChromium({ viewport: VIEWPORT });
   try {
     const page = await context.newPage();
     const log = watchPage(page);
-    await page.goto(`${base}?measure`, { waitUntil: 'load' });
+    await page.goto(`${base}${query ? `${query}&` : '?'}measure`, { waitUntil: 'load' });
     await page.waitForFunction(() => window.__ready, null, { timeout: 30_000 });
     const l = await page.evaluate(() => window.__layout);
     assert.deepEqual(problems(log), []);
@@ -83,9 +84,10 @@ function render(steps) {
 /** Whether the wheel log has gone quiet for `ms` after at least one wheel event in the box. */
 const boxDone = (ms) => `(() => { const w = window.__wheels; const last = w.at(-1); return w.some((e) => e.inBox) && last && performance.now() - last.t > ${ms}; })()`;
 
-test('Scroll: a dwell on it, then the finger below and above the origin scrolls the page down and up, and a box under the cursor', { timeout: 240_000 }, async (t) => {
+/** The whole scenario on the page at `query` ('' for FingerMouse, '?element' for <finger-mouse>). */
+async function scenario(t, query) {
   const t0 = performance.now();
-  const l = await layout();
+  const l = await layout(query);
   const scroll = centre(l.scroll);
   const box = centre(l.box);
   // Over the page, off the box and the click window.
@@ -111,7 +113,7 @@ test('Scroll: a dwell on it, then the finger below and above the origin scrolls 
   try {
     const page = await context.newPage();
     const log = watchPage(page);
-    await page.goto(base, { waitUntil: 'load' });
+    await page.goto(`${base}${query}`, { waitUntil: 'load' });
     await page.waitForFunction(() => window.__ready, null, { timeout: 30_000 });
     // The clip runs about 21 s; the box's scroll ends near its end.
     await page.waitForFunction(boxDone(1500), null, { timeout: 90_000, polling: 100 });
@@ -156,4 +158,8 @@ test('Scroll: a dwell on it, then the finger below and above the origin scrolls 
   } finally {
     await context.close();
   }
-});
+}
+
+test('Scroll: a dwell on it, then the finger below and above the origin scrolls the page down and up, and a box under the cursor', { timeout: 240_000 }, (t) => scenario(t, ''));
+
+test('Scroll through <finger-mouse>: the same, its click window in the page’s container', { timeout: 240_000 }, (t) => scenario(t, '?element'));
