@@ -114,3 +114,15 @@ export class Switch extends glue.Switch {
     super(options);
   }
 }
+
+/** Scrolling with one marker (the click window's Scroll) and the scroll zones; see extras.d.ts. */
+export class Autoscroll extends glue.Autoscroll {
+  static {
+    guard(glue.Autoscroll, 'Autoscroll');
+  }
+
+  constructor(options) {
+    requireInit('new Autoscroll()');
+    super(options);
+  }
+}
