@@ -56,6 +56,7 @@
 pub mod error;
 pub mod fitts;
 pub mod frame;
+pub mod keyboard;
 mod limits;
 pub mod num;
 pub mod pointer;

@@ -21,6 +21,7 @@
 mod cli_error;
 mod eval;
 mod eval_gestures;
+mod eval_keyboard;
 mod eval_pointer;
 mod flags;
 mod gestures;
@@ -47,6 +48,7 @@ fn main() -> ExitCode {
         "eval" => eval::run(&mut parser),
         "eval-pointer" => eval_pointer::run(&mut parser),
         "eval-gestures" => eval_gestures::run(&mut parser),
+        "eval-keyboard" => eval_keyboard::run(&mut parser),
         "gestures" => gestures::run(&mut parser),
         "report" => report::run(&mut parser),
         "-h" | "--help" | "help" => return help(&mut parser),

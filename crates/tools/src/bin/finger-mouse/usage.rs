@@ -16,7 +16,7 @@ const NAMES: &str = "  methods: adaptive (default), velocity, general, mean-shif
 
 /// Each subcommand: its name, what it does in a line, and its section (the
 /// synopsis and what it prints).
-pub const COMMANDS: [(&str, &str, &str); 7] = [
+pub const COMMANDS: [(&str, &str, &str); 8] = [
     (
         "synth",
         "render a synthetic clip and its truth",
@@ -76,6 +76,18 @@ pub const COMMANDS: [(&str, &str, &str); 7] = [
       drift during a click pinch and drags completed within 10 page px
       (1280×720 page), scroll distance error, false scrolls and drags; K
       seeds (default: all of the side's).
+",
+    ),
+    (
+        "eval-keyboard",
+        "the on-screen keyboard's keystrokes per character",
+        "  finger-mouse eval-keyboard [--split tune|report|all] [--words PATH] [--phrases PATH]
+      Keystrokes per character of the on-screen keyboard on a phrase set
+      (default MacKenzie and Soukoreff's 500, in lower case; tune: the
+      odd-numbered phrases, report (default): the even-numbered), without
+      prediction and with 1 to 8 suggestions from a word list of `word
+      count` lines (default the package's words/en.txt): an optimal user
+      who takes a suggestion as soon as it offers the intended word.
 ",
     ),
     (
