@@ -5,14 +5,16 @@
 //! model that measures keystrokes per character ([`kspc`]). The page only
 //! builds the buttons, places them and sends the events.
 
-mod keyboard;
+mod caret;
+mod keyboard_state;
 mod keystrokes;
 mod layout;
 mod placement;
 mod prediction;
 mod word_list;
 
-pub use keyboard::{Keyboard, Typed};
+pub use caret::caret_after;
+pub use keyboard_state::{Keyboard, Typed};
 pub use keystrokes::{Kspc, kspc, phrase_keystrokes};
 pub use layout::{Key, Layer, Layout};
 pub use placement::Placement;

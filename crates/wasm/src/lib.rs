@@ -17,6 +17,8 @@
 //! | `ClickWindow`  | [`JsClickWindow`]  | `pointer::ClickWindow`               |
 //! | `Gestures`     | [`JsGestures`]     | `pointer::Gestures`                  |
 //! | `HandTracker`  | [`JsHandTracker`]  | `tracking::HandTracker`              |
+//! | `Keyboard`     | [`JsKeyboard`]     | `keyboard::Keyboard`, `Placement`    |
+//! | `WordList`     | [`JsWordList`]     | `keyboard::WordList`, `Prediction`   |
 //!
 //! and `options` (options objects read into the core's configs and back,
 //! one table per config), over the two modules it shares with the scenes
@@ -69,21 +71,25 @@ mod frame_buffer;
 mod gestures;
 mod hand_tracker;
 mod i420;
+mod keyboard;
 mod marker_finder;
 mod options;
 mod pointer;
 mod reconnect;
 mod tracker;
+mod word_list;
 
 pub use calibration::JsCalibration;
 pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;
 pub use gestures::JsGestures;
 pub use hand_tracker::JsHandTracker;
+pub use keyboard::JsKeyboard;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
 pub use reconnect::JsReconnect;
 pub use tracker::JsTracker;
+pub use word_list::JsWordList;
 
 use wasm_bindgen::prelude::*;
 

@@ -9,6 +9,7 @@
 
 mod calibration;
 mod gestures;
+mod keyboard;
 #[path = "../../../../tests/support/golden.rs"]
 mod golden;
 mod support;
