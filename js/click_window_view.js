@@ -47,6 +47,27 @@ export class ClickWindowView {
     this.update();
   }
 
+  /**
+   * Adds a button that runs `run` when pressed (a command, not a dwell
+   * action: the Keyboard), after the actions.
+   * @param {string} name  its `data-command`
+   * @param {string} label
+   * @param {() => void} run
+   */
+  addCommand(name, label, run) {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'fm-click-command';
+    b.dataset.command = name;
+    b.textContent = label;
+    // A command keeps the focus where it is (in the field the keyboard types into).
+    b.addEventListener('mousedown', (e) => e.preventDefault());
+    b.addEventListener('click', run);
+    if (this.buttons[0]?.style.minWidth) Object.assign(b.style, { minWidth: '64px', minHeight: '48px', font: 'inherit' });
+    this.element.append(b);
+    return b;
+  }
+
   /** Shows the chosen action (aria-pressed) and whether a drag holds the button (data-pressed). */
   update() {
     const a = this.actions;

@@ -37,7 +37,18 @@ export type FingerMouseErrorCode =
   | 'resolution-changed'
   | 'unsupported'
   | 'tracker'
-  | 'invalid-option';
+  | 'invalid-option'
+  | 'word-list';
+
+/** The `keyboard` option's object. */
+export interface KeyboardOptions {
+  /** How many words are suggested (0 to 10, default 3). */
+  suggestions?: number;
+  /** The word list's URL (default: the package's English list), or false: no prediction. */
+  words?: string | URL | false;
+  /** Where the keyboard is shown (default: fixed along the viewport's bottom or top). */
+  container?: HTMLElement;
+}
 
 /** What `FingerMouse.source` says the frames come from. */
 export type FingerMouseSource = 'camera' | 'demo' | 'stream' | 'video';
@@ -143,6 +154,17 @@ export interface FingerMouseOptions {
   startTimeoutMs?: number;
   /** An on-screen click window (click, double click, right click, drag), fixed at the top right or in `container`. */
   clickWindow?: boolean | { sticky?: boolean; container?: HTMLElement };
+  /**
+   * An on-screen keyboard, typed by dwell (or whatever clicks its keys),
+   * shown while a text field (`<input>`, `<textarea>`, an editable element)
+   * has the focus, or opened from the click window's Keyboard button; along
+   * the bottom of the viewport, or the top when the field would be covered,
+   * or in `container`. `suggestions` (0 to 10, default 3): the words
+   * suggested; `words`: the word list's URL (`word count` lines; default
+   * the package's English list, words/en.txt), or false for no prediction.
+   * Default false.
+   */
+  keyboard?: boolean | KeyboardOptions;
   /** A selector of a resume control: while paused the cursor still dwells, but clicks only on it. */
   dwellWhilePaused?: string;
   /** The host's own text for error codes (start()'s rejections and `error` events). */
@@ -262,6 +284,8 @@ export class FingerMouse extends EventTarget {
   readonly actions: ClickWindow | null;
   /** The on-screen click window's element, or null. */
   readonly clickWindow: HTMLElement | null;
+  /** The on-screen keyboard's element (null: no `keyboard` option). */
+  readonly keyboard: HTMLElement | null;
   readonly fps: number;
   /** Whether pause() paused the pointer (state may be 'reconnecting' meanwhile). */
   readonly paused: boolean;

@@ -21,6 +21,7 @@ import { Source, stoppedWhileStarting } from './source.js';
 export { listCameras } from './source.js';
 import { FrameLoop, FrameStats, frameDetail } from './frame_loop.js';
 import { DomDriver } from './dom_driver.js';
+import { KeyboardView } from './keyboard_view.js';
 import { announcePointer } from './presence.js';
 
 export { elementAt, isFingerMouseEvent } from './click_model.js';
@@ -70,6 +71,7 @@ export class FingerMouse extends EventTarget {
   #source;
   /** @type {FrameLoop | null} */ #loop = null;
   /** @type {DomDriver | null} */ #driver = null;
+  /** The keyboard's options and state until the driver shows it. @type {ReturnType<typeof makeParts>['keyboard']} */ #keyboardPart = null;
   /** @type {ClickWindow | null} */ #actions = null;
   /** @type {Pointer | null} */ #pointer = null;
   /** @type {Gestures | null} */ #gestures = null;
@@ -110,6 +112,7 @@ export class FingerMouse extends EventTarget {
   get actions() { return this.#actions; }
   get clickWindow() { return /** @type {HTMLElement | null} */ (this.#driver?.windowElement ?? null); }
   get cursor() { return this.#driver?.cursor ?? null; }
+  get keyboard() { return this.#driver?.keyboard?.element ?? null; }
   get paused() { return this.#userPaused; }
   get hidden() { return this.#source.hidden; }
   get fps() { return this.#stats.fps; }
@@ -178,6 +181,8 @@ export class FingerMouse extends EventTarget {
     this.#leave();
     this.#driver?.remove();
     this.#driver = null;
+    this.#keyboardPart?.keyboard.free();
+    this.#keyboardPart = null;
     this.#actions?.free();
     this.#actions = null;
     this.#source.close();
@@ -197,6 +202,7 @@ export class FingerMouse extends EventTarget {
       const parts = makeParts(o, this.#trackerOptions, this.#read.thumb);
       ({ pointer: this.#pointer, gestures: this.#gestures, actions: this.#actions } = parts);
       this.#source.reconnect = parts.reconnect;
+      this.#keyboardPart = parts.keyboard;
       this.#driver = new DomDriver({ actions: parts.actions, finders: this.#read.finders, dispatch: o.dispatch, click: o.click, emit: (t, d) => this.#emit(t, d) });
       await this.#source.open(o, parts.width, parts.height);
       await this.#begin(parts.pointer, this.#driver);
@@ -241,6 +247,10 @@ export class FingerMouse extends EventTarget {
     source.watchVisibility();
     driver.showCursor(o.cursor);
     if (o.clickWindow) driver.showWindow(typeof o.clickWindow === 'object' ? o.clickWindow.container : undefined);
+    if (this.#keyboardPart) {
+      driver.showKeyboard(new KeyboardView({ ...this.#keyboardPart, onError: (e) => this.#emit('error', { code: 'word-list', fatal: false, message: e.message }) }));
+      this.#keyboardPart = null;
+    }
     this.#setState('searching');
     this.#stats.restart(performance.now());
     loop.run();

@@ -4,8 +4,9 @@
 // anything with its move/perform/leave), and turns each dwell and pinch
 // into the gesture the Rust objects chose, on a target: `targets`, the
 // second dwell of `confirm`, the host's `click` instead of the page's
-// events, the click window (js/click_window_view.js), and while paused the
-// resume control alone (`dwellWhilePaused`).
+// events, the click window (js/click_window_view.js), the on-screen
+// keyboard (js/keyboard_view.js), and while paused the resume control alone
+// (`dwellWhilePaused`).
 //
 // Which gesture a dwell makes is the `actions`' answer: the Rust
 // ClickWindow (FingerMouse's), or the extension's remote one
@@ -19,6 +20,7 @@ import { ClickWindowView } from './click_window_view.js';
 import { applyGesture, gestureActs } from './gesture_driver.js';
 
 /** @import { ClickGesture, FingerMouseClick } from './controller.js' */
+/** @import { KeyboardView } from './keyboard_view.js' */
 /** @import { PointerState } from './index.js' */
 /** @import { gestureStep } from './gesture_driver.js' */
 
@@ -96,6 +98,8 @@ export class DomDriver {
   #ownCursor = false;
   /** @type {ClickWindowView | null} */
   #window = null;
+  /** @type {KeyboardView | null} */
+  #keyboard = null;
   /** @type {(x: number, y: number, el: Element | null) => Element | null} */
   #windowAt;
   // The target a pinch's press went to (on the page or to `click`), or
@@ -114,7 +118,7 @@ export class DomDriver {
    * @param {boolean} [o.dispatch]  send DOM events (default true); false: only the `click` events
    * @param {(detail: FingerMouseClick) => void} [o.click]  called instead of sending a gesture's events
    * @param {(type: string, detail: any) => void} [o.emit]  hears 'click', 'confirm' and 'scroll'
-   * @param {(x: number, y: number, el: Element | null) => Element | null} [o.windowAt]  the click window's control at (x, y), over `el` (default: `el` when the window holds it)
+   * @param {(x: number, y: number, el: Element | null) => Element | null} [o.windowAt]  the click window's control at (x, y), over `el` (default: `el` when the window or the keyboard holds it)
    */
   constructor({ actions, finders, page = new ClickModel(), dispatch = true, click, emit = () => {}, windowAt }) {
     this.#actions = actions;
@@ -123,7 +127,7 @@ export class DomDriver {
     this.#dispatch = dispatch;
     this.#click = click;
     this.#emit = emit;
-    this.#windowAt = windowAt ?? ((_x, _y, el) => (el && this.#window?.element.contains(el) ? el : null));
+    this.#windowAt = windowAt ?? ((_x, _y, el) => (el && (this.#window?.element.contains(el) || this.#keyboard?.element.contains(el)) ? el : null));
   }
 
   /** The cursor element (null: none). */
@@ -155,6 +159,23 @@ export class DomDriver {
   showWindow(container) {
     this.#window?.remove();
     this.#window = new ClickWindowView(this.#actions, container);
+  }
+
+  /** The on-screen keyboard (null: none). */
+  get keyboard() {
+    return this.#keyboard;
+  }
+
+  /**
+   * The on-screen keyboard: its keys are pressed as the click window's
+   * buttons are (a dwell on one is a plain click), and the click window, if
+   * shown, gets a Keyboard button that opens and closes it.
+   * @param {KeyboardView} view
+   */
+  showKeyboard(view) {
+    this.#keyboard?.remove();
+    this.#keyboard = view;
+    this.#window?.addCommand('keyboard', 'Keyboard', () => view.toggle());
   }
 
   /** Shows the click window's state now (its action, a drag held). */
@@ -314,10 +335,12 @@ export class DomDriver {
     page.leave();
   }
 
-  /** Removes the click window, and the cursor if it was made here. */
+  /** Removes the click window, the keyboard, and the cursor if it was made here. */
   remove() {
     this.#window?.remove();
     this.#window = null;
+    this.#keyboard?.remove();
+    this.#keyboard = null;
     if (this.#ownCursor) this.#cursor?.remove();
   }
 }

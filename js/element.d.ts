@@ -22,8 +22,9 @@ export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'held' 
  * out by the host in its flow, not fixed nor movable), `mirrored` (reflects
  * the property), `marker` (the index marker's colour: 'red', 'blue',
  * 'green' or 'R,G,B'), `thumb` (a second marker: 'blue', 'green' or 'R,G,B', empty
- * for blue; absent or 'off': one marker) and `clicks` ('dwell', 'pinch' or
- * 'both'), passed to FingerMouse.start(). The preview rings each marker seen
+ * for blue; absent or 'off': one marker), `clicks` ('dwell', 'pinch' or
+ * 'both') and `keyboard` (the on-screen keyboard, typed by dwell, with its
+ * Keyboard button in the click window), passed to FingerMouse.start(). The preview rings each marker seen
  * (part `markers`, a canvas over the picture), and while init=auto searches
  * the calibration's mask and circle, its words in the status; the pinch's state shows at
  * once in part `gesture` and in the status once it holds. Children with

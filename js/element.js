@@ -337,6 +337,7 @@ export class FingerMouseElement extends Base {
         ...(this.getAttribute('marker') ? { marker: /** @type {string} */ (this.getAttribute('marker')) } : {}),
         ...(this.hasAttribute('clicks') ? { clicks: /** @type {import('./index.js').ClickSource} */ (this.getAttribute('clicks')) } : {}),
         clickWindow: { container: p.clicks },
+        ...(this.hasAttribute('keyboard') ? { keyboard: true } : {}),
         dwellWhilePaused: '[data-fm-resume]',
         ...this.options,
         signal,

@@ -12,6 +12,7 @@ export const ERROR_CODES = Object.freeze([
   'unsupported',
   'tracker',
   'invalid-option',
+  'word-list',
 ]);
 
 /** An Error with a `code` from ERROR_CODES. */

@@ -1,5 +1,5 @@
-// Types of js/extras.js: MarkerFinder, Calibration, FittsSession, Reconnect and
-// ClickWindow (both entry points; js/controller.d.ts, and so js/index.d.ts,
+// Types of js/extras.js: MarkerFinder, Calibration, FittsSession, Reconnect,
+// ClickWindow, Keyboard and WordList (both entry points; js/controller.d.ts, and so js/index.d.ts,
 // re-export them).
 
 import type { Box, Tracker, TrackerOptions } from './index.js';
@@ -205,3 +205,75 @@ export class ClickWindow {
   free(): void;
 }
 
+
+/** What a key of the on-screen keyboard is. */
+export type KeyKind = 'char' | 'space' | 'backspace' | 'enter' | 'shift' | 'caps' | 'layer' | 'left' | 'right' | 'up' | 'down';
+
+/** An arrow key's direction. */
+export type Arrow = 'left' | 'right' | 'up' | 'down';
+
+/** What a press of a key of the on-screen keyboard sends (`Keyboard.press`). */
+export interface KeyPress {
+  /** The KeyboardEvent's `key`: the character typed, ' ', or the key's name ('Backspace', 'ArrowLeft', …; '' for the layer key). */
+  key: string;
+  /** The KeyboardEvent's `code` (the US layout's physical key; '' for the layer key). */
+  code: string;
+  /** The InputEvent's `inputType`, or null: an arrow or a key that only changes the keyboard. */
+  inputType: 'insertText' | 'deleteContentBackward' | 'insertLineBreak' | null;
+  /** The character inserted (with 'insertText'), else null. */
+  data: string | null;
+  /** An arrow's direction, else null. */
+  move: Arrow | null;
+}
+
+/**
+ * The on-screen keyboard's state (src/keyboard/): QWERTY letters with a
+ * one-shot shift and caps lock, a second layer of digits and symbols, space,
+ * backspace, enter and the arrows on both. Keys go by their index among the
+ * keys shown, row by row; `<finger-mouse>` and FingerMouse (`keyboard`) draw
+ * it and send the events.
+ */
+export class Keyboard {
+  constructor();
+  /** How many keys the layer shown has. */
+  readonly keyCount: number;
+  /** The row of each key shown, in order. */
+  rows(): Uint32Array;
+  /** What key `i` is. */
+  kind(i: number): KeyKind;
+  /** What key `i` shows now (a letter in the case it would type). */
+  label(i: number): string;
+  readonly layer: 'letters' | 'symbols';
+  readonly shift: boolean;
+  readonly caps: boolean;
+  /** Presses key `i`: what the page sends. */
+  press(i: number): KeyPress;
+  /** Back to the letters, shift and caps off. */
+  reset(): void;
+  /** Where a keyboard `height` px tall goes for a field from `top` to `bottom` in a viewport `viewportHeight` px tall: the side that leaves it uncovered (by the field's middle when both or neither do). */
+  static placement(top: number, bottom: number, viewportHeight: number, height: number): 'top' | 'bottom';
+  /** Where an arrow moves the caret of a plain-text field holding `text` from `caret` (UTF-16 code units, as `selectionStart`). */
+  static caretAfter(text: string, caret: number, arrow: Arrow): number;
+  free(): void;
+}
+
+/** A word that completes the word being typed, and the text choosing it inserts (its letters after those typed, and a space). */
+export interface Suggestion {
+  word: string;
+  insert: string;
+}
+
+/**
+ * Words and their counts for word prediction (src/keyboard/word_list.rs):
+ * one `word count` a line (empty lines and lines starting with # skipped),
+ * matched case-blind. Throws on a line that is not `word count`, a word
+ * listed twice, or an empty list.
+ */
+export class WordList {
+  constructor(text: string);
+  /** The number of words. */
+  readonly size: number;
+  /** Up to `count` (0 to 10) words completing the word before the caret, given the text `before` it, the most frequent first. */
+  predict(before: string, count: number): Suggestion[];
+  free(): void;
+}

@@ -101,3 +101,27 @@ export class ClickWindow extends glue.ClickWindow {
     super(options);
   }
 }
+
+/** The on-screen keyboard's keys, shift, caps and layers (src/keyboard/); see extras.d.ts. */
+export class Keyboard extends glue.Keyboard {
+  static {
+    guard(glue.Keyboard, 'Keyboard');
+  }
+
+  constructor() {
+    requireInit('new Keyboard()');
+    super();
+  }
+}
+
+/** Words and their counts for the keyboard's word prediction (src/keyboard/word_list.rs); see extras.d.ts. */
+export class WordList extends glue.WordList {
+  static {
+    guard(glue.WordList, 'WordList');
+  }
+
+  constructor(text) {
+    requireInit('new WordList()');
+    super(text);
+  }
+}

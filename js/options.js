@@ -3,10 +3,11 @@
 // the wasm module is loaded (the shapes); makeParts() after it, before the
 // camera opens (the values the Rust objects check themselves, by making
 // them: the tracker, the pointer, the click window, the reconnection
-// schedule, the gestures). Either throws a FingerMouseError 'invalid-option'
+// schedule, the gestures, the keyboard). Either throws a FingerMouseError 'invalid-option'
 // naming the option (a bad selector: the TypeError of targetFinder).
 
-import { ClickWindow, MarkerFinder, Reconnect } from './extras.js';
+import { ClickWindow, Keyboard, MarkerFinder, Reconnect } from './extras.js';
+import { ENGLISH_WORDS } from './keyboard_view.js';
 import { Gestures, HandTracker, Pointer } from './core.js';
 import { targetFinder } from './targets.js';
 import { workerFrames } from './frame_source.js';
@@ -26,7 +27,7 @@ import { ERROR_CODES, FingerMouseError, invalid } from './errors.js';
 const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback', 'marker',
-  'targets', 'confirm', 'click', 'clickWindow', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
+  'targets', 'confirm', 'click', 'clickWindow', 'keyboard', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
   'startTimeoutMs',
 ]);
 
@@ -125,6 +126,7 @@ export function makeParts(o, trackerOptions, thumb) {
     const actions = keep('clickWindow', () => new ClickWindow(typeof cw === 'object' && cw !== null ? { sticky: cw.sticky ?? false } : undefined));
     if (cw !== undefined && typeof cw !== 'boolean' && (cw === null || typeof cw !== 'object')) throw invalid('clickWindow', 'must be true, false or { sticky, container }');
     if (typeof cw === 'object' && cw?.container !== undefined && !(cw.container instanceof HTMLElement)) throw invalid('clickWindow.container', 'must be an HTMLElement');
+    const keyboard = o.keyboard ? keyboardOptions(o.keyboard, keep) : null;
     /** @type {Gestures | null} */
     let gestures = null;
     if (thumb) {
@@ -137,11 +139,37 @@ export function makeParts(o, trackerOptions, thumb) {
       pageWidth: Math.max(1, innerWidth),
       pageHeight: Math.max(1, innerHeight),
     }));
-    return { width, height, reconnect, actions, gestures, pointer };
+    return { width, height, reconnect, actions, gestures, pointer, keyboard };
   } catch (e) {
     for (const part of made) part.free();
     throw e;
   }
+}
+
+/** The keys of the `keyboard` option's object. */
+const KEYBOARD_KEYS = ['suggestions', 'words', 'container'];
+
+/**
+ * Checks the `keyboard` option (true or { suggestions, words, container })
+ * and makes its Keyboard (with `keep`, so that a later refusal frees it).
+ * @param {unknown} k
+ * @param {<T extends { free(): void }>(name: string, make: () => T) => T} keep
+ */
+function keyboardOptions(k, keep) {
+  if (k !== true && (k === null || typeof k !== 'object')) throw invalid('keyboard', 'must be true, false or { suggestions, words, container }');
+  const given = /** @type {import('./controller.js').KeyboardOptions} */ (k === true ? {} : k);
+  for (const key of Object.keys(given)) {
+    if (!KEYBOARD_KEYS.includes(key)) throw invalid(`keyboard.${key}`, `is not an option of the keyboard; they are ${KEYBOARD_KEYS.join(', ')}`);
+  }
+  const { suggestions = 3, words = ENGLISH_WORDS, container } = given;
+  if (!Number.isInteger(suggestions) || suggestions < 0 || suggestions > 10) throw invalid('keyboard.suggestions', 'must be a whole number from 0 to 10');
+  if (words !== false && typeof words !== 'string' && !(words instanceof URL)) throw invalid('keyboard.words', "must be the word list's URL (a string or a URL) or false");
+  if (typeof words === 'string' && !URL.canParse(words, location.href)) throw invalid('keyboard.words', `= '${words}' is not a URL`);
+  if (container !== undefined && !(container instanceof HTMLElement)) throw invalid('keyboard.container', 'must be an HTMLElement');
+  const keyboard = keep('keyboard', () => new Keyboard());
+  /** @type {URL | false} */
+  const url = words === false ? false : new URL(words, location.href);
+  return { keyboard, suggestions, words: url, container };
 }
 
 /**

@@ -76,6 +76,8 @@ export class Fuzz {
       ClickWindow: fm.ClickWindow,
       FittsSession: fm.FittsSession,
       Reconnect: fm.Reconnect,
+      Keyboard: fm.Keyboard,
+      WordList: fm.WordList,
       Scene: scenes.Scene,
     };
     for (const name of Object.keys(this.classes)) this.live.set(name, []);
@@ -354,6 +356,13 @@ export class Fuzz {
         return new fm.FittsSession(this.chance(0.9) ? this.number(-5, 100) : this.wrong());
       case 'Reconnect':
         return new fm.Reconnect(this.optionsFor('reconnect'));
+      case 'Keyboard':
+        return new fm.Keyboard();
+      case 'WordList': {
+        const words = ['the', 'they', 'there', 'watch', 'water', 'über', "it's", 'x'.repeat(this.int(60, 70))];
+        const line = () => (this.chance(0.9) ? `${this.pick(words)} ${this.int(0, 1e6)}` : this.pick(['#', '', 'the', 'a -1', 'a 1 2', 'b 99999999999999999999999']));
+        return new fm.WordList(this.chance(0.9) ? Array.from({ length: this.int(0, 12) }, line).join('\n') : this.wrong());
+      }
       case 'Scene': {
         const names = scenes.Scene.names();
         const sceneName = this.chance(0.9) ? this.pick(names) : this.wrong();
@@ -455,6 +464,12 @@ export class Fuzz {
       }
       case 'nextRegion':
         return this.chance(0.5) ? [] : [{}];
+      case 'press':
+      case 'label':
+      case 'kind':
+        return [this.chance(0.9) ? this.int(-2, (peek(o, 'keyCount') | 0) + 2) : this.wrong()];
+      case 'predict':
+        return [this.chance(0.9) ? this.pick(['', 'th', 'my wa', 'The', 'Üb', 'x'.repeat(80), 'a b ']) : this.wrong(), this.chance(0.9) ? this.int(-1, 12) : this.wrong()];
       case 'see':
         return [this.chance(0.9) ? this.pick(this.live.get('MarkerFinder')) ?? this.anyObject() : this.wrong()];
       case 'maskInto': {

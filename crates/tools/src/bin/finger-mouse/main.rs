@@ -29,6 +29,7 @@ mod report;
 mod synth;
 mod track;
 mod usage;
+mod waypoints;
 
 use cli_error::CliError;
 use std::process::ExitCode;

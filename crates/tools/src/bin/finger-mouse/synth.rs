@@ -1,6 +1,7 @@
 //! `finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape
 //! blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
-//! [--stamp]`: a synthetic scene as a YUV4MPEG2 clip (a facing scene's
+//! [--stamp]` (or `--waypoints X,Y,MOVE,REST;…` instead of a scene, see
+//! [`crate::waypoints`]): a synthetic scene as a YUV4MPEG2 clip (a facing scene's
 //! codec, H.264 or MJPEG, baked into its frames), and its exact truth
 //! as JSON ([`TruthFile`], or for a two-marker scene of `--hand`,
 //! [`HandTruthFile`]); `--stamp` writes each frame's index into its
@@ -29,6 +30,8 @@ struct Options {
     scene: String,
     /// Whether `--hand` named it.
     hand: bool,
+    /// `--waypoints`: the tip's waypoints instead of a named scene.
+    waypoints: Option<String>,
     /// `--thumb-tape`: the thumb tape's colour (default blue).
     thumb_tape: [u8; 3],
     /// `--out`: the clip's file.
@@ -53,9 +56,10 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     if options.hand {
         return run_hand(&options);
     }
-    let scene = match options.size {
-        None => Scene::named(&options.scene, options.seed)?,
-        Some((w, h)) => Scene::named_with_size(&options.scene, options.seed, w, h)?,
+    let scene = match (&options.waypoints, options.size) {
+        (Some(spec), size) => crate::waypoints::scene(spec, options.seed, size.unwrap_or((640, 480)))?,
+        (None, None) => Scene::named(&options.scene, options.seed)?,
+        (None, Some((w, h))) => Scene::named_with_size(&options.scene, options.seed, w, h)?,
     };
     let out = &options.out;
     let (w, h) = (scene.width(), scene.height());
@@ -118,7 +122,7 @@ fn wrote(frames: usize, options: &Options, (w, h): (u32, u32)) {
 /// Reads the flags of `synth`.
 fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     let (mut scene, mut out, mut truth, mut seed, mut size) = (None, None, None, None, None);
-    let (mut hand, mut thumb_tape) = (None, None);
+    let (mut hand, mut thumb_tape, mut waypoints) = (None, None, None);
     let mut stamp = false;
     let mut positional: Option<String> = None;
     while let Some(word) = flags::next_word(parser)? {
@@ -135,6 +139,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
         match flag.as_str() {
             "scene" => flags::value(parser, "scene", &mut scene)?,
             "hand" => flags::value(parser, "hand", &mut hand)?,
+            "waypoints" => flags::value(parser, "waypoints", &mut waypoints)?,
             "thumb-tape" => flags::parsed(parser, "thumb-tape", &mut thumb_tape, parse_tape)?,
             "out" => flags::value(parser, "out", &mut out)?,
             "truth" => flags::value(parser, "truth", &mut truth)?,
@@ -159,6 +164,12 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
         }
     }
     let is_hand = hand.is_some();
+    if waypoints.is_some() {
+        if scene.is_some() || is_hand {
+            return Err(CliError::usage("give --waypoints or a scene, not both"));
+        }
+        scene = Some("waypoints".to_string());
+    }
     let scene = match (scene, hand) {
         (Some(_), Some(_)) => return Err(CliError::usage("give --scene or --hand, not both")),
         (scene, None) => flags::required(scene, "scene")?,
@@ -170,6 +181,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
     Ok(Options {
         scene,
         hand: is_hand,
+        waypoints,
         thumb_tape: thumb_tape.unwrap_or(BLUE_TAPE),
         out: flags::required(out, "out")?,
         truth,

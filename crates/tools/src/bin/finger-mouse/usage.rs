@@ -20,13 +20,16 @@ pub const COMMANDS: [(&str, &str, &str); 8] = [
     (
         "synth",
         "render a synthetic clip and its truth",
-        "  finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
+        "  finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green] | --waypoints X,Y,MOVE,REST;...) --out clip.y4m
                      [--truth truth.json] [--seed S] [--size WxH] [--stamp]
       Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
       exact truth as JSON; a facing scene (e.g. point/red) with its codec
       (H.264, MJPEG) baked in; --hand (or a NAME whose family is a gesture
       script's): a two-marker scene (family/look, e.g. drag/clean or
-      click/red) with its gesture truth (pinches, scroll). --stamp writes
+      click/red) with its gesture truth (pinches, scroll); --waypoints: the
+      hold scene's look with the tip going to each waypoint (camera px) in
+      a stroke of MOVE frames, then resting REST frames (default size
+      640x480; the first waypoint's MOVE is 0). --stamp writes
       each frame's index into its top-left corner (white/black blocks), for
       tests of a camera's frames.
 ",
