@@ -85,37 +85,56 @@ function edit(field, inputType, data) {
     return;
   }
   const sel = selectionIn(field);
+  const range = sel.getRangeAt(0);
+  const selected = !range.collapsed;
+  if (selected) range.deleteContents();
+  const text = textAtCaret(range);
   if (inputType === 'deleteContentBackward') {
-    if (sel.isCollapsed) sel.modify('extend', 'backward', 'character');
-    sel.deleteFromDocument();
+    if (selected) return;
+    if (text && text.offset > 0) {
+      const from = Keyboard.caretAfter(text.node.data, text.offset, 'left');
+      text.node.deleteData(from, text.offset - from);
+      caretAt(sel, text.node, from);
+    } else {
+      sel.modify('extend', 'backward', 'character');
+      sel.deleteFromDocument();
+    }
     return;
   }
-  const range = sel.getRangeAt(0);
-  range.deleteContents();
-  const doc = field.ownerDocument;
-  /** @type {Node} */
-  let node;
-  if (inputType === 'insertLineBreak') {
-    node = doc.createElement('br');
-    range.insertNode(node);
-  } else {
+  if (inputType !== 'insertLineBreak' && text) {
     // Into the text node at the caret, so that typing makes one text node.
-    const at = range.startContainer;
-    if (at instanceof Text) {
-      at.insertData(range.startOffset, data ?? '');
-      range.setStart(at, range.startOffset + (data ?? '').length);
-      range.collapse(true);
-      sel.removeAllRanges();
-      sel.addRange(range);
-      return;
-    }
-    node = doc.createTextNode(data ?? '');
-    range.insertNode(node);
+    text.node.insertData(text.offset, data ?? '');
+    caretAt(sel, text.node, text.offset + (data ?? '').length);
+    return;
   }
+  const node = inputType === 'insertLineBreak' ? field.ownerDocument.createElement('br') : field.ownerDocument.createTextNode(data ?? '');
+  range.insertNode(node);
   range.setStartAfter(node);
   range.collapse(true);
   sel.removeAllRanges();
   sel.addRange(range);
+}
+
+/**
+ * The text node the collapsed `range` is in or just after, and the caret's
+ * offset in it (null: none).
+ * @param {Range} range
+ */
+function textAtCaret(range) {
+  const at = range.startContainer;
+  if (at instanceof Text) return { node: at, offset: range.startOffset };
+  const before = at.childNodes[range.startOffset - 1];
+  return before instanceof Text ? { node: before, offset: before.length } : null;
+}
+
+/**
+ * Puts the caret of `sel` at `offset` in `node`.
+ * @param {Selection} sel
+ * @param {Node} node
+ * @param {number} offset
+ */
+function caretAt(sel, node, offset) {
+  sel.collapse(node, offset);
 }
 
 /**
