@@ -26,8 +26,18 @@ pub fn caret_after(text: &str, caret: usize, arrow: Key) -> usize {
     if is_low(at) {
         at -= 1;
     }
-    let line_start = |i: usize| units[..i].iter().rposition(|&u| u == 0x0A).map_or(0, |p| p + 1);
-    let line_end = |i: usize| units[i..].iter().position(|&u| u == 0x0A).map_or(n, |p| i + p);
+    let line_start = |i: usize| {
+        units[..i]
+            .iter()
+            .rposition(|&u| u == 0x0A)
+            .map_or(0, |p| p + 1)
+    };
+    let line_end = |i: usize| {
+        units[i..]
+            .iter()
+            .position(|&u| u == 0x0A)
+            .map_or(n, |p| i + p)
+    };
     match arrow {
         Key::Left if at > 0 => {
             let back = at - 1;

@@ -114,7 +114,11 @@ impl Keyboard {
 
     /// `c` in the case a press would type now.
     fn case(&self, c: char) -> char {
-        if self.upper() { c.to_ascii_uppercase() } else { c }
+        if self.upper() {
+            c.to_ascii_uppercase()
+        } else {
+            c
+        }
     }
 
     /// Presses `key` (one of [`Self::rows`]' or any other: a key is typed
@@ -218,7 +222,10 @@ mod tests {
         k.press(Key::Caps);
         k.press(Key::Layer);
         k.reset();
-        assert_eq!((k.layer(), k.shift(), k.caps()), (Layer::Letters, false, false));
+        assert_eq!(
+            (k.layer(), k.shift(), k.caps()),
+            (Layer::Letters, false, false)
+        );
     }
 
     #[test]

@@ -159,7 +159,10 @@ mod tests {
         assert_eq!(phrase_keystrokes(&l, None, 3, "we watch"), Some(8));
         // Shift before a capital; a layer switch to the digits and back.
         assert_eq!(phrase_keystrokes(&l, None, 0, "I am"), Some(5));
-        assert_eq!(phrase_keystrokes(&l, None, 0, "at 10 am"), Some(2 + 1 + 3 + 1 + 3));
+        assert_eq!(
+            phrase_keystrokes(&l, None, 0, "at 10 am"),
+            Some(2 + 1 + 3 + 1 + 3)
+        );
         assert_eq!(phrase_keystrokes(&l, None, 0, "é"), None);
     }
 
@@ -169,11 +172,23 @@ mod tests {
         let list = list();
         // "the" is offered before a letter; "they" too with 3 suggestions
         // (the, to, they), after "th" with 2, after "the" with 1.
-        assert_eq!(phrase_keystrokes(&l, Some(&list), 3, "the they"), Some(1 + 1));
-        assert_eq!(phrase_keystrokes(&l, Some(&list), 2, "the they"), Some(1 + 3));
-        assert_eq!(phrase_keystrokes(&l, Some(&list), 1, "the they"), Some(1 + 4));
+        assert_eq!(
+            phrase_keystrokes(&l, Some(&list), 3, "the they"),
+            Some(1 + 1)
+        );
+        assert_eq!(
+            phrase_keystrokes(&l, Some(&list), 2, "the they"),
+            Some(1 + 3)
+        );
+        assert_eq!(
+            phrase_keystrokes(&l, Some(&list), 1, "the they"),
+            Some(1 + 4)
+        );
         // A word not in the list is typed whole, with its space.
-        assert_eq!(phrase_keystrokes(&l, Some(&list), 3, "zzz the"), Some(4 + 1));
+        assert_eq!(
+            phrase_keystrokes(&l, Some(&list), 3, "zzz the"),
+            Some(4 + 1)
+        );
         // A capital: the completion keeps the "T" typed.
         assert_eq!(phrase_keystrokes(&l, Some(&list), 3, "They"), Some(2 + 1));
     }

@@ -138,11 +138,25 @@ fn chars(chars: &str) -> impl Iterator<Item = Key> + '_ {
 impl Layout {
     /// The US QWERTY layout.
     pub fn qwerty() -> Layout {
-        let bottom = [Key::Layer, Key::Space, Key::Left, Key::Right, Key::Up, Key::Down];
+        let bottom = [
+            Key::Layer,
+            Key::Space,
+            Key::Left,
+            Key::Right,
+            Key::Up,
+            Key::Down,
+        ];
         let letters = vec![
             chars("qwertyuiop").chain([Key::Backspace]).collect(),
-            [Key::Caps].into_iter().chain(chars("asdfghjkl")).chain([Key::Enter]).collect(),
-            [Key::Shift].into_iter().chain(chars("zxcvbnm,.'")).collect(),
+            [Key::Caps]
+                .into_iter()
+                .chain(chars("asdfghjkl"))
+                .chain([Key::Enter])
+                .collect(),
+            [Key::Shift]
+                .into_iter()
+                .chain(chars("zxcvbnm,.'"))
+                .collect(),
             bottom.to_vec(),
         ];
         let symbols = vec![
@@ -174,9 +188,9 @@ impl Layout {
     /// as the letters'), the letters first; None when neither has it.
     pub fn layer_of(&self, c: char) -> Option<Layer> {
         let lower = c.to_ascii_lowercase();
-        [Layer::Letters, Layer::Symbols]
-            .into_iter()
-            .find(|&l| self.find(l, Key::Char(lower)).is_some() || self.find(l, Key::Char(c)).is_some())
+        [Layer::Letters, Layer::Symbols].into_iter().find(|&l| {
+            self.find(l, Key::Char(lower)).is_some() || self.find(l, Key::Char(c)).is_some()
+        })
     }
 }
 
@@ -194,7 +208,16 @@ mod tests {
     fn both_layers_have_space_backspace_enter_and_the_arrows() {
         let l = Layout::qwerty();
         for layer in [Layer::Letters, Layer::Symbols] {
-            for k in [Key::Space, Key::Backspace, Key::Enter, Key::Layer, Key::Left, Key::Right, Key::Up, Key::Down] {
+            for k in [
+                Key::Space,
+                Key::Backspace,
+                Key::Enter,
+                Key::Layer,
+                Key::Left,
+                Key::Right,
+                Key::Up,
+                Key::Down,
+            ] {
                 assert!(l.find(layer, k).is_some(), "{layer:?} {k:?}");
             }
         }

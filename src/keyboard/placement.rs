@@ -26,7 +26,9 @@ impl Placement {
     /// assert_eq!(Placement::for_field(200.0, 480.0, 800.0, 300.0), Placement::Bottom);
     /// ```
     pub fn for_field(top: f64, bottom: f64, viewport: f64, height: f64) -> Placement {
-        let finite = [top, bottom, viewport, height].iter().all(|v| v.is_finite());
+        let finite = [top, bottom, viewport, height]
+            .iter()
+            .all(|v| v.is_finite());
         if !finite {
             return Placement::Bottom;
         }
@@ -56,12 +58,24 @@ mod tests {
     #[test]
     fn the_keyboard_leaves_the_field_uncovered_where_it_can() {
         // Middle in the lower half, both sides clear: the top.
-        assert_eq!(Placement::for_field(450.0, 470.0, 800.0, 200.0), Placement::Top);
+        assert_eq!(
+            Placement::for_field(450.0, 470.0, 800.0, 200.0),
+            Placement::Top
+        );
         // Middle in the upper half but a bottom keyboard would cover it.
-        assert_eq!(Placement::for_field(200.0, 700.0, 800.0, 150.0), Placement::Top);
+        assert_eq!(
+            Placement::for_field(200.0, 700.0, 800.0, 150.0),
+            Placement::Top
+        );
         // Either covers it: by the middle.
-        assert_eq!(Placement::for_field(100.0, 700.0, 800.0, 400.0), Placement::Bottom);
-        assert_eq!(Placement::for_field(f64::NAN, 1.0, 800.0, 100.0), Placement::Bottom);
+        assert_eq!(
+            Placement::for_field(100.0, 700.0, 800.0, 400.0),
+            Placement::Bottom
+        );
+        assert_eq!(
+            Placement::for_field(f64::NAN, 1.0, 800.0, 100.0),
+            Placement::Bottom
+        );
         assert_eq!(Placement::Top.name(), "top");
     }
 }

@@ -111,7 +111,9 @@ impl WordList {
             }
             let count: u64 = count.parse().map_err(|_| bad("its count is too large"))?;
             if entries.len() == MAX_WORDS {
-                return Err(WordListError::Size { words: MAX_WORDS + 1 });
+                return Err(WordListError::Size {
+                    words: MAX_WORDS + 1,
+                });
             }
             entries.push((word.to_lowercase(), count, line));
         }
@@ -166,7 +168,9 @@ impl WordList {
             return self.words.iter().take(n).map(String::as_str).collect();
         }
         let word = |r: u32| self.words[r as usize].as_str();
-        let start = self.alphabetical.partition_point(|&r| word(r) < prefix.as_str());
+        let start = self
+            .alphabetical
+            .partition_point(|&r| word(r) < prefix.as_str());
         for &r in self.alphabetical[start..]
             .iter()
             .take_while(|&&r| word(r).starts_with(prefix.as_str()))
@@ -204,10 +208,14 @@ mod tests {
 
     #[test]
     fn the_top_n_of_a_long_range_are_the_most_frequent() {
-        let text: String = (0..500).map(|i| format!("w{i:03} {}\n", (i * 7919) % 1000)).collect();
+        let text: String = (0..500)
+            .map(|i| format!("w{i:03} {}\n", (i * 7919) % 1000))
+            .collect();
         let list = WordList::parse(&text).unwrap();
         let got = list.starting_with("w", 4, true);
-        let mut all: Vec<(u64, String)> = (0..500).map(|i| (((i * 7919) % 1000) as u64, format!("w{i:03}"))).collect();
+        let mut all: Vec<(u64, String)> = (0..500)
+            .map(|i| (((i * 7919) % 1000) as u64, format!("w{i:03}")))
+            .collect();
         all.sort_by(|a, b| b.0.cmp(&a.0));
         let want: Vec<&str> = all.iter().take(4).map(|e| e.1.as_str()).collect();
         assert_eq!(got, want);
@@ -216,14 +224,36 @@ mod tests {
     #[test]
     fn bad_lines_are_refused_with_their_number() {
         let e = |t: &str| WordList::parse(t).unwrap_err();
-        assert_eq!(e("the 1\nof\n"), WordListError::Line { line: 2, reason: "it has no count" });
+        assert_eq!(
+            e("the 1\nof\n"),
+            WordListError::Line {
+                line: 2,
+                reason: "it has no count"
+            }
+        );
         assert!(matches!(e("the one"), WordListError::Line { line: 1, .. }));
         assert!(matches!(e("the -1"), WordListError::Line { line: 1, .. }));
         assert!(matches!(e("the 1 2"), WordListError::Line { line: 1, .. }));
-        assert!(matches!(e("the 99999999999999999999999"), WordListError::Line { line: 1, .. }));
-        assert!(matches!(e(&format!("{} 1", "x".repeat(65))), WordListError::Line { line: 1, .. }));
-        assert_eq!(e("the 1\nof 2\nThe 3"), WordListError::Duplicate { line: 3, word: "the".into() });
+        assert!(matches!(
+            e("the 99999999999999999999999"),
+            WordListError::Line { line: 1, .. }
+        ));
+        assert!(matches!(
+            e(&format!("{} 1", "x".repeat(65))),
+            WordListError::Line { line: 1, .. }
+        ));
+        assert_eq!(
+            e("the 1\nof 2\nThe 3"),
+            WordListError::Duplicate {
+                line: 3,
+                word: "the".into()
+            }
+        );
         assert_eq!(e("# only a comment\n"), WordListError::Size { words: 0 });
-        assert!(e("the one").to_string().starts_with("word list line 1 is not allowed"));
+        assert!(
+            e("the one")
+                .to_string()
+                .starts_with("word list line 1 is not allowed")
+        );
     }
 }

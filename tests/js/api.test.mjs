@@ -349,7 +349,7 @@ test('the d.ts files declare exactly what every exported class and view has', as
   // The wasm classes (their JS subclass and the glue), and the controller's
   // own classes, whose base classes' members (EventTarget's, HTMLElement's,
   // Error's) the d.ts repeats only for their types.
-  const glue = ['Tracker', 'Pointer', 'HandTracker', 'Gestures', 'MarkerFinder', 'Calibration', 'FittsSession', 'Reconnect', 'ClickWindow'];
+  const glue = ['Tracker', 'Pointer', 'HandTracker', 'Gestures', 'MarkerFinder', 'Calibration', 'FittsSession', 'Reconnect', 'ClickWindow', 'Keyboard', 'WordList'];
   const own = {
     FingerMouse: { cls: pkg.FingerMouse, base: ['addEventListener'] },
     FingerMouseError: { cls: pkg.FingerMouseError, fields: Object.keys(new pkg.FingerMouseError('tracker', 'x')).filter((k) => k !== 'name') },

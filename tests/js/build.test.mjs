@@ -67,10 +67,11 @@ test('npm pack would ship only the consumer package', () => {
     f.startsWith('js/') ||
     f.startsWith('bin/') ||
     f.startsWith('www/') ||
+    ['words/en.txt', 'words/README.md'].includes(f) ||
     ['scripts/serve.mjs', 'scripts/headers.mjs', 'scripts/util.mjs'].includes(f) ||
     SHIPPED.includes(f);
   assert.deepEqual(files.filter((f) => !allowed(f)), []);
-  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', 'bin/finger-mouse.mjs', 'www/index.html', ...SHIPPED]) {
+  for (const f of ['package.json', 'LICENSE-MIT', 'LICENSE-APACHE', 'bin/finger-mouse.mjs', 'www/index.html', 'words/en.txt', ...SHIPPED]) {
     assert.ok(files.includes(f), `${f} is not packed`);
   }
 });

@@ -132,9 +132,21 @@ impl JsKeyboard {
             Typed::Arrow(k) => (None, None, arrow_name(k)),
             Typed::Nothing => (None, None, None),
         };
-        set(&o, &"inputType".into(), input.map_or(JsValue::NULL, JsValue::from));
-        set(&o, &"data".into(), data.map_or(JsValue::NULL, JsValue::from));
-        set(&o, &"move".into(), arrow.map_or(JsValue::NULL, JsValue::from));
+        set(
+            &o,
+            &"inputType".into(),
+            input.map_or(JsValue::NULL, JsValue::from),
+        );
+        set(
+            &o,
+            &"data".into(),
+            data.map_or(JsValue::NULL, JsValue::from),
+        );
+        set(
+            &o,
+            &"move".into(),
+            arrow.map_or(JsValue::NULL, JsValue::from),
+        );
         Ok(o)
     }
 
@@ -180,7 +192,13 @@ impl JsKeyboard {
     pub fn caret_after(text: &JsValue, caret: &JsValue, arrow: &JsValue) -> JsResult<u32> {
         const ARROWS: &str = "'left', 'right', 'up' or 'down'";
         let text = string("text", text, "a string")?;
-        let caret = whole("caret", caret, 0.0, f64::from(u32::MAX), "a whole number from 0")? as usize;
+        let caret = whole(
+            "caret",
+            caret,
+            0.0,
+            f64::from(u32::MAX),
+            "a whole number from 0",
+        )? as usize;
         let key = match string("arrow", arrow, ARROWS)?.as_str() {
             "left" => Key::Left,
             "right" => Key::Right,

@@ -51,7 +51,13 @@ impl JsWordList {
     /// from 0 to 10.
     pub fn predict(&self, before: &JsValue, count: &JsValue) -> JsResult<Array> {
         let before = string("before", before, "a string")?;
-        let count = whole("count", count, 0.0, MAX_SUGGESTIONS, "a whole number from 0 to 10")?;
+        let count = whole(
+            "count",
+            count,
+            0.0,
+            MAX_SUGGESTIONS,
+            "a whole number from 0 to 10",
+        )?;
         let p = Prediction::new(&self.list, &before, count as usize);
         let out = Array::new();
         for (i, w) in p.words().iter().enumerate() {

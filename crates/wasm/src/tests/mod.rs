@@ -9,9 +9,9 @@
 
 mod calibration;
 mod gestures;
-mod keyboard;
 #[path = "../../../../tests/support/golden.rs"]
 mod golden;
+mod keyboard;
 mod support;
 
 use crate::{JsPointer, JsReconnect, JsTracker};

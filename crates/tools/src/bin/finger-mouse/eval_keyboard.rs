@@ -66,7 +66,9 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
                 "tune" => Ok(Side::Tune),
                 "report" => Ok(Side::Report),
                 "all" => Ok(Side::All),
-                _ => Err(CliError::usage(format!("--split {s}: expected tune, report or all"))),
+                _ => Err(CliError::usage(format!(
+                    "--split {s}: expected tune, report or all"
+                ))),
             })?,
             "words" => flags::value(parser, "words", &mut words)?,
             "phrases" => flags::value(parser, "phrases", &mut phrases)?,
@@ -76,8 +78,7 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     let side = side.unwrap_or(Side::Report);
     let words_text = read_or(words.as_deref(), WORDS)?;
     let phrases_text = read_or(phrases.as_deref(), PHRASES)?;
-    let list = WordList::parse(&words_text)
-        .map_err(|e| CliError::Run(Error::Io(e.to_string())))?;
+    let list = WordList::parse(&words_text).map_err(|e| CliError::Run(Error::Io(e.to_string())))?;
     let lowered: Vec<String> = phrases_text
         .lines()
         .map(|l| l.trim().to_lowercase())
@@ -105,7 +106,11 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
     writeln!(out, "| suggestions | keystrokes | characters | KSPC |")?;
     writeln!(out, "|---|---|---|---|")?;
     for (n, k) in &rows {
-        let label = if *n == 0 { "none".to_string() } else { n.to_string() };
+        let label = if *n == 0 {
+            "none".to_string()
+        } else {
+            n.to_string()
+        };
         writeln!(
             out,
             "| {label} | {} | {} | {:.3} |",
@@ -115,7 +120,11 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
         )?;
     }
     if let Some((_, k)) = rows.first().filter(|(_, k)| k.skipped > 0) {
-        writeln!(out, "\n{} phrases skipped: a character no key types", k.skipped)?;
+        writeln!(
+            out,
+            "\n{} phrases skipped: a character no key types",
+            k.skipped
+        )?;
     }
     out.flush()?;
     Ok(())

@@ -57,7 +57,9 @@ pub fn run(parser: &mut Parser) -> Result<(), CliError> {
         return run_hand(&options);
     }
     let scene = match (&options.waypoints, options.size) {
-        (Some(spec), size) => crate::waypoints::scene(spec, options.seed, size.unwrap_or((640, 480)))?,
+        (Some(spec), size) => {
+            crate::waypoints::scene(spec, options.seed, size.unwrap_or((640, 480)))?
+        }
         (None, None) => Scene::named(&options.scene, options.seed)?,
         (None, Some((w, h))) => Scene::named_with_size(&options.scene, options.seed, w, h)?,
     };

@@ -40,7 +40,9 @@ pub fn path(spec: &str) -> Result<Path, CliError> {
         let (to, moving, rest) = ((n[0], n[1]), n[2], n[3]);
         path = Some(match path {
             None if moving != 0.0 => {
-                return Err(CliError::usage("--waypoints: the first waypoint's MOVE must be 0 (the tip starts there)"));
+                return Err(CliError::usage(
+                    "--waypoints: the first waypoint's MOVE must be 0 (the tip starts there)",
+                ));
             }
             None => Path::new(to).pause(rest),
             Some(p) => p.line_to(to, moving).pause(rest),
