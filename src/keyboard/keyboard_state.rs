@@ -37,7 +37,7 @@ pub enum Typed {
 /// assert_eq!(k.press(Key::Char('h')), Typed::Char('H'));
 /// assert_eq!(k.press(Key::Char('i')), Typed::Char('i'));
 /// ```
-#[derive(Debug, Clone, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Keyboard {
     layout: Layout,
     layer: Layer,
@@ -72,7 +72,7 @@ impl Keyboard {
     }
 
     /// The keys shown now, row by row.
-    pub fn rows(&self) -> &[Vec<Key>] {
+    pub fn rows(&self) -> &'static [&'static [Key]] {
         self.layout.rows(self.layer)
     }
 

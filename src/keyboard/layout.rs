@@ -124,55 +124,125 @@ pub enum Layer {
 /// assert_eq!(l.rows(Layer::Letters)[0][0], Key::Char('q'));
 /// assert_eq!(l.find(Layer::Symbols, Key::Char('7')), Some((0, 6)));
 /// ```
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Layout {
-    letters: Vec<Vec<Key>>,
-    symbols: Vec<Vec<Key>>,
+    letters: &'static [&'static [Key]],
+    symbols: &'static [&'static [Key]],
 }
 
-/// The row of keys `chars`, as characters.
-fn chars(chars: &str) -> impl Iterator<Item = Key> + '_ {
-    chars.chars().map(Key::Char)
-}
+use Key::Char as C;
+
+/// The bottom row of both layers.
+const BOTTOM: &[Key] = &[
+    Key::Layer,
+    Key::Space,
+    Key::Left,
+    Key::Right,
+    Key::Up,
+    Key::Down,
+];
+
+/// The letters' rows.
+const LETTERS: &[&[Key]] = &[
+    &[
+        C('q'),
+        C('w'),
+        C('e'),
+        C('r'),
+        C('t'),
+        C('y'),
+        C('u'),
+        C('i'),
+        C('o'),
+        C('p'),
+        Key::Backspace,
+    ],
+    &[
+        Key::Caps,
+        C('a'),
+        C('s'),
+        C('d'),
+        C('f'),
+        C('g'),
+        C('h'),
+        C('j'),
+        C('k'),
+        C('l'),
+        Key::Enter,
+    ],
+    &[
+        Key::Shift,
+        C('z'),
+        C('x'),
+        C('c'),
+        C('v'),
+        C('b'),
+        C('n'),
+        C('m'),
+        C(','),
+        C('.'),
+        C('\''),
+    ],
+    BOTTOM,
+];
+
+/// The digits' and symbols' rows.
+const SYMBOLS: &[&[Key]] = &[
+    &[
+        C('1'),
+        C('2'),
+        C('3'),
+        C('4'),
+        C('5'),
+        C('6'),
+        C('7'),
+        C('8'),
+        C('9'),
+        C('0'),
+        Key::Backspace,
+    ],
+    &[
+        C('-'),
+        C('/'),
+        C(':'),
+        C(';'),
+        C('('),
+        C(')'),
+        C('$'),
+        C('&'),
+        C('@'),
+        C('"'),
+        Key::Enter,
+    ],
+    &[
+        C('.'),
+        C(','),
+        C('?'),
+        C('!'),
+        C('\''),
+        C('#'),
+        C('%'),
+        C('*'),
+        C('+'),
+        C('='),
+    ],
+    BOTTOM,
+];
 
 impl Layout {
     /// The US QWERTY layout.
     pub fn qwerty() -> Layout {
-        let bottom = [
-            Key::Layer,
-            Key::Space,
-            Key::Left,
-            Key::Right,
-            Key::Up,
-            Key::Down,
-        ];
-        let letters = vec![
-            chars("qwertyuiop").chain([Key::Backspace]).collect(),
-            [Key::Caps]
-                .into_iter()
-                .chain(chars("asdfghjkl"))
-                .chain([Key::Enter])
-                .collect(),
-            [Key::Shift]
-                .into_iter()
-                .chain(chars("zxcvbnm,.'"))
-                .collect(),
-            bottom.to_vec(),
-        ];
-        let symbols = vec![
-            chars("1234567890").chain([Key::Backspace]).collect(),
-            chars("-/:;()$&@\"").chain([Key::Enter]).collect(),
-            chars(".,?!'#%*+=").collect(),
-            bottom.to_vec(),
-        ];
-        Layout { letters, symbols }
+        Layout {
+            letters: LETTERS,
+            symbols: SYMBOLS,
+        }
     }
 
     /// The rows of `layer`.
-    pub fn rows(&self, layer: Layer) -> &[Vec<Key>] {
+    pub fn rows(&self, layer: Layer) -> &'static [&'static [Key]] {
         match layer {
-            Layer::Letters => &self.letters,
-            Layer::Symbols => &self.symbols,
+            Layer::Letters => self.letters,
+            Layer::Symbols => self.symbols,
         }
     }
 
@@ -237,7 +307,7 @@ mod tests {
     fn every_character_key_has_a_code() {
         let l = Layout::qwerty();
         for layer in [Layer::Letters, Layer::Symbols] {
-            for k in l.rows(layer).iter().flatten() {
+            for k in l.rows(layer).iter().flat_map(|r| r.iter()) {
                 if *k != Key::Layer {
                     assert!(!k.code().is_empty(), "{k:?}");
                 }

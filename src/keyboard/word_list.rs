@@ -1,6 +1,7 @@
 //! [`WordList`]: words and how often each is used, read from `word count`
 //! lines, and the most frequent words that start with a prefix.
 
+use std::cmp::Ordering;
 use std::fmt;
 
 /// The most words a list may hold.
@@ -120,22 +121,37 @@ impl WordList {
         if entries.is_empty() {
             return Err(WordListError::Size { words: 0 });
         }
-        // By count, most first; equal counts in the order listed.
-        entries.sort_by(|a, b| b.1.cmp(&a.1).then(a.2.cmp(&b.2)));
-        let mut alphabetical: Vec<u32> = (0..entries.len() as u32).collect();
-        alphabetical.sort_by(|&a, &b| entries[a as usize].0.cmp(&entries[b as usize].0));
+        // By count, most first; equal counts in the order listed. (Both
+        // sorts share one comparator type: one sort in the wasm module.)
+        let mut by_rank: Vec<u32> = (0..entries.len() as u32).collect();
+        let by_count: &mut dyn FnMut(&u32, &u32) -> Ordering = &mut |&a, &b| {
+            let (a, b) = (&entries[a as usize], &entries[b as usize]);
+            b.1.cmp(&a.1).then(a.2.cmp(&b.2))
+        };
+        by_rank.sort_unstable_by(by_count);
+        let mut words: Vec<String> = Vec::with_capacity(entries.len());
+        let mut lines: Vec<usize> = Vec::with_capacity(entries.len());
+        for &i in &by_rank {
+            let (word, _, line) = &mut entries[i as usize];
+            words.push(std::mem::take(word));
+            lines.push(*line);
+        }
+        let mut alphabetical: Vec<u32> = (0..words.len() as u32).collect();
+        let by_word: &mut dyn FnMut(&u32, &u32) -> Ordering =
+            &mut |&a, &b| words[a as usize].cmp(&words[b as usize]);
+        alphabetical.sort_unstable_by(by_word);
         if let Some(w) = alphabetical
             .windows(2)
-            .find(|w| entries[w[0] as usize].0 == entries[w[1] as usize].0)
+            .find(|w| words[w[0] as usize] == words[w[1] as usize])
         {
-            let (a, b) = (&entries[w[0] as usize], &entries[w[1] as usize]);
+            let (a, b) = (w[0] as usize, w[1] as usize);
             return Err(WordListError::Duplicate {
-                line: a.2.max(b.2),
-                word: a.0.clone(),
+                line: lines[a].max(lines[b]),
+                word: words[a].clone(),
             });
         }
         Ok(WordList {
-            words: entries.into_iter().map(|e| e.0).collect(),
+            words,
             alphabetical,
         })
     }
@@ -216,7 +232,7 @@ mod tests {
         let mut all: Vec<(u64, String)> = (0..500)
             .map(|i| (((i * 7919) % 1000) as u64, format!("w{i:03}")))
             .collect();
-        all.sort_by(|a, b| b.0.cmp(&a.0));
+        all.sort_by_key(|e| std::cmp::Reverse(e.0));
         let want: Vec<&str> = all.iter().take(4).map(|e| e.1.as_str()).collect();
         assert_eq!(got, want);
     }

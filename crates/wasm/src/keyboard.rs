@@ -38,7 +38,7 @@ impl JsKeyboard {
         self.keyboard
             .rows()
             .iter()
-            .flatten()
+            .flat_map(|r| r.iter())
             .nth(n)
             .copied()
             .ok_or_else(|| crate::convert::not_allowed(name, i, INDEX))
@@ -58,7 +58,7 @@ impl JsKeyboard {
     /// How many keys the layer shown has.
     #[wasm_bindgen(getter, js_name = keyCount)]
     pub fn key_count(&self) -> u32 {
-        self.keyboard.rows().iter().map(Vec::len).sum::<usize>() as u32
+        self.keyboard.rows().iter().map(|r| r.len()).sum::<usize>() as u32
     }
 
     /// The row of each key shown, in order (a key's row is `rows()[i]`).

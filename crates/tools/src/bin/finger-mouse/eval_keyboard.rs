@@ -45,8 +45,8 @@ impl Side {
     /// Whether phrase `i` (from 0) is on this side.
     fn has(self, i: usize) -> bool {
         match self {
-            Side::Tune => i % 2 == 0,
-            Side::Report => i % 2 == 1,
+            Side::Tune => i.is_multiple_of(2),
+            Side::Report => !i.is_multiple_of(2),
             Side::All => true,
         }
     }
