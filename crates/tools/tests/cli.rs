@@ -46,12 +46,13 @@ fn assert_usage_error(args: &[&str], message: &str) {
 }
 
 /// The subcommands.
-const COMMANDS: [&str; 7] = [
+const COMMANDS: [&str; 8] = [
     "synth",
     "track",
     "eval",
     "eval-pointer",
     "eval-gestures",
+    "eval-keyboard",
     "gestures",
     "report",
 ];
@@ -459,4 +460,99 @@ fn track_prints_the_csv_header_and_a_row_per_frame() {
         }
         assert!(lost == "true" || lost == "false", "row {i}: {row:?}");
     }
+}
+
+#[test]
+fn eval_keyboard_measures_keystrokes_per_character_with_and_without_prediction() {
+    let out = finger_mouse(&["eval-keyboard", "--split", "report"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("report side (250 phrases"), "{text}");
+    let kspc = |label: &str| -> f64 {
+        text.lines()
+            .find(|l| l.starts_with(&format!("| {label} |")))
+            .and_then(|l| l.trim_end_matches('|').rsplit('|').next())
+            .and_then(|v| v.trim().parse().ok())
+            .unwrap_or_else(|| panic!("no row {label}: {text}"))
+    };
+    // Lower-case letters and spaces: one key each without prediction.
+    assert_eq!(kspc("none"), 1.0);
+    assert!(kspc("3") <= 0.75, "{text}");
+    assert!(kspc("1") > kspc("3") && kspc("3") > kspc("8"), "{text}");
+    // Another word list, from a file; a bad one is refused with its line.
+    let words = scratch("words.txt");
+    std::fs::write(&words, "the 10\nwatch 3\n").unwrap();
+    let out = finger_mouse(&["eval-keyboard", "--words", &words, "--split", "tune"]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("(250 phrases, 2 words)"));
+    std::fs::write(&words, "the\n").unwrap();
+    let out = finger_mouse(&["eval-keyboard", "--words", &words]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("word list line 1"));
+    assert_usage_error(
+        &["eval-keyboard", "--split", "seen"],
+        "--split seen: expected tune, report or all",
+    );
+}
+
+#[test]
+fn synth_waypoints_rests_the_tip_at_each_waypoint() {
+    let (file, truth) = (scratch("waypoints.y4m"), scratch("waypoints.json"));
+    let out = finger_mouse(&[
+        "synth",
+        "--waypoints",
+        "60,60,0,5;120,80,10,6",
+        "--size",
+        "176x120",
+        "--out",
+        &file,
+        "--truth",
+        &truth,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth).unwrap()).unwrap();
+    let points = truth["truth"].as_array().unwrap();
+    assert_eq!(points.len(), 5 + 10 + 6 + 1);
+    let at = |i: usize| {
+        (
+            points[i][0].as_f64().unwrap(),
+            points[i][1].as_f64().unwrap(),
+        )
+    };
+    // The tape's centre rests where the tip does, a tape's width at most from it.
+    let near = |(x, y): (f64, f64), (wx, wy): (f64, f64)| (x - wx).hypot(y - wy) < 8.0;
+    assert!(near(at(2), (60.0, 60.0)), "{:?}", at(2));
+    assert!(
+        near(at(points.len() - 1), (120.0, 80.0)),
+        "{:?}",
+        at(points.len() - 1)
+    );
+    assert_usage_error(
+        &["synth", "--waypoints", "1,2,3", "--out", &file],
+        "--waypoints: waypoint 1 '1,2,3' is not X,Y,MOVE,REST (px, px, frames ≥ 0, frames ≥ 0)",
+    );
+    assert_usage_error(
+        &["synth", "--waypoints", "60,60,4,1", "--out", &file],
+        "--waypoints: the first waypoint's MOVE must be 0 (the tip starts there)",
+    );
+    assert_usage_error(
+        &[
+            "synth",
+            "--waypoints",
+            "60,60,0,1",
+            "--scene",
+            "hold",
+            "--out",
+            &file,
+        ],
+        "give --waypoints or a scene, not both",
+    );
 }
