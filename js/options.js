@@ -126,7 +126,7 @@ export function makeParts(o, trackerOptions, thumb) {
     const actions = keep('clickWindow', () => new ClickWindow(typeof cw === 'object' && cw !== null ? { sticky: cw.sticky ?? false } : undefined));
     if (cw !== undefined && typeof cw !== 'boolean' && (cw === null || typeof cw !== 'object')) throw invalid('clickWindow', 'must be true, false or { sticky, container }');
     if (typeof cw === 'object' && cw?.container !== undefined && !(cw.container instanceof HTMLElement)) throw invalid('clickWindow.container', 'must be an HTMLElement');
-    const keyboard = o.keyboard ? keyboardOptions(o.keyboard, keep) : null;
+    const keyboard = o.keyboard === undefined || o.keyboard === false ? null : keyboardOptions(o.keyboard, keep);
     /** @type {Gestures | null} */
     let gestures = null;
     if (thumb) {

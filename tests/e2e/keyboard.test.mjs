@@ -145,6 +145,29 @@ test('a phrase is typed by dwell into an input, a textarea and a contenteditable
     const { context, page, log } = await open(renderClip('rest', [[[600, 200], 0, 30]]));
     try {
       for (const id of ['input', 'textarea', 'editable', 'low']) layouts[id] = await layoutFor(page, id);
+      // The focus leaving the field closes it; a bad option is refused before the camera opens.
+      await page.evaluate(() => document.activeElement.blur());
+      assert.equal(await page.evaluate(() => window.__fm.keyboard.hidden), true, 'closed on blur');
+      const refused = await page.evaluate(async () => {
+        const { FingerMouse } = await import('/js/index.js');
+        const out = [];
+        for (const keyboard of [1, { suggestions: 11 }, { words: 3 }, { container: 'x' }, { sugestions: 3 }]) {
+          try {
+            (await FingerMouse.start({ demo: true, keyboard })).stop();
+            out.push('started');
+          } catch (e) {
+            out.push(`${e.code}: ${e.message}`);
+          }
+        }
+        return out;
+      });
+      assert.deepEqual(refused, [
+        'invalid-option: keyboard must be true, false or { suggestions, words, container }',
+        'invalid-option: keyboard.suggestions must be a whole number from 0 to 10',
+        "invalid-option: keyboard.words must be the word list's URL (a string or a URL) or false",
+        'invalid-option: keyboard.container must be an HTMLElement',
+        'invalid-option: keyboard.sugestions is not an option of the keyboard; they are suggestions, words, container',
+      ]);
       assert.deepEqual(problems(log), []);
     } finally {
       await context.close();
