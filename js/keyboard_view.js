@@ -178,6 +178,12 @@ export function typeInto(field, press) {
   field.dispatchEvent(new KeyboardEvent('keyup', keys));
 }
 
+/** What the keys that show a symbol are called (their accessible names). */
+const KEY_NAMES = {
+  space: 'Space', backspace: 'Backspace', enter: 'Enter', shift: 'Shift', caps: 'Caps Lock',
+  left: 'Left', right: 'Right', up: 'Up', down: 'Down',
+};
+
 /** A button of the keyboard: large, never focused, styled by CSSOM (allowed under a CSP without 'unsafe-inline'). */
 function keyButton() {
   const b = document.createElement('button');
@@ -366,7 +372,8 @@ export class KeyboardView {
       b.textContent = k.label(i);
       if (kind === 'space') b.style.flexGrow = '4';
       if ((kind === 'shift' && k.shift) || (kind === 'caps' && k.caps)) b.setAttribute('aria-pressed', 'true');
-      if (kind === 'space') b.setAttribute('aria-label', 'space');
+      const name = kind === 'layer' ? (k.layer === 'letters' ? 'Digits and symbols' : 'Letters') : KEY_NAMES[/** @type {keyof KEY_NAMES} */ (kind)];
+      if (name) b.setAttribute('aria-label', name);
       lines[r].append(b);
     }
     this.#keys.replaceChildren(...lines);
