@@ -372,7 +372,7 @@ export class KeyboardView {
       b.textContent = k.label(i);
       if (kind === 'space') b.style.flexGrow = '4';
       if ((kind === 'shift' && k.shift) || (kind === 'caps' && k.caps)) b.setAttribute('aria-pressed', 'true');
-      const name = kind === 'layer' ? (k.layer === 'letters' ? 'Digits and symbols' : 'Letters') : KEY_NAMES[/** @type {keyof KEY_NAMES} */ (kind)];
+      const name = kind === 'layer' ? (k.layer === 'letters' ? 'Digits and symbols' : 'Letters') : KEY_NAMES[/** @type {keyof typeof KEY_NAMES} */ (kind)];
       if (name) b.setAttribute('aria-label', name);
       lines[r].append(b);
     }
