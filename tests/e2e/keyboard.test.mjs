@@ -91,7 +91,7 @@ function renderClip(name, points) {
 }
 
 /** The page on a fake camera playing `clip`, FingerMouse started with the keyboard and absolute mapping, dwell off. */
-async function open(clip) {
+async function open(clip, extra = {}) {
   const context = await launchChromium({ fakeVideo: clip, viewport: VIEWPORT });
   const page = await context.newPage();
   const log = watchPage(page);
@@ -100,7 +100,7 @@ async function open(clip) {
   await page.waitForFunction(() => window.__ready, null, { timeout: 30_000 });
   await page.evaluate(
     (o) => window.__start(o),
-    { ...CAMERA, keyboard: true, mirror: false, init: 'auto', pointer: { mapping: 'absolute', dwell: false } },
+    { ...CAMERA, keyboard: true, mirror: false, init: 'auto', pointer: { mapping: 'absolute', dwell: false }, ...extra },
   );
   return { context, page, log };
 }
@@ -142,12 +142,17 @@ test('a phrase is typed by dwell into an input, a textarea and a contenteditable
   // Where the page shows the fields, the keys and the slots.
   const layouts = {};
   {
-    const { context, page, log } = await open(renderClip('rest', [[[600, 200], 0, 30]]));
+    const { context, page, log } = await open(renderClip('rest', [[[600, 200], 0, 30]]), { clickWindow: true });
     try {
       for (const id of ['input', 'textarea', 'editable', 'low']) layouts[id] = await layoutFor(page, id);
       // The focus leaving the field closes it; a bad option is refused before the camera opens.
       await page.evaluate(() => document.activeElement.blur());
       assert.equal(await page.evaluate(() => window.__fm.keyboard.hidden), true, 'closed on blur');
+      // The click window's Keyboard button opens it again (for the last field) and closes it.
+      await page.click('[data-command=keyboard]');
+      assert.equal(await page.evaluate(() => window.__fm.keyboard.hidden), false, 'opened from the click window');
+      await page.click('[data-command=keyboard]');
+      assert.equal(await page.evaluate(() => window.__fm.keyboard.hidden), true, 'closed from the click window');
       const refused = await page.evaluate(async () => {
         const { FingerMouse } = await import('/js/index.js');
         const out = [];
