@@ -23,6 +23,7 @@ export { listCameras } from './source.js';
 import { FrameLoop, FrameStats, frameDetail } from './frame_loop.js';
 import { DomDriver } from './dom_driver.js';
 import { SwitchDriver } from './switch_driver.js';
+import { KeyboardView } from './keyboard_view.js';
 import { announcePointer } from './presence.js';
 
 export { elementAt, isFingerMouseEvent } from './click_model.js';
@@ -72,6 +73,7 @@ export class FingerMouse extends EventTarget {
   #source;
   /** @type {FrameLoop | null} */ #loop = null;
   /** @type {DomDriver | null} */ #driver = null;
+  /** The keyboard's options and state until the driver shows it. @type {ReturnType<typeof makeParts>['keyboard']} */ #keyboardPart = null;
   /** @type {ClickWindow | null} */ #actions = null;
   /** @type {Autoscroll | null} */ #scroller = null;
   /** @type {Pointer | null} */ #pointer = null;
@@ -116,6 +118,7 @@ export class FingerMouse extends EventTarget {
   get autoscroll() { return this.#scroller; }
   get clickWindow() { return /** @type {HTMLElement | null} */ (this.#driver?.windowElement ?? null); }
   get cursor() { return this.#driver?.cursor ?? null; }
+  get keyboard() { return this.#driver?.keyboard?.element ?? null; }
   get paused() { return this.#userPaused; }
   get hidden() { return this.#source.hidden; }
   get fps() { return this.#stats.fps; }
@@ -186,6 +189,8 @@ export class FingerMouse extends EventTarget {
     this.#leave();
     this.#driver?.remove();
     this.#driver = null;
+    this.#keyboardPart?.keyboard.free();
+    this.#keyboardPart = null;
     this.#actions?.free();
     this.#actions = null;
     this.#scroller?.free();
@@ -209,6 +214,7 @@ export class FingerMouse extends EventTarget {
       const parts = makeParts(o, this.#trackerOptions, this.#read.thumb);
       ({ pointer: this.#pointer, gestures: this.#gestures, actions: this.#actions, switch: this.#switch, scroller: this.#scroller } = parts);
       this.#source.reconnect = parts.reconnect;
+      this.#keyboardPart = parts.keyboard;
       this.#driver = new DomDriver({ actions: parts.actions, finders: this.#read.finders, dispatch: o.dispatch, click: o.click, emit: (t, d) => this.#emit(t, d), scroller: parts.scroller });
       await this.#source.open(o, parts.width, parts.height);
       await this.#begin(parts.pointer, this.#driver);
@@ -253,6 +259,10 @@ export class FingerMouse extends EventTarget {
     source.watchVisibility();
     driver.showCursor(o.cursor);
     if (o.clickWindow) driver.showWindow(typeof o.clickWindow === 'object' ? o.clickWindow.container : undefined);
+    if (this.#keyboardPart) {
+      driver.showKeyboard(new KeyboardView({ ...this.#keyboardPart, onError: (e) => this.#emit('error', { code: 'word-list', fatal: false, message: e.message }) }));
+      this.#keyboardPart = null;
+    }
     if (this.#switch) {
       this.#switchDriver = new SwitchDriver(this.#switch, () => this.#switchPress());
       this.#switchDriver.attach();

@@ -340,6 +340,7 @@ export class FingerMouseElement extends Base {
         ...(this.hasAttribute('clicks') ? { clicks: /** @type {import('./index.js').ClickSource} */ (this.getAttribute('clicks')) } : {}),
         ...(this.hasAttribute('click-by') ? { clickBy: /** @type {import('./controller.js').ClickBy[]} */ ((this.getAttribute('click-by') ?? '').split(/[\s,]+/).filter(Boolean)) } : {}),
         clickWindow: { container: p.clicks },
+        ...(this.hasAttribute('keyboard') ? { keyboard: true } : {}),
         dwellWhilePaused: '[data-fm-resume]',
         ...this.options,
         signal,

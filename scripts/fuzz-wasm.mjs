@@ -78,6 +78,8 @@ export class Fuzz {
       FittsSession: fm.FittsSession,
       Reconnect: fm.Reconnect,
       Switch: fm.Switch,
+      Keyboard: fm.Keyboard,
+      WordList: fm.WordList,
       Scene: scenes.Scene,
     };
     for (const name of Object.keys(this.classes)) this.live.set(name, []);
@@ -363,6 +365,13 @@ export class Fuzz {
         return new fm.Reconnect(this.optionsFor('reconnect'));
       case 'Switch':
         return new fm.Switch(this.optionsFor('switch'));
+      case 'Keyboard':
+        return new fm.Keyboard();
+      case 'WordList': {
+        const words = ['the', 'they', 'there', 'watch', 'water', 'über', "it's", 'x'.repeat(this.int(60, 70))];
+        const line = () => (this.chance(0.9) ? `${this.pick(words)} ${this.int(0, 1e6)}` : this.pick(['#', '', 'the', 'a -1', 'a 1 2', 'b 99999999999999999999999']));
+        return new fm.WordList(this.chance(0.9) ? Array.from({ length: this.int(0, 12) }, line).join('\n') : this.wrong());
+      }
       case 'Scene': {
         const names = scenes.Scene.names();
         const sceneName = this.chance(0.9) ? this.pick(names) : this.wrong();
@@ -478,6 +487,12 @@ export class Fuzz {
         return [this.chance(0.9) ? this.int(-1, 4) : this.wrong()];
       case 'nextRegion':
         return this.chance(0.5) ? [] : [{}];
+      case 'press':
+      case 'label':
+      case 'kind':
+        return [this.chance(0.9) ? this.int(-2, (peek(o, 'keyCount') | 0) + 2) : this.wrong()];
+      case 'predict':
+        return [this.chance(0.9) ? this.pick(['', 'th', 'my wa', 'The', 'Üb', 'x'.repeat(80), 'a b ']) : this.wrong(), this.chance(0.9) ? this.int(-1, 12) : this.wrong()];
       case 'see':
         return [this.chance(0.9) ? this.pick(this.live.get('MarkerFinder')) ?? this.anyObject() : this.wrong()];
       case 'maskInto': {

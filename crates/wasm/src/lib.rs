@@ -19,6 +19,8 @@
 //! | `Gestures`     | [`JsGestures`]     | `pointer::Gestures`                  |
 //! | `HandTracker`  | [`JsHandTracker`]  | `tracking::HandTracker`              |
 //! | `Switch`       | [`JsSwitch`]       | `pointer::Switch`                    |
+//! | `Keyboard`     | [`JsKeyboard`]     | `keyboard::Keyboard`, `Placement`    |
+//! | `WordList`     | [`JsWordList`]     | `keyboard::WordList`, `Prediction`   |
 //!
 //! and `options` (options objects read into the core's configs and back,
 //! one table per config), over the two modules it shares with the scenes
@@ -72,12 +74,14 @@ mod frame_buffer;
 mod gestures;
 mod hand_tracker;
 mod i420;
+mod keyboard;
 mod marker_finder;
 mod options;
 mod pointer;
 mod reconnect;
 mod switch;
 mod tracker;
+mod word_list;
 
 pub use autoscroll::JsAutoscroll;
 pub use calibration::JsCalibration;
@@ -85,11 +89,13 @@ pub use click_window::JsClickWindow;
 pub use fitts_session::JsFittsSession;
 pub use gestures::JsGestures;
 pub use hand_tracker::JsHandTracker;
+pub use keyboard::JsKeyboard;
 pub use marker_finder::JsMarkerFinder;
 pub use pointer::JsPointer;
 pub use reconnect::JsReconnect;
 pub use switch::JsSwitch;
 pub use tracker::JsTracker;
+pub use word_list::JsWordList;
 
 use wasm_bindgen::prelude::*;
 

@@ -12,6 +12,7 @@ mod calibration;
 mod gestures;
 #[path = "../../../../tests/support/golden.rs"]
 mod golden;
+mod keyboard;
 mod support;
 mod switch;
 

@@ -21,6 +21,7 @@
 mod cli_error;
 mod eval;
 mod eval_gestures;
+mod eval_keyboard;
 mod eval_pointer;
 mod eval_pointing;
 mod flags;
@@ -29,6 +30,7 @@ mod report;
 mod synth;
 mod track;
 mod usage;
+mod waypoints;
 
 use cli_error::CliError;
 use std::process::ExitCode;
@@ -48,6 +50,7 @@ fn main() -> ExitCode {
         "eval" => eval::run(&mut parser),
         "eval-pointer" => eval_pointer::run(&mut parser),
         "eval-gestures" => eval_gestures::run(&mut parser),
+        "eval-keyboard" => eval_keyboard::run(&mut parser),
         "gestures" => gestures::run(&mut parser),
         "eval-pointing" => eval_pointing::run_command(&mut parser),
         "report" => report::run(&mut parser),

@@ -1,12 +1,13 @@
 //! `finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape
 //! blue|green]) --out clip.y4m [--truth truth.json] [--seed S] [--size WxH]
-//! [--stamp] [--path STEPS]`: a synthetic scene as a YUV4MPEG2 clip (a facing scene's
+//! [--stamp] [--path X,Y[,FRAMES[,HOLD]];…]` (the tip's path, see
+//! [`crate::waypoints`]): a synthetic scene as a YUV4MPEG2 clip (a facing scene's
 //! codec, H.264 or MJPEG, baked into its frames), and its exact truth
 //! as JSON ([`TruthFile`], or for a two-marker scene of `--hand`,
 //! [`HandTruthFile`]); `--stamp` writes each frame's index into its
 //! top-left corner ([`finger_mouse_scenes::frame_stamp`]); `--path` gives
 //! the fingertip its own way, through waypoints in the clip's pixels, on the
-//! named scene's look ([`waypoints`]): what a browser test needs to rest the
+//! named scene's look ([`crate::waypoints`]): what a browser test needs to rest the
 //! cursor on its page's targets.
 
 use crate::CliError;
@@ -45,7 +46,7 @@ struct Options {
     size: Option<(u32, u32)>,
     /// `--stamp`: each frame's index in its top-left corner.
     stamp: bool,
-    /// `--path`: the tip's own way through waypoints (see [`waypoints`]).
+    /// `--path`: the tip's own way through waypoints (see [`crate::waypoints`]).
     path: Option<Path>,
 }
 
@@ -115,43 +116,6 @@ fn on_path(name: &str, path: Path, seed: u64, size: Option<(u32, u32)>) -> Resul
     Scene::from_path(path, c, seed)
 }
 
-/// `--path STEPS`: waypoints `X,Y[,FRAMES[,HOLD]]` separated by `;`, in
-/// the clip's pixels: the tip goes to (X, Y) in FRAMES frames (a
-/// minimum-jerk stroke; the first waypoint is where it starts, and its
-/// FRAMES is ignored), then rests there HOLD frames (default 0).
-///
-/// `"320,240,0,30; 500,100,40,60"`: rest at (320, 240) for 30 frames, go
-/// to (500, 100) in 40, rest there 60.
-fn waypoints(s: &str) -> Result<Path, CliError> {
-    let bad = || {
-        CliError::usage(format!(
-            "--path {s}: expected waypoints X,Y[,FRAMES[,HOLD]] separated by ';'"
-        ))
-    };
-    let mut path: Option<Path> = None;
-    for step in s.split(';').map(str::trim).filter(|w| !w.is_empty()) {
-        let n: Vec<f32> = step
-            .split(',')
-            .map(|v| v.trim().parse::<f32>().ok().filter(|v| v.is_finite()))
-            .collect::<Option<_>>()
-            .ok_or_else(bad)?;
-        let (&[x, y], rest) = n.split_at_checked(2).ok_or_else(bad)? else {
-            return Err(bad());
-        };
-        if rest.len() > 2 || rest.iter().any(|&v| v < 0.0) {
-            return Err(bad());
-        }
-        let frames = rest.first().copied().unwrap_or(0.0);
-        let hold = rest.get(1).copied().unwrap_or(0.0);
-        let p = match path {
-            None => Path::new((x, y)),
-            Some(p) => p.line_to((x, y), frames),
-        };
-        path = Some(if hold > 0.0 { p.pause(hold) } else { p });
-    }
-    path.ok_or_else(bad)
-}
-
 /// The clip's file, buffered.
 fn create(out: &str) -> Result<BufWriter<std::fs::File>, Error> {
     let file =
@@ -199,7 +163,7 @@ fn parse(parser: &mut Parser) -> Result<Options, CliError> {
             "seed" => flags::number(parser, "seed", &mut seed)?,
             "size" => flags::parsed(parser, "size", &mut size, parse_size)?,
             "stamp" => flags::switch("stamp", &mut stamp)?,
-            "path" => flags::parsed(parser, "path", &mut path, waypoints)?,
+            "path" => flags::parsed(parser, "path", &mut path, crate::waypoints::path)?,
             _ => return Err(flags::unknown(&flag)),
         }
     }
@@ -437,21 +401,4 @@ fn json_line(truth: &impl Serialize, scene: &str) -> Result<String, Error> {
 /// Rust (so valid JSON; anything else is written as `null`).
 fn number(text: String) -> Box<RawValue> {
     RawValue::from_string(text).unwrap_or_else(|_| RawValue::NULL.to_owned())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn waypoints_make_strokes_and_rests() {
-        let p = waypoints("320,240,0,30; 500,100,40,60").unwrap();
-        assert_eq!(p.duration(), 130.0);
-        assert_eq!(p.position(10.0), (320.0, 240.0));
-        assert_eq!(p.position(100.0), (500.0, 100.0));
-        assert_eq!(waypoints("10,20").unwrap().duration(), 0.0);
-        for bad in ["", "1", "1,2,3,4,5", "1,x", "1,2,-3", "1,2;3,NaN,4"] {
-            assert!(waypoints(bad).is_err(), "{bad}");
-        }
-    }
 }

@@ -16,21 +16,22 @@ const NAMES: &str = "  methods: adaptive (default), velocity, general, mean-shif
 
 /// Each subcommand: its name, what it does in a line, and its section (the
 /// synopsis and what it prints).
-pub const COMMANDS: [(&str, &str, &str); 8] = [
+pub const COMMANDS: [(&str, &str, &str); 9] = [
     (
         "synth",
         "render a synthetic clip and its truth",
         "  finger-mouse synth (NAME | --scene NAME | --hand NAME [--thumb-tape blue|green]) --out clip.y4m
-                     [--truth truth.json] [--seed S] [--size WxH] [--stamp] [--path STEPS]
+                     [--truth truth.json] [--seed S] [--size WxH] [--stamp] [--path X,Y[,FRAMES[,HOLD]];...]
       Render a synthetic scene as a YUV4MPEG2 clip (C420, BT.601), and its
       exact truth as JSON; a facing scene (e.g. point/red) with its codec
       (H.264, MJPEG) baked in; --hand (or a NAME whose family is a gesture
       script's): a two-marker scene (family/look, e.g. drag/clean or
       click/red) with its gesture truth (pinches, scroll). --stamp writes
       each frame's index into its top-left corner (white/black blocks), for
-      tests of a camera's frames. --path 'X,Y[,FRAMES[,HOLD]];…' moves the
-      tip of NAME's look through waypoints in the clip's pixels: to each in
-      FRAMES frames, resting HOLD frames there (the first is the start).
+      tests of a camera's frames. --path moves the tip of NAME's look
+      through waypoints in the clip's pixels (up to 200): to each in FRAMES
+      frames (a minimum-jerk stroke), resting HOLD frames there; the first
+      is the start (its FRAMES 0).
 ",
     ),
     (
@@ -97,6 +98,18 @@ pub const COMMANDS: [(&str, &str, &str); 8] = [
       movement time, errors, target re-entries, failed selections and the
       tracker's lost frames; K seeds (default 3) of the side (default
       report).
+",
+    ),
+    (
+        "eval-keyboard",
+        "the on-screen keyboard's keystrokes per character",
+        "  finger-mouse eval-keyboard [--split tune|report|all] [--words PATH] [--phrases PATH]
+      Keystrokes per character of the on-screen keyboard on a phrase set
+      (default MacKenzie and Soukoreff's 500, in lower case; tune: the
+      odd-numbered phrases, report (default): the even-numbered), without
+      prediction and with 1 to 8 suggestions from a word list of `word
+      count` lines (default the package's words/en.txt): an optimal user
+      who takes a suggestion as soon as it offers the intended word.
 ",
     ),
     (
