@@ -34,14 +34,14 @@ pub struct Section {
     /// `1..=seeds`.
     pub seeds: u64,
     /// The files and folders (relative to the repository root) whose code
-    /// makes its figures; folders are read recursively, `.rs` files only,
-    /// less [`NOT_SOURCES`].
-    pub sources: &'static [&'static str],
+    /// makes its figures, in groups; folders are read recursively, `.rs`
+    /// files only, less [`NOT_SOURCES`].
+    pub sources: &'static [&'static [&'static str]],
 }
 
-/// What every tracking table's figures come from: the core's frame and
-/// tracking code, the synthetic world, the tracking evaluations and the
-/// table writer.
+/// What every table's figures come from: the core's frame and tracking
+/// code, the synthetic world, the tracking evaluations and the table
+/// writer.
 pub const TRACKING_SOURCES: &[&str] = &[
     "src/lib.rs",
     "src/error.rs",
@@ -58,49 +58,31 @@ pub const TRACKING_SOURCES: &[&str] = &[
     "crates/tools/src/bin/finger-mouse/report.rs",
 ];
 
-/// The pointer table's: [`TRACKING_SOURCES`], the pointer and its
-/// evaluation.
+/// What the pointer table's figures come from besides
+/// [`TRACKING_SOURCES`]: the pointer and its evaluation.
 pub const POINTER_SOURCES: &[&str] = &[
-    "src/lib.rs",
-    "src/error.rs",
-    "src/frame.rs",
-    "src/limits.rs",
-    "src/num.rs",
-    "src/rect.rs",
-    "src/y4m.rs",
-    "src/tracking",
-    "crates/scenes/src",
-    "crates/tools/src/eval.rs",
-    "crates/tools/src/eval",
-    "crates/tools/src/bin/finger-mouse/eval.rs",
-    "crates/tools/src/bin/finger-mouse/report.rs",
     "src/pointer",
     "crates/tools/src/pointer_eval",
     "crates/tools/src/bin/finger-mouse/eval_pointer.rs",
 ];
 
-/// The gesture tables': [`TRACKING_SOURCES`], the pointer and gestures and
-/// their evaluation.
+/// What the gesture tables' figures come from besides
+/// [`TRACKING_SOURCES`]: the pointer and gestures and their evaluation.
 pub const GESTURE_SOURCES: &[&str] = &[
-    "src/lib.rs",
-    "src/error.rs",
-    "src/frame.rs",
-    "src/limits.rs",
-    "src/num.rs",
-    "src/rect.rs",
-    "src/y4m.rs",
-    "src/tracking",
-    "crates/scenes/src",
-    "crates/tools/src/eval.rs",
-    "crates/tools/src/eval",
-    "crates/tools/src/bin/finger-mouse/eval.rs",
-    "crates/tools/src/bin/finger-mouse/report.rs",
     "src/pointer",
     "crates/tools/src/gesture_eval",
     "crates/tools/src/bin/finger-mouse/eval_gestures.rs",
 ];
 
-const fn section(name: &'static str, seeds: u64, sources: &'static [&'static str]) -> Section {
+const TRACKING: &[&[&str]] = &[TRACKING_SOURCES];
+const POINTER: &[&[&str]] = &[TRACKING_SOURCES, POINTER_SOURCES];
+const GESTURES: &[&[&str]] = &[TRACKING_SOURCES, GESTURE_SOURCES];
+
+const fn section(
+    name: &'static str,
+    seeds: u64,
+    sources: &'static [&'static [&'static str]],
+) -> Section {
     Section {
         name,
         seeds,
@@ -111,16 +93,16 @@ const fn section(name: &'static str, seeds: u64, sources: &'static [&'static str
 /// Every generated table, in the order `finger-mouse report` runs them and
 /// `docs/results.md` shows them.
 pub const SECTIONS: [Section; 10] = [
-    section("named", 10, TRACKING_SOURCES),
-    section("desk-tune", 5, TRACKING_SOURCES),
-    section("desk-report", 5, TRACKING_SOURCES),
-    section("desk-seen", 10, TRACKING_SOURCES),
-    section("facing-report", 5, TRACKING_SOURCES),
-    section("pointer", 5, POINTER_SOURCES),
-    section("hand-tune", 3, TRACKING_SOURCES),
-    section("hand-seen", 10, TRACKING_SOURCES),
-    section("gestures-tune", 5, GESTURE_SOURCES),
-    section("gestures-seen", 10, GESTURE_SOURCES),
+    section("named", 10, TRACKING),
+    section("desk-tune", 5, TRACKING),
+    section("desk-report", 5, TRACKING),
+    section("desk-seen", 10, TRACKING),
+    section("facing-report", 5, TRACKING),
+    section("pointer", 5, POINTER),
+    section("hand-tune", 3, TRACKING),
+    section("hand-seen", 10, TRACKING),
+    section("gestures-tune", 5, GESTURES),
+    section("gestures-seen", 10, GESTURES),
 ];
 
 /// Files under the sources that make no figure of any table: the page's
@@ -263,9 +245,9 @@ fn digest(files: &[(String, String)], unhashed: &[String]) -> String {
 /// # Errors
 ///
 /// A source named in `sources` is missing, or a file cannot be read.
-pub fn source_files(root: &Path, sources: &[&str]) -> std::io::Result<Vec<(String, String)>> {
+pub fn source_files(root: &Path, sources: &[&[&str]]) -> std::io::Result<Vec<(String, String)>> {
     let mut files = Vec::new();
-    for source in sources {
+    for source in sources.iter().flat_map(|group| group.iter()) {
         collect(root, &root.join(source), &mut files)?;
     }
     files.retain(|(name, _)| !NOT_SOURCES.contains(&name.as_str()));

@@ -5,8 +5,13 @@
 
 use finger_mouse_scenes::Split;
 use finger_mouse_tools::pointing_eval::{
-    Chain, ClickBy, ModelUser, TARGETS, Targeting, Task, looks, run,
+    Chain, ClickBy, ModelUser, Run, TARGETS, Targeting, Task, looks, run,
 };
+
+/// A run through the mouse (no camera).
+fn mouse(click: ClickBy, targeting: Targeting, task: Task, user: &ModelUser, seed: u64) -> Run {
+    run(Chain::Mouse, click, targeting, task, user, seed).unwrap()
+}
 
 const TASK: Task = Task {
     width: 48.0,
@@ -16,15 +21,7 @@ const TASK: Task = Task {
 #[test]
 fn the_mouse_ceiling_is_mouse_like_and_reproducible() {
     let user = ModelUser::DEFAULT;
-    let a = run(
-        Chain::Mouse,
-        ClickBy::Switch,
-        Targeting::Plain,
-        TASK,
-        &user,
-        1,
-    )
-    .unwrap();
+    let a = mouse(ClickBy::Switch, Targeting::Plain, TASK, &user, 1);
     assert_eq!(
         a.trials.len(),
         TARGETS,
@@ -39,40 +36,10 @@ fn the_mouse_ceiling_is_mouse_like_and_reproducible() {
         s.throughput
     );
     assert!(s.error_rate <= 0.2, "{}", s.error_rate);
-    assert_eq!(
-        a,
-        run(
-            Chain::Mouse,
-            ClickBy::Switch,
-            Targeting::Plain,
-            TASK,
-            &user,
-            1
-        )
-        .unwrap()
-    );
-    assert_ne!(
-        a,
-        run(
-            Chain::Mouse,
-            ClickBy::Switch,
-            Targeting::Plain,
-            TASK,
-            &user,
-            2
-        )
-        .unwrap()
-    );
+    assert_eq!(a, mouse(ClickBy::Switch, Targeting::Plain, TASK, &user, 1));
+    assert_ne!(a, mouse(ClickBy::Switch, Targeting::Plain, TASK, &user, 2));
     // A dwell waits: slower than the switch.
-    let d = run(
-        Chain::Mouse,
-        ClickBy::Dwell,
-        Targeting::Plain,
-        TASK,
-        &user,
-        1,
-    )
-    .unwrap();
+    let d = mouse(ClickBy::Dwell, Targeting::Plain, TASK, &user, 1);
     let sd = d.summary(TASK.width).unwrap();
     assert!(sd.movement_time_ms > s.movement_time_ms + 500.0, "{sd:?}");
 }
@@ -91,15 +58,7 @@ fn the_camera_chain_renders_and_tracks_each_frame() {
         3,
     )
     .unwrap();
-    let mouse = run(
-        Chain::Mouse,
-        ClickBy::Switch,
-        Targeting::Plain,
-        TASK,
-        &user,
-        3,
-    )
-    .unwrap();
+    let mouse = mouse(ClickBy::Switch, Targeting::Plain, TASK, &user, 3);
     assert_eq!(camera.trials.len(), TARGETS);
     assert_eq!(camera.lost_frames, 0, "a clean desk loses nothing");
     assert!(camera.frames > 100);
@@ -121,15 +80,7 @@ fn failed_selections_and_misses_are_counted() {
         tremor_px: 40.0,
         ..ModelUser::DEFAULT
     };
-    let r = run(
-        Chain::Mouse,
-        ClickBy::Dwell,
-        Targeting::Plain,
-        TASK,
-        &shaking,
-        4,
-    )
-    .unwrap();
+    let r = mouse(ClickBy::Dwell, Targeting::Plain, TASK, &shaking, 4);
     assert!(r.failures > 0);
     assert_eq!(r.failures, r.trials.len());
     assert!(r.summary(TASK.width).unwrap().errors > 0);
@@ -145,30 +96,20 @@ fn a_capturing_cursor_selects_sooner_and_never_another_target() {
     let user = ModelUser::DEFAULT;
     let (mut plain_ms, mut capture_ms, mut misses) = (0.0, 0.0, 0);
     for seed in 1..=3 {
-        let plain = run(
-            Chain::Mouse,
-            ClickBy::Switch,
-            Targeting::Plain,
-            TASK,
-            &user,
-            seed,
-        )
-        .unwrap();
+        let plain = mouse(ClickBy::Switch, Targeting::Plain, TASK, &user, seed);
         let capture = Targeting::Capture { reach: 48.0 };
-        let c = run(Chain::Mouse, ClickBy::Switch, capture, TASK, &user, seed).unwrap();
+        let c = mouse(ClickBy::Switch, capture, TASK, &user, seed);
         plain_ms += plain.summary(TASK.width).unwrap().movement_time_ms;
         capture_ms += c.summary(TASK.width).unwrap().movement_time_ms;
         misses += c.misses;
         // A reach of 0 is the plain cursor.
-        let zero = run(
-            Chain::Mouse,
+        let zero = mouse(
             ClickBy::Switch,
             Targeting::Capture { reach: 0.0 },
             TASK,
             &user,
             seed,
-        )
-        .unwrap();
+        );
         assert_eq!(zero, plain);
     }
     assert!(capture_ms < 0.9 * plain_ms, "{capture_ms} vs {plain_ms}");

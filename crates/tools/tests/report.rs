@@ -144,9 +144,10 @@ fn what_makes_no_figure_is_left_out_of_the_sources() {
     for f in NOT_SOURCES {
         assert!(root.join(f).is_file(), "{f}: no such file");
         assert!(
-            SECTIONS
+            SECTIONS.iter().any(|s| s
+                .sources
                 .iter()
-                .any(|s| s.sources.iter().any(|src| f.starts_with(src))),
+                .any(|g| g.iter().any(|src| f.starts_with(src)))),
             "{f} is not under any table's sources"
         );
     }

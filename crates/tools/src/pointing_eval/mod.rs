@@ -122,8 +122,8 @@ pub struct Task {
     pub amplitude: f64,
 }
 
-/// What one run gave.
-#[derive(Debug, Clone, PartialEq)]
+/// What one run gave (or several pooled, [`Run::pool`]).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Run {
     /// Every trial, from one selection to the next.
     pub trials: Vec<Trial>,
@@ -141,6 +141,16 @@ pub struct Run {
 }
 
 impl Run {
+    /// Adds `other`'s trials and counts to these.
+    pub fn pool(&mut self, other: Run) {
+        self.trials.extend(other.trials);
+        self.failures += other.failures;
+        self.misses += other.misses;
+        self.re_entries += other.re_entries;
+        self.lost_frames += other.lost_frames;
+        self.frames += other.frames;
+    }
+
     /// The effective-width statistics of the trials.
     ///
     /// # Errors
@@ -344,14 +354,7 @@ pub fn run(
     };
     hand.hold(reaction, &mut rng);
 
-    let mut out = Run {
-        trials: Vec::new(),
-        failures: 0,
-        misses: 0,
-        re_entries: 0,
-        lost_frames: 0,
-        frames: 0,
-    };
+    let mut out = Run::default();
     let mut k = 0; // the index into `order` of the target aimed at
     let mut trial_start = 0;
     let mut from = centres[order[0]];

@@ -142,29 +142,16 @@ fn row(
     let (mut re_entries, mut failed, mut misses, mut trials, mut lost, mut frames) =
         (0, 0, 0, 0, 0, 0);
     for &width in widths {
-        let mut pooled = Run {
-            trials: Vec::new(),
-            failures: 0,
-            misses: 0,
-            re_entries: 0,
-            lost_frames: 0,
-            frames: 0,
-        };
+        let mut pooled = Run::default();
         for &seed in seeds {
-            let r = run(
+            pooled.pool(run(
                 chain,
                 click,
                 targeting,
                 Task { width, amplitude },
                 user,
                 seed,
-            )?;
-            pooled.trials.extend(r.trials);
-            pooled.failures += r.failures;
-            pooled.misses += r.misses;
-            pooled.re_entries += r.re_entries;
-            pooled.lost_frames += r.lost_frames;
-            pooled.frames += r.frames;
+            )?);
         }
         summaries.push(pooled.summary(width)?);
         re_entries += pooled.re_entries;
