@@ -9,11 +9,10 @@
 // API to choose or to scroll.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { test } from 'node:test';
 import { cursorOn, sendHtml, startSession, until, untilAttached } from './extension_session.mjs';
-import { ROOT } from './helpers.mjs';
+import { pathClip } from './helpers.mjs';
 
 const VIEWPORT = { width: 800, height: 600 };
 const CAMERA = { width: 640, height: 480 };
@@ -36,9 +35,6 @@ async function settings(sw) {
     await chrome.storage.local.set({ settings: { ...settings, mapping: 'absolute', mirror: false, dwellTime: 800 } });
   });
 }
-
-/** A viewport point in camera px (the absolute mapping, unmirrored). */
-const toCamera = ({ x, y }) => [(x * (CAMERA.width - 1)) / (VIEWPORT.width - 1), (y * (CAMERA.height - 1)) / (VIEWPORT.height - 1)];
 
 test('the extension’s click window: Scroll, then the finger below and above the origin scrolls the page down and back up', { timeout: 240_000 }, async (t) => {
   let button;
@@ -64,15 +60,12 @@ test('the extension’s click window: Scroll, then the finger below and above th
     [{ x: origin.x, y: origin.y - 160 }, 20, 30],
     [origin, 15, 60],
   ];
-  const spec = steps.map(([at, frames, hold]) => [...toCamera(at).map((v) => v.toFixed(1)), frames, hold].join(',')).join(';');
 
   const second = await startSession(handler, {
     viewport: VIEWPORT,
-    clip: (tmp) => {
-      const file = path.join(tmp, 'scroll.y4m');
-      execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', 'hold', '--size', `${CAMERA.width}x${CAMERA.height}`, '--out', file, '--path', spec], { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
-      return { file };
-    },
+    clip: (tmp) => ({
+      file: pathClip(path.join(tmp, 'scroll.y4m'), steps.map(([at, frames, hold]) => ({ at, frames, hold })), { camera: CAMERA, viewport: VIEWPORT }),
+    }),
   });
   try {
     await settings(second.sw);

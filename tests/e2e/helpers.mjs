@@ -30,6 +30,24 @@ export function clip(dir, name, { hand = false, seed, stamp = true } = {}) {
   return { file: out, ...JSON.parse(readFileSync(truth, 'utf8')) };
 }
 
+/**
+ * Writes a clip into `out` of scene 'hold''s look at `camera`'s size whose
+ * tip visits `steps`, each `{ at, frames, hold }`: `at` a viewport point
+ * of a `viewport`-sized page, taken to camera px as the absolute mapping
+ * (unmirrored) takes the frame's (w − 1) px onto the page's (W − 1); the
+ * tip goes there in `frames` (the first step is the start: 0), then rests
+ * `hold` frames (`finger-mouse synth --path`). `stamp`: each frame's index
+ * in its corner. Returns `out`.
+ */
+export function pathClip(out, steps, { camera, viewport, stamp = false }) {
+  const toCamera = ({ x, y }) => [(x * (camera.width - 1)) / (viewport.width - 1), (y * (camera.height - 1)) / (viewport.height - 1)];
+  const spec = steps.map(({ at, frames = 0, hold = 0 }) => [...toCamera(at).map((v) => v.toFixed(1)), frames, hold].join(',')).join(';');
+  const args = ['run', '--release', '--quiet', '--', 'synth', '--scene', 'hold', '--size', `${camera.width}x${camera.height}`, '--out', out, '--path', spec];
+  if (stamp) args.push('--stamp');
+  execFileSync('cargo', args, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
+  return out;
+}
+
 const TYPES = { '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.html': 'text/html' };
 
 /**

@@ -16,13 +16,12 @@
 // tracker started.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, pageServer, problems, recordFrames } from './helpers.mjs';
+import { ROOT, pageServer, pathClip, problems, recordFrames } from './helpers.mjs';
 
 const VIEWPORT = { width: 800, height: 600 };
 const CAMERA = { width: 352, height: 240 };
@@ -81,14 +80,9 @@ after(async () => {
   if (tmp) rmSync(tmp, { recursive: true, force: true });
 });
 
-/** A clip of the tip visiting `points` (page px) through the CLI, at the camera's size; its file. */
-function renderClip(name, points) {
-  const cam = ([x, y]) => [(x * CAMERA.width) / VIEWPORT.width, (y * CAMERA.height) / VIEWPORT.height].map((v) => v.toFixed(1));
-  const spec = points.map(([p, move, rest]) => [...cam(p), move, rest].join(',')).join(';');
-  const out = path.join(tmp, `${name}.y4m`);
-  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', 'hold', '--path', spec, '--size', `${CAMERA.width}x${CAMERA.height}`, '--stamp', '--out', out], { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
-  return out;
-}
+/** A clip of the tip visiting `points` ([[x, y], frames, hold], page px) through the CLI, at the camera's size; its file. */
+const renderClip = (name, points) =>
+  pathClip(path.join(tmp, `${name}.y4m`), points.map(([[x, y], frames, hold]) => ({ at: { x, y }, frames, hold })), { camera: CAMERA, viewport: VIEWPORT, stamp: true });
 
 /** The page on a fake camera playing `clip`, FingerMouse started with the keyboard and absolute mapping, dwell off. */
 async function open(clip, extra = {}) {

@@ -13,13 +13,12 @@
 // calls the API to scroll or to aim.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 import { launchChromium, watchPage } from './browser.mjs';
-import { ROOT, pageServer, problems } from './helpers.mjs';
+import { ROOT, pageServer, pathClip, problems } from './helpers.mjs';
 
 const FIXTURES = path.join(ROOT, 'tests/e2e/fixtures');
 const VIEWPORT = { width: 1280, height: 720 };
@@ -63,23 +62,11 @@ async function layout(query) {
 }
 
 const centre = (r) => ({ x: r.x + r.width / 2, y: r.y + r.height / 2 });
-/** A viewport point in camera px: the absolute mapping, unmirrored, takes the frame's (w − 1) px onto the page's (W − 1). */
-const toCamera = ({ x, y }) => [
-  (x * (CAMERA.width - 1)) / (VIEWPORT.width - 1),
-  (y * (CAMERA.height - 1)) / (VIEWPORT.height - 1),
-];
-
 /**
  * The clip: the tip's waypoints (viewport px; to each in `frames`, resting
  * `hold` frames), rendered by the CLI on scene 'hold''s look.
  */
-function render(steps) {
-  const out = path.join(tmp, 'scroll.y4m');
-  const spec = steps.map(({ at, frames = 0, hold = 0 }) => [...toCamera(at).map((v) => v.toFixed(1)), frames, hold].join(',')).join(';');
-  const args = ['run', '--release', '--quiet', '--', 'synth', '--scene', 'hold', '--size', `${CAMERA.width}x${CAMERA.height}`, '--out', out, '--path', spec];
-  execFileSync('cargo', args, { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
-  return out;
-}
+const render = (steps) => pathClip(path.join(tmp, 'scroll.y4m'), steps, { camera: CAMERA, viewport: VIEWPORT });
 
 /** Whether the wheel log has gone quiet for `ms` after at least one wheel event in the box. */
 const boxDone = (ms) => `(() => { const w = window.__wheels; const last = w.at(-1); return w.some((e) => e.inBox) && last && performance.now() - last.t > ${ms}; })()`;
