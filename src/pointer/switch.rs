@@ -89,13 +89,17 @@ impl fmt::Display for SwitchError {
                 f,
                 "switch.keys lists {n} keys: it may list at most {MAX_SWITCH_KEYS}"
             ),
+            // The key quoted by hand and the number by the crate's own
+            // writer: Debug and float Display would add their formatting
+            // code to the wasm module.
             SwitchError::BadKey(k) => write!(
                 f,
-                "switch.keys: {k:?} is not a key code: it must be a KeyboardEvent.code such as 'Space', 'Enter' or 'F13' (letters and digits)"
+                "switch.keys: '{k}' is not a key code: it must be a KeyboardEvent.code such as 'Space', 'Enter' or 'F13' (letters and digits)"
             ),
             SwitchError::Debounce(v) => write!(
                 f,
-                "switch.debounceMs = {v} is not allowed: it must be a number of ms from 0 to {MAX_DEBOUNCE_MS}"
+                "switch.debounceMs = {} is not allowed: it must be a number of ms from 0 to {MAX_DEBOUNCE_MS}",
+                crate::error::f64_text(*v)
             ),
         }
     }

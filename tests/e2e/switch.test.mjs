@@ -196,7 +196,7 @@ test('clickBy and switch are checked before the camera opens, each with its own 
     assert.match(await refused({ clickBy: ['switch'], pointer: { dwell: { timeMs: 500 } } }), /pointer\.dwell.*no 'dwell'/);
     assert.match(await refused({ clickBy: ['dwell'], pointer: { dwell: false } }), /pointer\.dwell.*has 'dwell'/);
     assert.match(await refused({ switch: { keys: ['F13'] } }), /switch needs clickBy to include 'switch'/);
-    assert.match(await refused({ clickBy: 'switch', switch: { keys: ['Sp ace'] } }), /switch: switch\.keys: "Sp ace" is not a key code/);
+    assert.match(await refused({ clickBy: 'switch', switch: { keys: ['Sp ace'] } }), /switch: switch\.keys: 'Sp ace' is not a key code/);
     assert.match(await refused({ clickBy: 'switch', switch: { debounceMs: -1 } }), /switch\.debounceMs = -1 is not allowed/);
     assert.match(await refused({ clickBy: 'switch', switch: { pedal: true } }), /unknown option 'switch\.pedal'/);
     // Nothing opened the camera meanwhile.

@@ -87,7 +87,7 @@ fn switch_options_and_bad_arguments_are_named() {
         ),
         (
             r#"{"keys": ["Sp ace"]}"#,
-            "switch.keys: \"Sp ace\" is not a key code",
+            "switch.keys: 'Sp ace' is not a key code",
         ),
         (
             r#"{"gamepad": 1}"#,
