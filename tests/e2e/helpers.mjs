@@ -127,10 +127,13 @@ export function recordFrames() {
       pointer: { x: d.pointer.x, y: d.pointer.y, status: d.pointer.status },
       state: d.state,
       pf: d.presentedFrames,
+      mt: d.mediaTime,
       t: d.time,
       w: d.width,
       h: d.height,
-      stamp: stamp(),
+      // window.__stampOff: no stamp read (a test that tells frames apart by
+      // their media time, and times the main thread without our reading).
+      stamp: window.__stampOff ? null : stamp(),
     });
   });
 }

@@ -1,0 +1,148 @@
+// A slow device (issue 31): the page under Chrome DevTools Protocol CPU
+// throttling (Emulation.setCPUThrottlingRate 4 and 6; it throttles the page,
+// never its Worker: Chromium refuses that), tracking in its Worker and, with
+// Worker taken away, on the main thread, with headless Chromium's fake
+// camera playing the stamped "518" scene at 640×480 and 1280×720. Printed:
+// the camera frames delivered (the presentedFrames the frame events span)
+// against the frames tracked (the distinct presentedFrames among them), the
+// latency, the accuracy, and the main thread's busy time per frame (the
+// protocol's TaskDuration over the frames tracked). Asserted: the accuracy,
+// each tip against the truth of the clip frame it was tracked in, told by its
+// media time (a throttled main thread reads the <video>'s frame stamp late):
+// a median within 2 px, as the unthrottled latency test has it. Not
+// asserted, because they are not met yet (docs/results.md, "A slow
+// device"): issue 31's 0 % of tips over 10 px and ≥ 95 % of frames
+// tracked; the throughput figures also depend on the shared machine.
+
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { serve } from '../../scripts/serve.mjs';
+import { launchChromium, watchPage } from './browser.mjs';
+import { ROOT, framesWithTip, median, problems, quantile, recordFrames } from './helpers.mjs';
+
+/** Frames left out: the first ones carry start-up work. */
+const WARM_UP = 30;
+const TIPS = 150;
+
+let server;
+let tmp;
+
+before(async () => {
+  tmp = mkdtempSync(path.join(tmpdir(), 'finger-mouse-slow-'));
+  server = await serve({ port: 0, root: path.join(ROOT, 'dist'), quiet: true });
+});
+
+after(async () => {
+  await server?.close();
+  if (tmp) rmSync(tmp, { recursive: true, force: true });
+});
+
+/** The "518" scene at `size` as a stamped .y4m clip with its truth. */
+function clip(size) {
+  const out = path.join(tmp, `518-${size}.y4m`);
+  const truth = path.join(tmp, `518-${size}.json`);
+  execFileSync('cargo', ['run', '--release', '--quiet', '--', 'synth', '--scene', '518', '--size', size, '--stamp', '--out', out, '--truth', truth], {
+    cwd: ROOT,
+    stdio: ['ignore', 'ignore', 'inherit'],
+  });
+  return { file: out, truth: JSON.parse(readFileSync(truth, 'utf8')).truth };
+}
+
+/** Records each frame event's latencyMs in window.__latency. */
+function recordLatency() {
+  window.__latency = [];
+  addEventListener('fingermouse:frame', (e) => window.__latency.push(e.detail.latencyMs));
+}
+
+/** An init script that takes the page's Worker away: FingerMouse's worker 'auto' then tracks on the main thread. */
+function noWorker() {
+  delete globalThis.Worker;
+}
+
+/** round(mediaTime · fps): a frame's index in the camera's stream. */
+const streamIndex = (f, fps = 30) => Math.round(f.mt * fps);
+
+/**
+ * The clip frame of stream index 0, from frames read while the page kept
+ * up: the smallest `stamp − streamIndex` (a stamp is never read early, a
+ * busy main thread reads it late), modulo the clip's length `n`.
+ */
+function streamOffset(frames, n) {
+  const d = frames.filter((f) => f.stamp !== null && Number.isFinite(f.mt)).map((f) => (((f.stamp - streamIndex(f)) % n) + n) % n);
+  assert.ok(d.length >= 10, `${d.length} stamped frames to tell the stream's offset`);
+  return Math.min(...d);
+}
+
+/** The error (px) of each tip against the truth of the clip frame it was tracked in (by its media time and the stream's offset). */
+function errorsByMediaTime(frames, truth, offset) {
+  const n = truth.length;
+  const errors = [];
+  for (const f of frames) {
+    const t = f.tip && Number.isFinite(f.mt) ? truth[(((streamIndex(f) + offset) % n) + n) % n] : null;
+    if (t) errors.push(Math.hypot(f.tip.x - t[0], f.tip.y - t[1]));
+  }
+  return errors;
+}
+
+/** The main thread's task time so far, ms (the protocol's TaskDuration). */
+async function taskMs(cdp) {
+  const { metrics } = await cdp.send('Performance.getMetrics');
+  return 1000 * (metrics.find((m) => m.name === 'TaskDuration')?.value ?? Number.NaN);
+}
+
+for (const [size, maxMedianError] of [
+  ['640x480', 2],
+  ['1280x720', 2],
+]) {
+  test(`a slow device at ${size}: the page throttled 4× and 6×, in its Worker and on the main thread; frames delivered and tracked, latency and busy time printed; the tips on their frames' truth`, { timeout: 600_000 }, async () => {
+    const { file, truth } = clip(size);
+    const context = await launchChromium({ fakeVideo: file, viewport: { width: 1280, height: 720 } });
+    try {
+      for (const rate of [4, 6]) {
+        for (const inWorker of [true, false]) {
+          const page = await context.newPage();
+          const log = watchPage(page);
+          const cdp = await context.newCDPSession(page);
+          await cdp.send('Performance.enable');
+          await page.addInitScript(recordFrames);
+          await page.addInitScript(recordLatency);
+          if (!inWorker) await page.addInitScript(noWorker);
+          await page.goto(new URL(`?start&init=auto&resolution=${size}`, server.url).href, { waitUntil: 'load' });
+          // Unthrottled first: the frames' stamps tell the stream's offset;
+          // then no more stamps are read, and the page is throttled.
+          const offset = streamOffset(await framesWithTip(page, WARM_UP, 120_000), truth.length);
+          await page.evaluate(() => (window.__stampOff = true));
+          await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+          const [busyFrom, countFrom] = [await taskMs(cdp), await page.evaluate(() => window.__frames.length)];
+          const frames = (await framesWithTip(page, WARM_UP + TIPS, 240_000)).slice(countFrom);
+          const busy = (await taskMs(cdp)) - busyFrom;
+          const { latencies, worker } = await page.evaluate((from) => ({ latencies: window.__latency.slice(from), worker: globalThis.fingerMouse.worker }), countFrom);
+          const presented = frames.map((f) => f.pf);
+          const delivered = Math.max(...presented) - Math.min(...presented) + 1;
+          const tracked = new Set(presented).size;
+          const errors = errorsByMediaTime(frames, truth, offset);
+          const off = errors.filter((e) => e > 10).length;
+          const mode = worker ? 'Worker' : 'main thread';
+          console.log(
+            `# ${size}, ${rate}× CPU throttling, ${mode}: ${tracked} of ${delivered} camera frames tracked (${((100 * tracked) / delivered).toFixed(1)} %); ` +
+              `latencyMs median ${median(latencies).toFixed(1)}, p95 ${quantile(latencies, 0.95).toFixed(1)}; ` +
+              `main thread busy ${(busy / frames.length).toFixed(2)} ms per frame; ` +
+              `tip error median ${median(errors).toFixed(2)} px, ${((100 * off) / errors.length).toFixed(1)} % over 10 px, over ${errors.length} tips`,
+          );
+          await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
+          assert.equal(worker, inWorker, "the page tracks in a Worker where it has one (worker: 'auto')");
+          assert.ok(errors.length >= TIPS / 2, `${mode}, ${rate}×: ${errors.length} tips scored`);
+          assert.ok(median(errors) <= maxMedianError, `${mode}, ${rate}×: median error ${median(errors)} px > ${maxMedianError} px`);
+          assert.deepEqual(problems(log), []);
+          await page.close();
+        }
+      }
+    } finally {
+      await context.close();
+    }
+  });
+}
