@@ -29,9 +29,12 @@
 // last 64 frames, of the time from the offscreen document sending a frame's
 // state to this script drawing it, attachMs: how long the page-world script
 // took to attach, attached, confirm: {shown, said}, and the click window's
-// action, pressed, armed, clickWindow}), for tests and debugging.
+// action, pressed, armed, clickWindow}, and look: the cursor's size, colour
+// and contrast as set from the settings), for tests and debugging.
 
 import { drawCursor } from '../js/dom_driver.js';
+import { cursorLook, styleCursor } from '../js/cursor_style.js';
+import { cursorStyleOf } from './settings.js';
 import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
 (() => {
@@ -74,9 +77,10 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     root = host.attachShadow({ mode: 'closed' });
     const style = document.createElement('style');
     style.textContent = `
-      .dot { position: fixed; left: 0; top: 0; width: 28px; height: 28px; margin: -14px 0 0 -14px;
-        box-sizing: border-box; border-radius: 50%; border: 3px solid #fff; box-shadow: 0 0 0 3px #000;
-        background: conic-gradient(rgba(255, 0, 80, .85) calc(var(--fm-dwell, 0) * 360deg), rgba(255, 0, 80, .3) 0);
+      .dot { --size: var(--fm-cursor-size, 28px); --line: var(--fm-cursor-outline, 3px); --color: var(--fm-cursor-color, #ff0050);
+        position: fixed; left: 0; top: 0; width: var(--size); height: var(--size); margin: calc(var(--size) / -2) 0 0 calc(var(--size) / -2);
+        box-sizing: border-box; border-radius: 50%; border: var(--line) solid #fff; box-shadow: 0 0 0 var(--line) #000;
+        background: conic-gradient(color-mix(in srgb, var(--color) 85%, transparent) calc(var(--fm-dwell, 0) * 360deg), color-mix(in srgb, var(--color) 30%, transparent) 0);
         pointer-events: none; }
       .dot[data-status=lost], .dot[data-status=paused] { background: rgba(128, 128, 128, .5); border-style: dashed; }
       .confirm { position: absolute; left: 30px; top: -8px; white-space: nowrap; font: bold 16px/1.2 system-ui, sans-serif;
@@ -112,6 +116,12 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     root.append(style, dot, live, clicks);
     document.documentElement.append(host);
     attachView({ root, host, container: clicks }, showArmed);
+    chrome.storage.local.get('settings').then(({ settings }) => restyle(settings), () => {});
+  }
+
+  /** The cursor's look from the settings (the popup's, as they are kept). */
+  function restyle(settings) {
+    if (dot) styleCursor(dot, cursorLook(cursorStyleOf(settings)));
   }
 
   /** A submit button armed or not (the page driver's state, as soon as it changes): said beside the cursor and in the live region. */
@@ -171,6 +181,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
       attachMs,
       attached: connected(),
       confirm: confirm ? { shown: !confirm.hidden, said: live.textContent } : null,
+      look: dot ? { size: dot.style.getPropertyValue('--fm-cursor-size'), color: dot.style.getPropertyValue('--fm-cursor-color'), contrast: dot.dataset.contrast ?? null } : null,
       ...driverState(),
     };
   }
@@ -184,6 +195,9 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     } else if (m.type === 'fm-leave') depart();
     else if (m.type === 'fm-cursor') reply(cursorState());
     return false;
+  });
+  chrome.storage.onChanged.addListener((changes, area) => {
+    if (area === 'local' && changes.settings) restyle(changes.settings.newValue);
   });
   const sendViewport = () => chrome.runtime.sendMessage({ type: 'fm-viewport', ...viewport() }).catch(() => {});
   addEventListener('resize', sendViewport);

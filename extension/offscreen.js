@@ -11,7 +11,7 @@
 
 import { FingerMouse } from '../js/index.js';
 import { sentBy } from './senders.js';
-import { pointerOptions } from './settings.js';
+import { pointerOptions, soundOf } from './settings.js';
 
 // An offscreen document is never rendered, so neither requestAnimationFrame
 // nor requestVideoFrameCallback ever calls back in it: FingerMouse runs in
@@ -96,6 +96,7 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
     if (reachable && fm) fm.pause();
   } else if (m.type === 'fm-settings') {
     fm?.setPointerOptions(pointerOptions(m.settings));
+    fm?.setSound(soundOf(m.settings));
   }
   hold();
   return false;
@@ -106,7 +107,7 @@ async function main() {
   userPaused = config.paused;
   reachable = config.reachable;
   try {
-    fm = await FingerMouse.start({ cursor: false, dispatch: false, worker: true, pointer: pointerOptions(config.settings) });
+    fm = await FingerMouse.start({ cursor: false, dispatch: false, worker: true, pointer: pointerOptions(config.settings), sound: soundOf(config.settings) });
   } catch (/** @type {any} */ e) {
     send({ type: 'fm-error', code: e.code ?? 'camera-busy', message: e.message });
     return;

@@ -4,7 +4,7 @@
 // offscreen document), and the settings.
 
 import { sentBy } from './senders.js';
-import { DEFAULT_SETTINGS, DWELL_TIME_MAX, DWELL_TIME_MIN, loadSettings, saveSettings, siteOf } from './settings.js';
+import { DEFAULT_SETTINGS, loadSettings, saveSettings, siteOf } from './settings.js';
 
 /** The page's element of that id (its HTML has each one used here). @param {string} id @returns {any} */
 const $ = (id) => document.getElementById(id);
@@ -75,32 +75,44 @@ function stopPreview() {
   preview = null;
 }
 
+/** The settings' controls: [setting, the control's id, 'checked' | 'number' | 'value']. */
+const FORM = /** @type {const} */ ([
+  ['dwell', 'dwell', 'checked'],
+  ['dwellTime', 'dwell-time', 'number'],
+  ['dwellRadius', 'dwell-radius', 'number'],
+  ['dwellCooldown', 'dwell-cooldown', 'number'],
+  ['sound', 'sound', 'checked'],
+  ['soundVolume', 'sound-volume', 'number'],
+  ['cursorSize', 'cursor-size', 'value'],
+  ['cursorColor', 'cursor-color', 'value'],
+  ['cursorContrast', 'cursor-contrast', 'value'],
+  ['confirmSubmit', 'confirm-submit', 'checked'],
+  ['switchClick', 'switch-click', 'checked'],
+  ['mapping', 'mapping', 'value'],
+  ['mirror', 'mirror', 'checked'],
+]);
+
 async function settingsForm() {
-  const s = await loadSettings();
-  $('dwell').checked = s.dwell;
-  $('dwell-time').value = s.dwellTime;
-  $('dwell-time').min = DWELL_TIME_MIN;
-  $('dwell-time').max = DWELL_TIME_MAX;
-  $('dwell-time').disabled = !s.dwell;
-  $('confirm-submit').checked = s.confirmSubmit;
-  $('confirm-submit').disabled = !s.dwell;
-  $('switch-click').checked = s.switchClick;
-  $('mapping').value = s.mapping;
-  $('mirror').checked = s.mirror;
-  const save = async () => {
-    const next = await saveSettings({
-      dwell: $('dwell').checked,
-      dwellTime: Number($('dwell-time').value || DEFAULT_SETTINGS.dwellTime),
-      confirmSubmit: $('confirm-submit').checked,
-      switchClick: $('switch-click').checked,
-      mapping: $('mapping').value,
-      mirror: $('mirror').checked,
-    });
-    $('dwell-time').value = next.dwellTime;
-    $('dwell-time').disabled = !next.dwell;
-    $('confirm-submit').disabled = !next.dwell;
+  /** The controls showing `s` (as checkSettings left them). @param {import('./settings.js').Settings} s */
+  const fill = (s) => {
+    for (const [key, id, kind] of FORM) {
+      if (kind === 'checked') $(id).checked = s[key];
+      else $(id).value = String(s[key]);
+    }
+    for (const id of ['dwell-time', 'dwell-radius', 'dwell-cooldown', 'confirm-submit']) $(id).disabled = !s.dwell;
+    $('sound-volume').disabled = !s.sound;
   };
-  for (const id of ['dwell', 'dwell-time', 'confirm-submit', 'switch-click', 'mapping', 'mirror']) $(id).addEventListener('change', save);
+  fill(await loadSettings());
+  const save = async () => {
+    /** @type {Record<string, unknown>} */
+    const changes = {};
+    for (const [key, id, kind] of FORM) {
+      // An emptied number is its default (checkSettings clamps the rest).
+      changes[key] = kind === 'checked' ? $(id).checked : kind === 'number' ? ($(id).value === '' ? DEFAULT_SETTINGS[key] : Number($(id).value)) : $(id).value;
+    }
+    fill(await saveSettings(changes));
+  };
+  for (const [, id] of FORM) $(id).addEventListener('change', save);
 }
 
 /** The active tab's site, which "Off on this site" turns off and on (null: not a web page). */

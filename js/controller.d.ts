@@ -28,6 +28,16 @@ export interface FingerMouseClick {
 /** A way to click (`clickBy`): a dwell, a pinch (with a thumb marker), a switch (a key, a gamepad button). */
 export type ClickBy = 'dwell' | 'pinch' | 'switch';
 
+/** The cursor's look (FingerMouseOptions.cursorStyle). */
+export interface CursorStyle {
+  /** Across, with the outline: 'small' (24 px), 'medium' (36 px), 'large' (56 px), 'x-large' (80 px), or px from 12 to 128 (default: the cursor's own, 34 px for the one made here). */
+  size?: 'small' | 'medium' | 'large' | 'x-large' | number;
+  /** Its fill, '#rrggbb' (default: the cursor's own). */
+  color?: string;
+  /** 'high': a thick black-and-white outline (default 'normal'). */
+  contrast?: 'normal' | 'high';
+}
+
 /** The thumb's marker colour: a preset, 'R,G,B' of the tape, or a colour range. */
 export type ThumbColor = 'blue' | 'green' | string | MarkerColor;
 
@@ -99,6 +109,18 @@ export interface FingerMouseOptions {
   pointer?: PointerOptions;
   /** The cursor element (default: one is made), or false for none. */
   cursor?: HTMLElement | false;
+  /**
+   * The cursor's look, for low vision: set on the cursor as custom
+   * properties (--fm-cursor-size, --fm-cursor-color, --fm-cursor-outline)
+   * and `data-contrast`, which the cursor made here follows (a host's own
+   * cursor may read them in its CSS).
+   */
+  cursorStyle?: CursorStyle;
+  /**
+   * Sound (Web Audio, default off): a short tick as a dwell starts and a
+   * click as it fires; true is `{ volume: 0.5 }`.
+   */
+  sound?: boolean | { volume?: number };
   /** Send pointer and mouse events and dwell gestures to the element under the cursor (default true; see docs/package.md, "Click model"). */
   dispatch?: boolean;
   /** Force the canvas reader (default: VideoFrame.copyTo where available). */
@@ -304,6 +326,10 @@ export class FingerMouse extends EventTarget {
   /** The wasm Gestures (null without a thumb). */
   readonly gestures: Gestures | null;
   readonly cursor: HTMLElement | null;
+  /** A new `cursorStyle` from now on (null: the cursor's own look); throws 'invalid-option' as start() does. */
+  setCursorStyle(style: CursorStyle | null): void;
+  /** A new `sound` from now on (false: silent); throws 'invalid-option' as start() does. */
+  setSound(sound: boolean | { volume?: number }): void;
   /** The dwell action state (the click window's). */
   readonly actions: ClickWindow | null;
   /** The click window's Scroll and the scroll zones (the `scroll` option). */

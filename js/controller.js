@@ -17,12 +17,13 @@
 
 import init from './wasm.js';
 import { ERROR_CODES, FingerMouseError, cameraError, hostText } from './errors.js';
-import { checkTracker, makeParts, readOptions } from './options.js';
+import { checkTracker, cursorStyleOption, makeParts, readOptions, soundOption } from './options.js';
 import { Source, stoppedWhileStarting } from './source.js';
 export { listCameras } from './source.js';
 import { FrameLoop, FrameStats, frameDetail } from './frame_loop.js';
 import { DomDriver } from './dom_driver.js';
 import { SwitchDriver } from './switch_driver.js';
+import { DwellSound } from './dwell_sound.js';
 import { KeyboardView } from './keyboard_view.js';
 import { announcePointer } from './presence.js';
 
@@ -152,6 +153,21 @@ export class FingerMouse extends EventTarget {
   /** @param {PointerOptions} options */
   setPointerOptions(options) { this.pointer.setOptions(options); }
 
+  /** @param {import('./controller.js').CursorStyle | null} style */
+  setCursorStyle(style) {
+    // Checked as the option is (a bad style throws here and changes nothing).
+    const look = cursorStyleOption(style);
+    this.#read.look = look;
+    this.#driver?.restyle({ look });
+  }
+
+  /** @param {boolean | { volume?: number }} sound */
+  setSound(sound) {
+    const s = soundOption(sound);
+    this.#read.sound = s;
+    this.#driver?.restyle({ sound: s ? new DwellSound(s.volume) : null });
+  }
+
   pause() {
     if (this.#stopped || this.#state === 'error') return;
     this.#userPaused = true;
@@ -215,7 +231,11 @@ export class FingerMouse extends EventTarget {
       ({ pointer: this.#pointer, gestures: this.#gestures, actions: this.#actions, switch: this.#switch, scroller: this.#scroller } = parts);
       this.#source.reconnect = parts.reconnect;
       this.#keyboardPart = parts.keyboard;
-      this.#driver = new DomDriver({ actions: parts.actions, finders: this.#read.finders, dispatch: o.dispatch, click: o.click, emit: (t, d) => this.#emit(t, d), scroller: parts.scroller });
+      const { sound, look } = this.#read;
+      this.#driver = new DomDriver({
+        actions: parts.actions, finders: this.#read.finders, dispatch: o.dispatch, click: o.click, emit: (t, d) => this.#emit(t, d), scroller: parts.scroller,
+        sound: sound ? new DwellSound(sound.volume) : null, look,
+      });
       await this.#source.open(o, parts.width, parts.height);
       await this.#begin(parts.pointer, this.#driver);
     } catch (e) {

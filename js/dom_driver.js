@@ -20,12 +20,15 @@ import { GuardKeys } from './targets.js';
 import { ClickWindowView } from './click_window_view.js';
 import { applyGesture, gestureActs } from './gesture_driver.js';
 import { AutoscrollDriver } from './autoscroll_driver.js';
+import { styleCursor } from './cursor_style.js';
 
 /** @import { ClickGesture, FingerMouseClick } from './controller.js' */
 /** @import { KeyboardView } from './keyboard_view.js' */
 /** @import { PointerState } from './index.js' */
 /** @import { gestureStep } from './gesture_driver.js' */
 /** @import { Scroller } from './autoscroll_driver.js' */
+/** @import { CursorLook } from './cursor_style.js' */
+/** @import { DwellSound } from './dwell_sound.js' */
 
 /**
  * Which gesture a dwell makes: the Rust ClickWindow's interface, whose
@@ -73,14 +76,21 @@ export function drawCursor(cursor, s, status) {
   if (cursor.dataset.status !== status) cursor.dataset.status = status;
 }
 
-/** The cursor FingerMouse makes when the host gives none: a ring, fixed, above everything, letting every event through. */
+/**
+ * The cursor FingerMouse makes when the host gives none: a ring, fixed,
+ * above everything, letting every event through; its size, colour and
+ * outline are the `cursorStyle` custom properties (js/cursor_style.js).
+ */
 function defaultCursor() {
   const c = document.createElement('div');
   c.className = 'fm-cursor';
   c.setAttribute('aria-hidden', 'true');
+  const size = 'var(--fm-cursor-size, 34px)';
+  const outline = 'var(--fm-cursor-outline, 3px)';
   Object.assign(c.style, {
-    position: 'fixed', left: '0', top: '0', width: '28px', height: '28px', margin: '-14px 0 0 -14px',
-    borderRadius: '50%', border: '3px solid #fff', boxShadow: '0 0 0 3px #000', background: 'rgba(255,0,80,.35)',
+    position: 'fixed', left: '0', top: '0', width: size, height: size, margin: `calc(${size} / -2) 0 0 calc(${size} / -2)`,
+    boxSizing: 'border-box', borderRadius: '50%', border: `${outline} solid #fff`, boxShadow: `0 0 0 ${outline} #000`,
+    background: 'color-mix(in srgb, var(--fm-cursor-color, #ff0050) 35%, transparent)',
     pointerEvents: 'none', zIndex: '2147483647',
   });
   document.body.append(c);
@@ -116,6 +126,11 @@ export class DomDriver {
   #scroll = null;
   /** The time of the frame being applied, ms. */
   #t = 0;
+  /** The dwell's tick and click (null: silent), and the last frame's dwell progress. @type {DwellSound | null} */
+  #sound;
+  #progress = 0;
+  /** The cursor's look (null: its own CSS). @type {CursorLook | null} */
+  #look;
 
   /**
    * @param {object} o
@@ -127,8 +142,12 @@ export class DomDriver {
    * @param {(type: string, detail: any) => void} [o.emit]  hears 'click', 'confirm' and 'scroll'
    * @param {(x: number, y: number, el: Element | null) => Element | null} [o.windowAt]  the click window's control at (x, y), over `el` (default: `el` when the window or the keyboard holds it)
    * @param {Scroller} [o.scroller]  the autoscroll (the Rust Autoscroll, or a remote one): the 'scroll' gesture and the scroll zones
+   * @param {DwellSound | null} [o.sound]  ticks as a dwell starts and clicks as it fires (closed by remove())
+   * @param {CursorLook | null} [o.look]  the cursor's size, colour and contrast
    */
-  constructor({ actions, finders, page = new ClickModel(), dispatch = true, click, emit = () => {}, windowAt, scroller }) {
+  constructor({ actions, finders, page = new ClickModel(), dispatch = true, click, emit = () => {}, windowAt, scroller, sound = null, look = null }) {
+    this.#sound = sound;
+    this.#look = look;
     this.#actions = actions;
     this.#finders = finders;
     this.#page = page;
@@ -142,6 +161,26 @@ export class DomDriver {
   /** The cursor element (null: none). */
   get cursor() {
     return this.#cursor;
+  }
+
+  /**
+   * A new cursor look (null: the cursor's own CSS) and sound (null: silent;
+   * the old one is closed), from now on.
+   * @param {{ look?: CursorLook | null, sound?: DwellSound | null }} o
+   */
+  restyle({ look, sound }) {
+    if (look !== undefined) {
+      this.#look = look;
+      const c = this.#cursor;
+      if (c && look) styleCursor(c, look);
+      else if (c) for (const p of ['--fm-cursor-size', '--fm-cursor-outline', '--fm-cursor-color']) c.style.removeProperty(p);
+      if (c && !look) delete c.dataset.contrast;
+    }
+    if (sound !== undefined) {
+      this.#sound?.close();
+      this.#sound = sound;
+      this.#progress = 0;
+    }
   }
 
   /** The click window's element (null: none). */
@@ -159,6 +198,7 @@ export class DomDriver {
     this.#ownCursor = !(given instanceof HTMLElement);
     this.#cursor = given instanceof HTMLElement ? given : defaultCursor();
     this.#cursor.style.pointerEvents = 'none';
+    if (this.#look) styleCursor(this.#cursor, this.#look);
   }
 
   /**
@@ -204,6 +244,12 @@ export class DomDriver {
    */
   frame(s, gesture, paused, t = performance.now()) {
     this.#t = t;
+    if (this.#sound) {
+      // A tick as the ring starts to fill, a click as the dwell fires.
+      if (s.click) this.#sound.click();
+      else if (s.dwellProgress > 0 && this.#progress === 0) this.#sound.tick();
+      this.#progress = s.dwellProgress;
+    }
     const c = this.#cursor;
     if (c) {
       drawCursor(c, s, paused ? 'paused' : s.status);
@@ -408,8 +454,10 @@ export class DomDriver {
     page.leave();
   }
 
-  /** Removes the click window, the keyboard, and the cursor if it was made here. */
+  /** Removes the click window, the keyboard, and the cursor if it was made here; closes the sound. */
   remove() {
+    this.#sound?.close();
+    this.#sound = null;
     this.#window?.remove();
     this.#window = null;
     this.#keyboard?.remove();

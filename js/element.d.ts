@@ -25,7 +25,13 @@ export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'held' 
  * for blue; absent or 'off': one marker), `clicks` ('dwell', 'pinch' or
  * 'both'), `click-by` ('dwell', 'pinch', 'switch', several apart by
  * spaces: `clickBy`) and `keyboard` (the on-screen keyboard, typed by dwell,
- * with its Keyboard button in the click window), passed to FingerMouse.start(). The preview rings each marker seen
+ * with its Keyboard button in the click window), passed to FingerMouse.start(); and the dwell's:
+ * `dwell-time`, `dwell-radius`, `dwell-cooldown` (ms, page px, ms: the
+ * pointer's `dwell`), `sound` (empty or 'on', 'off', or a volume from 0 to
+ * 1), `cursor-size` ('small', 'medium', 'large', 'x-large' or px),
+ * `cursor-color` ('#rrggbb') and `cursor-contrast` ('normal' or 'high'):
+ * `cursorStyle`. Changed while running, the sound and the look change at
+ * once, and the dwell when it is on (a value refused: an `error` event). The preview rings each marker seen
  * (part `markers`, a canvas over the picture), and while init=auto searches
  * the calibration's mask and circle, its words in the status; the pinch's state shows at
  * once in part `gesture` and in the status once it holds. Children with
@@ -36,7 +42,7 @@ export type FingerMouseElementGesture = 'open' | 'closing' | 'pinched' | 'held' 
 export class FingerMouseElement extends HTMLElement {
   /** Registers the element (default name 'finger-mouse'); throws in Node (needs a browser). */
   static define(name?: string): typeof FingerMouseElement;
-  /** The attributes whose changes the element reacts to at once (`inline`, `clicks`). */
+  /** The attributes whose changes the element reacts to at once (`inline`, `clicks`, the dwell's, the sound's and the cursor's). */
   static readonly observedAttributes: string[];
   /** Custom element reactions: `autostart` starts on connecting, and removal stops. */
   attributeChangedCallback(name: string): void;

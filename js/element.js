@@ -25,7 +25,10 @@
 // ('dwell', 'pinch' or 'both': what clicks; the controller's default without
 // it), or `click-by` (what clicks, with a switch too: 'dwell', 'pinch',
 // 'switch', several apart by spaces, e.g. "dwell switch": FingerMouse's
-// `clickBy`, from the next start). With a thumb the preview shows both markers and the status the pinch
+// `clickBy`, from the next start), and the dwell's: `dwell-time`,
+// `dwell-radius`, `dwell-cooldown`, `sound`, `cursor-size`, `cursor-color`
+// and `cursor-contrast` (element_text.js's dwellAttributes; at once while
+// running). With a thumb the preview shows both markers and the status the pinch
 // (closing, pinched, held, dragging, scrolling): at once in the `gesture` part,
 // and in the live region once it has held for a moment.
 // Children with slot="preview" are laid over the camera picture (a host's
@@ -40,7 +43,7 @@
 
 import { FingerMouse, FingerMouseError } from './controller.js';
 import { drawMarkers, markerSizes } from './markers.js';
-import { GESTURE_TEXT, STATUS, calibrationText, confirmText, gestureName, thumbOption } from './element_text.js';
+import { DWELL_ATTRIBUTES, GESTURE_TEXT, STATUS, calibrationText, confirmText, dwellAttributes, gestureName, thumbOption } from './element_text.js';
 import { drawCalibration } from './calibration_view.js';
 import { movable } from './movable.js';
 
@@ -89,7 +92,7 @@ export class FingerMouseElement extends Base {
     return FingerMouseElement;
   }
 
-  static observedAttributes = ['inline', 'clicks'];
+  static observedAttributes = ['inline', 'clicks', ...DWELL_ATTRIBUTES];
 
   /** Extra FingerMouse.start() options (e.g. `{ stream }`), merged over the attributes'. */
   options = {};
@@ -248,6 +251,7 @@ export class FingerMouseElement extends Base {
 
   attributeChangedCallback(name) {
     if (name === 'clicks') return this.#clicksChanged();
+    if (DWELL_ATTRIBUTES.includes(name)) return this.#dwellChanged(name);
     this.#layout();
   }
 
@@ -261,6 +265,24 @@ export class FingerMouseElement extends Base {
       this.#pausedClicks();
     }
     this.#showClickWindow();
+  }
+
+  /**
+   * A dwell attribute changed while running: the sound, the cursor's look
+   * or the dwell (when it is on) at once; a value refused is an `error` event.
+   * @param {string} name
+   */
+  #dwellChanged(name) {
+    const fm = this.#fm;
+    if (!fm) return;
+    const o = dwellAttributes((n) => this.getAttribute(n));
+    try {
+      if (name === 'sound') fm.setSound(o.sound ?? false);
+      else if (name.startsWith('cursor-')) fm.setCursorStyle(o.cursorStyle ?? null);
+      else if (fm.pointer.options.dwell && o.pointer) fm.setPointerOptions(o.pointer);
+    } catch (/** @type {any} */ e) {
+      this.dispatchEvent(new CustomEvent('error', { detail: { code: e.code, fatal: false, message: e.message, error: e } }));
+    }
   }
 
   /** What the gestures click by as the host chose it ('pinch' while paused too). */
@@ -341,6 +363,7 @@ export class FingerMouseElement extends Base {
         ...(this.hasAttribute('click-by') ? { clickBy: /** @type {import('./controller.js').ClickBy[]} */ ((this.getAttribute('click-by') ?? '').split(/[\s,]+/).filter(Boolean)) } : {}),
         clickWindow: { container: p.clicks },
         ...(this.hasAttribute('keyboard') ? { keyboard: true } : {}),
+        ...dwellAttributes((n) => this.getAttribute(n)),
         dwellWhilePaused: '[data-fm-resume]',
         ...this.options,
         signal,

@@ -69,6 +69,43 @@ export function thumbOption(value) {
   return v || 'blue';
 }
 
+/** The attributes of the dwell, its sound and the cursor's look (read by dwellAttributes). */
+export const DWELL_ATTRIBUTES = Object.freeze(['dwell-time', 'dwell-radius', 'dwell-cooldown', 'sound', 'cursor-size', 'cursor-color', 'cursor-contrast']);
+
+/**
+ * The dwell attributes (`get(name)`: an attribute's value or null) as
+ * FingerMouse.start() options, which check them: `dwell-time`,
+ * `dwell-radius`, `dwell-cooldown` (ms, page px, ms: `pointer.dwell`),
+ * `sound` (empty or 'on', 'off', or a volume from 0 to 1), `cursor-size`
+ * ('small', 'medium', 'large', 'x-large' or px), `cursor-color`
+ * ('#rrggbb') and `cursor-contrast` ('normal' or 'high'): `cursorStyle`.
+ * @param {(name: string) => string | null} get
+ * @returns {{ pointer?: { dwell: Record<string, number> }, sound?: boolean | { volume: number }, cursorStyle?: Record<string, string | number> }}
+ */
+export function dwellAttributes(get) {
+  /** @type {ReturnType<typeof dwellAttributes>} */
+  const o = {};
+  /** @type {Record<string, number>} */
+  const dwell = {};
+  for (const [name, key] of [['dwell-time', 'timeMs'], ['dwell-radius', 'radius'], ['dwell-cooldown', 'cooldownMs']]) {
+    const v = get(name);
+    if (v !== null) dwell[key] = v.trim() === '' ? NaN : Number(v);
+  }
+  if (Object.keys(dwell).length) o.pointer = { dwell };
+  const sound = get('sound')?.trim().toLowerCase();
+  if (sound !== undefined) o.sound = sound === '' || sound === 'on' ? true : sound === 'off' ? false : { volume: Number(sound) };
+  /** @type {Record<string, string | number>} */
+  const style = {};
+  const size = get('cursor-size')?.trim();
+  if (size !== undefined) style.size = /^\d+$/.test(size) ? Number(size) : size;
+  const color = get('cursor-color');
+  if (color !== null) style.color = color.trim();
+  const contrast = get('cursor-contrast');
+  if (contrast !== null) style.contrast = contrast.trim();
+  if (Object.keys(style).length) o.cursorStyle = style;
+  return o;
+}
+
 /** Where a phase of the frame event's `gesture` detail is, in the element's words. */
 /** @param {{ phase: string, frozen: boolean } | null} g @returns {import('./element.js').FingerMouseElementGesture} */
 export function gestureName(g) {

@@ -10,6 +10,7 @@ import { Autoscroll, ClickWindow, Keyboard, MarkerFinder, Reconnect, Switch } fr
 import { ENGLISH_WORDS } from './keyboard_view.js';
 import { Gestures, HandTracker, Pointer } from './core.js';
 import { targetFinder } from './targets.js';
+import { cursorLook } from './cursor_style.js';
 import { workerFrames } from './frame_source.js';
 import { ERROR_CODES, FingerMouseError, invalid } from './errors.js';
 
@@ -28,7 +29,7 @@ const OPTION_KEYS = new Set([
   'video', 'stream', 'canvas', 'demo', 'camera', 'width', 'height', 'mirror', 'init', 'tracker', 'pointer',
   'cursor', 'dispatch', 'reader', 'reconnect', 'wasm', 'source', 'noVideoFrameCallback', 'marker',
   'targets', 'confirm', 'click', 'clickWindow', 'keyboard', 'dwellWhilePaused', 'messages', 'signal', 'worker', 'thumb', 'clicks', 'gestures',
-  'startTimeoutMs', 'clickBy', 'switch', 'scroll',
+  'startTimeoutMs', 'clickBy', 'switch', 'scroll', 'sound', 'cursorStyle',
 ]);
 
 const DEFAULT_TRACKER = Object.freeze({ method: 'adaptive', particles: 50 });
@@ -83,7 +84,51 @@ export function readOptions(options) {
   if (typeof startTimeoutMs !== 'number' || !(startTimeoutMs > 0 && startTimeoutMs <= 600000)) throw invalid('startTimeoutMs', 'must be a time in ms greater than 0 and at most 600000');
   clickByOption(o);
   const thumb = thumbOption(o.thumb, o.clicks, o.gestures);
-  return { o, trackerOptions, reader, finders, startTimeoutMs, thumb };
+  const sound = soundOption(o.sound);
+  const look = cursorStyleOption(o.cursorStyle);
+  return { o, trackerOptions, reader, finders, startTimeoutMs, thumb, sound, look };
+}
+
+/** The dwell sound's volume when `sound: true`. */
+export const SOUND_VOLUME = 0.5;
+
+/**
+ * The `sound` option (false, true, or { volume } with volume from 0 to 1)
+ * as { volume }, or null: no sound (the default).
+ * @param {unknown} sound
+ * @returns {{ volume: number } | null}
+ */
+export function soundOption(sound) {
+  if (sound === undefined || sound === false) return null;
+  if (sound === true) return { volume: SOUND_VOLUME };
+  if (sound === null || typeof sound !== 'object') throw invalid('sound', 'must be true, false or { volume }');
+  for (const k of Object.keys(sound)) if (k !== 'volume') throw invalid(`sound.${k}`, 'is not an option of the sound; the option is volume');
+  const { volume = SOUND_VOLUME } = /** @type {{ volume?: unknown }} */ (sound);
+  if (typeof volume !== 'number' || !(volume >= 0 && volume <= 1)) throw invalid('sound.volume', 'must be a number from 0 (silent) to 1');
+  return { volume };
+}
+
+/**
+ * The `cursorStyle` option ({ size, color, contrast }) as the cursor's
+ * look, or null (undefined or null: the cursor's own look).
+ * @param {unknown} style
+ */
+export function cursorStyleOption(style) {
+  return style === undefined || style === null ? null : wrapType(() => cursorLook(style));
+}
+
+/**
+ * `check()`, its TypeError turned into an 'invalid-option' (the message names the option).
+ * @template T
+ * @param {() => T} check
+ * @returns {T}
+ */
+function wrapType(check) {
+  try {
+    return check();
+  } catch (e) {
+    throw new FingerMouseError('invalid-option', /** @type {Error} */ (e).message, e);
+  }
 }
 
 /**

@@ -10,7 +10,7 @@ import init, { DEFAULT_TARGETS, FingerMouseElement, isFingerMouseEvent, listCame
 import { setupPractice } from './practice.js';
 import { shortcutFor } from './shortcuts.js';
 import { setupShortcutPanel, shortcutText as keyText } from './shortcut_panel.js';
-import { DEFAULTS, corePointerDefaults, loadSettings, parseResolution, saveSettings } from './settings.js';
+import { DEFAULTS, corePointerDefaults, cursorStyle, loadSettings, parseResolution, saveSettings, soundSetting } from './settings.js';
 import { COPY, announce, hideMessage, onReconnected, onReconnecting, showMessage, stopCountdown } from './messages.js';
 import { Overlay } from './overlay.js';
 import { setupStage } from './stage.js';
@@ -110,7 +110,7 @@ function pointerOptions() {
     deadZone: own('deadZone'),
     gain: s.gain,
     oneEuro: own('oneEuro'),
-    dwell: s.dwell ? { timeMs: s.dwellTime, radius: s.dwellRadius } : false,
+    dwell: s.dwell ? { timeMs: s.dwellTime, radius: s.dwellRadius, cooldownMs: s.dwellCooldown } : false,
     validRegion: regionBox(),
     mirror: mirrored,
   };
@@ -146,6 +146,12 @@ const fields = {
   dwell: ['dwell', 'checked'],
   dwellTime: ['dwell-time', 'number'],
   dwellRadius: ['dwell-radius', 'number'],
+  dwellCooldown: ['dwell-cooldown', 'number'],
+  sound: ['sound', 'checked'],
+  soundVolume: ['sound-volume', 'number'],
+  cursorSize: ['cursor-size', 'value'],
+  cursorColor: ['cursor-color', 'value'],
+  cursorContrast: ['cursor-contrast', 'value'],
   region: ['region', 'value'],
   marker: ['marker', 'value'],
   thumb: ['thumb', 'value'],
@@ -163,7 +169,8 @@ function toControls() {
   }
   for (const k of Object.keys(settings.overlay)) $(`ov-${k}`).checked = settings.overlay[k];
   $('mirror').checked = settings.mirror ?? true;
-  $('dwell-time').disabled = $('dwell-radius').disabled = !settings.dwell;
+  $('dwell-time').disabled = $('dwell-radius').disabled = $('dwell-cooldown').disabled = !settings.dwell;
+  $('sound-volume').disabled = !settings.sound;
   $('particles').disabled = settings.method === 'mean-shift';
   $('clicks').disabled = settings.thumb === 'off';
 }
@@ -208,6 +215,9 @@ function onControl(key, id, kind) {
     }
     if (key === 'region' && v === 'custom' && !settings.customRegion) settings.customRegion = { x: 0.15, y: 0.15, width: 0.7, height: 0.7 };
     if (key === 'init' && v === 'auto' && fm && !fm.tracker) fm.reacquire();
+    // The sound and the cursor's look change at once.
+    if ((key === 'sound' || key === 'soundVolume') && fm) fm.setSound(soundSetting(settings));
+    if (key.startsWith('cursor') && fm) fm.setCursorStyle(cursorStyle(settings));
     if (key === 'resolution' && fm && fm.source === 'camera') restart();
     // A new marker (the index's or the thumb's) needs a new tracker (a restart); what clicks changes at once.
     if (key === 'clicks' || key === 'marker' || key === 'switch') applyHand();
@@ -270,6 +280,8 @@ async function start(demo = false) {
     // What is interactive, and the practice area (its targets are plain circles).
     targets: `${DEFAULT_TARGETS}, #fitts-area`,
     messages: COPY,
+    sound: soundSetting(settings),
+    cursorStyle: cursorStyle(settings),
   };
   applyHand();
   // Resolves to null when it could not start: the element's `error` event

@@ -6,6 +6,7 @@
 
 import { Pointer } from '../js/index.js';
 import { DEFAULT_SHORTCUT_KEYS, checkShortcutKeys, isShortcutModifier } from './shortcuts.js';
+import { cursorLook } from '../js/cursor_style.js';
 
 const STORE = 'finger-mouse:settings';
 
@@ -27,6 +28,12 @@ const STORE = 'finger-mouse:settings';
  * @property {boolean} dwell
  * @property {number} dwellTime
  * @property {number} dwellRadius
+ * @property {number} dwellCooldown  least time between two dwell clicks, ms
+ * @property {boolean} sound  a tick as a dwell starts, a click as it fires
+ * @property {number} soundVolume  0–100 %
+ * @property {'' | 'small' | 'medium' | 'large' | 'x-large'} cursorSize  '' for the page's own
+ * @property {string} cursorColor  '#rrggbb', '' for the page's own
+ * @property {'normal' | 'high'} cursorContrast
  * @property {string} region  'whole', a percentage, or 'custom'
  * @property {{ x: number, y: number, width: number, height: number } | null} customRegion  fractions of the frame
  * @property {string} marker  the index finger's tape: 'red', 'blue', 'green'
@@ -58,6 +65,14 @@ export const DEFAULTS = Object.freeze({
   dwell: true,
   dwellTime: 1000,
   dwellRadius: 25,
+  dwellCooldown: 500,
+  // The dwell's sound (FingerMouse's `sound`), off, and its volume in %.
+  sound: false,
+  soundVolume: 50,
+  // The cursor's look (FingerMouse's `cursorStyle`): '' is the page's colour.
+  cursorSize: '',
+  cursorColor: '',
+  cursorContrast: 'normal',
   region: 'whole',
   customRegion: null,
   // The tape on the index finger ('red', 'blue', 'green').
@@ -105,10 +120,28 @@ export function loadSettings() {
     // A saved map that no longer checks (edited by hand, an older page): the defaults.
     s.shortcutKeys = checkShortcutKeys(saved.shortcutKeys ?? {}).keys ?? { ...DEFAULT_SHORTCUT_KEYS };
     if (!isShortcutModifier(s.shortcutModifier)) s.shortcutModifier = '';
+    // A saved look or sound that no longer checks: the defaults.
+    try {
+      cursorLook(cursorStyle(s));
+    } catch {
+      for (const k of ['cursorSize', 'cursorColor', 'cursorContrast']) s[k] = DEFAULTS[k];
+    }
+    if (typeof s.sound !== 'boolean') s.sound = DEFAULTS.sound;
+    if (!(Number.isFinite(s.soundVolume) && s.soundVolume >= 0 && s.soundVolume <= 100)) s.soundVolume = DEFAULTS.soundVolume;
     return s;
   } catch {
     return structuredClone(DEFAULTS);
   }
+}
+
+/** The settings' cursor look as FingerMouse's `cursorStyle`. @param {SettingValues} s */
+export function cursorStyle(s) {
+  return { contrast: s.cursorContrast, ...(s.cursorSize ? { size: s.cursorSize } : {}), ...(s.cursorColor ? { color: s.cursorColor } : {}) };
+}
+
+/** The settings' sound as FingerMouse's `sound`. @param {SettingValues} s */
+export function soundSetting(s) {
+  return s.sound ? { volume: s.soundVolume / 100 } : false;
 }
 
 /** Keeps `settings` in this browser. @param {Settings} settings */

@@ -20,5 +20,5 @@ test('checkSettings: the defaults for what is missing or wrong; offSites only or
   assert.deepEqual(s.offSites, ['https://a.example', 'https://b.example']);
   assert.deepEqual(checkSettings({ offSites: 'https://a.example' }).offSites, []);
   // The pointer's options do not carry the sites.
-  assert.deepEqual(pointerOptions(s), { mapping: 'relative', mirror: true, dwell: { timeMs: 1000 } });
+  assert.deepEqual(pointerOptions(s), { mapping: 'relative', mirror: true, dwell: { timeMs: 1000, radius: 25, cooldownMs: 500 } });
 });
