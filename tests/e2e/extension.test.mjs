@@ -148,12 +148,13 @@ test('the popup starts the pointer; on its own extension page the pointer pauses
   await until('the preview to play', () => popup.evaluate(() => document.getElementById('preview').videoWidth > 0));
   // Every enabled control is reached with Tab, in order, and axe finds nothing at any impact.
   const order = [];
-  for (let i = 0; i < 7; i++) {
+  const expected = ['pause', 'dwell', 'dwell-time', 'dwell-radius', 'dwell-cooldown', 'sound', 'cursor-size', 'cursor-color', 'cursor-contrast', 'confirm-submit', 'switch-click', 'mapping', 'mirror'];
+  for (let i = 0; i < expected.length; i++) {
     await popup.keyboard.press('Tab');
     order.push(await popup.evaluate(() => document.activeElement?.id));
   }
-  // ("Off on this site" is disabled: the active tab is the popup's own.)
-  assert.deepEqual(order, ['pause', 'dwell', 'dwell-time', 'confirm-submit', 'switch-click', 'mapping', 'mirror'], 'Tab from Stop (Start is disabled)');
+  // ("Off on this site" is disabled: the active tab is the popup's own; the volume, with the sound off.)
+  assert.deepEqual(order, expected, 'Tab from Stop (Start is disabled)');
   await popup.evaluate(AXE);
   const violations = await popup.evaluate(async () => (await globalThis.axe.run(document)).violations.map((v) => `${v.id}: ${v.help}`));
   assert.deepEqual(violations, []);
