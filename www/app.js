@@ -451,6 +451,8 @@ $('btn-reset').addEventListener('click', (e) => {
   if (fm) {
     setMirror(fm.source === 'demo' ? false : true);
     fm.setTrackerOptions(trackerOptions());
+    fm.setSound(soundSetting(settings));
+    fm.setCursorStyle(cursorStyle(settings));
     if (hadThumb) restart();
   }
   announce('All settings are back to their defaults.');
