@@ -34,7 +34,6 @@
 
 import { drawCursor } from '../js/dom_driver.js';
 import { cursorLook, styleCursor } from '../js/cursor_style.js';
-import { cursorStyleOf } from './settings.js';
 import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
 (() => {
@@ -55,6 +54,8 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
   /** @type {any} */
   let live = null;
   let frames = 0;
+  /** The look last given to the cursor (restyle). */
+  let styled = '';
   /** @type {string | null} */
   let status = null;
   const RELAY_SAMPLES = 64;
@@ -116,12 +117,26 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     root.append(style, dot, live, clicks);
     document.documentElement.append(host);
     attachView({ root, host, container: clicks }, showArmed);
-    chrome.storage.local.get('settings').then(({ settings }) => restyle(settings), () => {});
+    styled = '';
   }
 
-  /** The cursor's look from the settings (the popup's, as they are kept). */
-  function restyle(settings) {
-    if (dot) styleCursor(dot, cursorLook(cursorStyleOf(settings)));
+  /**
+   * The cursor's look (the settings' cursorStyle, which each frame carries
+   * from the service worker: content scripts have no chrome.storage), set
+   * when it changed; the cursor's own look if it does not check.
+   * @param {any} style
+   */
+  function restyle(style) {
+    const key = `${style?.size}|${style?.color}|${style?.contrast}`;
+    if (!dot || key === styled) return;
+    styled = key;
+    let look;
+    try {
+      look = cursorLook(style ?? {});
+    } catch {
+      look = cursorLook({});
+    }
+    styleCursor(dot, look);
   }
 
   /** A submit button armed or not (the page driver's state, as soon as it changes): said beside the cursor and in the live region. */
@@ -136,6 +151,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     if (!host?.isConnected) makeCursor();
     status = s.status;
     drawCursor(dot, s, s.status);
+    restyle(s.cursorStyle);
     relay[++frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
   }
 
@@ -195,9 +211,6 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     } else if (m.type === 'fm-leave') depart();
     else if (m.type === 'fm-cursor') reply(cursorState());
     return false;
-  });
-  chrome.storage.onChanged.addListener((changes, area) => {
-    if (area === 'local' && changes.settings) restyle(changes.settings.newValue);
   });
   const sendViewport = () => chrome.runtime.sendMessage({ type: 'fm-viewport', ...viewport() }).catch(() => {});
   addEventListener('resize', sendViewport);

@@ -103,14 +103,18 @@ async function settingsForm() {
     $('sound-volume').disabled = !s.sound;
   };
   fill(await loadSettings());
+  // Only the latest change's answer fills the form (an earlier one would undo a control changed since).
+  let saves = 0;
   const save = async () => {
+    const mine = ++saves;
     /** @type {Record<string, unknown>} */
     const changes = {};
     for (const [key, id, kind] of FORM) {
       // An emptied number is its default (checkSettings clamps the rest).
       changes[key] = kind === 'checked' ? $(id).checked : kind === 'number' ? ($(id).value === '' ? DEFAULT_SETTINGS[key] : Number($(id).value)) : $(id).value;
     }
-    fill(await saveSettings(changes));
+    const next = await saveSettings(changes);
+    if (mine === saves) fill(next);
   };
   for (const [, id] of FORM) $(id).addEventListener('change', save);
 }

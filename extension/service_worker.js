@@ -50,7 +50,7 @@ import initWasm from '../pkg/finger_mouse.js';
 import { Autoscroll, ClickWindow, Switch } from '../js/extras.js';
 import { pageWorld } from './page_world.js';
 import { sentBy } from './senders.js';
-import { checkSettings, loadSettings, siteOf } from './settings.js';
+import { checkSettings, cursorStyleOf, loadSettings, siteOf } from './settings.js';
 
 const OFFSCREEN = 'offscreen.html';
 
@@ -131,8 +131,13 @@ function switchPress(m) {
 let actions = { action: 'click', pressed: false, armed: false };
 /** The settings in force, kept up to date from chrome.storage.local; settingsLoaded resolves once they are read. */
 let settings = checkSettings();
+/** The cursor's look from the settings, sent with each frame (content scripts have no chrome.storage: see setAccessLevel). */
+let cursorStyle = cursorStyleOf(settings);
 const settingsLoaded = loadSettings().then(
-  (s) => (settings = s),
+  (s) => {
+    cursorStyle = cursorStyleOf(s);
+    return (settings = s);
+  },
   () => settings,
 );
 settingsLoaded.then((s) => useSwitch(s.switchClick)).catch((e) => console.error('finger-mouse: switch:', e));
@@ -429,7 +434,7 @@ function onFrame({ state, tracker, sentAt }) {
   const tabId = status.tabId;
   if (!status.reachable || tabId === null) return;
   const scroll = scrollStep(state, sentAt);
-  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell }, switchKeys, scroll }, sentAt }).catch(() => {
+  chrome.tabs.sendMessage(tabId, { type: 'fm-frame', state: { ...state, actions: { ...actions, shown: settings.dwell }, switchKeys, scroll, cursorStyle }, sentAt }).catch(() => {
     // The page went away (navigation, closed) or never had our script.
     if (status.tabId === tabId) unreachable();
   });
@@ -562,6 +567,7 @@ chrome.storage.onChanged.addListener((changes, area) => {
   if (area !== 'local' || !changes.settings) return;
   const before = settings;
   settings = checkSettings(changes.settings.newValue);
+  cursorStyle = cursorStyleOf(settings);
   toOffscreen({ type: 'fm-settings', settings });
   useSwitch(settings.switchClick).catch((e) => console.error('finger-mouse: switch:', e));
   // A site turned off or on: the pointer's page is looked at again.

@@ -2,9 +2,9 @@
 // kept (chrome.storage.local, key "settings") and turned into the package's
 // Pointer options. Used by the service worker and the popup; the offscreen
 // document (which has no chrome.storage) gets them from the service worker;
-// the content script reads the cursor's look (cursorStyleOf) itself.
+// the content script gets the cursor's look (cursorStyleOf) with each frame.
 
-import { cursorLook } from '../js/cursor_style.js';
+import { cursorLook, styleOfSettings } from '../js/cursor_style.js';
 
 /**
  * @typedef {object} Settings
@@ -121,8 +121,7 @@ export function soundOf(settings) {
 
 /** The package's `cursorStyle` for `settings` (the cursor's look, as js/cursor_style.js's cursorLook takes it). */
 export function cursorStyleOf(settings) {
-  const s = checkSettings(settings);
-  return { contrast: s.cursorContrast, ...(s.cursorSize ? { size: s.cursorSize } : {}), ...(s.cursorColor ? { color: s.cursorColor } : {}) };
+  return styleOfSettings(checkSettings(settings));
 }
 
 /** The settings kept in chrome.storage.local. */

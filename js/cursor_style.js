@@ -48,6 +48,16 @@ export function cursorLook(style, name = 'cursorStyle') {
 }
 
 /**
+ * The page's and the extension's cursor settings (`cursorSize`, '' for the
+ * cursor's own; `cursorColor`, '' likewise; `cursorContrast`) as the
+ * `cursorStyle` option, unchecked.
+ * @param {{ cursorSize?: unknown, cursorColor?: unknown, cursorContrast?: unknown }} s
+ */
+export function styleOfSettings(s) {
+  return { contrast: s.cursorContrast, ...(s.cursorSize ? { size: s.cursorSize } : {}), ...(s.cursorColor ? { color: s.cursorColor } : {}) };
+}
+
+/**
  * Gives `cursor` the look: its custom properties and `data-contrast`.
  * @param {HTMLElement} cursor
  * @param {CursorLook} look

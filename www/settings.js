@@ -6,7 +6,7 @@
 
 import { Pointer } from '../js/index.js';
 import { DEFAULT_SHORTCUT_KEYS, checkShortcutKeys, isShortcutModifier } from './shortcuts.js';
-import { cursorLook } from '../js/cursor_style.js';
+import { cursorLook, styleOfSettings } from '../js/cursor_style.js';
 
 const STORE = 'finger-mouse:settings';
 
@@ -136,7 +136,7 @@ export function loadSettings() {
 
 /** The settings' cursor look as FingerMouse's `cursorStyle`. @param {SettingValues} s */
 export function cursorStyle(s) {
-  return { contrast: s.cursorContrast, ...(s.cursorSize ? { size: s.cursorSize } : {}), ...(s.cursorColor ? { color: s.cursorColor } : {}) };
+  return /** @type {import('../js/index.js').CursorStyle} */ (styleOfSettings(s));
 }
 
 /** The settings' sound as FingerMouse's `sound`. @param {SettingValues} s */

@@ -110,7 +110,8 @@ test('the page: the dwell settings are kept, the cursor has their look, and a dw
     // The clip's rest: the ring fills (a tick), the dwell fires (a click).
     await until('a dwell to tick and click', () => page.evaluate(([tick, click]) => globalThis.__audio.starts.includes(tick) && globalThis.__audio.starts.includes(click), [TICK_HZ, CLICK_HZ]), 30000);
     const audio = await page.evaluate(() => globalThis.__audio);
-    assert.deepEqual(audio.master, [0.8], 'one master gain, at the volume set');
+    assert.equal(audio.master.length, 1, 'one master gain');
+    assert.ok(Math.abs(audio.master[0] - 0.8) < 1e-6, `the master gain at the volume set: ${audio.master[0]}`);
     assert.ok(audio.starts.every((f) => f === TICK_HZ || f === CLICK_HZ), `only the two tones: ${audio.starts}`);
 
     // The element's attribute, while it runs: the look at once.
