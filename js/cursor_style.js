@@ -58,11 +58,17 @@ export function styleOfSettings(s) {
 }
 
 /**
- * Gives `cursor` the look: its custom properties and `data-contrast`.
+ * Gives `cursor` the look: its custom properties and `data-contrast`
+ * (null: none of them, the cursor's own look).
  * @param {HTMLElement} cursor
- * @param {CursorLook} look
+ * @param {CursorLook | null} look
  */
 export function styleCursor(cursor, look) {
+  if (!look) {
+    for (const p of ['--fm-cursor-size', '--fm-cursor-outline', '--fm-cursor-color']) cursor.style.removeProperty(p);
+    delete cursor.dataset.contrast;
+    return;
+  }
   if (look.size) cursor.style.setProperty('--fm-cursor-size', `${look.size}px`);
   else cursor.style.removeProperty('--fm-cursor-size');
   cursor.style.setProperty('--fm-cursor-outline', `${OUTLINE[look.contrast]}px`);

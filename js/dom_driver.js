@@ -171,10 +171,7 @@ export class DomDriver {
   restyle({ look, sound }) {
     if (look !== undefined) {
       this.#look = look;
-      const c = this.#cursor;
-      if (c && look) styleCursor(c, look);
-      else if (c) for (const p of ['--fm-cursor-size', '--fm-cursor-outline', '--fm-cursor-color']) c.style.removeProperty(p);
-      if (c && !look) delete c.dataset.contrast;
+      if (this.#cursor) styleCursor(this.#cursor, look);
     }
     if (sound !== undefined) {
       this.#sound?.close();

@@ -194,3 +194,26 @@ test('DwellSound: one AudioContext, made at the first tone, resumed when suspend
     delete globalThis.AudioContext;
   }
 });
+
+test('DomDriver: a tick as a dwell ring starts to fill, a click as it fires, nothing while it fills or rests', async () => {
+  const { DomDriver } = await import('../../js/dom_driver.js');
+  const heard = [];
+  const sound = /** @type {any} */ ({ tick: () => heard.push('tick'), click: () => heard.push('click'), close: () => heard.push('close') });
+  const actions = /** @type {any} */ ({ action: 'click', pressed: false, armed: undefined, dwell: () => 'click', choose: () => true, cancel: () => false });
+  const finders = { target: (el) => el, pinchTarget: (el) => el, guarded: () => null, resume: null };
+  const page = /** @type {any} */ ({ move: () => null, perform() {}, leave() {}, hover: null, pressed: false });
+  const driver = new DomDriver({ actions, finders, page, dispatch: false, sound });
+  const frame = (dwellProgress, click = false) => driver.frame(/** @type {any} */ ({ x: 1, y: 1, moved: false, status: 'still', dwellProgress, click }), null, false, 0);
+  for (const p of [0, 0, 0.1, 0.4, 0.9]) frame(p);
+  frame(1, true);
+  for (const p of [0, 0, 0.2, 0.6]) frame(p);
+  // A dwell given up (the ring empties) and begun again ticks again.
+  frame(0);
+  frame(0.1);
+  assert.deepEqual(heard, ['tick', 'click', 'tick', 'tick']);
+  driver.restyle({ sound: null });
+  assert.deepEqual(heard.at(-1), 'close', 'a new sound closes the old one');
+  frame(0.5);
+  frame(1, true);
+  assert.equal(heard.length, 5, 'silent without a sound');
+});
