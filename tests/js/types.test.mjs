@@ -84,6 +84,24 @@ const s: 'camera' | 'demo' | 'stream' | 'video' = (null as unknown as FingerMous
   );
 });
 
+test('the dwell options: sound and cursorStyle, and their setters', () => {
+  assert.equal(
+    check(`import { FingerMouse, type CursorStyle, type FingerMouseOptions } from PKG;
+const a: FingerMouseOptions = { sound: true, cursorStyle: { size: 'large', color: '#ffcc00', contrast: 'high' } };
+const b: FingerMouseOptions = { sound: { volume: 0.3 }, cursorStyle: { size: 48 } };
+// @ts-expect-error: not a contrast
+const c: CursorStyle = { contrast: 'max' };
+// @ts-expect-error: not a size
+const d: CursorStyle = { size: 'huge' };
+declare const fm: FingerMouse;
+fm.setSound(false);
+fm.setCursorStyle(null);
+fm.setCursorStyle({ size: 'small' });
+`),
+    '',
+  );
+});
+
 test('the check itself: an unused @ts-expect-error and a wrong type are reported', () => {
   assert.match(check("import type { FingerMouse } from PKG;\ndeclare const fm: FingerMouse;\n// @ts-expect-error\nfm.stop();\n"), /TS2578/);
   assert.match(check("import type { FingerMouse } from PKG;\ndeclare const fm: FingerMouse;\nconst n: number = fm.state;\n"), /TS2322/);
