@@ -25,6 +25,8 @@ let reachable = false;
 let placed = false;
 let lastX = NaN;
 let lastY = NaN;
+/** The sound setting in force (JSON), so that only a change of it makes a new one. */
+let sound = 'false';
 
 const send = (msg) => chrome.runtime.sendMessage(msg).catch(() => {});
 
@@ -96,7 +98,9 @@ chrome.runtime.onMessage.addListener((m, sender, reply) => {
     if (reachable && fm) fm.pause();
   } else if (m.type === 'fm-settings') {
     fm?.setPointerOptions(pointerOptions(m.settings));
-    fm?.setSound(soundOf(m.settings));
+    const next = JSON.stringify(soundOf(m.settings));
+    if (fm && next !== sound) fm.setSound(JSON.parse(next));
+    sound = next;
   }
   hold();
   return false;
@@ -107,7 +111,8 @@ async function main() {
   userPaused = config.paused;
   reachable = config.reachable;
   try {
-    fm = await FingerMouse.start({ cursor: false, dispatch: false, worker: true, pointer: pointerOptions(config.settings), sound: soundOf(config.settings) });
+    sound = JSON.stringify(soundOf(config.settings));
+    fm = await FingerMouse.start({ cursor: false, dispatch: false, worker: true, pointer: pointerOptions(config.settings), sound: JSON.parse(sound) });
   } catch (/** @type {any} */ e) {
     send({ type: 'fm-error', code: e.code ?? 'camera-busy', message: e.message });
     return;

@@ -9,8 +9,10 @@
 //      oscillator's start and the master gain), and the element's
 //      `cursor-size` attribute changes the look while it runs;
 //   2. the extension (dist/extension/, the same clip): its popup takes the
-//      same settings, keeps them in chrome.storage.local over a reload, and
-//      the cursor it draws on a page has the same look.
+//      same settings, keeps them in chrome.storage.local over a reload, the
+//      cursor it draws on a page has the same look, and a dwell clicks with
+//      the sound in the offscreen document (its oscillators recorded there
+//      through the DevTools protocol).
 
 import assert from 'node:assert/strict';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -129,7 +131,32 @@ test('the page: the dwell settings are kept, the cursor has their look, and a dw
   }
 });
 
-test('the extension: the popup takes the same settings, keeps them, and the cursor on a page has their look', async () => {
+/**
+ * Evaluates `expression` in the extension's offscreen document (where the
+ * pointer, and so the sound, runs), through `page`'s DevTools session: its
+ * value.
+ */
+async function inOffscreen(context, page, expression) {
+  const cdp = await context.newCDPSession(page);
+  try {
+    const { targetInfos } = await cdp.send('Target.getTargets');
+    const off = targetInfos.find((t) => t.url.endsWith('/offscreen.html'));
+    assert.ok(off, 'an offscreen document');
+    const { sessionId } = await cdp.send('Target.attachToTarget', { targetId: off.targetId, flatten: false });
+    const answer = new Promise((resolve) => cdp.on('Target.receivedMessageFromTarget', (e) => {
+      const m = JSON.parse(e.message);
+      if (m.id === 1) resolve(m);
+    }));
+    await cdp.send('Target.sendMessageToTarget', { sessionId, message: JSON.stringify({ id: 1, method: 'Runtime.evaluate', params: { expression, returnByValue: true } }) });
+    const m = /** @type {any} */ (await answer);
+    if (m.result?.exceptionDetails) throw new Error(`in the offscreen document: ${m.result.exceptionDetails.text}`);
+    return m.result?.result?.value;
+  } finally {
+    await cdp.detach();
+  }
+}
+
+test('the extension: the popup takes the same settings, keeps them, the cursor on a page has their look, and a dwell plays the sound', async () => {
   const session = await startSession((_req, res) => sendHtml(res, '<!doctype html><html lang="en"><meta charset="utf-8"><title>look</title><p>look</p></html>'), { clip: () => hold });
   try {
     const { sw } = session;
@@ -155,6 +182,15 @@ test('the extension: the popup takes the same settings, keeps them, and the curs
     // Changed in the popup, it changes on the page at once.
     await popup.locator('#cursor-size').selectOption('x-large');
     await until('the new size on the page', async () => (await cursorOn(sw, page)).look?.size === '80px');
+    // The sound plays in the offscreen document: its tones from the next dwell on.
+    await inOffscreen(session.context, page, `(() => {
+      const log = (globalThis.__tones = []);
+      const start = OscillatorNode.prototype.start;
+      OscillatorNode.prototype.start = function (...a) { log.push(this.frequency.value); return start.apply(this, a); };
+    })()`);
+    await until('a dwell to click in the offscreen document', async () => (await inOffscreen(session.context, page, 'globalThis.__tones')).includes(CLICK_HZ), 30000);
+    const tones = await inOffscreen(session.context, page, 'globalThis.__tones');
+    assert.ok(tones.every((f) => f === TICK_HZ || f === CLICK_HZ), `only the two tones: ${tones}`);
   } finally {
     await session.close();
   }
