@@ -29,9 +29,11 @@
 // last 64 frames, of the time from the offscreen document sending a frame's
 // state to this script drawing it, attachMs: how long the page-world script
 // took to attach, attached, confirm: {shown, said}, and the click window's
-// action, pressed, armed, clickWindow}), for tests and debugging.
+// action, pressed, armed, clickWindow}, and look: the cursor's size, colour
+// and contrast as set from the settings), for tests and debugging.
 
 import { drawCursor } from '../js/dom_driver.js';
+import { cursorLook, styleCursor } from '../js/cursor_style.js';
 import { attachView, connect, connected, disconnect, drive, driverState } from './page_driver.js';
 
 (() => {
@@ -52,6 +54,8 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
   /** @type {any} */
   let live = null;
   let frames = 0;
+  /** The look last given to the cursor (restyle). */
+  let styled = '';
   /** @type {string | null} */
   let status = null;
   const RELAY_SAMPLES = 64;
@@ -74,9 +78,10 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     root = host.attachShadow({ mode: 'closed' });
     const style = document.createElement('style');
     style.textContent = `
-      .dot { position: fixed; left: 0; top: 0; width: 28px; height: 28px; margin: -14px 0 0 -14px;
-        box-sizing: border-box; border-radius: 50%; border: 3px solid #fff; box-shadow: 0 0 0 3px #000;
-        background: conic-gradient(rgba(255, 0, 80, .85) calc(var(--fm-dwell, 0) * 360deg), rgba(255, 0, 80, .3) 0);
+      .dot { --size: var(--fm-cursor-size, 28px); --line: var(--fm-cursor-outline, 3px); --color: var(--fm-cursor-color, #ff0050);
+        position: fixed; left: 0; top: 0; width: var(--size); height: var(--size); margin: calc(var(--size) / -2) 0 0 calc(var(--size) / -2);
+        box-sizing: border-box; border-radius: 50%; border: var(--line) solid #fff; box-shadow: 0 0 0 var(--line) #000;
+        background: conic-gradient(color-mix(in srgb, var(--color) 85%, transparent) calc(var(--fm-dwell, 0) * 360deg), color-mix(in srgb, var(--color) 30%, transparent) 0);
         pointer-events: none; }
       .dot[data-status=lost], .dot[data-status=paused] { background: rgba(128, 128, 128, .5); border-style: dashed; }
       .confirm { position: absolute; left: 30px; top: -8px; white-space: nowrap; font: bold 16px/1.2 system-ui, sans-serif;
@@ -112,6 +117,26 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     root.append(style, dot, live, clicks);
     document.documentElement.append(host);
     attachView({ root, host, container: clicks }, showArmed);
+    styled = '';
+  }
+
+  /**
+   * The cursor's look (the settings' cursorStyle, which each frame carries
+   * from the service worker: content scripts have no chrome.storage), set
+   * when it changed; the cursor's own look if it does not check.
+   * @param {any} style
+   */
+  function restyle(style) {
+    const key = `${style?.size}|${style?.color}|${style?.contrast}`;
+    if (!dot || key === styled) return;
+    styled = key;
+    let look;
+    try {
+      look = cursorLook(style ?? {});
+    } catch {
+      look = cursorLook({});
+    }
+    styleCursor(dot, look);
   }
 
   /** A submit button armed or not (the page driver's state, as soon as it changes): said beside the cursor and in the live region. */
@@ -126,6 +151,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
     if (!host?.isConnected) makeCursor();
     status = s.status;
     drawCursor(dot, s, s.status);
+    restyle(s.cursorStyle);
     relay[++frames % RELAY_SAMPLES] = performance.timeOrigin + performance.now() - sentAt;
   }
 
@@ -171,6 +197,7 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
       attachMs,
       attached: connected(),
       confirm: confirm ? { shown: !confirm.hidden, said: live.textContent } : null,
+      look: dot ? { size: dot.style.getPropertyValue('--fm-cursor-size'), color: dot.style.getPropertyValue('--fm-cursor-color'), contrast: dot.dataset.contrast ?? null } : null,
       ...driverState(),
     };
   }
