@@ -88,10 +88,10 @@ import { attachView, connect, connected, disconnect, drive, driverState } from '
         color: #fff; background: #000; border: 2px solid #fff; border-radius: 6px; padding: 4px 8px; }
       .confirm[hidden] { display: none; }
       .live { position: fixed; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; }
-      .clicks { position: fixed; top: 8px; right: 8px; display: flex; flex-direction: column; pointer-events: none; font: 16px/1.2 system-ui, sans-serif; }
+      .clicks { position: fixed; top: 8px; right: 8px; pointer-events: none; font: 16px/1.2 system-ui, sans-serif; }
       .clicks[hidden] { display: none; }
       .fm-click-window, .fm-go-window { display: flex; gap: 6px; padding: 6px; background: #fff; border: 2px solid #000; border-radius: 8px; pointer-events: auto; }
-      .fm-go-window { margin: 6px 0 0 auto; flex-wrap: wrap; justify-content: flex-end; max-width: 320px; }
+      .fm-go-window { margin-top: 6px; flex-wrap: wrap; max-width: 320px; }
       .fm-click-action { min-width: 64px; min-height: 48px; font: inherit; color: #000; background: #fff;
         border: 2px solid #0b57d0; border-radius: 6px; padding: 0 10px; cursor: pointer; }
       .fm-click-action[aria-pressed=true] { background: #0b57d0; color: #fff; }
