@@ -10,7 +10,9 @@ import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { cursorOn, sendHtml, startSession, until, untilAttached } from './extension_session.mjs';
 
-const VIEWPORT = { width: 800, height: 600 };
+// Wide enough that the click window and the go toolbar, in the top right
+// corner, leave the middle where the "hold" clip's cursor rests to the page.
+const VIEWPORT = { width: 1280, height: 720 };
 const PAGE = `<!doctype html><html lang="en"><meta charset="utf-8"><title>confirm</title>
 <form id="form" action="/sent"><button id="send" style="position: fixed; inset: 0; width: 100%; height: 100%">Send</button></form>
 <script>

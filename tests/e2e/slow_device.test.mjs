@@ -9,10 +9,9 @@
 // protocol's TaskDuration over the frames tracked). Asserted: the accuracy,
 // each tip against the truth of the clip frame it was tracked in, told by its
 // media time (a throttled main thread reads the <video>'s frame stamp late):
-// a median within 2 px, as the unthrottled latency test has it. Not
-// asserted, because they are not met yet (docs/results.md, "A slow
-// device"): issue 31's 0 % of tips over 10 px and ≥ 95 % of frames
-// tracked; the throughput figures also depend on the shared machine.
+// a median within 1 px. The share of tips over 10 px and of frames tracked
+// are printed, not asserted: they depend on how busy the shared machine is
+// (docs/results.md, "A slow device").
 
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -63,26 +62,35 @@ function noWorker() {
   delete globalThis.Worker;
 }
 
-/** round(mediaTime · fps): a frame's index in the camera's stream. */
-const streamIndex = (f, fps = 30) => Math.round(f.mt * fps);
-
 /**
- * The clip frame of stream index 0, from frames read while the page kept
- * up: the smallest `stamp − streamIndex` (a stamp is never read early, a
- * busy main thread reads it late), modulo the clip's length `n`.
+ * How frames are told apart by their media time: the camera's frames come
+ * every 1/fps s from some phase, so a frame's index in the stream is
+ * `round(mediaTime · fps − phase)`, `phase` the mean fractional part of
+ * `mediaTime · fps` over frames seen (taken round the circle, so that a
+ * phase near .5 does not split the frames between two indices); the clip
+ * frame of stream index 0 is the smallest `stamp − index` over frames read
+ * while the page kept up (a stamp is never read early, a busy main thread
+ * reads it late), modulo the clip's length `n`.
  */
-function streamOffset(frames, n) {
-  const d = frames.filter((f) => f.stamp !== null && Number.isFinite(f.mt)).map((f) => (((f.stamp - streamIndex(f)) % n) + n) % n);
+function streamClock(frames, n, fps = 30) {
+  const timed = frames.filter((f) => Number.isFinite(f.mt));
+  const angle = Math.atan2(
+    timed.reduce((a, f) => a + Math.sin(2 * Math.PI * f.mt * fps), 0),
+    timed.reduce((a, f) => a + Math.cos(2 * Math.PI * f.mt * fps), 0),
+  );
+  const phase = angle / (2 * Math.PI);
+  const index = (f) => Math.round(f.mt * fps - phase);
+  const d = timed.filter((f) => f.stamp !== null).map((f) => (((f.stamp - index(f)) % n) + n) % n);
   assert.ok(d.length >= 10, `${d.length} stamped frames to tell the stream's offset`);
-  return Math.min(...d);
+  const offset = Math.min(...d);
+  return (f) => (((index(f) + offset) % n) + n) % n;
 }
 
-/** The error (px) of each tip against the truth of the clip frame it was tracked in (by its media time and the stream's offset). */
-function errorsByMediaTime(frames, truth, offset) {
-  const n = truth.length;
+/** The error (px) of each tip against the truth of the clip frame it was tracked in (`clipFrame`, by its media time). */
+function errorsByMediaTime(frames, truth, clipFrame) {
   const errors = [];
   for (const f of frames) {
-    const t = f.tip && Number.isFinite(f.mt) ? truth[(((streamIndex(f) + offset) % n) + n) % n] : null;
+    const t = f.tip && Number.isFinite(f.mt) ? truth[clipFrame(f)] : null;
     if (t) errors.push(Math.hypot(f.tip.x - t[0], f.tip.y - t[1]));
   }
   return errors;
@@ -95,8 +103,8 @@ async function taskMs(cdp) {
 }
 
 for (const [size, maxMedianError] of [
-  ['640x480', 2],
-  ['1280x720', 2],
+  ['640x480', 1],
+  ['1280x720', 1],
 ]) {
   test(`a slow device at ${size}: the page throttled 4× and 6×, in its Worker and on the main thread; frames delivered and tracked, latency and busy time printed; the tips on their frames' truth`, { timeout: 600_000 }, async () => {
     const { file, truth } = clip(size);
@@ -114,7 +122,7 @@ for (const [size, maxMedianError] of [
           await page.goto(new URL(`?start&init=auto&resolution=${size}`, server.url).href, { waitUntil: 'load' });
           // Unthrottled first: the frames' stamps tell the stream's offset;
           // then no more stamps are read, and the page is throttled.
-          const offset = streamOffset(await framesWithTip(page, WARM_UP, 120_000), truth.length);
+          const clipFrame = streamClock(await framesWithTip(page, WARM_UP, 120_000), truth.length);
           await page.evaluate(() => (window.__stampOff = true));
           await cdp.send('Emulation.setCPUThrottlingRate', { rate });
           const [busyFrom, countFrom] = [await taskMs(cdp), await page.evaluate(() => window.__frames.length)];
@@ -124,7 +132,7 @@ for (const [size, maxMedianError] of [
           const presented = frames.map((f) => f.pf);
           const delivered = Math.max(...presented) - Math.min(...presented) + 1;
           const tracked = new Set(presented).size;
-          const errors = errorsByMediaTime(frames, truth, offset);
+          const errors = errorsByMediaTime(frames, truth, clipFrame);
           const off = errors.filter((e) => e > 10).length;
           const mode = worker ? 'Worker' : 'main thread';
           console.log(
